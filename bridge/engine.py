@@ -1,0 +1,229 @@
+"""The one narrow door between Python and SWI-Prolog.
+
+:class:`Engine` is the only code in relnav that talks to pyswip.  It consults
+the package's Prolog modules once, and answers goals given as Prolog text with
+Python values passed as *bindings* (written by :func:`relnav.prolog_text.term`,
+never pasted into the goal).  Every call:
+
+* runs under an inference limit (``call_with_inference_limit/3``); exceeding it
+  raises :class:`~relnav.errors.ResourceLimitError`;
+* catches Prolog exceptions on the Prolog side and raises them as
+  :class:`~relnav.errors.PrologError` (or :class:`~relnav.errors.InputError`
+  for relnav's own file errors, with file and line);
+* returns plain Python values decoded from one JSON answer text, and always
+  closes its pyswip query (``finally``).
+
+SWI-Prolog is embedded once per process, so there is one engine per process
+(:func:`get_engine`); worker processes build their own.
+"""
+from __future__ import annotations
+
+import itertools
+import json
+import os
+import threading
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+from relnav.errors import InputError, PrologError, ResourceLimitError, UnsafeInputError
+from relnav.prolog_text import String, from_json, term
+
+PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
+
+#: Prolog modules consulted at start-up, in dependency order; every other
+#: module file in the prolog directory is consulted after them.
+CORE_MODULES = ("relnav_bridge.pl", "relnav_read.pl")
+
+DEFAULT_INFERENCE_LIMIT = 200_000_000
+
+
+@dataclass(frozen=True)
+class ReadTerm:
+    """One clause of a data file: decoded ``term``, its ``line`` and its Prolog ``text``."""
+
+    term: Any
+    line: int
+    text: str
+
+
+_lock = threading.Lock()
+_engine: "Engine | None" = None
+
+
+def get_engine() -> "Engine":
+    """The process-wide engine (created on first use)."""
+    global _engine
+    with _lock:
+        if _engine is None or _engine._pid != os.getpid():
+            _engine = Engine()
+        return _engine
+
+
+class Engine:
+    """An embedded SWI-Prolog with relnav's modules loaded.
+
+    ``inference_limit`` bounds every call unless a call passes its own
+    ``limit``.
+    """
+
+    _counter = itertools.count()
+
+    def __init__(self, inference_limit: int = DEFAULT_INFERENCE_LIMIT):
+        from pyswip import Prolog  # the only pyswip import in relnav
+
+        self._prolog = Prolog()
+        self._pid = os.getpid()
+        self.inference_limit = int(inference_limit)
+        self._raw("set_prolog_flag(verbose_load, silent)")
+        files = [PROLOG_DIR / f for f in CORE_MODULES]
+        files += sorted(p for p in PROLOG_DIR.glob("*.pl") if p.name not in CORE_MODULES)
+        for path in files:
+            self._raw(f"use_module({term(str(path))})")
+
+    # -- low level -------------------------------------------------------------
+    def _raw(self, text: str) -> list[dict]:
+        """Run trusted, constant goal text directly through pyswip (start-up only)."""
+        q = self._prolog.query(text, catcherrors=True)
+        try:
+            return list(q)
+        except Exception as exc:  # pyswip raises PrologError of its own
+            raise PrologError(f"Prolog start-up goal failed: {text}: {exc}") from None
+        finally:
+            q.close()
+
+    def _call(self, pred: str, module: str, goal: str, bindings: Mapping[str, Any],
+              extra: str, limit: int | None) -> Any:
+        lim = self.inference_limit if limit is None else int(limit)
+        pairs = "[" + ", ".join(f"{term(k)}-{term(v)}" for k, v in bindings.items()) + "]"
+        text = (f"relnav_bridge:{pred}({term(module)}, {term(String(goal))}, {pairs}, "
+                f"{extra}{lim}, Json__)")
+        q = self._prolog.query(text, catcherrors=True)
+        try:
+            answers = list(q)
+        except Exception as exc:
+            raise PrologError(f"bridge call failed: {exc}") from None
+        finally:
+            q.close()
+        if not answers:
+            raise PrologError(f"bridge call failed without an answer: {goal}")
+        raw = answers[0]["Json__"]
+        if isinstance(raw, bytes):
+            raw = raw.decode("utf-8")
+        result = json.loads(raw)
+        if "error" in result:
+            raise _error(result["error"])
+        return result["ok"]
+
+    # -- queries -----------------------------------------------------------------
+    def query(self, goal: str, *, module: str = "user", limit: int | None = None,
+              max_answers: int | None = None, **bindings: Any) -> list[dict[str, Any]]:
+        """All answers of ``module:goal`` as dicts of the goal's free named variables.
+
+        Variables named in ``bindings`` are bound to the given Python values
+        before the call; variables whose names start with ``_`` are not reported.
+        """
+        extra = ("inf" if max_answers is None else str(int(max_answers))) + ", "
+        rows = self._call("bridge_solve", module, goal, bindings, extra, limit)
+        return [{k: from_json(v) for k, v in row.items()} for row in rows]
+
+    def once(self, goal: str, *, module: str = "user", limit: int | None = None,
+             **bindings: Any) -> dict[str, Any] | None:
+        """The first answer of the goal, or ``None`` when it fails."""
+        rows = self.query(goal, module=module, limit=limit, max_answers=1, **bindings)
+        return rows[0] if rows else None
+
+    def holds(self, goal: str, *, module: str = "user", limit: int | None = None,
+              **bindings: Any) -> bool:
+        """Whether the goal has a solution."""
+        return self.once(goal, module=module, limit=limit, **bindings) is not None
+
+    def count(self, goal: str, *, module: str = "user", limit: int | None = None,
+              **bindings: Any) -> int:
+        """The number of solutions of the goal (``aggregate_all(count, ...)``)."""
+        return int(self._call("bridge_count", module, goal, bindings, "", limit))
+
+    def value(self, goal: str, var: str, *, module: str = "user", limit: int | None = None,
+              **bindings: Any) -> Any:
+        """The binding of ``var`` in the first answer; :class:`PrologError` if the goal fails."""
+        row = self.once(goal, module=module, limit=limit, **bindings)
+        if row is None:
+            raise PrologError(f"goal failed: {goal}")
+        return row[var]
+
+    # -- modules and facts -------------------------------------------------------------
+    def new_module(self, prefix: str = "m") -> str:
+        """A fresh, empty data module that sees only ``system`` (never ``user``)."""
+        name = f"relnav_{prefix}_{os.getpid()}_{next(self._counter)}"
+        self.once("relnav_bridge:data_module(M)", M=name)
+        return name
+
+    def add_facts(self, module: str, facts: Iterable[Any]) -> None:
+        """Add facts (Compound terms or atoms as ``str``) to ``module`` in one call."""
+        self.once("relnav_bridge:add_module_facts(M, Fs)", M=module, Fs=list(facts))
+
+    def set_facts(self, module: str, facts: Iterable[Any]) -> None:
+        """Replace every fact the bridge added to ``module`` by ``facts``, in one call."""
+        self.once("relnav_bridge:set_module_facts(M, Fs)", M=module, Fs=list(facts))
+
+    def clear_module(self, module: str) -> None:
+        """Remove every fact or clause the bridge added to ``module``."""
+        self.once("relnav_bridge:clear_module_facts(M)", M=module)
+
+    # -- safe reading ------------------------------------------------------------------
+    def read_file(self, path: str | os.PathLike, *, allow_clauses: bool = False,
+                  allowed: Iterable[tuple[str, int]] = (), check_bodies: bool = True) -> list[ReadTerm]:
+        """Read a data file term by term without running anything in it.
+
+        Directives and code-changing clauses raise :class:`UnsafeInputError`;
+        syntax errors :class:`InputError`; both name file and line.  With
+        ``allow_clauses``, rule bodies may call the ``allowed`` predicates
+        (name, arity) and safe built-ins only (unless ``check_bodies`` is
+        false, for a first pass that only collects declarations).
+        """
+        opts = self._read_options(allow_clauses, allowed, check_bodies)
+        rows = self.query("relnav_read:read_data_file(F, Os, Ts), member(t(T, L, X), Ts)",
+                          F=str(Path(path)), Os=opts)
+        return [ReadTerm(from_json(r["T"]), int(r["L"]), str(r["X"])) for r in rows]
+
+    def read_text(self, text: str, *, name: str = "<text>", allow_clauses: bool = False,
+                  allowed: Iterable[tuple[str, int]] = ()) -> list[ReadTerm]:
+        """As :meth:`read_file` on the string ``text`` (``name`` appears in errors)."""
+        opts = self._read_options(allow_clauses, allowed)
+        rows = self.query("relnav_read:read_data_text(S, N, Os, Ts), member(t(T, L, X), Ts)",
+                          S=String(text), N=name, Os=opts)
+        return [ReadTerm(from_json(r["T"]), int(r["L"]), str(r["X"])) for r in rows]
+
+    def load_clauses(self, module: str, path: str | os.PathLike, *, allow_clauses: bool = True,
+                     allowed: Iterable[tuple[str, int]] = (),
+                     vocabulary: Iterable[tuple[str, int]] | None = None) -> None:
+        """Check a data file as :meth:`read_file` does and add its clauses to ``module``.
+
+        All or nothing: on any error nothing of the file is added.
+        """
+        opts = self._read_options(allow_clauses, allowed)
+        if vocabulary is not None:
+            from relnav.prolog_text import Compound
+            opts.append(Compound("vocabulary", ([Compound("/", (n, a)) for n, a in vocabulary],)))
+        self.once("relnav_read:load_data_file(F, M, Os)", F=str(Path(path)), M=module, Os=opts)
+
+    @staticmethod
+    def _read_options(allow_clauses: bool, allowed: Iterable[tuple[str, int]],
+                      check_bodies: bool = True) -> list:
+        from relnav.prolog_text import Compound
+        return [Compound("facts_only", ("false" if allow_clauses else "true",)),
+                Compound("check_bodies", ("true" if check_bodies else "false",)),
+                Compound("allowed", ([Compound("/", (n, int(a))) for n, a in allowed],))]
+
+
+def _error(err: Mapping[str, Any]) -> Exception:
+    kind = err.get("kind")
+    msg = str(err.get("message", "Prolog error"))
+    if kind == "resource":
+        return ResourceLimitError(msg)
+    if kind in ("input", "syntax"):
+        text = err.get("term") or None
+        cls = UnsafeInputError if "rejected" in msg or "not allowed" in msg or "calls" in msg else InputError
+        line = err.get("line")
+        return cls(msg, path=err.get("file"), line=int(line) if line else None, term=text)
+    return PrologError(msg, term=err.get("term"))

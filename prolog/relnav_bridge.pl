@@ -1,0 +1,187 @@
+:- module(relnav_bridge,
+          [ bridge_solve/6,             % +Module, +GoalText, +Bindings, +Max, +Limit, -Json
+            bridge_count/5,             % +Module, +GoalText, +Bindings, +Limit, -Json
+            term_json/2,                % +Term, -JsonDict
+            data_module/1,              % +Module
+            set_module_facts/2,         % +Module, +Facts
+            add_module_facts/2,         % +Module, +Facts
+            clear_module_facts/1        % +Module
+          ]).
+/** <module> The Python side's single entry point into SWI-Prolog
+
+Python (bridge/engine.py) calls only the predicates of this module.  A goal
+arrives as text plus a list of `Name-Value` bindings written by the one quoting
+function of relnav (relnav/prolog_text.py); the goal is parsed here with its
+variable names, the bindings are unified by name, and every answer comes back
+as one JSON text: `{"ok": [Answer, ...]}` or `{"error": {...}}`.  Every call
+runs under `call_with_inference_limit/3`; exceeding it is reported as an error
+of kind `resource`, never as a silent failure.
+
+Terms are encoded as JSON as follows: atoms as strings, numbers as numbers,
+proper lists as arrays, strings as `{"s": Text}`, variables as `{"v": Name}`,
+other compounds as `{"f": Name, "a": [Args]}`.
+*/
+
+:- use_module(library(http/json)).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+%!  bridge_solve(+Module, +GoalText, +Bindings, +Max, +Limit, -Json) is det.
+%
+%   Parse GoalText, bind the variables named in Bindings (`Name-Value`),
+%   collect at most Max answers (Max = inf for all) of Module:Goal under an
+%   inference limit of Limit, and unify Json with the encoded result text.
+
+bridge_solve(Module, GoalText, Bindings, Max, Limit, Json) :-
+    guarded(Json, Module, GoalText, Bindings, Limit, solve(Max)).
+
+%!  bridge_count(+Module, +GoalText, +Bindings, +Limit, -Json) is det.
+%
+%   As bridge_solve/6 but answers the number of solutions.
+
+bridge_count(Module, GoalText, Bindings, Limit, Json) :-
+    guarded(Json, Module, GoalText, Bindings, Limit, count).
+
+guarded(Json, Module, GoalText, Bindings, Limit, Runner) :-
+    catch(guarded_(Module, GoalText, Bindings, Limit, Runner, Result),
+          Error,
+          error_result(Error, Result)),
+    with_output_to(string(Json),
+                   json_write_dict(current_output, Result, [width(0)])).
+
+guarded_(Module, GoalText, Bindings, Limit, Runner, _{ok: Encoded}) :-
+    must_be(atom, Module),
+    term_string(Goal, GoalText, [variable_names(VarNames), module(Module)]),
+    bind_names(Bindings, VarNames),
+    free_names(VarNames, Names),
+    call_with_inference_limit(run(Runner, Module, Goal, Names, Out), Limit, Status),
+    (   Status == inference_limit_exceeded
+    ->  throw(relnav_limit(Limit, GoalText))
+    ;   true
+    ),
+    term_json(Out, Encoded).
+
+bind_names([], _).
+bind_names([Name-Value|T], VarNames) :-
+    (   memberchk(Name=Var, VarNames)
+    ->  Var = Value
+    ;   domain_error(bound_variable_of_goal, Name)
+    ),
+    bind_names(T, VarNames).
+
+free_names([], []).
+free_names([N=V|T], Names) :-
+    (   var(V), \+ sub_atom(N, 0, _, _, '_')
+    ->  Names = [N-V|Rest]
+    ;   Names = Rest
+    ),
+    free_names(T, Rest).
+
+run(solve(Max), Module, Goal, Names, Answers) :-
+    collect(Module, Goal, Names, Max, Answers).
+run(count, Module, Goal, _, N) :-
+    aggregate_all(count, Module:Goal, N).
+
+collect(Module, Goal, Names, Max, Answers) :-
+    pairs_keys_values(Names, Keys, Vars),
+    Template =.. [v|Vars],
+    (   Max == inf
+    ->  findall(Template, Module:Goal, Rows)
+    ;   findnsols(Max, Template, Module:Goal, Rows), !
+    ;   Rows = []
+    ),
+    maplist(row_dict(Keys), Rows, Answers).
+
+row_dict(Keys, Row, Answer) :-
+    Row =.. [v|Values],
+    copy_term(Values, Copy),
+    numbervars(Copy, 0, _, [singletons(false)]),
+    pairs_keys_values(Pairs, Keys, Copy),
+    Answer = answer(Pairs).
+
+%!  term_json(+Term, -Json) is det.
+%
+%   Json is the JSON dict/list/number/string encoding of Term (see module
+%   documentation).  `answer(Pairs)` rows become JSON objects.
+
+term_json(V, _{v: Name}) :- var(V), !, format(atom(Name), '~p', [V]).
+term_json('$VAR'(N), _{v: Name}) :- !,
+    (   atom(N) -> Name = N ; format(atom(Name), '_G~w', [N]) ).
+term_json(answer(Pairs), Dict) :- !,
+    maplist([K-V, K-J]>>term_json(V, J), Pairs, JPairs),
+    dict_pairs(Dict, _, JPairs).
+term_json([], []) :- !.
+term_json(X, X) :- number(X), !.
+term_json(X, X) :- atom(X), !.
+term_json(X, _{s: X}) :- string(X), !.
+term_json(L, J) :- is_list(L), !, maplist(term_json, L, J).
+term_json(T, _{f: Name, a: JArgs}) :-
+    compound_name_arguments(T, Name, Args),
+    maplist(term_json, Args, JArgs).
+
+error_result(relnav_limit(Limit, Goal), _{error: _{kind: resource, message: Msg}}) :- !,
+    format(string(Msg), "inference limit of ~D exceeded while answering: ~w", [Limit, Goal]).
+error_result(relnav_error(Kind, File, Line, Message, TermText),
+             _{error: _{kind: Kind, file: File, line: Line, message: Message, term: TermText}}) :- !.
+error_result(Error, _{error: _{kind: prolog, message: Msg, term: TermText}}) :-
+    message_string(Error, Msg),
+    format(string(TermText), '~q', [Error]).
+
+message_string(Error, Msg) :-
+    (   catch(message_to_codes(Error, Msg0), _, fail)
+    ->  Msg = Msg0
+    ;   format(string(Msg), '~q', [Error])
+    ).
+
+message_to_codes(Error, Msg) :-
+    '$messages':translate_message(Error, Lines, []),
+    with_output_to(string(Msg0), print_message_lines(current_output, '', Lines)),
+    split_string(Msg0, "", "\n ", [Msg]).
+
+%!  data_module(+Module) is det.
+%
+%   Make Module a data module that sees only the system module: facts and
+%   clauses added to it cannot leak into, or be shadowed by, any other module.
+
+data_module(Module) :-
+    must_be(atom, Module),
+    set_module(Module:base(system)),
+    set_prolog_flag(Module:unknown, fail).
+
+:- dynamic owned/2.                 % owned(Module, Name/Arity): added by the bridge
+
+%!  set_module_facts(+Module, +Facts) is det.
+%
+%   Remove every fact the bridge added to Module, then add Facts.
+
+set_module_facts(Module, Facts) :-
+    clear_module_facts(Module),
+    add_module_facts(Module, Facts).
+
+%!  add_module_facts(+Module, +Facts) is det.
+%
+%   assertz/1 every fact (or clause) of the list Facts into Module.
+
+add_module_facts(Module, Facts) :-
+    must_be(list, Facts),
+    maplist(add_fact(Module), Facts).
+
+add_fact(Module, Fact) :-
+    must_be(callable, Fact),
+    (   Fact = (Head :- _) -> true ; Head = Fact ),
+    functor(Head, N, A),
+    (   owned(Module, N/A)
+    ->  true
+    ;   dynamic(Module:N/A),
+        assertz(owned(Module, N/A))
+    ),
+    assertz(Module:Fact).
+
+%!  clear_module_facts(+Module) is det.
+%
+%   Retract all clauses of the predicates the bridge created in Module.
+
+clear_module_facts(Module) :-
+    forall(owned(Module, N/A),
+           ( functor(H, N, A), retractall(Module:H) )).

@@ -1,0 +1,255 @@
+:- module(relnav_rmdp,
+          [ oi_subsumes/3,              % +General, :Holds, -Subst
+            oi_subsumes_state/2,        % +General, +Specific
+            applicable/5,               % +Domain, +World, +State, -Action, -Outcome
+            state_value/4,              % +Domain, +World, +State, -Value
+            absorbing_state/3,          % +Domain, +World, +State
+            consistent_state/3,         % +Domain, +World, +State
+            ground_mdp/5                % +Domain, +World, +Initial, +File, -Counts
+          ]).
+/** <module> Relational MDPs: abstract states, OI-subsumption, abstract actions, grounding
+
+An *abstract state* is a list of atoms (a conjunction, existentially
+quantified), which may contain `X \= Y` constraints.  A *ground state* is a
+sorted list of ground *fluent* atoms (for navigation: `[in(r5)]`); the static
+facts of a world (labels, doors, floors, background knowledge) live in the
+world's own module and are shared by all its states.
+
+Matching is θ-subsumption under object identity (OI): a conjunction G
+subsumes a state S if some substitution θ maps every atom of G to a fluent of
+S or a fact of the world, such that distinct variables of G are bound to
+distinct terms, none of which is a constant occurring in G.  So `con(X, Y)`
+does not match `con(a, a)`.
+
+A domain module holds the RMDP (all as data, read by relnav_read):
+
+  - fluent(Name/Arity): predicates that belong to the changing state;
+  - action(Action, P, Body, Head): abstract action `Head <-P:Action- Body`:
+    if Body subsumes the state under θ, the action succeeds with probability
+    P and yields (state \ fluents of Bθ) ∪ fluents of Hθ; else (1-P) the
+    state is unchanged.  A world fact success_probability(Q) overrides P;
+  - value_rule(C, Body): the value of a state is the maximal C of the rules
+    whose Body subsumes it (a rule with Body [] matches every state);
+  - absorbing(Body): states subsumed by Body end an episode;
+  - constraint(Body): integrity constraint: no state may be subsumed by Body.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(error)).
+:- use_module(library(pairs)).
+
+:- meta_predicate oi_subsumes(+, 1, -), oi_subsumes_bound(+, 1), match_atoms(+, 1, +, +).
+
+%!  oi_subsumes(+General:list, :Holds, -Subst:list) is nondet.
+%
+%   Subst is the list of Var=Value bindings of a copy of General for which
+%   call(Holds, Atom) is true for every atom of General and the bindings
+%   respect object identity.  Constraints `A \= B` are tested once ground.
+
+oi_subsumes(General, Holds, Subst) :-
+    copy_term(General, G),
+    term_variables(G, Vs),
+    oi_subsumes_bound(G, Holds),
+    maplist([V, V=V]>>true, Vs, Subst).
+
+%   oi_subsumes_bound(+General, :Holds): as oi_subsumes/3, binding the
+%   variables of General itself.
+oi_subsumes_bound(General, Holds) :-
+    term_variables(General, Vs),
+    conj_constants(General, Cs),
+    partition([A]>>(A = (_ \= _)), General, Constraints, Atoms),
+    match_atoms(Atoms, Holds, Vs, Cs),
+    maplist(constraint_holds, Constraints).
+
+match_atoms([], _, _, _).
+match_atoms([A|As], Holds, Vs, Cs) :-
+    call(Holds, A),
+    oi_ok(Vs, Cs),
+    match_atoms(As, Holds, Vs, Cs).
+
+%   A constraint on a variable left unbound is satisfiable (the conjunction
+%   is existentially quantified), hence true.
+constraint_holds(X \= Y) :-
+    (   ?=(X, Y) -> X \== Y ; true ).
+
+%   oi_ok(+Vars, +Constants): bound variables are pairwise distinct and
+%   differ from the constants of the conjunction.
+oi_ok(Vs, Cs) :-
+    include(nonvar, Vs, Bound),
+    msort(Bound, Sorted),
+    length(Bound, N),
+    sort(Sorted, Set),
+    length(Set, N),
+    \+ ( member(B, Bound), memberchk(B, Cs) ).
+
+conj_constants(G, Cs) :-
+    findall(C, ( member(A, G), A \= (_ \= _), A =.. [_|Args], member(C, Args), atomic(C) ), Cs0),
+    sort(Cs0, Cs).
+
+%!  oi_subsumes_state(+General:list, +Specific:list) is semidet.
+%
+%   True if the conjunction General OI-subsumes the ground conjunction
+%   Specific (both lists of atoms).
+
+oi_subsumes_state(General, Specific) :-
+    must_be(list, General),
+    must_be(list, Specific),
+    once(oi_subsumes(General, [A]>>memberchk_unify(A, Specific), _)).
+
+memberchk_unify(A, List) :- member(A, List).
+
+%   holds(+Domain, +World, +State, ?Atom): Atom is a fluent of State or a
+%   fact (or derived fact) of World.
+holds(Domain, World, State, Atom) :-
+    (   is_fluent(Domain, Atom)
+    ->  member(Atom, State)
+    ;   callable(Atom),
+        World:Atom
+    ).
+
+is_fluent(Domain, Atom) :-
+    functor(Atom, N, A),
+    Domain:fluent(N/A), !.
+
+%!  applicable(+Domain, +World, +State, -Action, -Outcome) is nondet.
+%
+%   Action is a ground instance of an abstract action of Domain applicable in
+%   State; Outcome is its success state (sorted fluents), which satisfies the
+%   integrity constraints.
+
+applicable(Domain, World, State, Action, Outcome) :-
+    Domain:action(A0, _P, B0, H0),
+    copy_term(A0-B0-H0, Action-B-H),
+    oi_subsumes_bound(B, holds(Domain, World, State)),
+    ground(Action),
+    include(is_fluent(Domain), B, BF),
+    include(is_fluent(Domain), H, HF),
+    subtract_all(State, BF, Rest),
+    append(Rest, HF, Out0),
+    sort(Out0, Outcome),
+    Outcome \== State,
+    consistent_state(Domain, World, Outcome).
+
+subtract_all(State, Remove, Rest) :-
+    exclude([X]>>memberchk(X, Remove), State, Rest).
+
+success_probability(Domain, World, Action, P) :-
+    (   World:success_probability(P0)
+    ->  P = P0
+    ;   Domain:action(A0, P0, _, _),
+        subsumes_term(A0, Action)
+    ->  P = P0
+    ).
+
+%!  state_value(+Domain, +World, +State, -Value) is det.
+%
+%   Value is the maximal value of the value rules of Domain matching State
+%   (0 when none matches).
+
+state_value(Domain, World, State, Value) :-
+    aggregate_all(max(C),
+                  ( Domain:value_rule(C, B),
+                    once(oi_subsumes(B, holds(Domain, World, State), _)) ),
+                  Max),
+    (   number(Max) -> Value = Max ; Value = 0 ).
+
+%!  absorbing_state(+Domain, +World, +State) is semidet.
+absorbing_state(Domain, World, State) :-
+    Domain:absorbing(B),
+    once(oi_subsumes(B, holds(Domain, World, State), _)), !.
+
+%!  consistent_state(+Domain, +World, +State) is semidet.
+%
+%   No integrity constraint of Domain subsumes State.
+consistent_state(Domain, World, State) :-
+    \+ ( Domain:constraint(B),
+         once(oi_subsumes(B, holds(Domain, World, State), _)) ).
+
+%!  ground_mdp(+Domain, +World, +Initial:list, +File, -Counts) is det.
+%
+%   Apply the abstract actions of Domain from the ground states Initial
+%   until no new state appears, and write the ground MDP to File:
+%
+%     s <Id> <Absorbing 0/1> <Value> <State as Prolog text>
+%     a <Id> <Action as Prolog text>
+%     t <StateId> <ActionId> <NextStateId> <Probability> <Reward>
+%
+%   Ids count from 0 in order of discovery.  The reward of a transition is
+%   the value of its successor when the successor differs from the state,
+%   else 0.  Counts is counts(States, Actions, Transitions).
+
+ground_mdp(Domain, World, Initial, File, counts(NS, NA, NT)) :-
+    must_be(list, Initial),
+    setup_call_cleanup(
+        open(File, write, Out, [encoding(utf8)]),
+        ground_to_stream(Domain, World, Initial, Out, NS, NA, NT),
+        close(Out)).
+
+ground_to_stream(Domain, World, Initial, Out, NS, NA, NT) :-
+    State = g(0, 0, 0),                 % next state id, next action id, transitions
+    retractall(seen_state(_, _, _)),
+    retractall(seen_action(_, _)),
+    maplist(sort, Initial, Init),
+    foldl(enqueue(Domain, World, Out, State), Init, [], Q0),
+    reverse(Q0, Q),
+    expand(Q, Domain, World, Out, State),
+    arg(1, State, NS), arg(2, State, NA), arg(3, State, NT),
+    retractall(seen_state(_, _, _)),
+    retractall(seen_action(_, _)).
+
+:- dynamic seen_state/3, seen_action/2.
+
+%   enqueue(+D, +W, +Out, +G, +S, +Q0, -Q): number S if new (pushing it on Q).
+enqueue(Domain, World, Out, G, S, Q0, Q) :-
+    state_id(Domain, World, Out, G, S, _, New),
+    (   New == true -> Q = [S|Q0] ; Q = Q0 ).
+
+state_id(Domain, World, Out, G, S, Id, New) :-
+    term_hash(S, H),
+    (   seen_state(H, S, Id)
+    ->  New = false
+    ;   arg(1, G, Id), Id1 is Id + 1, nb_setarg(1, G, Id1),
+        assertz(seen_state(H, S, Id)),
+        New = true,
+        ( absorbing_state(Domain, World, S) -> Abs = 1 ; Abs = 0 ),
+        state_value(Domain, World, S, V),
+        format(Out, 's ~d ~d ~w ~q~n', [Id, Abs, V, S])
+    ).
+
+action_id(Out, G, A, Id) :-
+    (   seen_action(A, Id)
+    ->  true
+    ;   arg(2, G, Id), Id1 is Id + 1, nb_setarg(2, G, Id1),
+        assertz(seen_action(A, Id)),
+        format(Out, 'a ~d ~q~n', [Id, A])
+    ).
+
+expand([], _, _, _, _) :- !.
+expand(Queue, Domain, World, Out, G) :-
+    foldl(expand_state(Domain, World, Out, G), Queue, [], Next0),
+    reverse(Next0, Next),
+    expand(Next, Domain, World, Out, G).
+
+expand_state(Domain, World, Out, G, S, Q0, Q) :-
+    term_hash(S, H), seen_state(H, S, Sid), !,
+    (   absorbing_state(Domain, World, S)
+    ->  Q = Q0
+    ;   findall(A-O, applicable(Domain, World, S, A, O), AOs0),
+        sort(AOs0, AOs),
+        foldl(emit(Domain, World, Out, G, S, Sid), AOs, Q0, Q)
+    ).
+
+emit(Domain, World, Out, G, _S, Sid, A-O, Q0, Q) :-
+    action_id(Out, G, A, Aid),
+    state_id(Domain, World, Out, G, O, Oid, New),
+    success_probability(Domain, World, A, P),
+    state_value(Domain, World, O, R),
+    F is 1 - P,
+    format(Out, 't ~d ~d ~d ~w ~w~n', [Sid, Aid, Oid, P, R]),
+    (   F > 0
+    ->  format(Out, 't ~d ~d ~d ~w 0~n', [Sid, Aid, Sid, F]), T = 2
+    ;   T = 1
+    ),
+    arg(3, G, NT0), NT is NT0 + T, nb_setarg(3, G, NT),
+    (   New == true -> Q = [O|Q0] ; Q = Q0 ).

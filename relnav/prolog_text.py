@@ -1,0 +1,131 @@
+"""Python values <-> Prolog terms, as text and as the bridge's JSON encoding.
+
+This is the one place that writes Python data as Prolog source: :func:`term`
+(and :func:`atom` for atoms).  Its output reads back, through ``read_term/2``,
+as exactly the value given: atoms with quotes, spaces, capitals, backslashes or
+any Unicode character round-trip unchanged.
+
+Mapping (both directions):
+
+============================  ==========================================
+Python                        Prolog
+============================  ==========================================
+``str``                       atom
+``int``, ``float``            integer, float (``inf``/``nan`` rejected)
+``list`` / ``tuple``          list
+:class:`Compound`             compound term ``name(args...)``
+:class:`String`               string object ``"..."``
+:class:`Var`                  variable (by name)
+============================  ==========================================
+"""
+from __future__ import annotations
+
+import math
+import re
+from typing import Any, NamedTuple
+
+_PLAIN_ATOM = re.compile(r"[a-z][a-zA-Z0-9_]*\Z")
+_VAR_NAME = re.compile(r"[A-Z_][a-zA-Z0-9_]*\Z")
+
+
+class Compound(NamedTuple):
+    """A compound term ``name(*args)``."""
+
+    name: str
+    args: tuple
+
+    def __str__(self) -> str:
+        return term(self)
+
+
+class String(str):
+    """A Prolog string object (as opposed to an atom)."""
+
+
+class Var(NamedTuple):
+    """A named Prolog variable."""
+
+    name: str
+
+
+def atom(text: str) -> str:
+    """``text`` written as a Prolog atom, quoted when needed.
+
+    >>> atom("r1"), atom("Room 1"), atom("it's")
+    ('r1', "'Room 1'", "'it\\\\'s'")
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"atom() needs a str, got {type(text).__name__}")
+    if _PLAIN_ATOM.match(text):
+        return text
+    return "'" + _escape(text, "'") + "'"
+
+
+def _escape(text: str, quote: str) -> str:
+    out = []
+    for ch in text:
+        if ch == "\\":
+            out.append("\\\\")
+        elif ch == quote:
+            out.append("\\" + quote)
+        elif ch == "\n":
+            out.append("\\n")
+        elif ch == "\t":
+            out.append("\\t")
+        elif ord(ch) < 0x20 or ord(ch) == 0x7F or 0xD800 <= ord(ch) <= 0xDFFF:
+            out.append(f"\\x{ord(ch):x}\\")
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
+def term(value: Any) -> str:
+    """``value`` written as Prolog source text (see the module table)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, Var):
+        if not _VAR_NAME.match(value.name):
+            raise ValueError(f"not a Prolog variable name: {value.name!r}")
+        return value.name
+    if isinstance(value, String):
+        return '"' + _escape(str(value), '"') + '"'
+    if isinstance(value, str):
+        return atom(value)
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if math.isnan(value) or math.isinf(value):
+            raise ValueError(f"cannot write {value!r} as a Prolog number")
+        text = repr(value)
+        return text if any(c in text for c in ".e") else text + ".0"
+    if isinstance(value, Compound):
+        if not value.args:
+            return atom(value.name)
+        return atom(value.name) + "(" + ", ".join(term(a) for a in value.args) + ")"
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(term(v) for v in value) + "]"
+    raise TypeError(f"cannot write a {type(value).__name__} as a Prolog term")
+
+
+def from_json(value: Any) -> Any:
+    """Decode the bridge's JSON encoding of a Prolog term (see ``relnav_bridge.pl``)."""
+    if isinstance(value, list):
+        return [from_json(v) for v in value]
+    if isinstance(value, dict):
+        if "f" in value:
+            return Compound(value["f"], tuple(from_json(a) for a in value["a"]))
+        if "s" in value:
+            return String(value["s"])
+        if "v" in value:
+            return Var(value["v"])
+        raise ValueError(f"unknown term encoding {value!r}")
+    return value
+
+
+def functor_args(value: Any) -> tuple[str, tuple]:
+    """``(name, args)`` of an atom or compound term."""
+    if isinstance(value, Compound):
+        return value.name, value.args
+    if isinstance(value, str):
+        return value, ()
+    raise TypeError(f"not a callable term: {value!r}")

@@ -1,0 +1,191 @@
+"""Buildings as data: places with one type label, symmetric doors, optional geometry.
+
+A :class:`World` is the Python view of a world file.  A world file is a list of
+Prolog facts (read by the safe loader, never consulted)::
+
+    world(hotel_h).              % optional name
+    ro(r5). hPass(r4). vPass(r2). eExit(r3). main(r1).   % one label per place
+    con(r4, r5).                 % a door; symmetric, one direction suffices
+    floor(r4, 1).                % optional: floor number (vertical passages may list several)
+    pos(r4, 12.0, 3.5).          % optional: centre of the place in metres
+    rect(r4, 10.0, 2.0, 14.0, 5.0).  % optional: axis-aligned extent x0,y0,x1,y1
+    start(r5).                   % optional: default start place
+    goal_label(main).            % optional: the label the robot must reach (default main)
+    success_probability(0.9).    % optional: overrides the domain's action success probability
+
+The place vocabulary is the paper's: ``ro`` (room), ``hPass`` (horizontal
+passage: corridor, hall), ``vPass`` (vertical passage: stairs, elevator),
+``eExit`` (emergency exit), ``main`` (entrance hall).  Offices, hotels with
+several floors and imported IndoorGML maps all use these five labels.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Iterable, Mapping
+
+import networkx as nx
+
+from .errors import InputError
+
+#: The place labels, in the order used for reports.
+LABELS: tuple[str, ...] = ("ro", "hPass", "vPass", "eExit", "main")
+
+
+@dataclass(frozen=True)
+class World:
+    """An annotated topological map of a building.
+
+    ``labels`` maps every place to one label of :data:`LABELS`; ``edges`` holds
+    each door once as a sorted pair; ``floors`` maps a place to the floors it is
+    on (a vertical passage may be on several); ``coords`` and ``rects`` are
+    optional geometry.  Places and labels are Prolog atoms given as ``str``.
+    """
+
+    name: str
+    labels: Mapping[str, str]
+    edges: tuple[tuple[str, str], ...]
+    floors: Mapping[str, tuple[int, ...]] = field(default_factory=dict)
+    coords: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+    rects: Mapping[str, tuple[float, float, float, float]] = field(default_factory=dict)
+    start: str | None = None
+    goal_label: str = "main"
+    success_probability: float | None = None
+    source: str | None = None
+
+    def __post_init__(self) -> None:
+        for place, label in self.labels.items():
+            if label not in LABELS:
+                raise InputError(f"place {place!r} has label {label!r}, not one of {', '.join(LABELS)}",
+                                 path=self.source)
+        norm = set()
+        for a, b in self.edges:
+            for p in (a, b):
+                if p not in self.labels:
+                    raise InputError(f"con({a}, {b}) names undeclared place {p!r}", path=self.source)
+            if a == b:
+                raise InputError(f"con({a}, {b}) connects a place to itself", path=self.source)
+            norm.add((a, b) if a <= b else (b, a))
+        object.__setattr__(self, "edges", tuple(sorted(norm)))
+        for p in list(self.floors) + list(self.coords) + list(self.rects):
+            if p not in self.labels:
+                raise InputError(f"geometry or floor given for undeclared place {p!r}", path=self.source)
+        if self.start is not None and self.start not in self.labels:
+            raise InputError(f"start({self.start}) names an undeclared place", path=self.source)
+
+    # -- queries -----------------------------------------------------------
+    @property
+    def places(self) -> list[str]:
+        """All places, sorted."""
+        return sorted(self.labels)
+
+    def graph(self) -> nx.Graph:
+        """The door graph (undirected), nodes carry ``label`` and, when known, ``floor`` and ``pos``."""
+        g = nx.Graph()
+        for p in self.places:
+            attrs = {"label": self.labels[p]}
+            if p in self.floors:
+                attrs["floor"] = min(self.floors[p])
+            if p in self.coords:
+                attrs["pos"] = self.coords[p]
+            g.add_node(p, **attrs)
+        g.add_edges_from(self.edges)
+        return g
+
+    def neighbours(self, place: str) -> list[str]:
+        """Places one door away from ``place``, sorted."""
+        out = [b for a, b in self.edges if a == place] + [a for a, b in self.edges if b == place]
+        return sorted(out)
+
+    def goals(self) -> list[str]:
+        """Places carrying the goal label."""
+        return [p for p in self.places if self.labels[p] == self.goal_label]
+
+    def lowest_floor(self, place: str) -> int:
+        """The lowest floor ``place`` is on; 0 when no floor is declared."""
+        fl = self.floors.get(place)
+        return min(fl) if fl else 0
+
+    # -- conversion ----------------------------------------------------------
+    @classmethod
+    def from_facts(cls, facts: Iterable[tuple[str, tuple]], *, name: str | None = None,
+                   source: str | None = None) -> "World":
+        """Build a world from ``(functor, args)`` pairs as the safe loader returns them.
+
+        Raises :class:`InputError` on facts outside the world vocabulary.
+        """
+        labels: dict[str, str] = {}
+        edges: list[tuple[str, str]] = []
+        floors: dict[str, list[int]] = {}
+        coords: dict[str, tuple[float, float]] = {}
+        rects: dict[str, tuple[float, float, float, float]] = {}
+        start = None
+        goal_label = "main"
+        prob = None
+        wname = name
+        for functor, args in facts:
+            key = (functor, len(args))
+            if functor in LABELS and len(args) == 1:
+                p = str(args[0])
+                if p in labels and labels[p] != functor:
+                    raise InputError(f"place {p!r} has two labels: {labels[p]} and {functor}", path=source)
+                labels[p] = functor
+            elif key == ("con", 2):
+                edges.append((str(args[0]), str(args[1])))
+            elif key == ("floor", 2):
+                floors.setdefault(str(args[0]), []).append(int(args[1]))
+            elif key == ("pos", 3):
+                coords[str(args[0])] = (float(args[1]), float(args[2]))
+            elif key == ("rect", 5):
+                rects[str(args[0])] = tuple(float(a) for a in args[1:])  # type: ignore[assignment]
+            elif key == ("start", 1):
+                start = str(args[0])
+            elif key == ("goal_label", 1):
+                goal_label = str(args[0])
+            elif key == ("success_probability", 1):
+                prob = float(args[0])
+            elif key == ("world", 1):
+                wname = wname or str(args[0])
+            else:
+                raise InputError(f"{functor}/{len(args)} is not part of the world vocabulary", path=source)
+        for p, r in rects.items():
+            coords.setdefault(p, ((r[0] + r[2]) / 2, (r[1] + r[3]) / 2))
+        return cls(name=wname or "world", labels=labels, edges=tuple(edges),
+                   floors={p: tuple(sorted(set(f))) for p, f in floors.items()},
+                   coords=coords, rects=rects, start=start, goal_label=goal_label,
+                   success_probability=prob, source=source)
+
+    def to_prolog(self) -> str:
+        """The world as a world file (facts only), readable by the safe loader."""
+        from .prolog_text import atom  # local import: prolog_text is tiny and pure
+
+        lines = [f"% relnav world file: {self.name}", f"world({atom(self.name)}).", ""]
+        for p in self.places:
+            lines.append(f"{self.labels[p]}({atom(p)}).")
+        lines.append("")
+        for a, b in self.edges:
+            lines.append(f"con({atom(a)}, {atom(b)}).")
+        if self.floors:
+            lines.append("")
+            for p in self.places:
+                for f in self.floors.get(p, ()):
+                    lines.append(f"floor({atom(p)}, {f}).")
+        if self.rects:
+            lines.append("")
+            for p in self.places:
+                if p in self.rects:
+                    x0, y0, x1, y1 = self.rects[p]
+                    lines.append(f"rect({atom(p)}, {x0!r}, {y0!r}, {x1!r}, {y1!r}).")
+        elif self.coords:
+            lines.append("")
+            for p in self.places:
+                if p in self.coords:
+                    x, y = self.coords[p]
+                    lines.append(f"pos({atom(p)}, {float(x)!r}, {float(y)!r}).")
+        lines.append("")
+        if self.start is not None:
+            lines.append(f"start({atom(self.start)}).")
+        if self.goal_label != "main":
+            lines.append(f"goal_label({atom(self.goal_label)}).")
+        if self.success_probability is not None:
+            lines.append(f"success_probability({float(self.success_probability)!r}).")
+        return "\n".join(lines) + "\n"
