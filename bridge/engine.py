@@ -95,7 +95,7 @@ class Engine:
     def _call(self, pred: str, module: str, goal: str, bindings: Mapping[str, Any],
               extra: str, limit: int | None) -> Any:
         lim = self.inference_limit if limit is None else int(limit)
-        pairs = "[" + ", ".join(f"{term(k)}-{term(v)}" for k, v in bindings.items()) + "]"
+        pairs = "[" + ", ".join(f"bind({term(k)}, {term(v)})" for k, v in bindings.items()) + "]"
         text = (f"relnav_bridge:{pred}({term(module)}, {term(String(goal))}, {pairs}, "
                 f"{extra}{lim}, Json__)")
         q = self._prolog.query(text, catcherrors=True)

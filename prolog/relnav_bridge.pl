@@ -10,7 +10,7 @@
 /** <module> The Python side's single entry point into SWI-Prolog
 
 Python (bridge/engine.py) calls only the predicates of this module.  A goal
-arrives as text plus a list of `Name-Value` bindings written by the one quoting
+arrives as text plus a list of `bind(Name, Value)` bindings written by the one quoting
 function of relnav (relnav/prolog_text.py); the goal is parsed here with its
 variable names, the bindings are unified by name, and every answer comes back
 as one JSON text: `{"ok": [Answer, ...]}` or `{"error": {...}}`.  Every call
@@ -19,7 +19,8 @@ of kind `resource`, never as a silent failure.
 
 Terms are encoded as JSON as follows: atoms as strings, numbers as numbers,
 proper lists as arrays, strings as `{"s": Text}`, variables as `{"v": Name}`,
-other compounds as `{"f": Name, "a": [Args]}`.
+other compounds as `{"f": Name, "a": [Args]}`; the atoms true, false and
+null, which JSON would read as constants, as `{"a": Atom}`.
 */
 
 :- use_module(library(http/json)).
@@ -29,7 +30,7 @@ other compounds as `{"f": Name, "a": [Args]}`.
 
 %!  bridge_solve(+Module, +GoalText, +Bindings, +Max, +Limit, -Json) is det.
 %
-%   Parse GoalText, bind the variables named in Bindings (`Name-Value`),
+%   Parse GoalText, bind the variables named in Bindings (`bind(Name, Value)`),
 %   collect at most Max answers (Max = inf for all) of Module:Goal under an
 %   inference limit of Limit, and unify Json with the encoded result text.
 
@@ -63,7 +64,7 @@ guarded_(Module, GoalText, Bindings, Limit, Runner, _{ok: Encoded}) :-
     term_json(Out, Encoded).
 
 bind_names([], _).
-bind_names([Name-Value|T], VarNames) :-
+bind_names([bind(Name, Value)|T], VarNames) :-
     (   memberchk(Name=Var, VarNames)
     ->  Var = Value
     ;   domain_error(bound_variable_of_goal, Name)
@@ -113,12 +114,17 @@ term_json(answer(Pairs), Dict) :- !,
     dict_pairs(Dict, _, JPairs).
 term_json([], []) :- !.
 term_json(X, X) :- number(X), !.
+term_json(X, _{a: S}) :- json_constant(X), !, atom_string(X, S).
 term_json(X, X) :- atom(X), !.
 term_json(X, _{s: X}) :- string(X), !.
 term_json(L, J) :- is_list(L), !, maplist(term_json, L, J).
 term_json(T, _{f: Name, a: JArgs}) :-
     compound_name_arguments(T, Name, Args),
     maplist(term_json, Args, JArgs).
+
+json_constant(true).
+json_constant(false).
+json_constant(null).
 
 error_result(relnav_limit(Limit, Goal), _{error: _{kind: resource, message: Msg}}) :- !,
     format(string(Msg), "inference limit of ~D exceeded while answering: ~w", [Limit, Goal]).

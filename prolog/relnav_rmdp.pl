@@ -43,15 +43,19 @@ A domain module holds the RMDP (all as data, read by relnav_read):
 
 %!  oi_subsumes(+General:list, :Holds, -Subst:list) is nondet.
 %
-%   Subst is the list of Var=Value bindings of a copy of General for which
+%   Subst is a list Var=Value, one per variable of General (which stays
+%   unbound), of a substitution for which
 %   call(Holds, Atom) is true for every atom of General and the bindings
 %   respect object identity.  Constraints `A \= B` are tested once ground.
 
 oi_subsumes(General, Holds, Subst) :-
-    copy_term(General, G),
-    term_variables(G, Vs),
+    term_variables(General, Vs),
+    copy_term(General-Vs, G-Cs),
     oi_subsumes_bound(G, Holds),
-    maplist([V, V=V]>>true, Vs, Subst).
+    pair_up(Vs, Cs, Subst).
+
+pair_up([], [], []).
+pair_up([V|Vs], [C|Cs], [V=C|Ps]) :- pair_up(Vs, Cs, Ps).
 
 %   oi_subsumes_bound(+General, :Holds): as oi_subsumes/3, binding the
 %   variables of General itself.
@@ -214,7 +218,7 @@ state_id(Domain, World, Out, G, S, Id, New) :-
         New = true,
         ( absorbing_state(Domain, World, S) -> Abs = 1 ; Abs = 0 ),
         state_value(Domain, World, S, V),
-        format(Out, 's ~d ~d ~w ~q~n', [Id, Abs, V, S])
+        format(Out, 's ~d ~d ~w ~W~n', [Id, Abs, V, S, [quoted(true), spacing(next_argument)]])
     ).
 
 action_id(Out, G, A, Id) :-
@@ -222,7 +226,7 @@ action_id(Out, G, A, Id) :-
     ->  true
     ;   arg(2, G, Id), Id1 is Id + 1, nb_setarg(2, G, Id1),
         assertz(seen_action(A, Id)),
-        format(Out, 'a ~d ~q~n', [Id, A])
+        format(Out, 'a ~d ~W~n', [Id, A, [quoted(true), spacing(next_argument)]])
     ).
 
 expand([], _, _, _, _) :- !.

@@ -114,6 +114,8 @@ def from_json(value: Any) -> Any:
     if isinstance(value, dict):
         if "f" in value:
             return Compound(value["f"], tuple(from_json(a) for a in value["a"]))
+        if "a" in value:
+            return value["a"]
         if "s" in value:
             return String(value["s"])
         if "v" in value:

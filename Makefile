@@ -1,0 +1,44 @@
+# relnav: `make demo` runs the main job, `make test` runs every test.
+# Both install what is missing (SWI-Prolog from Debian's swi-prolog-nox, a
+# .venv with the package) and are idempotent.
+
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.relnav-installed
+SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: demo test deps swipl bench clean reproduce
+
+deps: swipl $(STAMP)
+
+swipl:
+	@command -v swipl >/dev/null 2>&1 || { \
+	  echo "installing SWI-Prolog (swi-prolog-nox)"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq swi-prolog-nox; }
+
+$(STAMP): pyproject.toml
+	@$(PYTHON) -m venv --help >/dev/null 2>&1 || { \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-venv; }
+	@[ -x $(PY) ] || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[test]'
+	@touch $(STAMP)
+
+demo: deps
+	$(VENV)/bin/relnav demo
+
+test: deps
+	$(PY) -m pytest
+
+bench: deps
+	$(PY) -m pip install -q -e '.[bench]'
+	$(PY) bench/bench_mdp.py
+
+reproduce: deps
+	$(VENV)/bin/relnav reproduce all --out results
+
+clean:
+	rm -rf $(VENV) build *.egg-info .pytest_cache

@@ -1,0 +1,177 @@
+"""Optimal example paths as (local interpretation, ground action) sequences.
+
+A trace starts at a place and follows optimal actions of the solved
+navigation MDP until an absorbing (goal) state.  Ties are real: where several
+ground actions are optimal, the trace *branches over all of them* (the paper's
+policies are non-deterministic); ``max_per_start`` caps the number of traces
+kept per start, sampling among the branches with the given seed when there
+are more.
+
+Each step records the **local interpretation** the learner may see: the
+robot's place and its label, the doors of the place and the labels behind
+them, and the floors of those places when the world declares floors::
+
+    [in(r4), hPass(r4), con(r4, r2), vPass(r2), con(r4, r5), ro(r5), ...,
+     floor(r4, 1), floor(r2, 0), floor(r2, 1), ...]
+
+never the whole map.
+
+Trace files are Prolog data (read back by the safe reader)::
+
+    trace(1, hotel_h, r5).
+    step(1, 0, [in(r5), ro(r5), con(r5, r4), hPass(r4), ...], gotoRHP(r5, r4)).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Sequence
+
+import numpy as np
+
+from ..errors import InputError
+from ..prolog_text import Compound, functor_args, term
+from ..world import World
+
+
+@dataclass(frozen=True)
+class TraceStep:
+    """One decision: the robot at ``place`` saw ``facts`` and took ``action``."""
+
+    place: str
+    facts: tuple
+    action: Compound
+
+    @property
+    def action_name(self) -> str:
+        return self.action.name
+
+
+@dataclass
+class Trace:
+    """A path from ``start`` to the goal in world ``world``."""
+
+    id: int
+    world: str
+    start: str
+    steps: list[TraceStep] = field(default_factory=list)
+
+    @property
+    def places(self) -> list[str]:
+        return [s.place for s in self.steps]
+
+
+def local_interpretation(world: World, place: str) -> tuple:
+    """The facts the robot perceives at ``place`` (see module docstring)."""
+    facts: list = [Compound("in", (place,)), Compound(world.labels[place], (place,))]
+    nbrs = world.neighbours(place)
+    for n in nbrs:
+        facts.append(Compound("con", (place, n)))
+        facts.append(Compound(world.labels[n], (n,)))
+    for p in [place] + nbrs:
+        for f in world.floors.get(p, ()):
+            facts.append(Compound("floor", (p, f)))
+    return tuple(facts)
+
+
+def optimal_traces(world: World, solution, *, starts: Sequence[str] | None = None,
+                   max_per_start: int = 16, seed: int = 0, engine=None) -> list[Trace]:
+    """Traces from every start (default: every place that can reach the goal) along optimal actions."""
+    if max_per_start < 1:
+        raise InputError("max_per_start must be at least 1")
+    from relnav.bridge import get_engine
+
+    engine = engine or get_engine()
+    mdp = solution.mdp
+    sid = mdp.state_of_place()
+    actions = _parse_actions(engine, mdp.actions)
+    if starts is None:
+        unreachable = set(solution.unreachable)
+        starts = [p for p in world.places
+                  if p in sid and not mdp.absorbing[sid[p]] and sid[p] not in unreachable]
+    rng = np.random.default_rng(seed)
+    traces: list[Trace] = []
+    for start in starts:
+        if start not in sid:
+            raise InputError(f"start {start!r} is not a place of world {world.name}")
+        paths = _optimal_paths(solution, sid[start], max_per_start, rng)
+        for path in paths:
+            steps = [TraceStep(mdp.place[s], local_interpretation(world, mdp.place[s]), actions[a])
+                     for s, a in path]
+            traces.append(Trace(len(traces) + 1, world.name, start, steps))
+    return traces
+
+
+def _optimal_paths(solution, start: int, limit: int, rng) -> list[list[tuple[int, int]]]:
+    """Up to ``limit`` optimal (state, action) paths from ``start`` to an absorbing state."""
+    mdp = solution.mdp
+    out: list[list[tuple[int, int]]] = []
+    # depth-first with branches visited in a seeded random order; optimal
+    # successors strictly increase the value, so paths are acyclic.
+    stack: list[tuple[int, list[tuple[int, int]]]] = [(start, [])]
+    while stack and len(out) < limit:
+        s, path = stack.pop()
+        if mdp.absorbing[s]:
+            out.append(path)
+            continue
+        acts = list(solution.optimal[s])
+        if not acts or len(path) > mdp.n_states:
+            continue
+        order = rng.permutation(len(acts))
+        for i in order[::-1]:
+            a = acts[int(i)]
+            nxt = solution.successors.get((s, a))
+            if nxt is not None:
+                stack.append((nxt, path + [(s, a)]))
+    return out
+
+
+def _parse_actions(engine, texts: Iterable[str]) -> list[Compound]:
+    texts = list(texts)
+    if not texts:
+        return []
+    rows = engine.read_text("\n".join(t + "." for t in texts), name="<ground actions>")
+    return [r.term for r in rows]
+
+
+def write_traces(path: str | Path, traces: Iterable[Trace]) -> None:
+    """Write traces as a Prolog data file (atomically: a temporary file is renamed)."""
+    path = Path(path)
+    lines = ["% relnav traces: trace(Id, World, Start), step(TraceId, Index, Facts, Action)."]
+    for tr in traces:
+        lines.append(f"trace({tr.id}, {term(tr.world)}, {term(tr.start)}).")
+        for i, st in enumerate(tr.steps):
+            lines.append(f"step({tr.id}, {i}, {term(list(st.facts))}, {term(st.action)}).")
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    tmp.replace(path)
+
+
+def read_traces(path: str | Path, engine=None) -> list[Trace]:
+    """Read a trace file written by :func:`write_traces` (safely; errors name file:line)."""
+    from relnav.bridge import get_engine
+
+    engine = engine or get_engine()
+    path = Path(path)
+    traces: dict[int, Trace] = {}
+    steps: list[tuple[int, int, tuple, Compound, int, str]] = []
+    for rt in engine.read_file(path):
+        name, args = functor_args(rt.term)
+        if (name, len(args)) == ("trace", 3) and isinstance(args[0], int):
+            traces[args[0]] = Trace(args[0], str(args[1]), str(args[2]))
+        elif (name, len(args)) == ("step", 4) and isinstance(args[0], int) and isinstance(args[2], list):
+            if not isinstance(args[3], Compound):
+                raise InputError("step action must be a compound term", path=str(path),
+                                 line=rt.line, term=rt.text)
+            steps.append((args[0], int(args[1]), tuple(args[2]), args[3], rt.line, rt.text))
+        else:
+            raise InputError("expected trace(Id, World, Start) or step(TraceId, Index, Facts, Action)",
+                             path=str(path), line=rt.line, term=rt.text)
+    for tid, idx, facts, action, line, text in sorted(steps, key=lambda s: (s[0], s[1])):
+        if tid not in traces:
+            raise InputError(f"step of unknown trace {tid}", path=str(path), line=line, term=text)
+        place = next((str(f.args[0]) for f in facts if isinstance(f, Compound) and f.name == "in"), None)
+        if place is None:
+            raise InputError("step facts lack in/1", path=str(path), line=line, term=text)
+        traces[tid].steps.append(TraceStep(place, facts, action))
+    return [traces[k] for k in sorted(traces)]

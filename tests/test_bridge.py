@@ -1,0 +1,73 @@
+"""The bridge: bindings, bounded calls, errors as RelnavError, isolated modules."""
+import pytest
+
+from relnav.errors import InputError, PrologError, RelnavError, ResourceLimitError
+from relnav.prolog_text import Compound
+
+
+def test_bindings_and_answers(engine):
+    assert engine.query("member(X-Y, L), Y > 1", L=[Compound("-", ("a", 1)), Compound("-", ("b", 2))]) == [
+        {"X": "b", "Y": 2}]
+    assert engine.count("between(1, N, _)", N=250) == 250
+    assert engine.once("fail") is None
+    assert engine.holds("atom(A)", A="x")
+
+
+def test_unknown_binding_name_is_an_error(engine):
+    with pytest.raises(PrologError):
+        engine.query("true", Nope=1)
+
+
+def test_inference_limit_raises(engine):
+    with pytest.raises(ResourceLimitError, match="inference limit"):
+        engine.query("repeat, fail", limit=50_000)
+    assert engine.holds("true")  # the engine is still usable
+
+
+def test_prolog_exception_becomes_relnav_error(engine):
+    with pytest.raises(PrologError) as ei:
+        engine.query("atom_length(X, _)")
+    assert isinstance(ei.value, RelnavError)
+    assert "instantiated" in str(ei.value)
+
+
+def test_syntax_error_in_goal_text(engine):
+    with pytest.raises(PrologError):
+        engine.query("foo(")
+
+
+def test_modules_are_isolated(engine):
+    a, b = engine.new_module("t"), engine.new_module("t")
+    engine.add_facts(a, [Compound("con", ("x", "y"))])
+    engine.add_facts(b, [Compound("con", ("u", "v"))])
+    assert engine.query("con(P, Q)", module=a) == [{"P": "x", "Q": "y"}]
+    assert engine.query("con(P, Q)", module=b) == [{"P": "u", "Q": "v"}]
+    # a data module does not see user's predicates
+    engine.query("assertz(user:leak_probe(1))")
+    try:
+        assert engine.query("leak_probe(X)", module=a) == []
+    finally:
+        engine.query("retractall(user:leak_probe(_))")
+    engine.set_facts(a, [Compound("con", ("p", "q"))])
+    assert engine.query("con(P, Q)", module=a) == [{"P": "p", "Q": "q"}]
+    engine.clear_module(a)
+    assert engine.query("con(P, Q)", module=a) == []
+
+
+def test_two_worlds_in_one_engine_do_not_leak(engine):
+    from relnav.loading import load_world, read_world
+    h = read_world("hotel_h")
+    o = read_world("office_fig3")
+    mh, mo = load_world(h, engine=engine), load_world(o, engine=engine)
+    places_h = {r["P"] for r in engine.query("place(P)", module=mh)}
+    places_o = {r["P"] for r in engine.query("place(P)", module=mo)}
+    assert places_h == set(h.labels) and places_o == set(o.labels)
+    assert not engine.holds("con(r4, r5)", module=mo)
+
+
+def test_read_file_errors_name_the_line(engine, tmp_path):
+    f = tmp_path / "bad.pl"
+    f.write_text("ro(a).\nro(b).\ncon(a,\n")
+    with pytest.raises(InputError) as ei:
+        engine.read_file(f)
+    assert str(f) in str(ei.value) and ei.value.line == 3

@@ -1,0 +1,86 @@
+"""Files a user gives are data: nothing in them runs; bad input names file and line."""
+from pathlib import Path
+
+import pytest
+
+from relnav.errors import InputError, UnsafeInputError
+from relnav.loading import load_domain, read_world
+
+
+def write(tmp_path, text, name="w.pl"):
+    p = tmp_path / name
+    p.write_text(text, encoding="utf-8")
+    return p
+
+
+def test_directive_is_rejected_and_not_run(tmp_path):
+    marker = tmp_path / "pwned"
+    f = write(tmp_path, f"ro(a).\n:- shell('touch {marker}').\nmain(b).\ncon(a, b).\n")
+    with pytest.raises(UnsafeInputError) as ei:
+        read_world(f)
+    assert ei.value.line == 2 and "directive" in str(ei.value) and str(f) in str(ei.value)
+    assert not marker.exists()
+
+
+@pytest.mark.parametrize("directive", [
+    ":- initialization(halt).",
+    ":- use_module(library(process)).",
+    "?- halt.",
+    "term_expansion(_, []).",
+    "goal_expansion(a, b).",
+    "user:ro(x).",
+])
+def test_code_changing_terms_are_rejected(tmp_path, directive):
+    f = write(tmp_path, "ro(a).\n" + directive + "\n")
+    with pytest.raises(InputError) as ei:
+        read_world(f)
+    assert ei.value.line == 2
+
+
+def test_syntax_error_names_file_and_line(tmp_path):
+    f = write(tmp_path, "ro(a).\nmain(b).\n\ncon(a b).\n")
+    with pytest.raises(InputError) as ei:
+        read_world(f)
+    assert ei.value.path == str(f) and ei.value.line == 4 and "syntax" in str(ei.value)
+
+
+def test_label_outside_the_vocabulary(tmp_path):
+    f = write(tmp_path, "ro(a).\nkitchen(b).\n")
+    with pytest.raises(InputError, match="kitchen/1 is not part of the world vocabulary") as ei:
+        read_world(f)
+    assert ei.value.line == 2
+
+
+def test_door_to_an_undeclared_place(tmp_path):
+    f = write(tmp_path, "ro(a).\nmain(b).\ncon(a, b).\ncon(b, zz).\n")
+    with pytest.raises(InputError, match="undeclared place zz") as ei:
+        read_world(f)
+    assert ei.value.line == 4
+
+
+def test_rules_are_not_allowed_in_world_files(tmp_path):
+    f = write(tmp_path, "ro(a).\ncon(X, Y) :- con(Y, X).\n")
+    with pytest.raises(InputError, match="only facts"):
+        read_world(f)
+
+
+def test_domain_background_may_only_call_declared_predicates(tmp_path):
+    src = Path(__file__).resolve().parent.parent / "relnav" / "domains" / "navigation.pl"
+    text = src.read_text() + "\nlowest_floor(P, F) :- shell(P), F = 0.\n"
+    f = write(tmp_path, text, "dom.pl")
+    with pytest.raises(UnsafeInputError, match="shell"):
+        load_domain(f)
+
+
+def test_domain_rejects_undeclared_rules(tmp_path):
+    src = Path(__file__).resolve().parent.parent / "relnav" / "domains" / "navigation.pl"
+    f = write(tmp_path, src.read_text() + "\nsecret(X) :- place(X).\n", "dom.pl")
+    with pytest.raises(InputError, match="secret/1"):
+        load_domain(f)
+
+
+def test_builtin_worlds_load():
+    from relnav.loading import builtin_worlds
+    for name in builtin_worlds():
+        w = read_world(name)
+        assert w.goals(), name
