@@ -74,6 +74,7 @@ class Engine:
 
         self._prolog = Prolog()
         self._pid = os.getpid()
+        self._c = _CCall()
         self.inference_limit = int(inference_limit)
         self._raw("set_prolog_flag(verbose_load, silent)")
         files = [PROLOG_DIR / f for f in CORE_MODULES]
@@ -96,20 +97,10 @@ class Engine:
               extra: str, limit: int | None) -> Any:
         lim = self.inference_limit if limit is None else int(limit)
         pairs = "[" + ", ".join(f"bind({term(k)}, {term(v)})" for k, v in bindings.items()) + "]"
-        text = (f"relnav_bridge:{pred}({term(module)}, {term(String(goal))}, {pairs}, "
-                f"{extra}{lim}, Json__)")
-        q = self._prolog.query(text, catcherrors=True)
-        try:
-            answers = list(q)
-        except Exception as exc:
-            raise PrologError(f"bridge call failed: {exc}") from None
-        finally:
-            q.close()
-        if not answers:
+        text = f"{pred}({term(module)}, {term(String(goal))}, {pairs}, {extra}{lim})"
+        raw = self._c.call_text(text)
+        if raw is None:
             raise PrologError(f"bridge call failed without an answer: {goal}")
-        raw = answers[0]["Json__"]
-        if isinstance(raw, bytes):
-            raw = raw.decode("utf-8")
         result = json.loads(raw)
         if "error" in result:
             raise _error(result["error"])
@@ -214,6 +205,51 @@ class Engine:
         return [Compound("facts_only", ("false" if allow_clauses else "true",)),
                 Compound("check_bodies", ("true" if check_bodies else "false",)),
                 Compound("allowed", ([Compound("/", (n, int(a))) for n, a in allowed],))]
+
+
+class _CCall:
+    """Calls ``relnav_bridge:bridge_text/2`` through SWI-Prolog's C interface.
+
+    The call text goes in as one string and the JSON answer comes out as one
+    string: no pyswip term conversion on the way, which is most of the cost
+    of a pyswip query with bindings.
+    """
+
+    def __init__(self):
+        import ctypes
+        from pyswip import core
+
+        self._ct = ctypes
+        self._core = core
+        lib = core._lib
+        self._get = lib.PL_get_nchars
+        self._get.argtypes = [core.term_t, ctypes.POINTER(ctypes.c_size_t),
+                              ctypes.POINTER(ctypes.c_char_p), ctypes.c_uint]
+        self._get.restype = ctypes.c_int
+        self._pred = core.PL_predicate("bridge_text", 2, "relnav_bridge")
+        self._flags = core.PL_Q_NODEBUG | core.PL_Q_CATCH_EXCEPTION
+        self._cvt = 0x2 | 0x00100000  # CVT_STRING | REP_UTF8 (BUF_DISCARDABLE = 0)
+
+    def call_text(self, text: str) -> str | None:
+        core, ct = self._core, self._ct
+        fid = core.PL_open_foreign_frame()
+        try:
+            args = core.PL_new_term_refs(2)
+            data = text.encode("utf-8")
+            core.PL_put_chars(args, core.PL_STRING | core.REP_UTF8, len(data), data)
+            qid = core.PL_open_query(None, self._flags, self._pred, args)
+            try:
+                if not core.PL_next_solution(qid):
+                    return None
+                n = ct.c_size_t()
+                s = ct.c_char_p()
+                if not self._get(args + 1, ct.byref(n), ct.byref(s), self._cvt):
+                    return None
+                return ct.string_at(s, n.value).decode("utf-8")
+            finally:
+                core.PL_cut_query(qid)
+        finally:
+            core.PL_discard_foreign_frame(fid)
 
 
 def _error(err: Mapping[str, Any]) -> Exception:

@@ -1,5 +1,6 @@
 :- module(relnav_bridge,
-          [ bridge_solve/6,             % +Module, +GoalText, +Bindings, +Max, +Limit, -Json
+          [ bridge_text/2,              % +CallText, -Json
+            bridge_solve/6,             % +Module, +GoalText, +Bindings, +Max, +Limit, -Json
             bridge_count/5,             % +Module, +GoalText, +Bindings, +Limit, -Json
             term_json/2,                % +Term, -JsonDict
             data_module/1,              % +Module
@@ -27,6 +28,28 @@ null, which JSON would read as constants, as `{"a": Atom}`.
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+
+%!  bridge_text(+CallText:string, -Json:string) is det.
+%
+%   CallText is the text of a bridge_solve/6 or bridge_count/5 call without
+%   its last argument; run it and unify Json with its answer.  This is the
+%   predicate the Python engine calls through the C interface, so that no
+%   answer crosses pyswip's term conversion.
+
+bridge_text(CallText, Json) :-
+    catch(term_string(Call, CallText), E, true),
+    (   nonvar(E)
+    ->  error_json(E, Json)
+    ;   Call =.. [F|Args], memberchk(F, [bridge_solve, bridge_count])
+    ->  append(Args, [Json], Args1),
+        Goal =.. [F|Args1],
+        call(Goal)
+    ;   error_json(domain_error(bridge_call, Call), Json)
+    ).
+
+error_json(E, Json) :-
+    error_result(E, R),
+    with_output_to(string(Json), json_write_dict(current_output, R, [width(0)])).
 
 %!  bridge_solve(+Module, +GoalText, +Bindings, +Max, +Limit, -Json) is det.
 %

@@ -38,6 +38,7 @@ A domain module holds the RMDP (all as data, read by relnav_read):
 :- use_module(library(apply)).
 :- use_module(library(error)).
 :- use_module(library(pairs)).
+:- use_module(library(yall)).
 
 :- meta_predicate oi_subsumes(+, 1, -), oi_subsumes_bound(+, 1), match_atoms(+, 1, +, +).
 
@@ -99,52 +100,86 @@ conj_constants(G, Cs) :-
 oi_subsumes_state(General, Specific) :-
     must_be(list, General),
     must_be(list, Specific),
-    once(oi_subsumes(General, [A]>>memberchk_unify(A, Specific), _)).
+    once(oi_subsumes(General, member_of(Specific), _)).
 
-memberchk_unify(A, List) :- member(A, List).
+member_of(List, A) :- member(A, List).
 
-%   holds(+Domain, +World, +State, ?Atom): Atom is a fluent of State or a
-%   fact (or derived fact) of World.
-holds(Domain, World, State, Atom) :-
-    (   is_fluent(Domain, Atom)
-    ->  member(Atom, State)
-    ;   callable(Atom),
-        World:Atom
-    ).
+%   A compiled model: the domain's conjunctions split once into fluent
+%   atoms (matched against the state), static atoms (called in the world
+%   module) and constraints, with their variables and constants.
+%
+%     model(Actions, ValueRules, Absorbing, Constraints, SuccessOverride)
+%     Actions: act(Action, P, CQ, BodyFluents, HeadFluents)
+%     CQ: cq(Vars, Consts, FluentAtoms, StaticAtoms, Constraints)
+
+compile_model(Domain, World, model(Acts, Values, Abs, Cons, Override)) :-
+    findall(act(A, P, CQ, BF, HF),
+            ( Domain:action(A, P, B, H),
+              compile_conj(Domain, B, CQ),
+              CQ = cq(_, _, BF, _, _),
+              include(is_fluent(Domain), H, HF) ),
+            Acts),
+    findall(C-CQ, ( Domain:value_rule(C, B), compile_conj(Domain, B, CQ) ), Values),
+    findall(CQ, ( Domain:absorbing(B), compile_conj(Domain, B, CQ) ), Abs),
+    findall(CQ, ( Domain:constraint(B), compile_conj(Domain, B, CQ) ), Cons),
+    (   World:success_probability(P0) -> Override = just(P0) ; Override = none ).
+
+compile_conj(Domain, Conj, cq(Vs, Cs, Fluents, Statics, Constraints)) :-
+    must_be(list, Conj),
+    term_variables(Conj, Vs),
+    conj_constants(Conj, Cs),
+    partition([A]>>(A = (_ \= _)), Conj, Constraints, Atoms),
+    partition(is_fluent(Domain), Atoms, Fluents, Statics).
 
 is_fluent(Domain, Atom) :-
     functor(Atom, N, A),
     Domain:fluent(N/A), !.
 
+%   cq_holds(+CQ, +World, +State): the (already copied) compiled
+%   conjunction OI-subsumes State, binding its variables.
+cq_holds(cq(Vs, Cs, Fluents, Statics, Constraints), World, State) :-
+    member_all(Fluents, State),
+    call_all(Statics, World),
+    oi_ok(Vs, Cs),
+    maplist(constraint_holds, Constraints).
+
+member_all([], _).
+member_all([A|As], State) :- member(A, State), member_all(As, State).
+
+call_all([], _).
+call_all([A|As], World) :- World:A, call_all(As, World).
+
+%   cq_matches(+CQ, +World, +State): semidet test; bindings are undone.
+cq_matches(CQ, World, State) :-
+    \+ \+ cq_holds(CQ, World, State).
+
 %!  applicable(+Domain, +World, +State, -Action, -Outcome) is nondet.
 %
 %   Action is a ground instance of an abstract action of Domain applicable in
-%   State; Outcome is its success state (sorted fluents), which satisfies the
-%   integrity constraints.
+%   State; Outcome is its success state (sorted fluents), which differs from
+%   State and satisfies the integrity constraints.
 
 applicable(Domain, World, State, Action, Outcome) :-
-    Domain:action(A0, _P, B0, H0),
-    copy_term(A0-B0-H0, Action-B-H),
-    oi_subsumes_bound(B, holds(Domain, World, State)),
+    compile_model(Domain, World, Model),
+    model_applicable(Model, World, State, Action, _P, Outcome).
+
+%   No copy of the compiled action is taken: callers collect solutions with
+%   findall/3, whose backtracking undoes the bindings.
+model_applicable(model(Acts, _, _, Cons, Override), World, State, Action, P, Outcome) :-
+    member(act(Action, P0, CQ, BF, HF), Acts),
+    cq_holds(CQ, World, State),
     ground(Action),
-    include(is_fluent(Domain), B, BF),
-    include(is_fluent(Domain), H, HF),
     subtract_all(State, BF, Rest),
     append(Rest, HF, Out0),
     sort(Out0, Outcome),
     Outcome \== State,
-    consistent_state(Domain, World, Outcome).
+    \+ ( member(C, Cons), cq_matches(C, World, Outcome) ),
+    (   Override = just(P) -> true ; P = P0 ).
 
 subtract_all(State, Remove, Rest) :-
-    exclude([X]>>memberchk(X, Remove), State, Rest).
+    exclude(member_of_chk(Remove), State, Rest).
 
-success_probability(Domain, World, Action, P) :-
-    (   World:success_probability(P0)
-    ->  P = P0
-    ;   Domain:action(A0, P0, _, _),
-        subsumes_term(A0, Action)
-    ->  P = P0
-    ).
+member_of_chk(List, X) :- memberchk(X, List).
 
 %!  state_value(+Domain, +World, +State, -Value) is det.
 %
@@ -152,23 +187,27 @@ success_probability(Domain, World, Action, P) :-
 %   (0 when none matches).
 
 state_value(Domain, World, State, Value) :-
-    aggregate_all(max(C),
-                  ( Domain:value_rule(C, B),
-                    once(oi_subsumes(B, holds(Domain, World, State), _)) ),
-                  Max),
+    compile_model(Domain, World, Model),
+    model_value(Model, World, State, Value).
+
+model_value(model(_, Values, _, _, _), World, State, Value) :-
+    aggregate_all(max(C), ( member(C-CQ, Values), cq_matches(CQ, World, State) ), Max),
     (   number(Max) -> Value = Max ; Value = 0 ).
 
 %!  absorbing_state(+Domain, +World, +State) is semidet.
 absorbing_state(Domain, World, State) :-
-    Domain:absorbing(B),
-    once(oi_subsumes(B, holds(Domain, World, State), _)), !.
+    compile_model(Domain, World, Model),
+    model_absorbing(Model, World, State).
+
+model_absorbing(model(_, _, Abs, _, _), World, State) :-
+    member(CQ, Abs), cq_matches(CQ, World, State), !.
 
 %!  consistent_state(+Domain, +World, +State) is semidet.
 %
 %   No integrity constraint of Domain subsumes State.
 consistent_state(Domain, World, State) :-
-    \+ ( Domain:constraint(B),
-         once(oi_subsumes(B, holds(Domain, World, State), _)) ).
+    compile_model(Domain, World, model(_, _, _, Cons, _)),
+    \+ ( member(C, Cons), cq_matches(C, World, State) ).
 
 %!  ground_mdp(+Domain, +World, +Initial:list, +File, -Counts) is det.
 %
@@ -179,9 +218,11 @@ consistent_state(Domain, World, State) :-
 %     a <Id> <Action as Prolog text>
 %     t <StateId> <ActionId> <NextStateId> <Probability> <Reward>
 %
-%   Ids count from 0 in order of discovery.  The reward of a transition is
-%   the value of its successor when the successor differs from the state,
-%   else 0.  Counts is counts(States, Actions, Transitions).
+%   Ids count from 0 in order of discovery.  A `t` line is the success
+%   outcome of a ground action; its failure outcome (stay in StateId with
+%   probability 1 - Probability, reward 0) is implied and not written.  The
+%   reward of a success is the value of its successor state.  Counts is
+%   counts(States, Actions, Transitions), failures included.
 
 ground_mdp(Domain, World, Initial, File, counts(NS, NA, NT)) :-
     must_be(list, Initial),
@@ -191,69 +232,67 @@ ground_mdp(Domain, World, Initial, File, counts(NS, NA, NT)) :-
         close(Out)).
 
 ground_to_stream(Domain, World, Initial, Out, NS, NA, NT) :-
+    compile_model(Domain, World, Model),
     State = g(0, 0, 0),                 % next state id, next action id, transitions
     retractall(seen_state(_, _, _)),
-    retractall(seen_action(_, _)),
+    retractall(seen_action(_, _, _)),
     maplist(sort, Initial, Init),
-    foldl(enqueue(Domain, World, Out, State), Init, [], Q0),
+    foldl(enqueue(Model, World, Out, State), Init, [], Q0),
     reverse(Q0, Q),
-    expand(Q, Domain, World, Out, State),
+    expand(Q, Model, World, Out, State),
     arg(1, State, NS), arg(2, State, NA), arg(3, State, NT),
     retractall(seen_state(_, _, _)),
-    retractall(seen_action(_, _)).
+    retractall(seen_action(_, _, _)).
 
-:- dynamic seen_state/3, seen_action/2.
+:- dynamic seen_state/3, seen_action/3.   % keyed by term_hash/2: first-argument indexing
 
 %   enqueue(+D, +W, +Out, +G, +S, +Q0, -Q): number S if new (pushing it on Q).
-enqueue(Domain, World, Out, G, S, Q0, Q) :-
-    state_id(Domain, World, Out, G, S, _, New),
+enqueue(Model, World, Out, G, S, Q0, Q) :-
+    state_id(Model, World, Out, G, S, _, New),
     (   New == true -> Q = [S|Q0] ; Q = Q0 ).
 
-state_id(Domain, World, Out, G, S, Id, New) :-
+state_id(Model, World, Out, G, S, Id, New) :-
     term_hash(S, H),
     (   seen_state(H, S, Id)
     ->  New = false
     ;   arg(1, G, Id), Id1 is Id + 1, nb_setarg(1, G, Id1),
         assertz(seen_state(H, S, Id)),
         New = true,
-        ( absorbing_state(Domain, World, S) -> Abs = 1 ; Abs = 0 ),
-        state_value(Domain, World, S, V),
+        ( model_absorbing(Model, World, S) -> Abs = 1 ; Abs = 0 ),
+        model_value(Model, World, S, V),
         format(Out, 's ~d ~d ~w ~W~n', [Id, Abs, V, S, [quoted(true), spacing(next_argument)]])
     ).
 
 action_id(Out, G, A, Id) :-
-    (   seen_action(A, Id)
+    term_hash(A, H),
+    (   seen_action(H, A, Id)
     ->  true
     ;   arg(2, G, Id), Id1 is Id + 1, nb_setarg(2, G, Id1),
-        assertz(seen_action(A, Id)),
+        assertz(seen_action(H, A, Id)),
         format(Out, 'a ~d ~W~n', [Id, A, [quoted(true), spacing(next_argument)]])
     ).
 
 expand([], _, _, _, _) :- !.
-expand(Queue, Domain, World, Out, G) :-
-    foldl(expand_state(Domain, World, Out, G), Queue, [], Next0),
+expand(Queue, Model, World, Out, G) :-
+    foldl(expand_state(Model, World, Out, G), Queue, [], Next0),
     reverse(Next0, Next),
-    expand(Next, Domain, World, Out, G).
+    expand(Next, Model, World, Out, G).
 
-expand_state(Domain, World, Out, G, S, Q0, Q) :-
+expand_state(Model, World, Out, G, S, Q0, Q) :-
     term_hash(S, H), seen_state(H, S, Sid), !,
-    (   absorbing_state(Domain, World, S)
+    (   model_absorbing(Model, World, S)
     ->  Q = Q0
-    ;   findall(A-O, applicable(Domain, World, S, A, O), AOs0),
+    ;   findall(A-(P-O), model_applicable(Model, World, S, A, P, O), AOs0),
         sort(AOs0, AOs),
-        foldl(emit(Domain, World, Out, G, S, Sid), AOs, Q0, Q)
+        foldl(emit(Model, World, Out, G, Sid), AOs, Q0, Q)
     ).
 
-emit(Domain, World, Out, G, _S, Sid, A-O, Q0, Q) :-
+emit(Model, World, Out, G, Sid, A-(P-O), Q0, Q) :-
     action_id(Out, G, A, Aid),
-    state_id(Domain, World, Out, G, O, Oid, New),
-    success_probability(Domain, World, A, P),
-    state_value(Domain, World, O, R),
+    state_id(Model, World, Out, G, O, Oid, New),
+    model_value(Model, World, O, R),
     F is 1 - P,
     format(Out, 't ~d ~d ~d ~w ~w~n', [Sid, Aid, Oid, P, R]),
-    (   F > 0
-    ->  format(Out, 't ~d ~d ~d ~w 0~n', [Sid, Aid, Sid, F]), T = 2
-    ;   T = 1
-    ),
+    (   F > 0 -> T = 2 ; T = 1 ),
     arg(3, G, NT0), NT is NT0 + T, nb_setarg(3, G, NT),
     (   New == true -> Q = [O|Q0] ; Q = Q0 ).

@@ -55,3 +55,7 @@ class ModelError(RelnavError):
 
 class RunLimitError(RelnavError):
     """A run (navigation, T-R execution, learning loop) hit its step limit."""
+
+
+class RelnavWarning(UserWarning):
+    """Base class of relnav warnings: an input was repaired or looks suspicious."""

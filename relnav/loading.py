@@ -197,14 +197,24 @@ def _indicator(t: Any, path: Path, rt) -> tuple[str, int]:
 
 
 def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
-    """Add ``world``'s facts (and the domain's background knowledge) to a new module."""
+    """Add ``world``'s facts (and the domain's background knowledge) to a new module.
+
+    The facts are those of :func:`world_facts`; they cross the bridge as three
+    compact lists (labels, doors, floors) expanded by ``relnav_world:add_world/5``.
+    """
     from relnav.bridge import get_engine
 
     engine = engine or get_engine()
     module = engine.new_module("world")
-    engine.add_facts(module, world_facts(world))
+    labels = [Compound("-", (p, world.labels[p])) for p in world.places]
+    doors = [Compound("-", e) for e in world.edges]
+    floors = [Compound("-", (p, f)) for p, fl in sorted(world.floors.items()) for f in fl]
+    extra = ([Compound("success_probability", (float(world.success_probability),))]
+             if world.success_probability is not None else [])
+    engine.once("relnav_world:add_world(M, Ls, Ds, Fs, Xs)", M=module, Ls=labels, Ds=doors,
+                Fs=floors, Xs=extra)
     if domain is not None:
         domain.install(engine, module)
-    for name, arity in (domain.world_predicates if domain else []):
-        engine.once("dynamic(M:N/A)", M=module, N=name, A=arity)
+        for name, arity in domain.world_predicates:
+            engine.once("dynamic(M:N/A)", M=module, N=name, A=arity)
     return module

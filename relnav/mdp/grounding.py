@@ -71,11 +71,11 @@ def ground(world: World, domain: Domain | None = None, engine=None,
         os.close(fd)
         try:
             if initial is None:
-                goal = ("findall(S, W:initial(S), Init), "
-                        "relnav_rmdp:ground_mdp(D, W, Init, F, C)")
+                goal = ("findall(S, W:initial(S), _Init), "
+                        "relnav_rmdp:ground_mdp(D, W, _Init, F, _C)")
                 engine.once(goal, D=domain.module, W=wmod, F=tmp)
             else:
-                engine.once("relnav_rmdp:ground_mdp(D, W, Init, F, C)",
+                engine.once("relnav_rmdp:ground_mdp(D, W, Init, F, _C)",
                             D=domain.module, W=wmod, Init=initial, F=tmp)
             return parse_ground_file(Path(tmp))
         finally:
@@ -85,7 +85,7 @@ def ground(world: World, domain: Domain | None = None, engine=None,
 
 
 def parse_ground_file(path: Path) -> GroundMDP:
-    """Parse the file written by ``ground_mdp/5``."""
+    """Parse the file written by ``ground_mdp/5`` (success lines; failures are implied)."""
     states: list[str] = []
     absorbing: list[int] = []
     value: list[float] = []
@@ -109,9 +109,15 @@ def parse_ground_file(path: Path) -> GroundMDP:
                     raise ModelError(f"ground file out of order at action {aid}")
                 actions.append(text)
     if trans:
-        arr = np.array(" ".join(trans).split(), dtype=float).reshape(-1, 5)
+        ok = np.array(" ".join(trans).split(), dtype=float).reshape(-1, 5)
     else:
-        arr = np.zeros((0, 5))
+        ok = np.zeros((0, 5))
+    # each success line implies a failure: stay, probability 1 - p, reward 0
+    fail = ok[ok[:, 3] < 1.0].copy()
+    fail[:, 2] = fail[:, 0]
+    fail[:, 3] = 1.0 - fail[:, 3]
+    fail[:, 4] = 0.0
+    arr = np.concatenate([ok, fail])
     place = [_place_of(s) for s in states]
     return GroundMDP(states=states, actions=actions,
                      src=arr[:, 0].astype(np.int64), act=arr[:, 1].astype(np.int64),

@@ -1,0 +1,37 @@
+"""Warnings raised while importing or checking buildings.
+
+Importers of real-world files (IndoorGML, graph files) repair what they can
+and say so with a :class:`RelnavWarning`; what they cannot repair is an
+:class:`~relnav.errors.InputError`.  Several problems of one kind are
+reported as one warning (count plus the first examples).
+"""
+from __future__ import annotations
+
+import warnings
+
+from ..errors import RelnavWarning
+
+__all__ = ["RelnavWarning", "BuildingImportWarning", "WarningCollector"]
+
+
+class BuildingImportWarning(RelnavWarning):
+    """An imported building file had defects that were repaired or dropped."""
+
+
+class WarningCollector:
+    """Collects problems by kind and emits one warning per kind."""
+
+    def __init__(self, source: str | None, category: type[Warning] = BuildingImportWarning):
+        self.source = source
+        self.category = category
+        self.items: dict[str, list[str]] = {}
+
+    def add(self, kind: str, detail: str) -> None:
+        self.items.setdefault(kind, []).append(detail)
+
+    def emit(self, stacklevel: int = 3) -> None:
+        where = f"{self.source}: " if self.source else ""
+        for kind, details in self.items.items():
+            more = f" (and {len(details) - 5} more)" if len(details) > 5 else ""
+            warnings.warn(f"{where}{kind}: {len(details)}: " + "; ".join(details[:5]) + more,
+                          self.category, stacklevel=stacklevel)

@@ -1,0 +1,185 @@
+"""Worlds from and to generic graph files: networkx node-link JSON and GraphML.
+
+Node attributes:
+
+* ``label`` (required): one of :data:`relnav.world.LABELS`;
+* ``floor`` (optional): an int, a list of ints, or a string ``"0,1"``;
+* ``x`` and ``y``, or ``pos`` (``[x, y]`` or ``"x,y"``) (optional): coordinates;
+* ``rect`` (optional): ``[x0, y0, x1, y1]`` or ``"x0,y0,x1,y1"``.
+
+Graph attributes ``name``, ``start`` and ``goal_label`` are used when present.
+Node ids become place names (``str``).  Directed graphs are read as
+undirected (a warning lists edges with no reverse); self-loops and
+multi-edges are dropped with a warning.  Both ``"links"`` and ``"edges"``
+keys are accepted in node-link JSON.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import networkx as nx
+
+from ..errors import InputError
+from ..world import LABELS, World
+from .diagnostics import WarningCollector
+
+
+def _nums(v: Any, n: int | None, what: str, node: str, source) -> tuple[float, ...]:
+    if isinstance(v, str):
+        parts = [p for p in v.replace(";", ",").replace(" ", ",").split(",") if p]
+    elif isinstance(v, (list, tuple)):
+        parts = list(v)
+    else:
+        parts = [v]
+    try:
+        out = tuple(float(p) for p in parts)
+    except (TypeError, ValueError):
+        raise InputError(f"node {node!r}: bad {what} {v!r}", path=source) from None
+    if n is not None and len(out) != n:
+        raise InputError(f"node {node!r}: {what} needs {n} numbers, got {v!r}", path=source)
+    return out
+
+
+def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = None) -> World:
+    """A World from a networkx graph with node attribute ``label`` (see the module docstring)."""
+    warn = WarningCollector(source)
+    labels: dict[str, str] = {}
+    floors: dict[str, tuple[int, ...]] = {}
+    coords: dict[str, tuple[float, float]] = {}
+    rects: dict[str, tuple[float, float, float, float]] = {}
+    ids = {}
+    for node, attrs in g.nodes(data=True):
+        p = str(node)
+        if p in labels:
+            raise InputError(f"two nodes are both named {p!r} as text", path=source)
+        ids[node] = p
+        lab = attrs.get("label")
+        if lab not in LABELS:
+            raise InputError(f"node {p!r} has label {lab!r}, not one of {', '.join(LABELS)}", path=source)
+        labels[p] = lab
+        if attrs.get("floor") is not None:
+            fl = _nums(attrs["floor"], None, "floor", p, source)
+            if any(f != int(f) for f in fl):
+                raise InputError(f"node {p!r}: floors must be integers, got {attrs['floor']!r}", path=source)
+            floors[p] = tuple(sorted({int(f) for f in fl}))
+        if "x" in attrs and "y" in attrs:
+            coords[p] = (float(attrs["x"]), float(attrs["y"]))
+        elif attrs.get("pos") is not None:
+            coords[p] = _nums(attrs["pos"], 2, "pos", p, source)  # type: ignore[assignment]
+        if attrs.get("rect") is not None:
+            rects[p] = _nums(attrs["rect"], 4, "rect", p, source)  # type: ignore[assignment]
+    edges = set()
+    seen_dir = set()
+    for a, b in g.edges():
+        pa, pb = ids[a], ids[b]
+        if pa == pb:
+            warn.add("self-loop dropped", pa)
+            continue
+        key = (pa, pb) if pa <= pb else (pb, pa)
+        if key in edges and not g.is_directed():
+            warn.add("multi-edge merged", f"{pa}-{pb}")
+        edges.add(key)
+        seen_dir.add((pa, pb))
+    if g.is_directed():
+        for a, b in sorted(seen_dir):
+            if (b, a) not in seen_dir:
+                warn.add("one-way edges used both ways", f"{a}->{b}")
+    ga = g.graph
+    start = ga.get("start")
+    goal = ga.get("goal_label", "main")
+    if goal not in LABELS:
+        raise InputError(f"graph attribute goal_label={goal!r} is not one of {', '.join(LABELS)}", path=source)
+    w = World(name=str(name or ga.get("name") or "graph"), labels=labels, edges=tuple(sorted(edges)),
+              floors=floors, coords=coords, rects=rects, start=None if start is None else str(start),
+              goal_label=goal, source=source)
+    if not w.goals():
+        warn.add(f"no place labelled {goal}", "the goal cannot be reached")
+    warn.emit(stacklevel=4)
+    return w
+
+
+def world_from_node_link(data: dict, *, name: str | None = None, source: str | None = None) -> World:
+    """A World from a node-link dict (as ``json.load`` returns it)."""
+    if not isinstance(data, dict) or not isinstance(data.get("nodes"), list):
+        raise InputError("node-link JSON needs an object with a 'nodes' list", path=source)
+    links = data.get("links", data.get("edges", []))
+    if not isinstance(links, list):
+        raise InputError("node-link JSON: 'links'/'edges' must be a list", path=source)
+    g = nx.DiGraph() if data.get("directed") else nx.MultiGraph() if data.get("multigraph") else nx.Graph()
+    g.graph.update(data.get("graph") or {})
+    for i, nd in enumerate(data["nodes"]):
+        if not isinstance(nd, dict) or "id" not in nd:
+            raise InputError(f"node #{i} has no 'id'", path=source)
+        g.add_node(nd["id"], **{k: v for k, v in nd.items() if k != "id"})
+    for i, ln in enumerate(links):
+        if not isinstance(ln, dict) or "source" not in ln or "target" not in ln:
+            raise InputError(f"link #{i} needs 'source' and 'target'", path=source)
+        for end in (ln["source"], ln["target"]):
+            if end not in g:
+                raise InputError(f"link #{i} names unknown node {end!r}", path=source)
+        g.add_edge(ln["source"], ln["target"])
+    return world_from_nx(g, name=name, source=source)
+
+
+def import_node_link(path: str | Path, *, name: str | None = None) -> World:
+    """Read a networkx node-link JSON file as a World."""
+    p = Path(path)
+    try:
+        data = json.loads(p.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read graph file: {exc}", path=str(p)) from None
+    except json.JSONDecodeError as exc:
+        raise InputError(f"not JSON: {exc.msg}", path=str(p), line=exc.lineno) from None
+    return world_from_node_link(data, name=name or None, source=str(p))
+
+
+def import_graphml(path: str | Path, *, name: str | None = None) -> World:
+    """Read a GraphML file (node attribute ``label``) as a World."""
+    p = Path(path)
+    try:
+        g = nx.read_graphml(p)
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"cannot read graph file: {exc}", path=str(p)) from None
+    except Exception as exc:  # networkx / expat raise several types for malformed files
+        raise InputError(f"not a readable GraphML file: {exc}", path=str(p)) from None
+    if isinstance(g, (nx.MultiGraph, nx.MultiDiGraph)):
+        g = nx.DiGraph(g) if g.is_directed() else nx.Graph(g)
+    return world_from_nx(g, name=name, source=str(p))
+
+
+def world_to_nx(world: World) -> nx.Graph:
+    """The world as a networkx graph with GraphML-friendly attributes (strings for lists)."""
+    g = nx.Graph(name=world.name, goal_label=world.goal_label)
+    if world.start is not None:
+        g.graph["start"] = world.start
+    for p in world.places:
+        attrs: dict[str, Any] = {"label": world.labels[p]}
+        if p in world.floors:
+            attrs["floor"] = ",".join(str(f) for f in world.floors[p])
+        if p in world.coords:
+            attrs["x"], attrs["y"] = (float(c) for c in world.coords[p])
+        if p in world.rects:
+            attrs["rect"] = ",".join(repr(float(c)) for c in world.rects[p])
+        g.add_node(p, **attrs)
+    g.add_edges_from(world.edges)
+    return g
+
+
+def to_node_link(world: World) -> dict:
+    """The world as a node-link dict (``links`` key)."""
+    g = world_to_nx(world)
+    return {"directed": False, "multigraph": False, "graph": dict(g.graph),
+            "nodes": [{"id": n, **a} for n, a in g.nodes(data=True)],
+            "links": [{"source": a, "target": b} for a, b in g.edges()]}
+
+
+def write_node_link(world: World, path: str | Path) -> None:
+    """Write the world as node-link JSON."""
+    Path(path).write_text(json.dumps(to_node_link(world), indent=1), encoding="utf-8")
+
+
+def write_graphml(world: World, path: str | Path) -> None:
+    """Write the world as GraphML."""
+    nx.write_graphml(world_to_nx(world), path)

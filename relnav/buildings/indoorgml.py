@@ -1,0 +1,539 @@
+"""Import IndoorGML 1.0.x (OGC 14-005r4) core + navigation files as relnav worlds.
+
+What is read (namespace-agnostic: elements are matched by local name, so
+IndoorGML 1.0.x files with GML 3.2 and slightly off namespaces both work):
+
+* cells -- ``CellSpace``, ``NavigableSpace``, ``GeneralSpace``,
+  ``TransitionSpace``, ``ConnectionSpace``, ``AnchorSpace``,
+  ``NonNavigableSpace``: ``gml:id``, ``gml:name``, ``gml:description``, the
+  navigation attributes ``class``, ``function``, ``usage``, ``duality`` and
+  the bounding box of the ``cellSpaceGeometry`` (becomes ``rect/5``);
+* ``State`` nodes -- ``gml:id`` (the relnav place name), ``duality`` (its
+  cell), ``geometry`` ``gml:Point``/``gml:pos`` (becomes ``pos/3``; a third
+  coordinate gives the floor);
+* ``Transition`` edges -- ``connects`` (two ``xlink:href`` to states) and an
+  optional ``gml:LineString`` geometry.
+
+Labels.  The texts ``usage``, ``function``, ``class``, ``gml:name``,
+``gml:description`` of the state's cell (then the state's own name) are
+normalised (lower case, ``_``/``-`` as blanks) and looked up in the label
+mapping: first an exact match in that order, then the longest mapping key
+contained as whole words; last the cell kind (``transitionspace`` ->
+``hPass``, ``connectionspace`` -> ``door``, ...).  Mapping values are
+relnav labels, ``"door"`` (the state is a door: it is removed and the places
+it joins get a door between them) or ``"ignore"`` (the state is dropped).
+``labels=`` entries are added to (and override) :data:`DEFAULT_LABELS`.
+A state matching nothing becomes ``ro`` with a warning.
+
+Repairs (each reported by one :class:`BuildingImportWarning` per kind;
+nothing is changed silently):
+
+* a transition naming a missing state, or not naming exactly two states:
+  repaired from its geometry (the states nearest to its end points, within
+  ``tolerance``) when it has one, else dropped;
+* a transition whose end points do not lie at its states' positions
+  (within ``tolerance``): with ``on_mismatch="repair"`` rebuilt from the
+  nearest states when both end points have one within ``tolerance``, else an
+  :class:`~relnav.errors.InputError`; with ``on_mismatch="error"`` always an
+  error (``file:line`` of the transition);
+* self-loops are dropped; duplicated transitions merged; when the file writes
+  transitions in both directions (A->B and B->A) those with no reverse are
+  reported as one-way and used both ways (relnav doors are symmetric);
+* states without any transition and places that cannot reach a place with
+  ``goal_label`` are reported (and kept); duplicated ``gml:id`` keep the first.
+
+Space layers: a file with several ``SpaceLayer`` elements (e.g. a
+topographic and a sensor layer) is read from its first layer, with a
+warning, unless ``layer=`` names the ``gml:id`` of the layer to read.
+
+Floors (only when states carry a z coordinate): the z values of the
+non-vertical states are clustered into levels (a gap larger than
+``level_gap`` starts a new level), numbered 0, 1, ... from the lowest; a
+vertical passage is on its own level and on its neighbours' levels.
+
+DTDs and entity declarations are refused (no entity expansion).
+"""
+from __future__ import annotations
+
+import math
+import re
+import xml.etree.ElementTree as ET
+import xml.parsers.expat
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping
+
+import networkx as nx
+
+from ..errors import InputError
+from ..world import LABELS, World
+from .diagnostics import WarningCollector
+
+#: Default mapping from normalised class/function/usage/name texts to labels.
+DEFAULT_LABELS: dict[str, str] = {
+    # rooms
+    "room": "ro", "office": "ro", "bedroom": "ro", "guest room": "ro", "classroom": "ro",
+    "seminar room": "ro", "meeting room": "ro", "conference room": "ro", "lecture hall": "ro",
+    "laboratory": "ro", "lab": "ro", "kitchen": "ro", "toilet": "ro", "restroom": "ro", "wc": "ro",
+    "bathroom": "ro", "storage": "ro", "store room": "ro", "closet": "ro", "library": "ro",
+    "shop": "ro", "ward": "ro", "apartment": "ro", "suite": "ro", "space": "ro",
+    # horizontal passages
+    "corridor": "hPass", "hallway": "hPass", "hall": "hPass", "passage": "hPass", "aisle": "hPass",
+    "walkway": "hPass", "gallery": "hPass", "horizontal passage": "hPass", "landing": "hPass",
+    # vertical passages
+    "stairs": "vPass", "stair": "vPass", "staircase": "vPass", "stairway": "vPass", "stairwell": "vPass",
+    "elevator": "vPass", "lift": "vPass", "escalator": "vPass", "ramp": "vPass",
+    "vertical passage": "vPass", "verticaltransitionspace": "vPass",
+    # exits
+    "exit": "eExit", "emergency exit": "eExit", "fire exit": "eExit", "fire escape": "eExit",
+    # the entrance hall (the goal)
+    "entrance hall": "main", "entrance": "main", "main entrance": "main", "lobby": "main",
+    "foyer": "main", "reception": "main",
+    # doors are edges in relnav
+    "door": "door", "doorway": "door", "opening": "door", "gate": "door",
+    # cell kinds (the last resort)
+    "transitionspace": "hPass", "connectionspace": "door", "anchorspace": "eExit",
+    "generalspace": "ro", "navigablespace": "ro", "cellspace": "ro", "nonnavigablespace": "ignore",
+}
+
+_CELL_KINDS = {"CellSpace", "NavigableSpace", "GeneralSpace", "TransitionSpace", "ConnectionSpace",
+               "AnchorSpace", "NonNavigableSpace"}
+_SPECIAL = ("door", "ignore")
+
+
+@dataclass
+class _Cell:
+    id: str
+    kind: str
+    texts: list[str]
+    line: int | None
+    bbox: tuple[float, float, float, float] | None = None
+
+
+@dataclass
+class _State:
+    id: str
+    duality: str | None
+    name: str | None
+    pos: tuple[float, ...] | None
+    line: int | None
+
+
+@dataclass
+class _Transition:
+    id: str | None
+    refs: list[str]
+    coords: list[tuple[float, ...]]
+    line: int | None
+    ends: tuple[str, str] | None = field(default=None)
+
+
+def _local(tag: str) -> str:
+    return tag.rsplit("}", 1)[-1]
+
+
+def _attr(el: ET.Element, name: str) -> str | None:
+    for k, v in el.attrib.items():
+        if _local(k) == name:
+            return v
+    return None
+
+
+def _href(el: ET.Element) -> str | None:
+    h = _attr(el, "href")
+    if h is None:
+        return None
+    h = h.strip()
+    return h[1:] if h.startswith("#") else h
+
+
+def norm_text(text: str) -> str:
+    """Normalise a class/function/usage text for the label lookup."""
+    return re.sub(r"\s+", " ", re.sub(r"[_\-/.]+", " ", text.lower())).strip()
+
+
+def _floats(text: str | None, where: str, source, line) -> list[float]:
+    try:
+        return [float(x) for x in (text or "").split()]
+    except ValueError:
+        raise InputError(f"bad coordinates in {where}: {text!r}", path=source, line=line) from None
+
+
+def _coords(el: ET.Element, source, line) -> list[tuple[float, ...]]:
+    """All points of the GML geometry below ``el`` (pos, posList, coordinates)."""
+    pts: list[tuple[float, ...]] = []
+    for g in el.iter():
+        t = _local(g.tag)
+        if t == "pos":
+            v = _floats(g.text, "gml:pos", source, line)
+            if v:
+                pts.append(tuple(v))
+        elif t == "posList":
+            v = _floats(g.text, "gml:posList", source, line)
+            dim = _attr(g, "srsDimension") or _attr(el, "srsDimension")
+            d = int(dim) if dim and dim.isdigit() else (3 if len(v) % 3 == 0 else 2)
+            if d not in (2, 3) or len(v) % d:
+                raise InputError(f"gml:posList of {len(v)} numbers is not a list of {d}-D points",
+                                 path=source, line=line)
+            pts.extend(tuple(v[i:i + d]) for i in range(0, len(v), d))
+    return pts
+
+
+def _line_index(data: bytes, source) -> dict[str, int]:
+    """gml:id -> line number, and refuse DTDs/entities (expat pre-pass)."""
+    lines: dict[str, int] = {}
+    p = xml.parsers.expat.ParserCreate(namespace_separator=" ")
+
+    def start(name, attrs):
+        for k, v in attrs.items():
+            if k.split(" ")[-1] == "id" and v not in lines:
+                lines[v] = p.CurrentLineNumber
+
+    def refuse(*_a):
+        raise InputError("DTDs and entity declarations are not accepted in IndoorGML input",
+                         path=source, line=p.CurrentLineNumber)
+
+    p.StartElementHandler = start
+    p.StartDoctypeDeclHandler = refuse
+    p.EntityDeclHandler = refuse
+    try:
+        p.Parse(data, True)
+    except xml.parsers.expat.ExpatError as exc:
+        raise InputError(f"not well-formed XML: {xml.parsers.expat.ErrorString(exc.code)}",
+                         path=source, line=exc.lineno) from None
+    return lines
+
+
+def label_mapping(labels: Mapping[str, str] | None) -> dict[str, str]:
+    """:data:`DEFAULT_LABELS` updated with ``labels`` (keys normalised, values checked)."""
+    out = dict(DEFAULT_LABELS)
+    for k, v in (labels or {}).items():
+        if v not in LABELS and v not in _SPECIAL:
+            raise InputError(f"label mapping {k!r} -> {v!r}: value must be one of "
+                             f"{', '.join(LABELS + _SPECIAL)}")
+        out[norm_text(k)] = v
+    return out
+
+
+def _resolve(texts: list[str], kind: str | None, mapping: dict[str, str]) -> str | None:
+    normed = [norm_text(t) for t in texts if t and t.strip()]
+    for t in normed:
+        if t in mapping:
+            return mapping[t]
+    keys = sorted(mapping, key=len, reverse=True)
+    for t in normed:
+        for k in keys:
+            if re.search(rf"(?<![a-z0-9]){re.escape(k)}(?![a-z0-9])", t):
+                return mapping[k]
+    if kind is not None and kind.lower() in mapping:
+        return mapping[kind.lower()]
+    return None
+
+
+def import_indoorgml(path: str | Path, labels: Mapping[str, str] | None = None, *,
+                     tolerance: float = 0.5, on_mismatch: str = "repair", goal_label: str = "main",
+                     level_gap: float = 1.5, name: str | None = None, start: str | None = None,
+                     layer: str | None = None) -> World:
+    """Read an IndoorGML file as a :class:`~relnav.world.World` (see the module docstring)."""
+    p = Path(path)
+    try:
+        data = p.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read IndoorGML file: {exc}", path=str(p)) from None
+    return _parse(data, labels, source=str(p), tolerance=tolerance, on_mismatch=on_mismatch,
+                  goal_label=goal_label, level_gap=level_gap, name=name or p.stem, start=start,
+                  layer=layer, stacklevel=4)
+
+
+def parse_indoorgml(data: bytes | str, labels: Mapping[str, str] | None = None, *,
+                    source: str | None = None, tolerance: float = 0.5, on_mismatch: str = "repair",
+                    goal_label: str = "main", level_gap: float = 1.5, name: str | None = None,
+                    start: str | None = None, layer: str | None = None) -> World:
+    """The pure core of :func:`import_indoorgml`: IndoorGML text/bytes in, a World out."""
+    return _parse(data, labels, source=source, tolerance=tolerance, on_mismatch=on_mismatch,
+                  goal_label=goal_label, level_gap=level_gap, name=name, start=start,
+                  layer=layer, stacklevel=4)
+
+
+def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_gap, name, start,
+           layer, stacklevel) -> World:
+    if on_mismatch not in ("repair", "error"):
+        raise InputError(f"on_mismatch must be 'repair' or 'error', got {on_mismatch!r}")
+    if goal_label not in LABELS:
+        raise InputError(f"goal_label must be one of {', '.join(LABELS)}, got {goal_label!r}")
+    if not (tolerance >= 0):
+        raise InputError(f"tolerance must be >= 0, got {tolerance!r}")
+    mapping = label_mapping(labels)
+    raw = data.encode("utf-8") if isinstance(data, str) else data
+    lines = _line_index(raw, source)
+    root = ET.fromstring(raw)
+    warn = WarningCollector(source)
+    graph_root = _pick_layer(root, layer, source, warn)
+    cells, states, transitions = _collect(root, graph_root, lines, source, warn)
+    if not states:
+        raise InputError("no State found: not an IndoorGML navigation graph", path=source)
+    place_label = _labels(states, cells, mapping, warn)
+    pairs = _edges(states, transitions, tolerance, on_mismatch, source, warn)
+    world = _assemble(states, cells, place_label, pairs, goal_label, level_gap,
+                      name or _root_name(root) or "indoorgml", source, start, warn)
+    warn.emit(stacklevel=stacklevel)
+    return world
+
+
+def _root_name(root: ET.Element) -> str | None:
+    for ch in root:
+        if _local(ch.tag) == "name" and ch.text and ch.text.strip():
+            return ch.text.strip()
+    return None
+
+
+def _pick_layer(root, layer, source, warn):
+    """The SpaceLayer whose states and transitions are read (the whole file if it has none)."""
+    layers = [(_attr(el, "id"), el) for el in root.iter() if _local(el.tag) == "SpaceLayer"]
+    if layer is not None:
+        for lid, el in layers:
+            if lid == layer:
+                return el
+        raise InputError(f"no SpaceLayer with gml:id {layer!r} (layers: {[lid for lid, _ in layers]})",
+                         path=source)
+    if len(layers) > 1:
+        warn.add("several space layers (pass layer= to choose)",
+                 f"using {layers[0][0]}, ignoring {[lid for lid, _ in layers[1:]]}")
+    return layers[0][1] if layers else root
+
+
+def _collect(root, graph_root, lines, source, warn):
+    cells: dict[str, _Cell] = {}
+    states: dict[str, _State] = {}
+    transitions: list[_Transition] = []
+    in_graph = {id(el) for el in graph_root.iter()}
+    for el in root.iter():
+        t = _local(el.tag)
+        if t in ("State", "Transition") and id(el) not in in_graph:
+            continue
+        if t in _CELL_KINDS:
+            cid = _attr(el, "id")
+            if cid is None:
+                continue
+            texts: dict[str, str] = {}
+            bbox = None
+            for ch in el:
+                ct = _local(ch.tag)
+                if ct in ("usage", "function", "class", "name", "description") and ch.text:
+                    texts.setdefault(ct, ch.text.strip())
+                elif ct == "cellSpaceGeometry":
+                    pts = _coords(ch, source, lines.get(cid))
+                    if pts:
+                        xs, ys = [q[0] for q in pts], [q[1] for q in pts]
+                        bbox = (min(xs), min(ys), max(xs), max(ys))
+            ordered = [texts[k] for k in ("usage", "function", "class", "name", "description") if k in texts]
+            if cid in cells:
+                warn.add("duplicated gml:id (first kept)", f"{cid} (line {lines.get(cid)})")
+                continue
+            cells[cid] = _Cell(cid, t, ordered, lines.get(cid), bbox)
+        elif t == "State":
+            sid = _attr(el, "id")
+            if sid is None:
+                warn.add("State without gml:id (dropped)", "a State")
+                continue
+            dual = nm = None
+            pos = None
+            for ch in el:
+                ct = _local(ch.tag)
+                if ct == "duality":
+                    dual = _href(ch)
+                elif ct == "name" and ch.text:
+                    nm = ch.text.strip()
+                elif ct == "geometry":
+                    pts = _coords(ch, source, lines.get(sid))
+                    if pts:
+                        pos = pts[0]
+            if sid in states:
+                warn.add("duplicated State gml:id (first kept)", f"{sid}")
+                continue
+            states[sid] = _State(sid, dual, nm, pos, lines.get(sid))
+        elif t == "Transition":
+            tid = _attr(el, "id")
+            refs: list[str] = []
+            coords: list[tuple[float, ...]] = []
+            for ch in el:
+                ct = _local(ch.tag)
+                if ct == "connects":
+                    h = _href(ch)
+                    if h:
+                        refs.append(h)
+                elif ct == "geometry":
+                    coords = _coords(ch, source, lines.get(tid) if tid else None)
+            transitions.append(_Transition(tid, refs, coords, lines.get(tid) if tid else None))
+    return cells, states, transitions
+
+
+def _labels(states, cells, mapping, warn) -> dict[str, str]:
+    by_dual = {c.id: c for c in cells.values()}
+    out: dict[str, str] = {}
+    for s in states.values():
+        cell = by_dual.get(s.duality) if s.duality else None
+        if s.duality and cell is None:
+            warn.add("State duality names no cell", f"{s.id} -> {s.duality} (line {s.line})")
+        texts = (cell.texts if cell else []) + ([s.name] if s.name else [])
+        lab = _resolve(texts, cell.kind if cell else None, mapping)
+        if lab is None:
+            warn.add("no label for state (using ro)", f"{s.id} {texts!r} (line {s.line})")
+            lab = "ro"
+        out[s.id] = lab
+    return out
+
+
+def _dist(a: tuple[float, ...], b: tuple[float, ...]) -> float:
+    d = min(len(a), len(b))
+    return math.sqrt(sum((a[i] - b[i]) ** 2 for i in range(d)))
+
+
+def _nearest(pt, states, positioned) -> tuple[str | None, float]:
+    best, bd = None, math.inf
+    for sid in positioned:
+        d = _dist(pt, states[sid].pos)
+        if d < bd:
+            best, bd = sid, d
+    return best, bd
+
+
+def _edges(states, transitions, tol, on_mismatch, source, warn) -> list[tuple[str, str]]:
+    positioned = [s for s in states if states[s].pos is not None]
+    directed: list[tuple[str, str]] = []
+
+    def tname(tr):
+        return f"{tr.id or 'Transition'} (line {tr.line})" if tr.line else (tr.id or "a Transition")
+
+    def by_geometry(tr):
+        if len(tr.coords) < 2 or not positioned:
+            return None
+        a, da = _nearest(tr.coords[0], states, positioned)
+        b, db = _nearest(tr.coords[-1], states, positioned)
+        if da <= tol and db <= tol and a != b:
+            return a, b
+        return None
+
+    for tr in transitions:
+        refs = tr.refs
+        valid = len(refs) == 2 and all(r in states for r in refs)
+        if not valid:
+            fixed = by_geometry(tr)
+            missing = [r for r in refs if r not in states]
+            what = f"references missing state(s) {missing}" if missing else f"connects {len(refs)} states"
+            if fixed:
+                warn.add("transition repaired from its geometry", f"{tname(tr)} {what} -> {fixed[0]}-{fixed[1]}")
+                directed.append(fixed)
+            else:
+                warn.add("transition dropped (bad references, no usable geometry)", f"{tname(tr)} {what}")
+            continue
+        a, b = refs
+        if len(tr.coords) >= 2:
+            pa, pb = states[a].pos, states[b].pos
+            e0, e1 = tr.coords[0], tr.coords[-1]
+
+            def ok(p, e):
+                return p is None or _dist(p, e) <= tol
+            if not ((ok(pa, e0) and ok(pb, e1)) or (ok(pa, e1) and ok(pb, e0))):
+                if on_mismatch == "error":
+                    raise InputError(f"transition {tr.id or ''} connects {a} and {b} but its geometry runs "
+                                     f"from {e0} to {e1}", path=source, line=tr.line)
+                fixed = by_geometry(tr)
+                if fixed is None:
+                    raise InputError(f"transition {tr.id or ''} connects {a} and {b} but its geometry runs "
+                                     f"from {e0} to {e1}, and no states lie within {tol} of its end points "
+                                     f"(cannot repair)", path=source, line=tr.line)
+                warn.add("transition geometry disagrees with its states (repaired by geometry)",
+                         f"{tname(tr)} {a}-{b} -> {fixed[0]}-{fixed[1]}")
+                a, b = fixed
+        if a == b:
+            warn.add("self-loop transition dropped", tname(tr))
+            continue
+        directed.append((a, b))
+    # duplicates, directions
+    seen: dict[tuple[str, str], int] = {}
+    for d in directed:
+        seen[d] = seen.get(d, 0) + 1
+    for d, k in seen.items():
+        if k > 1:
+            warn.add("duplicated transitions merged", f"{d[0]}->{d[1]} x{k}")
+    both = any((b, a) in seen for (a, b) in seen)
+    if both:
+        for (a, b) in seen:
+            if (b, a) not in seen:
+                warn.add("one-way transitions used both ways", f"{a}->{b}")
+    und = sorted({(a, b) if a <= b else (b, a) for a, b in seen})
+    return und
+
+
+def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, source, start, warn) -> World:
+    g = nx.Graph()
+    g.add_nodes_from(states)
+    g.add_edges_from(pairs)
+    for sid, lab in place_label.items():
+        if lab == "ignore":
+            g.remove_node(sid)
+    for sid in [s for s, lab in place_label.items() if lab == "door" and s in g]:
+        nb = list(g.neighbors(sid))
+        if len(nb) < 2:
+            warn.add("door state joining fewer than two places dropped", f"{sid} -> {nb}")
+        g.remove_node(sid)
+        for i in range(len(nb)):
+            for j in range(i + 1, len(nb)):
+                g.add_edge(nb[i], nb[j])
+    places = sorted(g.nodes)
+    for p in places:
+        if g.degree(p) == 0:
+            warn.add("place without any transition", f"{p} (line {states[p].line})")
+    labels = {p: place_label[p] for p in places}
+    goals = [p for p in places if labels[p] == goal_label]
+    if not goals:
+        warn.add(f"no place labelled {goal_label} (the goal)", "every place cannot reach the goal")
+    else:
+        reach = set()
+        for comp in nx.connected_components(g):
+            if comp & set(goals):
+                reach |= comp
+        bad = [p for p in places if p not in reach]
+        if bad:
+            warn.add(f"places that cannot reach a {goal_label} place", ", ".join(bad))
+    coords = {p: (states[p].pos[0], states[p].pos[1]) for p in places if states[p].pos is not None}
+    by_dual = {c.id: c for c in cells.values()}
+    rects = {}
+    for p in places:
+        c = by_dual.get(states[p].duality) if states[p].duality else None
+        if c is not None and c.bbox is not None and c.bbox[2] > c.bbox[0] and c.bbox[3] > c.bbox[1]:
+            rects[p] = c.bbox
+    floors = _floors(g, states, labels, level_gap)
+    if start is not None and start not in labels:
+        raise InputError(f"start {start!r} is not a state of the file", path=source)
+    return World(name=name, labels=labels, edges=tuple(g.edges), floors=floors, coords=coords,
+                 rects=rects, start=start, goal_label=goal_label, source=source)
+
+
+def _floors(g, states, labels, gap) -> dict[str, tuple[int, ...]]:
+    zs = {p: states[p].pos[2] for p in labels if states[p].pos is not None and len(states[p].pos) >= 3}
+    flat = sorted(z for p, z in zs.items() if labels[p] != "vPass") or sorted(zs.values())
+    if not flat:
+        return {}
+    levels = [flat[0]]
+    for z in flat[1:]:
+        if z - levels[-1] > gap:
+            levels.append(z)
+        # keep the lowest z of a level as its representative
+    def level(z):
+        best = 0
+        for i, lz in enumerate(levels):
+            if z >= lz - gap / 2:
+                best = i
+        return best
+    out: dict[str, tuple[int, ...]] = {p: (level(z),) for p, z in zs.items()}
+    for p in labels:
+        if labels[p] == "vPass":
+            fl = set(out.get(p, ()))
+            for n in g.neighbors(p):
+                if n in out and labels[n] != "vPass":
+                    fl |= set(out[n])
+            if fl:
+                out[p] = tuple(sorted(fl))
+    return out

@@ -1,0 +1,193 @@
+"""IndoorGML import (clean, broken, unrepairable files) and graph-file import."""
+import json
+import warnings
+from pathlib import Path
+
+import networkx as nx
+import pytest
+
+from relnav.buildings import BuildingImportWarning, RelnavWarning
+from relnav.buildings.generator import generate_building
+from relnav.buildings.graphio import (import_graphml, import_node_link, to_node_link, world_from_nx,
+                                      write_graphml, write_node_link)
+from relnav.buildings.indoorgml import DEFAULT_LABELS, import_indoorgml, norm_text, parse_indoorgml
+from relnav.errors import InputError
+from relnav.navigation import LabelPreferencePolicy, navigate
+
+DATA = Path(__file__).parent / "data" / "indoorgml"
+
+
+def test_clean_file_imports_without_warnings():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        w = import_indoorgml(DATA / "clean.gml")
+    assert w.name == "clean"
+    assert w.labels == {"S_corridor0": "hPass", "S_corridor1": "hPass", "S_exit": "eExit", "S_lobby": "main",
+                        "S_r1": "ro", "S_r2": "ro", "S_r3": "ro", "S_r4": "ro", "S_stairs": "vPass"}
+    # the door states d1, d2 became doors between the rooms and the corridor
+    assert set(w.edges) == {("S_corridor0", "S_lobby"), ("S_corridor0", "S_r1"), ("S_corridor0", "S_r2"),
+                            ("S_corridor0", "S_stairs"), ("S_corridor1", "S_exit"), ("S_corridor1", "S_r3"),
+                            ("S_corridor1", "S_r4"), ("S_corridor1", "S_stairs")}
+    assert w.floors["S_stairs"] == (0, 1) and w.floors["S_r3"] == (1,) and w.floors["S_lobby"] == (0,)
+    assert w.coords["S_r1"] == (2.0, 9.0)
+    assert w.rects["S_lobby"] == (0.0, 0.0, 10.0, 4.0)
+    res = navigate(w, LabelPreferencePolicy(), "S_r3", seed=0)
+    assert res.reached and res.steps == 4
+
+
+def test_broken_file_is_repaired_with_warnings():
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = import_indoorgml(DATA / "broken.gml")
+    msgs = "\n".join(str(r.message) for r in rec)
+    for expected in ["transition repaired from its geometry: 1: T_missing_geo",
+                     "transition dropped (bad references, no usable geometry): 2: T_missing_nogeo",
+                     "T_three (line",
+                     "transition geometry disagrees with its states (repaired by geometry): 1: T_wrong",
+                     "self-loop transition dropped: 1: T_self",
+                     "duplicated transitions merged: 1: S_lobby->S_corridor0 x2",
+                     "one-way transitions used both ways: 1: S_corridor1->S_exit",
+                     "place without any transition: 1: S_r5",
+                     "places that cannot reach a main place: 1: S_r5",
+                     "State duality names no cell: 1: S_r6 -> C_missing",
+                     "no label for state (using ro): 1: S_r6",
+                     "door state joining fewer than two places dropped: 1: S_d2"]:
+        assert expected in msgs, expected
+    assert all(str(DATA / "broken.gml") in str(r.message) for r in rec)
+    assert all(issubclass(r.category, RelnavWarning) for r in rec)
+    e = set(w.edges)
+    assert ("S_corridor1", "S_r3") in e                 # repaired from geometry
+    assert ("S_corridor0", "S_r2") in e                 # T_wrong repaired to its geometry...
+    assert ("S_corridor1", "S_r2") not in e             # ...not the wrong references
+    assert ("S_corridor1", "S_exit") in e               # one-way used both ways
+    assert not any("S_ghost" in x or "S_nowhere" in x for x in w.labels)
+    assert w.labels["S_r5"] == "ro" and w.neighbours("S_r5") == []
+    assert w.labels["S_r6"] == "ro" and ("S_corridor1", "S_r6") in e
+    assert "S_d1" not in w.labels and "S_d2" not in w.labels
+
+
+def test_broken_file_strict_mode_names_line():
+    with pytest.raises(InputError) as ei, warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        import_indoorgml(DATA / "broken.gml", on_mismatch="error")
+    assert "T_wrong" in str(ei.value) and ei.value.line is not None
+    assert str(ei.value).startswith(f"{DATA / 'broken.gml'}:{ei.value.line}:")
+    text = (DATA / "broken.gml").read_text().splitlines()
+    assert 'gml:id="T_wrong"' in text[ei.value.line - 1]
+
+
+def test_unrepairable_geometry_is_rejected():
+    with pytest.raises(InputError, match="cannot repair") as ei:
+        import_indoorgml(DATA / "reject.gml")
+    assert 'gml:id="T_far"' in (DATA / "reject.gml").read_text().splitlines()[ei.value.line - 1]
+    # with a huge tolerance the geometry counts as lying at its states
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        w = import_indoorgml(DATA / "reject.gml", tolerance=100.0)
+    assert ("S_corridor0", "S_r1") in w.edges
+
+
+def test_label_mapping_and_overrides():
+    assert norm_text("Meeting_Room") == "meeting room"
+    assert DEFAULT_LABELS["elevator"] == "vPass" and DEFAULT_LABELS["lobby"] == "main"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", BuildingImportWarning)
+        w = import_indoorgml(DATA / "broken.gml", {"office": "hPass"})
+    assert w.labels["S_r1"] == "hPass"   # user mapping overrides the default
+    with pytest.raises(InputError, match="value must be"):
+        import_indoorgml(DATA / "clean.gml", {"office": "kitchen"})
+
+
+def _minimal(extra=""):
+    return f"""<?xml version="1.0"?>{extra}
+<IndoorFeatures xmlns:gml="http://www.opengis.net/gml/3.2" xmlns:xlink="http://www.w3.org/1999/xlink">
+ <State gml:id="a"><gml:name>lift</gml:name></State>
+ <State gml:id="b"><gml:name>Lobby</gml:name></State>
+ <Transition gml:id="t"><connects xlink:href="#a"/><connects xlink:href="#b"/></Transition>
+</IndoorFeatures>"""
+
+
+def test_minimal_text_and_security():
+    w = parse_indoorgml(_minimal())
+    assert w.labels == {"a": "vPass", "b": "main"} and w.edges == (("a", "b"),)
+    with pytest.raises(InputError, match="DTD"):
+        parse_indoorgml(_minimal('<!DOCTYPE x [<!ENTITY e "lol">]>'))
+    with pytest.raises(InputError, match="well-formed") as ei:
+        parse_indoorgml("<a>\n<b></a>", source="x.gml")
+    assert ei.value.line == 2
+    with pytest.raises(InputError, match="no State"):
+        parse_indoorgml("<a/>")
+    with pytest.raises(InputError):
+        import_indoorgml(DATA / "missing.gml")
+
+
+# -- node-link JSON and GraphML ---------------------------------------------------
+
+def test_node_link_and_graphml_roundtrip(tmp_path):
+    w = generate_building(40, floors=2, seed=3)
+    nl = to_node_link(w)
+    assert len(nl["links"]) == len(w.edges) and len(nl["nodes"]) == len(w.labels)
+    write_node_link(w, tmp_path / "b.json")
+    write_graphml(w, tmp_path / "b.graphml")
+    for imp, f in ((import_node_link, "b.json"), (import_graphml, "b.graphml")):
+        v = imp(tmp_path / f)
+        assert v.labels == w.labels and v.edges == w.edges and v.floors == w.floors
+        assert v.rects == w.rects and v.start == w.start and v.name == w.name
+
+
+def test_node_link_messy(tmp_path):
+    data = {"directed": True, "graph": {"name": "m"},
+            "nodes": [{"id": 1, "label": "ro", "floor": "0"}, {"id": 2, "label": "main", "pos": [1, 2]},
+                      {"id": 3, "label": "hPass", "floor": [0, 1]}],
+            "edges": [{"source": 1, "target": 3}, {"source": 3, "target": 1}, {"source": 3, "target": 2},
+                      {"source": 2, "target": 2}]}
+    f = tmp_path / "m.json"
+    f.write_text(json.dumps(data))
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = import_node_link(f)
+    msgs = " ".join(str(r.message) for r in rec)
+    assert "one-way edges used both ways: 1: 3->2" in msgs and "self-loop dropped" in msgs
+    assert w.labels == {"1": "ro", "2": "main", "3": "hPass"}
+    assert w.edges == (("1", "3"), ("2", "3")) and w.floors["3"] == (0, 1) and w.coords["2"] == (1.0, 2.0)
+    bad = dict(data, nodes=[{"id": 1, "label": "kitchen"}], edges=[])
+    f.write_text(json.dumps(bad))
+    with pytest.raises(InputError, match="label 'kitchen'"):
+        import_node_link(f)
+    f.write_text("{not json")
+    with pytest.raises(InputError, match="not JSON") as ei:
+        import_node_link(f)
+    assert ei.value.line == 1
+    f.write_text(json.dumps({"nodes": [{"id": 1, "label": "ro"}], "links": [{"source": 1, "target": 9}]}))
+    with pytest.raises(InputError, match="unknown node 9"):
+        import_node_link(f)
+
+
+def test_world_from_nx_directly():
+    g = nx.Graph(start="a")
+    g.add_node("a", label="ro", x=0, y=1, rect="0,0,1,1")
+    g.add_node("b", label="main")
+    g.add_edge("a", "b")
+    w = world_from_nx(g)
+    assert w.start == "a" and w.rects["a"] == (0.0, 0.0, 1.0, 1.0) and w.coords["a"] == (0.0, 1.0)
+
+
+def test_several_space_layers():
+    text = (DATA / "clean.gml").read_text()
+    # add a second (sensor) layer with one state that must not become a place
+    extra = """        <core:spaceLayerMember>
+          <core:SpaceLayer gml:id="SL2">
+            <core:nodes gml:id="N2"><core:stateMember><core:State gml:id="S_wifi">
+              <gml:name>corridor beacon</gml:name></core:State></core:stateMember></core:nodes>
+          </core:SpaceLayer>
+        </core:spaceLayerMember>
+      </core:spaceLayers>"""
+    text2 = text.replace("      </core:spaceLayers>", extra, 1)
+    with pytest.warns(BuildingImportWarning, match="several space layers"):
+        w = parse_indoorgml(text2)
+    assert "S_wifi" not in w.labels and len(w.labels) == 9
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
+        w2 = parse_indoorgml(text2, layer="SL2")
+    assert any("no place labelled main" in str(r.message) for r in rec)
+    assert list(w2.labels) == ["S_wifi"]
+    with pytest.raises(InputError, match="no SpaceLayer"):
+        parse_indoorgml(text2, layer="SL9")
