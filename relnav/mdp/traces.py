@@ -175,3 +175,42 @@ def read_traces(path: str | Path, engine=None) -> list[Trace]:
             raise InputError("step facts lack in/1", path=str(path), line=line, term=text)
         traces[tid].steps.append(TraceStep(place, facts, action))
     return [traces[k] for k in sorted(traces)]
+
+
+def traces_from_paths(world: World, paths: Iterable[Sequence[str]], *, domain=None,
+                      engine=None, first_id: int = 1) -> list[Trace]:
+    """Traces of demonstrated paths (hand-drawn, sub-optimal, ...) as place sequences.
+
+    Each move ``p -> q`` becomes the ground abstract action of the domain that
+    is applicable in ``[in(p)]`` with success outcome ``[in(q)]`` (the first in
+    the domain's order when several are, e.g. gotoVPLC and gotoVPHP for the
+    same door).  A move no action explains raises :class:`InputError`.  Paths
+    need not end at a goal; they stop where they stop.
+    """
+    from relnav.bridge import get_engine
+    from ..loading import load_domain, load_world
+
+    engine = engine or get_engine()
+    domain = domain or load_domain(engine=engine)
+    paths = [list(p) for p in paths]
+    moves = sorted({(a, b) for p in paths for a, b in zip(p, p[1:])})
+    wmod = load_world(world, engine=engine, domain=domain)
+    try:
+        rows = engine.query(
+            "member(P-Q, Moves), once(relnav_rmdp:applicable(D, W, [in(P)], A, [in(Q)]))",
+            Moves=[Compound("-", m) for m in moves], D=domain.module, W=wmod)
+    finally:
+        engine.clear_module(wmod)
+    action = {(r["P"], r["Q"]): r["A"] for r in rows}
+    traces: list[Trace] = []
+    for path in paths:
+        if not path:
+            continue
+        tr = Trace(first_id + len(traces), world.name, path[0])
+        for a, b in zip(path, path[1:]):
+            if (a, b) not in action:
+                raise InputError(f"no abstract action of the domain moves from {a} to {b} "
+                                 f"in world {world.name}")
+            tr.steps.append(TraceStep(a, local_interpretation(world, a), action[(a, b)]))
+        traces.append(tr)
+    return traces
