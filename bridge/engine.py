@@ -134,6 +134,17 @@ class Engine:
         """The number of solutions of the goal (``aggregate_all(count, ...)``)."""
         return int(self._call("bridge_count", module, goal, bindings, "", limit))
 
+    def ids(self, goal: str, var: str, *, module: str = "user", limit: int | None = None,
+            **bindings: Any):
+        """The integer bindings of ``var`` over all answers, as a numpy int64 array, in one call."""
+        import numpy as np
+
+        row = self.once(f"findall({var}, ({goal}), Ids__)", module=module, limit=limit, **bindings)
+        ids = row["Ids__"] if row else []
+        if not all(isinstance(i, int) for i in ids):
+            raise PrologError(f"ids(): {var} is not always bound to an integer in {goal}")
+        return np.asarray(ids, dtype=np.int64)
+
     def value(self, goal: str, var: str, *, module: str = "user", limit: int | None = None,
               **bindings: Any) -> Any:
         """The binding of ``var`` in the first answer; :class:`PrologError` if the goal fails."""

@@ -89,21 +89,6 @@ def read_world(name_or_path: str | Path, engine=None) -> World:
         raise InputError(exc.message, path=str(path)) from None
 
 
-def world_facts(world: World) -> list[Any]:
-    """The Prolog facts of a world module for ``world`` (doors in both directions)."""
-    facts: list[Any] = []
-    for p in world.places:
-        lab = world.labels[p]
-        facts += [Compound(lab, (p,)), Compound("place", (p,)), Compound("label", (p, lab))]
-    for a, b in world.edges:
-        facts += [Compound("con", (a, b)), Compound("con", (b, a))]
-    for p, fl in sorted(world.floors.items()):
-        facts += [Compound("floor", (p, f)) for f in fl]
-    if world.success_probability is not None:
-        facts.append(Compound("success_probability", (float(world.success_probability),)))
-    return facts
-
-
 @dataclass
 class Domain:
     """An RMDP domain loaded into a Prolog module.
@@ -199,8 +184,10 @@ def _indicator(t: Any, path: Path, rt) -> tuple[str, int]:
 def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
     """Add ``world``'s facts (and the domain's background knowledge) to a new module.
 
-    The facts are those of :func:`world_facts`; they cross the bridge as three
-    compact lists (labels, doors, floors) expanded by ``relnav_world:add_world/5``.
+    The module gets, for every place P labelled L, ``L(P)``, ``place(P)`` and
+    ``label(P, L)``; doors ``con/2`` in both directions; ``floor/2``; and
+    ``success_probability/1`` when the world sets it.  They cross the bridge
+    as three compact lists expanded by ``relnav_world:add_world/5``.
     """
     from relnav.bridge import get_engine
 

@@ -71,3 +71,11 @@ def test_read_file_errors_name_the_line(engine, tmp_path):
     with pytest.raises(InputError) as ei:
         engine.read_file(f)
     assert str(f) in str(ei.value) and ei.value.line == 3
+
+
+def test_ids_come_back_as_one_integer_array(engine):
+    import numpy as np
+    ids = engine.ids("between(1, 10, I), I mod 3 =:= 0", "I")
+    assert ids.dtype == np.int64 and ids.tolist() == [3, 6, 9]
+    with pytest.raises(PrologError):
+        engine.ids("member(I, [a])", "I")
