@@ -234,32 +234,34 @@ ground_mdp(Domain, World, Initial, File, counts(NS, NA, NT)) :-
 ground_to_stream(Domain, World, Initial, Out, NS, NA, NT) :-
     compile_model(Domain, World, Model),
     State = g(0, 0, 0),                 % next state id, next action id, transitions
-    retractall(seen_state(_, _, _)),
+    retractall(seen_state(_, _, _, _, _)),
     retractall(seen_action(_, _, _)),
     maplist(sort, Initial, Init),
     foldl(enqueue(Model, World, Out, State), Init, [], Q0),
     reverse(Q0, Q),
     expand(Q, Model, World, Out, State),
     arg(1, State, NS), arg(2, State, NA), arg(3, State, NT),
-    retractall(seen_state(_, _, _)),
+    retractall(seen_state(_, _, _, _, _)),
     retractall(seen_action(_, _, _)).
 
-:- dynamic seen_state/3, seen_action/3.   % keyed by term_hash/2: first-argument indexing
+% seen_state(Hash, State, Id, Absorbing, Value), seen_action(Hash, Action, Id):
+% keyed by term_hash/2 for first-argument indexing.
+:- dynamic seen_state/5, seen_action/3.
 
 %   enqueue(+D, +W, +Out, +G, +S, +Q0, -Q): number S if new (pushing it on Q).
 enqueue(Model, World, Out, G, S, Q0, Q) :-
-    state_id(Model, World, Out, G, S, _, New),
+    state_id(Model, World, Out, G, S, _, _, New),
     (   New == true -> Q = [S|Q0] ; Q = Q0 ).
 
-state_id(Model, World, Out, G, S, Id, New) :-
+state_id(Model, World, Out, G, S, Id, V, New) :-
     term_hash(S, H),
-    (   seen_state(H, S, Id)
+    (   seen_state(H, S, Id, _, V)
     ->  New = false
     ;   arg(1, G, Id), Id1 is Id + 1, nb_setarg(1, G, Id1),
-        assertz(seen_state(H, S, Id)),
-        New = true,
         ( model_absorbing(Model, World, S) -> Abs = 1 ; Abs = 0 ),
         model_value(Model, World, S, V),
+        assertz(seen_state(H, S, Id, Abs, V)),
+        New = true,
         format(Out, 's ~d ~d ~w ~W~n', [Id, Abs, V, S, [quoted(true), spacing(next_argument)]])
     ).
 
@@ -279,8 +281,8 @@ expand(Queue, Model, World, Out, G) :-
     expand(Next, Model, World, Out, G).
 
 expand_state(Model, World, Out, G, S, Q0, Q) :-
-    term_hash(S, H), seen_state(H, S, Sid), !,
-    (   model_absorbing(Model, World, S)
+    term_hash(S, H), seen_state(H, S, Sid, Abs, _), !,
+    (   Abs =:= 1
     ->  Q = Q0
     ;   findall(A-(P-O), model_applicable(Model, World, S, A, P, O), AOs0),
         sort(AOs0, AOs),
@@ -289,8 +291,7 @@ expand_state(Model, World, Out, G, S, Q0, Q) :-
 
 emit(Model, World, Out, G, Sid, A-(P-O), Q0, Q) :-
     action_id(Out, G, A, Aid),
-    state_id(Model, World, Out, G, O, Oid, New),
-    model_value(Model, World, O, R),
+    state_id(Model, World, Out, G, O, Oid, R, New),
     F is 1 - P,
     format(Out, 't ~d ~d ~d ~w ~w~n', [Sid, Aid, Oid, P, R]),
     (   F > 0 -> T = 2 ; T = 1 ),
