@@ -1,0 +1,176 @@
+"""Benchmark of the TILDE learner (not a test): ``python bench/bench_tilde.py [--max 100000]``.
+
+1. Generated relational data (the Bongard-style key-layout set of
+   :mod:`relnav.tilde.synth`, needing a three-literal join) of 10^2 .. 10^5
+   examples: load time, induction time, candidates evaluated, coverage
+   calls, and the mean cost of evaluating one candidate, next to one native
+   ``aggregate_all/3`` coverage query of the same candidates over the same
+   (root) examples in the same process (``relnav_tilde:tilde_native_count/4``,
+   timed inside Prolog).  Target: ratio <= 3.
+2. Navigation: 10^4 (local interpretation, action) examples from the optimal
+   traces of generated buildings, learned with the bundled navigation bias.
+   Target: <= 10 s.
+3. Per-decision latency of a learned :class:`TreePolicy` next to a trivial
+   bridge query (``true``).  Target: <= 3x.
+"""
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def _timed_scores(ds):
+    """Wrap ``ds.score`` to record (seconds, candidates, node size) per call."""
+    calls = []
+    orig = ds.score
+
+    def score(node, path, cands):
+        t0 = time.perf_counter()
+        r = orig(node, path, cands)
+        calls.append((time.perf_counter() - t0, len(cands), float(r.shape[0] and 0)))
+        return r
+
+    ds.score = score
+    return calls
+
+
+def native_per_candidate(ds, cands, repeat: int = 3) -> float:
+    """Seconds of one native aggregate_all coverage query over all examples (mean over cands)."""
+    eng = ds.engine
+    ids = [int(i) for i in ds.ids]
+    best = np.inf
+    for _ in range(repeat):
+        r = eng.once("statistics(cputime, T0), forall(member(C, Cs), relnav_tilde:tilde_native_count(D, Is, C, _)), "
+                     "statistics(cputime, T1), T is T1 - T0", D=ds.module, Is=ids,
+                     Cs=[list(c) for c in cands])
+        best = min(best, float(r["T"]))
+    return best / len(cands)
+
+
+def relational(sizes, seed: int = 0) -> list[dict]:
+    from relnav.tilde import synth
+    from relnav.tilde.data import Dataset
+    from relnav.tilde.learner import TreeLearner
+    from relnav.tilde.refine import Context, candidates
+
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        for n in sizes:
+            spath = synth.write_dataset(d, f"bongard{n}", synth.bongard(n, seed))
+            t0 = time.perf_counter()
+            ds = Dataset.from_ace(spath)
+            load = time.perf_counter() - t0
+            calls = _timed_scores(ds)
+            m = TreeLearner().fit(ds)
+            s = m.summary()
+            # root level: one scoring call for all root candidates vs native queries of them
+            ctx = Context(var_types=dict(ds.key_types()), path=frozenset(ds.root_path()),
+                          next_var=2)
+            cands = [c.lits for c in candidates(ds.settings, ctx, ds.constants, ds.thresholds)]
+            ds.set_node(999_999, ds.ids)
+            t0 = time.perf_counter()
+            ds.score.__wrapped__ = None  # noqa: B010 - marker only
+            calls_before = len(calls)
+            ds.score(999_999, ds.root_path(), cands)
+            root_call = calls[calls_before][0]
+            ds.free_nodes()
+            native = native_per_candidate(ds, [ds.root_path() + tuple(c) for c in cands])
+            score_time = sum(c[0] for c in calls[:calls_before])
+            rows.append({"examples": n, "facts": ds.n_facts, "load_s": load,
+                         "induction_s": s["induction_seconds"], "score_s": score_time,
+                         "candidates": s["candidates_evaluated"], "calls": s["coverage_calls"],
+                         "nodes": s["nodes"], "accuracy": s["training_accuracy"],
+                         "root_us_per_candidate": 1e6 * root_call / len(cands),
+                         "native_us_per_candidate": 1e6 * native,
+                         "ratio": (root_call / len(cands)) / native if native > 0 else float("nan")})
+            ds.close()
+    return rows
+
+
+def navigation(n_target: int = 10_000, seed: int = 0) -> dict:
+    from relnav.buildings.generator import generate_building
+    from relnav.mdp.solve import solve_world
+    from relnav.mdp.traces import optimal_traces
+    from relnav.tilde.navpolicy import learn_policy, trace_examples
+
+    traces, n, s = [], 0, 0
+    t0 = time.perf_counter()
+    while n < n_target:
+        w = generate_building(40, seed=seed * 1000 + s)
+        tr = optimal_traces(w, solve_world(w), max_per_start=8, seed=s)
+        traces += tr
+        n = len(trace_examples(traces, dedupe=False))
+        s += 1
+    gen = time.perf_counter() - t0
+    # exactly n_target examples: cut the last trace list
+    kept, count = [], 0
+    for tr in traces:
+        if count >= n_target:
+            break
+        kept.append(tr)
+        count += len(tr.steps)
+    t0 = time.perf_counter()
+    pol = learn_policy(traces=kept, dedupe=False)
+    learn = time.perf_counter() - t0
+    summ = pol.learner.summary()
+    return {"buildings": s, "examples": pol.learner.dataset_.n, "traces_s": gen, "learn_s": learn,
+            "induction_s": summ["induction_seconds"], "nodes": summ["nodes"],
+            "accuracy": summ["training_accuracy"], "candidates": summ["candidates_evaluated"],
+            "policy": pol}
+
+
+def latency(pol, repeat: int = 2000) -> dict:
+    from relnav.bridge import get_engine
+    from relnav.prolog_text import Compound as C
+
+    eng = get_engine()
+    state = [C("in", ("r4",)), C("hPass", ("r4",)), C("con", ("r4", "r2")), C("vPass", ("r2",)),
+             C("con", ("r4", "r5")), C("ro", ("r5",)), C("con", ("r4", "r6")), C("vPass", ("r6",)),
+             C("floor", ("r4", 1)), C("floor", ("r2", 0)), C("floor", ("r2", 1)), C("floor", ("r5", 1)),
+             C("floor", ("r6", 0)), C("floor", ("r6", 1))]
+    for _ in range(50):
+        pol.decide(state)
+        eng.once("true")
+    t0 = time.perf_counter()
+    for _ in range(repeat):
+        eng.once("true")
+    trivial = (time.perf_counter() - t0) / repeat
+    t0 = time.perf_counter()
+    for _ in range(repeat):
+        pol.decide(state)
+    dec = (time.perf_counter() - t0) / repeat
+    return {"trivial_us": 1e6 * trivial, "decision_us": 1e6 * dec, "ratio": dec / trivial}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--max", type=int, default=100_000, help="largest relational data set")
+    ap.add_argument("--nav", type=int, default=10_000, help="navigation examples")
+    ap.add_argument("--seed", type=int, default=0)
+    a = ap.parse_args(argv)
+    sizes = [n for n in (100, 1_000, 10_000, 100_000) if n <= a.max]
+    print("Relational (Bongard-style, key layout, 3-literal join):")
+    print(f"{'examples':>9} {'facts':>8} {'load s':>7} {'induct s':>8} {'cands':>6} {'calls':>5} "
+          f"{'nodes':>5} {'acc':>5} {'root us/cand':>12} {'native us':>10} {'ratio':>6}")
+    for r in relational(sizes, a.seed):
+        print(f"{r['examples']:>9} {r['facts']:>8} {r['load_s']:>7.2f} {r['induction_s']:>8.2f} "
+              f"{r['candidates']:>6} {r['calls']:>5} {r['nodes']:>5} {r['accuracy']:>5.3f} "
+              f"{r['root_us_per_candidate']:>12.1f} {r['native_us_per_candidate']:>10.1f} {r['ratio']:>6.2f}")
+    print()
+    nav = navigation(a.nav, a.seed)
+    print(f"Navigation: {nav['examples']} examples from {nav['buildings']} generated buildings "
+          f"(traces {nav['traces_s']:.1f} s): learned in {nav['learn_s']:.2f} s "
+          f"(induction {nav['induction_s']:.2f} s, {nav['candidates']} candidates), "
+          f"{nav['nodes']} nodes, training accuracy {nav['accuracy']:.3f}  [target <= 10 s]")
+    lat = latency(nav["policy"])
+    print(f"Policy decision: {lat['decision_us']:.0f} us vs trivial bridge query {lat['trivial_us']:.0f} us "
+          f"(ratio {lat['ratio']:.2f}, target <= 3)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,91 @@
+"""Benchmark: T-R interpreter ticks per second, 3-level nested program, 100-fact beliefs.
+
+    python bench/bench_tr.py [--ticks 2000] [--facts 100]
+
+Program ``top`` calls ``mid`` calls ``low``; each program has a few rules whose
+conditions fail (arithmetic over the numeric percepts) above the active one, so
+every tick evaluates the whole stack.  Each tick writes ``--facts`` percept facts
+(``val(f<i>, X)``) into the belief store and evaluates the stack — one Prolog
+query per tick.  Printed next to it, measured in the same process: one bare
+bridge query ``eng.query("true")``, one ``set_facts`` of the same beliefs, and one
+stack evaluation on unchanged beliefs.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+PROGRAM = """
+tr_program(top). tr_program(mid(X)). tr_program(low(X, Y)).
+tr_rule(top, 1, (val(f0, A), A > 2.0), nil).
+tr_rule(top, 2, (val(f1, A), val(f2, B), A + B > 3.0), durative(stop)).
+tr_rule(top, 3, (val(f3, A), A < -1.0), call(mid(a))).
+tr_rule(top, 4, true, call(mid(b))).
+tr_rule(mid(X), 1, (val(f4, A), A > 2.0), nil).
+tr_rule(mid(X), 2, (val(f5, A), val(f6, B), A * B > 5.0), durative(wait(X))).
+tr_rule(mid(X), 3, true, call(low(X, c))).
+tr_rule(low(X, Y), 1, (val(f7, A), A > 2.0), nil).
+tr_rule(low(X, Y), 2, (val(f8, A), A > 1.5, val(f9, B), B > 1.5), durative(turn(X))).
+tr_rule(low(X, Y), 3, (val(f10, A), A >= 0.0), durative(go(X, Y))).
+"""
+
+
+class NoiseWorld:
+    """``n`` numeric percepts in [0, 1) each tick (so the deepest rule stays active)."""
+
+    def __init__(self, n: int, seed: int = 0):
+        self.n = n
+        self.rng = np.random.default_rng(seed)
+
+    def percepts(self):
+        return {f"f{i}": float(v) for i, v in enumerate(self.rng.random(self.n))}
+
+    def execute(self, action) -> bool:
+        return True
+
+
+def timeit(fn, n):
+    t = time.perf_counter()
+    for _ in range(n):
+        fn()
+    return (time.perf_counter() - t) / n
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--ticks", type=int, default=2000)
+    ap.add_argument("--facts", type=int, default=100)
+    a = ap.parse_args(argv)
+
+    from relnav.bridge import get_engine
+    from relnav.tr.interpreter import Interpreter
+    from relnav.tr.program import load_programs_text, percept_facts
+    eng = get_engine()
+    it = Interpreter(load_programs_text(PROGRAM), engine=eng)
+    world = NoiseWorld(a.facts)
+    it.run(world, "top", max_ticks=50, raise_on_error=False)     # warm up
+    t = time.perf_counter()
+    run = it.run(world, "top", max_ticks=a.ticks, raise_on_error=False)
+    per_tick = (time.perf_counter() - t) / len(run.ticks)
+    assert run.ticks[-1].path == (("top", 4), ("mid(b)", 3), ("low(b, c)", 3)), run.ticks[-1].path
+
+    facts = percept_facts(world.percepts())
+    bare = timeit(lambda: eng.query("true"), 2000)
+    setf = timeit(lambda: eng.set_facts(it.bm, facts), 500)
+    step = timeit(lambda: eng.once("relnav_tr:tr_step(PM, BM, top, 32, P)", PM=it.pm, BM=it.bm), 500)
+    it.close()
+    print(f"T-R interpreter, 3-level nested program, {a.facts}-fact belief store, {len(run.ticks)} ticks")
+    print("| measure | time per call | per second |")
+    print("|---|---:|---:|")
+    for name, s in (("interpreter tick (write beliefs + evaluate stack + act)", per_tick),
+                    ('bare bridge query eng.query("true")', bare),
+                    (f"bridge set_facts of the same {a.facts} beliefs (generic path)", setf),
+                    ("stack evaluation alone (tr_step/5)", step)):
+        print(f"| {name} | {1e6 * s:.0f} µs | {1 / s:,.0f} |")
+    print(f"\none tick costs {per_tick / bare:.1f} bare queries")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,326 @@
+"""Shared helpers of the experiment drivers: seeding, a process pool with a
+progress bar, statistics, the learned-policy factory, and result writing.
+
+Seeding.  Every random quantity of an experiment is drawn from a numpy
+``Generator`` built by :func:`rng` / :func:`derive_seed` from the experiment
+seed and a tuple of integers naming the quantity (e.g. ``(fold, restart)``),
+so results do not depend on the order in which tasks run or on ``jobs``.
+
+Processes.  :func:`pool_map` runs tasks in worker processes started with the
+``spawn`` context (each worker imports relnav afresh and builds its own
+embedded Prolog on first use; pyswip embeds one Prolog per process and an
+engine must never cross a ``fork``).  With ``jobs <= 1`` tasks run in the
+calling process.  Results come back in task order.
+
+Policies.  A *policy reference* is what crosses process boundaries: a path
+(``str``) of a saved learned policy file, or a picklable policy object (the
+hand-written placeholder).  :func:`learn_policy` learns one (through
+``relnav.tilde.navpolicy`` when that module is installed) and returns
+``(policy, info)``; :func:`policy_ref` saves it; :func:`load_policy` turns a
+reference back into a policy, cached per process.
+
+Writing.  :func:`write_text`, :func:`write_json` and :func:`save_figure`
+write atomically (a temporary file in the same directory is renamed).
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+from typing import Any, Callable, Iterable, Sequence
+
+import numpy as np
+
+# -- seeding ---------------------------------------------------------------------------------
+
+
+def derive_seed(seed: int, *key: int) -> int:
+    """A 63-bit integer seed derived from ``seed`` and the integers ``key``."""
+    ss = np.random.SeedSequence([int(seed) & 0xFFFFFFFF, *[int(k) & 0xFFFFFFFF for k in key]])
+    return int(ss.generate_state(1, dtype=np.uint64)[0]) >> 1
+
+
+def rng(seed: int, *key: int) -> np.random.Generator:
+    """A numpy Generator for the quantity named ``key`` of an experiment seeded ``seed``."""
+    return np.random.default_rng(derive_seed(seed, *key))
+
+
+# -- processes -------------------------------------------------------------------------------
+
+
+def pool_map(fn: Callable[[Any], Any], tasks: Sequence[Any], *, jobs: int = 1, desc: str = "",
+             progress: bool | None = None) -> list[Any]:
+    """``[fn(t) for t in tasks]``, spread over ``jobs`` spawned processes, with a progress bar.
+
+    ``fn`` must be a module-level function (picklable by name) and tasks and
+    results picklable.  ``progress=None`` shows the bar only on a terminal.
+    """
+    from tqdm import tqdm
+
+    tasks = list(tasks)
+    disable = (not sys.stderr.isatty()) if progress is None else not progress
+    bar = tqdm(total=len(tasks), desc=desc, unit="task", disable=disable, leave=False,
+               dynamic_ncols=True)
+    try:
+        if jobs <= 1 or len(tasks) <= 1:
+            out = []
+            for t in tasks:
+                out.append(fn(t))
+                bar.update(1)
+            return out
+        import multiprocessing as mp
+
+        results: list[Any] = [None] * len(tasks)
+        with ProcessPoolExecutor(max_workers=min(jobs, len(tasks)),
+                                 mp_context=mp.get_context("spawn")) as ex:
+            futs = {ex.submit(fn, t): i for i, t in enumerate(tasks)}
+            for f in as_completed(futs):
+                results[futs[f]] = f.result()
+                bar.update(1)
+        return results
+    finally:
+        bar.close()
+
+
+def default_jobs() -> int:
+    """The number of usable cores (at least 1)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - non-Linux
+        return max(1, os.cpu_count() or 1)
+
+
+class Timer:
+    """``with Timer() as t: ...``; ``t.seconds`` afterwards."""
+
+    def __enter__(self) -> "Timer":
+        self.t0 = time.perf_counter()
+        self.seconds = 0.0
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.seconds = time.perf_counter() - self.t0
+
+
+# -- statistics ------------------------------------------------------------------------------
+
+
+def mean_sd(values: Iterable[float]) -> tuple[float | None, float | None]:
+    """Mean and sample standard deviation (ddof=1; 0 for one value); ``(None, None)`` when empty."""
+    v = np.asarray([x for x in values if x is not None], dtype=float)
+    if v.size == 0:
+        return None, None
+    return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else 0.0
+
+
+def welch(a: Sequence[float], b: Sequence[float]) -> dict:
+    """Welch's two-sample t-test (scipy): ``{"t", "p", "n_a", "n_b"}``; ``None`` values when undefined."""
+    from scipy import stats
+
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
+    out: dict[str, Any] = {"test": "Welch two-sample t-test (scipy.stats.ttest_ind, equal_var=False)",
+                           "n_a": int(a.size), "n_b": int(b.size), "t": None, "p": None}
+    if a.size >= 2 and b.size >= 2 and (a.std() > 0 or b.std() > 0):
+        r = stats.ttest_ind(a, b, equal_var=False)
+        out["t"], out["p"] = _finite(r.statistic), _finite(r.pvalue)
+    return out
+
+
+def _finite(x: float) -> float | None:
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+def fmt_ms(mean: float | None, sd: float | None, digits: int = 2) -> str:
+    """``"m ± s"`` or ``"-"``."""
+    if mean is None:
+        return "-"
+    return f"{mean:.{digits}f} ± {sd:.{digits}f}"
+
+
+def normalised_success(opt: Sequence[float], steps: Sequence[float], reached: Sequence[bool],
+                       budgets: Sequence[int]) -> list[float]:
+    """The paper's normalised success rate ``(1/N) Σ (l*/l_i)·r_i^j`` for every budget ``j``.
+
+    ``r_i^j`` is 1 when run ``i`` reached the goal within ``j`` steps.  A run
+    with ``l_i = 0`` (start at the goal) counts ``1``.
+    """
+    opt = np.asarray(opt, dtype=float)
+    steps = np.asarray(steps, dtype=float)
+    reached = np.asarray(reached, dtype=bool)
+    if opt.size == 0:
+        return [0.0 for _ in budgets]
+    ratio = np.where(steps > 0, opt / np.maximum(steps, 1), 1.0)
+    return [float(np.mean(ratio * (reached & (steps <= j)))) for j in budgets]
+
+
+# -- policies --------------------------------------------------------------------------------
+
+#: How the policy of the experiments is obtained: ``"learned"`` (relnav.tilde.navpolicy),
+#: or ``"placeholder"`` (the hand-written LabelPreferencePolicy, when the learner is missing).
+def learner_available() -> bool:
+    try:
+        from relnav.tilde import navpolicy  # noqa: F401
+    except ImportError:
+        return False
+    return hasattr(navpolicy, "learn_policy")
+
+
+def learn_policy(worlds, traces=None, **params) -> tuple[Any, dict]:
+    """Learn a navigation policy from ``worlds`` (their optimal traces) or from ``traces``.
+
+    Returns ``(policy, info)``; ``info["kind"]`` is ``"learned"`` or
+    ``"placeholder"`` (no learner installed: the hand-written
+    :class:`~relnav.navigation.LabelPreferencePolicy`), ``info["seconds"]``
+    the learning time and ``info["examples"]`` the number of decisions learned from.
+    """
+    t0 = time.perf_counter()
+    n_examples = sum(len(t.steps) for t in traces) if traces is not None else None
+    if learner_available():
+        from relnav.tilde import navpolicy
+
+        pol = navpolicy.learn_policy(list(worlds), traces=traces, **params)
+        kind = "learned"
+    else:
+        from relnav.navigation import LabelPreferencePolicy
+
+        pol = LabelPreferencePolicy()  # params (max_per_start, seed, ...) do not apply
+        kind = "placeholder"
+    return pol, {"kind": kind, "seconds": time.perf_counter() - t0, "examples": n_examples}
+
+
+def policy_ref(policy, path: Path) -> Any:
+    """A reference to ``policy`` that can cross processes: the saved file's path
+    (learned policies) or the object itself (picklable placeholders)."""
+    save = getattr(policy, "save", None)
+    if callable(save):
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        save(path)
+        return str(path)
+    return policy
+
+
+_POLICY_CACHE: dict[str, Any] = {}
+
+
+def load_policy(ref) -> Any:
+    """The policy behind a reference from :func:`policy_ref` (files cached per process)."""
+    if not isinstance(ref, (str, Path)):
+        return ref
+    from relnav.navigation.cli import load_policy_file
+
+    key = str(ref)
+    if key not in _POLICY_CACHE:
+        _POLICY_CACHE[key] = load_policy_file(key)
+    return _POLICY_CACHE[key]
+
+
+def policy_text(policy) -> str | None:
+    """The printable form of a policy (its tree/program), if it has one."""
+    for attr in ("text", "program_text", "to_text", "tree_text"):
+        f = getattr(policy, attr, None)
+        if callable(f):
+            try:
+                return str(f())
+            except Exception:  # pragma: no cover - best effort
+                continue
+        if isinstance(f, str):
+            return f
+    return None
+
+
+# -- writing ---------------------------------------------------------------------------------
+
+
+def _atomic_write(path: Path, data: bytes) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=str(path.parent))
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+def write_text(path: Path, text: str) -> Path:
+    """Write ``text`` (UTF-8) atomically."""
+    _atomic_write(Path(path), text.encode("utf-8"))
+    return Path(path)
+
+
+def _jsonable(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, (np.floating, float)):
+        x = float(x)
+        return x if math.isfinite(x) else None
+    if isinstance(x, np.bool_):
+        return bool(x)
+    if isinstance(x, np.ndarray):
+        return _jsonable(x.tolist())
+    if isinstance(x, Path):
+        return str(x)
+    return x
+
+
+def write_json(path: Path, obj: Any) -> Path:
+    """Write ``obj`` as indented JSON atomically (numpy values converted, NaN -> null)."""
+    return write_text(path, json.dumps(_jsonable(obj), indent=2, ensure_ascii=False) + "\n")
+
+
+def save_figure(fig, path: Path, dpi: int = 120) -> Path:
+    """Save a matplotlib figure as PNG atomically and close it."""
+    import io
+
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+    plt.close(fig)
+    _atomic_write(Path(path), buf.getvalue())
+    return Path(path)
+
+
+def pyplot():
+    """matplotlib.pyplot with the headless Agg backend."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def md_table(header: Sequence[str], rows: Iterable[Sequence[Any]]) -> str:
+    """A GitHub-Markdown table."""
+    lines = ["| " + " | ".join(map(str, header)) + " |",
+             "|" + "|".join("---" for _ in header) + "|"]
+    for r in rows:
+        lines.append("| " + " | ".join(str(c) for c in r) + " |")
+    return "\n".join(lines)
+
+
+def strip_timing(obj: Any) -> Any:
+    """``obj`` without its ``"timing"`` entries (for determinism checks)."""
+    if isinstance(obj, dict):
+        return {k: strip_timing(v) for k, v in obj.items() if k != "timing"}
+    if isinstance(obj, list):
+        return [strip_timing(v) for v in obj]
+    return obj

@@ -1,0 +1,238 @@
+"""E4: observation noise (Cocora et al. 2006, §IV-E).
+
+Protocol (everything seeded from ``seed``):
+
+1. the first ``n_hotels`` (5) of E3's generated hotels (:func:`relnav.experiments.e3.make_hotels`,
+   same seed, so the same buildings); for each, the policy learned leave-one-out from the
+   optimal traces of the other 19 hotels (the very policies of E3, reused from
+   ``e3_policies/`` when E3 ran first in the same output directory);
+2. label noise ``eps`` in ``0, 0.1, ..., 1``: every label observation is replaced by a
+   different label with probability ``eps`` (:mod:`relnav.navigation.noise`); on a noticed
+   inconsistency **Strategy 0** goes back to the previous place, **Strategy 1** stays,
+   corrects its belief and goes on;
+3. per hotel ``runs`` random starts (the same starts and noise seeds for both strategies and
+   every level: common random numbers); uninformed LRTA* from the same starts (it does not
+   use labels, so its score does not depend on ``eps``); step limit ``10 x places``;
+4. normalised success ``(1/N) Σ (l*/l_i)·r_i`` (r_i: reached within the step limit) and mean
+   steps per level and method; Welch t-tests Strategy 1 vs Strategy 0 per level.
+
+``runs = 13`` gives 11 levels x 5 hotels x 2 strategies x 13 = 1430 policy runs plus
+65 LRTA* runs (the paper: 1470 runs in five hotels).
+
+Outputs in ``out_dir``: ``e4.md``, ``e4.json``, ``e4.png``.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .common import (Timer, derive_seed, md_table, mean_sd, pool_map, pyplot, rng, save_figure,
+                     welch, write_json, write_text)
+
+DEFAULT = {"n_hotels": 5, "pool": 20, "levels": [round(0.1 * i, 1) for i in range(11)], "runs": 13,
+           "cache": True}
+QUICK = {**DEFAULT, "n_hotels": 2, "pool": 4, "levels": [0.0, 0.5, 1.0], "runs": 3, "cache": False}
+
+_START, _RUN = 42, 43
+
+
+def _hotel_task(task):
+    """Learn (or reuse) the hotel's leave-one-out policy and run every level and strategy."""
+    from relnav.navigation import lrta_star, navigate
+    from relnav.navigation.executor import default_max_steps
+
+    from .e3 import _learn_cached
+
+    h, hotels, traces, starts, levels, seed, e3cfg, cache = task
+    test = hotels[h]
+    train = [w for i, w in enumerate(hotels) if i != h]
+    tr = [t for i, ts in enumerate(traces) if i != h for t in ts]
+    with Timer() as t:
+        pol, info = _learn_cached(train, tr, Path(cache) if cache else None, f"optimal_{test.name}",
+                                  {"dedupe": e3cfg["dedupe"]})
+    limit = default_max_steps(test)
+    rows = []
+    for r, s in enumerate(starts):
+        lr = lrta_star(test, s, seed=derive_seed(seed, _RUN, h, r, 99), max_steps=limit)
+        rows.append(("lrta", None, h, r, s, int(lr.steps), bool(lr.reached), 0))
+        for li, eps in enumerate(levels):
+            for strategy in (0, 1):
+                res = navigate(test, pol, s, seed=derive_seed(seed, _RUN, h, r, li), max_steps=limit,
+                               noise=eps, strategy=strategy)
+                rows.append((f"strategy{strategy}", eps, h, r, s, int(res.steps), bool(res.reached),
+                             int(res.inconsistencies)))
+    return rows, {"hotel": test.name, "learn_seconds": t.seconds, "cached": info.get("cached", False),
+                  "policy": info["kind"]}
+
+
+def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
+        config: dict | None = None) -> dict:
+    """Run E4 and write its results into ``out_dir`` (see the module docstring)."""
+    from relnav.navigation import optimal_steps
+
+    from . import e3
+
+    cfg = {**(QUICK if quick else DEFAULT), **(config or {})}
+    e3cfg = {**(e3.QUICK if quick else e3.DEFAULT), "n_hotels": cfg["pool"]}
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    cache = out_dir / "e3_policies"
+    cache.mkdir(exist_ok=True)
+    hotels = e3.make_hotels(seed, cfg["pool"], e3cfg["sizes"], e3cfg["floors"])
+    starts = []
+    for i in range(cfg["n_hotels"]):
+        cand = e3.non_goal_starts(hotels[i])
+        r = rng(seed, _START, i)
+        starts.append([cand[int(r.integers(len(cand)))] for _ in range(cfg["runs"])])
+    timing = {}
+    with Timer() as t:
+        demo = pool_map(e3._demo_task, [(h, "optimal", seed, i, e3cfg) for i, h in enumerate(hotels)],
+                        jobs=jobs, desc="e4 optimal traces")
+    timing["traces_seconds"] = round(t.seconds, 2)
+    traces = [d[0] for d in demo]
+    with Timer() as t:
+        parts = pool_map(_hotel_task, [(h, hotels, traces, starts[h], cfg["levels"], seed, e3cfg,
+                                        str(cache) if cfg["cache"] else None)
+                                       for h in range(cfg["n_hotels"])], jobs=jobs, desc="e4 hotels")
+    timing["runs_seconds"] = round(t.seconds, 2)
+    timing["policies_from_cache"] = sum(1 for _, i in parts if i["cached"])
+    rows = [r for rs, _ in parts for r in rs]
+    opt = {h: optimal_steps(hotels[h]) for h in range(cfg["n_hotels"])}
+    res = _analyse(rows, opt, cfg["levels"])
+    data = {"experiment": "e4", "seed": seed, "config": cfg, "policy_kind": parts[0][1]["policy"],
+            "hotels": [{"name": hotels[h].name, "places": len(hotels[h].labels), "starts": starts[h]}
+                       for h in range(cfg["n_hotels"])],
+            "n_runs": len(rows), **res, "runs": [list(r) for r in rows], "timing": timing}
+    write_json(out_dir / "e4.json", data)
+    _plot(res, cfg["levels"], out_dir / "e4.png")
+    write_text(out_dir / "e4.md", _markdown(data, cfg))
+    s0, s1 = res["curves"]["strategy0"], res["curves"]["strategy1"]
+    wins = sum(1 for a, b in zip(s0, s1) if b > a)
+    head = (f"normalised success S1/S0 at noise 0: {s1[0]:.2f}/{s0[0]:.2f}, at noise 0.5: "
+            f"{_at(res, 0.5, 'strategy1')}/{_at(res, 0.5, 'strategy0')}, at 1: {s1[-1]:.2f}/{s0[-1]:.2f}; "
+            f"LRTA* {res['lrta']['normalised_success']:.2f}; S1 > S0 at {wins} of {len(s0)} levels")
+    return {"headline": head, "curves": res["curves"], "lrta": res["lrta"]}
+
+
+def _at(res, eps, m) -> str:
+    lv = res["levels"]
+    if eps in lv:
+        return f"{res['curves'][m][lv.index(eps)]:.2f}"
+    return "-"
+
+
+def _analyse(rows, opt, levels) -> dict:
+    def score(h, s, steps, ok):
+        l_star = opt[h][s]
+        return (l_star / steps if steps else 1.0) if ok else 0.0
+
+    curves = {"strategy0": [], "strategy1": []}
+    steps = {"strategy0": [], "strategy1": []}
+    incons = {"strategy0": [], "strategy1": []}
+    reached = {"strategy0": [], "strategy1": []}
+    tests = []
+    per_run = {}
+    for m in curves:
+        for eps in levels:
+            rs = [r for r in rows if r[0] == m and r[1] == eps]
+            sc = [score(r[2], r[4], r[5], r[6]) for r in rs]
+            per_run[(m, eps)] = sc
+            curves[m].append(float(np.mean(sc)) if sc else None)
+            mu, sd = mean_sd([r[5] for r in rs if r[6]])
+            steps[m].append([mu, sd])
+            incons[m].append(float(np.mean([r[7] for r in rs])) if rs else None)
+            reached[m].append([sum(r[6] for r in rs), len(rs)])
+    for eps in levels:
+        tests.append({"noise": eps, **welch(per_run[("strategy1", eps)], per_run[("strategy0", eps)])})
+    lr = [r for r in rows if r[0] == "lrta"]
+    lsc = [score(r[2], r[4], r[5], r[6]) for r in lr]
+    mu, sd = mean_sd([r[5] for r in lr if r[6]])
+    return {"levels": list(levels), "curves": curves, "steps": steps, "inconsistencies": incons,
+            "reached": reached, "tests_s1_vs_s0": tests,
+            "lrta": {"normalised_success": float(np.mean(lsc)) if lsc else None, "steps_mean": mu,
+                     "steps_sd": sd, "reached": sum(r[6] for r in lr), "runs": len(lr)}}
+
+
+def _plot(res, levels, path: Path) -> None:
+    plt = pyplot()
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(9.6, 3.8))
+    for m, c, ls, name in (("strategy1", "#1f77b4", "-", "Strategy 1 (stay, fix label)"),
+                           ("strategy0", "#d62728", "--", "Strategy 0 (go back)")):
+        ax.plot(levels, res["curves"][m], color=c, linestyle=ls, marker="o", ms=3, label=name)
+        bx.plot(levels, [s[0] for s in res["steps"][m]], color=c, linestyle=ls, marker="o", ms=3, label=name)
+    ax.axhline(res["lrta"]["normalised_success"], color="#7f7f7f", linestyle=":", label="uninformed LRTA*")
+    bx.axhline(res["lrta"]["steps_mean"], color="#7f7f7f", linestyle=":", label="uninformed LRTA*")
+    ax.set_xlabel("noise level (probability a label is observed wrongly)")
+    ax.set_ylabel("normalised success rate")
+    ax.set_ylim(0, 1.02)
+    ax.set_title("E4 (cf. Fig. 6 right)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    bx.set_xlabel("noise level")
+    bx.set_ylabel("steps (mean, runs that reached the exit)")
+    bx.set_title("E4: steps")
+    bx.grid(alpha=0.3)
+    save_figure(fig, path)
+
+
+def _markdown(data, cfg) -> str:
+    lv = data["levels"]
+    c = data["curves"]
+    st = data["steps"]
+    inc = data["inconsistencies"]
+    rows = []
+    for i, eps in enumerate(lv):
+        t = data["tests_s1_vs_s0"][i]
+        rows.append((f"{eps:.1f}", f"{c['strategy0'][i]:.3f}", f"{c['strategy1'][i]:.3f}",
+                     f"{st['strategy0'][i][0]:.1f}", f"{st['strategy1'][i][0]:.1f}",
+                     f"{inc['strategy0'][i]:.2f} / {inc['strategy1'][i]:.2f}",
+                     "-" if t["p"] is None else f"{t['p']:.2g}"))
+    lr = data["lrta"]
+    wins = sum(1 for a, b in zip(c["strategy0"], c["strategy1"]) if b > a)
+    ties = sum(1 for a, b in zip(c["strategy0"], c["strategy1"]) if b == a)
+    nh = cfg["n_hotels"]
+    lines = [
+        "# E4 — observation noise",
+        "",
+        f"{nh} generated hotels (E3's first {nh}), each with its leave-one-out policy learned from optimal "
+        f"traces; {cfg['runs']} random starts per hotel; {len(lv)} noise levels; Strategy 0 and Strategy 1 "
+        f"from the same starts with the same noise seeds. {data['n_runs']} runs in total (paper: 1470 in "
+        f"five hotels). Seed {data['seed']}.",
+        "",
+        "![E4: normalised success against the noise level](e4.png)",
+        "",
+        md_table(("noise", "norm. success S0", "norm. success S1", "steps S0", "steps S1",
+                  "inconsistencies S0 / S1", "Welch p (S1 vs S0)"), rows),
+        "",
+        f"Uninformed LRTA* (does not use labels; same starts): normalised success "
+        f"{lr['normalised_success']:.3f}, {lr['steps_mean']:.1f} ± {lr['steps_sd']:.1f} steps, "
+        f"reached {lr['reached']}/{lr['runs']}.",
+        "",
+        "## Published vs measured",
+        "",
+        md_table(("finding", "published (Fig. 6 right, §IV-E)", "measured"), [
+            ("Strategy 1 vs Strategy 0", "Strategy 1 better at every noise level",
+             f"Strategy 1 better at {wins} of {len(lv)} levels" + (f" ({ties} equal)" if ties else "")),
+            ("degradation", "smooth, towards uninformed LRTA* as noise → 1",
+             f"S1 {c['strategy1'][0]:.2f} → {c['strategy1'][-1]:.2f}, S0 {c['strategy0'][0]:.2f} → "
+             f"{c['strategy0'][-1]:.2f}; LRTA* {lr['normalised_success']:.2f}"),
+        ]),
+        "",
+        f"Reproduce: `relnav reproduce e4 --seed {data['seed']}`.",
+        "",
+        "## Differences from the paper, honestly",
+        "",
+        "* **Hotels and policies** are E3's generated hotels and leave-one-out policies, not the paper's.",
+        "* **Noise model.** Every single observation (own place on entering, each neighbour seen "
+        "through a door) is independently flipped to a uniformly drawn *different* label with probability "
+        "ε; a place's belief is fixed once entered. The paper does not spell out its model; at ε = 1 every "
+        "observation is wrong, so the policy's advice is systematically misleading, not merely "
+        "uninformative — the executor's AltS/frontier fallback is what still brings the robot home.",
+        "* **Score.** The paper's y-axis is the normalised success rate; we use (1/N) Σ (l*/lᵢ)·rᵢ with rᵢ "
+        "= reached within the step limit (10 × places), the same score as E3 at its largest budget.",
+        "* **The goal test** uses the true label (the robot knows when it is in the entrance hall), for "
+        "every method.",
+        "",
+    ]
+    return "\n".join(lines)

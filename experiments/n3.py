@@ -1,0 +1,634 @@
+"""N3: migrating prototype points on Botworld, primed backwards by a teacher (Nilsson §VIII-D).
+
+Protocol (one *variant* = one set of learner parameters, all seeded from ``seed``):
+
+1. Seven prototypes B, C, D, BB, CC, DD, E (move, turn ccw, turn cw, move, turn ccw,
+   turn cw, grab), all at (1/2, ..., 1/2), rank and mass 0; inputs x1..x9 of
+   :func:`relnav.rl.botworld_rl.nilsson_features`; goal x1 = 1 with rank 100.
+2. Priming, backwards from the goal: for each stage E, B, C, D, BB, CC, DD the bot is
+   placed ``prime_runs`` times at a random pose where that prototype's ideal rule is
+   the highest true one, and the teacher (:func:`relnav.rl.botworld_rl.ideal_teacher`)
+   selects the prototypes until the grab.
+3. Continued learning without the teacher: ``continue_runs`` runs from the world's
+   random starts.
+4. Success of the greedy nearest-prototype policy (= the exported T-R program) on
+   ``eval_runs`` held-out random starts: before priming, after priming, and after
+   every block of continued learning.
+
+Variants: the paper's rules; the "repel" variant of the lower-rank move; a stress
+test with epsilon-exploration during continued learning; and no teacher at all.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from relnav.rl import botworld_rl as br
+from relnav.rl.episodes import run_learning_episode, success_rate
+from relnav.rl.export import program_text, prototype_rules, rules_policy
+from relnav.rl.prototypes import PrototypeLearner
+from relnav.rl.regression import empirical_model, empirical_regression
+
+PRIME_ORDER = br.PRIME_ORDER
+BASE = dict(decay=0.1, rank_mix=0.5, rank_threshold=0.0, random_duration=(1, 40),
+            lower_rule="paper", explore_credit="action_nearest", epsilon=0.0)
+VARIANTS = {
+    "paper": dict(),
+    "repel": dict(lower_rule="repel"),
+    "paper+eps0.05": dict(epsilon_after_priming=0.05),
+    "paper+eps0.2": dict(epsilon_after_priming=0.2),
+    "repel+eps0.2": dict(lower_rule="repel", epsilon_after_priming=0.2),
+    "no-teacher": dict(prime_runs=0),
+}
+PROTOCOL = dict(prime_runs=5, continue_runs=300, block=50, eval_runs=100, max_steps=1000)
+EVAL_SEED_BASE = 1_000_000
+
+
+def _world():
+    from relnav.sim.botworld import Botworld
+    return Botworld()
+
+
+def _greedy_success(world, learner, seeds, max_steps):
+    return success_rate(world, learner.select, seeds, features=br.nilsson_features,
+                        goal=br.goal, max_steps=max_steps)
+
+
+def run_variant(name: str, seed: int) -> dict:
+    """One N3 variant (pure computation; returns tables, curves and counts)."""
+    spec = dict(VARIANTS[name])
+    proto = {k: spec.pop(k, v) for k, v in PROTOCOL.items()}
+    eps_after = spec.pop("epsilon_after_priming", 0.0)
+    params = {**BASE, **spec}
+    world = _world()
+    rng = np.random.default_rng([seed, 1])
+    learner = PrototypeLearner.nilsson(**params, seed=int(rng.integers(2**31))).reset_learning()
+    eval_seeds = [EVAL_SEED_BASE + seed * 1000 + i for i in range(proto["eval_runs"])]
+    ms = proto["max_steps"]
+    out = {"variant": name, "params": {**params, "epsilon_after_priming": eps_after},
+           "protocol": proto}
+    out["success_before"] = _greedy_success(world, learner, eval_seeds, ms)[0]
+    out["priming"] = br.prime_backwards(world, learner, rng, proto["prime_runs"],
+                                        order=PRIME_ORDER, max_steps=ms)
+    out["table_primed"] = learner.table()
+    out["success_primed"] = _greedy_success(world, learner, eval_seeds, ms)
+    learner.epsilon = eps_after
+    curve = [{"runs": 0, "greedy": out["success_primed"][0], "online": None}]
+    kinds: dict[str, int] = {}
+    ok_block = 0
+    for k in range(proto["continue_runs"]):
+        s = int(rng.integers(2**31))
+        res = run_learning_episode(world, learner, features=br.nilsson_features,
+                                   goal=br.goal, seed=s, max_steps=ms)
+        ok_block += res.success
+        for u in res.updates:
+            kinds[u.kind] = kinds.get(u.kind, 0) + 1
+        if (k + 1) % proto["block"] == 0:
+            curve.append({"runs": k + 1,
+                          "greedy": _greedy_success(world, learner, eval_seeds, ms)[0],
+                          "online": ok_block / proto["block"]})
+            ok_block = 0
+    out["curve"] = curve
+    out["update_kinds"] = kinds
+    out["table_final"] = learner.table()
+    out["success_final"] = _greedy_success(world, learner, eval_seeds, ms)
+    rules = prototype_rules(learner, digits=4)
+    pol = rules_policy(rules)
+    patterns = np.array([[(b >> j) & 1 for j in range(9)] for b in range(512)], dtype=float)
+    out["export_agrees_on_all_512_inputs"] = all(pol(x) == learner.select(x) for x in patterns)
+    out["program"] = program_text(
+        f"n3_{name.replace('+', '_').replace('.', '')}", rules, br.FEATURE_NAMES,
+        goal=("x1", 0.5), binary=True, action_kinds={"grab": "ballistic"},
+        comment=f"N3 ({name}, seed {seed}): migrating prototypes exported as a T-R program.\n"
+                "Rule k: prototype k is at least as near as every later prototype.")
+    out["program_success_python"] = success_rate(world, pol, eval_seeds, features=br.nilsson_features,
+                                                 goal=br.goal, max_steps=ms)
+    reg = empirical_regression(world, rules, features=br.nilsson_features, goal=br.goal,
+                               seeds=eval_seeds, max_ticks=ms)
+    out["regression_empirical"] = reg.as_dict()
+    out["rule_names"] = ["goal"] + [r.name for r in rules]
+    out["regression_examples"] = {int(k): v for k, v in reg.examples.items()}
+    out["empirical_model"] = empirical_model(reg, br.FEATURE_NAMES)
+    return out
+
+
+def _variant_task(args) -> dict:
+    return run_variant(*args)
+
+
+def _run_in_interpreter(program: str, seeds, max_steps: int, policy) -> dict:
+    """Run the exported program with :mod:`relnav.tr.interpreter` (if it is available)."""
+    try:
+        from relnav.rl.tr_run import run_program_on_botworld
+        return run_program_on_botworld(program, seeds, max_steps, policy=policy)
+    except Exception as e:   # the interpreter is owned elsewhere; report, do not fail N3
+        return {"available": False, "reason": f"{type(e).__name__}: {e}"}
+
+
+def _prolog_regression(program: str, model: str, workdir: Path) -> dict:
+    try:
+        from relnav.rl.regression import prolog_check
+        return prolog_check(program, model, workdir)
+    except Exception as e:
+        return {"available": False, "reason": f"{type(e).__name__}: {e}"}
+
+
+def _final_learner(res: dict) -> PrototypeLearner:
+    """A learner holding a variant's final table (for re-deriving its policy)."""
+    tab = res["table_final"]
+    ln = PrototypeLearner([r["action"] for r in tab], [r["name"] for r in tab]).reset_learning()
+    ln.positions_[:] = [r["position"] for r in tab]
+    ln.masses_[:] = [r["mass"] for r in tab]
+    ln.ranks_[:] = [r["rank"] for r in tab]
+    return ln
+
+
+def _fmt_table(table, paper=None) -> list[str]:
+    lines = ["| | " + " | ".join(br.FEATURE_NAMES) + " | mass | rank |",
+             "|---|" + "---|" * 11]
+    for row in table:
+        pos = " | ".join(f"{v:.2f}" for v in row["position"])
+        lines.append(f"| {row['name']} | {pos} | {row['mass']:.0f} | {row['rank']:.1f} |")
+    return lines
+
+
+def _paper_tables() -> list[str]:
+    lines = ["Paper, learned (after priming and several untaught trials):", "",
+             "| | " + " | ".join(br.FEATURE_NAMES) + " | mass | rank |", "|---|" + "---|" * 11]
+    for n, (pos, m, r) in br.PAPER_LEARNED.items():
+        lines.append(f"| {n} | " + " | ".join(f"{v:g}" for v in pos) + f" | {m} | {r} |")
+    lines += ["", "Paper, ideal:", "", "| | " + " | ".join(br.FEATURE_NAMES) + " |",
+              "|---|" + "---|" * 9]
+    for n, pos in br.PAPER_IDEAL.items():
+        lines.append(f"| {n} | " + " | ".join(f"{v:g}" for v in pos) + " |")
+    return lines
+
+
+def _distance_to_ideal(table) -> float:
+    return float(np.mean([np.abs(np.array(r["position"]) - br.PAPER_IDEAL[r["name"]]).max()
+                          for r in table]))
+
+
+def _plot(results: dict, path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for name, r in results.items():
+        xs = [c["runs"] for c in r["curve"]]
+        ax.plot(xs, [c["greedy"] for c in r["curve"]], marker="o", ms=3, label=name)
+    ax.set_xlabel("continued learning runs (no teacher) after priming")
+    ax.set_ylabel("greedy success rate (held-out starts)")
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_title("N3: migrating prototypes on Botworld")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def run(out_dir: Path, seed: int = 0, jobs: int = 1) -> dict:
+    """Run all N3 variants; write ``n3.md``, ``n3.json``, ``n3.png`` and the exported program."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    from relnav.experiments.common import pool_map
+    names = list(VARIANTS)
+    outs = pool_map(_variant_task, [(n, seed) for n in names], jobs=jobs, desc="n3")
+    results = dict(zip(names, outs))
+    main = results["paper"]
+    prog_path = out_dir / "n3_program.pl"
+    prog_path.write_text(main["program"])
+    eval_seeds = [EVAL_SEED_BASE + seed * 1000 + i for i in range(main["protocol"]["eval_runs"])]
+    pol = rules_policy(prototype_rules(_final_learner(main), digits=4))
+    main["interpreter"] = _run_in_interpreter(main["program"], eval_seeds[:20],
+                                              main["protocol"]["max_steps"], pol)
+    (out_dir / "n3_empirical_model.pl").write_text(main["empirical_model"])
+    main["regression_prolog"] = _prolog_regression(main["program"], main["empirical_model"],
+                                                   out_dir / "n3_check")
+    _plot(results, out_dir / "n3.png")
+    summary = {n: {"success_before": r["success_before"],
+                   "success_primed": r["success_primed"][0],
+                   "success_final": r["success_final"][0],
+                   "min_greedy_during_continued": min(c["greedy"] for c in r["curve"]),
+                   "update_kinds": r["update_kinds"],
+                   "mean_max_abs_dev_from_ideal": _distance_to_ideal(r["table_final"])}
+               for n, r in results.items()}
+    stable = {n: s["min_greedy_during_continued"] >= s["success_primed"] - 0.05
+              for n, s in summary.items() if results[n]["protocol"]["prime_runs"] > 0}
+    report = {"experiment": "N3", "seed": seed, "summary": summary, "stable": stable,
+              "results": results}
+    (out_dir / "n3.json").write_text(json.dumps(report, indent=1, default=float))
+    (out_dir / "n3.md").write_text(_markdown(report))
+    return report
+
+
+_INTERPRETATION = """**Reading.** With the paper's procedure (teacher priming backwards, then learning
+without the teacher, random actions only where the nearest rank is 0) the skill is
+stable: after priming no prototype has rank 0, so the robot never explores, every
+run ends in the grab and nearly every update is a "higher" update that moves a
+prototype towards the mean input of a successful segment (the running mean makes the
+points settle: masses grow into the hundreds). The lower-rank rule is hardly
+exercised, so the paper's printed rule and the "repel" variant give the same result.
+Forcing exploration (epsilon) breaks this: at 20% the skill is destroyed within
+~50-75 runs. The trace of seed 0 shows how: an explored `move` at the bar carries the
+bot past the grab zone to the bar's body, where the inputs (x3 = x4 = 1, the rest 0)
+are exactly those of the approach, so B (move) is the nearest prototype; its move is
+refused, the run times out and B's rank decays from ~93 to ~6 in that one run.
+Perceptual aliasing plus rank decay over a stuck segment, not the update rule, undoes
+the skill; with 5% exploration it survived 300 runs. Without the teacher nothing is
+learned in 300 runs: random actions from random starts never reach the grab, so no
+rank ever becomes positive.
+
+Differences from the paper's table: the simulator's x4 is On-midline and x5 the
+preparatory box (the paper's figure has them the other way round), and x6..x9 are 0
+when the bot already faces the area / the normal (the paper's "should turn" reading,
+`relnav.rl.botworld_rl.nilsson_features`). Our ranks are higher and the positions
+closer to the ideal table because learning went on for 300 runs (the paper:
+"several")."""
+
+
+def _markdown(rep: dict) -> str:
+    res, summ = rep["results"], rep["summary"]
+    main = res["paper"]
+    L = ["# N3 — migrating prototype points on Botworld (Nilsson 2000, §VIII-D)", "",
+         f"Seed {rep['seed']}. Published: *once primed by a teacher, further learning does not "
+         "destroy the skill*.", "",
+         "Protocol: 7 prototypes at 1/2, priming backwards from the goal "
+         f"({main['protocol']['prime_runs']} teacher runs per stage, stages "
+         f"{', '.join(PRIME_ORDER)}), then {main['protocol']['continue_runs']} runs without the "
+         f"teacher from random starts; success = greedy nearest-prototype policy (the exported "
+         f"T-R program) on {main['protocol']['eval_runs']} held-out random starts, "
+         f"≤ {main['protocol']['max_steps']} ticks.", "",
+         "| variant | before | after priming | after continued learning | min during continued | "
+         "updates (higher/lower/equal/none) | stable |", "|---|---|---|---|---|---|---|"]
+    for n, s in summ.items():
+        k = s["update_kinds"]
+        upd = "/".join(str(k.get(t, 0)) for t in ("higher", "lower", "equal", "none"))
+        st = rep["stable"].get(n, "—")
+        L.append(f"| {n} | {s['success_before']:.2f} | {s['success_primed']:.2f} | "
+                 f"{s['success_final']:.2f} | {s['min_greedy_during_continued']:.2f} | {upd} | {st} |")
+    L += ["", "Variants: *paper* = rules as printed (lower-rank move `P <- (mP - x_avg)/(m+1)`); "
+          "*repel* = `P <- P + (P - x_avg)/(m+1)` clipped to [0,1]; *+eps0.2* = during continued "
+          "learning a random action is explored at 20% of decisions even when the nearest rank is "
+          "positive (stress test: forces lower-rank updates); *no-teacher* = no priming at all.", "",
+          _INTERPRETATION, "", "## Final prototype table (variant *paper*)", ""]
+    L += _fmt_table(main["table_final"])
+    L += ["", "After priming only:", ""] + _fmt_table(main["table_primed"])
+    L += ["", "## Final table of the stress variant *paper+eps0.2*", ""]
+    L += _fmt_table(res["paper+eps0.2"]["table_final"])
+    L += ["", "## Paper's tables", ""] + _paper_tables()
+    L += ["", "Mean over prototypes of the max |deviation| from the paper's ideal table: " +
+          ", ".join(f"{n} {s['mean_max_abs_dev_from_ideal']:.2f}" for n, s in summ.items()), ""]
+    L += ["## Exported T-R program (variant *paper*)", "",
+          f"Agrees with the nearest-prototype policy on all 512 binary inputs: "
+          f"{main['export_agrees_on_all_512_inputs']}; success in Python "
+          f"{main['program_success_python'][0]:.2f}.", ""]
+    it = main.get("interpreter", {})
+    if it.get("available"):
+        L.append(f"Run by the T-R interpreter on {it['runs']} starts: success {it['success']:.2f}, "
+                 f"same actions as Python at every tick: {it.get('agree')}.")
+    else:
+        L.append(f"T-R interpreter run: not done ({it.get('reason')}).")
+    re_ = main["regression_empirical"]
+    nm = main["rule_names"]
+    L += ["", "Regression property, measured on the held-out runs (every activation of a rule "
+          "should end with a higher rule active; `up`/`down`/`stuck`): " + ", ".join(
+              f"{nm[int(i)]}: " + "/".join(f"{k} {v}" for k, v in c.items())
+              for i, c in re_["rules"].items()) +
+          f". Violating: {[nm[int(i)] for i in re_['violating_rules']] or 'none'}."]
+    for i, (kind, frm, to) in sorted(main.get("regression_examples", {}).items()):
+        L.append(f"Example for {nm[int(i)]}: {kind} from x = {[int(v) for v in frm]}"
+                 + (f" to x = {[int(v) for v in to]}" if to else "") + ".")
+    L.append("")
+    rp = main.get("regression_prolog", {})
+    if "regression_ok" in rp:
+        L.append("Prolog check (`relnav.tr.analysis`) against the empirical action model "
+                 "`n3_empirical_model.pl` (most frequent successor per observed state/action): "
+                 f"regression {'holds' if rp['regression_ok'] else 'violated'}, "
+                 f"complete: {rp['complete']}.")
+    else:
+        L.append(f"Prolog regression check not run: {rp.get('reason')}")
+    L += ["", "```prolog", main["program"].rstrip(), "```", ""]
+    return "\n".join(L)
+
+
+
+
+# =====================================================================================
+# T-R nets (§VIII-B/C) compared with tabular Q, migrating prototypes and Squish
+# =====================================================================================
+BOT_ACTIONS = ("move", "turn_ccw", "turn_cw", "grab")
+TRNET_BOT = dict(n_conditions=8, and_gain=10.0, cond_gain=4.0, lr=0.1, gamma=0.9, epsilon=0.2,
+                 init_scale=0.1, init_bias=-0.5)
+TRNET_CORNER = dict(n_conditions=8, and_gain=10.0, cond_gain=4.0, lr=0.1, gamma=0.9,
+                    epsilon=0.1, init_scale=0.1, init_bias=-0.5)
+BOT_PROTOCOL = dict(episodes=1000, backward=600, replay=200, max_steps=600, eval_every=50,
+                    eval_runs=50, tick_discount=0.99)
+CORNER_PROTOCOL = dict(episodes=300, replay=200, max_steps=600, max_segment=15, eval_every=25,
+                       eval_runs=20, tick_discount=0.99)
+TRNET_TASKS = (
+    ("botworld", "trnet", "sigmoid", 100),
+    ("botworld", "trnet", "sigmoid", 0),
+    ("botworld", "trnet", "product", 100),
+    ("botworld", "trnet", "product", 0),
+    ("botworld", "tabular", None, 0),
+    ("corner", "trnet", "sigmoid", 100),
+    ("corner", "trnet", "sigmoid", 0),
+)
+SQUISH_DEMOS = (1, 2, 3, 5, 8)
+
+
+def _label(task) -> str:
+    world, method, mode, teach = task
+    name = "tabular Q" if method == "tabular" else f"T-R net ({mode})"
+    return f"{world}: {name}" + (f", {teach} teacher episodes" if teach else ", no teacher")
+
+
+def _bot_start_fn(world, protocol):
+    order = [[r for r, _ in br.IDEAL_RULES].index(s) for s in PRIME_ORDER]
+
+    def start(ep, rng):
+        if ep < protocol["backward"]:     # backward curriculum: start near the goal first
+            k = min(ep * len(order) // protocol["backward"], len(order) - 1)
+            rule = order[int(rng.integers(k + 1))]
+            return None, {"pose": br.sample_pose_for_rule(world, rule, rng)}
+        return int(rng.integers(2**31)), None
+    return start
+
+
+def _trnet_task(args) -> dict:
+    """One T-R net / tabular learning run (module level: runs in a spawned worker)."""
+    task, seed = args
+    from relnav.rl.qlearning import TabularQ, run_q_episode, train_trnet
+    from relnav.rl.trnet import TRNet
+    wname, method, mode, teach = task
+    key = TRNET_TASKS.index(task)
+    out = {"task": list(task), "label": _label(task)}
+    if wname == "botworld":
+        world, P = _world(), BOT_PROTOCOL
+        eval_seeds = [EVAL_SEED_BASE + 500 + i for i in range(P["eval_runs"])]
+        if method == "tabular":
+            net = TabularQ(BOT_ACTIONS, lr=0.1, gamma=0.9, epsilon=TRNET_BOT["epsilon"],
+                           seed=seed * 100 + key).reset_learning()
+        else:
+            net = TRNet(9, BOT_ACTIONS, and_mode=mode, seed=seed * 100 + key,
+                        **TRNET_BOT).reset_learning()
+
+        def evaluate(n):
+            return success_rate(world, n.select, eval_seeds, features=br.nilsson_features,
+                                goal=br.goal, max_steps=1000)[0]
+        curve = train_trnet(world, net, P["episodes"], features=br.nilsson_features,
+                            goal=br.goal, start=_bot_start_fn(world, P),
+                            teacher=lambda w, x: br.ideal_policy(x), teacher_episodes=teach,
+                            replay=P["replay"], evaluate=evaluate, eval_every=P["eval_every"],
+                            max_steps=P["max_steps"], tick_discount=P["tick_discount"])
+        out["curve"] = curve
+        out["final_success"] = success_rate(world, net.select, eval_seeds,
+                                            features=br.nilsson_features, goal=br.goal,
+                                            max_steps=1000)[0]
+        if method == "trnet":
+            rules = net.extract_rules(digits=4)
+            pol = rules_policy(rules)
+            pats = np.array([[(b >> j) & 1 for j in range(9)] for b in range(512)], float)
+            out["extracted_agrees_with_net_on_512"] = float(np.mean(
+                [pol(x) == net.select(x) for x in pats]))
+            used = sorted({next(k for k, r in enumerate(rules) if r.holds(x)) for x in pats})
+            out["rules_used_on_binary_inputs"] = [k + 1 for k in used]
+            out["extracted_success"] = success_rate(world, pol, eval_seeds,
+                                                    features=br.nilsson_features,
+                                                    goal=br.goal, max_steps=1000)[0]
+            reg = empirical_regression(world, rules, features=br.nilsson_features,
+                                       goal=br.goal, seeds=eval_seeds, max_ticks=1000)
+            out["regression_empirical"] = reg.as_dict()
+            out["rule_names"] = ["goal"] + [r.name for r in rules]
+            out["empirical_model"] = empirical_model(reg, br.FEATURE_NAMES)
+            out["program"] = program_text(
+                f"trnet_{mode}_{teach}", rules, br.FEATURE_NAMES, goal=("x1", 0.5), binary=True,
+                action_kinds={"grab": "ballistic"},
+                comment=f"T-R net ({mode} AND layer) learned by TD(0) Q-learning on Botworld, "
+                        f"{teach} teacher episodes, seed {seed}.\n"
+                        "Rule k: condition unit k on (w . x >= theta), action = argmax associator.")
+    else:
+        from relnav.sim.corner import ACTIONS as CORNER_ACTIONS, CornerWorld, Teacher
+        world, P = CornerWorld(), CORNER_PROTOCOL
+        rmax = world.config.range_max
+
+        def feat(w):
+            return w.reading() / rmax
+        net = TRNet(16, CORNER_ACTIONS, and_mode=mode, seed=seed * 100 + key,
+                    **TRNET_CORNER).reset_learning()
+        drv = Teacher()
+
+        def start(ep, rng):
+            drv.reset()
+            return int(rng.integers(2**31)), None
+        eval_seeds = [EVAL_SEED_BASE + 700 + i for i in range(P["eval_runs"])]
+
+        def evaluate(n):
+            ok = sum(run_q_episode(world, n, features=feat, goal=None, seed=s, learn=False,
+                                   binary=False, max_steps=P["max_steps"],
+                                   max_segment=P["max_segment"]).success for s in eval_seeds)
+            return ok / len(eval_seeds)
+        curve = train_trnet(world, net, P["episodes"], features=feat, goal=None, start=start,
+                            teacher=lambda w, x: drv(w), teacher_episodes=teach,
+                            replay=P["replay"], evaluate=evaluate, eval_every=P["eval_every"],
+                            binary=False, max_steps=P["max_steps"],
+                            max_segment=P["max_segment"], tick_discount=P["tick_discount"])
+        out["curve"] = curve
+        out["final_success"] = curve[-1]["success"]
+        rules = net.extract_rules(digits=3)
+        from relnav.sim.corner import BEAM_NAMES
+        out["program"] = program_text(
+            f"corner_trnet_{mode}_{teach}", [r for r in rules], BEAM_NAMES,
+            action_kinds={}, comment=f"T-R net on the corner world ({teach} teacher episodes, "
+            f"seed {seed}); inputs are ranges / range_max.")
+    return out
+
+
+def _squish_curve(seed: int) -> list[dict]:
+    """Squish (N1 inputs) success vs number of teacher runs, Python evaluation."""
+    from relnav.experiments.n1 import INPUTS, teacher_demos
+    from relnav.tr.squish import Squish
+    world = _world()
+    seeds = [EVAL_SEED_BASE + 500 + i for i in range(BOT_PROTOCOL["eval_runs"])]
+
+    def vec(w):
+        p = w.percepts()
+        return np.array([float(p[k]) for k in INPUTS])
+    rows = []
+    demos_all, _ = teacher_demos(max(SQUISH_DEMOS), seed)
+    for gen, kw in (("box", {}), ("classifier", {"willeke": True}), ("nn", {})):
+        for n in SQUISH_DEMOS:
+            sq = Squish(gen, seed=seed, **kw).fit(demos_all[:n])
+
+            def pol(x, sq=sq):
+                a = sq.predict(x[None, :])[0]
+                return "nil" if a is None else a
+            rate = success_rate(world, pol, seeds, features=vec,
+                                goal=lambda x: bool(x[0] >= 0.5), max_steps=1000)[0]
+            rows.append({"generalizer": gen, "demos": n, "success": rate})
+    return rows
+
+
+def run_trnet(out_dir: Path, seed: int = 0, jobs: int = 1) -> dict:
+    """T-R nets on Botworld and the corner world; writes ``trnet.md/.json/.png``."""
+    from relnav.experiments.common import pool_map
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    outs = pool_map(_trnet_task, [(t, seed) for t in TRNET_TASKS], jobs=jobs, desc="trnet")
+    try:
+        squish = _squish_curve(seed)
+    except Exception as e:       # Squish is owned elsewhere; report, do not fail
+        squish = {"error": f"{type(e).__name__}: {e}"}
+    n3_path = out_dir / "n3.json"
+    if n3_path.exists():
+        proto = json.loads(n3_path.read_text())["results"]["paper"]
+    else:
+        proto = run_variant("paper", seed)
+    n1 = None
+    for cand in (out_dir / "n1.json", out_dir.parent / "n1.json"):
+        if cand.exists():
+            n1 = json.loads(cand.read_text())
+            break
+    best = outs[0]
+    best["interpreter"] = _run_in_interpreter(best["program"], range(EVAL_SEED_BASE + 500,
+                                                                     EVAL_SEED_BASE + 520),
+                                              1000, rules_policy(_rules_from_program(best)))
+    best["regression_prolog"] = _prolog_regression(best["program"], best["empirical_model"],
+                                                   out_dir / "trnet_check")
+    for o in outs:
+        if "program" in o:
+            (out_dir / f"trnet_{'_'.join(str(v) for v in o['task'])}.pl").write_text(o["program"])
+    report = {"experiment": "T-R nets", "seed": seed, "runs": outs, "squish": squish,
+              "prototypes_curve": _proto_curve(proto), "n1": n1,
+              "protocol": {"botworld": BOT_PROTOCOL, "corner": CORNER_PROTOCOL,
+                           "trnet_botworld": TRNET_BOT, "trnet_corner": TRNET_CORNER}}
+    (out_dir / "trnet.json").write_text(json.dumps(report, indent=1, default=float))
+    _plot_trnet(report, out_dir / "trnet.png")
+    (out_dir / "trnet.md").write_text(_trnet_markdown(report))
+    return report
+
+
+def _rules_from_program(run_out: dict):
+    """Re-create the extracted rules of a Botworld T-R net run from its program text."""
+    from relnav.rl.export import LinearRule
+    import re
+    rules = []
+    for m in re.finditer(r"tr_rule\([^,]+, \d+,\n    \((.*?)\),\n    (\w+)(?:\((\w+)\))?\)\.",
+                         run_out["program"], re.S):
+        cond, kind, act = m.groups()
+        if kind == "nil":
+            continue
+        tests = []
+        for t in re.findall(r"([^,()]*\*V\d[^>]*)>= ([-\d.e()]+)", cond):
+            lhs, th = t
+            w = [0.0] * 9
+            for coef, j in re.findall(r"\(?([-\d.e]+)\)?\*V(\d)", lhs):
+                w[int(j) - 1] = float(coef)
+            tests.append((tuple(w), float(th.strip("()")) + 1e-9))
+        rules.append(LinearRule("r", act, tuple(tests)))
+    return rules
+
+
+def _proto_curve(proto: dict) -> list[dict]:
+    prime = len(proto["priming"])
+    pts = [{"episodes": 0, "success": proto["success_before"]}]
+    pts += [{"episodes": prime + c["runs"], "success": c["greedy"]} for c in proto["curve"]]
+    return pts
+
+
+def _plot_trnet(rep: dict, path: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    ax = axes[0]
+    for r in rep["runs"]:
+        if r["task"][0] != "botworld":
+            continue
+        ax.plot([c["episodes"] for c in r["curve"]], [c["success"] for c in r["curve"]],
+                marker="o", ms=3, label=r["label"].replace("botworld: ", ""))
+    pc = rep["prototypes_curve"]
+    ax.plot([p["episodes"] for p in pc], [p["success"] for p in pc], "k--", marker="s", ms=3,
+            label="migrating prototypes (35 teacher runs, then none)")
+    if isinstance(rep["squish"], list):
+        for gen in ("box", "classifier", "nn"):
+            pts = [s for s in rep["squish"] if s["generalizer"] == gen]
+            ax.plot([p["demos"] for p in pts], [p["success"] for p in pts], ":", marker="^",
+                    ms=4, label=f"Squish/{gen} (x = teacher runs)")
+    ax.set_xlabel("training episodes (teacher + own)")
+    ax.set_ylabel("greedy success rate (held-out starts)")
+    ax.set_title("Botworld")
+    ax.set_ylim(-0.05, 1.05)
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    for r in rep["runs"]:
+        if r["task"][0] != "corner":
+            continue
+        ax.plot([c["episodes"] for c in r["curve"]], [c["success"] for c in r["curve"]],
+                marker="o", ms=3, label=r["label"].replace("corner: ", ""))
+    ax.set_xlabel("training episodes")
+    ax.set_title("Corner world (16 range sensors)")
+    ax.set_ylim(-0.05, 1.05)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def _trnet_markdown(rep: dict) -> str:
+    L = ["# T-R nets trained by TD(0) Q-learning (Nilsson 2000, §VIII-B/C)", "",
+         f"Seed {rep['seed']}. The paper proposes T-R nets but reports no experiment.", "",
+         "| run | success at end | best during training | extracted program success | "
+         "regression (measured) |", "|---|---|---|---|---|"]
+    for r in rep["runs"]:
+        best = max(c["success"] for c in r["curve"])
+        ex = r.get("extracted_success")
+        rg = r.get("regression_empirical")
+        L.append(f"| {r['label']} | {r['final_success']:.2f} | {best:.2f} | "
+                 f"{'—' if ex is None else f'{ex:.2f}'} | "
+                 f"{'—' if rg is None else ('holds' if rg['holds'] else 'violated by rules ' + str(rg['violating_rules']))} |")
+    pc = rep["prototypes_curve"]
+    L += ["", f"Migrating prototypes (N3, variant *paper*): {pc[-1]['success']:.2f} after "
+          f"{pc[-1]['episodes']} episodes (35 of them teacher-primed).", ""]
+    if isinstance(rep["squish"], list):
+        L += ["Squish on N1's inputs (Python evaluation, same held-out starts):", "",
+              "| generalizer | " + " | ".join(f"{n} runs" for n in SQUISH_DEMOS) + " |",
+              "|---|" + "---|" * len(SQUISH_DEMOS)]
+        for gen in ("box", "classifier", "nn"):
+            pts = {s["demos"]: s["success"] for s in rep["squish"] if s["generalizer"] == gen}
+            L.append(f"| {gen} | " + " | ".join(f"{pts[n]:.2f}" for n in SQUISH_DEMOS) + " |")
+    else:
+        L.append(f"Squish: not run ({rep['squish'].get('error')}).")
+    if rep.get("n1"):
+        L += ["", "N1 (from n1.json): " + ", ".join(
+            f"{k} {v['success']:.2f}" for k, v in rep["n1"]["results"].items()
+            if isinstance(v, dict) and "success" in v)]
+    best = rep["runs"][0]
+    L += ["", f"## Extracted program of '{best['label']}'", "",
+          f"Rules that are the active rule for some binary input: {best.get('rules_used_on_binary_inputs')}; "
+          f"extracted (hard-threshold) program = soft net's greedy action on "
+          f"{100 * best.get('extracted_agrees_with_net_on_512', float('nan')):.0f}% of the 512 "
+          "binary inputs.", ""]
+    it = best.get("interpreter", {})
+    if it.get("available"):
+        L.append(f"Run by the T-R interpreter on {it['runs']} starts: success {it['success']:.2f}; "
+                 f"same actions as the Python rules at every tick: {it.get('agree')}.")
+    else:
+        L.append(f"T-R interpreter run: not done ({it.get('reason')}).")
+    rp = best.get("regression_prolog", {})
+    if "regression_ok" in rp:
+        L.append(f"Prolog regression check against the empirical action model: "
+                 f"{'holds' if rp['regression_ok'] else 'violated, rules ' + str(rp['violating_rules'])}.")
+    L += ["", "```prolog", best["program"].rstrip(), "```", ""]
+    return "\n".join(L)
+
+
+if __name__ == "__main__":
+    import sys
+    _out = Path(sys.argv[1] if len(sys.argv) > 1 else "results")
+    print(json.dumps(run(_out, 0, 2)["summary"], indent=1))
+    if "--trnet" in sys.argv:
+        run_trnet(_out, 0, 2)

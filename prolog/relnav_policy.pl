@@ -1,0 +1,61 @@
+:- module(relnav_policy,
+          [ policy_decide/4,            % +Module, +State, -Leaf, -Actions
+            policy_decide_all/3,        % +Module, +States, -Decisions
+            policy_decide_text/4        % +Module, +StateText, -Leaf, -Actions
+          ]).
+/** <module> Applying a learned navigation policy to a state
+
+A policy program (written by relnav.tilde.navpolicy, loaded by the safe
+reader into a module) defines:
+
+  - policy_leaf(State, Leaf): the decision list; the first clause whose
+    path holds in State gives the leaf number (a cut ends each clause);
+  - leaf_action(State, Leaf, Action): every ground instance of the leaf's
+    abstract action whose domain precondition holds under a binding of
+    the leaf's path;
+  - policy_action(State, Action): the two combined (distinct instances).
+
+State is the list of facts of a local interpretation, e.g.
+`[in(r5), ro(r5), con(r5, r4), hPass(r4)]`.  This module answers a whole
+decision in one call.
+*/
+
+:- use_module(library(error)).
+:- use_module(library(apply)).
+
+%!  policy_decide(+Module, +State:list, -Leaf:integer, -Actions:list) is det.
+%
+%   Leaf is the number of the clause of policy_leaf/2 that fires in State
+%   (0 if none) and Actions the sorted list of distinct ground actions it
+%   proposes.
+
+policy_decide(M, State, Leaf, Actions) :-
+    must_be(atom, M),
+    must_be(list, State),
+    (   M:policy_leaf(State, L)
+    ->  Leaf = L,
+        findall(A, M:leaf_action(State, L, A), As),
+        sort(As, Actions)
+    ;   Leaf = 0,
+        Actions = []
+    ).
+
+%!  policy_decide_text(+Module, +StateText:string, -Leaf, -Actions) is det.
+%
+%   As policy_decide/4, the state given as the text of a ground list of
+%   facts (written by relnav's quoting function); it must be ground.
+
+policy_decide_text(M, Text, Leaf, Actions) :-
+    term_string(State, Text),
+    must_be(ground, State),
+    policy_decide(M, State, Leaf, Actions).
+
+%!  policy_decide_all(+Module, +States, -Decisions) is det.
+%
+%   Decisions has d(Leaf, Actions) for every state of States.
+
+policy_decide_all(M, States, Decisions) :-
+    maplist(decide(M), States, Decisions).
+
+decide(M, S, d(L, As)) :-
+    policy_decide(M, S, L, As).

@@ -1,0 +1,304 @@
+:- module(relnav_tr,
+          [ tr_step/5,                  % +ProgModule, +BeliefModule, +Root, +MaxDepth, -Path
+            tr_tick/8,                  % +PM, +BM, +Names, +Values, +Atoms, +Root, +MaxDepth, -Path
+            tr_clear_beliefs/1,         % +BeliefModule
+            tr_holds/3,                 % +ProgModule, +Source, :Condition
+            tr_first_rule/5,            % +ProgModule, +Source, +Call, -Index, -Action
+            tr_check_regression/4,      % +ProgModule, +ModelModule, +Root, -Violations
+            tr_check_complete/4,        % +ProgModule, +ModelModule, +Root, -Uncovered
+            tr_model_states/3           % +ModelModule, +Mode, -States
+          ]).
+/** <module> Teleo-reactive programs: evaluation of conditions and analysis
+
+A T-R program lives in a *program module* as facts (see relnav/tr/program.py
+for the file format):
+
+    tr_program(Head).                    % Head: Name or Name(Param, ...)
+    tr_rule(Head, Index, Condition, Action).
+    tr_features(Name, [Feature, ...]).   % optional, for nn/2 conditions
+    tr_proto(Name, Rank, [Number, ...]). % optional, for nn/2 conditions
+
+Rules must be stored in increasing Index order.  An Action is `nil`,
+`durative(A)`, `ballistic(A)` or `call(SubHead)`.
+
+A *condition* is evaluated by a small meta-interpreter, never by call/1 on
+user text: control (`,`, `;`, `->`, `\+`, `true`, `fail`), comparison and
+arithmetic (`<`, `>`, `=<`, `>=`, `=:=`, `=\=`, `is`), unification
+(`=`, `\=`, `==`, `\==`), `member/2`, `between/3`, the nearest-neighbour test
+`nn(Name, Rank)` and *belief atoms*.  A belief atom is true when it is a fact
+of the source: `module(BeliefModule)` (only its dynamic predicates are ever
+called) or `state(List)` (a list of ground facts, used by the analysis).
+
+The analysis reads an *action model* from a model module:
+
+    fluent(F).                    % the propositional/ground facts of a state
+    constraint(Condition).        % every valid state satisfies each constraint
+    init(ListOfFacts).            % optional: initial states (for reachability)
+    action(Name, Pre, Add, Del).  % one conditional effect of action Name
+
+Applying action A in state S: every action(A, Pre, Add, Del) clause whose Pre
+(a condition, as above) holds in S contributes its effects; the successor is
+(S \ union of Del) + union of Add.  A is inapplicable in S when no clause
+applies.
+*/
+
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(error)).
+:- use_module(library(ordsets)).
+:- use_module(library(pairs)).
+:- use_module(library(aggregate)).
+
+%!  tr_step(+PM, +BM, +Root, +MaxDepth, -Path) is det.
+%
+%   One tick of evaluation of the T-R program call Root against the beliefs in
+%   module BM: descend from Root, taking in each program the first rule whose
+%   condition holds and, when its action is call(Sub), continuing in Sub (with
+%   the bindings of the condition).  Path is the list of
+%   `step(Call, Index, Action)` from Root down; it ends with the primitive
+%   action, or with `no_rule(Call)` (no condition of Call holds),
+%   `cycle(Call)` (Call is already on the path) or `too_deep(Call)`.
+
+tr_step(PM, BM, Root, MaxDepth, Path) :-
+    must_be(atom, PM),
+    must_be(atom, BM),
+    nb_setval(relnav_tr_nn, []),
+    descend(PM, module(BM), Root, [], MaxDepth, Path).
+
+descend(PM, Src, Call, Seen, Depth, Path) :-
+    (   member(S, Seen), S =@= Call
+    ->  Path = [cycle(Call)]
+    ;   Depth =< 0
+    ->  Path = [too_deep(Call)]
+    ;   tr_first_rule(PM, Src, Call, I, Action)
+    ->  (   Action = call(Sub)
+        ->  Path = [step(Call, I, Action)|Rest],
+            D1 is Depth - 1,
+            descend(PM, Src, Sub, [Call|Seen], D1, Rest)
+        ;   Path = [step(Call, I, Action)]
+        )
+    ;   Path = [no_rule(Call)]
+    ).
+
+%!  tr_tick(+PM, +BM, +Names, +Values, +Atoms, +Root, +MaxDepth, -Path) is det.
+%
+%   The interpreter's fast path: replace the beliefs of BM by `val(Name, Value)`
+%   for the paired lists Names/Values and by the atoms in Atoms (true boolean
+%   percepts), then tr_step/5.  Names = `same` reuses the previous tick's names.
+%   Only beliefs written by tr_tick/8 are replaced; tr_clear_beliefs/1 removes them.
+
+:- dynamic tick_names/2, tick_atoms/2.
+
+tr_tick(PM, BM, Names0, Values, Atoms, Root, MaxDepth, Path) :-
+    must_be(atom, BM),
+    (   Names0 == same
+    ->  tick_names(BM, Names)
+    ;   must_be(list, Names0),
+        retractall(tick_names(BM, _)),
+        assertz(tick_names(BM, Names0)),
+        Names = Names0
+    ),
+    tr_clear_beliefs_(BM),
+    dynamic(BM:val/2),
+    maplist(assert_val(BM), Names, Values),
+    maplist(assert_atom(BM), Atoms),
+    assertz(tick_atoms(BM, Atoms)),
+    tr_step(PM, BM, Root, MaxDepth, Path).
+
+assert_val(BM, N, V) :- assertz(BM:val(N, V)).
+assert_atom(BM, A) :- must_be(atom, A), dynamic(BM:A/0), assertz(BM:A).
+
+%!  tr_clear_beliefs(+BM) is det.
+%
+%   Remove the beliefs written by tr_tick/8 (and its stored names).
+
+tr_clear_beliefs(BM) :-
+    tr_clear_beliefs_(BM),
+    retractall(tick_names(BM, _)).
+
+tr_clear_beliefs_(BM) :-
+    (   current_predicate(BM:val/2) -> retractall(BM:val(_, _)) ; true ),
+    forall(retract(tick_atoms(BM, As)),
+           forall(member(A, As), retractall(BM:A))).
+
+%!  tr_first_rule(+PM, +Source, +Call, -Index, -Action) is semidet.
+%
+%   Index and Action of the first rule of program Call whose condition holds
+%   in Source; the condition's bindings are applied to Action.
+
+tr_first_rule(PM, Src, Call, I, Action) :-
+    PM:tr_rule(Call, I, Cond, Action0),
+    tr_holds(PM, Src, Cond),
+    !,
+    Action = Action0.
+
+%!  tr_holds(+PM, +Source, +Condition) is nondet.
+%
+%   Condition holds in Source (see the module documentation).
+
+tr_holds(_, _, V) :- var(V), !, instantiation_error(V).
+tr_holds(_, _, true) :- !.
+tr_holds(_, _, fail) :- !, fail.
+tr_holds(_, _, false) :- !, fail.
+tr_holds(PM, S, (A, B)) :- !, tr_holds(PM, S, A), tr_holds(PM, S, B).
+tr_holds(PM, S, (C -> T ; E)) :- !,
+    (   tr_holds(PM, S, C) -> tr_holds(PM, S, T) ; tr_holds(PM, S, E) ).
+tr_holds(PM, S, (A ; B)) :- !, ( tr_holds(PM, S, A) ; tr_holds(PM, S, B) ).
+tr_holds(PM, S, (C -> T)) :- !, ( tr_holds(PM, S, C) -> tr_holds(PM, S, T) ).
+tr_holds(PM, S, \+ A) :- !, \+ tr_holds(PM, S, A).
+tr_holds(PM, S, not(A)) :- !, \+ tr_holds(PM, S, A).
+tr_holds(_, _, X < Y) :- !, X < Y.
+tr_holds(_, _, X > Y) :- !, X > Y.
+tr_holds(_, _, X =< Y) :- !, X =< Y.
+tr_holds(_, _, X >= Y) :- !, X >= Y.
+tr_holds(_, _, X =:= Y) :- !, X =:= Y.
+tr_holds(_, _, X =\= Y) :- !, X =\= Y.
+tr_holds(_, _, X is Y) :- !, X is Y.
+tr_holds(_, _, X = Y) :- !, X = Y.
+tr_holds(_, _, X \= Y) :- !, X \= Y.
+tr_holds(_, _, X == Y) :- !, X == Y.
+tr_holds(_, _, X \== Y) :- !, X \== Y.
+tr_holds(_, _, member(X, L)) :- !, member(X, L).
+tr_holds(_, _, between(L, H, X)) :- !, between(L, H, X).
+tr_holds(PM, S, nn(Name, Rank)) :- !, nearest(PM, S, Name, Rank0), Rank = Rank0.
+tr_holds(_, S, G) :- belief(S, G).
+
+belief(module(BM), G) :- !,
+    callable(G),
+    predicate_property(BM:G, dynamic),
+    BM:G.
+belief(state(Facts), G) :- !, member(G, Facts).
+belief(S, _) :- domain_error(tr_source, S).
+
+%   nearest(+PM, +Source, +Name, -Rank): rank of the node owning the stored
+%   vector nearest (squared difference) to the current vector of features;
+%   ties go to the smallest rank.  Memoised per tr_step/5 call.
+
+nearest(PM, S, Name, Rank) :-
+    nb_getval(relnav_tr_nn, Cache),
+    (   memberchk(Name-Rank0, Cache)
+    ->  Rank = Rank0
+    ;   PM:tr_features(Name, Fs),
+        maplist(feature_value(S), Fs, X),
+        findall(D-R, ( PM:tr_proto(Name, R, P), sqdist(X, P, 0.0, D) ), DRs),
+        DRs \== [],
+        pairs_keys(DRs, Ds),
+        min_list(Ds, Dmin),
+        Lim is Dmin + 1.0e-12,
+        aggregate_all(min(R1), ( member(D1-R1, DRs), D1 =< Lim ), Rank0),
+        nb_setval(relnav_tr_nn, [Name-Rank0|Cache]),
+        Rank = Rank0
+    ).
+
+feature_value(S, F, V) :-
+    (   belief(S, val(F, V0)) -> V = V0
+    ;   belief(S, F) -> V = 1
+    ;   V = 0
+    ).
+
+sqdist([], [], D, D).
+sqdist([X|Xs], [P|Ps], D0, D) :- D1 is D0 + (X - P)**2, sqdist(Xs, Ps, D1, D).
+
+% ------------------------------------------------------------------ analysis
+
+%!  tr_model_states(+MM, +Mode, -States) is det.
+%
+%   States of the model in module MM, each an ordered list of fluents.  Mode
+%   `all`: every subset of the fluents that satisfies every constraint.
+%   Mode `reachable`: the valid states reachable from the init/1 states by
+%   any action.
+
+tr_model_states(MM, all, States) :- !,
+    findall(F, MM:fluent(F), Fs0),
+    sort(Fs0, Fs),
+    findall(S, ( subset_of(Fs, S0), sort(S0, S), valid(MM, S) ), States).
+tr_model_states(MM, reachable, States) :- !,
+    findall(S, ( MM:init(L), sort(L, S), valid(MM, S) ), Init0),
+    sort(Init0, Init),
+    closure(MM, Init, Init, States0),
+    sort(States0, States).
+tr_model_states(_, Mode, _) :- domain_error(state_mode, Mode).
+
+subset_of([], []).
+subset_of([F|Fs], [F|S]) :- subset_of(Fs, S).
+subset_of([_|Fs], S) :- subset_of(Fs, S).
+
+valid(MM, S) :- forall(MM:constraint(C), tr_holds(MM, state(S), C)).
+
+closure(_, [], Seen, Seen) :- !.
+closure(MM, Frontier, Seen, All) :-
+    findall(S1, ( member(S, Frontier), model_action(MM, A), apply_action(MM, A, S, S1),
+                  valid(MM, S1) ), New0),
+    sort(New0, New1),
+    ord_subtract(New1, Seen, New),
+    ord_union(Seen, New, Seen1),
+    closure(MM, New, Seen1, All).
+
+model_action(MM, A) :- findall(A0, MM:action(A0, _, _, _), As0), sort(As0, As), member(A, As).
+
+%   apply_action(+MM, +A, +S, -S1) is semidet: conditional-effects semantics.
+apply_action(MM, A, S, S1) :-
+    findall(Add-Del, ( MM:action(A, Pre, Add, Del), tr_holds(MM, state(S), Pre) ), Effs),
+    Effs \== [],
+    pairs_keys_values(Effs, Adds, Dels),
+    append(Adds, Add0), append(Dels, Del0),
+    sort(Add0, Add), sort(Del0, Del),
+    ord_subtract(S, Del, S0),
+    ord_union(S0, Add, S1).
+
+%!  tr_check_regression(+PM, +MM, +Root, -Violations) is det.
+%
+%   For every valid state S of the model (all states; see tr_model_states/3)
+%   in which rule I of program Root is the active rule and its action is
+%   durative(A) or ballistic(A), apply A: the successor must satisfy a
+%   condition of a rule J < I.  Violations is a list of
+%   `violation(I, Action, State, Reason)` with Reason `inapplicable`,
+%   `invalid_successor(S1)` or `no_higher(S1, K)` (K the successor's active
+%   rule index, or `none`).  Rules whose action is call(_) are reported as
+%   `unchecked(I, Action)` unless the model has an action of that name.
+
+tr_check_regression(PM, MM, Root, Violations) :-
+    tr_model_states(MM, all, States),
+    findall(V, ( member(S, States), regression_violation(PM, MM, Root, S, V) ), V0),
+    sort(V0, Violations).
+
+regression_violation(PM, MM, Root, S, V) :-
+    copy_term(Root, R),
+    tr_first_rule(PM, state(S), R, I, Action),
+    primitive(Action, A),
+    \+ A == nil,
+    (   \+ MM:action(A, _, _, _)
+    ->  V = unchecked(I, Action)
+    ;   \+ apply_action(MM, A, S, _)
+    ->  V = violation(I, Action, S, inapplicable)
+    ;   apply_action(MM, A, S, S1),
+        (   \+ valid(MM, S1)
+        ->  V = violation(I, Action, S, invalid_successor(S1))
+        ;   copy_term(Root, R1),
+            (   tr_first_rule(PM, state(S1), R1, K, _) -> true ; K = none ),
+            (   K \== none, K < I
+            ->  fail
+            ;   V = violation(I, Action, S, no_higher(S1, K))
+            )
+        )
+    ).
+
+primitive(durative(A), A).
+primitive(ballistic(A), A).
+primitive(call(A), A).
+
+%!  tr_check_complete(+PM, +MM, +Root, -Uncovered) is det.
+%
+%   Uncovered is the list of `uncovered(Mode, State)` for the valid states
+%   (Mode `all`) and the reachable states (Mode `reachable`, when the model
+%   has init/1 facts) in which no condition of program Root holds.
+
+tr_check_complete(PM, MM, Root, Uncovered) :-
+    findall(uncovered(Mode, S),
+            ( member(Mode, [all, reachable]),
+              ( Mode == reachable -> once(MM:init(_)) ; true ),
+              tr_model_states(MM, Mode, States),
+              member(S, States),
+              copy_term(Root, R),
+              \+ tr_first_rule(PM, state(S), R, _, _) ),
+            Uncovered).

@@ -1,0 +1,91 @@
+:- use_module('../relnav_tr').
+
+% Program module p_tr and belief module b_tr, set up per test.
+setup_prog :-
+    cleanup_prog,
+    maplist([F]>>assertz(p_tr:F),
+            [ tr_program(top), tr_program(sub(_)),
+              tr_rule(top, 1, done, nil),
+              tr_rule(top, 2, (alarm, level(L), L > 3), durative(flee)),
+              tr_rule(top, 3, target(T), call(sub(T))),
+              tr_rule(sub(X), 1, at(X), nil),
+              tr_rule(sub(X), 2, true, durative(go(X))),
+              tr_program(loop), tr_rule(loop, 1, true, call(loop)),
+              tr_features(nnp, [a, b]),
+              tr_proto(nnp, 1, [0.0, 0.0]), tr_proto(nnp, 2, [2.0, 0.0]),
+              tr_proto(nnp, 3, [0.0, 4.0]) ]).
+cleanup_prog :-
+    forall(member(M, [p_tr, b_tr]),
+           forall(member(N/A, [tr_program/1, tr_rule/4, tr_features/2, tr_proto/3,
+                               done/0, alarm/0, level/1, target/1, at/1, val/2]),
+                  ( functor(H, N, A), dynamic(M:N/A), retractall(M:H) ))).
+beliefs(Fs) :- maplist([F]>>assertz(b_tr:F), Fs).
+
+:- begin_tests(tr_step, [setup(setup_prog), cleanup(cleanup_prog)]).
+
+test(descends_with_bindings, [setup((setup_prog, beliefs([target(r1)])))]) :-
+    tr_step(p_tr, b_tr, top, 8, P),
+    assertion(P == [step(top, 3, call(sub(r1))), step(sub(r1), 2, durative(go(r1)))]).
+test(caller_interrupts, [setup((setup_prog, beliefs([target(r1), alarm, level(5)])))]) :-
+    tr_step(p_tr, b_tr, top, 8, P),
+    assertion(P == [step(top, 2, durative(flee))]).
+test(arithmetic_condition_fails, [setup((setup_prog, beliefs([target(r1), alarm, level(2)])))]) :-
+    tr_step(p_tr, b_tr, top, 8, [step(top, 3, _)|_]).
+test(no_rule, [setup(setup_prog)]) :-
+    tr_step(p_tr, b_tr, top, 8, P),
+    assertion(P == [no_rule(top)]).
+test(cycle, [setup(setup_prog)]) :-
+    tr_step(p_tr, b_tr, loop, 8, P),
+    assertion(P == [step(loop, 1, call(loop)), cycle(loop)]).
+test(undefined_beliefs_are_false, [setup(setup_prog), fail]) :-
+    tr_holds(p_tr, module(b_tr), no_such_belief(_)).
+
+:- end_tests(tr_step).
+
+:- begin_tests(tr_nn, [setup(setup_prog), cleanup(cleanup_prog)]).
+
+test(nearest, [setup((setup_prog, beliefs([val(a, 1.9), val(b, 0.0)])))]) :-
+    nb_setval(relnav_tr_nn, []),
+    tr_holds(p_tr, module(b_tr), nn(nnp, 2)).
+test(tie_goes_to_the_higher_node, [setup((setup_prog, beliefs([val(a, 1.0), val(b, 0.0)])))]) :-
+    nb_setval(relnav_tr_nn, []),
+    tr_holds(p_tr, module(b_tr), nn(nnp, R)),
+    assertion(R == 1).
+
+:- end_tests(tr_nn).
+
+:- begin_tests(tr_analysis).
+
+model(M) :-
+    M = m_tr,
+    forall(member(N/A, [fluent/1, constraint/1, init/1, action/4,
+                        tr_rule/4, tr_program/1]),
+           ( functor(H, N, A), dynamic(M:N/A), retractall(M:H) )),
+    maplist([F]>>assertz(M:F),
+            [ fluent(holding), fluent(near),
+              init([]),
+              action(approach, true, [near], []),
+              action(pick, near, [holding], []),
+              tr_program(g),
+              tr_rule(g, 1, holding, nil),
+              tr_rule(g, 2, near, durative(pick)),
+              tr_rule(g, 3, true, durative(approach)) ]).
+
+test(regression_holds) :-
+    model(M),
+    tr_check_regression(M, M, g, V),
+    assertion(V == []),
+    tr_check_complete(M, M, g, U),
+    assertion(U == []).
+test(planted_violation) :-
+    model(M),
+    retract(M:tr_rule(g, 3, true, durative(approach))),
+    assertz(M:tr_rule(g, 3, true, durative(pick))),
+    tr_check_regression(M, M, g, V),
+    assertion(V = [violation(3, durative(pick), [], inapplicable)]).
+test(reachable_states) :-
+    model(M),
+    tr_model_states(M, reachable, S),
+    assertion(S == [[], [holding, near], [near]]).
+
+:- end_tests(tr_analysis).

@@ -1,0 +1,212 @@
+"""``relnav import``, ``relnav generate`` and ``relnav sketch``: buildings in and out.
+
+* ``relnav import indoorgml FILE [--labels MAP.json] --out world.pl`` -- an IndoorGML file
+  as a world file (``MAP.json``: an object from normalised usage/function/class/name
+  texts to relnav labels, ``"door"`` or ``"ignore"``; added to the default mapping).
+* ``relnav import graph FILE --out world.pl`` -- networkx node-link JSON or GraphML
+  (chosen by the file's extension, else by its first character).
+* ``relnav generate --places N [--floors F] --seed S --out world.pl`` -- a random building.
+* ``relnav sketch WORLD --start PLACE --seed S [--count K]`` -- human-like hand-drawn
+  paths in the sketch-file format (``--kind epsilon --eps E`` for an epsilon-greedy
+  teacher instead); ``--out FILE`` writes them.
+
+Files are written atomically (a temporary file in the target directory is renamed),
+so an interrupted or failed command never leaves a half-written world.  Repairs made
+by an importer are printed as ``relnav: warning: ...`` on stderr.
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+import tempfile
+import warnings
+from contextlib import contextmanager
+from pathlib import Path
+
+from ..errors import InputError, RelnavWarning
+
+
+def write_atomic(path: str | Path, text: str) -> Path:
+    """Write ``text`` to ``path`` through a temporary file in the same directory and a rename."""
+    path = Path(path)
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        raise InputError("output directory does not exist", path=str(parent))
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=str(parent))
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+    return path
+
+
+@contextmanager
+def _report_warnings():
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", RelnavWarning)
+        try:
+            yield
+        finally:
+            for w in caught:
+                if issubclass(w.category, RelnavWarning):
+                    print(f"relnav: warning: {w.message}", file=sys.stderr)
+                else:
+                    warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+
+
+def _write_world(world, out: str) -> int:
+    write_atomic(out, world.to_prolog())
+    floors = sorted({f for fl in world.floors.values() for f in fl})
+    fl = f", floors {floors[0]}..{floors[-1]}" if floors else ""
+    print(f"wrote world {world.name}: {len(world.labels)} places, {len(world.edges)} doors{fl} -> {out}")
+    if not world.goals():
+        print(f"relnav: warning: no place is labelled {world.goal_label!r} (the goal)", file=sys.stderr)
+    return 0
+
+
+def _read_labels(path: str | None) -> dict[str, str] | None:
+    if path is None:
+        return None
+    p = Path(path)
+    try:
+        data = json.loads(p.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise InputError(f"cannot read label mapping: {exc.strerror}", path=str(p)) from None
+    except json.JSONDecodeError as exc:
+        raise InputError(f"label mapping is not JSON: {exc.msg}", path=str(p), line=exc.lineno) from None
+    if not isinstance(data, dict) or not all(isinstance(k, str) and isinstance(v, str)
+                                             for k, v in data.items()):
+        raise InputError("label mapping must be a JSON object of strings to strings", path=str(p))
+    return data
+
+
+def cmd_import_indoorgml(args) -> int:
+    from .indoorgml import import_indoorgml
+
+    labels = _read_labels(args.labels)
+    with _report_warnings():
+        w = import_indoorgml(args.file, labels, tolerance=args.tolerance, on_mismatch=args.on_mismatch,
+                             goal_label=args.goal_label, name=args.name, start=args.start,
+                             layer=args.layer)
+    return _write_world(w, args.out)
+
+
+def _graph_format(path: Path, fmt: str) -> str:
+    if fmt != "auto":
+        return fmt
+    ext = path.suffix.lower()
+    if ext == ".json":
+        return "node-link"
+    if ext in (".graphml", ".xml"):
+        return "graphml"
+    try:
+        with path.open("rb") as fh:
+            head = fh.read(256).lstrip()
+    except OSError as exc:
+        raise InputError(f"cannot read graph file: {exc.strerror}", path=str(path)) from None
+    return "node-link" if head[:1] in (b"{", b"[") else "graphml"
+
+
+def cmd_import_graph(args) -> int:
+    from dataclasses import replace
+
+    from .graphio import import_graphml, import_node_link
+
+    path = Path(args.file)
+    if not path.exists():
+        raise InputError("graph file does not exist", path=str(path))
+    fmt = _graph_format(path, args.format)
+    with _report_warnings():
+        w = import_node_link(path, name=args.name) if fmt == "node-link" else import_graphml(path, name=args.name)
+    if args.start is not None:
+        if args.start not in w.labels:
+            raise InputError(f"--start {args.start!r} is not a place of the imported graph", path=str(path))
+        w = replace(w, start=args.start)
+    return _write_world(w, args.out)
+
+
+def cmd_generate(args) -> int:
+    from .generator import generate_building
+
+    w = generate_building(args.places, floors=args.floors, seed=args.seed, name=args.name)
+    return _write_world(w, args.out)
+
+
+def cmd_sketch(args) -> int:
+    from ..loading import read_world
+    from ..navigation.executor import make_rngs
+    from .sketch import epsilon_greedy_path, human_sketch, write_sketches
+
+    world = read_world(args.world)
+    start = args.start or world.start
+    if start is None:
+        raise InputError(f"world {world.name!r} declares no start/1; give --start", path=world.source)
+    if args.count < 1:
+        raise InputError("--count must be at least 1")
+    rngs = make_rngs(args.seed, args.count)
+    paths = []
+    for r in rngs:
+        if args.kind == "human":
+            paths.append(human_sketch(world, start, seed=r, mean_ratio=args.mean_ratio))
+        else:
+            paths.append(epsilon_greedy_path(world, start, eps=args.eps, seed=r))
+    text = write_sketches(paths, world.name)
+    if args.out:
+        write_atomic(args.out, text)
+        print(f"wrote {len(paths)} sketch(es) of {world.name} to {args.out}")
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+def add_parsers(sub) -> None:
+    """Register ``import``, ``generate`` and ``sketch`` on an argparse subparsers object."""
+    p = sub.add_parser("import", help="import a building (IndoorGML, node-link JSON, GraphML)")
+    isub = p.add_subparsers(dest="format_kind", required=True, metavar="KIND")
+
+    q = isub.add_parser("indoorgml", help="an IndoorGML 1.0 file")
+    q.add_argument("file")
+    q.add_argument("--labels", help="JSON object: usage/function/class text -> label (added to the defaults)")
+    q.add_argument("--out", required=True, help="world file to write")
+    q.add_argument("--goal-label", default="main")
+    q.add_argument("--tolerance", type=float, default=0.5,
+                   help="metres a transition end may lie from its state (default 0.5)")
+    q.add_argument("--on-mismatch", choices=("repair", "error"), default="repair")
+    q.add_argument("--layer", help="gml:id of the SpaceLayer to read (default: the first)")
+    q.add_argument("--name")
+    q.add_argument("--start")
+    q.set_defaults(func=cmd_import_indoorgml)
+
+    q = isub.add_parser("graph", help="networkx node-link JSON or GraphML (node attribute 'label')")
+    q.add_argument("file")
+    q.add_argument("--out", required=True)
+    q.add_argument("--format", choices=("auto", "node-link", "graphml"), default="auto")
+    q.add_argument("--name")
+    q.add_argument("--start")
+    q.set_defaults(func=cmd_import_graph)
+
+    p = sub.add_parser("generate", help="generate a random plausible building")
+    p.add_argument("--places", type=int, required=True)
+    p.add_argument("--floors", type=int, default=None)
+    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--name")
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_generate)
+
+    p = sub.add_parser("sketch", help="print human-like hand-drawn paths of a world")
+    p.add_argument("world")
+    p.add_argument("--start")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--count", type=int, default=1)
+    p.add_argument("--kind", choices=("human", "epsilon"), default="human")
+    p.add_argument("--mean-ratio", type=float, default=1.8)
+    p.add_argument("--eps", type=float, default=0.3)
+    p.add_argument("--out")
+    p.set_defaults(func=cmd_sketch)

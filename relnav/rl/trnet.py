@@ -1,0 +1,209 @@
+"""T-R nets (Nilsson 2000, §VIII-B/C): a T-R program as a three-layer network, Q-learned.
+
+Network (``m`` conditions, ``k`` actions, input ``x`` in R^n)
+-------------------------------------------------------------
+1. *Condition units* (trainable): ``c_i = sigmoid(g (W_i . x + b_i))``.  With
+   ``last_true`` the last condition is the constant 1 (the T-R program's final
+   ``T`` rule), so some condition is always true.
+2. *AND units* (fixed weights, the inhibition pattern): unit ``i`` gets ``+h``
+   from ``c_i``, ``-h`` from every higher condition ``c_j`` (``j < i``), bias
+   ``-h/2``::
+
+       and_i = sigmoid(h (c_i - sum_{j<i} c_j - 1/2))       (and_mode="sigmoid")
+
+   With threshold units (TLUs, :func:`and_tlu`) and binary conditions exactly
+   one AND unit is on, the one of the highest true condition: let
+   ``i* = min{i : c_i = 1}`` (it exists when ``c_m = 1``).  For ``i < i*``,
+   ``c_i = 0`` so the net input is ``<= -1/2``; for ``i = i*`` it is
+   ``1 - 0 - 1/2 = 1/2 > 0``; for ``i > i*`` it is ``<= 1 - 1 - 1/2 < 0``.
+   ``and_mode="product"`` uses the smooth decision list
+   ``and_i = c_i prod_{j<i} (1 - c_j)`` instead (same values on binary ``c``).
+3. *Associators* (trainable, summing): ``Q(x, a) = sum_i V[a, i] and_i``.
+
+Learning: TD(0) Q-learning.  For a transition ``x --a--> y`` with reward ``r``
+the target is ``r`` if ``y`` is terminal, else ``r + gamma max_b Q(y, b)``;
+``Q(x, a)`` moves towards it by the semi-gradient step
+``theta += lr (target - Q(x, a)) dQ(x, a)/dtheta`` for ``theta`` in ``W, b, V``
+only -- the AND layer's weights (``and_weights_``, ``and_bias_``) never change.
+
+The implied T-R program (:meth:`TRNet.extract_rules`): rule ``i`` is
+``W_i . x >= -b_i`` (``c_i >= 1/2``) with action ``argmax_a V[a, i]``, in order;
+the last rule is ``true`` when ``last_true``.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+from relnav.errors import InputError
+from relnav.rl.export import LinearRule
+
+AND_MODES = ("sigmoid", "product")
+
+
+def _sigmoid(z):
+    return 1.0 / (1.0 + np.exp(-np.clip(z, -60, 60)))
+
+
+def and_weights(m: int, gain: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """The fixed AND layer: ``A`` (m x m) with ``gain`` on the diagonal and ``-gain``
+    below it (from the higher conditions), and bias ``-gain/2``."""
+    A = -gain * np.tril(np.ones((m, m)), -1) + gain * np.eye(m)
+    return A, np.full(m, -gain / 2)
+
+
+def and_tlu(c: np.ndarray) -> np.ndarray:
+    """AND layer of threshold units on binary conditions ``c`` (last axis)."""
+    A, beta = and_weights(c.shape[-1])
+    return (c @ A.T + beta >= 0).astype(float)
+
+
+def and_product(c: np.ndarray) -> np.ndarray:
+    """``c_i prod_{j<i} (1 - c_j)`` along the last axis."""
+    one_minus = 1.0 - c
+    prefix = np.cumprod(np.concatenate([np.ones(c.shape[:-1] + (1,)), one_minus[..., :-1]],
+                                       axis=-1), axis=-1)
+    return c * prefix
+
+
+class TRNet:
+    """A T-R net trained by TD(0) Q-learning (see the module docstring).
+
+    Parameters: ``n_features``, ``actions``, ``n_conditions`` (m, including the
+    constant last one when ``last_true``), ``and_mode``, ``and_gain`` (h),
+    ``cond_gain`` (g), ``lr``, ``gamma``, ``epsilon`` (exploration of the
+    episode drivers), ``init_scale`` (std of the initial weights), ``init_bias``
+    (mean initial condition bias; negative = conditions start mostly off, so the
+    lower AND units are not inhibited from the start), ``seed``.
+    Learned state: ``W_`` (m, n), ``b_`` (m,), ``V_`` (k, m); fixed:
+    ``and_weights_``, ``and_bias_``.
+    """
+
+    def __init__(self, n_features: int, actions: Sequence[str], n_conditions: int = 8, *,
+                 and_mode: str = "sigmoid", and_gain: float = 10.0, cond_gain: float = 4.0,
+                 last_true: bool = True, lr: float = 0.1, gamma: float = 0.9,
+                 epsilon: float = 0.1, init_scale: float = 0.5, init_bias: float = 0.0,
+                 seed: int | None = None):
+        self.n_features = n_features
+        self.actions = tuple(actions)
+        self.n_conditions = n_conditions
+        self.and_mode = and_mode
+        self.and_gain = and_gain
+        self.cond_gain = cond_gain
+        self.last_true = last_true
+        self.lr = lr
+        self.gamma = gamma
+        self.epsilon = epsilon
+        self.init_scale = init_scale
+        self.init_bias = init_bias
+        self.seed = seed
+        if and_mode not in AND_MODES:
+            raise InputError(f"unknown and_mode {and_mode!r}; expected one of {AND_MODES}")
+        if n_conditions < 1 or not self.actions:
+            raise InputError("a T-R net needs at least one condition and one action")
+
+    def reset_learning(self) -> "TRNet":
+        """Random initial weights from the seeded Generator ``rng_``."""
+        m, n, k = self.n_conditions, self.n_features, len(self.actions)
+        self.rng_ = np.random.default_rng(self.seed)
+        self.W_ = self.rng_.normal(0, self.init_scale, (m, n))
+        self.b_ = self.init_bias + self.rng_.normal(0, self.init_scale, m)
+        self.V_ = self.rng_.normal(0, 0.01, (k, m))
+        self.and_weights_, self.and_bias_ = and_weights(m, self.and_gain)
+        return self
+
+    def _ensure(self):
+        if not hasattr(self, "W_"):
+            self.reset_learning()
+
+    # ------------------------------------------------------------- forward
+    def forward(self, x) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(c, and, q)`` for input ``x``."""
+        self._ensure()
+        x = np.asarray(x, dtype=float)
+        c = _sigmoid(self.cond_gain * (self.W_ @ x + self.b_))
+        if self.last_true:
+            c[-1] = 1.0
+        if self.and_mode == "sigmoid":
+            g = _sigmoid(self.and_weights_ @ c + self.and_bias_)
+        else:
+            g = and_product(c)
+        return c, g, self.V_ @ g
+
+    def q(self, x) -> np.ndarray:
+        return self.forward(x)[2]
+
+    def select(self, x) -> str:
+        """Greedy action ``argmax_a Q(x, a)``."""
+        return self.actions[int(np.argmax(self.q(x)))]
+
+    def act(self, x) -> int:
+        """Epsilon-greedy action index (exploration from ``rng_``)."""
+        self._ensure()
+        if self.epsilon > 0 and self.rng_.random() < self.epsilon:
+            return int(self.rng_.integers(len(self.actions)))
+        return int(np.argmax(self.q(x)))
+
+    def active_rule(self, x) -> int:
+        """Index of the most active AND unit at ``x`` (the soft net's active rule)."""
+        return int(np.argmax(self.forward(x)[1]))
+
+    # ------------------------------------------------------------ learning
+    def gradients(self, x, a: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``dQ(x, a)/dW, /db, /dV`` (the AND layer has no trainable parameters)."""
+        x = np.asarray(x, dtype=float)
+        c, g, _ = self.forward(x)
+        gV = np.zeros_like(self.V_)
+        gV[a] = g
+        g_and = self.V_[a].copy()
+        if self.and_mode == "sigmoid":
+            g_c = self.and_weights_.T @ (g_and * g * (1 - g))
+        else:
+            m = len(c)
+            g_c = np.zeros(m)
+            for i in range(m):
+                for j in range(i + 1):
+                    if j == i:
+                        d = np.prod(1 - c[:i])
+                    else:
+                        d = -c[i] * np.prod(np.delete(1 - c[:i], j))
+                    g_c[j] += g_and[i] * d
+        g_z = g_c * c * (1 - c) * self.cond_gain
+        if self.last_true:
+            g_z[-1] = 0.0
+        return np.outer(g_z, x), g_z, gV
+
+    def td_update(self, x, a: int | str, reward: float, y=None, terminal: bool = False,
+                  discount: float | None = None) -> float:
+        """One TD(0) Q-learning step for ``x --a--> y``; returns the TD error.
+
+        ``discount`` replaces ``gamma`` for this transition (e.g. ``gamma_tick ** ticks``).
+        """
+        self._ensure()
+        a = self.actions.index(a) if isinstance(a, str) else int(a)
+        g = self.gamma if discount is None else discount
+        target = reward if terminal else reward + g * float(np.max(self.q(y)))
+        delta = target - float(self.q(x)[a])
+        gW, gb, gV = self.gradients(x, a)
+        self.W_ += self.lr * delta * gW
+        self.b_ += self.lr * delta * gb
+        self.V_ += self.lr * delta * gV
+        return delta
+
+    # ------------------------------------------------------------ program
+    def extract_rules(self, digits: int | None = 4) -> list[LinearRule]:
+        """The implied T-R program: ``W_i . x >= -b_i -> argmax_a V[a, i]``, in order."""
+        self._ensure()
+        rnd = (lambda v: float(v)) if digits is None else (lambda v: round(float(v), digits))
+        rules = []
+        for i in range(self.n_conditions):
+            act = self.actions[int(np.argmax(self.V_[:, i]))]
+            if self.last_true and i == self.n_conditions - 1:
+                tests = ()
+            else:
+                tests = ((tuple(rnd(v) for v in self.W_[i]), rnd(-self.b_[i])),)
+            rules.append(LinearRule(f"K{i + 1}", act, tests,
+                                    f"condition {i + 1}: Q = " + ", ".join(
+                                        f"{a} {v:.3f}" for a, v in zip(self.actions, self.V_[:, i]))))
+        return rules

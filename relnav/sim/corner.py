@@ -1,0 +1,282 @@
+"""Corner finding with 16 range sensors (Nilsson 2000, §VII-B; experiment N2).
+
+Why not ir-sim.  The issue suggests PyPI ``ir-sim``.  It was tried: it installs
+headless (``irsim.make(world.yaml, display=False, headless=True)``, about
+0.2 ms per step with a 16-beam lidar) but (1) it adds shapely, loguru, imageio
+and PyYAML and needs a YAML file per layout, (2) its lidar noise is Gaussian
+only, while the effect N2 must show — Willeke's mid-turn mis-switch — comes from
+*sonar* readings that are lost at steep incidence (specular reflection), and (3)
+its world border is not a wall, so the enclosure and every random layout would
+have to be written as obstacles anyway.  What N2 needs is a few dozen lines of
+exact 2-D ray casting, so this module is a small, tested simulator of its own.
+
+World
+-----
+* Enclosure: the rectangle ``[0, width] x [0, height]``; obstacles are
+  axis-parallel boxes ``(x0, y0, x1, y1)`` placed at least ``clearance`` from the
+  walls and from each other (:func:`random_layout`).
+* Robot: a disc of radius ``radius`` with pose ``(x, y, heading)``,
+  differential drive reduced to the actions ``forward`` (advance ``speed``),
+  ``turn_right``/``turn_left`` (rotate in place by ``turn_rate``) and ``stop``.
+  A move that would bring the disc closer than ``radius`` to a wall or an
+  obstacle is refused and counted as a **collision**.
+* Sensors: 16 range beams evenly around the robot, beam ``k`` at angle
+  ``heading + k * 22.5 deg`` (beam 0 ahead, counter-clockwise; beam 4 points
+  left, 12 right), exact ray casting up to ``range_max``.  Noise: Gaussian with
+  ``sigma + sigma_rel * r``, and sonar-like specular loss: a beam meeting its
+  surface more than ``specular_angle`` from the normal reads ``range_max``
+  with probability ``specular_p``.  ``average=k`` returns the mean of the last
+  ``k`` readings of each beam (``k=1``: raw).
+* Goal (ground truth, for scoring): the robot's centre is within ``corner_dist``
+  of two perpendicular enclosure walls.
+
+Percepts for T-R programs: ``val(s0, R0) ... val(s15, R15)`` (ranges in metres).
+The API follows Gymnasium: ``reset(*, seed=None, options=None)`` (options
+``pose``, ``obstacles``), ``step(action) -> (obs, reward, terminated,
+truncated, info)``; ``obs`` is the ``float64[16]`` reading; RNG ``np_random``.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+ACTIONS = ("forward", "turn_right", "turn_left", "stop")
+N_BEAMS = 16
+BEAM_NAMES = tuple(f"s{k}" for k in range(N_BEAMS))
+HAND_PROGRAM = Path(__file__).resolve().parent.parent / "domains" / "corner_tr.pl"
+
+
+@dataclass(frozen=True)
+class CornerConfig:
+    width: float = 6.0
+    height: float = 4.0
+    radius: float = 0.2
+    speed: float = 0.1
+    turn_rate: float = math.radians(6.0)
+    range_max: float = 2.0
+    sigma: float = 0.01
+    sigma_rel: float = 0.01
+    specular_angle: float = math.radians(60.0)
+    specular_p: float = 0.35
+    average: int = 1
+    corner_dist: float = 1.0
+    clearance: float = 1.5
+    max_steps: int = 600
+
+
+def _segments(cfg: CornerConfig, obstacles) -> np.ndarray:
+    """Wall and obstacle edges as ``float[n, 4]`` rows ``(x0, y0, x1, y1)``."""
+    W, H = cfg.width, cfg.height
+    segs = [(0, 0, W, 0), (W, 0, W, H), (W, H, 0, H), (0, H, 0, 0)]
+    for x0, y0, x1, y1 in obstacles:
+        segs += [(x0, y0, x1, y0), (x1, y0, x1, y1), (x1, y1, x0, y1), (x0, y1, x0, y0)]
+    return np.array(segs, dtype=float)
+
+
+def cast(segs: np.ndarray, x: float, y: float, angles: np.ndarray, range_max: float):
+    """Exact ray casting: distance along each angle to the first segment, and the
+    angle between the ray and that segment's normal (``pi/2`` for misses)."""
+    d = np.stack([np.cos(angles), np.sin(angles)], axis=1)[:, None, :]   # (b,1,2)
+    p = segs[None, :, :2]
+    e = (segs[:, 2:] - segs[:, :2])[None, :, :]                         # (1,s,2)
+    denom = d[..., 0] * e[..., 1] - d[..., 1] * e[..., 0]                # (b,s)
+    qx, qy = p[..., 0] - x, p[..., 1] - y
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (qx * e[..., 1] - qy * e[..., 0]) / denom
+        u = (qx * d[..., 1] - qy * d[..., 0]) / denom
+    ok = (np.abs(denom) > 1e-12) & (t > 1e-9) & (u >= 0) & (u <= 1)
+    t = np.where(ok, t, np.inf)
+    k = np.argmin(t, axis=1)
+    dist = t[np.arange(len(angles)), k]
+    ev = e[0, k]
+    ev = ev / np.linalg.norm(ev, axis=1, keepdims=True)
+    cosang = np.abs(d[:, 0, 0] * ev[:, 0] + d[:, 0, 1] * ev[:, 1])       # |cos(ray, edge)|
+    incidence = np.pi / 2 - np.arccos(np.clip(cosang, 0, 1))             # from the normal
+    hit = np.isfinite(dist) & (dist <= range_max)
+    return np.where(hit, dist, range_max), np.where(hit, incidence, np.pi / 2)
+
+
+def _seg_dist(segs: np.ndarray, x: float, y: float) -> float:
+    a, b = segs[:, :2], segs[:, 2:]
+    ab = b - a
+    t = np.clip(((x - a[:, 0]) * ab[:, 0] + (y - a[:, 1]) * ab[:, 1]) / (ab ** 2).sum(1), 0, 1)
+    px, py = a[:, 0] + t * ab[:, 0], a[:, 1] + t * ab[:, 1]
+    return float(np.min(np.hypot(px - x, py - y)))
+
+
+def random_layout(rng: np.random.Generator, cfg: CornerConfig, n: int | None = None,
+                  tries: int = 200) -> list[tuple]:
+    """0-2 box obstacles (or ``n``), each ``clearance`` away from walls and others."""
+    n = int(rng.integers(0, 3)) if n is None else n
+    boxes: list[tuple] = []
+    c = cfg.clearance
+    for _ in range(tries):
+        if len(boxes) >= n:
+            break
+        w, h = rng.uniform(0.4, 0.9, size=2)
+        x0 = rng.uniform(c, cfg.width - c - w) if cfg.width - 2 * c - w > 0 else None
+        y0 = rng.uniform(c, cfg.height - c - h) if cfg.height - 2 * c - h > 0 else None
+        if x0 is None or y0 is None:
+            break
+        box = (x0, y0, x0 + w, y0 + h)
+        if all(box[0] > b[2] + c or box[2] < b[0] - c or box[1] > b[3] + c or box[3] < b[1] - c
+               for b in boxes):
+            boxes.append(box)
+    return boxes
+
+
+class CornerWorld:
+    """The corner-finding world; see the module docstring."""
+
+    actions = ACTIONS
+
+    def __init__(self, config: CornerConfig | None = None):
+        self.config = config or CornerConfig()
+        self.np_random = np.random.default_rng()
+        self.obstacles: list[tuple] = []
+        self.segs = _segments(self.config, [])
+        self.pose = np.zeros(3)
+        self.collisions = 0
+        self.steps = 0
+        self._history: list[np.ndarray] = []
+        self._reading = np.zeros(N_BEAMS)
+
+    # ------------------------------------------------------------- gym API
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        if seed is not None:
+            self.np_random = np.random.default_rng(seed)
+        c, options = self.config, options or {}
+        rng = self.np_random
+        self.obstacles = list(options["obstacles"]) if "obstacles" in options else \
+            random_layout(rng, c)
+        self.segs = _segments(c, self.obstacles)
+        if "pose" in options:
+            self.pose = np.array(options["pose"], dtype=float)
+        else:
+            for _ in range(1000):
+                x, y = rng.uniform(0.6, c.width - 0.6), rng.uniform(0.6, c.height - 0.6)
+                if _seg_dist(self.segs, x, y) >= 0.6:
+                    break
+            h = rng.integers(0, 4) * math.pi / 2 + rng.uniform(-1, 1) * math.radians(5)
+            self.pose = np.array([x, y, h])
+        self.collisions = 0
+        self.steps = 0
+        self._history = []
+        self._reading = self._sense()
+        return self._reading.copy(), self._info()
+
+    def step(self, action: str):
+        c = self.config
+        x, y, h = self.pose
+        if action == "forward":
+            nx, ny = x + c.speed * math.cos(h), y + c.speed * math.sin(h)
+            if _seg_dist(self.segs, nx, ny) < c.radius:
+                self.collisions += 1
+            else:
+                self.pose[:2] = nx, ny
+        elif action == "turn_right":
+            self.pose[2] = h - c.turn_rate
+        elif action == "turn_left":
+            self.pose[2] = h + c.turn_rate
+        elif action in ("stop", "nil", None):
+            pass
+        else:
+            raise ValueError(f"unknown corner-world action {action!r}; expected one of {ACTIONS}")
+        self.pose[2] = math.atan2(math.sin(self.pose[2]), math.cos(self.pose[2]))
+        self.steps += 1
+        self._reading = self._sense()
+        terminated = self.in_corner() and action == "stop"
+        truncated = self.steps >= c.max_steps
+        return self._reading.copy(), float(terminated), terminated, truncated, self._info()
+
+    def _info(self) -> dict:
+        return {"collisions": self.collisions, "in_corner": self.in_corner(),
+                "action_done": True}
+
+    # ---------------------------------------------------------- sensing
+    def true_ranges(self) -> np.ndarray:
+        x, y, h = self.pose
+        angles = h + np.arange(N_BEAMS) * (2 * math.pi / N_BEAMS)
+        return cast(self.segs, x, y, angles, self.config.range_max)[0]
+
+    def _sense(self) -> np.ndarray:
+        c = self.config
+        x, y, h = self.pose
+        angles = h + np.arange(N_BEAMS) * (2 * math.pi / N_BEAMS)
+        r, inc = cast(self.segs, x, y, angles, c.range_max)
+        rng = self.np_random
+        r = r + rng.normal(0, 1, N_BEAMS) * (c.sigma + c.sigma_rel * r)
+        lost = (inc > c.specular_angle) & (rng.random(N_BEAMS) < c.specular_p)
+        r = np.clip(np.where(lost, c.range_max, r), 0.0, c.range_max)
+        self._history.append(r)
+        self._history = self._history[-max(1, c.average):]
+        return np.mean(self._history, axis=0)
+
+    def reading(self) -> np.ndarray:
+        """The current (noisy, possibly averaged) 16-beam reading."""
+        return self._reading.copy()
+
+    def percepts(self) -> dict:
+        return {name: float(v) for name, v in zip(BEAM_NAMES, self._reading)}
+
+    # ------------------------------------------------------ ground truth
+    def in_corner(self) -> bool:
+        x, y, _ = self.pose
+        c = self.config
+        near_x = min(x, c.width - x) <= c.corner_dist
+        near_y = min(y, c.height - y) <= c.corner_dist
+        return near_x and near_y
+
+    def misalignment(self) -> float:
+        """Angle (rad) between the heading and the nearest wall direction."""
+        h = self.pose[2] % (math.pi / 2)
+        return min(h, math.pi / 2 - h)
+
+
+# ----------------------------------------------------------------- teacher
+class Teacher:
+    """Scripted driver (the joystick of Willeke's runs), using the true geometry:
+    forward until the true front distance is below ``block``; then a right turn
+    to the next wall direction (90 degrees); stop in a true corner when blocked."""
+
+    def __init__(self, block: float = 0.5):
+        self.block = block
+        self.target: float | None = None
+
+    def reset(self) -> None:
+        self.target = None
+
+    def __call__(self, world: CornerWorld) -> str:
+        r = world.true_ranges()
+        h = world.pose[2]
+        if self.target is not None:
+            err = math.atan2(math.sin(self.target - h), math.cos(self.target - h))
+            if abs(err) > world.config.turn_rate / 2:
+                return "turn_right"
+            self.target = None
+        front = min(r[15], r[0], r[1])
+        if front < self.block:
+            if world.in_corner():
+                return "stop"
+            k = round(h / (math.pi / 2))
+            self.target = (k - 1) * math.pi / 2
+            return "turn_right"
+        return "forward"
+
+
+class TRAdapter:
+    """A :class:`CornerWorld` as a T-R world; the ``nil`` (goal) action is ``stop``."""
+
+    def __init__(self, env: CornerWorld):
+        self.env = env
+
+    def percepts(self) -> dict:
+        return self.env.percepts()
+
+    def execute(self, action) -> bool:
+        a = str(action)
+        self.env.step("stop" if a == "nil" else a)
+        return True

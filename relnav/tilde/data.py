@@ -1,0 +1,261 @@
+"""Learning-from-interpretations data sets, kept in SWI-Prolog.
+
+A :class:`Dataset` is a data module holding the examples (numbered 1..N
+once, each fact stored with its example number as an extra first argument)
+and the background knowledge (key threaded through it); Python keeps only
+the class of each example as a numpy array.  Sources:
+
+* :meth:`Dataset.from_ace`: an ACE settings file plus ``.kb`` (models or
+  keys layout, detected) and optional ``.bg``; the files are read and
+  stored by Prolog (``relnav_tilde:tilde_load_kb/4``), so their facts never
+  cross the bridge;
+* :meth:`Dataset.from_examples`: :class:`Example` objects (facts as
+  :class:`~relnav.prolog_text.Compound`), one bridge call.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+from ..errors import InputError
+from ..prolog_text import Compound, Var, functor_args
+from .refine import qvar
+from .settings import COMPARISONS, Settings, read_settings
+
+
+@dataclass(frozen=True)
+class Example:
+    """One interpretation: ground ``facts``, its class ``label``, and an optional ``name``."""
+
+    facts: tuple
+    label: str
+    name: Any = None
+
+
+def _to_prolog_vars(t: Any) -> Any:
+    """Var(name) -> '$VAR'(name), so that each clause keeps its own variable scope."""
+    if isinstance(t, Var):
+        return Compound("$VAR", (t.name,))
+    if isinstance(t, Compound):
+        return Compound(t.name, tuple(_to_prolog_vars(a) for a in t.args))
+    if isinstance(t, list):
+        return [_to_prolog_vars(a) for a in t]
+    return t
+
+
+@dataclass
+class Dataset:
+    """Examples and background knowledge in the Prolog data module ``module``.
+
+    ``y[i]`` is the class index (into ``classes``) of example ``i + 1``;
+    ``names`` the example names (model key, example key, or given names).
+    ``layout`` is ``models``, ``keys`` or ``examples``.
+    """
+
+    module: str
+    settings: Settings
+    classes: list[str]
+    y: np.ndarray
+    names: list
+    layout: str
+    engine: Any
+    background: list = field(default_factory=list)   # ("file", path) / ("clauses", terms)
+    n_facts: int = 0
+    _consts: dict = field(default_factory=dict)
+    _thresh: dict = field(default_factory=dict)
+
+    # -- construction -------------------------------------------------------------
+    @classmethod
+    def from_ace(cls, settings: str | Path | Settings, kb: str | Path | None = None,
+                 bg: str | Path | None = None, engine=None) -> "Dataset":
+        """Load an ACE data set; ``kb``/``bg`` default to the settings file's stem."""
+        from relnav.bridge import get_engine
+
+        engine = engine or get_engine()
+        if not isinstance(settings, Settings):
+            spath = Path(settings)
+            settings = read_settings(spath, engine)
+            if kb is None:
+                kb = spath.with_suffix(".kb")
+            if bg is None and spath.with_suffix(".bg").exists():
+                bg = spath.with_suffix(".bg")
+        if kb is None:
+            raise InputError("no knowledge base (.kb) given")
+        kb = Path(kb)
+        if not settings.classes:
+            raise InputError("the settings declare no classes/1", path=settings.path)
+        module = engine.new_module("tilde")
+        engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=settings.classes)
+        t = settings.target
+        target = Compound("target", (t.name, t.arity, t.key_pos, t.class_pos)) if t else "none"
+        info = engine.value("relnav_tilde:tilde_load_kb(F, D, T, I)", "I", F=str(kb), D=module,
+                            T=target)
+        layout = info.args[0]
+        background = []
+        if bg is not None:
+            engine.once("relnav_tilde:tilde_load_bg(F, D)", F=str(Path(bg)), D=module)
+            background.append(("file", str(Path(bg))))
+        ds = cls._finish(module, settings, engine, layout, background)
+        ds.n_facts = int(info.args[2])
+        _check_language(ds)
+        return ds
+
+    @classmethod
+    def from_examples(cls, examples: Iterable[Example | tuple], settings: Settings,
+                      background: Sequence[Any] = (), engine=None,
+                      classes: Sequence[str] | None = None) -> "Dataset":
+        """A data set of Python examples; ``background`` are clause terms (Var for variables)."""
+        from relnav.bridge import get_engine
+
+        engine = engine or get_engine()
+        exs = [e if isinstance(e, Example) else Example(tuple(e[0]), str(e[1]),
+                                                        e[2] if len(e) > 2 else None)
+               for e in examples]
+        if not exs:
+            raise InputError("the example set is empty")
+        classes = list(classes or settings.classes or [])
+        if not classes:
+            for e in exs:
+                if e.label not in classes:
+                    classes.append(e.label)
+        for e in exs:
+            if e.label not in classes:
+                raise InputError(f"class {e.label!r} is not in classes/1 {classes}",
+                                 path=settings.path)
+        module = engine.new_module("tilde")
+        engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=classes)
+        rows = [Compound("e", (list(e.facts), e.label) + ((e.name,) if e.name is not None else ()))
+                for e in exs]
+        engine.once("relnav_tilde:tilde_add_examples(D, Es, _Ids)", D=module, Es=rows)
+        background = list(background)
+        if background:
+            engine.once("relnav_tilde:tilde_add_background(D, Cs)", D=module,
+                        Cs=[_to_prolog_vars(c) for c in background])
+        ds = cls._finish(module, settings, engine, "examples",
+                         [("clauses", background)] if background else [], classes=classes)
+        ds.names = [e.name if e.name is not None else i + 1 for i, e in enumerate(exs)]
+        ds.n_facts = sum(len(e.facts) for e in exs)
+        return ds
+
+    @classmethod
+    def _finish(cls, module, settings, engine, layout, background, classes=None) -> "Dataset":
+        rows = engine.value("relnav_tilde:tilde_examples(D, Rs)", "Rs", D=module)
+        y = np.array([int(r.args[1]) - 1 for r in rows], dtype=np.int64)
+        names = [r.args[2] for r in rows]
+        return cls(module=module, settings=settings, classes=list(classes or settings.classes),
+                   y=y, names=names, layout=layout, engine=engine, background=background)
+
+    # -- facts about the data --------------------------------------------------------------
+    @property
+    def n(self) -> int:
+        return len(self.y)
+
+    @property
+    def ids(self) -> np.ndarray:
+        return np.arange(1, self.n + 1)
+
+    def keyed(self) -> list[tuple[str, int]]:
+        rows = self.engine.value("relnav_tilde:tilde_keyed(D, Ks)", "Ks", D=self.module)
+        return [(str(r.args[0]), int(r.args[1])) for r in rows]
+
+    def constants(self, name: str, arity: int, pos: int) -> list:
+        """Constants at argument ``pos`` (0-based) of ``name/arity`` in the data (cached)."""
+        key = (name, arity, pos)
+        if key not in self._consts:
+            self._consts[key] = self.engine.value(
+                "relnav_tilde:tilde_constants(D, N/A, P, Cs)", "Cs", D=self.module, N=name,
+                A=arity, P=pos + 1)
+        return self._consts[key]
+
+    def thresholds(self, typ: str) -> list:
+        """At most ``granularity`` numeric thresholds for variables of type ``typ``."""
+        if typ not in self._thresh:
+            values: set = set()
+            for mode in self.settings.modes:
+                for lit in mode.lits:
+                    if lit.name in COMPARISONS:
+                        continue
+                    for i in range(lit.arity):
+                        t = self.settings.type_of(lit.name, lit.arity, i)
+                        if typ == "any" or t == typ or t == "any":
+                            values.update(c for c in self.constants(lit.name, lit.arity, i)
+                                          if isinstance(c, (int, float)) and not isinstance(c, bool))
+            vals = sorted(values)
+            g = self.settings.granularity
+            if len(vals) > g:
+                idx = np.linspace(0, len(vals) - 1, g + 2)[1:-1]
+                vals = sorted({vals[int(round(i))] for i in idx})
+            self._thresh[typ] = vals
+        return self._thresh[typ]
+
+    def key_types(self) -> dict[int, str]:
+        """Variables every query starts with: the example key (key layout only)."""
+        t = self.settings.target
+        if self.layout == "keys" and t is not None:
+            return {1: self.settings.type_of(t.name, t.arity, t.key_pos - 1)}
+        return {}
+
+    def root_path(self) -> tuple:
+        """Literals every query starts with (binds the key variable in the key layout)."""
+        return (Compound("$key", (qvar(1),)),) if self.key_types() else ()
+
+    # -- Prolog-side operations (one call each) ----------------------------------------------
+    def set_node(self, node: int, ids: Sequence[int]) -> np.ndarray:
+        self.engine.once("relnav_tilde:tilde_set_node(D, N, Is)", D=self.module, N=node,
+                         Is=[int(i) for i in ids])
+        return np.array(self.engine.value("relnav_tilde:tilde_node_counts(D, N, Cs)", "Cs",
+                                          D=self.module, N=node), dtype=float)
+
+    def score(self, node: int, path: tuple, cands: list[tuple]) -> np.ndarray:
+        """Per-class counts of the node's examples covered by ``path + c`` for every candidate."""
+        rows = self.engine.value("relnav_tilde:tilde_score(D, N, P, Cs, R)", "R", D=self.module,
+                                 N=node, P=list(path), Cs=[list(c) for c in cands])
+        return np.array(rows, dtype=float).reshape(len(cands), len(self.classes))
+
+    def split(self, node: int, path: tuple, cand: tuple, yes: int, no: int):
+        r = self.engine.value("relnav_tilde:tilde_split(D, N, P, C, Y, O, R)", "R", D=self.module,
+                              N=node, P=list(path), C=list(cand), Y=yes, O=no)
+        return np.array(r.args[0], dtype=float), np.array(r.args[1], dtype=float)
+
+    def classify(self, rules: list[tuple[tuple, int]], ids: Sequence[int]) -> np.ndarray:
+        """Class index (or -1) of each example by the decision list ``rules``."""
+        rs = [Compound("r", (list(p), int(k) + 1)) for p, k in rules]
+        out = self.engine.value("relnav_tilde:tilde_classify(D, Rs, Is, Cs)", "Cs", D=self.module,
+                                Rs=rs, Is=[int(i) for i in ids])
+        return np.array(out, dtype=np.int64) - 1
+
+    def example_facts(self, ids: Sequence[int] | None = None) -> list[list]:
+        """The facts of examples ``ids`` (default all), as written, one list per example."""
+        ids = self.ids if ids is None else ids
+        return self.engine.value("relnav_tilde:tilde_example_facts(D, Is, Fs)", "Fs", D=self.module,
+                                 Is=[int(i) for i in ids])
+
+    def free_nodes(self) -> None:
+        self.engine.once("relnav_tilde:tilde_free_nodes(D)", D=self.module)
+
+    def close(self) -> None:
+        """Forget the data (the module's facts and node sets)."""
+        self.free_nodes()
+        self.engine.once("relnav_tilde:tilde_drop(D)", D=self.module)
+
+
+def _check_language(ds: Dataset) -> None:
+    """Every rmode predicate must exist in the examples or background (else file:line error)."""
+    rows = ds.engine.value("relnav_tilde:tilde_defined(D, Ps)", "Ps", D=ds.module)
+    defined = {(str(r.args[0]), int(r.args[1])) for r in rows}
+    for mode in ds.settings.modes:
+        for lit in mode.lits:
+            if lit.name in COMPARISONS:
+                continue
+            if (lit.name, lit.arity) not in defined:
+                if (lit.name, lit.arity) in ds.settings.types:
+                    ds.settings.warnings.append(
+                        f"{ds.settings.path}:{mode.line}: {lit.name}/{lit.arity} is declared but has "
+                        "no facts or clauses in the data")
+                    continue
+                raise InputError(f"rmode names predicate {lit.name}/{lit.arity}, which is defined "
+                                 "neither in the knowledge base nor in the background",
+                                 path=ds.settings.path, line=mode.line, term=mode.text)

@@ -1,0 +1,209 @@
+"""Saving a learned tree as a Prolog program that runs on its own.
+
+The saved ``.pl`` file is data for relnav's safe reader (no directives) and
+plain Prolog for ``swipl``: consult it and ask ``?- class(Example, C).``
+where ``Example`` is the list of the example's facts (a model's facts as
+written in the ``.kb``; in the key layout the facts with their key).  For a
+navigation policy the query is ``?- policy_action(State, A).`` with
+``State`` the list of facts of a local interpretation (see
+:mod:`relnav.tilde.navpolicy`).
+
+Layout of a classification file::
+
+    % the compact tree and ACE's program, as comments
+    tilde_classes([fix, sendback, ok]).
+    class(Ex, sendback) :- worn(Ex, A), not_replaceable(A), !.
+    % 6.0/6.0=1.0.
+    ...
+    worn(Ex, A) :- tilde_fact(worn(A), Ex).      % example facts: looked up in Ex
+    replaceable(gear).                           % background, key threaded as Ex
+    tilde_fact(F, [F|_]).
+    tilde_fact(F, [_|T]) :- tilde_fact(F, T).
+
+Every keyed predicate (one with facts in the examples, or background
+calling such) takes the example list as its first argument.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Iterable, Sequence
+
+from ..errors import InputError
+from ..prolog_text import Compound, term
+from .refine import is_qvar
+from .tree import decision_list, num
+
+EX = Compound("$VAR", ("Ex",))
+HELPERS = ["tilde_fact(F, [F|_]).", "tilde_fact(F, [_|T]) :- tilde_fact(F, T).",
+           "tilde_key([F|_], K) :- arg(1, F, K)."]
+
+
+def named(t: Any, names: dict[int, str]) -> Any:
+    """Replace query variables by '$VAR'(Name) with the model's names."""
+    if is_qvar(t):
+        return Compound("$VAR", (names.get(t.args[0], f"V{t.args[0]}"),))
+    if isinstance(t, Compound):
+        return Compound(t.name, tuple(named(a, names) for a in t.args))
+    return t
+
+
+def thread(lit: Any, keyed: set, ex: Any = EX) -> Any:
+    """A literal of the tree as called in the exported program (example list first)."""
+    if isinstance(lit, Compound) and lit.name == "$key":
+        return Compound("tilde_key", (ex, lit.args[0]))
+    if isinstance(lit, str):
+        return Compound(lit, (ex,)) if (lit, 0) in keyed else lit
+    if (lit.name, len(lit.args)) in keyed:
+        return Compound(lit.name, (ex,) + tuple(lit.args))
+    return lit
+
+
+def conj(lits: Sequence[Any]) -> Any:
+    if not lits:
+        return "true"
+    out = lits[-1]
+    for l in reversed(lits[:-1]):
+        out = Compound(",", (l, out))
+    return out
+
+
+def clause_texts(engine, clauses: list[Any]) -> list[str]:
+    """One-line texts of clauses (variables '$VAR'(Name); singletons written ``_``)."""
+    if not clauses:
+        return []
+    return [str(t) for t in engine.value("relnav_tilde:tilde_clause_texts(Cs, Ts)", "Ts", Cs=clauses)]
+
+
+def accessor_texts(engine, ds, extra: Iterable[tuple[str, int]] = ()) -> tuple[list[str], set]:
+    """Accessor clauses for the example predicates, background clause texts, keyed set."""
+    info = engine.value("relnav_tilde:tilde_pred_info(D, E, B)", "E", D=ds.module)
+    ex_preds = {(str(p.args[0]), int(p.args[1])) for p in info}
+    keyed = set(ds.keyed())
+    bg_rows = engine.value("relnav_tilde:tilde_thread_clauses(D, 'Ex', Ts)", "Ts", D=ds.module)
+    bg = [str(t) for t in bg_rows]
+    defined_bg = set()
+    for t in bg:
+        head = t.split(":-")[0].strip().rstrip(".")
+        name = head.split("(")[0]
+        defined_bg.add(name)
+    preds = set(ex_preds)
+    for n, a in extra:
+        if (n, a) not in keyed and n not in defined_bg:
+            preds.add((n, a))
+            keyed.add((n, a))
+    acc = []
+    for n, a in sorted(preds):
+        xs = tuple(Compound("$VAR", (f"X{i}",)) for i in range(1, a + 1))
+        head = Compound(n, (EX,) + xs)
+        fact = Compound(n, xs) if a else n
+        acc.append(Compound(":-", (head, Compound("tilde_fact", (fact, EX)))))
+    return clause_texts(engine, acc), bg, keyed
+
+
+def _comment_block(title: str, text: str) -> list[str]:
+    return [f"% {title}"] + [("%   " + l).rstrip() for l in text.rstrip("\n").split("\n")] + ["%"]
+
+
+def model_text(model) -> str:
+    """The saved program of a fitted :class:`~relnav.tilde.learner.TreeLearner`."""
+    from relnav.bridge import get_engine
+
+    engine = get_engine()
+    ds = model.dataset_
+    names = model.names_
+    typed = [(n, a) for (n, a) in ds.settings.types]
+    acc, bg, keyed = accessor_texts(engine, ds, extra=typed)
+    rules = decision_list(model.tree_)
+    clauses = []
+    for i, (path, leaf) in enumerate(rules):
+        lits = [thread(named(l, names), keyed) for l in ds.root_path() + tuple(path)]
+        head = Compound("class", (EX, model.classes_[leaf.klass]))
+        if i < len(rules) - 1:
+            lits.append("!")
+        clauses.append(Compound(":-", (head, conj(lits))) if lits else head)
+    texts = clause_texts(engine, clauses)
+    s = model.summary()
+    out = ["% relnav TILDE model (learning from interpretations).",
+           "% Query: ?- class(Example, Class).  Example = the list of the example's facts,",
+           "% e.g. ?- class([worn(gear), worn(engine)], C).",
+           f"% Learned from {ds.settings.path or 'Python examples'}: {ds.n} examples, "
+           f"{s['nodes']} nodes ({s['literals']} literals), training accuracy {num(s['training_accuracy'])}.",
+           "%"]
+    out += _comment_block("Compact notation of the tree:", model.compact())
+    out += _comment_block("Equivalent prolog program (ACE's notation, the example's facts implicit):",
+                          model.program())
+    out.append("")
+    out.append(f"tilde_classes({term(list(model.classes_))}).")
+    out.append("")
+    out.append("% The decision list: the first clause whose body holds gives the class.")
+    for t, (path, leaf) in zip(texts, rules):
+        out.append(t)
+        acc_ = leaf.correct / leaf.total if leaf.total else 0.0
+        out.append(f"% {num(leaf.correct)}/{num(leaf.total)}={num(acc_)}.")
+    out += _support(acc, bg)
+    return "\n".join(out) + "\n"
+
+
+def _support(acc: list[str], bg: list[str]) -> list[str]:
+    out = [""]
+    if acc or bg:
+        out.append("% Facts of the example (looked up in the list Ex) and background knowledge.")
+        # keep the clauses of one predicate together
+        groups: dict[str, list[str]] = {}
+        for t in acc + bg:
+            key = t.split(":-")[0].strip().rstrip(".")
+            name = key.split("(")[0]
+            arity = key.count(",") + 1 if "(" in key else 0
+            groups.setdefault(name, []).append(t)
+        for _, ts in groups.items():
+            out += ts
+        out.append("")
+    out.append("% Looking up a fact in a list of facts (member/2, without library dependence).")
+    out += HELPERS
+    return out
+
+
+def write_text(path: str | Path, text: str) -> Path:
+    """Write ``text`` atomically (temporary file renamed)."""
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)
+    return path
+
+
+def save_model(model, path: str | Path) -> Path:
+    """Save a fitted tree as a stand-alone Prolog program (see module docstring)."""
+    return write_text(path, model_text(model))
+
+
+def load_program(path: str | Path, engine=None) -> str:
+    """Load a saved program with the safe reader into a fresh module; returns the module."""
+    from relnav.bridge import get_engine
+
+    engine = engine or get_engine()
+    path = Path(path)
+    if not path.exists():
+        raise InputError("program file does not exist", path=str(path))
+    own = set()
+    for rt in engine.read_file(path, allow_clauses=True, check_bodies=False):
+        t = rt.term
+        head = t.args[0] if isinstance(t, Compound) and t.name == ":-" and len(t.args) == 2 else t
+        if isinstance(head, Compound):
+            own.add((head.name, len(head.args)))
+        elif isinstance(head, str):
+            own.add((head, 0))
+    module = engine.new_module("program")
+    engine.load_clauses(module, path, allow_clauses=True, allowed=sorted(own))
+    return module
+
+
+def program_predict(module: str, examples: Sequence[Sequence[Any]], engine=None,
+                    head: str = "class") -> list:
+    """Classes the loaded program gives to each example (list of facts); ``None`` if none."""
+    from relnav.bridge import get_engine
+
+    engine = engine or get_engine()
+    cs = engine.value("relnav_tilde:tilde_program_classify(M, H, Es, Cs)", "Cs", M=module, H=head,
+                      Es=[list(e) for e in examples])
+    return [None if c == "none" else c for c in cs]

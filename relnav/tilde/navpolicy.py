@@ -1,0 +1,376 @@
+"""Navigation policies as relational decision trees (Cocora et al. 2006, §III-C).
+
+Examples are the local interpretations of optimal traces (see
+:mod:`relnav.mdp.traces`), the class of each is the *name* of the abstract
+action taken (``gotoRHP``); the language bias is a data file
+(``relnav/domains/navigation.s``); the background knowledge
+(``lowestconnected/2``, ``lowest_floor/2``) comes from the domain file.
+
+Leaves are abstract actions.  After the tree is grown, each leaf's action
+``gotoRHP(X, Y)`` gets its arguments bound to variables of the leaf's path
+or left free, choosing the binding (one Prolog call per leaf, all bindings
+scored at once) that
+
+1. reproduces the most demonstrated ground actions of the leaf's examples,
+2. then proposes the fewest alternatives,
+3. then binds the most arguments (ties: first in order of enumeration).
+
+Applying the policy to a state gives every ground instance of the fired
+leaf's action whose domain precondition holds under a binding of the
+leaf's path: several instances are equally good alternatives.
+
+The saved policy (``.pl``) runs in plain ``swipl``:
+``?- policy_action([in(r5), ro(r5), con(r5, r4), hPass(r4)], A).``
+:class:`TreePolicy` evaluates it with one bridge call per decision and
+implements the executor's ``Policy`` protocol (``alternatives(view)``).
+"""
+from __future__ import annotations
+
+import itertools
+import tempfile
+from pathlib import Path
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+from ..errors import InputError, ModelError
+from ..loading import DOMAINS_DIR, Domain, load_domain, read_world
+from ..prolog_text import Compound, String, Var, functor_args, term
+from .data import Dataset, Example
+from .export import (EX, _comment_block, _support, accessor_texts, clause_texts, conj, named,
+                     thread, write_text)
+from .learner import TreeLearner
+from .refine import is_qvar, lit_text, qvar
+from .settings import Settings, read_settings
+from .tree import Leaf, Node, decision_list, leaves, num
+
+NAVIGATION_BIAS = DOMAINS_DIR / "navigation.s"
+#: Built-in buildings used for learning when no world is given (E1's training set).
+TRAINING_WORLDS = ("hotel_h", "hotel_tall", "office_a")
+
+_FRESH = 10_000
+
+
+def trace_examples(traces: Iterable, dedupe: bool = True) -> list[Example]:
+    """One example per (local interpretation, ground action) of the traces."""
+    out: list[Example] = []
+    seen: set = set()
+    for tr in traces:
+        for st in tr.steps:
+            key = (getattr(tr, "world", None), st.facts, st.action)
+            if dedupe and key in seen:
+                continue
+            seen.add(key)
+            out.append(Example(tuple(st.facts), st.action.name, st.action))
+    return out
+
+
+def _domain_actions(domain: Domain, engine) -> dict[str, tuple[Compound, list]]:
+    rows = engine.query("action(A, _P, Pre, _O)", module=domain.module)
+    out: dict[str, tuple[Compound, list]] = {}
+    for r in rows:
+        a = r["A"]
+        if isinstance(a, Compound) and a.name not in out:
+            out[a.name] = (a, list(r["Pre"]))
+    return out
+
+
+def _bg_clauses(domain: Domain, engine) -> list:
+    """The domain's background clauses as terms (variables Var), read with the safe reader."""
+    heads = set(domain.background)
+    out = []
+    for rt in engine.read_file(domain.path, allow_clauses=True, check_bodies=False):
+        t = rt.term
+        h = t.args[0] if isinstance(t, Compound) and t.name == ":-" and len(t.args) == 2 else t
+        name, args = functor_args(h)
+        if (name, len(args)) in heads:
+            out.append(t)
+    return out
+
+
+def _subst(t: Any, m: dict) -> Any:
+    if isinstance(t, Var):
+        return m[t.name]
+    if isinstance(t, Compound):
+        return Compound(t.name, tuple(_subst(a, m) for a in t.args))
+    if isinstance(t, list):
+        return [_subst(a, m) for a in t]
+    return t
+
+
+def _pre_vars(t: Any, acc: list) -> list:
+    if isinstance(t, Var):
+        if t.name not in acc:
+            acc.append(t.name)
+    elif isinstance(t, Compound):
+        for a in t.args:
+            _pre_vars(a, acc)
+    elif isinstance(t, list):
+        for a in t:
+            _pre_vars(a, acc)
+    return acc
+
+
+def instantiate_action(template: Compound, pre: list, args: Sequence[Any]) -> tuple[Compound, list]:
+    """The action with ``args`` and its precondition (plus object identity of the arguments)."""
+    m = {v.name: a for v, a in zip(template.args, args) if isinstance(v, Var)}
+    fresh = _FRESH + 100
+    for name in _pre_vars(pre, []):
+        if name not in m:
+            m[name] = qvar(fresh)
+            fresh += 1
+    action = Compound(template.name, tuple(args))
+    lits = [_subst(p, m) for p in pre]
+    vs = [a for a in args if is_qvar(a)]
+    for x, y in itertools.combinations(vs, 2):
+        if x != y:
+            lits.append(Compound("\\==", (x, y)))
+    return action, lits
+
+
+class PolicyLearner(TreeLearner):
+    """A :class:`TreeLearner` whose leaves become abstract actions of ``domain``."""
+
+    _PARAMS = TreeLearner._PARAMS + ("domain",)
+
+    def __init__(self, domain: Domain | None = None, **params):
+        super().__init__(**params)
+        self.domain = domain
+        self._keep_nodes = True
+
+    def _after_fit(self, ds: Dataset) -> None:
+        from relnav.bridge import get_engine
+
+        engine = get_engine()
+        domain = self.domain or load_domain()
+        acts = _domain_actions(domain, engine)
+        self.action_templates_ = acts
+        root = ds.root_path()
+        for path, leaf in decision_list(self.tree_):
+            name = ds.classes[leaf.klass]
+            if name not in acts:
+                raise ModelError(f"class {name!r} is not an action of the domain {domain.path}")
+            template, pre = acts[name]
+            full = root + tuple(path)
+            pvars: list[int] = []
+            for l in full:
+                for a in (l.args if isinstance(l, Compound) else ()):
+                    if is_qvar(a) and a.args[0] not in pvars:
+                        pvars.append(a.args[0])
+            choices = [[qvar(_FRESH + i)] + [qvar(v) for v in pvars] for i in range(len(template.args))]
+            options, insts = [], []
+            for combo in itertools.product(*choices):
+                bound = [a for a in combo if a.args[0] < _FRESH]
+                if len(set(bound)) < len(bound):
+                    continue
+                action, lits = instantiate_action(template, pre, combo)
+                options.append(Compound("a", (action, lits)))
+                insts.append((action, lits, len(bound)))
+            scores = engine.value("relnav_tilde:tilde_leaf_bindings(D, N, P, Os, Ss)", "Ss",
+                                  D=ds.module, N=leaf.node_id, P=list(full), Os=options)
+            best = max(range(len(insts)),
+                       key=lambda i: (scores[i].args[0], -scores[i].args[1], insts[i][2], -i))
+            leaf.action = insts[best][0]
+            leaf.action_pre = insts[best][1]
+            leaf.action_hits = int(scores[best].args[0])
+        ds.free_nodes()
+
+
+def policy_text(model: PolicyLearner) -> str:
+    """The saved policy program of a fitted :class:`PolicyLearner`."""
+    from relnav.bridge import get_engine
+
+    engine = get_engine()
+    ds = model.dataset_
+    names = dict(model.names_)
+    typed = [(n, a) for (n, a) in ds.settings.types]
+    acc, bg, keyed = accessor_texts(engine, ds, extra=typed)
+    S = EX
+    rules = decision_list(model.tree_)
+    root = ds.root_path()
+    leaf_clauses, action_clauses, rule_facts = [], [], []
+    for i, (path, leaf) in enumerate(rules, 1):
+        full = root + tuple(path)
+        for v in [a.args[0] for l in [leaf.action] + list(leaf.action_pre)
+                  for a in _qvars(l)]:
+            names.setdefault(v, f"V{v}" if v < _FRESH else f"X{v - _FRESH}")
+        lits = [thread(named(l, names), keyed) for l in full]
+        head = Compound("policy_leaf", (S, i))
+        body = lits + (["!"] if i < len(rules) else [])
+        leaf_clauses.append(Compound(":-", (head, conj(body))) if body else head)
+        pre = [thread(named(l, names), keyed) for l in leaf.action_pre if l not in full]
+        ahead = Compound("leaf_action", (S, i, named(leaf.action, names)))
+        action_clauses.append(Compound(":-", (ahead, conj(lits + pre))))
+        ace = (lit_text(leaf.action, model.names_) + (" :- " + ",".join(lit_text(l, model.names_) for l in path)
+                                                if path else ""))
+        rule_facts.append(Compound("policy_rule", (i, ace)))
+    lt = clause_texts(engine, leaf_clauses)
+    at = clause_texts(engine, action_clauses)
+    s = model.summary()
+    out = ["% relnav navigation policy: a relational decision tree learned from optimal traces.",
+           "% Query: ?- policy_action(State, Action).  State = the facts of a local interpretation,",
+           "% e.g. ?- policy_action([in(r5), ro(r5), con(r5, r4), hPass(r4)], A).",
+           f"% {ds.n} examples, {s['nodes']} nodes ({s['literals']} literals), "
+           f"training accuracy {num(s['training_accuracy'])}.",
+           "%"]
+    out += _comment_block("Compact notation of the tree:", model.compact())
+    out += _comment_block("Equivalent prolog program (ACE's notation):", model.program())
+    out.append("")
+    out.append(f"policy_classes({term(list(model.classes_))}).")
+    out += [clause_texts(engine, [r])[0] for r in rule_facts]
+    out.append("")
+    out.append("% All distinct ground actions the fired leaf proposes (equally good alternatives).")
+    out.append("policy_action(S, A) :- policy_leaf(S, L), findall(X, leaf_action(S, L, X), Xs), "
+               "sort(Xs, Ys), tilde_fact(A, Ys).")
+    out.append("")
+    out.append("% The decision list: the first clause whose path holds gives the leaf.")
+    for t, (path, leaf) in zip(lt, rules):
+        out.append(t)
+        a = leaf.correct / leaf.total if leaf.total else 0.0
+        out.append(f"% {num(leaf.correct)}/{num(leaf.total)}={num(a)}.")
+    out.append("")
+    out.append("% The ground instances of each leaf's action: path bindings + the action's precondition.")
+    out += at
+    out += _support(acc, bg)
+    return "\n".join(out) + "\n"
+
+
+def _qvars(t: Any) -> list:
+    if is_qvar(t):
+        return [t]
+    if isinstance(t, Compound):
+        out = []
+        for a in t.args:
+            out += _qvars(a)
+        return out
+    return []
+
+
+def view_facts(view) -> list[Compound]:
+    """The local interpretation of a :class:`~relnav.navigation.percept.LocalView`."""
+    facts: list = [Compound("in", (view.place,)), Compound(view.label, (view.place,))]
+    for n in sorted(view.doors):
+        facts.append(Compound("con", (view.place, n)))
+        facts.append(Compound(view.doors[n], (n,)))
+    for p in [view.place] + sorted(view.doors):
+        for f in view.floors.get(p, ()) if view.floors else ():
+            facts.append(Compound("floor", (p, int(f))))
+    return facts
+
+
+class TreePolicy:
+    """A learned navigation policy program, loaded into Prolog.
+
+    :meth:`actions` and :meth:`explain` answer a decision with one bridge
+    call; :meth:`alternatives` implements the executor's Policy protocol.
+    """
+
+    def __init__(self, module: str, path: str | None, rules: dict[int, str], text: str | None = None,
+                 learner: PolicyLearner | None = None, engine=None):
+        from relnav.bridge import get_engine
+
+        self.module = module
+        self.path = path
+        self.rules = rules
+        self.text = text
+        self.learner = learner
+        self.engine = engine or get_engine()
+        self._fact_text: dict = {}
+
+    @classmethod
+    def from_file(cls, path: str | Path, engine=None) -> "TreePolicy":
+        """Load a saved policy with the safe reader."""
+        from relnav.bridge import get_engine
+        from .export import load_program
+
+        engine = engine or get_engine()
+        module = load_program(path, engine)
+        if not engine.holds("current_predicate(policy_leaf/2)", module=module):
+            raise InputError("not a policy program: it defines no policy_leaf/2", path=str(path))
+        rows = engine.query("policy_rule(I, T)", module=module)
+        return cls(module, str(path), {int(r["I"]): str(r["T"]) for r in rows},
+                   Path(path).read_text(encoding="utf-8"), engine=engine)
+
+    @classmethod
+    def from_text(cls, text: str, learner: PolicyLearner | None = None, engine=None) -> "TreePolicy":
+        with tempfile.TemporaryDirectory() as d:
+            p = write_text(Path(d) / "policy.pl", text)
+            pol = cls.from_file(p, engine)
+        pol.path, pol.learner = None, learner
+        return pol
+
+    def save(self, path: str | Path) -> Path:
+        if self.text is None:
+            raise ModelError("this policy has no program text to save")
+        return write_text(path, self.text)
+
+    def _state_text(self, facts: Sequence[Any]) -> String:
+        """The state as Prolog text; each fact is quoted once by relnav's ``term`` and cached."""
+        cache = self._fact_text
+        parts = []
+        for f in facts:
+            t = cache.get(f)
+            if t is None:
+                if len(cache) > 100_000:
+                    cache.clear()
+                t = cache[f] = term(f)
+            parts.append(t)
+        return String("[" + ", ".join(parts) + "]")
+
+    def decide(self, facts: Sequence[Any]) -> tuple[int, list[Compound]]:
+        """(leaf number, sorted ground actions) for a state (list of facts); one bridge call."""
+        r = self.engine.once("relnav_policy:policy_decide_text(M, T, L, As)", M=self.module,
+                             T=self._state_text(facts))
+        return int(r["L"]), list(r["As"])
+
+    def actions(self, facts: Sequence[Any]) -> list[Compound]:
+        """Every ground action the policy proposes in the state ``facts``."""
+        return self.decide(facts)[1]
+
+    def explain(self, facts: Sequence[Any]) -> dict:
+        """The clause that fired and the actions it proposes."""
+        leaf, acts = self.decide(facts)
+        return {"leaf": leaf, "clause": self.rules.get(leaf), "actions": [term(a) for a in acts]}
+
+    def alternatives(self, view) -> list[str]:
+        """Neighbour places the proposed actions lead to (the navigation Policy protocol)."""
+        acts = self.actions(view_facts(view))
+        targets = {str(a.args[-1]) for a in acts if isinstance(a, Compound) and a.args}
+        return sorted(t for t in targets if t in view.doors)
+
+    def __repr__(self) -> str:
+        return f"TreePolicy({self.path or '<learned>'}, {len(self.rules)} rules)"
+
+
+def learn_policy(worlds: Iterable[Any] = TRAINING_WORLDS, traces: Iterable | None = None,
+                 bias: str | Path | Settings | None = None, domain: Domain | None = None,
+                 max_per_start: int = 16, seed: int = 0, dedupe: bool = True,
+                 **params) -> TreePolicy:
+    """Learn a navigation policy from the optimal traces of ``worlds`` (or from ``traces``).
+
+    ``worlds`` are built-in names, paths or :class:`~relnav.world.World`
+    objects; ``bias`` defaults to the bundled ``navigation.s``; ``params``
+    go to :class:`PolicyLearner` (``heuristic``, ``min_cases``, ...).
+    """
+    from relnav.bridge import get_engine
+
+    engine = get_engine()
+    settings = bias if isinstance(bias, Settings) else read_settings(bias or NAVIGATION_BIAS, engine)
+    domain = domain or load_domain(engine=engine)
+    if traces is None:
+        from relnav.mdp.solve import solve_world
+        from relnav.mdp.traces import optimal_traces
+
+        traces = []
+        for w in worlds:
+            world = w if hasattr(w, "labels") else read_world(w, engine)
+            traces += optimal_traces(world, solve_world(world), max_per_start=max_per_start, seed=seed)
+    examples = trace_examples(traces, dedupe=dedupe)
+    if not examples:
+        raise InputError("no examples: the traces are empty")
+    order = [a for a in domain.actions if any(e.label == a for e in examples)]
+    order += sorted({e.label for e in examples} - set(order))
+    ds = Dataset.from_examples(examples, settings, background=_bg_clauses(domain, engine),
+                               engine=engine, classes=settings.classes or order)
+    learner = PolicyLearner(domain=domain, **params).fit(ds)
+    return TreePolicy.from_text(policy_text(learner), learner=learner, engine=engine)

@@ -1,0 +1,329 @@
+"""ACE settings (``.s`` files): the language bias and the learning parameters.
+
+A settings file is data: it is read term by term (directives rejected, with
+file and line) with ACE's mode operators ``+-`` and ``#``.  Understood:
+
+* ``classes(L)``, ``predict(p(+Key, -Class))`` (key layout target; with
+  models the class is a bare atom of ``classes/1``);
+* ``typed_language(yes|no)``, ``type(p(T1, ..., Tn))``;
+* ``rmode(M)`` and ``rmode(N: M)`` where ``M`` is a literal or a
+  conjunction ``(L1, L2)``; arguments ``+X`` (input: an existing variable of
+  the same type), ``-X`` (output: a new variable), ``+-X`` (either), ``#``
+  (any constant found in the data at that place), ``#[c1, ...]`` (these
+  constants), a bare variable (the same variable as an earlier argument of
+  the mode), a constant; ``+type``/``-type`` with an atom name a declared
+  type explicitly.  ``N`` caps the occurrences of the mode in one query.
+  Comparisons ``+X < #``, ``+X >= #``, ... give numeric thresholds.
+* ``lookahead(L1, L2)``: whenever a literal matching ``L1`` is a candidate,
+  so is the conjunction of it and ``L2`` (variables of ``L2`` shared with
+  ``L1`` denote the same arguments; other arguments use mode symbols);
+  ``max_lookahead(N)`` bounds the chain (default 1);
+* ``minimal_cases(N)``, ``heuristic(gain|gainratio)``,
+  ``confidence_level(C)``, ``pruning(c45|safe|none)``,
+  ``discretization``/``granularity(N)`` (thresholds tried per numeric mode).
+
+Settings that do not change what is learned (``load``, ``talking``,
+``use_packs``, ``resume``, ...) are accepted with a note; unknown settings
+give a warning; malformed ones raise :class:`~relnav.errors.InputError`
+naming file and line.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..errors import InputError
+from ..prolog_text import Compound, Var
+
+#: Settings accepted and ignored (they only affect ACE's I/O, speed or other tools).
+IGNORED = {
+    "load", "talking", "use_packs", "resume", "sampling_strategy", "outerloop", "huge",
+    "odbc", "expert_implicit_language", "mi_distance_maxsample", "generation_order",
+    "old_expand", "default_preprocessing", "default_min", "leave_out", "tilde_mode",
+    "ftest", "multiscore", "accuracy", "random_validation_set", "output_options",
+    "prune_rules", "precompute", "complexity_penalty", "warmode", "bias", "query_batch_size",
+    "compatibility", "write_predictions", "show_averages", "nfold", "random_test_set",
+    "transform_queries", "language", "exhaustive_lookahead", "stopping_criterion",
+    "max_query_len", "m_estimate", "report_timings", "tilde_test",
+}
+
+COMPARISONS = ("<", "=<", ">", ">=")
+
+
+@dataclass(frozen=True)
+class ModeArg:
+    """One argument of a mode literal.
+
+    ``kind``: ``"+"``, ``"-"``, ``"+-"``, ``"#"`` (constants; ``consts`` the
+    list or ``None`` for "from the data"), ``"same"`` (a bare variable
+    ``name`` of the mode), ``"const"`` (the constant ``value``).  ``type``
+    is an explicitly named type, else ``None``.
+    """
+
+    kind: str
+    name: str | None = None
+    consts: tuple | None = None
+    value: Any = None
+    type: str | None = None
+
+
+@dataclass(frozen=True)
+class ModeLit:
+    name: str
+    args: tuple[ModeArg, ...]
+
+    @property
+    def arity(self) -> int:
+        return len(self.args)
+
+
+@dataclass(frozen=True)
+class Mode:
+    """An ``rmode``: a conjunction of mode literals, at most ``max_occ`` times per query."""
+
+    lits: tuple[ModeLit, ...]
+    max_occ: int | None
+    line: int | None = None
+    text: str | None = None
+
+
+@dataclass(frozen=True)
+class Lookahead:
+    """``lookahead(trigger, then)``: ``then`` may be added together with ``trigger``.
+
+    ``trigger_vars[i]`` is the variable name at argument ``i`` of the
+    trigger (or ``None``); ``then`` is a mode literal whose ``same`` args
+    name trigger variables.
+    """
+
+    trigger: str
+    trigger_arity: int
+    trigger_vars: tuple[str | None, ...]
+    then: ModeLit
+    line: int | None = None
+
+
+@dataclass(frozen=True)
+class Target:
+    """``predict(p(+Key, ..., -Class))``."""
+
+    name: str
+    arity: int
+    key_pos: int          # 1-based
+    class_pos: int        # 1-based
+
+
+@dataclass
+class Settings:
+    """Everything a settings file says (defaults are ACE's)."""
+
+    classes: list[str] | None = None
+    typed: bool = False
+    types: dict[tuple[str, int], tuple[str, ...]] = field(default_factory=dict)
+    modes: list[Mode] = field(default_factory=list)
+    lookaheads: list[Lookahead] = field(default_factory=list)
+    max_lookahead: int = 1
+    minimal_cases: int = 2
+    heuristic: str = "gainratio"
+    confidence_level: float = 0.25
+    pruning: str = "c45"
+    granularity: int = 10
+    target: Target | None = None
+    path: str | None = None
+    notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+    def type_of(self, name: str, arity: int, pos: int) -> str:
+        """Type of argument ``pos`` (0-based) of ``name/arity`` (``"any"`` untyped)."""
+        t = self.types.get((name, arity))
+        return t[pos] if t else "any"
+
+    def declared_types(self) -> set[str]:
+        return {t for ts in self.types.values() for t in ts}
+
+    def language_lines(self) -> list[str]:
+        """ACE's "Language:" listing."""
+        out = [f"  rmode({m.text})" if m.text else "" for m in self.modes]
+        out += [f"  type({n}({','.join(ts)}))" for (n, _), ts in self.types.items()]
+        return [o for o in out if o]
+
+
+def read_settings(path: str | Path, engine=None) -> Settings:
+    """Read an ACE settings file (see module docstring)."""
+    from relnav.bridge import get_engine
+
+    engine = engine or get_engine()
+    path = Path(path)
+    rows = engine.query("relnav_tilde:tilde_read_settings(F, Ts_), member(t(T, L, X), Ts_)",
+                        F=str(path))
+    return parse_settings([(r["T"], int(r["L"]), str(r["X"])) for r in rows], path=str(path))
+
+
+def parse_settings(terms: list[tuple[Any, int, str]], path: str | None = None) -> Settings:
+    """Build :class:`Settings` from ``(term, line, text)`` triples (pure)."""
+    s = Settings(path=path)
+    raw_modes: list[tuple[Any, int, str]] = []
+    raw_look: list[tuple[Any, int, str]] = []
+
+    def bad(msg: str, line: int, text: str) -> InputError:
+        return InputError(msg, path=path, line=line, term=text)
+
+    for t, line, text in terms:
+        if isinstance(t, str):
+            name, args = t, ()
+        elif isinstance(t, Compound):
+            name, args = t.name, t.args
+        else:
+            raise bad("a setting must be a term such as classes([a, b])", line, text)
+        one = args[0] if len(args) == 1 else None
+        if name == "classes" and len(args) == 1:
+            if not isinstance(one, list) or not one or not all(isinstance(c, (str, int)) for c in one):
+                raise bad("classes/1 needs a non-empty list of atoms", line, text)
+            s.classes = [str(c) for c in one]
+        elif name == "typed_language" and len(args) == 1:
+            if one not in ("yes", "no"):
+                raise bad("typed_language/1 must be yes or no", line, text)
+            s.typed = one == "yes"
+        elif name == "type" and len(args) == 1:
+            if not isinstance(one, Compound) or not all(isinstance(a, str) for a in one.args):
+                raise bad("type/1 needs a term p(Type1, ..., TypeN) with atom types", line, text)
+            s.types.setdefault((one.name, len(one.args)), tuple(one.args))
+        elif name == "rmode" and len(args) == 1:
+            raw_modes.append((one, line, text))
+        elif name == "lookahead" and len(args) == 2:
+            raw_look.append((t, line, text))
+        elif name == "max_lookahead" and len(args) == 1:
+            if not isinstance(one, int) or one < 0:
+                raise bad("max_lookahead/1 needs a non-negative integer", line, text)
+            s.max_lookahead = one
+        elif name == "minimal_cases" and len(args) == 1:
+            if not isinstance(one, int) or one < 1:
+                raise bad("minimal_cases/1 needs a positive integer", line, text)
+            s.minimal_cases = one
+        elif name == "heuristic" and len(args) == 1:
+            if one not in ("gain", "gainratio"):
+                raise bad("heuristic/1 must be gain or gainratio", line, text)
+            s.heuristic = one
+        elif name == "confidence_level" and len(args) == 1:
+            if not isinstance(one, (int, float)) or not 0 < float(one) < 1:
+                raise bad("confidence_level/1 needs a number in (0, 1)", line, text)
+            s.confidence_level = float(one)
+        elif name == "pruning" and len(args) == 1:
+            if one not in ("c45", "safe", "none"):
+                raise bad("pruning/1 must be c45, safe or none", line, text)
+            s.pruning = one
+        elif name in ("granularity",) and len(args) == 1:
+            if not isinstance(one, int) or one < 1:
+                raise bad("granularity/1 needs a positive integer", line, text)
+            s.granularity = one
+        elif name == "discretization" and len(args) == 1:
+            s.notes.append(f"{path}:{line}: discretization({one}) noted; thresholds come from "
+                           "the data (at most granularity/1 per numeric mode)")
+        elif name == "predict" and len(args) == 1:
+            s.target = _target(one, bad, line, text)
+        elif name in IGNORED:
+            s.notes.append(f"{path}:{line}: setting {text} does not change what is learned; ignored")
+        else:
+            s.warnings.append(f"{path}:{line}: unknown setting {text} ignored")
+    for one, line, text in raw_modes:
+        s.modes.append(_mode(one, s, bad, line, text))
+    for t, line, text in raw_look:
+        s.lookaheads.append(_lookahead(t, s, bad, line, text))
+    return s
+
+
+def _target(t: Any, bad, line: int, text: str) -> Target:
+    if not isinstance(t, Compound):
+        raise bad("predict/1 needs a term such as bongard(+B, -C)", line, text)
+    key = cls = None
+    for i, a in enumerate(t.args, 1):
+        if isinstance(a, Compound) and a.name == "+" and key is None:
+            key = i
+        elif isinstance(a, Compound) and a.name == "-":
+            cls = i
+    if key is None or cls is None:
+        raise bad("predict/1 needs a +Key and a -Class argument", line, text)
+    return Target(t.name, len(t.args), key, cls)
+
+
+def _conj(t: Any) -> list[Any]:
+    if isinstance(t, Compound) and t.name == "," and len(t.args) == 2:
+        return _conj(t.args[0]) + _conj(t.args[1])
+    return [t]
+
+
+def _mode_arg(a: Any, seen: set[str], s: Settings, bad, line: int, text: str) -> ModeArg:
+    if isinstance(a, Compound) and len(a.args) == 1 and a.name in ("+", "-", "+-", "-+"):
+        kind = "+-" if a.name in ("+-", "-+") else a.name
+        x = a.args[0]
+        if isinstance(x, Var):
+            seen.add(x.name)
+            return ModeArg(kind, name=x.name)
+        if isinstance(x, str):
+            if s.typed and x not in s.declared_types():
+                raise bad(f"rmode names type {x!r}, which no type/1 declaration uses", line, text)
+            return ModeArg(kind, type=x)
+        raise bad("mode symbol must be followed by a variable or a type name", line, text)
+    if isinstance(a, Compound) and a.name == "#" and len(a.args) == 1:
+        cs = a.args[0]
+        if not isinstance(cs, list) or not cs:
+            raise bad("#[...] needs a non-empty list of constants", line, text)
+        return ModeArg("#", consts=tuple(cs))
+    if a == "#":
+        return ModeArg("#")
+    if isinstance(a, Var):
+        if a.name == "_" or a.name not in seen:
+            seen.add(a.name)
+            return ModeArg("+-", name=a.name)
+        return ModeArg("same", name=a.name)
+    if isinstance(a, (str, int, float)):
+        return ModeArg("const", value=a)
+    raise bad(f"cannot read mode argument {a!r}", line, text)
+
+
+def _mode_lit(t: Any, seen: set[str], s: Settings, bad, line: int, text: str) -> ModeLit:
+    if isinstance(t, str):
+        return ModeLit(t, ())
+    if not isinstance(t, Compound):
+        raise bad("rmode/1 needs a literal or a conjunction of literals", line, text)
+    args = tuple(_mode_arg(a, seen, s, bad, line, text) for a in t.args)
+    if t.name in COMPARISONS:
+        if len(args) != 2:
+            raise bad("a comparison mode needs two arguments", line, text)
+    elif t.name in ("\\+", "not", "\\=", "=", "==", "is"):
+        raise bad(f"mode literal {t.name} is not supported", line, text)
+    return ModeLit(t.name, args)
+
+
+def _mode(t: Any, s: Settings, bad, line: int, text: str) -> Mode:
+    max_occ = None
+    body = t
+    if isinstance(t, Compound) and t.name == ":" and len(t.args) == 2:
+        if not isinstance(t.args[0], int) or t.args[0] < 1:
+            raise bad("rmode(N: Mode) needs a positive integer N", line, text)
+        max_occ, body = t.args[0], t.args[1]
+    seen: set[str] = set()
+    lits = tuple(_mode_lit(x, seen, s, bad, line, text) for x in _conj(body))
+    for lit in lits:
+        if s.typed and lit.name not in COMPARISONS and (lit.name, lit.arity) not in s.types:
+            raise bad(f"rmode uses {lit.name}/{lit.arity}, which has no type/1 declaration "
+                      "(typed_language(yes))", line, text)
+    return Mode(lits, max_occ, line, text[len("rmode("):-1] if text.startswith("rmode(") else text)
+
+
+def _lookahead(t: Compound, s: Settings, bad, line: int, text: str) -> Lookahead:
+    trig, then = t.args
+    if not isinstance(trig, Compound):
+        raise bad("lookahead/2 needs a trigger literal p(X, ...)", line, text)
+    tv: list[str | None] = []
+    for a in trig.args:
+        if isinstance(a, Compound) and len(a.args) == 1 and a.name in ("+", "-", "+-", "-+"):
+            a = a.args[0]
+        tv.append(a.name if isinstance(a, Var) and a.name != "_" else None)
+    seen = {v for v in tv if v}
+    then_lit = _mode_lit(then, seen, s, bad, line, text)
+    if s.typed and then_lit.name not in COMPARISONS and (then_lit.name, then_lit.arity) not in s.types:
+        raise bad(f"lookahead uses {then_lit.name}/{then_lit.arity}, which has no type/1 declaration",
+                  line, text)
+    return Lookahead(trig.name, len(trig.args), tuple(tv), then_lit, line)

@@ -1,0 +1,164 @@
+"""Regression property and completeness of a T-R program against an action model.
+
+The checks run in Prolog (``tr_check_regression/4``, ``tr_check_complete/4`` in
+``prolog/relnav_tr.pl``); this module loads and validates the model file and
+turns the answers into a :class:`Report`.
+
+Action model file (facts only, read safely)::
+
+    fluent(F).                    % a propositional or ground fact of a state
+    constraint(Condition).        % every valid state satisfies it
+    init([F, ...]).               % optional initial states (reachability)
+    action(Name, Pre, Add, Del).  % one conditional effect of action Name
+
+Semantics.  States are the subsets of the fluents that satisfy every constraint
+(enumerated: keep models small).  Applying action ``A`` in state ``S`` applies
+the effects of every ``action(A, Pre, Add, Del)`` whose ``Pre`` holds in ``S``;
+``A`` is inapplicable when none does.  A durative action is modelled by its
+*eventual* effect under continuous execution.
+
+*Regression*: for every valid state in which rule ``i`` is the **active** rule
+(the first true one) and its action is ``durative(A)``/``ballistic(A)``, the
+successor state must be valid and make some rule ``j < i`` true.  A rule is
+reported once per violating state.  ``call(P)`` rules are checked only when the
+model has an action named ``P``; otherwise they are listed as unchecked.
+
+*Completeness*: every valid state (and every state reachable from the
+``init/1`` states) makes some condition true.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from typing import Any
+
+from relnav.errors import InputError
+from relnav.prolog_text import Compound, functor_args, term
+from relnav.tr.program import ProgramSet, check_condition, normalize
+
+MODEL_FACTS = {("fluent", 1), ("constraint", 1), ("init", 1), ("action", 4)}
+
+
+@dataclass(frozen=True)
+class Violation:
+    rule: int
+    action: str
+    state: tuple
+    reason: str
+    successor: tuple | None = None
+    successor_rule: int | None = None
+    line: int | None = None
+
+    def __str__(self) -> str:
+        where = f"line {self.line}: " if self.line else ""
+        s = f"{where}rule {self.rule} ({self.action}) in state {{{', '.join(self.state)}}}: "
+        if self.reason == "inapplicable":
+            return s + "the action is not applicable"
+        if self.reason == "invalid_successor":
+            return s + f"leads to an invalid state {{{', '.join(self.successor)}}}"
+        k = "no rule" if self.successor_rule is None else f"rule {self.successor_rule}"
+        return s + (f"leads to {{{', '.join(self.successor)}}} where {k} is active, "
+                    "not a higher one")
+
+
+@dataclass
+class Report:
+    program: str
+    violations: list = field(default_factory=list)
+    unchecked: list = field(default_factory=list)
+    uncovered: list = field(default_factory=list)   # (mode, state)
+
+    @property
+    def regression_ok(self) -> bool:
+        return not self.violations
+
+    @property
+    def complete(self) -> bool:
+        return not self.uncovered
+
+    def violating_rules(self) -> list[int]:
+        return sorted({v.rule for v in self.violations})
+
+    def text(self) -> str:
+        lines = [f"T-R program {self.program}:",
+                 "  regression property: " + ("holds" if self.regression_ok else
+                                              f"VIOLATED by rules {self.violating_rules()}")]
+        lines += ["    " + str(v) for v in self.violations]
+        lines += [f"    rule {i} ({a}): not checked (no model action)" for i, a in self.unchecked]
+        lines.append("  completeness: " + ("every state is covered" if self.complete else
+                                           f"{len(self.uncovered)} uncovered states"))
+        lines += [f"    {mode}: {{{', '.join(s)}}}" for mode, s in self.uncovered[:20]]
+        return "\n".join(lines)
+
+
+def load_model(path: str | os.PathLike, *, engine=None) -> list:
+    """Read and validate an action model file; returns its facts."""
+    eng = engine or _engine()
+    facts = []
+    for t in eng.read_file(path):
+        value = normalize(t.term)
+        try:
+            name, args = functor_args(value)
+        except TypeError:
+            name, args = None, ()
+        if (name, len(args)) not in MODEL_FACTS:
+            raise InputError("an action model has only fluent/1, constraint/1, init/1 and "
+                             "action/4 facts", path=str(path), line=t.line, term=t.text)
+        try:
+            if name == "constraint":
+                check_condition(args[0])
+            elif name == "action":
+                check_condition(args[1])
+                if not (isinstance(args[2], list) and isinstance(args[3], list)):
+                    raise ValueError("Add and Del of action/4 must be lists")
+            elif name == "init" and not isinstance(args[0], list):
+                raise ValueError("init/1 needs a list of fluents")
+        except ValueError as exc:
+            raise InputError(str(exc), path=str(path), line=t.line, term=t.text) from None
+        facts.append(value)
+    if not any(functor_args(f)[0] == "fluent" for f in facts):
+        raise InputError("the action model declares no fluent/1", path=str(path))
+    return facts
+
+
+def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: Any = None, *,
+                  engine=None) -> Report:
+    """Check the regression property and completeness of program ``root`` (default: the
+    only or first program of the set) against ``model`` (a path or its facts)."""
+    eng = engine or _engine()
+    if root is None:
+        root = next(iter(programs.programs.values())).head
+    facts = load_model(model, engine=eng) if not isinstance(model, list) else model
+    pm, mm = eng.new_module("trchk"), eng.new_module("trmodel")
+    try:
+        eng.set_facts(pm, programs.facts())
+        eng.set_facts(mm, facts)
+        row = eng.once("relnav_tr:tr_check_regression(PM, MM, Root, Vs), "
+                       "relnav_tr:tr_check_complete(PM, MM, Root, Us)", PM=pm, MM=mm, Root=root)
+    finally:
+        eng.clear_module(pm)
+        eng.clear_module(mm)
+    prog = programs.programs[(functor_args(root)[0], len(functor_args(root)[1]))]
+    lines = {r.index: r.line for r in prog.rules}
+    rep = Report(term(root))
+    for v in row["Vs"]:
+        v = normalize(v)
+        if v.name == "unchecked":
+            rep.unchecked.append((v.args[0], term(v.args[1])))
+            continue
+        i, act, state, reason = v.args
+        succ, k = None, None
+        if isinstance(reason, Compound):
+            succ = tuple(term(f) for f in reason.args[0])
+            if reason.name == "no_higher":
+                k = None if reason.args[1] == "none" else reason.args[1]
+            reason = reason.name
+        rep.violations.append(Violation(i, term(act), tuple(term(f) for f in state), reason,
+                                        succ, k, lines.get(i)))
+    rep.uncovered = [(u.args[0], tuple(term(f) for f in u.args[1])) for u in map(normalize, row["Us"])]
+    return rep
+
+
+def _engine():
+    from relnav.bridge import get_engine
+    return get_engine()

@@ -1,0 +1,167 @@
+"""``relnav tr ...``: run, learn and check T-R programs (registered by relnav/cli.py).
+
+* ``relnav tr run PROGRAM.pl --world botworld|corner [--seed S]`` — run the
+  program's first (or ``--root``) program from a random start; exit 1 when the
+  goal is not reached.
+* ``relnav tr demos --world botworld|corner --n N --out DIR`` — record scripted
+  teacher runs as CSV demo files.
+* ``relnav tr learn --demos DIR --generalizer box|classifier|nn --out program.pl``
+  — Squish.
+* ``relnav tr check PROGRAM.pl --model DOMAIN`` — regression property and
+  completeness (``DOMAIN`` a model file or a built-in name such as ``botworld``);
+  exit 1 when a check fails.
+"""
+from __future__ import annotations
+
+import itertools
+import json
+import sys
+from pathlib import Path
+
+from relnav.errors import InputError
+
+DOMAINS = Path(__file__).resolve().parent.parent / "domains"
+BOT_INPUTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline", "ccwb", "ccwg")
+
+
+def _world(name: str):
+    if name == "botworld":
+        from relnav.sim.botworld import Botworld, TRAdapter
+        return Botworld(), TRAdapter
+    if name == "corner":
+        from relnav.sim.corner import CornerWorld, TRAdapter
+        return CornerWorld(), TRAdapter
+    raise InputError(f"unknown world {name!r}; expected botworld or corner")
+
+
+def cmd_run(args) -> int:
+    from relnav.tr.interpreter import Interpreter
+    from relnav.tr.program import load_programs
+    ps = load_programs(args.program)
+    root = args.root or next(iter(ps.programs.values())).head
+    env, adapter = _world(args.world)
+    env.reset(seed=args.seed)
+    it = Interpreter(ps, confirm=args.confirm)
+    try:
+        run = it.run(adapter(env), root, max_ticks=args.max_ticks, raise_on_error=False)
+    finally:
+        it.close()
+    segments = [(k, len(list(g))) for k, g in itertools.groupby(t.path for t in run.ticks)]
+    out = {"status": run.status, "detail": run.detail, "ticks": len(run.ticks),
+           "active": [{"path": [f"{c}#{i}" for c, i in k], "ticks": n} for k, n in segments]}
+    if args.world == "corner":
+        out.update(in_corner=bool(env.in_corner()), collisions=env.collisions)
+    if args.json:
+        json.dump(out, sys.stdout, indent=2)
+        sys.stdout.write("\n")
+    else:
+        print(f"{run.status} after {len(run.ticks)} ticks" + (f": {run.detail}" if run.detail else ""))
+        for seg in out["active"]:
+            print(f"  {' > '.join(seg['path'])}  x{seg['ticks']}")
+    return 0 if run.status == "goal" else 1
+
+
+def cmd_demos(args) -> int:
+    import numpy as np
+    from relnav.tr.demos import write_demo
+    from relnav.tr.squish import Demo
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    if args.world == "botworld":
+        from relnav.sim.botworld import Botworld, Teacher
+        env, teacher, names = Botworld(), Teacher(), BOT_INPUTS
+        vec = lambda: np.array([float(env.percepts()[k]) for k in names])
+    else:
+        from relnav.sim.corner import BEAM_NAMES, CornerWorld, Teacher
+        env, teacher, names = CornerWorld(), Teacher(), BEAM_NAMES
+        vec = env.reading
+    for i in range(args.n):
+        env.reset(seed=args.seed * 1000 + i)
+        teacher.reset()
+        X, A = [], []
+        for _ in range(env.config.max_steps):
+            a = teacher(env)
+            if a in ("stop", "nil"):
+                break
+            X.append(vec())
+            A.append(a)
+            _, _, term, _, _ = env.step(a)
+            if args.world == "botworld":
+                while env._ballistic is not None:
+                    env.step(a)
+                if env.grabbing:
+                    break
+        write_demo(out / f"demo_{i:03d}.csv", Demo(np.array(X), A, vec()), names)
+    print(f"wrote {args.n} demos to {out}")
+    return 0
+
+
+def cmd_learn(args) -> int:
+    from relnav.tr.demos import read_demos
+    from relnav.tr.squish import Squish
+    demos, names = read_demos(args.demos)
+    sq = Squish(args.generalizer, willeke=not args.no_willeke, model=args.model,
+                margin=args.margin, seed=args.seed).fit(demos)
+    kinds = {a: "ballistic" for a in (args.ballistic or [])}
+    text = sq.to_program(args.name, names, action_kinds=kinds,
+                         comment=f"learned from {len(demos)} demos in {args.demos}")
+    Path(args.out).write_text(text)
+    print(f"wrote a {len(sq.tree_)}-rule T-R program to {args.out}")
+    return 0
+
+
+def cmd_check(args) -> int:
+    from relnav.tr.analysis import check_program
+    from relnav.tr.program import load_programs
+    model = Path(args.model)
+    if not model.exists():
+        builtin = DOMAINS / f"{args.model}_model.pl"
+        if not builtin.exists():
+            raise InputError(f"no model file {args.model} and no built-in model of that name")
+        model = builtin
+    ps = load_programs(args.program)
+    rep = check_program(ps, model, args.root)
+    print(rep.text())
+    return 0 if rep.regression_ok and rep.complete else 1
+
+
+def add_parser(subparsers) -> None:
+    tr = subparsers.add_parser("tr", help="teleo-reactive programs: run, learn, check")
+    sub = tr.add_subparsers(dest="tr_command", required=True, metavar="TR_COMMAND")
+
+    p = sub.add_parser("run", help="run a T-R program in a simulated world")
+    p.add_argument("program")
+    p.add_argument("--world", choices=("botworld", "corner"), required=True)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--root", default=None, help="program to run (default: the first)")
+    p.add_argument("--max-ticks", type=int, default=1000)
+    p.add_argument("--confirm", type=int, default=1,
+                   help="evaluations that must agree before the active rule switches")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=cmd_run)
+
+    p = sub.add_parser("demos", help="record scripted teacher runs as CSV demo files")
+    p.add_argument("--world", choices=("botworld", "corner"), required=True)
+    p.add_argument("--n", type=int, default=5)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True)
+    p.set_defaults(func=cmd_demos)
+
+    p = sub.add_parser("learn", help="learn a T-R program from demos with Squish")
+    p.add_argument("--demos", required=True, help="directory of *.csv demo files")
+    p.add_argument("--generalizer", choices=("box", "classifier", "nn"), default="box")
+    p.add_argument("--out", required=True)
+    p.add_argument("--name", default="learned")
+    p.add_argument("--model", choices=("logistic", "tlu"), default="logistic")
+    p.add_argument("--no-willeke", action="store_true",
+                   help="keep same-action negatives (classifier)")
+    p.add_argument("--margin", type=float, default=0.1, help="box enlargement")
+    p.add_argument("--ballistic", action="append", help="an action to mark ballistic")
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(func=cmd_learn)
+
+    p = sub.add_parser("check", help="check regression property and completeness")
+    p.add_argument("program")
+    p.add_argument("--model", required=True, help="model file or built-in name (botworld)")
+    p.add_argument("--root", default=None)
+    p.set_defaults(func=cmd_check)

@@ -1,0 +1,292 @@
+"""T-R programs as data: the file format, loading (safe) and validation.
+
+File format
+-----------
+A T-R program file is a Prolog data file of facts only (no directives, no
+clauses with bodies), read with the bridge's safe reader (nothing in it runs):
+
+.. code-block:: prolog
+
+    % tr_program(Head): declares a program; Head is Name or Name(Param, ...).
+    tr_program(grab_bar).
+    tr_program(goto(X)).
+
+    % tr_rule(Head, Index, Condition, Action): rule Index of program Head.
+    % Rules are scanned by increasing Index; the first true condition wins.
+    tr_rule(grab_bar, 1, grabbing, nil).
+    tr_rule(grab_bar, 2, (at_bar, facing_bar), ballistic(grab)).
+    tr_rule(grab_bar, 3, facing_bar, durative(move)).
+    tr_rule(goto(X), 1, at(X), nil).
+    tr_rule(deliver(X), 2, holding(X), call(goto(X))).
+
+    % optional, for learned programs with nearest-neighbour conditions nn(Name, Rank):
+    tr_features(Name, [FeatureName, ...]).
+    tr_proto(Name, Rank, [Number, ...]).
+    tr_doc(Name, "free text").
+
+*Variables.*  Each fact is its own clause, so a variable is local to its rule.
+The rule's head is unified with the call (``goto(X)`` called as ``goto(r3)``
+binds ``X = r3``); the condition may bind further variables; all bindings flow
+into the action and into called programs.
+
+*Conditions* are conjunctions ``(A, B)``, disjunctions ``(A ; B)``,
+if-then-else, negation ``\\+ A``, ``true``/``fail``, comparisons and arithmetic
+(``<, >, =<, >=, =:=, =\\=, is``), ``=``, ``\\=``, ``==``, ``\\==``,
+``member/2``, ``between/3``, ``nn(Name, Rank)`` and *belief atoms* (any other
+atom or compound), which are looked up in the robot's belief store.  They are
+evaluated by a meta-interpreter in ``prolog/relnav_tr.pl``: a condition can
+never run arbitrary code.
+
+*Percepts* (the convention used by the interpreter's belief store): a percept
+``name`` with a boolean value is the atom fact ``name`` when true; every
+numeric or boolean percept is also ``val(name, Number)``; a percept given
+already as a term (atom or compound) is stored as is.
+
+*Actions*: ``nil`` (the goal rule), ``durative(A)`` (runs while its rule stays
+active), ``ballistic(A)`` (runs to completion once started), ``call(Head)``
+(a call of another T-R program of the same file).
+
+Validation errors are :class:`~relnav.errors.InputError` naming file:line and
+the offending term.
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable
+
+from relnav.errors import InputError
+from relnav.prolog_text import Compound, Var, functor_args, term
+
+ACTION_KINDS = ("durative", "ballistic", "call")
+CONTROL = {(",", 2), (";", 2), ("->", 2), ("\\+", 1), ("not", 1)}
+BUILTIN = {("<", 2), (">", 2), ("=<", 2), (">=", 2), ("=:=", 2), ("=\\=", 2), ("is", 2),
+           ("=", 2), ("\\=", 2), ("==", 2), ("\\==", 2), ("member", 2), ("between", 3),
+           ("nn", 2), ("true", 0), ("fail", 0), ("false", 0)}
+KNOWN = ("tr_program", "tr_rule", "tr_features", "tr_proto", "tr_doc")
+
+
+@dataclass(frozen=True)
+class Action:
+    """``kind`` is ``nil``, ``durative``, ``ballistic`` or ``call``; ``term`` the action."""
+
+    kind: str
+    term: Any = None
+
+    def to_term(self) -> Any:
+        return "nil" if self.kind == "nil" else Compound(self.kind, (self.term,))
+
+    def __str__(self) -> str:
+        return term(self.to_term())
+
+
+@dataclass(frozen=True)
+class Rule:
+    head: Any
+    index: int
+    condition: Any
+    action: Action
+    line: int | None = None
+    text: str | None = None
+
+
+@dataclass
+class Program:
+    """A named T-R program: its declared ``head`` and its rules in scan order."""
+
+    head: Any
+    rules: list = field(default_factory=list)
+    line: int | None = None
+
+    @property
+    def key(self) -> tuple[str, int]:
+        name, args = functor_args(self.head)
+        return name, len(args)
+
+
+@dataclass
+class ProgramSet:
+    """All programs of one file (calls resolve within the set)."""
+
+    programs: dict = field(default_factory=dict)      # (name, arity) -> Program
+    extra: list = field(default_factory=list)         # tr_features / tr_proto / tr_doc facts
+    path: str | None = None
+
+    def __getitem__(self, key) -> Program:
+        if isinstance(key, str):
+            matches = [p for k, p in self.programs.items() if k[0] == key]
+            if len(matches) != 1:
+                raise KeyError(key)
+            return matches[0]
+        return self.programs[key]
+
+    def facts(self) -> list:
+        """The set as Prolog facts (rules in scan order) for a program module."""
+        out: list = []
+        for p in self.programs.values():
+            out.append(Compound("tr_program", (p.head,)))
+        for p in self.programs.values():
+            for r in p.rules:
+                out.append(Compound("tr_rule", (r.head, r.index, r.condition, r.action.to_term())))
+        out.extend(self.extra)
+        return out
+
+    def to_text(self) -> str:
+        """The set written back in the file format (canonical Prolog syntax)."""
+        return "".join(term(f) + ".\n" for f in self.facts())
+
+
+def load_programs(path: str | os.PathLike, *, engine=None) -> ProgramSet:
+    """Read and validate a T-R program file (safe: nothing in it is executed)."""
+    eng = engine or _engine()
+    terms = eng.read_file(path)
+    return parse_terms(((t.term, t.line, t.text) for t in terms), path=str(path))
+
+
+def load_programs_text(text: str, *, name: str = "<text>", engine=None) -> ProgramSet:
+    """As :func:`load_programs` on program text."""
+    eng = engine or _engine()
+    terms = eng.read_text(text, name=name)
+    return parse_terms(((t.term, t.line, t.text) for t in terms), path=name)
+
+
+def _engine():
+    from relnav.bridge import get_engine
+    return get_engine()
+
+
+def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
+                path: str | None = None) -> ProgramSet:
+    """Validate decoded facts ``(term, line, text)`` into a :class:`ProgramSet`."""
+    ps = ProgramSet(path=path)
+    rules: list[tuple[Rule, int | None, str | None]] = []
+    for t, line, text in items:
+        t = normalize(t)
+        def err(msg, _line=line, _text=text):
+            return InputError(msg, path=path, line=_line, term=_text or _safe_text(t))
+        if not isinstance(t, (Compound, str)):
+            raise err("expected a tr_program/1, tr_rule/4, tr_features/2, tr_proto/3 or tr_doc/2 fact")
+        name, args = functor_args(t)
+        if name == "tr_program" and len(args) == 1:
+            head = args[0]
+            if not isinstance(head, (str, Compound)):
+                raise err("tr_program/1 needs a program name or Name(Params...)")
+            p = Program(head, line=line)
+            if p.key in ps.programs:
+                raise err(f"program {p.key[0]}/{p.key[1]} declared twice")
+            ps.programs[p.key] = p
+        elif name == "tr_rule" and len(args) == 4:
+            head, index, cond, act = args
+            if not isinstance(head, (str, Compound)):
+                raise err("the first argument of tr_rule/4 must be a program head")
+            if not isinstance(index, int) or isinstance(index, bool) or index < 1:
+                raise err("the rule index must be a positive integer")
+            try:
+                check_condition(cond)
+                action = parse_action(act)
+            except ValueError as exc:
+                raise err(str(exc)) from None
+            rules.append((Rule(head, index, cond, action, line, text), line, text))
+        elif name in ("tr_features", "tr_proto", "tr_doc") and len(args) in (2, 3):
+            if name == "tr_features" and not (len(args) == 2 and isinstance(args[1], list)):
+                raise err("tr_features/2 needs a program name and a list of feature names")
+            if name == "tr_proto" and not (len(args) == 3 and isinstance(args[1], int)
+                                           and isinstance(args[2], list)
+                                           and all(isinstance(v, (int, float)) for v in args[2])):
+                raise err("tr_proto/3 needs a program name, a rank and a list of numbers")
+            ps.extra.append(t)
+        else:
+            raise err(f"unknown fact {name}/{len(args)}; a T-R program file has only "
+                      + ", ".join(KNOWN) + " facts")
+    for rule, line, text in rules:
+        key = (functor_args(rule.head)[0], len(functor_args(rule.head)[1]))
+        if key not in ps.programs:
+            raise InputError(f"rule of undeclared program {key[0]}/{key[1]} "
+                             f"(add tr_program({term(rule.head)}))", path=path, line=line, term=text)
+        prog = ps.programs[key]
+        if any(r.index == rule.index for r in prog.rules):
+            raise InputError(f"program {key[0]}/{key[1]} has two rules with index {rule.index}",
+                             path=path, line=line, term=text)
+        prog.rules.append(rule)
+    for prog in ps.programs.values():
+        prog.rules.sort(key=lambda r: r.index)
+        for r in prog.rules:
+            if r.action.kind == "call":
+                k = functor_args(r.action.term)
+                if (k[0], len(k[1])) not in ps.programs:
+                    raise InputError(f"call of undeclared program {k[0]}/{len(k[1])}",
+                                     path=path, line=r.line, term=r.text)
+    return ps
+
+
+def normalize(value: Any) -> Any:
+    """Undo the JSON decoding of the atoms ``true``/``false``/``null`` as Python values."""
+    if value is True:
+        return "true"
+    if value is False:
+        return "false"
+    if value is None:
+        return "null"
+    if isinstance(value, Compound):
+        return Compound(value.name, tuple(normalize(a) for a in value.args))
+    if isinstance(value, list):
+        return [normalize(v) for v in value]
+    return value
+
+
+def parse_action(act: Any) -> Action:
+    """An :class:`Action` from its term; ``ValueError`` for anything else."""
+    if act == "nil":
+        return Action("nil")
+    if isinstance(act, Compound) and act.name in ACTION_KINDS and len(act.args) == 1:
+        inner = act.args[0]
+        if not isinstance(inner, (str, Compound)):
+            raise ValueError(f"the action of {act.name}/1 must be an atom or compound")
+        return Action(act.name, inner)
+    raise ValueError("an action must be nil, durative(A), ballistic(A) or call(Program)")
+
+
+def check_condition(cond: Any) -> None:
+    """``ValueError`` unless ``cond`` is a condition of the file format."""
+    if isinstance(cond, Var):
+        raise ValueError(f"a variable ({cond.name}) cannot stand as a condition")
+    if isinstance(cond, (int, float)) or isinstance(cond, list):
+        raise ValueError(f"not a condition: {term(cond)}")
+    name, args = functor_args(cond)
+    if (name, len(args)) in CONTROL:
+        if name == "->" or name == ";" or name == ",":
+            for a in args:
+                check_condition(a)
+        else:
+            check_condition(args[0])
+
+
+def _safe_text(t: Any) -> str:
+    try:
+        return term(t)
+    except (TypeError, ValueError):
+        return repr(t)
+
+
+# ------------------------------------------------------------------- percepts
+def percept_facts(percepts: Any) -> list:
+    """Belief facts of a tick's percepts (see "Percepts" in the module docstring).
+
+    ``percepts`` is a mapping name -> bool/number/term, or an iterable of facts.
+    """
+    if isinstance(percepts, dict):
+        out: list = []
+        for k, v in percepts.items():
+            if hasattr(v, "item"):  # numpy scalar
+                v = v.item()
+            if isinstance(v, bool):
+                if v:
+                    out.append(k)
+                out.append(Compound("val", (k, 1 if v else 0)))
+            elif isinstance(v, (int, float)):
+                out.append(Compound("val", (k, float(v))))
+            else:
+                out.append(Compound(k, (v,)))
+        return out
+    return list(percepts)

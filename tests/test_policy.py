@@ -1,0 +1,79 @@
+"""Navigation policies learned from optimal traces (hotel h and the training buildings)."""
+import shutil
+import subprocess
+
+import pytest
+
+from relnav.prolog_text import Compound as C, term
+from relnav.tilde.navpolicy import TreePolicy, learn_policy, view_facts
+
+
+@pytest.fixture(scope="module")
+def hotel_policy():
+    return learn_policy(["hotel_h"])
+
+
+R5 = [C("in", ("r5",)), C("ro", ("r5",)), C("con", ("r5", "r4")), C("hPass", ("r4",))]
+
+
+def test_hotel_h_policy_actions(hotel_policy):
+    assert hotel_policy.actions(R5) == [C("gotoRHP", ("r5", "r4"))]
+    ex = hotel_policy.explain(R5)
+    assert ex["clause"].startswith("gotoRHP(") and ex["actions"] == ["gotoRHP(r5, r4)"]
+
+
+def test_hotel_h_alternatives(hotel_policy):
+    from relnav.loading import read_world
+    from relnav.navigation.percept import true_view
+    w = read_world("hotel_h")
+    assert hotel_policy.alternatives(true_view(w, "r4")) == ["r2", "r6"]   # both stairs
+    assert hotel_policy.alternatives(true_view(w, "r2")) == ["r1"]         # down to the hall
+    assert hotel_policy.alternatives(true_view(w, "r5")) == ["r4"]
+
+
+def test_policy_protocol(hotel_policy):
+    from relnav.navigation.policy_api import Policy
+    assert isinstance(hotel_policy, Policy)
+
+
+def test_saved_policy_round_trip(hotel_policy, tmp_path):
+    p = hotel_policy.save(tmp_path / "pol.pl")
+    again = TreePolicy.from_file(p)
+    assert again.actions(R5) == hotel_policy.actions(R5)
+
+
+@pytest.mark.skipif(shutil.which("swipl") is None, reason="swipl not installed")
+def test_policy_in_plain_swipl(hotel_policy, tmp_path):
+    from relnav.loading import read_world
+    from relnav.mdp.traces import local_interpretation
+    p = hotel_policy.save(tmp_path / "pol.pl")
+    w = read_world("hotel_h")
+    states = [list(local_interpretation(w, x)) for x in sorted(w.labels) if x != "r1"]
+    goal = (f"consult({term(str(p))}), forall(member(S, {term(states)}), "
+            "(findall(A, policy_action(S, A), As), print(As), nl))")
+    out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True, text=True,
+                         timeout=60)
+    assert out.returncode == 0 and "Warning" not in out.stderr, out.stderr
+    want = [term(hotel_policy.actions(s)).replace(" ", "") for s in states]
+    assert [l.replace(" ", "") for l in out.stdout.split("\n") if l] == want
+
+
+def test_leaf_binds_path_variables():
+    pol = learn_policy(["hotel_h", "hotel_tall", "office_a"])
+    text = pol.learner.compact()
+    assert text.startswith("in(A),ro(A) ?")
+    # the room leaf proposes every horizontal passage behind a door
+    acts = pol.actions([C("in", ("x",)), C("ro", ("x",)), C("con", ("x", "h1")), C("hPass", ("h1",)),
+                        C("con", ("x", "h2")), C("hPass", ("h2",))])
+    assert acts == [C("gotoRHP", ("x", "h1")), C("gotoRHP", ("x", "h2"))]
+
+
+def test_cli_learn_and_policy(tmp_path, capsys):
+    import json
+    from relnav.tilde.cli import main
+    out = tmp_path / "p.pl"
+    assert main(["learn", "hotel_h", "--out", str(out)]) == 0
+    capsys.readouterr()
+    assert main(["policy", str(out), "--world", "hotel_h", "--at", "r4", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["alternatives"] == ["r2", "r6"] and d["clause"] and d["leaf"] >= 1

@@ -1,0 +1,165 @@
+"""TILDE learner: ACE's mach example, synthetic concepts, export round trips, CLI."""
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from relnav.prolog_text import Compound
+from relnav.tilde.data import Dataset, Example
+from relnav.tilde.export import load_program, program_predict, save_model
+from relnav.tilde.learner import TreeLearner, cross_validate
+from relnav.tilde.settings import read_settings
+from relnav.tilde import synth
+
+MACH = Path(__file__).resolve().parents[2] / "shared" / "data" / "ace-mach"
+if not MACH.exists():  # the tree may be checked out elsewhere
+    MACH = Path("/work/shared/data/ace-mach")
+
+ACE_TREE = """worn(A) ? 
++--yes: not_replaceable(A) ? 
+|       +--yes: [sendback] [6.0/6.0]
+|       +--no:  [fix] [6.0/6.0]
++--no:  [ok] [3.0/3.0]
+"""
+
+ACE_PROGRAM = """class([sendback]) :- worn(A),not_replaceable(A), !.
+% 6.0/6.0=1.0.
+class([fix]) :- worn(A), !.
+% 6.0/6.0=1.0.
+class([ok]).
+% 3.0/3.0=1.0.
+"""
+
+
+@pytest.fixture(scope="module")
+def mach():
+    ds = Dataset.from_ace(MACH / "mach.s", MACH / "mach.kb", MACH / "mach.bg")
+    return ds, TreeLearner().fit(ds)
+
+
+def test_mach_reproduces_ace(mach):
+    ds, model = mach
+    assert ds.layout == "models" and ds.n == 15
+    assert model.compact() == ACE_TREE
+    assert model.program() == ACE_PROGRAM
+    s = model.summary()
+    assert (s["nodes"], s["literals"], s["training_accuracy"]) == (2, 2, 1.0)
+    # ACE: compact_C4.5_error_estimation : 3.58571211334849 (relative: 0.239047474223233)
+    assert s["c45_error_estimate"] == pytest.approx(3.58571211334849, abs=1e-12)
+    assert s["c45_relative_error"] == pytest.approx(0.239047474223233, abs=1e-12)
+
+
+def test_mach_settings_notes():
+    s = read_settings(MACH / "mach.s")
+    assert s.classes == ["fix", "sendback", "ok"] and s.typed
+    assert len(s.modes) == 3 and s.modes[2].lits[0].args[0].kind == "+-"
+    assert any("use_packs" in n for n in s.notes) and not s.warnings
+
+
+def test_unknown_setting_warned(tmp_path):
+    p = tmp_path / "x.s"
+    p.write_text("classes([a]).\nfrobnicate(3).\n")
+    s = read_settings(p)
+    assert s.warnings and "x.s:2" in s.warnings[0]
+
+
+def test_sklearn_protocol(mach):
+    ds, _ = mach
+    m = TreeLearner(heuristic="gain", min_cases=1)
+    assert m.get_params()["heuristic"] == "gain"
+    assert m.set_params(min_cases=2) is m
+    assert m.fit(ds) is m and m.tree_ is not None
+    assert m.predict(ds) == [ds.classes[i] for i in ds.y]
+    assert m.score(ds) == 1.0
+
+
+def test_cross_validation(mach):
+    ds, _ = mach
+    loo = cross_validate(TreeLearner(), ds, k="loo")
+    assert len(loo.accuracy) == 15 and loo.as_dict()["accuracy"] > 0.7
+    cv = cross_validate(TreeLearner(), ds, k=3, seed=1).as_dict()
+    assert cv["folds"] == 3 and cv["nodes"] >= 1 and cv["seconds"] >= 0
+
+
+def test_round_trip_safe_reader(mach, tmp_path):
+    ds, model = mach
+    path = save_model(model, tmp_path / "mach.pl")
+    module = load_program(path)
+    assert program_predict(module, ds.example_facts()) == model.predict(ds)
+
+
+@pytest.mark.skipif(shutil.which("swipl") is None, reason="swipl not installed")
+def test_plain_swipl_predictions(mach, tmp_path):
+    ds, model = mach
+    path = save_model(model, tmp_path / "mach.pl")
+    from relnav.prolog_text import term
+    exs = term(ds.example_facts())
+    goal = (f"consult({term(str(path))}), forall(member(E, {exs}), "
+            "((class(E, C) -> true ; C = none), writeln(C)))")
+    out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True, text=True,
+                         timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert "Warning" not in out.stderr, out.stderr
+    assert out.stdout.split() == model.predict(ds)
+
+
+def _fit(tmp_path, name, data, test_data=None):
+    ds = Dataset.from_ace(synth.write_dataset(tmp_path, name, data))
+    model = TreeLearner().fit(ds)
+    acc = None
+    if test_data is not None:
+        acc = model.score(Dataset.from_ace(synth.write_dataset(tmp_path, name + "_t", test_data)))
+    return ds, model, acc
+
+
+def test_relational_join_with_output_variables(tmp_path):
+    ds, model, acc = _fit(tmp_path, "bongard", synth.bongard(150, 0), synth.bongard(150, 1))
+    assert ds.layout == "keys"
+    assert model.score(ds) == 1.0 and acc >= 0.97
+    text = model.compact()
+    assert "inside(A,B,C)" in text and "triangle(A,B)" in text and "circle(A,C)" in text
+
+
+def test_lookahead_needed(tmp_path):
+    _, without, _ = _fit(tmp_path, "nolook", synth.lookahead_graph(120, 0, lookahead=False))
+    assert without.compact().startswith("[")          # a single leaf: edge/2 alone has no gain
+    _, model, acc = _fit(tmp_path, "look", synth.lookahead_graph(120, 0), synth.lookahead_graph(120, 1))
+    assert model.compact().startswith("edge(A,B),red(B) ?") and acc == 1.0
+
+
+def test_numeric_threshold(tmp_path):
+    _, model, acc = _fit(tmp_path, "num", synth.numeric_price(100, 0), synth.numeric_price(100, 1))
+    assert model.compact().startswith("price(A),A>=50 ?") and acc == 1.0
+
+
+def test_python_examples_api():
+    s = read_settings(MACH / "mach.s")
+    C = Compound
+    X = [[C("worn", ("gear",))], [C("worn", ("engine",))], [], [C("worn", ("chain",))],
+         [C("worn", ("control_unit",))], []]
+    y = ["fix", "sendback", "ok", "fix", "sendback", "ok"]
+    bg = [C("not_replaceable", ("engine",)), C("not_replaceable", ("control_unit",))]
+    m = TreeLearner(min_cases=1, settings=s, background=bg).fit(X, y)
+    assert m.predict(m.dataset_) == y
+    assert m.predict([Example((C("worn", ("engine",)),), "ok")]) == ["sendback"]
+
+
+def test_cli_tilde_json(tmp_path, capsys):
+    from relnav.tilde.cli import main
+    out = tmp_path / "m.pl"
+    assert main(["tilde", str(MACH / "mach.s"), "--kb", str(MACH / "mach.kb"), "--bg",
+                 str(MACH / "mach.bg"), "--out", str(out), "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["tree"] == ACE_TREE and d["program"] == ACE_PROGRAM
+    assert d["nodes"] == 2 and d["literals"] == 2 and d["training_accuracy"] == 1.0
+    assert "induction_seconds" in d and out.exists()
+
+
+def test_cli_tilde_text_cv(capsys):
+    from relnav.tilde.cli import main
+    assert main(["tilde", str(MACH / "mach.s"), "--cv", "5"]) == 0
+    text = capsys.readouterr().out
+    assert ACE_TREE in text and "cross-validation (5 folds)" in text

@@ -1,0 +1,141 @@
+"""Bad ACE input: every error names the file and the line."""
+import pytest
+from hypothesis import given, settings as hsettings, strategies as st
+
+from relnav.errors import InputError, UnsafeInputError
+from relnav.tilde.data import Dataset
+from relnav.tilde.learner import TreeLearner
+from relnav.tilde.settings import read_settings
+
+S = """classes([fix, sendback, ok]).
+typed_language(yes).
+type(worn(comp)).
+type(not_replaceable(comp)).
+rmode(not_replaceable(+X)).
+rmode(worn(+-X)).
+"""
+KB = """begin(model(1)).
+sendback.
+worn(engine).
+end(model(1)).
+begin(model(2)).
+fix.
+worn(gear).
+end(model(2)).
+"""
+BG = "not_replaceable(engine).\n"
+
+
+def write(tmp_path, s=S, kb=KB, bg=BG):
+    (tmp_path / "d.s").write_text(s)
+    (tmp_path / "d.kb").write_text(kb)
+    (tmp_path / "d.bg").write_text(bg)
+    return tmp_path / "d.s"
+
+
+def err(tmp_path, **kw):
+    with pytest.raises(InputError) as e:
+        Dataset.from_ace(write(tmp_path, **kw))
+    return e.value
+
+
+def test_good_files_load(tmp_path):
+    assert Dataset.from_ace(write(tmp_path)).n == 2
+
+
+def test_rmode_undeclared_predicate_type(tmp_path):
+    e = err(tmp_path, s=S + "rmode(broken(+X)).\n")
+    assert e.path.endswith("d.s") and e.line == 7 and "broken/1" in str(e)
+
+
+def test_rmode_undeclared_named_type(tmp_path):
+    e = err(tmp_path, s=S + "rmode(worn(+part)).\n")
+    assert e.line == 7 and "part" in str(e)
+
+
+def test_rmode_predicate_not_in_data(tmp_path):
+    e = err(tmp_path, s=S.replace("yes", "no") + "rmode(broken(+X)).\n")
+    assert e.path.endswith("d.s") and e.line == 7 and "neither" in str(e)
+    ds = Dataset.from_ace(write(tmp_path, s=S + "type(broken(comp)).\nrmode(broken(+X)).\n"))
+    assert any("broken/1" in w for w in ds.settings.warnings)
+
+
+def test_class_not_in_classes(tmp_path):
+    e = err(tmp_path, kb=KB.replace("fix.", "mend."))
+    assert e.path.endswith("d.kb") and e.line == 6 and "mend" in str(e)
+
+
+def test_unterminated_model(tmp_path):
+    e = err(tmp_path, kb=KB + "begin(model(3)).\nok.\n")
+    assert e.line == 9 and "unterminated" in str(e)
+
+
+def test_nested_model(tmp_path):
+    e = err(tmp_path, kb=KB.replace("end(model(1)).\n", "", 1))
+    assert e.line == 4 and "inside model 1" in str(e)
+
+
+def test_key_fact_missing_key(tmp_path):
+    s = S + "predict(machine(+M, -C)).\n"
+    kb = "machine(m1, fix).\nworn(m1, gear).\nworn(gear).\n"
+    e = err(tmp_path, s=s.replace("type(worn(comp))", "type(worn(m, comp))")
+            .replace("rmode(worn(+-X))", "rmode(worn(+M, +-X))"), kb=kb)
+    assert e.path.endswith("d.kb") and e.line == 3 and "key" in str(e)
+
+
+def test_empty_example_set(tmp_path):
+    e = err(tmp_path, kb="% nothing here\n")
+    assert e.path.endswith("d.kb") and "no examples" in str(e)
+    e = err(tmp_path, s=S + "predict(machine(+M, -C)).\n", kb="worn(m1, gear).\n")
+    assert "no examples" in str(e) or "key" in str(e)
+
+
+@pytest.mark.parametrize("which", ["s", "kb", "bg"])
+def test_directive_rejected(tmp_path, which):
+    files = {"s": S, "kb": KB, "bg": BG}
+    files[which] = files[which] + ":- shell('echo pwned').\n"
+    with pytest.raises(UnsafeInputError) as e:
+        Dataset.from_ace(write(tmp_path, **files))
+    assert e.value.path.endswith("d." + which) and e.value.line == files[which].count("\n")
+    assert "directive" in str(e.value)
+
+
+def test_bg_body_calling_unsafe(tmp_path):
+    with pytest.raises(UnsafeInputError) as e:
+        Dataset.from_ace(write(tmp_path, bg=BG + "p(X) :- worn(X), shell(ls).\n"))
+    assert e.value.line == 2
+
+
+def test_malformed_setting(tmp_path):
+    with pytest.raises(InputError) as e:
+        read_settings(write(tmp_path, s=S + "minimal_cases(two).\n"))
+    assert e.value.line == 7
+
+
+def test_fit_empty_ids(tmp_path):
+    ds = Dataset.from_ace(write(tmp_path))
+    with pytest.raises(InputError):
+        TreeLearner().fit(ds, ids=[])
+
+
+@hsettings(max_examples=25, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(["fix", "sendback", "ok"]),
+                          st.lists(st.sampled_from(["gear", "engine", "chain", "it's", "Big Wheel"]),
+                                   max_size=4)),
+                min_size=1, max_size=8))
+def test_kb_loader_round_trip(tmp_path_factory, models):
+    """Whatever the models, the loader numbers them in order and keeps every fact."""
+    from relnav.prolog_text import Compound, term
+    d = tmp_path_factory.mktemp("kb")
+    lines = []
+    for i, (c, parts) in enumerate(models, 1):
+        lines += [f"begin(model({i})).", f"{c}."] + [f"worn({term(p)})." for p in parts]
+        lines.append(f"end(model({i})).")
+    (d / "d.s").write_text(S)
+    (d / "d.kb").write_text("\n".join(lines) + "\n")
+    (d / "d.bg").write_text(BG)
+    ds = Dataset.from_ace(d / "d.s", d / "d.kb", d / "d.bg")
+    assert ds.n == len(models)
+    assert [ds.classes[k] for k in ds.y] == [c for c, _ in models]
+    facts = ds.example_facts()
+    assert [sorted(f.args[0] for f in fs) for fs in facts] == [sorted(p) for _, p in models]

@@ -1,0 +1,38 @@
+"""relnav tr run / demos / learn / check (relnav/tr/cli.py)."""
+import argparse
+
+import pytest
+
+from relnav.tr import cli
+
+pytest.importorskip("relnav.bridge")
+
+
+def parse(*argv):
+    ap = argparse.ArgumentParser()
+    cli.add_parser(ap.add_subparsers(dest="command"))
+    return ap.parse_args(argv)
+
+
+def test_run_check_demos_learn(tmp_path, capsys):
+    hand = str(cli.DOMAINS / "botworld_tr.pl")
+    a = parse("tr", "run", hand, "--world", "botworld", "--seed", "1")
+    assert a.func(a) == 0
+    a = parse("tr", "check", hand, "--model", "botworld")
+    assert a.func(a) == 0 and "regression property: holds" in capsys.readouterr().out
+    a = parse("tr", "demos", "--world", "botworld", "--n", "3", "--out", str(tmp_path / "d"))
+    assert a.func(a) == 0
+    out = tmp_path / "p.pl"
+    a = parse("tr", "learn", "--demos", str(tmp_path / "d"), "--generalizer", "classifier",
+              "--ballistic", "grab", "--out", str(out))
+    assert a.func(a) == 0 and "tr_rule(learned, 1" in out.read_text()
+    a = parse("tr", "run", str(out), "--world", "botworld", "--seed", "2", "--json")
+    assert a.func(a) in (0, 1)
+
+
+def test_bad_demo_file_names_the_line(tmp_path):
+    from relnav.errors import InputError
+    from relnav.tr.demos import read_demos
+    (tmp_path / "a.csv").write_text("x,action\n1.0,move\nfoo,move\n2.0,goal\n")
+    with pytest.raises(InputError, match=r"a.csv:3"):
+        read_demos(tmp_path)
