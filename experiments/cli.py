@@ -20,7 +20,7 @@ from pathlib import Path
 from ..errors import InputError
 
 #: Experiment ids in the order ``all`` runs them.
-EXPERIMENTS = ("e2", "e3", "e4", "n1", "n2", "n3")
+EXPERIMENTS = ("e1", "e2", "e3", "e4", "n1", "n2", "n3")
 
 
 def experiment_module(eid: str):
