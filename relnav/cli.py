@@ -161,7 +161,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("demo", help="the main job on the built-in worlds")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--runs", type=int, default=10, help="runs per start on the unseen building")
+    p.add_argument("--out", help="also save the learned policy program here (.pl)")
     p.set_defaults(func=cmd_demo)
 
     for module, attr in (("relnav.tilde.cli", "add_parsers"),
