@@ -15,7 +15,7 @@ def test_demo_prints_optimal_actions_tree_and_comparison(capsys, tmp_path):
     # a learned tree in ACE's compact notation and its program
     assert "+--yes:" in out and "class([" in out
     assert out_file.exists() and "policy_leaf(" in out_file.read_text()
-    rows = {m: re.search(rf"{m} .*?(\d+\.\d+) ± (\d+\.\d+)\s+(\d+)/(\d+)", out)
+    rows = {m: re.search(rf"{re.escape(m)}.*?(\d+\.\d+) ± (\d+\.\d+)\s+(\d+)/(\d+)", out)
             for m in ("optimal path", "learned policy", "uninformed LRTA")}
     assert all(rows.values()), out
     mean = {m: float(r.group(1)) for m, r in rows.items()}
