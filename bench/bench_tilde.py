@@ -6,7 +6,8 @@
    calls, and the mean cost of evaluating one candidate, next to one native
    ``aggregate_all/3`` coverage query of the same candidates over the same
    (root) examples in the same process (``relnav_tilde:tilde_native_count/4``,
-   timed inside Prolog).  Target: ratio <= 3.
+   timed inside Prolog), and the split of the coverage time into Prolog
+   evaluation and bridge overhead.  Target: ratio <= 3.
 2. Navigation: 10^4 (local interpretation, action) examples from the optimal
    traces of generated buildings, learned with the bundled navigation bias.
    Target: <= 10 s.
@@ -23,31 +24,30 @@ from pathlib import Path
 import numpy as np
 
 
-def _timed_scores(ds):
-    """Wrap ``ds.score`` to record (seconds, candidates, node size) per call."""
-    calls = []
-    orig = ds.score
-
-    def score(node, path, cands):
-        t0 = time.perf_counter()
-        r = orig(node, path, cands)
-        calls.append((time.perf_counter() - t0, len(cands), float(r.shape[0] and 0)))
-        return r
-
-    ds.score = score
-    return calls
-
-
 def native_per_candidate(ds, cands, repeat: int = 3) -> float:
-    """Seconds of one native aggregate_all coverage query over all examples (mean over cands)."""
+    """Wall seconds of one native aggregate_all coverage query over all examples (mean over cands).
+
+    Timed inside Prolog (``get_time/1``), best of ``repeat``: the bridge is not charged.
+    """
     eng = ds.engine
     ids = [int(i) for i in ds.ids]
     best = np.inf
     for _ in range(repeat):
-        r = eng.once("statistics(cputime, T0), forall(member(C, Cs), relnav_tilde:tilde_native_count(D, Is, C, _)), "
-                     "statistics(cputime, T1), T is T1 - T0", D=ds.module, Is=ids,
-                     Cs=[list(c) for c in cands])
+        r = eng.once("get_time(T0), forall(member(C, Cs), relnav_tilde:tilde_native_count(D, Is, C, _)), "
+                     "get_time(T1), T is T1 - T0", D=ds.module, Is=ids, Cs=[list(c) for c in cands])
         best = min(best, float(r["T"]))
+    return best / len(cands)
+
+
+def learner_per_candidate(ds, cands, repeat: int = 3) -> float:
+    """Wall seconds per candidate of the learner's scoring call (bridge included) at the root."""
+    best = np.inf
+    for _ in range(repeat):
+        ds.set_node(999_999, ds.ids)
+        t0 = time.perf_counter()
+        ds.score(999_999, ds.root_path(), cands)
+        best = min(best, time.perf_counter() - t0)
+        ds.free_nodes()
     return best / len(cands)
 
 
@@ -64,29 +64,23 @@ def relational(sizes, seed: int = 0) -> list[dict]:
             t0 = time.perf_counter()
             ds = Dataset.from_ace(spath)
             load = time.perf_counter() - t0
-            calls = _timed_scores(ds)
             m = TreeLearner().fit(ds)
             s = m.summary()
-            # root level: one scoring call for all root candidates vs native queries of them
+            # the root's candidates: one learner scoring call vs native queries of each
             ctx = Context(var_types=dict(ds.key_types()), path=frozenset(ds.root_path()),
                           next_var=2)
             cands = [c.lits for c in candidates(ds.settings, ctx, ds.constants, ds.thresholds)]
-            ds.set_node(999_999, ds.ids)
-            t0 = time.perf_counter()
-            ds.score.__wrapped__ = None  # noqa: B010 - marker only
-            calls_before = len(calls)
-            ds.score(999_999, ds.root_path(), cands)
-            root_call = calls[calls_before][0]
-            ds.free_nodes()
+            ours = learner_per_candidate(ds, cands)
             native = native_per_candidate(ds, [ds.root_path() + tuple(c) for c in cands])
-            score_time = sum(c[0] for c in calls[:calls_before])
             rows.append({"examples": n, "facts": ds.n_facts, "load_s": load,
-                         "induction_s": s["induction_seconds"], "score_s": score_time,
+                         "induction_s": s["induction_seconds"], "coverage_s": s["coverage_seconds"],
+                         "prolog_s": s["coverage_prolog_seconds"],
                          "candidates": s["candidates_evaluated"], "calls": s["coverage_calls"],
                          "nodes": s["nodes"], "accuracy": s["training_accuracy"],
-                         "root_us_per_candidate": 1e6 * root_call / len(cands),
+                         "mean_us_per_candidate": 1e6 * s["coverage_seconds"] / max(1, s["candidates_evaluated"]),
+                         "root_us_per_candidate": 1e6 * ours,
                          "native_us_per_candidate": 1e6 * native,
-                         "ratio": (root_call / len(cands)) / native if native > 0 else float("nan")})
+                         "ratio": ours / native if native > 0 else float("nan")})
             ds.close()
     return rows
 
@@ -119,6 +113,7 @@ def navigation(n_target: int = 10_000, seed: int = 0) -> dict:
     summ = pol.learner.summary()
     return {"buildings": s, "examples": pol.learner.dataset_.n, "traces_s": gen, "learn_s": learn,
             "induction_s": summ["induction_seconds"], "nodes": summ["nodes"],
+            "coverage_s": summ["coverage_seconds"], "prolog_s": summ["coverage_prolog_seconds"],
             "accuracy": summ["training_accuracy"], "candidates": summ["candidates_evaluated"],
             "policy": pol}
 
@@ -153,18 +148,30 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     a = ap.parse_args(argv)
     sizes = [n for n in (100, 1_000, 10_000, 100_000) if n <= a.max]
-    print("Relational (Bongard-style, key layout, 3-literal join):")
-    print(f"{'examples':>9} {'facts':>8} {'load s':>7} {'induct s':>8} {'cands':>6} {'calls':>5} "
-          f"{'nodes':>5} {'acc':>5} {'root us/cand':>12} {'native us':>10} {'ratio':>6}")
+    print("Relational (Bongard-style, key layout, 3-literal join); times in seconds, costs in us:")
+    print(f"{'examples':>9} {'facts':>8} {'load':>6} {'induct':>7} {'cover':>7} {'prolog':>7} "
+          f"{'cands':>5} {'calls':>5} {'nodes':>5} {'acc':>5} {'mean/cand':>10} {'root/cand':>10} "
+          f"{'native':>10} {'ratio':>6}")
     for r in relational(sizes, a.seed):
-        print(f"{r['examples']:>9} {r['facts']:>8} {r['load_s']:>7.2f} {r['induction_s']:>8.2f} "
-              f"{r['candidates']:>6} {r['calls']:>5} {r['nodes']:>5} {r['accuracy']:>5.3f} "
-              f"{r['root_us_per_candidate']:>12.1f} {r['native_us_per_candidate']:>10.1f} {r['ratio']:>6.2f}")
+        print(f"{r['examples']:>9} {r['facts']:>8} {r['load_s']:>6.2f} {r['induction_s']:>7.2f} "
+              f"{r['coverage_s']:>7.2f} {r['prolog_s']:>7.2f} {r['candidates']:>5} {r['calls']:>5} "
+              f"{r['nodes']:>5} {r['accuracy']:>5.3f} {r['mean_us_per_candidate']:>10.1f} "
+              f"{r['root_us_per_candidate']:>10.1f} {r['native_us_per_candidate']:>10.1f} "
+              f"{r['ratio']:>6.2f}")
+    print("  cover = wall time of the learner's coverage calls (bridge included), prolog = time "
+          "inside Prolog of those calls;")
+    print("  mean/cand = cover / candidates over the whole induction (nodes shrink with depth); "
+          "root/cand = one scoring")
+    print("  call of all root candidates over all examples, per candidate; native = one "
+          "aggregate_all/3 count query of the")
+    print("  same candidate over the same examples, timed inside Prolog (best of 3); ratio = "
+          "root/cand / native (target <= 3).")
     print()
     nav = navigation(a.nav, a.seed)
     print(f"Navigation: {nav['examples']} examples from {nav['buildings']} generated buildings "
           f"(traces {nav['traces_s']:.1f} s): learned in {nav['learn_s']:.2f} s "
-          f"(induction {nav['induction_s']:.2f} s, {nav['candidates']} candidates), "
+          f"(induction {nav['induction_s']:.2f} s, of it coverage {nav['coverage_s']:.2f} s, "
+          f"{nav['prolog_s']:.2f} s inside Prolog; {nav['candidates']} candidates), "
           f"{nav['nodes']} nodes, training accuracy {nav['accuracy']:.3f}  [target <= 10 s]")
     lat = latency(nav["policy"])
     print(f"Policy decision: {lat['decision_us']:.0f} us vs trivial bridge query {lat['trivial_us']:.0f} us "

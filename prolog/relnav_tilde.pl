@@ -10,6 +10,7 @@
             tilde_set_node/3,           % +Data, +Node, +Ids
             tilde_node_counts/3,        % +Data, +Node, -Counts
             tilde_score/5,              % +Data, +Node, +Path, +Candidates, -Counts
+            tilde_score_timed/6,        % +Data, +Node, +Path, +Candidates, -Counts, -Seconds
             tilde_split/7,              % +Data, +Node, +Path, +Cand, +Yes, +No, -YesNoCounts
             tilde_free_nodes/1,         % +Data
             tilde_classify/4,           % +Data, +Rules, +Ids, -Classes
@@ -448,7 +449,7 @@ conj_list(G, [G]).
 tilde_constants(Data, N/A, P, Cs) :-
     functor(G, N, A),
     stored(Data, _, G, S),
-    findall(X, ( catch(Data:S, _, fail), arg(P, G, X), ground(X) ), Xs),
+    findall(X, ( catch(Data:S, error(_, _), fail), arg(P, G, X), ground(X) ), Xs),
     sort(Xs, Cs).
 
 %   stored(+Data, ?Key, +UserLit, -StoredLit)
@@ -511,12 +512,40 @@ score_candidate(Data, Pairs, NC, Path, Cand, Counts) :-
     append(Path, Cand, Lits0),
     varnumbers(k('$VAR'(0), Lits0), k(K, Lits)),
     stored_conj(Data, K, Lits, Body),
-    length(L, NC), maplist(=(0), L), Acc =.. [c|L],
     setup_call_cleanup(
         assertz(Data:('$tilde_q'(K) :- Body), Ref),
-        forall(( member(Id-C, Pairs), \+ \+ catch(Data:'$tilde_q'(Id), _, fail) ), inc(Acc, C)),
-        erase(Ref)),
+        (   catch(count_covered(Data, Pairs, NC, Counts), error(_, _), fail)
+        ->  true
+        ;   count_covered_guarded(Data, Pairs, NC, Counts)
+        ),
+        erase(Ref)).
+
+%   count_covered(+Data, +Pairs, +NClasses, -Counts)
+%   The fast path: one error handler around the whole count.  A query
+%   that raises an error on some example (e.g. comparing an atom with a
+%   number) is recounted by count_covered_guarded/4, where such an
+%   example is simply not covered.  Only error(_, _) is caught, never the
+%   bridge's inference-limit exception.
+count_covered(Data, Pairs, NC, Counts) :-
+    length(L, NC), maplist(=(0), L), Acc =.. [c|L],
+    forall(( member(Id-C, Pairs), \+ \+ Data:'$tilde_q'(Id) ), inc(Acc, C)),
     Acc =.. [_|Counts].
+
+count_covered_guarded(Data, Pairs, NC, Counts) :-
+    length(L, NC), maplist(=(0), L), Acc =.. [c|L],
+    forall(( member(Id-C, Pairs), \+ \+ catch(Data:'$tilde_q'(Id), error(_, _), fail) ), inc(Acc, C)),
+    Acc =.. [_|Counts].
+
+%!  tilde_score_timed(+Data, +Node, +Path, +Candidates, -Counts, -Seconds) is det.
+%
+%   As tilde_score/5; Seconds is the wall-clock time the counting took
+%   inside Prolog (so that a caller can tell evaluation from bridge cost).
+
+tilde_score_timed(Data, Node, Path, Cands, Counts, Seconds) :-
+    get_time(T0),
+    tilde_score(Data, Node, Path, Cands, Counts),
+    get_time(T1),
+    Seconds is T1 - T0.
 
 %!  tilde_split(+Data, +Node, +Path, +Cand, +Yes, +No, -Counts) is det.
 %
@@ -537,7 +566,7 @@ tilde_split(Data, Node, Path, Cand, Yes, No, YC-NC) :-
     class_counts(Data, YP, YC),
     class_counts(Data, NP, NC).
 
-covers(Data, Id-_) :- \+ \+ catch(Data:'$tilde_q'(Id), _, fail).
+covers(Data, Id-_) :- \+ \+ catch(Data:'$tilde_q'(Id), error(_, _), fail).
 
 %!  tilde_free_nodes(+Data) is det.
 %
@@ -565,7 +594,7 @@ assert_rule(Data, K, r(Lits, C), Ref) :-
     assertz(Data:('$tilde_r'(K1, C) :- Body, !), Ref).
 
 classify_one(Data, Id, C) :-
-    (   catch(Data:'$tilde_r'(Id, C0), _, fail) -> C = C0 ; C = 0 ).
+    (   catch(Data:'$tilde_r'(Id, C0), error(_, _), fail) -> C = C0 ; C = 0 ).
 
 %!  tilde_leaf_bindings(+Data, +Node, +Path, +Options, -Scores) is det.
 %
@@ -593,7 +622,7 @@ leaf_option(Data, Pairs, Path, a(Action, Pre), s(Hits, Alts)) :-
 
 leaf_example(Data, Id-_, H0-A0, H-A) :-
     example(Data, Id, _, Demo),
-    findall(X, catch(Data:'$tilde_a'(Id, X), _, fail), Xs0),
+    findall(X, catch(Data:'$tilde_a'(Id, X), error(_, _), fail), Xs0),
     sort(Xs0, Xs),
     length(Xs, NX),
     A is A0 + NX,
@@ -707,7 +736,7 @@ tilde_program_classify(M, Head, Exs, Cs) :-
 
 program_class(M, Head, Fs, C) :-
     G =.. [Head, Fs, C0],
-    (   catch(M:G, _, fail) -> C = C0 ; C = none ).
+    (   catch(M:G, error(_, _), fail) -> C = C0 ; C = none ).
 
 %!  tilde_clause_texts(+Clauses, -Texts) is det.
 %

@@ -162,4 +162,56 @@ def test_cli_tilde_text_cv(capsys):
     from relnav.tilde.cli import main
     assert main(["tilde", str(MACH / "mach.s"), "--cv", "5"]) == 0
     text = capsys.readouterr().out
-    assert ACE_TREE in text and "cross-validation (5 folds)" in text
+    assert ACE_TREE in text and "cross-validation (5 folds, seed 0)" in text
+
+
+def _ace_block(text, title):
+    """The block of an ACE report after ``title`` up to the next rule line."""
+    i = text.index(title)
+    return text[i:].split("--------------------------")[0].rstrip("\n")
+
+
+def test_mach_matches_ace_output_file(capsys):
+    """The report's tree, program, complexity, accuracy and C4.5 lines equal mach.out.tilde's."""
+    from relnav.tilde.cli import main
+    ace = (MACH / "mach.out.tilde").read_text()
+    assert main(["tilde", str(MACH / "mach.s"), "--kb", str(MACH / "mach.kb"), "--bg",
+                 str(MACH / "mach.bg")]) == 0
+    ours = capsys.readouterr().out
+    for title in ("Compact notation of pruned tree:", "Equivalent prolog program:"):
+        assert _ace_block(ours, title) == _ace_block(ace, title)
+    for prefix in ("compact", "pruned"):
+        for what in ("complexity", "training_accuracy", "C4.5_error_estimation"):
+            line = next(l for l in ace.splitlines() if l.startswith(f"{prefix}_{what} :"))
+            assert line in ours.splitlines(), line
+
+
+def _swipl_classes(path, examples):
+    from relnav.prolog_text import term
+    goal = (f"consult({term(str(path))}), forall(member(E, {term(examples)}), "
+            "((class(E, C) -> true ; C = none), writeq(C), nl))")
+    out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "Warning" not in out.stderr, out.stderr
+    return out.stdout.split()
+
+
+SYNTH = {"bongard_keys": (lambda: synth.bongard(80, 3), lambda: synth.bongard(40, 4)),
+         "lookahead_models": (lambda: synth.lookahead_graph(80, 3), lambda: synth.lookahead_graph(40, 4)),
+         "numeric_models": (lambda: synth.numeric_price(60, 3), lambda: synth.numeric_price(40, 4))}
+
+
+@pytest.mark.parametrize("name", sorted(SYNTH))
+def test_synthetic_save_load_predict_and_plain_swipl(tmp_path, name):
+    """Saved program: safe reader and plain swipl both predict what the learner predicts."""
+    train, test = SYNTH[name]
+    ds, model, _ = _fit(tmp_path, name, train())
+    tds = Dataset.from_ace(synth.write_dataset(tmp_path, name + "_t", test()))
+    path = save_model(model, tmp_path / f"{name}.pl")
+    want = model.predict(tds)
+    facts = tds.example_facts()
+    assert program_predict(load_program(path), facts) == want
+    if shutil.which("swipl"):
+        assert _swipl_classes(path, facts) == want
+    assert model.predict(ds) == program_predict(load_program(path), ds.example_facts())

@@ -74,7 +74,10 @@ def cmd_tilde(args) -> int:
            "literals": s["literals"], "training_accuracy": s["training_accuracy"],
            "induction_seconds": s["induction_seconds"],
            "c45_error_estimate": s["c45_error_estimate"], "examples": ds.n,
-           "candidates_evaluated": s["candidates_evaluated"], "layout": ds.layout}
+           "candidates_evaluated": s["candidates_evaluated"], "coverage_calls": s["coverage_calls"],
+           "coverage_seconds": s["coverage_seconds"],
+           "coverage_prolog_seconds": s["coverage_prolog_seconds"], "layout": ds.layout,
+           "facts": ds.n_facts}
     if args.out:
         save_model(learner, args.out)
         out["saved"] = str(args.out)
@@ -92,19 +95,26 @@ def cmd_tilde(args) -> int:
 
 
 def report(learner, out: dict) -> str:
-    """ACE's report layout (the parts relnav reproduces)."""
+    """ACE's report layout (the parts relnav reproduces, with ACE's labels and number format)."""
     from .tree import num
 
-    s = learner.summary()
-    lines = [f"Induction time: {out['induction_seconds']:.3f} seconds.", "",
-             f"complexity : {s['nodes']} nodes ({s['literals']} literals)",
-             f"training_accuracy : {num(s['training_accuracy'])}={s['training_correct']}/{s['training_total']}",
-             f"C4.5_error_estimation : {s['c45_error_estimate']!r} (relative: {s['c45_relative_error']!r})"]
+    lines = [f"Induction time: {out['induction_seconds']:.3f} seconds.", ""]
+    for title, prefix, tree in (("after safe pruning:", "compact", learner.safe_tree_),
+                                ("after pruning:", "pruned", learner.tree_)):
+        t = learner.tree_summary(tree)
+        lines += ["--------------------------", "", title, "", "",
+                  f"{prefix}_complexity : {t['nodes']} nodes ({t['literals']} literals)",
+                  f"{prefix}_training_accuracy : {num(t['accuracy'])}={int(t['correct'])}/{int(t['total'])}",
+                  f"{prefix}_C4.5_error_estimation : {num(t['c45_error_estimate'])} "
+                  f"(relative: {num(t['c45_relative_error'])})", ""]
     if "cv" in out:
         cv = out["cv"]
-        lines.append(f"cross-validation ({cv['folds']} folds): accuracy {cv['accuracy']:.4f} "
-                     f"(sd {cv['accuracy_std']:.4f}), {cv['nodes']:.1f} nodes, {cv['literals']:.1f} literals")
-    lines += ["", "Compact notation of pruned tree:", "", learner.compact(), "",
+        lines += ["--------------------------", "",
+                  f"cross-validation ({cv['folds']} folds, seed {cv.get('seed', 0)}): accuracy "
+                  f"{cv['accuracy']:.4f} (sd {cv['accuracy_std']:.4f}), {cv['nodes']:.1f} nodes, "
+                  f"{cv['literals']:.1f} literals, {cv['seconds']:.3f} s", ""]
+    lines += ["--------------------------", "", "Compact notation of pruned tree:", "",
+              learner.compact(), "", "--------------------------", "",
               "Equivalent prolog program:", "", learner.program()]
     if "saved" in out:
         lines.append(f"saved: {out['saved']}")

@@ -14,6 +14,7 @@ the class of each example as a numpy array.  Sources:
 """
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable, Sequence
@@ -66,6 +67,9 @@ class Dataset:
     n_facts: int = 0
     _consts: dict = field(default_factory=dict)
     _thresh: dict = field(default_factory=dict)
+    #: Coverage-scoring profile: calls, wall seconds around the bridge calls, seconds inside Prolog.
+    profile: dict = field(default_factory=lambda: {"score_calls": 0, "score_seconds": 0.0,
+                                                    "prolog_seconds": 0.0})
 
     # -- construction -------------------------------------------------------------
     @classmethod
@@ -211,9 +215,13 @@ class Dataset:
 
     def score(self, node: int, path: tuple, cands: list[tuple]) -> np.ndarray:
         """Per-class counts of the node's examples covered by ``path + c`` for every candidate."""
-        rows = self.engine.value("relnav_tilde:tilde_score(D, N, P, Cs, R)", "R", D=self.module,
-                                 N=node, P=list(path), Cs=[list(c) for c in cands])
-        return np.array(rows, dtype=float).reshape(len(cands), len(self.classes))
+        t0 = time.perf_counter()
+        r = self.engine.once("relnav_tilde:tilde_score_timed(D, N, P, Cs, R, T)", D=self.module,
+                             N=node, P=list(path), Cs=[list(c) for c in cands])
+        self.profile["score_calls"] += 1
+        self.profile["score_seconds"] += time.perf_counter() - t0
+        self.profile["prolog_seconds"] += float(r["T"])
+        return np.array(r["R"], dtype=float).reshape(len(cands), len(self.classes))
 
     def split(self, node: int, path: tuple, cand: tuple, yes: int, no: int):
         r = self.engine.value("relnav_tilde:tilde_split(D, N, P, C, Y, O, R)", "R", D=self.module,

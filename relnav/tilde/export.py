@@ -35,7 +35,7 @@ from .tree import decision_list, num
 
 EX = Compound("$VAR", ("Ex",))
 HELPERS = ["tilde_fact(F, [F|_]).", "tilde_fact(F, [_|T]) :- tilde_fact(F, T).",
-           "tilde_key([F|_], K) :- arg(1, F, K)."]
+           "tilde_key([F|_], K) :- arg(1, F, K).", "tilde_key([], _)."]
 
 
 def named(t: Any, names: dict[int, str]) -> Any:

@@ -141,6 +141,7 @@ class TreeLearner:
         self._next_var = 1 + len(ds.key_types())
         self.n_candidates_ = 0
         self.n_calls_ = 0
+        prof0 = dict(ds.profile)
         root = self._new_node()
         counts = ds.set_node(root, ids)
         ctx = Context(var_types=dict(ds.key_types()), path=frozenset(ds.root_path()),
@@ -149,6 +150,7 @@ class TreeLearner:
             tree = self._grow(root, ds.root_path(), ctx, counts, 0)
             self.unpruned_tree_ = tree
             tree = _safe_prune(tree)
+            self.safe_tree_ = tree
             self.safe_error_ = error_estimate(tree, opts["cf"])
             if opts["prune"]:
                 tree = _c45_prune(tree, opts["cf"])
@@ -158,6 +160,7 @@ class TreeLearner:
             if not getattr(self, "_keep_nodes", False):
                 ds.free_nodes()
         self.induction_seconds_ = time.perf_counter() - t0
+        self.profile_ = {k: ds.profile[k] - prof0[k] for k in prof0}
         self.dataset_ = ds
         self.classes_ = list(ds.classes)
         self.train_ids_ = ids
@@ -262,6 +265,21 @@ class TreeLearner:
         self._check()
         return program_text(self.tree_, self.classes_, self.names_)
 
+    def tree_summary(self, tree: Tree | None = None) -> dict:
+        """Size, training accuracy (from the leaves' counts) and C4.5 error estimate of ``tree``.
+
+        ``tree`` defaults to the final tree; ACE reports these figures for the
+        tree after safe pruning (``self.safe_tree_``) and after C4.5 pruning.
+        """
+        self._check()
+        tree = self.tree_ if tree is None else tree
+        n = float(sum(l.total for l in leaves(tree)))
+        correct = float(sum(l.correct for l in leaves(tree)))
+        err = error_estimate(tree, self._opts["cf"])
+        return {"nodes": n_nodes(tree), "literals": n_literals(tree), "correct": correct,
+                "total": n, "accuracy": correct / n if n else 0.0, "c45_error_estimate": err,
+                "c45_relative_error": err / n if n else 0.0}
+
     def summary(self) -> dict:
         """Tree size, training accuracy and the C4.5 error estimate (as ACE prints them)."""
         self._check()
@@ -273,7 +291,9 @@ class TreeLearner:
                 "training_accuracy": acc, "training_correct": correct, "training_total": n,
                 "c45_error_estimate": err, "c45_relative_error": err / n if n else 0.0,
                 "candidates_evaluated": self.n_candidates_, "coverage_calls": self.n_calls_,
-                "induction_seconds": self.induction_seconds_}
+                "induction_seconds": self.induction_seconds_,
+                "coverage_seconds": self.profile_["score_seconds"],
+                "coverage_prolog_seconds": self.profile_["prolog_seconds"]}
 
 
 def _bg_terms(ds: Dataset) -> list:
@@ -335,9 +355,10 @@ class CVResult:
     nodes: list[int]
     literals: list[int]
     seconds: list[float]
+    seed: int = 0
 
     def as_dict(self) -> dict:
-        return {"folds": len(self.accuracy), "accuracy": float(np.mean(self.accuracy)),
+        return {"folds": len(self.accuracy), "seed": self.seed, "accuracy": float(np.mean(self.accuracy)),
                 "accuracy_std": float(np.std(self.accuracy)),
                 "nodes": float(np.mean(self.nodes)), "literals": float(np.mean(self.literals)),
                 "seconds": float(np.sum(self.seconds)), "per_fold": self.accuracy}
@@ -357,7 +378,7 @@ def cross_validate(learner: TreeLearner, ds: Dataset, k: int | str = 10, seed: i
         raise InputError(f"cross-validation needs 2 <= k <= {n} examples, got k={k}")
     perm = np.random.default_rng(seed).permutation(ds.ids)
     folds = np.array_split(perm, k)
-    res = CVResult([], [], [], [])
+    res = CVResult([], [], [], [], seed=seed)
     for f in folds:
         train = np.setdiff1d(ds.ids, f)
         t0 = time.perf_counter()
