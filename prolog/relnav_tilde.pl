@@ -105,7 +105,8 @@ tilde_load_kb(File, Data, Target, info(Layout, N, NF)) :-
     read_data_file(File, [facts_only(true)], Terms0),
     maplist(unbind, Terms0, Terms),
     (   Terms == []
-    ->  throw(relnav_error(input, File, 0, "the knowledge base contains no examples (no facts at all)", ""))
+    ->  end_line(File, EL),
+        throw(relnav_error(input, File, EL, "the knowledge base contains no examples (no facts at all, up to the end of the file)", ""))
     ;   true
     ),
     (   memberchk(t(begin(model(_)), _, _), Terms)
@@ -116,7 +117,8 @@ tilde_load_kb(File, Data, Target, info(Layout, N, NF)) :-
         Outside = []
     ),
     (   Exs == []
-    ->  throw(relnav_error(input, File, 0, "the knowledge base contains no examples", ""))
+    ->  end_line(File, EL),
+        throw(relnav_error(input, File, EL, "the knowledge base contains no examples (up to the end of the file)", ""))
     ;   true
     ),
     store_examples(Data, Exs, _),
@@ -125,6 +127,15 @@ tilde_load_kb(File, Data, Target, info(Layout, N, NF)) :-
     length(Outside, NO),
     NF is NF0 + NO,
     length(Exs, N).
+
+%   end_line(+File, -Line): the number of the file's last line (at least 1),
+%   the place named by errors about something missing from the whole file.
+end_line(File, Line) :-
+    read_file_to_string(File, Text, [encoding(utf8)]),
+    split_string(Text, "\n", "", Parts),
+    length(Parts, N0),
+    (   sub_string(Text, _, 1, 0, "\n") -> N1 is N0 - 1 ; N1 = N0 ),
+    Line is max(1, N1).
 
 unbind(t(T0, L, X), t(T, L, X)) :-
     varnumbers_names(T0, T1, _),
@@ -194,11 +205,18 @@ model_fact(T, _, _, _, _, _, Fs, Class, [T|Fs], Class).
 keys_examples(Terms, File, Data, Target, Exs) :-
     (   Target = target(N, A, KP, CP)
     ->  true
-    ;   throw(relnav_error(input, File, 0, "no begin(model(_)) in the knowledge base, and the settings declare no predict/1 target for the key layout", ""))
+    ;   Terms = [t(_, L1, X1)|_],
+        throw(relnav_error(input, File, L1, "the knowledge base contains no examples: no begin(model(_)) in it, and the settings declare no predict/1 target for the key layout", X1))
     ),
     classes(Data, Cs),
     findall(K-(C-Line), ( member(t(T, Line, _), Terms), functor(T, N, A),
                           arg(KP, T, K), arg(CP, T, C) ), Targets),
+    (   Targets == []
+    ->  end_line(File, EL),
+        format(string(Msg), "the knowledge base contains no examples: no ~w/~w facts (the predict/1 target of the key layout) up to the end of the file", [N, A]),
+        throw(relnav_error(input, File, EL, Msg, ""))
+    ;   true
+    ),
     forall(member(_-(C-Line), Targets),
            (   memberchk(C, Cs) -> true
            ;   data_error(File, Line, "class ~q is not in classes/1 ~q"-[C, Cs], C)

@@ -84,10 +84,36 @@ def test_key_fact_missing_key(tmp_path):
 
 
 def test_empty_example_set(tmp_path):
-    e = err(tmp_path, kb="% nothing here\n")
-    assert e.path.endswith("d.kb") and "no examples" in str(e)
-    e = err(tmp_path, s=S + "predict(machine(+M, -C)).\n", kb="worn(m1, gear).\n")
-    assert "no examples" in str(e) or "key" in str(e)
+    e = err(tmp_path, kb="% nothing here\n\n% still nothing\n")
+    assert e.path.endswith("d.kb") and e.line == 3 and "no examples" in str(e)
+    assert "d.kb:3:" in str(e)
+    # models layout: only facts outside any model
+    e = err(tmp_path, kb="worn(gear).\n")
+    assert e.path.endswith("d.kb") and e.line == 1 and "no examples" in str(e)
+    # key layout: facts, but no target fact
+    e = err(tmp_path, s=S + "predict(machine(+M, -C)).\n", kb="worn(m1, gear).\nworn(m2, chain).\n")
+    assert e.path.endswith("d.kb") and e.line == 2 and "no examples" in str(e)
+    assert "machine/2" in str(e)
+
+
+def test_key_layout_class_not_in_classes(tmp_path):
+    s = (S + "predict(machine(+M, -C)).\n").replace("type(worn(comp))", "type(worn(m, comp))") \
+        .replace("rmode(worn(+-X))", "rmode(worn(+M, +-X))")
+    e = err(tmp_path, s=s, kb="machine(m1, fix).\nworn(m1, gear).\nmachine(m2, mend).\n")
+    assert e.path.endswith("d.kb") and e.line == 3 and "mend" in str(e)
+
+
+def test_two_classes_in_one_model(tmp_path):
+    e = err(tmp_path, kb=KB.replace("worn(gear).", "ok."))
+    assert e.path.endswith("d.kb") and e.line == 7 and "second class" in str(e)
+
+
+def test_errors_name_file_and_line_in_text(tmp_path):
+    """The message itself (what the CLI prints) carries file:line."""
+    e = err(tmp_path, kb=KB + "begin(model(3)).\nok.\n")
+    assert "d.kb:9:" in str(e)
+    e = err(tmp_path, s=S + "rmode(broken(+X)).\n")
+    assert "d.s:7:" in str(e)
 
 
 @pytest.mark.parametrize("which", ["s", "kb", "bg"])

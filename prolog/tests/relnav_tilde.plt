@@ -85,4 +85,24 @@ test(policy_decide) :-
     policy_decide(M, [], L0, As0),
     assertion(L0 == 0), assertion(As0 == []).
 
+test(score_error_not_covered) :-
+    mach(D),
+    tilde_set_node(D, 1, [1, 2, 3, 4]),
+    % worn(A), A > 3 raises a type error on every example with a worn part
+    tilde_score(D, 1, [], [[worn('$VAR'(1)), '$VAR'(1) > 3], [worn('$VAR'(1))]], Cs),
+    assertion(Cs == [[0, 0, 0], [1, 2, 0]]).
+
+test(score_keeps_inference_limit) :-
+    mach(D),
+    tilde_add_background(D, [(spin('$VAR'('X')) :- worn('$VAR'('X')), spin('$VAR'('X')))]),
+    tilde_set_node(D, 1, [1, 2, 3, 4]),
+    call_with_inference_limit(tilde_score(D, 1, [], [[spin('$VAR'(1))]], _), 100000, R),
+    assertion(R == inference_limit_exceeded).
+
+test(empty_kb_names_last_line, throws(relnav_error(input, _, 2, _, _))) :-
+    tilde_new_data(plt_empty, [a]),
+    tmp_file_stream(text, F, S),
+    format(S, "% nothing~n% here~n", []), close(S),
+    tilde_load_kb(F, plt_empty, none, _).
+
 :- end_tests(relnav_tilde).
