@@ -6,6 +6,7 @@
             data_module/1,              % +Module
             set_module_facts/2,         % +Module, +Facts
             add_module_facts/2,         % +Module, +Facts
+            own_predicate/2,            % +Module, +Name/Arity
             clear_module_facts/1        % +Module
           ]).
 /** <module> The Python side's single entry point into SWI-Prolog
@@ -200,12 +201,21 @@ add_fact(Module, Fact) :-
     must_be(callable, Fact),
     (   Fact = (Head :- _) -> true ; Head = Fact ),
     functor(Head, N, A),
+    own_predicate(Module, N/A),
+    assertz(Module:Fact).
+
+%!  own_predicate(+Module, +PI) is det.
+%
+%   Declare Module:PI dynamic and record it as the bridge's, so that
+%   clear_module_facts/1 empties it.  Callers that assert many facts of a
+%   few predicates declare each predicate once and then assertz/1 directly.
+
+own_predicate(Module, N/A) :-
     (   owned(Module, N/A)
     ->  true
     ;   dynamic(Module:N/A),
         assertz(owned(Module, N/A))
-    ),
-    assertz(Module:Fact).
+    ).
 
 %!  clear_module_facts(+Module) is det.
 %

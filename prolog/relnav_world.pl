@@ -1,5 +1,6 @@
 :- module(relnav_world,
-          [ add_world/5                 % +Module, +Labels, +Doors, +Floors, +Extra
+          [ add_world/5,                % +Module, +Labels, +Doors, +Floors, +Extra
+            add_world_tsv/3             % +Module, +File, +Extra
           ]).
 /** <module> World modules: a building's facts, built from compact lists
 
@@ -10,6 +11,7 @@ P-F in Floors: `floor(P, F)`; and the facts of Extra as given.
 
 :- use_module(library(error)).
 :- use_module(library(apply)).
+:- use_module(library(readutil)).
 
 %!  add_world(+Module, +Labels:list, +Doors:list, +Floors:list, +Extra:list) is det.
 %
@@ -19,17 +21,62 @@ P-F in Floors: `floor(P, F)`; and the facts of Extra as given.
 add_world(Module, Labels, Doors, Floors, Extra) :-
     must_be(list, Labels), must_be(list, Doors), must_be(list, Floors),
     relnav_bridge:data_module(Module),
-    findall(F, label_fact(Labels, F), LF),
-    findall(F, door_fact(Doors, F), DF),
-    findall(floor(P, Fl), member(P-Fl, Floors), FF),
-    append([LF, DF, FF, Extra], All),
-    relnav_bridge:add_module_facts(Module, All).
+    maplist(relnav_bridge:own_predicate(Module), [place/1, label/2, con/2, floor/2]),
+    forall(member(P-L, Labels),
+           ( must_be(atom, L),
+             relnav_bridge:own_predicate(Module, L/1),
+             F =.. [L, P],
+             assertz(Module:F),
+             assertz(Module:place(P)),
+             assertz(Module:label(P, L)) )),
+    forall(member(A-B, Doors),
+           ( assertz(Module:con(A, B)), assertz(Module:con(B, A)) )),
+    forall(member(P-Fl, Floors), assertz(Module:floor(P, Fl))),
+    relnav_bridge:add_module_facts(Module, Extra).
 
-label_fact(Labels, F) :-
-    member(P-L, Labels),
-    must_be(atom, L),
-    (   F =.. [L, P] ; F = place(P) ; F = label(P, L) ).
+%!  add_world_tsv(+Module, +File, +Extra:list) is det.
+%
+%   As add_world/5, with Labels, Doors and Floors read from File, a UTF-8
+%   text of tab-separated lines `l Place Label`, `d A B` and `f Place Floor`
+%   (Floor an integer).  In a field, `\\`, `\t` and `\n` stand for a
+%   backslash, a tab and a newline.  This is the bulk path for large
+%   buildings: reading it costs a fraction of parsing the same lists as terms.
 
-door_fact(Doors, F) :-
-    member(A-B, Doors),
-    (   F = con(A, B) ; F = con(B, A) ).
+add_world_tsv(Module, File, Extra) :-
+    read_file_to_string(File, Text, [encoding(utf8)]),
+    split_string(Text, "\t\n", "", Fields),
+    tsv_lists(Fields, Labels, Doors, Floors),
+    add_world(Module, Labels, Doors, Floors, Extra).
+
+% Every line has three fields, so the fields of the whole text come in triples.
+tsv_lists([], [], [], []) :- !.
+tsv_lists([""], [], [], []) :- !.
+tsv_lists([T, X, Y|Fs], Ls, Ds, Ps) :-
+    tsv_row(T, X, Y, Ls, Ds, Ps, Ls1, Ds1, Ps1), !,
+    tsv_lists(Fs, Ls1, Ds1, Ps1).
+tsv_lists(Fs, _, _, _) :-
+    (   Fs = [T, X, Y|_] -> atomic_list_concat([T, X, Y], '\t', Line) ; atomic_list_concat(Fs, '\t', Line) ),
+    domain_error(world_tsv_line, Line).
+
+tsv_row("l", P, L, [PA-LA|Ls], Ds, Fs, Ls, Ds, Fs) :-
+    tsv_atom(P, PA), tsv_atom(L, LA).
+tsv_row("d", A, B, Ls, [AA-BA|Ds], Fs, Ls, Ds, Fs) :-
+    tsv_atom(A, AA), tsv_atom(B, BA).
+tsv_row("f", P, F, Ls, Ds, [PA-FN|Fs], Ls, Ds, Fs) :-
+    number_string(FN, F), integer(FN),
+    tsv_atom(P, PA).
+
+tsv_atom(S, A) :-
+    (   sub_string(S, _, _, _, "\\")
+    ->  string_codes(S, Cs), unescape(Cs, Us), atom_codes(A, Us)
+    ;   atom_string(A, S)
+    ).
+
+unescape([], []).
+unescape([0'\\, C|Cs], [U|Us]) :- !,
+    (   C == 0't -> U = 0'\t
+    ;   C == 0'n -> U = 0'\n
+    ;   U = C
+    ),
+    unescape(Cs, Us).
+unescape([C|Cs], [C|Us]) :- unescape(Cs, Us).

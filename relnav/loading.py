@@ -14,6 +14,8 @@ Two worlds loaded into one engine never see each other's facts.
 """
 from __future__ import annotations
 
+import os
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -181,25 +183,43 @@ def _indicator(t: Any, path: Path, rt) -> tuple[str, int]:
     raise InputError("expected Name/Arity", path=str(path), line=rt.line, term=rt.text)
 
 
+def _tsv_field(text: str) -> str:
+    if "\\" in text or "\t" in text or "\n" in text:
+        return text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
+    return text
+
+
+def _world_tsv(world: World) -> str:
+    """The rows ``relnav_world:add_world_tsv/3`` reads: labels, doors, floors."""
+    f = _tsv_field
+    rows = [f"l\t{f(p)}\t{f(world.labels[p])}" for p in world.places]
+    rows += [f"d\t{f(a)}\t{f(b)}" for a, b in world.edges]
+    rows += [f"f\t{f(p)}\t{int(fl)}" for p, fls in sorted(world.floors.items()) for fl in fls]
+    return "\n".join(rows) + "\n"
+
+
 def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
     """Add ``world``'s facts (and the domain's background knowledge) to a new module.
 
     The module gets, for every place P labelled L, ``L(P)``, ``place(P)`` and
     ``label(P, L)``; doors ``con/2`` in both directions; ``floor/2``; and
     ``success_probability/1`` when the world sets it.  They cross the bridge
-    as three compact lists expanded by ``relnav_world:add_world/5``.
+    as one tab-separated file read by ``relnav_world:add_world_tsv/3`` (parsing
+    the same facts as one large term costs several times more).
     """
     from relnav.bridge import get_engine
 
     engine = engine or get_engine()
     module = engine.new_module("world")
-    labels = [Compound("-", (p, world.labels[p])) for p in world.places]
-    doors = [Compound("-", e) for e in world.edges]
-    floors = [Compound("-", (p, f)) for p, fl in sorted(world.floors.items()) for f in fl]
     extra = ([Compound("success_probability", (float(world.success_probability),))]
              if world.success_probability is not None else [])
-    engine.once("relnav_world:add_world(M, Ls, Ds, Fs, Xs)", M=module, Ls=labels, Ds=doors,
-                Fs=floors, Xs=extra)
+    fd, tmp = tempfile.mkstemp(prefix="relnav-world-", suffix=".tsv")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(_world_tsv(world))
+        engine.once("relnav_world:add_world_tsv(M, F, Xs)", M=module, F=tmp, Xs=extra)
+    finally:
+        os.unlink(tmp)
     if domain is not None:
         domain.install(engine, module)
         for name, arity in domain.world_predicates:

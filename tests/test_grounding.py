@@ -1,5 +1,7 @@
 """Grounding hotel h gives exactly the paper's states and transitions."""
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from relnav.loading import read_world
 from relnav.mdp.grounding import ground
@@ -59,3 +61,26 @@ def test_unreachable_goal_is_reported_and_values_stay_finite():
     vals = sol.place_values()
     assert vals["x"] == 0.0 and vals["y"] == 0.0 and vals["a"] > 0
     assert sol.place_optimal()["x"] == []
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.lists(st.text(min_size=1, max_size=8), min_size=2, max_size=5, unique=True))
+def test_load_world_keeps_any_place_name(names):
+    """Place names with tabs, newlines, backslashes, quotes or unicode reach Prolog unchanged."""
+    from relnav.bridge import get_engine
+    from relnav.loading import load_world
+    from relnav.world import World
+
+    labels = {n: ("main" if i == 0 else "ro") for i, n in enumerate(names)}
+    edges = tuple(tuple(sorted((names[i], names[i + 1]))) for i in range(len(names) - 1))
+    w = World(name="odd", labels=labels, edges=edges, floors={names[0]: (0, 1)})
+    e = get_engine()
+    m = load_world(w, engine=e)
+    try:
+        got = {r["P"]: r["L"] for r in e.query("label(P, L)", module=m)}
+        assert got == labels
+        cons = {(r["A"], r["B"]) for r in e.query("con(A, B)", module=m)}
+        assert cons == {(a, b) for a, b in edges} | {(b, a) for a, b in edges}
+        assert e.query("floor(P, F)", module=m) == [{"P": names[0], "F": 0}, {"P": names[0], "F": 1}]
+    finally:
+        e.clear_module(m)
