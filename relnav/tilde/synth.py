@@ -11,6 +11,20 @@ ACE's file formats, deterministic in ``seed``:
   only lookahead finds ``edge(X, Y), red(Y)``;
 * :func:`numeric_price` (models): ``pos`` iff ``price(P)`` with ``P >= 50``;
   needs a numeric threshold.
+
+Generators of ACE-sized data sets written in the layouts of the examples
+that come with ACE (no real third-party ACE data set can be installed
+here, so these stand in for them; the target concepts are known):
+
+* :func:`ace_bongard`: Bongard pictures, keys (``bongard(1,pos).``,
+  ``triangle(1,o1).``, ``config(1,o1,up).``, ``in(1,o1,o2).``) or models
+  layout; ``pos`` iff a triangle pointing up lies inside a circle;
+* :func:`ace_mutagenesis`: molecules in the models layout with
+  ``atm(Atom, Element, Type, Charge)`` and ``bond(A1, A2, Type)`` facts,
+  numeric ``lumo/1`` and ``logp/1``, a background file, ``lookahead``,
+  ``minimal_cases`` and the I/O settings ACE files carry; ``pos`` iff the
+  molecule has a nitrogen atom doubly bonded to an oxygen atom, or
+  ``lumo =< -2.0``; labels flipped with probability ``noise``.
 """
 from __future__ import annotations
 
@@ -88,6 +102,133 @@ def numeric_price(n: int, seed: int = 0) -> tuple[str, str, None]:
         lines.append(f"colour({col}).")
         lines.append(f"end(model({k})).")
     return "\n".join(settings) + "\n", "\n".join(lines) + "\n", None
+
+
+def ace_bongard(n: int, seed: int = 0, layout: str = "keys", min_objects: int = 8,
+                max_objects: int = 16) -> tuple[str, str, None]:
+    """Bongard pictures in ACE's key or model layout (see module docstring)."""
+    if layout not in ("keys", "models"):
+        raise ValueError("layout must be 'keys' or 'models'")
+    rng = np.random.default_rng(seed)
+    keys = layout == "keys"
+    p = "+P, " if keys else ""
+    pt = "pic," if keys else ""
+    settings = [
+        "% Bongard problems (ACE's example layout).",
+        f"load({'key' if keys else 'models'}).",
+        "talking(3).",
+        "output_options([c45,prolog]).",
+        "classes([pos,neg]).",
+    ]
+    if keys:
+        settings.append("predict(bongard(+B,-C)).")
+    settings += [
+        "typed_language(yes).",
+        *(["type(bongard(pic,class))."] if keys else []),
+        f"type(triangle({pt}obj)).", f"type(square({pt}obj)).", f"type(circle({pt}obj)).",
+        f"type(config({pt}obj,dir)).", f"type(in({pt}obj,obj)).",
+        f"rmode(5: triangle({p}+-S)).", f"rmode(5: square({p}+-S)).",
+        f"rmode(5: circle({p}+-S)).", f"rmode(5: config({p}+S, #)).",
+        f"rmode(5: in({p}+S1, +-S2)).",
+        "minimal_cases(2).",
+        "heuristic(gainratio).", ""]
+    lines = []
+    for k in range(1, n + 1):
+        m = int(rng.integers(min_objects, max_objects + 1))
+        shapes = rng.choice(["triangle", "square", "circle"], size=m)
+        facts = []
+        dirs = {}
+        for i, sh in enumerate(shapes):
+            facts.append(f"{sh}({k},o{i})." if keys else f"{sh}(o{i}).")
+            if sh == "triangle":
+                dirs[i] = str(rng.choice(["up", "down"]))
+                facts.append(f"config({k},o{i},{dirs[i]})." if keys else f"config(o{i},{dirs[i]}).")
+        pos = False
+        for i in range(m):
+            for j in range(m):
+                if i != j and rng.random() < 1.2 / m:
+                    facts.append(f"in({k},o{i},o{j})." if keys else f"in(o{i},o{j}).")
+                    pos = pos or (shapes[i] == "triangle" and dirs.get(i) == "up"
+                                  and shapes[j] == "circle")
+        c = "pos" if pos else "neg"
+        if keys:
+            lines.append(f"bongard({k},{c}).")
+            lines += facts
+        else:
+            lines += [f"begin(model({k})).", f"{c}."] + facts + [f"end(model({k})).", ""]
+    return "\n".join(settings), "\n".join(lines) + "\n", None
+
+
+_ELEMENTS = (("c", 0.55, (22, 27, 10)), ("h", 0.27, (3, 1)), ("o", 0.1, (40, 45)),
+             ("n", 0.06, (38, 32)), ("cl", 0.02, (93,)))
+
+
+def ace_mutagenesis(n: int, seed: int = 0, noise: float = 0.03, min_atoms: int = 18,
+                    max_atoms: int = 32) -> tuple[str, str, str]:
+    """Mutagenesis-style molecules in ACE's model layout (see module docstring)."""
+    rng = np.random.default_rng(seed)
+    settings = "\n".join([
+        "% Mutagenesis-style data (ACE's models layout).",
+        "load(models).",
+        "talking(4).",
+        "output_options([c45,prolog]).",
+        "use_packs(0).",
+        "classes([pos,neg]).",
+        "typed_language(yes).",
+        "type(atm(atomid,element,atype,charge)).",
+        "type(bond(atomid,atomid,btype)).",
+        "type(lumo(energy)).",
+        "type(logp(hydro)).",
+        "type(ring_bond(atomid,atomid)).",
+        "rmode(5: atm(-A, #, -T, -C)).",
+        "rmode(5: bond(+A, -B, #)).",
+        "rmode(3: ring_bond(+A, -B)).",
+        "rmode(1: (lumo(-E), +E =< #)).",
+        "rmode(1: (logp(-L), +L >= #)).",
+        "lookahead(bond(A, B, _), atm(B, #, -T, -C)).",
+        "lookahead(atm(_, _, _, C), +C >= #).",
+        "max_lookahead(1).",
+        "minimal_cases(5).",
+        "heuristic(gainratio).",
+        "confidence_level(0.25).",
+        "granularity(10).", ""])
+    bg = "\n".join(["% Background: aromatic (type 7) bonds.",
+                     "ring_bond(A, B) :- bond(A, B, 7).", ""])
+    names, probs = [e[0] for e in _ELEMENTS], np.array([e[1] for e in _ELEMENTS])
+    lines = []
+    for k in range(1, n + 1):
+        m = int(rng.integers(min_atoms, max_atoms + 1))
+        elem = list(rng.choice(names, size=m, p=probs / probs.sum()))
+        if rng.random() < 0.45:                       # plant a nitro-like N=O pair
+            i, j = rng.choice(m, size=2, replace=False)
+            elem[i], elem[j] = "n", "o"
+            planted = (int(i), int(j))
+        else:
+            planted = None
+        types = [int(rng.choice(dict((e[0], e[2]) for e in _ELEMENTS)[el])) for el in elem]
+        charge = [round(float(rng.normal(0.0, 0.2)) + (0.8 if el == "n" else 0.0), 3) for el in elem]
+        bonds: dict[tuple[int, int], int] = {}
+        for i in range(1, m):                          # a random spanning tree, then extra bonds
+            j = int(rng.integers(0, i))
+            bonds[(j, i)] = int(rng.choice([1, 1, 7, 7, 2]))
+        for _ in range(m // 4):
+            i, j = sorted(int(x) for x in rng.choice(m, size=2, replace=False))
+            bonds.setdefault((i, j), int(rng.choice([1, 7])))
+        if planted:
+            bonds[tuple(sorted(planted))] = 2
+        nitro = any(t == 2 and {elem[a], elem[b]} == {"n", "o"} for (a, b), t in bonds.items())
+        lumo = round(float(rng.uniform(-3.5, 0.0)), 3)
+        pos = nitro or lumo <= -2.0
+        if rng.random() < noise:
+            pos = not pos
+        lines += [f"begin(model(d{k})).", "pos." if pos else "neg.",
+                  f"lumo({lumo}).", f"logp({round(float(rng.uniform(0, 7)), 2)})."]
+        lines += [f"atm(d{k}_{i},{el},{t},{c})." for i, (el, t, c) in enumerate(zip(elem, types, charge))]
+        for (a, b), t in sorted(bonds.items()):
+            lines.append(f"bond(d{k}_{a},d{k}_{b},{t}).")
+            lines.append(f"bond(d{k}_{b},d{k}_{a},{t}).")
+        lines += [f"end(model(d{k})).", ""]
+    return settings, "\n".join(lines) + "\n", bg
 
 
 def write_dataset(directory: str | Path, name: str, data: tuple) -> Path:
