@@ -35,7 +35,7 @@ test: deps
 
 bench: deps
 	$(PY) -m pip install -q -e '.[bench]'
-	$(PY) bench/bench_mdp.py
+	@for b in bench/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
 reproduce: deps
 	$(VENV)/bin/relnav reproduce all --out results
