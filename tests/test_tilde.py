@@ -215,3 +215,29 @@ def test_synthetic_save_load_predict_and_plain_swipl(tmp_path, name):
     if shutil.which("swipl"):
         assert _swipl_classes(path, facts) == want
     assert model.predict(ds) == program_predict(load_program(path), ds.example_facts())
+
+
+def test_c45_pruning_removes_noise_splits(tmp_path):
+    """20% label noise: the unpruned tree splits on noise, C4.5 pruning keeps the concept."""
+    ds = Dataset.from_ace(synth.write_dataset(tmp_path, "noisy", synth.numeric_price(300, 5, noise=0.2)))
+    clean = Dataset.from_ace(synth.write_dataset(tmp_path, "clean", synth.numeric_price(500, 6)))
+    full = TreeLearner(min_cases=1, prune=False).fit(ds)
+    pruned = TreeLearner(min_cases=1, prune=True).fit(ds)
+    assert full.summary()["nodes"] > 3
+    assert pruned.compact().startswith("price(A),A>=50 ?") and pruned.summary()["nodes"] == 1
+    assert pruned.summary()["c45_error_estimate"] < full.summary()["c45_error_estimate"]
+    assert pruned.score(clean) == 1.0 and full.score(clean) < 1.0
+    # confidence_level: a higher level is less pessimistic, so it prunes less
+    sizes = [TreeLearner(min_cases=1, confidence_level=c).fit(ds).summary()["nodes"]
+             for c in (0.05, 0.25, 0.9)]
+    assert sizes == sorted(sizes)
+    assert TreeLearner(min_cases=1, confidence_level=0.999).fit(ds).summary()["nodes"] <= \
+        full.summary()["nodes"]
+
+
+def test_c45_add_errs_matches_quinlan():
+    """C4.5 (release 8) AddErrs: e.g. 6 cases without error count as 1.238 errors at CF 0.25."""
+    from relnav.tilde.heuristics import add_errs, leaf_error
+    assert add_errs(6, 0) == pytest.approx(6 * (1 - 0.25 ** (1 / 6)))
+    assert 1 + add_errs(16, 1) == pytest.approx(2.507, abs=1e-3)     # book: U(1,16)=0.157
+    assert leaf_error(np.array([15.0, 1.0])) == pytest.approx(1 + add_errs(16, 1))

@@ -87,17 +87,19 @@ def lookahead_graph(n: int, seed: int = 0, lookahead: bool = True) -> tuple[str,
     return "\n".join(settings) + "\n", "\n".join(lines) + "\n", None
 
 
-def numeric_price(n: int, seed: int = 0) -> tuple[str, str, None]:
+def numeric_price(n: int, seed: int = 0, noise: float = 0.0) -> tuple[str, str, None]:
+    """``pos`` iff ``price >= 50``; colour is irrelevant; labels flipped with probability ``noise``."""
     rng = np.random.default_rng(seed)
     settings = ["classes([pos, neg]).", "typed_language(yes).", "type(price(amount)).",
                 "type(colour(paint)).", "rmode((price(-P), +P >= #)).",
-                "rmode(colour(#)).", "minimal_cases(2)."]
+                "rmode((price(-P), +P < #)).", "rmode(colour(#)).", "minimal_cases(2)."]
     lines = []
     for k in range(1, n + 1):
         p = int(rng.integers(0, 10)) * 10
         col = str(rng.choice(["red", "green", "blue"]))
+        pos = (p >= 50) != (rng.random() < noise)
         lines.append(f"begin(model({k})).")
-        lines.append("pos." if p >= 50 else "neg.")
+        lines.append("pos." if pos else "neg.")
         lines.append(f"price({p}).")
         lines.append(f"colour({col}).")
         lines.append(f"end(model({k})).")
