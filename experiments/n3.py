@@ -51,15 +51,15 @@ def _world():
     return Botworld()
 
 
-def _greedy_success(world, learner, seeds, max_steps):
-    return success_rate(world, learner.select, seeds, features=br.nilsson_features,
-                        goal=br.goal, max_steps=max_steps)
+def run_variant(name: str, seed: int, protocol: dict | None = None) -> dict:
+    """One N3 variant (pure computation; returns tables, curves and counts).
 
-
-def run_variant(name: str, seed: int) -> dict:
-    """One N3 variant (pure computation; returns tables, curves and counts)."""
+    ``protocol`` overrides entries of :data:`PROTOCOL` (the variant's own
+    settings, e.g. ``prime_runs=0`` of *no-teacher*, still win).
+    """
     spec = dict(VARIANTS[name])
-    proto = {k: spec.pop(k, v) for k, v in PROTOCOL.items()}
+    base = {**PROTOCOL, **(protocol or {})}
+    proto = {k: spec.pop(k, v) for k, v in base.items()}
     eps_after = spec.pop("epsilon_after_priming", 0.0)
     params = {**BASE, **spec}
     world = _world()
@@ -67,13 +67,14 @@ def run_variant(name: str, seed: int) -> dict:
     learner = PrototypeLearner.nilsson(**params, seed=int(rng.integers(2**31))).reset_learning()
     eval_seeds = [EVAL_SEED_BASE + seed * 1000 + i for i in range(proto["eval_runs"])]
     ms = proto["max_steps"]
+    evaluate = br.GreedyEvaluator(world, eval_seeds, ms)
     out = {"variant": name, "params": {**params, "epsilon_after_priming": eps_after},
            "protocol": proto}
-    out["success_before"] = _greedy_success(world, learner, eval_seeds, ms)[0]
+    out["success_before"] = evaluate(learner.select)[0]
     out["priming"] = br.prime_backwards(world, learner, rng, proto["prime_runs"],
                                         order=PRIME_ORDER, max_steps=ms)
     out["table_primed"] = learner.table()
-    out["success_primed"] = _greedy_success(world, learner, eval_seeds, ms)
+    out["success_primed"] = evaluate(learner.select)
     learner.epsilon = eps_after
     curve = [{"runs": 0, "greedy": out["success_primed"][0], "online": None}]
     kinds: dict[str, int] = {}
@@ -87,24 +88,23 @@ def run_variant(name: str, seed: int) -> dict:
             kinds[u.kind] = kinds.get(u.kind, 0) + 1
         if (k + 1) % proto["block"] == 0:
             curve.append({"runs": k + 1,
-                          "greedy": _greedy_success(world, learner, eval_seeds, ms)[0],
+                          "greedy": evaluate(learner.select)[0],
                           "online": ok_block / proto["block"]})
             ok_block = 0
     out["curve"] = curve
     out["update_kinds"] = kinds
     out["table_final"] = learner.table()
-    out["success_final"] = _greedy_success(world, learner, eval_seeds, ms)
+    out["success_final"] = evaluate(learner.select)
     rules = prototype_rules(learner, digits=4)
     pol = rules_policy(rules)
-    patterns = np.array([[(b >> j) & 1 for j in range(9)] for b in range(512)], dtype=float)
-    out["export_agrees_on_all_512_inputs"] = all(pol(x) == learner.select(x) for x in patterns)
+    out["export_agrees_on_all_512_inputs"] = br.policy_table(pol) == br.policy_table(learner.select)
     out["program"] = program_text(
         f"n3_{name.replace('+', '_').replace('.', '')}", rules, br.FEATURE_NAMES,
         goal=("x1", 0.5), binary=True, action_kinds={"grab": "ballistic"},
         comment=f"N3 ({name}, seed {seed}): migrating prototypes exported as a T-R program.\n"
                 "Rule k: prototype k is at least as near as every later prototype.")
-    out["program_success_python"] = success_rate(world, pol, eval_seeds, features=br.nilsson_features,
-                                                 goal=br.goal, max_steps=ms)
+    out["program_success_python"] = evaluate(pol)
+    out["evaluations"] = {"asked": evaluate.calls, "simulated": evaluate.runs}
     reg = empirical_regression(world, rules, features=br.nilsson_features, goal=br.goal,
                                seeds=eval_seeds, max_ticks=ms)
     out["regression_empirical"] = reg.as_dict()
@@ -376,29 +376,27 @@ def _trnet_task(args) -> dict:
             net = TRNet(9, BOT_ACTIONS, and_mode=mode, seed=seed * 100 + key,
                         **TRNET_BOT).reset_learning()
 
+        greedy = br.GreedyEvaluator(world, eval_seeds, 1000)
+
         def evaluate(n):
-            return success_rate(world, n.select, eval_seeds, features=br.nilsson_features,
-                                goal=br.goal, max_steps=1000)[0]
+            return greedy(n.select)[0]
         curve = train_trnet(world, net, P["episodes"], features=br.nilsson_features,
                             goal=br.goal, start=_bot_start_fn(world, P),
                             teacher=lambda w, x: br.ideal_policy(x), teacher_episodes=teach,
                             replay=P["replay"], evaluate=evaluate, eval_every=P["eval_every"],
                             max_steps=P["max_steps"], tick_discount=P["tick_discount"])
         out["curve"] = curve
-        out["final_success"] = success_rate(world, net.select, eval_seeds,
-                                            features=br.nilsson_features, goal=br.goal,
-                                            max_steps=1000)[0]
+        out["final_success"] = greedy(net.select)[0]
         if method == "trnet":
             rules = net.extract_rules(digits=4)
             pol = rules_policy(rules)
-            pats = np.array([[(b >> j) & 1 for j in range(9)] for b in range(512)], float)
+            pats = br.BINARY_INPUTS
             out["extracted_agrees_with_net_on_512"] = float(np.mean(
                 [pol(x) == net.select(x) for x in pats]))
             used = sorted({next(k for k, r in enumerate(rules) if r.holds(x)) for x in pats})
             out["rules_used_on_binary_inputs"] = [k + 1 for k in used]
-            out["extracted_success"] = success_rate(world, pol, eval_seeds,
-                                                    features=br.nilsson_features,
-                                                    goal=br.goal, max_steps=1000)[0]
+            out["extracted_success"] = greedy(pol)[0]
+            out["evaluations"] = {"asked": greedy.calls, "simulated": greedy.runs}
             reg = empirical_regression(world, rules, features=br.nilsson_features,
                                        goal=br.goal, seeds=eval_seeds, max_ticks=1000)
             out["regression_empirical"] = reg.as_dict()

@@ -4,6 +4,7 @@
             tr_clear_beliefs/1,         % +BeliefModule
             tr_holds/3,                 % +ProgModule, +Source, :Condition
             tr_first_rule/5,            % +ProgModule, +Source, +Call, -Index, -Action
+            tr_actions/5,               % +ProgModule, +Source, +Call, -Index, -Actions
             tr_check_regression/4,      % +ProgModule, +ModelModule, +Root, -Violations
             tr_check_complete/4,        % +ProgModule, +ModelModule, +Root, -Uncovered
             tr_model_states/3           % +ModelModule, +Mode, -States
@@ -17,6 +18,7 @@ for the file format):
     tr_rule(Head, Index, Condition, Action).
     tr_features(Name, [Feature, ...]).   % optional, for nn/2 conditions
     tr_proto(Name, Rank, [Number, ...]). % optional, for nn/2 conditions
+    tr_define(Head, Body).               % optional: a defined (background) predicate
 
 Rules must be stored in increasing Index order.  An Action is `nil`,
 `durative(A)`, `ballistic(A)` or `call(SubHead)`.
@@ -25,11 +27,17 @@ A *condition* is evaluated by a small meta-interpreter, never by call/1 on
 user text: control (`,`, `;`, `->`, `\+`, `true`, `fail`), comparison and
 arithmetic (`<`, `>`, `=<`, `>=`, `=:=`, `=\=`, `is`), unification
 (`=`, `\=`, `==`, `\==`), `member/2`, `between/3`, the nearest-neighbour test
-`nn(Name, Rank)` and *belief atoms*.  A belief atom is true when it is a fact
-of the source: `module(BeliefModule)` (only its dynamic predicates are ever
+`nn(Name, Rank)`, `aggregate_all(Spec, Goal, Result)` (Spec `count`, `sum(E)`,
+`max(E)`, `min(E)`, `bag(E)`, `set(E)`; Goal a condition), *defined atoms* and
+*belief atoms*.  An atom whose predicate has `tr_define/2` facts in the program
+module is *defined*: it holds when the body of one of its definitions holds (the
+body is again a condition, so background knowledge such as `lowestconnected/2`
+of a learned navigation tree is interpreted, never called).  Any other atom is a
+belief atom, true when it is a fact of the source: `module(BeliefModule)` (only its dynamic predicates are ever
 called) or `state(List)` (a list of ground facts, used by the analysis).
 
-The analysis reads an *action model* from a model module:
+The analysis reads an *action model* from a model module, either
+propositional (states are enumerated as subsets of the fluents):
 
     fluent(F).                    % the propositional/ground facts of a state
     constraint(Condition).        % every valid state satisfies each constraint
@@ -40,6 +48,15 @@ Applying action A in state S: every action(A, Pre, Add, Del) clause whose Pre
 (a condition, as above) holds in S contributes its effects; the successor is
 (S \ union of Del) + union of Add.  A is inapplicable in S when no clause
 applies.
+
+or *explicit* (for relational domains, e.g. a building's places):
+
+    state(Id, ListOfFacts).       % every valid state, by name
+    next(Id, Action, Id1).        % ground Action leads from state Id to state Id1
+    init(ListOfFacts).            % optional, as above
+
+An explicit model has exactly the listed states; A is inapplicable in S when
+no next/3 fact applies; when several do, every successor must pass the check.
 */
 
 :- use_module(library(lists)).
@@ -161,7 +178,39 @@ tr_holds(_, _, X \== Y) :- !, X \== Y.
 tr_holds(_, _, member(X, L)) :- !, member(X, L).
 tr_holds(_, _, between(L, H, X)) :- !, between(L, H, X).
 tr_holds(PM, S, nn(Name, Rank)) :- !, nearest(PM, S, Name, Rank0), Rank = Rank0.
+tr_holds(PM, S, aggregate_all(Spec, G, R)) :- !,
+    spec_name(Spec, SN),
+    must_be(oneof([count, sum, max, min, bag, set]), SN),
+    aggregate_all(Spec, tr_holds(PM, S, G), R).
+tr_holds(PM, S, G) :-
+    callable(G),
+    current_predicate(PM:tr_define/2),
+    functor(G, N, A), functor(H, N, A),
+    PM:tr_define(H, _),
+    !,
+    PM:tr_define(G, Body),
+    tr_holds(PM, S, Body).
 tr_holds(_, S, G) :- belief(S, G).
+
+spec_name(Spec, N) :-
+    (   atom(Spec) -> N = Spec
+    ;   compound(Spec), functor(Spec, N0, 1) -> N = N0
+    ;   N = Spec
+    ).
+
+%!  tr_actions(+PM, +Source, +Call, -Index, -Actions) is semidet.
+%
+%   Index of the first rule of Call whose condition holds in Source and the
+%   sorted set of the ground actions of every solution of that condition (the
+%   equally good alternatives of a relational rule).  Fails when no rule holds.
+
+tr_actions(PM, Src, Call, I, Actions) :-
+    copy_term(Call, C0),
+    tr_first_rule(PM, Src, C0, I, _),
+    !,
+    findall(A, ( copy_term(Call, C1), PM:tr_rule(C1, I, Cond, A),
+                 tr_holds(PM, Src, Cond), ground(A) ), As),
+    sort(As, Actions).
 
 belief(module(BM), G) :- !,
     callable(G),
@@ -208,6 +257,10 @@ sqdist([X|Xs], [P|Ps], D0, D) :- D1 is D0 + (X - P)**2, sqdist(Xs, Ps, D1, D).
 %   Mode `reachable`: the valid states reachable from the init/1 states by
 %   any action.
 
+tr_model_states(MM, all, States) :-
+    explicit(MM), !,
+    findall(S, explicit_state(MM, _, S), States0),
+    sort(States0, States).
 tr_model_states(MM, all, States) :- !,
     findall(F, MM:fluent(F), Fs0),
     sort(Fs0, Fs),
@@ -223,7 +276,11 @@ subset_of([], []).
 subset_of([F|Fs], [F|S]) :- subset_of(Fs, S).
 subset_of([_|Fs], S) :- subset_of(Fs, S).
 
+valid(MM, S) :- explicit(MM), !, once(explicit_state(MM, _, S)).
 valid(MM, S) :- forall(MM:constraint(C), tr_holds(MM, state(S), C)).
+
+explicit(MM) :- current_predicate(MM:state/2).
+explicit_state(MM, Id, S) :- MM:state(Id, S0), sort(S0, S).
 
 closure(_, [], Seen, Seen) :- !.
 closure(MM, Frontier, Seen, All) :-
@@ -234,9 +291,18 @@ closure(MM, Frontier, Seen, All) :-
     ord_union(Seen, New, Seen1),
     closure(MM, New, Seen1, All).
 
+model_action(MM, A) :-
+    explicit(MM), !,
+    findall(A0, MM:next(_, A0, _), As0), sort(As0, As), member(A, As).
 model_action(MM, A) :- findall(A0, MM:action(A0, _, _, _), As0), sort(As0, As), member(A, As).
 
-%   apply_action(+MM, +A, +S, -S1) is semidet: conditional-effects semantics.
+%   apply_action(+MM, +A, +S, -S1): conditional-effects semantics (semidet), or
+%   for an explicit model every listed successor (nondet).
+apply_action(MM, A, S, S1) :-
+    explicit(MM), !,
+    explicit_state(MM, Id, S),
+    MM:next(Id, A, Id1),
+    explicit_state(MM, Id1, S1).
 apply_action(MM, A, S, S1) :-
     findall(Add-Del, ( MM:action(A, Pre, Add, Del), tr_holds(MM, state(S), Pre) ), Effs),
     Effs \== [],
@@ -249,9 +315,10 @@ apply_action(MM, A, S, S1) :-
 %!  tr_check_regression(+PM, +MM, +Root, -Violations) is det.
 %
 %   For every valid state S of the model (all states; see tr_model_states/3)
-%   in which rule I of program Root is the active rule and its action is
-%   durative(A) or ballistic(A), apply A: the successor must satisfy a
-%   condition of a rule J < I.  Violations is a list of
+%   in which rule I of program Root is the active rule, and for every ground
+%   action durative(A) or ballistic(A) of that rule's solutions in S (see
+%   tr_actions/5), apply A: each successor must satisfy a condition of a
+%   rule J < I.  Violations is a list of
 %   `violation(I, Action, State, Reason)` with Reason `inapplicable`,
 %   `invalid_successor(S1)` or `no_higher(S1, K)` (K the successor's active
 %   rule index, or `none`).  Rules whose action is call(_) are reported as
@@ -263,11 +330,11 @@ tr_check_regression(PM, MM, Root, Violations) :-
     sort(V0, Violations).
 
 regression_violation(PM, MM, Root, S, V) :-
-    copy_term(Root, R),
-    tr_first_rule(PM, state(S), R, I, Action),
+    tr_actions(PM, state(S), Root, I, Actions),
+    member(Action, Actions),
     primitive(Action, A),
     \+ A == nil,
-    (   \+ MM:action(A, _, _, _)
+    (   \+ model_has_action(MM, A)
     ->  V = unchecked(I, Action)
     ;   \+ apply_action(MM, A, S, _)
     ->  V = violation(I, Action, S, inapplicable)
@@ -282,6 +349,9 @@ regression_violation(PM, MM, Root, S, V) :-
             )
         )
     ).
+
+model_has_action(MM, A) :- explicit(MM), !, once(MM:next(_, A, _)).
+model_has_action(MM, A) :- once(MM:action(A, _, _, _)).
 
 primitive(durative(A), A).
 primitive(ballistic(A), A).

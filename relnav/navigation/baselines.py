@@ -57,15 +57,19 @@ def optimal_steps(world: World) -> dict[str, int]:
 
 
 def lrta_star(world: World, start: str | None = None, *, seed: SeedLike = None,
-              max_steps: int | None = None) -> NavResult:
-    """Uninformed LRTA* with maximal lookahead (greedy mapping); see the module docstring."""
+              max_steps: int | None = None, on_enter=None) -> NavResult:
+    """Uninformed LRTA* with maximal lookahead (greedy mapping); see the module docstring.
+
+    ``on_enter(here, there)`` is called before every place entered (as in
+    :func:`~relnav.navigation.executor.navigate`)."""
     start, max_steps = check_run_args(world, start, max_steps)
     (rng,) = make_rngs(seed, 1)
-    return _lrta_core(world, adjacency(world), start, rng, max_steps)
+    return _lrta_core(world, adjacency(world), start, rng, max_steps, on_enter)
 
 
-def _lrta_core(world: World, adj, start: str, rng: np.random.Generator, max_steps: int) -> NavResult:
-    run = _Run(world, adj, start, None, max_steps)
+def _lrta_core(world: World, adj, start: str, rng: np.random.Generator, max_steps: int,
+               on_enter=None) -> NavResult:
+    run = _Run(world, adj, start, None, max_steps, on_enter)
     km = run.km
     frontier = set(km.frontier())
     trace: list[Decision] = []

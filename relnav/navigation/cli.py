@@ -11,8 +11,10 @@
   of the runs that reached the goal, ``reached`` (count), ``runs`` and ``per_start``
   {place: mean steps or null}; plus ``policy_vs_lrta`` (Welch t-test, runs where LRTA*
   needed fewer steps than the policy on the same start and run index).
-* ``relnav drive WORLD --policy policy.pl --start P [--json]`` -- the same policy on a
-  simulated robot (:mod:`relnav.sim.robot`): metric distance and time.
+* ``relnav drive WORLD --policy policy.pl --start P [--method policy|lrta|optimal]
+  [--planner astar|rrt|prm] [--backend auto|pyrobosim|kinematic] [--json]`` -- the same
+  run on a simulated pyrobosim robot (:mod:`relnav.sim.robot`): metric distance and time;
+  JSON keys ``steps``, ``path``, ``reached``, ``distance_m``, ``time_s``, ``hops``, ...
 
 ``--policy`` is a learned policy file (``relnav learn`` writes one) or one of the
 hand-written example policies ``builtin:label-preference`` and ``builtin:all-neighbours``.
@@ -274,12 +276,12 @@ def cmd_drive(args) -> int:
     from ..sim import robot
 
     world = read_world(args.world)
-    policy = _policy_arg(args, True)
-    res = robot.drive(world, policy, args.start, seed=args.seed, max_steps=args.max_steps,
-                      planner=args.planner, backend=args.backend)
-    data = res.to_json()
+    policy = _policy_arg(args, args.method == "policy")
+    res = robot.drive(world, policy, args.start, method=args.method, seed=args.seed,
+                      max_steps=args.max_steps, planner=args.planner, backend=args.backend,
+                      noise=args.noise, strategy=args.strategy)
     if args.json:
-        _print_json(data)
+        _print_json(res.to_json())
     else:
         print(robot.summary(res))
     return 0 if res.reached else 1
@@ -311,16 +313,22 @@ def add_parsers(sub) -> None:
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_compare)
 
-    p = sub.add_parser("drive", help="drive a policy on a simulated robot (pyrobosim)")
-    p.add_argument("world")
+    p = sub.add_parser("drive", help="drive a policy on a simulated robot (pyrobosim)",
+                       description="Run the executor (or a baseline) and drive a pyrobosim robot "
+                                   "along every place it enters; prints metric distance and time.")
+    p.add_argument("world", help="built-in world name or world file (needs rect/5 for every place)")
     p.add_argument("--policy", help="learned policy file or builtin:label-preference")
     p.add_argument("--start", help="start place (default: the world's start/1)")
+    p.add_argument("--method", choices=("policy", "lrta", "optimal"), default="policy")
+    p.add_argument("--noise", type=float, default=0.0, help="label flip probability (E4)")
+    p.add_argument("--strategy", type=int, choices=(0, 1), default=1)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--max-steps", type=int, default=None)
     p.add_argument("--planner", default="astar", choices=("astar", "rrt", "prm"),
                    help="pyrobosim path planner (default astar)")
     p.add_argument("--backend", default="auto", choices=("auto", "pyrobosim", "kinematic"),
-                   help="simulator: pyrobosim, or the built-in kinematic fallback")
+                   help="simulator: pyrobosim (auto: when installed), or the secondary kinematic "
+                        "fallback (straight segments, no planner)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_drive)
 

@@ -27,6 +27,11 @@ Exact formulation implemented by :func:`navigate`:
   passed, and every place entered is perceived (so the known map grows and
   the goal is noticed on the way).  When ``steps`` reaches ``max_steps``
   the run stops with ``reached = False`` unless the robot stands on a goal.
+* ``on_enter(here, there)``, when given, is called just before the robot
+  enters the neighbour ``there`` of ``here`` -- every single place entered,
+  in order (policy moves, travel along known paths, Strategy 0 returns).  A
+  simulated robot (:mod:`relnav.sim.robot`) drives there in it; an exception
+  it raises ends the run and propagates.
 * Label noise and the inconsistency strategies are those of
   :mod:`relnav.navigation.noise`; Strategy 0 returns to the place the robot
   came from after noticing an inconsistency on arriving at a policy choice
@@ -129,13 +134,15 @@ def check_run_args(world: World, start: str | None, max_steps: int | None) -> tu
 
 
 def navigate(world: World, policy, start: str | None = None, *, seed: SeedLike = None,
-             max_steps: int | None = None, noise: float = 0.0, strategy: int = 1) -> NavResult:
+             max_steps: int | None = None, noise: float = 0.0, strategy: int = 1,
+             on_enter: Callable[[str, str], None] | None = None) -> NavResult:
     """Run ``policy`` from ``start`` in the unknown ``world`` (see the module docstring).
 
     ``policy`` implements :class:`~relnav.navigation.policy_api.Policy`;
     ``start`` defaults to the world's ``start/1``; ``max_steps`` to
     :func:`default_max_steps`; ``noise`` is the label flip probability and
-    ``strategy`` (0 or 1) the reaction to a noticed inconsistency.  Raises
+    ``strategy`` (0 or 1) the reaction to a noticed inconsistency; ``on_enter``
+    is called with ``(here, there)`` before every place entered.  Raises
     :class:`InputError` on bad arguments and :class:`ModelError` when the
     policy proposes a place that is not behind a door of the robot's place.
     """
@@ -145,8 +152,10 @@ def navigate(world: World, policy, start: str | None = None, *, seed: SeedLike =
     eps, strategy = validate_noise(noise, strategy)
     choice_rng, noise_rng = make_rngs(seed, 2)
     sensor = LabelSensor(world.labels, eps, noise_rng) if eps > 0 else None
+    if on_enter is not None and not callable(on_enter):
+        raise InputError(f"on_enter must be callable, got {type(on_enter).__name__}")
     res = _navigate_core(world, adjacency(world), policy.alternatives, start, choice_rng,
-                         sensor, max_steps, strategy)
+                         sensor, max_steps, strategy, on_enter)
     res.method = getattr(policy, "method_name", None) or type(policy).__name__
     return res
 
@@ -155,8 +164,10 @@ class _Run:
     """Mutable state of one run: position, path, known map, beliefs."""
 
     def __init__(self, world: World, adj: Mapping[str, list[str]], start: str,
-                 sensor: LabelSensor | None, max_steps: int):
+                 sensor: LabelSensor | None, max_steps: int,
+                 on_enter: Callable[[str, str], None] | None = None):
         self.world, self.adj, self.sensor, self.max_steps = world, adj, sensor, max_steps
+        self.on_enter = on_enter
         self.goals = set(world.goals())
         self.km = KnownMap()
         self.path = [start]
@@ -194,6 +205,8 @@ class _Run:
 
     def move(self, p: str) -> bool:
         """Enter neighbour ``p``; returns whether an inconsistency was noticed."""
+        if self.on_enter is not None:
+            self.on_enter(self.cur, p)
         self.path.append(p)
         self.cur = p
         self.view, inconsistent = self.perceive(p)
@@ -214,8 +227,9 @@ class _Run:
 def _navigate_core(world: World, adj: Mapping[str, list[str]],
                    alternatives: Callable[[LocalView], list[str]], start: str,
                    rng: np.random.Generator, sensor: LabelSensor | None,
-                   max_steps: int, strategy: int) -> NavResult:
-    run = _Run(world, adj, start, sensor, max_steps)
+                   max_steps: int, strategy: int,
+                   on_enter: Callable[[str, str], None] | None = None) -> NavResult:
+    run = _Run(world, adj, start, sensor, max_steps, on_enter)
     km = run.km
     trace: list[Decision] = []
     alts: list[str] = []          # AltS, in push order

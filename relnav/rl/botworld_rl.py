@@ -1,14 +1,12 @@
 """Botworld as a reinforcement-learning task with Nilsson's nine inputs (§VIII-D).
 
-:func:`nilsson_features` computes x1..x9 from a :class:`relnav.sim.botworld.Botworld`
-with the paper's reading of the turn predicates: ``ccwg``/``cwg`` are true only if
-the bot *should* turn to face the preparatory area, i.e. it is not already facing
-it (the world's ``facing_midline`` percept), and ``ccwb``/``cwb`` are true only if
-the heading is outside the world's ``heading_tol`` of the bar's normal.  (The
-world's own ``features()`` uses the bare sign of the heading error, so off the
-midline exactly one of x6, x7 is always 1 and no input says "facing the
-preparatory area, move"; with it a policy over the nine inputs cannot approach
-the midline.)
+:func:`nilsson_features` computes x1..x9 from the percepts of a
+:class:`relnav.sim.botworld.Botworld`, in the paper's reading of the turn
+predicates: ``ccwg``/``cwg`` are true only if the bot *should* turn to face the
+preparatory area (it does not face it yet), ``ccwb``/``cwb`` only if the heading
+is outside the world's ``heading_tol`` of the bar's normal -- exactly the world's
+own percepts, so an input vector of all zeros off the midline means "facing the
+preparatory area: move".
 
 x1 grabbing, x2 at_bar, x3 facing_bar, x4 on_midline, x5 in_prep_box,
 x6 = ¬x4 ∧ ccwg, x7 = ¬x4 ∧ cwg, x8 = x4 ∧ ccwb, x9 = x4 ∧ cwb.
@@ -16,7 +14,7 @@ The goal region is x1 = 1.
 
 :data:`IDEAL_RULES` is the bar-grabbing T-R program over these inputs that the
 paper's "ideal" prototype table encodes; :func:`ideal_teacher` follows it and
-:data:`PRIMING_STAGES` are the backward priming stages (the goal's predecessor
+:data:`PRIME_ORDER` are the backward priming stages (the goal's predecessor
 first).
 """
 from __future__ import annotations
@@ -62,24 +60,25 @@ PAPER_IDEAL = {
 PROTO_ACTION = dict(NILSSON_PROTOTYPES)
 
 
-def _wrap(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi
-
-
-def nilsson_features(world) -> np.ndarray:
-    """x1..x9 of §VIII-D for ``world`` (see the module docstring), ``float64[9]``."""
-    c = world.config
-    p = world.percepts()
-    _, _, h = world.pose
-    dh_bar = _wrap(math.pi / 2 - h)
+def features_from_percepts(p: dict) -> np.ndarray:
+    """x1..x9 of §VIII-D from a Botworld percept dict, ``float64[9]``."""
     x4 = p["on_midline"]
-    facing_prep = p["facing_midline"]
-    ccwg = p["ccwg"] and not facing_prep
-    cwg = p["cwg"] and not facing_prep
-    ccwb = dh_bar > c.heading_tol
-    cwb = dh_bar < -c.heading_tol
     return np.array([p["grabbing"], p["at_bar"], p["facing_bar"], x4, p["in_prep_box"],
-                     (not x4) and ccwg, (not x4) and cwg, x4 and ccwb, x4 and cwb], dtype=float)
+                     (not x4) and p["ccwg"], (not x4) and p["cwg"],
+                     x4 and p["ccwb"], x4 and p["cwb"]], dtype=float)
+
+
+def nilsson_features(world, info: dict | None = None) -> np.ndarray:
+    """x1..x9 of §VIII-D for ``world`` (see the module docstring), ``float64[9]``.
+
+    ``info`` may be the dict the world's last ``step``/``reset`` returned: its
+    ``percepts`` (those of the current pose) are then reused instead of recomputed.
+    """
+    p = info.get("percepts") if info is not None else None
+    return features_from_percepts(p if p is not None else world.percepts())
+
+
+nilsson_features.uses_info = True
 
 
 def goal(x: np.ndarray) -> bool:
@@ -154,3 +153,42 @@ def prime_backwards(world, learner, rng: np.random.Generator, runs_per_stage: in
                                        max_steps=max_steps)
             log.append({"stage": stage, "success": res.success, "steps": res.steps})
     return log
+
+
+#: All 512 binary input vectors x1..x9 (row ``b`` has bit ``j`` of ``b`` as x_{j+1}).
+BINARY_INPUTS = np.array([[(b >> j) & 1 for j in range(9)] for b in range(512)], dtype=float)
+
+
+def policy_table(policy) -> tuple:
+    """``policy``'s action on each of the 512 binary inputs (which is all it can see)."""
+    return tuple(policy(x) for x in BINARY_INPUTS)
+
+
+class GreedyEvaluator:
+    """Success rate of a policy over the nine inputs on fixed seeded Botworld starts.
+
+    Calling it with a policy runs :func:`relnav.rl.episodes.success_rate`; the
+    result is memoised per :func:`policy_table` -- exact, because the inputs are
+    binary, so two policies with the same table behave identically from every
+    start.  (During learning the table often stays the same for many episodes.)
+    ``calls`` / ``runs`` count evaluations asked for / actually simulated.
+    """
+
+    def __init__(self, world, seeds, max_steps: int = 1000):
+        self.world = world
+        self.seeds = [int(s) for s in seeds]
+        self.max_steps = max_steps
+        self._memo: dict = {}
+        self.calls = self.runs = 0
+
+    def __call__(self, policy) -> tuple[float, float]:
+        from relnav.rl.episodes import success_rate
+        self.calls += 1
+        table = policy_table(policy)
+        if table not in self._memo:
+            self.runs += 1
+            act = dict(zip((x.tobytes() for x in BINARY_INPUTS), table))
+            self._memo[table] = success_rate(self.world, lambda x: act[x.tobytes()],
+                                             self.seeds, features=nilsson_features, goal=goal,
+                                             max_steps=self.max_steps, memo=False)
+        return self._memo[table]

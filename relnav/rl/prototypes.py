@@ -270,10 +270,38 @@ class PrototypeLearner:
         d = self.positions_ - self._x(x)
         return np.einsum("ij,ij->i", d, d)
 
+    def _tied_nearest(self, x) -> tuple[int, ...]:
+        """Indices of the prototypes at minimal distance from ``x`` (increasing).
+
+        Memoised per input while the positions are unchanged (the cache is keyed by
+        the positions' bytes, so any change of ``positions_`` invalidates it); the
+        inputs of Botworld are binary, so an episode visits only a few distinct ones.
+        """
+        self._ensure()
+        pos_key = self.positions_.tobytes()
+        if getattr(self, "_cache_pos", None) != pos_key:
+            self._cache_pos, self._near_cache = pos_key, {}
+        x = self._x(x)
+        key = x.tobytes()
+        tied = self._near_cache.get(key)
+        if tied is None:
+            d = self.positions_ - x
+            d = np.einsum("ij,ij->i", d, d)
+            tied = tuple(int(i) for i in np.flatnonzero(d <= d.min() + 1e-12))
+            if len(self._near_cache) < 4096:
+                self._near_cache[key] = tied
+        return tied
+
     def nearest(self, x, among: Sequence[int] | None = None) -> int:
         """Index of the nearest prototype (ties: higher rank, then lower index)."""
+        if among is None:
+            tied = self._tied_nearest(x)
+            if len(tied) == 1:
+                return tied[0]
+            r = self.ranks_
+            return max(tied, key=lambda i: (r[i], -i))
         d = self.distances(x)
-        idx = np.arange(len(d)) if among is None else np.asarray(among)
+        idx = np.asarray(among)
         dd = d[idx]
         best = dd.min()
         tied = idx[dd <= best + 1e-12]

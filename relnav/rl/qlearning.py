@@ -19,7 +19,7 @@ from typing import Callable
 
 import numpy as np
 
-from relnav.rl.episodes import EpisodeResult
+from relnav.rl.episodes import EpisodeResult, observe
 from relnav.rl.trnet import TRNet
 
 
@@ -28,14 +28,21 @@ def run_q_episode(world, net: TRNet, *, features: Callable, goal: Callable | Non
                   teacher: Callable | None = None, learn: bool = True, binary: bool = True,
                   max_steps: int = 1000, max_segment: int = 200,
                   step_reward: float = 0.0, goal_reward: float = 1.0,
-                  tick_discount: float | None = None) -> EpisodeResult:
+                  tick_discount: float | None = None,
+                  buffer: "ReplayBuffer | None" = None) -> EpisodeResult:
     """One (learning) episode; ``teacher(world, x) -> action name`` drives it if given.
 
     With ``tick_discount`` the discount of a segment of ``tau`` ticks is
-    ``tick_discount ** tau`` (SMDP Q-learning), else the net's ``gamma``.
+    ``tick_discount ** tau`` (SMDP Q-learning), else the net's ``gamma``.  Every
+    TD transition is also stored in ``buffer`` if given.
     """
-    world.reset(seed=seed, options=options)
-    x = features(world)
+    def update(x, a, r, y=None, terminal=False, discount=None):
+        net.td_update(x, a, r, y, terminal, discount)
+        if buffer is not None:
+            buffer.add(x, a, r, y, terminal, discount)
+
+    _, info = world.reset(seed=seed, options=options)
+    x = observe(features, world, info)
     if goal is not None and goal(x):
         return EpisodeResult(True, 0)
 
@@ -52,19 +59,21 @@ def run_q_episode(world, net: TRNet, *, features: Callable, goal: Callable | Non
         res.steps += 1
         if not info.get("action_done", True):
             continue
-        y = features(world)
+        y = observe(features, world, info)
         tau += 1
         if (goal(y) if goal is not None else terminated):
             if learn:
-                net.td_update(seg_x, a, goal_reward, terminal=True)
+                update(seg_x, a, goal_reward, terminal=True)
             res.success = True
             return res
-        ended = (tau >= max_segment or (binary and not np.array_equal(y, seg_x))
-                 or net.active_rule(y) != seg_rule
+        # the net does not change within a segment, so an unchanged input keeps its rule
+        same_x = np.array_equal(y, seg_x)
+        ended = (tau >= max_segment or (binary and not same_x)
+                 or (not same_x and net.active_rule(y) != seg_rule)
                  or (teacher is not None and net.actions.index(teacher(world, y)) != a))
         if ended:
             if learn:
-                net.td_update(seg_x, a, step_reward, y,
+                update(seg_x, a, step_reward, y,
                               discount=None if tick_discount is None else tick_discount ** tau)
             a = choose(y)
             seg_x, seg_rule, tau = y, net.active_rule(y), 0
@@ -118,37 +127,26 @@ def train_trnet(world, net: TRNet, episodes: int, *, features: Callable, goal: C
     """
     net._ensure()
     rng = np.random.default_rng(net.rng_.integers(2**63))
-    buf = ReplayBuffer(replay_capacity)
-    if replay > 0:
-        plain = net.td_update
-
-        def recording(x, a, r, y=None, terminal=False, discount=None):
-            buf.add(x, a, r, y, terminal, discount)
-            return plain(x, a, r, y, terminal, discount)
-        net.td_update = recording
+    buf = ReplayBuffer(replay_capacity) if replay > 0 else None
     curve = []
     ok = 0
-    try:
-        if evaluate is not None:
-            curve.append({"episodes": 0, "success": evaluate(net), "online": None})
-        for ep in range(episodes):
-            seed, options = start(ep, rng)
-            res = run_q_episode(world, net, features=features, goal=goal, seed=seed,
-                                options=options,
-                                teacher=teacher if ep < teacher_episodes else None,
-                                binary=binary, max_steps=max_steps, max_segment=max_segment,
-                                step_reward=step_reward, goal_reward=goal_reward,
-                                tick_discount=tick_discount)
-            ok += res.success
-            if replay > 0:
-                buf.replay(net, replay, rng)
-            if evaluate is not None and (ep + 1) % eval_every == 0:
-                curve.append({"episodes": ep + 1, "success": evaluate(net),
-                              "online": ok / eval_every})
-                ok = 0
-    finally:
-        if replay > 0:
-            del net.td_update
+    if evaluate is not None:
+        curve.append({"episodes": 0, "success": evaluate(net), "online": None})
+    for ep in range(episodes):
+        seed, options = start(ep, rng)
+        res = run_q_episode(world, net, features=features, goal=goal, seed=seed,
+                            options=options,
+                            teacher=teacher if ep < teacher_episodes else None,
+                            binary=binary, max_steps=max_steps, max_segment=max_segment,
+                            step_reward=step_reward, goal_reward=goal_reward,
+                            tick_discount=tick_discount, buffer=buf)
+        ok += res.success
+        if buf is not None:
+            buf.replay(net, replay, rng)
+        if evaluate is not None and (ep + 1) % eval_every == 0:
+            curve.append({"episodes": ep + 1, "success": evaluate(net),
+                          "online": ok / eval_every})
+            ok = 0
     return curve
 
 

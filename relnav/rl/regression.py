@@ -66,11 +66,22 @@ def empirical_regression(world, rules: Sequence, *, features: Callable, goal: Ca
     Rule numbers in the report count the goal as rule 0 (so rule ``k`` is
     ``rules[k-1]``).
     """
+    from relnav.rl.episodes import observe
     rep = RegressionReport()
+    memo: dict = {}
+
+    def rule_at(x):      # the rules are fixed, so the active rule is a function of x
+        key = x.tobytes()
+        k = memo.get(key)
+        if k is None:
+            k = active_rule(rules, x, goal)
+            if len(memo) < 65536:
+                memo[key] = k
+        return k
     for s in seeds:
-        world.reset(seed=int(s))
-        x = features(world)
-        cur = active_rule(rules, x, goal)
+        _, info = world.reset(seed=int(s))
+        x = observe(features, world, info)
+        cur = rule_at(x)
         start_x = x
         t = 0
         while cur != 0 and t < max_ticks:
@@ -78,8 +89,8 @@ def empirical_regression(world, rules: Sequence, *, features: Callable, goal: Ca
             t += 1
             if not info.get("action_done", True):
                 continue
-            x = features(world)
-            nxt = active_rule(rules, x, goal)
+            x = observe(features, world, info)
+            nxt = rule_at(x)
             if nxt != cur:
                 kind = "up" if nxt < cur else "down"
                 rep.counts.setdefault(cur, Counter())[kind] += 1

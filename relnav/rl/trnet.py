@@ -43,7 +43,8 @@ AND_MODES = ("sigmoid", "product")
 
 
 def _sigmoid(z):
-    return 1.0 / (1.0 + np.exp(-np.clip(z, -60, 60)))
+    # 1/(1+exp(-z)) written with tanh: one ufunc call and no overflow for any z
+    return 0.5 + 0.5 * np.tanh(0.5 * np.asarray(z, dtype=float))
 
 
 def and_weights(m: int, gain: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
@@ -65,6 +66,21 @@ def and_product(c: np.ndarray) -> np.ndarray:
     prefix = np.cumprod(np.concatenate([np.ones(c.shape[:-1] + (1,)), one_minus[..., :-1]],
                                        axis=-1), axis=-1)
     return c * prefix
+
+
+def _product_backward(c: np.ndarray, g_and: np.ndarray) -> np.ndarray:
+    """``dL/dc`` for ``L = sum_i g_and[i] c_i P_i`` with ``P_i = prod_{j<i} (1 - c_j)``.
+
+    Reverse accumulation: with ``H_i = dL/dP_i`` (through every later term),
+    ``H_i = g_and[i] c_i + H_{i+1} (1 - c_i)``, ``H_m = 0``, and
+    ``dL/dc_j = P_j (g_and[j] - H_{j+1})``.
+    """
+    m = len(c)
+    P = np.concatenate(([1.0], np.cumprod(1.0 - c[:-1])))
+    H = np.zeros(m + 1)
+    for i in range(m - 1, -1, -1):
+        H[i] = g_and[i] * c[i] + H[i + 1] * (1.0 - c[i])
+    return P * (g_and - H[1:])
 
 
 class TRNet:
@@ -150,25 +166,20 @@ class TRNet:
         return int(np.argmax(self.forward(x)[1]))
 
     # ------------------------------------------------------------ learning
-    def gradients(self, x, a: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``dQ(x, a)/dW, /db, /dV`` (the AND layer has no trainable parameters)."""
+    def gradients(self, x, a: int, fwd=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``dQ(x, a)/dW, /db, /dV`` (the AND layer has no trainable parameters).
+
+        ``fwd`` may be ``forward(x)`` if the caller already has it.
+        """
         x = np.asarray(x, dtype=float)
-        c, g, _ = self.forward(x)
+        c, g, _ = self.forward(x) if fwd is None else fwd
         gV = np.zeros_like(self.V_)
         gV[a] = g
-        g_and = self.V_[a].copy()
+        g_and = self.V_[a]
         if self.and_mode == "sigmoid":
             g_c = self.and_weights_.T @ (g_and * g * (1 - g))
         else:
-            m = len(c)
-            g_c = np.zeros(m)
-            for i in range(m):
-                for j in range(i + 1):
-                    if j == i:
-                        d = np.prod(1 - c[:i])
-                    else:
-                        d = -c[i] * np.prod(np.delete(1 - c[:i], j))
-                    g_c[j] += g_and[i] * d
+            g_c = _product_backward(c, g_and)
         g_z = g_c * c * (1 - c) * self.cond_gain
         if self.last_true:
             g_z[-1] = 0.0
@@ -184,8 +195,10 @@ class TRNet:
         a = self.actions.index(a) if isinstance(a, str) else int(a)
         g = self.gamma if discount is None else discount
         target = reward if terminal else reward + g * float(np.max(self.q(y)))
-        delta = target - float(self.q(x)[a])
-        gW, gb, gV = self.gradients(x, a)
+        x = np.asarray(x, dtype=float)
+        fwd = self.forward(x)
+        delta = target - float(fwd[2][a])
+        gW, gb, gV = self.gradients(x, a, fwd)
         self.W_ += self.lr * delta * gW
         self.b_ += self.lr * delta * gb
         self.V_ += self.lr * delta * gV

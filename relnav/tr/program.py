@@ -24,6 +24,9 @@ clauses with bodies), read with the bridge's safe reader (nothing in it runs):
     tr_proto(Name, Rank, [Number, ...]).
     tr_doc(Name, "free text").
 
+    % optional background knowledge: a defined predicate, one fact per clause
+    tr_define(lowestconnected(A, B), (con(A, B), main(B))).
+
 *Variables.*  Each fact is its own clause, so a variable is local to its rule.
 The rule's head is unified with the call (``goto(X)`` called as ``goto(r3)``
 binds ``X = r3``); the condition may bind further variables; all bindings flow
@@ -32,8 +35,11 @@ into the action and into called programs.
 *Conditions* are conjunctions ``(A, B)``, disjunctions ``(A ; B)``,
 if-then-else, negation ``\\+ A``, ``true``/``fail``, comparisons and arithmetic
 (``<, >, =<, >=, =:=, =\\=, is``), ``=``, ``\\=``, ``==``, ``\\==``,
-``member/2``, ``between/3``, ``nn(Name, Rank)`` and *belief atoms* (any other
-atom or compound), which are looked up in the robot's belief store.  They are
+``member/2``, ``between/3``, ``nn(Name, Rank)``, ``aggregate_all(Spec, Goal, R)``
+(``Spec`` one of ``count``, ``sum(E)``, ``max(E)``, ``min(E)``, ``bag(E)``,
+``set(E)``), *defined atoms* (their predicate has ``tr_define(Head, Body)``
+facts: true when a body, itself a condition, holds) and *belief atoms* (any
+other atom or compound), which are looked up in the robot's belief store.  They are
 evaluated by a meta-interpreter in ``prolog/relnav_tr.pl``: a condition can
 never run arbitrary code.
 
@@ -63,8 +69,9 @@ ACTION_KINDS = ("durative", "ballistic", "call")
 CONTROL = {(",", 2), (";", 2), ("->", 2), ("\\+", 1), ("not", 1)}
 BUILTIN = {("<", 2), (">", 2), ("=<", 2), (">=", 2), ("=:=", 2), ("=\\=", 2), ("is", 2),
            ("=", 2), ("\\=", 2), ("==", 2), ("\\==", 2), ("member", 2), ("between", 3),
-           ("nn", 2), ("true", 0), ("fail", 0), ("false", 0)}
-KNOWN = ("tr_program", "tr_rule", "tr_features", "tr_proto", "tr_doc")
+           ("nn", 2), ("aggregate_all", 3), ("true", 0), ("fail", 0), ("false", 0)}
+KNOWN = ("tr_program", "tr_rule", "tr_features", "tr_proto", "tr_doc", "tr_define")
+AGGREGATES = {("count", 0), ("sum", 1), ("max", 1), ("min", 1), ("bag", 1), ("set", 1)}
 
 
 @dataclass(frozen=True)
@@ -188,6 +195,16 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
             except ValueError as exc:
                 raise err(str(exc)) from None
             rules.append((Rule(head, index, cond, action, line, text), line, text))
+        elif name == "tr_define" and len(args) == 2:
+            if not isinstance(args[0], (str, Compound)):
+                raise err("tr_define/2 needs a predicate head (an atom or compound)")
+            if (functor_args(args[0])[0], len(functor_args(args[0])[1])) in BUILTIN | CONTROL:
+                raise err(f"tr_define/2 cannot redefine {functor_args(args[0])[0]}")
+            try:
+                check_condition(args[1])
+            except ValueError as exc:
+                raise err(str(exc)) from None
+            ps.extra.append(t)
         elif name in ("tr_features", "tr_proto", "tr_doc") and len(args) in (2, 3):
             if name == "tr_features" and not (len(args) == 2 and isinstance(args[1], list)):
                 raise err("tr_features/2 needs a program name and a list of feature names")
@@ -260,6 +277,46 @@ def check_condition(cond: Any) -> None:
                 check_condition(a)
         else:
             check_condition(args[0])
+    elif (name, len(args)) == ("aggregate_all", 3):
+        spec = args[0]
+        sname, sargs = functor_args(spec) if isinstance(spec, (str, Compound)) else ("", ())
+        if (sname, len(sargs)) not in AGGREGATES:
+            raise ValueError(f"aggregate_all/3: unknown aggregate {term(spec)} (expected count, "
+                             "sum(E), max(E), min(E), bag(E) or set(E))")
+        check_condition(args[1])
+
+
+INFIX = {",": 1000, ";": 1100, "->": 1050, "<": 700, ">": 700, "=<": 700, ">=": 700,
+         "=:=": 700, "=\\=": 700, "is": 700, "=": 700, "\\=": 700, "==": 700, "\\==": 700,
+         "+": 500, "-": 500, "*": 400, "/": 400}
+
+
+def pretty(t: Any, prec: int = 1200) -> str:
+    """A condition (or any term) as readable Prolog text: operators infix, as few
+    parentheses as the standard priorities need; reads back as the same term."""
+    if isinstance(t, Compound):
+        if len(t.args) == 2 and t.name in INFIX:
+            p = INFIX[t.name]
+            # xfy for , ; -> (right-associative), yfx for + - * /, xfx for comparisons
+            if t.name in (",", ";", "->"):
+                lp, rp = p - 1, p
+            elif t.name in ("+", "-", "*", "/"):
+                lp, rp = p, p - 1
+            else:
+                lp, rp = p - 1, p - 1
+            sep = ", " if t.name == "," else f" {t.name} "
+            s = pretty(t.args[0], lp) + sep + pretty(t.args[1], rp)
+            return f"({s})" if p > prec else s
+        if len(t.args) == 1 and t.name == "\\+":
+            s = "\\+ " + pretty(t.args[0], 900)
+            return f"({s})" if 900 > prec else s
+        return _compound_text(t)
+    return term(t)
+
+
+def _compound_text(t: Compound) -> str:
+    head = term(t.name)
+    return head + "(" + ", ".join(pretty(a, 999) for a in t.args) + ")"
 
 
 def _safe_text(t: Any) -> str:
