@@ -189,17 +189,13 @@ def _plot(results: dict, path: Path) -> None:
     plt.close(fig)
 
 
-def run(out_dir: Path, seed: int = 0, jobs: int = 1) -> dict:
-    """Run all N3 variants; write ``n3.md``, ``n3.json``, ``n3.png`` and the exported program."""
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    from relnav.experiments.common import pool_map
-    names = list(VARIANTS)
-    outs = pool_map(_variant_task, [(n, seed) for n in names], jobs=jobs, desc="n3")
-    results = dict(zip(names, outs))
+QUICK_PROTOCOL = dict(prime_runs=2, continue_runs=20, block=10, eval_runs=20)
+
+
+def _prototype_report(results: dict, out_dir: Path, seed: int) -> dict:
+    """Post-process the N3 variants; write ``n3.md``, ``n3.json``, ``n3.png``, the program."""
     main = results["paper"]
-    prog_path = out_dir / "n3_program.pl"
-    prog_path.write_text(main["program"])
+    (out_dir / "n3_program.pl").write_text(main["program"])
     eval_seeds = [EVAL_SEED_BASE + seed * 1000 + i for i in range(main["protocol"]["eval_runs"])]
     pol = rules_policy(prototype_rules(_final_learner(main), digits=4))
     main["interpreter"] = _run_in_interpreter(main["program"], eval_seeds[:20],
@@ -222,6 +218,44 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1) -> dict:
     (out_dir / "n3.json").write_text(json.dumps(report, indent=1, default=float))
     (out_dir / "n3.md").write_text(_markdown(report))
     return report
+
+
+def _task(args) -> dict:
+    """One unit of work of :func:`run` (module level: it runs in a spawned worker)."""
+    kind, what, seed, quick = args
+    if kind == "variant":
+        return run_variant(what, seed, QUICK_PROTOCOL if quick else None)
+    if kind == "trnet":
+        return _trnet_task((what, seed, quick))
+    return _squish_curve(seed, quick)
+
+
+def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False) -> dict:
+    """N3 and the T-R net experiment, all runs spread over ``jobs`` processes.
+
+    Writes ``n3.md/.json/.png``, ``n3_program.pl`` (prototypes) and
+    ``trnet.md/.json/.png`` plus the extracted programs (T-R nets).  ``quick``
+    runs tiny protocols (a smoke test; the figures are not the experiment's).
+    """
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    from relnav.experiments.common import pool_map
+    # longest first, so that the workers finish at about the same time
+    tasks = ([("trnet", t, seed, quick) for t in TRNET_TASKS]
+             + [("variant", n, seed, quick) for n in VARIANTS] + [("squish", None, seed, quick)])
+    outs = pool_map(_task, tasks, jobs=jobs, desc="n3")
+    nt = len(TRNET_TASKS)
+    results = dict(zip(VARIANTS, outs[nt:nt + len(VARIANTS)]))
+    rep = _prototype_report(results, out_dir, seed)
+    trn = _trnet_report(outs[:nt], outs[-1], results["paper"], out_dir, seed, quick)
+    s, best = rep["summary"]["paper"], trn["runs"][0]
+    headline = (f"prototypes (paper's rules): success {s['success_before']:.2f} before, "
+                f"{s['success_primed']:.2f} after priming, {s['success_final']:.2f} after "
+                f"{results['paper']['protocol']['continue_runs']} untaught runs "
+                f"(stable: {rep['stable'].get('paper')}); T-R net ({best['label']}): "
+                f"{best['final_success']:.2f}")
+    return {"headline": headline, "summary": rep["summary"], "stable": rep["stable"],
+            "trnet": {r["label"]: r["final_success"] for r in trn["runs"]}, "quick": quick}
 
 
 _INTERPRETATION = """**Reading.** With the paper's procedure (teacher priming backwards, then learning
@@ -328,6 +362,22 @@ BOT_PROTOCOL = dict(episodes=1000, backward=600, replay=200, max_steps=600, eval
                     eval_runs=50, tick_discount=0.99)
 CORNER_PROTOCOL = dict(episodes=300, replay=200, max_steps=600, max_segment=15, eval_every=25,
                        eval_runs=20, tick_discount=0.99)
+QUICK_BOT = dict(episodes=60, backward=40, replay=20, eval_every=20, eval_runs=10)
+QUICK_CORNER = dict(episodes=6, replay=20, eval_every=3, eval_runs=2)
+
+
+def _bot_protocol(quick: bool) -> dict:
+    return {**BOT_PROTOCOL, **(QUICK_BOT if quick else {})}
+
+
+def _corner_protocol(quick: bool) -> dict:
+    return {**CORNER_PROTOCOL, **(QUICK_CORNER if quick else {})}
+
+
+def _bot_eval_seeds(P: dict) -> list[int]:
+    return [EVAL_SEED_BASE + 500 + i for i in range(P["eval_runs"])]
+
+
 TRNET_TASKS = (
     ("botworld", "trnet", "sigmoid", 100),
     ("botworld", "trnet", "sigmoid", 0),
@@ -360,15 +410,17 @@ def _bot_start_fn(world, protocol):
 
 def _trnet_task(args) -> dict:
     """One T-R net / tabular learning run (module level: runs in a spawned worker)."""
-    task, seed = args
+    task, seed, quick = args
     from relnav.rl.qlearning import TabularQ, run_q_episode, train_trnet
     from relnav.rl.trnet import TRNet
     wname, method, mode, teach = task
+    if quick:
+        teach = min(teach, 20)
     key = TRNET_TASKS.index(task)
-    out = {"task": list(task), "label": _label(task)}
+    out = {"task": list(task), "label": _label((wname, method, mode, teach))}
     if wname == "botworld":
-        world, P = _world(), BOT_PROTOCOL
-        eval_seeds = [EVAL_SEED_BASE + 500 + i for i in range(P["eval_runs"])]
+        world, P = _world(), _bot_protocol(quick)
+        eval_seeds = _bot_eval_seeds(P)
         if method == "tabular":
             net = TabularQ(BOT_ACTIONS, lr=0.1, gamma=0.9, epsilon=TRNET_BOT["epsilon"],
                            seed=seed * 100 + key).reset_learning()
@@ -395,6 +447,7 @@ def _trnet_task(args) -> dict:
                 [pol(x) == net.select(x) for x in pats]))
             used = sorted({next(k for k, r in enumerate(rules) if r.holds(x)) for x in pats})
             out["rules_used_on_binary_inputs"] = [k + 1 for k in used]
+            out["rules"] = [(r.name, r.action, [(list(w), t) for w, t in r.tests]) for r in rules]
             out["extracted_success"] = greedy(pol)[0]
             out["evaluations"] = {"asked": greedy.calls, "simulated": greedy.runs}
             reg = empirical_regression(world, rules, features=br.nilsson_features,
@@ -410,7 +463,7 @@ def _trnet_task(args) -> dict:
                         "Rule k: condition unit k on (w . x >= theta), action = argmax associator.")
     else:
         from relnav.sim.corner import ACTIONS as CORNER_ACTIONS, CornerWorld, Teacher
-        world, P = CornerWorld(), CORNER_PROTOCOL
+        world, P = CornerWorld(), _corner_protocol(quick)
         rmax = world.config.range_max
 
         def feat(w):
@@ -445,63 +498,59 @@ def _trnet_task(args) -> dict:
     return out
 
 
-def _squish_curve(seed: int) -> list[dict]:
-    """Squish (N1 inputs) success vs number of teacher runs, Python evaluation."""
-    from relnav.experiments.n1 import INPUTS, teacher_demos
-    from relnav.tr.squish import Squish
-    world = _world()
-    seeds = [EVAL_SEED_BASE + 500 + i for i in range(BOT_PROTOCOL["eval_runs"])]
+def _squish_curve(seed: int, quick: bool = False):
+    """Squish (N1 inputs) success vs number of teacher runs, Python evaluation.
 
-    def vec(w):
-        p = w.percepts()
-        return np.array([float(p[k]) for k in INPUTS])
-    rows = []
-    demos_all, _ = teacher_demos(max(SQUISH_DEMOS), seed)
-    for gen, kw in (("box", {}), ("classifier", {"willeke": True}), ("nn", {})):
-        for n in SQUISH_DEMOS:
-            sq = Squish(gen, seed=seed, **kw).fit(demos_all[:n])
-
-            def pol(x, sq=sq):
-                a = sq.predict(x[None, :])[0]
-                return "nil" if a is None else a
-            rate = success_rate(world, pol, seeds, features=vec,
-                                goal=lambda x: bool(x[0] >= 0.5), max_steps=1000)[0]
-            rows.append({"generalizer": gen, "demos": n, "success": rate})
-    return rows
-
-
-def run_trnet(out_dir: Path, seed: int = 0, jobs: int = 1) -> dict:
-    """T-R nets on Botworld and the corner world; writes ``trnet.md/.json/.png``."""
-    from relnav.experiments.common import pool_map
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    outs = pool_map(_trnet_task, [(t, seed) for t in TRNET_TASKS], jobs=jobs, desc="trnet")
+    Returns the rows, or ``{"error": ...}`` if Squish (owned by the T-R issue) fails.
+    """
     try:
-        squish = _squish_curve(seed)
-    except Exception as e:       # Squish is owned elsewhere; report, do not fail
-        squish = {"error": f"{type(e).__name__}: {e}"}
-    n3_path = out_dir / "n3.json"
-    if n3_path.exists():
-        proto = json.loads(n3_path.read_text())["results"]["paper"]
-    else:
-        proto = run_variant("paper", seed)
+        from relnav.experiments.n1 import INPUTS, teacher_demos
+        from relnav.tr.squish import Squish
+        world = _world()
+        seeds = _bot_eval_seeds(_bot_protocol(quick))
+        demos_n = SQUISH_DEMOS[:2] if quick else SQUISH_DEMOS
+
+        def vec(w):
+            p = w.percepts()
+            return np.array([float(p[k]) for k in INPUTS])
+        rows = []
+        demos_all, _ = teacher_demos(max(demos_n), seed)
+        for gen, kw in (("box", {}), ("classifier", {"willeke": True}), ("nn", {})):
+            for n in demos_n:
+                sq = Squish(gen, seed=seed, **kw).fit(demos_all[:n])
+
+                def pol(x, sq=sq):
+                    a = sq.predict(x[None, :])[0]
+                    return "nil" if a is None else a
+                rate = success_rate(world, pol, seeds, features=vec,
+                                    goal=lambda x: bool(x[0] >= 0.5), max_steps=1000)[0]
+                rows.append({"generalizer": gen, "demos": n, "success": rate})
+        return rows
+    except Exception as e:       # Squish is owned elsewhere; report, do not fail N3
+        return {"error": f"{type(e).__name__}: {e}"}
+
+
+def _trnet_report(outs: list, squish, proto: dict, out_dir: Path, seed: int,
+                  quick: bool) -> dict:
+    """Post-process the T-R net runs; write ``trnet.md/.json/.png`` and the programs."""
     n1 = None
     for cand in (out_dir / "n1.json", out_dir.parent / "n1.json"):
         if cand.exists():
             n1 = json.loads(cand.read_text())
             break
     best = outs[0]
-    best["interpreter"] = _run_in_interpreter(best["program"], range(EVAL_SEED_BASE + 500,
-                                                                     EVAL_SEED_BASE + 520),
-                                              1000, rules_policy(_rules_from_program(best)))
+    P = _bot_protocol(quick)
+    best["interpreter"] = _run_in_interpreter(best["program"], _bot_eval_seeds(P)[:20], 1000,
+                                              rules_policy(_rules(best)))
     best["regression_prolog"] = _prolog_regression(best["program"], best["empirical_model"],
                                                    out_dir / "trnet_check")
     for o in outs:
         if "program" in o:
             (out_dir / f"trnet_{'_'.join(str(v) for v in o['task'])}.pl").write_text(o["program"])
-    report = {"experiment": "T-R nets", "seed": seed, "runs": outs, "squish": squish,
-              "prototypes_curve": _proto_curve(proto), "n1": n1,
-              "protocol": {"botworld": BOT_PROTOCOL, "corner": CORNER_PROTOCOL,
+    report = {"experiment": "T-R nets", "seed": seed, "quick": quick, "runs": outs,
+              "squish": squish, "prototypes_curve": _proto_curve(proto),
+              "prototypes_priming_runs": len(proto["priming"]), "n1": n1,
+              "protocol": {"botworld": P, "corner": _corner_protocol(quick),
                            "trnet_botworld": TRNET_BOT, "trnet_corner": TRNET_CORNER}}
     (out_dir / "trnet.json").write_text(json.dumps(report, indent=1, default=float))
     _plot_trnet(report, out_dir / "trnet.png")
@@ -509,25 +558,11 @@ def run_trnet(out_dir: Path, seed: int = 0, jobs: int = 1) -> dict:
     return report
 
 
-def _rules_from_program(run_out: dict):
-    """Re-create the extracted rules of a Botworld T-R net run from its program text."""
+def _rules(run_out: dict):
+    """The extracted rules of a Botworld T-R net run (stored as plain tuples)."""
     from relnav.rl.export import LinearRule
-    import re
-    rules = []
-    for m in re.finditer(r"tr_rule\([^,]+, \d+,\n    \((.*?)\),\n    (\w+)(?:\((\w+)\))?\)\.",
-                         run_out["program"], re.S):
-        cond, kind, act = m.groups()
-        if kind == "nil":
-            continue
-        tests = []
-        for t in re.findall(r"([^,()]*\*V\d[^>]*)>= ([-\d.e()]+)", cond):
-            lhs, th = t
-            w = [0.0] * 9
-            for coef, j in re.findall(r"\(?([-\d.e]+)\)?\*V(\d)", lhs):
-                w[int(j) - 1] = float(coef)
-            tests.append((tuple(w), float(th.strip("()")) + 1e-9))
-        rules.append(LinearRule("r", act, tuple(tests)))
-    return rules
+    return [LinearRule(n, a, tuple((tuple(w), t) for w, t in tests))
+            for n, a, tests in run_out["rules"]]
 
 
 def _proto_curve(proto: dict) -> list[dict]:
@@ -550,7 +585,7 @@ def _plot_trnet(rep: dict, path: Path) -> None:
                 marker="o", ms=3, label=r["label"].replace("botworld: ", ""))
     pc = rep["prototypes_curve"]
     ax.plot([p["episodes"] for p in pc], [p["success"] for p in pc], "k--", marker="s", ms=3,
-            label="migrating prototypes (35 teacher runs, then none)")
+            label=f"migrating prototypes ({rep['prototypes_priming_runs']} teacher runs, then none)")
     if isinstance(rep["squish"], list):
         for gen in ("box", "classifier", "nn"):
             pts = [s for s in rep["squish"] if s["generalizer"] == gen]
@@ -590,14 +625,15 @@ def _trnet_markdown(rep: dict) -> str:
                  f"{'—' if rg is None else ('holds' if rg['holds'] else 'violated by rules ' + str(rg['violating_rules']))} |")
     pc = rep["prototypes_curve"]
     L += ["", f"Migrating prototypes (N3, variant *paper*): {pc[-1]['success']:.2f} after "
-          f"{pc[-1]['episodes']} episodes (35 of them teacher-primed).", ""]
+          f"{pc[-1]['episodes']} episodes ({rep['prototypes_priming_runs']} of them teacher-primed).", ""]
     if isinstance(rep["squish"], list):
+        demos_n = sorted({s["demos"] for s in rep["squish"]})
         L += ["Squish on N1's inputs (Python evaluation, same held-out starts):", "",
-              "| generalizer | " + " | ".join(f"{n} runs" for n in SQUISH_DEMOS) + " |",
-              "|---|" + "---|" * len(SQUISH_DEMOS)]
+              "| generalizer | " + " | ".join(f"{n} runs" for n in demos_n) + " |",
+              "|---|" + "---|" * len(demos_n)]
         for gen in ("box", "classifier", "nn"):
             pts = {s["demos"]: s["success"] for s in rep["squish"] if s["generalizer"] == gen}
-            L.append(f"| {gen} | " + " | ".join(f"{pts[n]:.2f}" for n in SQUISH_DEMOS) + " |")
+            L.append(f"| {gen} | " + " | ".join(f"{pts[n]:.2f}" for n in demos_n) + " |")
     else:
         L.append(f"Squish: not run ({rep['squish'].get('error')}).")
     if rep.get("n1"):
@@ -627,6 +663,4 @@ def _trnet_markdown(rep: dict) -> str:
 if __name__ == "__main__":
     import sys
     _out = Path(sys.argv[1] if len(sys.argv) > 1 else "results")
-    print(json.dumps(run(_out, 0, 2)["summary"], indent=1))
-    if "--trnet" in sys.argv:
-        run_trnet(_out, 0, 2)
+    print(run(_out, 0, 2, quick="--quick" in sys.argv)["headline"])
