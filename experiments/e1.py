@@ -152,11 +152,15 @@ def run(out_dir: str | Path, seed: int = 0, jobs: int = 1) -> dict:
     s = learner.summary()
     cmp_ = compare(pol, fig2, EVAL)
     st = structure(learner)
+    alone = learn_policy(["hotel_h"], seed=seed).learner
     result = {"experiment": "E1", "seed": seed, "train": list(TRAIN), "examples": learner.dataset_.n,
               "classes": learner.classes_, "tree": learner.compact(), "program": learner.program(),
               "nodes": s["nodes"], "literals": s["literals"],
               "training_accuracy": s["training_accuracy"], "learn_seconds": seconds,
               "induction_seconds": s["induction_seconds"], "structure": st,
+              "facts": facts(learner),
+              "hotel_h_alone": {"examples": alone.dataset_.n, "tree": alone.compact(),
+                                "nodes": alone.summary()["nodes"]},
               "comparison": {k: {kk: vv for kk, vv in v.items() if kk != "rows"} for k, v in cmp_.items()},
               "comparison_rows": {k: v["rows"] for k, v in cmp_.items()}}
     write_text(out_dir / "e1.json", json.dumps(result, indent=2) + "\n")
@@ -174,6 +178,8 @@ def _markdown(r: dict) -> str:
              f"(induction {r['induction_seconds']:.3f} s).", "",
              "## Learned tree (ACE's compact notation)", "", "```", r["tree"].rstrip(), "```", "",
              "## Equivalent Prolog program", "", "```prolog", r["program"].rstrip(), "```", "",
+             f"## Hotel h alone ({r['hotel_h_alone']['examples']} distinct examples)", "",
+             "```", r["hotel_h_alone"]["tree"].rstrip(), "```", "",
              "## The paper's Fig. 2", "", "```", FIG2.split("policy_classes")[0].replace("% ", "").rstrip(),
              "```", "", "## Comparison", "",
              f"* root test `in(R),ro(R)` as in Fig. 2: **{'yes' if st['root_is_in_ro'] else 'no'}**",
@@ -203,32 +209,95 @@ def _markdown(r: dict) -> str:
     return "\n".join(lines)
 
 
+FIG2_LEAVES = ("gotoRHP", "gotoRR", "gotoVPLC", "gotoVPHP", "gotoHPVP")
+
+
+def facts(learner) -> dict:
+    """What the discussion says, measured on the learned tree and its data."""
+    from relnav.tilde.refine import lit_text
+    from relnav.tilde.tree import Leaf, Node, leaves
+
+    names = learner.names_
+    classes = learner.classes_
+    ds = learner.dataset_
+    counts = {c: int((ds.y == i).sum()) for i, c in enumerate(ds.classes)}
+    spine, t = [], learner.tree_
+    while isinstance(t, Node):
+        spine.append(",".join(lit_text(x, names) for x in t.conj))
+        t = t.no
+    learned = []
+    for l in leaves(learner.tree_):
+        if classes[l.klass] not in learned:
+            learned.append(classes[l.klass])
+    impure = [{"leaf": lit_text(l.action, names) if l.action is not None else classes[l.klass],
+               "correct": l.correct, "total": l.total,
+               "others": {classes[i]: int(c) for i, c in enumerate(l.counts) if c and i != l.klass}}
+              for l in leaves(learner.tree_) if l.correct < l.total]
+    ties = []
+
+    def visit(t):
+        if isinstance(t, Node):
+            if t.ties:
+                ties.append({"chosen": ",".join(lit_text(x, names) for x in t.conj),
+                             "tied": [",".join(lit_text(x, names) for x in c) for c in t.ties]})
+            visit(t.yes)
+            visit(t.no)
+
+    visit(learner.tree_)
+    return {"no_spine": spine, "learned_leaves": learned,
+            "extra_leaves": [c for c in learned if c not in FIG2_LEAVES],
+            "missing_leaves": {c: counts.get(c, 0) for c in FIG2_LEAVES if c not in learned},
+            "class_counts": counts, "impure_leaves": impure, "ties": ties}
+
+
 def _discussion(r: dict) -> str:
-    st = r["structure"]
+    st, f = r["structure"], r["facts"]
     parts = []
     same = [k for k in ("root_is_in_ro", "room_branch_con_hPass_gotoRHP", "vPass_lowestconnected_gotoVPLC")
             if st[k]]
     parts.append(f"Fig. 2's three characteristic tests found in the learned tree: {len(same)} of 3 "
                  f"({', '.join(same) or 'none'}).")
-    parts.append("Differences: (1) Fig. 2 tests `vPass(R)` in the no-branch of the root without "
-                 "`in(R)`; in TILDE a variable introduced in a node is not visible in its no-branch, "
-                 "so the learned tree re-introduces the robot's place (`in(C),hPass(C)`, "
-                 "`in(F),vPass(F)`) and tests corridors explicitly where Fig. 2 has a bare "
-                 "`gotoHPVP` leaf.")
-    parts.append("(2) Our buildings contain situations hotel h does not (a room whose only door "
-                 "leads to the entrance hall, corridors next to the hall or to other corridors, "
-                 "emergency exits on a corridor), so the learned tree has leaves Fig. 2 lacks "
-                 "(gotoRM where Fig. 2 has gotoRR, gotoHPM, gotoHPHP, gotoEE*); no training "
-                 "building has a room whose best move is into another room, so gotoRR is never learned.")
-    parts.append("(3) Ties between equally good tests are broken by the order of the modes in "
-                 "`navigation.s` (corridors, then `lowestconnected/2`, then the other labels); on "
-                 "these buildings `lowestconnected(F,G)` and `con(F,G),main(G)` separate the "
-                 "vertical-passage examples equally well, and the bias order makes the tree pick "
-                 "Fig. 2's `lowestconnected`.  For corridors the same order turns `lowestconnected` "
-                 "into a test for 'the entrance hall is behind a door' (its second clause).")
-    parts.append("(4) The emergency-exit leaf (`gotoEEHP`, 3 of 4) is impure: hotel h's exit leads to "
-                 "stairs (gotoEEVP) and minimal cases stop the split; Fig. 2 has no exit leaf at all.")
+    reintro = [x for x in f["no_spine"][1:] if x.startswith("in(")]
+    if reintro:
+        parts.append("(1) Fig. 2 tests `vPass(R)` in the root's no-branch without `in(R)`; in TILDE "
+                     "a variable introduced in a node is not visible in its no-branch, so the learned "
+                     "tree re-introduces the robot's place there (" +
+                     ", ".join(f"`{x}`" for x in reintro) + ").")
+    if f["extra_leaves"] or f["missing_leaves"]:
+        miss = ", ".join(f"`{c}` ({n} training examples)" for c, n in f["missing_leaves"].items())
+        parts.append("(2) Leaves: the learned tree has " +
+                     (", ".join(f"`{c}`" for c in f["extra_leaves"]) or "no leaves") +
+                     " that Fig. 2 lacks" + (f", and lacks Fig. 2's {miss}" if miss else "") +
+                     ". The training buildings contain situations hotel h does not (rooms next to "
+                     "the entrance hall, corridors next to the hall or to other corridors, "
+                     "emergency exits), and a class with no training example cannot become a leaf.")
+    if f["ties"]:
+        parts.append("(3) Ties between equally good tests were broken by the order of the modes in "
+                     "`navigation.s` (the first generated candidate wins): " +
+                     "; ".join(f"`{t['chosen']}` tied with " + ", ".join(f"`{x}`" for x in t["tied"][:4])
+                               + (f" and {len(t['tied']) - 4} more" if len(t["tied"]) > 4 else "")
+                               for t in f["ties"]) + ".")
+    else:
+        parts.append("(3) No test was chosen by a tie-break: every split had a unique best value.")
+    if f["impure_leaves"]:
+        parts.append("(4) Impure leaves (minimal cases or no admissible test stopped the split): " +
+                     "; ".join(f"`{x['leaf']}` {num(x['correct'])}/{num(x['total'])} (others: " +
+                               ", ".join(f"{k} {v}" for k, v in x["others"].items()) + ")"
+                               for x in f["impure_leaves"]) + ".")
+    unseen = [v for v in r["comparison"].values() if not v["trained_on"]]
+    if unseen:
+        n = sum(v["places"] for v in unseen)
+        lo = sum(v["learned_optimal"] for v in unseen)
+        fo = sum(v["fig2_optimal"] for v in unseen)
+        parts.append(f"(5) On the {len(unseen)} buildings not trained on ({n} places), the learned "
+                     f"policy proposes only optimal actions at {lo} places, Fig. 2's tree at {fo}.")
     return " ".join(parts)
+
+
+def num(x: float) -> str:
+    from relnav.tilde.tree import num as _num
+
+    return _num(x)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -77,3 +77,26 @@ def test_cli_learn_and_policy(tmp_path, capsys):
     assert main(["policy", str(out), "--world", "hotel_h", "--at", "r4", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["alternatives"] == ["r2", "r6"] and d["clause"] and d["leaf"] >= 1
+
+
+@pytest.mark.slow
+def test_e1_report_is_measured(tmp_path):
+    """E1's md and json state what the learned tree is, not fixed text."""
+    import json
+    from relnav.experiments import e1
+    r = e1.run(tmp_path)
+    md = (tmp_path / "e1.md").read_text()
+    assert r["tree"].rstrip() in md and r["hotel_h_alone"]["tree"].rstrip() in md
+    assert json.loads((tmp_path / "e1.json").read_text())["nodes"] == r["nodes"]
+    f = r["facts"]
+    impure = [x["leaf"] for x in f["impure_leaves"]]
+    for line in r["tree"].splitlines():
+        if "[" in line:
+            leaf, cov = line.split("[")[1].split("]")[0], line.split("[")[2].split("]")[0]
+            c, t = (float(x) for x in cov.split("/"))
+            assert (leaf in impure) == (c < t)
+    for k, v in r["comparison"].items():
+        assert f"| {k} | {'yes' if v['trained_on'] else 'no'} | {v['places']} | {v['agree']} |" in md
+    # every Fig. 2 leaf the tree lacks is explained by its number of training examples
+    for c, n in f["missing_leaves"].items():
+        assert f"`{c}` ({n} training examples)" in md

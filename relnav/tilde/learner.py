@@ -191,10 +191,12 @@ class TreeLearner:
         yes = self._ds.score(node, path, [c.lits for c in cands])
         self.n_candidates_ += len(cands)
         self.n_calls_ += 1
-        best = choose(counts, yes, o["min_cases"], o["heuristic"])
+        best, score = _choose(counts, yes, o["min_cases"], o["heuristic"])
         if best is None:
             return self._leaf(counts, node)
         cand = cands[best]
+        ties = tuple(cands[i].lits for i in np.flatnonzero(np.abs(score - score[best]) <= 1e-12)
+                     if i != best)
         yid, nid = self._new_node(), self._new_node()
         yc, nc = self._ds.split(node, path, cand.lits, yid, nid)
         if cand.new_vars:
@@ -207,7 +209,7 @@ class TreeLearner:
                        path=ctx.path, next_var=self._next_var)
         ntree = self._grow(nid, path, nctx, nc, depth + 1)
         return Node(conj=cand.lits, yes=ytree, no=ntree, counts=counts, node_id=node,
-                    new_vars=cand.new_vars, mode=cand.mode)
+                    new_vars=cand.new_vars, mode=cand.mode, ties=ties)
 
     # -- using the tree ---------------------------------------------------------------------
     def _check(self) -> None:
@@ -310,14 +312,20 @@ def _bg_terms(ds: Dataset) -> list:
 
 def choose(parent: np.ndarray, yes: np.ndarray, min_cases: int, heuristic: str) -> int | None:
     """Index of the best candidate split, or ``None`` (see module docstring)."""
+    return _choose(parent, yes, min_cases, heuristic)[0]
+
+
+def _choose(parent: np.ndarray, yes: np.ndarray, min_cases: int,
+            heuristic: str) -> tuple[int | None, np.ndarray]:
+    """(best index or ``None``, heuristic value per candidate, ``-inf`` if not admissible)."""
     if len(yes) == 0:
-        return None
+        return None, np.zeros(0)
     gain, ratio = split_scores(parent, yes)
     ny = yes.sum(axis=1)
     nn = parent.sum() - ny
     ok = (ny >= min_cases) & (nn >= min_cases) & (gain > 1e-12)
     if not ok.any():
-        return None
+        return None, np.full(len(yes), -np.inf)
     if heuristic == "gainratio":
         avg = gain[ok].mean()
         ok = ok & (gain >= avg - 1e-12)
@@ -325,7 +333,7 @@ def choose(parent: np.ndarray, yes: np.ndarray, min_cases: int, heuristic: str) 
     else:
         score = np.where(ok, gain, -np.inf)
     best = int(np.argmax(score))          # first maximum: generation order breaks ties
-    return best if np.isfinite(score[best]) else None
+    return (best if np.isfinite(score[best]) else None), score
 
 
 def _safe_prune(t: Tree) -> Tree:
@@ -334,14 +342,14 @@ def _safe_prune(t: Tree) -> Tree:
     yes, no = _safe_prune(t.yes), _safe_prune(t.no)
     if isinstance(yes, Leaf) and isinstance(no, Leaf) and yes.klass == no.klass and yes.action is None:
         return Leaf(counts=t.counts, klass=int(np.argmax(t.counts)), node_id=t.node_id)
-    return Node(t.conj, yes, no, t.counts, t.node_id, t.new_vars, t.mode)
+    return Node(t.conj, yes, no, t.counts, t.node_id, t.new_vars, t.mode, t.ties)
 
 
 def _c45_prune(t: Tree, cf: float) -> Tree:
     if isinstance(t, Leaf):
         return t
     t = Node(t.conj, _c45_prune(t.yes, cf), _c45_prune(t.no, cf), t.counts, t.node_id,
-             t.new_vars, t.mode)
+             t.new_vars, t.mode, t.ties)
     if leaf_error(t.counts, cf) <= error_estimate(t, cf) + 0.1:
         return Leaf(counts=t.counts, klass=int(np.argmax(t.counts)), node_id=t.node_id)
     return t

@@ -62,6 +62,8 @@ class Node:
     node_id: int = -1
     new_vars: tuple = ()
     mode: int = -1
+    #: Other candidates whose heuristic value equalled the chosen one's (lost the tie-break).
+    ties: tuple = ()
 
 
 Tree = Union[Node, Leaf]
