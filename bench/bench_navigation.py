@@ -1,77 +1,174 @@
-"""Benchmark: steps / optimal steps of a policy-guided search and of uninformed LRTA*
-on generated buildings of 10^2, 10^3, 10^4 places.
+"""Benchmark: the learned navigation policy in unknown buildings (issue 4).
 
-    python bench/bench_navigation.py                       # LabelPreferencePolicy
-    python bench/bench_navigation.py --policy pkg.mod:make_policy --sizes 100 1000
+1. **Per-decision latency.**  A relational decision tree is learned (the
+   navigation policy of E3: optimal traces of generated hotels of 15-20 areas,
+   or ``--train builtin``: the E2 training buildings).  Its decision --
+   ``TreePolicy.alternatives(view)``: the local view turned into facts, one
+   bridge call that runs the decision list and collects every proposed
+   action, the answer decoded -- is timed on the views of every place of a
+   generated building, next to a trivial pyswip query round trip
+   (``X = 1`` through pyswip's own ``Prolog.query``) and the relnav bridge's
+   bare round trip (``engine.once("true")``), all in the same process.
+   Target: a decision costs at most 3 x the trivial pyswip round trip.
+2. **Steps / optimal steps** of the policy-guided executor and of uninformed
+   LRTA* on generated buildings of 10^2, 10^3, 10^4 places (``--buildings``
+   buildings x ``--starts`` starts per size, starts uniform among non-goal
+   places, step limit 10 x places).  The policy should stay near-optimal as the
+   buildings grow; LRTA* does not.
+3. Seconds to generate the buildings (the generator's speed target: 10^5
+   places in seconds).
 
-``--policy`` names a zero-argument callable (or class) returning an object with
-``alternatives(view)`` (the :class:`relnav.navigation.Policy` protocol); the
-learned tree policy adapter plugs in here.  Starts are drawn uniformly among
-the places that are not goals; each run is capped at ``10 * places`` steps.
-Prints one Markdown table row per size and method.
+Run:  .venv/bin/python bench/bench_navigation.py [--quick] [--sizes 100 1000 10000]
+The machine may be shared: absolute times are noisy, the ratios are measured in
+the same process and are what to compare.
 """
 from __future__ import annotations
 
 import argparse
-import importlib
+import statistics
 import time
 
 import numpy as np
 
-from relnav.buildings.generator import generate_building
-from relnav.navigation import LabelPreferencePolicy, lrta_star, navigate, optimal_steps
+
+def learn(train: str, seed: int):
+    """The learned TreePolicy and a one-line description of its training set."""
+    from relnav.tilde.navpolicy import learn_policy
+
+    t = time.perf_counter()
+    if train == "builtin":
+        worlds = ["e2_train_1", "e2_train_2"]
+        desc = "optimal traces of e2_train_1, e2_train_2"
+    else:
+        from relnav.experiments.e3 import make_hotels
+
+        worlds = make_hotels(seed, 6)
+        desc = "optimal traces of 6 generated hotels (15-20 areas, 1-3 floors)"
+    pol = learn_policy(worlds, seed=seed)
+    return pol, f"{desc}; learned in {time.perf_counter() - t:.1f} s"
 
 
-def load_policy(spec: str | None):
-    if not spec:
-        return LabelPreferencePolicy
-    mod, _, attr = spec.partition(":")
-    return getattr(importlib.import_module(mod), attr)
+def _per_call(fn, items, repeat: int) -> float:
+    """Median over ``repeat`` rounds of the mean seconds per call of ``fn`` over ``items``."""
+    rounds = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        for x in items:
+            fn(x)
+        rounds.append((time.perf_counter() - t) / len(items))
+    return statistics.median(rounds)
 
 
-def bench(policy_factory, sizes=(100, 1000, 10000), buildings=3, starts=5, seed=0, noise=0.0):
-    rows = []
+def bench_latency(policy, n_places: int = 1000, repeat: int = 5, seed: int = 0) -> dict:
+    from relnav.bridge import get_engine
+    from relnav.buildings.generator import generate_building
+    from relnav.navigation import adjacency, true_view
+
+    w = generate_building(n_places, seed=seed)
+    adj = adjacency(w)
+    views = [true_view(w, p, adj) for p in w.places]
+    engine = get_engine()
+    prolog = engine._prolog  # pyswip's Prolog object (the bridge owns the only import)
+
+    def pyswip_trivial(_):
+        q = prolog.query("X = 1")
+        try:
+            list(q)
+        finally:
+            q.close()
+
+    # warm up: load, JIT-index, fill the fact-text cache
+    for v in views[:50]:
+        policy.alternatives(v)
+        pyswip_trivial(None)
+        engine.once("true")
+    t_pyswip = _per_call(pyswip_trivial, views, repeat)
+    t_bridge = _per_call(lambda _: engine.once("true"), views, repeat)
+    t_policy = _per_call(policy.alternatives, views, repeat)
+    n_alt = [len(policy.alternatives(v)) for v in views]
+    return {"views": len(views), "pyswip_s": t_pyswip, "bridge_s": t_bridge, "policy_s": t_policy,
+            "ratio_pyswip": t_policy / t_pyswip, "ratio_bridge": t_policy / t_bridge,
+            "mean_alternatives": float(np.mean(n_alt)), "mean_doors": float(np.mean([len(v.doors) for v in views]))}
+
+
+def bench_steps(policy, sizes, buildings: int, starts: int, seed: int) -> tuple[list, list]:
+    from relnav.buildings.generator import generate_building
+    from relnav.navigation import lrta_star, navigate, optimal_steps
+
+    rows, gen = [], []
     ss = np.random.SeedSequence(seed)
     for n in sizes:
         stats = {"policy": [], "lrta*": []}
-        times = {"policy": 0.0, "lrta*": 0.0}
+        secs = {"policy": 0.0, "lrta*": 0.0}
         reached = {"policy": 0, "lrta*": 0}
-        for b, child in enumerate(ss.spawn(buildings)):
+        opt = []
+        t_gen = 0.0
+        for child in ss.spawn(buildings):
             rng = np.random.default_rng(child)
+            t = time.perf_counter()
             w = generate_building(n, seed=int(rng.integers(2 ** 31)))
+            t_gen += time.perf_counter() - t
             dist = optimal_steps(w)
             cands = [p for p in w.places if dist.get(p, 0) > 0]
             for s in rng.choice(len(cands), size=min(starts, len(cands)), replace=False):
                 start = cands[int(s)]
                 rs = int(rng.integers(2 ** 31))
-                for name, run in (("policy", lambda: navigate(w, policy_factory(), start, seed=rs, noise=noise)),
+                opt.append(dist[start])
+                for name, run in (("policy", lambda: navigate(w, policy, start, seed=rs)),
                                   ("lrta*", lambda: lrta_star(w, start, seed=rs))):
                     t = time.perf_counter()
                     res = run()
-                    times[name] += time.perf_counter() - t
+                    secs[name] += time.perf_counter() - t
                     reached[name] += res.reached
                     stats[name].append(res.steps / dist[start])
+        gen.append((n, buildings, t_gen / buildings))
         for name in stats:
             r = np.array(stats[name])
-            rows.append((n, name, len(r), float(r.mean()), float(r.std()), float(np.median(r)),
-                         reached[name] / len(r), times[name] / len(r)))
-    return rows
+            rows.append((n, name, len(r), float(np.mean(opt)), float(r.mean()), float(r.std()),
+                         float(np.median(r)), reached[name] / len(r), secs[name] / len(r)))
+    return rows, gen
 
 
-def main(argv=None):
+def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--policy", help="module:callable returning a Policy (default LabelPreferencePolicy)")
     ap.add_argument("--sizes", type=int, nargs="+", default=[100, 1000, 10000])
     ap.add_argument("--buildings", type=int, default=3)
     ap.add_argument("--starts", type=int, default=5)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--noise", type=float, default=0.0)
+    ap.add_argument("--train", choices=("generated", "builtin"), default="generated")
+    ap.add_argument("--quick", action="store_true", help="sizes 100 1000, 2 buildings x 3 starts")
     a = ap.parse_args(argv)
-    rows = bench(load_policy(a.policy), a.sizes, a.buildings, a.starts, a.seed, a.noise)
-    print("| places | method | runs | steps/optimal mean | std | median | reached | s/run |")
-    print("|---:|---|---:|---:|---:|---:|---:|---:|")
-    for n, name, k, m, sd, med, rr, t in rows:
-        print(f"| {n} | {name} | {k} | {m:.2f} | {sd:.2f} | {med:.2f} | {rr:.0%} | {t:.3f} |")
+    if a.quick:
+        a.sizes, a.buildings, a.starts = [100, 1000], 2, 3
+    policy, desc = learn(a.train, a.seed)
+    print(f"policy: {policy!r}, {desc}")
+
+    lat = bench_latency(policy, seed=a.seed)
+    print(f"\n== per-decision latency ({lat['views']} views of a generated 1000-place building; "
+          f"mean {lat['mean_doors']:.1f} doors, {lat['mean_alternatives']:.2f} alternatives proposed)")
+    print(f"  trivial pyswip query round trip (X = 1): {lat['pyswip_s'] * 1e6:8.1f} µs")
+    print(f"  relnav bridge round trip (once(true)):   {lat['bridge_s'] * 1e6:8.1f} µs")
+    print(f"  policy decision (alternatives(view)):    {lat['policy_s'] * 1e6:8.1f} µs")
+    verdict = "meets" if lat["ratio_pyswip"] <= 3.0 else "MISSES"
+    print(f"  ratio policy / pyswip round trip: {lat['ratio_pyswip']:.2f}x ({verdict} the 3x target); "
+          f"policy / bridge round trip: {lat['ratio_bridge']:.2f}x")
+
+    rows, gen = bench_steps(policy, a.sizes, a.buildings, a.starts, a.seed)
+    print(f"\n== steps / optimal steps ({a.buildings} buildings x {a.starts} starts per size)")
+    print("| places | method | runs | optimal steps (mean) | steps/optimal mean | sd | median "
+          "| reached | s/run |")
+    print("|---:|---|---:|---:|---:|---:|---:|---:|---:|")
+    for n, name, k, o, m, sd, med, rr, t in rows:
+        print(f"| {n} | {name} | {k} | {o:.1f} | {m:.2f} | {sd:.2f} | {med:.2f} | {rr:.0%} | {t:.3f} |")
+    print("\n== building generator")
+    for n, b, t in gen:
+        print(f"  {n:>6} places: {t:.3f} s per building")
+    t = time.perf_counter()
+    from relnav.buildings.generator import generate_building
+
+    generate_building(10 ** 5, seed=a.seed)
+    print(f"  {10 ** 5:>6} places: {time.perf_counter() - t:.3f} s")
+    print("\n(machine shared with other jobs: absolute times are noisy; ratios are same-process)")
 
 
 if __name__ == "__main__":
