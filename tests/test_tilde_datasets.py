@@ -77,3 +77,31 @@ def test_cli_on_ace_layout(tmp_path, capsys):
     assert d["examples"] == 200 and d["layout"] == "models" and d["nodes"] >= 2
     assert 0.8 <= d["cv"]["accuracy"] <= 1.0 and d["cv"]["folds"] == 3
     assert (tmp_path / "m.pl").exists()
+
+
+DATA = __import__("pathlib").Path(__file__).parent / "data" / "ace"
+
+
+def test_hand_written_ace_files_load_as_they_are(tmp_path):
+    """Block comments, several terms a line, quoted keys/atoms, exponent floats, bg built-ins."""
+    import shutil
+    import subprocess
+    from relnav.prolog_text import term
+    from relnav.tilde.export import save_model
+
+    ds = Dataset.from_ace(DATA / "quirks.s")
+    assert ds.layout == "models" and ds.n == 80 and "mol-3" in ds.names
+    charges = ds.constants("atm", 3, 2)
+    assert all(isinstance(c, float) for c in charges) and min(charges) < -0.1
+    assert "O" in ds.constants("atm", 3, 1) and "c" in ds.constants("atm", 3, 1)
+    model = TreeLearner().fit(ds)
+    assert model.score(ds) >= 0.95
+    assert "nbonds(" in model.compact()          # a background clause with findall/length
+    path = save_model(model, tmp_path / "quirks.pl")
+    if shutil.which("swipl"):
+        goal = (f"consult({term(str(path))}), forall(member(E, {term(ds.example_facts())}), "
+                "((class(E, C) -> true ; C = none), writeq(C), nl))")
+        out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True,
+                             text=True, timeout=60)
+        assert out.returncode == 0 and "Warning" not in out.stderr, out.stderr
+        assert out.stdout.split() == model.predict(ds)
