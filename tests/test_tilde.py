@@ -241,3 +241,36 @@ def test_c45_add_errs_matches_quinlan():
     assert add_errs(6, 0) == pytest.approx(6 * (1 - 0.25 ** (1 / 6)))
     assert 1 + add_errs(16, 1) == pytest.approx(2.507, abs=1e-3)     # book: U(1,16)=0.157
     assert leaf_error(np.array([15.0, 1.0])) == pytest.approx(1 + add_errs(16, 1))
+
+
+def test_mode_constants_and_max_occurrences(tmp_path):
+    """``#[c,...]`` tries only the listed constants; ``N:`` caps a mode's uses on one path."""
+    from relnav.tilde.refine import Context, candidates
+    (tmp_path / "c.s").write_text(
+        "classes([pos, neg]).\ntyped_language(yes).\ntype(colour(obj, paint)).\n"
+        "type(shape(obj)).\nrmode(colour(+-X, #[red, blue])).\nrmode(2: shape(+-X)).\n")
+    (tmp_path / "c.kb").write_text("".join(
+        f"begin(model({i})).\n{'pos' if i % 2 else 'neg'}.\nshape(o{i}).\ncolour(o{i}, "
+        f"{['red', 'green', 'blue'][i % 3]}).\nend(model({i})).\n" for i in range(1, 13)))
+    ds = Dataset.from_ace(tmp_path / "c.s")
+    cands = candidates(ds.settings, Context(), ds.constants, ds.thresholds)
+    colours = sorted({c.lits[0].args[1] for c in cands if c.lits[0].name == "colour"})
+    assert colours == ["blue", "red"]                   # never green: it is not in #[...]
+    used = Context(mode_uses={1: 2})
+    assert not [c for c in candidates(ds.settings, used, ds.constants, ds.thresholds)
+                if c.lits[0].name == "shape"]
+    once = Context(mode_uses={1: 1})
+    assert [c for c in candidates(ds.settings, once, ds.constants, ds.thresholds)
+            if c.lits[0].name == "shape"]
+
+
+def test_deterministic(tmp_path, mach):
+    """Same data and seed, same tree, program and cross-validation folds."""
+    ds, model = mach
+    a = cross_validate(TreeLearner(), ds, k=4, seed=3).as_dict()
+    b = cross_validate(TreeLearner(), ds, k=4, seed=3).as_dict()
+    assert a["per_fold"] == b["per_fold"] and a["nodes"] == b["nodes"]
+    s = synth.write_dataset(tmp_path, "det", synth.ace_mutagenesis(60, 9))
+    p1 = TreeLearner().fit(Dataset.from_ace(s)).program()
+    p2 = TreeLearner().fit(Dataset.from_ace(s)).program()
+    assert p1 == p2 and synth.ace_mutagenesis(60, 9) == synth.ace_mutagenesis(60, 9)
