@@ -1,5 +1,4 @@
 """Generated buildings: connected, exactly n places, one entrance hall on floor 0, consistent geometry."""
-import time
 
 import networkx as nx
 import pytest
@@ -71,20 +70,17 @@ def test_minimal_and_errors():
     assert generate_building(20, seed=0, start=None).start is None
 
 
-def test_large_is_fast():
-    t = time.perf_counter()
+def test_large_building_is_consistent():
+    # speed is measured by bench/bench_navigation.py, not asserted here
     w = generate_building(10 ** 4, seed=1)
-    assert time.perf_counter() - t < 2.0
     assert len(w.labels) == 10 ** 4 and nx.is_connected(w.graph())
     assert geometry_problems(w) == []
 
 
 @pytest.mark.slow
-def test_hundred_thousand_in_seconds():
-    t = time.perf_counter()
+def test_hundred_thousand_places():
     w = generate_building(10 ** 5, seed=2)
-    assert time.perf_counter() - t < 6.0
-    assert len(w.labels) == 10 ** 5
+    assert len(w.labels) == 10 ** 5 and nx.is_connected(w.graph())
 
 
 def test_touch_and_overlap():
