@@ -48,18 +48,17 @@ def learn(train: str, seed: int):
     return pol, f"{desc}; learned in {time.perf_counter() - t:.1f} s"
 
 
-def _per_call(fn, items, repeat: int) -> float:
-    """Median over ``repeat`` rounds of the mean seconds per call of ``fn`` over ``items``."""
-    rounds = []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        for x in items:
-            fn(x)
-        rounds.append((time.perf_counter() - t) / len(items))
-    return statistics.median(rounds)
+def _batch(fn, items) -> float:
+    """Mean seconds per call of ``fn`` over ``items``."""
+    t = time.perf_counter()
+    for x in items:
+        fn(x)
+    return (time.perf_counter() - t) / len(items)
 
 
-def bench_latency(policy, n_places: int = 1000, repeat: int = 5, seed: int = 0) -> dict:
+def bench_latency(policy, n_places: int = 1000, rounds: int = 7, seed: int = 0) -> dict:
+    """Interleaved rounds (pyswip, bridge, policy) over the same views; the ratio is taken per
+    round, so load from other processes hits all three alike; medians over the rounds."""
     from relnav.bridge import get_engine
     from relnav.buildings.generator import generate_building
     from relnav.navigation import adjacency, true_view
@@ -77,18 +76,27 @@ def bench_latency(policy, n_places: int = 1000, repeat: int = 5, seed: int = 0) 
         finally:
             q.close()
 
-    # warm up: load, JIT-index, fill the fact-text cache
-    for v in views[:50]:
-        policy.alternatives(v)
-        pyswip_trivial(None)
+    def bridge_trivial(_):
         engine.once("true")
-    t_pyswip = _per_call(pyswip_trivial, views, repeat)
-    t_bridge = _per_call(lambda _: engine.once("true"), views, repeat)
-    t_policy = _per_call(policy.alternatives, views, repeat)
+
+    for v in views[:50]:  # warm up: indexes, the fact-text cache
+        policy.alternatives(v)
+        pyswip_trivial(v)
+        bridge_trivial(v)
+    t_py, t_br, t_pol = [], [], []
+    for _ in range(rounds):
+        t_py.append(_batch(pyswip_trivial, views))
+        t_br.append(_batch(bridge_trivial, views))
+        t_pol.append(_batch(policy.alternatives, views))
+    r_py = [c / a for a, c in zip(t_py, t_pol)]
+    r_br = [c / b for b, c in zip(t_br, t_pol)]
     n_alt = [len(policy.alternatives(v)) for v in views]
-    return {"views": len(views), "pyswip_s": t_pyswip, "bridge_s": t_bridge, "policy_s": t_policy,
-            "ratio_pyswip": t_policy / t_pyswip, "ratio_bridge": t_policy / t_bridge,
-            "mean_alternatives": float(np.mean(n_alt)), "mean_doors": float(np.mean([len(v.doors) for v in views]))}
+    return {"views": len(views), "rounds": rounds, "pyswip_s": statistics.median(t_py),
+            "bridge_s": statistics.median(t_br), "policy_s": statistics.median(t_pol),
+            "ratio_pyswip": statistics.median(r_py), "ratio_pyswip_range": (min(r_py), max(r_py)),
+            "ratio_bridge": statistics.median(r_br),
+            "mean_alternatives": float(np.mean(n_alt)),
+            "mean_doors": float(np.mean([len(v.doors) for v in views]))}
 
 
 def bench_steps(policy, sizes, buildings: int, starts: int, seed: int) -> tuple[list, list]:
@@ -150,7 +158,9 @@ def main(argv=None) -> None:
     print(f"  relnav bridge round trip (once(true)):   {lat['bridge_s'] * 1e6:8.1f} µs")
     print(f"  policy decision (alternatives(view)):    {lat['policy_s'] * 1e6:8.1f} µs")
     verdict = "meets" if lat["ratio_pyswip"] <= 3.0 else "MISSES"
-    print(f"  ratio policy / pyswip round trip: {lat['ratio_pyswip']:.2f}x ({verdict} the 3x target); "
+    lo, hi = lat["ratio_pyswip_range"]
+    print(f"  ratio policy / pyswip round trip: {lat['ratio_pyswip']:.2f}x (median of {lat['rounds']} "
+          f"interleaved rounds, range {lo:.2f}-{hi:.2f}; {verdict} the 3x target); "
           f"policy / bridge round trip: {lat['ratio_bridge']:.2f}x")
 
     rows, gen = bench_steps(policy, a.sizes, a.buildings, a.starts, a.seed)
