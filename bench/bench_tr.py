@@ -7,8 +7,10 @@ conditions fail (arithmetic over the numeric percepts) above the active one, so
 every tick evaluates the whole stack.  Each tick writes ``--facts`` percept facts
 (``val(f<i>, X)``) into the belief store and evaluates the stack — one Prolog
 query per tick.  Printed next to it, measured in the same process: one bare
-bridge query ``eng.query("true")``, one ``set_facts`` of the same beliefs, and one
-stack evaluation on unchanged beliefs.
+pyswip query (``X = 1`` through pyswip's own ``Prolog.query``, on the bridge's
+Prolog object), one bare bridge query ``eng.query("true")``, one ``set_facts`` of
+the same beliefs, and one stack evaluation on unchanged beliefs.  Ratios are
+against the bare pyswip query of the same run (the machine may be loaded).
 """
 from __future__ import annotations
 
@@ -72,19 +74,33 @@ def main(argv=None):
     assert run.ticks[-1].path == (("top", 4), ("mid(b)", 3), ("low(b, c)", 3)), run.ticks[-1].path
 
     facts = percept_facts(world.percepts())
+    prolog = eng._prolog   # pyswip's Prolog object (the bridge owns the only pyswip import)
+
+    def pyswip_bare():
+        q = prolog.query("X = 1")
+        try:
+            list(q)
+        finally:
+            q.close()
+
+    for _ in range(200):
+        pyswip_bare()
+    raw = timeit(pyswip_bare, 2000)
     bare = timeit(lambda: eng.query("true"), 2000)
     setf = timeit(lambda: eng.set_facts(it.bm, facts), 500)
     step = timeit(lambda: eng.once("relnav_tr:tr_step(PM, BM, top, 32, P)", PM=it.pm, BM=it.bm), 500)
     it.close()
     print(f"T-R interpreter, 3-level nested program, {a.facts}-fact belief store, {len(run.ticks)} ticks")
-    print("| measure | time per call | per second |")
-    print("|---|---:|---:|")
+    print("| measure | time per call | per second | x bare pyswip query |")
+    print("|---|---:|---:|---:|")
     for name, s in (("interpreter tick (write beliefs + evaluate stack + act)", per_tick),
+                    ("bare pyswip query Prolog.query(\"X = 1\")", raw),
                     ('bare bridge query eng.query("true")', bare),
                     (f"bridge set_facts of the same {a.facts} beliefs (generic path)", setf),
                     ("stack evaluation alone (tr_step/5)", step)):
-        print(f"| {name} | {1e6 * s:.0f} µs | {1 / s:,.0f} |")
-    print(f"\none tick costs {per_tick / bare:.1f} bare queries")
+        print(f"| {name} | {1e6 * s:.0f} µs | {1 / s:,.0f} | {s / raw:.1f} |")
+    print(f"\ninterpreter: {1 / per_tick:,.0f} ticks/s; one tick costs {per_tick / raw:.1f} bare "
+          f"pyswip queries ({per_tick / bare:.1f} bare bridge queries)")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,11 @@
 """N2: corner finding with 16 noisy range sensors (Nilsson 2000, §VII-B, Willeke's runs).
 
+Simulator: IR-SIM (PyPI ``ir-sim``, :mod:`relnav.sim.corner_irsim`; headless,
+differential drive, 16-beam lidar, a rectangular enclosure and box obstacles drawn
+per seed) with a sonar-like specular-loss model layered on the lidar ranges.
+``backend="own"`` runs the same protocol on the fast ray-casting simulator
+:mod:`relnav.sim.corner` instead (same geometry and noise model).
+
 Protocol (everything seeded from ``seed``):
 
 1. A scripted teacher (:class:`relnav.sim.corner.Teacher`, the joystick) drives
@@ -8,14 +14,15 @@ Protocol (everything seeded from ``seed``):
    corner; the inputs are the 16 noisy range readings.  ``n_sets`` independent
    sets of teacher runs are drawn; learned results are means over the sets.
 2. Squish learns a program with per-node classifiers (logistic regression with and
-   without Willeke's rule; a TLU with the rule), with nearest neighbour, and with
-   interval boxes.  Each is written as a T-R program file and read back safely.
+   without Willeke's rule) and with nearest neighbour (``programs="all"`` adds a
+   TLU with the rule and interval boxes).  Each is written as a T-R program file
+   and read back safely.
 3. Every program — and the hand-written one (``relnav/domains/corner_tr.pl``) — is
    run by the T-R interpreter from ``n_starts`` random starts and layouts (the same
-   for every row) under three conditions (:data:`CONDITIONS`): plain T-R switching
-   (k = 1); k = 3 consecutive evaluations must agree before the rule switches
-   (Willeke's "three readings in a row"); each beam averaged over its last 3
-   readings.
+   for every row) under the conditions of :data:`CONDITIONS`: plain T-R switching
+   on raw readings (k = 1) and each beam averaged over its last 3 readings (k = 3);
+   ``conditions=ALL_CONDITIONS`` adds "confirm 3" (the rule switches only after 3
+   consecutive evaluations agree).
 4. Measured: success (the goal rule fired in a true enclosure corner), false goals,
    runs with a collision and mean refused moves, steps, and *mid-turn
    mis-switches*: switches from a turning rule to forward while the heading is more
@@ -31,21 +38,25 @@ from pathlib import Path
 
 import numpy as np
 
-PROGRAMS = (
+ALL_PROGRAMS = (
     ("classifier+willeke", "classifier", {"willeke": True}),
     ("classifier", "classifier", {"willeke": False}),
     ("tlu+willeke", "classifier", {"willeke": True, "model": "tlu"}),
     ("nn", "nn", {"max_vectors": 25}),
     ("box", "box", {}),
 )
+#: The programs of the default run (the issue's: classifiers with and without
+#: Willeke's rule, nearest neighbour).
+PROGRAMS = tuple(p for p in ALL_PROGRAMS if p[0] in ("classifier+willeke", "classifier", "nn"))
 MISALIGNED = math.radians(10)
 
 
-def teacher_demos(n: int, seed: int):
+def teacher_demos(n: int, seed: int, backend: str = "irsim"):
     """``n`` teacher runs, each in a layout with two obstacles; and their right turns."""
-    from relnav.sim.corner import CornerWorld, Teacher, random_layout
+    from relnav.sim.corner import Teacher, random_layout
+    from relnav.sim.corner_irsim import make_world
     from relnav.tr.squish import Demo
-    world, teacher = CornerWorld(), Teacher()
+    world, teacher = make_world(backend), Teacher()
     demos, turns = [], []
     for i in range(n):
         layout = random_layout(np.random.default_rng([seed, i]), world.config, n=2)
@@ -65,11 +76,13 @@ def teacher_demos(n: int, seed: int):
 
 
 def evaluate(programs, root, starts, *, confirm=1, average=1, engine=None, trace_start=None,
-             max_ticks=400):
-    from relnav.sim.corner import CornerConfig, CornerWorld, TRAdapter
+             max_ticks=300, backend="irsim", rows_only=False):
+    """Run ``root`` from every start seed; summary (or the per-run rows) and one trace."""
+    from relnav.sim.corner import CornerConfig, TRAdapter
+    from relnav.sim.corner_irsim import make_world
     from relnav.tr.interpreter import Interpreter
     it = Interpreter(programs, engine=engine, confirm=confirm)
-    world = CornerWorld(CornerConfig(average=average))
+    world = make_world(backend, CornerConfig(average=average))
     rows, trace = [], None
     try:
         for s in starts:
@@ -92,6 +105,12 @@ def evaluate(programs, root, starts, *, confirm=1, average=1, engine=None, trace
                 trace = (np.array([p for _, _, p in log] + [world.pose.copy()]), list(world.obstacles))
     finally:
         it.close()
+    if rows_only:
+        return rows, trace
+    return summarize(rows), trace
+
+
+def summarize(rows: list) -> dict:
     ok = np.array([r["success"] for r in rows])
     steps = np.array([r["steps"] for r in rows])
     statuses: dict = {}
@@ -104,36 +123,44 @@ def evaluate(programs, root, starts, *, confirm=1, average=1, engine=None, trace
             "steps_mean": float(steps[ok].mean()) if ok.any() else None,
             "steps_sd": float(steps[ok].std()) if ok.any() else None,
             "misswitch_mean": float(np.mean([r["misswitch"] for r in rows])),
-            "statuses": statuses}, trace
+            "statuses": statuses}
 
 
-#: (label, confirm, average): plain T-R switching; switch only after 3 agreeing
-#: evaluations (Willeke's "three readings in a row"); each beam the mean of its last
-#: 3 readings.
-CONDITIONS = (("k=1", 1, 1), ("confirm 3", 3, 1), ("mean of 3", 1, 3))
+#: (label, confirm, average): plain T-R switching on raw readings (k = 1); each beam
+#: the mean of its last 3 readings (k = 3); switch only after 3 agreeing evaluations
+#: (Willeke's "three readings in a row").
+ALL_CONDITIONS = (("k=1", 1, 1), ("mean of 3", 1, 3), ("confirm 3", 3, 1))
+CONDITIONS = ALL_CONDITIONS[:2]
+CHUNK = 10
 
 
 def _task(t):
-    """One (program, condition) evaluation; module level so it runs in a spawned worker."""
+    """One (program, condition, chunk of starts) evaluation; module level so it runs in a
+    spawned worker."""
     from relnav.bridge import get_engine
     from relnav.tr.program import load_programs
-    label, dset, path, root, (cond, confirm, average), starts, want_trace = t
+    label, dset, path, root, (cond, confirm, average), starts, trace_start, backend = t
     eng = get_engine()
-    r, tr = evaluate(load_programs(path, engine=eng), root, starts, confirm=confirm,
-                     average=average, engine=eng,
-                     trace_start=starts[0] if want_trace else None)
-    return label, dset, cond, r, tr
+    rows, tr = evaluate(load_programs(path, engine=eng), root, starts, confirm=confirm,
+                        average=average, engine=eng, trace_start=trace_start,
+                        backend=backend, rows_only=True)
+    return label, dset, cond, rows, tr
 
 
 METRICS = ("success", "false_goal", "collision_runs", "collisions_mean", "misswitch_mean")
 
 
-def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 50,
-        n_demos: int = 20, n_sets: int = 3, conditions=CONDITIONS, quick: bool = False) -> dict:
+def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 40,
+        n_demos: int = 20, n_sets: int = 2, conditions=CONDITIONS, programs=PROGRAMS,
+        backend: str = "irsim", quick: bool = False) -> dict:
+    import time
     from relnav.experiments.common import derive_seed, pool_map
     from relnav.sim.corner import BEAM_NAMES, HAND_PROGRAM
     from relnav.tr.squish import Squish
 
+    t0 = time.perf_counter()
+    if programs == "all":
+        programs = ALL_PROGRAMS
     if quick:
         n_starts, n_demos, n_sets = 6, 6, 1
     out_dir = Path(out_dir)
@@ -141,13 +168,18 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 50,
     starts = [int(x) for x in np.random.default_rng(derive_seed(seed, 2)).integers(
         0, 2**31 - 1, size=n_starts)]
 
-    tasks = [("hand-written", 0, str(HAND_PROGRAM), "find_corner", c, starts, c[1:] == (1, 1))
-             for c in conditions]
+    chunks = [starts[i:i + CHUNK] for i in range(0, len(starts), CHUNK)]
+
+    def jobs_of(label, dset, path, root, trace):
+        return [(label, dset, path, root, c, ch, starts[0] if trace and c[1:] == (1, 1) and j == 0
+                 else None, backend) for c in conditions for j, ch in enumerate(chunks)]
+
+    tasks = jobs_of("hand-written", 0, str(HAND_PROGRAM), "find_corner", True)
     texts, sizes, turns = {}, {}, []
     for dset in range(n_sets):
-        demos, t = teacher_demos(n_demos, derive_seed(seed, 1, dset) % 100_000)
+        demos, t = teacher_demos(n_demos, derive_seed(seed, 1, dset) % 100_000, backend)
         turns.append(t)
-        for label, gen, kw in PROGRAMS:
+        for label, gen, kw in programs:
             sq = Squish(gen, seed=seed, **kw).fit(demos)
             tag = label.replace("+", "_")
             name = "corner_" + tag
@@ -158,15 +190,16 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 50,
             if dset == 0:
                 texts[label] = text
             sizes.setdefault(label, []).append(len(sq.tree_))
-            tasks += [(label, dset, str(path), name, c, starts, dset == 0 and c[1:] == (1, 1))
-                      for c in conditions]
+            tasks += jobs_of(label, dset, str(path), name, dset == 0)
+    t_learn = time.perf_counter() - t0
     done = pool_map(_task, tasks, jobs=jobs, desc="n2")
 
-    results, traces, per_set = {}, {}, {}
-    for label, dset, cond, r, tr in done:
-        per_set.setdefault((label, cond), []).append(r)
+    results, traces, rows = {}, {}, {}
+    for label, dset, cond, rs, tr in done:
+        rows.setdefault((label, cond), {}).setdefault(dset, []).extend(rs)
         if tr is not None:
             traces[label] = tr
+    per_set = {k: [summarize(v[d]) for d in sorted(v)] for k, v in rows.items()}
     for (label, cond), rs in per_set.items():
         agg = {m: float(np.mean([r[m] for r in rs])) for m in METRICS}
         agg["success_sd"] = float(np.std([r["success"] for r in rs]))
@@ -176,7 +209,9 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 50,
         agg.update(program=label, condition=cond, sets=len(rs), per_set=rs)
         results[f"{label} / {cond}"] = agg
     summary = {"experiment": "N2", "seed": seed, "n_starts": n_starts, "n_demos": n_demos,
-               "n_sets": n_sets, "demo_turns": turns, "results": results}
+               "n_sets": n_sets, "demo_turns": turns, "results": results, "backend": backend,
+               "seconds": {"demos_and_learning": round(t_learn, 1),
+                           "total": round(time.perf_counter() - t0, 1)}, "jobs": jobs}
     k1 = [r for r in results.values() if r["condition"] == "k=1"]
     summary["headline"] = ", ".join(f"{r['program']} {100 * r['success']:.0f}%" for r in k1)
     (out_dir / "n2.json").write_text(json.dumps(summary, indent=2, default=_jsonable))
@@ -197,15 +232,21 @@ def _jsonable(x):
 
 def _markdown(s, texts) -> str:
     turns = "; ".join(", ".join(map(str, t)) for t in s["demo_turns"])
+    sim = ("IR-SIM (headless; diff-drive robot, 16-beam lidar, enclosure and box obstacles; "
+           "sonar-like specular loss layered on the lidar ranges)" if s["backend"] == "irsim"
+           else "relnav's own ray-casting simulator (relnav/sim/corner.py)")
     lines = [f"# N2 — corner finding with 16 noisy range sensors (seed {s['seed']})", "",
+             f"Simulator: {sim}. Wall time {s['seconds']['total']:.0f} s with {s['jobs']} "
+             f"job(s) (teacher runs and learning {s['seconds']['demos_and_learning']:.0f} s).", "",
              f"{s['n_starts']} random starts and obstacle layouts (the same for every row). "
              f"Squish learned from {s['n_sets']} independent sets of {s['n_demos']} teacher "
              f"runs (right turns per run: {turns}); learned rows are means over the sets "
              "(± sd of the success rate across sets).", "",
-             "Conditions: *k=1* plain T-R switching on raw readings; *confirm 3*: the active "
-             "rule switches only after 3 consecutive evaluations agree (Willeke's \"three "
-             "readings in a row\"); *mean of 3*: each beam is the mean of its last 3 "
-             "readings.", "",
+             "Conditions: *k=1* plain T-R switching on raw readings; *mean of 3*: each beam is "
+             "the mean of its last 3 readings; *confirm 3* (when run): the active rule switches "
+             "only after 3 consecutive evaluations agree (Willeke's \"three readings in a row\"). "
+             "A *mid-turn mis-switch* is a switch from turning to forward while the heading is "
+             "more than 10 degrees off the wall directions.", "",
              "| program | rules | condition | success | false goal | runs with collision | "
              "refused moves / run | mid-turn mis-switches / run | steps (successes) |",
              "|---|---|---|---|---|---|---|---|---|"]

@@ -36,3 +36,25 @@ def test_bad_demo_file_names_the_line(tmp_path):
     (tmp_path / "a.csv").write_text("x,action\n1.0,move\nfoo,move\n2.0,goal\n")
     with pytest.raises(InputError, match=r"a.csv:3"):
         read_demos(tmp_path)
+
+
+def test_corner_world_run_on_both_simulators(capsys):
+    pytest.importorskip("irsim")
+    hand = str(cli.DOMAINS / "corner_tr.pl")
+    for sim in ("irsim", "own"):
+        a = parse("tr", "run", hand, "--world", "corner", "--sim", sim, "--seed", "3", "--json")
+        assert a.func(a) == 0
+        assert '"in_corner": true' in capsys.readouterr().out
+
+
+def test_convert_a_saved_policy(tmp_path, capsys):
+    from relnav.tilde.navpolicy import learn_policy
+    policy = tmp_path / "policy.pl"
+    learn_policy(["hotel_h"]).save(policy)
+    out = tmp_path / "nav.pl"
+    a = parse("tr", "convert", str(policy), "--out", str(out), "--world", "hotel_h",
+              "--swipl-semantics")
+    assert a.func(a) == 0
+    text = capsys.readouterr().out
+    assert "decisions: 6/6 places agree" in text and "regression check against hotel_h" in text
+    assert out.read_text().startswith("% T-R program converted")

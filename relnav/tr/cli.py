@@ -10,6 +10,14 @@
 * ``relnav tr check PROGRAM.pl --model DOMAIN`` — regression property and
   completeness (``DOMAIN`` a model file or a built-in name such as ``botworld``);
   exit 1 when a check fails.
+* ``relnav tr convert POLICY.pl --out program.pl [--world W ...]`` — a learned
+  navigation policy (``relnav learn`` output) as a T-R program; prints how often
+  its decisions agree with the tree's on every place of the built-in worlds (or of
+  the given worlds) and its regression check against the first world's building;
+  exit 1 when a decision differs.
+
+``--sim irsim|own`` chooses the corner world's simulator (default IR-SIM, see
+:mod:`relnav.sim.corner_irsim`; ``own`` is the fast ray-casting one).
 """
 from __future__ import annotations
 
@@ -24,13 +32,14 @@ DOMAINS = Path(__file__).resolve().parent.parent / "domains"
 BOT_INPUTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline", "ccwb", "ccwg")
 
 
-def _world(name: str):
+def _world(name: str, sim: str = "irsim"):
     if name == "botworld":
         from relnav.sim.botworld import Botworld, TRAdapter
         return Botworld(), TRAdapter
     if name == "corner":
-        from relnav.sim.corner import CornerWorld, TRAdapter
-        return CornerWorld(), TRAdapter
+        from relnav.sim.corner import TRAdapter
+        from relnav.sim.corner_irsim import make_world
+        return make_world(sim), TRAdapter
     raise InputError(f"unknown world {name!r}; expected botworld or corner")
 
 
@@ -39,7 +48,7 @@ def cmd_run(args) -> int:
     from relnav.tr.program import load_programs
     ps = load_programs(args.program)
     root = args.root or next(iter(ps.programs.values())).head
-    env, adapter = _world(args.world)
+    env, adapter = _world(args.world, args.sim)
     env.reset(seed=args.seed)
     it = Interpreter(ps, confirm=args.confirm)
     try:
@@ -72,8 +81,9 @@ def cmd_demos(args) -> int:
         env, teacher, names = Botworld(), Teacher(), BOT_INPUTS
         vec = lambda: np.array([float(env.percepts()[k]) for k in names])
     else:
-        from relnav.sim.corner import BEAM_NAMES, CornerWorld, Teacher
-        env, teacher, names = CornerWorld(), Teacher(), BEAM_NAMES
+        from relnav.sim.corner import BEAM_NAMES, Teacher
+        from relnav.sim.corner_irsim import make_world
+        env, teacher, names = make_world(args.sim), Teacher(), BEAM_NAMES
         vec = env.reading
     for i in range(args.n):
         env.reset(seed=args.seed * 1000 + i)
@@ -125,6 +135,37 @@ def cmd_check(args) -> int:
     return 0 if rep.regression_ok and rep.complete else 1
 
 
+def cmd_convert(args) -> int:
+    from relnav.bridge import get_engine
+    from relnav.loading import load_domain, read_world
+    from relnav.tilde.navpolicy import TreePolicy
+    from relnav.tr.analysis import check_program
+    from relnav.tr.from_tree import compare, navigation_model, tree_program
+    from relnav.tr.program import load_programs_text
+    eng = get_engine()
+    pol = TreePolicy.from_file(args.policy, engine=eng)
+    if args.swipl_semantics:
+        # see relnav/tr/from_tree.py: data modules do not see library(aggregate)
+        eng.once("add_import_module(M, aggregate, end)", M=pol.module)
+    conv = tree_program(pol, name=args.name)
+    Path(args.out).write_text(conv.text)
+    names = args.world or sorted(p.stem for p in (Path(__file__).resolve().parent.parent
+                                                  / "worlds").glob("*.pl"))
+    worlds = [read_world(w, eng) for w in names]
+    res = compare(pol, conv, worlds, engine=eng)
+    print(f"wrote {args.out} ({len(conv.leaf_of)} rules for {max(conv.leaf_of.values())} leaves)")
+    print(f"decisions: {res['agree']}/{res['states']} places agree "
+          f"({res['goal_states']} goal places) over {len(worlds)} worlds")
+    for w, p, tree, tr in res["disagreements"][:20]:
+        print(f"  {w}/{p}: tree leaf {tree[0]} {[str(a) for a in tree[1]]}, T-R rule {tr[0]} {tr[1]}")
+    domain = load_domain(engine=eng)
+    rep = check_program(load_programs_text(conv.text, engine=eng),
+                        navigation_model(worlds[0], domain.actions), args.name, engine=eng)
+    print(f"regression check against {worlds[0].name}:")
+    print(rep.text())
+    return 0 if not res["disagreements"] else 1
+
+
 def add_parser(subparsers) -> None:
     tr = subparsers.add_parser("tr", help="teleo-reactive programs: run, learn, check")
     sub = tr.add_subparsers(dest="tr_command", required=True, metavar="TR_COMMAND")
@@ -138,6 +179,8 @@ def add_parser(subparsers) -> None:
     p.add_argument("--confirm", type=int, default=1,
                    help="evaluations that must agree before the active rule switches")
     p.add_argument("--json", action="store_true")
+    p.add_argument("--sim", choices=("irsim", "own"), default="irsim",
+                   help="simulator of the corner world")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("demos", help="record scripted teacher runs as CSV demo files")
@@ -145,6 +188,8 @@ def add_parser(subparsers) -> None:
     p.add_argument("--n", type=int, default=5)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True)
+    p.add_argument("--sim", choices=("irsim", "own"), default="irsim",
+                   help="simulator of the corner world")
     p.set_defaults(func=cmd_demos)
 
     p = sub.add_parser("learn", help="learn a T-R program from demos with Squish")
@@ -165,3 +210,14 @@ def add_parser(subparsers) -> None:
     p.add_argument("--model", required=True, help="model file or built-in name (botworld)")
     p.add_argument("--root", default=None)
     p.set_defaults(func=cmd_check)
+
+    p = sub.add_parser("convert", help="a learned navigation policy as a T-R program")
+    p.add_argument("policy", help="a policy file written by relnav learn")
+    p.add_argument("--out", required=True)
+    p.add_argument("--name", default="navigate")
+    p.add_argument("--world", action="append",
+                   help="compare on this world (repeatable; default: every built-in world); "
+                        "the first is the building of the regression check")
+    p.add_argument("--swipl-semantics", action="store_true",
+                   help="evaluate the tree with library(aggregate) visible, as plain swipl does")
+    p.set_defaults(func=cmd_convert)
