@@ -101,6 +101,35 @@ def main(argv=None):
         print(f"| {name} | {1e6 * s:.0f} µs | {1 / s:,.0f} | {s / raw:.1f} |")
     print(f"\ninterpreter: {1 / per_tick:,.0f} ticks/s; one tick costs {per_tick / raw:.1f} bare "
           f"pyswip queries ({per_tick / bare:.1f} bare bridge queries)")
+    corner_worlds(a.ticks // 4)
+
+
+def corner_worlds(n: int) -> None:
+    """One step of the N2 corner world (forward/turn mix, sensing included) on IR-SIM
+    and on the own ray-casting simulator, in the same process."""
+    from relnav.sim.corner import CornerWorld
+    from relnav.sim.corner_irsim import IrsimCornerWorld, available
+    worlds = [("own ray casting (relnav/sim/corner.py)", CornerWorld())]
+    if available():
+        worlds.insert(0, ("IR-SIM (relnav/sim/corner_irsim.py)", IrsimCornerWorld()))
+    acts = ("forward", "forward", "turn_right", "forward", "turn_left")
+    res = []
+    for name, w in worlds:
+        w.reset(seed=1)
+
+        def step(k=[0]):
+            k[0] += 1
+            w.step(acts[k[0] % len(acts)])
+            if k[0] % 100 == 0:
+                w.reset(seed=k[0])
+        step()
+        res.append((name, timeit(step, n)))
+    base = res[-1][1]
+    print(f"\ncorner world (N2), {n} steps each")
+    print("| simulator | time per step | steps/s | x own |")
+    print("|---|---:|---:|---:|")
+    for name, s in res:
+        print(f"| {name} | {1e6 * s:.0f} µs | {1 / s:,.0f} | {s / base:.1f} |")
 
 
 if __name__ == "__main__":

@@ -1,14 +1,13 @@
 """Corner finding with 16 range sensors (Nilsson 2000, §VII-B; experiment N2).
 
-Why not ir-sim.  The issue suggests PyPI ``ir-sim``.  It was tried: it installs
-headless (``irsim.make(world.yaml, display=False, headless=True)``, about
-0.2 ms per step with a 16-beam lidar) but (1) it adds shapely, loguru, imageio
-and PyYAML and needs a YAML file per layout, (2) its lidar noise is Gaussian
-only, while the effect N2 must show — Willeke's mid-turn mis-switch — comes from
-*sonar* readings that are lost at steep incidence (specular reflection), and (3)
-its world border is not a wall, so the enclosure and every random layout would
-have to be written as obstacles anyway.  What N2 needs is a few dozen lines of
-exact 2-D ray casting, so this module is a small, tested simulator of its own.
+Two backends.  Experiment N2 runs on the IR-SIM robot simulator
+(:mod:`relnav.sim.corner_irsim`, PyPI ``ir-sim``): its differential-drive robot,
+16-beam lidar and collision test, with the sonar model of this module layered on
+its ranges.  This module is the same world as exact 2-D ray casting in numpy,
+several times faster per step (about 7x in ``bench/bench_tr.py``); it is kept as
+the fast secondary backend (unit tests, ``--sim own``) and as the geometric
+reference: IR-SIM's noise-free ranges equal
+:func:`cast` (``tests/test_sim_corner_irsim.py``).
 
 World
 -----
