@@ -171,3 +171,41 @@ def test_numeric_percepts_and_arithmetic_conditions():
     w = Scripted(lambda t, log: {"d": 2.0 - 0.5 * t})
     run = it.run(w, "p")
     assert w.log == ["fwd"] * 4
+
+
+def test_every_program_on_the_stack_is_re_evaluated_each_tick():
+    """A middle program of a 3-level stack takes control back from its callee."""
+    it = interp("""
+        tr_program(top). tr_program(mid(X)). tr_program(low(Y)).
+        tr_rule(top, 1, done, nil).
+        tr_rule(top, 2, true, call(mid(a))).
+        tr_rule(mid(X), 1, urgent, durative(fix(X))).
+        tr_rule(mid(X), 2, true, call(low(X))).
+        tr_rule(low(Y), 1, true, durative(work(Y))).""")
+    w = Scripted(lambda t, log: {"urgent": t == 1, "done": t >= 3})
+    run = it.run(w, "top")
+    assert w.log == ["work(a)", "fix(a)", "work(a)"]
+    assert run.paths == [(("top", 2), ("mid(a)", 2), ("low(a)", 1)),
+                         (("top", 2), ("mid(a)", 1)),
+                         (("top", 2), ("mid(a)", 2), ("low(a)", 1))]
+
+
+def test_defined_predicates_and_aggregates_in_conditions():
+    it = interp("""
+        tr_program(p).
+        tr_rule(p, 1, (aggregate_all(count, seen(_), N), N >= 2), nil).
+        tr_rule(p, 2, near(X), durative(go(X))).
+        tr_rule(p, 3, true, durative(look)).
+        tr_define(near(X), (seen(X), dist(X, D), D < 1.0)).""")
+    def percepts(t, log):
+        facts = [Compound("seen", ("a",)), Compound("dist", ("a", 0.5))]
+        if "look" in log or t > 0:
+            facts.append(Compound("seen", ("b",)))
+        return facts
+    w = Scripted(percepts)
+    run = it.run(w, "p")
+    assert w.log == ["go(a)"] and run.status == "goal"
+    with pytest.raises(InputError, match="unknown aggregate"):
+        load_programs_text("tr_program(p).\ntr_rule(p, 1, aggregate_all(avg(X), q(X), _), nil).")
+    with pytest.raises(InputError, match="cannot redefine"):
+        load_programs_text("tr_program(p).\ntr_define(member(X, Y), true).")
