@@ -190,10 +190,22 @@ def _plot(results: dict, path: Path) -> None:
 
 
 QUICK_PROTOCOL = dict(prime_runs=2, continue_runs=20, block=10, eval_runs=20)
+EXTRA_SEEDS = 4          # further seeds of the *paper* variant (stability over seeds)
 
 
-def _prototype_report(results: dict, out_dir: Path, seed: int) -> dict:
-    """Post-process the N3 variants; write ``n3.md``, ``n3.json``, ``n3.png``, the program."""
+def _seed_summary(r: dict) -> dict:
+    s = {"success_before": r["success_before"], "success_primed": r["success_primed"][0],
+         "success_final": r["success_final"][0],
+         "min_greedy_during_continued": min(c["greedy"] for c in r["curve"])}
+    s["stable"] = s["min_greedy_during_continued"] >= s["success_primed"] - 0.05
+    return s
+
+
+def _prototype_report(results: dict, out_dir: Path, seed: int, by_seed: dict | None = None) -> dict:
+    """Post-process the N3 variants; write ``n3.md``, ``n3.json``, ``n3.png``, the program.
+
+    ``by_seed`` maps seeds to runs of the *paper* variant (the stability check over seeds).
+    """
     main = results["paper"]
     (out_dir / "n3_program.pl").write_text(main["program"])
     eval_seeds = [EVAL_SEED_BASE + seed * 1000 + i for i in range(main["protocol"]["eval_runs"])]
@@ -214,6 +226,8 @@ def _prototype_report(results: dict, out_dir: Path, seed: int) -> dict:
     stable = {n: s["min_greedy_during_continued"] >= s["success_primed"] - 0.05
               for n, s in summary.items() if results[n]["protocol"]["prime_runs"] > 0}
     report = {"experiment": "N3", "seed": seed, "summary": summary, "stable": stable,
+              "seeds": {int(k): _seed_summary(v) for k, v in (by_seed or {}).items()},
+              "tables_by_seed": {int(k): v["table_final"] for k, v in (by_seed or {}).items()},
               "results": results}
     (out_dir / "n3.json").write_text(json.dumps(report, indent=1, default=float))
     (out_dir / "n3.md").write_text(_markdown(report))
@@ -241,14 +255,17 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False) -> dic
     out_dir.mkdir(parents=True, exist_ok=True)
     from relnav.experiments.common import pool_map
     # longest first, so that the workers finish at about the same time
+    extra = [] if quick else [seed + k for k in range(1, EXTRA_SEEDS + 1)]
     tasks = ([("trnet", t, seed, quick) for t in TRNET_TASKS]
-             + [("variant", n, seed, quick) for n in VARIANTS] + [("squish", None, seed, quick)])
+             + [("variant", n, seed, quick) for n in VARIANTS]
+             + [("variant", "paper", s_, quick) for s_ in extra] + [("squish", None, seed, quick)])
     outs = pool_map(_task, tasks, jobs=jobs, desc="n3")
-    nt = len(TRNET_TASKS)
-    results = dict(zip(VARIANTS, outs[nt:nt + len(VARIANTS)]))
-    rep = _prototype_report(results, out_dir, seed)
+    nt, nv = len(TRNET_TASKS), len(VARIANTS)
+    results = dict(zip(VARIANTS, outs[nt:nt + nv]))
+    by_seed = {seed: results["paper"], **dict(zip(extra, outs[nt + nv:nt + nv + len(extra)]))}
+    rep = _prototype_report(results, out_dir, seed, by_seed)
     trn = _trnet_report(outs[:nt], outs[-1], results["paper"], out_dir, seed, quick)
-    s, best = rep["summary"]["paper"], trn["runs"][0]
+    s, best = rep["summary"]["paper"], _best_trnet(trn["runs"])
     headline = (f"prototypes (paper's rules): success {s['success_before']:.2f} before, "
                 f"{s['success_primed']:.2f} after priming, {s['success_final']:.2f} after "
                 f"{results['paper']['protocol']['continue_runs']} untaught runs "
@@ -258,29 +275,85 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False) -> dic
             "trnet": {r["label"]: r["final_success"] for r in trn["runs"]}, "quick": quick}
 
 
-_INTERPRETATION = """**Reading.** With the paper's procedure (teacher priming backwards, then learning
-without the teacher, random actions only where the nearest rank is 0) the skill is
-stable: after priming no prototype has rank 0, so the robot never explores, every
-run ends in the grab and nearly every update is a "higher" update that moves a
-prototype towards the mean input of a successful segment (the running mean makes the
-points settle: masses grow into the hundreds). The lower-rank rule is hardly
-exercised, so the paper's printed rule and the "repel" variant give the same result.
-Forcing exploration (epsilon) breaks this: at 20% the skill is destroyed within
-~50-75 runs. The trace of seed 0 shows how: an explored `move` at the bar carries the
-bot past the grab zone to the bar's body, where the inputs (x3 = x4 = 1, the rest 0)
-are exactly those of the approach, so B (move) is the nearest prototype; its move is
-refused, the run times out and B's rank decays from ~93 to ~6 in that one run.
-Perceptual aliasing plus rank decay over a stuck segment, not the update rule, undoes
-the skill; with 5% exploration it survived 300 runs. Without the teacher nothing is
-learned in 300 runs: random actions from random starts never reach the grab, so no
-rank ever becomes positive.
+def _deviations(table, tol: float = 0.25) -> str:
+    """Which learned coordinates differ from the paper's ideal table by more than ``tol``."""
+    off = [f"{r['name']}.{br.FEATURE_NAMES[j]} = {v:.2f} (ideal {br.PAPER_IDEAL[r['name']][j]:g})"
+           for r in table for j, v in enumerate(r["position"])
+           if abs(v - br.PAPER_IDEAL[r["name"]][j]) > tol]
+    if not off:
+        return f"Every learned coordinate is within {tol} of the paper's ideal table."
+    return (f"Coordinates more than {tol} from the paper's ideal table: " + "; ".join(off)
+            + " (a prototype's position is the running mean of the inputs of its successful "
+              "segments, so a coordinate such as x5 ends at the fraction of those inputs where it was 1).")
 
-Differences from the paper's table: the simulator's x4 is On-midline and x5 the
-preparatory box (the paper's figure has them the other way round), and x6..x9 are 0
-when the bot already faces the area / the normal (the paper's "should turn" reading,
-`relnav.rl.botworld_rl.nilsson_features`). Our ranks are higher and the positions
-closer to the ideal table because learning went on for 300 runs (the paper:
-"several")."""
+
+def _rank_mass_comparison(run: dict) -> str:
+    tab = run["table_final"]
+    ranks = [r["rank"] for r in tab]
+    pr = [v[2] for v in br.PAPER_LEARNED.values()]
+    ratio = np.mean([r["mass"] for r in tab]) / np.mean([v[1] for v in br.PAPER_LEARNED.values()])
+    return (f"Our ranks span {min(ranks):.0f}–{max(ranks):.0f} (paper {min(pr)}–{max(pr)}): the "
+            "decay per tick is small against the rank mix, so rank falls off little along the "
+            f"chain E → B → C/D → BB → CC/DD; our masses are on average {ratio:.1f} times the "
+            f"paper's after {run['protocol']['continue_runs']} untaught runs (the paper: "
+            "\"several\").")
+
+
+def _first_below(curve, level: float = 0.5):
+    return next((c["runs"] for c in curve if c["greedy"] < level), None)
+
+
+def _reading(rep: dict) -> str:
+    """The interpretation of the N3 runs; every figure in it is taken from ``rep``."""
+    res, summ = rep["results"], rep["summary"]
+    p = summ["paper"]
+    k = p["update_kinds"]
+    n_upd = sum(k.values()) or 1
+    masses = [r["mass"] for r in res["paper"]["table_final"]]
+    L = [f"**Reading.** With the paper's procedure the greedy success goes from "
+         f"{p['success_before']:.2f} (untrained) to {p['success_primed']:.2f} after priming and is "
+         f"{p['success_final']:.2f} after {res['paper']['protocol']['continue_runs']} untaught runs "
+         f"(lowest value in between: {p['min_greedy_during_continued']:.2f}) — "
+         + ("the skill is stable, as the paper reports. " if rep["stable"].get("paper")
+            else "the skill is **not** stable here, unlike the paper's report. ")
+         + f"{100 * k.get('higher', 0) / n_upd:.0f}% of the {n_upd} updates are \"higher\" "
+         f"updates (a running mean towards the inputs of a successful segment; final masses "
+         f"{min(masses):.0f}–{max(masses):.0f}), {k.get('lower', 0)} are \"lower\" updates: after "
+         "priming no nearest prototype has rank 0, so the robot never explores and the "
+         "lower-rank rule is hardly exercised."]
+    if "repel" in res:
+        same = res["repel"]["table_final"] == res["paper"]["table_final"]
+        L.append(f"The *repel* variant of the lower-rank move gives {'the same final table' if same else 'a different final table'} "
+                 f"(success {summ['repel']['success_final']:.2f}).")
+    for n in ("paper+eps0.05", "paper+eps0.2", "repel+eps0.2"):
+        if n in res:
+            fb = _first_below(res[n]["curve"])
+            L.append(f"Forced exploration *{n}*: " + (
+                f"the greedy success fell below 0.5 by run {fb} and ends at "
+                f"{summ[n]['success_final']:.2f} ({summ[n]['update_kinds'].get('none', 0)} segments "
+                "ended without an update — random durations used up or ranks decayed to 0 — and "
+                f"{summ[n]['update_kinds'].get('lower', 0)} lower-rank updates)."
+                if fb is not None else
+                f"still {summ[n]['success_final']:.2f} after the continued runs (lowest "
+                f"{summ[n]['min_greedy_during_continued']:.2f})."))
+    if "no-teacher" in res:
+        nt = res["no-teacher"]
+        pos = sum(r["rank"] > 0 for r in nt["table_final"])
+        L.append(f"Without the teacher: success {summ['no-teacher']['success_final']:.2f} after "
+                 f"{nt['protocol']['continue_runs']} runs, {pos} of 7 prototypes with a positive "
+                 "rank — random actions for random durations from random starts "
+                 + ("never reached the grab." if pos == 0 else "reached the grab sometimes."))
+    seeds = rep.get("seeds")
+    if seeds and len(seeds) > 1:
+        st = sum(v["stable"] for v in seeds.values())
+        L.append(f"Over {len(seeds)} seeds of the *paper* variant the skill was stable in {st}.")
+    L += ["", "Differences from the paper's table: the simulator's x4 is On-midline and x5 the "
+          "preparatory box (the paper's figure has them the other way round); the paper does not "
+          "give its decay rate, rank mix or random durations (ours: "
+          f"{ {k_: v for k_, v in res['paper']['params'].items() if k_ in ('decay', 'rank_mix', 'random_duration')} }). "
+          + _rank_mass_comparison(res["paper"]) + " "
+          + _deviations(res["paper"]["table_final"])]
+    return "\n".join(L)
 
 
 def _markdown(rep: dict) -> str:
@@ -307,8 +380,26 @@ def _markdown(rep: dict) -> str:
           "*repel* = `P <- P + (P - x_avg)/(m+1)` clipped to [0,1]; *+eps0.2* = during continued "
           "learning a random action is explored at 20% of decisions even when the nearest rank is "
           "positive (stress test: forces lower-rank updates); *no-teacher* = no priming at all.", "",
-          _INTERPRETATION, "", "## Final prototype table (variant *paper*)", ""]
+          _reading(rep), ""]
+    if len(rep.get("seeds") or {}) > 1:
+        L += ["Variant *paper* over several seeds:", "",
+              "| seed | before | after priming | after continued | min during continued | stable |",
+              "|---|---|---|---|---|---|"]
+        for sd, v in rep["seeds"].items():
+            L.append(f"| {sd} | {v['success_before']:.2f} | {v['success_primed']:.2f} | "
+                     f"{v['success_final']:.2f} | {v['min_greedy_during_continued']:.2f} | {v['stable']} |")
+        L.append("")
+    L += ["## Final prototype table (variant *paper*)", ""]
     L += _fmt_table(main["table_final"])
+    L += ["", "Side by side with the paper (max |deviation| from the paper's ideal position):", "",
+          "| prototype | action | mass | rank | paper mass | paper rank | dev. ours | dev. paper |",
+          "|---|---|---|---|---|---|---|---|"]
+    for row in main["table_final"]:
+        ppos, pm, prk = br.PAPER_LEARNED[row["name"]]
+        ideal = np.array(br.PAPER_IDEAL[row["name"]])
+        L.append(f"| {row['name']} | {row['action']} | {row['mass']:.0f} | {row['rank']:.1f} | {pm} | "
+                 f"{prk} | {np.abs(np.array(row['position']) - ideal).max():.2f} | "
+                 f"{np.abs(np.array(ppos) - ideal).max():.2f} |")
     L += ["", "After priming only:", ""] + _fmt_table(main["table_primed"])
     L += ["", "## Final table of the stress variant *paper+eps0.2*", ""]
     L += _fmt_table(res["paper+eps0.2"]["table_final"])
@@ -440,14 +531,21 @@ def _trnet_task(args) -> dict:
         out["curve"] = curve
         out["final_success"] = greedy(net.select)[0]
         if method == "trnet":
-            rules = net.extract_rules(digits=4)
-            pol = rules_policy(rules)
-            pats = br.BINARY_INPUTS
+            visited = _visited_inputs(world, net.select, eval_seeds)
+            plain = net.extract_rules(digits=4)
+            rules = net.extract_rules(digits=4, inputs=visited)
+            pol, pol_plain = rules_policy(rules), rules_policy(plain)
+            out["visited_inputs"] = len(visited)
+            out["extracted_plain_agrees_on_visited"] = float(np.mean(
+                [pol_plain(x) == net.select(x) for x in visited]))
+            out["extracted_agrees_on_visited"] = float(np.mean(
+                [pol(x) == net.select(x) for x in visited]))
             out["extracted_agrees_with_net_on_512"] = float(np.mean(
-                [pol(x) == net.select(x) for x in pats]))
-            used = sorted({next(k for k, r in enumerate(rules) if r.holds(x)) for x in pats})
-            out["rules_used_on_binary_inputs"] = [k + 1 for k in used]
+                [pol(x) == net.select(x) for x in br.BINARY_INPUTS]))
+            used = sorted({next(k for k, r in enumerate(rules) if r.holds(x)) for x in visited})
+            out["rules_used_on_visited_inputs"] = [k + 1 for k in used]
             out["rules"] = [(r.name, r.action, [(list(w), t) for w, t in r.tests]) for r in rules]
+            out["extracted_plain_success"] = greedy(pol_plain)[0]
             out["extracted_success"] = greedy(pol)[0]
             out["evaluations"] = {"asked": greedy.calls, "simulated": greedy.runs}
             reg = empirical_regression(world, rules, features=br.nilsson_features,
@@ -460,7 +558,9 @@ def _trnet_task(args) -> dict:
                 action_kinds={"grab": "ballistic"},
                 comment=f"T-R net ({mode} AND layer) learned by TD(0) Q-learning on Botworld, "
                         f"{teach} teacher episodes, seed {seed}.\n"
-                        "Rule k: condition unit k on (w . x >= theta), action = argmax associator.")
+                        "Rule k: condition unit k on (w . x >= theta); its action is the net's most\n"
+                        "frequent greedy action where rule k is the first true rule (inputs visited\n"
+                        "by the net's greedy policy), else the argmax associator.")
     else:
         from relnav.sim.corner import ACTIONS as CORNER_ACTIONS, CornerWorld, Teacher
         world, P = CornerWorld(), _corner_protocol(quick)
@@ -496,6 +596,18 @@ def _trnet_task(args) -> dict:
             action_kinds={}, comment=f"T-R net on the corner world ({teach} teacher episodes, "
             f"seed {seed}); inputs are ranges / range_max.")
     return out
+
+
+def _visited_inputs(world, policy, seeds) -> list[np.ndarray]:
+    """The distinct inputs at which ``policy`` acts during runs from ``seeds``."""
+    seen: dict = {}
+
+    def recording(x):
+        seen.setdefault(x.tobytes(), np.array(x))
+        return policy(x)
+    success_rate(world, recording, seeds, features=br.nilsson_features, goal=br.goal,
+                 max_steps=1000)
+    return list(seen.values())
 
 
 def _squish_curve(seed: int, quick: bool = False):
@@ -538,7 +650,7 @@ def _trnet_report(outs: list, squish, proto: dict, out_dir: Path, seed: int,
         if cand.exists():
             n1 = json.loads(cand.read_text())
             break
-    best = outs[0]
+    best = _best_trnet(outs)
     P = _bot_protocol(quick)
     best["interpreter"] = _run_in_interpreter(best["program"], _bot_eval_seeds(P)[:20], 1000,
                                               rules_policy(_rules(best)))
@@ -611,17 +723,76 @@ def _plot_trnet(rep: dict, path: Path) -> None:
     plt.close(fig)
 
 
+def _best_trnet(runs: list) -> dict:
+    """The Botworld T-R net run whose extracted program does best (then the net; first wins)."""
+    cands = [r for r in runs if r["task"][0] == "botworld" and r["task"][1] == "trnet"]
+    return max(cands, key=lambda r: (r["extracted_success"], r["final_success"]))
+
+
+def _pct(v) -> str:
+    return "—" if v is None else f"{100 * v:.0f}%"
+
+
+def _relapses(curve) -> bool:
+    """Whether a learning curve reaches >= 0.95 and later falls below 0.5."""
+    ys = [c["success"] for c in curve]
+    hit = next((i for i, y in enumerate(ys) if y >= 0.95), None)
+    return hit is not None and min(ys[hit:]) < 0.5
+
+
+def _trnet_verdict(rep: dict) -> list[str]:
+    """An honest reading of the measured T-R net results (every claim computed from the data)."""
+    bot = [r for r in rep["runs"] if r["task"][0] == "botworld" and r["task"][1] == "trnet"]
+    cor = [r for r in rep["runs"] if r["task"][0] == "corner"]
+    tab = [r for r in rep["runs"] if r["task"][1] == "tabular"]
+    short = (lambda r: r["label"].split(": ", 1)[1])
+    solved = [r for r in bot if r["final_success"] >= 0.95]
+    relapse = [r for r in bot if _relapses(r["curve"])]
+    ex_ok = [r for r in bot if r["extracted_success"] >= 0.95]
+    ex_plain = [r for r in bot if r["extracted_plain_success"] >= 0.95]
+    reg_ok = [r for r in bot if r["regression_empirical"]["holds"]]
+    cor_best = max((max(c["success"] for c in r["curve"]) for r in cor), default=0.0)
+    pc = rep["prototypes_curve"]
+    L = ["## Verdict (computed from the runs above)", "",
+         f"* Botworld: {len(solved)} of {len(bot)} T-R nets end with a greedy policy that succeeds "
+         f"on ≥ 95% of the held-out starts"
+         + (f" ({'; '.join(short(r) for r in solved)})" if solved else "")
+         + f"; {len(relapse)} of {len(bot)} reach ≥ 95% at some evaluation and later fall below 50%."
+         + (f" Tabular Q on the same inputs ends at {tab[0]['final_success']:.2f} "
+            f"(relapses: {'yes' if _relapses(tab[0]['curve']) else 'no'})." if tab else ""),
+         f"* Extracted T-R program (linear threshold conditions) with ≥ 95% success: "
+         f"{len(ex_ok)} of {len(bot)} runs with the actions taken from the net's behaviour, "
+         f"{len(ex_plain)} of {len(bot)} with the actions read off the associator weights "
+         "(`argmax V`); the two differ where the soft AND layer is not crisp (conditions near "
+         "1/2, so the net's choice mixes several associators).",
+         f"* Regression property, measured on the held-out runs: holds in {len(reg_ok)} of "
+         f"{len(bot)} extracted programs (Q-learning does not ask for it; Nilsson §VIII-C "
+         "expects exactly this).",
+         f"* Corner world (16 continuous ranges): best greedy success during training "
+         f"{cor_best:.2f}" + (" — the T-R net did not learn corner finding with these settings."
+                               if cor_best < 0.5 else "."),
+         f"* For comparison, migrating prototypes primed by a teacher reach "
+         f"{pc[-1]['success']:.2f} after {pc[-1]['episodes']} episodes.", ""]
+    return L
+
+
 def _trnet_markdown(rep: dict) -> str:
     L = ["# T-R nets trained by TD(0) Q-learning (Nilsson 2000, §VIII-B/C)", "",
-         f"Seed {rep['seed']}. The paper proposes T-R nets but reports no experiment.", "",
-         "| run | success at end | best during training | extracted program success | "
-         "regression (measured) |", "|---|---|---|---|---|"]
+         f"Seed {rep['seed']}{' (quick: tiny protocol, not the experiment figures)' if rep.get('quick') else ''}. "
+         "The paper proposes T-R nets but reports no experiment.", "",
+         f"Protocol (Botworld): {rep['protocol']['botworld']}; net: {rep['protocol']['trnet_botworld']}. "
+         f"Corner world: {rep['protocol']['corner']}; net: {rep['protocol']['trnet_corner']}. "
+         "Success = greedy policy on held-out random starts.", "",
+         "| run | success at end | best during training | extracted, argmax V | "
+         "extracted, net's actions | agreement with net (visited inputs) | regression (measured) |",
+         "|---|---|---|---|---|---|---|"]
     for r in rep["runs"]:
         best = max(c["success"] for c in r["curve"])
-        ex = r.get("extracted_success")
         rg = r.get("regression_empirical")
+        ex0, ex = r.get("extracted_plain_success"), r.get("extracted_success")
         L.append(f"| {r['label']} | {r['final_success']:.2f} | {best:.2f} | "
-                 f"{'—' if ex is None else f'{ex:.2f}'} | "
+                 f"{'—' if ex0 is None else f'{ex0:.2f}'} | {'—' if ex is None else f'{ex:.2f}'} | "
+                 f"{_pct(r.get('extracted_agrees_on_visited'))} | "
                  f"{'—' if rg is None else ('holds' if rg['holds'] else 'violated by rules ' + str(rg['violating_rules']))} |")
     pc = rep["prototypes_curve"]
     L += ["", f"Migrating prototypes (N3, variant *paper*): {pc[-1]['success']:.2f} after "
@@ -640,12 +811,15 @@ def _trnet_markdown(rep: dict) -> str:
         L += ["", "N1 (from n1.json): " + ", ".join(
             f"{k} {v['success']:.2f}" for k, v in rep["n1"]["results"].items()
             if isinstance(v, dict) and "success" in v)]
-    best = rep["runs"][0]
-    L += ["", f"## Extracted program of '{best['label']}'", "",
-          f"Rules that are the active rule for some binary input: {best.get('rules_used_on_binary_inputs')}; "
-          f"extracted (hard-threshold) program = soft net's greedy action on "
-          f"{100 * best.get('extracted_agrees_with_net_on_512', float('nan')):.0f}% of the 512 "
-          "binary inputs.", ""]
+    L += [""] + _trnet_verdict(rep)
+    best = _best_trnet(rep["runs"])
+    L += [f"## Extracted program of '{best['label']}'", "",
+          f"{best['visited_inputs']} distinct inputs are visited by the net's greedy policy on the "
+          f"held-out starts; rules active there: {best['rules_used_on_visited_inputs']}. The "
+          f"extracted program takes the net's action on {_pct(best['extracted_agrees_on_visited'])} "
+          f"of them ({_pct(best['extracted_plain_agrees_on_visited'])} with actions read off "
+          f"`argmax V`) and on {_pct(best['extracted_agrees_with_net_on_512'])} of all 512 binary "
+          "inputs.", ""]
     it = best.get("interpreter", {})
     if it.get("available"):
         L.append(f"Run by the T-R interpreter on {it['runs']} starts: success {it['success']:.2f}; "

@@ -253,3 +253,32 @@ def test_empirical_regression_holds_for_good_program_and_finds_planted_violation
     assert active_rule(bad, np.eye(4)[0], _goal) == 1
     model = empirical_model(rep, ["c0", "c1", "c2", "c3"])
     assert "fluent(c0)." in model and "action(right," in model
+
+
+def test_extraction_from_behaviour_takes_the_nets_majority_action_per_rule():
+    net = TRNet(4, ["a", "b", "c"], n_conditions=4, init_scale=1.0, seed=11).reset_learning()
+    net.V_ = np.random.default_rng(2).normal(0, 1, net.V_.shape)
+    xs = [np.array(b, float) for b in itertools.product([0, 1], repeat=4)]
+    plain = net.extract_rules(digits=None)
+    beh = net.extract_rules(digits=None, inputs=xs)
+    assert [r.tests for r in plain] == [r.tests for r in beh]      # same conditions
+    for i, r in enumerate(beh):
+        acts = [net.select(x) for x in xs if net.hard_rule(x) == i]
+        assert rules_policy(beh)(xs[0]) in net.actions
+        if acts:
+            counts = {a: acts.count(a) for a in set(acts)}
+            top = [a for a, k in counts.items() if k == max(counts.values())]
+            assert r.action == (top[0] if len(top) == 1 else plain[i].action)
+        else:
+            assert r.action == plain[i].action
+    for x in xs:       # hard_rule is the first true rule of the extracted program
+        assert next(k for k, r in enumerate(beh) if r.holds(x)) == net.hard_rule(x)
+    agree = np.mean([rules_policy(beh)(x) == net.select(x) for x in xs])
+    assert agree >= np.mean([rules_policy(plain)(x) == net.select(x) for x in xs])
+
+
+def test_crisp_net_extraction_is_the_same_either_way():
+    net = _program_net("sigmoid")
+    xs = [np.array(b, float) for b in itertools.product([0, 1], repeat=3)]
+    assert ([r.action for r in net.extract_rules(inputs=xs)]
+            == [r.action for r in net.extract_rules()] == ["a2", "a1", "a0"])

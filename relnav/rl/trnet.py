@@ -205,18 +205,50 @@ class TRNet:
         return delta
 
     # ------------------------------------------------------------ program
-    def extract_rules(self, digits: int | None = 4) -> list[LinearRule]:
-        """The implied T-R program: ``W_i . x >= -b_i -> argmax_a V[a, i]``, in order."""
+    def hard_rule(self, x) -> int:
+        """Index of the first condition with ``W_i . x + b_i >= 0`` (hard thresholds)."""
+        self._ensure()
+        z = self.W_ @ np.asarray(x, dtype=float) + self.b_
+        on = np.flatnonzero(z >= 0)
+        if self.last_true:
+            return int(on[0]) if len(on) and on[0] < self.n_conditions - 1 else self.n_conditions - 1
+        return int(on[0]) if len(on) else self.n_conditions - 1
+
+    def extract_rules(self, digits: int | None = 4, inputs=None) -> list[LinearRule]:
+        """The implied T-R program: rule ``i`` is ``W_i . x >= -b_i -> action_i``, in order.
+
+        ``action_i = argmax_a V[a, i]`` (the associator the AND unit of condition
+        ``i`` feeds most), which is the net's action wherever condition ``i`` is
+        the highest one clearly on and the higher ones clearly off.  The soft net
+        need not be that crisp: with ``inputs`` (e.g. the inputs visited by the
+        greedy policy) ``action_i`` is instead the net's most frequent greedy
+        action among those inputs at which rule ``i`` is the first true hard rule
+        (ties and rules never first fall back to ``argmax V``).  The conditions
+        are the same in both readings.
+        """
         self._ensure()
         rnd = (lambda v: float(v)) if digits is None else (lambda v: round(float(v), digits))
+        votes = [dict() for _ in range(self.n_conditions)]
+        for x in (inputs if inputs is not None else ()):
+            a = self.select(x)
+            v = votes[self.hard_rule(x)]
+            v[a] = v.get(a, 0) + 1
         rules = []
         for i in range(self.n_conditions):
             act = self.actions[int(np.argmax(self.V_[:, i]))]
+            if votes[i]:
+                best = max(votes[i].values())
+                winners = [a for a in self.actions if votes[i].get(a, 0) == best]
+                if len(winners) == 1:
+                    act = winners[0]
             if self.last_true and i == self.n_conditions - 1:
                 tests = ()
             else:
                 tests = ((tuple(rnd(v) for v in self.W_[i]), rnd(-self.b_[i])),)
+            how = (f"; net's action at {sum(votes[i].values())} visited inputs: "
+                   + ", ".join(f"{a} {k}" for a, k in sorted(votes[i].items()))) if votes[i] else ""
             rules.append(LinearRule(f"K{i + 1}", act, tests,
-                                    f"condition {i + 1}: Q = " + ", ".join(
-                                        f"{a} {v:.3f}" for a, v in zip(self.actions, self.V_[:, i]))))
+                                    f"condition {i + 1}: V = " + ", ".join(
+                                        f"{a} {v:.3f}" for a, v in zip(self.actions, self.V_[:, i]))
+                                    + how))
         return rules
