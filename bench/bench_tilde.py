@@ -8,10 +8,13 @@
    (root) examples in the same process (``relnav_tilde:tilde_native_count/4``,
    timed inside Prolog), and the split of the coverage time into Prolog
    evaluation and bridge overhead.  Target: ratio <= 3.
-2. Navigation: 10^4 (local interpretation, action) examples from the optimal
+2. ACE-layout data sets (Bongard in both layouts, mutagenesis-style
+   models): load and induction time, tree size, training and held-out
+   accuracy.
+3. Navigation: 10^4 (local interpretation, action) examples from the optimal
    traces of generated buildings, learned with the bundled navigation bias.
    Target: <= 10 s.
-3. Per-decision latency of a learned :class:`TreePolicy` next to a trivial
+4. Per-decision latency of a learned :class:`TreePolicy` next to a trivial
    bridge query (``true``).  Target: <= 3x.
 """
 from __future__ import annotations
@@ -74,7 +77,7 @@ def relational(sizes, seed: int = 0) -> list[dict]:
             native = native_per_candidate(ds, [ds.root_path() + tuple(c) for c in cands])
             rows.append({"examples": n, "facts": ds.n_facts, "load_s": load,
                          "induction_s": s["induction_seconds"], "coverage_s": s["coverage_seconds"],
-                         "prolog_s": s["coverage_prolog_seconds"],
+                         "prolog_s": s["coverage_prolog_seconds"], "split_s": s["split_seconds"],
                          "candidates": s["candidates_evaluated"], "calls": s["coverage_calls"],
                          "nodes": s["nodes"], "accuracy": s["training_accuracy"],
                          "mean_us_per_candidate": 1e6 * s["coverage_seconds"] / max(1, s["candidates_evaluated"]),
@@ -82,6 +85,32 @@ def relational(sizes, seed: int = 0) -> list[dict]:
                          "native_us_per_candidate": 1e6 * native,
                          "ratio": ours / native if native > 0 else float("nan")})
             ds.close()
+    return rows
+
+
+def ace_layouts(seed: int = 0) -> list[dict]:
+    """Load and learn the ACE-layout data sets of :mod:`relnav.tilde.synth` (held-out accuracy too)."""
+    from relnav.tilde import synth
+    from relnav.tilde.data import Dataset
+    from relnav.tilde.learner import TreeLearner
+
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        for name, gen, n in (("bongard, keys", lambda k, s: synth.ace_bongard(k, s), 700),
+                             ("bongard, models", lambda k, s: synth.ace_bongard(k, s, "models"), 700),
+                             ("mutagenesis-style, models", synth.ace_mutagenesis, 300)):
+            tag = name.split(",")[0].split("-")[0] + str(len(rows))
+            t0 = time.perf_counter()
+            ds = Dataset.from_ace(synth.write_dataset(d, tag, gen(n, seed)))
+            load = time.perf_counter() - t0
+            m = TreeLearner().fit(ds)
+            s = m.summary()
+            test = Dataset.from_ace(synth.write_dataset(d, tag + "t", gen(n, seed + 1)))
+            rows.append({"name": name, "examples": ds.n, "facts": ds.n_facts, "load_s": load,
+                         "induction_s": s["induction_seconds"], "candidates": s["candidates_evaluated"],
+                         "nodes": s["nodes"], "train": s["training_accuracy"], "test": m.score(test)})
+            ds.close()
+            test.close()
     return rows
 
 
@@ -149,23 +178,33 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     sizes = [n for n in (100, 1_000, 10_000, 100_000) if n <= a.max]
     print("Relational (Bongard-style, key layout, 3-literal join); times in seconds, costs in us:")
-    print(f"{'examples':>9} {'facts':>8} {'load':>6} {'induct':>7} {'cover':>7} {'prolog':>7} "
+    print(f"{'examples':>9} {'facts':>8} {'load':>6} {'induct':>7} {'cover':>7} {'prolog':>7} {'split':>6} "
           f"{'cands':>5} {'calls':>5} {'nodes':>5} {'acc':>5} {'mean/cand':>10} {'root/cand':>10} "
           f"{'native':>10} {'ratio':>6}")
     for r in relational(sizes, a.seed):
         print(f"{r['examples']:>9} {r['facts']:>8} {r['load_s']:>6.2f} {r['induction_s']:>7.2f} "
-              f"{r['coverage_s']:>7.2f} {r['prolog_s']:>7.2f} {r['candidates']:>5} {r['calls']:>5} "
+              f"{r['coverage_s']:>7.2f} {r['prolog_s']:>7.2f} {r['split_s']:>6.2f} {r['candidates']:>5} {r['calls']:>5} "
               f"{r['nodes']:>5} {r['accuracy']:>5.3f} {r['mean_us_per_candidate']:>10.1f} "
               f"{r['root_us_per_candidate']:>10.1f} {r['native_us_per_candidate']:>10.1f} "
               f"{r['ratio']:>6.2f}")
     print("  cover = wall time of the learner's coverage calls (bridge included), prolog = time "
           "inside Prolog of those calls;")
+    print("  split = wall time of storing node sets (root, and the chosen test's yes/no split at "
+          "every node);")
     print("  mean/cand = cover / candidates over the whole induction (nodes shrink with depth); "
           "root/cand = one scoring")
     print("  call of all root candidates over all examples, per candidate; native = one "
           "aggregate_all/3 count query of the")
     print("  same candidate over the same examples, timed inside Prolog (best of 3); ratio = "
           "root/cand / native (target <= 3).")
+    print()
+    print("ACE-layout data sets (relnav.tilde.synth; held-out set of the same size, next seed):")
+    print(f"{'data set':>27} {'examples':>8} {'facts':>7} {'load s':>7} {'induct s':>8} {'cands':>6} "
+          f"{'nodes':>5} {'train':>6} {'test':>6}")
+    for r in ace_layouts(a.seed):
+        print(f"{r['name']:>27} {r['examples']:>8} {r['facts']:>7} {r['load_s']:>7.2f} "
+              f"{r['induction_s']:>8.2f} {r['candidates']:>6} {r['nodes']:>5} {r['train']:>6.3f} "
+              f"{r['test']:>6.3f}")
     print()
     nav = navigation(a.nav, a.seed)
     print(f"Navigation: {nav['examples']} examples from {nav['buildings']} generated buildings "

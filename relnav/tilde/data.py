@@ -67,9 +67,10 @@ class Dataset:
     n_facts: int = 0
     _consts: dict = field(default_factory=dict)
     _thresh: dict = field(default_factory=dict)
-    #: Coverage-scoring profile: calls, wall seconds around the bridge calls, seconds inside Prolog.
+    #: Profile: scoring calls, their wall seconds (bridge included) and seconds inside Prolog;
+    #: wall seconds of storing node sets (root and splits).
     profile: dict = field(default_factory=lambda: {"score_calls": 0, "score_seconds": 0.0,
-                                                    "prolog_seconds": 0.0})
+                                                    "prolog_seconds": 0.0, "split_seconds": 0.0})
 
     # -- construction -------------------------------------------------------------
     @classmethod
@@ -208,10 +209,19 @@ class Dataset:
 
     # -- Prolog-side operations (one call each) ----------------------------------------------
     def set_node(self, node: int, ids: Sequence[int]) -> np.ndarray:
-        self.engine.once("relnav_tilde:tilde_set_node(D, N, Is)", D=self.module, N=node,
-                         Is=[int(i) for i in ids])
+        t0 = time.perf_counter()
+        self._set_node(node, ids)
+        counts = self._node_counts(node)
+        self.profile["split_seconds"] += time.perf_counter() - t0
+        return counts
+
+    def _node_counts(self, node: int) -> np.ndarray:
         return np.array(self.engine.value("relnav_tilde:tilde_node_counts(D, N, Cs)", "Cs",
                                           D=self.module, N=node), dtype=float)
+
+    def _set_node(self, node: int, ids: Sequence[int]) -> None:
+        self.engine.once("relnav_tilde:tilde_set_node(D, N, Is)", D=self.module, N=node,
+                         Is=[int(i) for i in ids])
 
     def score(self, node: int, path: tuple, cands: list[tuple]) -> np.ndarray:
         """Per-class counts of the node's examples covered by ``path + c`` for every candidate."""
@@ -224,8 +234,10 @@ class Dataset:
         return np.array(r["R"], dtype=float).reshape(len(cands), len(self.classes))
 
     def split(self, node: int, path: tuple, cand: tuple, yes: int, no: int):
+        t0 = time.perf_counter()
         r = self.engine.value("relnav_tilde:tilde_split(D, N, P, C, Y, O, R)", "R", D=self.module,
                               N=node, P=list(path), C=list(cand), Y=yes, O=no)
+        self.profile["split_seconds"] += time.perf_counter() - t0
         return np.array(r.args[0], dtype=float), np.array(r.args[1], dtype=float)
 
     def classify(self, rules: list[tuple[tuple, int]], ids: Sequence[int]) -> np.ndarray:

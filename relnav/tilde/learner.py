@@ -295,7 +295,8 @@ class TreeLearner:
                 "candidates_evaluated": self.n_candidates_, "coverage_calls": self.n_calls_,
                 "induction_seconds": self.induction_seconds_,
                 "coverage_seconds": self.profile_["score_seconds"],
-                "coverage_prolog_seconds": self.profile_["prolog_seconds"]}
+                "coverage_prolog_seconds": self.profile_["prolog_seconds"],
+                "split_seconds": self.profile_["split_seconds"]}
 
 
 def _bg_terms(ds: Dataset) -> list:
