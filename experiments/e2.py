@@ -95,6 +95,38 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     return {"headline": head, **{k: data[k] for k in ("methods", "policy_vs_lrta", "policy_overhead")}}
 
 
+def demo(seed: int = 0, runs: int = 10) -> str:
+    """The E2 comparison in one process, as text for ``make demo``: learn the policy from the
+    training buildings, print its tree, then optimal / policy / LRTA* / random from every
+    non-goal place of the unseen building (the seeds of ``relnav compare``), next to the
+    paper's figures."""
+    from relnav.loading import read_world
+    from relnav.navigation.cli import compare
+
+    cfg = DEFAULT
+    test = read_world(cfg["test"])
+    policy, info = learn_policy([read_world(w) for w in cfg["train"]],
+                                max_per_start=cfg["max_per_start"], seed=seed)
+    starts = [p for p in test.places if p not in set(test.goals())]
+    data = compare(test, policy, starts, runs=runs, seed=seed)
+    rows = []
+    for k in METHODS:
+        pub = PUBLISHED[k]
+        rows.append((NAMES[k], "-" if pub[0] is None else f"{pub[0]} ± {pub[1]}",
+                     fmt_ms(data[k]["mean"], data[k]["sd"]), f"{data[k]['reached']}/{data[k]['runs']}"))
+    pv = data["policy_vs_lrta"]
+    lines = [f"Navigation policy learned ({info['kind']}) from the optimal traces of "
+             f"{', '.join(cfg['train'])}:", "", (_tree_text(policy) or "").rstrip(), "",
+             f"Unseen building {cfg['test']} ({len(test.labels)} places): every non-goal place as start "
+             f"x {runs} seeded runs, steps to the entrance hall (mean ± sd):", "",
+             md_table(("method", "published (Cocora et al. 2006)", "measured", "reached/runs"), rows), "",
+             f"Policy vs LRTA*: Welch t-test p = {_p(pv['p'])}; LRTA* needed fewer steps than the policy "
+             f"in {pv['lrta_better_runs']} of {pv['paired_runs']} paired runs.",
+             f"Same numbers: relnav compare --world {cfg['test']} --policy POLICY.pl --runs {runs} "
+             f"--seed {seed} (POLICY.pl from relnav learn {' '.join(cfg['train'])} --out POLICY.pl)."]
+    return "\n".join(lines) + "\n"
+
+
 def _tree_text(policy) -> str | None:
     lr = getattr(policy, "learner", None)
     if lr is not None and callable(getattr(lr, "compact", None)):
@@ -107,6 +139,25 @@ def _tree_text(policy) -> str | None:
 
 def _p(p) -> str:
     return "n/a" if p is None else f"{p:.2g}"
+
+
+def _compare_txt(measured, published, what: str, why: str) -> str:
+    """A sentence putting a measured mean next to the published one."""
+    if measured is None:
+        return f"{what}: no run reached the goal."
+    rel = measured / published
+    if 0.85 <= rel <= 1.15:
+        return f"{what}: {measured:.2f} steps, close to the paper's {published}."
+    word = "fewer" if rel < 1 else "more"
+    return f"{what}: {measured:.2f} steps, {word} than the paper's {published} ({rel:.2f}×) — {why}."
+
+
+def _ratio_txt(m) -> str:
+    lr, po = m["lrta"]["mean"], m["policy"]["mean"]
+    if lr is None or po is None:
+        return ""
+    return (f"LRTA* needs {lr / po:.1f}× the policy's steps (paper: "
+            f"{PUBLISHED['lrta'][0] / PUBLISHED['policy'][0]:.1f}×).")
 
 
 def _analyse(rows, starts, limit) -> dict:
@@ -125,14 +176,16 @@ def _analyse(rows, starts, limit) -> dict:
                       "per_start": per_start}
     pol, lrta, opt = cell["policy"], cell["lrta"], cell["optimal"]
     t = welch([v for v in pol.values() if v is not None], [v for v in lrta.values() if v is not None])
-    better = sum(1 for key, v in pol.items()
+    won = sorted(key for key, v in pol.items()
                  if (limit + 1 if lrta.get(key) is None else lrta[key]) < (limit + 1 if v is None else v))
+    better = len(won)
     over = [v - opt[(s, 0)] for (s, k), v in pol.items() if v is not None and opt.get((s, 0)) is not None]
     om, osd = mean_sd(over)
     ratio = [v / opt[(s, 0)] for (s, k), v in pol.items()
              if v is not None and opt.get((s, 0))]
     return {"methods": methods,
-            "policy_vs_lrta": {**t, "lrta_better_runs": better, "paired_runs": len(pol)},
+            "policy_vs_lrta": {**t, "lrta_better_runs": better, "paired_runs": len(pol),
+                               "lrta_better_at": [[s, k, pol[(s, k)], lrta[(s, k)]] for s, k in won]},
             "policy_overhead": {"extra_steps_mean": om, "extra_steps_sd": osd,
                                 "ratio_mean": float(np.mean(ratio)) if ratio else None}}
 
@@ -181,7 +234,9 @@ def _markdown(data, tree, test, cfg) -> str:
         f"* Policy vs LRTA*: {pv['test']}: t = {t_txt}, "
         f"p = {_p(pv['p'])} (paper: significant at α = 0.05).",
         f"* Runs (same start, same run index) in which LRTA* needed fewer steps than the policy: "
-        f"**{pv['lrta_better_runs']} of {pv['paired_runs']}** (paper: none).",
+        f"**{pv['lrta_better_runs']} of {pv['paired_runs']}** (paper: none)"
+        + (": " + ", ".join(f"{s} run {k} ({a} vs {b})" for s, k, a, b in pv["lrta_better_at"][:8])
+           + (" ..." if len(pv["lrta_better_at"]) > 8 else "") + "." if pv["lrta_better_at"] else "."),
         f"* Policy overhead over optimal: {fmt_ms(ov['extra_steps_mean'], ov['extra_steps_sd'])} extra steps "
         f"(paper: 1.8 ± 1.55), mean ratio {r_txt} × optimal.",
         "",
@@ -214,10 +269,19 @@ def _markdown(data, tree, test, cfg) -> str:
         "standard deviations include the executor's random choices among equally good alternatives.",
         "* **LRTA\\*.** Uninformed LRTA* with maximal lookahead is implemented as greedy mapping (always "
         "travel a shortest known path to the closest unvisited place seen; ties uniform); every place "
-        "entered on the way counts as a step, as for the policy. On our smaller test building it needs "
-        "fewer steps than the paper's 30.7, but it stays several times worse than the policy.",
-        "* **Optimal.** Shortest door count to the nearest entrance hall with the full map; our test "
-        "building's shortest paths are a little shorter than the paper's 3.1 on average.",
+        "entered on the way counts as a step, as for the policy. " + _compare_txt(
+            m["lrta"]["mean"], PUBLISHED["lrta"][0], "LRTA*", "the test building is smaller than the "
+            "paper's, so exploring it takes fewer steps") + " " + _ratio_txt(m),
+        "* **Optimal.** Shortest door count to the nearest entrance hall with the full map. "
+        + _compare_txt(m["optimal"]["mean"], PUBLISHED["optimal"][0], "The optimal path",
+                       "the stand-in buildings differ from the paper's"),
+        "* **Policy never worse than LRTA\\*?** " + (
+            "Yes, in every paired run." if not pv["lrta_better_runs"] else
+            f"Not quite: {pv['lrta_better_runs']} paired runs went the other way. Where the local view "
+            "cannot tell the way to the exit (two corridors behind the doors of a corridor, as on the "
+            "test building's ring), the policy proposes both and the executor draws one uniformly; when "
+            "it draws the long way round while LRTA*'s uniform tie-break among its nearest frontier "
+            "places happens to pick the short one, LRTA* wins that run."),
         "",
     ]
     return "\n".join(lines)

@@ -391,8 +391,7 @@ def _markdown(data, cfg) -> str:
         "Only the length statistics of the paper are matched, not the way people actually draw.",
         "* **What the learner sees.** A detour or a random move in a demonstration becomes an example whose "
         "class is that move; the tree learns the majority behaviour per local situation, so occasional "
-        "detours mostly average out. That is why the policy from detoured demonstrations is far shorter "
-        "than the demonstrations themselves (the paper's observation that the policy beats the sketches).",
+        "detours mostly average out. " + _beats_sketches(s, d),
         "* **Budgets.** The paper does not give its x-axis range; we plot j = 0 … "
         f"{cfg['budgets']}. Scores count a run only if it reached the exit within j steps.",
         "",
@@ -402,3 +401,16 @@ def _markdown(data, cfg) -> str:
 
 def _p(p) -> str:
     return "n/a" if p is None else f"{p:.2g}"
+
+
+def _beats_sketches(s, d) -> str:
+    """Whether the policy learned from hand-drawn paths is shorter than the paths themselves."""
+    pol = s["policy_handdrawn"]["overhead_pct"]
+    sk = (d["handdrawn"]["length_ratio_mean"] - 1) * 100
+    if pol is None:
+        return ""
+    if pol < sk:
+        return (f"The policy learned from the sketches has {pol:.0f}% overhead, the sketches themselves "
+                f"{sk:.0f}%: as in the paper, the policy beats the paths it learned from.")
+    return (f"Unlike the paper, the policy learned from the sketches ({pol:.0f}% overhead) is not shorter "
+            f"than the sketches themselves ({sk:.0f}%).")

@@ -17,7 +17,9 @@ Protocol (everything seeded from ``seed``):
    steps per level and method; Welch t-tests Strategy 1 vs Strategy 0 per level.
 
 ``runs = 13`` gives 11 levels x 5 hotels x 2 strategies x 13 = 1430 policy runs plus
-65 LRTA* runs (the paper: 1470 runs in five hotels).
+65 LRTA* runs (the paper: 1470 runs in five hotels), plus 65 runs of the executor without
+advice (:class:`~relnav.navigation.AllNeighboursPolicy`: every neighbour proposed), the
+reference for "the policy's advice is worth nothing".
 
 Outputs in ``out_dir``: ``e4.md``, ``e4.json``, ``e4.png``.
 """
@@ -39,7 +41,7 @@ _START, _RUN = 42, 43
 
 def _hotel_task(task):
     """Learn (or reuse) the hotel's leave-one-out policy and run every level and strategy."""
-    from relnav.navigation import lrta_star, navigate
+    from relnav.navigation import AllNeighboursPolicy, lrta_star, navigate
     from relnav.navigation.executor import default_max_steps
 
     from .e3 import _learn_cached
@@ -56,6 +58,8 @@ def _hotel_task(task):
     for r, s in enumerate(starts):
         lr = lrta_star(test, s, seed=derive_seed(seed, _RUN, h, r, 99), max_steps=limit)
         rows.append(("lrta", None, h, r, s, int(lr.steps), bool(lr.reached), 0))
+        na = navigate(test, AllNeighboursPolicy(), s, seed=derive_seed(seed, _RUN, h, r, 98), max_steps=limit)
+        rows.append(("noadvice", None, h, r, s, int(na.steps), bool(na.reached), 0))
         for li, eps in enumerate(levels):
             for strategy in (0, 1):
                 res = navigate(test, pol, s, seed=derive_seed(seed, _RUN, h, r, li), max_steps=limit,
@@ -115,6 +119,30 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     return {"headline": head, "curves": res["curves"], "lrta": res["lrta"]}
 
 
+def _end_txt(c, lr, na) -> str:
+    """Where Strategy 1 ends at the highest noise level, relative to LRTA* and to the executor
+    without advice (computed, so the sentence follows the numbers)."""
+    end, l, n = c["strategy1"][-1], lr["normalised_success"], na["normalised_success"]
+    if abs(end - l) <= 0.05:
+        return (f"At the highest noise level Strategy 1 ({end:.2f}) ends where the paper says: at "
+                f"LRTA* ({l:.2f}); the executor without advice scores {n:.2f}.")
+    side = "below" if end < l else "above"
+    head = (f"**Difference:** at the highest noise level Strategy 1 ends {side} LRTA* ({end:.2f} vs "
+            f"{l:.2f}); the executor without advice scores {n:.2f}. ")
+    if end < min(l, n) - 0.05:
+        return head + ("Advice computed from labels that are all wrong is worse than no advice: the "
+                       "policy sends the robot to the wrong kind of place (a room seen as a corridor, "
+                       "the corridor towards the exit seen as a room), and the executor only falls "
+                       "back on its search after loops and dead ends. The paper's curve meets LRTA* at "
+                       "noise 1; with our noise model (every observation replaced by a *different* "
+                       "label) the advice is systematically misleading there, not merely uninformative.")
+    if abs(end - n) <= 0.05 and n < l:
+        return head + ("With every label wrong the advice is worth nothing, and what remains is the "
+                       "executor's own search (uniform choice, backtracking to the nearest AltS entry), "
+                       "which explores these hotels less efficiently than LRTA*'s nearest-frontier rule.")
+    return head + "See the table for the levels in between."
+
+
 def _at(res, eps, m) -> str:
     lv = res["levels"]
     if eps in lv:
@@ -145,13 +173,15 @@ def _analyse(rows, opt, levels) -> dict:
             reached[m].append([sum(r[6] for r in rs), len(rs)])
     for eps in levels:
         tests.append({"noise": eps, **welch(per_run[("strategy1", eps)], per_run[("strategy0", eps)])})
-    lr = [r for r in rows if r[0] == "lrta"]
-    lsc = [score(r[2], r[4], r[5], r[6]) for r in lr]
-    mu, sd = mean_sd([r[5] for r in lr if r[6]])
+    def ref(name):
+        lr = [r for r in rows if r[0] == name]
+        lsc = [score(r[2], r[4], r[5], r[6]) for r in lr]
+        mu, sd = mean_sd([r[5] for r in lr if r[6]])
+        return {"normalised_success": float(np.mean(lsc)) if lsc else None, "steps_mean": mu,
+                "steps_sd": sd, "reached": sum(r[6] for r in lr), "runs": len(lr)}
+
     return {"levels": list(levels), "curves": curves, "steps": steps, "inconsistencies": incons,
-            "reached": reached, "tests_s1_vs_s0": tests,
-            "lrta": {"normalised_success": float(np.mean(lsc)) if lsc else None, "steps_mean": mu,
-                     "steps_sd": sd, "reached": sum(r[6] for r in lr), "runs": len(lr)}}
+            "reached": reached, "tests_s1_vs_s0": tests, "lrta": ref("lrta"), "noadvice": ref("noadvice")}
 
 
 def _plot(res, levels, path: Path) -> None:
@@ -163,6 +193,9 @@ def _plot(res, levels, path: Path) -> None:
         bx.plot(levels, [s[0] for s in res["steps"][m]], color=c, linestyle=ls, marker="o", ms=3, label=name)
     ax.axhline(res["lrta"]["normalised_success"], color="#7f7f7f", linestyle=":", label="uninformed LRTA*")
     bx.axhline(res["lrta"]["steps_mean"], color="#7f7f7f", linestyle=":", label="uninformed LRTA*")
+    ax.axhline(res["noadvice"]["normalised_success"], color="#2ca02c", linestyle="-.",
+               label="executor without advice")
+    bx.axhline(res["noadvice"]["steps_mean"], color="#2ca02c", linestyle="-.", label="executor without advice")
     ax.set_xlabel("noise level (probability a label is observed wrongly)")
     ax.set_ylabel("normalised success rate")
     ax.set_ylim(0, 1.02)
@@ -189,6 +222,7 @@ def _markdown(data, cfg) -> str:
                      f"{inc['strategy0'][i]:.2f} / {inc['strategy1'][i]:.2f}",
                      "-" if t["p"] is None else f"{t['p']:.2g}"))
     lr = data["lrta"]
+    na = data["noadvice"]
     wins = sum(1 for a, b in zip(c["strategy0"], c["strategy1"]) if b > a)
     ties = sum(1 for a, b in zip(c["strategy0"], c["strategy1"]) if b == a)
     nh = cfg["n_hotels"]
@@ -209,6 +243,10 @@ def _markdown(data, cfg) -> str:
         f"{lr['normalised_success']:.3f}, {lr['steps_mean']:.1f} ± {lr['steps_sd']:.1f} steps, "
         f"reached {lr['reached']}/{lr['runs']}.",
         "",
+        f"The executor without advice (every neighbour proposed, uniform choice, AltS/frontier "
+        f"backtracking; same starts): normalised success {na['normalised_success']:.3f}, "
+        f"{na['steps_mean']:.1f} ± {na['steps_sd']:.1f} steps, reached {na['reached']}/{na['runs']}.",
+        "",
         "## Published vs measured",
         "",
         md_table(("finding", "published (Fig. 6 right, §IV-E)", "measured"), [
@@ -216,8 +254,11 @@ def _markdown(data, cfg) -> str:
              f"Strategy 1 better at {wins} of {len(lv)} levels" + (f" ({ties} equal)" if ties else "")),
             ("degradation", "smooth, towards uninformed LRTA* as noise → 1",
              f"S1 {c['strategy1'][0]:.2f} → {c['strategy1'][-1]:.2f}, S0 {c['strategy0'][0]:.2f} → "
-             f"{c['strategy0'][-1]:.2f}; LRTA* {lr['normalised_success']:.2f}"),
+             f"{c['strategy0'][-1]:.2f}; LRTA* {lr['normalised_success']:.2f}, executor without advice "
+             f"{na['normalised_success']:.2f}"),
         ]),
+        "",
+        _end_txt(c, lr, na),
         "",
         f"Reproduce: `relnav reproduce e4 --seed {data['seed']}`.",
         "",
