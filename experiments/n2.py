@@ -150,7 +150,7 @@ def _task(t):
 METRICS = ("success", "false_goal", "collision_runs", "collisions_mean", "misswitch_mean")
 
 
-def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 40,
+def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 30,
         n_demos: int = 20, n_sets: int = 2, conditions=CONDITIONS, programs=PROGRAMS,
         backend: str = "irsim", quick: bool = False) -> dict:
     import time

@@ -185,10 +185,10 @@ class IrsimCornerWorld:
         if action == "forward":
             prev = self.robot.state[:3, 0].copy()
             self.env.step([c.speed / STEP_TIME, 0.0])
-            if self.robot.collision_flag:   # refused: back to the previous pose
+            if self.robot.collision_flag:   # refused: back to the previous pose, re-scan there
                 self.collisions += 1
                 self.robot.set_state(prev.tolist())
-                self.env.step([0.0, 0.0])
+                self.robot.sensor_step()
         elif action == "turn_right":
             self.env.step([0.0, -c.turn_rate / STEP_TIME])
         elif action == "turn_left":

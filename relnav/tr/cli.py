@@ -149,8 +149,9 @@ def cmd_convert(args) -> int:
         eng.once("add_import_module(M, aggregate, end)", M=pol.module)
     conv = tree_program(pol, name=args.name)
     Path(args.out).write_text(conv.text)
-    names = args.world or sorted(p.stem for p in (Path(__file__).resolve().parent.parent
-                                                  / "worlds").glob("*.pl"))
+    names = args.world or sorted((p.stem for p in (Path(__file__).resolve().parent.parent
+                                                   / "worlds").glob("*.pl")),
+                                 key=lambda n: (n != "hotel_h", n))   # hotel h first
     worlds = [read_world(w, eng) for w in names]
     res = compare(pol, conv, worlds, engine=eng)
     print(f"wrote {args.out} ({len(conv.leaf_of)} rules for {max(conv.leaf_of.values())} leaves)")
@@ -163,6 +164,18 @@ def cmd_convert(args) -> int:
                         navigation_model(worlds[0], domain.actions), args.name, engine=eng)
     print(f"regression check against {worlds[0].name}:")
     print(rep.text())
+    from relnav.tr.from_tree import NavigationWorld
+    from relnav.tr.interpreter import Interpreter
+    it = Interpreter(load_programs_text(conv.text, engine=eng), engine=eng)
+    print(f"T-R interpreter runs in {worlds[0].name} from every place (limit {args.max_ticks} ticks):")
+    try:
+        for start in worlds[0].places:
+            nw = NavigationWorld(worlds[0], start)
+            run = it.run(nw, args.name, max_ticks=args.max_ticks, raise_on_error=False)
+            print(f"  {start}: {run.status} after {len(run.ticks)} ticks, path "
+                  + " ".join(nw.path[:12]) + (" ..." if len(nw.path) > 12 else ""))
+    finally:
+        it.close()
     return 0 if not res["disagreements"] else 1
 
 
@@ -216,8 +229,9 @@ def add_parser(subparsers) -> None:
     p.add_argument("--out", required=True)
     p.add_argument("--name", default="navigate")
     p.add_argument("--world", action="append",
-                   help="compare on this world (repeatable; default: every built-in world); "
-                        "the first is the building of the regression check")
+                   help="compare on this world (repeatable; default: every built-in world, "
+                        "hotel_h first); the first is the building of the regression check")
+    p.add_argument("--max-ticks", type=int, default=50)
     p.add_argument("--swipl-semantics", action="store_true",
                    help="evaluate the tree with library(aggregate) visible, as plain swipl does")
     p.set_defaults(func=cmd_convert)
