@@ -156,6 +156,7 @@ def latency(pol, repeat: int = 2000) -> dict:
              C("con", ("r4", "r5")), C("ro", ("r5",)), C("con", ("r4", "r6")), C("vPass", ("r6",)),
              C("floor", ("r4", 1)), C("floor", ("r2", 0)), C("floor", ("r2", 1)), C("floor", ("r5", 1)),
              C("floor", ("r6", 0)), C("floor", ("r6", 1))]
+    memo, pol.memo = pol.memo, None          # time real decisions, not memo hits
     for _ in range(50):
         pol.decide(state)
         eng.once("true")
@@ -167,7 +168,17 @@ def latency(pol, repeat: int = 2000) -> dict:
     for _ in range(repeat):
         pol.decide(state)
     dec = (time.perf_counter() - t0) / repeat
-    return {"trivial_us": 1e6 * trivial, "decision_us": 1e6 * dec, "ratio": dec / trivial}
+    r = eng.once("term_string(S, T), get_time(T0), "
+                 "forall(between(1, 1000, _), relnav_policy:policy_decide(M, S, _, _)), "
+                 "get_time(T1), D is (T1 - T0) / 1000", T=pol._state_text(state), M=pol.module)
+    pol.memo = {} if memo is None else memo
+    pol.decide(state)
+    t0 = time.perf_counter()
+    for _ in range(repeat):
+        pol.decide(state)
+    hit = (time.perf_counter() - t0) / repeat
+    return {"trivial_us": 1e6 * trivial, "decision_us": 1e6 * dec, "ratio": dec / trivial,
+            "prolog_us": 1e6 * float(r["D"]), "memo_us": 1e6 * hit}
 
 
 def main(argv=None) -> int:
@@ -214,7 +225,8 @@ def main(argv=None) -> int:
           f"{nav['nodes']} nodes, training accuracy {nav['accuracy']:.3f}  [target <= 10 s]")
     lat = latency(nav["policy"])
     print(f"Policy decision: {lat['decision_us']:.0f} us vs trivial bridge query {lat['trivial_us']:.0f} us "
-          f"(ratio {lat['ratio']:.2f}, target <= 3)")
+          f"(ratio {lat['ratio']:.2f}, target <= 3); of it {lat['prolog_us']:.0f} us evaluating the "
+          f"policy inside Prolog; a repeated state (memo hit): {lat['memo_us']:.1f} us")
     return 0
 
 

@@ -100,3 +100,19 @@ def test_e1_report_is_measured(tmp_path):
     # every Fig. 2 leaf the tree lacks is explained by its number of training examples
     for c, n in f["missing_leaves"].items():
         assert f"`{c}` ({n} training examples)" in md
+
+
+def test_decide_memo(hotel_policy, monkeypatch):
+    """A repeated state is answered without a bridge call, with the same (fresh) answer."""
+    pol = hotel_policy
+    pol.memo = {}
+    first = pol.decide(R5)
+    calls = []
+    orig = pol.engine.once
+    monkeypatch.setattr(pol.engine, "once", lambda *a, **k: calls.append(a) or orig(*a, **k))
+    again = pol.decide(list(R5))
+    assert again == first and not calls
+    again[1].append("mutated")
+    assert pol.decide(R5) == first                  # callers cannot change the memo
+    pol.memo = None
+    assert pol.decide(R5) == first and calls

@@ -276,6 +276,9 @@ class TreePolicy:
         self.learner = learner
         self.engine = engine or get_engine()
         self._fact_text: dict = {}
+        #: Decisions already made, by state (the loaded program never changes, so a state's
+        #: decision is fixed); ``None`` switches memoisation off.
+        self.memo: dict | None = {}
 
     @classmethod
     def from_file(cls, path: str | Path, engine=None) -> "TreePolicy":
@@ -318,10 +321,29 @@ class TreePolicy:
         return String("[" + ", ".join(parts) + "]")
 
     def decide(self, facts: Sequence[Any]) -> tuple[int, list[Compound]]:
-        """(leaf number, sorted ground actions) for a state (list of facts); one bridge call."""
+        """(leaf number, sorted ground actions) for a state (list of facts).
+
+        One bridge call for a state not seen before; a state seen before (same
+        facts in the same order) is answered from :attr:`memo`.
+        """
+        memo = self.memo
+        key = None
+        if memo is not None:
+            try:
+                key = tuple(facts)
+                hit = memo.get(key)
+            except TypeError:                 # an unhashable fact: no memoisation
+                key = hit = None
+            if hit is not None:
+                return hit[0], list(hit[1])
         r = self.engine.once("relnav_policy:policy_decide_text(M, T, L, As)", M=self.module,
                              T=self._state_text(facts))
-        return int(r["L"]), list(r["As"])
+        leaf, acts = int(r["L"]), list(r["As"])
+        if key is not None:
+            if len(memo) > 100_000:
+                memo.clear()
+            memo[key] = (leaf, tuple(acts))
+        return leaf, list(acts)
 
     def actions(self, facts: Sequence[Any]) -> list[Compound]:
         """Every ground action the policy proposes in the state ``facts``."""
