@@ -165,3 +165,37 @@ def test_kb_loader_round_trip(tmp_path_factory, models):
     assert [ds.classes[k] for k in ds.y] == [c for c, _ in models]
     facts = ds.example_facts()
     assert [sorted(f.args[0] for f in fs) for fs in facts] == [sorted(p) for _, p in models]
+
+
+KS = """classes([pos, neg]).
+predict(pic(+P, -C)).
+typed_language(yes).
+type(pic(key, class)).
+type(shape(key, obj, kind)).
+rmode(shape(+P, -O, #)).
+"""
+
+
+@hsettings(max_examples=25, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(["pos", "neg"]),
+                          st.lists(st.sampled_from(["circle", "square", "it's"]), max_size=4)),
+                min_size=1, max_size=8),
+       st.randoms(use_true_random=False))
+def test_key_layout_loader_groups_facts(tmp_path_factory, pics, rnd):
+    """Key layout: whatever the order of the lines, each example gets exactly its own facts."""
+    from relnav.prolog_text import term
+    d = tmp_path_factory.mktemp("keys")
+    lines = []
+    for i, (c, kinds) in enumerate(pics, 1):
+        key = term(f"p{i}") if i % 2 else str(i)
+        lines.append(f"pic({key}, {c}).")
+        lines += [f"shape({key}, o{j}, {term(k)})." for j, k in enumerate(kinds)]
+    rnd.shuffle(lines)
+    (d / "k.s").write_text(KS)
+    (d / "k.kb").write_text("\n".join(lines) + "\n")
+    ds = Dataset.from_ace(d / "k.s")
+    assert ds.layout == "keys" and ds.n == len(pics)
+    by_key = {str(n): (ds.classes[y], fs) for n, y, fs in zip(ds.names, ds.y, ds.example_facts())}
+    for i, (c, kinds) in enumerate(pics, 1):
+        cls, facts = by_key[f"p{i}" if i % 2 else str(i)]
+        assert cls == c and sorted(f.args[2] for f in facts) == sorted(kinds)
