@@ -16,7 +16,8 @@ Induction (C4.5 scheme, Blockeel & De Raedt 1998):
   highest gain;
 * **ties** go to the candidate generated first (modes in file order, then
   argument choices in order of variable introduction, then constants in
-  standard order of terms; a literal before its lookahead extensions);
+  standard order of terms; a literal before its lookahead extensions); the
+  candidates that lost a tie are kept in ``Node.ties``;
 * a node becomes a leaf when it is pure, has fewer than ``2*min_cases``
   examples, reaches ``max_depth``, or no candidate is admissible; the
   leaf predicts the majority class (ties: the class listed first);
