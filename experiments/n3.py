@@ -237,11 +237,16 @@ def _prototype_report(results: dict, out_dir: Path, seed: int, by_seed: dict | N
 def _task(args) -> dict:
     """One unit of work of :func:`run` (module level: it runs in a spawned worker)."""
     kind, what, seed, quick = args
+    import time
+    t0 = time.perf_counter()
     if kind == "variant":
-        return run_variant(what, seed, QUICK_PROTOCOL if quick else None)
-    if kind == "trnet":
-        return _trnet_task((what, seed, quick))
-    return _squish_curve(seed, quick)
+        out = run_variant(what, seed, QUICK_PROTOCOL if quick else None)
+    elif kind == "trnet":
+        out = _trnet_task((what, seed, quick))
+    else:
+        return _squish_curve(seed, quick)
+    out["seconds"] = round(time.perf_counter() - t0, 2)
+    return out
 
 
 def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False) -> dict:
@@ -503,7 +508,7 @@ def _trnet_task(args) -> dict:
     """One T-R net / tabular learning run (module level: runs in a spawned worker)."""
     task, seed, quick = args
     from relnav.rl.qlearning import TabularQ, run_q_episode, train_trnet
-    from relnav.rl.trnet import TRNet
+    from relnav.rl.trnet import TRNet, calibrate_rules
     wname, method, mode, teach = task
     if quick:
         teach = min(teach, 20)
@@ -533,13 +538,15 @@ def _trnet_task(args) -> dict:
         if method == "trnet":
             visited = _visited_inputs(world, net.select, eval_seeds)
             plain = net.extract_rules(digits=4)
-            rules = net.extract_rules(digits=4, inputs=visited)
-            pol, pol_plain = rules_policy(rules), rules_policy(plain)
+            beh = net.extract_rules(digits=4, inputs=visited)
+            rules = calibrate_rules(net, visited, digits=4)
+            pol, pol_plain, pol_beh = rules_policy(rules), rules_policy(plain), rules_policy(beh)
             out["visited_inputs"] = len(visited)
-            out["extracted_plain_agrees_on_visited"] = float(np.mean(
-                [pol_plain(x) == net.select(x) for x in visited]))
-            out["extracted_agrees_on_visited"] = float(np.mean(
-                [pol(x) == net.select(x) for x in visited]))
+            for tag, f in (("plain", pol_plain), ("behaviour", pol_beh), ("calibrated", pol)):
+                out[f"extracted_{tag}_agrees_on_visited"] = float(np.mean(
+                    [f(x) == net.select(x) for x in visited]))
+            out["extracted_behaviour_success"] = greedy(pol_beh)[0]
+            out["extracted_agrees_on_visited"] = out["extracted_calibrated_agrees_on_visited"]
             out["extracted_agrees_with_net_on_512"] = float(np.mean(
                 [pol(x) == net.select(x) for x in br.BINARY_INPUTS]))
             used = sorted({next(k for k, r in enumerate(rules) if r.holds(x)) for x in visited})
@@ -558,9 +565,9 @@ def _trnet_task(args) -> dict:
                 action_kinds={"grab": "ballistic"},
                 comment=f"T-R net ({mode} AND layer) learned by TD(0) Q-learning on Botworld, "
                         f"{teach} teacher episodes, seed {seed}.\n"
-                        "Rule k: condition unit k on (w . x >= theta); its action is the net's most\n"
-                        "frequent greedy action where rule k is the first true rule (inputs visited\n"
-                        "by the net's greedy policy), else the argmax associator.")
+                        "Rule k: condition unit k's hyperplane w . x >= theta (theta calibrated to\n"
+                        "follow the net on the inputs its greedy policy visits); its action is the\n"
+                        "net's most frequent greedy action where rule k is the first true rule.")
     else:
         from relnav.sim.corner import ACTIONS as CORNER_ACTIONS, CornerWorld, Teacher
         world, P = CornerWorld(), _corner_protocol(quick)
@@ -750,6 +757,8 @@ def _trnet_verdict(rep: dict) -> list[str]:
     relapse = [r for r in bot if _relapses(r["curve"])]
     ex_ok = [r for r in bot if r["extracted_success"] >= 0.95]
     ex_plain = [r for r in bot if r["extracted_plain_success"] >= 0.95]
+    ex_beh = [r for r in bot if r["extracted_behaviour_success"] >= 0.95]
+    faithful = [r for r in solved if r["extracted_success"] >= r["final_success"] - 0.05]
     reg_ok = [r for r in bot if r["regression_empirical"]["holds"]]
     cor_best = max((max(c["success"] for c in r["curve"]) for r in cor), default=0.0)
     pc = rep["prototypes_curve"]
@@ -761,10 +770,11 @@ def _trnet_verdict(rep: dict) -> list[str]:
          + (f" Tabular Q on the same inputs ends at {tab[0]['final_success']:.2f} "
             f"(relapses: {'yes' if _relapses(tab[0]['curve']) else 'no'})." if tab else ""),
          f"* Extracted T-R program (linear threshold conditions) with ≥ 95% success: "
-         f"{len(ex_ok)} of {len(bot)} runs with the actions taken from the net's behaviour, "
-         f"{len(ex_plain)} of {len(bot)} with the actions read off the associator weights "
-         "(`argmax V`); the two differ where the soft AND layer is not crisp (conditions near "
-         "1/2, so the net's choice mixes several associators).",
+         f"{len(ex_plain)} of {len(bot)} runs read as *argmax V*, {len(ex_beh)} with the net's "
+         f"actions, {len(ex_ok)} calibrated; of the {len(solved)} nets that solve the task, "
+         f"{len(faithful)} yield a calibrated program as good as the net.  Where the readings "
+         "differ the soft AND layer is not crisp: conditions sit near 1/2 and the net's choice "
+         "mixes several associators, which a hard decision list cannot copy exactly.",
          f"* Regression property, measured on the held-out runs: holds in {len(reg_ok)} of "
          f"{len(bot)} extracted programs (Q-learning does not ask for it; Nilsson §VIII-C "
          "expects exactly this).",
@@ -783,17 +793,28 @@ def _trnet_markdown(rep: dict) -> str:
          f"Protocol (Botworld): {rep['protocol']['botworld']}; net: {rep['protocol']['trnet_botworld']}. "
          f"Corner world: {rep['protocol']['corner']}; net: {rep['protocol']['trnet_corner']}. "
          "Success = greedy policy on held-out random starts.", "",
-         "| run | success at end | best during training | extracted, argmax V | "
-         "extracted, net's actions | agreement with net (visited inputs) | regression (measured) |",
-         "|---|---|---|---|---|---|---|"]
+         "Extracted programs, three readings of the same net (success on the held-out starts, "
+         "and in brackets agreement with the net's action on the inputs its greedy policy "
+         "visits): *argmax V* = condition `W_i . x >= -b_i`, action = largest associator weight; "
+         "*net's actions* = same conditions, action = the net's majority action where the rule "
+         "is first; *calibrated* = same hyperplane normals, thresholds re-fitted to follow the "
+         "net (`relnav.rl.trnet.calibrate_rules`) — the program written out below.", "",
+         "| run | success at end | best during training | argmax V | net's actions | "
+         "calibrated | regression of calibrated (measured) | time [s] |",
+         "|---|---|---|---|---|---|---|---|"]
+
+    def cell(r, succ, agree):
+        v = r.get(succ)
+        return "—" if v is None else f"{v:.2f} ({_pct(r.get(agree))})"
     for r in rep["runs"]:
         best = max(c["success"] for c in r["curve"])
         rg = r.get("regression_empirical")
-        ex0, ex = r.get("extracted_plain_success"), r.get("extracted_success")
         L.append(f"| {r['label']} | {r['final_success']:.2f} | {best:.2f} | "
-                 f"{'—' if ex0 is None else f'{ex0:.2f}'} | {'—' if ex is None else f'{ex:.2f}'} | "
-                 f"{_pct(r.get('extracted_agrees_on_visited'))} | "
-                 f"{'—' if rg is None else ('holds' if rg['holds'] else 'violated by rules ' + str(rg['violating_rules']))} |")
+                 f"{cell(r, 'extracted_plain_success', 'extracted_plain_agrees_on_visited')} | "
+                 f"{cell(r, 'extracted_behaviour_success', 'extracted_behaviour_agrees_on_visited')} | "
+                 f"{cell(r, 'extracted_success', 'extracted_calibrated_agrees_on_visited')} | "
+                 f"{'—' if rg is None else ('holds' if rg['holds'] else 'violated by rules ' + str(rg['violating_rules']))} | "
+                 f"{r.get('seconds', float('nan')):.0f} |")
     pc = rep["prototypes_curve"]
     L += ["", f"Migrating prototypes (N3, variant *paper*): {pc[-1]['success']:.2f} after "
           f"{pc[-1]['episodes']} episodes ({rep['prototypes_priming_runs']} of them teacher-primed).", ""]
@@ -816,10 +837,9 @@ def _trnet_markdown(rep: dict) -> str:
     L += [f"## Extracted program of '{best['label']}'", "",
           f"{best['visited_inputs']} distinct inputs are visited by the net's greedy policy on the "
           f"held-out starts; rules active there: {best['rules_used_on_visited_inputs']}. The "
-          f"extracted program takes the net's action on {_pct(best['extracted_agrees_on_visited'])} "
-          f"of them ({_pct(best['extracted_plain_agrees_on_visited'])} with actions read off "
-          f"`argmax V`) and on {_pct(best['extracted_agrees_with_net_on_512'])} of all 512 binary "
-          "inputs.", ""]
+          f"calibrated program takes the net's action on {_pct(best['extracted_agrees_on_visited'])} "
+          f"of them ({_pct(best['extracted_plain_agrees_on_visited'])} read as *argmax V*) and on "
+          f"{_pct(best['extracted_agrees_with_net_on_512'])} of all 512 binary inputs.", ""]
     it = best.get("interpreter", {})
     if it.get("available"):
         L.append(f"Run by the T-R interpreter on {it['runs']} starts: success {it['success']:.2f}; "

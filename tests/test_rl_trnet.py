@@ -268,7 +268,7 @@ def test_extraction_from_behaviour_takes_the_nets_majority_action_per_rule():
         if acts:
             counts = {a: acts.count(a) for a in set(acts)}
             top = [a for a, k in counts.items() if k == max(counts.values())]
-            assert r.action == (top[0] if len(top) == 1 else plain[i].action)
+            assert r.action == max(top, key=lambda a: net.V_[net.actions.index(a), i])
         else:
             assert r.action == plain[i].action
     for x in xs:       # hard_rule is the first true rule of the extracted program
@@ -282,3 +282,18 @@ def test_crisp_net_extraction_is_the_same_either_way():
     xs = [np.array(b, float) for b in itertools.product([0, 1], repeat=3)]
     assert ([r.action for r in net.extract_rules(inputs=xs)]
             == [r.action for r in net.extract_rules()] == ["a2", "a1", "a0"])
+
+
+def test_calibrated_extraction_is_never_worse_and_keeps_the_normals():
+    from relnav.rl.trnet import calibrate_rules
+    xs = [np.array(b, float) for b in itertools.product([0, 1], repeat=4)]
+    for seed in range(5):
+        net = TRNet(4, ["a", "b", "c"], n_conditions=5, init_scale=1.0, seed=seed).reset_learning()
+        net.V_ = np.random.default_rng(seed).normal(0, 1, net.V_.shape)
+        beh = net.extract_rules(digits=None, inputs=xs)
+        cal = calibrate_rules(net, xs, digits=None)
+        assert [r.tests[0][0] if r.tests else None for r in cal] == \
+               [r.tests[0][0] if r.tests else None for r in beh]
+        agree = (lambda rules: sum(rules_policy(rules)(x) == net.select(x) for x in xs))
+        assert agree(cal) >= agree(beh)
+        assert calibrate_rules(net, xs, digits=None) == cal           # deterministic

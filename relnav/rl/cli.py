@@ -106,14 +106,13 @@ def _prototypes(args):
 
 def _trnet(args):
     from relnav.experiments import n3
-    from relnav.rl.export import program_text
+    from relnav.rl.export import program_text, rules_policy
     from relnav.rl.qlearning import run_q_episode, train_trnet
     from relnav.rl.trnet import TRNet
 
     teach = args.teacher_episodes if args.teacher else 0
     if args.world == "botworld":
         from relnav.rl import botworld_rl as br
-        from relnav.rl.episodes import success_rate
         from relnav.sim.botworld import Botworld
         world, P = Botworld(), dict(n3.BOT_PROTOCOL)
         if args.episodes is not None:
@@ -121,19 +120,22 @@ def _trnet(args):
             P["backward"] = min(P["backward"], int(0.6 * args.episodes))
         net = TRNet(9, n3.BOT_ACTIONS, seed=args.seed, **n3.TRNET_BOT).reset_learning()
         seeds = _eval_seeds(args.seed, args.eval)
+        greedy = br.GreedyEvaluator(world, seeds)
 
         def evaluate(n):
-            return success_rate(world, n.select, seeds, features=br.nilsson_features,
-                                goal=br.goal)[0]
+            return greedy(n.select)[0]
         curve = train_trnet(world, net, P["episodes"], features=br.nilsson_features,
                             goal=br.goal, start=n3._bot_start_fn(world, P),
                             teacher=lambda w, x: br.ideal_policy(x), teacher_episodes=teach,
                             replay=P["replay"], evaluate=evaluate, eval_every=P["eval_every"],
                             max_steps=P["max_steps"], tick_discount=P["tick_discount"])
-        program = program_text("rl_trnet", net.extract_rules(), br.FEATURE_NAMES,
+        rules = net.extract_rules(inputs=n3._visited_inputs(world, net.select, seeds))
+        extracted = greedy(rules_policy(rules))[0]
+        program = program_text("rl_trnet", rules, br.FEATURE_NAMES,
                                goal=("x1", 0.5), binary=True, action_kinds={"grab": "ballistic"},
                                comment=f"relnav tr rl --method trnet, seed {args.seed}")
     else:
+        extracted = None
         from relnav.sim.corner import ACTIONS, BEAM_NAMES, CornerWorld, Teacher
         world, P = CornerWorld(), dict(n3.CORNER_PROTOCOL)
         if args.episodes is not None:
@@ -165,5 +167,6 @@ def _trnet(args):
                                        f"seed {args.seed}; inputs are ranges / range_max")
     out = {"method": "trnet", "world": args.world, "seed": args.seed,
            "teacher_episodes": teach, "episodes": P["episodes"], "curve": curve,
-           "success_final": curve[-1]["success"] if curve else None}
+           "success_final": curve[-1]["success"] if curve else None,
+           "extracted_program_success": extracted}
     return out, program

@@ -223,8 +223,8 @@ class TRNet:
         need not be that crisp: with ``inputs`` (e.g. the inputs visited by the
         greedy policy) ``action_i`` is instead the net's most frequent greedy
         action among those inputs at which rule ``i`` is the first true hard rule
-        (ties and rules never first fall back to ``argmax V``).  The conditions
-        are the same in both readings.
+        (ties go to the larger associator weight; rules never first keep
+        ``argmax V``).  The conditions are the same in both readings.
         """
         self._ensure()
         rnd = (lambda v: float(v)) if digits is None else (lambda v: round(float(v), digits))
@@ -238,9 +238,8 @@ class TRNet:
             act = self.actions[int(np.argmax(self.V_[:, i]))]
             if votes[i]:
                 best = max(votes[i].values())
-                winners = [a for a in self.actions if votes[i].get(a, 0) == best]
-                if len(winners) == 1:
-                    act = winners[0]
+                winners = [j for j, a in enumerate(self.actions) if votes[i].get(a, 0) == best]
+                act = self.actions[max(winners, key=lambda j: self.V_[j, i])]
             if self.last_true and i == self.n_conditions - 1:
                 tests = ()
             else:
@@ -252,3 +251,67 @@ class TRNet:
                                         f"{a} {v:.3f}" for a, v in zip(self.actions, self.V_[:, i]))
                                     + how))
         return rules
+
+
+def calibrate_rules(net: TRNet, inputs, *, digits: int | None = 4,
+                    sweeps: int = 3) -> list[LinearRule]:
+    """A hard T-R program that follows the soft net more closely on ``inputs``.
+
+    The conditions keep the net's hyperplane normals ``W_i`` (so they are still
+    the net's linear threshold units); only the thresholds are re-chosen, by
+    coordinate ascent (``sweeps`` passes over the conditions, each trying every
+    midpoint between successive projections ``W_i . x`` of the inputs and "never"),
+    to maximise the number of ``inputs`` at which the decision list's action --
+    the net's most frequent greedy action among the inputs where that rule is the
+    first true one -- equals the net's greedy action.  Starts from the net's own
+    thresholds ``-b_i`` and accepts only strict improvements, so it is never worse
+    on ``inputs`` than :meth:`TRNet.extract_rules` with ``inputs``, and it is
+    deterministic.  Action ties go to the larger associator weight; rules never
+    first on ``inputs`` keep ``argmax V``.
+    """
+    net._ensure()
+    X = np.array([np.asarray(x, dtype=float) for x in inputs])
+    m = net.n_conditions
+    free = m - 1 if net.last_true else m
+    k = len(net.actions)
+    target = np.array([net.actions.index(net.select(x)) for x in X])
+    Z = X @ net.W_.T
+    theta = -net.b_.copy()
+
+    def first(th):
+        on = Z[:, :free] >= th[:free]
+        idx = np.where(on.any(axis=1), on.argmax(axis=1), m - 1)
+        return idx
+
+    def score(th):
+        counts = np.zeros((m, k), dtype=int)
+        np.add.at(counts, (first(th), target), 1)
+        return int(counts.max(axis=1).sum()), counts
+
+    best, _ = score(theta)
+    for _ in range(sweeps):
+        improved = False
+        for i in range(free):
+            proj = np.unique(Z[:, i])
+            cands = list((proj[1:] + proj[:-1]) / 2) + [proj[0] - 1.0, proj[-1] + 1.0]
+            for c in cands:
+                trial = theta.copy()
+                trial[i] = c
+                sc, _ = score(trial)
+                if sc > best:
+                    best, theta, improved = sc, trial, True
+        if not improved:
+            break
+    _, counts = score(theta)
+    rnd = (lambda v: float(v)) if digits is None else (lambda v: round(float(v), digits))
+    rules = []
+    for i in range(m):
+        act = net.actions[int(np.argmax(net.V_[:, i]))]
+        if counts[i].sum():
+            top = np.flatnonzero(counts[i] == counts[i].max())
+            act = net.actions[int(max(top, key=lambda j: net.V_[j, i]))]
+        tests = () if i >= free else ((tuple(rnd(v) for v in net.W_[i]), rnd(theta[i])),)
+        rules.append(LinearRule(f"K{i + 1}", act, tests,
+                                f"condition {i + 1} (threshold {theta[i]:.3f}, net's {-net.b_[i]:.3f}); "
+                                f"net's action at {int(counts[i].sum())} of {len(X)} inputs"))
+    return rules
