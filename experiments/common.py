@@ -127,7 +127,11 @@ def welch(a: Sequence[float], b: Sequence[float]) -> dict:
     out: dict[str, Any] = {"test": "Welch two-sample t-test (scipy.stats.ttest_ind, equal_var=False)",
                            "n_a": int(a.size), "n_b": int(b.size), "t": None, "p": None}
     if a.size >= 2 and b.size >= 2 and (a.std() > 0 or b.std() > 0):
-        r = stats.ttest_ind(a, b, equal_var=False)
+        import warnings
+
+        with warnings.catch_warnings():  # nearly identical samples: scipy warns, the p value stands
+            warnings.simplefilter("ignore", RuntimeWarning)
+            r = stats.ttest_ind(a, b, equal_var=False)
         out["t"], out["p"] = _finite(r.statistic), _finite(r.pvalue)
     return out
 

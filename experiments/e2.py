@@ -33,8 +33,10 @@ PUBLISHED = {"optimal": (3.1, 0.99), "policy": (4.9, 2.18), "lrta": (30.7, 18.25
 NAMES = {"optimal": "optimal", "policy": "learned policy", "lrta": "uninformed LRTA*", "random": "random walk"}
 METHODS = ("optimal", "policy", "lrta", "random")
 
-DEFAULT = {"train": ("e2_train_1", "e2_train_2"), "test": "e2_test", "runs": 10, "max_per_start": 16}
-QUICK = {**DEFAULT, "runs": 2}
+DEFAULT = {"train": ("e2_train_1", "e2_train_2"), "test": "e2_test", "runs": 10, "max_per_start": 16,
+           "robot": True}
+QUICK = {**DEFAULT, "runs": 2, "robot": False}
+ROBOT_METHODS = ("optimal", "policy", "lrta")
 
 
 def _runs_task(task: tuple) -> list[tuple[str, str, int, int, bool]]:
@@ -53,6 +55,24 @@ def _runs_task(task: tuple) -> list[tuple[str, str, int, int, bool]]:
             for k in range(1 if m == "optimal" else runs):
                 r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s), max_steps=limit)
                 rows.append((m, s, k, int(r.steps), bool(r.reached)))
+    return rows
+
+
+def _robot_task(task: tuple) -> list[tuple[str, str, int, float, float, bool]]:
+    """Worker: one run per start and method on the simulated pyrobosim robot (run index 0, the
+    seed of the topological run 0); rows (method, start, steps, metres, seconds, reached)."""
+    from relnav.loading import read_world
+    from relnav.navigation.cli import run_seed
+    from relnav.sim.robot import drive
+
+    world_name, pref, starts, seed = task
+    world = read_world(world_name)
+    policy = load_policy(pref)
+    rows = []
+    for s in starts:
+        for m in ROBOT_METHODS:
+            r = drive(world, policy, s, method=m, seed=run_seed(seed, 0, m, s), backend="pyrobosim")
+            rows.append((m, s, r.steps, r.distance_m, r.time_s, r.reached))
     return rows
 
 
@@ -78,12 +98,22 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
                          jobs=jobs, desc="e2 runs")
     rows = sorted((r for part in parts for r in part), key=lambda r: (METHODS.index(r[0]), r[1], r[2]))
     res = _analyse(rows, starts, default_max_steps(test))
+    robot = None
+    if cfg["robot"]:
+        from relnav.sim.robot import pyrobosim_available
+
+        if pyrobosim_available():
+            with Timer() as t_robot:
+                rparts = pool_map(_robot_task, [(cfg["test"], pref, c, seed) for c in chunks], jobs=jobs,
+                                  desc="e2 simulated robot")
+            robot = _robot_summary([r for part in rparts for r in part], t_robot.seconds, rows)
     data = {"experiment": "e2", "seed": seed, "config": {**cfg, "train": list(cfg["train"])},
             "policy_kind": info["kind"], "starts": starts,
             "methods": res["methods"], "policy_vs_lrta": res["policy_vs_lrta"],
             "policy_overhead": res["policy_overhead"], "published": {k: list(v) for k, v in PUBLISHED.items()},
-            "runs": [list(r) for r in rows],
-            "timing": {"learn_seconds": round(t_learn.seconds, 2), "runs_seconds": round(t_runs.seconds, 2)}}
+            "runs": [list(r) for r in rows], "robot": robot,
+            "timing": {"learn_seconds": round(t_learn.seconds, 2), "runs_seconds": round(t_runs.seconds, 2),
+                       "robot_seconds": None if robot is None else robot.pop("seconds")}}
     write_json(out_dir / "e2.json", data)
     _plot(res, out_dir / "e2.png")
     write_text(out_dir / "e2.md", _markdown(data, tree, test, cfg))
@@ -127,6 +157,21 @@ def demo(seed: int = 0, runs: int = 10) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _robot_summary(rows, seconds: float, topo) -> dict:
+    """Metric means per method; ``same_steps``: every robot run entered exactly as many places as
+    the topological run 0 from the same start (same seed, so the same decisions)."""
+    steps0 = {(m, s): st for m, s, k, st, ok in topo if k == 0}
+    out: dict = {"seconds": round(seconds, 2), "runs": [list(r) for r in rows],
+                 "same_steps": all(steps0[(r[0], r[1])] == r[2] for r in rows)}
+    for m in ROBOT_METHODS:
+        mine = [r for r in rows if r[0] == m and r[5]]
+        dm, ds = mean_sd([r[3] for r in mine])
+        tm, ts = mean_sd([r[4] for r in mine])
+        out[m] = {"metres_mean": dm, "metres_sd": ds, "seconds_mean": tm, "seconds_sd": ts,
+                  "reached": len(mine), "runs": sum(1 for r in rows if r[0] == m)}
+    return out
+
+
 def _tree_text(policy) -> str | None:
     lr = getattr(policy, "learner", None)
     if lr is not None and callable(getattr(lr, "compact", None)):
@@ -139,6 +184,26 @@ def _tree_text(policy) -> str | None:
 
 def _p(p) -> str:
     return "n/a" if p is None else f"{p:.2g}"
+
+
+def _robot_md(data) -> list[str]:
+    rb = data.get("robot")
+    if not rb:
+        return []
+    rows = [(NAMES[m], fmt_ms(rb[m]["metres_mean"], rb[m]["metres_sd"], 1),
+             fmt_ms(rb[m]["seconds_mean"], rb[m]["seconds_sd"], 1), f"{rb[m]['reached']}/{rb[m]['runs']}")
+            for m in ROBOT_METHODS]
+    ratio = (rb["lrta"]["metres_mean"] / rb["policy"]["metres_mean"]
+             if rb["policy"]["metres_mean"] and rb["lrta"]["metres_mean"] else None)
+    return ["## On the simulated robot (pyrobosim)", "",
+            "Run 0 of every start again, driven by a pyrobosim robot (`relnav drive`): rooms and door "
+            "passages from the building's rectangles, A* on a 0.2 m occupancy grid, 1 m/s. The paper "
+            "drove a real Pioneer robot with CARMEN in the office of its Fig. 3 and reports no metric "
+            "figures.", "",
+            md_table(("method", "metres driven", "simulated seconds", "reached/runs"), rows), "",
+            "Every robot run entered exactly the places of the topological run with the same seed: "
+            + ("yes." if rb["same_steps"] else "**no** (a bug: see e2.json)"), "",
+            "" if ratio is None else f"LRTA* drives {ratio:.1f}× the policy's distance.", ""]
 
 
 def _compare_txt(measured, published, what: str, why: str) -> str:
@@ -242,6 +307,7 @@ def _markdown(data, tree, test, cfg) -> str:
         "",
         "![E2: published vs measured](e2.png)",
         "",
+    ] + _robot_md(data) + [
         "Reproduce: `relnav reproduce e2 --seed " + str(data["seed"]) + "`; the same table for any "
         "building: `relnav compare --world e2_test --policy results/e2_policy.pl --runs "
         f"{cfg['runs']} --seed {data['seed']}`.",

@@ -117,3 +117,13 @@ def test_experiment_registry():
     assert EXPERIMENTS[:4] == ("e1", "e2", "e3", "e4")
     with pytest.raises(Exception, match="not installed"):
         run_experiment("nope", None)
+
+
+def test_e2_simulated_robot_rows(e2_quick):
+    pytest.importorskip("pyrobosim")
+    d = load(e2_quick / "e2.json")
+    rows = e2._robot_task(("e2_test", str(e2_quick / "e2_policy.pl"), ["r10"], 3))
+    assert [r[0] for r in rows] == list(e2.ROBOT_METHODS) and all(r[5] for r in rows)
+    summ = e2._robot_summary(rows, 0.0, [tuple(r) for r in d["runs"]])
+    assert summ["same_steps"] is True
+    assert summ["optimal"]["metres_mean"] <= summ["policy"]["metres_mean"] <= summ["lrta"]["metres_mean"]

@@ -246,7 +246,7 @@ def summary(res: DriveResult) -> str:
              f"  {res.steps} places entered (optimal {res.optimal_steps}), {res.distance_m:.1f} m driven"
              + (f" (incl. {res.vertical_m:.1f} m up/down)" if res.vertical_m else "")
              + f", {res.time_s:.1f} s simulated time; {res.wall_s:.1f} s wall time "
-             f"({res.planning_s:.1f} s planning)",
+             f"({res.planning_s:.2f} s planning)",
              "  path: " + " -> ".join(res.path)]
     return "\n".join(lines)
 
