@@ -5,7 +5,7 @@ import pytest
 
 pytest.importorskip("relnav.bridge")
 
-from relnav.prolog_text import Compound, term  # noqa: E402
+from relnav.prolog_text import term  # noqa: E402
 from relnav.tr.from_tree import (NO_MOVE, NavigationWorld, compare, decide,  # noqa: E402
                                  navigation_model, tree_program)
 from relnav.tr.program import load_programs_text, pretty  # noqa: E402
