@@ -1,5 +1,6 @@
 """TILDE learner: ACE's mach example, synthetic concepts, export round trips, CLI."""
 import json
+import os
 import shutil
 import subprocess
 from pathlib import Path
@@ -14,9 +15,14 @@ from relnav.tilde.learner import TreeLearner, cross_validate
 from relnav.tilde.settings import read_settings
 from relnav.tilde import synth
 
-MACH = Path(__file__).resolve().parents[2] / "shared" / "data" / "ace-mach"
-if not MACH.exists():  # the tree may be checked out elsewhere
-    MACH = Path("/work/shared/data/ace-mach")
+# ACE's mach example: shared/ beside the repository (RELNAV_SHARED may point elsewhere), or the
+# copy in tests/data/ace/mach.
+MACH = Path(os.environ.get("RELNAV_SHARED", Path(__file__).resolve().parents[2] / "shared")) \
+    / "data" / "ace-mach"
+if not (MACH / "mach.out.tilde").exists():
+    MACH = Path(__file__).parent / "data" / "ace" / "mach"
+needs_mach = pytest.mark.skipif(not (MACH / "mach.out.tilde").exists(),
+                                reason=f"ACE's mach example not found at {MACH}")
 
 ACE_TREE = """worn(A) ? 
 +--yes: not_replaceable(A) ? 
@@ -36,6 +42,8 @@ class([ok]).
 
 @pytest.fixture(scope="module")
 def mach():
+    if not (MACH / "mach.out.tilde").exists():
+        pytest.skip(f"ACE's mach example not found at {MACH}")
     ds = Dataset.from_ace(MACH / "mach.s", MACH / "mach.kb", MACH / "mach.bg")
     return ds, TreeLearner().fit(ds)
 
@@ -52,6 +60,7 @@ def test_mach_reproduces_ace(mach):
     assert s["c45_relative_error"] == pytest.approx(0.239047474223233, abs=1e-12)
 
 
+@needs_mach
 def test_mach_settings_notes():
     s = read_settings(MACH / "mach.s")
     assert s.classes == ["fix", "sendback", "ok"] and s.typed
@@ -135,6 +144,7 @@ def test_numeric_threshold(tmp_path):
     assert model.compact().startswith("price(A),A>=50 ?") and acc == 1.0
 
 
+@needs_mach
 def test_python_examples_api():
     s = read_settings(MACH / "mach.s")
     C = Compound
@@ -147,6 +157,7 @@ def test_python_examples_api():
     assert m.predict([Example((C("worn", ("engine",)),), "ok")]) == ["sendback"]
 
 
+@needs_mach
 def test_cli_tilde_json(tmp_path, capsys):
     from relnav.tilde.cli import main
     out = tmp_path / "m.pl"
@@ -158,6 +169,7 @@ def test_cli_tilde_json(tmp_path, capsys):
     assert "induction_seconds" in d and out.exists()
 
 
+@needs_mach
 def test_cli_tilde_text_cv(capsys):
     from relnav.tilde.cli import main
     assert main(["tilde", str(MACH / "mach.s"), "--cv", "5"]) == 0
@@ -171,6 +183,7 @@ def _ace_block(text, title):
     return text[i:].split("--------------------------")[0].rstrip("\n")
 
 
+@needs_mach
 def test_mach_matches_ace_output_file(capsys):
     """The report's tree, program, complexity, accuracy and C4.5 lines equal mach.out.tilde's."""
     from relnav.tilde.cli import main
