@@ -122,7 +122,7 @@ def test_experiment_registry():
 def test_e2_simulated_robot_rows(e2_quick):
     pytest.importorskip("pyrobosim")
     d = load(e2_quick / "e2.json")
-    rows = e2._robot_task(("e2_test", str(e2_quick / "e2_policy.pl"), ["r10"], 3))
+    rows = e2._robot_task(("e2_test", str(e2_quick / "e2_policy.pl"), ["i1"], 3))
     assert [r[0] for r in rows] == list(e2.ROBOT_METHODS) and all(r[5] for r in rows)
     summ = e2._robot_summary(rows, 0.0, [tuple(r) for r in d["runs"]])
     assert summ["same_steps"] is True
