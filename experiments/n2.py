@@ -51,7 +51,7 @@ PROGRAMS = tuple(p for p in ALL_PROGRAMS if p[0] in ("classifier+willeke", "clas
 MISALIGNED = math.radians(10)
 
 
-def teacher_demos(n: int, seed: int, backend: str = "irsim"):
+def teacher_demos(n: int, seed: int, backend: str | None = "irsim"):
     """``n`` teacher runs, each in a layout with two obstacles; and their right turns."""
     from relnav.sim.corner import Teacher, random_layout
     from relnav.sim.corner_irsim import make_world
@@ -76,7 +76,7 @@ def teacher_demos(n: int, seed: int, backend: str = "irsim"):
 
 
 def evaluate(programs, root, starts, *, confirm=1, average=1, engine=None, trace_start=None,
-             max_ticks=300, backend="irsim", rows_only=False):
+             max_ticks=300, backend: str | None = "irsim", rows_only=False):
     """Run ``root`` from every start seed; summary (or the per-run rows) and one trace."""
     from relnav.sim.corner import CornerConfig, TRAdapter
     from relnav.sim.corner_irsim import make_world
@@ -152,13 +152,17 @@ METRICS = ("success", "false_goal", "collision_runs", "collisions_mean", "misswi
 
 def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 30,
         n_demos: int = 20, n_sets: int = 2, conditions=CONDITIONS, programs=PROGRAMS,
-        backend: str = "irsim", quick: bool = False) -> dict:
+        backend: str | None = None, quick: bool = False) -> dict:
+    """Run N2 (see the module docstring); ``backend=None``: IR-SIM when installed
+    (the ``sim`` extra), else the own simulator (named in ``n2.md``)."""
     import time
     from relnav.experiments.common import derive_seed, pool_map
     from relnav.sim.corner import BEAM_NAMES, HAND_PROGRAM
+    from relnav.sim.corner_irsim import default_backend
     from relnav.tr.squish import Squish
 
     t0 = time.perf_counter()
+    backend = backend or default_backend()
     if programs == "all":
         programs = ALL_PROGRAMS
     if quick:

@@ -253,9 +253,16 @@ class IrsimCornerWorld:
 BACKENDS = ("irsim", "own")
 
 
-def make_world(backend: str = "irsim", config: CornerConfig | None = None):
-    """A corner world on ``backend``: ``irsim`` (:class:`IrsimCornerWorld`) or ``own``
-    (the fast ray-casting simulator :class:`relnav.sim.corner.CornerWorld`)."""
+def default_backend() -> str:
+    """``irsim`` when IR-SIM is installed (the ``sim`` extra), else ``own``."""
+    return "irsim" if available() else "own"
+
+
+def make_world(backend: str | None = "irsim", config: CornerConfig | None = None):
+    """A corner world on ``backend``: ``irsim`` (:class:`IrsimCornerWorld`), ``own``
+    (the fast ray-casting simulator :class:`relnav.sim.corner.CornerWorld`) or ``None``
+    (:func:`default_backend`)."""
+    backend = backend or default_backend()
     if backend == "irsim":
         return IrsimCornerWorld(config)
     if backend == "own":

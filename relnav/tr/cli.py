@@ -16,7 +16,7 @@
   the given worlds) and its regression check against the first world's building;
   exit 1 when a decision differs.
 
-``--sim irsim|own`` chooses the corner world's simulator (default IR-SIM, see
+``--sim irsim|own`` chooses the corner world's simulator (default IR-SIM when installed, see
 :mod:`relnav.sim.corner_irsim`; ``own`` is the fast ray-casting one).
 """
 from __future__ import annotations
@@ -32,7 +32,7 @@ DOMAINS = Path(__file__).resolve().parent.parent / "domains"
 BOT_INPUTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline", "ccwb", "ccwg")
 
 
-def _world(name: str, sim: str = "irsim"):
+def _world(name: str, sim: str | None = None):
     if name == "botworld":
         from relnav.sim.botworld import Botworld, TRAdapter
         return Botworld(), TRAdapter
@@ -192,8 +192,8 @@ def add_parser(subparsers) -> None:
     p.add_argument("--confirm", type=int, default=1,
                    help="evaluations that must agree before the active rule switches")
     p.add_argument("--json", action="store_true")
-    p.add_argument("--sim", choices=("irsim", "own"), default="irsim",
-                   help="simulator of the corner world")
+    p.add_argument("--sim", choices=("irsim", "own"), default=None,
+                   help="simulator of the corner world (default: irsim when installed)")
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("demos", help="record scripted teacher runs as CSV demo files")
@@ -201,8 +201,8 @@ def add_parser(subparsers) -> None:
     p.add_argument("--n", type=int, default=5)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True)
-    p.add_argument("--sim", choices=("irsim", "own"), default="irsim",
-                   help="simulator of the corner world")
+    p.add_argument("--sim", choices=("irsim", "own"), default=None,
+                   help="simulator of the corner world (default: irsim when installed)")
     p.set_defaults(func=cmd_demos)
 
     p = sub.add_parser("learn", help="learn a T-R program from demos with Squish")
