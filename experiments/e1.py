@@ -284,12 +284,18 @@ def _discussion(r: dict) -> str:
                      "; ".join(f"`{x['leaf']}` {num(x['correct'])}/{num(x['total'])} (others: " +
                                ", ".join(f"{k} {v}" for k, v in x["others"].items()) + ")"
                                for x in f["impure_leaves"]) + ".")
+    empty = [f"{k} {x['place']} ({x['label']})" for k, rows in r["comparison_rows"].items()
+             for x in rows if not x["learned"]]
+    if empty:
+        parts.append("(5) Places where the fired leaf's action has no ground instance, so the learned "
+                     "policy proposes nothing (the executor then falls back on its alternatives "
+                     f"stack): {', '.join(empty)}.")
     unseen = [v for v in r["comparison"].values() if not v["trained_on"]]
     if unseen:
         n = sum(v["places"] for v in unseen)
         lo = sum(v["learned_optimal"] for v in unseen)
         fo = sum(v["fig2_optimal"] for v in unseen)
-        parts.append(f"(5) On the {len(unseen)} buildings not trained on ({n} places), the learned "
+        parts.append(f"(6) On the {len(unseen)} buildings not trained on ({n} places), the learned "
                      f"policy proposes only optimal actions at {lo} places, Fig. 2's tree at {fo}.")
     return " ".join(parts)
 
