@@ -154,3 +154,20 @@ def test_learning_episode_is_deterministic_given_seeds():
         return [run_learning_episode(w, ln, features=br.nilsson_features, goal=br.goal, seed=s,
                                      max_steps=200).steps for s in range(3)], ln.table()
     assert go() == go()
+
+
+@pytest.mark.slow
+def test_reproduce_n3_quick_writes_reports(tmp_path):
+    n3 = _n3()
+    res = n3.run(tmp_path, seed=0, jobs=1, quick=True)
+    for f in ("n3.md", "n3.json", "n3.png", "n3_program.pl", "trnet.md", "trnet.json",
+              "trnet.png"):
+        assert (tmp_path / f).stat().st_size > 0, f
+    md = (tmp_path / "n3.md").read_text()
+    assert "Side by side with the paper" in md and "| E | grab |" in md
+    assert "## Verdict" in (tmp_path / "trnet.md").read_text()
+    assert res["quick"] and res["stable"]["paper"] in (True, False) and "prototypes" in res["headline"]
+    rep = json.loads((tmp_path / "n3.json").read_text())
+    assert rep["results"]["paper"]["interpreter"]["available"] is True
+    labels = [r["label"] for r in json.loads((tmp_path / "trnet.json").read_text())["runs"]]
+    assert any(lb.startswith("corner") for lb in labels) and any("tabular" in lb for lb in labels)
