@@ -304,6 +304,28 @@ def _rank_mass_comparison(run: dict) -> str:
             "\"several\").")
 
 
+def _aliasing_check() -> str:
+    """Show (by simulation) the aliased input just past the grab zone, where move is refused."""
+    import math
+    w = _world()
+    c = w.config
+    past = (0.0, -c.grab_dist + c.at_bar_depth + 0.05, math.pi / 2)
+    approach = (0.0, 0.5 * (c.prep_y[1] - c.grab_dist), math.pi / 2)
+    w.reset(options={"pose": past})
+    x_past = br.nilsson_features(w)
+    obs, *_ = w.step("move")
+    blocked = bool(np.allclose(obs, past))
+    w.reset(options={"pose": approach})
+    x_app = br.nilsson_features(w)
+    return (f"A likely way the skill is lost (checked in the simulator): just past the grab zone, "
+            f"at {tuple(round(v, 2) for v in past[:2])} facing the bar, the input is "
+            f"{[int(v) for v in x_past]} — {'the same as' if np.array_equal(x_past, x_app) else 'unlike'} "
+            f"on the approach at {tuple(round(v, 2) for v in approach[:2])} — and `move` there is "
+            f"{'refused by the bar body' if blocked else 'not refused'}; so an explored move that "
+            "overshoots the grab zone leaves B (move) nearest while nothing changes, and B's rank "
+            "decays to 0 during that segment (its mass is reset with it).")
+
+
 def _first_below(curve, level: float = 0.5):
     return next((c["runs"] for c in curve if c["greedy"] < level), None)
 
@@ -321,7 +343,7 @@ def _reading(rep: dict) -> str:
          f"(lowest value in between: {p['min_greedy_during_continued']:.2f}) — "
          + ("the skill is stable, as the paper reports. " if rep["stable"].get("paper")
             else "the skill is **not** stable here, unlike the paper's report. ")
-         + f"{100 * k.get('higher', 0) / n_upd:.0f}% of the {n_upd} updates are \"higher\" "
+         + f"{100 * k.get('higher', 0) / n_upd:.1f}% of the {n_upd} updates are \"higher\" "
          f"updates (a running mean towards the inputs of a successful segment; final masses "
          f"{min(masses):.0f}–{max(masses):.0f}), {k.get('lower', 0)} are \"lower\" updates: after "
          "priming no nearest prototype has rank 0, so the robot never explores and the "
@@ -341,6 +363,8 @@ def _reading(rep: dict) -> str:
                 if fb is not None else
                 f"still {summ[n]['success_final']:.2f} after the continued runs (lowest "
                 f"{summ[n]['min_greedy_during_continued']:.2f})."))
+    if any(_first_below(res[n]["curve"]) is not None for n in res if "eps" in n):
+        L.append(_aliasing_check())
     if "no-teacher" in res:
         nt = res["no-teacher"]
         pos = sum(r["rank"] > 0 for r in nt["table_final"])
@@ -710,7 +734,8 @@ def _plot_trnet(rep: dict, path: Path) -> None:
             pts = [s for s in rep["squish"] if s["generalizer"] == gen]
             ax.plot([p["demos"] for p in pts], [p["success"] for p in pts], ":", marker="^",
                     ms=4, label=f"Squish/{gen} (x = teacher runs)")
-    ax.set_xlabel("training episodes (teacher + own)")
+    ax.set_xscale("symlog", linthresh=10)      # Squish needs 1-8 runs, the nets ~1000
+    ax.set_xlabel("training episodes (teacher + own), symlog scale")
     ax.set_ylabel("greedy success rate (held-out starts)")
     ax.set_title("Botworld")
     ax.set_ylim(-0.05, 1.05)
