@@ -56,7 +56,8 @@ or *explicit* (for relational domains, e.g. a building's places):
     init(ListOfFacts).            % optional, as above
 
 An explicit model has exactly the listed states; A is inapplicable in S when
-no next/3 fact applies; when several do, every successor must pass the check.
+no next/3 fact applies (and unchecked when no next/3 fact has an action of its
+name and arity); when several apply, every successor must pass the check.
 */
 
 :- use_module(library(lists)).
@@ -350,7 +351,10 @@ regression_violation(PM, MM, Root, S, V) :-
         )
     ).
 
-model_has_action(MM, A) :- explicit(MM), !, once(MM:next(_, A, _)).
+model_has_action(MM, A) :-            % explicit: some transition of that name/arity
+    explicit(MM), !,
+    (   callable(A) -> functor(A, N, Ar), functor(A1, N, Ar) ; A1 = A ),
+    once(MM:next(_, A1, _)).
 model_has_action(MM, A) :- once(MM:action(A, _, _, _)).
 
 primitive(durative(A), A).

@@ -49,3 +49,24 @@ def test_model_file_is_validated(tmp_path):
     bad.write_text("fluent(a).\nteleport(a).\n")
     with pytest.raises(InputError, match=r"m.pl:2"):
         load_model(bad)
+
+
+def test_explicit_state_model_file(tmp_path):
+    """A relational model given as explicit states and transitions (file format)."""
+    m = tmp_path / "corridor.pl"
+    m.write_text("state(a, [in(a), con(a, b)]).\nstate(b, [in(b), con(b, a), goal(b)]).\n"
+                 "next(a, go(a, b), b).\nnext(b, go(b, a), a).\n")
+    ok = load_programs_text("""tr_program(p).
+        tr_rule(p, 1, (in(X), goal(X)), nil).
+        tr_rule(p, 2, (in(X), con(X, Y)), durative(go(X, Y))).""")
+    rep = check_program(ok, m)
+    assert rep.regression_ok and rep.complete
+    bad = load_programs_text("""tr_program(p).
+        tr_rule(p, 1, (in(X), goal(X)), nil).
+        tr_rule(p, 2, in(a), durative(go(a, a))).""")
+    rep = check_program(bad, m)
+    assert rep.violating_rules() == [2] and rep.violations[0].reason == "inapplicable"
+    mixed = tmp_path / "mixed.pl"
+    mixed.write_text("fluent(x).\nstate(a, [x]).\n")
+    with pytest.raises(InputError, match="mixes"):
+        load_model(mixed)

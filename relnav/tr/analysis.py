@@ -25,6 +25,16 @@ model has an action named ``P``; otherwise they are listed as unchecked.
 
 *Completeness*: every valid state (and every state reachable from the
 ``init/1`` states) makes some condition true.
+
+Explicit models (relational domains, e.g. a building; see
+:func:`relnav.tr.from_tree.navigation_model`) list their states instead::
+
+    state(Id, [Fact, ...]).       % every valid state
+    next(Id, Action, Id1).        % the ground Action leads from Id to Id1
+    init([Fact, ...]).            % optional
+
+A model is propositional (``fluent/1``, ``constraint/1``, ``action/4``) or explicit
+(``state/2``, ``next/3``), not both.
 """
 from __future__ import annotations
 
@@ -36,7 +46,8 @@ from relnav.errors import InputError
 from relnav.prolog_text import Compound, functor_args, term
 from relnav.tr.program import ProgramSet, check_condition, normalize
 
-MODEL_FACTS = {("fluent", 1), ("constraint", 1), ("init", 1), ("action", 4)}
+MODEL_FACTS = {("fluent", 1), ("constraint", 1), ("init", 1), ("action", 4),
+               ("state", 2), ("next", 3)}
 
 
 @dataclass(frozen=True)
@@ -103,7 +114,8 @@ def load_model(path: str | os.PathLike, *, engine=None) -> list:
             name, args = None, ()
         if (name, len(args)) not in MODEL_FACTS:
             raise InputError("an action model has only fluent/1, constraint/1, init/1 and "
-                             "action/4 facts", path=str(path), line=t.line, term=t.text)
+                             "action/4 facts (propositional) or state/2, next/3 and init/1 "
+                             "facts (explicit)", path=str(path), line=t.line, term=t.text)
         try:
             if name == "constraint":
                 check_condition(args[0])
@@ -111,13 +123,17 @@ def load_model(path: str | os.PathLike, *, engine=None) -> list:
                 check_condition(args[1])
                 if not (isinstance(args[2], list) and isinstance(args[3], list)):
                     raise ValueError("Add and Del of action/4 must be lists")
-            elif name == "init" and not isinstance(args[0], list):
-                raise ValueError("init/1 needs a list of fluents")
+            elif name in ("init", "state") and not isinstance(args[-1], list):
+                raise ValueError(f"{name}/{len(args)} needs a list of facts")
         except ValueError as exc:
             raise InputError(str(exc), path=str(path), line=t.line, term=t.text) from None
         facts.append(value)
-    if not any(functor_args(f)[0] == "fluent" for f in facts):
-        raise InputError("the action model declares no fluent/1", path=str(path))
+    kinds = {functor_args(f)[0] for f in facts}
+    if "state" in kinds and kinds & {"fluent", "constraint", "action"}:
+        raise InputError("the action model mixes explicit states (state/2) with fluent/1, "
+                         "constraint/1 or action/4", path=str(path))
+    if not kinds & {"fluent", "state"}:
+        raise InputError("the action model declares no fluent/1 (or state/2)", path=str(path))
     return facts
 
 

@@ -8,8 +8,9 @@
 * ``relnav tr learn --demos DIR --generalizer box|classifier|nn --out program.pl``
   — Squish.
 * ``relnav tr check PROGRAM.pl --model DOMAIN`` — regression property and
-  completeness (``DOMAIN`` a model file or a built-in name such as ``botworld``);
-  exit 1 when a check fails.
+  completeness (``DOMAIN`` a model file, a built-in model name such as
+  ``botworld``, or a building — world name or file — whose explicit model is
+  built from its places); exit 1 when a check fails.
 * ``relnav tr convert POLICY.pl --out program.pl [--world W ...]`` — a learned
   navigation policy (``relnav learn`` output) as a T-R program; prints how often
   its decisions agree with the tree's on every place of the built-in worlds (or of
@@ -126,13 +127,26 @@ def cmd_check(args) -> int:
     model = Path(args.model)
     if not model.exists():
         builtin = DOMAINS / f"{args.model}_model.pl"
-        if not builtin.exists():
-            raise InputError(f"no model file {args.model} and no built-in model of that name")
-        model = builtin
+        if builtin.exists():
+            model = builtin
+        else:
+            model = _building_model(args.model)
     ps = load_programs(args.program)
     rep = check_program(ps, model, args.root)
     print(rep.text())
     return 0 if rep.regression_ok and rep.complete else 1
+
+
+def _building_model(name: str) -> list:
+    """The explicit action model of a building (a built-in world name or a world file)."""
+    from relnav.loading import load_domain, read_world
+    from relnav.tr.from_tree import navigation_model
+    try:
+        world = read_world(name)
+    except InputError:
+        raise InputError(f"no model file {name}, no built-in model {name}_model.pl and no "
+                         "world of that name") from None
+    return navigation_model(world, load_domain().actions)
 
 
 def cmd_convert(args) -> int:
@@ -220,7 +234,8 @@ def add_parser(subparsers) -> None:
 
     p = sub.add_parser("check", help="check regression property and completeness")
     p.add_argument("program")
-    p.add_argument("--model", required=True, help="model file or built-in name (botworld)")
+    p.add_argument("--model", required=True,
+                   help="model file, built-in model name (botworld) or a building (hotel_h)")
     p.add_argument("--root", default=None)
     p.set_defaults(func=cmd_check)
 
