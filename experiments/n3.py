@@ -95,7 +95,7 @@ def run_variant(name: str, seed: int, protocol: dict | None = None) -> dict:
     out["update_kinds"] = kinds
     out["table_final"] = learner.table()
     out["success_final"] = evaluate(learner.select)
-    rules = prototype_rules(learner, digits=4)
+    rules = prototype_rules(learner, digits=6)
     pol = rules_policy(rules)
     out["export_agrees_on_all_512_inputs"] = br.policy_table(pol) == br.policy_table(learner.select)
     out["program"] = program_text(
@@ -209,7 +209,7 @@ def _prototype_report(results: dict, out_dir: Path, seed: int, by_seed: dict | N
     main = results["paper"]
     (out_dir / "n3_program.pl").write_text(main["program"])
     eval_seeds = [EVAL_SEED_BASE + seed * 1000 + i for i in range(main["protocol"]["eval_runs"])]
-    pol = rules_policy(prototype_rules(_final_learner(main), digits=4))
+    pol = rules_policy(prototype_rules(_final_learner(main), digits=6))
     main["interpreter"] = _run_in_interpreter(main["program"], eval_seeds[:20],
                                               main["protocol"]["max_steps"], pol)
     (out_dir / "n3_empirical_model.pl").write_text(main["empirical_model"])

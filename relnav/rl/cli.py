@@ -98,7 +98,7 @@ def _prototypes(args):
                  for _ in range(episodes))
     out.update(episodes=episodes, online_success=online / max(episodes, 1),
                success_final=rate(), table=ln.table())
-    program = program_text("rl_prototypes", prototype_rules(ln, digits=4), br.FEATURE_NAMES,
+    program = program_text("rl_prototypes", prototype_rules(ln, digits=6), br.FEATURE_NAMES,
                            goal=("x1", 0.5), binary=True, action_kinds={"grab": "ballistic"},
                            comment=f"relnav tr rl --method prototypes, seed {args.seed}")
     return out, program
