@@ -76,3 +76,24 @@ def test_hand_written_program_finds_corners_on_irsim():
             assert run.status == "goal" and w.in_corner() and w.collisions == 0
     finally:
         it.close()
+
+
+def test_a_program_run_is_the_same_on_both_backends():
+    """Same seed, same layout, same noise draws: the T-R run is identical on IR-SIM and on
+    the own ray caster (so N2's tables agree between the backends)."""
+    pytest.importorskip("relnav.bridge")
+    from relnav.sim.corner import HAND_PROGRAM, TRAdapter
+    from relnav.tr.interpreter import Interpreter
+    from relnav.tr.program import load_programs
+    it = Interpreter(load_programs(HAND_PROGRAM))
+    try:
+        for seed in (5, 6):
+            runs = []
+            for backend in ("irsim", "own"):
+                w = make_world(backend)
+                w.reset(seed=seed)
+                run = it.run(TRAdapter(w), "find_corner", max_ticks=600)
+                runs.append((run.rules, w.pose[:2].round(9).tolist(), w.collisions))
+            assert runs[0] == runs[1]
+    finally:
+        it.close()
