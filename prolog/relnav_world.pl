@@ -38,8 +38,8 @@ add_world(Module, Labels, Doors, Floors, Extra) :-
 %
 %   As add_world/5, with Labels, Doors and Floors read from File, a UTF-8
 %   text of tab-separated lines `l Place Label`, `d A B` and `f Place Floor`
-%   (Floor an integer).  In a field, `\\`, `\t` and `\n` stand for a
-%   backslash, a tab and a newline.  This is the bulk path for large
+%   (Floor an integer).  In a field, `\\`, `\t`, `\n` and `\0` stand for a
+%   backslash, a tab, a newline and a NUL character.  This is the bulk path for large
 %   buildings: reading it costs a fraction of parsing the same lists as terms.
 
 add_world_tsv(Module, File, Extra) :-
@@ -76,6 +76,7 @@ unescape([], []).
 unescape([0'\\, C|Cs], [U|Us]) :- !,
     (   C == 0't -> U = 0'\t
     ;   C == 0'n -> U = 0'\n
+    ;   C == 0'0 -> U = 0
     ;   U = C
     ),
     unescape(Cs, Us).

@@ -184,8 +184,9 @@ def _indicator(t: Any, path: Path, rt) -> tuple[str, int]:
 
 
 def _tsv_field(text: str) -> str:
-    if "\\" in text or "\t" in text or "\n" in text:
-        return text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
+    if "\\" in text or "\t" in text or "\n" in text or "\0" in text:
+        return (text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
+                .replace("\0", "\\0"))
     return text
 
 

@@ -1,6 +1,6 @@
 """Grounding hotel h gives exactly the paper's states and transitions."""
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from relnav.loading import read_world
@@ -64,6 +64,7 @@ def test_unreachable_goal_is_reported_and_values_stay_finite():
 
 
 @settings(max_examples=25, deadline=None)
+@example(["0", "\x00", "a\tb", "c\\d\ne", "it's", "Ünïcödé ☃"])
 @given(st.lists(st.text(min_size=1, max_size=8), min_size=2, max_size=5, unique=True))
 def test_load_world_keeps_any_place_name(names):
     """Place names with tabs, newlines, backslashes, quotes or unicode reach Prolog unchanged."""
