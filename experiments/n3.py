@@ -259,12 +259,17 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False) -> dic
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     from relnav.experiments.common import pool_map
-    # longest first, so that the workers finish at about the same time
     extra = [] if quick else [seed + k for k in range(1, EXTRA_SEEDS + 1)]
     tasks = ([("trnet", t, seed, quick) for t in TRNET_TASKS]
              + [("variant", n, seed, quick) for n in VARIANTS]
              + [("variant", "paper", s_, quick) for s_ in extra] + [("squish", None, seed, quick)])
-    outs = pool_map(_task, tasks, jobs=jobs, desc="n3")
+    # longest first (the corner world's ray casting dominates), so the workers end together
+    order = sorted(range(len(tasks)), key=lambda i: (tasks[i][0] != "trnet" or
+                                                      tasks[i][1][0] != "corner", i))
+    done = pool_map(_task, [tasks[i] for i in order], jobs=jobs, desc="n3")
+    outs = [None] * len(tasks)
+    for i, o in zip(order, done):
+        outs[i] = o
     nt, nv = len(TRNET_TASKS), len(VARIANTS)
     results = dict(zip(VARIANTS, outs[nt:nt + nv]))
     by_seed = {seed: results["paper"], **dict(zip(extra, outs[nt + nv:nt + nv + len(extra)]))}
@@ -480,8 +485,8 @@ TRNET_CORNER = dict(n_conditions=8, and_gain=10.0, cond_gain=4.0, lr=0.1, gamma=
                     epsilon=0.1, init_scale=0.1, init_bias=-0.5)
 BOT_PROTOCOL = dict(episodes=1000, backward=600, replay=200, max_steps=600, eval_every=50,
                     eval_runs=50, tick_discount=0.99)
-CORNER_PROTOCOL = dict(episodes=300, replay=200, max_steps=600, max_segment=15, eval_every=25,
-                       eval_runs=20, tick_discount=0.99)
+CORNER_PROTOCOL = dict(episodes=150, replay=200, max_steps=600, max_segment=15, eval_every=25,
+                       eval_runs=10, tick_discount=0.99)
 QUICK_BOT = dict(episodes=60, backward=40, replay=20, eval_every=20, eval_runs=10)
 QUICK_CORNER = dict(episodes=6, replay=20, eval_every=3, eval_runs=2)
 
