@@ -65,7 +65,9 @@ def cmd_run(args) -> int:
         json.dump(out, sys.stdout, indent=2)
         sys.stdout.write("\n")
     else:
-        print(f"{run.status} after {len(run.ticks)} ticks" + (f": {run.detail}" if run.detail else ""))
+        print(f"{run.status} after {len(run.ticks)} ticks" + (f": {run.detail}" if run.detail else "")
+              + (f" (in a true corner: {'yes' if out['in_corner'] else 'no'}, refused moves: "
+                 f"{out['collisions']})" if args.world == "corner" else ""))
         for seg in out["active"]:
             print(f"  {' > '.join(seg['path'])}  x{seg['ticks']}")
     return 0 if run.status == "goal" else 1
