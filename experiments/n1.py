@@ -208,7 +208,7 @@ def _plot(path: Path, traces: dict) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(5, 5))
+    fig, ax = plt.subplots(figsize=(7, 5))
     ax.plot([-1, 1], [0, 0], "k-", lw=4, label="bar")
     ax.plot([0, 0], [-5, -3], "g:", lw=2, label="preparatory area")
     styles = ["-", "--", "-.", ":"]
@@ -218,7 +218,7 @@ def _plot(path: Path, traces: dict) -> None:
             ax.plot(tr[0, 0], tr[0, 1], "o", ms=4, color=ax.lines[-1].get_color())
     ax.set_aspect("equal")
     ax.set_title("Botworld: one start, each controller")
-    ax.legend(fontsize=7, loc="upper right")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

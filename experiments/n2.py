@@ -275,7 +275,7 @@ def _plot(path: Path, traces: dict) -> None:
     from matplotlib.patches import Rectangle
     from relnav.sim.corner import CornerConfig
     c = CornerConfig()
-    fig, ax = plt.subplots(figsize=(6.5, 4.8))
+    fig, ax = plt.subplots(figsize=(8.5, 4.8))
     ax.add_patch(Rectangle((0, 0), c.width, c.height, fill=False, lw=2))
     drawn = False
     for label, tr in traces.items():
@@ -292,7 +292,7 @@ def _plot(path: Path, traces: dict) -> None:
     ax.set_ylim(-0.2, c.height + 0.2)
     ax.set_aspect("equal")
     ax.set_title("Corner finding: one start, each program (k = 1)")
-    ax.legend(fontsize=7, loc="upper right")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
