@@ -83,18 +83,32 @@ def bench_latency(policy, n_places: int = 1000, rounds: int = 7, seed: int = 0) 
         policy.alternatives(v)
         pyswip_trivial(v)
         bridge_trivial(v)
+    # time real decisions: TreePolicy memoises decisions per state (a repeated state costs a
+    # dictionary look-up), which would turn every round after the first into memo hits
+    memo = getattr(policy, "memo", None)
+    if memo is not None:
+        policy.memo = None
     t_py, t_br, t_pol = [], [], []
-    for _ in range(rounds):
-        t_py.append(_batch(pyswip_trivial, views))
-        t_br.append(_batch(bridge_trivial, views))
-        t_pol.append(_batch(policy.alternatives, views))
+    try:
+        for _ in range(rounds):
+            t_py.append(_batch(pyswip_trivial, views))
+            t_br.append(_batch(bridge_trivial, views))
+            t_pol.append(_batch(policy.alternatives, views))
+    finally:
+        if memo is not None:
+            policy.memo = memo
+    t_hit = None
+    if memo is not None:
+        for v in views:
+            policy.alternatives(v)
+        t_hit = _batch(policy.alternatives, views)
     r_py = [c / a for a, c in zip(t_py, t_pol)]
     r_br = [c / b for b, c in zip(t_br, t_pol)]
     n_alt = [len(policy.alternatives(v)) for v in views]
     return {"views": len(views), "rounds": rounds, "pyswip_s": statistics.median(t_py),
             "bridge_s": statistics.median(t_br), "policy_s": statistics.median(t_pol),
             "ratio_pyswip": statistics.median(r_py), "ratio_pyswip_range": (min(r_py), max(r_py)),
-            "ratio_bridge": statistics.median(r_br),
+            "ratio_bridge": statistics.median(r_br), "memo_hit_s": t_hit,
             "mean_alternatives": float(np.mean(n_alt)),
             "mean_doors": float(np.mean([len(v.doors) for v in views]))}
 
@@ -156,7 +170,9 @@ def main(argv=None) -> None:
           f"mean {lat['mean_doors']:.1f} doors, {lat['mean_alternatives']:.2f} alternatives proposed)")
     print(f"  trivial pyswip query round trip (X = 1): {lat['pyswip_s'] * 1e6:8.1f} µs")
     print(f"  relnav bridge round trip (once(true)):   {lat['bridge_s'] * 1e6:8.1f} µs")
-    print(f"  policy decision (alternatives(view)):    {lat['policy_s'] * 1e6:8.1f} µs")
+    print(f"  policy decision (alternatives(view)):    {lat['policy_s'] * 1e6:8.1f} µs  (memo off)")
+    if lat["memo_hit_s"] is not None:
+        print(f"  the same view again (memo hit):          {lat['memo_hit_s'] * 1e6:8.1f} µs")
     verdict = "meets" if lat["ratio_pyswip"] <= 3.0 else "MISSES"
     lo, hi = lat["ratio_pyswip_range"]
     print(f"  ratio policy / pyswip round trip: {lat['ratio_pyswip']:.2f}x (median of {lat['rounds']} "
