@@ -89,3 +89,46 @@ test(reachable_states) :-
     assertion(S == [[], [holding, near], [near]]).
 
 :- end_tests(tr_analysis).
+
+:- begin_tests(tr_relational).
+
+% A corridor a - b - c with the goal at c, as an explicit model; the program is relational.
+rel(M) :-
+    M = r_tr,
+    forall(member(N/A, [state/2, next/3, init/1, tr_rule/4, tr_program/1, tr_define/2]),
+           ( functor(H, N, A), dynamic(M:N/A), retractall(M:H) )),
+    maplist([F]>>assertz(M:F),
+            [ state(a, [in(a), con(a, b)]),
+              state(b, [in(b), con(b, a), con(b, c), goal(c)]),
+              state(c, [in(c), con(c, b), at_goal]),
+              next(a, go(a, b), b), next(b, go(b, a), a), next(b, go(b, c), c),
+              next(c, go(c, b), b),
+              tr_program(nav),
+              tr_rule(nav, 1, at_goal, nil),
+              tr_rule(nav, 2, (in(X), con(X, Y), goal(Y)), durative(go(X, Y))),
+              tr_rule(nav, 3, (in(X), con(X, Y), n_doors(X, 1)), durative(go(X, Y))),
+              tr_define(n_doors(X, N), aggregate_all(count, con(X, _), N)) ]).
+
+test(defined_predicate_with_aggregate) :-
+    rel(M),
+    tr_holds(M, state([in(a), con(a, b)]), n_doors(a, N)),
+    assertion(N == 1).
+test(all_alternatives_of_the_active_rule) :-
+    rel(M),
+    tr_actions(M, state([in(b), con(b, a), con(b, c), goal(c)]), nav, I, As),
+    assertion(I-As == 2-[durative(go(b, c))]),
+    assertion(\+ tr_actions(M, state([in(q), con(q, r), con(q, s)]), nav, _, _)).
+test(explicit_model_regression_and_completeness) :-
+    rel(M),
+    tr_check_regression(M, M, nav, V),
+    assertion(V == []),
+    tr_check_complete(M, M, nav, U),
+    assertion(U == []).
+test(explicit_model_finds_a_violation) :-
+    rel(M),
+    retract(M:tr_rule(nav, 2, _, _)),
+    assertz(M:tr_rule(nav, 2, (in(X), con(X, Y), goal(Y)), durative(go(X, X)))),
+    tr_check_regression(M, M, nav, V),
+    assertion(V = [violation(2, durative(go(b, b)), _, inapplicable)]).
+
+:- end_tests(tr_relational).
