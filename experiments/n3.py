@@ -381,10 +381,12 @@ def _reading(rep: dict) -> str:
     if seeds and len(seeds) > 1:
         st = sum(v["stable"] for v in seeds.values())
         L.append(f"Over {len(seeds)} seeds of the *paper* variant the skill was stable in {st}.")
-    L += ["", "Differences from the paper's table: the simulator's x4 is On-midline and x5 the "
-          "preparatory box (the paper's figure has them the other way round); the paper does not "
-          "give its decay rate, rank mix or random durations (ours: "
-          f"{ {k_: v for k_, v in res['paper']['params'].items() if k_ in ('decay', 'rank_mix', 'random_duration')} }). "
+    prm = res["paper"]["params"]
+    L += ["", "Differences from the paper: the inputs are the paper's (x4 the midline strip, x5 "
+          "the preparatory box, x6..x9 true only when the bot *should* turn); the paper does not "
+          f"give its decay rate, rank mix or random durations (ours: decay {prm['decay']} per tick, "
+          f"rank mix {prm['rank_mix']}, random actions for {prm['random_duration'][0]}–"
+          f"{prm['random_duration'][1]} ticks). "
           + _rank_mass_comparison(res["paper"]) + " "
           + _deviations(res["paper"]["table_final"])]
     return "\n".join(L)
