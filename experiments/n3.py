@@ -191,6 +191,7 @@ def _plot(results: dict, path: Path) -> None:
 
 QUICK_PROTOCOL = dict(prime_runs=2, continue_runs=20, block=10, eval_runs=20)
 EXTRA_SEEDS = 4          # further seeds of the *paper* variant (stability over seeds)
+TRNET_EXTRA_SEEDS = 2    # further seeds of the four Botworld T-R nets
 
 
 def _seed_summary(r: dict) -> dict:
@@ -262,7 +263,10 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False) -> dic
     extra = [] if quick else [seed + k for k in range(1, EXTRA_SEEDS + 1)]
     tasks = ([("trnet", t, seed, quick) for t in TRNET_TASKS]
              + [("variant", n, seed, quick) for n in VARIANTS]
-             + [("variant", "paper", s_, quick) for s_ in extra] + [("squish", None, seed, quick)])
+             + [("variant", "paper", s_, quick) for s_ in extra]
+             + [("trnet", t, s_, quick) for s_ in extra[:TRNET_EXTRA_SEEDS] for t in TRNET_TASKS
+                if t[:2] == ("botworld", "trnet")]
+             + [("squish", None, seed, quick)])
     # longest first (the corner world's ray casting dominates), so the workers end together
     order = sorted(range(len(tasks)), key=lambda i: (tasks[i][0] != "trnet" or
                                                       tasks[i][1][0] != "corner", i))
@@ -274,7 +278,10 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False) -> dic
     results = dict(zip(VARIANTS, outs[nt:nt + nv]))
     by_seed = {seed: results["paper"], **dict(zip(extra, outs[nt + nv:nt + nv + len(extra)]))}
     rep = _prototype_report(results, out_dir, seed, by_seed)
-    trn = _trnet_report(outs[:nt], outs[-1], results["paper"], out_dir, seed, quick)
+    more = outs[nt + nv + len(extra):-1]
+    for (_, _, s_, _), o in zip(tasks[nt + nv + len(extra):-1], more):
+        o["seed"] = s_
+    trn = _trnet_report(outs[:nt], outs[-1], results["paper"], out_dir, seed, quick, more)
     s, best = rep["summary"]["paper"], _best_trnet(trn["runs"])
     headline = (f"prototypes (paper's rules): success {s['success_before']:.2f} before, "
                 f"{s['success_primed']:.2f} after priming, {s['success_final']:.2f} after "
@@ -681,8 +688,11 @@ def _squish_curve(seed: int, quick: bool = False):
 
 
 def _trnet_report(outs: list, squish, proto: dict, out_dir: Path, seed: int,
-                  quick: bool) -> dict:
-    """Post-process the T-R net runs; write ``trnet.md/.json/.png`` and the programs."""
+                  quick: bool, more: list | None = None) -> dict:
+    """Post-process the T-R net runs; write ``trnet.md/.json/.png`` and the programs.
+
+    ``more`` are runs of the Botworld T-R nets with further seeds (key ``seed``).
+    """
     n1 = None
     for cand in (out_dir / "n1.json", out_dir.parent / "n1.json"):
         if cand.exists():
@@ -697,7 +707,13 @@ def _trnet_report(outs: list, squish, proto: dict, out_dir: Path, seed: int,
     for o in outs:
         if "program" in o:
             (out_dir / f"trnet_{'_'.join(str(v) for v in o['task'])}.pl").write_text(o["program"])
+    for o in outs:
+        o.setdefault("seed", seed)
+    slim = [{k: o[k] for k in ("label", "seed", "final_success", "extracted_success",
+                               "extracted_plain_success", "curve", "regression_empirical")}
+            for o in (more or [])]
     report = {"experiment": "T-R nets", "seed": seed, "quick": quick, "runs": outs,
+              "seed_runs": slim,
               "squish": squish, "prototypes_curve": _proto_curve(proto),
               "prototypes_priming_runs": len(proto["priming"]), "n1": n1,
               "protocol": {"botworld": P, "corner": _corner_protocol(quick),
@@ -779,6 +795,14 @@ def _relapses(curve) -> bool:
     return hit is not None and min(ys[hit:]) < 0.5
 
 
+def _seeds_line(runs: list) -> str:
+    ok = [r for r in runs if r["final_success"] >= 0.95]
+    ex = [r for r in runs if r["extracted_success"] >= 0.95]
+    n_seeds = len({r["seed"] for r in runs})
+    return (f" Over {n_seeds} seeds: {len(ok)} of {len(runs)} Botworld T-R nets solve the task "
+            f"(≥ 95%), {len(ex)} of {len(runs)} calibrated programs do.")
+
+
 def _trnet_verdict(rep: dict) -> list[str]:
     """An honest reading of the measured T-R net results (every claim computed from the data)."""
     bot = [r for r in rep["runs"] if r["task"][0] == "botworld" and r["task"][1] == "trnet"]
@@ -800,7 +824,8 @@ def _trnet_verdict(rep: dict) -> list[str]:
          + (f" ({'; '.join(short(r) for r in solved)})" if solved else "")
          + f"; {len(relapse)} of {len(bot)} reach ≥ 95% at some evaluation and later fall below 50%."
          + (f" Tabular Q on the same inputs ends at {tab[0]['final_success']:.2f} "
-            f"(relapses: {'yes' if _relapses(tab[0]['curve']) else 'no'})." if tab else ""),
+            f"(relapses: {'yes' if _relapses(tab[0]['curve']) else 'no'})." if tab else "")
+         + (_seeds_line(bot + rep.get("seed_runs", [])) if rep.get("seed_runs") else ""),
          f"* Extracted T-R program (linear threshold conditions) with ≥ 95% success: "
          f"{len(ex_plain)} of {len(bot)} runs read as *argmax V*, {len(ex_beh)} with the net's "
          f"actions, {len(ex_ok)} calibrated; of the {len(solved)} nets that solve the task, "
@@ -847,6 +872,20 @@ def _trnet_markdown(rep: dict) -> str:
                  f"{cell(r, 'extracted_success', 'extracted_calibrated_agrees_on_visited')} | "
                  f"{'—' if rg is None else ('holds' if rg['holds'] else 'violated by rules ' + str(rg['violating_rules']))} | "
                  f"{r.get('seconds', float('nan')):.0f} |")
+    if rep.get("seed_runs"):
+        allr = [r for r in rep["runs"] if r["task"][:2] == ["botworld", "trnet"]] + rep["seed_runs"]
+        labels = list(dict.fromkeys(r["label"] for r in allr))
+        seeds = sorted({r["seed"] for r in allr})
+        L += ["", "Botworld T-R nets over seeds (net's final success / calibrated program's success):",
+              "", "| run | " + " | ".join(f"seed {s_}" for s_ in seeds) + " |",
+              "|---|" + "---|" * len(seeds)]
+        for lb in labels:
+            cells = []
+            for s_ in seeds:
+                r = next((r for r in allr if r["label"] == lb and r["seed"] == s_), None)
+                cells.append("—" if r is None else
+                             f"{r['final_success']:.2f} / {r['extracted_success']:.2f}")
+            L.append(f"| {lb.replace('botworld: ', '')} | " + " | ".join(cells) + " |")
     pc = rep["prototypes_curve"]
     L += ["", f"Migrating prototypes (N3, variant *paper*): {pc[-1]['success']:.2f} after "
           f"{pc[-1]['episodes']} episodes ({rep['prototypes_priming_runs']} of them teacher-primed).", ""]
