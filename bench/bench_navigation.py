@@ -10,7 +10,8 @@
    (``X = 1`` through pyswip's own ``Prolog.query``) and the relnav bridge's
    bare round trip (``engine.once("true")``), all in the same process.
    Target: a decision costs at most 3 x the trivial pyswip round trip.
-2. **Steps / optimal steps** of the policy-guided executor and of uninformed
+2. **Steps / optimal steps** of the policy-guided executor, of the same executor with
+   the hand-written floor-aware ``LabelPreferencePolicy`` (a reference) and of uninformed
    LRTA* on generated buildings of 10^2, 10^3, 10^4 places (``--buildings``
    buildings x ``--starts`` starts per size, starts uniform among non-goal
    places, step limit 10 x places).  The policy should stay near-optimal as the
@@ -114,15 +115,19 @@ def bench_latency(policy, n_places: int = 1000, rounds: int = 7, seed: int = 0) 
 
 
 def bench_steps(policy, sizes, buildings: int, starts: int, seed: int) -> tuple[list, list]:
+    """Steps / optimal of the learned policy, of the hand-written floor-aware
+    :class:`~relnav.navigation.LabelPreferencePolicy` (a reference: what local labels plus floors
+    can achieve) and of LRTA*, from the same starts with the same seeds."""
     from relnav.buildings.generator import generate_building
-    from relnav.navigation import lrta_star, navigate, optimal_steps
+    from relnav.navigation import LabelPreferencePolicy, lrta_star, navigate, optimal_steps
 
+    hand = LabelPreferencePolicy()
     rows, gen = [], []
     ss = np.random.SeedSequence(seed)
     for n in sizes:
-        stats = {"policy": [], "lrta*": []}
-        secs = {"policy": 0.0, "lrta*": 0.0}
-        reached = {"policy": 0, "lrta*": 0}
+        stats = {"policy": [], "hand-written": [], "lrta*": []}
+        secs = {k: 0.0 for k in stats}
+        reached = {k: 0 for k in stats}
         opt = []
         t_gen = 0.0
         for child in ss.spawn(buildings):
@@ -137,6 +142,7 @@ def bench_steps(policy, sizes, buildings: int, starts: int, seed: int) -> tuple[
                 rs = int(rng.integers(2 ** 31))
                 opt.append(dist[start])
                 for name, run in (("policy", lambda: navigate(w, policy, start, seed=rs)),
+                                  ("hand-written", lambda: navigate(w, hand, start, seed=rs)),
                                   ("lrta*", lambda: lrta_star(w, start, seed=rs))):
                     t = time.perf_counter()
                     res = run()
