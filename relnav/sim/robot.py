@@ -304,11 +304,15 @@ class _PyrobosimDriver(_KinematicDriver):
 
     def __init__(self, world: World, lay: Layout, start: str, planner: str, seed: int,
                  grid_resolution: float = 0.2):
+        from pyrobosim.utils.pose import Pose
+
         super().__init__(world, lay, start)
         self.planner = planner
-        self.sim, self.robot = build_sim_world(world, lay, planner=planner,
-                                               grid_resolution=grid_resolution,
-                                               start_room=lay.copies[start][self.floor])
+        self._cached = planner == "astar"
+        self.sim, self.robot = _sim_for(world, lay, planner, grid_resolution,
+                                        lay.copies[start][self.floor], self._cached)
+        x, y = self.pos
+        self.robot.set_pose(Pose(x=x, y=y))
 
     def enter(self, a: str, b: str) -> None:
         from pyrobosim.utils.path import Path as PPath
@@ -363,10 +367,34 @@ class _PyrobosimDriver(_KinematicDriver):
                          f"{0 if last is None else last.num_poses} poses)")
 
     def close(self) -> None:
+        if self._cached:
+            return
         try:
             self.robot.stop_sensor_threads()
         except Exception:  # pragma: no cover - best effort
             pass
+
+
+#: The last simulated building with the A* planner, reused by the next drive in the same world
+#: (A* and the grid are deterministic and the building static, so a run does not depend on
+#: earlier runs; RRT and PRM are rebuilt for every run so their seeded sampling starts afresh).
+_SIM_CACHE: dict = {}
+
+
+def _sim_for(world: World, lay: Layout, planner: str, grid_resolution: float, start_room: str,
+             cached: bool):
+    if not cached:
+        return build_sim_world(world, lay, planner=planner, grid_resolution=grid_resolution,
+                               start_room=start_room)
+    key = (id(world), planner, float(grid_resolution))
+    hit = _SIM_CACHE.get(key)
+    if hit is not None and hit[0] is world:
+        return hit[1], hit[2]
+    sim, rob = build_sim_world(world, lay, planner=planner, grid_resolution=grid_resolution,
+                               start_room=start_room)
+    _SIM_CACHE.clear()
+    _SIM_CACHE[key] = (world, sim, rob)
+    return sim, rob
 
 
 def _quiet_pyrobosim(names=()) -> None:
@@ -490,7 +518,7 @@ def _build(world: World, lay: Layout, planner: str, grid_resolution: float, star
     x, y = lay.centre(start_room)
     sim.set_inflation_radius(infl)
     robot = Robot(name="relnav_robot", radius=ROBOT_RADIUS, start_sensor_threads=False,
-                  path_executor=ConstantVelocityExecutor(linear_velocity=SPEED, dt=0.2))
+                  path_executor=ConstantVelocityExecutor(linear_velocity=SPEED, dt=0.5))
     sim.add_robot(robot, pose=Pose(x=x, y=y), show=False)
     if robot.world is not sim:
         raise ModelError(f"pyrobosim refused to place the robot in {start_room!r}")
