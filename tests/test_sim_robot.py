@@ -139,10 +139,15 @@ def test_pyrobosim_multi_floor_rides_the_stairs(tall):
 
 def test_drive_is_deterministic_and_json(office):
     pol = LabelPreferencePolicy()
-    a = robot.drive(office, pol, "library", seed=11).to_json()
-    b = robot.drive(office, pol, "library", seed=11).to_json()
-    a.pop("timing"), b.pop("timing")
-    assert a == b
+    robot._SIM_CACHE.clear()
+    a = robot.drive(office, pol, "library", seed=11).to_json()      # builds the building
+    robot.drive(office, pol, "o", seed=2)                            # reuses it
+    b = robot.drive(office, pol, "library", seed=11).to_json()      # reuses it again
+    robot._SIM_CACHE.clear()
+    c = robot.drive(office, pol, "library", seed=11).to_json()      # builds it afresh
+    for x in (a, b, c):
+        x.pop("timing")
+    assert a == b == c
     assert {"steps", "path", "reached", "distance_m", "time_s", "hops"} <= set(a)
     json.dumps(a)
 
