@@ -69,13 +69,16 @@ bridge_count(Module, GoalText, Bindings, Limit, Json) :-
     guarded(Json, Module, GoalText, Bindings, Limit, count).
 
 guarded(Json, Module, GoalText, Bindings, Limit, Runner) :-
-    catch(guarded_(Module, GoalText, Bindings, Limit, Runner, Result),
+    catch(guarded_(Module, GoalText, Bindings, Limit, Runner, Out),
           Error,
-          error_result(Error, Result)),
-    with_output_to(string(Json),
-                   json_write_dict(current_output, Result, [width(0)])).
+          ( error_result(Error, Result), Out = '$error'(Result) )),
+    (   nonvar(Out), Out = '$error'(R)
+    ->  with_output_to(string(Json),
+                       json_write_dict(current_output, R, [width(0)]))
+    ;   ok_json(Out, Json)
+    ).
 
-guarded_(Module, GoalText, Bindings, Limit, Runner, _{ok: Encoded}) :-
+guarded_(Module, GoalText, Bindings, Limit, Runner, Out) :-
     must_be(atom, Module),
     term_string(Goal, GoalText, [variable_names(VarNames), module(Module)]),
     bind_names(Bindings, VarNames),
@@ -84,8 +87,7 @@ guarded_(Module, GoalText, Bindings, Limit, Runner, _{ok: Encoded}) :-
     (   Status == inference_limit_exceeded
     ->  throw(relnav_limit(Limit, GoalText))
     ;   true
-    ),
-    term_json(Out, Encoded).
+    ).
 
 bind_names([], _).
 bind_names([bind(Name, Value)|T], VarNames) :-
@@ -134,7 +136,7 @@ term_json(V, _{v: Name}) :- var(V), !, format(atom(Name), '~p', [V]).
 term_json('$VAR'(N), _{v: Name}) :- !,
     (   atom(N) -> Name = N ; format(atom(Name), '_G~w', [N]) ).
 term_json(answer(Pairs), Dict) :- !,
-    maplist([K-V, K-J]>>term_json(V, J), Pairs, JPairs),
+    maplist(pair_json, Pairs, JPairs),
     dict_pairs(Dict, _, JPairs).
 term_json([], []) :- !.
 term_json(X, X) :- number(X), !.
@@ -145,6 +147,63 @@ term_json(L, J) :- is_list(L), !, maplist(term_json, L, J).
 term_json(T, _{f: Name, a: JArgs}) :-
     compound_name_arguments(T, Name, Args),
     maplist(term_json, Args, JArgs).
+
+pair_json(K-V, K-J) :- term_json(V, J).
+
+%   ok_json(+Out, -Json) is det.
+%
+%   Json is the text `{"ok": Encoded}` with Encoded the term_json/2 encoding
+%   of Out, written directly as text pieces: every bridge answer goes
+%   through here, and this is several times faster than building dicts for
+%   library(http/json).
+
+ok_json(Out, Json) :-
+    jt(Out, Pieces, ['}']),
+    atomics_to_string(['{"ok":'|Pieces], Json).
+
+jt(V, ['{"v":'|T0], T) :- var(V), !,
+    format(atom(N), '~p', [V]), jstr(N, T0, ['}'|T]).
+jt('$VAR'(N), ['{"v":'|T0], T) :- !,
+    (   atom(N) -> Name = N ; format(atom(Name), '_G~w', [N]) ),
+    jstr(Name, T0, ['}'|T]).
+jt(answer(Pairs), ['{'|T0], T) :- !, jpairs(Pairs, T0, T).
+jt([], ['[]'|T], T) :- !.
+jt(X, [S|T], T) :- number(X), !, jnum(X, S).
+jt(X, ['{"a":'|T0], T) :- json_constant(X), !, jstr(X, T0, ['}'|T]).
+jt(X, T0, T) :- atom(X), !, jstr(X, T0, T).
+jt(X, ['{"s":'|T0], T) :- string(X), !, jstr(X, T0, ['}'|T]).
+jt(L, ['['|T0], T) :- is_list(L), !, jlist(L, T0, [']'|T]).
+jt(C, ['{"f":'|T0], T) :-
+    compound_name_arguments(C, Name, Args),
+    jstr(Name, T0, [',"a":['|T1]),
+    jlist(Args, T1, [']}'|T]).
+
+jlist([], T, T).
+jlist([X|Xs], T0, T) :- jt(X, T0, T1), jlist_rest(Xs, T1, T).
+jlist_rest([], T, T).
+jlist_rest([X|Xs], [','|T0], T) :- jt(X, T0, T1), jlist_rest(Xs, T1, T).
+
+jpairs([], ['}'|T], T).
+jpairs([K-V|Ps], T0, T) :- jstr(K, T0, [':'|T1]), jt(V, T1, T2), jpairs_rest(Ps, T2, T).
+jpairs_rest([], ['}'|T], T).
+jpairs_rest([K-V|Ps], [','|T0], T) :- jstr(K, T0, [':'|T1]), jt(V, T1, T2), jpairs_rest(Ps, T2, T).
+
+jnum(X, S) :-
+    (   integer(X) -> S = X
+    ;   X =:= inf -> S = 'Infinity'
+    ;   X =:= -inf -> S = '-Infinity'
+    ;   X =\= X -> S = 'NaN'
+    ;   S = X
+    ).
+
+% A JSON string: plain text is quoted as is, anything else by library(http/json).
+jstr(A, ['"', A, '"'|T], T) :- atom_codes(A, Cs), plain_codes(Cs), !.
+jstr(A, [S|T], T) :-
+    atom_string(A, Str),
+    with_output_to(string(S), json_write(current_output, Str)).
+
+plain_codes([]).
+plain_codes([C|Cs]) :- C >= 0x20, C \== 0'", C \== 0'\\, plain_codes(Cs).
 
 json_constant(true).
 json_constant(false).

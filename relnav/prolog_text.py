@@ -81,6 +81,23 @@ def _escape(text: str, quote: str) -> str:
 
 def term(value: Any) -> str:
     """``value`` written as Prolog source text (see the module table)."""
+    # Fast paths for the exact types that make up nearly all terms; subclasses
+    # (String is a str, bool an int) take the general chain below.
+    t = type(value)
+    if t is str:
+        return value if _PLAIN_ATOM.match(value) else atom(value)
+    if t is Compound:
+        name, args = value
+        head = name if _PLAIN_ATOM.match(name) else atom(name)
+        if not args:
+            return head
+        return head + "(" + ", ".join([term(a) for a in args]) + ")"
+    if t is int:
+        return str(value)
+    return _term_general(value)
+
+
+def _term_general(value: Any) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
     if isinstance(value, Var):
