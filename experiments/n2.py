@@ -20,9 +20,9 @@ Protocol (everything seeded from ``seed``):
 3. Every program — and the hand-written one (``relnav/domains/corner_tr.pl``) — is
    run by the T-R interpreter from ``n_starts`` random starts and layouts (the same
    for every row) under the conditions of :data:`CONDITIONS`: plain T-R switching
-   on raw readings (k = 1) and each beam averaged over its last 3 readings (k = 3);
-   ``conditions=ALL_CONDITIONS`` adds "confirm 3" (the rule switches only after 3
-   consecutive evaluations agree).
+   on raw readings (k = 1); each beam averaged over its last 3 readings; and
+   Willeke's remedy, "confirm 3": the rule switches only after 3 consecutive
+   evaluations agree ("three sonar readings in a row").
 4. Measured: success (the goal rule fired in a true enclosure corner), false goals,
    runs with a collision and mean refused moves, steps, and *mid-turn
    mis-switches*: switches from a turning rule to forward while the heading is more
@@ -130,7 +130,7 @@ def summarize(rows: list) -> dict:
 #: the mean of its last 3 readings (k = 3); switch only after 3 agreeing evaluations
 #: (Willeke's "three readings in a row").
 ALL_CONDITIONS = (("k=1", 1, 1), ("mean of 3", 1, 3), ("confirm 3", 3, 1))
-CONDITIONS = ALL_CONDITIONS[:2]
+CONDITIONS = ALL_CONDITIONS
 CHUNK = 10
 
 
@@ -150,7 +150,7 @@ def _task(t):
 METRICS = ("success", "false_goal", "collision_runs", "collisions_mean", "misswitch_mean")
 
 
-def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 30,
+def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 24,
         n_demos: int = 20, n_sets: int = 2, conditions=CONDITIONS, programs=PROGRAMS,
         backend: str | None = None, quick: bool = False) -> dict:
     """Run N2 (see the module docstring); ``backend=None``: IR-SIM when installed
@@ -247,8 +247,9 @@ def _markdown(s, texts) -> str:
              f"runs (right turns per run: {turns}); learned rows are means over the sets "
              "(± sd of the success rate across sets).", "",
              "Conditions: *k=1* plain T-R switching on raw readings; *mean of 3*: each beam is "
-             "the mean of its last 3 readings; *confirm 3* (when run): the active rule switches "
-             "only after 3 consecutive evaluations agree (Willeke's \"three readings in a row\"). "
+             "the mean of its last 3 readings; *confirm 3*: the active rule switches only after "
+             "3 consecutive evaluations agree (Willeke's remedy, \"three sonar readings in a "
+             "row\"). "
              "A *mid-turn mis-switch* is a switch from turning to forward while the heading is "
              "more than 10 degrees off the wall directions.", "",
              "| program | rules | condition | success | false goal | runs with collision | "
