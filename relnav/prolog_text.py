@@ -61,22 +61,26 @@ def atom(text: str) -> str:
     return "'" + _escape(text, "'") + "'"
 
 
+_SPECIAL = {"'": re.compile("[\\\\'\x00-\x1f\x7f\ud800-\udfff]"),
+            '"': re.compile('[\\\\"\x00-\x1f\x7f\ud800-\udfff]')}
+
+
+def _escape_char(m: re.Match) -> str:
+    ch = m.group()
+    if ch == "\\":
+        return "\\\\"
+    if ch in "'\"":
+        return "\\" + ch
+    if ch == "\n":
+        return "\\n"
+    if ch == "\t":
+        return "\\t"
+    return f"\\x{ord(ch):x}\\"
+
+
 def _escape(text: str, quote: str) -> str:
-    out = []
-    for ch in text:
-        if ch == "\\":
-            out.append("\\\\")
-        elif ch == quote:
-            out.append("\\" + quote)
-        elif ch == "\n":
-            out.append("\\n")
-        elif ch == "\t":
-            out.append("\\t")
-        elif ord(ch) < 0x20 or ord(ch) == 0x7F or 0xD800 <= ord(ch) <= 0xDFFF:
-            out.append(f"\\x{ord(ch):x}\\")
-        else:
-            out.append(ch)
-    return "".join(out)
+    """``text`` escaped for a Prolog literal quoted by ``quote`` (``'`` or ``"``)."""
+    return _SPECIAL[quote].sub(_escape_char, text)
 
 
 def term(value: Any) -> str:
