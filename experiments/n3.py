@@ -16,7 +16,17 @@ Protocol (one *variant* = one set of learner parameters, all seeded from ``seed`
    every block of continued learning.
 
 Variants: the paper's rules; the "repel" variant of the lower-rank move; a stress
-test with epsilon-exploration during continued learning; and no teacher at all.
+test with epsilon-exploration during continued learning; and no teacher at all; plus
+further seeds of the paper's variant (stability over seeds).
+
+The same command also runs the T-R net experiment (§VIII-B/C; :func:`_trnet_task`):
+T-R nets with sigmoid or product AND layers, with and without 100 teacher-driven
+episodes, and tabular Q as a calibration, on Botworld (plus further seeds of the
+nets), T-R nets on the corner world, the Squish learning curve on N1's inputs, and
+writes ``trnet.md/.json/.png`` (learning curves against Squish and the prototypes,
+the extracted programs, their measured regression property, a verdict computed
+from the runs).  ``run(..., quick=True)`` (``relnav reproduce n3 --quick``) uses
+tiny protocols: a smoke test whose figures are not the experiment's.
 """
 from __future__ import annotations
 
