@@ -257,3 +257,15 @@ def test_backward_priming_then_greedy_succeeds_in_abstract_botworld():
     for state in order:
         assert run_policy_episode(w, ln.select, features=_feat, goal=br.goal,
                                   options={"state": state}, max_steps=200).success
+
+
+def test_nearest_memo_follows_changes_of_positions_and_ranks():
+    ln = _learner()
+    ln.positions_[:] = [[0.0, 0.0], [1.0, 1.0], [1.0, 1.0]]
+    assert ln.nearest([0.1, 0.1]) == 0
+    ln.positions_[0] = [5.0, 5.0]                 # edited in place: the memo must notice
+    assert ln.nearest([0.1, 0.1]) == 1            # tie of T and G: lower index
+    ln.ranks_[2] = 7.0
+    assert ln.nearest([0.1, 0.1]) == 2            # tie broken by rank, not memoised
+    d = ln.distances([0.1, 0.1])
+    assert ln.nearest([0.1, 0.1]) == int(np.flatnonzero(d == d.min())[-1])
