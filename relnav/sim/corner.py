@@ -4,7 +4,7 @@ Two backends.  Experiment N2 runs on the IR-SIM robot simulator
 (:mod:`relnav.sim.corner_irsim`, PyPI ``ir-sim``): its differential-drive robot,
 16-beam lidar and collision test, with the sonar model of this module layered on
 its ranges.  This module is the same world as exact 2-D ray casting in numpy,
-several times faster per step (about 7x in ``bench/bench_tr.py``); it is kept as
+several times faster per step (7-8x in ``bench/bench_tr.py``); it is kept as
 the fast secondary backend (unit tests, ``--sim own``) and as the geometric
 reference: IR-SIM's noise-free ranges equal
 :func:`cast` (``tests/test_sim_corner_irsim.py``).
