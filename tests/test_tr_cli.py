@@ -52,8 +52,7 @@ def test_convert_a_saved_policy(tmp_path, capsys):
     policy = tmp_path / "policy.pl"
     learn_policy(["hotel_h"]).save(policy)
     out = tmp_path / "nav.pl"
-    a = parse("tr", "convert", str(policy), "--out", str(out), "--world", "hotel_h",
-              "--swipl-semantics")
+    a = parse("tr", "convert", str(policy), "--out", str(out), "--world", "hotel_h")
     assert a.func(a) == 0
     text = capsys.readouterr().out
     assert "decisions: 6/6 places agree" in text and "regression check against hotel_h" in text

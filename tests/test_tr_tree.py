@@ -16,13 +16,7 @@ WORLDS = sorted((Path(__file__).resolve().parent.parent / "relnav" / "worlds").g
 @pytest.fixture(scope="module")
 def policy(engine):
     from relnav.tilde.navpolicy import learn_policy
-    pol = learn_policy()            # the built-in training buildings (E1's training set)
-    # The bridge's data modules see only `system`, so in the in-process TreePolicy
-    # aggregate_all/3 (used by lowest_floor/2) is an unknown predicate and fails;
-    # plain SWI-Prolog, which the saved policy file is written for, autoloads it.
-    # Compare against the policy as SWI-Prolog runs it.
-    engine.once("add_import_module(M, aggregate, end)", M=pol.module)
-    return pol
+    return learn_policy()           # the built-in training buildings (E1's training set)
 
 
 @pytest.fixture(scope="module")

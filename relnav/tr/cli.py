@@ -160,9 +160,6 @@ def cmd_convert(args) -> int:
     from relnav.tr.program import load_programs_text
     eng = get_engine()
     pol = TreePolicy.from_file(args.policy, engine=eng)
-    if args.swipl_semantics:
-        # see relnav/tr/from_tree.py: data modules do not see library(aggregate)
-        eng.once("add_import_module(M, aggregate, end)", M=pol.module)
     conv = tree_program(pol, name=args.name)
     Path(args.out).write_text(conv.text)
     names = args.world or sorted((p.stem for p in (Path(__file__).resolve().parent.parent
@@ -249,6 +246,4 @@ def add_parser(subparsers) -> None:
                    help="compare on this world (repeatable; default: every built-in world, "
                         "hotel_h first); the first is the building of the regression check")
     p.add_argument("--max-ticks", type=int, default=50)
-    p.add_argument("--swipl-semantics", action="store_true",
-                   help="evaluate the tree with library(aggregate) visible, as plain swipl does")
     p.set_defaults(func=cmd_convert)
