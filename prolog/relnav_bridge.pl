@@ -230,12 +230,15 @@ message_to_codes(Error, Msg) :-
 
 %!  data_module(+Module) is det.
 %
-%   Make Module a data module that sees only the system module: facts and
-%   clauses added to it cannot leak into, or be shadowed by, any other module.
+%   Make Module a data module that sees only the system module and the
+%   library exports of relnav_data_lib: facts and clauses added to it cannot
+%   leak into, or be shadowed by, any other module.  Calls of undefined
+%   predicates fail.
 
 data_module(Module) :-
     must_be(atom, Module),
     set_module(Module:base(system)),
+    add_import_module(Module, relnav_data_lib, end),
     set_prolog_flag(Module:unknown, fail).
 
 :- dynamic owned/2.                 % owned(Module, Name/Arity): added by the bridge

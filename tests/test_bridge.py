@@ -79,3 +79,35 @@ def test_ids_come_back_as_one_integer_array(engine):
     assert ids.dtype == np.int64 and ids.tolist() == [3, 6, 9]
     with pytest.raises(PrologError):
         engine.ids("member(I, [a])", "I")
+
+
+def test_data_modules_see_library_predicates_and_keep_their_own(engine):
+    """unknown=fail disables autoloading; data modules still see lists/apply/aggregate exports."""
+    m = engine.new_module("lib")
+    try:
+        assert engine.query("aggregate_all(count, member(_, [a, b]), N)", module=m) == [{"N": 2}]
+        assert engine.once("maplist(succ, [1, 2], L), sum_list(L, S)", module=m)["S"] == 5
+        engine.add_facts(m, [Compound("last", ("x", "y"))])
+        assert engine.query("last(A, B)", module=m) == [{"A": "x", "B": "y"}]
+        assert engine.query("no_such_predicate(_)", module=m) == []
+    finally:
+        engine.clear_module(m)
+
+
+def test_lowestconnected_uses_floors():
+    """Background knowledge with aggregate_all/3 works in a world module (stairs lead down)."""
+    from relnav.bridge import get_engine
+    from relnav.loading import load_domain, load_world, read_world
+
+    e = get_engine()
+    d = load_domain(engine=e)
+    w = read_world("hotel_tall")
+    m = load_world(w, engine=e, domain=d)
+    try:
+        rows = e.query("vPass(V), floor(V, F), F > 0, lowestconnected(V, L), \\+ main(L)", module=m)
+        assert rows, "no vertical passage above the ground floor leads down by its floors"
+        for r in rows:
+            low = min(f for f in w.floors[r["L"]])
+            assert low < max(w.floors[r["V"]])
+    finally:
+        e.clear_module(m)
