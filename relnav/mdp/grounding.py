@@ -109,7 +109,7 @@ def parse_ground_file(path: Path) -> GroundMDP:
                     raise ModelError(f"ground file out of order at action {aid}")
                 actions.append(text)
     if trans:
-        ok = np.array(" ".join(trans).split(), dtype=float).reshape(-1, 5)
+        ok = np.fromstring("".join(trans), dtype=float, sep=" ").reshape(-1, 5)
     else:
         ok = np.zeros((0, 5))
     # each success line implies a failure: stay, probability 1 - p, reward 0
