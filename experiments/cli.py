@@ -108,7 +108,7 @@ def cmd_reproduce(args) -> int:
 
 def add_parsers(sub) -> None:
     """Register ``reproduce`` on an argparse subparsers object."""
-    p = sub.add_parser("reproduce", help="reproduce the paper's experiments (E2-E4, N1-N3)")
+    p = sub.add_parser("reproduce", help="reproduce the papers' experiments (E1-E4, N1-N3)")
     p.add_argument("experiment", choices=EXPERIMENTS + ("all",))
     p.add_argument("--out", default="results", help="output directory (default results/)")
     p.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")

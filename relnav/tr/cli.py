@@ -193,7 +193,7 @@ def cmd_convert(args) -> int:
 
 
 def add_parser(subparsers) -> None:
-    tr = subparsers.add_parser("tr", help="teleo-reactive programs: run, learn, check")
+    tr = subparsers.add_parser("tr", help="teleo-reactive programs: run, learn, check, convert, rl")
     sub = tr.add_subparsers(dest="tr_command", required=True, metavar="TR_COMMAND")
 
     p = sub.add_parser("run", help="run a T-R program in a simulated world")
@@ -247,3 +247,7 @@ def add_parser(subparsers) -> None:
                         "hotel_h first); the first is the building of the regression check")
     p.add_argument("--max-ticks", type=int, default=50)
     p.set_defaults(func=cmd_convert)
+
+    from relnav.rl.cli import add_parser as add_rl_parser
+
+    add_rl_parser(sub)
