@@ -1,0 +1,92 @@
+% relnav navigation policy: a relational decision tree learned from optimal traces.
+% Query: ?- policy_action(State, Action).  State = the facts of a local interpretation,
+% e.g. ?- policy_action([in(r5), ro(r5), con(r5, r4), hPass(r4)], A).
+% 47 examples, 6 nodes (11 literals), training accuracy 0.936170212765957.
+%
+% Compact notation of the tree:
+%   in(A),ro(A) ?
+%   +--yes: con(A,B),hPass(B) ?
+%   |       +--yes: [gotoRHP(A,B)] [26.0/26.0]
+%   |       +--no:  [gotoRM(A,_)] [1.0/1.0]
+%   +--no:  in(C),hPass(C) ?
+%           +--yes: lowestconnected(C,D) ?
+%           |       +--yes: con(C,E),main(E) ?
+%           |       |       +--yes: [gotoHPM(C,D)] [2.0/2.0]
+%           |       |       +--no:  [gotoHPVP(C,D)] [6.0/6.0]
+%           |       +--no:  [gotoHPHP(C,_)] [2.0/2.0]
+%           +--no:  in(F),vPass(F) ?
+%                   +--yes: [gotoVPLC(F,_)] [4.0/6.0]
+%                   +--no:  [gotoEEHP(_,_)] [3.0/4.0]
+%
+% Equivalent prolog program (ACE's notation):
+%   class([gotoRHP(A,B)]) :- in(A),ro(A),con(A,B),hPass(B), !.
+%   % 26.0/26.0=1.0.
+%   class([gotoRM(A,_)]) :- in(A),ro(A), !.
+%   % 1.0/1.0=1.0.
+%   class([gotoHPM(C,D)]) :- in(C),hPass(C),lowestconnected(C,D),con(C,E),main(E), !.
+%   % 2.0/2.0=1.0.
+%   class([gotoHPVP(C,D)]) :- in(C),hPass(C),lowestconnected(C,D), !.
+%   % 6.0/6.0=1.0.
+%   class([gotoHPHP(C,_)]) :- in(C),hPass(C), !.
+%   % 2.0/2.0=1.0.
+%   class([gotoVPLC(F,_)]) :- in(F),vPass(F), !.
+%   % 4.0/6.0=0.666666666666667.
+%   class([gotoEEHP(_,_)]).
+%   % 3.0/4.0=0.75.
+%
+
+policy_classes([gotoRHP, gotoRM, gotoHPHP, gotoHPVP, gotoHPM, gotoVPLC, gotoVPHP, gotoEEHP, gotoEEVP]).
+policy_rule(1, 'gotoRHP(A,B) :- in(A),ro(A),con(A,B),hPass(B)').
+policy_rule(2, 'gotoRM(A,_) :- in(A),ro(A)').
+policy_rule(3, 'gotoHPM(C,D) :- in(C),hPass(C),lowestconnected(C,D),con(C,E),main(E)').
+policy_rule(4, 'gotoHPVP(C,D) :- in(C),hPass(C),lowestconnected(C,D)').
+policy_rule(5, 'gotoHPHP(C,_) :- in(C),hPass(C)').
+policy_rule(6, 'gotoVPLC(F,_) :- in(F),vPass(F)').
+policy_rule(7, 'gotoEEHP(_,_)').
+
+% All distinct ground actions the fired leaf proposes (equally good alternatives).
+policy_action(S, A) :- policy_leaf(S, L), findall(X, leaf_action(S, L, X), Xs), sort(Xs, Ys), tilde_fact(A, Ys).
+
+% The decision list: the first clause whose path holds gives the leaf.
+policy_leaf(Ex, 1) :- in(Ex, A), ro(Ex, A), con(Ex, A, B), hPass(Ex, B), !.
+% 26.0/26.0=1.0.
+policy_leaf(Ex, 2) :- in(Ex, A), ro(Ex, A), !.
+% 1.0/1.0=1.0.
+policy_leaf(Ex, 3) :- in(Ex, C), hPass(Ex, C), lowestconnected(Ex, C, _), con(Ex, C, E), main(Ex, E), !.
+% 2.0/2.0=1.0.
+policy_leaf(Ex, 4) :- in(Ex, C), hPass(Ex, C), lowestconnected(Ex, C, _), !.
+% 6.0/6.0=1.0.
+policy_leaf(Ex, 5) :- in(Ex, C), hPass(Ex, C), !.
+% 2.0/2.0=1.0.
+policy_leaf(Ex, 6) :- in(Ex, F), vPass(Ex, F), !.
+% 4.0/6.0=0.666666666666667.
+policy_leaf(_, 7).
+% 3.0/4.0=0.75.
+
+% The ground instances of each leaf's action: path bindings + the action's precondition.
+leaf_action(Ex, 1, gotoRHP(A, B)) :- in(Ex, A), ro(Ex, A), con(Ex, A, B), hPass(Ex, B), A\==B.
+leaf_action(Ex, 2, gotoRM(A, X1)) :- in(Ex, A), ro(Ex, A), con(Ex, A, X1), main(Ex, X1), A\==X1.
+leaf_action(Ex, 3, gotoHPM(C, D)) :- in(Ex, C), hPass(Ex, C), lowestconnected(Ex, C, D), con(Ex, C, E), main(Ex, E), con(Ex, C, D), main(Ex, D), C\==D.
+leaf_action(Ex, 4, gotoHPVP(C, D)) :- in(Ex, C), hPass(Ex, C), lowestconnected(Ex, C, D), con(Ex, C, D), vPass(Ex, D), C\==D.
+leaf_action(Ex, 5, gotoHPHP(C, X1)) :- in(Ex, C), hPass(Ex, C), con(Ex, C, X1), hPass(Ex, X1), C\==X1.
+leaf_action(Ex, 6, gotoVPLC(F, X1)) :- in(Ex, F), vPass(Ex, F), con(Ex, F, X1), lowestconnected(Ex, F, X1), F\==X1.
+leaf_action(Ex, 7, gotoEEHP(X0, X1)) :- in(Ex, X0), eExit(Ex, X0), con(Ex, X0, X1), hPass(Ex, X1), X0\==X1.
+
+% Facts of the example (looked up in the list Ex) and background knowledge.
+con(Ex, X1, X2) :- tilde_fact(con(X1, X2), Ex).
+eExit(Ex, X1) :- tilde_fact(eExit(X1), Ex).
+floor(Ex, X1, X2) :- tilde_fact(floor(X1, X2), Ex).
+hPass(Ex, X1) :- tilde_fact(hPass(X1), Ex).
+in(Ex, X1) :- tilde_fact(in(X1), Ex).
+main(Ex, X1) :- tilde_fact(main(X1), Ex).
+ro(Ex, X1) :- tilde_fact(ro(X1), Ex).
+vPass(Ex, X1) :- tilde_fact(vPass(X1), Ex).
+lowest_floor(Ex, A, B) :- (floor(Ex, A, _)->aggregate_all(min(C), floor(Ex, A, C), B);B=0).
+lowestconnected(Ex, A, B) :- con(Ex, A, B), lowest_floor(Ex, B, C), \+ (con(Ex, A, D), lowest_floor(Ex, D, E), E<C), aggregate_all(max(F), (floor(Ex, A, F);F=0), G), C<G.
+lowestconnected(Ex, A, B) :- con(Ex, A, B), main(Ex, B).
+
+% Looking up a fact in a list of facts (member/2, without library dependence).
+tilde_fact(F, [F|_]).
+tilde_fact(F, [_|T]) :- tilde_fact(F, T).
+tilde_key([F|_], K) :- arg(1, F, K).
+tilde_key([], _).
