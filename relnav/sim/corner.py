@@ -127,7 +127,53 @@ def random_layout(rng: np.random.Generator, cfg: CornerConfig, n: int | None = N
     return boxes
 
 
-class CornerWorld:
+class SonarSensing:
+    """Sensing and ground truth shared by the corner worlds.
+
+    A subclass provides ``config``, ``pose``, ``np_random``, ``collisions``,
+    ``_history``, ``_reading`` and :meth:`_ranges_and_incidence`; this class adds the
+    sonar model (Gaussian noise, specular loss, averaging of the last
+    ``config.average`` readings) and the percepts and ground-truth tests.
+    """
+
+    def _ranges_and_incidence(self) -> tuple[np.ndarray, np.ndarray]:
+        """Exact ranges of the 16 beams and their angles of incidence (rad)."""
+        raise TypeError(f"{type(self).__name__} must define _ranges_and_incidence")
+
+    def _info(self) -> dict:
+        return {"collisions": self.collisions, "in_corner": self.in_corner(),
+                "action_done": True}
+
+    def _sense(self) -> np.ndarray:
+        c = self.config
+        r, inc = self._ranges_and_incidence()
+        rng = self.np_random
+        r = r + rng.normal(0, 1, N_BEAMS) * (c.sigma + c.sigma_rel * r)
+        lost = (inc > c.specular_angle) & (rng.random(N_BEAMS) < c.specular_p)
+        r = np.clip(np.where(lost, c.range_max, r), 0.0, c.range_max)
+        self._history.append(r)
+        self._history = self._history[-max(1, c.average):]
+        return np.mean(self._history, axis=0)
+
+    def reading(self) -> np.ndarray:
+        """The current (noisy, possibly averaged) 16-beam reading."""
+        return self._reading.copy()
+
+    def percepts(self) -> dict:
+        return {name: float(v) for name, v in zip(BEAM_NAMES, self._reading)}
+
+    def in_corner(self) -> bool:
+        x, y, _ = self.pose
+        c = self.config
+        return min(x, c.width - x) <= c.corner_dist and min(y, c.height - y) <= c.corner_dist
+
+    def misalignment(self) -> float:
+        """Angle (rad) between the heading and the nearest wall direction."""
+        h = self.pose[2] % (math.pi / 2)
+        return min(h, math.pi / 2 - h)
+
+
+class CornerWorld(SonarSensing):
     """The corner-finding world; see the module docstring."""
 
     actions = ACTIONS
@@ -191,48 +237,16 @@ class CornerWorld:
         truncated = self.steps >= c.max_steps
         return self._reading.copy(), float(terminated), terminated, truncated, self._info()
 
-    def _info(self) -> dict:
-        return {"collisions": self.collisions, "in_corner": self.in_corner(),
-                "action_done": True}
-
     # ---------------------------------------------------------- sensing
     def true_ranges(self) -> np.ndarray:
         x, y, h = self.pose
         angles = h + np.arange(N_BEAMS) * (2 * math.pi / N_BEAMS)
         return cast(self.segs, x, y, angles, self.config.range_max)[0]
 
-    def _sense(self) -> np.ndarray:
-        c = self.config
+    def _ranges_and_incidence(self) -> tuple[np.ndarray, np.ndarray]:
         x, y, h = self.pose
         angles = h + np.arange(N_BEAMS) * (2 * math.pi / N_BEAMS)
-        r, inc = cast(self.segs, x, y, angles, c.range_max)
-        rng = self.np_random
-        r = r + rng.normal(0, 1, N_BEAMS) * (c.sigma + c.sigma_rel * r)
-        lost = (inc > c.specular_angle) & (rng.random(N_BEAMS) < c.specular_p)
-        r = np.clip(np.where(lost, c.range_max, r), 0.0, c.range_max)
-        self._history.append(r)
-        self._history = self._history[-max(1, c.average):]
-        return np.mean(self._history, axis=0)
-
-    def reading(self) -> np.ndarray:
-        """The current (noisy, possibly averaged) 16-beam reading."""
-        return self._reading.copy()
-
-    def percepts(self) -> dict:
-        return {name: float(v) for name, v in zip(BEAM_NAMES, self._reading)}
-
-    # ------------------------------------------------------ ground truth
-    def in_corner(self) -> bool:
-        x, y, _ = self.pose
-        c = self.config
-        near_x = min(x, c.width - x) <= c.corner_dist
-        near_y = min(y, c.height - y) <= c.corner_dist
-        return near_x and near_y
-
-    def misalignment(self) -> float:
-        """Angle (rad) between the heading and the nearest wall direction."""
-        h = self.pose[2] % (math.pi / 2)
-        return min(h, math.pi / 2 - h)
+        return cast(self.segs, x, y, angles, self.config.range_max)
 
 
 # ----------------------------------------------------------------- teacher

@@ -44,7 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
-from relnav.sim.corner import (ACTIONS, BEAM_NAMES, N_BEAMS, CornerConfig, _segments,
+from relnav.sim.corner import (ACTIONS, N_BEAMS, CornerConfig, SonarSensing, _segments,
                                _seg_dist, cast, random_layout)
 
 STEP_TIME = 0.1
@@ -107,7 +107,7 @@ def world_yaml(cfg: CornerConfig) -> dict:
 BEAM_ORDER = np.array([(k + 7) % N_BEAMS for k in range(N_BEAMS)])
 
 
-class IrsimCornerWorld:
+class IrsimCornerWorld(SonarSensing):
     """The corner-finding world on IR-SIM; see the module docstring."""
 
     actions = ACTIONS
@@ -203,10 +203,6 @@ class IrsimCornerWorld:
         truncated = self.steps >= c.max_steps
         return self._reading.copy(), float(terminated), terminated, truncated, self._info()
 
-    def _info(self) -> dict:
-        return {"collisions": self.collisions, "in_corner": self.in_corner(),
-                "action_done": True}
-
     # ---------------------------------------------------------- sensing
     @property
     def pose(self) -> np.ndarray:
@@ -217,37 +213,12 @@ class IrsimCornerWorld:
         """IR-SIM's noise-free lidar ranges, beam 0 ahead, counter-clockwise."""
         return np.asarray(self.env.get_lidar_scan()["ranges"], dtype=float)[BEAM_ORDER]
 
-    def _sense(self) -> np.ndarray:
-        c = self.config
-        r = self.true_ranges()
+    def _ranges_and_incidence(self) -> tuple[np.ndarray, np.ndarray]:
+        """IR-SIM's lidar ranges; the incidence angles (for the sonar model) by ray casting."""
         x, y, h = self.pose
         angles = h + np.arange(N_BEAMS) * (2 * math.pi / N_BEAMS)
-        _, inc = cast(self.segs, x, y, angles, c.range_max)
-        rng = self.np_random
-        r = r + rng.normal(0, 1, N_BEAMS) * (c.sigma + c.sigma_rel * r)
-        lost = (inc > c.specular_angle) & (rng.random(N_BEAMS) < c.specular_p)
-        r = np.clip(np.where(lost, c.range_max, r), 0.0, c.range_max)
-        self._history.append(r)
-        self._history = self._history[-max(1, c.average):]
-        return np.mean(self._history, axis=0)
-
-    def reading(self) -> np.ndarray:
-        """The current (noisy, possibly averaged) 16-beam reading."""
-        return self._reading.copy()
-
-    def percepts(self) -> dict:
-        return {name: float(v) for name, v in zip(BEAM_NAMES, self._reading)}
-
-    # ------------------------------------------------------ ground truth
-    def in_corner(self) -> bool:
-        x, y, _ = self.pose
-        c = self.config
-        return min(x, c.width - x) <= c.corner_dist and min(y, c.height - y) <= c.corner_dist
-
-    def misalignment(self) -> float:
-        """Angle (rad) between the heading and the nearest wall direction."""
-        h = self.pose[2] % (math.pi / 2)
-        return min(h, math.pi / 2 - h)
+        _, inc = cast(self.segs, x, y, angles, self.config.range_max)
+        return self.true_ranges(), inc
 
 
 BACKENDS = ("irsim", "own")
