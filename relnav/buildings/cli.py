@@ -17,13 +17,12 @@ by an importer are printed as ``relnav: warning: ...`` on stderr.
 from __future__ import annotations
 
 import json
-import os
 import sys
-import tempfile
 import warnings
 from contextlib import contextmanager
 from pathlib import Path
 
+from .. import files
 from ..errors import InputError, RelnavWarning
 
 
@@ -33,18 +32,7 @@ def write_atomic(path: str | Path, text: str) -> Path:
     parent = path.parent if str(path.parent) else Path(".")
     if not parent.is_dir():
         raise InputError("output directory does not exist", path=str(parent))
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=str(parent))
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    return path
+    return files.write_atomic(path, text)
 
 
 @contextmanager

@@ -165,11 +165,9 @@ def _support(acc: list[str], bg: list[str]) -> list[str]:
 
 def write_text(path: str | Path, text: str) -> Path:
     """Write ``text`` atomically (temporary file renamed)."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(path)
-    return path
+    from relnav.files import write_atomic
+
+    return write_atomic(path, text)
 
 
 def save_model(model, path: str | Path) -> Path:
