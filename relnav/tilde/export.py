@@ -35,6 +35,8 @@ from .tree import decision_list, num
 
 EX = Compound("$VAR", ("Ex",))
 HELPERS = ["tilde_fact(F, [F|_]).", "tilde_fact(F, [_|T]) :- tilde_fact(F, T).",
+           "tilde_fact(F, '$relnav_state') :- tilde_state_fact('$relnav_state', F).",
+           "tilde_state_fact('$none', '$none').",
            "tilde_key([F|_], K) :- arg(1, F, K).", "tilde_key([], _)."]
 
 
@@ -158,7 +160,9 @@ def _support(acc: list[str], bg: list[str]) -> list[str]:
         for _, ts in groups.items():
             out += ts
         out.append("")
-    out.append("% Looking up a fact in a list of facts (member/2, without library dependence).")
+    out.append("% Looking up a fact in a list of facts (member/2, without library dependence);")
+    out.append("% relnav's policy_decide/4 may instead assert a state's facts as tilde_state_fact/2")
+    out.append("% and pass '$relnav_state', so that lookups use Prolog's clause indexing.")
     out += HELPERS
     return out
 

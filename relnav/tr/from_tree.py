@@ -39,7 +39,7 @@ from relnav.tr.program import pretty
 
 #: Predicates of a saved policy program that are machinery, not background knowledge.
 MACHINERY = {"policy_classes", "policy_rule", "policy_action", "policy_leaf", "leaf_action",
-             "tilde_fact", "tilde_key"}
+             "tilde_fact", "tilde_state_fact", "tilde_key"}
 NO_MOVE = "none"
 
 
