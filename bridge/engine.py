@@ -153,6 +153,25 @@ class Engine:
             raise PrologError(f"goal failed: {goal}")
         return row[var]
 
+    def apply(self, module: str, name: str, args: Iterable[Any] = (), *,
+              limit: int | None = None) -> Any:
+        """``Out`` of one call ``module:name(Arg1, ..., ArgN, Out)``, without parsing any text.
+
+        Each argument is an atom (``str``), a string (:class:`String`) or an
+        ``int``, put into Prolog through the C interface; the call runs once
+        under the inference limit, and its failure raises :class:`PrologError`.
+        This is the path for calls repeated thousands of times per run: it
+        costs about half of :meth:`once`.
+        """
+        lim = self.inference_limit if limit is None else int(limit)
+        raw = self._c.call_apply(module, name, list(args), lim)
+        if raw is None:
+            raise PrologError(f"bridge call failed without an answer: {module}:{name}")
+        result = json.loads(raw)
+        if "error" in result:
+            raise _error(result["error"])
+        return from_json(result["ok"])
+
     # -- modules and facts -------------------------------------------------------------
     def new_module(self, prefix: str = "m") -> str:
         """A fresh, empty data module that sees only ``system`` (never ``user``)."""
@@ -219,11 +238,12 @@ class Engine:
 
 
 class _CCall:
-    """Calls ``relnav_bridge:bridge_text/2`` through SWI-Prolog's C interface.
+    """Calls ``relnav_bridge:bridge_text/2`` and ``bridge_apply/5`` through SWI-Prolog's C interface.
 
-    The call text goes in as one string and the JSON answer comes out as one
-    string: no pyswip term conversion on the way, which is most of the cost
-    of a pyswip query with bindings.
+    The call goes in as one string (or as atoms, strings and integers put
+    directly) and the JSON answer comes out as one string: no pyswip term
+    conversion on the way, which is most of the cost of a pyswip query with
+    bindings.
     """
 
     def __init__(self):
@@ -238,29 +258,68 @@ class _CCall:
                               ctypes.POINTER(ctypes.c_char_p), ctypes.c_uint]
         self._get.restype = ctypes.c_int
         self._pred = core.PL_predicate("bridge_text", 2, "relnav_bridge")
+        self._apply = core.PL_predicate("bridge_apply", 5, "relnav_bridge")
+        self._put_int64 = lib.PL_put_int64
+        self._put_int64.argtypes = [core.term_t, ctypes.c_int64]
+        self._put_int64.restype = ctypes.c_int
+        self._atom = core.PL_ATOM | core.REP_UTF8
+        self._string = core.PL_STRING | core.REP_UTF8
         self._flags = core.PL_Q_NODEBUG | core.PL_Q_CATCH_EXCEPTION
         self._cvt = 0x2 | 0x00100000  # CVT_STRING | REP_UTF8 (BUF_DISCARDABLE = 0)
 
     def call_text(self, text: str) -> str | None:
-        core, ct = self._core, self._ct
+        core = self._core
         fid = core.PL_open_foreign_frame()
         try:
             args = core.PL_new_term_refs(2)
             data = text.encode("utf-8")
-            core.PL_put_chars(args, core.PL_STRING | core.REP_UTF8, len(data), data)
-            qid = core.PL_open_query(None, self._flags, self._pred, args)
-            try:
-                if not core.PL_next_solution(qid):
-                    return None
-                n = ct.c_size_t()
-                s = ct.c_char_p()
-                if not self._get(args + 1, ct.byref(n), ct.byref(s), self._cvt):
-                    return None
-                return ct.string_at(s, n.value).decode("utf-8")
-            finally:
-                core.PL_cut_query(qid)
+            core.PL_put_chars(args, self._string, len(data), data)
+            return self._run(self._pred, args, args + 1)
         finally:
             core.PL_discard_foreign_frame(fid)
+
+    def call_apply(self, module: str, name: str, values: list, limit: int) -> str | None:
+        core = self._core
+        fid = core.PL_open_foreign_frame()
+        try:
+            args = core.PL_new_term_refs(5)
+            self._put(args, module)
+            self._put(args + 1, name)
+            head = core.PL_new_term_ref()
+            core.PL_put_nil(args + 2)
+            for v in reversed(values):
+                self._put(head, v)
+                core.PL_cons_list(args + 2, head, args + 2)
+            self._put(args + 3, limit)
+            return self._run(self._apply, args, args + 4)
+        finally:
+            core.PL_discard_foreign_frame(fid)
+
+    def _put(self, t, value: Any) -> None:
+        if isinstance(value, bool) or not isinstance(value, (str, int)):
+            raise TypeError(f"apply() takes atoms (str), strings (String) and int, not {value!r}")
+        if isinstance(value, int):
+            if not -2 ** 63 <= value < 2 ** 63 or not self._put_int64(t, value):
+                raise OverflowError(f"apply(): {value} does not fit in a 64-bit integer")
+            return
+        data = value.encode("utf-8")
+        kind = self._string if isinstance(value, String) else self._atom
+        if not self._core.PL_put_chars(t, kind, len(data), data):
+            raise PrologError(f"apply(): cannot pass {value!r} to Prolog")
+
+    def _run(self, pred, args, answer) -> str | None:
+        core, ct = self._core, self._ct
+        qid = core.PL_open_query(None, self._flags, pred, args)
+        try:
+            if not core.PL_next_solution(qid):
+                return None
+            n = ct.c_size_t()
+            s = ct.c_char_p()
+            if not self._get(answer, ct.byref(n), ct.byref(s), self._cvt):
+                return None
+            return ct.string_at(s, n.value).decode("utf-8")
+        finally:
+            core.PL_cut_query(qid)
 
 
 def _error(err: Mapping[str, Any]) -> Exception:

@@ -2,6 +2,7 @@
           [ bridge_text/2,              % +CallText, -Json
             bridge_solve/6,             % +Module, +GoalText, +Bindings, +Max, +Limit, -Json
             bridge_count/5,             % +Module, +GoalText, +Bindings, +Limit, -Json
+            bridge_apply/5,             % +Module, +Name, +Args, +Limit, -Json
             term_json/2,                % +Term, -JsonDict
             data_module/1,              % +Module
             set_module_facts/2,         % +Module, +Facts
@@ -68,15 +69,50 @@ bridge_solve(Module, GoalText, Bindings, Max, Limit, Json) :-
 bridge_count(Module, GoalText, Bindings, Limit, Json) :-
     guarded(Json, Module, GoalText, Bindings, Limit, count).
 
-guarded(Json, Module, GoalText, Bindings, Limit, Runner) :-
-    catch(guarded_(Module, GoalText, Bindings, Limit, Runner, Out),
+%!  bridge_apply(+Module, +Name, +Args:list, +Limit, -Json) is det.
+%
+%   Call Module:Name(Arg1, ..., ArgN, Out) once under an inference limit of
+%   Limit and unify Json with the encoded `{"ok": Out}` (or the error).
+%   Nothing is parsed: the Python engine builds Args (atoms, strings,
+%   integers) through the C interface.  This is the path for calls made
+%   thousands of times per run (a policy decision per step); a failing call
+%   is an error.
+
+bridge_apply(Module, Name, Args, Limit, Json) :-
+    catch(apply_(Module, Name, Args, Limit, Out),
           Error,
           ( error_result(Error, Result), Out = '$error'(Result) )),
+    answer_json(Out, Json).
+
+apply_(Module, Name, Args, Limit, Out) :-
+    must_be(atom, Module),
+    must_be(atom, Name),
+    must_be(list, Args),
+    append(Args, [Out], CallArgs),
+    Goal =.. [Name|CallArgs],
+    call_with_inference_limit(once(Module:Goal), Limit, Status),
+    !,
+    (   Status == inference_limit_exceeded
+    ->  length(Args, N),
+        throw(relnav_limit(Limit, Module:Name/N))
+    ;   true
+    ).
+apply_(Module, Name, Args, _, _) :-
+    length(Args, N),
+    throw(relnav_failed(Module:Name/N)).
+
+answer_json(Out, Json) :-
     (   nonvar(Out), Out = '$error'(R)
     ->  with_output_to(string(Json),
                        json_write_dict(current_output, R, [width(0)]))
     ;   ok_json(Out, Json)
     ).
+
+guarded(Json, Module, GoalText, Bindings, Limit, Runner) :-
+    catch(guarded_(Module, GoalText, Bindings, Limit, Runner, Out),
+          Error,
+          ( error_result(Error, Result), Out = '$error'(Result) )),
+    answer_json(Out, Json).
 
 guarded_(Module, GoalText, Bindings, Limit, Runner, Out) :-
     must_be(atom, Module),
@@ -197,13 +233,23 @@ jnum(X, S) :-
     ).
 
 % A JSON string: plain text is quoted as is, anything else by library(http/json).
-jstr(A, ['"', A, '"'|T], T) :- atom_codes(A, Cs), plain_codes(Cs), !.
+jstr(A, ['"', A, '"'|T], T) :- plain_text(A), !.
 jstr(A, [S|T], T) :-
     atom_string(A, Str),
     with_output_to(string(S), json_write(current_output, Str)).
 
-plain_codes([]).
-plain_codes([C|Cs]) :- C >= 0x20, C \== 0'", C \== 0'\\, plain_codes(Cs).
+% Plain: no quote, backslash or control character.  split_string/4 finds
+% them in C (twice as fast as a loop over the codes); it cannot take NUL
+% as a separator, hence the second test.
+plain_text(A) :-
+    json_special(Special),
+    split_string(A, Special, "", [_]),
+    \+ sub_atom(A, _, _, _, '\0\').
+
+:- dynamic json_special/1.
+:- numlist(1, 31, Controls),
+   string_codes(Special, [0'", 0'\\|Controls]),
+   assertz(json_special(Special)).
 
 json_constant(true).
 json_constant(false).
@@ -211,6 +257,9 @@ json_constant(null).
 
 error_result(relnav_limit(Limit, Goal), _{error: _{kind: resource, message: Msg}}) :- !,
     format(string(Msg), "inference limit of ~D exceeded while answering: ~w", [Limit, Goal]).
+error_result(relnav_failed(Goal), _{error: _{kind: prolog, message: Msg, term: TermText}}) :- !,
+    format(string(Msg), "goal failed: ~q (with an output argument added)", [Goal]),
+    format(string(TermText), '~q', [Goal]).
 error_result(relnav_error(Kind, File, Line, Message, TermText),
              _{error: _{kind: Kind, file: File, line: Line, message: Message, term: TermText}}) :- !.
 error_result(Error, _{error: _{kind: prolog, message: Msg, term: TermText}}) :-

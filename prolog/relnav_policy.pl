@@ -1,7 +1,7 @@
 :- module(relnav_policy,
           [ policy_decide/4,            % +Module, +State, -Leaf, -Actions
             policy_decide_all/3,        % +Module, +States, -Decisions
-            policy_decide_text/4        % +Module, +StateText, -Leaf, -Actions
+            policy_decide_text/3        % +Module, +StateText, -Decision
           ]).
 /** <module> Applying a learned navigation policy to a state
 
@@ -52,12 +52,14 @@ decide_in(M, S, Leaf, Actions) :-
         Actions = []
     ).
 
-%!  policy_decide_text(+Module, +StateText:string, -Leaf, -Actions) is det.
+%!  policy_decide_text(+Module, +StateText:string, -Decision) is det.
 %
-%   As policy_decide/4, the state given as the text of a ground list of
-%   facts (written by relnav's quoting function); it must be ground.
+%   Decision is d(Leaf, Actions) of policy_decide/4 for the state given as
+%   the text of a ground list of facts (written by relnav's quoting
+%   function).  This is the call the Python executor makes at every step,
+%   through relnav_bridge:bridge_apply/5: only the state is parsed.
 
-policy_decide_text(M, Text, Leaf, Actions) :-
+policy_decide_text(M, Text, d(Leaf, Actions)) :-
     term_string(State, Text),
     must_be(ground, State),
     policy_decide(M, State, Leaf, Actions).

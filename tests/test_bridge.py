@@ -1,5 +1,6 @@
 """The bridge: bindings, bounded calls, errors as RelnavError, isolated modules."""
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from relnav.errors import InputError, PrologError, RelnavError, ResourceLimitError
 from relnav.prolog_text import Compound
@@ -111,3 +112,38 @@ def test_lowestconnected_uses_floors():
             assert low < max(w.floors[r["V"]])
     finally:
         e.clear_module(m)
+
+
+def test_apply_passes_atoms_strings_and_integers(engine):
+    from relnav.prolog_text import String
+
+    assert engine.apply("system", "atom_length", ["héllo"]) == 5
+    assert engine.apply("system", "string_concat", [String("a'b"), String("\"c")]) == String("a'b\"c")
+    assert engine.apply("system", "succ", [2 ** 62]) == 2 ** 62 + 1
+    assert engine.apply("system", "atom_string", ["true"]) == String("true")
+    for bad in (1.5, [1], True, None):
+        with pytest.raises(TypeError):
+            engine.apply("system", "atom_length", [bad])
+    with pytest.raises(OverflowError):
+        engine.apply("system", "succ", [2 ** 64])
+
+
+def test_apply_failure_errors_and_limit(engine):
+    with pytest.raises(PrologError, match="goal failed: system:sub_atom/4"):
+        engine.apply("system", "sub_atom", ["abc", 0, 1, 1])        # no sub-atom of that shape
+    with pytest.raises(PrologError, match="integer"):
+        engine.apply("system", "succ", ["a"])
+    m = engine.new_module("loop")
+    engine.once("assertz(M:(spin(X) :- spin(X)))", M=m)
+    with pytest.raises(ResourceLimitError, match="inference limit"):
+        engine.apply(m, "spin", [], limit=10_000)
+    assert engine.apply("system", "atom_length", ["ok"]) == 2     # still usable
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.text(alphabet=st.characters(blacklist_categories=("Cs",)), max_size=12))
+def test_any_text_round_trips_through_apply(engine, text):
+    from relnav.prolog_text import String
+
+    assert engine.apply("system", "atom_string", [String(text)]) == String(text)
+    assert engine.apply("system", "string_to_atom", [String(text)]) == text

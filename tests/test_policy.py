@@ -3,6 +3,7 @@ import shutil
 import subprocess
 
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from relnav.prolog_text import Compound as C, term
 from relnav.tilde.navpolicy import TreePolicy, learn_policy, view_facts
@@ -108,11 +109,50 @@ def test_decide_memo(hotel_policy, monkeypatch):
     pol.memo = {}
     first = pol.decide(R5)
     calls = []
-    orig = pol.engine.once
-    monkeypatch.setattr(pol.engine, "once", lambda *a, **k: calls.append(a) or orig(*a, **k))
+    orig = pol.engine.apply
+    monkeypatch.setattr(pol.engine, "apply", lambda *a, **k: calls.append(a) or orig(*a, **k))
     again = pol.decide(list(R5))
     assert again == first and not calls
     again[1].append("mutated")
     assert pol.decide(R5) == first                  # callers cannot change the memo
     pol.memo = None
     assert pol.decide(R5) == first and calls
+
+
+def _alternatives_from_facts(pol, view):
+    acts = pol.decide(view_facts(view))[1]
+    return sorted({str(a.args[-1]) for a in acts} & set(view.doors))
+
+
+def test_view_text_is_the_text_of_view_facts(hotel_policy):
+    """The executor's direct state writer agrees with the general one on a generated building."""
+    from relnav.buildings.generator import generate_building
+    from relnav.navigation import adjacency, true_view
+    from relnav.tilde.navpolicy import view_text
+
+    w = generate_building(300, seed=3)
+    adj = adjacency(w)
+    hotel_policy.memo = None
+    try:
+        for p in w.places:
+            v = true_view(w, p, adj)
+            assert view_text(v) == "[" + ", ".join(term(f) for f in view_facts(v)) + "]"
+            assert hotel_policy.alternatives(v) == _alternatives_from_facts(hotel_policy, v)
+    finally:
+        hotel_policy.memo = {}
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.text(alphabet=st.characters(blacklist_categories=("Cs",)), min_size=1, max_size=6),
+                min_size=2, max_size=5, unique=True),
+       st.lists(st.sampled_from(["ro", "hPass", "vPass", "main", "eExit"]), min_size=5, max_size=5),
+       st.booleans())
+def test_view_text_quotes_any_place_name(hotel_policy, names, labels, floors):
+    from relnav.navigation.percept import LocalView
+    from relnav.tilde.navpolicy import view_text
+
+    here, *doors = names
+    v = LocalView(here, labels[0], {n: labels[i + 1] for i, n in enumerate(doors)},
+                  {n: (i % 2, 1) for i, n in enumerate(names)} if floors else {})
+    assert view_text(v) == "[" + ", ".join(term(f) for f in view_facts(v)) + "]"
+    assert hotel_policy.alternatives(v) == _alternatives_from_facts(hotel_policy, v)

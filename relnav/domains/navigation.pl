@@ -72,12 +72,13 @@ lowest_floor(P, F) :-
 % floor of all places behind R's doors, strictly below R's top floor.  From
 % a staircase this is the way down; on the ground floor it is the entrance
 % hall or the ground-floor corridor next to the stairs.
+% (The cheap test F1 < Top comes before the loop over R's other doors.)
 lowestconnected(R, R1) :-
     con(R, R1),
     lowest_floor(R1, F1),
-    \+ ( con(R, R2), lowest_floor(R2, F2), F2 < F1 ),
     aggregate_all(max(X), ( floor(R, X) ; X = 0 ), Top),
-    F1 < Top.
+    F1 < Top,
+    \+ ( con(R, R2), lowest_floor(R2, F2), F2 < F1 ).
 lowestconnected(R, R1) :-
     con(R, R1),
     main(R1).

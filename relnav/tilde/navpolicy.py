@@ -35,7 +35,7 @@ import numpy as np
 
 from ..errors import InputError, ModelError
 from ..loading import DOMAINS_DIR, Domain, load_domain, read_world
-from ..prolog_text import Compound, String, Var, functor_args, term
+from ..prolog_text import Compound, String, Var, atom, functor_args, term
 from .data import Dataset, Example
 from .export import (EX, _comment_block, _support, accessor_texts, clause_texts, conj, named,
                      thread, write_text)
@@ -258,6 +258,25 @@ def view_facts(view) -> list[Compound]:
     return facts
 
 
+def view_text(view) -> str:
+    """The Prolog text of ``view_facts(view)``, written directly (the executor's per-step path)."""
+    p = atom(view.place)
+    parts = [f"in({p})", f"{atom(view.label)}({p})"]
+    doors = view.doors
+    ns = sorted(doors)
+    for n in ns:
+        q = atom(n)
+        parts.append(f"con({p}, {q})")
+        parts.append(f"{atom(doors[n])}({q})")
+    floors = view.floors
+    if floors:
+        for n in [view.place] + ns:
+            q = atom(n)
+            for fl in floors.get(n, ()):
+                parts.append(f"floor({q}, {int(fl)})")
+    return "[" + ", ".join(parts) + "]"
+
+
 class TreePolicy:
     """A learned navigation policy program, loaded into Prolog.
 
@@ -326,23 +345,20 @@ class TreePolicy:
         One bridge call for a state not seen before; a state seen before (same
         facts in the same order) is answered from :attr:`memo`.
         """
+        return self._decide_text(self._state_text(facts))
+
+    def _decide_text(self, text: str) -> tuple[int, list[Compound]]:
         memo = self.memo
-        key = None
         if memo is not None:
-            try:
-                key = tuple(facts)
-                hit = memo.get(key)
-            except TypeError:                 # an unhashable fact: no memoisation
-                key = hit = None
+            hit = memo.get(text)
             if hit is not None:
                 return hit[0], list(hit[1])
-        r = self.engine.once("relnav_policy:policy_decide_text(M, T, L, As)", M=self.module,
-                             T=self._state_text(facts))
-        leaf, acts = int(r["L"]), list(r["As"])
-        if key is not None:
+        d = self.engine.apply("relnav_policy", "policy_decide_text", [self.module, String(text)])
+        leaf, acts = d.args
+        if memo is not None:
             if len(memo) > 100_000:
                 memo.clear()
-            memo[key] = (leaf, tuple(acts))
+            memo[text] = (leaf, tuple(acts))
         return leaf, list(acts)
 
     def actions(self, facts: Sequence[Any]) -> list[Compound]:
@@ -356,7 +372,7 @@ class TreePolicy:
 
     def alternatives(self, view) -> list[str]:
         """Neighbour places the proposed actions lead to (the navigation Policy protocol)."""
-        acts = self.actions(view_facts(view))
+        acts = self._decide_text(view_text(view))[1]
         targets = {str(a.args[-1]) for a in acts if isinstance(a, Compound) and a.args}
         return sorted(t for t in targets if t in view.doors)
 
