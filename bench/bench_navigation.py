@@ -14,8 +14,11 @@
    the hand-written floor-aware ``LabelPreferencePolicy`` (a reference) and of uninformed
    LRTA* on generated buildings of 10^2, 10^3, 10^4 places (``--buildings``
    buildings x ``--starts`` starts per size, starts uniform among non-goal
-   places, step limit 10 x places).  The policy should stay near-optimal as the
-   buildings grow; LRTA* does not.
+   places, step limit 10 x places), for each way of cutting corridors into
+   places (``--corridors``, :data:`relnav.buildings.generator.CORRIDORS`):
+   whole corridors (the paper's areas), corridors cut at junctions, and 6 m
+   segments.  The policy should stay near-optimal as the buildings grow;
+   LRTA* does not.
 3. Seconds to generate the buildings (the generator's speed target: 10^5
    places in seconds).
 
@@ -30,6 +33,8 @@ import statistics
 import time
 
 import numpy as np
+
+from relnav.buildings.generator import CORRIDORS
 
 
 def learn(train: str, seed: int):
@@ -114,7 +119,8 @@ def bench_latency(policy, n_places: int = 1000, rounds: int = 7, seed: int = 0) 
             "mean_doors": float(np.mean([len(v.doors) for v in views]))}
 
 
-def bench_steps(policy, sizes, buildings: int, starts: int, seed: int) -> tuple[list, list]:
+def bench_steps(policy, sizes, buildings: int, starts: int, seed: int,
+                corridors: str = "segments") -> tuple[list, list]:
     """Steps / optimal of the learned policy, of the hand-written floor-aware
     :class:`~relnav.navigation.LabelPreferencePolicy` (a reference: what local labels plus floors
     can achieve) and of LRTA*, from the same starts with the same seeds."""
@@ -133,7 +139,7 @@ def bench_steps(policy, sizes, buildings: int, starts: int, seed: int) -> tuple[
         for child in ss.spawn(buildings):
             rng = np.random.default_rng(child)
             t = time.perf_counter()
-            w = generate_building(n, seed=int(rng.integers(2 ** 31)))
+            w = generate_building(n, seed=int(rng.integers(2 ** 31)), corridors=corridors)
             t_gen += time.perf_counter() - t
             dist = optimal_steps(w)
             cands = [p for p in w.places if dist.get(p, 0) > 0]
@@ -164,6 +170,8 @@ def main(argv=None) -> None:
     ap.add_argument("--starts", type=int, default=5)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--train", choices=("generated", "builtin"), default="generated")
+    ap.add_argument("--corridors", nargs="+", choices=CORRIDORS,
+                    default=["corridors", "junctions", "segments"])
     ap.add_argument("--quick", action="store_true", help="sizes 100 1000, 2 buildings x 3 starts")
     a = ap.parse_args(argv)
     if a.quick:
@@ -185,16 +193,20 @@ def main(argv=None) -> None:
           f"interleaved rounds, range {lo:.2f}-{hi:.2f}; {verdict} the 3x target); "
           f"policy / bridge round trip: {lat['ratio_bridge']:.2f}x")
 
-    rows, gen = bench_steps(policy, a.sizes, a.buildings, a.starts, a.seed)
+    gen_times = []
     print(f"\n== steps / optimal steps ({a.buildings} buildings x {a.starts} starts per size)")
-    print("| places | method | runs | optimal steps (mean) | steps/optimal mean | sd | median "
-          "| reached | s/run |")
-    print("|---:|---|---:|---:|---:|---:|---:|---:|---:|")
-    for n, name, k, o, m, sd, med, rr, t in rows:
-        print(f"| {n} | {name} | {k} | {o:.1f} | {m:.2f} | {sd:.2f} | {med:.2f} | {rr:.0%} | {t:.3f} |")
+    print("| corridors | places | method | runs | optimal steps (mean) | steps/optimal mean | sd "
+          "| median | reached | s/run |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|")
+    for mode in a.corridors:
+        rows, gen = bench_steps(policy, a.sizes, a.buildings, a.starts, a.seed, corridors=mode)
+        gen_times += [(mode, *g) for g in gen]
+        for n, name, k, o, m, sd, med, rr, t in rows:
+            print(f"| {mode} | {n} | {name} | {k} | {o:.1f} | {m:.2f} | {sd:.2f} | {med:.2f} | {rr:.0%} "
+                  f"| {t:.3f} |")
     print("\n== building generator")
-    for n, b, t in gen:
-        print(f"  {n:>6} places: {t:.3f} s per building")
+    for mode, n, b, t in gen_times:
+        print(f"  {n:>6} places ({mode}): {t:.3f} s per building")
     t = time.perf_counter()
     from relnav.buildings.generator import generate_building
 

@@ -249,6 +249,7 @@ plain_text(A) :-
 :- dynamic json_special/1.
 :- numlist(1, 31, Controls),
    string_codes(Special, [0'", 0'\\|Controls]),
+   retractall(json_special(_)),
    assertz(json_special(Special)).
 
 json_constant(true).

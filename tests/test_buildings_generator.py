@@ -89,3 +89,30 @@ def test_touch_and_overlap():
     assert not touch((0, 0, 1, 1), (1, 1, 2, 2))        # corner only
     assert not touch((0, 0, 1, 1), (2, 0, 3, 1))
     assert overlap((0, 0, 2, 2), (1, 1, 3, 3)) and not overlap((0, 0, 1, 1), (1, 0, 2, 1))
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(12, 400), st.integers(0, 10 ** 6), st.sampled_from(["junctions", "corridors"]))
+def test_coarser_corridor_cuts(n, seed, corridors):
+    """Same guarantees with whole wings (and whole spines); the plan is the segmented one's."""
+    w = generate_building(n, seed=seed, corridors=corridors)
+    check(w, n, auto_floors(n))
+    assert geometry_problems(w, overlaps=True) == []
+    seg = generate_building(n, seed=seed)
+    kinds = ("vPass", "main")
+    assert sorted(p for p, lab in w.labels.items() if lab in kinds) == \
+        sorted(p for p, lab in seg.labels.items() if lab in kinds)
+    assert list(w.labels.values()).count("eExit") == list(seg.labels.values()).count("eExit")
+    hpass = [p for p, lab in w.labels.items() if lab == "hPass"]
+    wings = [p for p in hpass if "_w" in p]
+    assert all(p.count("_") == 1 for p in wings)                      # f<F>_w<k>: whole wings
+    spines = [p for p in hpass if "_s" in p]
+    if corridors == "corridors":
+        assert sorted(spines) == sorted(f"f{f}_s" for f in range(auto_floors(n)))
+    else:
+        assert sorted(spines) == sorted(p for p, lab in seg.labels.items() if "_s" in p and lab == "hPass")
+
+
+def test_corridor_cut_is_checked():
+    with pytest.raises(InputError, match="corridors"):
+        generate_building(50, seed=0, corridors="rooms")

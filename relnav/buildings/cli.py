@@ -24,6 +24,7 @@ from pathlib import Path
 
 from .. import files
 from ..errors import InputError, RelnavWarning
+from .generator import CORRIDORS
 
 
 def write_atomic(path: str | Path, text: str) -> Path:
@@ -123,7 +124,8 @@ def cmd_import_graph(args) -> int:
 def cmd_generate(args) -> int:
     from .generator import generate_building
 
-    w = generate_building(args.places, floors=args.floors, seed=args.seed, name=args.name)
+    w = generate_building(args.places, floors=args.floors, seed=args.seed, name=args.name,
+                          corridors=args.corridors)
     return _write_world(w, args.out)
 
 
@@ -185,6 +187,8 @@ def add_parsers(sub) -> None:
     p.add_argument("--floors", type=int, default=None)
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--name")
+    p.add_argument("--corridors", choices=CORRIDORS, default="segments",
+                   help="corridors as 6 m segments (default), cut at junctions only, or whole")
     p.add_argument("--out", required=True)
     p.set_defaults(func=cmd_generate)
 

@@ -20,6 +20,12 @@
 * one entrance hall ``entrance`` (``main``) south of the ground floor's first
   spine segment.
 
+That is the default, ``corridors="segments"``; ``"junctions"`` keeps each
+wing whole (one place ``f<F>_w<k>``, rooms and exit on it) and
+``"corridors"`` also makes a floor's spine one place (``f<F>_s``): the
+coarser the cut, the more a place's label and its neighbours' labels tell
+about the way out.
+
 Floors are stacked (same plan coordinates); ``floor/2`` is given for every
 place, ``rect/5`` for every place; places joined by a door touch along a
 boundary segment, and places sharing a floor do not overlap.  The number of
@@ -39,6 +45,8 @@ from ..world import World
 SPINE_LEN = 12.0
 SEG_LEN = 6.0
 SUITE_P = 0.08
+#: How corridors become places: cut at junctions only, or into 6 m segments.
+CORRIDORS = ("segments", "junctions", "corridors")
 
 
 def auto_floors(n_places: int) -> int:
@@ -47,14 +55,16 @@ def auto_floors(n_places: int) -> int:
 
 
 def generate_building(n_places: int, *, floors: int | None = None, seed: SeedLike,
-                      name: str | None = None, start: str | None = "auto") -> World:
+                      name: str | None = None, start: str | None = "auto",
+                      corridors: str = "segments") -> World:
     """A random building of exactly ``n_places`` places (see the module docstring).
 
     ``floors`` defaults to :func:`auto_floors`; ``seed`` (int, SeedSequence or
     Generator) makes the result reproducible; ``start`` is ``"auto"`` (a room
     far from the entrance, drawn with the same seed), ``None`` (no start/1)
-    or a place name.  Raises :class:`InputError` when ``n_places`` is too small
-    for the number of floors.
+    or a place name; ``corridors`` how corridors become places (see
+    :data:`CORRIDORS`).  Raises :class:`InputError` when ``n_places`` is too
+    small for the number of floors.
     """
     if isinstance(n_places, bool) or not isinstance(n_places, (int, np.integer)) or n_places < 4:
         raise InputError(f"n_places must be an int >= 4, got {n_places!r}")
@@ -64,7 +74,9 @@ def generate_building(n_places: int, *, floors: int | None = None, seed: SeedLik
     if isinstance(floors, bool) or not isinstance(floors, (int, np.integer)) or floors < 1:
         raise InputError(f"floors must be a positive int, got {floors!r}")
     (rng,) = make_rngs(seed, 1)
-    w = _generate(n, int(floors), rng, name or f"building_{n}")
+    if corridors not in CORRIDORS:
+        raise InputError(f"corridors must be one of {CORRIDORS}, got {corridors!r}")
+    w = _generate(n, int(floors), rng, name or f"building_{n}", corridors)
     if start == "auto":
         start = _pick_start(w, rng)
     elif start is not None and start not in w.labels:
@@ -94,7 +106,7 @@ def _plan(n: int, F: int) -> tuple[int, list[int], list[int], int]:
         S -= 1
 
 
-def _generate(n: int, F: int, rng: np.random.Generator, name: str) -> World:
+def _generate(n: int, F: int, rng: np.random.Generator, name: str, corridors: str) -> World:
     S, stairs, elev, exits = _plan(n, F)
     labels: dict[str, str] = {}
     floors: dict[str, tuple[int, ...]] = {}
@@ -106,47 +118,64 @@ def _generate(n: int, F: int, rng: np.random.Generator, name: str) -> World:
         floors[p] = fl
         rects[p] = r
 
+    def spine_place(f: int, k: int) -> str:
+        return f"f{f}_s" if corridors == "corridors" else f"f{f}_s{k}"
+
     # corridor skeleton
     for f in range(F):
+        if corridors == "corridors":
+            add(spine_place(f, 0), "hPass", (f,), (0.0, 0.0, 3.0, SPINE_LEN * S))
+            continue
         for k in range(S):
-            p = f"f{f}_s{k}"
+            p = spine_place(f, k)
             add(p, "hPass", (f,), (0.0, SPINE_LEN * k, 3.0, SPINE_LEN * (k + 1)))
             if k:
-                edges.append((f"f{f}_s{k-1}", p))
+                edges.append((spine_place(f, k - 1), p))
     add("entrance", "main", (0,), (-6.0, -8.0, 9.0, 0.0))
-    edges.append(("entrance", "f0_s0"))
+    edges.append(("entrance", spine_place(0, 0)))
     for k in stairs:
         y0 = SPINE_LEN * k + 2
         for f in range(F - 1):
             p = f"st{k}_{f}"
             r = (-4.0, y0, 0.0, y0 + 3) if f % 2 == 0 else (-4.0, y0 + 3, 0.0, y0 + 6)
             add(p, "vPass", (f, f + 1), r)
-            edges.append((p, f"f{f}_s{k}"))
-            edges.append((p, f"f{f+1}_s{k}"))
+            edges.append((p, spine_place(f, k)))
+            edges.append((p, spine_place(f + 1, k)))
     for k in elev:
         y0 = SPINE_LEN * k + 3
         p = f"el{k}"
         add(p, "vPass", tuple(range(F)), (-4.0, y0, 0.0, y0 + 4))
         for f in range(F):
-            edges.append((p, f"f{f}_s{k}"))
+            edges.append((p, spine_place(f, k)))
     rest = n - len(labels) - exits * F
     nwings = F * S
-    W = min(rest, max(nwings, math.ceil(rest / 2.7)))
-    rooms = rest - W
-    # wing lengths: at least 1 segment each, the rest spread unevenly
+    if corridors == "segments":
+        W = min(rest, max(nwings, math.ceil(rest / 2.7)))    # wing segments = places
+        rooms = rest - W
+    else:
+        rooms = rest - nwings                                 # one place per wing
+        W = max(nwings, math.ceil(rooms / 1.7))               # 6 m slots, 2 rooms each
+    # wing lengths (in 6 m slots): at least 1 each, the rest spread unevenly
     weights = rng.gamma(2.0, 1.0, size=nwings)
     lengths = 1 + rng.multinomial(W - nwings, weights / weights.sum())
-    wing_of: list[tuple[int, int, int]] = []   # (floor, k, length)
+
+    def wing_place(f: int, k: int, j: int) -> str:
+        return f"f{f}_w{k}_{j}" if corridors == "segments" else f"f{f}_w{k}"
+
     for idx, L in enumerate(lengths):
         f, k = divmod(idx, S)
-        wing_of.append((f, k, int(L)))
         y = SPINE_LEN * k
-        prev = f"f{f}_s{k}"
-        for j in range(int(L)):
-            p = f"f{f}_w{k}_{j}"
-            add(p, "hPass", (f,), (3.0 + SEG_LEN * j, y + 5, 3.0 + SEG_LEN * (j + 1), y + 7))
-            edges.append((prev, p))
-            prev = p
+        if corridors == "segments":
+            prev = spine_place(f, k)
+            for j in range(int(L)):
+                p = wing_place(f, k, j)
+                add(p, "hPass", (f,), (3.0 + SEG_LEN * j, y + 5, 3.0 + SEG_LEN * (j + 1), y + 7))
+                edges.append((prev, p))
+                prev = p
+        else:
+            p = wing_place(f, k, 0)
+            add(p, "hPass", (f,), (3.0, y + 5, 3.0 + SEG_LEN * int(L), y + 7))
+            edges.append((spine_place(f, k), p))
     # exits at the east end of some wings on every floor
     for f in range(F):
         if not exits:
@@ -158,7 +187,7 @@ def _generate(n: int, F: int, rng: np.random.Generator, name: str) -> World:
             y = SPINE_LEN * k
             p = f"f{f}_x{k}"
             add(p, "eExit", (f,), (x1, y + 5, x1 + 2, y + 7))
-            edges.append((f"f{f}_w{k}_{L-1}", p))
+            edges.append((wing_place(f, k, L - 1), p))
     # rooms in random slots; slot = (wing index, segment j, side)
     offsets = np.concatenate([[0], np.cumsum(lengths)])
     chosen = np.sort(rng.choice(2 * W, size=rooms, replace=False)) if rooms else np.zeros(0, dtype=int)
@@ -175,7 +204,7 @@ def _generate(n: int, F: int, rng: np.random.Generator, name: str) -> World:
         p = f"f{f}_r{k}_{j}{sname}"
         r = (x0, y, x0 + SEG_LEN, y + 5) if side == 0 else (x0, y + 7, x0 + SEG_LEN, y + SPINE_LEN)
         add(p, "ro", (f,), r)
-        edges.append((f"f{f}_w{k}_{j}", p))
+        edges.append((wing_place(f, k, j), p))
         if join and (widx, j - 1, side) in taken:
             edges.append((f"f{f}_r{k}_{j-1}{sname}", p))
         taken.add((widx, j, side))
