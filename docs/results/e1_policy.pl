@@ -82,11 +82,15 @@ main(Ex, X1) :- tilde_fact(main(X1), Ex).
 ro(Ex, X1) :- tilde_fact(ro(X1), Ex).
 vPass(Ex, X1) :- tilde_fact(vPass(X1), Ex).
 lowest_floor(Ex, A, B) :- (floor(Ex, A, _)->aggregate_all(min(C), floor(Ex, A, C), B);B=0).
-lowestconnected(Ex, A, B) :- con(Ex, A, B), lowest_floor(Ex, B, C), \+ (con(Ex, A, D), lowest_floor(Ex, D, E), E<C), aggregate_all(max(F), (floor(Ex, A, F);F=0), G), C<G.
+lowestconnected(Ex, A, B) :- con(Ex, A, B), lowest_floor(Ex, B, C), aggregate_all(max(D), (floor(Ex, A, D);D=0), E), C<E, \+ (con(Ex, A, F), lowest_floor(Ex, F, G), G<C).
 lowestconnected(Ex, A, B) :- con(Ex, A, B), main(Ex, B).
 
-% Looking up a fact in a list of facts (member/2, without library dependence).
+% Looking up a fact in a list of facts (member/2, without library dependence);
+% relnav's policy_decide/4 may instead assert a state's facts as tilde_state_fact/2
+% and pass '$relnav_state', so that lookups use Prolog's clause indexing.
 tilde_fact(F, [F|_]).
 tilde_fact(F, [_|T]) :- tilde_fact(F, T).
+tilde_fact(F, '$relnav_state') :- tilde_state_fact('$relnav_state', F).
+tilde_state_fact('$none', '$none').
 tilde_key([F|_], K) :- arg(1, F, K).
 tilde_key([], _).
