@@ -120,3 +120,12 @@ def test_generate_and_sketch(capsys, tmp_path):
     assert main(["sketch", str(out), "--start", start, "--seed", "1", "--count", "3"]) == 0
     text = capsys.readouterr().out
     assert start in text
+
+
+def test_generate_whole_corridors(tmp_path):
+    out = tmp_path / "c.pl"
+    assert main(["generate", "--places", "60", "--floors", "2", "--seed", "4", "--corridors", "corridors",
+                 "--out", str(out)]) == 0
+    w = read_world(out)
+    assert len(w.labels) == 60
+    assert sorted(p for p in w.labels if "_s" in p and w.labels[p] == "hPass") == ["f0_s", "f1_s"]
