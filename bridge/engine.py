@@ -203,7 +203,7 @@ class Engine:
         false, for a first pass that only collects declarations).
         """
         opts = self._read_options(allow_clauses, allowed, check_bodies)
-        rows = self.query("relnav_read:read_data_file(F, Os, Ts), member(t(T, L, X), Ts)",
+        rows = self.query("relnav_read:read_data_file(F, Os, _Ts), member(t(T, L, X), _Ts)",
                           F=str(Path(path)), Os=opts)
         return [ReadTerm(from_json(r["T"]), int(r["L"]), str(r["X"])) for r in rows]
 
@@ -211,7 +211,7 @@ class Engine:
                   allowed: Iterable[tuple[str, int]] = ()) -> list[ReadTerm]:
         """As :meth:`read_file` on the string ``text`` (``name`` appears in errors)."""
         opts = self._read_options(allow_clauses, allowed)
-        rows = self.query("relnav_read:read_data_text(S, N, Os, Ts), member(t(T, L, X), Ts)",
+        rows = self.query("relnav_read:read_data_text(S, N, Os, _Ts), member(t(T, L, X), _Ts)",
                           S=String(text), N=name, Os=opts)
         return [ReadTerm(from_json(r["T"]), int(r["L"]), str(r["X"])) for r in rows]
 

@@ -97,3 +97,15 @@ def test_official_safe_loader_agrees(name):
     except ImportError as exc:  # pragma: no cover - no SWI-Prolog here
         pytest.skip(f"safe loader unavailable: {exc}")
     assert w == read_world(WORLDS / f"{name}.pl")
+
+
+def test_large_world_file_reads_back(tmp_path):
+    """A generated 3000-place world written to a file reads back unchanged (reading is linear:
+    the reader's term list is not copied into every answer)."""
+    from relnav.buildings.generator import generate_building
+    from relnav.files import write_atomic
+    from relnav.loading import read_world
+
+    w = generate_building(3000, seed=2)
+    r = read_world(write_atomic(tmp_path / "big.pl", w.to_prolog()))
+    assert r.labels == w.labels and set(r.edges) == set(w.edges) and r.floors == w.floors

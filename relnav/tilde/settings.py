@@ -155,7 +155,7 @@ def read_settings(path: str | Path, engine=None) -> Settings:
 
     engine = engine or get_engine()
     path = Path(path)
-    rows = engine.query("relnav_tilde:tilde_read_settings(F, Ts_), member(t(T, L, X), Ts_)",
+    rows = engine.query("relnav_tilde:tilde_read_settings(F, _Ts), member(t(T, L, X), _Ts)",
                         F=str(path))
     return parse_settings([(r["T"], int(r["L"]), str(r["X"])) for r in rows], path=str(path))
 
