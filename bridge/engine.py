@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from relnav.errors import InputError, PrologError, ResourceLimitError, UnsafeInputError
-from relnav.prolog_text import String, from_json, term
+from relnav.prolog_text import String, json_term_hook, term
 
 PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
 
@@ -101,7 +101,7 @@ class Engine:
         raw = self._c.call_text(text)
         if raw is None:
             raise PrologError(f"bridge call failed without an answer: {goal}")
-        result = json.loads(raw)
+        result = json.loads(raw, object_hook=json_term_hook)
         if "error" in result:
             raise _error(result["error"])
         return result["ok"]
@@ -116,7 +116,7 @@ class Engine:
         """
         extra = ("inf" if max_answers is None else str(int(max_answers))) + ", "
         rows = self._call("bridge_solve", module, goal, bindings, extra, limit)
-        return [{k: from_json(v) for k, v in row.items()} for row in rows]
+        return rows
 
     def once(self, goal: str, *, module: str = "user", limit: int | None = None,
              **bindings: Any) -> dict[str, Any] | None:
@@ -167,10 +167,10 @@ class Engine:
         raw = self._c.call_apply(module, name, list(args), lim)
         if raw is None:
             raise PrologError(f"bridge call failed without an answer: {module}:{name}")
-        result = json.loads(raw)
+        result = json.loads(raw, object_hook=json_term_hook)
         if "error" in result:
             raise _error(result["error"])
-        return from_json(result["ok"])
+        return result["ok"]
 
     # -- modules and facts -------------------------------------------------------------
     def new_module(self, prefix: str = "m") -> str:
@@ -205,7 +205,7 @@ class Engine:
         opts = self._read_options(allow_clauses, allowed, check_bodies)
         rows = self.query("relnav_read:read_data_file(F, Os, _Ts), member(t(T, L, X), _Ts)",
                           F=str(Path(path)), Os=opts)
-        return [ReadTerm(from_json(r["T"]), int(r["L"]), str(r["X"])) for r in rows]
+        return [ReadTerm(r["T"], int(r["L"]), str(r["X"])) for r in rows]
 
     def read_text(self, text: str, *, name: str = "<text>", allow_clauses: bool = False,
                   allowed: Iterable[tuple[str, int]] = ()) -> list[ReadTerm]:
@@ -213,7 +213,7 @@ class Engine:
         opts = self._read_options(allow_clauses, allowed)
         rows = self.query("relnav_read:read_data_text(S, N, Os, _Ts), member(t(T, L, X), _Ts)",
                           S=String(text), N=name, Os=opts)
-        return [ReadTerm(from_json(r["T"]), int(r["L"]), str(r["X"])) for r in rows]
+        return [ReadTerm(r["T"], int(r["L"]), str(r["X"])) for r in rows]
 
     def load_clauses(self, module: str, path: str | os.PathLike, *, allow_clauses: bool = True,
                      allowed: Iterable[tuple[str, int]] = (),

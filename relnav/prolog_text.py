@@ -128,6 +128,24 @@ def _term_general(value: Any) -> str:
     raise TypeError(f"cannot write a {type(value).__name__} as a Prolog term")
 
 
+def json_term_hook(obj: dict) -> Any:
+    """``object_hook`` for :func:`json.loads` that decodes the bridge's term encodings while
+    the JSON is parsed (objects that encode no term, e.g. answer rows, pass unchanged).
+    ``json.loads(text, object_hook=json_term_hook)`` equals ``from_json(json.loads(text))``
+    on a term's encoding, at a fraction of the cost."""
+    n = len(obj)
+    if n == 2 and "f" in obj and "a" in obj:
+        return Compound(obj["f"], tuple(obj["a"]))
+    if n == 1:
+        if "a" in obj:
+            return obj["a"]
+        if "s" in obj:
+            return String(obj["s"])
+        if "v" in obj:
+            return Var(obj["v"])
+    return obj
+
+
 def from_json(value: Any) -> Any:
     """Decode the bridge's JSON encoding of a Prolog term (see ``relnav_bridge.pl``)."""
     if isinstance(value, list):

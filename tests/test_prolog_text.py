@@ -39,3 +39,48 @@ def test_strings_and_compounds(engine):
     v = [String("a \"q\""), Compound("f", ("A b", 1, [2.5]))]
     assert engine.value("X = V", "X", V=v) == v
     assert term(Compound("f", ("x",))) == "f(x)"
+
+
+def _encode(v):
+    """The bridge's JSON encoding of a decoded value (the inverse of from_json)."""
+    from relnav.prolog_text import Var
+    if isinstance(v, Compound):
+        return {"f": v.name, "a": [_encode(a) for a in v.args]}
+    if isinstance(v, String):
+        return {"s": str(v)}
+    if isinstance(v, Var):
+        return {"v": v.name}
+    if isinstance(v, str) and v in ("true", "false", "null"):
+        return {"a": v}
+    if isinstance(v, list):
+        return [_encode(a) for a in v]
+    return v
+
+
+_terms = st.recursive(
+    st.one_of(st.text(max_size=4), st.integers(-10, 10), st.sampled_from(["true", "null", "a", "f"]),
+              st.text(max_size=3).map(String)),
+    lambda kids: st.one_of(st.lists(kids, max_size=3),
+                           st.builds(lambda n, a: Compound(n, tuple(a)), st.sampled_from(["f", "a", "g"]),
+                                     st.lists(kids, max_size=3))),
+    max_leaves=10)
+
+
+@settings(max_examples=200, deadline=None)
+@given(_terms)
+def test_json_hook_decodes_like_from_json(value):
+    import json
+
+    from relnav.prolog_text import from_json, json_term_hook
+    text = json.dumps({"ok": [{"X": _encode(value), "Y": 1}]})
+    by_hook = json.loads(text, object_hook=json_term_hook)["ok"]
+    assert by_hook == [{"X": from_json(json.loads(text)["ok"][0]["X"]), "Y": 1}]
+    assert _typed(by_hook[0]["X"]) == _typed(value)          # String stays String, atoms str
+
+
+def _typed(v):
+    if isinstance(v, Compound):
+        return ("compound", v.name, tuple(_typed(a) for a in v.args))
+    if isinstance(v, list):
+        return ("list", tuple(_typed(a) for a in v))
+    return (type(v).__name__, v)
