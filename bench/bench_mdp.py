@@ -14,6 +14,7 @@ Run:  .venv/bin/python bench/bench_mdp.py [--quick]
 from __future__ import annotations
 
 import argparse
+import statistics
 import time
 
 import numpy as np
@@ -50,7 +51,7 @@ def synthetic(n_states, n_actions=4, n_succ=3, seed=0):
     return src, act, dst, prob.ravel(), reward
 
 
-def bench_sweeps(n_states, sweeps, with_mdptoolbox_up_to):
+def bench_sweeps(n_states, sweeps, with_mdptoolbox_up_to, rounds=5):
     from relnav.mdp.value_iteration import _vi_core, compile_pairs
 
     print(f"\n== synthetic MDP: {n_states:,} states x 4 actions x 3 successors")
@@ -58,22 +59,33 @@ def bench_sweeps(n_states, sweeps, with_mdptoolbox_up_to):
     t = time.perf_counter()
     model = compile_pairs(n_states, src, act, dst, prob, reward)
     print(f"compile (pairs, CSR): {time.perf_counter() - t:.2f} s")
-    # relnav: fixed number of sweeps (tol=-1 never stops early)
-    _vi_core(model, 0.9, -1.0, 1, None)
-    t = time.perf_counter()
-    _vi_core(model, 0.9, -1.0, sweeps, None)
-    relnav_s = (time.perf_counter() - t) / sweeps
-    # bare scipy: the same sweep written directly
+    # relnav (a fixed number of sweeps: tol=-1 never stops early) and the same sweep written
+    # directly with scipy, in interleaved rounds so that load from other processes hits both
+    # alike; the ratio is taken per round, medians over the rounds
     P, R, idx = model.P, model.R, model.starts[:-1][model.has_action]
-    V = np.zeros(n_states)
-    t = time.perf_counter()
-    for _ in range(sweeps):
-        Q = R + 0.9 * (P @ V)
-        V = np.maximum.reduceat(Q, idx)
-    bare_s = (time.perf_counter() - t) / sweeps
+
+    def bare(k):
+        V = np.zeros(n_states)
+        for _ in range(k):
+            Q = R + 0.9 * (P @ V)
+            V = np.maximum.reduceat(Q, idx)
+
+    _vi_core(model, 0.9, -1.0, 1, None)
+    bare(1)
+    ours, theirs = [], []
+    for _ in range(rounds):
+        t = time.perf_counter()
+        _vi_core(model, 0.9, -1.0, sweeps, None)
+        ours.append((time.perf_counter() - t) / sweeps)
+        t = time.perf_counter()
+        bare(sweeps)
+        theirs.append((time.perf_counter() - t) / sweeps)
+    ratios = [a / b for a, b in zip(ours, theirs)]
+    relnav_s = statistics.median(ours)
     print(f"relnav value_iteration: {relnav_s * 1e3:8.1f} ms/sweep")
-    print(f"bare scipy CSR loop:    {bare_s * 1e3:8.1f} ms/sweep   ratio relnav/bare = "
-          f"{relnav_s / bare_s:.2f} (target <= 1.2)")
+    print(f"bare scipy CSR loop:    {statistics.median(theirs) * 1e3:8.1f} ms/sweep   ratio relnav/bare = "
+          f"{statistics.median(ratios):.2f} (median of {rounds} interleaved rounds, range "
+          f"{min(ratios):.2f}-{max(ratios):.2f}; target <= 1.2)")
     try:
         import mdptoolbox.mdp as mdpt
     except ImportError:

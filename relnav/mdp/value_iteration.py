@@ -102,14 +102,24 @@ def _vi_core(m: PairModel, gamma: float, tol: float, max_iter: int, V0) -> VIRes
     it = 0
     Q = m.R.copy()
     PT = m.P
+    every_state_acts = len(act_states) == m.n_states
+    diff = np.empty_like(V)
     for it in range(1, max_iter + 1):
         Q = PT @ V
         Q *= gamma
         Q += m.R
-        Vn = np.zeros_like(V)
-        if len(idx):
-            Vn[act_states] = np.maximum.reduceat(Q, idx)
-        residual = float(np.max(np.abs(Vn - V))) if len(V) else 0.0
+        if every_state_acts:            # the usual case: no scatter into a zero vector
+            Vn = np.maximum.reduceat(Q, idx) if len(idx) else np.zeros_like(V)
+        else:
+            Vn = np.zeros_like(V)
+            if len(idx):
+                Vn[act_states] = np.maximum.reduceat(Q, idx)
+        if len(V):
+            np.subtract(Vn, V, out=diff)
+            np.abs(diff, out=diff)
+            residual = float(diff.max())
+        else:
+            residual = 0.0
         V = Vn
         if residual < tol:
             break
