@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 from relnav.errors import InputError, PrologError, ResourceLimitError, UnsafeInputError
-from relnav.prolog_text import String, json_term_hook, term
+from relnav.prolog_text import Compound, String, json_term_hook, term
 
 PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
 
@@ -155,10 +155,12 @@ class Engine:
 
     def apply(self, module: str, name: str, args: Iterable[Any] = (), *,
               limit: int | None = None) -> Any:
-        """``Out`` of one call ``module:name(Arg1, ..., ArgN, Out)``, without parsing any text.
+        """``Out`` of one call ``module:name(Arg1, ..., ArgN, Out)``, without a goal text to parse.
 
-        Each argument is an atom (``str``), a string (:class:`String`) or an
-        ``int``, put into Prolog through the C interface; the call runs once
+        Each argument is an atom (``str``), a string (:class:`String`), an
+        ``int``, a finite ``float``, a list of such values, or a
+        :class:`Compound` (put from its quoted text, so only compounds are
+        parsed), put into Prolog through the C interface; the call runs once
         under the inference limit, and its failure raises :class:`PrologError`.
         This is the path for calls repeated thousands of times per run: it
         costs about half of :meth:`once`.
@@ -224,14 +226,12 @@ class Engine:
         """
         opts = self._read_options(allow_clauses, allowed)
         if vocabulary is not None:
-            from relnav.prolog_text import Compound
             opts.append(Compound("vocabulary", ([Compound("/", (n, a)) for n, a in vocabulary],)))
         self.once("relnav_read:load_data_file(F, M, Os)", F=str(Path(path)), M=module, Os=opts)
 
     @staticmethod
     def _read_options(allow_clauses: bool, allowed: Iterable[tuple[str, int]],
                       check_bodies: bool = True) -> list:
-        from relnav.prolog_text import Compound
         return [Compound("facts_only", ("false" if allow_clauses else "true",)),
                 Compound("check_bodies", ("true" if check_bodies else "false",)),
                 Compound("allowed", ([Compound("/", (n, int(a))) for n, a in allowed],))]
@@ -262,6 +262,12 @@ class _CCall:
         self._put_int64 = lib.PL_put_int64
         self._put_int64.argtypes = [core.term_t, ctypes.c_int64]
         self._put_int64.restype = ctypes.c_int
+        self._put_float = lib.PL_put_float
+        self._put_float.argtypes = [core.term_t, ctypes.c_double]
+        self._put_float.restype = ctypes.c_int
+        self._put_parsed = lib.PL_put_term_from_chars
+        self._put_parsed.argtypes = [core.term_t, ctypes.c_int, ctypes.c_size_t, ctypes.c_char_p]
+        self._put_parsed.restype = ctypes.c_int
         self._atom = core.PL_ATOM | core.REP_UTF8
         self._string = core.PL_STRING | core.REP_UTF8
         self._flags = core.PL_Q_NODEBUG | core.PL_Q_CATCH_EXCEPTION
@@ -296,16 +302,37 @@ class _CCall:
             core.PL_discard_foreign_frame(fid)
 
     def _put(self, t, value: Any) -> None:
-        if isinstance(value, bool) or not isinstance(value, (str, int)):
-            raise TypeError(f"apply() takes atoms (str), strings (String) and int, not {value!r}")
-        if isinstance(value, int):
+        tp = type(value)
+        if tp is str or tp is String:
+            data = value.encode("utf-8")
+            kind = self._string if tp is String else self._atom
+            if not self._core.PL_put_chars(t, kind, len(data), data):
+                raise PrologError(f"apply(): cannot pass {value!r} to Prolog")
+        elif tp is int:
             if not -2 ** 63 <= value < 2 ** 63 or not self._put_int64(t, value):
                 raise OverflowError(f"apply(): {value} does not fit in a 64-bit integer")
-            return
-        data = value.encode("utf-8")
-        kind = self._string if isinstance(value, String) else self._atom
-        if not self._core.PL_put_chars(t, kind, len(data), data):
-            raise PrologError(f"apply(): cannot pass {value!r} to Prolog")
+        elif tp is float:
+            if value - value != 0.0:
+                raise ValueError(f"apply(): cannot pass {value!r} as a Prolog number")
+            self._put_float(t, value)
+        elif tp is list:
+            core = self._core
+            head = core.PL_new_term_ref()
+            core.PL_put_nil(t)
+            cons, put, put_float = core.PL_cons_list, self._put, self._put_float
+            for v in reversed(value):
+                if type(v) is float and v - v == 0.0:      # the common bulk case, inlined
+                    put_float(head, v)
+                else:
+                    put(head, v)
+                cons(t, head, t)
+        elif tp is Compound:
+            data = term(value).encode("utf-8")
+            if not self._put_parsed(t, self._core.REP_UTF8, len(data), data):
+                raise PrologError(f"apply(): cannot pass {value!r} to Prolog")
+        else:
+            raise TypeError("apply() takes atoms (str), strings (String), int, float, lists and "
+                            f"Compound, not {value!r}")
 
     def _run(self, pred, args, answer) -> str | None:
         core, ct = self._core, self._ct

@@ -98,6 +98,13 @@ def term(value: Any) -> str:
         return head + "(" + ", ".join([term(a) for a in args]) + ")"
     if t is int:
         return str(value)
+    if t is float:
+        if value - value != 0.0:        # inf or nan (cheaper than math.isfinite + lookup)
+            raise ValueError(f"cannot write {value!r} as a Prolog number")
+        text = repr(value)
+        return text if "." in text or "e" in text else text + ".0"
+    if t is list:
+        return "[" + ", ".join([term(v) for v in value]) + "]"
     return _term_general(value)
 
 

@@ -121,9 +121,15 @@ def test_apply_passes_atoms_strings_and_integers(engine):
     assert engine.apply("system", "string_concat", [String("a'b"), String("\"c")]) == String("a'b\"c")
     assert engine.apply("system", "succ", [2 ** 62]) == 2 ** 62 + 1
     assert engine.apply("system", "atom_string", ["true"]) == String("true")
-    for bad in (1.5, [1], True, None):
+    assert engine.apply("lists", "sum_list", [[1, 2.5, -0.5]]) == 3.0
+    assert engine.apply("lists", "append", [["a", [String("s")]], [Compound("f", ("X y", 1.5))]]) == \
+        ["a", [String("s")], Compound("f", ("X y", 1.5))]
+    assert engine.apply("system", "term_to_atom", [Compound("g", ("a b", Compound("h", (2,))))]) == "g('a b',h(2))"
+    for bad in ((1,), True, None, {"a": 1}):
         with pytest.raises(TypeError):
             engine.apply("system", "atom_length", [bad])
+    with pytest.raises(ValueError):
+        engine.apply("lists", "sum_list", [[float("nan")]])
     with pytest.raises(OverflowError):
         engine.apply("system", "succ", [2 ** 64])
 

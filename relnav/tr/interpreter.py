@@ -42,7 +42,6 @@ from relnav.tr.program import ProgramSet, percept_facts
 
 STEP_GOAL = ("relnav_bridge:set_module_facts(BM, Fs), "
              "relnav_tr:tr_step(PM, BM, Root, D, Path)")
-TICK_GOAL = "relnav_tr:tr_tick(PM, BM, Ns, Vs, As, Root, D, Path)"
 
 
 class TRWorld(Protocol):
@@ -129,15 +128,14 @@ class Interpreter:
                 self._slow = False
             same = names == self._names
             self._names = names
-            row = self.eng.once(TICK_GOAL, PM=self.pm, BM=self.bm,
-                                Ns="same" if same else list(names), Vs=values, As=atoms,
-                                Root=root, D=self.max_depth)
-        else:
-            if not self._slow:
-                self.eng.once("relnav_tr:tr_clear_beliefs(BM)", BM=self.bm)
-                self._names, self._slow = None, True
-            row = self.eng.once(STEP_GOAL, BM=self.bm, Fs=percept_facts(percepts), PM=self.pm,
-                                Root=root, D=self.max_depth)
+            return self.eng.apply("relnav_tr", "tr_tick",
+                                  [self.pm, self.bm, "same" if same else list(names), values, atoms,
+                                   root, self.max_depth])
+        if not self._slow:
+            self.eng.once("relnav_tr:tr_clear_beliefs(BM)", BM=self.bm)
+            self._names, self._slow = None, True
+        row = self.eng.once(STEP_GOAL, BM=self.bm, Fs=percept_facts(percepts), PM=self.pm,
+                            Root=root, D=self.max_depth)
         if row is None:
             raise ModelError("tr_step/5 failed")
         return row["Path"]
