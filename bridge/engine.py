@@ -3,7 +3,9 @@
 :class:`Engine` is the only code in relnav that talks to pyswip.  It consults
 the package's Prolog modules once, and answers goals given as Prolog text with
 Python values passed as *bindings* (written by :func:`relnav.prolog_text.term`,
-never pasted into the goal).  Every call:
+never pasted into the goal); :meth:`Engine.apply` calls one predicate with
+values put through the C interface, for calls made at every step of a run.
+Every call:
 
 * runs under an inference limit (``call_with_inference_limit/3``); exceeding it
   raises :class:`~relnav.errors.ResourceLimitError`;
@@ -240,7 +242,7 @@ class Engine:
 class _CCall:
     """Calls ``relnav_bridge:bridge_text/2`` and ``bridge_apply/5`` through SWI-Prolog's C interface.
 
-    The call goes in as one string (or as atoms, strings and integers put
+    The call goes in as one string (or, for ``apply``, as values put
     directly) and the JSON answer comes out as one string: no pyswip term
     conversion on the way, which is most of the cost of a pyswip query with
     bindings.
