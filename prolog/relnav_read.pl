@@ -21,7 +21,8 @@ Options (lists):
 
   - facts_only(Bool): reject clauses with a body (default true).
   - allowed(List): Name/Arity indicators a clause body may call besides
-    safe built-ins (decided by library(sandbox)).
+    safe built-ins and the safe library predicates data modules see
+    (relnav_data_lib), decided by library(sandbox).
   - check_bodies(Bool): check rule bodies (default true); false only for a
     first pass that collects declarations.
 */
@@ -123,7 +124,7 @@ check_clause((H :- B), File, Line, Options) :- !,
         ;   safe_body(B, Allowed, Offender)
         ->  (   Offender == none
             ->  true
-            ;   data_error(File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in"-[Offender], (H :- B))
+            ;   data_error(File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[Offender], (H :- B))
             )
         ;   data_error(File, Line, "clause body cannot be checked"-[], (H :- B))
         )
@@ -153,7 +154,8 @@ forbidden_head(H) :-
 %!  safe_body(+Body, +Allowed, -Offender) is semidet.
 %
 %   Offender is `none` if every goal of Body is a control construct, a call
-%   of a predicate in Allowed (Name/Arity), or a built-in that
+%   of a predicate in Allowed (Name/Arity), or a built-in or library
+%   predicate visible in data modules (relnav_data_lib) that
 %   library(sandbox) accepts as safe; otherwise the first offending goal.
 
 safe_body(B, _, Offender) :- var(B), !, Offender = B.
@@ -175,12 +177,22 @@ safe_body(G, _, O) :-
     callable(G),
     functor(G, N, A),
     functor(Fresh, N, A),
-    (   predicate_property(system:Fresh, built_in),
-        \+ predicate_property(system:Fresh, meta_predicate(_)),
-        catch(safe_goal(system:Fresh), _, fail)
+    (   visible_safe(Fresh)
     ->  O = none
     ;   O = G
     ).
+
+% A built-in, or a library predicate that data modules import through
+% relnav_data_lib (sum_list/2, nth1/3, pairs_keys_values/3, ...), that is not a
+% meta-predicate and that library(sandbox) accepts.
+visible_safe(G) :-
+    (   predicate_property(system:G, built_in)
+    ->  M = system
+    ;   predicate_property(relnav_data_lib:G, imported_from(_))
+    ->  M = relnav_data_lib
+    ),
+    \+ predicate_property(M:G, meta_predicate(_)),
+    catch(safe_goal(M:G), _, fail).
 
 safe_pair(A, B, Al, O) :-
     safe_body(A, Al, OA),

@@ -84,3 +84,22 @@ def test_builtin_worlds_load():
     for name in builtin_worlds():
         w = read_world(name)
         assert w.goals(), name
+
+
+def test_bodies_may_call_safe_library_predicates(engine, tmp_path):
+    """Library predicates that data modules see (lists, pairs, ordsets) are accepted when
+    library(sandbox) finds them safe, and they work in the loaded module; meta-predicates and
+    unsafe calls are still rejected with file and line."""
+    from relnav.errors import UnsafeInputError
+
+    f = tmp_path / "bg.pl"
+    f.write_text("w(3). w(4).\nweight(S) :- findall(X, w(X), Xs), sum_list(Xs, S).\n"
+                 "second(X) :- nth1(2, [a, b, c], X).\n")
+    m = engine.new_module("bg")
+    engine.load_clauses(m, f, allowed=[("w", 1)])
+    assert engine.value("weight(S)", "S", module=m) == 7
+    assert engine.value("second(X)", "X", module=m) == "b"
+    bad = tmp_path / "bad.pl"
+    bad.write_text("ok.\np(L) :- maplist(writeln, L).\n")
+    with pytest.raises(UnsafeInputError, match=r"bad\.pl:2.*maplist"):
+        engine.load_clauses(engine.new_module("bg"), bad)
