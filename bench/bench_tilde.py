@@ -157,13 +157,27 @@ def latency(pol, repeat: int = 2000) -> dict:
              C("floor", ("r4", 1)), C("floor", ("r2", 0)), C("floor", ("r2", 1)), C("floor", ("r5", 1)),
              C("floor", ("r6", 0)), C("floor", ("r6", 1))]
     memo, pol.memo = pol.memo, None          # time real decisions, not memo hits
+    prolog = eng._prolog  # pyswip's Prolog object (the bridge owns the only import)
+
+    def pyswip_trivial():
+        q = prolog.query("X = 1")
+        try:
+            list(q)
+        finally:
+            q.close()
+
     for _ in range(50):
         pol.decide(state)
         eng.once("true")
+        pyswip_trivial()
     t0 = time.perf_counter()
     for _ in range(repeat):
         eng.once("true")
     trivial = (time.perf_counter() - t0) / repeat
+    t0 = time.perf_counter()
+    for _ in range(repeat):
+        pyswip_trivial()
+    raw = (time.perf_counter() - t0) / repeat
     t0 = time.perf_counter()
     for _ in range(repeat):
         pol.decide(state)
@@ -177,7 +191,8 @@ def latency(pol, repeat: int = 2000) -> dict:
     for _ in range(repeat):
         pol.decide(state)
     hit = (time.perf_counter() - t0) / repeat
-    return {"trivial_us": 1e6 * trivial, "decision_us": 1e6 * dec, "ratio": dec / trivial,
+    return {"trivial_us": 1e6 * trivial, "pyswip_us": 1e6 * raw, "decision_us": 1e6 * dec,
+            "ratio": dec / trivial, "ratio_pyswip": dec / raw,
             "prolog_us": 1e6 * float(r["D"]), "memo_us": 1e6 * hit}
 
 
@@ -224,9 +239,12 @@ def main(argv=None) -> int:
           f"{nav['prolog_s']:.2f} s inside Prolog; {nav['candidates']} candidates), "
           f"{nav['nodes']} nodes, training accuracy {nav['accuracy']:.3f}  [target <= 10 s]")
     lat = latency(nav["policy"])
-    print(f"Policy decision: {lat['decision_us']:.0f} us vs trivial bridge query {lat['trivial_us']:.0f} us "
-          f"(ratio {lat['ratio']:.2f}, target <= 3); of it {lat['prolog_us']:.0f} us evaluating the "
-          f"policy inside Prolog; a repeated state (memo hit): {lat['memo_us']:.1f} us")
+    print(f"Policy decision on one corridor state with floors (14 facts): {lat['decision_us']:.0f} us = "
+          f"{lat['ratio_pyswip']:.2f} x a trivial pyswip query ({lat['pyswip_us']:.0f} us), "
+          f"{lat['ratio']:.2f} x a trivial bridge query ({lat['trivial_us']:.0f} us); of it "
+          f"{lat['prolog_us']:.0f} us evaluating the policy inside Prolog; a repeated state (memo hit): "
+          f"{lat['memo_us']:.1f} us.\n  (The decision latency target, <= 3 x the pyswip query over the "
+          f"views of a whole building, is measured by bench/bench_navigation.py.)")
     return 0
 
 
