@@ -45,7 +45,11 @@ from ..world import World
 SPINE_LEN = 12.0
 SEG_LEN = 6.0
 SUITE_P = 0.08
-#: How corridors become places: cut at junctions only, or into 6 m segments.
+#: How corridors become places: ``"segments"`` cuts the spine at every wing and the wings into
+#: 6 m segments (a metric topological map); ``"junctions"`` cuts the spine at every wing and
+#: keeps each wing whole; ``"corridors"`` makes every straight corridor one place (a floor's
+#: spine, each wing), the paper's areas.  The plan (floors, spine length, staircases, elevators,
+#: number of exits) is the same in all three; rooms take the places a coarser cut leaves.
 CORRIDORS = ("segments", "junctions", "corridors")
 
 
