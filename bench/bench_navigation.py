@@ -73,14 +73,8 @@ def bench_latency(policy, n_places: int = 1000, rounds: int = 7, seed: int = 0) 
     adj = adjacency(w)
     views = [true_view(w, p, adj) for p in w.places]
     engine = get_engine()
-    prolog = engine._prolog  # pyswip's Prolog object (the bridge owns the only import)
-
     def pyswip_trivial(_):
-        q = prolog.query("X = 1")
-        try:
-            list(q)
-        finally:
-            q.close()
+        engine.pyswip_round_trip()
 
     def bridge_trivial(_):
         engine.once("true")

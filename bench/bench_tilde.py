@@ -157,15 +157,7 @@ def latency(pol, repeat: int = 2000) -> dict:
              C("floor", ("r4", 1)), C("floor", ("r2", 0)), C("floor", ("r2", 1)), C("floor", ("r5", 1)),
              C("floor", ("r6", 0)), C("floor", ("r6", 1))]
     memo, pol.memo = pol.memo, None          # time real decisions, not memo hits
-    prolog = eng._prolog  # pyswip's Prolog object (the bridge owns the only import)
-
-    def pyswip_trivial():
-        q = prolog.query("X = 1")
-        try:
-            list(q)
-        finally:
-            q.close()
-
+    pyswip_trivial = eng.pyswip_round_trip
     for _ in range(50):
         pol.decide(state)
         eng.once("true")

@@ -74,14 +74,7 @@ def main(argv=None):
     assert run.ticks[-1].path == (("top", 4), ("mid(b)", 3), ("low(b, c)", 3)), run.ticks[-1].path
 
     facts = percept_facts(world.percepts())
-    prolog = eng._prolog   # pyswip's Prolog object (the bridge owns the only pyswip import)
-
-    def pyswip_bare():
-        q = prolog.query("X = 1")
-        try:
-            list(q)
-        finally:
-            q.close()
+    pyswip_bare = eng.pyswip_round_trip
 
     for _ in range(200):
         pyswip_bare()

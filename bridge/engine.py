@@ -100,13 +100,7 @@ class Engine:
         lim = self.inference_limit if limit is None else int(limit)
         pairs = "[" + ", ".join(f"bind({term(k)}, {term(v)})" for k, v in bindings.items()) + "]"
         text = f"{pred}({term(module)}, {term(String(goal))}, {pairs}, {extra}{lim})"
-        raw = self._c.call_text(text)
-        if raw is None:
-            raise PrologError(f"bridge call failed without an answer: {goal}")
-        result = json.loads(raw, object_hook=json_term_hook)
-        if "error" in result:
-            raise _error(result["error"])
-        return result["ok"]
+        return _answer(self._c.call_text(text), goal)
 
     # -- queries -----------------------------------------------------------------
     def query(self, goal: str, *, module: str = "user", limit: int | None = None,
@@ -168,13 +162,16 @@ class Engine:
         costs about half of :meth:`once`.
         """
         lim = self.inference_limit if limit is None else int(limit)
-        raw = self._c.call_apply(module, name, list(args), lim)
-        if raw is None:
-            raise PrologError(f"bridge call failed without an answer: {module}:{name}")
-        result = json.loads(raw, object_hook=json_term_hook)
-        if "error" in result:
-            raise _error(result["error"])
-        return result["ok"]
+        return _answer(self._c.call_apply(module, name, list(args), lim), f"{module}:{name}")
+
+    def pyswip_round_trip(self) -> None:
+        """One trivial query (``X = 1``) through pyswip's own ``Prolog.query``: the baseline the
+        benchmarks compare relnav's calls with."""
+        q = self._prolog.query("X = 1")
+        try:
+            list(q)
+        finally:
+            q.close()
 
     # -- modules and facts -------------------------------------------------------------
     def new_module(self, prefix: str = "m") -> str:
@@ -349,6 +346,16 @@ class _CCall:
             return ct.string_at(s, n.value).decode("utf-8")
         finally:
             core.PL_cut_query(qid)
+
+
+def _answer(raw: str | None, what: str) -> Any:
+    """The ``ok`` value of a bridge answer text, decoded; its error raised."""
+    if raw is None:
+        raise PrologError(f"bridge call failed without an answer: {what}")
+    result = json.loads(raw, object_hook=json_term_hook)
+    if "error" in result:
+        raise _error(result["error"])
+    return result["ok"]
 
 
 def _error(err: Mapping[str, Any]) -> Exception:

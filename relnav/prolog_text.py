@@ -137,9 +137,10 @@ def _term_general(value: Any) -> str:
 
 def json_term_hook(obj: dict) -> Any:
     """``object_hook`` for :func:`json.loads` that decodes the bridge's term encodings while
-    the JSON is parsed (objects that encode no term, e.g. answer rows, pass unchanged).
-    ``json.loads(text, object_hook=json_term_hook)`` equals ``from_json(json.loads(text))``
-    on a term's encoding, at a fraction of the cost."""
+    the JSON is parsed (see ``relnav_bridge.pl``): ``{"f": Name, "a": Args}`` a
+    :class:`Compound`, ``{"a": Atom}`` the atoms true/false/null, ``{"s": Text}`` a
+    :class:`String`, ``{"v": Name}`` a :class:`Var`; objects that encode no term (answer
+    rows, whose keys are variable names) pass unchanged."""
     n = len(obj)
     if n == 2 and "f" in obj and "a" in obj:
         return Compound(obj["f"], tuple(obj["a"]))
@@ -151,23 +152,6 @@ def json_term_hook(obj: dict) -> Any:
         if "v" in obj:
             return Var(obj["v"])
     return obj
-
-
-def from_json(value: Any) -> Any:
-    """Decode the bridge's JSON encoding of a Prolog term (see ``relnav_bridge.pl``)."""
-    if isinstance(value, list):
-        return [from_json(v) for v in value]
-    if isinstance(value, dict):
-        if "f" in value:
-            return Compound(value["f"], tuple(from_json(a) for a in value["a"]))
-        if "a" in value:
-            return value["a"]
-        if "s" in value:
-            return String(value["s"])
-        if "v" in value:
-            return Var(value["v"])
-        raise ValueError(f"unknown term encoding {value!r}")
-    return value
 
 
 def functor_args(value: Any) -> tuple[str, tuple]:

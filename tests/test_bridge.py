@@ -134,6 +134,10 @@ def test_apply_passes_atoms_strings_and_integers(engine):
         engine.apply("system", "succ", [2 ** 64])
 
 
+def test_pyswip_baseline_round_trip(engine):
+    assert engine.pyswip_round_trip() is None and engine.holds("true")
+
+
 def test_apply_failure_errors_and_limit(engine):
     with pytest.raises(PrologError, match="goal failed: system:sub_atom/4"):
         engine.apply("system", "sub_atom", ["abc", 0, 1, 1])        # no sub-atom of that shape

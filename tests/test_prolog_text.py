@@ -42,7 +42,7 @@ def test_strings_and_compounds(engine):
 
 
 def _encode(v):
-    """The bridge's JSON encoding of a decoded value (the inverse of from_json)."""
+    """The bridge's JSON encoding of a decoded value (as relnav_bridge.pl writes it)."""
     from relnav.prolog_text import Var
     if isinstance(v, Compound):
         return {"f": v.name, "a": [_encode(a) for a in v.args]}
@@ -68,13 +68,13 @@ _terms = st.recursive(
 
 @settings(max_examples=200, deadline=None)
 @given(_terms)
-def test_json_hook_decodes_like_from_json(value):
+def test_json_hook_decodes_every_encoding(value):
     import json
 
-    from relnav.prolog_text import from_json, json_term_hook
+    from relnav.prolog_text import json_term_hook
     text = json.dumps({"ok": [{"X": _encode(value), "Y": 1}]})
     by_hook = json.loads(text, object_hook=json_term_hook)["ok"]
-    assert by_hook == [{"X": from_json(json.loads(text)["ok"][0]["X"]), "Y": 1}]
+    assert list(by_hook[0]) == ["X", "Y"] and by_hook[0]["Y"] == 1   # answer rows pass unchanged
     assert _typed(by_hook[0]["X"]) == _typed(value)          # String stays String, atoms str
 
 
