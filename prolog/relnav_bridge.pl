@@ -73,10 +73,10 @@ bridge_count(Module, GoalText, Bindings, Limit, Json) :-
 %
 %   Call Module:Name(Arg1, ..., ArgN, Out) once under an inference limit of
 %   Limit and unify Json with the encoded `{"ok": Out}` (or the error).
-%   Nothing is parsed: the Python engine builds Args (atoms, strings,
-%   integers) through the C interface.  This is the path for calls made
-%   thousands of times per run (a policy decision per step); a failing call
-%   is an error.
+%   There is no goal text to parse: the Python engine builds Args (atoms,
+%   strings, numbers, lists; compounds from their text) through the C
+%   interface.  This is the path for calls made thousands of times per run
+%   (a policy decision, an interpreter tick); a failing call is an error.
 
 bridge_apply(Module, Name, Args, Limit, Json) :-
     catch(apply_(Module, Name, Args, Limit, Out),
