@@ -20,7 +20,7 @@ from typing import Callable
 import numpy as np
 
 from relnav.rl.episodes import EpisodeResult, observe
-from relnav.rl.trnet import TRNet
+from relnav.rl.trnet import EpsilonGreedy, TRNet
 
 
 def run_q_episode(world, net: TRNet, *, features: Callable, goal: Callable | None,
@@ -150,7 +150,7 @@ def train_trnet(world, net: TRNet, episodes: int, *, features: Callable, goal: C
     return curve
 
 
-class TabularQ:
+class TabularQ(EpsilonGreedy):
     """Tabular Q-learning over exact input vectors: the calibration baseline for T-R nets.
 
     Same interface as :class:`~relnav.rl.trnet.TRNet` for the episode drivers;
@@ -176,16 +176,6 @@ class TabularQ:
     def q(self, x) -> np.ndarray:
         self._ensure()
         return self.table_.get(tuple(np.asarray(x, dtype=float)), np.zeros(len(self.actions)))
-
-    def select(self, x) -> str:
-        q = self.q(x)
-        return self.actions[int(np.argmax(q))]
-
-    def act(self, x) -> int:
-        self._ensure()
-        if self.epsilon > 0 and self.rng_.random() < self.epsilon:
-            return int(self.rng_.integers(len(self.actions)))
-        return int(np.argmax(self.q(x)))
 
     def active_rule(self, x) -> int:
         return 0

@@ -83,7 +83,23 @@ def _product_backward(c: np.ndarray, g_and: np.ndarray) -> np.ndarray:
     return P * (g_and - H[1:])
 
 
-class TRNet:
+class EpsilonGreedy:
+    """Action selection over ``q(x)`` for learners with ``actions``, ``epsilon``, a seeded
+    Generator ``rng_`` and ``_ensure()`` (which creates ``rng_``)."""
+
+    def select(self, x) -> str:
+        """Greedy action ``argmax_a Q(x, a)``."""
+        return self.actions[int(np.argmax(self.q(x)))]
+
+    def act(self, x) -> int:
+        """Epsilon-greedy action index (exploration from ``rng_``)."""
+        self._ensure()
+        if self.epsilon > 0 and self.rng_.random() < self.epsilon:
+            return int(self.rng_.integers(len(self.actions)))
+        return int(np.argmax(self.q(x)))
+
+
+class TRNet(EpsilonGreedy):
     """A T-R net trained by TD(0) Q-learning (see the module docstring).
 
     Parameters: ``n_features``, ``actions``, ``n_conditions`` (m, including the
@@ -149,17 +165,6 @@ class TRNet:
 
     def q(self, x) -> np.ndarray:
         return self.forward(x)[2]
-
-    def select(self, x) -> str:
-        """Greedy action ``argmax_a Q(x, a)``."""
-        return self.actions[int(np.argmax(self.q(x)))]
-
-    def act(self, x) -> int:
-        """Epsilon-greedy action index (exploration from ``rng_``)."""
-        self._ensure()
-        if self.epsilon > 0 and self.rng_.random() < self.epsilon:
-            return int(self.rng_.integers(len(self.actions)))
-        return int(np.argmax(self.q(x)))
 
     def active_rule(self, x) -> int:
         """Index of the most active AND unit at ``x`` (the soft net's active rule)."""

@@ -127,6 +127,17 @@ def random_layout(rng: np.random.Generator, cfg: CornerConfig, n: int | None = N
     return boxes
 
 
+def random_pose(rng: np.random.Generator, cfg: CornerConfig, segs: np.ndarray) -> tuple:
+    """A start pose ``(x, y, heading)``: a point at least 0.6 m from every wall and obstacle
+    (1000 tries), heading a multiple of 90 degrees plus up to 5 degrees of jitter."""
+    for _ in range(1000):
+        x, y = rng.uniform(0.6, cfg.width - 0.6), rng.uniform(0.6, cfg.height - 0.6)
+        if _seg_dist(segs, x, y) >= 0.6:
+            break
+    h = rng.integers(0, 4) * math.pi / 2 + rng.uniform(-1, 1) * math.radians(5)
+    return x, y, h
+
+
 class SonarSensing:
     """Sensing and ground truth shared by the corner worlds.
 
@@ -201,12 +212,7 @@ class CornerWorld(SonarSensing):
         if "pose" in options:
             self.pose = np.array(options["pose"], dtype=float)
         else:
-            for _ in range(1000):
-                x, y = rng.uniform(0.6, c.width - 0.6), rng.uniform(0.6, c.height - 0.6)
-                if _seg_dist(self.segs, x, y) >= 0.6:
-                    break
-            h = rng.integers(0, 4) * math.pi / 2 + rng.uniform(-1, 1) * math.radians(5)
-            self.pose = np.array([x, y, h])
+            self.pose = np.array(random_pose(rng, c, self.segs))
         self.collisions = 0
         self.steps = 0
         self._history = []

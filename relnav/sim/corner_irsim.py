@@ -45,7 +45,7 @@ from pathlib import Path
 import numpy as np
 
 from relnav.sim.corner import (ACTIONS, N_BEAMS, CornerConfig, SonarSensing, _segments,
-                               _seg_dist, cast, random_layout)
+                               cast, random_layout, random_pose)
 
 STEP_TIME = 0.1
 
@@ -147,11 +147,7 @@ class IrsimCornerWorld(SonarSensing):
         if "pose" in options:
             pose = [float(v) for v in options["pose"]]
         else:
-            for _ in range(1000):
-                x, y = rng.uniform(0.6, c.width - 0.6), rng.uniform(0.6, c.height - 0.6)
-                if _seg_dist(self.segs, x, y) >= 0.6:
-                    break
-            h = rng.integers(0, 4) * math.pi / 2 + rng.uniform(-1, 1) * math.radians(5)
+            x, y, h = random_pose(rng, c, self.segs)
             pose = [x, y, math.atan2(math.sin(h), math.cos(h))]
         self.robot.set_state(pose)
         self.env.step([0.0, 0.0])          # refresh the scan and the collision flags

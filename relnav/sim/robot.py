@@ -273,13 +273,19 @@ class _KinematicDriver:
         floors = [d.floor for d in self.lay.doors[key]]
         return min(floors, key=lambda f: (abs(f - self.floor), f))
 
-    def enter(self, a: str, b: str) -> None:
+    def _set_off(self, a: str, b: str) -> tuple[int, float, float]:
+        """Check the robot is in ``a``; ride to the floor of the door to ``b`` if needed.
+        Returns (that floor, metres ridden, seconds ridden)."""
         if a != self.place:
             raise ModelError(f"the executor moves from {a!r} but the robot is in {self.place!r}")
         f = self._target_floor(a, b)
         dist = t = 0.0
         if f != self.floor:
             dist, t = self._ride(a, f)
+        return f, dist, t
+
+    def enter(self, a: str, b: str) -> None:
+        f, dist, t = self._set_off(a, b)
         d = self.lay.door(a, b, f)
         pts = [self.pos, d.centre, self.lay.centre(self.lay.copies[b][f])]
         length = _path_length(pts)
@@ -318,12 +324,9 @@ class _PyrobosimDriver(_KinematicDriver):
         from pyrobosim.utils.path import Path as PPath
         from pyrobosim.utils.pose import Pose
 
-        if a != self.place:
-            raise ModelError(f"the executor moves from {a!r} but the robot is in {self.place!r}")
-        f = self._target_floor(a, b)
-        dist = t = 0.0
-        if f != self.floor:
-            dist, t = self._ride(a, f)
+        ridden_from = self.floor
+        f, dist, t = self._set_off(a, b)
+        if f != ridden_from:
             x, y = self.pos
             self.robot.set_pose(Pose(x=x, y=y))
         d = self.lay.door(a, b, f)
