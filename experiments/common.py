@@ -13,11 +13,12 @@ engine must never cross a ``fork``).  With ``jobs <= 1`` tasks run in the
 calling process.  Results come back in task order.
 
 Policies.  A *policy reference* is what crosses process boundaries: a path
-(``str``) of a saved learned policy file, or a picklable policy object (the
-hand-written placeholder).  :func:`learn_policy` learns one (through
-``relnav.tilde.navpolicy`` when that module is installed) and returns
+(``str``) of a saved learned policy file, or a picklable policy object (a
+hand-written policy).  :func:`learn_policy` learns one and returns
 ``(policy, info)``; :func:`policy_ref` saves it; :func:`load_policy` turns a
 reference back into a policy, cached per process.
+
+Statistics.  :func:`mean_sd` and :func:`welch` are :mod:`relnav.stats`'.
 
 Writing.  :func:`write_text`, :func:`write_json` and :func:`save_figure`
 write atomically (a temporary file in the same directory is renamed).
@@ -34,6 +35,8 @@ from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
+
+from relnav.stats import mean_sd, welch  # noqa: F401  (the drivers' statistics)
 
 # -- seeding ---------------------------------------------------------------------------------
 
@@ -106,38 +109,8 @@ class Timer:
         self.seconds = time.perf_counter() - self.t0
 
 
-# -- statistics ------------------------------------------------------------------------------
-
-
-def mean_sd(values: Iterable[float]) -> tuple[float | None, float | None]:
-    """Mean and sample standard deviation (ddof=1; 0 for one value); ``(None, None)`` when empty."""
-    v = np.asarray([x for x in values if x is not None], dtype=float)
-    if v.size == 0:
-        return None, None
-    return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else 0.0
-
-
-def welch(a: Sequence[float], b: Sequence[float]) -> dict:
-    """Welch's two-sample t-test (scipy): ``{"t", "p", "n_a", "n_b"}``; ``None`` values when undefined."""
-    from scipy import stats
-
-    a = np.asarray(a, dtype=float)
-    b = np.asarray(b, dtype=float)
-    out: dict[str, Any] = {"test": "Welch two-sample t-test (scipy.stats.ttest_ind, equal_var=False)",
-                           "n_a": int(a.size), "n_b": int(b.size), "t": None, "p": None}
-    if a.size >= 2 and b.size >= 2 and (a.std() > 0 or b.std() > 0):
-        import warnings
-
-        with warnings.catch_warnings():  # nearly identical samples: scipy warns, the p value stands
-            warnings.simplefilter("ignore", RuntimeWarning)
-            r = stats.ttest_ind(a, b, equal_var=False)
-        out["t"], out["p"] = _finite(r.statistic), _finite(r.pvalue)
-    return out
-
-
-def _finite(x: float) -> float | None:
-    x = float(x)
-    return x if math.isfinite(x) else None
+# -- statistics ----------------------------------------------------------------------------
+# (mean_sd and welch come from relnav.stats, imported above)
 
 
 def fmt_ms(mean: float | None, sd: float | None, digits: int = 2) -> str:
@@ -165,42 +138,25 @@ def normalised_success(opt: Sequence[float], steps: Sequence[float], reached: Se
 
 # -- policies --------------------------------------------------------------------------------
 
-#: How the policy of the experiments is obtained: ``"learned"`` (relnav.tilde.navpolicy),
-#: or ``"placeholder"`` (the hand-written LabelPreferencePolicy, when the learner is missing).
-def learner_available() -> bool:
-    try:
-        from relnav.tilde import navpolicy  # noqa: F401
-    except ImportError:
-        return False
-    return hasattr(navpolicy, "learn_policy")
-
-
 def learn_policy(worlds, traces=None, **params) -> tuple[Any, dict]:
-    """Learn a navigation policy from ``worlds`` (their optimal traces) or from ``traces``.
+    """Learn a navigation policy from ``worlds`` (their optimal traces) or from ``traces``
+    (:func:`relnav.navigation.treepolicy.learn_policy`).
 
-    Returns ``(policy, info)``; ``info["kind"]`` is ``"learned"`` or
-    ``"placeholder"`` (no learner installed: the hand-written
-    :class:`~relnav.navigation.LabelPreferencePolicy`), ``info["seconds"]``
-    the learning time and ``info["examples"]`` the number of decisions learned from.
+    Returns ``(policy, info)``: ``info["kind"]`` is ``"learned"``, ``info["seconds"]``
+    the learning time and ``info["examples"]`` the number of decisions learned from
+    (``None`` when learning from ``worlds``).
     """
+    from relnav.tilde.navpolicy import learn_policy as learn
+
     t0 = time.perf_counter()
     n_examples = sum(len(t.steps) for t in traces) if traces is not None else None
-    if learner_available():
-        from relnav.tilde import navpolicy
-
-        pol = navpolicy.learn_policy(list(worlds), traces=traces, **params)
-        kind = "learned"
-    else:
-        from relnav.navigation import LabelPreferencePolicy
-
-        pol = LabelPreferencePolicy()  # params (max_per_start, seed, ...) do not apply
-        kind = "placeholder"
-    return pol, {"kind": kind, "seconds": time.perf_counter() - t0, "examples": n_examples}
+    pol = learn(list(worlds), traces=traces, **params)
+    return pol, {"kind": "learned", "seconds": time.perf_counter() - t0, "examples": n_examples}
 
 
 def policy_ref(policy, path: Path) -> Any:
     """A reference to ``policy`` that can cross processes: the saved file's path
-    (learned policies) or the object itself (picklable placeholders)."""
+    (learned policies) or the object itself (hand-written policies, which pickle)."""
     save = getattr(policy, "save", None)
     if callable(save):
         path = Path(path)
@@ -217,7 +173,7 @@ def load_policy(ref) -> Any:
     """The policy behind a reference from :func:`policy_ref` (files cached per process)."""
     if not isinstance(ref, (str, Path)):
         return ref
-    from relnav.navigation.cli import load_policy_file
+    from relnav.navigation.runs import load_policy_file
 
     key = str(ref)
     if key not in _POLICY_CACHE:
@@ -226,17 +182,9 @@ def load_policy(ref) -> Any:
 
 
 def policy_text(policy) -> str | None:
-    """The printable form of a policy (its tree/program), if it has one."""
-    for attr in ("text", "program_text", "to_text", "tree_text"):
-        f = getattr(policy, attr, None)
-        if callable(f):
-            try:
-                return str(f())
-            except Exception:  # pragma: no cover - best effort
-                continue
-        if isinstance(f, str):
-            return f
-    return None
+    """The program text of a learned policy (its ``text``); ``None`` for hand-written policies."""
+    text = getattr(policy, "text", None)
+    return text if isinstance(text, str) else None
 
 
 # -- writing ---------------------------------------------------------------------------------

@@ -14,7 +14,7 @@ Protocol (everything seeded from ``seed``):
    needed fewer steps than the policy, and the policy's overhead over optimal.
 
 Run ``k`` of a method from start ``p`` uses exactly the seed of
-``relnav compare`` (:func:`relnav.navigation.cli.run_seed`), so
+``relnav compare`` (:func:`relnav.navigation.runs.run_seed`), so
 ``relnav compare --world e2_test --policy OUT/e2_policy.pl --runs 10 --seed S``
 prints the same numbers.
 
@@ -42,7 +42,7 @@ ROBOT_METHODS = ("optimal", "policy", "lrta")
 def _runs_task(task: tuple) -> list[tuple[str, str, int, int, bool]]:
     """Worker: all runs of ``methods`` from ``starts``; rows (method, start, k, steps, reached)."""
     from relnav.loading import read_world
-    from relnav.navigation.cli import run_method, run_seed
+    from relnav.navigation.runs import run_method, run_seed
     from relnav.navigation.executor import default_max_steps
 
     world_name, pref, starts, runs, seed = task
@@ -62,7 +62,7 @@ def _robot_task(task: tuple) -> list[tuple[str, str, int, float, float, bool]]:
     """Worker: one run per start and method on the simulated pyrobosim robot (run index 0, the
     seed of the topological run 0); rows (method, start, steps, metres, seconds, reached)."""
     from relnav.loading import read_world
-    from relnav.navigation.cli import run_seed
+    from relnav.navigation.runs import run_seed
     from relnav.sim.robot import drive
 
     world_name, pref, starts, seed = task
@@ -131,7 +131,7 @@ def demo(seed: int = 0, runs: int = 10) -> str:
     non-goal place of the unseen building (the seeds of ``relnav compare``), next to the
     paper's figures."""
     from relnav.loading import read_world
-    from relnav.navigation.cli import compare
+    from relnav.navigation.runs import compare
 
     cfg = DEFAULT
     test = read_world(cfg["test"])

@@ -55,7 +55,7 @@ def _learn(seed: int):
 
 def _navigate(pol, runs: int, seed: int) -> None:
     from .loading import read_world
-    from .navigation.cli import compare, select_starts
+    from .navigation.runs import compare, select_starts
 
     w = read_world(TEST)
     starts = select_starts(w, "all")

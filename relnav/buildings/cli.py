@@ -131,7 +131,7 @@ def cmd_generate(args) -> int:
 
 def cmd_sketch(args) -> int:
     from ..loading import read_world
-    from ..navigation.executor import make_rngs
+    from ..seeding import make_rngs
     from .sketch import epsilon_greedy_path, human_sketch, write_sketches
 
     world = read_world(args.world)

@@ -39,7 +39,7 @@ import math
 import numpy as np
 
 from ..errors import InputError
-from ..navigation.executor import SeedLike, make_rngs
+from ..seeding import SeedLike, make_rngs
 from ..world import World
 
 SPINE_LEN = 12.0

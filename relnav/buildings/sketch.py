@@ -32,7 +32,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from ..errors import InputError
-from ..navigation.executor import SeedLike, make_rngs
+from ..seeding import SeedLike, make_rngs
 from ..navigation.percept import adjacency, bfs_distances
 from ..prolog_text import atom
 from ..world import World

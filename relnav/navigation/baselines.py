@@ -26,8 +26,9 @@ from __future__ import annotations
 import networkx as nx
 import numpy as np
 
+from ..seeding import SeedLike, make_rngs
 from ..world import World
-from .executor import Decision, NavResult, SeedLike, _Run, check_run_args, make_rngs
+from .executor import Decision, NavResult, _Run, check_run_args
 from .percept import adjacency, bfs_distances, nearest_targets
 
 

@@ -20,179 +20,25 @@
 hand-written example policies ``builtin:label-preference`` and ``builtin:all-neighbours``.
 
 Seeds: run ``k`` of method ``m`` from start ``p`` draws from a seed derived from
-``(--seed, k, m, crc32(p))``, so a start's results do not depend on the other starts.
-Optimal paths are deterministic and computed once per start.
+``(--seed, k, m, crc32(p))`` (:func:`relnav.navigation.runs.run_seed`), so a start's results
+do not depend on the other starts.  Optimal paths are deterministic and computed once per start.
+
+The runs, the method registry and the JSON objects live in :mod:`relnav.navigation.runs`;
+this module only parses arguments and prints.
 """
 from __future__ import annotations
 
 import argparse
 import json
 import sys
-import zlib
-from pathlib import Path
 from typing import Any
-
-import numpy as np
 
 from ..errors import InputError
 
+#: ``--method`` choices: the keys of :data:`relnav.navigation.runs.RUNNERS` (kept literal here
+#: so that building the parser imports nothing heavy; a test checks they agree).
 METHODS = ("optimal", "policy", "lrta", "random")
-BUILTIN_POLICIES = ("builtin:label-preference", "builtin:all-neighbours")
-
-
-# -- policies ---------------------------------------------------------------------------------
-def load_policy_file(spec: str | Path):
-    """A policy from a file written by the learner, or a ``builtin:`` example policy."""
-    spec = str(spec)
-    if spec.startswith("builtin:"):
-        from .policy_api import AllNeighboursPolicy, LabelPreferencePolicy
-
-        if spec == "builtin:label-preference":
-            return LabelPreferencePolicy()
-        if spec == "builtin:all-neighbours":
-            return AllNeighboursPolicy()
-        raise InputError(f"unknown built-in policy {spec!r} (known: {', '.join(BUILTIN_POLICIES)})")
-    p = Path(spec)
-    if not p.exists():
-        raise InputError("policy file does not exist", path=str(p))
-    try:
-        from ..tilde.navpolicy import TreePolicy
-    except ImportError:
-        raise InputError("reading learned policy files needs relnav.tilde.navpolicy, which is not "
-                         "installed; use a builtin: policy", path=str(p)) from None
-    return TreePolicy.from_file(p)
-
-
-# -- running -----------------------------------------------------------------------------------
-def run_seed(seed: int, k: int, method: str, start: str) -> int:
-    """The seed of run ``k`` of ``method`` from ``start`` (see the module docstring)."""
-    ss = np.random.SeedSequence([int(seed) & 0xFFFFFFFF, int(k), METHODS.index(method),
-                                 zlib.crc32(start.encode("utf-8"))])
-    return int(ss.generate_state(1, dtype=np.uint64)[0] >> 1)
-
-
-def run_method(world, method: str, start: str, *, policy=None, seed: int = 0,
-               max_steps: int | None = None, noise: float = 0.0, strategy: int = 1):
-    """One run of ``method`` (``policy``, ``lrta``, ``optimal``, ``random``) -> NavResult."""
-    from .baselines import lrta_star, optimal_path, random_walk
-    from .executor import navigate
-
-    if method == "policy":
-        if policy is None:
-            raise InputError("method 'policy' needs --policy")
-        return navigate(world, policy, start, seed=seed, max_steps=max_steps, noise=noise,
-                        strategy=strategy)
-    if method == "lrta":
-        return lrta_star(world, start, seed=seed, max_steps=max_steps)
-    if method == "optimal":
-        return optimal_path(world, start)
-    if method == "random":
-        return random_walk(world, start, seed=seed, max_steps=max_steps)
-    raise InputError(f"unknown method {method!r} (use {', '.join(METHODS)})")
-
-
-def decision_json(d) -> dict:
-    out: dict[str, Any] = {"place": d.place, "alternatives": list(d.alternatives), "choice": d.choice,
-                           "reason": d.reason, "route": list(d.route)}
-    if d.cause is not None:
-        out["cause"] = d.cause
-    if d.view is not None:
-        out["label"] = d.view.label
-        out["doors"] = dict(sorted(d.view.doors.items()))
-    return out
-
-
-def result_json(res, *, world, method: str, start: str, seed: int) -> dict:
-    from .baselines import optimal_steps
-
-    opt = optimal_steps(world).get(start)
-    return {"world": world.name, "method": method, "start": start, "seed": seed,
-            "steps": res.steps, "path": list(res.path), "reached": bool(res.reached),
-            "optimal_steps": opt, "inconsistencies": res.inconsistencies,
-            "trace": [decision_json(d) for d in res.trace]}
-
-
-def select_starts(world, spec: str) -> list[str]:
-    """Starts named by ``all`` (every non-goal place), ``rooms`` (every ``ro``) or ``P,Q,...``."""
-    goals = set(world.goals())
-    if spec == "all":
-        starts = [p for p in world.places if p not in goals]
-    elif spec == "rooms":
-        starts = [p for p in world.places if world.labels[p] == "ro"]
-    else:
-        starts = [s.strip() for s in spec.split(",") if s.strip()]
-        for s in starts:
-            if s not in world.labels:
-                raise InputError(f"start {s!r} is not a place of world {world.name!r}", path=world.source)
-    if not starts:
-        raise InputError(f"no starts selected by {spec!r} in world {world.name!r}")
-    return starts
-
-
-def _mean_sd(v: list[float]) -> tuple[float | None, float | None]:
-    a = np.asarray(v, dtype=float)
-    if a.size == 0:
-        return None, None
-    return float(a.mean()), (float(a.std(ddof=1)) if a.size > 1 else 0.0)
-
-
-def compare(world, policy, starts: list[str], *, runs: int = 10, seed: int = 0,
-            max_steps: int | None = None, methods=METHODS) -> dict:
-    """Every method from every start, ``runs`` times (optimal once per start).
-
-    Returns the ``relnav compare --json`` object (see the module docstring).
-    """
-    from .executor import default_max_steps
-
-    if runs < 1:
-        raise InputError(f"--runs must be at least 1, got {runs}")
-    limit = default_max_steps(world) if max_steps is None else max_steps
-    out: dict[str, Any] = {}
-    steps_of: dict[str, dict[tuple[str, int], int | None]] = {}
-    for m in methods:
-        k_runs = 1 if m == "optimal" else runs
-        per_start: dict[str, float | None] = {}
-        ok: list[int] = []
-        n = 0
-        cell: dict[tuple[str, int], int | None] = {}
-        for s in starts:
-            here = []
-            for k in range(k_runs):
-                r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s), max_steps=limit)
-                n += 1
-                cell[(s, k)] = r.steps if r.reached else None
-                if r.reached:
-                    here.append(r.steps)
-                    ok.append(r.steps)
-            per_start[s] = float(np.mean(here)) if here else None
-        mean, sd = _mean_sd(ok)
-        out[m] = {"mean": mean, "sd": sd, "reached": len(ok), "runs": n, "per_start": per_start}
-        steps_of[m] = cell
-    meta: dict[str, Any] = {"world": world.name, "starts": list(starts), "runs_per_start": runs,
-                            "seed": seed, "max_steps": limit}
-    if "policy" in steps_of and "lrta" in steps_of:
-        meta["policy_vs_lrta"] = _policy_vs_lrta(steps_of["policy"], steps_of["lrta"], limit)
-    return {**out, **meta}
-
-
-def _policy_vs_lrta(pol: dict, lrta: dict, limit: int) -> dict:
-    from scipy import stats
-
-    a = [v for v in pol.values() if v is not None]
-    b = [v for v in lrta.values() if v is not None]
-    t = p = None
-    if len(a) >= 2 and len(b) >= 2 and (np.std(a) > 0 or np.std(b) > 0):
-        r = stats.ttest_ind(a, b, equal_var=False)
-        t, p = float(r.statistic), float(r.pvalue)
-    better = 0
-    for key, v in pol.items():
-        w = lrta.get(key)
-        pv = limit + 1 if v is None else v
-        wv = limit + 1 if w is None else w
-        if key in lrta and wv < pv:
-            better += 1
-    return {"test": "Welch two-sample t-test on the steps of the runs that reached the goal",
-            "t": t, "p": p, "lrta_better_runs": better, "paired_runs": len(pol)}
+DRIVE_METHODS = ("policy", "lrta", "optimal")
 
 
 # -- commands ------------------------------------------------------------------------------------
@@ -202,6 +48,8 @@ def _print_json(obj: Any) -> None:
 
 
 def _policy_arg(args, needed: bool):
+    from .runs import load_policy_file
+
     if args.policy is None:
         if needed:
             raise InputError("--policy is required (a learned policy file, or builtin:label-preference)")
@@ -212,6 +60,7 @@ def _policy_arg(args, needed: bool):
 def cmd_navigate(args) -> int:
     from ..loading import read_world
     from .executor import check_run_args
+    from .runs import result_json, run_method
 
     world = read_world(args.world)
     start, _ = check_run_args(world, args.start, args.max_steps)
@@ -238,6 +87,7 @@ def cmd_navigate(args) -> int:
 
 def cmd_compare(args) -> int:
     from ..loading import read_world
+    from .runs import compare, select_starts
 
     world = read_world(args.world)
     if not world.goals():
@@ -319,7 +169,7 @@ def add_parsers(sub) -> None:
     p.add_argument("world", help="built-in world name or world file (needs rect/5 for every place)")
     p.add_argument("--policy", help="learned policy file or builtin:label-preference")
     p.add_argument("--start", help="start place (default: the world's start/1)")
-    p.add_argument("--method", choices=("policy", "lrta", "optimal"), default="policy")
+    p.add_argument("--method", choices=DRIVE_METHODS, default="policy")
     p.add_argument("--noise", type=float, default=0.0, help="label flip probability (E4)")
     p.add_argument("--strategy", type=int, choices=(0, 1), default=1)
     p.add_argument("--seed", type=int, default=0)

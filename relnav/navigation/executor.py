@@ -48,11 +48,10 @@ from typing import Callable, Mapping
 import numpy as np
 
 from ..errors import InputError, ModelError
+from ..seeding import SeedLike, make_rngs  # noqa: F401  (re-exported)
 from ..world import World
 from .noise import LabelSensor, validate_noise
 from .percept import KnownMap, LocalView, adjacency, nearest_targets
-
-SeedLike = int | np.random.SeedSequence | np.random.Generator | None
 
 
 @dataclass(frozen=True)
@@ -101,16 +100,6 @@ class NavResult:
 def default_max_steps(world: World) -> int:
     """The default step limit: ten times the number of places (at least 10)."""
     return max(10, 10 * len(world.labels))
-
-
-def make_rngs(seed: SeedLike, n: int) -> list[np.random.Generator]:
-    """``n`` independent Generators derived from ``seed`` (int, SeedSequence, Generator or None)."""
-    if isinstance(seed, np.random.Generator):
-        return list(seed.spawn(n))
-    if isinstance(seed, bool) or not (seed is None or isinstance(seed, (int, np.integer, np.random.SeedSequence))):
-        raise InputError(f"seed must be an int, a numpy SeedSequence/Generator or None, got {seed!r}")
-    ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-    return [np.random.default_rng(s) for s in ss.spawn(n)]
 
 
 def check_run_args(world: World, start: str | None, max_steps: int | None) -> tuple[str, int]:

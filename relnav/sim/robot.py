@@ -564,14 +564,12 @@ def drive(world: World, policy=None, start: str | None = None, *, method: str = 
           grid_resolution: float = 0.2) -> DriveResult:
     """Run ``method`` (``policy``, ``lrta`` or ``optimal``) from ``start`` and drive a simulated
     robot along every place it enters (see the module docstring)."""
-    from ..navigation import lrta_star, navigate, optimal_path, optimal_steps
+    from ..navigation.baselines import optimal_steps
     from ..navigation.executor import check_run_args
+    from ..navigation.runs import check_method, run_method
 
     start, max_steps = check_run_args(world, start, max_steps)
-    if method not in METHODS:
-        raise InputError(f"unknown method {method!r} (use {', '.join(METHODS)})")
-    if method == "policy" and policy is None:
-        raise InputError("method 'policy' needs a policy")
+    check_method(method, policy, METHODS)
     if planner not in PLANNERS:
         raise InputError(f"unknown planner {planner!r} (use {', '.join(PLANNERS)})")
     if backend not in BACKENDS:
@@ -588,15 +586,8 @@ def drive(world: World, policy=None, start: str | None = None, *, method: str = 
         else:
             drv = _KinematicDriver(world, lay, start)
         try:
-            if method == "policy":
-                res = navigate(world, policy, start, seed=seed, max_steps=max_steps, noise=noise,
-                               strategy=strategy, on_enter=drv.enter)
-            elif method == "lrta":
-                res = lrta_star(world, start, seed=seed, max_steps=max_steps, on_enter=drv.enter)
-            else:
-                res = optimal_path(world, start)
-                for a, b in zip(res.path, res.path[1:]):
-                    drv.enter(a, b)
+            res = run_method(world, method, start, policy=policy, seed=seed, max_steps=max_steps,
+                             noise=noise, strategy=strategy, on_enter=drv.enter)
         finally:
             drv.close()
     finally:
