@@ -39,7 +39,7 @@ from relnav.buildings.generator import CORRIDORS
 
 def learn(train: str, seed: int):
     """The learned TreePolicy and a one-line description of its training set."""
-    from relnav.tilde.navpolicy import learn_policy
+    from relnav.navigation.treepolicy import learn_policy
 
     t = time.perf_counter()
     if train == "builtin":

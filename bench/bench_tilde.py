@@ -118,7 +118,7 @@ def navigation(n_target: int = 10_000, seed: int = 0) -> dict:
     from relnav.buildings.generator import generate_building
     from relnav.mdp.solve import solve_world
     from relnav.mdp.traces import optimal_traces
-    from relnav.tilde.navpolicy import learn_policy, trace_examples
+    from relnav.navigation.treepolicy import learn_policy, trace_examples
 
     traces, n, s = [], 0, 0
     t0 = time.perf_counter()

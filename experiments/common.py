@@ -146,7 +146,7 @@ def learn_policy(worlds, traces=None, **params) -> tuple[Any, dict]:
     the learning time and ``info["examples"]`` the number of decisions learned from
     (``None`` when learning from ``worlds``).
     """
-    from relnav.tilde.navpolicy import learn_policy as learn
+    from relnav.navigation.treepolicy import learn_policy as learn
 
     t0 = time.perf_counter()
     n_examples = sum(len(t.steps) for t in traces) if traces is not None else None

@@ -138,7 +138,7 @@ def structure(learner) -> dict:
 def run(out_dir: str | Path, seed: int = 0, jobs: int = 1) -> dict:
     """Run E1 and write its results into ``out_dir`` (see the module docstring)."""
     from relnav.tilde.export import write_text
-    from relnav.tilde.navpolicy import TreePolicy, learn_policy
+    from relnav.navigation.treepolicy import TreePolicy, learn_policy
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)

@@ -5,7 +5,7 @@
           ]).
 /** <module> Applying a learned navigation policy to a state
 
-A policy program (written by relnav.tilde.navpolicy, loaded by the safe
+A policy program (written by relnav.navigation.treepolicy, loaded by the safe
 reader into a module) defines:
 
   - policy_leaf(State, Leaf): the decision list; the first clause whose

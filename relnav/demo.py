@@ -39,7 +39,7 @@ def _hotel(seed: int) -> None:
 
 
 def _learn(seed: int):
-    from .tilde.navpolicy import learn_policy
+    from .navigation.treepolicy import learn_policy
 
     pol = learn_policy(worlds=TRAIN, seed=seed)
     s = pol.learner.summary()

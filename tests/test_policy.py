@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from relnav.prolog_text import Compound as C, term
-from relnav.tilde.navpolicy import TreePolicy, learn_policy, view_facts
+from relnav.navigation.treepolicy import TreePolicy, learn_policy, view_facts
 
 
 @pytest.fixture(scope="module")
@@ -128,7 +128,7 @@ def test_view_text_is_the_text_of_view_facts(hotel_policy):
     """The executor's direct state writer agrees with the general one on a generated building."""
     from relnav.buildings.generator import generate_building
     from relnav.navigation import adjacency, true_view
-    from relnav.tilde.navpolicy import view_text
+    from relnav.navigation.treepolicy import view_text
 
     w = generate_building(300, seed=3)
     adj = adjacency(w)
@@ -149,7 +149,7 @@ def test_view_text_is_the_text_of_view_facts(hotel_policy):
        st.booleans())
 def test_view_text_quotes_any_place_name(hotel_policy, names, labels, floors):
     from relnav.navigation.percept import LocalView
-    from relnav.tilde.navpolicy import view_text
+    from relnav.navigation.treepolicy import view_text
 
     here, *doors = names
     v = LocalView(here, labels[0], {n: labels[i + 1] for i, n in enumerate(doors)},

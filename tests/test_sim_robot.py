@@ -179,7 +179,7 @@ def test_sampling_planners(planner):
 
 @pytest.mark.slow
 def test_learned_policy_drives_every_start_of_the_unseen_building():
-    from relnav.tilde.navpolicy import learn_policy
+    from relnav.navigation.treepolicy import learn_policy
 
     pol = learn_policy(["e2_train_1", "e2_train_2"])
     w = read_world("e2_test")

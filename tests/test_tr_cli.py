@@ -48,7 +48,7 @@ def test_corner_world_run_on_both_simulators(capsys):
 
 
 def test_convert_a_saved_policy(tmp_path, capsys):
-    from relnav.tilde.navpolicy import learn_policy
+    from relnav.navigation.treepolicy import learn_policy
     policy = tmp_path / "policy.pl"
     learn_policy(["hotel_h"]).save(policy)
     out = tmp_path / "nav.pl"

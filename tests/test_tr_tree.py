@@ -1,4 +1,4 @@
-"""Learned navigation trees as T-R programs (relnav/tr/from_tree.py)."""
+"""Learned navigation trees as T-R programs (relnav/navigation/tr_program.py)."""
 from pathlib import Path
 
 import pytest
@@ -6,7 +6,7 @@ import pytest
 pytest.importorskip("relnav.bridge")
 
 from relnav.prolog_text import term  # noqa: E402
-from relnav.tr.from_tree import (NO_MOVE, NavigationWorld, compare, decide,  # noqa: E402
+from relnav.navigation.tr_program import (NO_MOVE, NavigationWorld, compare, decide,  # noqa: E402
                                  navigation_model, tree_program)
 from relnav.tr.program import load_programs_text, pretty  # noqa: E402
 
@@ -15,7 +15,7 @@ WORLDS = sorted((Path(__file__).resolve().parent.parent / "relnav" / "worlds").g
 
 @pytest.fixture(scope="module")
 def policy(engine):
-    from relnav.tilde.navpolicy import learn_policy
+    from relnav.navigation.treepolicy import learn_policy
     return learn_policy()           # the built-in training buildings (E1's training set)
 
 

@@ -49,7 +49,7 @@ def load_policy_file(spec: str | Path):
     p = Path(spec)
     if not p.exists():
         raise InputError("policy file does not exist", path=str(p))
-    from ..tilde.navpolicy import TreePolicy
+    from .treepolicy import TreePolicy
 
     return TreePolicy.from_file(p)
 

@@ -148,7 +148,7 @@ def _traces_from_sources(sources: Sequence[str], seed: int):
 
 
 def cmd_learn(args) -> int:
-    from .navpolicy import TRAINING_WORLDS, learn_policy
+    from ..navigation.treepolicy import TRAINING_WORLDS, learn_policy
 
     sources = list(args.sources) or list(TRAINING_WORLDS)
     traces = _traces_from_sources(sources, args.seed)
@@ -175,7 +175,7 @@ def cmd_policy(args) -> int:
     from relnav.loading import read_world
     from relnav.mdp.traces import local_interpretation
 
-    from .navpolicy import TreePolicy
+    from ..navigation.treepolicy import TreePolicy
 
     pol = TreePolicy.from_file(args.policy)
     world = read_world(args.world)

@@ -6,7 +6,7 @@ where ``Example`` is the list of the example's facts (a model's facts as
 written in the ``.kb``; in the key layout the facts with their key).  For a
 navigation policy the query is ``?- policy_action(State, A).`` with
 ``State`` the list of facts of a local interpretation (see
-:mod:`relnav.tilde.navpolicy`).
+:mod:`relnav.navigation.treepolicy`).
 
 Layout of a classification file::
 
@@ -102,7 +102,8 @@ def accessor_texts(engine, ds, extra: Iterable[tuple[str, int]] = ()) -> tuple[l
     return clause_texts(engine, acc), bg, keyed
 
 
-def _comment_block(title: str, text: str) -> list[str]:
+def comment_block(title: str, text: str) -> list[str]:
+    """``text`` as Prolog comment lines under the comment ``title``."""
     return [f"% {title}"] + [("%   " + l).rstrip() for l in text.rstrip("\n").split("\n")] + ["%"]
 
 
@@ -131,8 +132,8 @@ def model_text(model) -> str:
            f"% Learned from {ds.settings.path or 'Python examples'}: {ds.n} examples, "
            f"{s['nodes']} nodes ({s['literals']} literals), training accuracy {num(s['training_accuracy'])}.",
            "%"]
-    out += _comment_block("Compact notation of the tree:", model.compact())
-    out += _comment_block("Equivalent prolog program (ACE's notation, the example's facts implicit):",
+    out += comment_block("Compact notation of the tree:", model.compact())
+    out += comment_block("Equivalent prolog program (ACE's notation, the example's facts implicit):",
                           model.program())
     out.append("")
     out.append(f"tilde_classes({term(list(model.classes_))}).")
@@ -142,11 +143,12 @@ def model_text(model) -> str:
         out.append(t)
         acc_ = leaf.correct / leaf.total if leaf.total else 0.0
         out.append(f"% {num(leaf.correct)}/{num(leaf.total)}={num(acc_)}.")
-    out += _support(acc, bg)
+    out += support_lines(acc, bg)
     return "\n".join(out) + "\n"
 
 
-def _support(acc: list[str], bg: list[str]) -> list[str]:
+def support_lines(acc: list[str], bg: list[str]) -> list[str]:
+    """The tail of a saved program: fact accessors ``acc``, background ``bg``, lookup helpers."""
     out = [""]
     if acc or bg:
         out.append("% Facts of the example (looked up in the list Ex) and background knowledge.")

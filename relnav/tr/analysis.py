@@ -27,7 +27,7 @@ model has an action named ``P``; otherwise they are listed as unchecked.
 ``init/1`` states) makes some condition true.
 
 Explicit models (relational domains, e.g. a building; see
-:func:`relnav.tr.from_tree.navigation_model`) list their states instead::
+:func:`relnav.navigation.tr_program.navigation_model`) list their states instead::
 
     state(Id, [Fact, ...]).       % every valid state
     next(Id, Action, Id1).        % the ground Action leads from Id to Id1

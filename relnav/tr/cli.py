@@ -142,7 +142,7 @@ def cmd_check(args) -> int:
 def _building_model(name: str) -> list:
     """The explicit action model of a building (a built-in world name or a world file)."""
     from relnav.loading import load_domain, read_world
-    from relnav.tr.from_tree import navigation_model
+    from relnav.navigation.tr_program import navigation_model
     try:
         world = read_world(name)
     except InputError:
@@ -154,9 +154,9 @@ def _building_model(name: str) -> list:
 def cmd_convert(args) -> int:
     from relnav.bridge import get_engine
     from relnav.loading import load_domain, read_world
-    from relnav.tilde.navpolicy import TreePolicy
+    from relnav.navigation.treepolicy import TreePolicy
     from relnav.tr.analysis import check_program
-    from relnav.tr.from_tree import compare, navigation_model, tree_program
+    from relnav.navigation.tr_program import compare, navigation_model, tree_program
     from relnav.tr.program import load_programs_text
     eng = get_engine()
     pol = TreePolicy.from_file(args.policy, engine=eng)
@@ -177,7 +177,7 @@ def cmd_convert(args) -> int:
                         navigation_model(worlds[0], domain.actions), args.name, engine=eng)
     print(f"regression check against {worlds[0].name}:")
     print(rep.text())
-    from relnav.tr.from_tree import NavigationWorld
+    from relnav.navigation.tr_program import NavigationWorld
     from relnav.tr.interpreter import Interpreter
     it = Interpreter(load_programs_text(conv.text, engine=eng), engine=eng)
     print(f"T-R interpreter runs in {worlds[0].name} from every place (limit {args.max_ticks} ticks):")

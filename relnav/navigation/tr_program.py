@@ -1,7 +1,7 @@
 """Learned navigation trees are T-R programs (issue 5; Nilsson 2000 §IV, Cocora et al. 2006 §III-C).
 
 :func:`tree_program` converts a navigation policy learned by the tree learner
-(:class:`relnav.tilde.navpolicy.TreePolicy`, or its saved ``.pl`` file) into a
+(:class:`relnav.navigation.treepolicy.TreePolicy`, or its saved ``.pl`` file) into a
 T-R program of the file format of :mod:`relnav.tr.program`:
 
 * rule 1 is the goal, ``(in(P), main(P)) -> nil`` (the world's goal label);
@@ -133,7 +133,7 @@ def tree_program(policy, *, name: str = "navigate", goal_label: str = "main") ->
             background.append((head, body))
     if not leaf_actions:
         raise InputError("not a navigation policy: no leaf_action/3 clauses")
-    out = [f"% T-R program converted from a learned navigation tree (relnav/tr/from_tree.py).",
+    out = [f"% T-R program converted from a learned navigation tree (relnav/navigation/tr_program.py).",
            f"% Rule 1 is the goal; rule i+1 is leaf i of the tree's decision list.",
            f"tr_program({name}).",
            f"tr_doc({name}, \"Learned navigation tree as a T-R program, goal first.\").",
@@ -194,7 +194,7 @@ def navigation_model(world, domain_actions: Iterable[str]) -> list:
     for every place, ``next(P, A(P, Q), Q)`` for every door P-Q and abstract action name
     A, and ``init(Facts)`` for every place (every place is a possible start)."""
     from relnav.navigation.percept import adjacency, true_view
-    from relnav.tilde.navpolicy import view_facts
+    from relnav.navigation.treepolicy import view_facts
     adj = adjacency(world)
     facts: list = []
     for p in world.places:
@@ -224,7 +224,7 @@ def compare(policy, converted: Converted, worlds, *, engine=None) -> dict:
     """
     from relnav.bridge import get_engine
     from relnav.navigation.percept import adjacency, true_view
-    from relnav.tilde.navpolicy import view_facts
+    from relnav.navigation.treepolicy import view_facts
     from relnav.tr.program import load_programs_text
     eng = engine or get_engine()
     ps = load_programs_text(converted.text, engine=eng)
@@ -271,7 +271,7 @@ class NavigationWorld:
 
     def percepts(self) -> list:
         from relnav.navigation.percept import true_view
-        from relnav.tilde.navpolicy import view_facts
+        from relnav.navigation.treepolicy import view_facts
         return view_facts(true_view(self.world, self.place, self.adj))
 
     def execute(self, action) -> bool:

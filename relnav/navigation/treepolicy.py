@@ -36,13 +36,13 @@ import numpy as np
 from ..errors import InputError, ModelError
 from ..loading import DOMAINS_DIR, Domain, load_domain, read_world
 from ..prolog_text import Compound, String, Var, atom, functor_args, term
-from .data import Dataset, Example
-from .export import (EX, _comment_block, _support, accessor_texts, clause_texts, conj, named,
-                     thread, write_text)
-from .learner import TreeLearner
-from .refine import is_qvar, lit_text, qvar
-from .settings import Settings, read_settings
-from .tree import Leaf, Node, decision_list, leaves, num
+from ..tilde.data import Dataset, Example
+from ..tilde.export import (EX, accessor_texts, clause_texts, comment_block, conj, named,
+                            support_lines, thread, write_text)
+from ..tilde.learner import TreeLearner
+from ..tilde.refine import is_qvar, lit_text, qvar
+from ..tilde.settings import Settings, read_settings
+from ..tilde.tree import Leaf, Node, decision_list, leaves, num
 
 NAVIGATION_BIAS = DOMAINS_DIR / "navigation.s"
 #: Built-in buildings used for learning when no world is given (E1's training set).
@@ -213,8 +213,8 @@ def policy_text(model: PolicyLearner) -> str:
            f"% {ds.n} examples, {s['nodes']} nodes ({s['literals']} literals), "
            f"training accuracy {num(s['training_accuracy'])}.",
            "%"]
-    out += _comment_block("Compact notation of the tree:", model.compact())
-    out += _comment_block("Equivalent prolog program (ACE's notation):", model.program())
+    out += comment_block("Compact notation of the tree:", model.compact())
+    out += comment_block("Equivalent prolog program (ACE's notation):", model.program())
     out.append("")
     out.append(f"policy_classes({term(list(model.classes_))}).")
     out += [clause_texts(engine, [r])[0] for r in rule_facts]
@@ -231,7 +231,7 @@ def policy_text(model: PolicyLearner) -> str:
     out.append("")
     out.append("% The ground instances of each leaf's action: path bindings + the action's precondition.")
     out += at
-    out += _support(acc, bg)
+    out += support_lines(acc, bg)
     return "\n".join(out) + "\n"
 
 
@@ -303,7 +303,7 @@ class TreePolicy:
     def from_file(cls, path: str | Path, engine=None) -> "TreePolicy":
         """Load a saved policy with the safe reader."""
         from relnav.bridge import get_engine
-        from .export import load_program
+        from ..tilde.export import load_program
 
         engine = engine or get_engine()
         module = load_program(path, engine)
