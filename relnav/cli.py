@@ -6,13 +6,18 @@ question asked, 2 bad input or model error (message names file:line).
 from __future__ import annotations
 
 import argparse
-import importlib
 import json
 import os
 import sys
-from typing import Any, Callable
+from typing import Any
 
+from .buildings import cli as buildings_cli
 from .errors import RelnavError
+from .experiments import cli as experiments_cli
+from .navigation import cli as navigation_cli
+from .rl import cli as rl_cli
+from .tilde import cli as tilde_cli
+from .tr import cli as tr_cli
 
 
 def _print_json(obj: Any) -> None:
@@ -120,14 +125,6 @@ def cmd_demo(args) -> int:
 
 
 # -- wiring ---------------------------------------------------------------------------
-def _optional(module: str, attr: str) -> Callable | None:
-    """A CLI extension registrar from another part of relnav, if that part is installed."""
-    try:
-        return getattr(importlib.import_module(module), attr)
-    except (ImportError, AttributeError):
-        return None
-
-
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="relnav", description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -166,14 +163,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", help="also save the learned policy program here (.pl)")
     p.set_defaults(func=cmd_demo)
 
-    for module, attr in (("relnav.tilde.cli", "add_parsers"),
-                         ("relnav.navigation.cli", "add_parsers"),
-                         ("relnav.buildings.cli", "add_parsers"),
-                         ("relnav.tr.cli", "add_parser"),
-                         ("relnav.experiments.cli", "add_parsers")):
-        register = _optional(module, attr)
-        if register is not None:
-            register(sub)
+    tilde_cli.add_parsers(sub)
+    navigation_cli.add_parsers(sub)
+    buildings_cli.add_parsers(sub)
+    rl_cli.add_parser(tr_cli.add_parser(sub))
+    experiments_cli.add_parsers(sub)
     return ap
 
 

@@ -1,4 +1,5 @@
-"""``relnav tr ...``: run, learn and check T-R programs (registered by relnav/cli.py).
+"""``relnav tr ...``: run, learn and check T-R programs (registered by relnav/cli.py, which
+also adds ``relnav tr rl`` from :mod:`relnav.rl.cli`).
 
 * ``relnav tr run PROGRAM.pl --world botworld|corner [--seed S]`` — run the
   program's first (or ``--root``) program from a random start; exit 1 when the
@@ -192,7 +193,9 @@ def cmd_convert(args) -> int:
     return 0 if not res["disagreements"] else 1
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers):
+    """Register ``tr`` and its subcommands; returns the ``tr`` subparsers object (on which
+    :mod:`relnav.cli` registers ``relnav tr rl``)."""
     tr = subparsers.add_parser("tr", help="teleo-reactive programs: run, learn, check, convert, rl")
     sub = tr.add_subparsers(dest="tr_command", required=True, metavar="TR_COMMAND")
 
@@ -247,7 +250,4 @@ def add_parser(subparsers) -> None:
                         "hotel_h first); the first is the building of the regression check")
     p.add_argument("--max-ticks", type=int, default=50)
     p.set_defaults(func=cmd_convert)
-
-    from relnav.rl.cli import add_parser as add_rl_parser
-
-    add_rl_parser(sub)
+    return sub
