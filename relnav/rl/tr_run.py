@@ -69,16 +69,3 @@ def run_program(text: str, root: str, world, features: Callable, names: Sequence
     return {"available": True, "runs": len(seeds), "success": ok / max(len(seeds), 1),
             "mean_steps": float(np.mean(steps)) if steps else float("nan"),
             "agree": agree if policy is not None else None, "ticks_compared": compared}
-
-
-def run_program_on_botworld(text: str, seeds, max_ticks: int = 1000, workdir=None,
-                            policy: Callable | None = None) -> dict:
-    """The N3 check: an exported nine-input program run by the interpreter on Botworld."""
-    import re
-
-    from relnav.rl import botworld_rl as br
-    from relnav.sim.botworld import Botworld
-
-    root = re.search(r"tr_program\(([^)]+)\)", text).group(1)
-    return run_program(text, root, Botworld(), br.nilsson_features, br.FEATURE_NAMES, seeds,
-                       policy=policy, max_ticks=max_ticks, binary=True)
