@@ -1,12 +1,33 @@
 """relnav: learn robot navigation and control policies as readable logic programs, and run them.
 
-Layout: ``relnav.bridge`` (the only pyswip user), ``relnav.prolog`` (the
-relational core in SWI-Prolog), ``relnav.mdp`` (grounding, value iteration,
-optimal traces), ``relnav.tilde`` (relational decision trees),
-``relnav.navigation`` (executor and baselines), ``relnav.buildings``
-(generator, importers), ``relnav.tr`` (teleo-reactive programs, Squish),
-``relnav.sim`` (simulated robots), ``relnav.rl`` (reinforcement learning of
-T-R programs), ``relnav.experiments`` (drivers for the published figures).
+Layers.  Imports run one way, from the top of this list to the bottom; a module
+imports only modules of layers above its own (and of its own subpackage), never a
+peer on the same line and never a command-line module.  ``tests/test_import_layers.py``
+checks every import, including those inside functions.
+
+1. ``relnav.errors``, ``relnav.facade``, ``relnav.files``, ``relnav.prolog_text``,
+   ``relnav.stats``, ``relnav.prolog`` (the Prolog sources, data) -- what everything shares.
+2. ``relnav.world``, ``relnav.seeding`` -- worlds as Python values; seeded generators.
+3. ``relnav.bridge`` -- the only user of pyswip.
+4. ``relnav.loading`` -- the safe reader of world, domain and policy files.
+5. ``relnav.mdp`` (grounding, value iteration, optimal traces), ``relnav.tilde``
+   (relational decision trees), ``relnav.tr`` (teleo-reactive programs, Squish) --
+   the generic planners and learners, independent of each other.
+6. ``relnav.navigation`` -- the §IV-A executor, baselines, runs, and the learned
+   navigation policy (a ``tilde`` tree over ``mdp`` traces, convertible to a ``tr``
+   program).
+7. ``relnav.buildings`` (generator, importers, hand-drawn paths), ``relnav.rl``
+   (reinforcement learning of T-R programs).  ``buildings`` sits above
+   ``navigation`` because the generator and the sketches measure door distances
+   with the navigation graph (``navigation.percept``), and nothing below needs
+   buildings; ``rl`` learns T-R programs (``tr``) in any Gymnasium-style world
+   it is handed.
+8. ``relnav.sim`` -- simulated robots: Botworld, the corner world, and the
+   metric robot that drives a navigation run (``navigation``).
+9. ``relnav.experiments`` -- the drivers of the published tables and figures.
+10. Command lines: ``relnav.cli``, ``relnav.demo`` and every ``cli`` module.  They
+    may import any library module, parse arguments and print; only ``relnav.cli``
+    imports the other command-line modules.
 """
 __version__ = "0.1.0"
 

@@ -1,12 +1,17 @@
-"""Navigating unknown buildings: percepts, the policy protocol, the §IV-A executor, baselines, noise."""
-from .baselines import lrta_star, optimal_path, optimal_steps, random_walk
-from .executor import Decision, NavResult, default_max_steps, navigate
-from .noise import LabelSensor
-from .percept import KnownMap, LocalView, adjacency, true_view
-from .policy_api import AllNeighboursPolicy, LabelPreferencePolicy, Policy
+"""Navigating unknown buildings: percepts, the policy protocol, the §IV-A executor, baselines,
+noise, runs and comparisons of the methods, and learned tree policies.
 
-__all__ = [
-    "AllNeighboursPolicy", "Decision", "KnownMap", "LabelPreferencePolicy", "LabelSensor", "LocalView",
-    "NavResult", "Policy", "adjacency", "default_max_steps", "lrta_star", "navigate",
-    "optimal_path", "optimal_steps", "random_walk", "true_view",
-]
+The names below are imported from their submodules on first use
+(:func:`relnav.facade.lazy_facade`).
+"""
+from ..facade import lazy_facade
+
+__getattr__, __dir__, __all__ = lazy_facade(__name__, {
+    "baselines": ("lrta_star", "optimal_path", "optimal_steps", "random_walk"),
+    "executor": ("Decision", "NavResult", "default_max_steps", "navigate"),
+    "noise": ("LabelSensor",),
+    "percept": ("KnownMap", "LocalView", "adjacency", "true_view"),
+    "policy_api": ("AllNeighboursPolicy", "LabelPreferencePolicy", "Policy"),
+    "runs": ("METHODS", "RUNNERS", "compare", "load_policy_file", "run_method", "select_starts"),
+    "treepolicy": ("TreePolicy", "learn_policy"),
+})
