@@ -24,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+from relnav.files import write_atomic
+
 INPUTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline", "ccwb", "ccwg")
 GENERALIZERS = (("box", {}), ("classifier", {"willeke": True}), ("nn", {}))
 KINDS = {"grab": "ballistic"}
@@ -60,10 +62,9 @@ def evaluate(programs, root, starts, *, max_ticks=1000, engine=None, trace_start
     """Run a program from each start seed; success, ticks, statuses (+ one trace)."""
     from relnav.sim.botworld import Botworld, TRAdapter
     from relnav.tr.interpreter import Interpreter
-    it = Interpreter(programs, engine=engine)
     world = Botworld()
     ok, ticks, statuses, trace = [], [], {}, None
-    try:
+    with Interpreter(programs, engine=engine) as it:
         for s in starts:
             world.reset(seed=int(s))
             poses = [world.pose.copy()]
@@ -81,8 +82,6 @@ def evaluate(programs, root, starts, *, max_ticks=1000, engine=None, trace_start
             statuses[run.status] = statuses.get(run.status, 0) + 1
             if trace_start is not None and s == trace_start:
                 trace = np.array(poses)
-    finally:
-        it.close()
     ticks = np.array(ticks)
     okv = np.array(ok)
     return {"success": float(okv.mean()), "n": len(ok),
@@ -139,7 +138,7 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 100,
         text = sq.to_program(name, INPUTS, action_kinds=KINDS,
                              comment=f"N1, {n_demos} teacher runs, seed {seed}")
         path = out_dir / f"n1_{gen}.pl"
-        path.write_text(text)
+        write_atomic(path, text)
         progs = load_programs(path, engine=eng)
         label = f"Squish/{gen}"
         results[label], traces[label] = evaluate(progs, name, starts, engine=eng,
@@ -160,9 +159,9 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 100,
                                   "uncovered": len(v.uncovered)} for k, v in checks.items()},
     }
     summary["headline"] = ", ".join(f"{k} {100 * r['success']:.0f}%" for k, r in results.items())
-    (out_dir / "n1.json").write_text(json.dumps(summary, indent=2, default=_jsonable))
+    write_atomic(out_dir / "n1.json", json.dumps(summary, indent=2, default=_jsonable))
     _plot(out_dir / "n1_trajectories.png", traces)
-    (out_dir / "n1.md").write_text(_markdown(summary, hand_check, checks, texts))
+    write_atomic(out_dir / "n1.md", _markdown(summary, hand_check, checks, texts))
     return summary
 
 

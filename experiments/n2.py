@@ -38,6 +38,8 @@ from pathlib import Path
 
 import numpy as np
 
+from relnav.files import write_atomic
+
 ALL_PROGRAMS = (
     ("classifier+willeke", "classifier", {"willeke": True}),
     ("classifier", "classifier", {"willeke": False}),
@@ -81,10 +83,9 @@ def evaluate(programs, root, starts, *, confirm=1, average=1, engine=None, trace
     from relnav.sim.corner import CornerConfig, TRAdapter
     from relnav.sim.corner_irsim import make_world
     from relnav.tr.interpreter import Interpreter
-    it = Interpreter(programs, engine=engine, confirm=confirm)
     world = make_world(backend, CornerConfig(average=average))
     rows, trace = [], None
-    try:
+    with Interpreter(programs, engine=engine, confirm=confirm) as it:
         for s in starts:
             world.reset(seed=int(s))
             log = []
@@ -103,8 +104,6 @@ def evaluate(programs, root, starts, *, confirm=1, average=1, engine=None, trace
                          "misswitch": mis, "status": run.status})
             if trace_start is not None and s == trace_start:
                 trace = (np.array([p for _, _, p in log] + [world.pose.copy()]), list(world.obstacles))
-    finally:
-        it.close()
     if rows_only:
         return rows, trace
     return summarize(rows), trace
@@ -190,7 +189,7 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 24,
             text = sq.to_program(name, BEAM_NAMES, comment=f"N2, teacher set {dset} "
                                  f"({n_demos} runs), seed {seed}, {label}")
             path = out_dir / f"n2_{tag}_set{dset}.pl"
-            path.write_text(text)
+            write_atomic(path, text)
             if dset == 0:
                 texts[label] = text
             sizes.setdefault(label, []).append(len(sq.tree_))
@@ -218,9 +217,9 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, n_starts: int = 24,
                            "total": round(time.perf_counter() - t0, 1)}, "jobs": jobs}
     k1 = [r for r in results.values() if r["condition"] == "k=1"]
     summary["headline"] = ", ".join(f"{r['program']} {100 * r['success']:.0f}%" for r in k1)
-    (out_dir / "n2.json").write_text(json.dumps(summary, indent=2, default=_jsonable))
+    write_atomic(out_dir / "n2.json", json.dumps(summary, indent=2, default=_jsonable))
     _plot(out_dir / "n2_trajectories.png", traces)
-    (out_dir / "n2.md").write_text(_markdown(summary, texts))
+    write_atomic(out_dir / "n2.md", _markdown(summary, texts))
     return summary
 
 

@@ -78,3 +78,11 @@ def test_hand_written_program_grabs_via_interpreter():
         run = it.run(TRAdapter(w), "grab_bar", max_ticks=1000)
         assert run.status == "goal" and w.grabbing
         assert run.rules[-1] == 2        # the grab rule came last
+
+
+def test_unknown_action_is_an_input_error():
+    from relnav.errors import InputError
+    w = Botworld()
+    w.reset(seed=0)
+    with pytest.raises(InputError, match="unknown Botworld action"):
+        w.step("jump")

@@ -5,12 +5,12 @@ import numpy as np
 import pytest
 
 from relnav.sim.corner import (BEAM_NAMES, CornerConfig, CornerWorld, Teacher, cast,
-                               random_layout, _segments)
+                               random_layout, segments)
 
 
 def test_ray_casting_is_exact_in_an_empty_box():
     cfg = CornerConfig()
-    segs = _segments(cfg, [])
+    segs = segments(cfg, [])
     r, inc = cast(segs, 1.0, 1.0, np.array([0.0, math.pi / 2, math.pi, -math.pi / 2]), 10.0)
     assert np.allclose(r, [5.0, 3.0, 1.0, 1.0])
     assert np.allclose(inc, 0.0)

@@ -6,7 +6,7 @@ import pytest
 
 pytest.importorskip("irsim")
 
-from relnav.sim.corner import CornerConfig, CornerWorld, _segments, cast  # noqa: E402
+from relnav.sim.corner import CornerConfig, CornerWorld, cast, segments  # noqa: E402
 from relnav.sim.corner_irsim import IrsimCornerWorld, make_world  # noqa: E402
 
 EXACT = CornerConfig(sigma=0, sigma_rel=0, specular_p=0)
@@ -32,7 +32,7 @@ def test_ranges_match_exact_ray_casting_with_obstacles(world):
     for _ in range(10):
         world.reset(seed=int(rng.integers(1 << 30)))
         x, y, h = world.pose
-        want, _ = cast(_segments(world.config, world.obstacles), x, y,
+        want, _ = cast(segments(world.config, world.obstacles), x, y,
                        h + np.arange(16) * (2 * math.pi / 16), world.config.range_max)
         assert np.allclose(world.true_ranges(), want, atol=1e-6)
         assert np.allclose(world.reading(), want, atol=1e-6)   # no noise configured
@@ -67,15 +67,12 @@ def test_hand_written_program_finds_corners_on_irsim():
     from relnav.sim.corner import HAND_PROGRAM, TRAdapter
     from relnav.tr.interpreter import Interpreter
     from relnav.tr.program import load_programs
-    it = Interpreter(load_programs(HAND_PROGRAM))
     w = make_world("irsim")
-    try:
+    with Interpreter(load_programs(HAND_PROGRAM)) as it:
         for seed in range(4):
             w.reset(seed=seed)
             run = it.run(TRAdapter(w), "find_corner", max_ticks=600)
             assert run.status == "goal" and w.in_corner() and w.collisions == 0
-    finally:
-        it.close()
 
 
 def test_a_program_run_is_the_same_on_both_backends():
@@ -85,8 +82,7 @@ def test_a_program_run_is_the_same_on_both_backends():
     from relnav.sim.corner import HAND_PROGRAM, TRAdapter
     from relnav.tr.interpreter import Interpreter
     from relnav.tr.program import load_programs
-    it = Interpreter(load_programs(HAND_PROGRAM))
-    try:
+    with Interpreter(load_programs(HAND_PROGRAM)) as it:
         for seed in (5, 6):
             runs = []
             for backend in ("irsim", "own"):
@@ -95,5 +91,3 @@ def test_a_program_run_is_the_same_on_both_backends():
                 run = it.run(TRAdapter(w), "find_corner", max_ticks=600)
                 runs.append((run.rules, w.pose[:2].round(9).tolist(), w.collisions))
             assert runs[0] == runs[1]
-    finally:
-        it.close()

@@ -3,6 +3,7 @@ import argparse
 
 import pytest
 
+from relnav.loading import DOMAINS_DIR
 from relnav.tr import cli
 
 pytest.importorskip("relnav.bridge")
@@ -15,7 +16,7 @@ def parse(*argv):
 
 
 def test_run_check_demos_learn(tmp_path, capsys):
-    hand = str(cli.DOMAINS / "botworld_tr.pl")
+    hand = str(DOMAINS_DIR / "botworld_tr.pl")
     a = parse("tr", "run", hand, "--world", "botworld", "--seed", "1")
     assert a.func(a) == 0
     a = parse("tr", "check", hand, "--model", "botworld")
@@ -40,7 +41,7 @@ def test_bad_demo_file_names_the_line(tmp_path):
 
 def test_corner_world_run_on_both_simulators(capsys):
     pytest.importorskip("irsim")
-    hand = str(cli.DOMAINS / "corner_tr.pl")
+    hand = str(DOMAINS_DIR / "corner_tr.pl")
     for sim in ("irsim", "own"):
         a = parse("tr", "run", hand, "--world", "corner", "--sim", sim, "--seed", "3", "--json")
         assert a.func(a) == 0

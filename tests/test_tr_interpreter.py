@@ -209,3 +209,23 @@ def test_defined_predicates_and_aggregates_in_conditions():
         load_programs_text("tr_program(p).\ntr_rule(p, 1, aggregate_all(avg(X), q(X), _), nil).")
     with pytest.raises(InputError, match="cannot redefine"):
         load_programs_text("tr_program(p).\ntr_define(member(X, Y), true).")
+
+
+def test_bad_confirm_is_an_input_error_and_the_interpreter_is_a_context_manager():
+    text = """
+        tr_program(p).
+        tr_rule(p, 1, done, nil).
+        tr_rule(p, 2, true, durative(go))."""
+    with pytest.raises(InputError, match="confirm"):
+        interp(text, confirm=0)
+    with interp(text) as it:
+        run = it.run(Scripted(lambda t, log: {"done": t >= 2}), "p", max_ticks=10)
+        assert run.status == "goal"
+    closed = []
+    it = interp(text)
+    close = it.close
+    it.close = lambda: (closed.append(True), close())
+    with pytest.raises(ZeroDivisionError):
+        with it:
+            1 / 0
+    assert closed == [True]

@@ -58,8 +58,7 @@ def test_runs_on_the_hotel_with_the_interpreter(engine, policy, converted):
     from relnav.loading import read_world
     from relnav.tr.interpreter import Interpreter
     world = read_world("hotel_h", engine)
-    it = Interpreter(load_programs_text(converted.text))
-    try:
+    with Interpreter(load_programs_text(converted.text)) as it:
         for start in world.places:
             nw = NavigationWorld(world, start)
             run = it.run(nw, "navigate", max_ticks=40, raise_on_error=False)
@@ -70,8 +69,6 @@ def test_runs_on_the_hotel_with_the_interpreter(engine, policy, converted):
                 assert (nxt == place and not acts) or nxt in {str(a.args[-1]) for a in acts}
             if run.status == "goal":
                 assert nw.place in world.goals()
-    finally:
-        it.close()
 
 
 def nw_view(world, place):

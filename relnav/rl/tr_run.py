@@ -48,9 +48,8 @@ def run_program(text: str, root: str, world, features: Callable, names: Sequence
     from relnav.tr.program import load_programs_text
 
     progs = load_programs_text(text, name=f"<{root}>", engine=engine)
-    it = Interpreter(progs, engine=engine)
     ok, steps, agree, compared = 0, [], True, 0
-    try:
+    with Interpreter(progs, engine=engine) as it:
         for s in seeds:
             world.reset(seed=int(s))
             fw = FeatureWorld(world, features, names, binary=binary)
@@ -63,8 +62,6 @@ def run_program(text: str, root: str, world, features: Callable, names: Sequence
                     if tick.evaluated:
                         compared += 1
                         agree = agree and policy(x) == act
-    finally:
-        it.close()
     seeds = list(seeds)
     return {"available": True, "runs": len(seeds), "success": ok / max(len(seeds), 1),
             "mean_steps": float(np.mean(steps)) if steps else float("nan"),

@@ -58,9 +58,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
+
+from ..errors import InputError
+from ..loading import DOMAINS_DIR
 
 ACTIONS = ("move", "turn_ccw", "turn_cw", "grab")
 PERCEPTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline",
@@ -153,7 +155,7 @@ class Botworld:
         elif action in ("nil", None):
             pass
         else:
-            raise ValueError(f"unknown Botworld action {action!r}; expected one of {ACTIONS}")
+            raise InputError(f"unknown Botworld action {action!r}; expected one of {ACTIONS}")
         self.steps += 1
         reward = 1.0 if self.grabbing and not was_grabbing else 0.0
         terminated = self.grabbing
@@ -279,7 +281,7 @@ class Teacher:
 
 
 # ------------------------------------------------------------- T-R adapter
-HAND_PROGRAM = Path(__file__).resolve().parent.parent / "domains" / "botworld_tr.pl"
+HAND_PROGRAM = DOMAINS_DIR / "botworld_tr.pl"
 MODEL = HAND_PROGRAM.with_name("botworld_model.pl")
 
 

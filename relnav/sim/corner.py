@@ -38,14 +38,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
+
+from ..errors import InputError
+from ..loading import DOMAINS_DIR
 
 ACTIONS = ("forward", "turn_right", "turn_left", "stop")
 N_BEAMS = 16
 BEAM_NAMES = tuple(f"s{k}" for k in range(N_BEAMS))
-HAND_PROGRAM = Path(__file__).resolve().parent.parent / "domains" / "corner_tr.pl"
+HAND_PROGRAM = DOMAINS_DIR / "corner_tr.pl"
 
 
 @dataclass(frozen=True)
@@ -66,7 +68,7 @@ class CornerConfig:
     max_steps: int = 600
 
 
-def _segments(cfg: CornerConfig, obstacles) -> np.ndarray:
+def segments(cfg: CornerConfig, obstacles) -> np.ndarray:
     """Wall and obstacle edges as ``float[n, 4]`` rows ``(x0, y0, x1, y1)``."""
     W, H = cfg.width, cfg.height
     segs = [(0, 0, W, 0), (W, 0, W, H), (W, H, 0, H), (0, H, 0, 0)]
@@ -193,7 +195,7 @@ class CornerWorld(SonarSensing):
         self.config = config or CornerConfig()
         self.np_random = np.random.default_rng()
         self.obstacles: list[tuple] = []
-        self.segs = _segments(self.config, [])
+        self.segs = segments(self.config, [])
         self.pose = np.zeros(3)
         self.collisions = 0
         self.steps = 0
@@ -208,7 +210,7 @@ class CornerWorld(SonarSensing):
         rng = self.np_random
         self.obstacles = list(options["obstacles"]) if "obstacles" in options else \
             random_layout(rng, c)
-        self.segs = _segments(c, self.obstacles)
+        self.segs = segments(c, self.obstacles)
         if "pose" in options:
             self.pose = np.array(options["pose"], dtype=float)
         else:
@@ -235,7 +237,7 @@ class CornerWorld(SonarSensing):
         elif action in ("stop", "nil", None):
             pass
         else:
-            raise ValueError(f"unknown corner-world action {action!r}; expected one of {ACTIONS}")
+            raise InputError(f"unknown corner-world action {action!r}; expected one of {ACTIONS}")
         self.pose[2] = math.atan2(math.sin(self.pose[2]), math.cos(self.pose[2]))
         self.steps += 1
         self._reading = self._sense()

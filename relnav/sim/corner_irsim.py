@@ -44,8 +44,9 @@ from pathlib import Path
 
 import numpy as np
 
-from relnav.sim.corner import (ACTIONS, N_BEAMS, CornerConfig, SonarSensing, _segments,
-                               cast, random_layout, random_pose)
+from relnav.errors import InputError
+from relnav.sim.corner import (ACTIONS, N_BEAMS, CornerConfig, SonarSensing, cast, random_layout,
+                               random_pose, segments)
 
 STEP_TIME = 0.1
 
@@ -127,7 +128,7 @@ class IrsimCornerWorld(SonarSensing):
         self.obstacles: list[tuple] = []
         self._boxes: list[int] = []
         self._layout_n = 0
-        self.segs = _segments(self.config, [])
+        self.segs = segments(self.config, [])
         self.collisions = 0
         self.steps = 0
         self._history: list[np.ndarray] = []
@@ -174,7 +175,7 @@ class IrsimCornerWorld(SonarSensing):
             self.env.add_objects(objs)
         self._boxes = [o.id for o in objs]
         self.obstacles = [tuple(float(v) for v in b) for b in obstacles]
-        self.segs = _segments(self.config, self.obstacles)
+        self.segs = segments(self.config, self.obstacles)
 
     def step(self, action: str):
         c = self.config
@@ -192,7 +193,7 @@ class IrsimCornerWorld(SonarSensing):
         elif action in ("stop", "nil", None):
             self.env.step([0.0, 0.0])
         else:
-            raise ValueError(f"unknown corner-world action {action!r}; expected one of {ACTIONS}")
+            raise InputError(f"unknown corner-world action {action!r}; expected one of {ACTIONS}")
         self.steps += 1
         self._reading = self._sense()
         terminated = self.in_corner() and action == "stop"
@@ -235,6 +236,5 @@ def make_world(backend: str | None = "irsim", config: CornerConfig | None = None
     if backend == "own":
         from relnav.sim.corner import CornerWorld
         return CornerWorld(config)
-    from relnav.errors import InputError
     raise InputError(f"unknown corner-world backend {backend!r}; expected one of "
                      + ", ".join(BACKENDS))

@@ -29,8 +29,8 @@ import sys
 from pathlib import Path
 
 from relnav.errors import InputError
+from relnav.files import write_atomic
 
-DOMAINS = Path(__file__).resolve().parent.parent / "domains"
 BOT_INPUTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline", "ccwb", "ccwg")
 
 
@@ -52,11 +52,8 @@ def cmd_run(args) -> int:
     root = args.root or next(iter(ps.programs.values())).head
     env, adapter = _world(args.world, args.sim)
     env.reset(seed=args.seed)
-    it = Interpreter(ps, confirm=args.confirm)
-    try:
+    with Interpreter(ps, confirm=args.confirm) as it:
         run = it.run(adapter(env), root, max_ticks=args.max_ticks, raise_on_error=False)
-    finally:
-        it.close()
     segments = [(k, len(list(g))) for k, g in itertools.groupby(t.path for t in run.ticks)]
     out = {"status": run.status, "detail": run.detail, "ticks": len(run.ticks),
            "active": [{"path": [f"{c}#{i}" for c, i in k], "ticks": n} for k, n in segments]}
@@ -119,17 +116,18 @@ def cmd_learn(args) -> int:
     kinds = {a: "ballistic" for a in (args.ballistic or [])}
     text = sq.to_program(args.name, names, action_kinds=kinds,
                          comment=f"learned from {len(demos)} demos in {args.demos}")
-    Path(args.out).write_text(text)
+    write_atomic(args.out, text)
     print(f"wrote a {len(sq.tree_)}-rule T-R program to {args.out}")
     return 0
 
 
 def cmd_check(args) -> int:
+    from relnav.loading import DOMAINS_DIR
     from relnav.tr.analysis import check_program
     from relnav.tr.program import load_programs
     model = Path(args.model)
     if not model.exists():
-        builtin = DOMAINS / f"{args.model}_model.pl"
+        builtin = DOMAINS_DIR / f"{args.model}_model.pl"
         if builtin.exists():
             model = builtin
         else:
@@ -154,7 +152,7 @@ def _building_model(name: str) -> list:
 
 def cmd_convert(args) -> int:
     from relnav.bridge import get_engine
-    from relnav.loading import load_domain, read_world
+    from relnav.loading import builtin_worlds, load_domain, read_world
     from relnav.navigation.treepolicy import TreePolicy
     from relnav.tr.analysis import check_program
     from relnav.navigation.tr_program import compare, navigation_model, tree_program
@@ -162,10 +160,8 @@ def cmd_convert(args) -> int:
     eng = get_engine()
     pol = TreePolicy.from_file(args.policy, engine=eng)
     conv = tree_program(pol, name=args.name)
-    Path(args.out).write_text(conv.text)
-    names = args.world or sorted((p.stem for p in (Path(__file__).resolve().parent.parent
-                                                   / "worlds").glob("*.pl")),
-                                 key=lambda n: (n != "hotel_h", n))   # hotel h first
+    write_atomic(args.out, conv.text)
+    names = args.world or sorted(builtin_worlds(), key=lambda n: (n != "hotel_h", n))  # hotel h first
     worlds = [read_world(w, eng) for w in names]
     res = compare(pol, conv, worlds, engine=eng)
     print(f"wrote {args.out} ({len(conv.leaf_of)} rules for {max(conv.leaf_of.values())} leaves)")
@@ -180,16 +176,13 @@ def cmd_convert(args) -> int:
     print(rep.text())
     from relnav.navigation.tr_program import NavigationWorld
     from relnav.tr.interpreter import Interpreter
-    it = Interpreter(load_programs_text(conv.text, engine=eng), engine=eng)
     print(f"T-R interpreter runs in {worlds[0].name} from every place (limit {args.max_ticks} ticks):")
-    try:
+    with Interpreter(load_programs_text(conv.text, engine=eng), engine=eng) as it:
         for start in worlds[0].places:
             nw = NavigationWorld(worlds[0], start)
             run = it.run(nw, args.name, max_ticks=args.max_ticks, raise_on_error=False)
             print(f"  {start}: {run.status} after {len(run.ticks)} ticks, path "
                   + " ".join(nw.path[:12]) + (" ..." if len(nw.path) > 12 else ""))
-    finally:
-        it.close()
     return 0 if not res["disagreements"] else 1
 
 

@@ -36,7 +36,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
-from relnav.errors import ModelError, RunLimitError
+from relnav.errors import InputError, ModelError, RunLimitError
 from relnav.prolog_text import Compound, term
 from relnav.tr.program import ProgramSet, percept_facts
 
@@ -92,7 +92,7 @@ class Interpreter:
     def __init__(self, programs: ProgramSet, *, engine=None, max_depth: int = 32,
                  confirm: int = 1):
         if confirm < 1:
-            raise ValueError("confirm must be >= 1")
+            raise InputError(f"confirm must be >= 1, got {confirm}")
         if engine is None:
             from relnav.bridge import get_engine
             engine = get_engine()
@@ -198,6 +198,12 @@ class Interpreter:
             e.run = run
             raise e
         return run
+
+    def __enter__(self) -> "Interpreter":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
 
 
 def _numeric(percepts: Any):
