@@ -8,7 +8,8 @@ import pytest
 from relnav.errors import InputError
 from relnav.loading import read_world
 from relnav.navigation import LabelPreferencePolicy, lrta_star, navigate, optimal_path
-from relnav.sim import robot
+from relnav.sim import drivers, robot
+from relnav.sim.layout import DOOR_WIDTH, FLOOR_GAP, layout
 from relnav.world import World
 
 pytest.importorskip("pyrobosim")
@@ -25,20 +26,20 @@ def tall():
 
 
 def test_layout_rooms_doors_and_floors(office, tall):
-    lay = robot.layout(office)
+    lay = layout(office)
     assert sorted(lay.rooms) == office.places
     assert sum(len(d) for d in lay.doors.values()) == len(office.edges)
     d = lay.door("s", "f", 0)
-    assert d.centre == (5.0, 23.0) and d.width == robot.DOOR_WIDTH
+    assert d.centre == (5.0, 23.0) and d.width == DOOR_WIDTH
     assert d.normal == (0.0, 1.0)  # from f (a, sorted first) into s
-    lt = robot.layout(tall)
+    lt = layout(tall)
     # three floors side by side; the lift and the stairs get one room per floor
     assert lt.floor_order == [0, 1, 2]
     assert lt.copies["stairs"] == {0: "stairs@0", 1: "stairs@1", 2: "stairs@2"}
     assert lt.copies["hall1"] == {1: "hall1"}
     x0 = lt.rooms["hall0"][2][0]
     assert lt.rooms["hall1"][2][0] - x0 == pytest.approx(lt.rooms["hall2"][2][0] - lt.rooms["hall1"][2][0])
-    assert lt.rooms["hall1"][2][0] - x0 == pytest.approx(32.0 + robot.FLOOR_GAP)
+    assert lt.rooms["hall1"][2][0] - x0 == pytest.approx(32.0 + FLOOR_GAP)
     # stairs touch hall0, hall1, hall2: one door on each floor
     assert [x.floor for x in lt.doors[("hall1", "stairs")]] == [1]
 
@@ -48,24 +49,24 @@ def test_layout_rejects_bad_geometry():
     no_rects = World(name="t", labels=labels, edges=(("a", "b"), ("b", "c")),
                      rects={"a": (0, 0, 4, 4), "b": (4, 0, 8, 4)}, source="t.pl")
     with pytest.raises(InputError, match=r"t\.pl: .*rect/5.*\bc\b"):
-        robot.layout(no_rects)
+        layout(no_rects)
     apart = World(name="t", labels=labels, edges=(("a", "b"), ("b", "c")),
                   rects={"a": (0, 0, 4, 4), "b": (4, 0, 8, 4), "c": (9, 0, 12, 4)})
     with pytest.raises(InputError, match=r"con\(b, c\).*do not share a wall"):
-        robot.layout(apart)
+        layout(apart)
     corner = World(name="t", labels=labels, edges=(("a", "b"), ("b", "c")),
                    rects={"a": (0, 0, 4, 4), "b": (4, 0, 8, 4), "c": (8, 4, 12, 8)})
     with pytest.raises(InputError, match=r"con\(b, c\)"):
-        robot.layout(corner)
+        layout(corner)
     narrow = World(name="t", labels=labels, edges=(("a", "b"), ("b", "c")),
                    rects={"a": (0, 0, 4, 4), "b": (4, 0, 8, 4), "c": (8, 3.5, 12, 8)})
     with pytest.raises(InputError, match=r"con\(b, c\).*too short"):
-        robot.layout(narrow)
+        layout(narrow)
     floors = World(name="t", labels=labels, edges=(("a", "b"), ("b", "c")),
                    rects={"a": (0, 0, 4, 4), "b": (4, 0, 8, 4), "c": (8, 0, 12, 4)},
                    floors={"a": (0,), "b": (0,), "c": (1,)})
     with pytest.raises(InputError, match=r"con\(b, c\).*share no floor"):
-        robot.layout(floors)
+        layout(floors)
 
 
 def test_drive_validation(office):
@@ -109,8 +110,8 @@ def test_pyrobosim_drive_follows_the_executor_and_measures(office):
 
 
 def test_pyrobosim_robot_location_is_the_place(office):
-    lay = robot.layout(office)
-    drv = robot._PyrobosimDriver(office, lay, "s", "astar", 0)
+    lay = layout(office)
+    drv = drivers.PyrobosimDriver(office, lay, "s", "astar", 0)
     try:
         assert drv.robot.location.name == "s"
         for a, b in (("s", "f"), ("f", "c"), ("c", "o"), ("o", "c")):
@@ -130,20 +131,20 @@ def test_pyrobosim_multi_floor_rides_the_stairs(tall):
     assert res.path == ref.path and res.reached
     vp = [p for p in res.path if tall.labels[p] == "vPass"]
     assert len(vp) == 1
-    assert res.vertical_m == pytest.approx(2 * robot.FLOOR_HEIGHT)
+    assert res.vertical_m == pytest.approx(2 * drivers.FLOOR_HEIGHT)
     assert res.time_s == pytest.approx(res.distance_m - res.vertical_m
-                                       + res.vertical_m / robot.VERTICAL_SPEED, rel=0.02)
+                                       + res.vertical_m / drivers.VERTICAL_SPEED, rel=0.02)
     ride = [h for h in res.hops if h.floors[0] != h.floors[1]]
     assert len(ride) == 1 and ride[0].frm == vp[0] and ride[0].floors == (2, 0)
 
 
 def test_drive_is_deterministic_and_json(office):
     pol = LabelPreferencePolicy()
-    robot._SIM_CACHE.clear()
+    drivers._SIM_CACHE.clear()
     a = robot.drive(office, pol, "library", seed=11).to_json()      # builds the building
     robot.drive(office, pol, "o", seed=2)                            # reuses it
     b = robot.drive(office, pol, "library", seed=11).to_json()      # reuses it again
-    robot._SIM_CACHE.clear()
+    drivers._SIM_CACHE.clear()
     c = robot.drive(office, pol, "library", seed=11).to_json()      # builds it afresh
     for x in (a, b, c):
         x.pop("timing")
