@@ -8,8 +8,10 @@ import json
 import numpy as np
 import pytest
 
+from relnav.errors import InputError
 from relnav.experiments import common, e2, e3, e4
-from relnav.experiments.cli import EXPERIMENTS, run_experiment
+from relnav.experiments import cli as experiments_cli
+from relnav.experiments.reproduce import EXPERIMENTS, run_experiment
 
 
 def load(path):
@@ -115,7 +117,8 @@ def test_e4_small_protocol(tmp_path):
 
 def test_experiment_registry():
     assert EXPERIMENTS[:4] == ("e1", "e2", "e3", "e4")
-    with pytest.raises(Exception, match="not installed"):
+    assert experiments_cli.EXPERIMENTS == EXPERIMENTS
+    with pytest.raises(InputError, match="unknown experiment"):
         run_experiment("nope", None)
 
 

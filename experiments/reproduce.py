@@ -1,0 +1,88 @@
+"""Running the experiments: the registry of experiment modules, one run, and the summary
+files of ``relnav reproduce all``.
+
+Each experiment is a module ``relnav.experiments.<id>`` (the repository's
+``experiments/<id>.py``) with ``run(out_dir: Path, seed: int, jobs: int) -> dict``
+writing ``<id>.md``, ``<id>.json`` and PNG plots into ``out_dir``; a ``quick``
+keyword, when ``run`` has one, selects tiny configurations.
+"""
+from __future__ import annotations
+
+import importlib
+import inspect
+import time
+import traceback
+from pathlib import Path
+from typing import Callable
+
+from ..errors import InputError
+
+#: Experiment ids in the order ``all`` runs them.
+EXPERIMENTS = ("e1", "e2", "e3", "e4", "n1", "n2", "n3")
+
+
+def experiment_module(eid: str):
+    """The module of experiment ``eid``; :class:`InputError` for an unknown id."""
+    if eid not in EXPERIMENTS:
+        raise InputError(f"unknown experiment {eid!r} (known: {', '.join(EXPERIMENTS)})")
+    return importlib.import_module(f"relnav.experiments.{eid}")
+
+
+def run_experiment(eid: str, out_dir: Path, *, seed: int = 0, jobs: int = 1, quick: bool = False) -> dict:
+    """Run one experiment; returns its summary dict (plus ``wall_seconds``)."""
+    mod = experiment_module(eid)
+    kwargs = {}
+    if quick and "quick" in inspect.signature(mod.run).parameters:
+        kwargs["quick"] = True
+    t0 = time.perf_counter()
+    res = mod.run(Path(out_dir), seed=seed, jobs=jobs, **kwargs)
+    wall = time.perf_counter() - t0
+    if not isinstance(res, dict):
+        res = {"result": res}
+    return {**res, "wall_seconds": wall}
+
+
+def reproduce(ids, out: Path, *, seed: int = 0, jobs: int = 1, quick: bool = False,
+              keep_going: bool = False, progress: Callable[[str], None] = lambda _: None) -> dict:
+    """Run the experiments ``ids`` one after the other into ``out``.
+
+    With ``keep_going`` a failing experiment is reported (its traceback through
+    ``progress``) and the others still run; otherwise its exception propagates.
+    For more than one id (or ``keep_going``) ``reproduce.md``/``reproduce.json`` are
+    written with the wall time and headline of each.  Returns ``{"summary", "failed",
+    "total_seconds"}``.
+    """
+    from .common import md_table, write_json, write_text
+
+    rows, summary, failed = [], {}, []
+    t_all = time.perf_counter()
+    for eid in ids:
+        progress(f"== {eid}: running (seed {seed}, {jobs} job(s)){' [quick]' if quick else ''}")
+        try:
+            res = run_experiment(eid, out, seed=seed, jobs=jobs, quick=quick)
+        except Exception as exc:  # keep going with the other experiments under `all`
+            if not keep_going:
+                raise
+            progress(traceback.format_exc().rstrip("\n"))
+            failed.append(eid)
+            summary[eid] = {"status": "failed", "error": f"{type(exc).__name__}: {exc}"}
+            rows.append((eid, "FAILED", "-"))
+            continue
+        wall = res.get("wall_seconds", 0.0)
+        progress(f"== {eid}: done in {wall:.1f} s")
+        summary[eid] = {"status": "ok", "wall_seconds": round(wall, 2),
+                        "headline": res.get("headline")}
+        rows.append((eid, "ok", f"{wall:.1f}"))
+    total = time.perf_counter() - t_all
+    if keep_going or len(ids) > 1:
+        meta = {"seed": seed, "jobs": jobs, "quick": bool(quick),
+                "timing": {"total_seconds": round(total, 2)}, "experiments": summary}
+        write_json(out / "reproduce.json", meta)
+        lines = [f"# relnav reproduce all (seed {seed}, {jobs} job(s){', quick' if quick else ''})",
+                 "", md_table(("experiment", "status", "wall time [s]"), rows), "",
+                 f"Total wall time: {total:.1f} s.", ""]
+        for eid, s in summary.items():
+            if s.get("headline"):
+                lines.append(f"* **{eid}**: {s['headline']}")
+        write_text(out / "reproduce.md", "\n".join(lines) + "\n")
+    return {"summary": summary, "failed": failed, "total_seconds": total}
