@@ -51,7 +51,7 @@ def teacher_demos(n: int, seed: int):
             X.append(_vector(world))
             A.append(a)
             world.step(a)
-            while world._ballistic is not None:      # the grab runs to completion
+            while world.acting:      # the grab runs to completion
                 world.step(a)
         demos.append(Demo(np.array(X), A, _vector(world)))
         lengths.append(world.steps)

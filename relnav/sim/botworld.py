@@ -114,6 +114,11 @@ class Botworld:
         self.steps = 0
         self._ballistic: tuple[str, int, bool] | None = None  # (name, ticks left, ok)
 
+    @property
+    def acting(self) -> bool:
+        """Whether a ballistic action (the grab) is still running: the next steps continue it."""
+        return self._ballistic is not None
+
     # ------------------------------------------------------------------ gym API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         if seed is not None:

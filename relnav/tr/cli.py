@@ -31,7 +31,6 @@ from pathlib import Path
 from relnav.errors import InputError
 from relnav.files import write_atomic
 
-BOT_INPUTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline", "ccwb", "ccwg")
 
 
 def _world(name: str, sim: str | None = None):
@@ -72,37 +71,13 @@ def cmd_run(args) -> int:
 
 
 def cmd_demos(args) -> int:
-    import numpy as np
+    from relnav.sim.demos import record_teacher_runs
     from relnav.tr.demos import write_demo
-    from relnav.tr.squish import Demo
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    if args.world == "botworld":
-        from relnav.sim.botworld import Botworld, Teacher
-        env, teacher, names = Botworld(), Teacher(), BOT_INPUTS
-        vec = lambda: np.array([float(env.percepts()[k]) for k in names])
-    else:
-        from relnav.sim.corner import BEAM_NAMES, Teacher
-        from relnav.sim.corner_irsim import make_world
-        env, teacher, names = make_world(args.sim), Teacher(), BEAM_NAMES
-        vec = env.reading
-    for i in range(args.n):
-        env.reset(seed=args.seed * 1000 + i)
-        teacher.reset()
-        X, A = [], []
-        for _ in range(env.config.max_steps):
-            a = teacher(env)
-            if a in ("stop", "nil"):
-                break
-            X.append(vec())
-            A.append(a)
-            _, _, term, _, _ = env.step(a)
-            if args.world == "botworld":
-                while env._ballistic is not None:
-                    env.step(a)
-                if env.grabbing:
-                    break
-        write_demo(out / f"demo_{i:03d}.csv", Demo(np.array(X), A, vec()), names)
+    demos, names = record_teacher_runs(args.world, args.n, seed=args.seed, sim=args.sim)
+    for i, demo in enumerate(demos):
+        write_demo(out / f"demo_{i:03d}.csv", demo, names)
     print(f"wrote {args.n} demos to {out}")
     return 0
 

@@ -7,6 +7,7 @@ action ``goal``.  Every file of a directory must have the same header.
 from __future__ import annotations
 
 import csv
+import io
 import os
 from pathlib import Path
 from typing import Sequence
@@ -14,16 +15,19 @@ from typing import Sequence
 import numpy as np
 
 from relnav.errors import InputError
+from relnav.files import write_atomic
 from relnav.tr.squish import Demo
 
 
 def write_demo(path: str | os.PathLike, demo: Demo, names: Sequence[str]) -> None:
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(list(names) + ["action"])
-        for x, a in zip(demo.X, demo.actions):
-            w.writerow([repr(float(v)) for v in x] + [a])
-        w.writerow([repr(float(v)) for v in demo.goal] + ["goal"])
+    """Write ``demo`` with input names ``names`` as a CSV file (atomically)."""
+    buf = io.StringIO(newline="")
+    w = csv.writer(buf)
+    w.writerow(list(names) + ["action"])
+    for x, a in zip(demo.X, demo.actions):
+        w.writerow([repr(float(v)) for v in x] + [a])
+    w.writerow([repr(float(v)) for v in demo.goal] + ["goal"])
+    write_atomic(path, buf.getvalue())
 
 
 def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
