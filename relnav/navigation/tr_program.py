@@ -279,3 +279,19 @@ class NavigationWorld:
             self.place = str(action.args[-1])
         self.path.append(self.place)
         return True
+
+
+def run_from_every_place(converted: Converted, world, *, root: str = "navigate",
+                         max_ticks: int = 50, engine=None) -> list[tuple[str, Any, list[str]]]:
+    """Run the converted program with the T-R interpreter in ``world`` from every place:
+    ``(start, Run, path)`` per place, in the world's order."""
+    from relnav.tr.interpreter import Interpreter
+    from relnav.tr.program import load_programs_text
+
+    out = []
+    with Interpreter(load_programs_text(converted.text, engine=engine), engine=engine) as it:
+        for start in world.places:
+            nw = NavigationWorld(world, start)
+            run = it.run(nw, root, max_ticks=max_ticks, raise_on_error=False)
+            out.append((start, run, nw.path))
+    return out

@@ -130,7 +130,8 @@ def cmd_convert(args) -> int:
     from relnav.loading import builtin_worlds, load_domain, read_world
     from relnav.navigation.treepolicy import TreePolicy
     from relnav.tr.analysis import check_program
-    from relnav.navigation.tr_program import compare, navigation_model, tree_program
+    from relnav.navigation.tr_program import (compare, navigation_model, run_from_every_place,
+                                              tree_program)
     from relnav.tr.program import load_programs_text
     eng = get_engine()
     pol = TreePolicy.from_file(args.policy, engine=eng)
@@ -149,15 +150,11 @@ def cmd_convert(args) -> int:
                         navigation_model(worlds[0], domain.actions), args.name, engine=eng)
     print(f"regression check against {worlds[0].name}:")
     print(rep.text())
-    from relnav.navigation.tr_program import NavigationWorld
-    from relnav.tr.interpreter import Interpreter
     print(f"T-R interpreter runs in {worlds[0].name} from every place (limit {args.max_ticks} ticks):")
-    with Interpreter(load_programs_text(conv.text, engine=eng), engine=eng) as it:
-        for start in worlds[0].places:
-            nw = NavigationWorld(worlds[0], start)
-            run = it.run(nw, args.name, max_ticks=args.max_ticks, raise_on_error=False)
-            print(f"  {start}: {run.status} after {len(run.ticks)} ticks, path "
-                  + " ".join(nw.path[:12]) + (" ..." if len(nw.path) > 12 else ""))
+    for start, run, path in run_from_every_place(conv, worlds[0], root=args.name,
+                                                 max_ticks=args.max_ticks, engine=eng):
+        print(f"  {start}: {run.status} after {len(run.ticks)} ticks, path "
+              + " ".join(path[:12]) + (" ..." if len(path) > 12 else ""))
     return 0 if not res["disagreements"] else 1
 
 
