@@ -63,7 +63,7 @@ def _label(task) -> str:
 def trnet_task(args) -> dict:
     """One T-R net / tabular learning run (module level: runs in a spawned worker)."""
     task, seed, quick = args
-    from relnav.rl.qlearning import TabularQ, run_q_episode, train_trnet
+    from relnav.rl.qlearning import TabularQ
     from relnav.rl.trnet import TRNet, calibrate_rules
     wname, method, mode, teach = task
     if quick:
@@ -81,14 +81,7 @@ def trnet_task(args) -> dict:
                         **TRNET_BOT).reset_learning()
 
         greedy = br.GreedyEvaluator(world, eval_seeds, 1000)
-
-        def evaluate(n):
-            return greedy(n.select)[0]
-        curve = train_trnet(world, net, P["episodes"], features=br.nilsson_features,
-                            goal=br.goal, start=tp.bot_start_fn(world, P),
-                            teacher=lambda w, x: br.ideal_policy(x), teacher_episodes=teach,
-                            replay=P["replay"], evaluate=evaluate, eval_every=P["eval_every"],
-                            max_steps=P["max_steps"], tick_discount=P["tick_discount"])
+        curve = tp.train_on_botworld(world, net, P, greedy, teach)
         out["curve"] = curve
         out["final_success"] = greedy(net.select)[0]
         if method == "trnet":
@@ -127,29 +120,10 @@ def trnet_task(args) -> dict:
     else:
         from relnav.sim.corner import ACTIONS as CORNER_ACTIONS, CornerWorld, Teacher
         world, P = CornerWorld(), corner_protocol(quick)
-        rmax = world.config.range_max
-
-        def feat(w):
-            return w.reading() / rmax
         net = TRNet(16, CORNER_ACTIONS, and_mode=mode, seed=seed * 100 + key,
                     **TRNET_CORNER).reset_learning()
-        drv = Teacher()
-
-        def start(ep, rng):
-            drv.reset()
-            return int(rng.integers(2**31)), None
         eval_seeds = [EVAL_SEED_BASE + 700 + i for i in range(P["eval_runs"])]
-
-        def evaluate(n):
-            ok = sum(run_q_episode(world, n, features=feat, goal=None, seed=s, learn=False,
-                                   binary=False, max_steps=P["max_steps"],
-                                   max_segment=P["max_segment"]).success for s in eval_seeds)
-            return ok / len(eval_seeds)
-        curve = train_trnet(world, net, P["episodes"], features=feat, goal=None, start=start,
-                            teacher=lambda w, x: drv(w), teacher_episodes=teach,
-                            replay=P["replay"], evaluate=evaluate, eval_every=P["eval_every"],
-                            binary=False, max_steps=P["max_steps"],
-                            max_segment=P["max_segment"], tick_discount=P["tick_discount"])
+        curve = tp.train_on_corner(world, net, P, Teacher(), eval_seeds, teach)
         out["curve"] = curve
         out["final_success"] = curve[-1]["success"]
         rules = net.extract_rules(digits=3)

@@ -24,7 +24,6 @@ from relnav.rl import trnet_protocol as tp
 from relnav.rl.episodes import run_learning_episode, success_rate
 from relnav.rl.export import program_text, prototype_rules, rules_policy
 from relnav.rl.prototypes import PrototypeLearner
-from relnav.rl.qlearning import run_q_episode, train_trnet
 from relnav.rl.trnet import TRNet
 
 
@@ -71,14 +70,7 @@ def trnet_botworld_session(world, *, seed: int = 0, teacher_episodes: int = 0,
     net = TRNet(9, tp.BOT_ACTIONS, seed=seed, **tp.TRNET_BOT).reset_learning()
     seeds = eval_seeds(seed, eval_runs)
     greedy = br.GreedyEvaluator(world, seeds)
-
-    def evaluate(n):
-        return greedy(n.select)[0]
-    curve = train_trnet(world, net, P["episodes"], features=br.nilsson_features,
-                        goal=br.goal, start=tp.bot_start_fn(world, P),
-                        teacher=lambda w, x: br.ideal_policy(x), teacher_episodes=teacher_episodes,
-                        replay=P["replay"], evaluate=evaluate, eval_every=P["eval_every"],
-                        max_steps=P["max_steps"], tick_discount=P["tick_discount"])
+    curve = tp.train_on_botworld(world, net, P, greedy, teacher_episodes)
     rules = net.extract_rules(inputs=tp.visited_inputs(world, net.select, seeds))
     extracted = greedy(rules_policy(rules))[0]
     program = program_text("rl_trnet", rules, br.FEATURE_NAMES,
@@ -95,27 +87,9 @@ def trnet_corner_session(world, teacher: Callable, actions: Sequence[str], names
     P = dict(tp.CORNER_PROTOCOL)
     if episodes is not None:
         P["episodes"] = episodes
-    rmax = world.config.range_max
     net = TRNet(16, actions, seed=seed, **tp.TRNET_CORNER).reset_learning()
     seeds = eval_seeds(seed, min(eval_runs, 20))
-
-    def feat(w):
-        return w.reading() / rmax
-
-    def start(ep, rng):
-        teacher.reset()
-        return int(rng.integers(2**31)), None
-
-    def evaluate(n):
-        return sum(run_q_episode(world, n, features=feat, goal=None, seed=s, learn=False,
-                                 binary=False, max_steps=P["max_steps"],
-                                 max_segment=P["max_segment"]).success
-                   for s in seeds) / len(seeds)
-    curve = train_trnet(world, net, P["episodes"], features=feat, goal=None, start=start,
-                        teacher=lambda w, x: teacher(w), teacher_episodes=teacher_episodes,
-                        replay=P["replay"], evaluate=evaluate, eval_every=P["eval_every"],
-                        binary=False, max_steps=P["max_steps"],
-                        max_segment=P["max_segment"], tick_discount=P["tick_discount"])
+    curve = tp.train_on_corner(world, net, P, teacher, seeds, teacher_episodes)
     program = program_text("rl_trnet_corner", net.extract_rules(digits=3), names,
                            comment=f"relnav tr rl --method trnet --world corner, "
                                    f"seed {seed}; inputs are ranges / range_max")

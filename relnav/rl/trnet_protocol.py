@@ -14,6 +14,7 @@ import numpy as np
 
 from relnav.rl import botworld_rl as br
 from relnav.rl.episodes import success_rate
+from relnav.rl.qlearning import run_q_episode, train_trnet
 
 BOT_ACTIONS = ("move", "turn_ccw", "turn_cw", "grab")
 TRNET_BOT = dict(n_conditions=8, and_gain=10.0, cond_gain=4.0, lr=0.1, gamma=0.9, epsilon=0.2,
@@ -51,3 +52,44 @@ def visited_inputs(world, policy, seeds) -> list[np.ndarray]:
     success_rate(world, recording, seeds, features=br.nilsson_features, goal=br.goal,
                  max_steps=1000)
     return list(seen.values())
+
+
+def train_on_botworld(world, net, protocol: dict, greedy, teacher_episodes: int) -> list[dict]:
+    """Q-learn ``net`` on Botworld's nine inputs by ``protocol`` (starts of
+    :func:`bot_start_fn`; the ideal teacher drives the first ``teacher_episodes``),
+    evaluated by ``greedy`` (a :class:`~relnav.rl.botworld_rl.GreedyEvaluator`); the curve."""
+    def evaluate(n):
+        return greedy(n.select)[0]
+    return train_trnet(world, net, protocol["episodes"], features=br.nilsson_features,
+                       goal=br.goal, start=bot_start_fn(world, protocol),
+                       teacher=lambda w, x: br.ideal_policy(x), teacher_episodes=teacher_episodes,
+                       replay=protocol["replay"], evaluate=evaluate,
+                       eval_every=protocol["eval_every"], max_steps=protocol["max_steps"],
+                       tick_discount=protocol["tick_discount"])
+
+
+def train_on_corner(world, net, protocol: dict, teacher, eval_seeds, teacher_episodes: int
+                    ) -> list[dict]:
+    """Q-learn ``net`` on the corner world's ranges / ``range_max`` by ``protocol``
+    (``teacher(world)``, reset at every start, drives the first ``teacher_episodes``),
+    evaluated by the success rate from ``eval_seeds``; the curve."""
+    rmax = world.config.range_max
+
+    def feat(w):
+        return w.reading() / rmax
+
+    def start(ep, rng):
+        teacher.reset()
+        return int(rng.integers(2**31)), None
+
+    def evaluate(n):
+        ok = sum(run_q_episode(world, n, features=feat, goal=None, seed=s, learn=False,
+                               binary=False, max_steps=protocol["max_steps"],
+                               max_segment=protocol["max_segment"]).success for s in eval_seeds)
+        return ok / len(eval_seeds)
+    return train_trnet(world, net, protocol["episodes"], features=feat, goal=None, start=start,
+                       teacher=lambda w, x: teacher(w), teacher_episodes=teacher_episodes,
+                       replay=protocol["replay"], evaluate=evaluate,
+                       eval_every=protocol["eval_every"], binary=False,
+                       max_steps=protocol["max_steps"], max_segment=protocol["max_segment"],
+                       tick_discount=protocol["tick_discount"])
