@@ -35,6 +35,7 @@ from typing import Any, Iterable
 
 from relnav.errors import InputError
 from relnav.prolog_text import Compound, Var, functor_args, term
+from relnav.tilde.export import conj
 from relnav.tr.program import pretty
 
 #: Predicates of a saved policy program that are machinery, not background knowledge.
@@ -72,13 +73,7 @@ def _conj(t: Any) -> list:
 
 
 def _and(lits: list) -> Any:
-    lits = [l for l in lits if l != "true"]
-    if not lits:
-        return "true"
-    out = lits[-1]
-    for l in reversed(lits[:-1]):
-        out = Compound(",", (l, out))
-    return out
+    return conj([l for l in lits if l != "true"])
 
 
 def _strip(t: Any, ex: Var, accessors: set) -> Any:
