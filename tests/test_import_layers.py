@@ -33,10 +33,6 @@ LAYERS = (
 )
 CLI_ROOT = "relnav.cli"
 HEAVY = ("numpy", "scipy", "matplotlib", "networkx", "pyswip")
-#: buildings/cli.py imports buildings.generator (numpy, and networkx through relnav.world) at
-#: module level for the choices of ``--corridors``; until that import moves, these two are the
-#: heavy modules building the parser loads.
-PARSER_MAY_LOAD = ("numpy", "networkx")
 
 
 def _modules() -> dict[str, Path]:
@@ -158,5 +154,11 @@ def test_building_the_parser_imports_nothing_heavy():
     code = ("import sys, relnav.cli as c; c.build_parser(); "
             f"print(','.join(m for m in {HEAVY!r} if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    loaded = [m for m in out.stdout.strip().split(",") if m]
-    assert [m for m in loaded if m not in PARSER_MAY_LOAD] == []
+    assert out.stdout.strip() == ""
+
+
+def test_literal_choices_of_the_command_lines_are_the_library_s():
+    from relnav.buildings import cli as buildings_cli
+    from relnav.buildings.generator import CORRIDORS
+
+    assert buildings_cli.CORRIDORS == CORRIDORS

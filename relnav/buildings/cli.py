@@ -24,7 +24,10 @@ from pathlib import Path
 
 from .. import files
 from ..errors import InputError, RelnavWarning
-from .generator import CORRIDORS
+
+#: ``--corridors`` choices: relnav.buildings.generator.CORRIDORS, literal here so that building
+#: the parser imports no numpy (a test checks they agree).
+CORRIDORS = ("segments", "junctions", "corridors")
 
 
 def write_atomic(path: str | Path, text: str) -> Path:

@@ -132,11 +132,13 @@ class PolicyLearner(TreeLearner):
     """A :class:`TreeLearner` whose leaves become abstract actions of ``domain``."""
 
     _PARAMS = TreeLearner._PARAMS + ("domain",)
+    #: The tree's node clauses stay in Prolog after ``fit``: :meth:`_after_fit` binds the
+    #: leaves' actions with them (and then frees them).
+    _keep_nodes = True
 
     def __init__(self, domain: Domain | None = None, **params):
         super().__init__(**params)
         self.domain = domain
-        self._keep_nodes = True
 
     def _after_fit(self, ds: Dataset) -> None:
         from relnav.bridge import get_engine
