@@ -1,5 +1,6 @@
 """IndoorGML import (clean, broken, unrepairable files) and graph-file import."""
 import json
+import re
 import warnings
 from pathlib import Path
 
@@ -191,3 +192,148 @@ def test_several_space_layers():
     assert list(w2.labels) == ["S_wifi"]
     with pytest.raises(InputError, match="no SpaceLayer"):
         parse_indoorgml(text2, layer="SL9")
+
+
+# -- IndoorGML as converters write it (issue 10, part 2) -----------------------------------------
+
+from relnav.buildings.indoorgml import LabelMatcher, label_mapping  # noqa: E402
+
+
+@pytest.mark.parametrize("text", ["verticalpassage", "VerticalPassage", "vertical_passage", "Vertical Passage",
+                                  "VERTICAL-PASSAGE", "vertical__passage", "verticalPassage",
+                                  "VerticalPassage_North", "north verticalpassage 2"])
+def test_label_spellings_normalise_to_a_vertical_passage(text):
+    assert LabelMatcher(label_mapping(None)).match([text]) == "vPass"
+
+
+@pytest.mark.parametrize("text,label", [("EmergencyExit", "eExit"), ("Guest-Room", "ro"), ("Toilets", "ro"),
+                                        ("CORRIDOR", "hPass"), ("horizontal_passage", "hPass"),
+                                        ("EntranceHall", "main"), ("Hall", "hPass"), ("hallway", "hPass"),
+                                        ("LectureHall", "ro"), ("Lifts", "vPass"), ("Room2.04", "ro")])
+def test_label_texts_and_hall_default(text, label):
+    assert LabelMatcher(label_mapping(None)).match([text]) == label
+
+
+def test_codes_are_looked_up_by_kind_and_attribute():
+    m = LabelMatcher(label_mapping({"transitionspace function 1120": "vPass", "usage 7": "eExit"}))
+    assert m.match([], "GeneralSpace", [("class", "1000")]) == "ro"
+    assert m.match([], None, [("class", "1000")]) == "ro"          # a state without a cell
+    assert m.match([], "TransitionSpace", [("class", "1000")], use_kind=False) is None
+    assert m.match([], "TransitionSpace", [("function", "1120")]) == "vPass"
+    assert m.match([], "AnchorSpace", [("usage", "7")]) == "eExit"
+    assert m.match(["Stairs"], "GeneralSpace", [("class", "1000")]) == "vPass"   # texts come first
+    m2 = LabelMatcher(label_mapping({"TransitionSpace function 1120": "vPass"}))
+    assert m2.match([], "TransitionSpace", [("function", "1120")]) == "vPass"
+
+
+def test_converter_file_state_usage_codes_spellings_and_storey_layers():
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = import_indoorgml(DATA / "converter.gml")
+    msgs = "\n".join(str(r.message) for r in rec)
+    assert "several space layers (pass layer= to choose): 1: using SL_F0, SL_F1, ignoring ['SL_WIFI']" in msgs
+    assert "unknown class/function/usage codes" in msgs and "ST_F1_link function=1120 (line" in msgs
+    assert w.name == "converter"
+    assert w.labels == {
+        "ST_F0_hall": "main",    # State usage "Entrance Hall"
+        "ST_F0_corr": "hPass",   # cell class "CORRIDOR"
+        "ST_F0_101": "ro",       # cell class code 1000 (Room)
+        "ST_F0_wc": "ro",        # State usage "Toilets"
+        "ST_F0_stair": "vPass",  # State function "VerticalPassage"
+        "ST_F0_lift": "vPass",   # State class "verticalpassage"
+        "ST_F1_corr": "hPass",   # State function "horizontal_passage"
+        "ST_F1_201": "ro",       # State usage "Guest-Room"
+        "ST_F1_202": "ro",       # State usage code 1010, cell name "Room 202"
+        "ST_F1_stair": "vPass",  # cell function "vertical_passage"
+        "ST_F1_lift": "vPass",   # State class "VERTICAL-PASSAGE"
+        "ST_F1_link": "hPass",   # unknown function code: the TransitionSpace kind
+        "ST_F1_exit": "eExit",   # State usage "EmergencyExit"
+    }
+    assert "ST_F0_d101" not in w.labels and ("ST_F0_101", "ST_F0_corr") in w.edges   # the door state
+    # the storeys' layers are joined by the InterLayerConnections of the stairs and the lift
+    assert ("ST_F0_stair", "ST_F1_stair") in w.edges and ("ST_F0_lift", "ST_F1_lift") in w.edges
+    assert not any("ST_AP1" in e for e in w.edges)
+    assert {p for p, f in w.floors.items() if f == (1,)} == {p for p in w.labels if p.startswith("ST_F1")}
+    assert w.rects["ST_F1_201"] == (0.0, 7.0, 5.0, 11.0)        # bounding box of the 3-D solid
+    assert nx.shortest_path_length(w.graph(), "ST_F1_201", "ST_F0_hall") == 5
+    res = navigate(w, LabelPreferencePolicy(), "ST_F1_201", seed=0)
+    assert res.reached and res.path[-1] == "ST_F0_hall"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")                 # mapping the code and choosing the layers: no warning
+        w2 = import_indoorgml(DATA / "converter.gml", {"transitionspace function 1120": "hPass"},
+                              layer="SL_F0,SL_F1")
+    assert w2.labels == w.labels and w2.edges == w.edges
+    w3 = import_indoorgml(DATA / "converter.gml", layer="SL_F1")
+    assert all(p.startswith("ST_F1") for p in w3.labels)
+
+
+def test_storey_layers_without_distinct_heights_read_the_first():
+    text = re.sub(r"(?<=\s)3\.5(?=[\s<])", "0", (DATA / "converter.gml").read_text())   # storey 1 at z = 0
+    with pytest.warns(BuildingImportWarning, match="not storeys of one building"):
+        w = parse_indoorgml(text)
+    assert all(p.startswith("ST_F0") for p in w.labels)
+    w_all = parse_indoorgml(text, layer="all")
+    assert "ST_AP1" in w_all.labels and ("ST_F0_stair", "ST_F1_stair") in w_all.edges
+
+
+def test_hall_is_a_corridor_and_goal_or_labels_name_the_goal():
+    with pytest.warns(BuildingImportWarning, match="--goal ID") as rec:
+        w = import_indoorgml(DATA / "hall.gml")
+    assert "--labels" in str(rec[0].message)
+    assert w.labels == {"N-HALL": "hPass", "N-CORR": "hPass", "N-1": "ro", "N-2": "ro", "N-ST": "vPass"}
+    with pytest.raises(InputError, match="--goal ID.*--labels"):
+        navigate(w, LabelPreferencePolicy(), "N-1", seed=0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        by_goal = import_indoorgml(DATA / "hall.gml", goal="N-HALL")
+        by_cell = import_indoorgml(DATA / "hall.gml", goal=["R-HALL"])       # a cell id names its state
+        by_map = import_indoorgml(DATA / "hall.gml", {"hall": "main"})
+    for v in (by_goal, by_cell, by_map):
+        assert v.goals() == ["N-HALL"] and v.labels["N-CORR"] == "hPass"
+        assert navigate(v, LabelPreferencePolicy(), "N-1", seed=0).steps == 2
+    two = import_indoorgml(DATA / "hall.gml", goal="N-HALL, N-ST")
+    assert two.goals() == ["N-HALL", "N-ST"]
+    with pytest.raises(InputError, match="goal 'nowhere' is not a place"):
+        import_indoorgml(DATA / "hall.gml", goal="nowhere")
+
+
+def test_goal_cannot_be_a_door_state():
+    with pytest.raises(InputError, match="goal 'ST_F0_d101' is a door state"), warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        import_indoorgml(DATA / "converter.gml", goal="ST_F0_d101")
+
+
+def test_graph_import_goal(tmp_path):
+    g = nx.Graph()
+    g.add_node("a", label="ro")
+    g.add_node("b", label="hPass")
+    g.add_edge("a", "b")
+    with pytest.warns(BuildingImportWarning, match="--goal"):
+        world_from_nx(g)
+    w = world_from_nx(g, goal="b")
+    assert w.goals() == ["b"]
+    f = tmp_path / "g.json"
+    f.write_text(json.dumps({"nodes": [{"id": 1, "label": "ro"}, {"id": 2, "label": "hPass"}],
+                             "links": [{"source": 1, "target": 2}]}))
+    assert import_node_link(f, goal="2").goals() == ["2"]
+    with pytest.raises(InputError, match="goal '9'"):
+        import_node_link(f, goal="9")
+
+
+def test_cli_import_goal_and_the_no_goal_message(tmp_path, capsys):
+    from relnav.cli import main
+
+    out = tmp_path / "hall.pl"
+    assert main(["import", "indoorgml", str(DATA / "hall.gml"), "--out", str(out)]) == 0
+    assert "--goal ID" in capsys.readouterr().err
+    for cmd in (["navigate", "--world", str(out), "--policy", "builtin:label-preference", "--start", "N-1"],
+                ["compare", "--world", str(out), "--policy", "builtin:label-preference", "--runs", "1"]):
+        assert main(cmd) == 2
+        err = capsys.readouterr().err
+        assert "no place labelled 'main'" in err and "--goal" in err and "--labels" in err
+    assert main(["import", "indoorgml", str(DATA / "hall.gml"), "--goal", "N-HALL", "--out", str(out)]) == 0
+    assert "main('N-HALL')." in out.read_text()
+    assert main(["navigate", "--world", str(out), "--policy", "builtin:label-preference", "--start", "N-1"]) == 0
+    m = tmp_path / "map.json"
+    m.write_text('{"hall": "main"}')
+    assert main(["import", "indoorgml", str(DATA / "hall.gml"), "--labels", str(m), "--out", str(out)]) == 0
+    assert "main('N-HALL')." in out.read_text()

@@ -24,7 +24,11 @@ from pathlib import Path
 
 from .. import files
 from ..errors import InputError, RelnavWarning
+from .diagnostics import NO_GOAL_HINT
 from .generator import CORRIDORS
+
+GOAL_HELP = ("comma-separated ids of the goal places (labelled with the goal label), for files "
+             "whose labels name no goal")
 
 
 def write_atomic(path: str | Path, text: str) -> Path:
@@ -56,7 +60,8 @@ def _write_world(world, out: str) -> int:
     fl = f", floors {floors[0]}..{floors[-1]}" if floors else ""
     print(f"wrote world {world.name}: {len(world.labels)} places, {len(world.edges)} doors{fl} -> {out}")
     if not world.goals():
-        print(f"relnav: warning: no place is labelled {world.goal_label!r} (the goal)", file=sys.stderr)
+        print(f"relnav: warning: no place is labelled {world.goal_label!r} (the goal): {NO_GOAL_HINT}",
+              file=sys.stderr)
     return 0
 
 
@@ -83,7 +88,7 @@ def cmd_import_indoorgml(args) -> int:
     with _report_warnings():
         w = import_indoorgml(args.file, labels, tolerance=args.tolerance, on_mismatch=args.on_mismatch,
                              goal_label=args.goal_label, name=args.name, start=args.start,
-                             layer=args.layer)
+                             layer=args.layer, goal=args.goal)
     return _write_world(w, args.out)
 
 
@@ -113,7 +118,8 @@ def cmd_import_graph(args) -> int:
         raise InputError("graph file does not exist", path=str(path))
     fmt = _graph_format(path, args.format)
     with _report_warnings():
-        w = import_node_link(path, name=args.name) if fmt == "node-link" else import_graphml(path, name=args.name)
+        imp = import_node_link if fmt == "node-link" else import_graphml
+        w = imp(path, name=args.name, goal=args.goal)
     if args.start is not None:
         if args.start not in w.labels:
             raise InputError(f"--start {args.start!r} is not a place of the imported graph", path=str(path))
@@ -169,7 +175,9 @@ def add_parsers(sub) -> None:
     q.add_argument("--tolerance", type=float, default=0.5,
                    help="metres a transition end may lie from its state (default 0.5)")
     q.add_argument("--on-mismatch", choices=("repair", "error"), default="repair")
-    q.add_argument("--layer", help="gml:id of the SpaceLayer to read (default: the first)")
+    q.add_argument("--layer", help="gml:id(s) of the SpaceLayer(s) to read, comma-separated, or 'all' "
+                   "(default: the topographic layers when they are storeys, else the first)")
+    q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP + " (State or cell gml:id)")
     q.add_argument("--name")
     q.add_argument("--start")
     q.set_defaults(func=cmd_import_indoorgml)
@@ -178,6 +186,7 @@ def add_parsers(sub) -> None:
     q.add_argument("file")
     q.add_argument("--out", required=True)
     q.add_argument("--format", choices=("auto", "node-link", "graphml"), default="auto")
+    q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP + " (node ids)")
     q.add_argument("--name")
     q.add_argument("--start")
     q.set_defaults(func=cmd_import_graph)

@@ -11,7 +11,11 @@ import warnings
 
 from ..errors import RelnavWarning
 
-__all__ = ["RelnavWarning", "BuildingImportWarning", "WarningCollector"]
+__all__ = ["NO_GOAL_HINT", "RelnavWarning", "BuildingImportWarning", "WarningCollector"]
+
+#: How a user names the goal of an import whose labels name none.
+NO_GOAL_HINT = ("name the goal places with --goal ID[,ID...] (goal=), or map a label text to the "
+                "goal label with --labels MAP.json (labels=)")
 
 
 class BuildingImportWarning(RelnavWarning):

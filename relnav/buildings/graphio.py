@@ -16,14 +16,15 @@ keys are accepted in node-link JSON.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterable, Mapping
 
 import networkx as nx
 
 from ..errors import InputError
 from ..world import LABELS, World
-from .diagnostics import WarningCollector
+from .diagnostics import NO_GOAL_HINT, WarningCollector
 
 
 def _nums(v: Any, n: int | None, what: str, node: str, source) -> tuple[float, ...]:
@@ -42,8 +43,45 @@ def _nums(v: Any, n: int | None, what: str, node: str, source) -> tuple[float, .
     return out
 
 
-def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = None) -> World:
-    """A World from a networkx graph with node attribute ``label`` (see the module docstring)."""
+def goal_ids(goal: str | Iterable[str] | None) -> list[str]:
+    """``"a,b"`` or ``["a", "b"]`` as a list of ids (``[]`` for None)."""
+    if goal is None:
+        return []
+    items = goal.split(",") if isinstance(goal, str) else [str(g) for g in goal]
+    return [g.strip() for g in items if g.strip()]
+
+
+def mark_goals(labels: Mapping[str, str], goal: str | Iterable[str] | None, goal_label: str, *,
+               aliases: Mapping[str, str] | None = None, source: str | None = None) -> dict[str, str]:
+    """``labels`` with every place named by ``goal`` relabelled ``goal_label``.
+
+    ``goal`` names places (or keys of ``aliases``, e.g. an IndoorGML cell id for its
+    state); an id that names neither is an :class:`InputError`.
+    """
+    out = dict(labels)
+    for g in goal_ids(goal):
+        p = g if g in out else (aliases or {}).get(g)
+        if p is None or p not in out:
+            known = ", ".join(sorted(out)[:8]) + (" ..." if len(out) > 8 else "")
+            raise InputError(f"goal {g!r} is not a place of the import (places: {known})", path=source)
+        out[p] = goal_label
+    return out
+
+
+def with_goals(world: World, goal: str | Iterable[str] | None) -> World:
+    """``world`` with the places named by ``goal`` relabelled with its goal label."""
+    if not goal_ids(goal):
+        return world
+    return replace(world, labels=mark_goals(world.labels, goal, world.goal_label, source=world.source))
+
+
+def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = None,
+                  goal: str | Iterable[str] | None = None) -> World:
+    """A World from a networkx graph with node attribute ``label`` (see the module docstring).
+
+    ``goal`` names places (node ids as text) that are relabelled with the goal label.
+    """
+    goal_places = goal
     warn = WarningCollector(source)
     labels: dict[str, str] = {}
     floors: dict[str, tuple[int, ...]] = {}
@@ -91,16 +129,18 @@ def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = 
     goal = ga.get("goal_label", "main")
     if goal not in LABELS:
         raise InputError(f"graph attribute goal_label={goal!r} is not one of {', '.join(LABELS)}", path=source)
+    labels = mark_goals(labels, goal_places, goal, source=source)
     w = World(name=str(name or ga.get("name") or "graph"), labels=labels, edges=tuple(sorted(edges)),
               floors=floors, coords=coords, rects=rects, start=None if start is None else str(start),
               goal_label=goal, source=source)
     if not w.goals():
-        warn.add(f"no place labelled {goal}", "the goal cannot be reached")
+        warn.add(f"no place labelled {goal} (the goal)", NO_GOAL_HINT)
     warn.emit(stacklevel=4)
     return w
 
 
-def world_from_node_link(data: dict, *, name: str | None = None, source: str | None = None) -> World:
+def world_from_node_link(data: dict, *, name: str | None = None, source: str | None = None,
+                         goal: str | Iterable[str] | None = None) -> World:
     """A World from a node-link dict (as ``json.load`` returns it)."""
     if not isinstance(data, dict) or not isinstance(data.get("nodes"), list):
         raise InputError("node-link JSON needs an object with a 'nodes' list", path=source)
@@ -120,10 +160,11 @@ def world_from_node_link(data: dict, *, name: str | None = None, source: str | N
             if end not in g:
                 raise InputError(f"link #{i} names unknown node {end!r}", path=source)
         g.add_edge(ln["source"], ln["target"])
-    return world_from_nx(g, name=name, source=source)
+    return world_from_nx(g, name=name, source=source, goal=goal)
 
 
-def import_node_link(path: str | Path, *, name: str | None = None) -> World:
+def import_node_link(path: str | Path, *, name: str | None = None,
+                     goal: str | Iterable[str] | None = None) -> World:
     """Read a networkx node-link JSON file as a World."""
     p = Path(path)
     try:
@@ -132,10 +173,11 @@ def import_node_link(path: str | Path, *, name: str | None = None) -> World:
         raise InputError(f"cannot read graph file: {exc}", path=str(p)) from None
     except json.JSONDecodeError as exc:
         raise InputError(f"not JSON: {exc.msg}", path=str(p), line=exc.lineno) from None
-    return world_from_node_link(data, name=name or None, source=str(p))
+    return world_from_node_link(data, name=name or None, source=str(p), goal=goal)
 
 
-def import_graphml(path: str | Path, *, name: str | None = None) -> World:
+def import_graphml(path: str | Path, *, name: str | None = None,
+                   goal: str | Iterable[str] | None = None) -> World:
     """Read a GraphML file (node attribute ``label``) as a World."""
     p = Path(path)
     try:
@@ -146,7 +188,7 @@ def import_graphml(path: str | Path, *, name: str | None = None) -> World:
         raise InputError(f"not a readable GraphML file: {exc}", path=str(p)) from None
     if isinstance(g, (nx.MultiGraph, nx.MultiDiGraph)):
         g = nx.DiGraph(g) if g.is_directed() else nx.Graph(g)
-    return world_from_nx(g, name=name, source=str(p))
+    return world_from_nx(g, name=name, source=str(p), goal=goal)
 
 
 def world_to_nx(world: World) -> nx.Graph:

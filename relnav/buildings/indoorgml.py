@@ -1,7 +1,8 @@
-"""Import IndoorGML 1.0.x (OGC 14-005r4) core + navigation files as relnav worlds.
+"""Import IndoorGML 1.0.x / 1.1 (OGC 14-005) core + navigation files as relnav worlds.
 
 What is read (namespace-agnostic: elements are matched by local name, so
-IndoorGML 1.0.x files with GML 3.2 and slightly off namespaces both work):
+``core:``/``navi:`` prefixed files, unprefixed ones and slightly off
+namespaces all work):
 
 * cells -- ``CellSpace``, ``NavigableSpace``, ``GeneralSpace``,
   ``TransitionSpace``, ``ConnectionSpace``, ``AnchorSpace``,
@@ -9,21 +10,37 @@ IndoorGML 1.0.x files with GML 3.2 and slightly off namespaces both work):
   navigation attributes ``class``, ``function``, ``usage``, ``duality`` and
   the bounding box of the ``cellSpaceGeometry`` (becomes ``rect/5``);
 * ``State`` nodes -- ``gml:id`` (the relnav place name), ``duality`` (its
+  cell), its own ``class``/``function``/``usage``/``gml:name``/
+  ``gml:description`` (converters often write them on the State, not on the
   cell), ``geometry`` ``gml:Point``/``gml:pos`` (becomes ``pos/3``; a third
   coordinate gives the floor);
 * ``Transition`` edges -- ``connects`` (two ``xlink:href`` to states) and an
-  optional ``gml:LineString`` geometry.
+  optional ``gml:LineString`` geometry (``weight`` is ignored: a relnav step
+  is one place);
+* ``InterLayerConnection`` -- ``interConnects`` of two states of layers that
+  are both read is a passage between them.
 
-Labels.  The texts ``usage``, ``function``, ``class``, ``gml:name``,
-``gml:description`` of the state's cell (then the state's own name) are
-normalised (lower case, ``_``/``-`` as blanks) and looked up in the label
-mapping: first an exact match in that order, then the longest mapping key
-contained as whole words; last the cell kind (``transitionspace`` ->
-``hPass``, ``connectionspace`` -> ``door``, ...).  Mapping values are
-relnav labels, ``"door"`` (the state is a door: it is removed and the places
-it joins get a door between them) or ``"ignore"`` (the state is dropped).
-``labels=`` entries are added to (and override) :data:`DEFAULT_LABELS`.
-A state matching nothing becomes ``ro`` with a warning.
+Labels.  The evidence of a state, in order: its own ``usage``, ``function``,
+``class``; its cell's; the cell's ``gml:name``, ``gml:description``; the
+state's.  Texts are normalised (:func:`norm_text`: camelCase split, lower
+case, ``_``/``-`` as blanks, so ``VerticalPassage``, ``vertical_passage`` and
+``verticalpassage`` all match ``vertical passage``) and looked up in the label
+mapping by :class:`LabelMatcher`: an exact match (also without blanks, also
+without a plural ``s``), then the longest mapping key contained as whole
+words; then code numbers (``<class>1000</class>``) as the keys ``"<cell kind>
+<attribute> <code>"`` and ``"<attribute> <code>"`` (a state without a cell
+counts as a ``GeneralSpace``; unknown codes are reported); last the cell kind
+(``transitionspace`` -> ``hPass``, ``connectionspace`` -> ``door``, ...).
+Mapping values are relnav labels, ``"door"`` (the state is a door: it is
+removed and the places it joins get a door between them) or ``"ignore"``
+(the state is dropped).  ``labels=`` entries are added to (and override)
+:data:`DEFAULT_LABELS`.  A state matching nothing becomes ``ro`` with a
+warning.  ``hall`` is a horizontal passage (a hallway); a file whose goal
+is a hall maps it with ``labels={"hall": "main"}``.
+
+Goal.  ``goal=`` names places (state ids, or cell ids for their states) that
+become goal places (labelled ``goal_label``) in addition to any the labels
+give; a world without a goal is reported with a hint to ``--goal``/``--labels``.
 
 Repairs (each reported by one :class:`BuildingImportWarning` per kind;
 nothing is changed silently):
@@ -42,9 +59,12 @@ nothing is changed silently):
 * states without any transition and places that cannot reach a place with
   ``goal_label`` are reported (and kept); duplicated ``gml:id`` keep the first.
 
-Space layers: a file with several ``SpaceLayer`` elements (e.g. a
-topographic and a sensor layer) is read from its first layer, with a
-warning, unless ``layer=`` names the ``gml:id`` of the layer to read.
+Space layers.  ``layer=`` names the ``gml:id`` of the layer to read, several
+joined by commas, or ``"all"``.  By default the topographic layers (those
+with a state that is the dual of a cell; a sensor or WiFi layer has none)
+are read: all of them when they are the storeys of one building (the median
+z of their states differ by more than ``level_gap``), else the first one,
+with a warning naming the layers left out.
 
 Floors (only when states carry a z coordinate): the z values of the
 non-vertical states are clustered into levels (a gap larger than
@@ -67,7 +87,8 @@ import networkx as nx
 
 from ..errors import InputError
 from ..world import LABELS, World
-from .diagnostics import WarningCollector
+from .diagnostics import NO_GOAL_HINT, WarningCollector
+from .graphio import goal_ids, mark_goals
 
 #: Default mapping from normalised class/function/usage/name texts to labels.
 DEFAULT_LABELS: dict[str, str] = {
@@ -94,6 +115,9 @@ DEFAULT_LABELS: dict[str, str] = {
     # cell kinds (the last resort)
     "transitionspace": "hPass", "connectionspace": "door", "anchorspace": "eExit",
     "generalspace": "ro", "navigablespace": "ro", "cellspace": "ro", "nonnavigablespace": "ignore",
+    # code numbers of class/function/usage ("<cell kind> <attribute> <code>" or
+    # "<attribute> <code>"; a state without a cell counts as a GeneralSpace)
+    "generalspace class 1000": "ro",
 }
 
 _CELL_KINDS = {"CellSpace", "NavigableSpace", "GeneralSpace", "TransitionSpace", "ConnectionSpace",
@@ -101,11 +125,15 @@ _CELL_KINDS = {"CellSpace", "NavigableSpace", "GeneralSpace", "TransitionSpace",
 _SPECIAL = ("door", "ignore")
 
 
+_TEXT_ATTRS = ("usage", "function", "class", "name", "description")
+_CODE_ATTRS = ("usage", "function", "class")
+
+
 @dataclass
 class _Cell:
     id: str
     kind: str
-    texts: list[str]
+    attrs: dict[str, str]
     line: int | None
     bbox: tuple[float, float, float, float] | None = None
 
@@ -114,7 +142,7 @@ class _Cell:
 class _State:
     id: str
     duality: str | None
-    name: str | None
+    attrs: dict[str, str]
     pos: tuple[float, ...] | None
     line: int | None
 
@@ -147,9 +175,24 @@ def _href(el: ET.Element) -> str | None:
     return h[1:] if h.startswith("#") else h
 
 
+_CAMEL = re.compile(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])|(?<=[A-Za-z])(?=[0-9])")
+
+
 def norm_text(text: str) -> str:
-    """Normalise a class/function/usage text for the label lookup."""
+    """Normalise a class/function/usage text for the label lookup: camelCase split,
+    lower case, ``_ - / .`` as blanks, runs of blanks as one
+    (``VerticalPassage`` and ``vertical_passage`` -> ``vertical passage``)."""
+    text = _CAMEL.sub(" ", text)
     return re.sub(r"\s+", " ", re.sub(r"[_\-/.]+", " ", text.lower())).strip()
+
+
+def _compact(text: str) -> str:
+    """``norm_text`` without blanks: ``verticalpassage`` matches ``vertical passage``."""
+    return norm_text(text).replace(" ", "")
+
+
+def _is_code(text: str) -> bool:
+    return bool(re.fullmatch(r"\d+", text.strip()))
 
 
 def _floats(text: str | None, where: str, source, line) -> list[float]:
@@ -215,25 +258,64 @@ def label_mapping(labels: Mapping[str, str] | None) -> dict[str, str]:
     return out
 
 
-def _resolve(texts: list[str], kind: str | None, mapping: dict[str, str]) -> str | None:
-    normed = [norm_text(t) for t in texts if t and t.strip()]
-    for t in normed:
-        if t in mapping:
-            return mapping[t]
-    keys = sorted(mapping, key=len, reverse=True)
-    for t in normed:
-        for k in keys:
-            if re.search(rf"(?<![a-z0-9]){re.escape(k)}(?![a-z0-9])", t):
-                return mapping[k]
-    if kind is not None and kind.lower() in mapping:
-        return mapping[kind.lower()]
-    return None
+class LabelMatcher:
+    """Looks texts up in a label mapping (built once per import; see the module docstring).
+
+    :meth:`match` tries, in this order: each text exactly (after :func:`norm_text`,
+    then without blanks); each text for the longest mapping key it contains as whole
+    words (``vertical passage`` also as ``verticalpassage``); the ``(attribute, code)``
+    pairs as ``"<kind> <attribute> <code>"`` then ``"<attribute> <code>"`` keys; the
+    cell kind.
+    """
+
+    def __init__(self, mapping: Mapping[str, str]):
+        self.mapping = dict(mapping)
+        self.compact: dict[str, str] = {}
+        for k, v in self.mapping.items():
+            self.compact.setdefault(k.replace(" ", ""), v)
+        words = sorted((k for k in self.mapping if not _is_code_key(k)), key=len, reverse=True)
+        self.patterns = [(k, re.compile(rf"(?<![a-z0-9]){re.escape(k)}(?![a-z0-9])")) for k in words]
+
+    def match(self, texts, kind: str | None = None, codes=(), use_kind: bool = True) -> str | None:
+        normed = [norm_text(t) for t in texts if t and t.strip() and not _is_code(t)]
+        for t in normed:
+            c = t.replace(" ", "")
+            for form, table in ((t, self.mapping), (c, self.compact)):
+                if form in table:
+                    return table[form]
+                if form.endswith("s") and form[:-1] in table:   # plurals: toilets, offices, lifts
+                    return table[form[:-1]]
+        for t in normed:
+            w = t.split()
+            runs = {"".join(w[i:j]) for i in range(len(w)) for j in range(i + 1, len(w) + 1)}
+            for k, pat in self.patterns:
+                if pat.search(t) or (" " in k and k.replace(" ", "") in runs):
+                    return self.mapping[k]
+        kname = kind or "GeneralSpace"
+        for attr, code in codes:
+            for key in (f"{kname.lower()} {attr} {code}", f"{norm_text(kname)} {attr} {code}",
+                        f"{attr} {code}"):
+                if key in self.mapping:
+                    return self.mapping[key]
+        if use_kind and kind is not None and kind.lower() in self.compact:
+            return self.compact[kind.lower()]
+        return None
+
+
+def _resolve(texts: list[str], kind: str | None, mapping: dict[str, str],
+             codes=()) -> str | None:
+    """One-off :meth:`LabelMatcher.match`."""
+    return LabelMatcher(mapping).match(texts, kind, codes)
+
+
+def _is_code_key(key: str) -> bool:
+    return bool(re.fullmatch(r"(?:[a-z ]+ )?(?:class|function|usage) \d+", key))
 
 
 def import_indoorgml(path: str | Path, labels: Mapping[str, str] | None = None, *,
                      tolerance: float = 0.5, on_mismatch: str = "repair", goal_label: str = "main",
                      level_gap: float = 1.5, name: str | None = None, start: str | None = None,
-                     layer: str | None = None) -> World:
+                     layer: str | None = None, goal=None) -> World:
     """Read an IndoorGML file as a :class:`~relnav.world.World` (see the module docstring)."""
     p = Path(path)
     try:
@@ -242,21 +324,21 @@ def import_indoorgml(path: str | Path, labels: Mapping[str, str] | None = None, 
         raise InputError(f"cannot read IndoorGML file: {exc}", path=str(p)) from None
     return _parse(data, labels, source=str(p), tolerance=tolerance, on_mismatch=on_mismatch,
                   goal_label=goal_label, level_gap=level_gap, name=name or p.stem, start=start,
-                  layer=layer, stacklevel=4)
+                  layer=layer, goal=goal, stacklevel=4)
 
 
 def parse_indoorgml(data: bytes | str, labels: Mapping[str, str] | None = None, *,
                     source: str | None = None, tolerance: float = 0.5, on_mismatch: str = "repair",
                     goal_label: str = "main", level_gap: float = 1.5, name: str | None = None,
-                    start: str | None = None, layer: str | None = None) -> World:
+                    start: str | None = None, layer: str | None = None, goal=None) -> World:
     """The pure core of :func:`import_indoorgml`: IndoorGML text/bytes in, a World out."""
     return _parse(data, labels, source=source, tolerance=tolerance, on_mismatch=on_mismatch,
                   goal_label=goal_label, level_gap=level_gap, name=name, start=start,
-                  layer=layer, stacklevel=4)
+                  layer=layer, goal=goal, stacklevel=4)
 
 
 def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_gap, name, start,
-           layer, stacklevel) -> World:
+           layer, goal, stacklevel) -> World:
     if on_mismatch not in ("repair", "error"):
         raise InputError(f"on_mismatch must be 'repair' or 'error', got {on_mismatch!r}")
     if goal_label not in LABELS:
@@ -268,14 +350,14 @@ def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_ga
     lines = _line_index(raw, source)
     root = ET.fromstring(raw)
     warn = WarningCollector(source)
-    graph_root = _pick_layer(root, layer, source, warn)
-    cells, states, transitions = _collect(root, graph_root, lines, source, warn)
+    graph_roots = _pick_layers(root, layer, source, warn, level_gap)
+    cells, states, transitions = _collect(root, graph_roots, lines, source, warn)
     if not states:
         raise InputError("no State found: not an IndoorGML navigation graph", path=source)
-    place_label = _labels(states, cells, mapping, warn)
+    place_label = _labels(states, cells, LabelMatcher(mapping), warn)
     pairs = _edges(states, transitions, tolerance, on_mismatch, source, warn)
     world = _assemble(states, cells, place_label, pairs, goal_label, level_gap,
-                      name or _root_name(root) or "indoorgml", source, start, warn)
+                      name or _root_name(root) or "indoorgml", source, start, warn, goal)
     warn.emit(stacklevel=stacklevel)
     return world
 
@@ -287,29 +369,84 @@ def _root_name(root: ET.Element) -> str | None:
     return None
 
 
-def _pick_layer(root, layer, source, warn):
-    """The SpaceLayer whose states and transitions are read (the whole file if it has none)."""
+def _layer_states(layer_el):
+    return [el for el in layer_el.iter() if _local(el.tag) == "State"]
+
+
+def _state_z(el) -> float | None:
+    for ch in el:
+        if _local(ch.tag) == "geometry":
+            for g in ch.iter():
+                if _local(g.tag) == "pos" and g.text:
+                    v = g.text.split()
+                    if len(v) >= 3:
+                        try:
+                            return float(v[2])
+                        except ValueError:
+                            return None
+    return None
+
+
+def _pick_layers(root, layer, source, warn, level_gap):
+    """The SpaceLayers whose states and transitions are read (``[root]`` if there are none).
+
+    ``layer``: a ``gml:id``, several joined by commas, or ``"all"``.  By default the
+    *topographic* layers (with a state that is the dual of a cell) are read: all of them
+    when they are storeys (the median z of their states differ by more than
+    ``level_gap``), else the first.
+    """
     layers = [(_attr(el, "id"), el) for el in root.iter() if _local(el.tag) == "SpaceLayer"]
+    if not layers:
+        return [root]
     if layer is not None:
-        for lid, el in layers:
-            if lid == layer:
-                return el
-        raise InputError(f"no SpaceLayer with gml:id {layer!r} (layers: {[lid for lid, _ in layers]})",
-                         path=source)
-    if len(layers) > 1:
+        if layer == "all":
+            return [el for _, el in layers]
+        want = [x.strip() for x in layer.split(",") if x.strip()]
+        known = {lid: el for lid, el in layers}
+        missing = [x for x in want if x not in known]
+        if missing:
+            raise InputError(f"no SpaceLayer with gml:id {missing[0]!r} (layers: {[lid for lid, _ in layers]})",
+                             path=source)
+        return [known[x] for x in want]
+    if len(layers) == 1:
+        return [layers[0][1]]
+    cell_ids = {_attr(el, "id") for el in root.iter() if _local(el.tag) in _CELL_KINDS}
+    topo = []
+    for lid, el in layers:
+        if any(_href(ch) in cell_ids for st in _layer_states(el) for ch in st
+               if _local(ch.tag) == "duality"):
+            topo.append((lid, el))
+    if not topo:
+        topo = layers[:1]
+    medians = []
+    for _, el in topo:
+        zs = sorted(z for z in (_state_z(st) for st in _layer_states(el)) if z is not None)
+        medians.append(zs[len(zs) // 2] if zs and len(zs) == len(_layer_states(el)) else None)
+    storeys = (len(topo) > 1 and None not in medians
+               and all(abs(a - b) > level_gap for i, a in enumerate(medians) for b in medians[i + 1:]))
+    chosen = topo if storeys else topo[:1]
+    ignored = [lid for lid, _ in layers if all(lid != c for c, _ in chosen)]
+    if ignored:
+        why = " (they are not storeys of one building)" if len(topo) > 1 and not storeys else ""
         warn.add("several space layers (pass layer= to choose)",
-                 f"using {layers[0][0]}, ignoring {[lid for lid, _ in layers[1:]]}")
-    return layers[0][1] if layers else root
+                 f"using {', '.join(str(c) for c, _ in chosen)}, ignoring {ignored}{why}")
+    return [el for _, el in chosen]
 
 
-def _collect(root, graph_root, lines, source, warn):
+def _collect(root, graph_roots, lines, source, warn):
     cells: dict[str, _Cell] = {}
     states: dict[str, _State] = {}
     transitions: list[_Transition] = []
-    in_graph = {id(el) for el in graph_root.iter()}
+    links: list[_Transition] = []
+    in_graph = {id(el) for g in graph_roots for el in g.iter()}
     for el in root.iter():
         t = _local(el.tag)
         if t in ("State", "Transition") and id(el) not in in_graph:
+            continue
+        if t == "InterLayerConnection":
+            lid = _attr(el, "id")
+            refs = [h for ch in el if _local(ch.tag) == "interConnects" for h in [_href(ch)] if h]
+            links.append(_Transition(lid, refs, [], lines.get(lid) if lid else None))
             continue
         if t in _CELL_KINDS:
             cid = _attr(el, "id")
@@ -319,31 +456,31 @@ def _collect(root, graph_root, lines, source, warn):
             bbox = None
             for ch in el:
                 ct = _local(ch.tag)
-                if ct in ("usage", "function", "class", "name", "description") and ch.text:
+                if ct in _TEXT_ATTRS and ch.text and ch.text.strip():
                     texts.setdefault(ct, ch.text.strip())
                 elif ct == "cellSpaceGeometry":
                     pts = _coords(ch, source, lines.get(cid))
                     if pts:
                         xs, ys = [q[0] for q in pts], [q[1] for q in pts]
                         bbox = (min(xs), min(ys), max(xs), max(ys))
-            ordered = [texts[k] for k in ("usage", "function", "class", "name", "description") if k in texts]
             if cid in cells:
                 warn.add("duplicated gml:id (first kept)", f"{cid} (line {lines.get(cid)})")
                 continue
-            cells[cid] = _Cell(cid, t, ordered, lines.get(cid), bbox)
+            cells[cid] = _Cell(cid, t, texts, lines.get(cid), bbox)
         elif t == "State":
             sid = _attr(el, "id")
             if sid is None:
                 warn.add("State without gml:id (dropped)", "a State")
                 continue
-            dual = nm = None
+            dual = None
             pos = None
+            attrs: dict[str, str] = {}
             for ch in el:
                 ct = _local(ch.tag)
                 if ct == "duality":
                     dual = _href(ch)
-                elif ct == "name" and ch.text:
-                    nm = ch.text.strip()
+                elif ct in _TEXT_ATTRS and ch.text and ch.text.strip():
+                    attrs.setdefault(ct, ch.text.strip())
                 elif ct == "geometry":
                     pts = _coords(ch, source, lines.get(sid))
                     if pts:
@@ -351,7 +488,7 @@ def _collect(root, graph_root, lines, source, warn):
             if sid in states:
                 warn.add("duplicated State gml:id (first kept)", f"{sid}")
                 continue
-            states[sid] = _State(sid, dual, nm, pos, lines.get(sid))
+            states[sid] = _State(sid, dual, attrs, pos, lines.get(sid))
         elif t == "Transition":
             tid = _attr(el, "id")
             refs: list[str] = []
@@ -365,18 +502,47 @@ def _collect(root, graph_root, lines, source, warn):
                 elif ct == "geometry":
                     coords = _coords(ch, source, lines.get(tid) if tid else None)
             transitions.append(_Transition(tid, refs, coords, lines.get(tid) if tid else None))
+    # an InterLayerConnection joins two layers that are both read: a passage between them
+    transitions += [ln for ln in links if len(ln.refs) == 2 and all(r in states for r in ln.refs)]
     return cells, states, transitions
 
 
-def _labels(states, cells, mapping, warn) -> dict[str, str]:
+def _state_evidence(s: _State, cell: _Cell | None) -> tuple[list[str], list[tuple[str, str]]]:
+    """The texts (in order of priority) and (attribute, code) pairs that label ``s``:
+    the state's own usage/function/class, then its cell's, then the cell's name and
+    description, then the state's."""
+    texts: list[str] = []
+    codes: list[tuple[str, str]] = []
+    for attrs in (s.attrs, cell.attrs if cell else {}):
+        for k in _CODE_ATTRS:
+            v = attrs.get(k)
+            if v is None:
+                continue
+            if _is_code(v):
+                codes.append((k, v.strip()))
+            else:
+                texts.append(v)
+    for attrs in (cell.attrs if cell else {}, s.attrs):
+        texts += [attrs[k] for k in ("name", "description") if k in attrs]
+    return texts, codes
+
+
+def _labels(states, cells, matcher, warn) -> dict[str, str]:
     by_dual = {c.id: c for c in cells.values()}
     out: dict[str, str] = {}
     for s in states.values():
         cell = by_dual.get(s.duality) if s.duality else None
         if s.duality and cell is None:
             warn.add("State duality names no cell", f"{s.id} -> {s.duality} (line {s.line})")
-        texts = (cell.texts if cell else []) + ([s.name] if s.name else [])
-        lab = _resolve(texts, cell.kind if cell else None, mapping)
+        texts, codes = _state_evidence(s, cell)
+        kind = cell.kind if cell else None
+        lab = matcher.match(texts, kind, codes, use_kind=False)
+        if lab is None and codes:
+            warn.add("unknown class/function/usage codes (map them with labels=, e.g. "
+                     "{\"function 1010\": \"vPass\"})",
+                     f"{s.id} {' '.join(f'{a}={c}' for a, c in codes)} (line {s.line})")
+        if lab is None:
+            lab = matcher.match([], kind)
         if lab is None:
             warn.add("no label for state (using ro)", f"{s.id} {texts!r} (line {s.line})")
             lab = "ro"
@@ -466,7 +632,8 @@ def _edges(states, transitions, tol, on_mismatch, source, warn) -> list[tuple[st
     return und
 
 
-def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, source, start, warn) -> World:
+def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, source, start, warn,
+              goal=None) -> World:
     g = nx.Graph()
     g.add_nodes_from(states)
     g.add_edges_from(pairs)
@@ -486,9 +653,14 @@ def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, so
         if g.degree(p) == 0:
             warn.add("place without any transition", f"{p} (line {states[p].line})")
     labels = {p: place_label[p] for p in places}
+    aliases = {s.duality: s.id for s in states.values() if s.duality and s.id in labels}
+    for gid in goal_ids(goal):
+        if gid in states and gid not in labels:
+            raise InputError(f"goal {gid!r} is a {place_label[gid]} state, not a place", path=source)
+    labels = mark_goals(labels, goal, goal_label, aliases=aliases, source=source)
     goals = [p for p in places if labels[p] == goal_label]
     if not goals:
-        warn.add(f"no place labelled {goal_label} (the goal)", "every place cannot reach the goal")
+        warn.add(f"no place labelled {goal_label} (the goal)", NO_GOAL_HINT)
     else:
         reach = set()
         for comp in nx.connected_components(g):

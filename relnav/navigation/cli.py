@@ -241,7 +241,9 @@ def cmd_compare(args) -> int:
 
     world = read_world(args.world)
     if not world.goals():
-        raise InputError(f"world {world.name!r} has no place labelled {world.goal_label!r}",
+        raise InputError(f"world {world.name!r} has no place labelled {world.goal_label!r} (the goal); "
+                         f"re-import it with --goal ID[,ID...] naming the goal places, or with "
+                         f"--labels MAP.json mapping a label text to {world.goal_label!r}",
                          path=world.source)
     starts = select_starts(world, args.starts)
     policy = _policy_arg(args, True)

@@ -124,7 +124,9 @@ def check_run_args(world: World, start: str | None, max_steps: int | None) -> tu
     if start not in world.labels:
         raise InputError(f"start {start!r} is not a place of world {world.name!r}", path=world.source)
     if not world.goals():
-        raise InputError(f"world {world.name!r} has no place labelled {world.goal_label!r} (the goal)",
+        raise InputError(f"world {world.name!r} has no place labelled {world.goal_label!r} (the goal); "
+                         f"re-import it with --goal ID[,ID...] naming the goal places, or with "
+                         f"--labels MAP.json mapping a label text to {world.goal_label!r}",
                          path=world.source)
     if max_steps is None:
         max_steps = default_max_steps(world)
