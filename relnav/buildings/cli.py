@@ -3,8 +3,13 @@
 * ``relnav import indoorgml FILE [--labels MAP.json] --out world.pl`` -- an IndoorGML file
   as a world file (``MAP.json``: an object from normalised usage/function/class/name
   texts to relnav labels, ``"door"`` or ``"ignore"``; added to the default mapping).
+* ``relnav import osm FILE.osm [--goal ID,...] [--labels MAP.json] [--tolerance M] --out world.pl``
+  -- an OpenStreetMap indoor map (IndoorOSM or Simple Indoor Tagging; ``.osm.pbf`` with the
+  ``osm`` extra).
 * ``relnav import graph FILE --out world.pl`` -- networkx node-link JSON or GraphML
   (chosen by the file's extension, else by its first character).
+
+``--goal ID[,ID...]`` (every ``import``) marks the goal places when no label names them.
 * ``relnav generate --places N [--floors F] --seed S --out world.pl`` -- a random building.
 * ``relnav sketch WORLD --start PLACE --seed S [--count K]`` -- human-like hand-drawn
   paths in the sketch-file format (``--kind epsilon --eps E`` for an epsilon-greedy
@@ -54,8 +59,25 @@ def _report_warnings():
                     warnings.showwarning(w.message, w.category, w.filename, w.lineno)
 
 
+def world_text(world) -> str:
+    """The world file of ``world``: :meth:`World.to_prolog` plus ``pos/3`` for places whose
+    position is not the centre of their rectangle (``to_prolog`` writes ``pos/3`` only for
+    worlds without rectangles; an imported outline's centroid is its position)."""
+    from ..prolog_text import atom
+
+    text = world.to_prolog()
+    extra = []
+    for p in world.places:
+        if p in world.rects and p in world.coords:
+            x0, y0, x1, y1 = world.rects[p]
+            x, y = (float(c) for c in world.coords[p])
+            if abs(x - (x0 + x1) / 2) > 1e-9 or abs(y - (y0 + y1) / 2) > 1e-9:
+                extra.append(f"pos({atom(p)}, {x!r}, {y!r}).")
+    return text + ("\n" + "\n".join(extra) + "\n" if extra else "")
+
+
 def _write_world(world, out: str) -> int:
-    write_atomic(out, world.to_prolog())
+    write_atomic(out, world_text(world))
     floors = sorted({f for fl in world.floors.values() for f in fl})
     fl = f", floors {floors[0]}..{floors[-1]}" if floors else ""
     print(f"wrote world {world.name}: {len(world.labels)} places, {len(world.edges)} doors{fl} -> {out}")
@@ -89,6 +111,17 @@ def cmd_import_indoorgml(args) -> int:
         w = import_indoorgml(args.file, labels, tolerance=args.tolerance, on_mismatch=args.on_mismatch,
                              goal_label=args.goal_label, name=args.name, start=args.start,
                              layer=args.layer, goal=args.goal)
+    return _write_world(w, args.out)
+
+
+def cmd_import_osm(args) -> int:
+    from .osm import import_osm
+
+    labels = _read_labels(args.labels)
+    with _report_warnings():
+        w = import_osm(args.file, labels, goal=args.goal, goal_label=args.goal_label,
+                       tolerance=args.tolerance, open_wall=args.open_wall, align=not args.no_align,
+                       strict=args.strict, name=args.name, start=args.start)
     return _write_world(w, args.out)
 
 
@@ -164,7 +197,7 @@ def cmd_sketch(args) -> int:
 
 def add_parsers(sub) -> None:
     """Register ``import``, ``generate`` and ``sketch`` on an argparse subparsers object."""
-    p = sub.add_parser("import", help="import a building (IndoorGML, node-link JSON, GraphML)")
+    p = sub.add_parser("import", help="import a building (IndoorGML, OpenStreetMap, node-link JSON, GraphML)")
     isub = p.add_subparsers(dest="format_kind", required=True, metavar="KIND")
 
     q = isub.add_parser("indoorgml", help="an IndoorGML 1.0 file")
@@ -181,6 +214,29 @@ def add_parsers(sub) -> None:
     q.add_argument("--name")
     q.add_argument("--start")
     q.set_defaults(func=cmd_import_indoorgml)
+
+    q = isub.add_parser("osm", help="an OpenStreetMap indoor map (.osm XML; .osm.pbf with relnav[osm])",
+                        description="IndoorOSM (buildingpart=*) and Simple Indoor Tagging (indoor=*) outlines "
+                                    "become places, door nodes become doors, entrance=* nodes mark the goal.")
+    q.add_argument("file", help=".osm, .osm.gz, .osm.bz2 or .osm.pbf (pbf needs: pip install 'relnav[osm]')")
+    q.add_argument("--out", required=True, help="world file to write")
+    q.add_argument("--goal", metavar="ID[,ID...]",
+                   help="the goal outlines (w123, way/123, r5, relation/5, or a bare id) instead of the "
+                        "outlines entrance=* nodes touch")
+    q.add_argument("--labels", help="JSON object: tag value text -> label (added to the defaults), "
+                                    "e.g. {\"hall\": \"main\"}")
+    q.add_argument("--goal-label", default="main", help="the label of goal places (default main)")
+    q.add_argument("--tolerance", type=float, default=0.5,
+                   help="metres a door may lie from an outline's boundary to open into it (default 0.5)")
+    q.add_argument("--open-wall", type=float, default=1.0,
+                   help="metres of shared boundary that join two corridors/areas without a door (default 1.0)")
+    q.add_argument("--no-align", action="store_true",
+                   help="keep north up (default: rotate so the building's walls run along x and y)")
+    q.add_argument("--strict", action="store_true",
+                   help="doors touching one or three and more outlines are errors, not warnings")
+    q.add_argument("--name", help="world name (default: the building's name tag, else the file name)")
+    q.add_argument("--start", help="default start place of the world")
+    q.set_defaults(func=cmd_import_osm)
 
     q = isub.add_parser("graph", help="networkx node-link JSON or GraphML (node attribute 'label')")
     q.add_argument("file")

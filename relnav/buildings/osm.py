@@ -1,0 +1,912 @@
+"""Import OpenStreetMap indoor maps (IndoorOSM and Simple Indoor Tagging) as relnav worlds.
+
+Input: OSM XML (``.osm``, also ``.osm.gz``/``.osm.bz2``), read with the standard
+library (DTDs and entity declarations are refused, as in the IndoorGML
+reader), or ``.osm.pbf`` through pyosmium (the optional extra
+``relnav[osm]``).  Objects with ``action="delete"`` (JOSM) or
+``visible="false"`` are skipped.
+
+**Outlines** (each becomes a place named ``w<id>`` for a way, ``r<id>`` for a
+multipolygon relation; a negative JOSM id ``-5`` gives ``wm5``):
+
+* Simple Indoor Tagging: closed ways with ``indoor=room|corridor|area``;
+* IndoorOSM: closed ways with ``buildingpart=room|corridor|hall|verticalpassage``;
+* ``type=multipolygon`` relations carrying those tags, from their ``outer``
+  (and ``inner``) member ways joined end to end into rings.
+
+``indoor=level``/``wall`` and ``buildingpart=shell`` outlines are not places.
+An outline naming a node that is not in the file, a way that is not closed
+and a multipolygon ring that does not close are errors (``file:line: what:
+id``).
+
+**Labels** come from the tags, in this order of priority:
+``buildingpart:verticalpassage=*`` (stairway, elevator, escalator: always a
+vertical passage), ``stairs=yes``, ``highway=elevator|steps``,
+``room=*`` (``stairs``, ``toilets``, ``office``, ...), ``buildingpart=*``,
+``indoor=*``; the texts are looked up as in the IndoorGML reader
+(:class:`~relnav.buildings.indoorgml.LabelMatcher`, :data:`OSM_LABELS` over
+:data:`~relnav.buildings.indoorgml.DEFAULT_LABELS`, ``labels=`` over both).
+``indoor=area`` and ``buildingpart=hall`` are horizontal passages (map
+``{"hall": "main"}`` for a hall that is the goal).  An outline matching
+nothing is a room, with a warning.
+
+**Levels** (``floor/2``): ``level=*`` (``0``, ``-1``, ``0;1``, ranges ``-1-2``
+or ``1 to 3``), plus ``repeat_on=*``, plus IndoorOSM's
+``buildingpart:verticalpassage:floorrange`` (``-1 to 2``, ``-1;2``: a range)
+and membership in an IndoorOSM ``type=level`` relation with ``level=N`` (or
+a building relation's ``level_N`` role).  A vertical passage is on every
+level of its range.  Fractional levels (mezzanines) are rounded down with a
+warning.  When no outline has a level, the world has no ``floor/2``; else an
+outline without one is put on level 0, with a warning.
+
+**Doors** are nodes tagged ``door=*`` (not ``no``), ``indoor=door`` or
+``entrance=*`` (not ``no``).  A door is on the levels of its own
+``level``/``repeat_on`` tags, else on those of the outlines it is a vertex of.
+On each of its levels, the outlines of that level whose boundary passes
+within ``tolerance`` metres of the door are its sides (a door node often lies
+on the room's outline only; the corridor's wall passes by).  Two sides: a
+door ``con/2`` between them.  One side: reported with the node id (an
+entrance needs only one).  Three or more: reported; the two nearest are
+joined when the third is farther, else the door is dropped.  ``strict=True``
+turns these reports into errors.
+
+**Open spaces.**  Corridors, areas and halls that share at least
+``open_wall`` metres of boundary, or where one's centroid lies inside the
+other, on a common level, are joined without a door (no wall between them).
+Vertical passages mapped once per level are joined to the vertical passage
+whose outline overlaps theirs on the level above.
+
+**Goal.**  ``goal=`` names goal places (``w123``, ``way/123``, ``123``,
+``r5``, ``relation/5``); without it the outlines that ``entrance=*`` nodes
+touch become goal places (``entrance=emergency`` ones become emergency exits,
+``eExit``, instead).  Goal places are labelled ``goal_label``.
+
+**Geometry** (``pos/3``, ``rect/5``): latitude and longitude are turned into
+metres by a local equirectangular projection around the outlines' mean
+position, then (``align=True``) rotated so that the building's dominant wall
+direction (the length-weighted mean edge angle modulo 90 degrees) is the x
+axis, and shifted so that the smallest coordinates are 0.  ``pos/3`` is an
+outline's area centroid, ``rect/5`` its bounding box; rectangle edges closer
+than ``tolerance`` (at least 5 cm, at most 0.5 m: a wall's thickness) are
+snapped together, so that rooms on both sides of a wall have touching
+rectangles and ``relnav drive`` can run on the import.
+"""
+from __future__ import annotations
+
+import bz2
+import gzip
+import math
+import re
+import warnings
+import xml.parsers.expat
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Mapping
+
+import networkx as nx
+
+from ..errors import InputError
+from ..world import LABELS, World
+from .diagnostics import NO_GOAL_HINT, BuildingImportWarning, WarningCollector
+from .graphio import goal_ids, world_from_nx
+from .indoorgml import LabelMatcher, label_mapping
+
+__all__ = ["OSM_LABELS", "OsmData", "import_osm", "parse_osm", "parse_levels", "read_osm",
+           "world_from_osm"]
+
+EARTH_RADIUS = 6371008.8          #: metres (IUGG mean radius)
+SNAP_MIN, SNAP_MAX = 0.05, 0.5   #: metres: rectangle edges closer than the tolerance (clamped) are snapped
+MAX_LEVELS = 200                  #: a level range spanning more levels is rejected
+
+#: Labels of OSM tag values, over :data:`relnav.buildings.indoorgml.DEFAULT_LABELS`.
+OSM_LABELS: dict[str, str] = {
+    "room": "ro", "corridor": "hPass", "area": "hPass", "hall": "hPass",
+    "verticalpassage": "vPass", "stairway": "vPass", "stairs": "vPass", "steps": "vPass",
+    "elevator": "vPass", "escalator": "vPass", "toilets": "ro", "toilet": "ro",
+}
+
+_PLACE_INDOOR = {"room", "corridor", "area"}
+_PLACE_BUILDINGPART = {"room", "corridor", "hall", "verticalpassage"}
+_OPEN = {("indoor", "corridor"), ("indoor", "area"), ("buildingpart", "corridor"), ("buildingpart", "hall")}
+_KIND = {"node": "n", "way": "w", "relation": "r", "n": "n", "w": "w", "r": "r"}
+
+
+# -- reading ----------------------------------------------------------------------------------
+
+@dataclass
+class OsmData:
+    """The objects of an OSM file: ``nodes[id] = (lat, lon, tags, line)``,
+    ``ways[id] = (node refs, tags, line)``, ``relations[id] = (members, tags, line)``
+    with members ``(kind, ref, role)``, kind one of ``"n"``, ``"w"``, ``"r"``.
+    ``line`` is None for PBF input."""
+
+    nodes: dict[int, tuple[float, float, dict[str, str], int | None]] = field(default_factory=dict)
+    ways: dict[int, tuple[list[int], dict[str, str], int | None]] = field(default_factory=dict)
+    relations: dict[int, tuple[list[tuple[str, int, str]], dict[str, str], int | None]] = \
+        field(default_factory=dict)
+    source: str | None = None
+    duplicates: list[str] = field(default_factory=list)
+
+
+def _int(v, what, source, line) -> int:
+    try:
+        return int(str(v).strip())
+    except (TypeError, ValueError):
+        raise InputError(f"bad {what}: {v!r}", path=source, line=line) from None
+
+
+def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
+    """Parse OSM XML (API 0.6 / JOSM / Overpass) with expat; DTDs and entities are refused."""
+    raw = data.encode("utf-8") if isinstance(data, str) else data
+    out = OsmData(source=source)
+    p = xml.parsers.expat.ParserCreate()
+    state: dict = {"cur": None, "root": None}
+
+    def start(name, a):
+        line = p.CurrentLineNumber
+        if state["root"] is None:
+            state["root"] = name
+            if name != "osm":
+                raise InputError(f"not an OSM XML file: root element <{name}>", path=source, line=line)
+            return
+        cur = state["cur"]
+        if name in ("node", "way", "relation"):
+            oid = _int(a.get("id"), f"{name} id", source, line)
+            skip = a.get("action") == "delete" or a.get("visible") == "false"
+            obj = {"kind": name, "id": oid, "tags": {}, "refs": [], "members": [], "line": line, "skip": skip}
+            if name == "node" and not skip:
+                try:
+                    lat, lon = float(a["lat"]), float(a["lon"])
+                except (KeyError, ValueError):
+                    raise InputError(f"bad coordinates: node {oid}", path=source, line=line) from None
+                if not (math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180):
+                    raise InputError(f"bad coordinates: node {oid} ({a.get('lat')}, {a.get('lon')})",
+                                     path=source, line=line)
+                obj["lat"], obj["lon"] = lat, lon
+            state["cur"] = obj
+        elif cur is None:
+            return                          # <bounds>, <note>, <meta>, ...
+        elif name == "tag":
+            k = a.get("k")
+            if k is not None:
+                cur["tags"].setdefault(k, a.get("v", ""))
+        elif name == "nd" and cur["kind"] == "way":
+            cur["refs"].append(_int(a.get("ref"), "node reference", source, line))
+        elif name == "member" and cur["kind"] == "relation":
+            kind = _KIND.get(a.get("type", ""))
+            if kind is None:
+                raise InputError(f"bad member type: {a.get('type')!r} (relation {cur['id']})",
+                                 path=source, line=line)
+            cur["members"].append((kind, _int(a.get("ref"), "member reference", source, line),
+                                   a.get("role", "")))
+
+    def end(name):
+        cur = state["cur"]
+        if cur is None or name != cur["kind"]:
+            return
+        state["cur"] = None
+        if cur["skip"]:
+            return
+        oid, line = cur["id"], cur["line"]
+        table = {"node": out.nodes, "way": out.ways, "relation": out.relations}[name]
+        if oid in table:
+            out.duplicates.append(f"{name} {oid} (line {line})")
+            return
+        if name == "node":
+            table[oid] = (cur["lat"], cur["lon"], cur["tags"], line)
+        elif name == "way":
+            table[oid] = (cur["refs"], cur["tags"], line)
+        else:
+            table[oid] = (cur["members"], cur["tags"], line)
+
+    def refuse(*_a):
+        raise InputError("DTDs and entity declarations are not accepted in OSM input",
+                         path=source, line=p.CurrentLineNumber)
+
+    p.StartElementHandler = start
+    p.EndElementHandler = end
+    p.StartDoctypeDeclHandler = refuse
+    p.EntityDeclHandler = refuse
+    try:
+        p.Parse(raw, True)
+    except xml.parsers.expat.ExpatError as exc:
+        raise InputError(f"not well-formed XML: {xml.parsers.expat.ErrorString(exc.code)}",
+                         path=source, line=exc.lineno) from None
+    if state["root"] is None:
+        raise InputError("not an OSM XML file: empty", path=source)
+    return out
+
+
+def read_osm_pbf(path: str | Path) -> OsmData:
+    """Read an ``.osm.pbf`` file through pyosmium (``pip install 'relnav[osm]'``)."""
+    try:
+        import osmium
+    except ImportError:
+        raise InputError("reading .osm.pbf files needs pyosmium, the optional extra 'osm': "
+                         "pip install 'relnav[osm]' (plain .osm XML needs nothing extra)",
+                         path=str(path)) from None
+    out = OsmData(source=str(path))
+
+    class _Handler(osmium.SimpleHandler):
+        def node(self, n):
+            if n.location.valid():
+                out.nodes[n.id] = (n.location.lat, n.location.lon, {t.k: t.v for t in n.tags}, None)
+
+        def way(self, w):
+            out.ways[w.id] = ([nd.ref for nd in w.nodes], {t.k: t.v for t in w.tags}, None)
+
+        def relation(self, r):
+            out.relations[r.id] = ([(_KIND.get(m.type, m.type), m.ref, m.role) for m in r.members],
+                                   {t.k: t.v for t in r.tags}, None)
+
+    try:
+        _Handler().apply_file(str(path), locations=False)
+    except (RuntimeError, ValueError, OSError) as exc:
+        raise InputError(f"not a readable OSM PBF file: {exc}", path=str(path)) from None
+    return out
+
+
+def read_osm(path: str | Path) -> OsmData:
+    """Read an OSM file by its extension: ``.pbf`` via pyosmium, else XML (``.gz``/``.bz2`` too)."""
+    p = Path(path)
+    name = p.name.lower()
+    if name.endswith(".pbf"):
+        if not p.exists():
+            raise InputError("OSM file does not exist", path=str(p))
+        return read_osm_pbf(p)
+    try:
+        if name.endswith(".gz"):
+            data = gzip.decompress(p.read_bytes())
+        elif name.endswith(".bz2"):
+            data = bz2.decompress(p.read_bytes())
+        else:
+            data = p.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read OSM file: {exc.strerror or exc}", path=str(p)) from None
+    return read_osm_xml(data, source=str(p))
+
+
+# -- levels ------------------------------------------------------------------------------------
+
+_NUM = r"-?\d+(?:\.\d+)?"
+_RANGE = re.compile(rf"^\s*({_NUM})\s*(?:-|to|\.\.)\s*({_NUM})\s*$")
+_SINGLE = re.compile(rf"^\s*({_NUM})\s*$")
+
+
+def parse_levels(value: str, *, as_range: bool = False) -> tuple[set[int], bool]:
+    """The levels of a ``level``/``repeat_on`` value and whether one was fractional.
+
+    ``"0"``, ``"-1"``, ``"0;1"``, ``"-1-2"`` (-1 to 2), ``"-2--1"``, ``"1 to 3"``;
+    with ``as_range`` (``floorrange``) ``"-1;2"`` is a range too.  Raises ``ValueError``.
+    """
+    parts = [x for x in str(value).split(";") if x.strip()]
+    if not parts:
+        raise ValueError("empty")
+    if as_range and len(parts) == 2 and all(_SINGLE.match(x) for x in parts):
+        parts = [f"{parts[0].strip()} to {parts[1].strip()}"]
+    out: set[int] = set()
+    frac = False
+    for part in parts:
+        m = _SINGLE.match(part)
+        if m:
+            v = float(m.group(1))
+            frac |= v != int(v)
+            out.add(math.floor(v))
+            continue
+        m = _RANGE.match(part)
+        if not m:
+            raise ValueError(part)
+        a, b = float(m.group(1)), float(m.group(2))
+        lo, hi = min(a, b), max(a, b)
+        frac |= lo != int(lo) or hi != int(hi)
+        lo_i, hi_i = math.floor(lo), math.floor(hi)
+        if hi_i - lo_i > MAX_LEVELS:
+            raise ValueError(f"{part} spans more than {MAX_LEVELS} levels")
+        out.update(range(lo_i, hi_i + 1))
+    if len(out) > MAX_LEVELS:
+        raise ValueError(f"more than {MAX_LEVELS} levels")
+    return out, frac
+
+
+# -- geometry ----------------------------------------------------------------------------------
+
+def _seg_dist(p, a, b) -> float:
+    ax, ay = a
+    dx, dy = b[0] - ax, b[1] - ay
+    L2 = dx * dx + dy * dy
+    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - ax) * dx + (p[1] - ay) * dy) / L2))
+    return math.hypot(p[0] - ax - t * dx, p[1] - ay - t * dy)
+
+
+def _ring_dist(p, ring) -> float:
+    return min((_seg_dist(p, ring[i], ring[i + 1]) for i in range(len(ring) - 1)), default=math.inf)
+
+
+def _inside(p, ring) -> bool:
+    x, y = p
+    c = False
+    for (x0, y0), (x1, y1) in zip(ring, ring[1:]):
+        if (y0 > y) != (y1 > y) and x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
+            c = not c
+    return c
+
+
+def _area_centroid(rings_signed) -> tuple[float, tuple[float, float] | None]:
+    A = cx = cy = 0.0
+    for ring, sign in rings_signed:
+        a = x = y = 0.0
+        for (x0, y0), (x1, y1) in zip(ring, ring[1:]):
+            cr = x0 * y1 - x1 * y0
+            a += cr
+            x += (x0 + x1) * cr
+            y += (y0 + y1) * cr
+        # orient every outer ring positively, every inner one negatively
+        s = sign if a >= 0 else -sign
+        A += s * a / 2
+        cx += s * x / 6
+        cy += s * y / 6
+    if abs(A) < 1e-9:
+        return 0.0, None
+    return A, (cx / A, cy / A)
+
+
+def _shared_length(ra, rb, tol) -> float:
+    """Length of ``ra``'s boundary that runs along ``rb``'s boundary within ``tol``."""
+    total = 0.0
+    for p, q in zip(ra, ra[1:]):
+        dx, dy = q[0] - p[0], q[1] - p[1]
+        L = math.hypot(dx, dy)
+        if L == 0:
+            continue
+        ux, uy = dx / L, dy / L
+        for r, s in zip(rb, rb[1:]):
+            # both ends of rb's segment near the line through p, q
+            dr = abs((r[0] - p[0]) * uy - (r[1] - p[1]) * ux)
+            ds = abs((s[0] - p[0]) * uy - (s[1] - p[1]) * ux)
+            if dr > tol or ds > tol:
+                continue
+            tr = (r[0] - p[0]) * ux + (r[1] - p[1]) * uy
+            ts = (s[0] - p[0]) * ux + (s[1] - p[1]) * uy
+            lo, hi = max(0.0, min(tr, ts)), min(L, max(tr, ts))
+            if hi > lo:
+                total += hi - lo
+    return total
+
+
+class _Grid:
+    """A uniform grid over bounding boxes (cell size ``size`` metres)."""
+
+    def __init__(self, size: float):
+        self.size = size
+        self.cells: dict[tuple[int, int], list[int]] = defaultdict(list)
+
+    def _range(self, box):
+        s = self.size
+        return (range(math.floor(box[0] / s), math.floor(box[2] / s) + 1),
+                range(math.floor(box[1] / s), math.floor(box[3] / s) + 1))
+
+    def add(self, i: int, box) -> None:
+        xs, ys = self._range(box)
+        if len(xs) * len(ys) > 10_000:       # a huge outline: keep it in one overflow list
+            self.cells[("big", 0)].append(i)  # type: ignore[index]
+            return
+        for gx in xs:
+            for gy in ys:
+                self.cells[(gx, gy)].append(i)
+
+    def near(self, box) -> set[int]:
+        xs, ys = self._range(box)
+        out = set(self.cells.get(("big", 0), ()))  # type: ignore[arg-type]
+        if len(xs) * len(ys) > 10_000:
+            for v in self.cells.values():
+                out.update(v)
+            return out
+        for gx in xs:
+            for gy in ys:
+                out.update(self.cells.get((gx, gy), ()))
+        return out
+
+
+# -- outlines ----------------------------------------------------------------------------------
+
+@dataclass
+class _Outline:
+    place: str
+    kind: str                    # "way" | "relation"
+    oid: int
+    tags: dict[str, str]
+    line: int | None
+    rings: list[list[int]]       # node refs, closed
+    inner: list[list[int]]
+    levels: set[int] | None = None
+    xy: list[list[tuple[float, float]]] = field(default_factory=list)       # all rings, metres
+    outer_xy: list[list[tuple[float, float]]] = field(default_factory=list)
+    box: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    label: str = "ro"
+    open: bool = False
+
+    @property
+    def what(self) -> str:
+        return f"{self.kind} {self.oid}"
+
+
+def _place_name(prefix: str, oid: int) -> str:
+    return f"{prefix}{oid}" if oid >= 0 else f"{prefix}m{-oid}"
+
+
+def _is_place(tags: Mapping[str, str]) -> bool:
+    return tags.get("indoor") in _PLACE_INDOOR or tags.get("buildingpart") in _PLACE_BUILDINGPART
+
+
+def _where(osm: OsmData, line: int | None) -> dict:
+    return {"path": osm.source, "line": line}
+
+
+def _check_nodes(osm: OsmData, refs: list[int], what: str, line) -> None:
+    for r in refs:
+        if r not in osm.nodes:
+            raise InputError(f"missing node: {r} (in {what})", **_where(osm, line))
+
+
+def _join_rings(osm: OsmData, rid: int, ways: list[int], line) -> list[list[int]]:
+    segs = [list(osm.ways[w][0]) for w in ways]
+    rings: list[list[int]] = []
+    unused = [s for s in segs if len(s) >= 2]
+    while unused:
+        ring = unused.pop(0)
+        guard = 0
+        while ring[0] != ring[-1]:
+            guard += 1
+            for i, s in enumerate(unused):
+                if s[0] == ring[-1]:
+                    ring = ring + s[1:]
+                elif s[-1] == ring[-1]:
+                    ring = ring + s[::-1][1:]
+                else:
+                    continue
+                unused.pop(i)
+                break
+            else:
+                raise InputError(f"unclosed multipolygon ring: relation {rid} (ends at nodes {ring[0]} "
+                                 f"and {ring[-1]})", **_where(osm, line))
+            if guard > len(segs) + 1:
+                raise InputError(f"unclosed multipolygon ring: relation {rid}", **_where(osm, line))
+        if len(ring) < 4:
+            raise InputError(f"degenerate multipolygon ring: relation {rid} ({len(ring) - 1} nodes)",
+                             **_where(osm, line))
+        rings.append(ring)
+    return rings
+
+
+def _outlines(osm: OsmData) -> list[_Outline]:
+    out: list[_Outline] = []
+    members_of_mp: set[int] = set()
+    for rid, (members, tags, line) in sorted(osm.relations.items()):
+        if tags.get("type") != "multipolygon" or not _is_place(tags):
+            continue
+        outer, inner = [], []
+        for kind, ref, role in members:
+            if kind != "w":
+                continue
+            if ref not in osm.ways:
+                raise InputError(f"missing way: {ref} (member of relation {rid})", **_where(osm, line))
+            _check_nodes(osm, osm.ways[ref][0], f"way {ref}, member of relation {rid}", osm.ways[ref][2] or line)
+            (inner if role == "inner" else outer).append(ref)
+            members_of_mp.add(ref)
+        if not outer:
+            raise InputError(f"multipolygon without outer ways: relation {rid}", **_where(osm, line))
+        out.append(_Outline(_place_name("r", rid), "relation", rid, tags, line,
+                            _join_rings(osm, rid, outer, line),
+                            _join_rings(osm, rid, inner, line) if inner else []))
+    for wid, (refs, tags, line) in sorted(osm.ways.items()):
+        if not _is_place(tags):
+            continue
+        _check_nodes(osm, refs, f"way {wid}", line)
+        if len(refs) < 4 or refs[0] != refs[-1]:
+            raise InputError(f"unclosed way: {wid} (an indoor outline must end at its first node; "
+                             f"{len(refs)} nodes, {refs[0] if refs else '-'} ... {refs[-1] if refs else '-'})",
+                             **_where(osm, line))
+        out.append(_Outline(_place_name("w", wid), "way", wid, tags, line, [list(refs)], []))
+    return out
+
+
+# -- the import --------------------------------------------------------------------------------
+
+def import_osm(path: str | Path, labels: Mapping[str, str] | None = None, *,
+               goal: str | Iterable[str] | None = None, goal_label: str = "main",
+               tolerance: float = 0.5, open_wall: float = 1.0, align: bool = True,
+               strict: bool = False, name: str | None = None, start: str | None = None) -> World:
+    """Read an OpenStreetMap indoor map (``.osm``, ``.osm.gz``, ``.osm.bz2``, ``.osm.pbf``)
+    as a :class:`~relnav.world.World` (see the module docstring)."""
+    p = Path(path)
+    osm = read_osm(p)
+    stem = p.name.split(".")[0] or "osm"
+    return world_from_osm(osm, labels, goal=goal, goal_label=goal_label, tolerance=tolerance,
+                          open_wall=open_wall, align=align, strict=strict, name=name,
+                          default_name=stem, start=start, stacklevel=4)
+
+
+def parse_osm(data: bytes | str, labels: Mapping[str, str] | None = None, *, source: str | None = None,
+              goal=None, goal_label: str = "main", tolerance: float = 0.5, open_wall: float = 1.0,
+              align: bool = True, strict: bool = False, name: str | None = None,
+              start: str | None = None) -> World:
+    """:func:`import_osm` of OSM XML text or bytes."""
+    osm = read_osm_xml(data, source)
+    return world_from_osm(osm, labels, goal=goal, goal_label=goal_label, tolerance=tolerance,
+                          open_wall=open_wall, align=align, strict=strict, name=name, start=start,
+                          stacklevel=4)
+
+
+def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goal=None,
+                   goal_label: str = "main", tolerance: float = 0.5, open_wall: float = 1.0,
+                   align: bool = True, strict: bool = False, name: str | None = None,
+                   default_name: str = "osm", start: str | None = None, stacklevel: int = 3) -> World:
+    """The pure core: parsed OSM objects in, a World out (see the module docstring)."""
+    if goal_label not in LABELS:
+        raise InputError(f"goal_label must be one of {', '.join(LABELS)}, got {goal_label!r}")
+    if not (isinstance(tolerance, (int, float)) and math.isfinite(tolerance) and tolerance >= 0):
+        raise InputError(f"tolerance must be a finite number >= 0, got {tolerance!r}")
+    if not (isinstance(open_wall, (int, float)) and math.isfinite(open_wall) and open_wall > 0):
+        raise InputError(f"open_wall must be a finite number > 0, got {open_wall!r}")
+    src = osm.source
+    warn = WarningCollector(src)
+    for d in osm.duplicates:
+        warn.add("duplicated id (first kept)", d)
+    matcher = LabelMatcher(label_mapping({**OSM_LABELS, **(labels or {})}))
+    outlines = [o for o in _outlines(osm) if _label(o, matcher, warn)]
+    if not outlines:
+        raise InputError("no indoor outline (indoor=room|corridor|area or buildingpart=room|corridor|"
+                         "hall|verticalpassage on a closed way or multipolygon)", path=src)
+    _levels(osm, outlines, warn)
+    proj = _project(osm, outlines, align)
+    doors = _doors(osm, outlines, proj, tolerance, strict, warn)
+    g = nx.Graph()
+    for o in outlines:
+        g.add_node(o.place)
+    for a, b in doors["edges"]:
+        g.add_edge(a, b)
+    for a, b in _open_links(outlines, tolerance, open_wall):
+        g.add_edge(a, b)
+    for a, b in _stacked_passages(outlines):
+        g.add_edge(a, b)
+    by_place = {o.place: o for o in outlines}
+    labels_of = {o.place: o.label for o in outlines}
+    if goal_ids(goal):
+        for gid in goal_ids(goal):
+            labels_of[_resolve_id(gid, by_place, src)] = goal_label
+    else:
+        for p in sorted(doors["emergency"]):
+            if labels_of[p] != goal_label:
+                labels_of[p] = "eExit"
+        for p in sorted(doors["entrances"]):
+            labels_of[p] = goal_label
+    if start is not None:
+        start = _resolve_id(start, by_place, src)
+    has_levels = any(o.levels is not None for o in outlines)
+    rects = _rects(outlines, min(max(SNAP_MIN, tolerance), SNAP_MAX), warn)
+    for o in outlines:
+        attrs = {"label": labels_of[o.place]}
+        if has_levels:
+            attrs["floor"] = sorted(o.levels or {0})
+        c = _centroid(o)
+        attrs["x"], attrs["y"] = round(c[0], 3), round(c[1], 3)
+        if o.place in rects:
+            attrs["rect"] = rects[o.place]
+        g.nodes[o.place].update(attrs)
+    g.graph.update(name=name or _building_name(osm) or default_name, goal_label=goal_label)
+    if start is not None:
+        g.graph["start"] = start
+    for p in sorted(g.nodes):
+        if g.degree(p) == 0:
+            warn.add("outline without any door", f"{p} ({by_place[p].what}, line {by_place[p].line})")
+    goals = [p for p in g.nodes if labels_of[p] == goal_label]
+    if not goals:
+        warn.add(f"no place labelled {goal_label} (the goal; no entrance=* node touches an outline)",
+                 NO_GOAL_HINT)
+    else:
+        reach = set()
+        for comp in nx.connected_components(g):
+            if comp & set(goals):
+                reach |= comp
+        bad = sorted(p for p in g.nodes if p not in reach)
+        if bad:
+            warn.add(f"places that cannot reach a {goal_label} place", ", ".join(bad))
+    warn.emit(stacklevel=stacklevel)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", BuildingImportWarning)   # its goal warning repeats the one above
+        return world_from_nx(g, source=src)
+
+
+def _resolve_id(gid: str, by_place: Mapping[str, _Outline], source) -> str:
+    s = gid.strip()
+    cands = [s]
+    m = re.fullmatch(r"(way|relation|w|r)/?(-?\d+)", s)
+    if m:
+        prefix = m.group(1)[0]
+        cands = [_place_name(prefix, int(m.group(2)))]
+    elif re.fullmatch(r"-?\d+", s):
+        cands = [_place_name("w", int(s)), _place_name("r", int(s))]
+    for c in cands:
+        if c in by_place:
+            return c
+    known = ", ".join(sorted(by_place)[:8]) + (" ..." if len(by_place) > 8 else "")
+    raise InputError(f"{gid!r} names no indoor outline of the file (outlines: {known})", path=source)
+
+
+def _building_name(osm: OsmData) -> str | None:
+    for table in (osm.relations, osm.ways):
+        for _oid, (_m, tags, _line) in sorted(table.items()):
+            if (tags.get("building") or tags.get("type") == "building") and tags.get("name"):
+                return tags["name"]
+    return None
+
+
+def _label(o: _Outline, matcher: LabelMatcher, warn) -> bool:
+    """Set ``o.label`` and ``o.open``; False when the mapping drops the outline."""
+    t = o.tags
+    texts: list[str] = []
+    vp = t.get("buildingpart:verticalpassage")
+    if vp:
+        texts += [vp, "vertical passage"]
+    if t.get("stairs") == "yes":
+        texts.append("stairs")
+    if t.get("highway") in ("elevator", "steps"):
+        texts.append(t["highway"])
+    if t.get("elevator") == "yes":
+        texts.append("elevator")
+    for k in ("room", "buildingpart", "indoor"):
+        if t.get(k):
+            texts.append(t[k])
+    lab = matcher.match(texts)
+    if lab in ("ignore", "door"):
+        return False
+    if vp and lab != "vPass":
+        lab = "vPass"
+    if lab is None:
+        warn.add("no label for outline (using ro)", f"{o.place} {texts!r} (line {o.line})")
+        lab = "ro"
+    o.label = lab
+    o.open = any((k, t.get(k)) in _OPEN for k in ("indoor", "buildingpart")) and lab != "vPass"
+    return True
+
+
+def _tag_levels(tags, what, warn) -> set[int] | None:
+    out: set[int] | None = None
+    for key, as_range in (("level", False), ("repeat_on", False),
+                          ("buildingpart:verticalpassage:floorrange", True)):
+        v = tags.get(key)
+        if v is None:
+            continue
+        try:
+            lv, frac = parse_levels(v, as_range=as_range)
+        except ValueError:
+            warn.add("unreadable level (ignored)", f"{what} {key}={v!r}")
+            continue
+        if frac:
+            warn.add("fractional level (rounded down)", f"{what} {key}={v!r}")
+        out = (out or set()) | lv
+    return out
+
+
+def _levels(osm: OsmData, outlines: list[_Outline], warn) -> None:
+    # IndoorOSM: type=level relations (level=N), or building relations with level_N roles
+    inherited: dict[tuple[str, int], set[int]] = defaultdict(set)
+    role_level: dict[int, int] = {}
+    for rid, (members, tags, _line) in osm.relations.items():
+        if tags.get("type") == "building":
+            for kind, ref, role in members:
+                m = re.fullmatch(r"level_?(-?\d+)", role or "")
+                if kind == "r" and m:
+                    role_level[ref] = int(m.group(1))
+    for rid, (members, tags, _line) in osm.relations.items():
+        if tags.get("type") != "level":
+            continue
+        lv = _tag_levels(tags, f"relation {rid}", warn)
+        if lv is None and rid in role_level:
+            lv = {role_level[rid]}
+        if not lv:
+            continue
+        for kind, ref, _role in members:
+            if kind in ("w", "r"):
+                inherited[(kind, ref)] |= lv
+    missing = []
+    for o in outlines:
+        lv = _tag_levels(o.tags, o.what, warn)
+        if lv is None:
+            lv = inherited.get((o.kind[0], o.oid)) or None
+        o.levels = lv
+        if lv is None:
+            missing.append(o)
+    if len(missing) < len(outlines):
+        for o in missing:
+            warn.add("outline without a level (put on level 0)", f"{o.place} (line {o.line})")
+            o.levels = {0}
+
+
+@dataclass
+class _Projection:
+    lat0: float
+    lon0: float
+    cos_t: float
+    sin_t: float
+    dx: float = 0.0
+    dy: float = 0.0
+
+    def raw(self, lat: float, lon: float) -> tuple[float, float]:
+        x = math.radians(lon - self.lon0) * EARTH_RADIUS * math.cos(math.radians(self.lat0))
+        y = math.radians(lat - self.lat0) * EARTH_RADIUS
+        return (x * self.cos_t + y * self.sin_t, -x * self.sin_t + y * self.cos_t)
+
+    def __call__(self, lat: float, lon: float) -> tuple[float, float]:
+        x, y = self.raw(lat, lon)
+        return (x - self.dx, y - self.dy)
+
+
+def _project(osm: OsmData, outlines: list[_Outline], align: bool) -> _Projection:
+    refs = {r for o in outlines for ring in o.rings + o.inner for r in ring}
+    lats = [osm.nodes[r][0] for r in refs]
+    lons = [osm.nodes[r][1] for r in refs]
+    proj = _Projection(sum(lats) / len(lats), sum(lons) / len(lons), 1.0, 0.0)
+    if align:
+        s = c = 0.0
+        for o in outlines:
+            for ring in o.rings:
+                pts = [proj.raw(osm.nodes[r][0], osm.nodes[r][1]) for r in ring]
+                for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+                    L = math.hypot(x1 - x0, y1 - y0)
+                    if L > 0:
+                        a = math.atan2(y1 - y0, x1 - x0)
+                        s += L * math.sin(4 * a)
+                        c += L * math.cos(4 * a)
+        theta = math.atan2(s, c) / 4 if (s or c) else 0.0
+        if abs(theta) < 1e-9:
+            theta = 0.0
+        proj.cos_t, proj.sin_t = math.cos(theta), math.sin(theta)
+    pts = [proj.raw(la, lo) for la, lo in zip(lats, lons)]
+    proj.dx = min(x for x, _ in pts)
+    proj.dy = min(y for _, y in pts)
+    for o in outlines:
+        o.outer_xy = [[proj(osm.nodes[r][0], osm.nodes[r][1]) for r in ring] for ring in o.rings]
+        inner_xy = [[proj(osm.nodes[r][0], osm.nodes[r][1]) for r in ring] for ring in o.inner]
+        o.xy = o.outer_xy + inner_xy
+        xs = [x for ring in o.outer_xy for x, _ in ring]
+        ys = [y for ring in o.outer_xy for _, y in ring]
+        o.box = (min(xs), min(ys), max(xs), max(ys))
+    return proj
+
+
+def _doors(osm, outlines, proj, tol, strict, warn) -> dict:
+    vertex_of: dict[int, list[int]] = defaultdict(list)
+    for i, o in enumerate(outlines):
+        for ring in o.rings + o.inner:
+            for r in set(ring):
+                vertex_of[r].append(i)
+    grid = _Grid(max(10.0, 4 * tol))
+    for i, o in enumerate(outlines):
+        b = o.box
+        grid.add(i, (b[0] - tol, b[1] - tol, b[2] + tol, b[3] + tol))
+    edges: set[tuple[str, str]] = set()
+    entrances: set[str] = set()
+    emergency: set[str] = set()
+
+    def report(kind, detail):
+        if strict:
+            raise InputError(f"{kind}: {detail}", path=osm.source, line=line)
+        warn.add(kind, detail)
+
+    for nid, (lat, lon, tags, line) in sorted(osm.nodes.items()):
+        entrance = tags.get("entrance")
+        is_entrance = entrance not in (None, "no")
+        if not (is_entrance or tags.get("door") not in (None, "no") or tags.get("indoor") == "door"):
+            continue
+        pt = proj(lat, lon)
+        own = _tag_levels(tags, f"node {nid}", warn)
+        if own is None:
+            own = set()
+            for i in vertex_of.get(nid, ()):
+                own |= outlines[i].levels or {0}
+        near: list[tuple[float, int]] = []
+        for i in grid.near((pt[0], pt[1], pt[0], pt[1])):
+            o = outlines[i]
+            d = 0.0 if i in vertex_of.get(nid, ()) else min(_ring_dist(pt, ring) for ring in o.xy)
+            if d <= tol:
+                near.append((d, i))
+        near.sort(key=lambda di: (di[0], outlines[di[1]].place))
+        levels = sorted(own) if own else sorted({lv for _, i in near for lv in (outlines[i].levels or {0})})
+        touched: set[str] = set()
+        if not near:
+            report("entrance touches no indoor outline" if is_entrance else "door touches no indoor outline",
+                   f"node {nid} (line {line})" if line else f"node {nid}")
+            continue
+        for lv in levels or [0]:
+            side = [(d, i) for d, i in near if lv in (outlines[i].levels or {0})]
+            names = [outlines[i].place for _, i in side]
+            touched.update(names)
+            if len(side) == 2:
+                edges.add(tuple(sorted(names)))          # type: ignore[arg-type]
+            elif len(side) == 1 and not is_entrance:
+                report("door touches one outline only", f"node {nid} ({names[0]}, level {lv})")
+            elif len(side) >= 3:
+                if side[2][0] - side[1][0] > 1e-6:
+                    edges.add(tuple(sorted(names[:2])))   # type: ignore[arg-type]
+                    report("door touches three or more outlines (joined the two nearest)",
+                           f"node {nid} ({', '.join(names)}; joined {names[0]}, {names[1]})")
+                else:
+                    report("door touches three or more outlines (dropped: cannot tell which two)",
+                           f"node {nid} ({', '.join(names)})")
+        if is_entrance:
+            (emergency if entrance == "emergency" else entrances).update(touched)
+    return {"edges": edges, "entrances": entrances, "emergency": emergency}
+
+
+def _common_level(a: _Outline, b: _Outline) -> bool:
+    return bool((a.levels or {0}) & (b.levels or {0}))
+
+
+def _boxes_meet(a, b, tol) -> bool:
+    return a[0] - tol <= b[2] and b[0] - tol <= a[2] and a[1] - tol <= b[3] and b[1] - tol <= a[3]
+
+
+def _open_links(outlines, tol, open_wall) -> list[tuple[str, str]]:
+    opens = [o for o in outlines if o.open]
+    out = []
+    for i, a in enumerate(opens):
+        for b in opens[i + 1:]:
+            if not (_common_level(a, b) and _boxes_meet(a.box, b.box, tol)):
+                continue
+            shared = sum(_shared_length(ra, rb, tol) for ra in a.outer_xy for rb in b.outer_xy)
+            ca, cb = _centroid(a), _centroid(b)
+            inside = any(_inside(ca, r) for r in b.outer_xy) or any(_inside(cb, r) for r in a.outer_xy)
+            if shared >= open_wall or inside:
+                out.append((a.place, b.place))
+    return out
+
+
+def _stacked_passages(outlines) -> list[tuple[str, str]]:
+    vps = [o for o in outlines if o.label == "vPass" and o.levels]
+    out = []
+    for i, a in enumerate(vps):
+        for b in vps[i + 1:]:
+            la, lb = a.levels or set(), b.levels or set()
+            if la & lb or not any(abs(x - y) == 1 for x in la for y in lb):
+                continue
+            ox = min(a.box[2], b.box[2]) - max(a.box[0], b.box[0])
+            oy = min(a.box[3], b.box[3]) - max(a.box[1], b.box[1])
+            small = min((a.box[2] - a.box[0]) * (a.box[3] - a.box[1]), (b.box[2] - b.box[0]) * (b.box[3] - b.box[1]))
+            if ox > 0 and oy > 0 and small > 0 and ox * oy >= 0.25 * small:
+                out.append((a.place, b.place))
+    return out
+
+
+def _centroid(o: _Outline) -> tuple[float, float]:
+    rings = [(r, 1) for r in o.outer_xy] + [(r, -1) for r in o.xy[len(o.outer_xy):]]
+    _a, c = _area_centroid(rings)
+    if c is None:
+        pts = [p for r in o.outer_xy for p in r[:-1]] or [p for r in o.outer_xy for p in r]
+        c = (sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts))
+    return c
+
+
+def _snap(values: list[float], snap: float) -> dict[float, float]:
+    out: dict[float, float] = {}
+    vs = sorted(set(values))
+    anchor = None
+    for v in vs:
+        if anchor is None or v - anchor > snap:
+            anchor = v
+        out[v] = round(anchor, 3)
+    return out
+
+
+def _rects(outlines, snap, warn) -> dict[str, tuple[float, float, float, float]]:
+    sx = _snap([v for o in outlines for v in (o.box[0], o.box[2])], snap)
+    sy = _snap([v for o in outlines for v in (o.box[1], o.box[3])], snap)
+    out = {}
+    for o in outlines:
+        r = (sx[o.box[0]], sy[o.box[1]], sx[o.box[2]], sy[o.box[3]])
+        if r[2] - r[0] <= 0 or r[3] - r[1] <= 0:
+            warn.add("outline without area (no rect/5)", f"{o.place} (line {o.line})")
+            continue
+        out[o.place] = r
+    return out

@@ -1,0 +1,483 @@
+"""OpenStreetMap indoor import: conformance suite (IndoorOSM, Simple Indoor Tagging), broken input,
+pbf through pyosmium, random tag soups (hypothesis), and import -> navigate/compare end to end.
+
+The files in tests/data/osm/ are written the way the OSM wiki documents the two schemes and the
+way OSM editors and extracts write XML (API 0.6 attributes, <bounds>, real-looking ids, a building
+in Freiburg).
+"""
+import math
+import sys
+import warnings
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from relnav.buildings import BuildingImportWarning, geometry_problems
+from relnav.buildings.osm import import_osm, parse_levels, parse_osm, read_osm
+from relnav.errors import InputError
+from relnav.navigation import LabelPreferencePolicy, navigate, optimal_steps
+from relnav.world import World
+
+DATA = Path(__file__).parent / "data" / "osm"
+SIT = DATA / "sit_office.osm"
+HOTEL = DATA / "indoorosm_hotel.osm"
+
+
+def places_by(path, key):
+    """tag value -> place name, for the outlines of an OSM file that carry ``key``."""
+    osm = read_osm(path)
+    out = {}
+    for wid, (_refs, tags, _line) in osm.ways.items():
+        if key in tags and ("indoor" in tags or "buildingpart" in tags):
+            out[(tags[key], tags.get("level"))] = f"w{wid}"
+    for rid, (_m, tags, _line) in osm.relations.items():
+        if key in tags and tags.get("type") == "multipolygon":
+            out[(tags[key], tags.get("level"))] = f"r{rid}"
+    return out
+
+
+def node_with(path, **tags):
+    osm = read_osm(path)
+    return [nid for nid, (_la, _lo, t, _l) in osm.nodes.items() if all(t.get(k) == v for k, v in tags.items())]
+
+
+def _quiet(fn, *a, **k):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", BuildingImportWarning)
+        return fn(*a, **k)
+
+
+# -- Simple Indoor Tagging ----------------------------------------------------------------------
+
+def test_sit_office_places_labels_levels_and_doors():
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = import_osm(SIT)
+    msgs = [str(r.message) for r in rec]
+    balcony = node_with(SIT, description="balcony")[0]
+    # the balcony door (outside wall of room 1.01, level 1) is the one report
+    assert len(msgs) == 1 and msgs[0].startswith(f"{SIT}: door touches one outline only: 1: node {balcony} (")
+    assert w.name == "Institutsgebäude 101"
+    ref = places_by(SIT, "ref")
+    name = places_by(SIT, "name")
+    foyer, corr0, corr1 = name[("Foyer", "0")], name[("Flur EG", "0")], name[("Flur OG", "1")]
+    stairs, lift, toilets = ref[("T1", "0")], ref[("A1", "0;1")], ref[("0.03", "0")]
+    lecture = ref[("0.04", "0")]
+    assert lecture.startswith("r")                      # the multipolygon relation
+    assert len(w.labels) == 13
+    assert w.labels[foyer] == "main"                    # indoor=area touched by entrance=main
+    assert w.labels[corr0] == w.labels[corr1] == "hPass"
+    assert w.labels[stairs] == "vPass" and w.labels[lift] == "vPass"        # stairs=yes, highway=elevator
+    assert w.labels[toilets] == "ro" and w.labels[lecture] == "ro"
+    assert sorted(w.labels.values()).count("ro") == 8
+    assert w.floors[stairs] == (0, 1)                    # level=0 + repeat_on=1
+    assert w.floors[lift] == (0, 1)                      # level=0;1
+    assert w.floors[corr1] == (1,) and w.floors[foyer] == (0,)
+    e = set(w.edges)
+
+    def con(a, b):
+        return (min(a, b), max(a, b)) in e
+    assert con(foyer, corr0)                             # open area and corridor share a wall: no door needed
+    assert con(toilets, corr0)                           # the door lies on the toilets' outline only
+    assert con(stairs, corr0) and con(stairs, corr1)     # one door node with level=0;1
+    assert con(lift, corr0) and con(lift, corr1)
+    assert con(lecture, corr0)
+    assert not con(corr0, corr1) and not any(foyer in x and toilets in x for x in e)
+    assert len(e) == 13
+    # geometry: centroids and bounding boxes in metres, rectangles that touch at every door
+    cx, cy = w.coords[lecture]                           # the column (an inner ring) moves the centroid
+    assert cx == pytest.approx(16.064, abs=0.02) and cy == pytest.approx(11.526, abs=0.02)
+    x0, y0, x1, y1 = w.rects[ref[("0.01", "0")]]
+    assert (x0, y0, x1, y1) == pytest.approx((8, 0, 14, 6), abs=0.2)
+    assert geometry_problems(w) == []
+    # from the kitchen on level 1 to the foyer: kitchen, corridor, stairs or lift, corridor, foyer
+    kitchen = ref[("1.04", "1")]
+    assert optimal_steps(w)[kitchen] == 4
+    res = navigate(w, LabelPreferencePolicy(), kitchen, seed=1)
+    assert res.reached and res.path[-1] == foyer
+
+
+def test_sit_goal_option_replaces_the_entrances():
+    ref = places_by(SIT, "ref")
+    name = places_by(SIT, "name")
+    w = _quiet(import_osm, SIT, goal=ref[("1.03", "1")].replace("w", "way/"))
+    assert w.goals() == [ref[("1.03", "1")]]
+    assert w.labels[name[("Foyer", "0")]] == "hPass"     # an area is a horizontal passage
+    w2 = _quiet(import_osm, SIT, goal=f"{ref[('0.04', '0')][1:]},{ref[('1.01', '1')]}")
+    assert w2.goals() == sorted([ref[("0.04", "0")], ref[("1.01", "1")]])
+    with pytest.raises(InputError, match="'w1' names no indoor outline"):
+        _quiet(import_osm, SIT, goal="w1")
+
+
+def test_labels_mapping_over_the_osm_defaults():
+    ref = places_by(SIT, "ref")
+    w = _quiet(import_osm, SIT, {"toilets": "eExit", "kitchen": "ignore"})
+    assert w.labels[ref[("0.03", "0")]] == "eExit"
+    assert ref[("1.04", "1")] not in w.labels
+
+
+# -- IndoorOSM ------------------------------------------------------------------------------------
+
+def test_indoorosm_hotel_levels_floorrange_and_one_sided_doors():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")                 # a clean file: nothing to report
+        w = import_osm(HOTEL)
+    assert w.name == "Hotel am Seepark"
+    name = {k[0]: v for k, v in places_by(HOTEL, "name").items()}
+    stairs, lift, hall = name["Treppenhaus"], name["Aufzug"], name["Empfangshalle"]
+    assert w.labels[stairs] == w.labels[lift] == "vPass"
+    assert w.floors[stairs] == (-1, 0, 1, 2)           # buildingpart:verticalpassage:floorrange=-1 to 2
+    assert w.floors[lift] == (0, 1, 2)                 # floorrange=0;2
+    assert w.labels[hall] == "main"                    # buildingpart=hall with the entrance
+    for level in (-1, 0, 1, 2):                        # levels from the type=level relations
+        assert w.floors[name[f"Flur {level}"]] == (level,)
+        assert w.labels[name[f"Flur {level}"]] == "hPass"
+        # the stairwell is one way; on levels -1, 1, 2 its doors lie on the corridor's outline only
+        assert tuple(sorted((stairs, name[f"Flur {level}"]))) in w.edges
+    assert tuple(sorted((lift, name["Flur 2"]))) in w.edges
+    assert not any(lift in e and name["Flur -1"] in e for e in w.edges)
+    assert tuple(sorted((hall, name["Flur 0"]))) in w.edges        # hall and corridor: open
+    assert len(w.edges) == 16
+    assert geometry_problems(w) == []
+    assert optimal_steps(w)[name["Zimmer 201"]] == 4
+    assert navigate(w, LabelPreferencePolicy(), name["Zimmer 201"], seed=0).reached
+
+
+def test_hall_without_entrance_is_a_corridor_unless_mapped():
+    text = HOTEL.read_text().replace("<tag k=\"entrance\" v=\"main\" />", "")
+    name = {k[0]: v for k, v in places_by(HOTEL, "name").items()}
+    with pytest.warns(BuildingImportWarning, match="--goal ID"):
+        w = parse_osm(text)
+    assert w.goals() == [] and w.labels[name["Empfangshalle"]] == "hPass"
+    w2 = parse_osm(text, {"hall": "main"})
+    assert w2.goals() == [name["Empfangshalle"]]
+
+
+def test_pbf_through_pyosmium(tmp_path):
+    osmium = pytest.importorskip("osmium")
+    pbf = tmp_path / "hotel.osm.pbf"
+    writer = osmium.SimpleWriter(str(pbf))
+
+    class Copy(osmium.SimpleHandler):
+        def node(self, n):
+            writer.add_node(n)
+
+        def way(self, w):
+            writer.add_way(w)
+
+        def relation(self, r):
+            writer.add_relation(r)
+
+    Copy().apply_file(str(HOTEL))
+    writer.close()
+    a, b = import_osm(HOTEL), import_osm(pbf)
+    assert a.labels == b.labels and a.edges == b.edges and a.floors == b.floors and a.name == b.name
+    for p in a.rects:
+        assert b.rects[p] == pytest.approx(a.rects[p], abs=1e-3)
+
+
+def test_pbf_without_pyosmium_names_the_extra(tmp_path, monkeypatch):
+    f = tmp_path / "x.osm.pbf"
+    f.write_bytes(b"\x00\x00\x00\x0d")
+    monkeypatch.setitem(sys.modules, "osmium", None)
+    with pytest.raises(InputError, match=r"pyosmium.*relnav\[osm\]"):
+        import_osm(f)
+
+
+# -- broken input -----------------------------------------------------------------------------
+
+def test_missing_node():
+    f = DATA / "broken_missing_node.osm"
+    with pytest.raises(InputError) as ei:
+        import_osm(f)
+    line = ei.value.line
+    assert str(ei.value).startswith(f"{f}:{line}: missing node: 6100009999 (in way ")
+    assert "<way id=" in f.read_text().splitlines()[line - 1]
+
+
+def test_unclosed_way():
+    f = DATA / "broken_unclosed_way.osm"
+    with pytest.raises(InputError) as ei:
+        import_osm(f)
+    wid = f.read_text().splitlines()[ei.value.line - 1].split("'")[1]
+    assert str(ei.value).startswith(f"{f}:{ei.value.line}: unclosed way: {wid} (")
+
+
+def test_doors_between_three_outlines_and_one_sided_doors():
+    f = DATA / "broken_three_outlines.osm"
+    ref = places_by(f, "ref")
+    corr = next(p for p in _quiet(import_osm, f).labels if _quiet(import_osm, f).labels[p] == "hPass")
+    r1, r2, r3 = ref[("R1", "0")], ref[("R2", "0")], ref[("R3", "0")]
+    t_node = node_with(f, door="yes")[0]
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = import_osm(f)
+    msgs = "\n".join(str(r.message) for r in rec)
+    assert (f"{f}: door touches three or more outlines (dropped: cannot tell which two): 1: node {t_node} "
+            in msgs)
+    assert "door touches three or more outlines (joined the two nearest): 1: node" in msgs
+    assert f"joined {corr}, {r2}" in msgs
+    assert "door touches one outline only: 1: node" in msgs and f"({r3}, level 0)" in msgs
+    assert set(w.edges) == {tuple(sorted((corr, r2)))}
+    assert w.labels[r1] == "main"                        # entrance=yes on R1's outside wall
+    with pytest.raises(InputError, match=f"door touches three or more outlines.*: node {t_node}"):
+        _quiet(import_osm, f, strict=True)
+
+
+def _osm(body: str) -> str:
+    return f"<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6' generator='test'>\n{body}\n</osm>\n"
+
+
+def _square(nid0, wid, x0, y0, size, tags, lat0=48.0, lon0=7.8, extra_nodes=""):
+    """Nodes and a closed way of a square (metres -> degrees near lat0)."""
+    mlat, mlon = 111194.93, 111194.93 * math.cos(math.radians(lat0))
+    pts = [(x0, y0), (x0 + size, y0), (x0 + size, y0 + size), (x0, y0 + size)]
+    nodes = "".join(f"<node id='{nid0 + i}' lat='{lat0 + y / mlat:.8f}' lon='{lon0 + x / mlon:.8f}'/>\n"
+                    for i, (x, y) in enumerate(pts))
+    refs = "".join(f"<nd ref='{nid0 + i}'/>" for i in range(4)) + f"<nd ref='{nid0}'/>"
+    tg = "".join(f"<tag k={quoteattr(k)} v={quoteattr(v)}/>" for k, v in tags.items())
+    return nodes + extra_nodes + f"<way id='{wid}'>{refs}{tg}</way>\n"
+
+
+def test_xml_safety_and_structure_errors():
+    good = _osm(_square(1, 10, 0, 0, 4, {"indoor": "room"}))
+    with pytest.raises(InputError, match="DTD"):
+        parse_osm(good.replace("<osm ", "<!DOCTYPE osm [<!ENTITY x 'y'>]>\n<osm ", 1))
+    with pytest.raises(InputError, match="not well-formed") as ei:
+        parse_osm("<osm>\n<way id='1'>\n</osm>", source="x.osm")
+    assert ei.value.line == 3
+    with pytest.raises(InputError, match="root element <gpx>"):
+        parse_osm("<gpx/>")
+    with pytest.raises(InputError, match="no indoor outline"):
+        parse_osm(_osm("<node id='1' lat='1' lon='2'/>"))
+    with pytest.raises(InputError, match="bad coordinates: node 1"):
+        parse_osm(_osm("<node id='1' lat='91' lon='2'/>"))
+    with pytest.raises(InputError, match="bad way id: 'x'"):
+        parse_osm(_osm("<way id='x'/>"))
+    # a multipolygon whose outer ways do not close, one naming a way not in the file
+    ways = _square(1, 10, 0, 0, 4, {})
+    with pytest.raises(InputError, match="unclosed multipolygon ring: relation 7"):
+        parse_osm(_osm(ways + "<way id='11'><nd ref='1'/><nd ref='2'/><nd ref='3'/></way>"
+                       "<relation id='7'><member type='way' ref='11' role='outer'/>"
+                       "<tag k='type' v='multipolygon'/><tag k='indoor' v='room'/></relation>"))
+    with pytest.raises(InputError, match="missing way: 99 \\(member of relation 7\\)"):
+        parse_osm(_osm(ways + "<relation id='7'><member type='way' ref='99' role='outer'/>"
+                       "<tag k='type' v='multipolygon'/><tag k='indoor' v='room'/></relation>"))
+    # deleted objects (JOSM) are skipped, negative ids get names Prolog can read
+    w = parse_osm(_osm(_square(-5, -3, 0, 0, 4, {"indoor": "room"})
+                       + _square(20, 30, 9, 9, 3, {"indoor": "room"}).replace("<way id='30'>",
+                                                                             "<way id='30' action='delete'>")))
+    assert list(w.labels) == ["wm3"]
+
+
+@pytest.mark.parametrize("value,levels,frac", [
+    ("0", {0}, False), ("-1", {-1}, False), ("0;1", {0, 1}, False), ("-1-2", {-1, 0, 1, 2}, False),
+    ("-2--1", {-2, -1}, False), ("1 to 3", {1, 2, 3}, False), ("3-1", {1, 2, 3}, False),
+    ("0;2-3", {0, 2, 3}, False), ("0.5", {0}, True), ("-0.5", {-1}, True)])
+def test_parse_levels(value, levels, frac):
+    assert parse_levels(value) == (levels, frac)
+
+
+def test_parse_levels_floorrange_and_rejects():
+    assert parse_levels("-1;2", as_range=True) == ({-1, 0, 1, 2}, False)
+    assert parse_levels("-1 to 2", as_range=True) == ({-1, 0, 1, 2}, False)
+    for bad in ("", "ground", "1-", "0;;x", "1-100000", "nan", "1e3"):
+        with pytest.raises(ValueError):
+            parse_levels(bad)
+
+
+def test_unreadable_and_missing_levels_are_reported():
+    body = (_square(1, 10, 0, 0, 4, {"indoor": "room", "level": "ground"})
+            + _square(11, 20, 0, 4, 4, {"indoor": "corridor", "level": "1"}))
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = parse_osm(_osm(body), source="l.osm")
+    msgs = "\n".join(str(r.message) for r in rec)
+    assert "l.osm: unreadable level (ignored): 1: way 10 level='ground'" in msgs
+    assert "l.osm: outline without a level (put on level 0): 1: w10" in msgs
+    assert w.floors == {"w10": (0,), "w20": (1,)}
+
+
+def test_areas_inside_corridors_and_stairs_mapped_per_level():
+    lat0, lon0 = 48.0, 7.8
+    mlat, mlon = 111194.93, 111194.93 * math.cos(math.radians(lat0))
+    body = (_square(1, 10, 0, 0, 10, {"indoor": "corridor", "level": "0"})
+            + _square(11, 20, 2, 2, 3, {"indoor": "area", "level": "0", "name": "Wartebereich"})
+            + _square(21, 30, 10, 0, 4, {"indoor": "room", "stairs": "yes", "level": "0"})
+            + _square(31, 40, 10.05, 0.05, 3.9, {"indoor": "room", "room": "stairs", "level": "1"})
+            + _square(41, 50, 0, 0, 10, {"indoor": "corridor", "level": "1"})
+            + f"<node id='99' lat='{lat0 + 2 / mlat:.8f}' lon='{lon0 + 10 / mlon:.8f}'>"
+              "<tag k='door' v='yes'/><tag k='level' v='0;1'/></node>")
+    w = _quiet(parse_osm, _osm(body), goal="w10")
+    assert ("w10", "w20") in w.edges                     # the area lies inside the corridor
+    assert ("w30", "w40") in w.edges                     # stairs of level 0 under stairs of level 1
+    assert ("w10", "w30") in w.edges and ("w40", "w50") in w.edges   # the door with level=0;1
+
+
+def test_rotated_building_is_aligned_for_the_simulator():
+    """A building whose walls run at 30 degrees from east gets axis-aligned touching rectangles."""
+    lat0, lon0 = 47.99, 7.84
+    mlat, mlon = 111194.93, 111194.93 * math.cos(math.radians(lat0))
+    c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
+    pts = {1: (0, 0), 2: (6, 0), 3: (6, 4), 4: (0, 4), 5: (12, 0), 6: (12, 4), 7: (3, 0), 8: (6, 2)}
+    tags = {7: "<tag k='entrance' v='main'/>", 8: "<tag k='door' v='yes'/>"}
+
+    def node(i):
+        x, y = pts[i]
+        rx, ry = c * x - s * y, s * x + c * y
+        return f"<node id='{i}' lat='{lat0 + ry / mlat:.9f}' lon='{lon0 + rx / mlon:.9f}'>{tags.get(i, '')}</node>"
+
+    def way(wid, refs, kind):
+        return (f"<way id='{wid}'>" + "".join(f"<nd ref='{r}'/>" for r in refs)
+                + f"<tag k='indoor' v='{kind}'/></way>")
+    body = "\n".join([node(i) for i in pts] + [way(1, [1, 7, 2, 8, 3, 4, 1], "corridor"),
+                                               way(2, [2, 5, 6, 3, 8, 2], "room")])
+    w = parse_osm(_osm(body))
+    assert w.edges == (("w1", "w2"),) and w.goals() == ["w1"]
+    assert w.rects["w1"] == pytest.approx((0, 0, 6, 4), abs=0.01)
+    assert w.rects["w2"] == pytest.approx((6, 0, 12, 4), abs=0.01)
+    assert geometry_problems(w) == []
+    north_up = parse_osm(_osm(body), align=False)
+    assert north_up.rects["w1"][2] - north_up.rects["w1"][0] > 6.5     # a rotated box is larger
+
+
+# -- random input never gives a traceback -------------------------------------------------------
+
+_KEYS = ["indoor", "buildingpart", "level", "repeat_on", "door", "entrance", "stairs", "highway", "room",
+         "buildingpart:verticalpassage", "buildingpart:verticalpassage:floorrange", "type", "name"]
+_VALUES = ["room", "corridor", "area", "level", "hall", "verticalpassage", "yes", "no", "main", "emergency",
+           "stairway", "elevator", "toilets", "multipolygon", "level", "0", "1", "-1", "0;1", "-1-2", "1 to 3",
+           "0.5", "x", "", "-1;2", "99999-0", "stairs"]
+_text = st.text(alphabet="abc019-;. _", max_size=8)
+_tags = st.dictionaries(st.sampled_from(_KEYS), st.one_of(st.sampled_from(_VALUES), _text), max_size=5)
+
+
+@st.composite
+def tag_soups(draw):
+    n = draw(st.integers(1, 10))
+    ids = draw(st.lists(st.integers(-3, 30), min_size=n, max_size=n, unique=True))
+    parts = []
+    for i in ids:
+        lat = 48.0 + draw(st.floats(-2e-4, 2e-4, allow_nan=False))
+        lon = 7.8 + draw(st.floats(-2e-4, 2e-4, allow_nan=False))
+        tg = "".join(f"<tag k={quoteattr(k)} v={quoteattr(v)}/>" for k, v in draw(_tags).items())
+        parts.append(f"<node id='{i}' lat='{lat!r}' lon='{lon!r}'>{tg}</node>")
+    way_ids = draw(st.lists(st.integers(1, 8), max_size=6, unique=True))
+    for wid in way_ids:
+        refs = draw(st.lists(st.sampled_from(ids + [77]), min_size=0, max_size=7))
+        if refs and draw(st.booleans()):
+            refs.append(refs[0])
+        tg = "".join(f"<tag k={quoteattr(k)} v={quoteattr(v)}/>" for k, v in draw(_tags).items())
+        parts.append(f"<way id='{wid}'>" + "".join(f"<nd ref='{r}'/>" for r in refs) + tg + "</way>")
+    for rid in draw(st.lists(st.integers(1, 3), max_size=2, unique=True)):
+        members = draw(st.lists(st.tuples(st.sampled_from(["way", "node", "relation"]),
+                                          st.sampled_from(way_ids + [55]),
+                                          st.sampled_from(["outer", "inner", "", "level_0"])), max_size=4))
+        tg = "".join(f"<tag k={quoteattr(k)} v={quoteattr(v)}/>" for k, v in draw(_tags).items())
+        parts.append(f"<relation id='{rid}'>" + "".join(f"<member type='{t}' ref='{r}' role='{ro}'/>"
+                                                         for t, r, ro in members) + tg + "</relation>")
+    return _osm("\n".join(parts))
+
+
+_PLACE = st.sampled_from([("indoor", "room"), ("indoor", "corridor"), ("indoor", "area"),
+                          ("buildingpart", "room"), ("buildingpart", "hall"), ("buildingpart", "verticalpassage"),
+                          ("buildingpart", "corridor"), ("indoor", "level")])
+
+
+@st.composite
+def indoor_soups(draw):
+    """Closed outlines over random lattice nodes (overlapping, self-intersecting, degenerate), random
+    doors and levels, now and then a missing node, an open way or a multipolygon."""
+    n = draw(st.integers(3, 12))
+    ids = list(range(100, 100 + n))
+    coords = draw(st.lists(st.tuples(st.integers(0, 4), st.integers(0, 4)), min_size=n, max_size=n))
+    parts = []
+    for i, (gx, gy) in zip(ids, coords):
+        tg = draw(st.one_of(st.just({}), _tags, st.just({"door": "yes"}), st.just({"entrance": "main"})))
+        tg = "".join(f"<tag k={quoteattr(k)} v={quoteattr(v)}/>" for k, v in tg.items())
+        lat, lon = 48.0 + gy * 3 / 111195, 7.8 + gx * 3 / 74400
+        parts.append(f"<node id='{i}' lat='{lat!r}' lon='{lon!r}'>{tg}</node>")
+    way_ids = []
+    for wid in range(1, draw(st.integers(1, 7))):
+        ring = draw(st.lists(st.sampled_from(ids), min_size=3, max_size=5, unique=True))
+        shape = draw(st.sampled_from(["closed"] * 8 + ["open", "missing"]))
+        refs = ring + ([ring[0]] if shape != "open" else []) + ([999] if shape == "missing" else [])
+        if shape == "missing":
+            refs = [999] + refs[1:-1] + [999]
+        k, v = draw(_PLACE)
+        tags = {k: v, **draw(_tags)} if draw(st.booleans()) else {k: v}
+        if draw(st.integers(0, 5)) == 0:
+            tags = {}
+            way_ids.append(wid)
+        tg = "".join(f"<tag k={quoteattr(k)} v={quoteattr(v)}/>" for k, v in tags.items())
+        parts.append(f"<way id='{wid}'>" + "".join(f"<nd ref='{r}'/>" for r in refs) + tg + "</way>")
+    if way_ids and draw(st.booleans()):
+        members = "".join(f"<member type='way' ref='{w}' role='{draw(st.sampled_from(['outer', 'inner', '']))}'/>"
+                          for w in way_ids)
+        parts.append(f"<relation id='1'>{members}<tag k='type' v='multipolygon'/><tag k='indoor' v='room'/>"
+                     "</relation>")
+    return _osm("\n".join(parts))
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.one_of(tag_soups(), indoor_soups()), st.sampled_from([0.0, 0.5, 3.0]), st.booleans())
+def test_random_tag_soups_give_a_world_or_an_input_error(text, tol, strict):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", BuildingImportWarning)
+        try:
+            w = parse_osm(text, source="soup.osm", tolerance=tol, strict=strict)
+        except InputError as exc:
+            assert str(exc)
+            return
+    assert isinstance(w, World) and w.labels
+    assert set(w.rects) <= set(w.labels) and all(r[0] < r[2] and r[1] < r[3] for r in w.rects.values())
+
+
+# -- end to end ---------------------------------------------------------------------------------
+
+def test_import_osm_then_navigate_and_compare(tmp_path, capsys):
+    from relnav.cli import main
+    from relnav.loading import read_world
+
+    out = tmp_path / "office.pl"
+    assert main(["import", "osm", str(SIT), "--out", str(out)]) == 0
+    io = capsys.readouterr()
+    assert "wrote world Institutsgebäude 101: 13 places, 13 doors, floors 0..1" in io.out
+    assert "door touches one outline only" in io.err
+    world = read_world(str(out))
+    assert len(world.labels) == 13 and world.goals() == [places_by(SIT, "name")[("Foyer", "0")]]
+    assert world.coords[places_by(SIT, "ref")[("0.04", "0")]][0] == pytest.approx(16.064, abs=0.02)
+    kitchen = places_by(SIT, "ref")[("1.04", "1")]
+    assert main(["navigate", "--world", str(out), "--policy", "builtin:label-preference",
+                 "--start", kitchen, "--json"]) == 0
+    import json
+    run = json.loads(capsys.readouterr().out)
+    assert run["reached"] and run["optimal_steps"] == 4
+    assert main(["compare", "--world", str(out), "--policy", "builtin:label-preference", "--runs", "2",
+                 "--json"]) == 0
+    cmp = json.loads(capsys.readouterr().out)
+    assert cmp["policy"]["reached"] == cmp["policy"]["runs"] == 24
+    assert cmp["optimal"]["mean"] <= cmp["policy"]["mean"] <= cmp["lrta"]["mean"]
+    # --goal, --tolerance 0 (the toilets' one-sided door is then not matched), --strict
+    assert main(["import", "osm", str(SIT), "--goal", kitchen, "--tolerance", "0", "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    toilets_door = node_with(SIT, wheelchair="yes")[0]
+    assert "door touches one outline only: 3:" in err and f"node {toilets_door} (" in err
+    assert read_world(str(out)).goals() == [kitchen]
+    assert main(["import", "osm", str(SIT), "--strict", "--out", str(tmp_path / "s.pl")]) == 2
+    assert "door touches one outline only: node" in capsys.readouterr().err
+    assert not (tmp_path / "s.pl").exists()
+    assert main(["import", "osm", str(DATA / "broken_missing_node.osm"), "--out", str(tmp_path / "b.pl")]) == 2
+    assert "missing node: 6100009999" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_drive_on_an_osm_import(tmp_path, capsys):
+    from relnav.cli import main
+
+    out = tmp_path / "hotel.pl"
+    assert main(["import", "osm", str(HOTEL), "--out", str(out)]) == 0
+    room = {k[0]: v for k, v in places_by(HOTEL, "name").items()}["Zimmer 201"]
+    assert main(["drive", str(out), "--policy", "builtin:label-preference", "--start", room,
+                 "--backend", "kinematic"]) == 0
+    assert "reached the goal" in capsys.readouterr().out
