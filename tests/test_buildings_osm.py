@@ -178,6 +178,20 @@ def test_pbf_through_pyosmium(tmp_path):
         assert b.rects[p] == pytest.approx(a.rects[p], abs=1e-3)
 
 
+def test_compressed_xml(tmp_path):
+    import bz2
+    import gzip
+
+    a = import_osm(HOTEL)
+    for suffix, pack in ((".osm.gz", gzip.compress), (".osm.bz2", bz2.compress)):
+        f = tmp_path / ("hotel" + suffix)
+        f.write_bytes(pack(HOTEL.read_bytes()))
+        b = import_osm(f)
+        assert (b.labels, b.edges, b.floors, b.rects) == (a.labels, a.edges, a.floors, a.rects)
+    with pytest.raises(InputError, match="cannot read OSM file"):
+        import_osm(tmp_path / "missing.osm")
+
+
 def test_pbf_without_pyosmium_names_the_extra(tmp_path, monkeypatch):
     f = tmp_path / "x.osm.pbf"
     f.write_bytes(b"\x00\x00\x00\x0d")

@@ -262,8 +262,8 @@ def read_osm(path: str | Path) -> OsmData:
             data = bz2.decompress(p.read_bytes())
         else:
             data = p.read_bytes()
-    except OSError as exc:
-        raise InputError(f"cannot read OSM file: {exc.strerror or exc}", path=str(p)) from None
+    except (OSError, EOFError, ValueError) as exc:      # missing, unreadable, truncated or bad archives
+        raise InputError(f"cannot read OSM file: {getattr(exc, 'strerror', None) or exc}", path=str(p)) from None
     return read_osm_xml(data, source=str(p))
 
 
@@ -809,6 +809,11 @@ def _doors(osm, outlines, proj, tol, strict, warn) -> dict:
         near: list[tuple[float, int]] = []
         for i in grid.near((pt[0], pt[1], pt[0], pt[1])):
             o = outlines[i]
+            if own and not own & (o.levels or {0}):
+                continue
+            b = o.box
+            if not (b[0] - tol <= pt[0] <= b[2] + tol and b[1] - tol <= pt[1] <= b[3] + tol):
+                continue
             d = 0.0 if i in vertex_of.get(nid, ()) else min(_ring_dist(pt, ring) for ring in o.xy)
             if d <= tol:
                 near.append((d, i))
@@ -850,9 +855,16 @@ def _boxes_meet(a, b, tol) -> bool:
 
 def _open_links(outlines, tol, open_wall) -> list[tuple[str, str]]:
     opens = [o for o in outlines if o.open]
+    grid = _Grid(10.0)
+    for i, o in enumerate(opens):
+        grid.add(i, o.box)
     out = []
     for i, a in enumerate(opens):
-        for b in opens[i + 1:]:
+        ex = (a.box[0] - tol, a.box[1] - tol, a.box[2] + tol, a.box[3] + tol)
+        for j in sorted(grid.near(ex)):
+            if j <= i:
+                continue
+            b = opens[j]
             if not (_common_level(a, b) and _boxes_meet(a.box, b.box, tol)):
                 continue
             shared = sum(_shared_length(ra, rb, tol) for ra in a.outer_xy for rb in b.outer_xy)
