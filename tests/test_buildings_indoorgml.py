@@ -337,3 +337,19 @@ def test_cli_import_goal_and_the_no_goal_message(tmp_path, capsys):
     m.write_text('{"hall": "main"}')
     assert main(["import", "indoorgml", str(DATA / "hall.gml"), "--labels", str(m), "--out", str(out)]) == 0
     assert "main('N-HALL')." in out.read_text()
+
+
+def test_state_with_its_cell_inline():
+    text = """<?xml version="1.0"?>
+<core:IndoorFeatures xmlns:core="http://www.opengis.net/indoorgml/1.0/core"
+  xmlns:navi="http://www.opengis.net/indoorgml/1.0/navigation" xmlns:gml="http://www.opengis.net/gml/3.2"
+  xmlns:xlink="http://www.w3.org/1999/xlink">
+ <core:State gml:id="s1"><core:duality><navi:GeneralSpace gml:id="c1"><navi:usage>Lobby</navi:usage>
+   </navi:GeneralSpace></core:duality></core:State>
+ <core:State gml:id="s2"><core:duality><navi:TransitionSpace gml:id="c2"/></core:duality></core:State>
+ <core:Transition gml:id="t"><core:connects xlink:href="#s1"/><core:connects xlink:href="#s2"/></core:Transition>
+</core:IndoorFeatures>"""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        w = parse_indoorgml(text)
+    assert w.labels == {"s1": "main", "s2": "hPass"}

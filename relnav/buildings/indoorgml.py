@@ -478,7 +478,8 @@ def _collect(root, graph_roots, lines, source, warn):
             for ch in el:
                 ct = _local(ch.tag)
                 if ct == "duality":
-                    dual = _href(ch)
+                    # by reference (xlink:href) or, as some converters write it, the cell inline
+                    dual = _href(ch) or next((_attr(c, "id") for c in ch if _attr(c, "id")), None)
                 elif ct in _TEXT_ATTRS and ch.text and ch.text.strip():
                     attrs.setdefault(ct, ch.text.strip())
                 elif ct == "geometry":
