@@ -262,7 +262,9 @@ def test_converter_file_state_usage_codes_spellings_and_storey_layers():
         w2 = import_indoorgml(DATA / "converter.gml", {"transitionspace function 1120": "hPass"},
                               layer="SL_F0,SL_F1")
     assert w2.labels == w.labels and w2.edges == w.edges
-    w3 = import_indoorgml(DATA / "converter.gml", layer="SL_F1")
+    with pytest.warns(BuildingImportWarning) as rec:
+        w3 = import_indoorgml(DATA / "converter.gml", layer="SL_F1")
+    assert any("no place labelled main" in str(r.message) for r in rec)
     assert all(p.startswith("ST_F1") for p in w3.labels)
 
 
@@ -271,7 +273,9 @@ def test_storey_layers_without_distinct_heights_read_the_first():
     with pytest.warns(BuildingImportWarning, match="not storeys of one building"):
         w = parse_indoorgml(text)
     assert all(p.startswith("ST_F0") for p in w.labels)
-    w_all = parse_indoorgml(text, layer="all")
+    with pytest.warns(BuildingImportWarning) as rec:
+        w_all = parse_indoorgml(text, layer="all")
+    assert any("unknown class/function/usage codes" in str(r.message) for r in rec)
     assert "ST_AP1" in w_all.labels and ("ST_F0_stair", "ST_F1_stair") in w_all.edges
 
 

@@ -151,7 +151,8 @@ def test_hall_without_entrance_is_a_corridor_unless_mapped():
     with pytest.warns(BuildingImportWarning, match="--goal ID"):
         w = parse_osm(text)
     assert w.goals() == [] and w.labels[name["Empfangshalle"]] == "hPass"
-    w2 = parse_osm(text, {"hall": "main"})
+    with pytest.warns(BuildingImportWarning, match="door touches one outline only"):   # the door stays
+        w2 = parse_osm(text, {"hall": "main"})
     assert w2.goals() == [name["Empfangshalle"]]
 
 
@@ -279,7 +280,7 @@ def test_xml_safety_and_structure_errors():
         parse_osm(_osm(ways + "<relation id='7'><member type='way' ref='99' role='outer'/>"
                        "<tag k='type' v='multipolygon'/><tag k='indoor' v='room'/></relation>"))
     # deleted objects (JOSM) are skipped, negative ids get names Prolog can read
-    w = parse_osm(_osm(_square(-5, -3, 0, 0, 4, {"indoor": "room"})
+    w = _quiet(parse_osm, _osm(_square(-5, -3, 0, 0, 4, {"indoor": "room"})
                        + _square(20, 30, 9, 9, 3, {"indoor": "room"}).replace("<way id='30'>",
                                                                              "<way id='30' action='delete'>")))
     assert list(w.labels) == ["wm3"]
