@@ -148,8 +148,9 @@ def test_indoorosm_hotel_levels_floorrange_and_one_sided_doors():
 def test_hall_without_entrance_is_a_corridor_unless_mapped():
     text = HOTEL.read_text().replace("<tag k=\"entrance\" v=\"main\" />", "")
     name = {k[0]: v for k, v in places_by(HOTEL, "name").items()}
-    with pytest.warns(BuildingImportWarning, match="--goal ID"):
+    with pytest.warns(BuildingImportWarning) as rec:
         w = parse_osm(text)
+    assert any("--goal ID" in str(r.message) for r in rec)
     assert w.goals() == [] and w.labels[name["Empfangshalle"]] == "hPass"
     with pytest.warns(BuildingImportWarning, match="door touches one outline only"):   # the door stays
         w2 = parse_osm(text, {"hall": "main"})
