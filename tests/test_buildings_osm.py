@@ -497,3 +497,13 @@ def test_drive_on_an_osm_import(tmp_path, capsys):
     assert main(["drive", str(out), "--policy", "builtin:label-preference", "--start", room,
                  "--backend", "kinematic"]) == 0
     assert "reached the goal" in capsys.readouterr().out
+
+
+def test_indoorosm_level_from_the_building_relation_role():
+    """IndoorOSM level relations may lack level=*: the building relation's level_N role gives it."""
+    text = HOTEL.read_text()
+    name = {k[0]: v for k, v in places_by(HOTEL, "name").items()}
+    stripped = text.replace('<tag k="level" v="1" />', "")
+    assert stripped != text
+    w = parse_osm(stripped)
+    assert w.floors[name["Zimmer 101"]] == (1,) and w.floors[name["Flur 1"]] == (1,)

@@ -41,7 +41,8 @@ outline without one is put on level 0, with a warning.
 
 **Doors** are nodes tagged ``door=*`` (not ``no``), ``indoor=door`` or
 ``entrance=*`` (not ``no``).  A door is on the levels of its own
-``level``/``repeat_on`` tags, else on those of the outlines it is a vertex of.
+``level``/``repeat_on`` tags, else on those of the outlines it is a vertex of,
+else on those of the outlines near it.
 On each of its levels, the outlines of that level whose boundary passes
 within ``tolerance`` metres of the door are its sides (a door node often lies
 on the room's outline only; the corridor's wall passes by).  Two sides: a
@@ -375,11 +376,15 @@ def _shared_length(ra, rb, tol) -> float:
 
 
 class _Grid:
-    """A uniform grid over bounding boxes (cell size ``size`` metres)."""
+    """A uniform grid over bounding boxes (cell size ``size`` metres); boxes spanning more
+    than :attr:`MAX_CELLS` cells are kept in one list that every query sees."""
+
+    MAX_CELLS = 10_000
 
     def __init__(self, size: float):
         self.size = size
         self.cells: dict[tuple[int, int], list[int]] = defaultdict(list)
+        self.big: list[int] = []
 
     def _range(self, box):
         s = self.size
@@ -388,8 +393,8 @@ class _Grid:
 
     def add(self, i: int, box) -> None:
         xs, ys = self._range(box)
-        if len(xs) * len(ys) > 10_000:       # a huge outline: keep it in one overflow list
-            self.cells[("big", 0)].append(i)  # type: ignore[index]
+        if len(xs) * len(ys) > self.MAX_CELLS:
+            self.big.append(i)
             return
         for gx in xs:
             for gy in ys:
@@ -397,8 +402,8 @@ class _Grid:
 
     def near(self, box) -> set[int]:
         xs, ys = self._range(box)
-        out = set(self.cells.get(("big", 0), ()))  # type: ignore[arg-type]
-        if len(xs) * len(ys) > 10_000:
+        out = set(self.big)
+        if len(xs) * len(ys) > self.MAX_CELLS:
             for v in self.cells.values():
                 out.update(v)
             return out
