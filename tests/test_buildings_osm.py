@@ -507,3 +507,35 @@ def test_indoorosm_level_from_the_building_relation_role():
     assert stripped != text
     w = parse_osm(stripped)
     assert w.floors[name["Zimmer 101"]] == (1,) and w.floors[name["Flur 1"]] == (1,)
+
+
+def test_multipolygon_with_tagged_outer_way_and_a_room_as_inner_ring():
+    hall = _square(1, 10, 0, 0, 12, {"indoor": "area", "level": "0"})      # old style: tags on the outer way
+    room = _square(11, 20, 4, 4, 3, {"indoor": "room", "level": "0"},
+                   extra_nodes="")
+    door_lat = 48.0 + 4 / 111194.93
+    door_lon = 7.8 + 5.5 / (111194.93 * math.cos(math.radians(48.0)))
+    body = (hall + room + f"<node id='50' lat='{door_lat:.8f}' lon='{door_lon:.8f}'><tag k='door' v='yes'/>"
+            "<tag k='entrance' v='no'/></node>"
+            "<relation id='3'><member type='way' ref='10' role='outer'/><member type='way' ref='20' role='inner'/>"
+            "<tag k='type' v='multipolygon'/><tag k='indoor' v='area'/><tag k='level' v='0'/></relation>")
+    w = parse_osm(_osm(body), goal="r3")
+    assert sorted(w.labels) == ["r3", "w20"]              # w10 is the relation's outer ring, not a place
+    assert w.edges == (("r3", "w20"),)                    # the door on the room, the hall's inner ring
+
+
+def test_overpass_out_geom_coordinates_on_nd():
+    """Overpass's ``out geom`` puts the coordinates on each ``nd``; tagged nodes (doors) come as nodes."""
+    osm = read_osm(SIT)
+    doors = "".join(f"<node id='{n}' lat='{la:.7f}' lon='{lo:.7f}'>"
+                    + "".join(f"<tag k={quoteattr(k)} v={quoteattr(v)}/>" for k, v in t.items()) + "</node>\n"
+                    for n, (la, lo, t, _l) in osm.nodes.items() if t)
+    ways = ""
+    for wid, (refs, tags, _l) in osm.ways.items():
+        ways += (f"<way id='{wid}'>" + "".join(f"<nd ref='{r}' lat='{osm.nodes[r][0]:.7f}' "
+                                                f"lon='{osm.nodes[r][1]:.7f}'/>" for r in refs)
+                 + "".join(f"<tag k={quoteattr(k)} v={quoteattr(v)}/>" for k, v in tags.items()) + "</way>\n")
+    rels = SIT.read_text().split("<relation", 1)[1].rsplit("</osm>", 1)[0]
+    a = _quiet(import_osm, SIT)
+    b = _quiet(parse_osm, _osm(doors + ways + "<relation" + rels))
+    assert (a.labels, a.edges, a.floors) == (b.labels, b.edges, b.floors)

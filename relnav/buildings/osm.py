@@ -1,6 +1,7 @@
 """Import OpenStreetMap indoor maps (IndoorOSM and Simple Indoor Tagging) as relnav worlds.
 
-Input: OSM XML (``.osm``, also ``.osm.gz``/``.osm.bz2``), read with the standard
+Input: OSM XML (``.osm``, also ``.osm.gz``/``.osm.bz2``; coordinates on the ``nd``
+elements, as Overpass's ``out geom`` writes them, stand for missing nodes), read with the standard
 library (DTDs and entity declarations are refused, as in the IndoorGML
 reader), or ``.osm.pbf`` through pyosmium (the optional extra
 ``relnav[osm]``).  Objects with ``action="delete"`` (JOSM) or
@@ -12,7 +13,9 @@ multipolygon relation; a negative JOSM id ``-5`` gives ``wm5``):
 * Simple Indoor Tagging: closed ways with ``indoor=room|corridor|area``;
 * IndoorOSM: closed ways with ``buildingpart=room|corridor|hall|verticalpassage``;
 * ``type=multipolygon`` relations carrying those tags, from their ``outer``
-  (and ``inner``) member ways joined end to end into rings.
+  (and ``inner``) member ways joined end to end into rings (an outer way that
+  carries the tags too is not a second place; an inner way that does, a room
+  in a hall, is).
 
 ``indoor=level``/``wall`` and ``buildingpart=shell`` outlines are not places.
 An outline naming a node that is not in the file, a way that is not closed
@@ -143,6 +146,7 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
     out = OsmData(source=source)
     p = xml.parsers.expat.ParserCreate()
     state: dict = {"cur": None, "root": None}
+    inline: dict[int, tuple[str, str, int]] = {}
 
     def start(name, a):
         line = p.CurrentLineNumber
@@ -173,7 +177,10 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
             if k is not None:
                 cur["tags"].setdefault(k, a.get("v", ""))
         elif name == "nd" and cur["kind"] == "way":
-            cur["refs"].append(_int(a.get("ref"), "node reference", source, line))
+            ref = _int(a.get("ref"), "node reference", source, line)
+            cur["refs"].append(ref)
+            if "lat" in a and "lon" in a:            # Overpass "out geom": coordinates on the nd
+                inline[ref] = (a["lat"], a["lon"], line)
         elif name == "member" and cur["kind"] == "relation":
             kind = _KIND.get(a.get("type", ""))
             if kind is None:
@@ -216,6 +223,15 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
                          path=source, line=exc.lineno) from None
     if state["root"] is None:
         raise InputError("not an OSM XML file: empty", path=source)
+    for ref, (la, lo, line) in inline.items():
+        if ref not in out.nodes:
+            try:
+                lat, lon = float(la), float(lo)
+            except ValueError:
+                raise InputError(f"bad coordinates: node {ref}", path=source, line=line) from None
+            if not (math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180):
+                raise InputError(f"bad coordinates: node {ref}", path=source, line=line)
+            out.nodes[ref] = (lat, lon, {}, line)
     return out
 
 
@@ -486,7 +502,7 @@ def _join_rings(osm: OsmData, rid: int, ways: list[int], line) -> list[list[int]
 
 def _outlines(osm: OsmData) -> list[_Outline]:
     out: list[_Outline] = []
-    members_of_mp: set[int] = set()
+    outer_of_mp: set[int] = set()      # ways an outline relation stands for
     for rid, (members, tags, line) in sorted(osm.relations.items()):
         if tags.get("type") != "multipolygon" or not _is_place(tags):
             continue
@@ -498,14 +514,15 @@ def _outlines(osm: OsmData) -> list[_Outline]:
                 raise InputError(f"missing way: {ref} (member of relation {rid})", **_where(osm, line))
             _check_nodes(osm, osm.ways[ref][0], f"way {ref}, member of relation {rid}", osm.ways[ref][2] or line)
             (inner if role == "inner" else outer).append(ref)
-            members_of_mp.add(ref)
+            if role != "inner":
+                outer_of_mp.add(ref)
         if not outer:
             raise InputError(f"multipolygon without outer ways: relation {rid}", **_where(osm, line))
         out.append(_Outline(_place_name("r", rid), "relation", rid, tags, line,
                             _join_rings(osm, rid, outer, line),
                             _join_rings(osm, rid, inner, line) if inner else []))
     for wid, (refs, tags, line) in sorted(osm.ways.items()):
-        if not _is_place(tags):
+        if not _is_place(tags) or wid in outer_of_mp:   # old style: the relation's tags on its outer way
             continue
         _check_nodes(osm, refs, f"way {wid}", line)
         if len(refs) < 4 or refs[0] != refs[-1]:
