@@ -30,7 +30,10 @@ from pathlib import Path
 from .. import files
 from ..errors import InputError, RelnavWarning
 from .diagnostics import NO_GOAL_HINT
-from .generator import CORRIDORS
+
+#: ``--corridors`` choices: relnav.buildings.generator.CORRIDORS, literal here so that building
+#: the parser imports no numpy (a test checks they agree).
+CORRIDORS = ("segments", "junctions", "corridors")
 
 GOAL_HELP = ("comma-separated ids of the goal places (labelled with the goal label), for files "
              "whose labels name no goal")
@@ -170,7 +173,7 @@ def cmd_generate(args) -> int:
 
 def cmd_sketch(args) -> int:
     from ..loading import read_world
-    from ..navigation.executor import make_rngs
+    from ..seeding import make_rngs
     from .sketch import epsilon_greedy_path, human_sketch, write_sketches
 
     world = read_world(args.world)
