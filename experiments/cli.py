@@ -1,9 +1,13 @@
-"""``relnav reproduce e1|e2|e3|e4|n1|n2|n3|all [--out DIR] [--jobs N] [--seed S] [--quick]``.
+"""``relnav reproduce e1|e2|e3|e4|n1|n2|n3|all [--out DIR] [--jobs N] [--seed S] [--quick]
+[--quiet]``.
 
 ``all`` runs every experiment one after the other (each spreads its runs over
 ``--jobs`` processes) and writes ``reproduce.md``/``reproduce.json`` with the
 wall time of each (:func:`relnav.experiments.reproduce.reproduce`).  ``--quick``
 runs tiny configurations (for smoke tests; the numbers are not the experiment's).
+On a terminal progress bars show on stderr; at the end each experiment's headline
+and first table are printed (:func:`relnav.experiments.reproduce.headline_table`).
+``--quiet`` drops the bars and the status lines.
 """
 from __future__ import annotations
 
@@ -17,13 +21,16 @@ from ..errors import InputError
 EXPERIMENTS = ("e1", "e2", "e3", "e4", "n1", "n2", "n3")
 
 
-def _progress(msg: str) -> None:
+def _status(msg: str) -> None:
     print(msg, file=sys.stderr, flush=True)
 
 
 def cmd_reproduce(args) -> int:
+    from .. import progress
     from .common import default_jobs
-    from .reproduce import reproduce
+    from .reproduce import headline_table, reproduce
+
+    progress.configure(quiet=args.quiet)
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -32,7 +39,11 @@ def cmd_reproduce(args) -> int:
         raise InputError("--jobs must be at least 1")
     ids = list(EXPERIMENTS) if args.experiment == "all" else [args.experiment]
     res = reproduce(ids, out, seed=args.seed, jobs=jobs, quick=args.quick,
-                    keep_going=args.experiment == "all", progress=_progress)
+                    keep_going=args.experiment == "all",
+                    progress=(lambda _: None) if args.quiet else _status)
+    for eid, summary in res["summary"].items():
+        print(headline_table(eid, out, summary))
+        print()
     print(f"results in {out}/ (total {res['total_seconds']:.1f} s)")
     if res["failed"]:
         print(f"relnav: error: experiment(s) failed: {', '.join(res['failed'])}", file=sys.stderr)
@@ -42,10 +53,16 @@ def cmd_reproduce(args) -> int:
 
 def add_parsers(sub) -> None:
     """Register ``reproduce`` on an argparse subparsers object."""
-    p = sub.add_parser("reproduce", help="reproduce the papers' experiments (E1-E4, N1-N3)")
-    p.add_argument("experiment", choices=EXPERIMENTS + ("all",))
-    p.add_argument("--out", default="results", help="output directory (default results/)")
+    p = sub.add_parser("reproduce", help="reproduce the papers' experiments (E1-E4, N1-N3)",
+                       description="Run the experiments of the two papers; each writes <id>.md, "
+                                   "<id>.json and plots into --out. Ends by printing each "
+                                   "experiment's headline table.")
+    p.add_argument("experiment", choices=EXPERIMENTS + ("all",),
+                   help="an experiment id, or all (one after the other)")
+    p.add_argument("--out", default="results", help="output directory")
     p.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--quick", action="store_true", help="tiny configurations (smoke test)")
+    p.add_argument("--seed", type=int, default=0, help="seed of every random choice")
+    p.add_argument("--quick", action="store_true",
+                   help="tiny configurations (a smoke test; the numbers are not the experiment's)")
+    p.add_argument("--quiet", action="store_true", help="no progress bars or status lines")
     p.set_defaults(func=cmd_reproduce)

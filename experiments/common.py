@@ -60,12 +60,15 @@ def pool_map(fn: Callable[[Any], Any], tasks: Sequence[Any], *, jobs: int = 1, d
     """``[fn(t) for t in tasks]``, spread over ``jobs`` spawned processes, with a progress bar.
 
     ``fn`` must be a module-level function (picklable by name) and tasks and
-    results picklable.  ``progress=None`` shows the bar only on a terminal.
+    results picklable.  ``progress=None``: the bar is shown when :mod:`relnav.progress` is on
+    (the command line switches it on for a terminal, off with ``--quiet``).
     """
     from tqdm import tqdm
 
+    from relnav import progress as _progress
+
     tasks = list(tasks)
-    disable = (not sys.stderr.isatty()) if progress is None else not progress
+    disable = not (_progress.enabled() if progress is None else progress)
     bar = tqdm(total=len(tasks), desc=desc, unit="task", disable=disable, leave=False,
                dynamic_ncols=True)
     try:

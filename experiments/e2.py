@@ -15,7 +15,7 @@ Protocol (everything seeded from ``seed``):
 
 Run ``k`` of a method from start ``p`` uses exactly the seed of
 ``relnav compare`` (:func:`relnav.navigation.runs.run_seed`), so
-``relnav compare --world e2_test --policy OUT/e2_policy.pl --runs 10 --seed S``
+``relnav compare e2_test --policy OUT/e2_policy.pl --runs 10 --seed S``
 prints the same numbers.
 
 Outputs in ``out_dir``: ``e2.md``, ``e2.json``, ``e2.png``, ``e2_policy.pl``.
@@ -152,7 +152,7 @@ def demo(seed: int = 0, runs: int = 10) -> str:
              md_table(("method", "published (Cocora et al. 2006)", "measured", "reached/runs"), rows), "",
              f"Policy vs LRTA*: Welch t-test p = {_p(pv['p'])}; LRTA* needed fewer steps than the policy "
              f"in {pv['lrta_better_runs']} of {pv['paired_runs']} paired runs.",
-             f"Same numbers: relnav compare --world {cfg['test']} --policy POLICY.pl --runs {runs} "
+             f"Same numbers: relnav compare {cfg['test']} --policy POLICY.pl --runs {runs} "
              f"--seed {seed} (POLICY.pl from relnav learn {' '.join(cfg['train'])} --out POLICY.pl)."]
     return "\n".join(lines) + "\n"
 
@@ -309,7 +309,7 @@ def _markdown(data, tree, test, cfg) -> str:
         "",
     ] + _robot_md(data) + [
         "Reproduce: `relnav reproduce e2 --seed " + str(data["seed"]) + "`; the same table for any "
-        "building: `relnav compare --world e2_test --policy results/e2_policy.pl --runs "
+        "building: `relnav compare e2_test --policy results/e2_policy.pl --runs "
         f"{cfg['runs']} --seed {data['seed']}`.",
         "",
         "## The learned tree",

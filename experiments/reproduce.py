@@ -5,6 +5,10 @@ Each experiment is a module ``relnav.experiments.<id>`` (the repository's
 ``experiments/<id>.py``) with ``run(out_dir: Path, seed: int, jobs: int) -> dict``
 writing ``<id>.md``, ``<id>.json`` and PNG plots into ``out_dir``; a ``quick``
 keyword, when ``run`` has one, selects tiny configurations.
+
+:func:`headline_table` is what ``relnav reproduce`` prints of each experiment at the end:
+its headline sentence and the first table of its ``<id>.md``, which every experiment
+writes with its key figures first.
 """
 from __future__ import annotations
 
@@ -15,6 +19,7 @@ import traceback
 from pathlib import Path
 from typing import Callable
 
+from .. import progress as _progress
 from ..errors import InputError
 
 #: Experiment ids in the order ``all`` runs them.
@@ -56,7 +61,7 @@ def reproduce(ids, out: Path, *, seed: int = 0, jobs: int = 1, quick: bool = Fal
 
     rows, summary, failed = [], {}, []
     t_all = time.perf_counter()
-    for eid in ids:
+    for eid in _progress.track(ids, desc="experiments", unit="experiment") if len(ids) > 1 else ids:
         progress(f"== {eid}: running (seed {seed}, {jobs} job(s)){' [quick]' if quick else ''}")
         try:
             res = run_experiment(eid, out, seed=seed, jobs=jobs, quick=quick)
@@ -86,3 +91,44 @@ def reproduce(ids, out: Path, *, seed: int = 0, jobs: int = 1, quick: bool = Fal
                 lines.append(f"* **{eid}**: {s['headline']}")
         write_text(out / "reproduce.md", "\n".join(lines) + "\n")
     return {"summary": summary, "failed": failed, "total_seconds": total}
+
+
+def first_table(markdown: str) -> list[list[str]]:
+    """The cells of the first pipe table of ``markdown`` outside fenced code blocks (header
+    first, the ``|---|`` rule dropped); ``[]`` when there is none."""
+    rows: list[list[str]] = []
+    fenced = False
+    for line in markdown.splitlines():
+        stripped = line.strip()
+        if stripped.startswith("```"):
+            fenced = not fenced
+            continue
+        if not fenced and stripped.startswith("|") and stripped.endswith("|") and len(stripped) > 1:
+            cells = [c.strip() for c in stripped[1:-1].split("|")]
+            if not all(set(c) <= set("-: ") and c for c in cells):
+                rows.append(cells)
+        elif rows:
+            break
+    return rows
+
+
+def headline_table(eid: str, out: Path, summary: dict) -> str:
+    """Text for the terminal: ``== eid (wall time)``, the headline sentence and the first
+    table of ``out/<eid>.md`` with aligned columns."""
+    lines = [f"== {eid} ({summary.get('wall_seconds', 0.0):.1f} s)"]
+    if summary.get("status") == "failed":
+        return "\n".join(lines + [f"  FAILED: {summary.get('error')}"])
+    if summary.get("headline"):
+        lines.append(f"  {summary['headline']}")
+    md = Path(out) / f"{eid}.md"
+    rows = first_table(md.read_text(encoding="utf-8")) if md.exists() else []
+    if rows:
+        n = max(len(r) for r in rows)
+        rows = [r + [""] * (n - len(r)) for r in rows]
+        width = [max(len(r[i]) for r in rows) for i in range(n)]
+        for j, r in enumerate(rows):
+            lines.append("  " + "  ".join(c.ljust(w) for c, w in zip(r, width)).rstrip())
+            if j == 0:
+                lines.append("  " + "  ".join("-" * w for w in width))
+    lines.append(f"  (details: {md})")
+    return "\n".join(lines)

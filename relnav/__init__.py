@@ -6,7 +6,8 @@ peer on the same line and never a command-line module.  ``tests/test_import_laye
 checks every import, including those inside functions.
 
 1. ``relnav.errors``, ``relnav.facade``, ``relnav.files``, ``relnav.prolog_text``,
-   ``relnav.stats``, ``relnav.prolog`` (the Prolog sources, data) -- what everything shares.
+   ``relnav.stats``, ``relnav.progress``, ``relnav.prolog`` (the Prolog sources, data) --
+   what everything shares.
 2. ``relnav.world``, ``relnav.seeding`` -- worlds as Python values; seeded generators.
 3. ``relnav.bridge`` -- the only user of pyswip.
 4. ``relnav.loading`` -- the safe reader of world, domain and policy files.

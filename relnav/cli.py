@@ -1,7 +1,10 @@
-"""The ``relnav`` command line.  Only this module turns errors into exit codes.
+"""The ``relnav`` command line: builds the parser of every command and turns errors into
+exit codes (:data:`EXIT_STATUS`).
 
-Exit codes: 0 success, 1 a run did not reach its goal where that is the
-question asked, 2 bad input or model error (message names file:line).
+Every parser is finished by :func:`finish_parsers`: no abbreviated options, every
+option's default in its help, the exit codes in the epilog.  A command about one
+building takes it as its first argument ``WORLD``; ``--world`` (repeatable) is left to
+commands that take several, and ``--env`` names a simulated world (Botworld, corner).
 """
 from __future__ import annotations
 
@@ -10,6 +13,29 @@ import json
 import os
 import sys
 from typing import Any
+
+DESCRIPTION = ("relnav: learn robot navigation and control policies as readable logic programs "
+               "(relational decision trees, teleo-reactive programs), and run them.")
+WORLD_HELP = "built-in world name (relnav worlds lists them) or world file"
+#: What exit status 1 means, per command (the others exit 0 or 2).
+EXIT_ONE = {
+    ("navigate",): "the goal was not reached",
+    ("drive",): "the goal was not reached",
+    ("reproduce",): "an experiment failed",
+    ("tr", "run"): "the program did not reach its goal",
+    ("tr", "check"): "a check failed (the regression property or completeness)",
+    ("tr", "convert"): "a decision of the T-R program differs from the tree's",
+}
+#: Old spellings that now stop with a message naming the new one.
+MOVED = {
+    ("navigate",): ("--world", "the world is the first argument: relnav navigate WORLD ..."),
+    ("compare",): ("--world", "the world is the first argument: relnav compare WORLD ..."),
+    ("policy",): ("--world", "the world is the first argument and the policy an option: "
+                             "relnav policy WORLD --policy FILE --at PLACE"),
+    ("tr", "run"): ("--world", "the simulated world is --env botworld|corner"),
+    ("tr", "demos"): ("--world", "the simulated world is --env botworld|corner"),
+    ("tr", "rl"): ("--world", "the simulated world is --env botworld|corner"),
+}
 
 from .buildings import cli as buildings_cli
 from .errors import RelnavError
@@ -106,10 +132,12 @@ def cmd_solve(args) -> int:
 
 
 def cmd_traces(args) -> int:
+    from . import progress
     from .loading import read_world
     from .mdp.solve import solve_world
     from .mdp.traces import optimal_traces, write_traces
 
+    progress.configure(quiet=args.quiet)
     w = read_world(args.world)
     traces = optimal_traces(w, solve_world(w, gamma=args.gamma), max_per_start=args.max_per_start,
                             seed=args.seed)
@@ -125,42 +153,111 @@ def cmd_demo(args) -> int:
 
 
 # -- wiring ---------------------------------------------------------------------------
+class HelpFormatter(argparse.HelpFormatter):
+    """Help with each option's default, unless the help names it already or there is none to
+    show (``None``, or off for a flag); descriptions and epilogs wrapped paragraph by paragraph."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        d = action.default
+        if ("default" in text or d is None or d is False or d is argparse.SUPPRESS
+                or action.required or not action.option_strings):
+            return text
+        return text + " (default: %(default)s)"
+
+    def _fill_text(self, text, width, indent):
+        return "\n\n".join(super(HelpFormatter, self)._fill_text(par, width, indent)
+                             for par in text.split("\n\n"))
+
+
+def _epilog(path: tuple[str, ...], has_subcommands: bool) -> str:
+    if has_subcommands:
+        return ("exit status: that of the command run; 2 for bad usage. "
+                "Each command's --help lists its options and exit codes.")
+    one = EXIT_ONE.get(path)
+    return ("exit status: 0 success" + (f"; 1 {one}" if one else "")
+            + "; 2 bad input or usage (the message names the file, line and term); "
+              "130 interrupted")
+
+
+class _Moved(argparse.Action):
+    def __call__(self, parser, namespace, values, option_string=None):
+        parser.error(f"{option_string} is gone: {self.help_text}")
+
+
+def finish_parsers(parser: argparse.ArgumentParser, path: tuple[str, ...] = ()) -> None:
+    """Make ``parser`` and every subcommand parser consistent (see the module docstring)."""
+    parser.allow_abbrev = False
+    parser.formatter_class = HelpFormatter
+    subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
+    epilog = _epilog(path, bool(subs))
+    parser.epilog = f"{parser.epilog}\n\n{epilog}" if parser.epilog else epilog
+    if path in MOVED:
+        opt, text = MOVED[path]
+        act = parser.add_argument(opt, action=_Moved, help=argparse.SUPPRESS, dest="moved_option",
+                                  nargs="?")
+        act.help_text = text
+    for action in subs:
+        for name, sub in action.choices.items():
+            finish_parsers(sub, path + (name,))
+
+
+TOP_EPILOG = """\
+The world argument: a command about one building takes it first, as WORLD (a built-in
+name such as hotel_h, or a world file): show, ground, solve, traces, sketch, navigate,
+compare, drive, policy. --world (repeatable) is for commands that take several (tr convert);
+learn takes any number of worlds or trace files. T-R commands name a simulated world with
+--env botworld|corner. Counts of runs are --runs; seeds --seed; output files --out;
+machine-readable output --json; long commands show progress on a terminal (--quiet: none)."""
+
+
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="relnav", description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="relnav", description=DESCRIPTION, epilog=TOP_EPILOG)
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    p = sub.add_parser("worlds", help="list the built-in worlds")
-    p.add_argument("--json", action="store_true")
+    p = sub.add_parser("worlds", help="list the built-in worlds",
+                       description="The built-in worlds: places, doors, floors and start.")
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_worlds)
 
-    p = sub.add_parser("show", help="show a world (built-in name or file)")
-    p.add_argument("world")
-    p.add_argument("--json", action="store_true")
+    p = sub.add_parser("show", help="show a world (built-in name or file)",
+                       description="The places of a world, their labels, doors and floors.")
+    p.add_argument("world", metavar="WORLD", help=WORLD_HELP)
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_show)
 
-    p = sub.add_parser("ground", help="ground the navigation RMDP of a world")
-    p.add_argument("world")
-    p.add_argument("--json", action="store_true")
+    p = sub.add_parser("ground", help="ground the navigation RMDP of a world",
+                       description="Ground the relational navigation MDP of a world: its states, "
+                                   "ground actions and transitions.")
+    p.add_argument("world", metavar="WORLD", help=WORLD_HELP)
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_ground)
 
-    p = sub.add_parser("solve", help="value iteration: values and all optimal actions per place")
-    p.add_argument("world")
-    p.add_argument("--gamma", type=float, default=0.9)
-    p.add_argument("--json", action="store_true")
+    p = sub.add_parser("solve", help="value iteration: values and all optimal actions per place",
+                       description="Value iteration on the grounded MDP: the value of each place "
+                                   "and every optimal action there.")
+    p.add_argument("world", metavar="WORLD", help=WORLD_HELP)
+    p.add_argument("--gamma", type=float, default=0.9, help="discount factor")
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_solve)
 
-    p = sub.add_parser("traces", help="write optimal traces of a world as a Prolog file")
-    p.add_argument("world")
-    p.add_argument("--out", required=True)
-    p.add_argument("--gamma", type=float, default=0.9)
-    p.add_argument("--max-per-start", type=int, default=16)
-    p.add_argument("--seed", type=int, default=0)
+    p = sub.add_parser("traces", help="write optimal traces of a world as a Prolog file",
+                       description="Optimal traces from every start (ties branch), as the Prolog "
+                                   "trace file relnav learn reads.")
+    p.add_argument("world", metavar="WORLD", help=WORLD_HELP)
+    p.add_argument("--out", required=True, help="trace file to write (.pl)")
+    p.add_argument("--gamma", type=float, default=0.9, help="discount factor")
+    p.add_argument("--max-per-start", type=int, default=16, help="traces per start at most")
+    p.add_argument("--seed", type=int, default=0, help="seed of the choice among optimal traces")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_traces)
 
-    p = sub.add_parser("demo", help="the main job on the built-in worlds")
-    p.add_argument("--seed", type=int, default=0)
+    p = sub.add_parser("demo", help="the main job on the built-in worlds",
+                       description="Hotel h solved, a policy learned from two buildings, and "
+                                   "that policy against LRTA* on an unseen one.")
+    p.add_argument("--seed", type=int, default=0, help="seed of every random choice")
     p.add_argument("--runs", type=int, default=10, help="runs per start on the unseen building")
-    p.add_argument("--out", help="also save the learned policy program here (.pl)")
+    p.add_argument("--out", help="also save the learned policy program here (.pl; default: not saved)")
     p.set_defaults(func=cmd_demo)
 
     tilde_cli.add_parsers(sub)
@@ -168,6 +265,7 @@ def build_parser() -> argparse.ArgumentParser:
     buildings_cli.add_parsers(sub)
     rl_cli.add_parser(tr_cli.add_parser(sub))
     experiments_cli.add_parsers(sub)
+    finish_parsers(ap)
     return ap
 
 

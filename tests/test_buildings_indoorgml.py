@@ -329,14 +329,14 @@ def test_cli_import_goal_and_the_no_goal_message(tmp_path, capsys):
     out = tmp_path / "hall.pl"
     assert main(["import", "indoorgml", str(DATA / "hall.gml"), "--out", str(out)]) == 0
     assert "--goal ID" in capsys.readouterr().err
-    for cmd in (["navigate", "--world", str(out), "--policy", "builtin:label-preference", "--start", "N-1"],
-                ["compare", "--world", str(out), "--policy", "builtin:label-preference", "--runs", "1"]):
+    for cmd in (["navigate", str(out), "--policy", "builtin:label-preference", "--start", "N-1"],
+                ["compare", str(out), "--policy", "builtin:label-preference", "--runs", "1"]):
         assert main(cmd) == 2
         err = capsys.readouterr().err
         assert "no place labelled 'main'" in err and "--goal" in err and "--labels" in err
     assert main(["import", "indoorgml", str(DATA / "hall.gml"), "--goal", "N-HALL", "--out", str(out)]) == 0
     assert "main('N-HALL')." in out.read_text()
-    assert main(["navigate", "--world", str(out), "--policy", "builtin:label-preference", "--start", "N-1"]) == 0
+    assert main(["navigate", str(out), "--policy", "builtin:label-preference", "--start", "N-1"]) == 0
     m = tmp_path / "map.json"
     m.write_text('{"hall": "main"}')
     assert main(["import", "indoorgml", str(DATA / "hall.gml"), "--labels", str(m), "--out", str(out)]) == 0

@@ -464,12 +464,12 @@ def test_import_osm_then_navigate_and_compare(tmp_path, capsys):
     assert len(world.labels) == 13 and world.goals() == [places_by(SIT, "name")[("Foyer", "0")]]
     assert world.coords[places_by(SIT, "ref")[("0.04", "0")]][0] == pytest.approx(16.064, abs=0.02)
     kitchen = places_by(SIT, "ref")[("1.04", "1")]
-    assert main(["navigate", "--world", str(out), "--policy", "builtin:label-preference",
+    assert main(["navigate", str(out), "--policy", "builtin:label-preference",
                  "--start", kitchen, "--json"]) == 0
     import json
     run = json.loads(capsys.readouterr().out)
     assert run["reached"] and run["optimal_steps"] == 4
-    assert main(["compare", "--world", str(out), "--policy", "builtin:label-preference", "--runs", "2",
+    assert main(["compare", str(out), "--policy", "builtin:label-preference", "--runs", "2",
                  "--json"]) == 0
     cmp = json.loads(capsys.readouterr().out)
     assert cmp["policy"]["reached"] == cmp["policy"]["runs"] == 24

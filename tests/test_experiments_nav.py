@@ -64,7 +64,7 @@ def test_e2_matches_relnav_compare(e2_quick, capsys):
     from relnav.cli import main
 
     d = load(e2_quick / "e2.json")
-    assert main(["compare", "--world", "e2_test", "--policy", str(e2_quick / "e2_policy.pl"),
+    assert main(["compare", "e2_test", "--policy", str(e2_quick / "e2_policy.pl"),
                  "--runs", "2", "--seed", "3", "--json"]) == 0
     c = json.loads(capsys.readouterr().out)
     for k in ("optimal", "policy", "lrta", "random"):

@@ -21,7 +21,7 @@ ROOT = Path(relnav.__file__).resolve().parent.parent
 #: Top (imported by all) to bottom; units on one line are peers and may not import each other.
 LAYERS = (
     ("relnav.errors", "relnav.facade", "relnav.files", "relnav.prolog_text", "relnav.stats",
-     "relnav.prolog"),
+     "relnav.progress", "relnav.prolog"),
     ("relnav.world", "relnav.seeding", "relnav"),
     ("relnav.bridge",),
     ("relnav.loading",),

@@ -18,26 +18,26 @@ def run_json(capsys, argv):
 
 
 def test_navigate_json_and_exit_code(capsys, tmp_path):
-    rc, out = run_json(capsys, ["navigate", "--world", "office_fig3", "--policy", POL, "--start", "s",
+    rc, out = run_json(capsys, ["navigate", "office_fig3", "--policy", POL, "--start", "s",
                                 "--seed", "3", "--json"])
     assert rc == 0 and out["reached"] is True
     assert out["steps"] == len(out["path"]) - 1 and out["path"][0] == "s" and out["path"][-1] == "e"
     assert out["optimal_steps"] == 3 and out["trace"][0]["place"] == "s"
     for m in ("lrta", "optimal", "random"):
-        rc, o = run_json(capsys, ["navigate", "--world", "office_fig3", "--method", m, "--start", "o",
+        rc, o = run_json(capsys, ["navigate", "office_fig3", "--method", m, "--start", "o",
                                   "--json"])
         assert rc == 0 and o["reached"] and o["method"] == m
     # a goal that cannot be reached: exit code 1, reached false, within the step limit
     w = tmp_path / "cut.pl"
     w.write_text("ro(a). hPass(b). ro(c). main(g). con(a, b). con(b, c).\n")
-    rc, out = run_json(capsys, ["navigate", "--world", str(w), "--policy", POL, "--start", "a",
+    rc, out = run_json(capsys, ["navigate", str(w), "--policy", POL, "--start", "a",
                                 "--max-steps", "50", "--json"])
     assert rc == 1 and out["reached"] is False and out["steps"] <= 50
     assert sorted(set(out["path"])) == ["a", "b", "c"]
 
 
 def test_navigate_same_seed_same_json(capsys):
-    argv = ["navigate", "--world", "e2_test", "--policy", "builtin:all-neighbours", "--start", "r6",
+    argv = ["navigate", "e2_test", "--policy", "builtin:all-neighbours", "--start", "r6",
             "--json"]
     outs = [run_json(capsys, argv + ["--seed", str(s)])[1] for s in (5, 5, 6, 7, 8)]
     assert outs[0] == outs[1]
@@ -45,7 +45,7 @@ def test_navigate_same_seed_same_json(capsys):
 
 
 def test_compare_json(capsys):
-    argv = ["compare", "--world", "office_fig3", "--policy", POL, "--runs", "3", "--seed", "1", "--json"]
+    argv = ["compare", "office_fig3", "--policy", POL, "--runs", "3", "--seed", "1", "--json"]
     rc, out = run_json(capsys, argv)
     assert rc == 0
     w = read_world("office_fig3")
@@ -60,23 +60,23 @@ def test_compare_json(capsys):
     assert out["optimal"]["mean"] <= out["policy"]["mean"] < out["lrta"]["mean"]
     assert out["policy_vs_lrta"]["p"] < 0.05
     assert run_json(capsys, argv)[1] == out
-    rc, rooms = run_json(capsys, ["compare", "--world", "office_fig3", "--policy", POL, "--runs", "1",
+    rc, rooms = run_json(capsys, ["compare", "office_fig3", "--policy", POL, "--runs", "1",
                                   "--starts", "rooms", "--json"])
     assert set(rooms["policy"]["per_start"]) == {p for p in w.places if w.labels[p] == "ro"}
-    rc, some = run_json(capsys, ["compare", "--world", "office_fig3", "--policy", POL, "--runs", "2",
+    rc, some = run_json(capsys, ["compare", "office_fig3", "--policy", POL, "--runs", "2",
                                  "--starts", "s,o", "--json"])
     assert set(some["lrta"]["per_start"]) == {"s", "o"}
 
 
 def test_compare_text_and_errors(capsys):
-    assert main(["compare", "--world", "office_fig3", "--policy", POL, "--runs", "2"]) == 0
+    assert main(["compare", "office_fig3", "--policy", POL, "--runs", "2"]) == 0
     text = capsys.readouterr().out
     assert "policy vs LRTA*" in text and "optimal" in text
-    assert main(["compare", "--world", "office_fig3", "--policy", POL, "--starts", "s,nowhere"]) == 2
+    assert main(["compare", "office_fig3", "--policy", POL, "--starts", "s,nowhere"]) == 2
     assert "nowhere" in capsys.readouterr().err
-    assert main(["navigate", "--world", "office_fig3", "--start", "s"]) == 2
+    assert main(["navigate", "office_fig3", "--start", "s"]) == 2
     assert "--policy" in capsys.readouterr().err
-    assert main(["navigate", "--world", "office_fig3", "--policy", "missing.pl", "--start", "s"]) == 2
+    assert main(["navigate", "office_fig3", "--policy", "missing.pl", "--start", "s"]) == 2
     assert "missing.pl" in capsys.readouterr().err
 
 
@@ -86,7 +86,7 @@ def test_import_indoorgml_end_to_end(capsys, tmp_path):
     assert "wrote world clean: 9 places" in capsys.readouterr().out
     w = read_world(out)
     assert len(w.labels) == 9 and w.goals() == ["S_lobby"]
-    rc, nav = run_json(capsys, ["navigate", "--world", str(out), "--policy", POL, "--start", "S_r3",
+    rc, nav = run_json(capsys, ["navigate", str(out), "--policy", POL, "--start", "S_r3",
                                 "--json"])
     assert rc == 0 and nav["reached"] and nav["steps"] == 4
     # a label mapping file adds to the default mapping
@@ -117,7 +117,7 @@ def test_generate_and_sketch(capsys, tmp_path):
     assert len(w.labels) == 40 and set(w.floors) == set(w.labels)
     capsys.readouterr()
     start = w.start
-    assert main(["sketch", str(out), "--start", start, "--seed", "1", "--count", "3"]) == 0
+    assert main(["sketch", str(out), "--start", start, "--seed", "1", "--runs", "3"]) == 0
     text = capsys.readouterr().out
     assert start in text
 

@@ -75,7 +75,7 @@ def test_cli_learn_and_policy(tmp_path, capsys):
     out = tmp_path / "p.pl"
     assert main(["learn", "hotel_h", "--out", str(out)]) == 0
     capsys.readouterr()
-    assert main(["policy", str(out), "--world", "hotel_h", "--at", "r4", "--json"]) == 0
+    assert main(["policy", "hotel_h", "--policy", str(out), "--at", "r4", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["alternatives"] == ["r2", "r6"] and d["clause"] and d["leaf"] >= 1
 

@@ -118,8 +118,8 @@ def _cli(argv):
 
 
 def test_cli_prototypes_with_teacher(tmp_path, capsys):
-    args = _cli(["rl", "--method", "prototypes", "--world", "botworld", "--teacher",
-                 "--episodes", "3", "--prime-runs", "1", "--eval", "5", "--seed", "1",
+    args = _cli(["rl", "--method", "prototypes", "--env", "botworld", "--teacher",
+                 "--runs", "3", "--prime-runs", "1", "--eval-runs", "5", "--seed", "1",
                  "--out", str(tmp_path)])
     assert args.func(args) == 0
     out = json.loads((tmp_path / "rl_prototypes_botworld.json").read_text())
@@ -131,7 +131,7 @@ def test_cli_prototypes_with_teacher(tmp_path, capsys):
 
 def test_cli_rejects_prototypes_on_corner():
     from relnav.errors import InputError
-    args = _cli(["rl", "--method", "prototypes", "--world", "corner"])
+    args = _cli(["rl", "--method", "prototypes", "--env", "corner"])
     with pytest.raises(InputError, match="botworld"):
         args.func(args)
 
@@ -139,8 +139,8 @@ def test_cli_rejects_prototypes_on_corner():
 @pytest.mark.parametrize("world", ["botworld", "corner"])
 def test_cli_trnet_runs_and_is_seeded(world, tmp_path):
     def run(d):
-        args = _cli(["rl", "--method", "trnet", "--world", world, "--teacher", "--episodes", "4",
-                     "--teacher-episodes", "2", "--eval", "3", "--seed", "5", "--out", str(d)])
+        args = _cli(["rl", "--method", "trnet", "--env", world, "--teacher", "--runs", "4",
+                     "--teacher-runs", "2", "--eval-runs", "3", "--seed", "5", "--out", str(d)])
         assert args.func(args) == 0
         return (d / f"rl_trnet_{world}.pl").read_text()
     p1, p2 = run(tmp_path / "a"), run(tmp_path / "b")

@@ -17,17 +17,17 @@ def parse(*argv):
 
 def test_run_check_demos_learn(tmp_path, capsys):
     hand = str(DOMAINS_DIR / "botworld_tr.pl")
-    a = parse("tr", "run", hand, "--world", "botworld", "--seed", "1")
+    a = parse("tr", "run", hand, "--env", "botworld", "--seed", "1")
     assert a.func(a) == 0
     a = parse("tr", "check", hand, "--model", "botworld")
     assert a.func(a) == 0 and "regression property: holds" in capsys.readouterr().out
-    a = parse("tr", "demos", "--world", "botworld", "--n", "3", "--out", str(tmp_path / "d"))
+    a = parse("tr", "demos", "--env", "botworld", "--runs", "3", "--out", str(tmp_path / "d"))
     assert a.func(a) == 0
     out = tmp_path / "p.pl"
     a = parse("tr", "learn", "--demos", str(tmp_path / "d"), "--generalizer", "classifier",
               "--ballistic", "grab", "--out", str(out))
     assert a.func(a) == 0 and "tr_rule(learned, 1" in out.read_text()
-    a = parse("tr", "run", str(out), "--world", "botworld", "--seed", "2", "--json")
+    a = parse("tr", "run", str(out), "--env", "botworld", "--seed", "2", "--json")
     assert a.func(a) in (0, 1)
 
 
@@ -43,7 +43,7 @@ def test_corner_world_run_on_both_simulators(capsys):
     pytest.importorskip("irsim")
     hand = str(DOMAINS_DIR / "corner_tr.pl")
     for sim in ("irsim", "own"):
-        a = parse("tr", "run", hand, "--world", "corner", "--sim", sim, "--seed", "3", "--json")
+        a = parse("tr", "run", hand, "--env", "corner", "--sim", sim, "--seed", "3", "--json")
         assert a.func(a) == 0
         assert '"in_corner": true' in capsys.readouterr().out
 

@@ -11,8 +11,8 @@
 
 ``--goal ID[,ID...]`` (every ``import``) marks the goal places when no label names them.
 * ``relnav generate --places N [--floors F] --seed S --out world.pl`` -- a random building.
-* ``relnav sketch WORLD --start PLACE --seed S [--count K]`` -- human-like hand-drawn
-  paths in the sketch-file format (``--kind epsilon --eps E`` for an epsilon-greedy
+* ``relnav sketch WORLD --start PLACE --seed S [--runs K]`` -- ``K`` human-like hand-drawn
+  paths (one per teacher run) in the sketch-file format (``--kind epsilon --eps E`` for an epsilon-greedy
   teacher instead); ``--out FILE`` writes them.
 
 Files are written atomically (a temporary file in the target directory is renamed),
@@ -35,6 +35,8 @@ from .diagnostics import NO_GOAL_HINT
 #: the parser imports no numpy (a test checks they agree).
 CORRIDORS = ("segments", "junctions", "corridors")
 
+NAME_HELP = "world name (default: from the file)"
+START_HELP = "default start place of the world (default: none)"
 GOAL_HELP = ("comma-separated ids of the goal places (labelled with the goal label), for files "
              "whose labels name no goal")
 
@@ -180,9 +182,9 @@ def cmd_sketch(args) -> int:
     start = args.start or world.start
     if start is None:
         raise InputError(f"world {world.name!r} declares no start/1; give --start", path=world.source)
-    if args.count < 1:
-        raise InputError("--count must be at least 1")
-    rngs = make_rngs(args.seed, args.count)
+    if args.runs < 1:
+        raise InputError("--runs must be at least 1")
+    rngs = make_rngs(args.seed, args.runs)
     paths = []
     for r in rngs:
         if args.kind == "human":
@@ -204,18 +206,20 @@ def add_parsers(sub) -> None:
     isub = p.add_subparsers(dest="format_kind", required=True, metavar="KIND")
 
     q = isub.add_parser("indoorgml", help="an IndoorGML 1.0 file")
-    q.add_argument("file")
+    q.add_argument("file", help="IndoorGML file (.gml, .xml)")
     q.add_argument("--labels", help="JSON object: usage/function/class text -> label (added to the defaults)")
     q.add_argument("--out", required=True, help="world file to write")
-    q.add_argument("--goal-label", default="main")
+    q.add_argument("--goal-label", default="main", help="the label of goal places")
     q.add_argument("--tolerance", type=float, default=0.5,
                    help="metres a transition end may lie from its state (default 0.5)")
-    q.add_argument("--on-mismatch", choices=("repair", "error"), default="repair")
+    q.add_argument("--on-mismatch", choices=("repair", "error"), default="repair",
+                   help="a transition whose ends do not touch its states: repair it (with a "
+                        "warning) or stop with an error")
     q.add_argument("--layer", help="gml:id(s) of the SpaceLayer(s) to read, comma-separated, or 'all' "
                    "(default: the topographic layers when they are storeys, else the first)")
     q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP + " (State or cell gml:id)")
-    q.add_argument("--name")
-    q.add_argument("--start")
+    q.add_argument("--name", help=NAME_HELP)
+    q.add_argument("--start", help=START_HELP)
     q.set_defaults(func=cmd_import_indoorgml)
 
     q = isub.add_parser("osm", help="an OpenStreetMap indoor map (.osm XML; .osm.pbf with relnav[osm])",
@@ -242,31 +246,36 @@ def add_parsers(sub) -> None:
     q.set_defaults(func=cmd_import_osm)
 
     q = isub.add_parser("graph", help="networkx node-link JSON or GraphML (node attribute 'label')")
-    q.add_argument("file")
-    q.add_argument("--out", required=True)
-    q.add_argument("--format", choices=("auto", "node-link", "graphml"), default="auto")
+    q.add_argument("file", help="node-link JSON (.json) or GraphML (.graphml, .xml) file")
+    q.add_argument("--out", required=True, help="world file to write")
+    q.add_argument("--format", choices=("auto", "node-link", "graphml"), default="auto",
+                   help="file format (auto: by the extension, else by the first character)")
     q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP + " (node ids)")
-    q.add_argument("--name")
-    q.add_argument("--start")
+    q.add_argument("--name", help=NAME_HELP)
+    q.add_argument("--start", help=START_HELP)
     q.set_defaults(func=cmd_import_graph)
 
     p = sub.add_parser("generate", help="generate a random plausible building")
-    p.add_argument("--places", type=int, required=True)
-    p.add_argument("--floors", type=int, default=None)
-    p.add_argument("--seed", type=int, required=True)
-    p.add_argument("--name")
+    p.add_argument("--places", type=int, required=True, help="number of places")
+    p.add_argument("--floors", type=int, default=None,
+                   help="number of floors (default: chosen from the number of places)")
+    p.add_argument("--seed", type=int, required=True, help="seed of the building")
+    p.add_argument("--name", help="world name (default: building_N for N places)")
     p.add_argument("--corridors", choices=CORRIDORS, default="segments",
-                   help="corridors as 6 m segments (default), cut at junctions only, or whole")
-    p.add_argument("--out", required=True)
+                   help="corridors as 6 m segments, cut at junctions only, or whole")
+    p.add_argument("--out", required=True, help="world file to write")
     p.set_defaults(func=cmd_generate)
 
     p = sub.add_parser("sketch", help="print human-like hand-drawn paths of a world")
-    p.add_argument("world")
-    p.add_argument("--start")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--count", type=int, default=1)
-    p.add_argument("--kind", choices=("human", "epsilon"), default="human")
-    p.add_argument("--mean-ratio", type=float, default=1.8)
-    p.add_argument("--eps", type=float, default=0.3)
-    p.add_argument("--out")
+    p.add_argument("world", metavar="WORLD",
+                   help="built-in world name (relnav worlds lists them) or world file")
+    p.add_argument("--start", help="start place (default: the world's start/1)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the sketches")
+    p.add_argument("--runs", type=int, default=1, help="number of paths (one per teacher run)")
+    p.add_argument("--kind", choices=("human", "epsilon"), default="human",
+                   help="a human-like sketch, or an epsilon-greedy teacher")
+    p.add_argument("--mean-ratio", type=float, default=1.8,
+                   help="human: mean length of a sketch over the optimal path's")
+    p.add_argument("--eps", type=float, default=0.3, help="epsilon: probability of a random door")
+    p.add_argument("--out", help="file to write (default: print to stdout)")
     p.set_defaults(func=cmd_sketch)

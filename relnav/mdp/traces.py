@@ -29,6 +29,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from .. import progress
 from ..errors import InputError
 from ..files import write_atomic
 from ..prolog_text import Compound, functor_args, term
@@ -92,7 +93,7 @@ def optimal_traces(world: World, solution, *, starts: Sequence[str] | None = Non
                   if p in sid and not mdp.absorbing[sid[p]] and sid[p] not in unreachable]
     rng = np.random.default_rng(seed)
     traces: list[Trace] = []
-    for start in starts:
+    for start in progress.track(starts, desc="traces", unit="start"):
         if start not in sid:
             raise InputError(f"start {start!r} is not a place of world {world.name}")
         paths = _optimal_paths(solution, sid[start], max_per_start, rng)

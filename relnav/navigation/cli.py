@@ -1,16 +1,18 @@
 """``relnav navigate``, ``relnav compare`` and ``relnav drive``: run a policy in a building.
 
-* ``relnav navigate --world W --policy policy.pl --start P [--method policy|lrta|optimal|random]
+* ``relnav navigate WORLD --policy policy.pl --start P [--method policy|lrta|optimal|random]
   [--seed S] [--max-steps N] [--noise E --strategy 0|1] [--json]`` -- one run; JSON keys
   ``steps``, ``path``, ``reached``, ``method``, ``trace`` (one object per decision),
   plus ``world``, ``start``, ``seed``, ``optimal_steps``.  Exit code 1 when the goal was not
   reached.
-* ``relnav compare --world W --policy policy.pl [--starts all|rooms|P,Q,...] [--runs K]
-  [--seed S] [--json]`` -- every method from every start; JSON: one object per method
-  under ``optimal``, ``policy``, ``lrta``, ``random`` with ``mean`` and ``sd`` of the steps
-  of the runs that reached the goal, ``reached`` (count), ``runs`` and ``per_start``
+* ``relnav compare WORLD --policy policy.pl [--starts all|rooms|P,Q,...] [--runs K]
+  [--seed S] [--per-start] [--json]`` -- every method from every start; JSON: one object per
+  method under ``optimal``, ``policy``, ``lrta``, ``random`` with ``mean`` and ``sd`` of the
+  steps of the runs that reached the goal, ``reached`` (count), ``runs`` and ``per_start``
   {place: mean steps or null}; plus ``policy_vs_lrta`` (Welch t-test, runs where LRTA*
-  needed fewer steps than the policy on the same start and run index).
+  needed fewer steps than the policy on the same start and run index).  The text form
+  prints the per-start rows only for at most :data:`PER_START_ROWS` starts, or with
+  ``--per-start``.
 * ``relnav drive WORLD --policy policy.pl --start P [--method policy|lrta|optimal]
   [--planner astar|rrt|prm] [--backend auto|pyrobosim|kinematic] [--json]`` -- the same
   run on a simulated pyrobosim robot (:mod:`relnav.sim.robot`): metric distance and time;
@@ -28,17 +30,22 @@ this module only parses arguments and prints.
 """
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from typing import Any
 
+from .. import progress
 from ..errors import InputError
 
 #: ``--method`` choices: the keys of :data:`relnav.navigation.runs.RUNNERS` (kept literal here
 #: so that building the parser imports nothing heavy; a test checks they agree).
 METHODS = ("optimal", "policy", "lrta", "random")
 DRIVE_METHODS = ("policy", "lrta", "optimal")
+#: ``relnav compare`` prints per-start rows up to this many starts (all with ``--per-start``).
+PER_START_ROWS = 20
+WORLD_HELP = "built-in world name (relnav worlds lists them) or world file"
+POLICY_HELP = ("learned policy file (relnav learn writes one), or builtin:label-preference or "
+               "builtin:all-neighbours")
 
 
 # -- commands ------------------------------------------------------------------------------------
@@ -97,6 +104,7 @@ def cmd_compare(args) -> int:
                          path=world.source)
     starts = select_starts(world, args.starts)
     policy = _policy_arg(args, True)
+    progress.configure(quiet=args.quiet)
     data = compare(world, policy, starts, runs=args.runs, seed=args.seed, max_steps=args.max_steps)
     if args.json:
         _print_json(data)
@@ -110,9 +118,11 @@ def cmd_compare(args) -> int:
         print(f"  {m:<8} {ms:>18} {r['reached']:>5}/{r['runs']:<4}")
     pv = data.get("policy_vs_lrta")
     if pv:
-        p = "n/a" if pv["p"] is None else f"{pv['p']:.3g}"
-        print(f"  policy vs LRTA*: Welch t-test p = {p}; LRTA* needed fewer steps in "
-              f"{pv['lrta_better_runs']} of {pv['paired_runs']} runs")
+        print(f"  policy vs LRTA*: Welch t-test p = {format_p(pv['p'])}; LRTA* needed fewer steps "
+              f"in {pv['lrta_better_runs']} of {pv['paired_runs']} runs")
+    if len(starts) > PER_START_ROWS and not args.per_start:
+        print(f"  ({len(starts)} starts: --per-start prints a row for each)")
+        return 0
     print(f"  {'start':<14}" + "".join(f"{m:>9}" for m in METHODS))
     for s in starts:
         cells = []
@@ -121,6 +131,16 @@ def cmd_compare(args) -> int:
             cells.append(f"{'-' if v is None else f'{v:.1f}':>9}")
         print(f"  {s:<14}" + "".join(cells))
     return 0
+
+
+def format_p(p: float | None) -> str:
+    """A p value for the text output: 3 significant digits; one below the smallest positive
+    double prints as ``< 1e-300`` rather than ``0``."""
+    if p is None:
+        return "n/a"
+    if p < 1e-300:
+        return "< 1e-300"
+    return f"{p:.3g}"
 
 
 def cmd_drive(args) -> int:
@@ -139,54 +159,61 @@ def cmd_drive(args) -> int:
     return 0 if res.reached else 1
 
 
+def _run_options(p, methods) -> None:
+    """The options of one run, shared by ``navigate``, ``compare`` and ``drive``."""
+    p.add_argument("world", metavar="WORLD", help=WORLD_HELP)
+    p.add_argument("--policy", help=POLICY_HELP + (" (needed by --method policy)" if methods else ""))
+    p.add_argument("--seed", type=int, default=0, help="seed of every random choice of the runs")
+    p.add_argument("--max-steps", type=int, default=None,
+                   help="step limit of a run (default: 10 x the number of places)")
+    if methods is not None:
+        p.add_argument("--method", choices=methods, default="policy",
+                       help="the learned policy, or a baseline")
+
+
+def _noise_options(p) -> None:
+    p.add_argument("--noise", type=float, default=0.0,
+                   help="probability that a label the robot sees is wrong (E4)")
+    p.add_argument("--strategy", type=int, choices=(0, 1), default=1,
+                   help="on a label inconsistency: 0 go back, 1 stay and go on")
+
+
 def add_parsers(sub) -> None:
     """Register ``navigate``, ``compare`` and ``drive`` on an argparse subparsers object."""
     p = sub.add_parser("navigate", help="run a policy (or a baseline) once in a building",
-                       description=cmd_navigate.__doc__ or __doc__.splitlines()[0])
-    p.add_argument("--world", required=True, help="built-in world name or world file")
-    p.add_argument("--policy", help="learned policy file or builtin:label-preference")
+                       description="One run of the robot in a building whose map it does not know, "
+                                   "guided by a policy (or a baseline): the path, and each decision.")
+    _run_options(p, METHODS)
     p.add_argument("--start", help="start place (default: the world's start/1)")
-    p.add_argument("--method", choices=METHODS, default="policy")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--max-steps", type=int, default=None)
-    p.add_argument("--noise", type=float, default=0.0, help="label flip probability (E4)")
-    p.add_argument("--strategy", type=int, choices=(0, 1), default=1,
-                   help="on a label inconsistency: 0 go back, 1 stay and go on")
-    p.add_argument("--json", action="store_true")
+    _noise_options(p)
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_navigate)
 
-    p = sub.add_parser("compare", help="optimal / policy / LRTA* / random from many starts")
-    p.add_argument("--world", required=True)
-    p.add_argument("--policy", help="learned policy file or builtin:label-preference")
-    p.add_argument("--starts", default="all", help="all | rooms | P,Q,... (default all non-goal places)")
-    p.add_argument("--runs", type=int, default=10, help="runs per start and method (default 10)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--max-steps", type=int, default=None)
-    p.add_argument("--json", action="store_true")
+    p = sub.add_parser("compare", help="optimal / policy / LRTA* / random from many starts",
+                       description="Every method from every start: mean and sd of the steps, "
+                                   "how many runs reached the goal, and Welch's t-test of the "
+                                   "policy against LRTA*.")
+    _run_options(p, None)
+    p.add_argument("--starts", default="all",
+                   help="all (every non-goal place), rooms, or P,Q,... (places)")
+    p.add_argument("--runs", type=int, default=10, help="runs per start and method (optimal: one)")
+    p.add_argument("--per-start", action="store_true",
+                   help=f"print a row per start also for more than {PER_START_ROWS} starts")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_compare)
 
     p = sub.add_parser("drive", help="drive a policy on a simulated robot (pyrobosim)",
                        description="Run the executor (or a baseline) and drive a pyrobosim robot "
-                                   "along every place it enters; prints metric distance and time.")
-    p.add_argument("world", help="built-in world name or world file (needs rect/5 for every place)")
-    p.add_argument("--policy", help="learned policy file or builtin:label-preference")
+                                   "along every place it enters; prints metric distance and time. "
+                                   "The world needs rect/5 for every place.")
+    _run_options(p, DRIVE_METHODS)
     p.add_argument("--start", help="start place (default: the world's start/1)")
-    p.add_argument("--method", choices=DRIVE_METHODS, default="policy")
-    p.add_argument("--noise", type=float, default=0.0, help="label flip probability (E4)")
-    p.add_argument("--strategy", type=int, choices=(0, 1), default=1)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--max-steps", type=int, default=None)
+    _noise_options(p)
     p.add_argument("--planner", default="astar", choices=("astar", "rrt", "prm"),
-                   help="pyrobosim path planner (default astar)")
+                   help="pyrobosim path planner")
     p.add_argument("--backend", default="auto", choices=("auto", "pyrobosim", "kinematic"),
-                   help="simulator: pyrobosim (auto: when installed), or the secondary kinematic "
-                        "fallback (straight segments, no planner)")
-    p.add_argument("--json", action="store_true")
+                   help="simulator: pyrobosim (auto: when installed), or the kinematic fallback "
+                        "(straight segments, no planner)")
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_drive)
-
-
-def _cli_main(argv=None) -> int:  # pragma: no cover - convenience
-    ap = argparse.ArgumentParser(prog="relnav")
-    add_parsers(ap.add_subparsers(dest="command", required=True))
-    args = ap.parse_args(argv)
-    return args.func(args)

@@ -23,6 +23,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from .. import progress
 from ..errors import InputError
 from ..stats import mean_sd, welch_tp
 from .baselines import lrta_star, optimal_path, optimal_steps, random_walk
@@ -163,25 +164,29 @@ def compare(world, policy, starts: list[str], *, runs: int = 10, seed: int = 0,
     limit = default_max_steps(world) if max_steps is None else max_steps
     out: dict[str, Any] = {}
     steps_of: dict[str, dict[tuple[str, int], int | None]] = {}
-    for m in methods:
-        k_runs = 1 if m in DETERMINISTIC else runs
-        per_start: dict[str, float | None] = {}
-        ok: list[int] = []
-        n = 0
-        cell: dict[tuple[str, int], int | None] = {}
-        for s in starts:
-            here = []
-            for k in range(k_runs):
-                r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s), max_steps=limit)
-                n += 1
-                cell[(s, k)] = r.steps if r.reached else None
-                if r.reached:
-                    here.append(r.steps)
-                    ok.append(r.steps)
-            per_start[s] = float(np.mean(here)) if here else None
-        mean, sd = mean_sd(ok)
-        out[m] = {"mean": mean, "sd": sd, "reached": len(ok), "runs": n, "per_start": per_start}
-        steps_of[m] = cell
+    total = sum((1 if m in DETERMINISTIC else runs) * len(starts) for m in methods)
+    with progress.bar(total=total, desc="compare", unit="run") as advance:
+        for m in methods:
+            k_runs = 1 if m in DETERMINISTIC else runs
+            per_start: dict[str, float | None] = {}
+            ok: list[int] = []
+            n = 0
+            cell: dict[tuple[str, int], int | None] = {}
+            for s in starts:
+                here = []
+                for k in range(k_runs):
+                    r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s),
+                                   max_steps=limit)
+                    advance(1)
+                    n += 1
+                    cell[(s, k)] = r.steps if r.reached else None
+                    if r.reached:
+                        here.append(r.steps)
+                        ok.append(r.steps)
+                per_start[s] = float(np.mean(here)) if here else None
+            mean, sd = mean_sd(ok)
+            out[m] = {"mean": mean, "sd": sd, "reached": len(ok), "runs": n, "per_start": per_start}
+            steps_of[m] = cell
     meta: dict[str, Any] = {"world": world.name, "starts": list(starts), "runs_per_start": runs,
                             "seed": seed, "max_steps": limit}
     if "policy" in steps_of and "lrta" in steps_of:

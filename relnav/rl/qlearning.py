@@ -19,6 +19,7 @@ from typing import Callable
 
 import numpy as np
 
+from relnav import progress
 from relnav.rl.episodes import EpisodeResult, observe
 from relnav.rl.trnet import EpsilonGreedy, TRNet
 
@@ -132,7 +133,7 @@ def train_trnet(world, net: TRNet, episodes: int, *, features: Callable, goal: C
     ok = 0
     if evaluate is not None:
         curve.append({"episodes": 0, "success": evaluate(net), "online": None})
-    for ep in range(episodes):
+    for ep in progress.track(range(episodes), desc="learning", unit="episode"):
         seed, options = start(ep, rng)
         res = run_q_episode(world, net, features=features, goal=goal, seed=seed,
                             options=options,

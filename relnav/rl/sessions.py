@@ -11,7 +11,8 @@ program's text.
 * :func:`trnet_botworld_session` / :func:`trnet_corner_session` -- a T-R net
   Q-learned for ``episodes`` episodes (the protocol of
   :mod:`relnav.rl.trnet_protocol`), the first ``teacher_episodes`` driven by the
-  scripted teacher.
+  scripted teacher.  The program written is one reading of the net (:data:`EXPORTS`);
+  on the corner world only ``argmax``.
 """
 from __future__ import annotations
 
@@ -19,12 +20,22 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from relnav import progress
+from relnav.errors import InputError
 from relnav.rl import botworld_rl as br
 from relnav.rl import trnet_protocol as tp
 from relnav.rl.episodes import run_learning_episode, success_rate
 from relnav.rl.export import program_text, prototype_rules, rules_policy
 from relnav.rl.prototypes import PrototypeLearner
-from relnav.rl.trnet import TRNet
+from relnav.rl.trnet import TRNet, calibrate_rules
+
+
+#: Readings of a trained T-R net as a T-R program (same conditions, the net's hyperplanes):
+#: ``argmax`` -- each rule's action is its strongest associator (:meth:`TRNet.extract_rules`);
+#: ``actions`` -- the net's most frequent greedy action at the visited inputs where the rule
+#: is the first true one (``extract_rules(inputs=...)``); ``calibrated`` -- ``actions`` with the
+#: thresholds re-fitted to follow the net on those inputs (:func:`calibrate_rules`).
+EXPORTS = ("argmax", "actions", "calibrated")
 
 
 def eval_seeds(seed: int, n: int) -> list[int]:
@@ -51,7 +62,7 @@ def prototype_session(world, *, seed: int = 0, teacher: bool = False, prime_runs
     episodes = 100 if episodes is None else episodes
     online = sum(run_learning_episode(world, ln, features=br.nilsson_features, goal=br.goal,
                                       seed=int(rng.integers(2**31))).success
-                 for _ in range(episodes))
+                 for _ in progress.track(range(episodes), desc="learning", unit="episode"))
     out.update(episodes=episodes, online_success=online / max(episodes, 1),
                success_final=rate(), table=ln.table())
     program = program_text("rl_prototypes", prototype_rules(ln, digits=6), br.FEATURE_NAMES,
@@ -61,8 +72,12 @@ def prototype_session(world, *, seed: int = 0, teacher: bool = False, prime_runs
 
 
 def trnet_botworld_session(world, *, seed: int = 0, teacher_episodes: int = 0,
-                           episodes: int | None = None, eval_runs: int = 100) -> tuple[dict, str]:
-    """A T-R net on a Botworld ``world`` (``episodes`` defaults to the N3 protocol's)."""
+                           episodes: int | None = None, eval_runs: int = 100,
+                           export: str = "calibrated") -> tuple[dict, str]:
+    """A T-R net on a Botworld ``world`` (``episodes`` defaults to the N3 protocol's), written
+    as the reading ``export`` (one of :data:`EXPORTS`)."""
+    if export not in EXPORTS:
+        raise InputError(f"unknown reading {export!r} of a T-R net (known: {', '.join(EXPORTS)})")
     P = dict(tp.BOT_PROTOCOL)
     if episodes is not None:
         P["episodes"] = episodes
@@ -71,12 +86,18 @@ def trnet_botworld_session(world, *, seed: int = 0, teacher_episodes: int = 0,
     seeds = eval_seeds(seed, eval_runs)
     greedy = br.GreedyEvaluator(world, seeds)
     curve = tp.train_on_botworld(world, net, P, greedy, teacher_episodes)
-    rules = net.extract_rules(inputs=tp.visited_inputs(world, net.select, seeds))
+    if export == "argmax":
+        rules = net.extract_rules()
+    else:
+        visited = tp.visited_inputs(world, net.select, seeds)
+        rules = (net.extract_rules(inputs=visited) if export == "actions"
+                 else calibrate_rules(net, visited, digits=4))
     extracted = greedy(rules_policy(rules))[0]
     program = program_text("rl_trnet", rules, br.FEATURE_NAMES,
                            goal=("x1", 0.5), binary=True, action_kinds={"grab": "ballistic"},
-                           comment=f"relnav tr rl --method trnet, seed {seed}")
-    return _trnet_result("botworld", seed, teacher_episodes, P, curve, extracted), program
+                           comment=f"relnav tr rl --method trnet --export {export}, seed {seed}")
+    result = _trnet_result("botworld", seed, teacher_episodes, P, curve, extracted)
+    return {**result, "export": export}, program
 
 
 def trnet_corner_session(world, teacher: Callable, actions: Sequence[str], names: Sequence[str], *,
@@ -91,9 +112,10 @@ def trnet_corner_session(world, teacher: Callable, actions: Sequence[str], names
     seeds = eval_seeds(seed, min(eval_runs, 20))
     curve = tp.train_on_corner(world, net, P, teacher, seeds, teacher_episodes)
     program = program_text("rl_trnet_corner", net.extract_rules(digits=3), names,
-                           comment=f"relnav tr rl --method trnet --world corner, "
+                           comment=f"relnav tr rl --method trnet --env corner, "
                                    f"seed {seed}; inputs are ranges / range_max")
-    return _trnet_result("corner", seed, teacher_episodes, P, curve, None), program
+    return {**_trnet_result("corner", seed, teacher_episodes, P, curve, None),
+            "export": "argmax"}, program
 
 
 def _trnet_result(world: str, seed: int, teach: int, P: dict, curve: list, extracted) -> dict:

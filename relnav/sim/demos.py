@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import progress
 from ..errors import InputError
 from ..tr.squish import Demo
 
@@ -34,7 +35,7 @@ def record_teacher_runs(world: str, n: int, *, seed: int = 0,
     else:
         raise InputError(f"unknown world {world!r}; expected botworld or corner")
     demos = []
-    for i in range(n):
+    for i in progress.track(range(n), desc="teacher runs", unit="run"):
         env.reset(seed=seed * 1000 + i)
         teacher.reset()
         X, A = [], []

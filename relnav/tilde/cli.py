@@ -8,7 +8,7 @@
   navigation policy from the optimal traces of worlds (built-in names or
   world files) or from trace files; no argument: the built-in training
   buildings.
-* ``relnav policy policy.pl --world WORLD --at PLACE [--json]`` shows the
+* ``relnav policy WORLD --policy policy.pl --at PLACE [--json]`` shows the
   alternatives the policy proposes at a place and the clause that fired.
 
 The ``cmd_*`` functions return an exit status and raise
@@ -32,10 +32,11 @@ def add_parsers(subparsers) -> None:
     p.add_argument("--kb", help="examples (.kb; default: the settings file's stem)")
     p.add_argument("--bg", help="background knowledge (.bg; default: the stem's .bg if present)")
     p.add_argument("--out", help="save the equivalent program here (.pl)")
-    p.add_argument("--cv", help="K-fold cross-validation (an integer, or 'loo')")
+    p.add_argument("--cv", help="K-fold cross-validation: an integer K, or 'loo' (default: none)")
     p.add_argument("--seed", type=int, default=0, help="seed of the cross-validation folds")
-    p.add_argument("--heuristic", choices=("gain", "gainratio"), help="override the settings")
-    p.add_argument("--min-cases", type=int, help="override minimal_cases/1")
+    p.add_argument("--heuristic", choices=("gain", "gainratio"),
+                   help="override the settings' heuristic/1 (default: the settings')")
+    p.add_argument("--min-cases", type=int, help="override minimal_cases/1 (default: the settings')")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_tilde)
 
@@ -43,17 +44,19 @@ def add_parsers(subparsers) -> None:
     p.add_argument("sources", nargs="*", metavar="WORLD_OR_TRACES",
                    help="built-in world names, world files or trace files (default: the built-in "
                         "training buildings)")
-    p.add_argument("--bias", help="language bias (.s; default: relnav/domains/navigation.s)")
+    p.add_argument("--bias", help="language bias (.s; default: the built-in navigation.s)")
     p.add_argument("--out", required=True, help="policy program to write (.pl)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--seed", type=int, default=0, help="seed of the choice among optimal traces")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_learn)
 
     p = subparsers.add_parser("policy", help="apply a learned policy at a place of a world")
-    p.add_argument("policy", help="policy program (.pl) written by 'relnav learn'")
-    p.add_argument("--world", required=True, help="built-in world name or world file")
+    p.add_argument("world", metavar="WORLD",
+                   help="built-in world name (relnav worlds lists them) or world file")
+    p.add_argument("--policy", required=True, help="policy program (.pl) written by relnav learn")
     p.add_argument("--at", required=True, help="the robot's place")
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_policy)
 
 
@@ -133,8 +136,10 @@ def _traces_from_sources(sources: Sequence[str], seed: int):
     from relnav.mdp.solve import solve_world
     from relnav.mdp.traces import optimal_traces, read_traces
 
+    from relnav import progress
+
     traces = []
-    for src in sources:
+    for src in progress.track(sources, desc="traces", unit="source"):
         try:
             world = read_world(src)
         except InputError as exc:
@@ -150,6 +155,9 @@ def _traces_from_sources(sources: Sequence[str], seed: int):
 def cmd_learn(args) -> int:
     from ..navigation.treepolicy import TRAINING_WORLDS, learn_policy
 
+    from relnav import progress
+
+    progress.configure(quiet=args.quiet)
     sources = list(args.sources) or list(TRAINING_WORLDS)
     traces = _traces_from_sources(sources, args.seed)
     pol = learn_policy(traces=traces, bias=args.bias, seed=args.seed)
