@@ -11,9 +11,11 @@ checks every import, including those inside functions.
 2. ``relnav.world``, ``relnav.seeding`` -- worlds as Python values; seeded generators.
 3. ``relnav.bridge`` -- the only user of pyswip.
 4. ``relnav.loading`` -- the safe reader of world, domain and policy files.
-5. ``relnav.mdp`` (grounding, value iteration, optimal traces), ``relnav.tilde``
-   (relational decision trees), ``relnav.tr`` (teleo-reactive programs, Squish) --
-   the generic planners and learners, independent of each other.
+5. ``relnav.catalog`` (what a world contains, cached for the built-in worlds so that
+   listing and showing them starts no Prolog), ``relnav.mdp`` (grounding, value
+   iteration, optimal traces), ``relnav.tilde`` (relational decision trees),
+   ``relnav.tr`` (teleo-reactive programs, Squish) -- the generic planners and
+   learners, independent of each other.
 6. ``relnav.navigation`` -- the §IV-A executor, baselines, runs, and the learned
    navigation policy (a ``tilde`` tree over ``mdp`` traces, convertible to a ``tr``
    program).

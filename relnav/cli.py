@@ -53,14 +53,14 @@ def _print_json(obj: Any) -> None:
 
 # -- foundation commands -------------------------------------------------------------
 def cmd_worlds(args) -> int:
-    from .loading import builtin_worlds, read_world
+    from .catalog import builtin_names, world_data
 
     rows = []
-    for name in builtin_worlds():
-        w = read_world(name)
-        rows.append({"name": name, "places": len(w.labels), "doors": len(w.edges),
-                     "floors": sorted({f for fl in w.floors.values() for f in fl}),
-                     "start": w.start})
+    for name in builtin_names():
+        w = world_data(name)
+        rows.append({"name": name, "places": len(w["labels"]), "doors": len(w["edges"]),
+                     "floors": sorted({f for fl in w["floors"].values() for f in fl}),
+                     "start": w["start"]})
     if args.json:
         _print_json(rows)
     else:
@@ -72,20 +72,20 @@ def cmd_worlds(args) -> int:
 
 
 def cmd_show(args) -> int:
-    from .loading import read_world
+    from .catalog import neighbours, world_data
 
-    w = read_world(args.world)
-    data = {"name": w.name, "places": {p: w.labels[p] for p in w.places},
-            "edges": [list(e) for e in w.edges],
-            "floors": {p: list(f) for p, f in sorted(w.floors.items())},
-            "start": w.start, "goal_label": w.goal_label}
+    w = world_data(args.world)
+    places = sorted(w["labels"])
+    data = {"name": w["name"], "places": {p: w["labels"][p] for p in places},
+            "edges": w["edges"], "floors": w["floors"],
+            "start": w["start"], "goal_label": w["goal_label"]}
     if args.json:
         _print_json(data)
     else:
-        print(f"world {w.name} ({w.source})")
-        for p in w.places:
-            fl = f"  floor {','.join(map(str, w.floors[p]))}" if p in w.floors else ""
-            print(f"  {p:<10} {w.labels[p]:<6} -> {', '.join(w.neighbours(p))}{fl}")
+        print(f"world {w['name']} ({w['source']})")
+        for p in places:
+            fl = f"  floor {','.join(map(str, w['floors'][p]))}" if p in w["floors"] else ""
+            print(f"  {p:<10} {w['labels'][p]:<6} -> {', '.join(neighbours(w, p))}{fl}")
     return 0
 
 

@@ -25,7 +25,7 @@ LAYERS = (
     ("relnav.world", "relnav.seeding", "relnav"),
     ("relnav.bridge",),
     ("relnav.loading",),
-    ("relnav.mdp", "relnav.tilde", "relnav.tr"),
+    ("relnav.catalog", "relnav.mdp", "relnav.tilde", "relnav.tr"),
     ("relnav.navigation",),
     ("relnav.buildings", "relnav.rl"),
     ("relnav.sim",),

@@ -37,8 +37,8 @@ CORRIDORS = ("segments", "junctions", "corridors")
 
 NAME_HELP = "world name (default: from the file)"
 START_HELP = "default start place of the world (default: none)"
-GOAL_HELP = ("comma-separated ids of the goal places (labelled with the goal label), for files "
-             "whose labels name no goal")
+GOAL_HELP = ("comma-separated {ids} of the goal places (labelled with the goal label), for files "
+             "whose labels name no goal (default: the places whose label is the goal label)")
 
 
 def write_atomic(path: str | Path, text: str) -> Path:
@@ -217,7 +217,7 @@ def add_parsers(sub) -> None:
                         "warning) or stop with an error")
     q.add_argument("--layer", help="gml:id(s) of the SpaceLayer(s) to read, comma-separated, or 'all' "
                    "(default: the topographic layers when they are storeys, else the first)")
-    q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP + " (State or cell gml:id)")
+    q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP.format(ids="State or cell gml:ids"))
     q.add_argument("--name", help=NAME_HELP)
     q.add_argument("--start", help=START_HELP)
     q.set_defaults(func=cmd_import_indoorgml)
@@ -229,7 +229,7 @@ def add_parsers(sub) -> None:
     q.add_argument("--out", required=True, help="world file to write")
     q.add_argument("--goal", metavar="ID[,ID...]",
                    help="the goal outlines (w123, way/123, r5, relation/5, or a bare id) instead of the "
-                        "outlines entrance=* nodes touch")
+                        "outlines entrance=* nodes touch (default: those outlines)")
     q.add_argument("--labels", help="JSON object: tag value text -> label (added to the defaults), "
                                     "e.g. {\"hall\": \"main\"}")
     q.add_argument("--goal-label", default="main", help="the label of goal places (default main)")
@@ -250,7 +250,7 @@ def add_parsers(sub) -> None:
     q.add_argument("--out", required=True, help="world file to write")
     q.add_argument("--format", choices=("auto", "node-link", "graphml"), default="auto",
                    help="file format (auto: by the extension, else by the first character)")
-    q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP + " (node ids)")
+    q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP.format(ids="node ids"))
     q.add_argument("--name", help=NAME_HELP)
     q.add_argument("--start", help=START_HELP)
     q.set_defaults(func=cmd_import_graph)

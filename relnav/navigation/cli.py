@@ -162,7 +162,10 @@ def cmd_drive(args) -> int:
 def _run_options(p, methods) -> None:
     """The options of one run, shared by ``navigate``, ``compare`` and ``drive``."""
     p.add_argument("world", metavar="WORLD", help=WORLD_HELP)
-    p.add_argument("--policy", help=POLICY_HELP + (" (needed by --method policy)" if methods else ""))
+    if methods:
+        p.add_argument("--policy", help=POLICY_HELP + " (default: none; needed by --method policy)")
+    else:
+        p.add_argument("--policy", required=True, help=POLICY_HELP)
     p.add_argument("--seed", type=int, default=0, help="seed of every random choice of the runs")
     p.add_argument("--max-steps", type=int, default=None,
                    help="step limit of a run (default: 10 x the number of places)")

@@ -31,7 +31,7 @@ def add_parsers(subparsers) -> None:
     p.add_argument("settings", help="ACE settings file (.s)")
     p.add_argument("--kb", help="examples (.kb; default: the settings file's stem)")
     p.add_argument("--bg", help="background knowledge (.bg; default: the stem's .bg if present)")
-    p.add_argument("--out", help="save the equivalent program here (.pl)")
+    p.add_argument("--out", help="save the equivalent program here (.pl; default: not saved)")
     p.add_argument("--cv", help="K-fold cross-validation: an integer K, or 'loo' (default: none)")
     p.add_argument("--seed", type=int, default=0, help="seed of the cross-validation folds")
     p.add_argument("--heuristic", choices=("gain", "gainratio"),
