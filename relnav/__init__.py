@@ -24,7 +24,8 @@ checks every import, including those inside functions.
    it is handed.
 8. ``relnav.sim`` -- simulated robots: Botworld, the corner world, and the
    metric robot that drives a navigation run (``navigation``).
-9. ``relnav.experiments`` -- the drivers of the published tables and figures.
+9. ``relnav.envs`` (Gymnasium environments), ``relnav.api`` (the Python façade below),
+   ``relnav.experiments`` (the drivers of the published tables and figures).
 10. Command lines: ``relnav.cli``, ``relnav.demo`` and every ``cli`` module.  They
     may import any library module, parse arguments and print; only ``relnav.cli``
     imports the other command-line modules.

@@ -29,7 +29,7 @@ LAYERS = (
     ("relnav.navigation",),
     ("relnav.buildings", "relnav.rl"),
     ("relnav.sim",),
-    ("relnav.experiments",),
+    ("relnav.envs", "relnav.api", "relnav.experiments"),
 )
 CLI_ROOT = "relnav.cli"
 HEAVY = ("numpy", "scipy", "matplotlib", "networkx", "pyswip")
