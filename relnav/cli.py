@@ -198,7 +198,10 @@ def finish_parsers(parser: argparse.ArgumentParser, path: tuple[str, ...] = ()) 
                                   nargs="?")
         act.help_text = text
     for action in subs:
+        helps = {a.dest: a.help for a in action._choices_actions}
         for name, sub in action.choices.items():
+            if sub.description is None and helps.get(name):
+                sub.description = helps[name][0].upper() + helps[name][1:] + "."
             finish_parsers(sub, path + (name,))
 
 

@@ -231,6 +231,20 @@ def test_compare_shows_a_progress_bar_on_a_terminal_only():
     assert r.returncode == 0 and r.stderr == "" and r.stdout == out
 
 
+@pytest.mark.parametrize("argv,desc", [
+    (["traces", "e2_train_1", "--out", "{tmp}/t.pl"], "traces:"),
+    (["learn", "hotel_h", "e2_test", "--out", "{tmp}/p.pl"], "traces:"),
+    (["tr", "demos", "--env", "botworld", "--runs", "3", "--out", "{tmp}/d"], "teacher runs:"),
+    (["tr", "rl", "--method", "trnet", "--runs", "3", "--eval-runs", "2"], "learning:"),
+], ids=["traces", "learn", "tr-demos", "tr-rl"])
+def test_long_commands_show_progress_on_a_terminal(argv, desc, tmp_path):
+    argv = [a.format(tmp=tmp_path) for a in argv]
+    rc, out, tty = _under_a_terminal(argv)
+    assert rc == 0 and desc in tty, tty
+    rc, out, tty = _under_a_terminal(argv + ["--quiet"])
+    assert rc == 0 and desc not in tty
+
+
 @pytest.mark.slow
 def test_reproduce_e2_shows_progress_and_ends_with_its_headline_table(tmp_path):
     rc, out, tty = _under_a_terminal(["reproduce", "e2", "--quick", "--jobs", "1", "--out", str(tmp_path)])

@@ -55,7 +55,7 @@ def add_parsers(subparsers) -> None:
     p.add_argument("world", metavar="WORLD",
                    help="built-in world name (relnav worlds lists them) or world file")
     p.add_argument("--policy", required=True, help="policy program (.pl) written by relnav learn")
-    p.add_argument("--at", required=True, help="the robot's place")
+    p.add_argument("--at", required=True, metavar="PLACE", help="the robot's place")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_policy)
 
