@@ -122,8 +122,17 @@ def cmd_import_graph(args) -> int:
 
 
 def cmd_generate(args) -> int:
+    if args.family is not None:
+        from .families import generate_family
+
+        w = generate_family(args.family, places=args.places, floors=args.floors, seed=args.seed,
+                            world_name=args.name,
+                            corridors=args.corridors if args.family == "hotel" else None)
+        return _write_world(w, args.out)
     from .generator import generate_building
 
+    if args.places is None:
+        raise InputError("give --places N (or --family NAME)")
     w = generate_building(args.places, floors=args.floors, seed=args.seed, name=args.name,
                           corridors=args.corridors)
     return _write_world(w, args.out)
@@ -183,7 +192,11 @@ def add_parsers(sub) -> None:
     q.set_defaults(func=cmd_import_graph)
 
     p = sub.add_parser("generate", help="generate a random plausible building")
-    p.add_argument("--places", type=int, required=True)
+    p.add_argument("--places", type=int, default=None,
+                   help="number of places (required without --family; default with it: 20)")
+    p.add_argument("--family", default=None, metavar="NAME",
+                   help="a building family: hotel, office_ring, foyer, atrium, entrances, l_corridor, "
+                        "t_corridor, stair_core, campus (default: the comb hotel generator)")
     p.add_argument("--floors", type=int, default=None)
     p.add_argument("--seed", type=int, required=True)
     p.add_argument("--name")
