@@ -9,8 +9,10 @@ so results do not depend on the order in which tasks run or on ``jobs``.
 Processes.  :func:`pool_map` runs tasks in worker processes started with the
 ``spawn`` context (each worker imports relnav afresh and builds its own
 embedded Prolog on first use; pyswip embeds one Prolog per process and an
-engine must never cross a ``fork``).  With ``jobs <= 1`` tasks run in the
-calling process.  Results come back in task order.
+engine must never cross a ``fork``), or on a Dask distributed cluster (a
+``scheduler`` argument, or :func:`use_scheduler` around the experiment).
+With ``jobs <= 1`` and no scheduler tasks run in the calling process.
+Results come back in task order.
 
 Policies.  A *policy reference* is what crosses process boundaries: a path
 (``str``) of a saved learned policy file, or a picklable policy object (the
@@ -24,12 +26,14 @@ write atomically (a temporary file in the same directory is renamed).
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
 import sys
+import threading
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
@@ -52,20 +56,49 @@ def rng(seed: int, *key: int) -> np.random.Generator:
 # -- processes -------------------------------------------------------------------------------
 
 
-def pool_map(fn: Callable[[Any], Any], tasks: Sequence[Any], *, jobs: int = 1, desc: str = "",
-             progress: bool | None = None) -> list[Any]:
-    """``[fn(t) for t in tasks]``, spread over ``jobs`` spawned processes, with a progress bar.
+#: The scheduler :func:`pool_map` uses when none is passed (see :func:`use_scheduler`).
+_SCHEDULER: list = [None]
 
-    ``fn`` must be a module-level function (picklable by name) and tasks and
-    results picklable.  ``progress=None`` shows the bar only on a terminal.
+
+@contextlib.contextmanager
+def use_scheduler(scheduler):
+    """``with use_scheduler("tcp://host:8786"): ...`` -- every :func:`pool_map` inside runs its
+    tasks on that Dask distributed scheduler (an address, a ``distributed.Client`` or a
+    cluster object such as ``LocalCluster``); ``None`` means local processes."""
+    old = _SCHEDULER[0]
+    _SCHEDULER[0] = scheduler
+    try:
+        yield scheduler
+    finally:
+        _SCHEDULER[0] = old
+
+
+def pool_map(fn: Callable[[Any], Any], tasks: Sequence[Any], *, jobs: int = 1, desc: str = "",
+             progress: bool | None = None, scheduler: Any = None) -> list[Any]:
+    """``[fn(t) for t in tasks]``, spread over ``jobs`` spawned processes or a Dask cluster.
+
+    The one interface of experiment jobs.  ``fn`` must be a module-level
+    function (picklable by name) and tasks and results picklable; results come
+    back in task order, so (every random choice being drawn from the task)
+    they are the same whatever runs them.  ``scheduler`` (default: the one set
+    by :func:`use_scheduler`, else none) is a Dask distributed scheduler
+    address, a ``distributed.Client`` or a cluster object: the tasks then run
+    on its workers (``jobs`` is ignored; each worker process runs relnav
+    tasks one at a time on one thread of its own, since an embedded Prolog
+    must stay on one thread); relnav must be installed on the workers.
+    ``progress=None`` shows a progress bar (stderr) only on a terminal.
     """
     from tqdm import tqdm
 
     tasks = list(tasks)
+    if scheduler is None:
+        scheduler = _SCHEDULER[0]
     disable = (not sys.stderr.isatty()) if progress is None else not progress
     bar = tqdm(total=len(tasks), desc=desc, unit="task", disable=disable, leave=False,
                dynamic_ncols=True)
     try:
+        if scheduler is not None and tasks:
+            return _dask_map(fn, tasks, scheduler, bar)
         if jobs <= 1 or len(tasks) <= 1:
             out = []
             for t in tasks:
@@ -84,6 +117,42 @@ def pool_map(fn: Callable[[Any], Any], tasks: Sequence[Any], *, jobs: int = 1, d
         return results
     finally:
         bar.close()
+
+
+def _dask_map(fn, tasks: list, scheduler, bar) -> list:
+    try:
+        import distributed
+    except ImportError:
+        from relnav.errors import InputError
+
+        raise InputError("running jobs on a Dask cluster needs the 'dask' extra: "
+                         "pip install 'relnav[dask]'") from None
+    own = not isinstance(scheduler, distributed.Client)
+    client = distributed.Client(scheduler, set_as_default=False) if own else scheduler
+    try:
+        futs = client.map(_on_worker, [fn] * len(tasks), tasks, pure=False)
+        index = {f.key: i for i, f in enumerate(futs)}
+        results: list[Any] = [None] * len(tasks)
+        for f in distributed.as_completed(futs, loop=client.loop):
+            results[index[f.key]] = f.result()
+            bar.update(1)
+        return results
+    finally:
+        if own:
+            client.close()
+
+
+_WORKER_THREAD: list = []
+_WORKER_LOCK = threading.Lock()
+
+
+def _on_worker(fn, task):
+    """Run ``fn(task)`` on this process's one relnav thread (Prolog must not change threads)."""
+    with _WORKER_LOCK:
+        if not _WORKER_THREAD or _WORKER_THREAD[0][0] != os.getpid():
+            _WORKER_THREAD[:] = [(os.getpid(), ThreadPoolExecutor(1, thread_name_prefix="relnav"))]
+        ex = _WORKER_THREAD[0][1]
+    return ex.submit(fn, task).result()
 
 
 def default_jobs() -> int:

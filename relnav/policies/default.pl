@@ -1,0 +1,104 @@
+% relnav navigation policy: a relational decision tree learned from optimal traces.
+% Query: ?- policy_action(State, Action).  State = the facts of a local interpretation,
+% e.g. ?- policy_action([in(r5), ro(r5), con(r5, r4), hPass(r4)], A).
+% 377 examples, 7 nodes (12 literals), training accuracy 0.954907161803713.
+%
+% Compact notation of the tree:
+%   in(A),ro(A) ?
+%   +--yes: con(A,B),hPass(B) ?
+%   |       +--yes: [gotoRHP(A,B)] [149.0/154.0]
+%   |       +--no:  lowestconnected(A,C) ?
+%   |               +--yes: [gotoRM(A,C)] [2.0/2.0]
+%   |               +--no:  [gotoRR(A,_)] [38.0/38.0]
+%   +--no:  in(D),hPass(D) ?
+%           +--yes: lowestconnected(D,E) ?
+%           |       +--yes: con(D,F),main(F) ?
+%           |       |       +--yes: [gotoHPM(D,E)] [18.0/18.0]
+%           |       |       +--no:  [gotoHPVP(D,E)] [10.0/10.0]
+%           |       +--no:  [gotoHPHP(D,_)] [123.0/125.0]
+%           +--no:  in(G),vPass(G) ?
+%                   +--yes: [gotoVPLC(G,_)] [10.0/20.0]
+%                   +--no:  [gotoEEHP(_,_)] [10.0/10.0]
+%
+% Equivalent prolog program (ACE's notation):
+%   class([gotoRHP(A,B)]) :- in(A),ro(A),con(A,B),hPass(B), !.
+%   % 149.0/154.0=0.967532467532468.
+%   class([gotoRM(A,C)]) :- in(A),ro(A),lowestconnected(A,C), !.
+%   % 2.0/2.0=1.0.
+%   class([gotoRR(A,_)]) :- in(A),ro(A), !.
+%   % 38.0/38.0=1.0.
+%   class([gotoHPM(D,E)]) :- in(D),hPass(D),lowestconnected(D,E),con(D,F),main(F), !.
+%   % 18.0/18.0=1.0.
+%   class([gotoHPVP(D,E)]) :- in(D),hPass(D),lowestconnected(D,E), !.
+%   % 10.0/10.0=1.0.
+%   class([gotoHPHP(D,_)]) :- in(D),hPass(D), !.
+%   % 123.0/125.0=0.984.
+%   class([gotoVPLC(G,_)]) :- in(G),vPass(G), !.
+%   % 10.0/20.0=0.5.
+%   class([gotoEEHP(_,_)]).
+%   % 10.0/10.0=1.0.
+%
+
+policy_classes([gotoRR, gotoRHP, gotoRM, gotoHPR, gotoHPHP, gotoHPVP, gotoHPM, gotoVPLC, gotoVPHP, gotoEEHP]).
+policy_rule(1, 'gotoRHP(A,B) :- in(A),ro(A),con(A,B),hPass(B)').
+policy_rule(2, 'gotoRM(A,C) :- in(A),ro(A),lowestconnected(A,C)').
+policy_rule(3, 'gotoRR(A,_) :- in(A),ro(A)').
+policy_rule(4, 'gotoHPM(D,E) :- in(D),hPass(D),lowestconnected(D,E),con(D,F),main(F)').
+policy_rule(5, 'gotoHPVP(D,E) :- in(D),hPass(D),lowestconnected(D,E)').
+policy_rule(6, 'gotoHPHP(D,_) :- in(D),hPass(D)').
+policy_rule(7, 'gotoVPLC(G,_) :- in(G),vPass(G)').
+policy_rule(8, 'gotoEEHP(_,_)').
+
+% All distinct ground actions the fired leaf proposes (equally good alternatives).
+policy_action(S, A) :- policy_leaf(S, L), findall(X, leaf_action(S, L, X), Xs), sort(Xs, Ys), tilde_fact(A, Ys).
+
+% The decision list: the first clause whose path holds gives the leaf.
+policy_leaf(Ex, 1) :- in(Ex, A), ro(Ex, A), con(Ex, A, B), hPass(Ex, B), !.
+% 149.0/154.0=0.967532467532468.
+policy_leaf(Ex, 2) :- in(Ex, A), ro(Ex, A), lowestconnected(Ex, A, _), !.
+% 2.0/2.0=1.0.
+policy_leaf(Ex, 3) :- in(Ex, A), ro(Ex, A), !.
+% 38.0/38.0=1.0.
+policy_leaf(Ex, 4) :- in(Ex, D), hPass(Ex, D), lowestconnected(Ex, D, _), con(Ex, D, F), main(Ex, F), !.
+% 18.0/18.0=1.0.
+policy_leaf(Ex, 5) :- in(Ex, D), hPass(Ex, D), lowestconnected(Ex, D, _), !.
+% 10.0/10.0=1.0.
+policy_leaf(Ex, 6) :- in(Ex, D), hPass(Ex, D), !.
+% 123.0/125.0=0.984.
+policy_leaf(Ex, 7) :- in(Ex, G), vPass(Ex, G), !.
+% 10.0/20.0=0.5.
+policy_leaf(_, 8).
+% 10.0/10.0=1.0.
+
+% The ground instances of each leaf's action: path bindings + the action's precondition.
+leaf_action(Ex, 1, gotoRHP(A, B)) :- in(Ex, A), ro(Ex, A), con(Ex, A, B), hPass(Ex, B), A\==B.
+leaf_action(Ex, 2, gotoRM(A, C)) :- in(Ex, A), ro(Ex, A), lowestconnected(Ex, A, C), con(Ex, A, C), main(Ex, C), A\==C.
+leaf_action(Ex, 3, gotoRR(A, X1)) :- in(Ex, A), ro(Ex, A), con(Ex, A, X1), ro(Ex, X1), A\==X1.
+leaf_action(Ex, 4, gotoHPM(D, E)) :- in(Ex, D), hPass(Ex, D), lowestconnected(Ex, D, E), con(Ex, D, F), main(Ex, F), con(Ex, D, E), main(Ex, E), D\==E.
+leaf_action(Ex, 5, gotoHPVP(D, E)) :- in(Ex, D), hPass(Ex, D), lowestconnected(Ex, D, E), con(Ex, D, E), vPass(Ex, E), D\==E.
+leaf_action(Ex, 6, gotoHPHP(D, X1)) :- in(Ex, D), hPass(Ex, D), con(Ex, D, X1), hPass(Ex, X1), D\==X1.
+leaf_action(Ex, 7, gotoVPLC(G, X1)) :- in(Ex, G), vPass(Ex, G), con(Ex, G, X1), lowestconnected(Ex, G, X1), G\==X1.
+leaf_action(Ex, 8, gotoEEHP(X0, X1)) :- in(Ex, X0), eExit(Ex, X0), con(Ex, X0, X1), hPass(Ex, X1), X0\==X1.
+
+% Facts of the example (looked up in the list Ex) and background knowledge.
+con(Ex, X1, X2) :- tilde_fact(con(X1, X2), Ex).
+eExit(Ex, X1) :- tilde_fact(eExit(X1), Ex).
+floor(Ex, X1, X2) :- tilde_fact(floor(X1, X2), Ex).
+hPass(Ex, X1) :- tilde_fact(hPass(X1), Ex).
+in(Ex, X1) :- tilde_fact(in(X1), Ex).
+main(Ex, X1) :- tilde_fact(main(X1), Ex).
+ro(Ex, X1) :- tilde_fact(ro(X1), Ex).
+vPass(Ex, X1) :- tilde_fact(vPass(X1), Ex).
+lowest_floor(Ex, A, B) :- (floor(Ex, A, _)->aggregate_all(min(C), floor(Ex, A, C), B);B=0).
+lowestconnected(Ex, A, B) :- con(Ex, A, B), lowest_floor(Ex, B, C), aggregate_all(max(D), (floor(Ex, A, D);D=0), E), C<E, \+ (con(Ex, A, F), lowest_floor(Ex, F, G), G<C).
+lowestconnected(Ex, A, B) :- con(Ex, A, B), main(Ex, B).
+
+% Looking up a fact in a list of facts (member/2, without library dependence);
+% relnav's policy_decide/4 may instead assert a state's facts as tilde_state_fact/2
+% and pass '$relnav_state', so that lookups use Prolog's clause indexing.
+tilde_fact(F, [F|_]).
+tilde_fact(F, [_|T]) :- tilde_fact(F, T).
+tilde_fact(F, '$relnav_state') :- tilde_state_fact('$relnav_state', F).
+tilde_state_fact('$none', '$none').
+tilde_key([F|_], K) :- arg(1, F, K).
+tilde_key([], _).
