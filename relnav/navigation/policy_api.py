@@ -89,3 +89,43 @@ class AllNeighboursPolicy:
 
     def __repr__(self) -> str:
         return "AllNeighboursPolicy()"
+
+
+class RandomAdvicePolicy:
+    """Proposes one neighbour drawn uniformly (seeded): advice that is worth nothing.
+    A benchmark/test policy for the bounded executor's guarantee."""
+
+    def __init__(self, seed=None):
+        from .executor import make_rngs
+
+        (self._rng,) = make_rngs(seed, 1)
+
+    def alternatives(self, view: LocalView) -> list[str]:
+        nb = sorted(view.doors)
+        return [nb[int(self._rng.integers(len(nb)))]] if nb else []
+
+    def __repr__(self) -> str:
+        return "RandomAdvicePolicy()"
+
+
+class AdversarialPolicy:
+    """Proposes the neighbours farthest from the goal (true door-count distance in ``world``,
+    which it reads: an oracle, not a local policy).  Unreachable neighbours count as
+    farthest.  A benchmark/test policy: the worst advice for the bounded executor."""
+
+    def __init__(self, world):
+        from .baselines import optimal_steps
+
+        self._dist = optimal_steps(world)
+        self._far = len(world.labels) + 1
+
+    def alternatives(self, view: LocalView) -> list[str]:
+        nb = sorted(view.doors)
+        if not nb:
+            return []
+        d = [self._dist.get(n, self._far) for n in nb]
+        top = max(d)
+        return [n for n, x in zip(nb, d) if x == top]
+
+    def __repr__(self) -> str:
+        return "AdversarialPolicy()"
