@@ -183,6 +183,10 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False, *,
     timing["folds_seconds"] = round(t.seconds, 2)
     timing["learn_seconds_per_fold"] = round(float(np.mean([f["learn_seconds"] for f in folds])), 2)
     res = analyse(folds)
+    for f in fams:
+        res["families"][f]["hall_room_share"] = {
+            "test": _hall_room_share(build[f]["test"]),
+            "training": _hall_room_share([w for g in fams if g != f for w in build[g]["train"]])}
     data = {"experiment": "e5", "seed": seed,
             "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.items()},
             "policy_kind": folds[0]["policy_kind"] if folds else None,
@@ -241,6 +245,12 @@ def analyse(folds: list[dict]) -> dict:
                                        "value": med_po, "pass": med_po is not None and med_po <= 1.5},
     }
     return {"families": fam_stats, "targets": targets}
+
+
+def _hall_room_share(worlds) -> float | None:
+    """The share of rooms among the places next to an entrance hall (over ``worlds``)."""
+    nb = [w.labels[q] for w in worlds for g in w.goals() for q in w.neighbours(g)]
+    return (sum(lab == "ro" for lab in nb) / len(nb)) if nb else None
 
 
 def _ratio(a, b):
@@ -347,7 +357,7 @@ def _markdown(data, cfg, typical) -> str:
     lines += [
         "## What the numbers say",
         "",
-        *_discussion(fs, tg),
+        *_discussion(fs, tg, data["trees"]),
         "",
         f"Reproduce: `relnav reproduce e5 --seed {data['seed']}`. Learning: "
         f"{data['timing']['learn_seconds_per_fold']:.1f} s per fold on average.",
@@ -363,7 +373,7 @@ def _markdown(data, cfg, typical) -> str:
     return "\n".join(lines)
 
 
-def _discussion(fs, tg) -> list[str]:
+def _discussion(fs, tg, trees) -> list[str]:
     out = []
     worst = max(fs, key=lambda f: fs[f]["policy_over_lrta"] or 0)
     best = min(fs, key=lambda f: fs[f]["policy_over_lrta"] if fs[f]["policy_over_lrta"] is not None else 9)
@@ -376,9 +386,32 @@ def _discussion(fs, tg) -> list[str]:
                    "follows advice until a loop or dead end.")
     else:
         out.append("* With the paper's executor too the policy is never worse than LRTA* on average.")
-    if not all(v["pass"] for v in tg.values()):
-        out.append("* Not every target is met (see the table): the families differ in where the entrance "
-                   "hall lies (behind rooms in `foyer`, at the end of an arm in `l_corridor`, several in "
-                   "`entrances`), and what a tree learned elsewhere says about corridors and rooms does "
-                   "not always hold in the held-out family.")
+    for f in tg["policy_le_lrta_every_family"]["failing"]:
+        h = fs[f]["hall_room_share"]
+        out.append(f"* **{f}**: the policy needs more steps than LRTA*. Next to its entrance halls "
+                   f"{_pct(h['test'])} of the places are rooms, against {_pct(h['training'])} in the "
+                   "training buildings of the other families: a tree learned there sends the robot from "
+                   "rooms into corridors and along corridors, where the hall of this family is not.")
+    import re
+
+    for f, v in fs.items():
+        if v["policy_over_optimal"] is not None and v["policy_over_optimal"] > 1.5 and \
+                f not in tg["policy_le_lrta_every_family"]["failing"] and \
+                re.search(r"gotoHPHP\(\w+,_\)", trees.get(f) or ""):
+            out.append(f"* **{f}**: policy/optimal {v['policy_over_optimal']:.2f}. The local view does not "
+                       "tell which corridor leads to the hall (the tree's corridor leaf proposes every "
+                       "corridor neighbour), so runs along long arms and dead-end wings try the wrong "
+                       "way first.")
+    worse = [f"{f} ({v['policy']['mean']:.1f} against {v['policy_paper']['mean']:.1f})" for f, v in fs.items()
+             if v["policy"]["mean"] is not None and v["policy_paper"]["mean"] is not None
+             and v["policy"]["mean"] > v["policy_paper"]["mean"]]
+    if worse:
+        out.append("* The bounded executor needs more steps than the paper's on " + ", ".join(worse) +
+                   ": where the advice is good it still breaks off to enter closer unvisited places.")
+    if all(v["pass"] for v in tg.values()):
+        out.append("* Every target is met.")
     return out
+
+
+def _pct(x) -> str:
+    return "-" if x is None else f"{100 * x:.0f}%"

@@ -34,7 +34,7 @@ def gallery(out_dir: str | Path, *, policy=None, places: int = GALLERY_PLACES, s
         w = generate_family(name, places=places, seed=seed)
         runs = run_methods(w, methods, w.start, policy=policy, seed=0)
         paths = {m: r.path for m, r in runs.items()}
-        written.append(plot_world(w, out_dir / f"{name}{fmt}", paths, title=f"{name}: {fam.doc}"))
+        written.append(plot_world(w, out_dir / f"{name}{fmt}", paths, title=fam.doc))
     return written
 
 
