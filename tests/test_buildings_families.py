@@ -137,6 +137,12 @@ def test_cli_generate_family(tmp_path, capsys):
     w = read_world(out)
     assert len(w.labels) == 25 and geometry_problems(w) == []
     assert w.to_prolog() == generate_family("atrium", places=25, seed=3).to_prolog()
+    out3 = tmp_path / "w3.pl"
+    assert main(["generate", "--family", "campus", "--seed", "0", "--out", str(out3)]) == 0
+    assert len(read_world(out3).labels) == 20
+    assert main(["generate", "--seed", "0", "--out", str(out3)]) == 2       # neither --places nor --family
+    assert "--places" in capsys.readouterr().err
+    assert main(["generate", "--family", "castle", "--seed", "0", "--out", str(out3)]) == 2
     out2 = tmp_path / "w2.pl"
     assert main(["generate", "--places", "25", "--seed", "3", "--out", str(out2)]) == 0
     assert read_world(out2).to_prolog() == generate_building(25, seed=3).to_prolog()

@@ -185,7 +185,7 @@ class _Plan:
                 self.slots.append(_Slot(f"{p}_{side}", sr, f, p, side))
         return names
 
-    def fits(self, prefix: str, x: float, y: float, d: str, nseg: int, f: int) -> bool:
+    def fits(self, x: float, y: float, d: str, nseg: int, f: int) -> bool:
         """Whether a corridor of these arguments would overlap nothing laid out so far."""
         if d == "e":
             r = (x, y, x + SEG * nseg, y + CW)
@@ -415,22 +415,15 @@ def _entrances(pl: _Plan, s: int, F: int, rng) -> None:
         pl.stairs("st", spines, (SEG * st, -4, SEG * st + 3, 0), (SEG * st + 3, -4, SEG * st + 6, 0))
 
 
-def _dead_wings(pl: _Plan, rng, f: int, prefix: str, spine: list[str], d: str, ks: list[int],
+def _dead_wings(pl: _Plan, f: int, prefix: str, spine: list[str], ks: list[int],
                 lengths: dict[int, int]) -> None:
-    """Dead-end wings off the segments ``ks`` of ``spine`` (an east-running corridor), towards ``d``."""
+    """Dead-end wings running south off the segments ``ks`` of ``spine`` (an east-running
+    corridor), where they overlap nothing laid out before."""
     for k in ks:
-        x0, y0, x1, y1 = pl.rects[spine[k]]
-        n = lengths[k]
-        if d == "s":
-            ok = pl.fits("", x0 + 2, y0, "s", n, f)
-            if ok:
-                w = pl.corridor(f"{prefix}{k}_", f, x0 + 2, y0, "s", n)
-                pl.door(spine[k], w[0])
-        else:
-            ok = pl.fits("", x0 + 2, y1, "n", n, f)
-            if ok:
-                w = pl.corridor(f"{prefix}{k}_", f, x0 + 2, y1, "n", n)
-                pl.door(spine[k], w[0])
+        x0, y0, _, _ = pl.rects[spine[k]]
+        if pl.fits(x0 + 2, y0, "s", lengths[k], f):
+            w = pl.corridor(f"{prefix}{k}_", f, x0 + 2, y0, "s", lengths[k])
+            pl.door(spine[k], w[0])
 
 
 def _l_corridor(pl: _Plan, s: int, F: int, rng) -> None:
@@ -443,7 +436,7 @@ def _l_corridor(pl: _Plan, s: int, F: int, rng) -> None:
         A = pl.corridor(f"f{f}_a", f, 0, 0, "e", La)
         B = pl.corridor(f"f{f}_b", f, SEG * La - CW, CW, "n", Lb)
         pl.door(A[-1], B[0])
-        _dead_wings(pl, rng, f, f"f{f}_w", A, "s", ks, lengths)
+        _dead_wings(pl, f, f"f{f}_w", A, ks, lengths)
         anchors.append(A[-1])
         xe = (SEG * La - CW, CW + SEG * Lb, SEG * La, CW + SEG * Lb + 2) if at_a else (-2, 0, 0, 2)
         x = pl.add(f"f{f}_x", "eExit", (f,), xe)
@@ -472,7 +465,7 @@ def _t_corridor(pl: _Plan, s: int, F: int, rng) -> None:
         bar = pl.corridor(f"f{f}_a", f, 0, 0, "e", L)
         stem = pl.corridor(f"f{f}_t", f, SEG * c + 2, CW, "n", Ls)
         pl.door(bar[c], stem[0])
-        _dead_wings(pl, rng, f, f"f{f}_w", bar, "s", [k for k in ks if k != c], lengths)
+        _dead_wings(pl, f, f"f{f}_w", bar, [k for k in ks if k != c], lengths)
         anchors.append(bar[c])
     if where == "stem":
         y = CW + SEG * Ls
