@@ -84,5 +84,6 @@ def test_plot_command(tmp_path, capsys):
     assert _plot(["plot", "hotel_h", "--method", "none", "--out", str(tmp_path / "h.svg")]) == 0
     with pytest.raises(InputError):
         _plot(["plot", "hotel_h", "--out", str(tmp_path / "h.jpg")])
-    with pytest.raises(InputError, match="needs --policy"):
-        _plot(["plot", "hotel_h", "--method", "policy", "--out", str(tmp_path / "h.png")])
+    assert _plot(["plot", "hotel_h", "--out", str(tmp_path / "d.png")]) == 0     # the default policy
+    printed = capsys.readouterr().out
+    assert "default policy" in printed and "policy:" in printed and (tmp_path / "d.png").exists()

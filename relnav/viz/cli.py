@@ -13,17 +13,21 @@ def cmd_plot(args) -> int:
     world = read_world(args.world)
     if not str(args.out).lower().endswith(FORMATS):
         raise InputError(f"--out must end in {' or '.join(FORMATS)}", path=args.out)
-    methods = args.method or (["optimal", "policy", "lrta"] if args.policy else ["optimal", "lrta"])
+    methods = args.method or ["optimal", "policy", "lrta"]
     paths = {}
     if methods != ["none"]:
         start, _ = check_run_args(world, args.start, args.max_steps)
         policy = None
         if "policy" in methods:
-            if args.policy is None:
-                raise InputError("--method policy needs --policy")
             from ..navigation.cli import load_policy_file
 
-            policy = load_policy_file(args.policy)
+            spec = args.policy
+            if spec is None:
+                from ..policies import default_policy_path
+
+                spec = default_policy_path()
+                print(f"policy: the shipped default policy ({spec.name})")
+            policy = load_policy_file(spec)
         runs = run_methods(world, [m for m in methods if m != "none"], start, policy=policy,
                            seed=args.seed, executor=args.executor, max_steps=args.max_steps)
         for m, res in runs.items():
@@ -41,11 +45,12 @@ def add_parsers(sub) -> None:
                        description="Draw WORLD: floors side by side, places coloured by label, doors, "
                                    "the goal, and the path of each method with its step numbers.")
     p.add_argument("world", help="built-in world name or world file")
-    p.add_argument("--policy", help="learned policy file or builtin:label-preference (for --method policy)")
+    p.add_argument("--policy", help="learned policy file or builtin:label-preference for --method policy "
+                                    "(default: the shipped default policy)")
     p.add_argument("--start", help="start place (default: the world's start/1)")
     p.add_argument("--method", action="append", choices=("optimal", "policy", "lrta", "random", "none"),
-                   help="a method whose path is drawn; repeat for several (default: optimal, lrta, "
-                        "and policy when --policy is given; none: the building only)")
+                   help="a method whose path is drawn; repeat for several (default: optimal, policy "
+                        "and lrta; none: the building only)")
     p.add_argument("--executor", default=None,
                    help="executor of the policy: paper or bounded (default: bounded when installed)")
     p.add_argument("--seed", type=int, default=0, help="seed of the runs (default 0)")
