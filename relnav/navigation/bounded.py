@@ -9,61 +9,66 @@ noise and the two inconsistency strategies are those of
 :mod:`relnav.navigation.noise`.
 
 Exact formulation.  The robot keeps the *frontier* (places seen through a door,
-never entered), *AltS* (frontier places the advice proposed but the robot did not
-take, each with the number of the decision that pushed it) and a *credit* for
-the advice, a number in ``[0, CREDIT]`` that starts at ``CREDIT``; the advice is
-*trusted* while ``credit > 0``.  Each decision at place ``x``:
+never entered), *AltS* (frontier places the advice proposed, each with the number
+of the decision that last proposed it), the *rejected* places (frontier places
+the advice saw behind a door and did not propose, at a decision where it
+proposed something else, and has not proposed since) and a *credit*
+for the advice, a number in ``[0, CREDIT]`` that starts at ``CREDIT``; the
+advice is *trusted* while ``credit > 0``.  Each decision at place ``x``:
 
-1. The policy proposes ``A = alternatives(view)`` (duplicates removed, order
-   kept; a proposal that is not behind a door raises :class:`ModelError`).  The
-   *fresh* proposals are the unvisited ones; every fresh proposal is put on (or
-   moved to the top of) AltS.
-2. Credit.  If the robot entered ``x`` on the advice's word (a ``"policy"`` move
-   or a travel to an AltS entry) the advice is scored: *failure* (credit
-   ``- FAILURE``) when ``A`` has no fresh place (it leads into a loop or a dead
-   end), *success* (credit ``+ SUCCESS``, at most ``CREDIT``) otherwise.  Every
-   label inconsistency noticed on entering a place is a failure too, whatever
-   led there.
-3. Candidates.  ``d`` is the known distance (door count over known doors) from
-   ``x`` to the closest frontier place and ``C`` the frontier places at
-   distance ``d``, in breadth-first discovery order (neighbours in sorted
-   order).  **The robot only ever heads for a member of ``C``**: it never walks
-   past an unvisited place that is closer than its target.  This is uninformed
-   LRTA* with maximal lookahead (greedy mapping, see
-   :mod:`relnav.navigation.baselines`); the advice only decides *which* closest
-   place comes first.
-4. Choice among ``C``, first rule that applies:
+1. Advice.  The policy proposes ``A = alternatives(view)`` (duplicates removed,
+   order kept; a proposal that is not behind a door raises :class:`ModelError`).
+   The *fresh* proposals are the unvisited ones.  Every fresh proposal goes on
+   AltS with the current decision number (and leaves the rejected set); if ``A``
+   is not empty, every other unvisited neighbour not on AltS becomes rejected.
+2. Credit.  If the robot stands on a place the advice proposed (it was on AltS
+   when the robot headed for it) the advice is scored: *failure* (credit
+   ``- FAILURE``) when ``A`` has no fresh place -- the advice led into a loop
+   (``cause = "loop"``: it proposes only visited places) or a dead end
+   (``"dead-end"``: it proposes nothing) -- and *success* (credit ``+ SUCCESS``,
+   at most ``CREDIT``) otherwise.  Every label inconsistency noticed on entering
+   a place is a failure too, whatever led there.  The credit never goes below 0.
+3. Candidates.  While the advice is trusted the candidates are the frontier
+   places that are not rejected, plus every frontier place whose believed label
+   is the goal label; if there are none, and whenever the advice is not trusted,
+   the candidates are the whole frontier.  ``C`` are the candidates at the
+   smallest known distance ``d`` from ``x`` (door count over known doors), in
+   breadth-first discovery order (neighbours in sorted order).  **The robot only
+   heads for a member of ``C``**: it never walks past an unvisited candidate
+   that is closer than its target -- in particular past a visible goal, nor, in
+   the paper executor's way, past newly seen places to reach an old AltS entry.
+   It may walk past places the trusted advice rejected: that is how it follows
+   advice that skips rooms along a corridor.
+4. Choice among ``C``, first rule that applies (ties inside a rule uniform,
+   seeded numpy ``Generator``):
 
    a. ``"goal-seen"``: members whose believed label is the goal label (a hall
       seen behind a door is entered whether the advice proposed it or not);
-   b. ``"policy"`` (trusted advice): fresh proposals in ``C`` (only when
-      ``d == 1``);
-   c. ``"backtrack"`` (trusted advice): AltS entries in ``C``, the most recently
-      pushed ones;
-   d. ``"frontier"``: all of ``C`` (uninformed).
+   b. ``"policy"`` (trusted advice): fresh proposals (only when ``d == 1``);
+   c. ``"backtrack"`` (trusted advice): the AltS entries proposed last;
+   d. ``"frontier"``: all of ``C``.
 
-   Ties inside a rule are broken uniformly (seeded numpy ``Generator``).  The
-   robot travels a shortest known path to the chosen place (every place passed
-   is entered and perceived; all of them are visited places, because the target
-   is a closest unvisited one).  The trace's ``cause`` is ``"loop"`` when the
-   advice proposed only visited places and ``"dead-end"`` when it proposed
-   nothing.
+   The robot travels a shortest known path to the chosen place (every place
+   passed is entered and perceived; the known map grows on the way).
 5. Inconsistency strategies.  Strategy 1 stays and goes on.  Strategy 0 goes
    back to the previous place (one step, reason ``"inconsistent-back"``) and
-   decides again from there -- only while the advice is trusted: the return is
-   made to re-decide with corrected beliefs, which is worthless once the advice
-   is discounted (uninformed search does not read labels).
+   decides again from there -- only if the advice is still trusted after the
+   inconsistency's failure: the return is made to re-decide with corrected
+   beliefs, which is worthless once the advice is discounted.
 6. If the frontier is empty, nothing is left to explore: ``reached = False``
    (reason ``"exhausted"``).
 
-Consequences.  With no advice or with advice that is always discounted, the
-run is uninformed LRTA* with the goal-seen rule (which can only shorten it).
-Advice that keeps leading into loops, dead ends or inconsistencies loses its
-credit after ``CREDIT / FAILURE`` net failures and the robot degrades to
-uninformed LRTA*; advice that keeps proposing new places keeps its credit.
-Because every move heads for a closest unvisited place, no advice can make the
-robot explore a region farther away before a nearer one; advice changes only
-the order among equally close places.  ``on_enter`` is called as in
+Consequences.  Without advice (empty proposals: nothing is rejected, nothing is
+ever scored) and once the advice is discounted the run is exactly
+uninformed LRTA* with maximal lookahead (greedy mapping,
+:mod:`relnav.navigation.baselines`; the same seed gives the same choices)
+except that a goal seen among the closest places is entered at once -- so it
+never needs more steps than LRTA* on the same run.  Advice that keeps leading
+into loops, dead ends or inconsistencies loses its credit after
+``CREDIT / FAILURE`` net failures (``SUCCESS`` per success earns some back);
+advice that keeps proposing new places keeps it, and is followed exactly as the
+paper's executor follows it, except that a choice among proposals is made among
+the fresh ones only.  ``on_enter`` is called as in
 :func:`~relnav.navigation.executor.navigate`.
 
 :func:`navigate_bounded` validates its arguments and calls the pure core
@@ -87,6 +92,10 @@ CREDIT = 2.0
 FAILURE = 1.0
 #: Credit regained per success (the advice proposed an unvisited place again).
 SUCCESS = 0.5
+#: Initial and maximal credit of the labels (for the goal-seen rule); one noticed
+#: inconsistency costs 1, a place entered without one earns LABEL_SUCCESS.
+LABEL_CREDIT = 1.0
+LABEL_SUCCESS = 0.25
 
 
 def navigate_bounded(world: World, policy, start: str | None = None, *, seed: SeedLike = None,
@@ -128,13 +137,26 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
     frontier = set(km.frontier())
     alts: dict[str, int] = {}     # AltS: proposed, unvisited place -> number of the decision
     rejected: set[str] = set()    # unvisited places the advice saw and did not propose
-    credit = credit0
+    credit = credit0              # the advice's credit
+    labels_ok = LABEL_CREDIT      # the labels' credit
     trace: list[Decision] = []
     seen_incons = run.inconsistencies
     scored = False                # the robot stands on a place the advice proposed
     n = 0
 
-    def entered(places: list[str]) -> None:
+    def advise(view: LocalView) -> list[str]:
+        props: list[str] = []
+        for a in alternatives(view):
+            if a not in view.doors:
+                raise ModelError(f"policy proposed {a!r} at {view.place!r}, which is not behind a door "
+                                 f"(doors: {sorted(view.doors)})")
+            if a not in props:
+                props.append(a)
+        return props
+
+    def entered(places: list[str], first: int) -> None:
+        """Book-keeping after entering ``places`` (``first`` of them for the first time)."""
+        nonlocal credit, labels_ok, seen_incons
         for p in places:
             frontier.discard(p)
             alts.pop(p, None)
@@ -142,17 +164,21 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
             for q in adj[p]:
                 if q not in km.visited:
                     frontier.add(q)
+        bad = run.inconsistencies - seen_incons
+        seen_incons = run.inconsistencies
+        credit = max(credit - failure * bad, 0.0)
+        labels_ok = min(LABEL_CREDIT, max(labels_ok + LABEL_SUCCESS * (first - bad) - bad, 0.0))
+
+    def view_of(p: str) -> LocalView:
+        """What the robot now believes it would see at the visited place ``p``."""
+        doors = {q: km.labels[q] for q in km.graph.adj[p]}
+        floors = {q: tuple(world.floors[q]) for q in (p, *doors) if q in world.floors} if world.floors else {}
+        return LocalView(place=p, label=km.labels[p], doors=doors, floors=floors)
 
     while run.can_move():
         n += 1
         view, here = run.view, run.cur
-        props: list[str] = []
-        for a in alternatives(view):
-            if a not in view.doors:
-                raise ModelError(f"policy proposed {a!r} at {here!r}, which is not behind a door "
-                                 f"(doors: {sorted(view.doors)})")
-            if a not in props:
-                props.append(a)
+        props = advise(view)
         fresh = [p for p in props if p not in km.visited]
         for p in view.doors:
             if p in km.visited:
@@ -160,20 +186,16 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
             if p in fresh:
                 alts[p] = n
                 rejected.discard(p)
-            elif p not in alts:
+            elif props and p not in alts:
                 rejected.add(p)
         if scored:
-            credit = min(credit0, credit + success) if fresh else credit - failure
-        if run.inconsistencies > seen_incons:
-            credit -= failure * (run.inconsistencies - seen_incons)
-            seen_incons = run.inconsistencies
-        credit = max(credit, 0.0)
+            credit = min(credit0, credit + success) if fresh else max(credit - failure, 0.0)
         trusted = credit > 0
         cause = None if fresh else ("loop" if props else "dead-end")
         if not frontier:
             trace.append(Decision(here, view, tuple(props), None, "exhausted", cause))
             break
-        goals = {c for c in frontier if km.labels.get(c) == goal}
+        goals = {c for c in frontier if km.labels.get(c) == goal} if labels_ok > 0 else set()
         cands = (frontier - rejected) | goals if trusted else frontier
         closest, paths = nearest_targets(km.graph.adj, here, cands or frontier)
         if not closest:  # cannot happen: frontier places are seen, the known map is connected
@@ -194,21 +216,20 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
         endorsed = target in alts
         route = paths[idx[target]]
         prev = route[-2] if len(route) > 1 else here
-        before = len(run.path)
+        before, known = len(run.path), len(km.visited)
         run.travel(route)
         went = run.path[before:]
-        entered(went)
+        noticed = run.inconsistencies > seen_incons
+        entered(went, len(km.visited) - known)
         trace.append(Decision(here, view, tuple(props), target, reason, cause, tuple(went)))
         arrived = bool(went) and went[-1] == target
         scored = endorsed and arrived
-        if (strategy == 0 and trusted and arrived and run.inconsistencies > seen_incons
-                and run.can_move()):
-            credit = max(credit - failure * (run.inconsistencies - seen_incons), 0.0)
-            seen_incons = run.inconsistencies
-            if credit > 0:
-                here2 = run.cur
+        if strategy == 0 and noticed and arrived and credit > 0 and run.can_move():
+            # decide again at prev with the corrected belief; go back only for another new place
+            again = advise(view_of(prev))
+            if any(p != target and p not in km.visited for p in again):
                 run.move(prev)
-                trace.append(Decision(here2, None, (), prev, "inconsistent-back", route=(prev,)))
+                trace.append(Decision(target, None, (), prev, "inconsistent-back", route=(prev,)))
                 scored = False
     return NavResult(steps=run.steps, path=run.path, reached=run.cur in run.goals, trace=trace,
                      method="policy", inconsistencies=run.inconsistencies,

@@ -1,0 +1,265 @@
+"""Benchmark: the bounded executor against uninformed LRTA* and the paper's executor (issue 11).
+
+Every figure is a ratio of mean steps measured in this process on the same starts with the
+same seeds (steps are deterministic for a seed; nothing here is timed).
+
+1. **Worthless and bad advice, no noise.**  On every built-in world, on generated buildings
+   (:func:`relnav.buildings.generate_building`, each corridor mode) and, when
+   :mod:`relnav.buildings.families` is installed, on two buildings of every family: mean steps
+   of the bounded executor / mean steps of uninformed LRTA* with
+   - no advice (a policy proposing nothing) and every neighbour proposed
+     (:class:`~relnav.navigation.AllNeighboursPolicy`, E4's "executor without advice"):
+     target <= 1.1;
+   - uniformly random advice (:class:`~relnav.navigation.RandomAdvicePolicy`): target <= 1.1;
+   - adversarial advice (:class:`~relnav.navigation.AdversarialPolicy`: always the neighbours
+     farthest from the goal, true door-count distance): target <= 1.5;
+   the paper executor's ratio printed beside it.
+2. **The same at every E4 noise level** (0, 0.1, ..., 1) in E4's hotels (E3's first five) from
+   E4's starts, Strategy 1 and Strategy 0.  LRTA* does not read labels, so its steps do not
+   depend on the noise.
+3. **Learned policies**: bounded / paper mean steps with the policy of E2 (learned from
+   ``e2_train_1``/``e2_train_2``, every start of ``e2_test`` x 10 runs, ``relnav compare``'s
+   seeds), with E3's leave-one-out policies (optimal traces of the other hotels; E3's starts and
+   seeds) and with the same policies on E4's hotels at noise 0: target <= 1.05 (at most 5%
+   worse); the normalised success (l*/l)·r is printed too.
+
+Every ratio is printed with PASS/FAIL against its target; the exit code is 1 when one fails.
+
+Run:  .venv/bin/python bench/bench_executor.py [--quick] [--only guarantee noise learned]
+The machine may be shared with other jobs; no figure here depends on its speed.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+TARGETS = {"none": 1.1, "all-neighbours": 1.1, "random": 1.1, "adversarial": 1.5}
+LEARNED_TARGET = 1.05
+
+
+class NoAdvice:
+    """Proposes nothing."""
+
+    def alternatives(self, view):
+        return []
+
+
+def _advice(kind: str, world, seed: int):
+    from relnav.navigation import AdversarialPolicy, AllNeighboursPolicy, RandomAdvicePolicy
+
+    if kind == "none":
+        return NoAdvice()
+    if kind == "all-neighbours":
+        return AllNeighboursPolicy()
+    if kind == "random":
+        return RandomAdvicePolicy(seed)
+    return AdversarialPolicy(world)
+
+
+def _seed(*key: int) -> int:
+    return int(np.random.SeedSequence([k & 0xFFFFFFFF for k in key]).generate_state(1, dtype=np.uint64)[0] >> 1)
+
+
+def worlds(seed: int, quick: bool) -> list:
+    """The benchmark's buildings: built-in worlds, generated buildings, families if present."""
+    from relnav.buildings import generate_building
+    from relnav.buildings.generator import CORRIDORS
+    from relnav.loading import builtin_worlds, read_world
+
+    out = [read_world(n) for n in builtin_worlds()]
+    sizes = (40, 150) if quick else (40, 150, 400)
+    for n in sizes:
+        for mode in CORRIDORS:
+            for k in range(1 if quick else 2):
+                out.append(generate_building(n, seed=_seed(seed, n, k), corridors=mode,
+                                             name=f"generated_{n}_{mode}_{k}"))
+    try:
+        from relnav.buildings.families import family_names, generate_family
+    except ImportError:
+        print("(relnav.buildings.families is not installed: no family buildings)")
+        return out
+    for fam in family_names():
+        for k, n in enumerate((20,) if quick else (20, 60)):
+            out.append(generate_family(fam, places=n, seed=_seed(seed, 7, k), world_name=f"{fam}_{n}"))
+    return out
+
+
+def _starts(world, n: int, seed: int) -> list[str]:
+    from relnav.navigation import optimal_steps
+
+    d = optimal_steps(world)
+    cand = [p for p in world.places if d.get(p, 0) > 0]
+    if len(cand) <= n:
+        return cand
+    r = np.random.default_rng(seed)
+    return [cand[i] for i in sorted(r.choice(len(cand), size=n, replace=False))]
+
+
+def _runs(world, starts, runs, seed, fn) -> list[int]:
+    return [fn(s, _seed(seed, i, k)).steps for i, s in enumerate(starts) for k in range(runs)]
+
+
+def guarantee(seed: int, quick: bool) -> list[bool]:
+    """Section 1: bounded / LRTA* and paper / LRTA* per world and advice."""
+    from relnav.navigation import lrta_star, navigate, navigate_bounded
+
+    print("\n== 1. worthless and bad advice, no noise: mean steps / uninformed LRTA*'s "
+          "(same starts, same seeds)")
+    print("| world | places | runs | LRTA* steps | advice | bounded / LRTA* | paper / LRTA* | target | |")
+    print("|---|---:|---:|---:|---|---:|---:|---:|---|")
+    ok = []
+    worst = {k: 0.0 for k in TARGETS}
+    for w in worlds(seed, quick):
+        starts = _starts(w, 8 if quick else 20, _seed(seed, 1))
+        runs = 3 if quick else 5
+        lr = np.mean(_runs(w, starts, runs, seed, lambda s, sd: lrta_star(w, s, seed=sd)))
+        for kind, target in TARGETS.items():
+            b = np.mean(_runs(w, starts, runs, seed,
+                              lambda s, sd: navigate_bounded(w, _advice(kind, w, sd), s, seed=sd)))
+            p = np.mean(_runs(w, starts, runs, seed,
+                              lambda s, sd: navigate(w, _advice(kind, w, sd), s, seed=sd)))
+            r = b / lr
+            worst[kind] = max(worst[kind], r)
+            ok.append(r <= target)
+            print(f"| {w.name} | {len(w.labels)} | {len(starts) * runs} | {lr:.1f} | {kind} | {r:.2f} "
+                  f"| {p / lr:.2f} | {target} | {'PASS' if r <= target else 'FAIL'} |")
+    print("worst bounded / LRTA*: " + ", ".join(f"{k} {v:.2f} (target {TARGETS[k]})" for k, v in worst.items()))
+    return ok
+
+
+def noise(seed: int, quick: bool) -> list[bool]:
+    """Section 2: the same ratios at every E4 noise level, in E4's hotels from E4's starts."""
+    from relnav.experiments import e3, e4
+    from relnav.experiments.common import derive_seed, rng
+    from relnav.navigation import lrta_star, navigate, navigate_bounded
+
+    cfg = e4.QUICK if quick else e4.DEFAULT
+    e3cfg = e3.QUICK if quick else e3.DEFAULT
+    hotels = e3.make_hotels(seed, cfg["pool"], e3cfg["sizes"], e3cfg["floors"])[:cfg["n_hotels"]]
+    starts = []
+    for i, h in enumerate(hotels):
+        cand = e3.non_goal_starts(h)
+        r = rng(seed, e4._START, i)
+        starts.append([cand[int(r.integers(len(cand)))] for _ in range(cfg["runs"])])
+    tasks = [(h, r, s, derive_seed(seed, e4._RUN, h, r, 99)) for h in range(len(hotels))
+             for r, s in enumerate(starts[h])]
+    lr = np.mean([lrta_star(hotels[h], s, seed=sd).steps for h, r, s, sd in tasks])
+    print(f"\n== 2. every E4 noise level: {len(hotels)} hotels x {cfg['runs']} starts (E4's), "
+          f"LRTA* {lr:.2f} steps (does not read labels)")
+    print("| noise | strategy | advice | bounded / LRTA* | paper / LRTA* | target | |")
+    print("|---:|---:|---|---:|---:|---:|---|")
+    ok = []
+    for eps in cfg["levels"]:
+        for strategy in (1, 0):
+            for kind, target in TARGETS.items():
+                b = np.mean([navigate_bounded(hotels[h], _advice(kind, hotels[h], sd), s, seed=sd, noise=eps,
+                                              strategy=strategy).steps for h, r, s, sd in tasks])
+                p = np.mean([navigate(hotels[h], _advice(kind, hotels[h], sd), s, seed=sd, noise=eps,
+                                      strategy=strategy).steps for h, r, s, sd in tasks])
+                ok.append(b / lr <= target)
+                print(f"| {eps:.1f} | {strategy} | {kind} | {b / lr:.2f} | {p / lr:.2f} | {target} "
+                      f"| {'PASS' if b / lr <= target else 'FAIL'} |")
+    return ok
+
+
+def _score(opt, steps, reached) -> float:
+    return float(np.mean([(o / s if s else 1.0) if ok else 0.0 for o, s, ok in zip(opt, steps, reached)]))
+
+
+def _row(name, opt, pb, pp) -> bool:
+    sb, sp = np.mean([r.steps for r in pb]), np.mean([r.steps for r in pp])
+    nb = _score(opt, [r.steps for r in pb], [r.reached for r in pb])
+    np_ = _score(opt, [r.steps for r in pp], [r.reached for r in pp])
+    r = sb / sp
+    print(f"| {name} | {len(pb)} | {sp:.2f} | {sb:.2f} | {r:.3f} | {np_:.3f} | {nb:.3f} | {LEARNED_TARGET} "
+          f"| {'PASS' if r <= LEARNED_TARGET else 'FAIL'} |")
+    return r <= LEARNED_TARGET
+
+
+def learned(seed: int, quick: bool) -> list[bool]:
+    """Section 3: bounded / paper with the learned policies of E2, E3 and E4 (noise 0)."""
+    from relnav.experiments import e2, e3, e4
+    from relnav.experiments.common import derive_seed, learn_policy, rng
+    from relnav.loading import read_world
+    from relnav.navigation import navigate, navigate_bounded, optimal_steps
+    try:
+        from relnav.navigation.runs import run_seed
+    except ImportError:
+        from relnav.navigation.cli import run_seed
+
+    print("\n== 3. learned policies: bounded / paper mean steps (target <= 1.05), normalised success")
+    print("| setting | runs | paper steps | bounded steps | bounded / paper | paper norm. success "
+          "| bounded norm. success | target | |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---|")
+    ok = []
+    test = read_world(e2.DEFAULT["test"])
+    pol, _ = learn_policy([read_world(w) for w in e2.DEFAULT["train"]], max_per_start=e2.DEFAULT["max_per_start"],
+                          seed=seed)
+    dist = optimal_steps(test)
+    starts = [p for p in test.places if p not in set(test.goals())]
+    runs = 2 if quick else e2.DEFAULT["runs"]
+    keys = [(s, k) for s in starts for k in range(runs)]
+    pp = [navigate(test, pol, s, seed=run_seed(seed, k, "policy", s)) for s, k in keys]
+    pb = [navigate_bounded(test, pol, s, seed=run_seed(seed, k, "policy", s)) for s, k in keys]
+    ok.append(_row(f"E2 ({test.name})", [dist[s] for s, _ in keys], pb, pp))
+
+    cfg = e3.QUICK if quick else e3.DEFAULT
+    hotels = e3.make_hotels(seed, cfg["n_hotels"], cfg["sizes"], cfg["floors"])
+    traces = [e3._demo_task((h, "optimal", seed, i, cfg))[0] for i, h in enumerate(hotels)]
+    opt = [optimal_steps(h) for h in hotels]
+    e3_starts = []
+    for i, h in enumerate(hotels):
+        cand = e3.non_goal_starts(h)
+        r = rng(seed, e3._START, i)
+        e3_starts.append([cand[int(r.integers(len(cand)))] for _ in range(cfg["restarts"])])
+    e4cfg = e4.QUICK if quick else e4.DEFAULT
+    e4_starts = []
+    for i in range(min(e4cfg["n_hotels"], len(hotels))):
+        cand = e3.non_goal_starts(hotels[i])
+        r = rng(seed, e4._START, i)
+        e4_starts.append([cand[int(r.integers(len(cand)))] for _ in range(e4cfg["runs"])])
+    res = {"e3": ([], [], []), "e4": ([], [], [])}
+    with tempfile.TemporaryDirectory() as tmp:
+        for f, test in enumerate(hotels):
+            train = [h for i, h in enumerate(hotels) if i != f]
+            tr = [t for i, ts in enumerate(traces) if i != f for t in ts]
+            fp, _ = e3._learn_cached(train, tr, Path(tmp), f"optimal_{test.name}", {"dedupe": cfg["dedupe"]})
+            for r, s in enumerate(e3_starts[f]):
+                sd = derive_seed(seed, e3._RUN, f, r, e3.KINDS.index("optimal"))
+                res["e3"][0].append(opt[f][s])
+                res["e3"][1].append(navigate_bounded(test, fp, s, seed=sd))
+                res["e3"][2].append(navigate(test, fp, s, seed=sd))
+            if f < len(e4_starts):
+                for r, s in enumerate(e4_starts[f]):
+                    sd = derive_seed(seed, e4._RUN, f, r, 0)
+                    res["e4"][0].append(opt[f][s])
+                    res["e4"][1].append(navigate_bounded(test, fp, s, seed=sd))
+                    res["e4"][2].append(navigate(test, fp, s, seed=sd))
+    ok.append(_row(f"E3 ({len(hotels)} hotels, leave-one-out)", *res["e3"]))
+    ok.append(_row(f"E4 noise 0 ({len(e4_starts)} hotels)", *res["e4"]))
+    return ok
+
+
+SECTIONS = {"guarantee": guarantee, "noise": noise, "learned": learned}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--quick", action="store_true", help="fewer buildings, starts and hotels")
+    ap.add_argument("--only", nargs="+", choices=list(SECTIONS), default=list(SECTIONS))
+    a = ap.parse_args(argv)
+    ok: list[bool] = []
+    for name in a.only:
+        ok += SECTIONS[name](a.seed, a.quick)
+    print(f"\n{sum(ok)} of {len(ok)} ratios meet their targets: {'PASS' if all(ok) else 'FAIL'}")
+    print("(steps are seeded and deterministic: these figures do not depend on the machine's load)")
+    return 0 if all(ok) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
