@@ -30,45 +30,57 @@ advice is *trusted* while ``credit > 0``.  Each decision at place ``x``:
    a place is a failure too, whatever led there.  The credit never goes below 0.
 3. Candidates.  While the advice is trusted the candidates are the frontier
    places that are not rejected, plus every frontier place whose believed label
-   is the goal label; if there are none, and whenever the advice is not trusted,
-   the candidates are the whole frontier.  ``C`` are the candidates at the
-   smallest known distance ``d`` from ``x`` (door count over known doors), in
-   breadth-first discovery order (neighbours in sorted order).  **The robot only
-   heads for a member of ``C``**: it never walks past an unvisited candidate
-   that is closer than its target -- in particular past a visible goal, nor, in
-   the paper executor's way, past newly seen places to reach an old AltS entry.
-   It may walk past places the trusted advice rejected: that is how it follows
-   advice that skips rooms along a corridor.
+   is the goal label (while the labels are trusted, see 4a); if there are none,
+   and whenever the advice is not trusted, the candidates are the whole
+   frontier.  ``C`` are the candidates at the smallest known distance ``d`` from
+   ``x`` (door count over known doors), in breadth-first discovery order
+   (neighbours in sorted order).  **The robot only heads for a member of ``C``**:
+   it never walks past an unvisited candidate that is closer than its target --
+   in particular not past a visible goal, nor, in the paper executor's way, past
+   newly proposed places to reach an old AltS entry, nor (once the advice is
+   discounted) past any unvisited place.  It may walk past places the trusted
+   advice rejected: that is how it follows advice that skips the rooms along a
+   corridor.
 4. Choice among ``C``, first rule that applies (ties inside a rule uniform,
    seeded numpy ``Generator``):
 
-   a. ``"goal-seen"``: members whose believed label is the goal label (a hall
-      seen behind a door is entered whether the advice proposed it or not);
+   a. ``"goal-seen"`` (trusted labels): members whose believed label is the goal
+      label (a hall seen behind a door is entered whether the advice proposed it
+      or not).  The labels have their own credit in ``[0, LABEL_CREDIT]``,
+      starting full: every noticed inconsistency costs 1, every place entered for
+      the first time without one earns ``LABEL_SUCCESS``; the labels are trusted
+      while it is positive.  (Under heavy noise a believed goal is worse than
+      none: with every label wrong, it is never the goal.)
    b. ``"policy"`` (trusted advice): fresh proposals (only when ``d == 1``);
    c. ``"backtrack"`` (trusted advice): the AltS entries proposed last;
    d. ``"frontier"``: all of ``C``.
 
    The robot travels a shortest known path to the chosen place (every place
    passed is entered and perceived; the known map grows on the way).
-5. Inconsistency strategies.  Strategy 1 stays and goes on.  Strategy 0 goes
-   back to the previous place (one step, reason ``"inconsistent-back"``) and
-   decides again from there -- only if the advice is still trusted after the
-   inconsistency's failure: the return is made to re-decide with corrected
-   beliefs, which is worthless once the advice is discounted.
+5. Inconsistency strategies.  Strategy 1 stays and goes on.  Strategy 0 decides
+   again at the previous place ``q`` with the corrected belief, without walking:
+   if the advice is still trusted after the inconsistency's failure and the
+   policy, evaluated on what the robot now believes it would see at ``q``,
+   proposes an unvisited place other than the current one, the robot goes back to
+   ``q`` (one step, reason ``"inconsistent-back"``) and decides from there;
+   otherwise it stays.  (The paper's Strategy 0 always goes back, which costs a
+   step per inconsistency whatever the advice says.)
 6. If the frontier is empty, nothing is left to explore: ``reached = False``
    (reason ``"exhausted"``).
 
 Consequences.  Without advice (empty proposals: nothing is rejected, nothing is
-ever scored) and once the advice is discounted the run is exactly
-uninformed LRTA* with maximal lookahead (greedy mapping,
-:mod:`relnav.navigation.baselines`; the same seed gives the same choices)
-except that a goal seen among the closest places is entered at once -- so it
-never needs more steps than LRTA* on the same run.  Advice that keeps leading
-into loops, dead ends or inconsistencies loses its credit after
-``CREDIT / FAILURE`` net failures (``SUCCESS`` per success earns some back);
-advice that keeps proposing new places keeps it, and is followed exactly as the
-paper's executor follows it, except that a choice among proposals is made among
-the fresh ones only.  ``on_enter`` is called as in
+ever scored) and once the advice is discounted the run is uninformed LRTA* with
+maximal lookahead (greedy mapping, :mod:`relnav.navigation.baselines`; the same
+seed gives the same choices) except that a goal seen among the closest places
+is entered at once -- so without noise it never needs more steps than LRTA* on
+the same run.  Advice that keeps leading into loops, dead ends or
+inconsistencies loses its credit after ``CREDIT / FAILURE`` net failures
+(``SUCCESS`` per success earns some back).  Advice that keeps proposing new
+places keeps it and is followed much as the paper's executor follows it (a
+uniform choice among its proposals, on a loop the nearest AltS entry, the most
+recent first), except that the choice is made among the unvisited proposals
+only, a visible goal is always entered, and when no AltS entry is left the
+robot explores the nearest unvisited places.  ``on_enter`` is called as in
 :func:`~relnav.navigation.executor.navigate`.
 
 :func:`navigate_bounded` validates its arguments and calls the pure core
