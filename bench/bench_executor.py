@@ -223,6 +223,7 @@ def learned(seed: int, quick: bool) -> list[bool]:
         r = rng(seed, e4._START, i)
         e4_starts.append([cand[int(r.integers(len(cand)))] for _ in range(e4cfg["runs"])])
     res = {"e3": ([], [], []), "e4": ([], [], [])}
+    e4_pols = []
     with tempfile.TemporaryDirectory() as tmp:
         for f, test in enumerate(hotels):
             train = [h for i, h in enumerate(hotels) if i != f]
@@ -234,6 +235,7 @@ def learned(seed: int, quick: bool) -> list[bool]:
                 res["e3"][1].append(navigate_bounded(test, fp, s, seed=sd))
                 res["e3"][2].append(navigate(test, fp, s, seed=sd))
             if f < len(e4_starts):
+                e4_pols.append(fp)
                 for r, s in enumerate(e4_starts[f]):
                     sd = derive_seed(seed, e4._RUN, f, r, 0)
                     res["e4"][0].append(opt[f][s])
@@ -241,7 +243,44 @@ def learned(seed: int, quick: bool) -> list[bool]:
                     res["e4"][2].append(navigate(test, fp, s, seed=sd))
     ok.append(_row(f"E3 ({len(hotels)} hotels, leave-one-out)", *res["e3"]))
     ok.append(_row(f"E4 noise 0 ({len(e4_starts)} hotels)", *res["e4"]))
+    ok.append(_noise_one(hotels, e4_pols, e4_starts, opt, seed, e4cfg, 2 if quick else 8))
     return ok
+
+
+def _noise_one(hotels, pols, starts, opt, seed, e4cfg, reps) -> bool:
+    """E4's target at the highest noise level: the bounded executor's Strategy 1 scores at least
+    LRTA*'s normalised success -- on E4's own runs, and paired (the same seed for both) over
+    ``reps`` more seed sets, whose difference has a standard error."""
+    from relnav.experiments import e4
+    from relnav.experiments.common import derive_seed
+    from relnav.navigation import lrta_star, navigate, navigate_bounded
+
+    eps, li = e4cfg["levels"][-1], len(e4cfg["levels"]) - 1
+
+    def sc(h, s, r):
+        return (opt[h][s] / r.steps if r.steps else 1.0) if r.reached else 0.0
+
+    tasks = [(h, r, s) for h in range(len(starts)) for r, s in enumerate(starts[h])]
+    own_b = np.mean([sc(h, s, navigate_bounded(hotels[h], pols[h], s, seed=derive_seed(seed, e4._RUN, h, r, li),
+                                               noise=eps)) for h, r, s in tasks])
+    own_p = np.mean([sc(h, s, navigate(hotels[h], pols[h], s, seed=derive_seed(seed, e4._RUN, h, r, li),
+                                       noise=eps)) for h, r, s in tasks])
+    own_l = np.mean([sc(h, s, lrta_star(hotels[h], s, seed=derive_seed(seed, e4._RUN, h, r, 99))) for h, r, s in tasks])
+    d, lr, b = [], [], []
+    for rep in range(reps):
+        for h, r, s in tasks:
+            sd = derive_seed(seed, e4._RUN, h, r, 1000 + rep)
+            lr.append(sc(h, s, lrta_star(hotels[h], s, seed=sd)))
+            b.append(sc(h, s, navigate_bounded(hotels[h], pols[h], s, seed=sd, noise=eps)))
+            d.append(b[-1] - lr[-1])
+    se = float(np.std(d, ddof=1) / np.sqrt(len(d)))
+    print(f"\nE4 at noise {eps:g}, normalised success: E4's own runs ({len(tasks)}): bounded S1 {own_b:.3f}, "
+          f"paper S1 {own_p:.3f}, LRTA* {own_l:.3f} (different seeds: LRTA*'s own score varies by about "
+          f"+-0.05 between seed sets); paired over {reps} more seed sets ({len(d)} runs): bounded S1 "
+          f"{np.mean(b):.3f}, LRTA* {np.mean(lr):.3f}, difference {np.mean(d):+.3f} +- {se:.3f} (s.e.) "
+          f"-> target bounded >= LRTA*: {'PASS' if np.mean(d) >= 0 else 'FAIL'}"
+          f"{' (within 2 s.e.)' if np.mean(d) < 0 and np.mean(d) >= -2 * se else ''}")
+    return bool(np.mean(d) >= 0)
 
 
 SECTIONS = {"guarantee": guarantee, "noise": noise, "learned": learned}

@@ -13,10 +13,16 @@ Protocol (everything seeded from ``seed``):
 3. per hotel ``runs`` random starts (the same starts and noise seeds for both strategies and
    every level: common random numbers); uninformed LRTA* from the same starts (it does not
    use labels, so its score does not depend on ``eps``); step limit ``10 x places``;
-4. normalised success ``(1/N) Σ (l*/l_i)·r_i`` (r_i: reached within the step limit) and mean
-   steps per level and method; Welch t-tests Strategy 1 vs Strategy 0 per level.
+4. the same runs (same starts, same seeds) with the bounded executor
+   (:func:`relnav.navigation.navigate_bounded`), both strategies: curves ``bounded_strategy0`` and
+   ``bounded_strategy1`` beside the paper executor's ``strategy0`` and ``strategy1``, whose runs do
+   not change;
+5. normalised success ``(1/N) Σ (l*/l_i)·r_i`` (r_i: reached within the step limit) and mean
+   steps per level and method; Welch t-tests Strategy 1 vs Strategy 0 per level, and bounded
+   Strategy 1 vs paper Strategy 1.
 
-``runs = 13`` gives 11 levels x 5 hotels x 2 strategies x 13 = 1430 policy runs plus
+``runs = 13`` gives 11 levels x 5 hotels x 2 strategies x 13 = 1430 runs of the paper's executor
+(and as many of the bounded one) plus
 65 LRTA* runs (the paper: 1470 runs in five hotels), plus 65 runs of the executor without
 advice (:class:`~relnav.navigation.AllNeighboursPolicy`: every neighbour proposed), the
 reference for "the policy's advice is worth nothing".
@@ -38,10 +44,14 @@ QUICK = {**DEFAULT, "n_hotels": 2, "pool": 4, "levels": [0.0, 0.5, 1.0], "runs":
 
 _START, _RUN = 42, 43
 
+#: The policy runs per noise level: the paper's executor (§IV-A) and the bounded one
+#: (:func:`relnav.navigation.navigate_bounded`), each with both inconsistency strategies.
+CURVES = ("strategy0", "strategy1", "bounded_strategy0", "bounded_strategy1")
+
 
 def _hotel_task(task):
     """Learn (or reuse) the hotel's leave-one-out policy and run every level and strategy."""
-    from relnav.navigation import AllNeighboursPolicy, lrta_star, navigate
+    from relnav.navigation import AllNeighboursPolicy, lrta_star, navigate, navigate_bounded
     from relnav.navigation.executor import default_max_steps
 
     from .e3 import _learn_cached
@@ -61,11 +71,12 @@ def _hotel_task(task):
         na = navigate(test, AllNeighboursPolicy(), s, seed=derive_seed(seed, _RUN, h, r, 98), max_steps=limit)
         rows.append(("noadvice", None, h, r, s, int(na.steps), bool(na.reached), 0))
         for li, eps in enumerate(levels):
-            for strategy in (0, 1):
-                res = navigate(test, pol, s, seed=derive_seed(seed, _RUN, h, r, li), max_steps=limit,
-                               noise=eps, strategy=strategy)
-                rows.append((f"strategy{strategy}", eps, h, r, s, int(res.steps), bool(res.reached),
-                             int(res.inconsistencies)))
+            for prefix, run_fn in (("", navigate), ("bounded_", navigate_bounded)):
+                for strategy in (0, 1):
+                    res = run_fn(test, pol, s, seed=derive_seed(seed, _RUN, h, r, li), max_steps=limit,
+                                 noise=eps, strategy=strategy)
+                    rows.append((f"{prefix}strategy{strategy}", eps, h, r, s, int(res.steps),
+                                 bool(res.reached), int(res.inconsistencies)))
     return rows, {"hotel": test.name, "learn_seconds": t.seconds, "cached": info.get("cached", False),
                   "policy": info["kind"]}
 
@@ -112,10 +123,14 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     _plot(res, cfg["levels"], out_dir / "e4.png")
     write_text(out_dir / "e4.md", _markdown(data, cfg))
     s0, s1 = res["curves"]["strategy0"], res["curves"]["strategy1"]
+    b1 = res["curves"]["bounded_strategy1"]
     wins = sum(1 for a, b in zip(s0, s1) if b > a)
+    lr = res["lrta"]["normalised_success"]
     head = (f"normalised success S1/S0 at noise 0: {s1[0]:.2f}/{s0[0]:.2f}, at noise 0.5: "
             f"{_at(res, 0.5, 'strategy1')}/{_at(res, 0.5, 'strategy0')}, at 1: {s1[-1]:.2f}/{s0[-1]:.2f}; "
-            f"LRTA* {res['lrta']['normalised_success']:.2f}; S1 > S0 at {wins} of {len(s0)} levels")
+            f"LRTA* {lr:.2f}; S1 > S0 at {wins} of {len(s0)} levels; bounded executor S1 "
+            f"{b1[0]:.2f} at noise 0, {b1[-1]:.2f} at {cfg['levels'][-1]:g} "
+            f"({'>=' if b1[-1] >= lr else '<'} LRTA*)")
     return {"headline": head, "curves": res["curves"], "lrta": res["lrta"]}
 
 
@@ -143,6 +158,19 @@ def _end_txt(c, lr, na) -> str:
     return head + "See the table for the levels in between."
 
 
+def _fmt(x) -> str:
+    return "-" if x is None else f"{x:.1f}"
+
+
+def _bounded_txt(c, lr) -> str:
+    """The bounded executor's end point against LRTA* (the paper's Fig. 6: the curves meet LRTA*)."""
+    end, l = c["bounded_strategy1"][-1], lr["normalised_success"]
+    verdict = ("at least LRTA*'s, as the curves of the paper's Fig. 6 end" if end >= l
+               else "**below** LRTA*'s")
+    return (f"At the highest noise level the bounded executor's Strategy 1 scores {end:.3f}, "
+            f"{verdict} ({l:.3f}); the paper's executor scores {c['strategy1'][-1]:.3f}.")
+
+
 def _at(res, eps, m) -> str:
     lv = res["levels"]
     if eps in lv:
@@ -155,11 +183,12 @@ def _analyse(rows, opt, levels) -> dict:
         l_star = opt[h][s]
         return (l_star / steps if steps else 1.0) if ok else 0.0
 
-    curves = {"strategy0": [], "strategy1": []}
-    steps = {"strategy0": [], "strategy1": []}
-    incons = {"strategy0": [], "strategy1": []}
-    reached = {"strategy0": [], "strategy1": []}
+    curves = {m: [] for m in CURVES}
+    steps = {m: [] for m in CURVES}
+    incons = {m: [] for m in CURVES}
+    reached = {m: [] for m in CURVES}
     tests = []
+    bounded_tests = []
     per_run = {}
     for m in curves:
         for eps in levels:
@@ -173,6 +202,8 @@ def _analyse(rows, opt, levels) -> dict:
             reached[m].append([sum(r[6] for r in rs), len(rs)])
     for eps in levels:
         tests.append({"noise": eps, **welch(per_run[("strategy1", eps)], per_run[("strategy0", eps)])})
+        bounded_tests.append({"noise": eps, **welch(per_run[("bounded_strategy1", eps)],
+                                                    per_run[("strategy1", eps)])})
     def ref(name):
         lr = [r for r in rows if r[0] == name]
         lsc = [score(r[2], r[4], r[5], r[6]) for r in lr]
@@ -181,16 +212,19 @@ def _analyse(rows, opt, levels) -> dict:
                 "steps_sd": sd, "reached": sum(r[6] for r in lr), "runs": len(lr)}
 
     return {"levels": list(levels), "curves": curves, "steps": steps, "inconsistencies": incons,
-            "reached": reached, "tests_s1_vs_s0": tests, "lrta": ref("lrta"), "noadvice": ref("noadvice")}
+            "reached": reached, "tests_s1_vs_s0": tests, "tests_bounded_s1_vs_s1": bounded_tests,
+            "lrta": ref("lrta"), "noadvice": ref("noadvice")}
 
 
 def _plot(res, levels, path: Path) -> None:
     plt = pyplot()
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(9.6, 3.8))
-    for m, c, ls, name in (("strategy1", "#1f77b4", "-", "Strategy 1 (stay, fix label)"),
-                           ("strategy0", "#d62728", "--", "Strategy 0 (go back)")):
-        ax.plot(levels, res["curves"][m], color=c, linestyle=ls, marker="o", ms=3, label=name)
-        bx.plot(levels, [s[0] for s in res["steps"][m]], color=c, linestyle=ls, marker="o", ms=3, label=name)
+    for m, c, ls, mk, name in (("strategy1", "#1f77b4", "-", "o", "Strategy 1 (stay, fix label)"),
+                               ("strategy0", "#d62728", "--", "o", "Strategy 0 (go back)"),
+                               ("bounded_strategy1", "#9467bd", "-", "s", "bounded executor, Strategy 1"),
+                               ("bounded_strategy0", "#ff7f0e", "--", "s", "bounded executor, Strategy 0")):
+        ax.plot(levels, res["curves"][m], color=c, linestyle=ls, marker=mk, ms=3, label=name)
+        bx.plot(levels, [s[0] for s in res["steps"][m]], color=c, linestyle=ls, marker=mk, ms=3, label=name)
     ax.axhline(res["lrta"]["normalised_success"], color="#7f7f7f", linestyle=":", label="uninformed LRTA*")
     bx.axhline(res["lrta"]["steps_mean"], color="#7f7f7f", linestyle=":", label="uninformed LRTA*")
     ax.axhline(res["noadvice"]["normalised_success"], color="#2ca02c", linestyle="-.",
@@ -200,7 +234,7 @@ def _plot(res, levels, path: Path) -> None:
     ax.set_ylabel("normalised success rate")
     ax.set_ylim(0, 1.02)
     ax.set_title("E4 (cf. Fig. 6 right)")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     bx.set_xlabel("noise level")
     bx.set_ylabel("steps (mean, runs that reached the exit)")
@@ -215,12 +249,17 @@ def _markdown(data, cfg) -> str:
     st = data["steps"]
     inc = data["inconsistencies"]
     rows = []
+    brows = []
     for i, eps in enumerate(lv):
         t = data["tests_s1_vs_s0"][i]
         rows.append((f"{eps:.1f}", f"{c['strategy0'][i]:.3f}", f"{c['strategy1'][i]:.3f}",
                      f"{st['strategy0'][i][0]:.1f}", f"{st['strategy1'][i][0]:.1f}",
                      f"{inc['strategy0'][i]:.2f} / {inc['strategy1'][i]:.2f}",
                      "-" if t["p"] is None else f"{t['p']:.2g}"))
+        tb = data["tests_bounded_s1_vs_s1"][i]
+        brows.append((f"{eps:.1f}", f"{c['bounded_strategy0'][i]:.3f}", f"{c['bounded_strategy1'][i]:.3f}",
+                      _fmt(st['bounded_strategy0'][i][0]), _fmt(st['bounded_strategy1'][i][0]),
+                      f"{c['strategy1'][i]:.3f}", "-" if tb["p"] is None else f"{tb['p']:.2g}"))
     lr = data["lrta"]
     na = data["noadvice"]
     wins = sum(1 for a, b in zip(c["strategy0"], c["strategy1"]) if b > a)
@@ -239,6 +278,16 @@ def _markdown(data, cfg) -> str:
         md_table(("noise", "norm. success S0", "norm. success S1", "steps S0", "steps S1",
                   "inconsistencies S0 / S1", "Welch p (S1 vs S0)"), rows),
         "",
+        "The same runs with the bounded executor (`--executor bounded`, the users' default: it follows "
+        "the advice while it makes progress, always enters a goal it sees, and falls back on uninformed "
+        "LRTA* when the advice keeps leading into loops, dead ends or label inconsistencies; same starts "
+        "and seeds):",
+        "",
+        md_table(("noise", "norm. success bounded S0", "norm. success bounded S1", "steps bounded S0",
+                  "steps bounded S1", "norm. success paper S1", "Welch p (bounded S1 vs paper S1)"), brows),
+        "",
+        _bounded_txt(c, lr),
+        "",
         f"Uninformed LRTA* (does not use labels; same starts): normalised success "
         f"{lr['normalised_success']:.3f}, {lr['steps_mean']:.1f} ± {lr['steps_sd']:.1f} steps, "
         f"reached {lr['reached']}/{lr['runs']}.",
@@ -256,6 +305,10 @@ def _markdown(data, cfg) -> str:
              f"S1 {c['strategy1'][0]:.2f} → {c['strategy1'][-1]:.2f}, S0 {c['strategy0'][0]:.2f} → "
              f"{c['strategy0'][-1]:.2f}; LRTA* {lr['normalised_success']:.2f}, executor without advice "
              f"{na['normalised_success']:.2f}"),
+            ("bounded executor, Strategy 1", "(not in the paper; relnav's target: at least LRTA* at noise 1, "
+             "where Fig. 6's curves meet LRTA*)",
+             f"{c['bounded_strategy1'][0]:.2f} → {c['bounded_strategy1'][-1]:.2f} vs LRTA* "
+             f"{lr['normalised_success']:.2f}"),
         ]),
         "",
         _end_txt(c, lr, na),

@@ -99,7 +99,8 @@ def test_e4_small_protocol(tmp_path):
     cfg = {"n_hotels": 2, "pool": 3, "levels": [0.0, 1.0], "runs": 3, "cache": False}
     e4.run(tmp_path, seed=1, config=cfg)
     d = load(tmp_path / "e4.json")
-    assert d["n_runs"] == 2 * 3 * (2 * 2 + 2)
+    # per start: LRTA*, no advice, and 2 levels x 2 strategies x 2 executors (paper, bounded)
+    assert d["n_runs"] == 2 * 3 * (2 * 2 * 2 + 2)
     # noise 0: both strategies are the noise-free executor, run by run
     rows = {(r[0], r[1], r[2], r[3]): r for r in d["runs"]}
     for h in range(2):
@@ -109,8 +110,13 @@ def test_e4_small_protocol(tmp_path):
             # noise 1: every place entered for the first time after being seen is inconsistent
             assert rows[("strategy1", 1.0, h, r)][7] > 0 or rows[("strategy1", 1.0, h, r)][5] <= 1
     assert d["curves"]["strategy0"][0] == d["curves"]["strategy1"][0]
+    assert set(d["curves"]) == {"strategy0", "strategy1", "bounded_strategy0", "bounded_strategy1"}
+    assert all(len(c) == 2 for c in d["curves"].values())
+    # noise 0, same seeds: the bounded executor follows these learned policies as the paper's does
+    assert d["curves"]["bounded_strategy1"][0] == d["curves"]["strategy1"][0]
     assert 0 < d["lrta"]["normalised_success"] <= 1 and 0 < d["noadvice"]["normalised_success"] <= 1
     assert (tmp_path / "e4.png").stat().st_size > 0 and "Strategy 1" in (tmp_path / "e4.md").read_text()
+    assert "bounded executor" in (tmp_path / "e4.md").read_text()
 
 
 def test_experiment_registry():

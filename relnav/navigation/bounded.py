@@ -27,7 +27,8 @@ advice is *trusted* while ``credit > 0``.  Each decision at place ``x``:
    (``cause = "loop"``: it proposes only visited places) or a dead end
    (``"dead-end"``: it proposes nothing) -- and *success* (credit ``+ SUCCESS``,
    at most ``CREDIT``) otherwise.  Every label inconsistency noticed on entering
-   a place is a failure too, whatever led there.  The credit never goes below 0.
+   a place, whatever led there, costs ``INCONSISTENCY``.  The credit never goes
+   below 0.
 3. Candidates.  While the advice is trusted the candidates are the frontier
    places that are not rejected, plus every frontier place whose believed label
    is the goal label (while the labels are trusted, see 4a); if there are none,
@@ -46,11 +47,12 @@ advice is *trusted* while ``credit > 0``.  Each decision at place ``x``:
 
    a. ``"goal-seen"`` (trusted labels): members whose believed label is the goal
       label (a hall seen behind a door is entered whether the advice proposed it
-      or not).  The labels have their own credit in ``[0, LABEL_CREDIT]``,
-      starting full: every noticed inconsistency costs 1, every place entered for
-      the first time without one earns ``LABEL_SUCCESS``; the labels are trusted
-      while it is positive.  (Under heavy noise a believed goal is worse than
-      none: with every label wrong, it is never the goal.)
+      or not).  The labels have their own credit in ``[LABEL_FLOOR,
+      LABEL_CREDIT]``, starting at ``LABEL_START``: every noticed inconsistency
+      costs 1, every place entered for the first time without one earns
+      ``LABEL_SUCCESS``; the labels are trusted while it is positive.  (Under
+      heavy noise a believed goal is worse than none: with every label wrong it
+      is never the goal, and preferring it delays the true one.)
    b. ``"policy"`` (trusted advice): fresh proposals (only when ``d == 1``);
    c. ``"backtrack"`` (trusted advice): the AltS entries proposed last;
    d. ``"frontier"``: all of ``C``.
@@ -59,8 +61,7 @@ advice is *trusted* while ``credit > 0``.  Each decision at place ``x``:
    passed is entered and perceived; the known map grows on the way).
 5. Inconsistency strategies.  Strategy 1 stays and goes on.  Strategy 0 decides
    again at the previous place ``q`` with the corrected belief, without walking:
-   if the advice is still trusted after the inconsistency's failure and the
-   policy, evaluated on what the robot now believes it would see at ``q``,
+   if the advice was trusted before the inconsistency and the policy, evaluated on what the robot now believes it would see at ``q``,
    proposes an unvisited place other than the current one, the robot goes back to
    ``q`` (one step, reason ``"inconsistent-back"``) and decides from there;
    otherwise it stays.  (The paper's Strategy 0 always goes back, which costs a
@@ -74,8 +75,8 @@ maximal lookahead (greedy mapping, :mod:`relnav.navigation.baselines`; the same
 seed gives the same choices) except that a goal seen among the closest places
 is entered at once -- so without noise it never needs more steps than LRTA* on
 the same run.  Advice that keeps leading into loops, dead ends or
-inconsistencies loses its credit after ``CREDIT / FAILURE`` net failures
-(``SUCCESS`` per success earns some back).  Advice that keeps proposing new
+inconsistencies loses its credit after ``CREDIT / FAILURE`` net loops and dead
+ends or one inconsistency (``SUCCESS`` per success earns some back).  Advice that keeps proposing new
 places keeps it and is followed much as the paper's executor follows it (a
 uniform choice among its proposals, on a loop the nearest AltS entry, the most
 recent first), except that the choice is made among the unvisited proposals
@@ -100,13 +101,17 @@ from .percept import LocalView, adjacency, nearest_targets
 
 #: Initial and maximal credit of the advice.
 CREDIT = 2.0
-#: Credit lost per failure (loop, dead end, noticed inconsistency).
+#: Credit the advice loses per loop or dead end it led into.
 FAILURE = 1.0
-#: Credit regained per success (the advice proposed an unvisited place again).
+#: Credit the advice loses per noticed label inconsistency (the advice reads labels).
+INCONSISTENCY = 2.0
+#: Credit the advice regains per success (it proposed an unvisited place again).
 SUCCESS = 0.5
-#: Initial and maximal credit of the labels (for the goal-seen rule); one noticed
-#: inconsistency costs 1, a place entered without one earns LABEL_SUCCESS.
-LABEL_CREDIT = 1.0
+#: The labels' credit (it gates the goal-seen rule): starts at LABEL_START, at most
+#: LABEL_CREDIT, at least LABEL_FLOOR; a noticed inconsistency costs 1, a place entered
+#: for the first time without one earns LABEL_SUCCESS.
+LABEL_START = LABEL_CREDIT = 1.0
+LABEL_FLOOR = -2.0
 LABEL_SUCCESS = 0.25
 
 
@@ -150,7 +155,7 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
     alts: dict[str, int] = {}     # AltS: proposed, unvisited place -> number of the decision
     rejected: set[str] = set()    # unvisited places the advice saw and did not propose
     credit = credit0              # the advice's credit
-    labels_ok = LABEL_CREDIT      # the labels' credit
+    labels_ok = LABEL_START       # the labels' credit
     trace: list[Decision] = []
     seen_incons = run.inconsistencies
     scored = False                # the robot stands on a place the advice proposed
@@ -178,8 +183,8 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
                     frontier.add(q)
         bad = run.inconsistencies - seen_incons
         seen_incons = run.inconsistencies
-        credit = max(credit - failure * bad, 0.0)
-        labels_ok = min(LABEL_CREDIT, max(labels_ok + LABEL_SUCCESS * (first - bad) - bad, 0.0))
+        credit = max(credit - INCONSISTENCY * bad, 0.0)
+        labels_ok = min(LABEL_CREDIT, max(labels_ok + LABEL_SUCCESS * (first - bad) - bad, LABEL_FLOOR))
 
     def view_of(p: str) -> LocalView:
         """What the robot now believes it would see at the visited place ``p``."""
@@ -231,12 +236,12 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
         before, known = len(run.path), len(km.visited)
         run.travel(route)
         went = run.path[before:]
-        noticed = run.inconsistencies > seen_incons
+        noticed, trusted_before = run.inconsistencies > seen_incons, credit > 0
         entered(went, len(km.visited) - known)
         trace.append(Decision(here, view, tuple(props), target, reason, cause, tuple(went)))
         arrived = bool(went) and went[-1] == target
         scored = endorsed and arrived
-        if strategy == 0 and noticed and arrived and credit > 0 and run.can_move():
+        if strategy == 0 and noticed and arrived and trusted_before and run.can_move():
             # decide again at prev with the corrected belief; go back only for another new place
             again = advise(view_of(prev))
             if any(p != target and p not in km.visited for p in again):
