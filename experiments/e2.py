@@ -29,9 +29,14 @@ import numpy as np
 from .common import (Timer, fmt_ms, learn_policy, load_policy, md_table, mean_sd, policy_ref,
                      policy_text, pool_map, pyplot, save_figure, welch, write_json, write_text)
 
-PUBLISHED = {"optimal": (3.1, 0.99), "policy": (4.9, 2.18), "lrta": (30.7, 18.25), "random": (None, None)}
-NAMES = {"optimal": "optimal", "policy": "learned policy", "lrta": "uninformed LRTA*", "random": "random walk"}
-METHODS = ("optimal", "policy", "lrta", "random")
+PUBLISHED = {"optimal": (3.1, 0.99), "policy": (4.9, 2.18), "policy_bounded": (None, None),
+             "lrta": (30.7, 18.25), "random": (None, None)}
+NAMES = {"optimal": "optimal", "policy": "learned policy", "policy_bounded": "policy, bounded executor",
+         "lrta": "uninformed LRTA*", "random": "random walk"}
+#: ``policy`` runs the paper's executor (§IV-A); ``policy_bounded`` the same policy, starts and
+#: seeds with the bounded executor (:func:`relnav.navigation.navigate_bounded`).
+METHODS = ("optimal", "policy", "policy_bounded", "lrta", "random")
+COMPARE_METHODS = ("optimal", "policy", "lrta", "random")
 
 DEFAULT = {"train": ("e2_train_1", "e2_train_2"), "test": "e2_test", "runs": 10, "max_per_start": 16,
            "robot": True}
@@ -42,6 +47,7 @@ ROBOT_METHODS = ("optimal", "policy", "lrta")
 def _runs_task(task: tuple) -> list[tuple[str, str, int, int, bool]]:
     """Worker: all runs of ``methods`` from ``starts``; rows (method, start, k, steps, reached)."""
     from relnav.loading import read_world
+    from relnav.navigation import navigate_bounded
     from relnav.navigation.cli import run_method, run_seed
     from relnav.navigation.executor import default_max_steps
 
@@ -53,7 +59,10 @@ def _runs_task(task: tuple) -> list[tuple[str, str, int, int, bool]]:
     for s in starts:
         for m in METHODS:
             for k in range(1 if m == "optimal" else runs):
-                r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s), max_steps=limit)
+                if m == "policy_bounded":  # the policy's seed: paired with the paper executor's run
+                    r = navigate_bounded(world, policy, s, seed=run_seed(seed, k, "policy", s), max_steps=limit)
+                else:
+                    r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s), max_steps=limit)
                 rows.append((m, s, k, int(r.steps), bool(r.reached)))
     return rows
 
@@ -121,7 +130,8 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     head = (f"optimal {fmt_ms(m['optimal']['mean'], m['optimal']['sd'])}, policy "
             f"{fmt_ms(m['policy']['mean'], m['policy']['sd'])}, LRTA* {fmt_ms(m['lrta']['mean'], m['lrta']['sd'])} "
             f"steps (paper 3.1 ± 0.99, 4.9 ± 2.18, 30.7 ± 18.25); Welch p = "
-            f"{_p(res['policy_vs_lrta']['p'])}; LRTA* better in {res['policy_vs_lrta']['lrta_better_runs']} runs")
+            f"{_p(res['policy_vs_lrta']['p'])}; LRTA* better in {res['policy_vs_lrta']['lrta_better_runs']} runs; "
+            f"bounded executor {fmt_ms(m['policy_bounded']['mean'], m['policy_bounded']['sd'])}")
     return {"headline": head, **{k: data[k] for k in ("methods", "policy_vs_lrta", "policy_overhead")}}
 
 
@@ -140,7 +150,7 @@ def demo(seed: int = 0, runs: int = 10) -> str:
     starts = [p for p in test.places if p not in set(test.goals())]
     data = compare(test, policy, starts, runs=runs, seed=seed)
     rows = []
-    for k in METHODS:
+    for k in COMPARE_METHODS:
         pub = PUBLISHED[k]
         rows.append((NAMES[k], "-" if pub[0] is None else f"{pub[0]} ± {pub[1]}",
                      fmt_ms(data[k]["mean"], data[k]["sd"]), f"{data[k]['reached']}/{data[k]['runs']}"))
@@ -257,7 +267,7 @@ def _analyse(rows, starts, limit) -> dict:
 
 def _plot(res, path: Path) -> None:
     plt = pyplot()
-    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    fig, ax = plt.subplots(figsize=(7.6, 3.6))
     x = np.arange(len(METHODS))
     w = 0.38
     pm = [PUBLISHED[m][0] or 0 for m in METHODS]
@@ -266,7 +276,9 @@ def _plot(res, path: Path) -> None:
     ms = [res["methods"][m]["sd"] or 0 for m in METHODS]
     ax.bar(x - w / 2, pm, w, yerr=ps, capsize=3, label="published (Cocora et al. 2006)", color="#bbbbbb")
     ax.bar(x + w / 2, mm, w, yerr=ms, capsize=3, label="measured (relnav)", color="#3b6ea8")
-    ax.text(x[-1] - w / 2, 1, "n/a", ha="center", fontsize=8)
+    for i, m in enumerate(METHODS):
+        if PUBLISHED[m][0] is None:
+            ax.text(x[i] - w / 2, 1, "n/a", ha="center", fontsize=8)
     ax.set_xticks(x, [NAMES[m] for m in METHODS])
     ax.set_ylabel("steps to the exit (mean ± sd)")
     ax.set_title("E2: unseen building, random starts")
@@ -304,6 +316,11 @@ def _markdown(data, tree, test, cfg) -> str:
            + (" ..." if len(pv["lrta_better_at"]) > 8 else "") + "." if pv["lrta_better_at"] else "."),
         f"* Policy overhead over optimal: {fmt_ms(ov['extra_steps_mean'], ov['extra_steps_sd'])} extra steps "
         f"(paper: 1.8 ± 1.55), mean ratio {r_txt} × optimal.",
+        f"* The bounded executor (relnav's default, `--executor bounded`) with the same policy, starts and "
+        f"seeds: {fmt_ms(m['policy_bounded']['mean'], m['policy_bounded']['sd'])} steps against the paper "
+        f"executor's {fmt_ms(m['policy']['mean'], m['policy']['sd'])}"
+        + (f" ({m['policy_bounded']['mean'] / m['policy']['mean']:.3f}×)."
+           if m['policy_bounded']['mean'] and m['policy']['mean'] else "."),
         "",
         "![E2: published vs measured](e2.png)",
         "",

@@ -16,7 +16,10 @@ Protocol (everything seeded from ``seed``):
 3. Leave-one-out: for every hotel and every kind, a policy is learned from the
    demonstrations of the other 19 hotels and tested on the left-out hotel from
    ``restarts`` (5) random starts (the same starts for every method), next to the
-   optimal path and uninformed LRTA*.  Step limit ``10 x places``.
+   optimal path and uninformed LRTA*.  Step limit ``10 x places``.  Every policy
+   run is made twice with the same seed: with the paper's executor (``policy_<kind>``,
+   the figures compared with the paper) and with the bounded executor
+   (``bounded_<kind>``, :func:`relnav.navigation.navigate_bounded`).
 4. Normalised success rate ``(1/N) Σ (l*/l_i)·r_i^j`` over the ``N = hotels x restarts``
    runs, for every step budget ``j``; the sketch-length overhead and the path
    overhead of the policies; Welch t-tests on the per-run scores ``l*/l_i·r_i``.
@@ -41,12 +44,20 @@ from .common import (Timer, derive_seed, fmt_ms, learn_policy, md_table, mean_sd
                      write_text)
 
 KINDS = ("optimal", "suboptimal", "handdrawn")
-METHODS = ("optimal", "policy_optimal", "policy_suboptimal", "policy_handdrawn", "lrta")
+#: ``policy_<kind>`` runs the paper's executor (§IV-A), ``bounded_<kind>`` the same policy from
+#: the same starts with the same seeds on the bounded executor (``navigate_bounded``).
+METHODS = ("optimal", "policy_optimal", "policy_suboptimal", "policy_handdrawn", "bounded_optimal",
+           "bounded_suboptimal", "bounded_handdrawn", "lrta")
 NAMES = {"optimal": "optimal path", "policy_optimal": "policy from optimal traces",
          "policy_suboptimal": "policy from sub-optimal traces",
-         "policy_handdrawn": "policy from hand-drawn paths", "lrta": "uninformed LRTA*"}
+         "policy_handdrawn": "policy from hand-drawn paths",
+         "bounded_optimal": "policy from optimal traces, bounded executor",
+         "bounded_suboptimal": "policy from sub-optimal traces, bounded executor",
+         "bounded_handdrawn": "policy from hand-drawn paths, bounded executor", "lrta": "uninformed LRTA*"}
 STYLE = {"optimal": ("k", "-"), "policy_optimal": ("#1f77b4", "-"), "policy_suboptimal": ("#2ca02c", "--"),
-         "policy_handdrawn": ("#d62728", "-."), "lrta": ("#7f7f7f", ":")}
+         "policy_handdrawn": ("#d62728", "-."), "bounded_optimal": ("#9467bd", (0, (1, 1))),
+         "bounded_suboptimal": ("#8c564b", (0, (1, 1))), "bounded_handdrawn": ("#ff7f0e", (0, (1, 1))),
+         "lrta": ("#7f7f7f", ":")}
 
 DEFAULT = {"n_hotels": 20, "sizes": (15, 20), "floors": (1, 3), "restarts": 5, "eps": 0.3,
            "max_per_start": 16, "mean_ratio": 1.8, "budgets": 60, "cache": True,
@@ -167,7 +178,7 @@ def _learn_cached(worlds, traces, cache: Path | None, name: str, params: dict):
 
 def _fold_task(task):
     """Learn the ``kind`` policy without hotel ``fold`` and run it from the fold's starts."""
-    from relnav.navigation import navigate
+    from relnav.navigation import navigate, navigate_bounded
     from relnav.navigation.executor import default_max_steps
 
     kind, fold, hotels, traces, starts, seed, cfg, cache = task
@@ -181,8 +192,11 @@ def _fold_task(task):
     rows = []
     limit = default_max_steps(test)
     for r, s in enumerate(starts):
-        res = navigate(test, pol, s, seed=derive_seed(seed, _RUN, fold, r, KINDS.index(kind)), max_steps=limit)
+        sd = derive_seed(seed, _RUN, fold, r, KINDS.index(kind))
+        res = navigate(test, pol, s, seed=sd, max_steps=limit)
         rows.append((f"policy_{kind}", fold, r, s, int(res.steps), bool(res.reached)))
+        res = navigate_bounded(test, pol, s, seed=sd, max_steps=limit)
+        rows.append((f"bounded_{kind}", fold, r, s, int(res.steps), bool(res.reached)))
     return rows, {"kind": kind, "fold": fold, "learn_seconds": t.seconds, "policy": info["kind"],
                   "cached": info.get("cached", False), "examples": len(tr), "tree": tree}
 
@@ -259,7 +273,8 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     write_text(out_dir / "e3.md", _markdown(data, cfg))
     s = res["summary"]
     head = (f"normalised success at j={cfg['budgets']}: " +
-            ", ".join(f"{m.replace('policy_', 'π_')} {s[m]['normalised_success']:.2f}" for m in METHODS) +
+            ", ".join(f"{m.replace('policy_', 'π_').replace('bounded_', 'π-bounded_')} "
+                      f"{s[m]['normalised_success']:.2f}" for m in METHODS) +
             f"; hand-drawn paths {demo_stats['handdrawn']['length_ratio_mean']:.2f}× optimal, policy from them "
             f"{s['policy_handdrawn']['overhead_pct']:.0f}% overhead")
     return {"headline": head, "summary": s, "demonstrations": demo_stats}
@@ -291,7 +306,7 @@ def _analyse(rows, opt, n_budgets: int) -> dict:
     tests = {}
     for a, b in (("policy_optimal", "lrta"), ("policy_suboptimal", "lrta"), ("policy_handdrawn", "lrta"),
                  ("policy_optimal", "policy_suboptimal"), ("policy_optimal", "policy_handdrawn"),
-                 ("optimal", "policy_optimal")):
+                 ("optimal", "policy_optimal"), ("bounded_optimal", "policy_optimal")):
         tests[f"{a} vs {b}"] = welch(scores[a], scores[b])
     return {"budgets": budgets, "curves": curves, "summary": summary, "tests": tests}
 
@@ -342,6 +357,12 @@ def _markdown(data, cfg) -> str:
         "and path overhead mean(lᵢ/l*) − 1:",
         "",
         md_table(("method", "norm. success", "steps (mean ± sd)", "reached", "overhead"), rows),
+        "",
+        "The `bounded_` rows are the same policies, starts and seeds on the bounded executor (relnav's "
+        "default, `--executor bounded`); the `policy_` rows are the paper's executor (§IV-A). Bounded / "
+        "paper mean steps: " + ", ".join(
+            f"{k} {s[f'bounded_{k}']['steps_mean'] / s[f'policy_{k}']['steps_mean']:.3f}×"
+            for k in KINDS if s[f"bounded_{k}"]["steps_mean"] and s[f"policy_{k}"]["steps_mean"]) + ".",
         "",
         "Demonstrations (length ratio = path length / optimal length from the same start):",
         "",
