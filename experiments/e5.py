@@ -407,8 +407,8 @@ def _discussion(fs, tg, trees) -> list[str]:
              and v["policy"]["mean"] > v["policy_paper"]["mean"]]
     if worse:
         out.append("* The bounded executor needs more steps than the paper's on " + ", ".join(worse) +
-                   ": it goes to the closest unvisited places first (the advice orders places that are "
-                   "equally close), where the paper's executor follows the advice down a corridor.")
+                   ": it never walks past a closer unvisited candidate place (its guard against bad "
+                   "advice), and here that costs steps the paper's executor, following the advice, saves.")
     if all(v["pass"] for v in tg.values()):
         out.append("* Every target is met.")
     return out
