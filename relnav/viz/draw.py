@@ -91,6 +91,7 @@ def draw_world(world: World, paths: Mapping[str, Sequence[str]] | None = None, *
     Raises :class:`InputError` when a path names a place not in the world.
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.collections import LineCollection, PatchCollection
     from matplotlib.figure import Figure
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch, Rectangle
@@ -121,26 +122,27 @@ def draw_world(world: World, paths: Mapping[str, Sequence[str]] | None = None, *
     fs = max(3.0, min(7.0, 180.0 / max(1, len(world.labels)) ** 0.5 * scale * 2))
     for ax, f in zip(axes, floors):
         here = set(on[f])
-        for p in on[f]:
-            r = rects[p]
-            ax.add_patch(Rectangle((r[0], r[1]), r[2] - r[0], r[3] - r[1],
-                                   facecolor=LABEL_COLOURS[world.labels[p]],
-                                   edgecolor="#222222" if p in goals else "#777777",
-                                   linewidth=1.8 if p in goals else 0.5, zorder=1))
-            if names:
+        boxes = [Rectangle((rects[p][0], rects[p][1]), rects[p][2] - rects[p][0], rects[p][3] - rects[p][1])
+                 for p in on[f]]
+        ax.add_collection(PatchCollection(
+            boxes, facecolors=[LABEL_COLOURS[world.labels[p]] for p in on[f]],
+            edgecolors=["#222222" if p in goals else "#777777" for p in on[f]],
+            linewidths=[1.8 if p in goals else 0.5 for p in on[f]], zorder=1))
+        if names:
+            for p in on[f]:
+                r = rects[p]
                 ax.text(cen[p][0], r[3] - 0.15 * (r[3] - r[1]), p, ha="center", va="top",
                         fontsize=fs * 0.8, color="#444444", zorder=2, clip_on=True)
+        doors = []
         for a, b in world.edges:
-            if a not in here or b not in here:
-                continue
-            if geometric:
-                seg = _door_mark(rects[a], rects[b])
+            if a in here and b in here:
+                seg = _door_mark(rects[a], rects[b]) if geometric else (cen[a], cen[b])
                 if seg is not None:
-                    ax.plot([seg[0][0], seg[1][0]], [seg[0][1], seg[1][1]], color="#333333",
-                            linewidth=2.2, solid_capstyle="butt", zorder=3)
-            else:
-                ax.plot([cen[a][0], cen[b][0]], [cen[a][1], cen[b][1]], color="#999999",
-                        linewidth=0.8, zorder=0)
+                    doors.append(seg)
+        if geometric:
+            ax.add_collection(LineCollection(doors, colors="#333333", linewidths=2.2, capstyle="butt", zorder=3))
+        else:
+            ax.add_collection(LineCollection(doors, colors="#999999", linewidths=0.8, zorder=0))
         for g in goals & here:
             ax.plot(*cen[g], marker="*", markersize=12, color="#1a7a1a", zorder=6)
         n_paths = max(1, len(paths))
