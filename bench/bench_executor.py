@@ -189,7 +189,7 @@ def learned(seed: int, quick: bool) -> list[bool]:
     try:
         from relnav.navigation.runs import run_seed
     except ImportError:
-        from relnav.navigation.cli import run_seed
+        from relnav.navigation.runs import run_seed
 
     print("\n== 3. learned policies: bounded / paper mean steps (target <= 1.05), normalised success")
     print("| setting | runs | paper steps | bounded steps | bounded / paper | paper norm. success "

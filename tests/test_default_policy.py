@@ -8,7 +8,7 @@ from relnav.policies import default_policy_path
 
 
 def _load():
-    from relnav.navigation.cli import load_policy_file
+    from relnav.navigation.runs import load_policy_file
 
     return load_policy_file(default_policy_path())
 
@@ -34,7 +34,7 @@ def test_default_policy_navigates_every_family():
 
 @pytest.mark.slow
 def test_default_policy_is_what_the_build_learns(tmp_path):
-    from relnav.navigation.cli import load_policy_file
+    from relnav.navigation.runs import load_policy_file
     from relnav.policies.build import build
 
     fresh = load_policy_file(build(tmp_path / "default.pl"))

@@ -65,7 +65,7 @@ def mean_steps(fn, seeds):
 
 @pytest.fixture(scope="module")
 def learned():
-    from relnav.tilde.navpolicy import TreePolicy
+    from relnav.navigation.treepolicy import TreePolicy
 
     return TreePolicy.from_file(DATA / "e2_policy.pl")
 

@@ -57,7 +57,7 @@ from typing import Callable
 import numpy as np
 
 from ..errors import InputError
-from ..navigation.executor import SeedLike, make_rngs
+from ..seeding import SeedLike, make_rngs
 from ..world import World
 from .generator import _pick_start, auto_floors, generate_building
 from .geometry import overlap, touch

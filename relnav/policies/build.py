@@ -16,7 +16,7 @@ from . import default_policy_path
 def learn_default(seed: int = 0):
     """The default policy, learned afresh (a ``TreePolicy``)."""
     from relnav.buildings.families import default_training_worlds
-    from relnav.tilde.navpolicy import learn_policy
+    from relnav.navigation.treepolicy import learn_policy
 
     return learn_policy(default_training_worlds(seed=seed))
 

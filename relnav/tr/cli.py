@@ -1,4 +1,5 @@
-"""``relnav tr ...``: run, learn and check T-R programs (registered by relnav/cli.py).
+"""``relnav tr ...``: run, learn and check T-R programs (registered by relnav/cli.py, which
+also adds ``relnav tr rl`` from :mod:`relnav.rl.cli`).
 
 * ``relnav tr run PROGRAM.pl --world botworld|corner [--seed S]`` — run the
   program's first (or ``--root``) program from a random start; exit 1 when the
@@ -28,9 +29,8 @@ import sys
 from pathlib import Path
 
 from relnav.errors import InputError
+from relnav.files import write_atomic
 
-DOMAINS = Path(__file__).resolve().parent.parent / "domains"
-BOT_INPUTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline", "ccwb", "ccwg")
 
 
 def _world(name: str, sim: str | None = None):
@@ -51,11 +51,8 @@ def cmd_run(args) -> int:
     root = args.root or next(iter(ps.programs.values())).head
     env, adapter = _world(args.world, args.sim)
     env.reset(seed=args.seed)
-    it = Interpreter(ps, confirm=args.confirm)
-    try:
+    with Interpreter(ps, confirm=args.confirm) as it:
         run = it.run(adapter(env), root, max_ticks=args.max_ticks, raise_on_error=False)
-    finally:
-        it.close()
     segments = [(k, len(list(g))) for k, g in itertools.groupby(t.path for t in run.ticks)]
     out = {"status": run.status, "detail": run.detail, "ticks": len(run.ticks),
            "active": [{"path": [f"{c}#{i}" for c, i in k], "ticks": n} for k, n in segments]}
@@ -74,37 +71,13 @@ def cmd_run(args) -> int:
 
 
 def cmd_demos(args) -> int:
-    import numpy as np
+    from relnav.sim.demos import record_teacher_runs
     from relnav.tr.demos import write_demo
-    from relnav.tr.squish import Demo
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    if args.world == "botworld":
-        from relnav.sim.botworld import Botworld, Teacher
-        env, teacher, names = Botworld(), Teacher(), BOT_INPUTS
-        vec = lambda: np.array([float(env.percepts()[k]) for k in names])
-    else:
-        from relnav.sim.corner import BEAM_NAMES, Teacher
-        from relnav.sim.corner_irsim import make_world
-        env, teacher, names = make_world(args.sim), Teacher(), BEAM_NAMES
-        vec = env.reading
-    for i in range(args.n):
-        env.reset(seed=args.seed * 1000 + i)
-        teacher.reset()
-        X, A = [], []
-        for _ in range(env.config.max_steps):
-            a = teacher(env)
-            if a in ("stop", "nil"):
-                break
-            X.append(vec())
-            A.append(a)
-            _, _, term, _, _ = env.step(a)
-            if args.world == "botworld":
-                while env._ballistic is not None:
-                    env.step(a)
-                if env.grabbing:
-                    break
-        write_demo(out / f"demo_{i:03d}.csv", Demo(np.array(X), A, vec()), names)
+    demos, names = record_teacher_runs(args.world, args.n, seed=args.seed, sim=args.sim)
+    for i, demo in enumerate(demos):
+        write_demo(out / f"demo_{i:03d}.csv", demo, names)
     print(f"wrote {args.n} demos to {out}")
     return 0
 
@@ -118,17 +91,18 @@ def cmd_learn(args) -> int:
     kinds = {a: "ballistic" for a in (args.ballistic or [])}
     text = sq.to_program(args.name, names, action_kinds=kinds,
                          comment=f"learned from {len(demos)} demos in {args.demos}")
-    Path(args.out).write_text(text)
+    write_atomic(args.out, text)
     print(f"wrote a {len(sq.tree_)}-rule T-R program to {args.out}")
     return 0
 
 
 def cmd_check(args) -> int:
+    from relnav.loading import DOMAINS_DIR
     from relnav.tr.analysis import check_program
     from relnav.tr.program import load_programs
     model = Path(args.model)
     if not model.exists():
-        builtin = DOMAINS / f"{args.model}_model.pl"
+        builtin = DOMAINS_DIR / f"{args.model}_model.pl"
         if builtin.exists():
             model = builtin
         else:
@@ -142,7 +116,7 @@ def cmd_check(args) -> int:
 def _building_model(name: str) -> list:
     """The explicit action model of a building (a built-in world name or a world file)."""
     from relnav.loading import load_domain, read_world
-    from relnav.tr.from_tree import navigation_model
+    from relnav.navigation.tr_program import navigation_model
     try:
         world = read_world(name)
     except InputError:
@@ -153,18 +127,17 @@ def _building_model(name: str) -> list:
 
 def cmd_convert(args) -> int:
     from relnav.bridge import get_engine
-    from relnav.loading import load_domain, read_world
-    from relnav.tilde.navpolicy import TreePolicy
+    from relnav.loading import builtin_worlds, load_domain, read_world
+    from relnav.navigation.treepolicy import TreePolicy
     from relnav.tr.analysis import check_program
-    from relnav.tr.from_tree import compare, navigation_model, tree_program
+    from relnav.navigation.tr_program import (compare, navigation_model, run_from_every_place,
+                                              tree_program)
     from relnav.tr.program import load_programs_text
     eng = get_engine()
     pol = TreePolicy.from_file(args.policy, engine=eng)
     conv = tree_program(pol, name=args.name)
-    Path(args.out).write_text(conv.text)
-    names = args.world or sorted((p.stem for p in (Path(__file__).resolve().parent.parent
-                                                   / "worlds").glob("*.pl")),
-                                 key=lambda n: (n != "hotel_h", n))   # hotel h first
+    write_atomic(args.out, conv.text)
+    names = args.world or sorted(builtin_worlds(), key=lambda n: (n != "hotel_h", n))  # hotel h first
     worlds = [read_world(w, eng) for w in names]
     res = compare(pol, conv, worlds, engine=eng)
     print(f"wrote {args.out} ({len(conv.leaf_of)} rules for {max(conv.leaf_of.values())} leaves)")
@@ -177,22 +150,17 @@ def cmd_convert(args) -> int:
                         navigation_model(worlds[0], domain.actions), args.name, engine=eng)
     print(f"regression check against {worlds[0].name}:")
     print(rep.text())
-    from relnav.tr.from_tree import NavigationWorld
-    from relnav.tr.interpreter import Interpreter
-    it = Interpreter(load_programs_text(conv.text, engine=eng), engine=eng)
     print(f"T-R interpreter runs in {worlds[0].name} from every place (limit {args.max_ticks} ticks):")
-    try:
-        for start in worlds[0].places:
-            nw = NavigationWorld(worlds[0], start)
-            run = it.run(nw, args.name, max_ticks=args.max_ticks, raise_on_error=False)
-            print(f"  {start}: {run.status} after {len(run.ticks)} ticks, path "
-                  + " ".join(nw.path[:12]) + (" ..." if len(nw.path) > 12 else ""))
-    finally:
-        it.close()
+    for start, run, path in run_from_every_place(conv, worlds[0], root=args.name,
+                                                 max_ticks=args.max_ticks, engine=eng):
+        print(f"  {start}: {run.status} after {len(run.ticks)} ticks, path "
+              + " ".join(path[:12]) + (" ..." if len(path) > 12 else ""))
     return 0 if not res["disagreements"] else 1
 
 
-def add_parser(subparsers) -> None:
+def add_parser(subparsers):
+    """Register ``tr`` and its subcommands; returns the ``tr`` subparsers object (on which
+    :mod:`relnav.cli` registers ``relnav tr rl``)."""
     tr = subparsers.add_parser("tr", help="teleo-reactive programs: run, learn, check, convert, rl")
     sub = tr.add_subparsers(dest="tr_command", required=True, metavar="TR_COMMAND")
 
@@ -247,7 +215,4 @@ def add_parser(subparsers) -> None:
                         "hotel_h first); the first is the building of the regression check")
     p.add_argument("--max-ticks", type=int, default=50)
     p.set_defaults(func=cmd_convert)
-
-    from relnav.rl.cli import add_parser as add_rl_parser
-
-    add_rl_parser(sub)
+    return sub

@@ -19,7 +19,7 @@ def cmd_plot(args) -> int:
         start, _ = check_run_args(world, args.start, args.max_steps)
         policy = None
         if "policy" in methods:
-            from ..navigation.cli import load_policy_file
+            from ..navigation.runs import load_policy_file
 
             spec = args.policy
             if spec is None:

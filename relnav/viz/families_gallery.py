@@ -46,7 +46,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     policy = None
     if args.policy is not None:
-        from relnav.navigation.cli import load_policy_file
+        from relnav.navigation.runs import load_policy_file
 
         spec = args.policy
         if spec == "default":
