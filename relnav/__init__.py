@@ -22,11 +22,14 @@ checks every import, including those inside functions.
    with the navigation graph (``navigation.percept``), and nothing below needs
    buildings; ``rl`` learns T-R programs (``tr``) in any Gymnasium-style world
    it is handed.
-8. ``relnav.sim`` -- simulated robots: Botworld, the corner world, and the
-   metric robot that drives a navigation run (``navigation``).
-9. ``relnav.envs`` (Gymnasium environments), ``relnav.api`` (the Python façade below),
-   ``relnav.experiments`` (the drivers of the published tables and figures).
-10. Command lines: ``relnav.cli``, ``relnav.demo`` and every ``cli`` module.  They
+8. ``relnav.policies`` -- the shipped default navigation policy (learned from the
+   building families, so it comes after ``buildings``).
+9. ``relnav.sim`` -- simulated robots: Botworld, the corner world, and the
+   metric robot that drives a navigation run (``navigation``); ``relnav.viz`` --
+   pictures of buildings and of the paths of navigation runs.
+10. ``relnav.envs`` (Gymnasium environments), ``relnav.api`` (the Python façade below),
+    ``relnav.experiments`` (the drivers of the published tables and figures).
+11. Command lines: ``relnav.cli``, ``relnav.demo`` and every ``cli`` module.  They
     may import any library module, parse arguments and print; only ``relnav.cli``
     imports the other command-line modules.
 """

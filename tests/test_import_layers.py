@@ -28,7 +28,8 @@ LAYERS = (
     ("relnav.mdp", "relnav.tilde", "relnav.tr"),
     ("relnav.navigation",),
     ("relnav.buildings", "relnav.rl"),
-    ("relnav.sim",),
+    ("relnav.policies",),
+    ("relnav.sim", "relnav.viz"),
     ("relnav.envs", "relnav.api", "relnav.experiments"),
 )
 CLI_ROOT = "relnav.cli"
