@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from .common import (Timer, derive_seed, learn_policy, md_table, mean_sd, pool_map, pyplot, rng,
-                     save_figure, write_json, write_text)
+                     save_figure, welch, write_json, write_text)
 
 METHODS = ("optimal", "policy", "policy_paper", "lrta")
 NAMES = {"optimal": "optimal path", "policy": "policy, bounded executor",
@@ -227,6 +227,7 @@ def analyse(folds: list[dict]) -> dict:
         st["policy_over_lrta"] = _ratio(st["policy"]["mean"], st["lrta"]["mean"])
         st["policy_over_optimal"] = _ratio(st["policy"]["mean"], st["optimal"]["mean"])
         st["paper_over_lrta"] = _ratio(st["policy_paper"]["mean"], st["lrta"]["mean"])
+        st["policy_vs_lrta"] = welch(per["policy"], per["lrta"])
         fam_stats[f["family"]] = st
     pl = [v["policy_over_lrta"] for v in fam_stats.values() if v["policy_over_lrta"] is not None]
     po = [v["policy_over_optimal"] for v in fam_stats.values() if v["policy_over_optimal"] is not None]
@@ -317,8 +318,10 @@ def _markdown(data, cfg, typical) -> str:
     tg = data["targets"]
     rows = []
     for f, st in fs.items():
+        p = st["policy_vs_lrta"]["p"]
         rows.append((f, *[_fmt(st[m]) for m in METHODS],
-                     "-" if st["policy_over_lrta"] is None else f"{st['policy_over_lrta']:.2f}",
+                     ("-" if st["policy_over_lrta"] is None else f"{st['policy_over_lrta']:.2f}")
+                     + ("" if p is None else f" (p = {p:.2g})"),
                      "-" if st["policy_over_optimal"] is None else f"{st['policy_over_optimal']:.2f}",
                      " / ".join(f"{st[m]['reached']}" for m in METHODS) + f" of {st['optimal']['runs']}"))
     trow = []
@@ -341,7 +344,7 @@ def _markdown(data, cfg, typical) -> str:
         "",
         "Steps (mean ± sd) per held-out family:",
         "",
-        md_table(("held-out family", *[NAMES[m] for m in METHODS], "policy / LRTA*", "policy / optimal",
+        md_table(("held-out family", *[NAMES[m] for m in METHODS], "policy / LRTA* (Welch p)", "policy / optimal",
                   "reached (opt / pol / paper / lrta)"), rows),
         "",
         "## Targets",
@@ -388,7 +391,9 @@ def _discussion(fs, tg, trees) -> list[str]:
         out.append("* With the paper's executor too the policy is never worse than LRTA* on average.")
     for f in tg["policy_le_lrta_every_family"]["failing"]:
         h = fs[f]["hall_room_share"]
-        out.append(f"* **{f}**: the policy needs more steps than LRTA*. Next to its entrance halls "
+        p = fs[f]["policy_vs_lrta"]["p"]
+        sig = "" if p is None else (f" (Welch p = {p:.2g}{': not significant at 0.05' if p >= 0.05 else ''})")
+        out.append(f"* **{f}**: the policy needs more steps than LRTA*{sig}. Next to its entrance halls "
                    f"{_pct(h['test'])} of the places are rooms, against {_pct(h['training'])} in the "
                    "training buildings of the other families: a tree learned there sends the robot from "
                    "rooms into corridors and along corridors, where the hall of this family is not.")
