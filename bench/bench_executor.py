@@ -23,10 +23,31 @@ same seeds (steps are deterministic for a seed; nothing here is timed).
    seeds) and with the same policies on E4's hotels at noise 0: target <= 1.05 (at most 5%
    worse); the normalised success (l*/l)·r is printed too.
 
+4. **``compare`` on a 2,000-place building** (issue 15): every start, the four methods
+   (optimal, the learned E2 policy on the paper executor, LRTA*, random walk), one run each,
+   timed against the implementations it replaced (:mod:`relnav.navigation.reference`) in the
+   same process: the old ones on every ``--every``-th start (their time scaled up), the new ones
+   on the same starts and on all of them; the two must give the same ``compare`` result.
+   Target: all starts in at most 30 s.
+
+   Profile (cProfile, ``compare`` on 100 starts of a 2,000-place building, before the change):
+   LRTA* 7.2 s, random walk 2.4 s, optimal 1.8 s, policy 1.1 s.  LRTA*: 56% of its time in
+   perceiving every place entered (a ``LocalView`` and a networkx ``add_edge`` per door for the
+   known map), 23% in the breadth-first searches for the nearest unvisited place (re-sorting the
+   networkx neighbour views at every expansion).  Optimal: a networkx graph built and a
+   Dijkstra run per start.  Random walk: one ``Generator.integers`` call per step (about 10^4
+   steps per run).  Policy: 31% rebuilding the adjacency lists and sorting the goal list for
+   every run, the rest the executor and the policy's memoised decisions.  Now: optimal is one
+   BFS from the goals per world (the tree kept while the world lives); LRTA* runs on integer
+   arrays with a bit-array known map (a visited place's doors are all known, so the search needs
+   no graph of its own) and shared views; the random walk computes numpy's bounded draws from the
+   raw bit stream in bulk; the executor shares the adjacency and goal lists of a world.
+
 Every ratio is printed with PASS/FAIL against its target; the exit code is 1 when one fails.
 
-Run:  .venv/bin/python bench/bench_executor.py [--quick] [--only guarantee noise learned]
-The machine may be shared with other jobs; no figure here depends on its speed.
+Run:  .venv/bin/python bench/bench_executor.py [--quick] [--only guarantee noise learned compare]
+The machine may be shared with other jobs: steps do not depend on its speed; the times of
+section 4 do, which is why the old implementation is timed in the same process.
 """
 from __future__ import annotations
 
@@ -283,7 +304,97 @@ def _noise_one(hotels, pols, starts, opt, seed, e4cfg, reps) -> bool:
     return bool(np.mean(d) >= 0)
 
 
-SECTIONS = {"guarantee": guarantee, "noise": noise, "learned": learned}
+def _compare_fn():
+    try:
+        from relnav.navigation.runs import compare
+    except ImportError:
+        from relnav.navigation.cli import compare
+    return compare
+
+
+class _Old:
+    """Within the block, the baselines and the executor are the reference implementations."""
+
+    NAMES = {"lrta_star": "lrta_star", "optimal_path": "optimal_path", "random_walk": "random_walk",
+             "navigate": "navigate"}
+
+    def __enter__(self):
+        import importlib
+
+        from relnav.navigation import reference
+
+        self.saved = []
+        mods = ["relnav.navigation.baselines", "relnav.navigation.executor", "relnav.navigation",
+                "relnav.navigation.runs"]
+        for name in mods:
+            try:
+                m = importlib.import_module(name)
+            except ImportError:
+                continue
+            for attr in self.NAMES:
+                if hasattr(m, attr):
+                    self.saved.append((m, attr, getattr(m, attr)))
+                    setattr(m, attr, getattr(reference, attr))
+        return self
+
+    def __exit__(self, *exc):
+        for m, attr, v in reversed(self.saved):
+            setattr(m, attr, v)
+
+
+def compare_speed(seed: int, quick: bool, every: int = 10) -> list[bool]:
+    """Section 4: ``compare`` on a 2,000-place building, new against old in this process."""
+    import time
+
+    from relnav.buildings import generate_building
+    from relnav.experiments import e2
+    from relnav.experiments.common import learn_policy
+    from relnav.loading import read_world
+    from relnav.navigation.cli import select_starts
+
+    compare = _compare_fn()
+    n = 500 if quick else 2000
+    w = generate_building(n, seed=seed)
+    pol, _ = learn_policy([read_world(x) for x in e2.DEFAULT["train"]], max_per_start=e2.DEFAULT["max_per_start"],
+                          seed=seed)
+    starts = select_starts(w, "all")
+    sub = starts[::every]
+    methods = ("optimal", "policy", "lrta", "random")
+    for s in sub[:5]:  # warm the policy's decision memo and the bridge alike for both
+        compare(w, pol, [s], runs=1, seed=seed)
+    print(f"\n== 4. compare on a {n}-place building: {len(starts)} starts, methods {', '.join(methods)}, one run "
+          f"each; the old implementation on every {every}th start ({len(sub)}), scaled x{len(starts) / len(sub):.1f}")
+    print("| method | old s (scaled) | new s (same starts, scaled) | new s (all starts) | speed-up |")
+    print("|---|---:|---:|---:|---:|")
+    tot_old = tot_new_all = 0.0
+    same = True
+    for m in methods:
+        with _Old():
+            t = time.perf_counter()
+            old = compare(w, pol, sub, runs=1, seed=seed, methods=(m,))
+            t_old = (time.perf_counter() - t) * len(starts) / len(sub)
+        t = time.perf_counter()
+        new = compare(w, pol, sub, runs=1, seed=seed, methods=(m,))
+        t_new = (time.perf_counter() - t) * len(starts) / len(sub)
+        same &= old == new
+        t = time.perf_counter()
+        compare(w, pol, starts, runs=1, seed=seed, methods=(m,))
+        t_all = time.perf_counter() - t
+        tot_old += t_old
+        tot_new_all += t_all
+        print(f"| {m} | {t_old:.1f} | {t_new:.1f} | {t_all:.1f} | {t_old / t_new:.1f}x |")
+    t = time.perf_counter()
+    full = compare(w, pol, starts, runs=1, seed=seed)
+    t_full = time.perf_counter() - t
+    ok = t_full <= 30.0
+    print(f"one compare call, all {len(starts)} starts, four methods: {t_full:.1f} s (old, scaled: {tot_old:.1f} s, "
+          f"{tot_old / t_full:.1f}x) -> target <= 30 s: {'PASS' if ok else 'FAIL'}")
+    print(f"old and new give the same compare result on the timed starts: {'yes' if same else 'NO'}; "
+          f"reached: " + ", ".join(f"{m} {full[m]['reached']}/{full[m]['runs']}" for m in methods))
+    return [ok, same]
+
+
+SECTIONS = {"guarantee": guarantee, "noise": noise, "learned": learned, "compare": compare_speed}
 
 
 def main(argv=None) -> int:
@@ -291,12 +402,13 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--quick", action="store_true", help="fewer buildings, starts and hotels")
     ap.add_argument("--only", nargs="+", choices=list(SECTIONS), default=list(SECTIONS))
+    ap.add_argument("--every", type=int, default=10, help="time the old implementation on every N-th start")
     a = ap.parse_args(argv)
     ok: list[bool] = []
     for name in a.only:
-        ok += SECTIONS[name](a.seed, a.quick)
+        ok += (compare_speed(a.seed, a.quick, a.every) if name == "compare" else SECTIONS[name](a.seed, a.quick))
     print(f"\n{sum(ok)} of {len(ok)} ratios meet their targets: {'PASS' if all(ok) else 'FAIL'}")
-    print("(steps are seeded and deterministic: these figures do not depend on the machine's load)")
+    print("(steps are seeded and deterministic; only the times of section 4 depend on the machine's load)")
     return 0 if all(ok) else 1
 
 

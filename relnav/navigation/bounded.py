@@ -97,7 +97,7 @@ from ..errors import InputError, ModelError
 from ..world import World
 from .executor import Decision, NavResult, SeedLike, _Run, check_run_args, make_rngs
 from .noise import LabelSensor, validate_noise
-from .percept import LocalView, adjacency, nearest_targets
+from .percept import LocalView, nearest_targets, shared_adjacency
 
 #: Initial and maximal credit of the advice.
 CREDIT = 2.0
@@ -132,7 +132,7 @@ def navigate_bounded(world: World, policy, start: str | None = None, *, seed: Se
     sensor = LabelSensor(world.labels, eps, noise_rng) if eps > 0 else None
     if on_enter is not None and not callable(on_enter):
         raise InputError(f"on_enter must be callable, got {type(on_enter).__name__}")
-    res = _bounded_core(world, adjacency(world), policy.alternatives, start, choice_rng, sensor,
+    res = _bounded_core(world, shared_adjacency(world), policy.alternatives, start, choice_rng, sensor,
                         max_steps, strategy, on_enter)
     res.method = getattr(policy, "method_name", None) or type(policy).__name__
     return res

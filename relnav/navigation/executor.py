@@ -50,7 +50,7 @@ import numpy as np
 from ..errors import InputError, ModelError
 from ..world import World
 from .noise import LabelSensor, validate_noise
-from .percept import KnownMap, LocalView, adjacency, nearest_targets
+from .percept import KnownMap, LocalView, nearest_targets, shared_adjacency, shared_goals
 
 SeedLike = int | np.random.SeedSequence | np.random.Generator | None
 
@@ -123,7 +123,7 @@ def check_run_args(world: World, start: str | None, max_steps: int | None) -> tu
             raise InputError(f"world {world.name!r} declares no start/1; give start=", path=world.source)
     if start not in world.labels:
         raise InputError(f"start {start!r} is not a place of world {world.name!r}", path=world.source)
-    if not world.goals():
+    if not shared_goals(world):
         raise InputError(f"world {world.name!r} has no place labelled {world.goal_label!r} (the goal)",
                          path=world.source)
     if max_steps is None:
@@ -154,7 +154,7 @@ def navigate(world: World, policy, start: str | None = None, *, seed: SeedLike =
     sensor = LabelSensor(world.labels, eps, noise_rng) if eps > 0 else None
     if on_enter is not None and not callable(on_enter):
         raise InputError(f"on_enter must be callable, got {type(on_enter).__name__}")
-    res = _navigate_core(world, adjacency(world), policy.alternatives, start, choice_rng,
+    res = _navigate_core(world, shared_adjacency(world), policy.alternatives, start, choice_rng,
                          sensor, max_steps, strategy, on_enter)
     res.method = getattr(policy, "method_name", None) or type(policy).__name__
     return res
@@ -168,7 +168,7 @@ class _Run:
                  on_enter: Callable[[str, str], None] | None = None):
         self.world, self.adj, self.sensor, self.max_steps = world, adj, sensor, max_steps
         self.on_enter = on_enter
-        self.goals = set(world.goals())
+        self.goals = shared_goals(world)
         self.km = KnownMap()
         self.path = [start]
         self.cur = start

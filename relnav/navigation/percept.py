@@ -12,9 +12,10 @@ Nothing here reads files or draws random numbers; label noise lives in
 """
 from __future__ import annotations
 
+import weakref
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Iterable, Mapping
+from typing import Any, Iterable, Mapping
 
 import networkx as nx
 
@@ -71,6 +72,78 @@ def adjacency(world: World) -> dict[str, list[str]]:
     for p in adj:
         adj[p].sort()
     return adj
+
+
+_CACHE: dict[int, tuple[weakref.ref, dict[str, Any]]] = {}
+
+
+def world_cache(world: World) -> dict[str, Any]:
+    """A dictionary that lives as long as ``world`` does, for data derived from it (worlds are
+    immutable).  Keyed by identity: a world built again from the same file gets a new one."""
+    key = id(world)
+    hit = _CACHE.get(key)
+    if hit is not None and hit[0]() is world:
+        return hit[1]
+    data: dict[str, Any] = {}
+    _CACHE[key] = (weakref.ref(world, lambda _r, key=key: _CACHE.pop(key, None)), data)
+    return data
+
+
+def shared_adjacency(world: World) -> dict[str, list[str]]:
+    """:func:`adjacency` computed once per world; the caller must not modify it."""
+    c = world_cache(world)
+    if "adjacency" not in c:
+        c["adjacency"] = adjacency(world)
+    return c["adjacency"]
+
+
+def shared_goals(world: World) -> frozenset[str]:
+    """The goal places of ``world``, computed once per world."""
+    c = world_cache(world)
+    if "goals" not in c:
+        c["goals"] = frozenset(world.goals())
+    return c["goals"]
+
+
+def shared_view(world: World, place: int, ix: "Indexed") -> LocalView:
+    """The noise-free view of place id ``place``, built once per world and place (shared: do not
+    modify it)."""
+    c = world_cache(world)
+    views = c.get("views")
+    if views is None:
+        views = c["views"] = [None] * len(ix.names)
+    v = views[place]
+    if v is None:
+        names, labels = ix.names, world.labels
+        p = names[place]
+        v = views[place] = _view(world, p, labels[p], {names[q]: labels[names[q]] for q in ix.nbr[place]})
+    return v
+
+
+@dataclass(frozen=True)
+class Indexed:
+    """A world as integer arrays: ``names[i]`` is place ``i`` (sorted by name, so sorted ids are
+    sorted names), ``index`` the inverse, ``nbr[i]`` the sorted neighbour ids of ``i``, ``goal[i]``
+    whether ``i`` carries the goal label."""
+
+    names: list[str]
+    index: dict[str, int]
+    nbr: list[tuple[int, ...]]
+    goal: bytearray
+
+
+def indexed(world: World) -> Indexed:
+    """:class:`Indexed` of ``world``, computed once per world."""
+    c = world_cache(world)
+    if "indexed" not in c:
+        adj = shared_adjacency(world)
+        names = sorted(adj)
+        index = {p: i for i, p in enumerate(names)}
+        goal = bytearray(len(names))
+        for p in world.goals():
+            goal[index[p]] = 1
+        c["indexed"] = Indexed(names, index, [tuple(index[q] for q in adj[p]) for p in names], goal)
+    return c["indexed"]
 
 
 def true_view(world: World, place: str, adj: Mapping[str, list[str]] | None = None) -> LocalView:
