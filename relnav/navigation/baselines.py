@@ -124,15 +124,20 @@ def _lrta_core(world: World, start: str, rng: np.random.Generator, max_steps: in
         return shared_view(world, p, ix)
 
     draws = _Draws(rng, 256)
+    below = draws.below
+    append = trace.append
     enter(cur)
-    while len(path) - 1 < max_steps and not goal[cur]:
+    steps = 0
+    while steps < max_steps and not goal[cur]:
         here = cur
         if not n_front:
-            trace.append(Decision(names[here], view(here), (), None, "exhausted"))
+            append(Decision(names[here], view(here), (), None, "exhausted"))
             break
-        closest = [q for q in nbr[here] if frontier[q]]
+        nb = nbr[here]
+        closest = [q for q in nb if frontier[q]]
         if closest:
-            routes = None
+            target = closest[below(len(closest))] if len(closest) > 1 else closest[0]
+            route = (target,)
         else:
             parent = {here: -1}
             layer = [here]
@@ -147,30 +152,26 @@ def _lrta_core(world: World, start: str, rng: np.random.Generator, max_steps: in
                         if frontier[v]:
                             closest.append(v)
                 layer = nxt
-            routes = parent
-        k = draws.below(len(closest)) if len(closest) > 1 else 0
-        target = closest[k]
-        if routes is None:
-            route = [target]
-        else:
-            route = [target]
-            while routes[route[-1]] != here:
-                route.append(routes[route[-1]])
-            route.reverse()
+            target = closest[below(len(closest))] if len(closest) > 1 else closest[0]
+            back = [target]
+            while parent[back[-1]] != here:
+                back.append(parent[back[-1]])
+            route = back[::-1]
         entered = []
         for p in route:
-            if len(path) - 1 >= max_steps or goal[cur]:
+            if steps >= max_steps or goal[cur]:
                 break
             if on_enter is not None:
                 on_enter(names[cur], names[p])
             path.append(p)
+            steps += 1
             cur = p
             entered.append(names[p])
             if not visited[p]:
                 enter(p)
-        trace.append(Decision(names[here], view(here), tuple(names[c] for c in closest), names[target], "lrta",
-                              route=tuple(entered)))
-    return NavResult(steps=len(path) - 1, path=[names[p] for p in path], reached=bool(goal[cur]),
+        append(Decision(names[here], view(here), tuple([names[c] for c in closest]), names[target], "lrta",
+                        route=tuple(entered)))
+    return NavResult(steps=steps, path=[names[p] for p in path], reached=bool(goal[cur]),
                      trace=trace, method="lrta*")
 
 
