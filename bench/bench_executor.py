@@ -77,7 +77,7 @@ def _advice(kind: str, world, seed: int):
     if kind == "all-neighbours":
         return AllNeighboursPolicy()
     if kind == "random":
-        return RandomAdvicePolicy(seed)
+        return RandomAdvicePolicy(np.random.SeedSequence([seed, 1]))  # not the run's own stream
     return AdversarialPolicy(world)
 
 
@@ -136,7 +136,7 @@ def guarantee(seed: int, quick: bool) -> list[bool]:
     worst = {k: 0.0 for k in TARGETS}
     for w in worlds(seed, quick):
         starts = _starts(w, 8 if quick else 20, _seed(seed, 1))
-        runs = 3 if quick else 5
+        runs = 3 if quick else 10
         lr = np.mean(_runs(w, starts, runs, seed, lambda s, sd: lrta_star(w, s, seed=sd)))
         for kind, target in TARGETS.items():
             b = np.mean(_runs(w, starts, runs, seed,

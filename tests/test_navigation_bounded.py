@@ -181,7 +181,7 @@ def test_worthless_advice_costs_at_most_a_tenth_more_than_lrta(policy):
     for w in (comb(6, 0), comb(6, 3), OFFICE):
         seeds = range(30)
         lrta = mean_steps(lambda s: lrta_star(w, seed=s), seeds)
-        pol = (lambda s: RandomAdvicePolicy(s)) if policy == "random" else (lambda s: policy)
+        pol = (lambda s: RandomAdvicePolicy(10 ** 6 + s)) if policy == "random" else (lambda s: policy)
         bounded = mean_steps(lambda s: navigate_bounded(w, pol(s), seed=s), seeds)
         assert bounded <= 1.1 * lrta, (w.start, bounded, lrta)
 

@@ -145,9 +145,8 @@ def _pick(rng: np.random.Generator, items: list[str]) -> str:
 def _bounded_core(world: World, adj: Mapping[str, list[str]],
                   alternatives: Callable[[LocalView], list[str]], start: str,
                   rng: np.random.Generator, sensor: LabelSensor | None, max_steps: int,
-                  strategy: int, on_enter: Callable[[str, str], None] | None = None,
-                  credit0: float = CREDIT, failure: float = FAILURE,
-                  success: float = SUCCESS) -> NavResult:
+                  strategy: int, on_enter: Callable[[str, str], None] | None = None) -> NavResult:
+    credit0, failure, success = CREDIT, FAILURE, SUCCESS
     run = _Run(world, adj, start, sensor, max_steps, on_enter)
     km = run.km
     goal = world.goal_label
