@@ -23,7 +23,8 @@ Protocol (everything seeded from ``seed``):
 
 ``runs = 13`` gives 11 levels x 5 hotels x 2 strategies x 13 = 1430 runs of the paper's executor
 (and as many of the bounded one) plus
-65 LRTA* runs (the paper: 1470 runs in five hotels), plus 65 runs of the executor without
+65 LRTA* runs (the paper: 1470 runs in five hotels), 65 more LRTA* runs with the seeds of the
+policy runs at the highest noise level (``lrta_paired``), plus 65 runs of the executor without
 advice (:class:`~relnav.navigation.AllNeighboursPolicy`: every neighbour proposed), the
 reference for "the policy's advice is worth nothing".
 
@@ -70,6 +71,11 @@ def _hotel_task(task):
         rows.append(("lrta", None, h, r, s, int(lr.steps), bool(lr.reached), 0))
         na = navigate(test, AllNeighboursPolicy(), s, seed=derive_seed(seed, _RUN, h, r, 98), max_steps=limit)
         rows.append(("noadvice", None, h, r, s, int(na.steps), bool(na.reached), 0))
+        # LRTA* with the seeds of the policy runs at the highest level: the bounded executor degrades
+        # to LRTA* there, and LRTA*'s score varies by several points between seed sets
+        li = len(levels) - 1
+        lp = lrta_star(test, s, seed=derive_seed(seed, _RUN, h, r, li), max_steps=limit)
+        rows.append(("lrta_paired", None, h, r, s, int(lp.steps), bool(lp.reached), 0))
         for li, eps in enumerate(levels):
             for prefix, run_fn in (("", navigate), ("bounded_", navigate_bounded)):
                 for strategy in (0, 1):
@@ -162,13 +168,19 @@ def _fmt(x) -> str:
     return "-" if x is None else f"{x:.1f}"
 
 
-def _bounded_txt(c, lr) -> str:
+def _bounded_txt(c, lr, lp) -> str:
     """The bounded executor's end point against LRTA* (the paper's Fig. 6: the curves meet LRTA*)."""
     end, l = c["bounded_strategy1"][-1], lr["normalised_success"]
     verdict = ("at least LRTA*'s, as the curves of the paper's Fig. 6 end" if end >= l
                else "**below** LRTA*'s")
-    return (f"At the highest noise level the bounded executor's Strategy 1 scores {end:.3f}, "
-            f"{verdict} ({l:.3f}); the paper's executor scores {c['strategy1'][-1]:.3f}.")
+    out = (f"At the highest noise level the bounded executor's Strategy 1 scores {end:.3f}, "
+           f"{verdict} ({l:.3f}); the paper's executor scores {c['strategy1'][-1]:.3f}.")
+    if lp and lp.get("normalised_success") is not None:
+        out += (f" LRTA* from the same starts with the seeds of these runs scores "
+                f"{lp['normalised_success']:.3f}: with every label wrong the bounded executor is LRTA* "
+                f"after its first inconsistencies, and LRTA*'s own score moves by several points between "
+                f"seed sets (`bench/bench_executor.py` compares the two over more seeds).")
+    return out
 
 
 def _at(res, eps, m) -> str:
@@ -213,7 +225,7 @@ def _analyse(rows, opt, levels) -> dict:
 
     return {"levels": list(levels), "curves": curves, "steps": steps, "inconsistencies": incons,
             "reached": reached, "tests_s1_vs_s0": tests, "tests_bounded_s1_vs_s1": bounded_tests,
-            "lrta": ref("lrta"), "noadvice": ref("noadvice")}
+            "lrta": ref("lrta"), "lrta_paired": ref("lrta_paired"), "noadvice": ref("noadvice")}
 
 
 def _plot(res, levels, path: Path) -> None:
@@ -286,7 +298,7 @@ def _markdown(data, cfg) -> str:
         md_table(("noise", "norm. success bounded S0", "norm. success bounded S1", "steps bounded S0",
                   "steps bounded S1", "norm. success paper S1", "Welch p (bounded S1 vs paper S1)"), brows),
         "",
-        _bounded_txt(c, lr),
+        _bounded_txt(c, lr, data.get("lrta_paired")),
         "",
         f"Uninformed LRTA* (does not use labels; same starts): normalised success "
         f"{lr['normalised_success']:.3f}, {lr['steps_mean']:.1f} ± {lr['steps_sd']:.1f} steps, "

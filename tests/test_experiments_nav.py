@@ -99,8 +99,9 @@ def test_e4_small_protocol(tmp_path):
     cfg = {"n_hotels": 2, "pool": 3, "levels": [0.0, 1.0], "runs": 3, "cache": False}
     e4.run(tmp_path, seed=1, config=cfg)
     d = load(tmp_path / "e4.json")
-    # per start: LRTA*, no advice, and 2 levels x 2 strategies x 2 executors (paper, bounded)
-    assert d["n_runs"] == 2 * 3 * (2 * 2 * 2 + 2)
+    # per start: LRTA* (twice: its own seeds, the last level's), no advice, and 2 levels x 2
+    # strategies x 2 executors (paper, bounded)
+    assert d["n_runs"] == 2 * 3 * (2 * 2 * 2 + 3)
     # noise 0: both strategies are the noise-free executor, run by run
     rows = {(r[0], r[1], r[2], r[3]): r for r in d["runs"]}
     for h in range(2):
