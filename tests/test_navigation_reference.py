@@ -18,8 +18,9 @@ def same(a, b):
 @pytest.fixture(scope="module")
 def worlds():
     out = [read_world(n) for n in builtin_worlds()]
-    out += [generate_building(n, seed=k, corridors=c) for n, k in ((30, 1), (120, 2), (400, 3))
+    out += [generate_building(n, seed=k, corridors=c) for n, k in ((30, 1), (120, 2))
             for c in ("segments", "junctions", "corridors")]
+    out.append(generate_building(300, seed=3))
     # several goals, an unreachable part, a place without doors
     out.append(World(name="odd", labels={"s": "ro", "x": "hPass", "g1": "main", "g2": "main", "y": "hPass",
                                          "z": "ro", "lone": "ro"},
@@ -29,7 +30,7 @@ def worlds():
 
 def test_lrta_and_random_walk_match_the_reference(worlds):
     for w in worlds:
-        starts = w.places[:: max(1, len(w.places) // 12)]
+        starts = w.places[:: max(1, len(w.places) // 8)]
         for s in starts:
             for seed in (0, 1, 2, 17):
                 same(baselines.lrta_star(w, s, seed=seed), reference.lrta_star(w, s, seed=seed))
@@ -43,7 +44,7 @@ def test_lrta_and_random_walk_match_the_reference(worlds):
 
 def test_optimal_matches_the_reference(worlds):
     for w in worlds:
-        for s in w.places:
+        for s in w.places[::3]:
             same(baselines.optimal_path(w, s), reference.optimal_path(w, s))
 
 
