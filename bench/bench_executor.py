@@ -207,10 +207,7 @@ def learned(seed: int, quick: bool) -> list[bool]:
     from relnav.experiments.common import derive_seed, learn_policy, rng
     from relnav.loading import read_world
     from relnav.navigation import navigate, navigate_bounded, optimal_steps
-    try:
-        from relnav.navigation.runs import run_seed
-    except ImportError:
-        from relnav.navigation.cli import run_seed
+    from relnav.navigation.runs import run_seed
 
     print("\n== 3. learned policies: bounded / paper mean steps (target <= 1.05), normalised success")
     print("| setting | runs | paper steps | bounded steps | bounded / paper | paper norm. success "
@@ -305,10 +302,8 @@ def _noise_one(hotels, pols, starts, opt, seed, e4cfg, reps) -> bool:
 
 
 def _compare_fn():
-    try:
-        from relnav.navigation.runs import compare
-    except ImportError:
-        from relnav.navigation.cli import compare
+    from relnav.navigation.runs import compare
+
     return compare
 
 
@@ -350,7 +345,7 @@ def compare_speed(seed: int, quick: bool, every: int = 10) -> list[bool]:
     from relnav.experiments import e2
     from relnav.experiments.common import learn_policy
     from relnav.loading import read_world
-    from relnav.navigation.cli import select_starts
+    from relnav.navigation.runs import select_starts
 
     compare = _compare_fn()
     n = 500 if quick else 2000

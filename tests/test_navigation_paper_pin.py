@@ -32,7 +32,7 @@ def recorded():
 
 @pytest.fixture(scope="module")
 def policies():
-    from relnav.tilde.navpolicy import TreePolicy
+    from relnav.navigation.treepolicy import TreePolicy
 
     return {"label-preference": LabelPreferencePolicy(), "all-neighbours": AllNeighboursPolicy(),
             "no-advice": NoAdvice(), "learned-e2": TreePolicy.from_file(DATA / "e2_policy.pl")}

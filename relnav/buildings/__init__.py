@@ -1,16 +1,17 @@
 """Buildings: random generation, hand-drawn paths, IndoorGML, OpenStreetMap and graph-file import,
-geometry checks."""
-from .diagnostics import BuildingImportWarning, RelnavWarning
-from .generator import generate_building
-from .geometry import geometry_problems
-from .graphio import import_graphml, import_node_link, with_goals, world_from_nx
-from .indoorgml import DEFAULT_LABELS, LabelMatcher, import_indoorgml, norm_text, parse_indoorgml
-from .osm import OSM_LABELS, import_osm, parse_osm
-from .sketch import epsilon_greedy_path, human_sketch, read_sketches, validate_sketch
+geometry checks.
 
-__all__ = [
-    "BuildingImportWarning", "DEFAULT_LABELS", "LabelMatcher", "OSM_LABELS", "RelnavWarning",
-    "epsilon_greedy_path", "generate_building", "geometry_problems", "human_sketch", "import_graphml",
-    "import_indoorgml", "import_node_link", "import_osm", "norm_text", "parse_indoorgml", "parse_osm",
-    "read_sketches", "validate_sketch", "with_goals", "world_from_nx",
-]
+The names below are imported from their submodules on first use
+(:func:`relnav.facade.lazy_facade`).
+"""
+from ..facade import lazy_facade
+
+__getattr__, __dir__, __all__ = lazy_facade(__name__, {
+    "diagnostics": ("BuildingImportWarning", "RelnavWarning"),
+    "generator": ("generate_building",),
+    "geometry": ("geometry_problems",),
+    "graphio": ("import_graphml", "import_node_link", "with_goals", "world_from_nx"),
+    "indoorgml": ("DEFAULT_LABELS", "LabelMatcher", "import_indoorgml", "norm_text", "parse_indoorgml"),
+    "osm": ("OSM_LABELS", "import_osm", "parse_osm"),
+    "sketch": ("epsilon_greedy_path", "human_sketch", "read_sketches", "validate_sketch"),
+})

@@ -1,25 +1,23 @@
 """Navigating unknown buildings: percepts, the policy protocol, the §IV-A executor, the bounded
-executor, baselines, noise.
+executor, baselines, noise, runs and comparisons of the methods, and learned tree policies.
 
 ``EXECUTORS`` maps an executor name to its run function (same signature and result):
 ``"paper"`` is the §IV-A procedure (:func:`navigate`), ``"bounded"`` the executor that is never
 much worse than uninformed LRTA* (:func:`navigate_bounded`).
+
+The names below are imported from their submodules on first use
+(:func:`relnav.facade.lazy_facade`).
 """
-from .baselines import lrta_star, optimal_path, optimal_steps, random_walk
-from .bounded import navigate_bounded
-from .executor import Decision, NavResult, default_max_steps, navigate
-from .noise import LabelSensor
-from .percept import KnownMap, LocalView, adjacency, true_view
-from .policy_api import (AdversarialPolicy, AllNeighboursPolicy, LabelPreferencePolicy, Policy,
-                         RandomAdvicePolicy)
+from ..facade import lazy_facade
 
-#: Executor name -> run function ``(world, policy, start=None, *, seed, max_steps, noise,
-#: strategy, on_enter) -> NavResult``.
-EXECUTORS = {"paper": navigate, "bounded": navigate_bounded}
-
-__all__ = [
-    "EXECUTORS", "AdversarialPolicy", "AllNeighboursPolicy", "Decision", "KnownMap",
-    "LabelPreferencePolicy", "LabelSensor", "LocalView", "NavResult", "Policy", "RandomAdvicePolicy",
-    "adjacency", "default_max_steps", "lrta_star", "navigate", "navigate_bounded", "optimal_path",
-    "optimal_steps", "random_walk", "true_view",
-]
+__getattr__, __dir__, __all__ = lazy_facade(__name__, {
+    "baselines": ("lrta_star", "optimal_path", "optimal_steps", "random_walk"),
+    "bounded": ("EXECUTORS", "navigate_bounded"),
+    "executor": ("Decision", "NavResult", "default_max_steps", "navigate"),
+    "noise": ("LabelSensor",),
+    "percept": ("KnownMap", "LocalView", "adjacency", "true_view"),
+    "policy_api": ("AdversarialPolicy", "AllNeighboursPolicy", "LabelPreferencePolicy", "Policy",
+                   "RandomAdvicePolicy"),
+    "runs": ("METHODS", "RUNNERS", "compare", "load_policy_file", "run_method", "select_starts"),
+    "treepolicy": ("TreePolicy", "learn_policy"),
+})

@@ -25,8 +25,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..seeding import SeedLike, make_rngs
 from ..world import World
-from .executor import Decision, NavResult, SeedLike, check_run_args, make_rngs
+from .executor import Decision, NavResult, check_run_args
 from .percept import adjacency, bfs_distances, indexed, shared_view, world_cache
 
 

@@ -95,7 +95,7 @@ import numpy as np
 
 from ..errors import InputError, ModelError
 from ..world import World
-from .executor import Decision, NavResult, SeedLike, _Run, check_run_args, make_rngs
+from .executor import Decision, NavResult, SeedLike, _Run, check_run_args, make_rngs, navigate
 from .noise import LabelSensor, validate_noise
 from .percept import LocalView, nearest_targets, shared_adjacency
 
@@ -251,3 +251,9 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
                      method="policy", inconsistencies=run.inconsistencies,
                      observations=sensor.observations if sensor else 0,
                      flips=sensor.flips if sensor else 0)
+
+
+#: Executor name -> run function ``(world, policy, start=None, *, seed, max_steps, noise,
+#: strategy, on_enter) -> NavResult``: ``"paper"`` is §IV-A (:func:`navigate`), ``"bounded"``
+#: this module's :func:`navigate_bounded`.
+EXECUTORS = {"paper": navigate, "bounded": navigate_bounded}

@@ -2,7 +2,7 @@
 import gzip, json, sys
 from relnav.loading import builtin_worlds, read_world
 from relnav.navigation import AllNeighboursPolicy, LabelPreferencePolicy, navigate
-from relnav.tilde.navpolicy import TreePolicy
+from relnav.navigation.treepolicy import TreePolicy
 
 class NoAdvice:
     def alternatives(self, view):
