@@ -337,7 +337,7 @@ def _markdown(data, tree, test, cfg) -> str:
         "",
     ]
     if kind != "learned":
-        lines += ["**Note:** the tree learner (`relnav.tilde.navpolicy`) was not installed when this "
+        lines += ["**Note:** the tree learner (`relnav.navigation.treepolicy`) was not installed when this "
                   "ran; the 'policy' is the hand-written `LabelPreferencePolicy` placeholder.", ""]
     lines += [
         "## Differences from the paper, honestly",

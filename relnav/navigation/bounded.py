@@ -95,9 +95,9 @@ import numpy as np
 
 from ..errors import InputError, ModelError
 from ..world import World
-from .executor import Decision, NavResult, SeedLike, _Run, check_run_args, make_rngs
+from .executor import Decision, NavResult, SeedLike, _Run, check_run_args, make_rngs, navigate
 from .noise import LabelSensor, validate_noise
-from .percept import LocalView, adjacency, nearest_targets
+from .percept import LocalView, nearest_targets, shared_adjacency
 
 #: Initial and maximal credit of the advice.
 CREDIT = 2.0
@@ -132,7 +132,7 @@ def navigate_bounded(world: World, policy, start: str | None = None, *, seed: Se
     sensor = LabelSensor(world.labels, eps, noise_rng) if eps > 0 else None
     if on_enter is not None and not callable(on_enter):
         raise InputError(f"on_enter must be callable, got {type(on_enter).__name__}")
-    res = _bounded_core(world, adjacency(world), policy.alternatives, start, choice_rng, sensor,
+    res = _bounded_core(world, shared_adjacency(world), policy.alternatives, start, choice_rng, sensor,
                         max_steps, strategy, on_enter)
     res.method = getattr(policy, "method_name", None) or type(policy).__name__
     return res
@@ -145,9 +145,8 @@ def _pick(rng: np.random.Generator, items: list[str]) -> str:
 def _bounded_core(world: World, adj: Mapping[str, list[str]],
                   alternatives: Callable[[LocalView], list[str]], start: str,
                   rng: np.random.Generator, sensor: LabelSensor | None, max_steps: int,
-                  strategy: int, on_enter: Callable[[str, str], None] | None = None,
-                  credit0: float = CREDIT, failure: float = FAILURE,
-                  success: float = SUCCESS) -> NavResult:
+                  strategy: int, on_enter: Callable[[str, str], None] | None = None) -> NavResult:
+    credit0, failure, success = CREDIT, FAILURE, SUCCESS
     run = _Run(world, adj, start, sensor, max_steps, on_enter)
     km = run.km
     goal = world.goal_label
@@ -252,3 +251,9 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
                      method="policy", inconsistencies=run.inconsistencies,
                      observations=sensor.observations if sensor else 0,
                      flips=sensor.flips if sensor else 0)
+
+
+#: Executor name -> run function ``(world, policy, start=None, *, seed, max_steps, noise,
+#: strategy, on_enter) -> NavResult``: ``"paper"`` is §IV-A (:func:`navigate`), ``"bounded"``
+#: this module's :func:`navigate_bounded`.
+EXECUTORS = {"paper": navigate, "bounded": navigate_bounded}
