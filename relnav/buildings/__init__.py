@@ -8,6 +8,7 @@ from ..facade import lazy_facade
 
 __getattr__, __dir__, __all__ = lazy_facade(__name__, {
     "diagnostics": ("BuildingImportWarning", "RelnavWarning"),
+    "families": ("FAMILIES", "default_training_worlds", "generate_family"),
     "generator": ("generate_building",),
     "geometry": ("geometry_problems",),
     "graphio": ("import_graphml", "import_node_link", "with_goals", "world_from_nx"),
