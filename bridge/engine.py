@@ -7,37 +7,81 @@ never pasted into the goal); :meth:`Engine.apply` calls one predicate with
 values put through the C interface, for calls made at every step of a run.
 Every call:
 
-* runs under an inference limit (``call_with_inference_limit/3``); exceeding it
-  raises :class:`~relnav.errors.ResourceLimitError`;
-* catches Prolog exceptions on the Prolog side and raises them as
-  :class:`~relnav.errors.PrologError` (or :class:`~relnav.errors.InputError`
-  for relnav's own file errors, with file and line);
-* returns plain Python values decoded from one JSON answer text, and always
-  closes its pyswip query (``finally``).
+* runs under an inference limit (``call_with_inference_limit/3``) and a
+  wall-clock limit (an alarm: sleeping costs no inferences); exceeding either
+  raises :class:`~relnav.errors.ResourceLimitError` naming the limit.  The
+  defaults are :data:`DEFAULT_INFERENCE_LIMIT` and :data:`DEFAULT_TIME_LIMIT`
+  seconds, overridden by the environment variables ``RELNAV_INFERENCE_LIMIT``
+  and ``RELNAV_TIME_LIMIT`` (``0`` or ``inf``: no wall-clock limit) and by the
+  :class:`Engine` arguments;
+* is contained: nothing Prolog prints during the call reaches the process's
+  output (current output is captured and dropped, ``user_output`` and
+  ``user_error`` point to a null stream, messages are silenced), and
+  ``halt/0,1`` cannot end the process;
+* catches Prolog exceptions on the Prolog side and raises them by their kind:
+  :class:`~relnav.errors.InputError` / :class:`~relnav.errors.UnsafeInputError`
+  for relnav's own file errors (with file and line),
+  :class:`~relnav.errors.UserCodeError` for an exception (or ``abort``,
+  ``halt``) raised by the code of a user's file, naming that file and the
+  predicate, :class:`~relnav.errors.PrologError` for anything else;
+* returns plain Python values decoded from one JSON answer text (any nesting
+  depth: deep subterms arrive flat and are rebuilt without recursion), and
+  always closes its query (``finally``).
 
 SWI-Prolog is embedded once per process, so there is one engine per process
 (:func:`get_engine`); worker processes build their own.
 """
 from __future__ import annotations
 
+import importlib.resources
 import itertools
 import json
+import math
 import os
+import signal
 import threading
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
-from relnav.errors import InputError, PrologError, ResourceLimitError, UnsafeInputError
+from relnav.errors import (InputError, PrologError, ResourceLimitError, UnsafeInputError,
+                           UserCodeError)
 from relnav.prolog_text import Compound, String, json_term_hook, term
 
-PROLOG_DIR = Path(__file__).resolve().parent.parent / "prolog"
+#: The package's Prolog modules (package data of ``relnav.prolog``).
+PROLOG_DIR = Path(str(importlib.resources.files("relnav.prolog")))
 
 #: Prolog modules consulted at start-up, in dependency order; every other
 #: module file in the prolog directory is consulted after them.
 CORE_MODULES = ("relnav_bridge.pl", "relnav_read.pl")
 
+#: Inferences one bridge call may use (``RELNAV_INFERENCE_LIMIT`` overrides it).
 DEFAULT_INFERENCE_LIMIT = 200_000_000
+#: Seconds of wall-clock time one bridge call may take (``RELNAV_TIME_LIMIT``
+#: overrides it; ``0`` or ``inf`` means no wall-clock limit).
+DEFAULT_TIME_LIMIT = 300.0
+
+
+def _env_number(name: str, default: float, cast):
+    text = os.environ.get(name)
+    if text is None or not text.strip():
+        return default
+    try:
+        value = float(text)
+    except ValueError:
+        raise InputError(f"environment variable {name}={text!r} is not a number") from None
+    if value != value or value < 0:
+        raise InputError(f"environment variable {name}={text!r} must be a number >= 0")
+    return math.inf if value == math.inf else cast(value)
+
+
+def default_limits() -> tuple[int, float | None]:
+    """``(inferences, seconds)`` of a bridge call: the defaults, or the environment's."""
+    inf = _env_number("RELNAV_INFERENCE_LIMIT", DEFAULT_INFERENCE_LIMIT, int)
+    if inf == math.inf:
+        raise InputError("RELNAV_INFERENCE_LIMIT must be finite")
+    secs = _env_number("RELNAV_TIME_LIMIT", DEFAULT_TIME_LIMIT, float)
+    return int(inf), (None if secs in (0, math.inf) else float(secs))
 
 
 @dataclass(frozen=True)
@@ -51,6 +95,39 @@ class ReadTerm:
 
 _lock = threading.Lock()
 _engine: "Engine | None" = None
+
+#: Seconds between the wake-up signals sent once a call has passed its wall-clock limit.
+_KICK = 0.02
+
+
+def _kick_handler(signum, frame) -> None:
+    """SIGALRM during a bridge call: nothing to do in Python (see :func:`_install_kick`)."""
+
+
+def _install_kick() -> bool:
+    """Whether calls can be woken from a blocking wait (``sleep/1``) at their wall-clock limit.
+
+    pyswip starts SWI-Prolog without signal handling, so the limit's alarm is only
+    seen when Prolog next checks for interrupts, which a blocking wait never does.
+    A SIGALRM from an interval timer, armed around each call in the main thread,
+    interrupts the wait; Prolog then handles the pending alarm and the call ends
+    with the limit error.  Used only when SIGALRM is free (no handler of the
+    application's) and from the main thread; elsewhere a blocking wait ends the
+    call when it returns.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return False
+    try:
+        current = signal.getsignal(signal.SIGALRM)
+        if current is _kick_handler:
+            return True
+        if current not in (signal.SIG_DFL, None):
+            return False
+        signal.signal(signal.SIGALRM, _kick_handler)
+        signal.siginterrupt(signal.SIGALRM, True)
+        return True
+    except (ValueError, OSError, AttributeError):
+        return False
 
 
 def get_engine() -> "Engine":
@@ -66,18 +143,23 @@ class Engine:
     """An embedded SWI-Prolog with relnav's modules loaded.
 
     ``inference_limit`` bounds every call unless a call passes its own
-    ``limit``.
+    ``limit``; ``time_limit`` (seconds; ``0`` or ``math.inf`` for no limit)
+    bounds the wall-clock time of every call.  Both default (``None``) to
+    :func:`default_limits`.
     """
 
     _counter = itertools.count()
 
-    def __init__(self, inference_limit: int = DEFAULT_INFERENCE_LIMIT):
+    def __init__(self, inference_limit: int | None = None, time_limit: Any = None):
         from pyswip import Prolog  # the only pyswip import in relnav
 
+        inf0, secs0 = default_limits()
         self._prolog = Prolog()
         self._pid = os.getpid()
         self._c = _CCall()
-        self.inference_limit = int(inference_limit)
+        self.inference_limit = inf0 if inference_limit is None else int(inference_limit)
+        self.time_limit = secs0 if time_limit is None else time_limit
+        self._kick = _install_kick()
         self._raw("set_prolog_flag(verbose_load, silent)")
         files = [PROLOG_DIR / f for f in CORE_MODULES]
         files += sorted(p for p in PROLOG_DIR.glob("*.pl") if p.name not in CORE_MODULES)
@@ -95,12 +177,35 @@ class Engine:
         finally:
             q.close()
 
+    @property
+    def time_limit(self) -> float | None:
+        """Wall-clock seconds one call may take (``None``: no limit)."""
+        return self._secs or None
+
+    @time_limit.setter
+    def time_limit(self, seconds: float | None) -> None:
+        if seconds is None or seconds == math.inf or seconds == 0:
+            self._secs = 0.0
+            return
+        seconds = float(seconds)
+        if not seconds > 0:
+            raise ValueError(f"time_limit must be > 0 seconds or None, not {seconds!r}")
+        self._secs = seconds
+
     def _call(self, pred: str, module: str, goal: str, bindings: Mapping[str, Any],
               extra: str, limit: int | None) -> Any:
         lim = self.inference_limit if limit is None else int(limit)
         pairs = "[" + ", ".join(f"bind({term(k)}, {term(v)})" for k, v in bindings.items()) + "]"
-        text = f"{pred}({term(module)}, {term(String(goal))}, {pairs}, {extra}{lim})"
-        return _answer(self._c.call_text(text), goal)
+        text = f"{pred}({term(module)}, {term(String(goal))}, {pairs}, {extra}limits({lim}, {self._secs!r}))"
+        if self._secs and self._kick and threading.current_thread() is threading.main_thread():
+            signal.setitimer(signal.ITIMER_REAL, self._secs + _KICK, _KICK)
+            try:
+                raw = self._c.call_text(text)
+            finally:
+                signal.setitimer(signal.ITIMER_REAL, 0)
+        else:
+            raw = self._c.call_text(text)
+        return _answer(raw, goal)
 
     # -- queries -----------------------------------------------------------------
     def query(self, goal: str, *, module: str = "user", limit: int | None = None,
@@ -162,7 +267,16 @@ class Engine:
         costs about half of :meth:`once`.
         """
         lim = self.inference_limit if limit is None else int(limit)
-        return _answer(self._c.call_apply(module, name, list(args), lim), f"{module}:{name}")
+        secs = self._secs
+        if secs and self._kick and threading.current_thread() is threading.main_thread():
+            signal.setitimer(signal.ITIMER_REAL, secs + _KICK, _KICK)
+            try:
+                raw = self._c.call_apply(module, name, list(args), lim, secs)
+            finally:
+                signal.setitimer(signal.ITIMER_REAL, 0)
+        else:
+            raw = self._c.call_apply(module, name, list(args), lim, secs)
+        return _answer(raw, f"{module}:{name}")
 
     def pyswip_round_trip(self) -> None:
         """One trivial query (``X = 1``) through pyswip's own ``Prolog.query``: the baseline the
@@ -226,7 +340,13 @@ class Engine:
         opts = self._read_options(allow_clauses, allowed)
         if vocabulary is not None:
             opts.append(Compound("vocabulary", ([Compound("/", (n, a)) for n, a in vocabulary],)))
-        self.once("relnav_read:load_data_file(F, M, Os)", F=str(Path(path)), M=module, Os=opts)
+        self.once("relnav_read:load_data_file(F, M, Os), relnav_bridge:note_data_file(M, F)",
+                  F=str(Path(path)), M=module, Os=opts)
+
+    def note_file(self, module: str, path: str | os.PathLike) -> None:
+        """Record that the clauses of data module ``module`` come from ``path``, so that an
+        exception raised by that code names the file (:meth:`load_clauses` does it itself)."""
+        self.once("relnav_bridge:note_data_file(M, F)", M=module, F=str(Path(path)))
 
     @staticmethod
     def _read_options(allow_clauses: bool, allowed: Iterable[tuple[str, int]],
@@ -258,6 +378,7 @@ class _CCall:
         self._get.restype = ctypes.c_int
         self._pred = core.PL_predicate("bridge_text", 2, "relnav_bridge")
         self._apply = core.PL_predicate("bridge_apply", 5, "relnav_bridge")
+        self._aborted = core.PL_predicate("take_aborted", 1, "relnav_bridge")
         self._put_int64 = lib.PL_put_int64
         self._put_int64.argtypes = [core.term_t, ctypes.c_int64]
         self._put_int64.restype = ctypes.c_int
@@ -267,9 +388,12 @@ class _CCall:
         self._put_parsed = lib.PL_put_term_from_chars
         self._put_parsed.argtypes = [core.term_t, ctypes.c_int, ctypes.c_size_t, ctypes.c_char_p]
         self._put_parsed.restype = ctypes.c_int
+        self._limits = core.PL_new_functor(core.PL_new_atom(b"limits"), 2)
+        self._cons_v = lib.PL_cons_functor_v
+        self._exception = core.PL_exception
         self._atom = core.PL_ATOM | core.REP_UTF8
         self._string = core.PL_STRING | core.REP_UTF8
-        self._flags = core.PL_Q_NODEBUG | core.PL_Q_CATCH_EXCEPTION
+        self._flags = core.PL_Q_CATCH_EXCEPTION
         self._cvt = 0x2 | 0x00100000  # CVT_STRING | REP_UTF8 (BUF_DISCARDABLE = 0)
 
     def call_text(self, text: str) -> str | None:
@@ -283,7 +407,8 @@ class _CCall:
         finally:
             core.PL_discard_foreign_frame(fid)
 
-    def call_apply(self, module: str, name: str, values: list, limit: int) -> str | None:
+    def call_apply(self, module: str, name: str, values: list, limit: int,
+                   seconds: float) -> str | None:
         core = self._core
         fid = core.PL_open_foreign_frame()
         try:
@@ -295,7 +420,10 @@ class _CCall:
             for v in reversed(values):
                 self._put(head, v)
                 core.PL_cons_list(args + 2, head, args + 2)
-            self._put(args + 3, limit)
+            lims = core.PL_new_term_refs(2)
+            self._put_int64(lims, limit)
+            self._put_float(lims + 1, seconds)
+            self._cons_v(args + 3, self._limits, lims)
             return self._run(self._apply, args, args + 4)
         finally:
             core.PL_discard_foreign_frame(fid)
@@ -337,35 +465,66 @@ class _CCall:
         core, ct = self._core, self._ct
         qid = core.PL_open_query(None, self._flags, pred, args)
         try:
-            if not core.PL_next_solution(qid):
+            if core.PL_next_solution(qid):
+                n = ct.c_size_t()
+                s = ct.c_char_p()
+                if not self._get(answer, ct.byref(n), ct.byref(s), self._cvt):
+                    return None
+                return ct.string_at(s, n.value).decode("utf-8")
+            ex = self._exception(qid)
+            if not ex:
                 return None
-            n = ct.c_size_t()
-            s = ct.c_char_p()
-            if not self._get(answer, ct.byref(n), ct.byref(s), self._cvt):
-                return None
-            return ct.string_at(s, n.value).decode("utf-8")
+            text = self._text(ex)
         finally:
             core.PL_cut_query(qid)
+        if text not in ("$aborted", "'$aborted'", "unwind(abort)"):
+            raise PrologError("the bridge could not answer: " + text)
+        # abort/0 in user code: SWI-Prolog throws '$aborted' again past every catch/3;
+        # the bridge kept the error answer of the call.
+        fid = core.PL_open_foreign_frame()
+        try:
+            out = core.PL_new_term_refs(1)
+            return self._run(self._aborted, out, out)
+        finally:
+            core.PL_discard_foreign_frame(fid)
+
+    def _text(self, t) -> str:
+        """A term (an exception outside the bridge's own handling) as text, shortened."""
+        ct = self._ct
+        n, s = ct.c_size_t(), ct.c_char_p()
+        if not self._get(t, ct.byref(n), ct.byref(s), 0x00C0 | 0x00100000):  # CVT_WRITEQ | REP_UTF8
+            return "an exception that cannot be shown"
+        text = ct.string_at(s, n.value).decode("utf-8", "replace")
+        if text.startswith("error(resource_error("):
+            return "Prolog ran out of memory (" + text[len("error(resource_error("):].split(")")[0] + ")"
+        return text if len(text) <= 300 else text[:300] + "..."
 
 
 def _answer(raw: str | None, what: str) -> Any:
     """The ``ok`` value of a bridge answer text, decoded; its error raised."""
     if raw is None:
-        raise PrologError(f"bridge call failed without an answer: {what}")
-    result = json.loads(raw, object_hook=json_term_hook)
+        raise PrologError(f"the bridge call gave no answer: {what}")
+    try:
+        result = json.loads(raw, object_hook=json_term_hook)
+    except RecursionError:
+        raise PrologError(f"the answer is nested too deeply to decode: {what}") from None
     if "error" in result:
         raise _error(result["error"])
     return result["ok"]
 
 
 def _error(err: Mapping[str, Any]) -> Exception:
+    """The exception of a bridge error, chosen by its ``kind`` (never by its message)."""
     kind = err.get("kind")
     msg = str(err.get("message", "Prolog error"))
     if kind == "resource":
-        return ResourceLimitError(msg)
-    if kind in ("input", "syntax"):
+        return ResourceLimitError(msg, limit=err.get("limit"))
+    if kind == "user":
+        return UserCodeError(msg, path=err.get("file"), term=None,
+                             predicate=err.get("predicate"), raised=err.get("term"))
+    if kind in ("input", "syntax", "unsafe"):
         text = err.get("term") or None
-        cls = UnsafeInputError if "rejected" in msg or "not allowed" in msg or "calls" in msg else InputError
+        cls = UnsafeInputError if kind == "unsafe" else InputError
         line = err.get("line")
         return cls(msg, path=err.get("file"), line=int(line) if line else None, term=text)
     return PrologError(msg, term=err.get("term"))

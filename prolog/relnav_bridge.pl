@@ -1,8 +1,12 @@
 :- module(relnav_bridge,
           [ bridge_text/2,              % +CallText, -Json
-            bridge_solve/6,             % +Module, +GoalText, +Bindings, +Max, +Limit, -Json
-            bridge_count/5,             % +Module, +GoalText, +Bindings, +Limit, -Json
-            bridge_apply/5,             % +Module, +Name, +Args, +Limit, -Json
+            bridge_solve/6,             % +Module, +GoalText, +Bindings, +Max, +Limits, -Json
+            bridge_count/5,             % +Module, +GoalText, +Bindings, +Limits, -Json
+            bridge_apply/5,             % +Module, +Name, +Args, +Limits, -Json
+            max_term_depth/1,           % -Depth
+            note_data_file/2,           % +Module, +File
+            take_aborted/1,             % -Json
+            user_call/1,                % :Goal
             term_json/2,                % +Term, -JsonDict
             data_module/1,              % +Module
             set_module_facts/2,         % +Module, +Facts
@@ -16,20 +20,55 @@ Python (bridge/engine.py) calls only the predicates of this module.  A goal
 arrives as text plus a list of `bind(Name, Value)` bindings written by the one quoting
 function of relnav (relnav/prolog_text.py); the goal is parsed here with its
 variable names, the bindings are unified by name, and every answer comes back
-as one JSON text: `{"ok": [Answer, ...]}` or `{"error": {...}}`.  Every call
-runs under `call_with_inference_limit/3`; exceeding it is reported as an error
-of kind `resource`, never as a silent failure.
+as one JSON text: `{"ok": [Answer, ...]}` or `{"error": {...}}`.
+
+Every call is *bounded* and *contained* (bounded_call/3):
+
+  - it runs under `call_with_inference_limit/3` and under a wall-clock
+    limit (an alarm of library(time); sleeping costs no inferences), both
+    given by the caller as `limits(Inferences, Seconds)`; exceeding either
+    is an error of kind `resource` naming the limit, never a silent failure;
+  - nothing it prints reaches the process's output: current output is
+    captured and dropped, `user_output` and `user_error` point to a null
+    stream, and print_message/2 is silenced (user:message_hook/3) for the
+    duration of the call;
+  - an exception raised by the code of a *data module* (the clauses of a
+    user's policy, background or domain file, called through user_call/1)
+    is recorded where it is raised and reported as an error of kind `user`
+    naming the user's file and predicate, so that a data file that throws
+    `relnav_error(...)` is never taken for relnav's own error; abort/0 and
+    halt/0,1 in user code are reported the same way, and halt cannot end
+    the process during a call (it is cancelled).
 
 Terms are encoded as JSON as follows: atoms as strings, numbers as numbers,
 proper lists as arrays, strings as `{"s": Text}`, variables as `{"v": Name}`,
 other compounds as `{"f": Name, "a": [Args]}`; the atoms true, false and
-null, which JSON would read as constants, as `{"a": Atom}`.
+null, which JSON would read as constants, as `{"a": Atom}`.  A subterm
+nested deeper than the JSON nesting Python decodes recursively (see
+json_depth/1) is sent flat, as `{"p": [Node, ...]}`: the nodes in prefix
+order, each compound as `{"c": Name, "n": Arity}` followed by its
+arguments, each list as `{"l": Length}` followed by its elements, other
+nodes as above.
 */
 
 :- use_module(library(http/json)).
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(time)).
+
+% Exceptions are handled by the bridge (and reported to Python), never by
+% the debugger.
+:- set_prolog_flag(debug_on_error, false).
+
+%!  max_term_depth(-Depth:integer) is det.
+%
+%   The nesting depth of terms relnav accepts from a data file and that
+%   every walk over terms, in Prolog and in Python, must handle (proper
+%   lists count as one level, whatever their length).  The same constant
+%   is relnav.prolog_text.MAX_TERM_DEPTH.
+
+max_term_depth(10000).
 
 %!  bridge_text(+CallText:string, -Json:string) is det.
 %
@@ -50,56 +89,76 @@ bridge_text(CallText, Json) :-
     ).
 
 error_json(E, Json) :-
-    error_result(E, R),
+    error_result(E, [], R),
     with_output_to(string(Json), json_write_dict(current_output, R, [width(0)])).
 
-%!  bridge_solve(+Module, +GoalText, +Bindings, +Max, +Limit, -Json) is det.
+%!  bridge_solve(+Module, +GoalText, +Bindings, +Max, +Limits, -Json) is det.
 %
 %   Parse GoalText, bind the variables named in Bindings (`bind(Name, Value)`),
-%   collect at most Max answers (Max = inf for all) of Module:Goal under an
-%   inference limit of Limit, and unify Json with the encoded result text.
+%   collect at most Max answers (Max = inf for all) of Module:Goal under
+%   Limits (`limits(Inferences, Seconds)`, see bounded_call/3), and unify
+%   Json with the encoded result text.
 
-bridge_solve(Module, GoalText, Bindings, Max, Limit, Json) :-
-    guarded(Json, Module, GoalText, Bindings, Limit, solve(Max)).
+bridge_solve(Module, GoalText, Bindings, Max, Limits, Json) :-
+    guarded(Json, Module, GoalText, Bindings, Limits, solve(Max)).
 
-%!  bridge_count(+Module, +GoalText, +Bindings, +Limit, -Json) is det.
+%!  bridge_count(+Module, +GoalText, +Bindings, +Limits, -Json) is det.
 %
 %   As bridge_solve/6 but answers the number of solutions.
 
-bridge_count(Module, GoalText, Bindings, Limit, Json) :-
-    guarded(Json, Module, GoalText, Bindings, Limit, count).
+bridge_count(Module, GoalText, Bindings, Limits, Json) :-
+    guarded(Json, Module, GoalText, Bindings, Limits, count).
 
-%!  bridge_apply(+Module, +Name, +Args:list, +Limit, -Json) is det.
+%!  bridge_apply(+Module, +Name, +Args:list, +Limits, -Json) is det.
 %
-%   Call Module:Name(Arg1, ..., ArgN, Out) once under an inference limit of
-%   Limit and unify Json with the encoded `{"ok": Out}` (or the error).
-%   There is no goal text to parse: the Python engine builds Args (atoms,
-%   strings, numbers, lists; compounds from their text) through the C
-%   interface.  This is the path for calls made thousands of times per run
+%   Call Module:Name(Arg1, ..., ArgN, Out) once under Limits (see
+%   bounded_call/3) and unify Json with the encoded `{"ok": Out}` (or the
+%   error).  There is no goal text to parse: the Python engine builds Args
+%   (atoms, strings, numbers, lists; compounds from their text) through the
+%   C interface.  This is the path for calls made thousands of times per run
 %   (a policy decision, an interpreter tick); a failing call is an error.
 
-bridge_apply(Module, Name, Args, Limit, Json) :-
-    catch(apply_(Module, Name, Args, Limit, Out),
+bridge_apply(Module, Name, Args, Limits, Json) :-
+    catch(apply_(Module, Name, Args, Limits, Out),
           Error,
-          ( error_result(Error, Result), Out = '$error'(Result) )),
+          recover(Error, [Module|Args], Out)),
     answer_json(Out, Json).
 
-apply_(Module, Name, Args, Limit, Out) :-
+%   recover(+Error, +Context, -Out): Out is the error result of Error.  An
+%   abort cannot be stopped by catch/3 (SWI-Prolog throws '$aborted' again
+%   after the recovery goal), so its result is kept for take_aborted/1,
+%   which the engine calls when a query ends in an abort.
+recover(Error, Context, '$error'(Result)) :-
+    error_result(Error, Context, Result),
+    (   aborted(Error)
+    ->  with_output_to(string(Json), json_write_dict(current_output, Result, [width(0)])),
+        nb_setval(relnav_aborted, Json)
+    ;   true
+    ).
+
+%!  take_aborted(-Json:string) is det.
+%
+%   The error answer of the last call that ended in abort/0 (see recover/3),
+%   then forgotten.
+
+take_aborted(Json) :-
+    (   nb_current(relnav_aborted, J), J \== none
+    ->  Json = J
+    ;   Json = "{\"error\": {\"kind\": \"prolog\", \"message\": \"the call was aborted\"}}"
+    ),
+    nb_setval(relnav_aborted, none).
+
+apply_(Module, Name, Args, Limits, Out) :-
     must_be(atom, Module),
     must_be(atom, Name),
     must_be(list, Args),
     append(Args, [Out], CallArgs),
     Goal =.. [Name|CallArgs],
-    call_with_inference_limit(once(Module:Goal), Limit, Status),
-    !,
-    (   Status == inference_limit_exceeded
-    ->  length(Args, N),
-        throw(relnav_limit(Limit, Module:Name/N))
-    ;   true
-    ).
-apply_(Module, Name, Args, _, _) :-
     length(Args, N),
-    throw(relnav_failed(Module:Name/N)).
+    (   bounded_call(once(Module:Goal), Limits, Module:Name/N)
+    ->  true
+    ;   throw(relnav_failed(Module:Name/N))
+    ).
 
 answer_json(Out, Json) :-
     (   nonvar(Out), Out = '$error'(R)
@@ -108,21 +167,163 @@ answer_json(Out, Json) :-
     ;   ok_json(Out, Json)
     ).
 
-guarded(Json, Module, GoalText, Bindings, Limit, Runner) :-
-    catch(guarded_(Module, GoalText, Bindings, Limit, Runner, Out),
+guarded(Json, Module, GoalText, Bindings, Limits, Runner) :-
+    catch(guarded_(Module, GoalText, Bindings, Limits, Runner, Out),
           Error,
-          ( error_result(Error, Result), Out = '$error'(Result) )),
+          recover(Error, [Module|Bindings], Out)),
     answer_json(Out, Json).
 
-guarded_(Module, GoalText, Bindings, Limit, Runner, Out) :-
+guarded_(Module, GoalText, Bindings, Limits, Runner, Out) :-
     must_be(atom, Module),
     term_string(Goal, GoalText, [variable_names(VarNames), module(Module)]),
     bind_names(Bindings, VarNames),
     free_names(VarNames, Names),
-    call_with_inference_limit(run(Runner, Module, Goal, Names, Out), Limit, Status),
-    (   Status == inference_limit_exceeded
-    ->  throw(relnav_limit(Limit, GoalText))
+    bounded_call(run(Runner, Module, Goal, Names, Out), Limits, GoalText).
+
+%!  bounded_call(:Goal, +Limits, +What) is semidet.
+%
+%   Call Goal once, bounded and contained (see the module documentation).
+%   Limits is `limits(Inferences, Seconds)` (Seconds `inf` or 0 for no
+%   wall-clock limit) or an integer (an inference limit alone); What names
+%   the call in the limit errors: `relnav_limit(Inferences, What)` and
+%   `relnav_time_limit(Seconds, What)`.
+
+bounded_call(Goal, Limits, What) :-
+    (   Limits = limits(Inf, Secs) -> true ; Inf = Limits, Secs = inf ),
+    must_be(nonneg, Inf),
+    flag(relnav_bridge_call, Id0, Id0 + 1),
+    Id is Id0 + 1,
+    setup_call_cleanup(
+        enter_call(Id, Secs, What, Alarm),
+        with_output_to(string(_), limited(Goal, Inf, What, Status)),
+        leave_call(Alarm)),
+    (   nb_current(relnav_halted, Halt), Halt \== none
+    ->  nb_setval(relnav_halted, none),
+        throw(Halt)
     ;   true
+    ),
+    Status \== fail.
+
+limited(Goal, Inf, What, Status) :-
+    (   call_with_inference_limit(Goal, Inf, Status0)
+    ->  (   Status0 == inference_limit_exceeded
+        ->  throw(relnav_limit(Inf, What))
+        ;   Status = Status0
+        )
+    ;   Status = fail
+    ).
+
+enter_call(Id, Secs, What, Alarm) :-
+    nb_setval(relnav_halted, none),
+    nb_setval(relnav_user_raise, none),
+    nb_setval(relnav_call, Id),
+    null_stream(Null),
+    stream_property(Out, alias(user_output)),
+    stream_property(Err, alias(user_error)),
+    set_stream(Null, alias(user_output)),
+    set_stream(Null, alias(user_error)),
+    (   timed(Secs)
+    ->  alarm(Secs, throw(relnav_time_limit(Secs, What, Id)), A, [install(false)]),
+        install_alarm(A),
+        Alarm = alarm(A, Out, Err)
+    ;   Alarm = none(Out, Err)
+    ).
+
+leave_call(Alarm) :-
+    (   Alarm = alarm(A, Out, Err) -> remove_alarm(A) ; Alarm = none(Out, Err) ),
+    set_stream(Out, alias(user_output)),
+    set_stream(Err, alias(user_error)),
+    nb_setval(relnav_call, none).
+
+timed(Secs) :- number(Secs), Secs > 0, Secs =\= inf.
+
+:- dynamic null_stream_/1.
+null_stream(S) :-
+    (   null_stream_(S0) -> S = S0
+    ;   open_null_stream(S),
+        assertz(null_stream_(S))
+    ).
+
+%   Messages printed while a call runs (print_message/2 from user code, or
+%   warnings raised on its behalf) are dropped: relnav's output is its own.
+:- multifile user:message_hook/3.
+user:message_hook(_, _, _) :-
+    nb_current(relnav_call, Id), Id \== none.
+
+%   halt/0,1 while a call runs is cancelled (the process goes on); the call
+%   then reports it as an error of the user code that was running.
+:- at_halt(halt_in_call).
+
+halt_in_call :-
+    (   nb_current(relnav_call, Id), Id \== none
+    ->  prolog_current_frame(F),
+        (   user_frame(F, 100000, M, PI) -> true ; M = none, PI = halt/1 ),
+        nb_setval(relnav_halted, relnav_user_exception(M, PI, halt)),
+        cancel_halt('relnav: halt/1 called by the code of a data file')
+    ;   true
+    ).
+
+%   An exception raised while the code of a data module runs is recorded
+%   where it is raised, before the stack unwinds, as user_raise(E, Module,
+%   PI), PI the innermost predicate of data module Module on the stack (the
+%   same term raised again on its way out keeps the record; any other
+%   exception clears it).  error_result/3 reports an exception that matches
+%   the record as the user code's.  The predicate is found from the stack,
+%   so calls into data modules run with last-call optimisation off
+%   (user_call/1), or the frame of a clause that ends in the raising call
+%   would be gone.  The bridge's own limit exceptions are never recorded.
+:- multifile user:prolog_exception_hook/4.
+:- dynamic user:prolog_exception_hook/4.
+user:prolog_exception_hook(E, _, Frame, _) :-
+    nb_current(relnav_call, Id), Id \== none,
+    \+ own_exception(E, Id),
+    catch(note_raise(E, Frame), _, true),
+    fail.
+
+note_raise(E, Frame) :-
+    (   user_frame(Frame, 100000, M, PI)
+    ->  nb_setval(relnav_user_raise, user_raise(E, M, PI))
+    ;   nb_current(relnav_user_raise, user_raise(E0, _, _)), E0 =@= E
+    ->  true
+    ;   nb_setval(relnav_user_raise, none)
+    ).
+
+own_exception(E, _) :- var(E), !.
+own_exception(relnav_time_limit(_, _, Id), Id).
+own_exception(inference_limit_exceeded, _).
+own_exception('$aborted', _).
+own_exception(unwind(_), _).
+
+%   user_raised(+E, -M, -PI): E is the exception last raised by the code of
+%   data module M (predicate PI) in the current call.
+user_raised(E, M, PI) :-
+    nb_current(relnav_user_raise, user_raise(E0, M, PI)),
+    E0 =@= E.
+
+%!  user_call(:Goal) is nondet.
+%
+%   Call Goal, code of a data module, so that an exception it raises is
+%   attributed to the user's predicate (last-call optimisation is off while
+%   Goal runs, so every frame of the user's clauses stays on the stack).
+%   Relnav code calls the predicates of data modules through this.
+
+:- meta_predicate user_call(0).
+user_call(Goal) :-
+    current_prolog_flag(last_call_optimisation, Old),
+    setup_call_cleanup(set_prolog_flag(last_call_optimisation, false),
+                       Goal,
+                       set_prolog_flag(last_call_optimisation, Old)).
+
+%   user_frame(+Frame, +MaxUp, -Module, -PI): the innermost frame from Frame
+%   up (at most MaxUp parents) running a predicate of a data module.
+user_frame(Frame, N, M, PI) :-
+    N > 0,
+    (   prolog_frame_attribute(Frame, predicate_indicator, M0:PI0),
+        is_data_module(M0)
+    ->  M = M0, PI = PI0
+    ;   prolog_frame_attribute(Frame, parent, Parent),
+        N1 is N - 1,
+        user_frame(Parent, N1, M, PI)
     ).
 
 bind_names([], _).
@@ -141,9 +342,15 @@ free_names([N=V|T], Names) :-
     ),
     free_names(T, Rest).
 
-run(solve(Max), Module, Goal, Names, Answers) :-
+run(Runner, Module, Goal, Names, Out) :-
+    (   is_data_module(Module)
+    ->  user_call(run_(Runner, Module, Goal, Names, Out))
+    ;   run_(Runner, Module, Goal, Names, Out)
+    ).
+
+run_(solve(Max), Module, Goal, Names, Answers) :-
     collect(Module, Goal, Names, Max, Answers).
-run(count, Module, Goal, _, N) :-
+run_(count, Module, Goal, _, N) :-
     aggregate_all(count, Module:Goal, N).
 
 collect(Module, Goal, Names, Max, Answers) :-
@@ -194,35 +401,64 @@ pair_json(K-V, K-J) :- term_json(V, J).
 %   library(http/json).
 
 ok_json(Out, Json) :-
-    jt(Out, Pieces, ['}']),
+    json_depth(D),
+    jt(Out, D, Pieces, ['}']),
     atomics_to_string(['{"ok":'|Pieces], Json).
 
-jt(V, ['{"v":'|T0], T) :- var(V), !,
+%   json_depth(-D): the JSON nesting an answer may use before its subterms
+%   are sent flat (Python's json decoder recurses, and its recursion limit
+%   is about 1000, part of it already used by the caller's stack).
+json_depth(400).
+
+jt(V, _, ['{"v":'|T0], T) :- var(V), !,
     format(atom(N), '~p', [V]), jstr(N, T0, ['}'|T]).
-jt('$VAR'(N), ['{"v":'|T0], T) :- !,
+jt('$VAR'(N), _, ['{"v":'|T0], T) :- !,
     (   atom(N) -> Name = N ; format(atom(Name), '_G~w', [N]) ),
     jstr(Name, T0, ['}'|T]).
-jt(answer(Pairs), ['{'|T0], T) :- !, jpairs(Pairs, T0, T).
-jt([], ['[]'|T], T) :- !.
-jt(X, [S|T], T) :- number(X), !, jnum(X, S).
-jt(X, ['{"a":'|T0], T) :- json_constant(X), !, jstr(X, T0, ['}'|T]).
-jt(X, T0, T) :- atom(X), !, jstr(X, T0, T).
-jt(X, ['{"s":'|T0], T) :- string(X), !, jstr(X, T0, ['}'|T]).
-jt(L, ['['|T0], T) :- is_list(L), !, jlist(L, T0, [']'|T]).
-jt(C, ['{"f":'|T0], T) :-
+jt(answer(Pairs), D, ['{'|T0], T) :- !, D1 is D - 1, jpairs(Pairs, D1, T0, T).
+jt([], _, ['[]'|T], T) :- !.
+jt(X, _, [S|T], T) :- number(X), !, jnum(X, S).
+jt(X, _, ['{"a":'|T0], T) :- json_constant(X), !, jstr(X, T0, ['}'|T]).
+jt(X, _, T0, T) :- atom(X), !, jstr(X, T0, T).
+jt(X, _, ['{"s":'|T0], T) :- string(X), !, jstr(X, T0, ['}'|T]).
+jt(X, D, ['{"p":['|T0], T) :- D =< 2, !, jflat(X, T0, [']}'|T]).
+jt(L, D, ['['|T0], T) :- is_list(L), !, D1 is D - 1, jlist(L, D1, T0, [']'|T]).
+jt(C, D, ['{"f":'|T0], T) :-
     compound_name_arguments(C, Name, Args),
     jstr(Name, T0, [',"a":['|T1]),
-    jlist(Args, T1, [']}'|T]).
+    D1 is D - 2,
+    jlist(Args, D1, T1, [']}'|T]).
 
-jlist([], T, T).
-jlist([X|Xs], T0, T) :- jt(X, T0, T1), jlist_rest(Xs, T1, T).
-jlist_rest([], T, T).
-jlist_rest([X|Xs], [','|T0], T) :- jt(X, T0, T1), jlist_rest(Xs, T1, T).
+jlist([], _, T, T).
+jlist([X|Xs], D, T0, T) :- jt(X, D, T0, T1), jlist_rest(Xs, D, T1, T).
+jlist_rest([], _, T, T).
+jlist_rest([X|Xs], D, [','|T0], T) :- jt(X, D, T0, T1), jlist_rest(Xs, D, T1, T).
 
-jpairs([], ['}'|T], T).
-jpairs([K-V|Ps], T0, T) :- jstr(K, T0, [':'|T1]), jt(V, T1, T2), jpairs_rest(Ps, T2, T).
-jpairs_rest([], ['}'|T], T).
-jpairs_rest([K-V|Ps], [','|T0], T) :- jstr(K, T0, [':'|T1]), jt(V, T1, T2), jpairs_rest(Ps, T2, T).
+jpairs([], _, ['}'|T], T).
+jpairs([K-V|Ps], D, T0, T) :- jstr(K, T0, [':'|T1]), jt(V, D, T1, T2), jpairs_rest(Ps, D, T2, T).
+jpairs_rest([], _, ['}'|T], T).
+jpairs_rest([K-V|Ps], D, [','|T0], T) :-
+    jstr(K, T0, [':'|T1]), jt(V, D, T1, T2), jpairs_rest(Ps, D, T2, T).
+
+%   jflat(+Term, -Pieces, ?Tail): Term as the flat prefix node list of the
+%   module documentation (compound and list nodes, then their arguments).
+jflat(X, T0, T) :-
+    (   compound(X), X \= '$VAR'(_), \+ X = answer(_)
+    ->  (   is_list(X)
+        ->  length(X, N),
+            T0 = ['{"l":', N, '}'|T1],
+            jflat_args(X, T1, T)
+        ;   compound_name_arguments(X, Name, Args),
+            length(Args, N),
+            jstr(Name, T2, [',"n":', N, '}'|T1]),
+            T0 = ['{"c":'|T2],
+            jflat_args(Args, T1, T)
+        )
+    ;   jt(X, 1, T0, T)
+    ).
+
+jflat_args([], T, T).
+jflat_args([X|Xs], [','|T0], T) :- jflat(X, T0, T1), jflat_args(Xs, T1, T).
 
 jnum(X, S) :-
     (   integer(X) -> S = X
@@ -256,16 +492,56 @@ json_constant(true).
 json_constant(false).
 json_constant(null).
 
-error_result(relnav_limit(Limit, Goal), _{error: _{kind: resource, message: Msg}}) :- !,
+%   error_result(+Error, +Context, -Result): the JSON error of an exception
+%   that reached the bridge.  Context is the list of the call's module and
+%   arguments: for an abort/0 (which raises no catchable hook), the data
+%   modules named there are the user code that was running.
+
+error_result(relnav_limit(Limit, Goal), _, _{error: _{kind: resource, limit: inferences, message: Msg}}) :- !,
     format(string(Msg), "inference limit of ~D exceeded while answering: ~w", [Limit, Goal]).
-error_result(relnav_failed(Goal), _{error: _{kind: prolog, message: Msg, term: TermText}}) :- !,
+error_result(relnav_time_limit(Secs, Goal, _), _, _{error: _{kind: resource, limit: seconds, message: Msg}}) :- !,
+    format(string(Msg), "wall-clock limit of ~w s exceeded while answering: ~w", [Secs, Goal]).
+error_result(relnav_failed(Goal), _, _{error: _{kind: prolog, message: Msg, term: TermText}}) :- !,
     format(string(Msg), "goal failed: ~q (with an output argument added)", [Goal]),
     format(string(TermText), '~q', [Goal]).
-error_result(relnav_error(Kind, File, Line, Message, TermText),
+error_result(relnav_user_exception(M, PI, E), _, Result) :- !,
+    user_result(M, PI, E, Result).
+error_result(E, _, Result) :-
+    user_raised(E, M, PI), !,
+    user_result(M, PI, E, Result).
+error_result(Abort, Context, Result) :-
+    aborted(Abort), !,
+    (   sub_term(M, Context), atom(M), is_data_module(M) -> true ; M = none ),
+    user_result(M, abort/0, abort, Result).
+error_result(relnav_error(Kind, File, Line, Message, TermText), _,
              _{error: _{kind: Kind, file: File, line: Line, message: Message, term: TermText}}) :- !.
-error_result(Error, _{error: _{kind: prolog, message: Msg, term: TermText}}) :-
+error_result(Error, _, _{error: _{kind: prolog, message: Msg, term: TermText}}) :-
     message_string(Error, Msg),
     format(string(TermText), '~q', [Error]).
+
+aborted(E) :- E == '$aborted'.
+aborted(unwind(abort)).
+
+user_result(M, PI, E, _{error: _{kind: user, file: File, module: M, predicate: PIText,
+                                 message: Msg, term: TermText}}) :-
+    (   data_file(M, File0) -> File = File0 ; File = null ),
+    format(string(PIText), '~q', [PI]),
+    format(string(TermText), '~W', [E, [quoted(true), max_depth(10), portray(false)]]),
+    (   string_length(TermText, L), L > 500
+    ->  sub_string(TermText, 0, 500, _, T0), string_concat(T0, "...", Shown)
+    ;   Shown = TermText
+    ),
+    (   E == abort
+    ->  Verb = "called abort/0:", What = "this file's code", Shown1 = "the call was aborted"
+    ;   E == halt
+    ->  Verb = "called halt/1:", format(string(What), "the code of ~w", [PIText]),
+        Shown1 = "halting was cancelled"
+    ;   Verb = "raised", format(string(What), "the code of ~w", [PIText]), Shown1 = Shown
+    ),
+    (   File == null, M \== none
+    ->  format(string(Msg), "~w (data module ~q) ~w ~w", [What, M, Verb, Shown1])
+    ;   format(string(Msg), "~w ~w ~w", [What, Verb, Shown1])
+    ).
 
 message_string(Error, Msg) :-
     (   catch(message_to_codes(Error, Msg0), _, fail)
@@ -289,7 +565,21 @@ data_module(Module) :-
     must_be(atom, Module),
     set_module(Module:base(system)),
     add_import_module(Module, relnav_data_lib, end),
-    set_prolog_flag(Module:unknown, fail).
+    set_prolog_flag(Module:unknown, fail),
+    (   is_data_module(Module) -> true ; assertz(is_data_module(Module)) ).
+
+:- dynamic is_data_module/1, data_file/2.
+
+%!  note_data_file(+Module, +File) is det.
+%
+%   Record that the clauses of data module Module come from File: errors
+%   raised by that code name File.
+
+note_data_file(Module, File) :-
+    must_be(atom, Module),
+    must_be(atom, File),
+    retractall(data_file(Module, _)),
+    assertz(data_file(Module, File)).
 
 :- dynamic owned/2.                 % owned(Module, Name/Arity): added by the bridge
 

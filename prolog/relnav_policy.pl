@@ -17,7 +17,9 @@ reader into a module) defines:
 
 State is the list of facts of a local interpretation, e.g.
 `[in(r5), ro(r5), con(r5, r4), hPass(r4)]`.  This module answers a whole
-decision in one call.
+decision in one call.  The program's code is called through
+relnav_bridge:user_call/1, so an exception it raises is reported as the
+program's, naming its file.
 */
 
 :- use_module(library(error)).
@@ -44,9 +46,9 @@ policy_decide(M, State, Leaf, Actions) :-
 % '$relnav_state') use clause indexing instead of scanning the list: about
 % 1.6x faster on navigation states.
 decide_in(M, S, Leaf, Actions) :-
-    (   M:policy_leaf(S, L)
+    (   relnav_bridge:user_call(M:policy_leaf(S, L))
     ->  Leaf = L,
-        findall(A, M:leaf_action(S, L, A), As),
+        findall(A, relnav_bridge:user_call(M:leaf_action(S, L, A)), As),
         sort(As, Actions)
     ;   Leaf = 0,
         Actions = []

@@ -104,17 +104,17 @@ check_clause(T, File, Line, _) :-
     var(T), !,
     data_error(File, Line, "a variable is not a clause"-[], T).
 check_clause((:- D), File, Line, _) :- !,
-    data_error(File, Line, "directive rejected (files are data; nothing in them is run)"-[], (:- D)).
+    data_error(unsafe, File, Line, "directive rejected (files are data; nothing in them is run)"-[], (:- D)).
 check_clause((?- D), File, Line, _) :- !,
-    data_error(File, Line, "directive rejected (files are data; nothing in them is run)"-[], (?- D)).
+    data_error(unsafe, File, Line, "directive rejected (files are data; nothing in them is run)"-[], (?- D)).
 check_clause(T, File, Line, _) :-
     clause_head(T, H),
     forbidden_head(H), !,
     functor(H, N, A),
-    data_error(File, Line, "~w/~w changes how Prolog reads or runs code and is not allowed in a data file"-[N, A], T).
+    data_error(unsafe, File, Line, "~w/~w changes how Prolog reads or runs code and is not allowed in a data file"-[N, A], T).
 check_clause((H :- B), File, Line, Options) :- !,
     (   option(facts_only(true), Options, true)
-    ->  data_error(File, Line, "rules are not allowed here, only facts"-[], (H :- B))
+    ->  data_error(unsafe, File, Line, "rules are not allowed here, only facts"-[], (H :- B))
     ;   (   callable(H) -> true
         ;   data_error(File, Line, "clause head is not callable"-[], (H :- B))
         ),
@@ -124,9 +124,9 @@ check_clause((H :- B), File, Line, Options) :- !,
         ;   safe_body(B, Allowed, Offender)
         ->  (   Offender == none
             ->  true
-            ;   data_error(File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[Offender], (H :- B))
+            ;   data_error(unsafe, File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[Offender], (H :- B))
             )
-        ;   data_error(File, Line, "clause body cannot be checked"-[], (H :- B))
+        ;   data_error(unsafe, File, Line, "clause body cannot be checked"-[], (H :- B))
         )
     ).
 check_clause(T, File, Line, _) :-
@@ -202,15 +202,20 @@ safe_pair(A, B, Al, O) :-
     ).
 
 %!  data_error(+File, +Line, +Format-Args, +Term) is det.
+%!  data_error(+Kind, +File, +Line, +Format-Args, +Term) is det.
 %
-%   Throw relnav_error(input, File, Line, Message, TermText).
+%   Throw relnav_error(Kind, File, Line, Message, TermText); Kind is `input`
+%   (malformed data, the default) or `unsafe` (a term that could run code).
 
 data_error(File, Line, Fmt-Args, Term) :-
+    data_error(input, File, Line, Fmt-Args, Term).
+
+data_error(Kind, File, Line, Fmt-Args, Term) :-
     format(string(Msg), Fmt, Args),
     (   var(Term) -> TermText = "_"
     ;   format(string(TermText), '~W', [Term, [quoted(true), numbervars(true), max_depth(12)]])
     ),
-    throw(relnav_error(input, File, Line, Msg, TermText)).
+    throw(relnav_error(Kind, File, Line, Msg, TermText)).
 
 %!  load_data_file(+File, +Module, +Options) is det.
 %

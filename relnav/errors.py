@@ -41,12 +41,35 @@ class UnsafeInputError(InputError):
     """A data file contains a directive or a clause that could run code."""
 
 
+class UserCodeError(InputError):
+    """The code of a user's file (a clause of a policy, background or domain file) raised
+    an exception, or called ``abort`` or ``halt``, while relnav was calling it.
+
+    The message reads ``FILE: the code of PRED raised TERM``; ``predicate`` is
+    ``PRED`` (``name/arity``) and ``raised`` is ``TERM`` as Prolog text.  Whatever
+    the term, it is reported as this error, never as one of relnav's own.
+    """
+
+    def __init__(self, message: str, *, predicate: str | None = None, raised: str | None = None,
+                 **kw):
+        self.predicate = predicate
+        self.raised = raised
+        super().__init__(message, **kw)
+
+
 class PrologError(RelnavError):
     """SWI-Prolog raised an exception while answering a query."""
 
 
 class ResourceLimitError(PrologError):
-    """A Prolog call exceeded its inference or time bound."""
+    """A Prolog call exceeded its inference or wall-clock bound.
+
+    ``limit`` names the bound: ``"inferences"`` or ``"seconds"``.
+    """
+
+    def __init__(self, message: str, *, limit: str | None = None, **kw):
+        self.limit = limit
+        super().__init__(message, **kw)
 
 
 class ModelError(RelnavError):

@@ -1,0 +1,71 @@
+"""User code cannot write into relnav's output, pass for relnav's errors, hang or end the process.
+
+Each case runs ``relnav navigate --json`` (a subprocess, as a user would) with a policy
+file whose first ``policy_leaf/2`` clause does something hostile and then fails, so
+that without containment the run would go on and succeed.
+"""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+POLICY = Path(__file__).resolve().parent.parent / "docs" / "results" / "e1_policy.pl"
+
+
+def _policy(tmp_path, body: str) -> Path:
+    p = tmp_path / "policy.pl"
+    p.write_text(f"policy_leaf(_, 0) :- {body}, fail.\n" + POLICY.read_text(encoding="utf-8"),
+                 encoding="utf-8")
+    return p
+
+
+def _navigate(policy: Path, **env):
+    e = dict(os.environ, **env)
+    return subprocess.run([sys.executable, "-m", "relnav.cli", "navigate", "--world", "hotel_h",
+                           "--policy", str(policy), "--json"],
+                          capture_output=True, text=True, timeout=120, env=e)
+
+
+def test_clean_policy_baseline(tmp_path):
+    r = _navigate(_policy(tmp_path, "true"))
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["reached"] is True
+
+
+def test_printing_policy_does_not_corrupt_json(tmp_path):
+    r = _navigate(_policy(tmp_path, "writeln('{\"garbage\": 1}')"))
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)                 # the whole of stdout is relnav's JSON
+    assert out["reached"] is True and "garbage" not in r.stdout and "garbage" not in r.stderr
+
+
+def test_print_message_is_silenced(tmp_path):
+    r = _navigate(_policy(tmp_path, "print_message(error, format(\"fake failure\", []))"))
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["reached"] is True
+    assert "fake failure" not in r.stderr and "ERROR" not in r.stderr
+
+
+def test_spoofed_relnav_error_names_the_users_file(tmp_path):
+    pol = _policy(tmp_path, "throw(relnav_error(input, '/etc/passwd', 1, \"spoofed error\", \"\"))")
+    r = _navigate(pol)
+    assert r.returncode != 0 and r.stdout == ""
+    assert "Traceback" not in r.stderr
+    assert "/etc/passwd:1: spoofed error" not in r.stderr
+    assert str(pol) in r.stderr and "the code of policy_leaf/2 raised relnav_error(" in r.stderr
+
+
+def test_abort_is_reported_as_the_users(tmp_path):
+    pol = _policy(tmp_path, "abort")
+    r = _navigate(pol)
+    assert r.returncode != 0 and r.stdout == "" and "Traceback" not in r.stderr
+    assert str(pol) in r.stderr and "abort" in r.stderr
+
+
+def test_sleep_hits_the_wall_clock_limit(tmp_path):
+    r = _navigate(_policy(tmp_path, "sleep(100000)"), RELNAV_TIME_LIMIT="1")
+    assert r.returncode != 0 and "Traceback" not in r.stderr
+    assert "wall-clock limit of 1.0 s exceeded" in r.stderr
