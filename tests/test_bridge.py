@@ -157,3 +157,112 @@ def test_any_text_round_trips_through_apply(engine, text):
 
     assert engine.apply("system", "atom_string", [String(text)]) == String(text)
     assert engine.apply("system", "string_to_atom", [String(text)]) == text
+
+
+# -- wall-clock limit, containment, errors of user code ---------------------------------
+
+def _user_module(engine, clauses):
+    """A data module with ``clauses`` added directly (the reader would reject some of them)."""
+    m = engine.new_module("u")
+    engine.add_facts(m, clauses)
+    return m
+
+
+def _rule(head, body):
+    return Compound(":-", (head, body))
+
+
+def test_wall_clock_limit_ends_a_sleeping_call(engine):
+    import time
+    old = engine.time_limit
+    engine.time_limit = 0.3
+    try:
+        t = time.perf_counter()
+        with pytest.raises(ResourceLimitError, match="wall-clock limit of 0.3 s") as ei:
+            engine.query("sleep(30)")
+        assert time.perf_counter() - t < 5 and ei.value.limit == "seconds"
+        m = _user_module(engine, [_rule(Compound("nap", ("X",)), Compound("sleep", (30,)))])
+        with pytest.raises(ResourceLimitError, match="wall-clock"):
+            engine.apply(m, "nap", [])
+    finally:
+        engine.time_limit = old
+    assert engine.holds("true")
+
+
+def test_inference_limit_error_names_the_limit(engine):
+    with pytest.raises(ResourceLimitError) as ei:
+        engine.query("repeat, fail", limit=10_000)
+    assert ei.value.limit == "inferences"
+
+
+def test_limits_from_the_environment(monkeypatch):
+    from relnav.bridge.engine import DEFAULT_INFERENCE_LIMIT, DEFAULT_TIME_LIMIT, default_limits
+    monkeypatch.delenv("RELNAV_TIME_LIMIT", raising=False)
+    monkeypatch.delenv("RELNAV_INFERENCE_LIMIT", raising=False)
+    assert default_limits() == (DEFAULT_INFERENCE_LIMIT, DEFAULT_TIME_LIMIT)
+    monkeypatch.setenv("RELNAV_TIME_LIMIT", "2.5")
+    monkeypatch.setenv("RELNAV_INFERENCE_LIMIT", "1000")
+    assert default_limits() == (1000, 2.5)
+    for off in ("0", "inf"):
+        monkeypatch.setenv("RELNAV_TIME_LIMIT", off)
+        assert default_limits()[1] is None
+    monkeypatch.setenv("RELNAV_TIME_LIMIT", "soon")
+    with pytest.raises(InputError, match="RELNAV_TIME_LIMIT"):
+        default_limits()
+
+
+def test_output_of_a_call_is_dropped(engine, capfd):
+    m = _user_module(engine, [_rule(Compound("noisy", ("X",)),
+                                    Compound(",", (Compound("writeln", ("out",)),
+                                                   Compound("print_message", ("error", Compound("format", ("msg", []))))))),
+                              ])
+    assert engine.query("noisy(_)", module=m) == [{}]
+    engine.query("format(user_output, 'direct~n', []), format(user_error, 'err~n', [])")
+    out, err = capfd.readouterr()
+    assert out == "" and err == ""
+
+
+def test_user_exceptions_name_file_and_predicate(engine, tmp_path):
+    from relnav.errors import UserCodeError
+    f = tmp_path / "p.pl"
+    f.write_text("spoof(X) :- X = 1, throw(relnav_error(input, '/etc/passwd', 1, \"spoofed\", \"\")).\n"
+                 "arith(X) :- X is foo + 1.\n"
+                 "outer(X) :- inner(X), true.\n"
+                 "inner(X) :- atom_length(X, _).\n")
+    m = engine.new_module("u")
+    engine.load_clauses(m, f, allowed=[("inner", 1)])
+    for goal, pred, raised in (("spoof(X)", "spoof/1", "relnav_error(input,'/etc/passwd'"),
+                               ("arith(X)", "arith/1", "type_error(evaluable,foo/0)"),
+                               ("outer(X)", "inner/1", "instantiation_error")):
+        with pytest.raises(UserCodeError) as ei:
+            engine.query(goal, module=m)
+        e = ei.value
+        assert e.path == str(f) and e.predicate == pred and raised in e.raised
+        assert str(e).startswith(f"{f}: the code of {pred} raised ")
+    # relnav's own errors stay relnav's
+    with pytest.raises(InputError) as ei:
+        engine.read_file(tmp_path / "missing.pl")
+    assert not isinstance(ei.value, UserCodeError)
+
+
+def test_abort_and_halt_in_user_code_are_errors_not_exits(engine):
+    from relnav.errors import UserCodeError
+    m = _user_module(engine, [_rule(Compound("quit", ("X",)), "abort"),
+                              _rule(Compound("stop", ("X",)), Compound(",", (Compound("halt", (3,)), "true")))])
+    with pytest.raises(UserCodeError, match="abort"):
+        engine.query("quit(_)", module=m)
+    with pytest.raises(UserCodeError, match="halt") as ei:
+        engine.apply(m, "stop", [])
+    assert ei.value.predicate == "stop/1"
+    assert engine.holds("true")             # still alive, still answering
+
+
+def test_halt_cannot_end_the_process():
+    import subprocess
+    import sys
+    code = ("from relnav.bridge import get_engine\n"
+            "e = get_engine()\n"
+            "try:\n    e.query('halt(7)')\nexcept Exception as x:\n    print(type(x).__name__)\n"
+            "print(e.holds('true'))\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stdout.split() == ["UserCodeError", "True"], (r.stdout, r.stderr)
