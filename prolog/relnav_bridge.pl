@@ -7,7 +7,6 @@
             note_data_file/2,           % +Module, +File
             take_aborted/1,             % -Json
             user_call/1,                % :Goal
-            term_json/2,                % +Term, -JsonDict
             data_module/1,              % +Module
             set_module_facts/2,         % +Module, +Facts
             add_module_facts/2,         % +Module, +Facts
@@ -68,7 +67,7 @@ nodes as above.
 %   lists count as one level, whatever their length).  The same constant
 %   is relnav.prolog_text.MAX_TERM_DEPTH.
 
-max_term_depth(10000).
+max_term_depth(5000).
 
 %!  bridge_text(+CallText:string, -Json:string) is det.
 %
@@ -164,7 +163,12 @@ answer_json(Out, Json) :-
     (   nonvar(Out), Out = '$error'(R)
     ->  with_output_to(string(Json),
                        json_write_dict(current_output, R, [width(0)]))
-    ;   ok_json(Out, Json)
+    ;   catch(ok_json(Out, Json), E, true),
+        (   var(E)
+        ->  true
+        ;   error_result(relnav_unencodable(E), [], R),
+            with_output_to(string(Json), json_write_dict(current_output, R, [width(0)]))
+        )
     ).
 
 guarded(Json, Module, GoalText, Bindings, Limits, Runner) :-
@@ -370,33 +374,10 @@ row_dict(Keys, Row, Answer) :-
     pairs_keys_values(Pairs, Keys, Copy),
     Answer = answer(Pairs).
 
-%!  term_json(+Term, -Json) is det.
-%
-%   Json is the JSON dict/list/number/string encoding of Term (see module
-%   documentation).  `answer(Pairs)` rows become JSON objects.
-
-term_json(V, _{v: Name}) :- var(V), !, format(atom(Name), '~p', [V]).
-term_json('$VAR'(N), _{v: Name}) :- !,
-    (   atom(N) -> Name = N ; format(atom(Name), '_G~w', [N]) ).
-term_json(answer(Pairs), Dict) :- !,
-    maplist(pair_json, Pairs, JPairs),
-    dict_pairs(Dict, _, JPairs).
-term_json([], []) :- !.
-term_json(X, X) :- number(X), !.
-term_json(X, _{a: S}) :- json_constant(X), !, atom_string(X, S).
-term_json(X, X) :- atom(X), !.
-term_json(X, _{s: X}) :- string(X), !.
-term_json(L, J) :- is_list(L), !, maplist(term_json, L, J).
-term_json(T, _{f: Name, a: JArgs}) :-
-    compound_name_arguments(T, Name, Args),
-    maplist(term_json, Args, JArgs).
-
-pair_json(K-V, K-J) :- term_json(V, J).
-
 %   ok_json(+Out, -Json) is det.
 %
-%   Json is the text `{"ok": Encoded}` with Encoded the term_json/2 encoding
-%   of Out, written directly as text pieces: every bridge answer goes
+%   Json is the text `{"ok": Encoded}` with Encoded the JSON encoding of
+%   Out (see the module documentation), written directly as text pieces: every bridge answer goes
 %   through here, and this is several times faster than building dicts for
 %   library(http/json).
 
@@ -421,6 +402,9 @@ jt(X, _, [S|T], T) :- number(X), !, jnum(X, S).
 jt(X, _, ['{"a":'|T0], T) :- json_constant(X), !, jstr(X, T0, ['}'|T]).
 jt(X, _, T0, T) :- atom(X), !, jstr(X, T0, T).
 jt(X, _, ['{"s":'|T0], T) :- string(X), !, jstr(X, T0, ['}'|T]).
+jt(X, D, T0, T) :- is_dict(X), !,
+    dict_pairs(X, Tag, Pairs),
+    jt(dict(Tag, Pairs), D, T0, T).
 jt(X, D, ['{"p":['|T0], T) :- D =< 2, !, jflat(X, T0, [']}'|T]).
 jt(L, D, ['['|T0], T) :- is_list(L), !, D1 is D - 1, jlist(L, D1, T0, [']'|T]).
 jt(C, D, ['{"f":'|T0], T) :-
@@ -443,7 +427,10 @@ jpairs_rest([K-V|Ps], D, [','|T0], T) :-
 %   jflat(+Term, -Pieces, ?Tail): Term as the flat prefix node list of the
 %   module documentation (compound and list nodes, then their arguments).
 jflat(X, T0, T) :-
-    (   compound(X), X \= '$VAR'(_), \+ X = answer(_)
+    (   is_dict(X)
+    ->  dict_pairs(X, Tag, Pairs),
+        jflat(dict(Tag, Pairs), T0, T)
+    ;   compound(X), X \= '$VAR'(_), \+ X = answer(_)
     ->  (   is_list(X)
         ->  length(X, N),
             T0 = ['{"l":', N, '}'|T1],
@@ -501,6 +488,12 @@ error_result(relnav_limit(Limit, Goal), _, _{error: _{kind: resource, limit: inf
     format(string(Msg), "inference limit of ~D exceeded while answering: ~w", [Limit, Goal]).
 error_result(relnav_time_limit(Secs, Goal, _), _, _{error: _{kind: resource, limit: seconds, message: Msg}}) :- !,
     format(string(Msg), "wall-clock limit of ~w s exceeded while answering: ~w", [Secs, Goal]).
+error_result(relnav_unencodable(E), _, _{error: _{kind: prolog, message: Msg}}) :- !,
+    (   E = error(resource_error(R), _)
+    ->  format(string(Msg), "the answer is too large to send (Prolog ran out of ~w)", [R])
+    ;   message_string(E, M0),
+        format(string(Msg), "the answer cannot be sent to Python: ~w", [M0])
+    ).
 error_result(relnav_failed(Goal), _, _{error: _{kind: prolog, message: Msg, term: TermText}}) :- !,
     format(string(Msg), "goal failed: ~q (with an output argument added)", [Goal]),
     format(string(TermText), '~q', [Goal]).
@@ -516,8 +509,18 @@ error_result(Abort, Context, Result) :-
 error_result(relnav_error(Kind, File, Line, Message, TermText), _,
              _{error: _{kind: Kind, file: File, line: Line, message: Message, term: TermText}}) :- !.
 error_result(Error, _, _{error: _{kind: prolog, message: Msg, term: TermText}}) :-
-    message_string(Error, Msg),
-    format(string(TermText), '~q', [Error]).
+    message_string(Error, Msg0),
+    shorten(Msg0, Msg),
+    format(string(TermText0), '~W', [Error, [quoted(true), max_depth(20), portray(false)]]),
+    shorten(TermText0, TermText).
+
+%   shorten(+Text, -Short): at most 1000 characters of Text (messages can
+%   quote whole terms).
+shorten(Text, Short) :-
+    (   string_length(Text, L), L > 1000
+    ->  sub_string(Text, 0, 1000, _, S0), string_concat(S0, "...", Short)
+    ;   Short = Text
+    ).
 
 aborted(E) :- E == '$aborted'.
 aborted(unwind(abort)).

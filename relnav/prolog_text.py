@@ -17,12 +17,23 @@ Python                        Prolog
 :class:`String`               string object ``"..."``
 :class:`Var`                  variable (by name)
 ============================  ==========================================
+
+Both directions work at any nesting depth: :func:`term` falls back to an
+iterative writer when a term is nested deeper than Python's recursion allows,
+and the bridge sends subterms nested deeper than the JSON decoder recurses as a
+flat prefix list that :func:`json_term_hook` rebuilds without recursion.
+:data:`MAX_TERM_DEPTH` is the depth relnav accepts from a data file.
 """
 from __future__ import annotations
 
 import math
 import re
 from typing import Any, NamedTuple
+
+#: The nesting depth of terms relnav accepts from a data file, and that every walk
+#: over terms must handle (proper lists count as one level, whatever their length).
+#: The same constant is ``relnav_bridge:max_term_depth/1`` on the Prolog side.
+MAX_TERM_DEPTH = 5_000
 
 _PLAIN_ATOM = re.compile(r"[a-z][a-zA-Z0-9_]*\Z")
 _VAR_NAME = re.compile(r"[A-Z_][a-zA-Z0-9_]*\Z")
@@ -84,7 +95,14 @@ def _escape(text: str, quote: str) -> str:
 
 
 def term(value: Any) -> str:
-    """``value`` written as Prolog source text (see the module table)."""
+    """``value`` written as Prolog source text (see the module table), at any depth."""
+    try:
+        return _term(value)
+    except RecursionError:
+        return _term_iterative(value)
+
+
+def _term(value: Any) -> str:
     # Fast paths for the exact types that make up nearly all terms; subclasses
     # (String is a str, bool an int) take the general chain below.
     t = type(value)
@@ -95,7 +113,7 @@ def term(value: Any) -> str:
         head = name if _PLAIN_ATOM.match(name) else atom(name)
         if not args:
             return head
-        return head + "(" + ", ".join([term(a) for a in args]) + ")"
+        return head + "(" + ", ".join([_term(a) for a in args]) + ")"
     if t is int:
         return str(value)
     if t is float:
@@ -104,7 +122,7 @@ def term(value: Any) -> str:
         text = repr(value)
         return text if "." in text or "e" in text else text + ".0"
     if t is list:
-        return "[" + ", ".join([term(v) for v in value]) + "]"
+        return "[" + ", ".join([_term(v) for v in value]) + "]"
     return _term_general(value)
 
 
@@ -129,10 +147,71 @@ def _term_general(value: Any) -> str:
     if isinstance(value, Compound):
         if not value.args:
             return atom(value.name)
-        return atom(value.name) + "(" + ", ".join(term(a) for a in value.args) + ")"
+        return atom(value.name) + "(" + ", ".join(_term(a) for a in value.args) + ")"
     if isinstance(value, (list, tuple)):
-        return "[" + ", ".join(term(v) for v in value) + "]"
+        return "[" + ", ".join(_term(v) for v in value) + "]"
     raise TypeError(f"cannot write a {type(value).__name__} as a Prolog term")
+
+
+class _Text(str):
+    """A piece of finished text on the stack of :func:`_term_iterative`."""
+
+
+def _term_iterative(value: Any) -> str:
+    """:func:`term` without recursion (for terms nested deeper than Python recurses)."""
+    out: list[str] = []
+    stack: list[Any] = [value]
+    while stack:
+        v = stack.pop()
+        if type(v) is _Text:
+            out.append(v)
+            continue
+        if isinstance(v, Compound):
+            name, args = v
+            if not args:
+                out.append(atom(name))
+                continue
+            out.append(atom(name) + "(")
+            items, end = args, ")"
+        elif isinstance(v, (list, tuple)) and not isinstance(v, Var):
+            out.append("[")
+            items, end = v, "]"
+        else:
+            out.append(_term(v))        # atomic: no recursion
+            continue
+        stack.append(_Text(end))
+        for i in range(len(items) - 1, -1, -1):
+            stack.append(items[i])
+            if i:
+                stack.append(_Text(", "))
+    return "".join(out)
+
+
+def _unflatten(nodes: list) -> Any:
+    """The term of the bridge's flat prefix encoding (``{"p": [...]}``), rebuilt without
+    recursion: ``{"c": Name, "n": N}`` is a compound of the N terms that follow,
+    ``{"l": N}`` a list of the N terms that follow; every other node is a term
+    already decoded."""
+    values: list[Any] = []
+    for node in reversed(nodes):
+        if type(node) is dict:
+            if "c" in node:
+                n = node["n"]
+                args = values[-n:][::-1]
+                del values[-n:]
+                values.append(Compound(node["c"], tuple(args)))
+                continue
+            if "l" in node:
+                n = node["l"]
+                items = values[-n:][::-1] if n else []
+                if n:
+                    del values[-n:]
+                values.append(items)
+                continue
+        values.append(node)
+    if len(values) != 1:
+        raise ValueError("malformed flat term encoding")
+    return values[0]
 
 
 def json_term_hook(obj: dict) -> Any:
@@ -140,7 +219,8 @@ def json_term_hook(obj: dict) -> Any:
     the JSON is parsed (see ``relnav_bridge.pl``): ``{"f": Name, "a": Args}`` a
     :class:`Compound`, ``{"a": Atom}`` the atoms true/false/null, ``{"s": Text}`` a
     :class:`String`, ``{"v": Name}`` a :class:`Var`; objects that encode no term (answer
-    rows, whose keys are variable names) pass unchanged."""
+    rows, whose keys are variable names) pass unchanged; ``{"p": Nodes}``, a subterm too
+    deep for the JSON nesting, is rebuilt from its flat prefix nodes."""
     n = len(obj)
     if n == 2 and "f" in obj and "a" in obj:
         return Compound(obj["f"], tuple(obj["a"]))
@@ -151,6 +231,8 @@ def json_term_hook(obj: dict) -> Any:
             return String(obj["s"])
         if "v" in obj:
             return Var(obj["v"])
+        if "p" in obj:
+            return _unflatten(obj["p"])
     return obj
 
 
