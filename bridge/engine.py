@@ -40,6 +40,7 @@ import math
 import os
 import signal
 import threading
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping
@@ -96,24 +97,46 @@ class ReadTerm:
 _lock = threading.Lock()
 _engine: "Engine | None" = None
 
-#: Seconds between the wake-up signals sent once a call has passed its wall-clock limit.
-_KICK = 0.02
+#: Seconds between two looks of the watchdog at the running call's deadline (the
+#: wall-clock limit is enforced to about this precision).
+_WATCH_PERIOD = 0.05
+_SIGUSR1 = 10          # the Prolog signal usr1 (relnav_bridge:time_up/1 handles it)
+
+
+def _watch(engine: "Engine") -> None:
+    """The watchdog thread: once the running call is past its deadline, raise the Prolog
+    signal ``usr1`` in its thread (``PL_thread_raise``: Prolog then throws the limit
+    error at its next check) and send that thread a SIGALRM, which interrupts a
+    blocking wait such as ``sleep/1`` (pyswip starts Prolog without signal handling of
+    its own, so nothing else would wake it).  Repeated while the call runs on."""
+    raise_signal = engine._c.thread_raise
+    while True:
+        deadline = engine._deadline
+        now = time.monotonic()
+        if deadline and now >= deadline:
+            raise_signal(engine._ptid, _SIGUSR1)
+            if engine._kick and engine._caller:
+                try:
+                    signal.pthread_kill(engine._caller, signal.SIGALRM)
+                except (ProcessLookupError, OSError):
+                    pass
+            time.sleep(_WATCH_PERIOD)
+        else:
+            time.sleep(_WATCH_PERIOD if not deadline else min(_WATCH_PERIOD, deadline - now))
 
 
 def _kick_handler(signum, frame) -> None:
-    """SIGALRM during a bridge call: nothing to do in Python (see :func:`_install_kick`)."""
+    """SIGALRM sent by the watchdog: nothing to do in Python (see :func:`_install_kick`)."""
 
 
 def _install_kick() -> bool:
     """Whether calls can be woken from a blocking wait (``sleep/1``) at their wall-clock limit.
 
-    pyswip starts SWI-Prolog without signal handling, so the limit's alarm is only
-    seen when Prolog next checks for interrupts, which a blocking wait never does.
-    A SIGALRM from an interval timer, armed around each call in the main thread,
-    interrupts the wait; Prolog then handles the pending alarm and the call ends
-    with the limit error.  Used only when SIGALRM is free (no handler of the
-    application's) and from the main thread; elsewhere a blocking wait ends the
-    call when it returns.
+    A Prolog signal is only handled when Prolog next checks for interrupts, which a
+    blocking wait never does; a SIGALRM delivered to the waiting thread interrupts the
+    wait.  That needs a SIGALRM handler (a no-op) installed from the main thread, so
+    it is used only when SIGALRM is free (no handler of the application's); without
+    it a blocking wait ends the call when the wait returns.
     """
     if threading.current_thread() is not threading.main_thread():
         return False
@@ -160,6 +183,10 @@ class Engine:
         self.inference_limit = inf0 if inference_limit is None else int(inference_limit)
         self.time_limit = secs0 if time_limit is None else time_limit
         self._kick = _install_kick()
+        self._deadline = 0.0                  # monotonic deadline of the running call, or 0
+        self._caller = 0                      # Python thread ident of the running call
+        self._ptid = 1                        # and its Prolog thread id
+        self._watchdog: threading.Thread | None = None
         self._raw("set_prolog_flag(verbose_load, silent)")
         files = [PROLOG_DIR / f for f in CORE_MODULES]
         files += sorted(p for p in PROLOG_DIR.glob("*.pl") if p.name not in CORE_MODULES)
@@ -192,17 +219,27 @@ class Engine:
             raise ValueError(f"time_limit must be > 0 seconds or None, not {seconds!r}")
         self._secs = seconds
 
+    def _arm(self, seconds: float) -> None:
+        """Set the deadline of the call about to run (the watchdog enforces it)."""
+        if self._watchdog is None:
+            self._watchdog = threading.Thread(target=_watch, args=(self,),
+                                              name="relnav-bridge-watchdog", daemon=True)
+            self._watchdog.start()
+        self._caller = threading.get_ident()
+        self._ptid = self._c.prolog_thread()
+        self._deadline = time.monotonic() + seconds
+
     def _call(self, pred: str, module: str, goal: str, bindings: Mapping[str, Any],
               extra: str, limit: int | None) -> Any:
         lim = self.inference_limit if limit is None else int(limit)
         pairs = "[" + ", ".join(f"bind({term(k)}, {term(v)})" for k, v in bindings.items()) + "]"
         text = f"{pred}({term(module)}, {term(String(goal))}, {pairs}, {extra}limits({lim}, {self._secs!r}))"
-        if self._secs and self._kick and threading.current_thread() is threading.main_thread():
-            signal.setitimer(signal.ITIMER_REAL, self._secs + _KICK, _KICK)
+        if self._secs:
+            self._arm(self._secs)
             try:
                 raw = self._c.call_text(text)
             finally:
-                signal.setitimer(signal.ITIMER_REAL, 0)
+                self._deadline = 0.0
         else:
             raw = self._c.call_text(text)
         return _answer(raw, goal)
@@ -268,12 +305,12 @@ class Engine:
         """
         lim = self.inference_limit if limit is None else int(limit)
         secs = self._secs
-        if secs and self._kick and threading.current_thread() is threading.main_thread():
-            signal.setitimer(signal.ITIMER_REAL, secs + _KICK, _KICK)
+        if secs:
+            self._arm(secs)
             try:
                 raw = self._c.call_apply(module, name, list(args), lim, secs)
             finally:
-                signal.setitimer(signal.ITIMER_REAL, 0)
+                self._deadline = 0.0
         else:
             raw = self._c.call_apply(module, name, list(args), lim, secs)
         return _answer(raw, f"{module}:{name}")
@@ -379,6 +416,11 @@ class _CCall:
         self._pred = core.PL_predicate("bridge_text", 2, "relnav_bridge")
         self._apply = core.PL_predicate("bridge_apply", 5, "relnav_bridge")
         self._aborted = core.PL_predicate("take_aborted", 1, "relnav_bridge")
+        self.thread_raise = lib.PL_thread_raise
+        self.thread_raise.argtypes = [ctypes.c_int, ctypes.c_int]
+        self.thread_raise.restype = ctypes.c_int
+        self._thread_self = lib.PL_thread_self
+        self._thread_self.restype = ctypes.c_int
         self._put_int64 = lib.PL_put_int64
         self._put_int64.argtypes = [core.term_t, ctypes.c_int64]
         self._put_int64.restype = ctypes.c_int
@@ -395,6 +437,10 @@ class _CCall:
         self._string = core.PL_STRING | core.REP_UTF8
         self._flags = core.PL_Q_CATCH_EXCEPTION
         self._cvt = 0x2 | 0x00100000  # CVT_STRING | REP_UTF8 (BUF_DISCARDABLE = 0)
+
+    def prolog_thread(self) -> int:
+        """The Prolog thread id of the calling thread."""
+        return self._thread_self()
 
     def call_text(self, text: str) -> str | None:
         core = self._core

@@ -24,9 +24,9 @@ as one JSON text: `{"ok": [Answer, ...]}` or `{"error": {...}}`.
 Every call is *bounded* and *contained* (bounded_call/3):
 
   - it runs under `call_with_inference_limit/3` and under a wall-clock
-    limit (an alarm of library(time); sleeping costs no inferences), both
-    given by the caller as `limits(Inferences, Seconds)`; exceeding either
-    is an error of kind `resource` naming the limit, never a silent failure;
+    limit (sleeping costs no inferences: see time_up/1), both given by the
+    caller as `limits(Inferences, Seconds)`; exceeding either is an error of
+    kind `resource` naming the limit, never a silent failure;
   - nothing it prints reaches the process's output: current output is
     captured and dropped, `user_output` and `user_error` point to a null
     stream, and print_message/2 is silenced (user:message_hook/3) for the
@@ -54,7 +54,6 @@ nodes as above.
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(time)).
 
 % Exceptions are handled by the bridge (and reported to Python), never by
 % the debugger.
@@ -198,9 +197,9 @@ bounded_call(Goal, Limits, What) :-
     flag(relnav_bridge_call, Id0, Id0 + 1),
     Id is Id0 + 1,
     setup_call_cleanup(
-        enter_call(Id, Secs, What, Alarm),
+        enter_call(Id, Secs, What, Saved),
         with_output_to(string(_), limited(Goal, Inf, What, Status)),
-        leave_call(Alarm)),
+        leave_call(Saved)),
     (   nb_current(relnav_halted, Halt), Halt \== none
     ->  nb_setval(relnav_halted, none),
         throw(Halt)
@@ -217,35 +216,54 @@ limited(Goal, Inf, What, Status) :-
     ;   Status = fail
     ).
 
-enter_call(Id, Secs, What, Alarm) :-
+enter_call(Id, Secs, What, Saved) :-
     nb_setval(relnav_halted, none),
     nb_setval(relnav_user_raise, none),
     nb_setval(relnav_call, Id),
-    null_stream(Null),
-    stream_property(Out, alias(user_output)),
-    stream_property(Err, alias(user_error)),
+    (   timed(Secs)
+    ->  get_time(Now),
+        Deadline is Now + Secs,
+        nb_setval(relnav_deadline, d(Deadline, Secs, What, Id))
+    ;   true
+    ),
+    std_streams(Out, Err, Null),
     set_stream(Null, alias(user_output)),
     set_stream(Null, alias(user_error)),
-    (   timed(Secs)
-    ->  alarm(Secs, throw(relnav_time_limit(Secs, What, Id)), A, [install(false)]),
-        install_alarm(A),
-        Alarm = alarm(A, Out, Err)
-    ;   Alarm = none(Out, Err)
-    ).
+    Saved = streams(Out, Err).
 
-leave_call(Alarm) :-
-    (   Alarm = alarm(A, Out, Err) -> remove_alarm(A) ; Alarm = none(Out, Err) ),
+leave_call(streams(Out, Err)) :-
     set_stream(Out, alias(user_output)),
     set_stream(Err, alias(user_error)),
+    nb_setval(relnav_deadline, none),
     nb_setval(relnav_call, none).
 
 timed(Secs) :- number(Secs), Secs > 0, Secs =\= inf.
 
-:- dynamic null_stream_/1.
-null_stream(S) :-
-    (   null_stream_(S0) -> S = S0
-    ;   open_null_stream(S),
-        assertz(null_stream_(S))
+%   std_streams(-Out, -Err, -Null): the streams of user_output and
+%   user_error outside calls (looked up once) and a null stream.
+:- dynamic std_streams_/3.
+std_streams(Out, Err, Null) :-
+    (   std_streams_(Out0, Err0, Null0)
+    ->  Out = Out0, Err = Err0, Null = Null0
+    ;   stream_property(Out, alias(user_output)),
+        stream_property(Err, alias(user_error)),
+        open_null_stream(Null),
+        assertz(std_streams_(Out, Err, Null))
+    ).
+
+%   The wall-clock limit: the engine's watchdog (bridge/engine.py) raises the
+%   Prolog signal usr1 in the calling thread once the call's deadline has
+%   passed (and wakes a blocking wait); the handler throws the limit
+%   exception if the current call is indeed past its deadline, so a late
+%   signal meant for an earlier call is ignored.  No timer is set up per call.
+:- on_signal(usr1, _, relnav_bridge:time_up).
+
+time_up(_Signal) :-
+    (   nb_current(relnav_call, Id), Id \== none,
+        nb_current(relnav_deadline, d(Deadline, Secs, What, Id)),
+        get_time(Now), Now >= Deadline - 0.005
+    ->  throw(relnav_time_limit(Secs, What, Id))
+    ;   true
     ).
 
 %   Messages printed while a call runs (print_message/2 from user code, or
