@@ -50,7 +50,6 @@ arguments, each list as `{"l": Length}` followed by its elements, other
 nodes as above.
 */
 
-:- use_module(library(http/json)).
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -88,7 +87,7 @@ bridge_text(CallText, Json) :-
 
 error_json(E, Json) :-
     error_result(E, [], R),
-    with_output_to(string(Json), json_write_dict(current_output, R, [width(0)])).
+    dict_json(R, Json).
 
 %!  bridge_solve(+Module, +GoalText, +Bindings, +Max, +Limits, -Json) is det.
 %
@@ -129,7 +128,7 @@ bridge_apply(Module, Name, Args, Limits, Json) :-
 recover(Error, Context, '$error'(Result)) :-
     error_result(Error, Context, Result),
     (   aborted(Error)
-    ->  with_output_to(string(Json), json_write_dict(current_output, Result, [width(0)])),
+    ->  dict_json(Result, Json),
         nb_setval(relnav_aborted, Json)
     ;   true
     ).
@@ -160,13 +159,12 @@ apply_(Module, Name, Args, Limits, Out) :-
 
 answer_json(Out, Json) :-
     (   nonvar(Out), Out = '$error'(R)
-    ->  with_output_to(string(Json),
-                       json_write_dict(current_output, R, [width(0)]))
+    ->  dict_json(R, Json)
     ;   catch(ok_json(Out, Json), E, true),
         (   var(E)
         ->  true
         ;   error_result(relnav_unencodable(E), [], R),
-            with_output_to(string(Json), json_write_dict(current_output, R, [width(0)]))
+            dict_json(R, Json)
         )
     ).
 
@@ -397,7 +395,7 @@ row_dict(Keys, Row, Answer) :-
 %   Json is the text `{"ok": Encoded}` with Encoded the JSON encoding of
 %   Out (see the module documentation), written directly as text pieces: every bridge answer goes
 %   through here, and this is several times faster than building dicts for
-%   library(http/json).
+%   library(http/json) (which relnav does not load: it costs start-up time).
 
 ok_json(Out, Json) :-
     json_depth(D),
@@ -473,11 +471,43 @@ jnum(X, S) :-
     ;   S = X
     ).
 
-% A JSON string: plain text is quoted as is, anything else by library(http/json).
+% A JSON string: plain text is quoted as is, anything else escaped.
 jstr(A, ['"', A, '"'|T], T) :- plain_text(A), !.
-jstr(A, [S|T], T) :-
-    atom_string(A, Str),
-    with_output_to(string(S), json_write(current_output, Str)).
+jstr(A, ['"', S, '"'|T], T) :-
+    atom_codes(A, Cs),
+    phrase(json_escaped(Cs), Es),
+    string_codes(S, Es).
+
+json_escaped([]) --> [].
+json_escaped([C|Cs]) --> json_char(C), json_escaped(Cs).
+
+json_char(0'") --> !, "\\\"".
+json_char(0'\\) --> !, "\\\\".
+json_char(0'\n) --> !, "\\n".
+json_char(0'\t) --> !, "\\t".
+json_char(C) --> { C < 32 }, !,
+    { format(codes(Hex), '\\u~|~`0t~16r~4+', [C]) }, Hex.
+json_char(C) --> [C].
+
+%   dict_json(+Dict, -Json): the JSON text of an error dict (values: dicts,
+%   numbers, null, true/false, atoms and strings as JSON strings).
+dict_json(Dict, Json) :-
+    djson(Dict, Pieces, []),
+    atomics_to_string(Pieces, Json).
+
+djson(D, ['{'|T0], T) :- is_dict(D), !,
+    dict_pairs(D, _, Pairs),
+    dpairs(Pairs, T0, ['}'|T]).
+djson(X, [S|T], T) :- number(X), !, jnum(X, S).
+djson(X, [X|T], T) :- memberchk(X, [null, true, false]), !.
+djson(X, T0, T) :- atom(X), !, jstr(X, T0, T).
+djson(X, T0, T) :- string(X), !, atom_string(A, X), jstr(A, T0, T).
+djson(X, T0, T) :- format(atom(A), '~q', [X]), jstr(A, T0, T).
+
+dpairs([], T, T).
+dpairs([K-V|Ps], T0, T) :-
+    jstr(K, T0, [':'|T1]), djson(V, T1, T2),
+    (   Ps == [] -> T2 = T ; T2 = [','|T3], dpairs(Ps, T3, T) ).
 
 % Plain: no quote, backslash or control character.  split_string/4 finds
 % them in C (twice as fast as a loop over the codes); it cannot take NUL
