@@ -292,16 +292,21 @@ class Engine:
         return row[var]
 
     def apply(self, module: str, name: str, args: Iterable[Any] = (), *,
-              limit: int | None = None) -> Any:
+              limit: int | None = None, memo: dict | None = None) -> Any:
         """``Out`` of one call ``module:name(Arg1, ..., ArgN, Out)``, without a goal text to parse.
 
         Each argument is an atom (``str``), a string (:class:`String`), an
         ``int``, a finite ``float``, a list of such values, or a
         :class:`Compound` (put from its quoted text, so only compounds are
         parsed), put into Prolog through the C interface; the call runs once
-        under the inference limit, and its failure raises :class:`PrologError`.
+        under the limits, and its failure raises :class:`PrologError`.
         This is the path for calls repeated thousands of times per run: it
         costs about half of :meth:`once`.
+
+        ``memo`` (a dict the caller keeps) maps answer texts to their decoded
+        values, for a call whose answers repeat (an interpreter tick): an answer
+        seen before is not decoded again, and the caller gets the *same* object,
+        which it must not change.
         """
         lim = self.inference_limit if limit is None else int(limit)
         secs = self._secs
@@ -313,7 +318,15 @@ class Engine:
                 self._deadline = 0.0
         else:
             raw = self._c.call_apply(module, name, list(args), lim, secs)
-        return _answer(raw, f"{module}:{name}")
+        if memo is None:
+            return _answer(raw, f"{module}:{name}")
+        hit = memo.get(raw)
+        if hit is None:
+            hit = _answer(raw, f"{module}:{name}")
+            if len(memo) >= 10_000:
+                memo.clear()
+            memo[raw] = hit
+        return hit
 
     def pyswip_round_trip(self) -> None:
         """One trivial query (``X = 1``) through pyswip's own ``Prolog.query``: the baseline the

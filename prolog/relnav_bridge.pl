@@ -407,23 +407,37 @@ ok_json(Out, Json) :-
 %   is about 1000, part of it already used by the caller's stack).
 json_depth(400).
 
-jt(V, _, ['{"v":'|T0], T) :- var(V), !,
-    format(atom(N), '~p', [V]), jstr(N, T0, ['}'|T]).
-jt('$VAR'(N), _, ['{"v":'|T0], T) :- !,
+jt(X, D, T0, T) :-
+    (   atom(X)
+    ->  (   json_constant(X)
+        ->  T0 = ['{"a":'|T1], jstr(X, T1, ['}'|T])
+        ;   X == []
+        ->  T0 = ['[]'|T]
+        ;   jstr(X, T0, T)
+        )
+    ;   compound(X)
+    ->  jt_compound(X, D, T0, T)
+    ;   number(X)
+    ->  jnum(X, S), T0 = [S|T]
+    ;   var(X)
+    ->  format(atom(N), '~p', [X]), T0 = ['{"v":'|T1], jstr(N, T1, ['}'|T])
+    ;   string(X)
+    ->  T0 = ['{"s":'|T1], jstr(X, T1, ['}'|T])
+    ;   X == []
+    ->  T0 = ['[]'|T]
+    ;   format(atom(A), '~q', [X]), jstr(A, T0, T)         % blobs
+    ).
+
+jt_compound('$VAR'(N), _, ['{"v":'|T0], T) :- !,
     (   atom(N) -> Name = N ; format(atom(Name), '_G~w', [N]) ),
     jstr(Name, T0, ['}'|T]).
-jt(answer(Pairs), D, ['{'|T0], T) :- !, D1 is D - 1, jpairs(Pairs, D1, T0, T).
-jt([], _, ['[]'|T], T) :- !.
-jt(X, _, [S|T], T) :- number(X), !, jnum(X, S).
-jt(X, _, ['{"a":'|T0], T) :- json_constant(X), !, jstr(X, T0, ['}'|T]).
-jt(X, _, T0, T) :- atom(X), !, jstr(X, T0, T).
-jt(X, _, ['{"s":'|T0], T) :- string(X), !, jstr(X, T0, ['}'|T]).
-jt(X, D, T0, T) :- is_dict(X), !,
+jt_compound(answer(Pairs), D, ['{'|T0], T) :- !, D1 is D - 1, jpairs(Pairs, D1, T0, T).
+jt_compound(X, D, T0, T) :- is_dict(X), !,
     dict_pairs(X, Tag, Pairs),
-    jt(dict(Tag, Pairs), D, T0, T).
-jt(X, D, ['{"p":['|T0], T) :- D =< 2, !, jflat(X, T0, [']}'|T]).
-jt(L, D, ['['|T0], T) :- is_list(L), !, D1 is D - 1, jlist(L, D1, T0, [']'|T]).
-jt(C, D, ['{"f":'|T0], T) :-
+    jt_compound(dict(Tag, Pairs), D, T0, T).
+jt_compound(X, D, ['{"p":['|T0], T) :- D =< 2, !, jflat(X, T0, [']}'|T]).
+jt_compound(L, D, ['['|T0], T) :- L = [_|_], is_list(L), !, D1 is D - 1, jlist(L, D1, T0, [']'|T]).
+jt_compound(C, D, ['{"f":'|T0], T) :-
     compound_name_arguments(C, Name, Args),
     jstr(Name, T0, [',"a":['|T1]),
     D1 is D - 2,

@@ -1,6 +1,7 @@
 :- module(relnav_tr,
           [ tr_step/5,                  % +ProgModule, +BeliefModule, +Root, +MaxDepth, -Path
             tr_tick/8,                  % +PM, +BM, +Names, +Values, +Atoms, +Root, +MaxDepth, -Path
+            tr_observed/2,              % +PM, -Observed
             tr_clear_beliefs/1,         % +BeliefModule
             tr_holds/3,                 % +ProgModule, +Source, :Condition
             tr_first_rule/5,            % +ProgModule, +Source, +Call, -Index, -Action
@@ -34,7 +35,9 @@ module is *defined*: it holds when the body of one of its definitions holds (the
 body is again a condition, so background knowledge such as `lowestconnected/2`
 of a learned navigation tree is interpreted, never called).  Any other atom is a
 belief atom, true when it is a fact of the source: `module(BeliefModule)` (only its dynamic predicates are ever
-called) or `state(List)` (a list of ground facts, used by the analysis).
+called), `state(List)` (a list of ground facts, used by the analysis) or
+`tick(BM, Values, Atoms)` (the numeric and boolean percepts of one tick, see
+tr_tick/8).
 
 The analysis reads an *action model* from a model module, either
 propositional (states are enumerated as subsets of the fluents):
@@ -100,44 +103,89 @@ descend(PM, Src, Call, Seen, Depth, Path) :-
 
 %!  tr_tick(+PM, +BM, +Names, +Values, +Atoms, +Root, +MaxDepth, -Path) is det.
 %
-%   The interpreter's fast path: replace the beliefs of BM by `val(Name, Value)`
-%   for the paired lists Names/Values and by the atoms in Atoms (true boolean
-%   percepts), then tr_step/5.  Names = `same` reuses the previous tick's names.
-%   Only beliefs written by tr_tick/8 are replaced; tr_clear_beliefs/1 removes them.
+%   The interpreter's fast path: tr_step/5 with the beliefs `val(Name,
+%   Value)` for the paired lists Names/Values and the atoms in Atoms (true
+%   boolean percepts), and no others.  Names = `same` reuses the previous
+%   tick's names for BM.  The beliefs are not asserted: they are the source
+%   `tick(BM, Values, Atoms)` (Values as one term, looked up through the
+%   names' index), so a tick costs no database changes.  tr_clear_beliefs/1
+%   forgets the stored names.
 
-:- dynamic tick_names/2, tick_atoms/2.
+:- dynamic tick_index/3.            % tick_index(BM, Name, ArgumentIndex)
 
-tr_tick(PM, BM, Names0, Values, Atoms, Root, MaxDepth, Path) :-
+tr_tick(PM, BM, Names, Values, Atoms, Root, MaxDepth, Path) :-
     must_be(atom, BM),
-    (   Names0 == same
-    ->  tick_names(BM, Names)
-    ;   must_be(list, Names0),
-        retractall(tick_names(BM, _)),
-        assertz(tick_names(BM, Names0)),
-        Names = Names0
+    (   Names == same
+    ->  true
+    ;   must_be(list, Names),
+        retractall(tick_index(BM, _, _)),
+        forall(nth1(I, Names, N), assertz(tick_index(BM, N, I)))
     ),
-    tr_clear_beliefs_(BM),
-    dynamic(BM:val/2),
-    maplist(assert_val(BM), Names, Values),
-    maplist(assert_atom(BM), Atoms),
-    assertz(tick_atoms(BM, Atoms)),
-    tr_step(PM, BM, Root, MaxDepth, Path).
-
-assert_val(BM, N, V) :- assertz(BM:val(N, V)).
-assert_atom(BM, A) :- must_be(atom, A), dynamic(BM:A/0), assertz(BM:A).
+    must_be(list, Atoms),
+    VT =.. [v|Values],
+    nb_setval(relnav_tr_nn, []),
+    descend(PM, tick(BM, VT, Atoms), Root, [], MaxDepth, Path).
 
 %!  tr_clear_beliefs(+BM) is det.
 %
-%   Remove the beliefs written by tr_tick/8 (and its stored names).
+%   Forget the names stored by tr_tick/8 for BM.
 
 tr_clear_beliefs(BM) :-
-    tr_clear_beliefs_(BM),
-    retractall(tick_names(BM, _)).
+    retractall(tick_index(BM, _, _)).
 
-tr_clear_beliefs_(BM) :-
-    (   current_predicate(BM:val/2) -> retractall(BM:val(_, _)) ; true ),
-    forall(retract(tick_atoms(BM, As)),
-           forall(member(A, As), retractall(BM:A))).
+%!  tr_observed(+PM, -Observed) is det.
+%
+%   The percepts the programs of PM can observe: `obs(ValNames, AtomNames)`
+%   when every condition (and every definition it uses, and every feature of
+%   an nn/2 test) reads beliefs only as `val(Name, _)` with Name an atom, or
+%   as atoms; `all` otherwise (a `val(X, _)` with X unbound at load time, a
+%   compound belief, a variable goal).  A tick's other percepts cannot change
+%   which rule is active, so the interpreter need not send them.
+
+tr_observed(PM, Observed) :-
+    findall(C, PM:tr_rule(_, _, C, _), Cs),
+    catch(( foldl(observe(PM), Cs, o([], [], []), o(Vs0, As0, _)),
+            sort(Vs0, Vs), sort(As0, As),
+            Observed = obs(Vs, As) ),
+          relnav_observe_all,
+          Observed = all).
+
+observe(_, G, O, O) :- var(G), !, throw(relnav_observe_all).
+observe(PM, (A, B), O0, O) :- !, observe(PM, A, O0, O1), observe(PM, B, O1, O).
+observe(PM, (A ; B), O0, O) :- !, observe(PM, A, O0, O1), observe(PM, B, O1, O).
+observe(PM, (A -> B), O0, O) :- !, observe(PM, A, O0, O1), observe(PM, B, O1, O).
+observe(PM, \+ A, O0, O) :- !, observe(PM, A, O0, O).
+observe(PM, not(A), O0, O) :- !, observe(PM, A, O0, O).
+observe(PM, aggregate_all(_, G, _), O0, O) :- !, observe(PM, G, O0, O).
+observe(PM, nn(Name, _), o(Vs, As, Ds), O) :- !,
+    (   atom(Name) -> true ; throw(relnav_observe_all) ),
+    findall(F, ( PM:tr_features(Name, Fs), member(F, Fs) ), Fs1),
+    (   forall(member(F, Fs1), atom(F)) -> true ; throw(relnav_observe_all) ),
+    append(Fs1, Vs, Vs1), append(Fs1, As, As1),
+    O = o(Vs1, As1, Ds).
+observe(_, G, O, O) :- builtin_condition(G), !.
+observe(PM, G, o(Vs, As, Ds), O) :-
+    callable(G),
+    current_predicate(PM:tr_define/2),
+    functor(G, N, A), functor(H, N, A),
+    PM:tr_define(H, _),
+    !,
+    (   memberchk(N/A, Ds)
+    ->  O = o(Vs, As, Ds)
+    ;   findall(B, PM:tr_define(H, B), Bs),
+        foldl(observe(PM), Bs, o(Vs, As, [N/A|Ds]), O)
+    ).
+observe(_, val(N, _), o(Vs, As, Ds), o([N|Vs], As, Ds)) :- atom(N), !.
+observe(_, G, o(Vs, As, Ds), o(Vs, [G|As], Ds)) :- atom(G), !.
+observe(_, _, _, _) :- throw(relnav_observe_all).
+
+builtin_condition(G) :-
+    memberchk(G, [true, fail, false]), !.
+builtin_condition(G) :-
+    compound(G),
+    functor(G, N, A),
+    memberchk(N/A, [(<)/2, (>)/2, (=<)/2, (>=)/2, (=:=)/2, (=\=)/2, (is)/2, (=)/2, (\=)/2,
+                    (==)/2, (\==)/2, member/2, between/3]).
 
 %!  tr_first_rule(+PM, +Source, +Call, -Index, -Action) is semidet.
 %
@@ -213,6 +261,13 @@ tr_actions(PM, Src, Call, I, Actions) :-
                  tr_holds(PM, Src, Cond), ground(A) ), As),
     sort(As, Actions).
 
+belief(tick(BM, VT, Atoms), G) :- !,
+    (   G = val(N, V)
+    ->  tick_index(BM, N, I),
+        arg(I, VT, V)
+    ;   atom(G)
+    ->  memberchk(G, Atoms)
+    ).
 belief(module(BM), G) :- !,
     callable(G),
     predicate_property(BM:G, dynamic),
@@ -222,23 +277,32 @@ belief(S, _) :- domain_error(tr_source, S).
 
 %   nearest(+PM, +Source, +Name, -Rank): rank of the node owning the stored
 %   vector nearest (squared difference) to the current vector of features;
-%   ties go to the smallest rank.  Memoised per tr_step/5 call.
+%   ties go to the smallest rank.  Memoised per tr_step/5 call (not for the
+%   states of the analysis, which are many per call).
 
 nearest(PM, S, Name, Rank) :-
-    nb_getval(relnav_tr_nn, Cache),
+    S \= state(_),                  % tr_step/5 and tr_tick/8 reset the memo per tick
+    !,
+    (   nb_current(relnav_tr_nn, Cache0) -> Cache = Cache0 ; Cache = [] ),
     (   memberchk(Name-Rank0, Cache)
     ->  Rank = Rank0
-    ;   PM:tr_features(Name, Fs),
-        maplist(feature_value(S), Fs, X),
-        findall(D-R, ( PM:tr_proto(Name, R, P), sqdist(X, P, 0.0, D) ), DRs),
-        DRs \== [],
-        pairs_keys(DRs, Ds),
-        min_list(Ds, Dmin),
-        Lim is Dmin + 1.0e-12,
-        aggregate_all(min(R1), ( member(D1-R1, DRs), D1 =< Lim ), Rank0),
+    ;   nearest_(PM, S, Name, Rank0),
         nb_setval(relnav_tr_nn, [Name-Rank0|Cache]),
         Rank = Rank0
     ).
+nearest(PM, S, Name, Rank) :-
+    nearest_(PM, S, Name, Rank0),
+    Rank = Rank0.
+
+nearest_(PM, S, Name, Rank) :-
+    PM:tr_features(Name, Fs),
+    maplist(feature_value(S), Fs, X),
+    findall(D-R, ( PM:tr_proto(Name, R, P), sqdist(X, P, 0.0, D) ), DRs),
+    DRs \== [],
+    pairs_keys(DRs, Ds),
+    min_list(Ds, Dmin),
+    Lim is Dmin + 1.0e-12,
+    aggregate_all(min(R1), ( member(D1-R1, DRs), D1 =< Lim ), Rank).
 
 feature_value(S, F, V) :-
     (   belief(S, val(F, V0)) -> V = V0

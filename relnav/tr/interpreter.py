@@ -105,6 +105,11 @@ class Interpreter:
         self.bm = engine.new_module("trbel")
         self._names: tuple | None = None
         self._slow = False
+        self._paths: dict = {}              # answer text -> decoded path (ticks repeat)
+        self._texts: dict = {}              # term -> its text (path keys, actions)
+        obs = engine.value("relnav_tr:tr_observed(PM, O)", "O", PM=self.pm)
+        #: ``(val names, atom names)`` the programs can observe, or ``None`` for all.
+        self._observed = None if obs == "all" else (tuple(obs.args[0]), tuple(obs.args[1]))
 
     def close(self) -> None:
         """Remove the program and belief facts from Prolog."""
@@ -118,9 +123,12 @@ class Interpreter:
         Percepts given as a dict of numbers/booleans take a fast path (only the
         values cross the bridge when the names are unchanged); anything else is
         written with :func:`relnav.tr.program.percept_facts`.  Both give the same
-        beliefs.
+        beliefs.  When the programs can observe only some percepts (see
+        ``relnav_tr:tr_observed/2``: every condition reads ``val(Name, _)`` with a
+        fixed name, or atoms), only those cross the bridge, from any dict: the
+        others cannot change which rules are active.
         """
-        fast = _numeric(percepts)
+        fast = _numeric(percepts) if self._observed is None else _observed(percepts, self._observed)
         if fast is not None:
             names, values, atoms = fast
             if self._slow:
@@ -128,9 +136,9 @@ class Interpreter:
                 self._slow = False
             same = names == self._names
             self._names = names
-            return self.eng.apply("relnav_tr", "tr_tick",
-                                  [self.pm, self.bm, "same" if same else list(names), values, atoms,
-                                   root, self.max_depth])
+            return list(self.eng.apply("relnav_tr", "tr_tick",
+                                       [self.pm, self.bm, "same" if same else list(names), values,
+                                        atoms, root, self.max_depth], memo=self._paths))
         if not self._slow:
             self.eng.once("relnav_tr:tr_clear_beliefs(BM)", BM=self.bm)
             self._names, self._slow = None, True
@@ -159,7 +167,7 @@ class Interpreter:
                        "cycle": "call cycle: {} calls itself",
                        "too_deep": "call chain deeper than the limit at {}"}[kind].format(term(call))
                 return self._end(run, kind, msg, ModelError, raise_on_error)
-            key = tuple((term(c), i) for c, i, _ in steps)
+            key = tuple((self._text(c), i) for c, i, _ in steps)
             action = steps[-1][2]
             new = (key, action)
             if action == "nil" and len(key) == 1:   # the goal is accepted at once
@@ -178,7 +186,7 @@ class Interpreter:
                 run.status = "goal"
                 return run
             prim = None if kind == "nil" else action.args[0]
-            run.ticks.append(Tick(t, key, term(action), kind, True))
+            run.ticks.append(Tick(t, key, self._text(action), kind, True))
             done = world.execute("nil" if prim is None else prim)
             t += 1
             if kind == "ballistic":
@@ -186,9 +194,18 @@ class Interpreter:
                     if t >= max_ticks:
                         return self._end(run, "step_limit", f"no goal after {max_ticks} ticks",
                                          RunLimitError, raise_on_error)
-                    run.ticks.append(Tick(t, key, term(action), kind, False))
+                    run.ticks.append(Tick(t, key, self._text(action), kind, False))
                     done = world.execute(prim)
                     t += 1
+
+    def _text(self, value: Any) -> str:
+        """``term(value)``, remembered (the same calls and actions recur every tick)."""
+        text = self._texts.get(value)
+        if text is None:
+            if len(self._texts) >= 10_000:
+                self._texts.clear()
+            text = self._texts[value] = term(value)
+        return text
 
     @staticmethod
     def _end(run: Run, status: str, msg: str, exc, raise_on_error: bool) -> Run:
@@ -217,6 +234,46 @@ def _numeric(percepts: Any):
         else:
             return None
     return tuple(percepts), values, atoms
+
+
+_MISSING = object()
+
+
+def _observed(percepts: Any, observed: tuple):
+    """``(names, values, true_atoms)`` of the observed percepts of a dict (see
+    :meth:`Interpreter.evaluate`), else ``None``: exactly the ``val/2`` facts and
+    atoms :func:`relnav.tr.program.percept_facts` would write for those names."""
+    if not isinstance(percepts, dict):
+        return None
+    val_names, atom_names = observed
+    names, values = [], []
+    get = percepts.get
+    for k in val_names:
+        v = get(k, _MISSING)
+        t = type(v)
+        if t is float:
+            names.append(k)
+            values.append(v)
+            continue
+        if v is _MISSING:
+            continue
+        if hasattr(v, "item"):
+            v = v.item()
+            t = type(v)
+        if t is bool:
+            names.append(k)
+            values.append(1 if v else 0)
+        elif t is int or t is float:
+            names.append(k)
+            values.append(float(v))
+    atoms = []
+    for a in atom_names:
+        v = get(a)
+        if hasattr(v, "item"):
+            v = v.item()
+        if v is True:
+            atoms.append(a)
+    return tuple(names), values, atoms
 
 
 def _split(path: list):
