@@ -137,8 +137,9 @@ tr_clear_beliefs(BM) :-
 %
 %   The percepts the programs of PM can observe: `obs(ValNames, AtomNames)`
 %   when every condition (and every definition it uses, and every feature of
-%   an nn/2 test) reads beliefs only as `val(Name, _)` with Name an atom, or
-%   as atoms; `all` otherwise (a `val(X, _)` with X unbound at load time, a
+%   an nn/2 test) reads beliefs only as `val(Name, _)` with Name an atom
+%   (a definition is read with the arguments of each call of it), or as
+%   atoms; `all` otherwise (a `val(X, _)` with X unbound at load time, a
 %   compound belief, a variable goal).  A tick's other percepts cannot change
 %   which rule is active, so the interpreter need not send them.
 
@@ -170,10 +171,13 @@ observe(PM, G, o(Vs, As, Ds), O) :-
     functor(G, N, A), functor(H, N, A),
     PM:tr_define(H, _),
     !,
-    (   memberchk(N/A, Ds)
+    copy_term(G, G1),
+    (   member(D, Ds), D =@= G1
     ->  O = o(Vs, As, Ds)
-    ;   findall(B, PM:tr_define(H, B), Bs),
-        foldl(observe(PM), Bs, o(Vs, As, [N/A|Ds]), O)
+    ;   length(Ds, ND), ND > 200        % a definition that keeps calling new instances
+    ->  throw(relnav_observe_all)
+    ;   findall(B, PM:tr_define(G1, B), Bs),
+        foldl(observe(PM), Bs, o(Vs, As, [G1|Ds]), O)
     ).
 observe(_, val(N, _), o(Vs, As, Ds), o([N|Vs], As, Ds)) :- atom(N), !.
 observe(_, G, o(Vs, As, Ds), o(Vs, [G|As], Ds)) :- atom(G), !.
