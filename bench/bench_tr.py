@@ -1,16 +1,28 @@
-"""Benchmark: T-R interpreter ticks per second, 3-level nested program, 100-fact beliefs.
+"""Benchmark: one T-R interpreter tick, 3-level nested program, 100 numeric percepts.
 
     python bench/bench_tr.py [--ticks 2000] [--facts 100]
 
 Program ``top`` calls ``mid`` calls ``low``; each program has a few rules whose
 conditions fail (arithmetic over the numeric percepts) above the active one, so
-every tick evaluates the whole stack.  Each tick writes ``--facts`` percept facts
-(``val(f<i>, X)``) into the belief store and evaluates the stack — one Prolog
-query per tick.  Printed next to it, measured in the same process: one bare
-pyswip query (``X = 1`` through pyswip's own ``Prolog.query``, on the bridge's
-Prolog object), one bare bridge query ``eng.query("true")``, one ``set_facts`` of
-the same beliefs, and one stack evaluation on unchanged beliefs.  Ratios are
-against the bare pyswip query of the same run (the machine may be loaded).
+every tick evaluates the whole stack.  The world reports ``--facts`` random
+percepts ``f<i>`` per tick.  Printed in the same process: one bare pyswip query
+(``X = 1`` through pyswip's own ``Prolog.query``), the baseline of every ratio,
+and the issue's figure for a tick before this work (229-331 us, 7.5x the bare
+pyswip query when measured here).  Times are per call, as CPU time of the
+calling thread (``time.thread_time``) and as wall time: the machine is shared
+(2 cores, several users), and under load wall times inflate unevenly; the CPU
+ratios are the ones to compare.
+
+Where a tick's time went (cProfile of ``Interpreter.run`` and SWI-Prolog's
+``statistics/2`` around the Prolog side, 100 percepts): about 40% in passing the
+100 values through the C interface (two ctypes calls per value), 30% in Prolog
+retracting and asserting 100 ``val/2`` facts and checking ``predicate_property``
+for every belief lookup, the rest in the bridge call, answer decoding and
+``term()`` of the path.  Now a tick (``relnav_tr:tr_tick/8``) changes no
+database: the values arrive as one term behind a name index; only the percepts
+the programs can observe cross the bridge (``tr_observed/2``: here 11 of 100 -
+a program that reads ``val(X, _)`` with ``X`` unbound gets all of them, the row
+"all percepts observed"); a tick whose answer text repeats is not decoded again.
 """
 from __future__ import annotations
 
@@ -33,26 +45,40 @@ tr_rule(low(X, Y), 2, (val(f8, A), A > 1.5, val(f9, B), B > 1.5), durative(turn(
 tr_rule(low(X, Y), 3, (val(f10, A), A >= 0.0), durative(go(X, Y))).
 """
 
+#: The same program with a condition in its first rule that reads every percept
+#: (``val(N, V)`` with N unbound), so all of them cross the bridge each tick.
+PROGRAM_ALL = PROGRAM.replace("(val(f0, A), A > 2.0)", "(val(f0, A), A > 2.0 ; val(_N, V), V > 5.0)", 1)
+
+ISSUE_TICK_US = (229, 331)
+
 
 class NoiseWorld:
     """``n`` numeric percepts in [0, 1) each tick (so the deepest rule stays active)."""
 
     def __init__(self, n: int, seed: int = 0):
         self.n = n
+        self.names = [f"f{i}" for i in range(n)]
         self.rng = np.random.default_rng(seed)
 
     def percepts(self):
-        return {f"f{i}": float(v) for i, v in enumerate(self.rng.random(self.n))}
+        return dict(zip(self.names, self.rng.random(self.n).tolist()))
 
     def execute(self, action) -> bool:
         return True
 
 
-def timeit(fn, n):
-    t = time.perf_counter()
+def timeit(fn, n, clock=time.perf_counter):
+    t = clock()
     for _ in range(n):
         fn()
-    return (time.perf_counter() - t) / n
+    return (clock() - t) / n
+
+
+def both(fn, n, rounds=3):
+    """(CPU seconds, wall seconds) per call, the best of ``rounds``."""
+    cpu = min(timeit(fn, n, time.thread_time) for _ in range(rounds))
+    wall = min(timeit(fn, n) for _ in range(rounds))
+    return cpu, wall
 
 
 def main(argv=None):
@@ -63,37 +89,41 @@ def main(argv=None):
 
     from relnav.bridge import get_engine
     from relnav.tr.interpreter import Interpreter
-    from relnav.tr.program import load_programs_text, percept_facts
+    from relnav.tr.program import load_programs_text
     eng = get_engine()
-    it = Interpreter(load_programs_text(PROGRAM), engine=eng)
     world = NoiseWorld(a.facts)
-    it.run(world, "top", max_ticks=50, raise_on_error=False)     # warm up
-    t = time.perf_counter()
-    run = it.run(world, "top", max_ticks=a.ticks, raise_on_error=False)
-    per_tick = (time.perf_counter() - t) / len(run.ticks)
-    assert run.ticks[-1].path == (("top", 4), ("mid(b)", 3), ("low(b, c)", 3)), run.ticks[-1].path
+    rows = []
+    for label, text in (("interpreter tick (percepts + evaluate stack + act)", PROGRAM),
+                        ("interpreter tick, all percepts observed", PROGRAM_ALL)):
+        it = Interpreter(load_programs_text(text), engine=eng)
+        it.run(world, "top", max_ticks=50, raise_on_error=False)     # warm up
+        n = a.ticks
 
-    facts = percept_facts(world.percepts())
-    pyswip_bare = eng.pyswip_round_trip
-
+        def one_run(it=it, n=n):
+            run = it.run(world, "top", max_ticks=n, raise_on_error=False)
+            assert len(run.ticks) == n
+            assert run.ticks[-1].path == (("top", 4), ("mid(b)", 3), ("low(b, c)", 3)), run.ticks[-1].path
+        cpu, wall = both(one_run, 1)
+        rows.append((label, cpu / n, wall / n))
+        it.close()
+    wcpu, wwall = both(world.percepts, 2000)
+    rows.insert(1, ("  of which the world's percepts()", wcpu, wwall))
     for _ in range(200):
-        pyswip_bare()
-    raw = timeit(pyswip_bare, 2000)
-    bare = timeit(lambda: eng.query("true"), 2000)
-    setf = timeit(lambda: eng.set_facts(it.bm, facts), 500)
-    step = timeit(lambda: eng.once("relnav_tr:tr_step(PM, BM, top, 32, P)", PM=it.pm, BM=it.bm), 500)
-    it.close()
-    print(f"T-R interpreter, 3-level nested program, {a.facts}-fact belief store, {len(run.ticks)} ticks")
-    print("| measure | time per call | per second | x bare pyswip query |")
-    print("|---|---:|---:|---:|")
-    for name, s in (("interpreter tick (write beliefs + evaluate stack + act)", per_tick),
-                    ("bare pyswip query Prolog.query(\"X = 1\")", raw),
-                    ('bare bridge query eng.query("true")', bare),
-                    (f"bridge set_facts of the same {a.facts} beliefs (generic path)", setf),
-                    ("stack evaluation alone (tr_step/5)", step)):
-        print(f"| {name} | {1e6 * s:.0f} µs | {1 / s:,.0f} | {s / raw:.1f} |")
-    print(f"\ninterpreter: {1 / per_tick:,.0f} ticks/s; one tick costs {per_tick / raw:.1f} bare "
-          f"pyswip queries ({per_tick / bare:.1f} bare bridge queries)")
+        eng.pyswip_round_trip()
+    base = both(eng.pyswip_round_trip, 2000)
+    rows.append(("bare pyswip query Prolog.query(\"X = 1\") (baseline)", *base))
+    rows.append(('bare bridge query eng.query("true")', *both(lambda: eng.query("true"), 2000)))
+    rows.append(("bare bridge apply (relnav_bridge:max_term_depth/1)",
+                 *both(lambda: eng.apply("relnav_bridge", "max_term_depth", []), 2000)))
+    print(f"T-R interpreter, 3-level nested program, {a.facts} percepts, {a.ticks} ticks per run")
+    print("| measure | CPU per call | x bare pyswip (CPU) | wall per call | x bare pyswip (wall) |")
+    print("|---|---:|---:|---:|---:|")
+    for name, c, w in rows:
+        print(f"| {name} | {1e6 * c:.0f} us | {c / base[0]:.2f} | {1e6 * w:.0f} us | {w / base[1]:.2f} |")
+    tick = rows[0][1]
+    print(f"\none tick: {1e6 * tick:.0f} us CPU = {tick / base[0]:.2f} bare pyswip queries "
+          f"(issue's baseline: {ISSUE_TICK_US[0]}-{ISSUE_TICK_US[1]} us, 7.5x; target <= 100 us); "
+          f"without the world's percepts: {1e6 * (tick - wcpu):.0f} us")
     corner_worlds(a.ticks // 4)
 
 
