@@ -97,6 +97,50 @@ class ReadTerm:
 _lock = threading.Lock()
 _engine: "Engine | None" = None
 
+_READY = "complete"
+_LOCK = "compiling.lock"
+
+
+def _module_cache(files: list[Path], version: str) -> Path | None:
+    """The cache directory of the compiled modules for these sources and this Prolog,
+    or ``None`` when there is no usable cache."""
+    import hashlib
+
+    root = os.environ.get("RELNAV_CACHE_DIR")
+    if root is None:
+        base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+        root = os.path.join(base, "relnav")
+    if not root:
+        return None
+    h = hashlib.sha256(f"swipl {version}\n".encode())
+    for f in files:
+        h.update(f.name.encode() + b"\0" + f.read_bytes() + b"\0")
+    path = Path(root) / f"prolog-{h.hexdigest()[:16]}"
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    return path
+
+
+def _lock_cache(cache: Path) -> int | None:
+    """A lock on compiling into ``cache`` (a file descriptor), or ``None`` if another
+    process holds it (one left behind for more than two minutes is broken)."""
+    lock = cache / _LOCK
+    for _ in range(2):
+        try:
+            return os.open(lock, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+        except FileExistsError:
+            try:
+                if time.time() - lock.stat().st_mtime < 120:
+                    return None
+                lock.unlink()
+            except OSError:
+                return None
+        except OSError:
+            return None
+    return None
+
 #: Seconds between two looks of the watchdog at the running call's deadline (the
 #: wall-clock limit is enforced to about this precision).
 _WATCH_PERIOD = 0.05
@@ -190,8 +234,56 @@ class Engine:
         self._raw("set_prolog_flag(verbose_load, silent)")
         files = [PROLOG_DIR / f for f in CORE_MODULES]
         files += sorted(p for p in PROLOG_DIR.glob("*.pl") if p.name not in CORE_MODULES)
-        for path in files:
-            self._raw(f"use_module({term(str(path))})")
+        self._load_modules(files)
+
+    def _load_modules(self, files: list[Path]) -> None:
+        """Load relnav's Prolog modules, compiled (``.qlf``) from the cache when possible.
+
+        The compiled modules live in ``$RELNAV_CACHE_DIR`` (default
+        ``~/.cache/relnav``; empty: no cache) under a key of the module sources and
+        the SWI-Prolog version, so a changed source or Prolog is compiled afresh.
+        The first process to need a key compiles the modules there while loading
+        them (``qcompile/1``); a process that finds another one compiling, or no
+        writable cache, loads the sources.  Loading compiled modules skips
+        compiling relnav's clauses, about a third of consulting them.
+        """
+        version = str(self._raw("current_prolog_flag(version, V)")[0]["V"])
+        cache = _module_cache(files, version)
+        if cache is not None and (cache / _READY).exists():
+            for f in files:
+                self._raw(f"use_module({term(str(cache / f.stem))})")
+            return
+        lock = _lock_cache(cache) if cache is not None else None
+        if lock is None:
+            for f in files:
+                self._raw(f"use_module({term(str(f))})")
+            return
+        try:
+            for f in files:
+                (cache / f.name).write_bytes(f.read_bytes())
+        except OSError:
+            os.close(lock)
+            for f in files:
+                self._raw(f"use_module({term(str(f))})")
+            return
+        try:
+            compiled = True
+            for f in files:
+                if compiled:
+                    try:
+                        self._raw(f"qcompile({term(str(cache / f.name))})")
+                        continue
+                    except PrologError:          # e.g. the cache filled up: go on from source
+                        compiled = False
+                self._raw(f"use_module({term(str(cache / f.name))})")
+            if compiled:
+                (cache / _READY).write_text(version + "\n")
+        finally:
+            os.close(lock)
+            try:
+                os.unlink(cache / _LOCK)
+            except OSError:
+                pass
 
     # -- low level -------------------------------------------------------------
     def _raw(self, text: str) -> list[dict]:

@@ -266,3 +266,23 @@ def test_halt_cannot_end_the_process():
             "print(e.holds('true'))\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and r.stdout.split() == ["UserCodeError", "True"], (r.stdout, r.stderr)
+
+
+def test_compiled_module_cache(tmp_path):
+    """The first engine compiles relnav's modules into the cache; later ones load them."""
+    import os
+    import subprocess
+    import sys
+    code = ("from relnav.bridge import get_engine\n"
+            "e = get_engine()\n"
+            "print(e.value('relnav_bridge:max_term_depth(D)', 'D'))\n")
+    for cache in (tmp_path / "cache", "/proc/no-such-cache", ""):
+        env = dict(os.environ, RELNAV_CACHE_DIR=str(cache))
+        for _ in range(2):
+            r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                               timeout=120, env=env)
+            assert r.returncode == 0 and r.stdout.strip() == "5000", r.stderr
+    dirs = list((tmp_path / "cache").iterdir())
+    assert len(dirs) == 1 and (dirs[0] / "complete").exists()
+    assert sorted(p.name for p in dirs[0].glob("*.qlf")) == sorted(
+        p.with_suffix(".qlf").name for p in dirs[0].glob("*.pl"))

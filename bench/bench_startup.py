@@ -1,0 +1,119 @@
+"""Benchmark: ``relnav tilde`` on a 400-example set, start-up against its floor.
+
+    python bench/bench_startup.py [--examples 400] [--runs 5]
+
+Issue 15's row: ``relnav tilde`` on ACE's Bongard set took 1.40 s of wall time for
+0.20 s of induction; the target is <= 0.5 s wall, "start-up paid once; induction
+as now".  The set here is the synthetic Bongard set in ACE's key layout
+(``relnav.tilde.synth.ace_bongard``) with ``--examples`` examples.  Every
+figure is the best of ``--runs`` fresh processes, as wall time and as CPU time
+(user + system of the child): the machine is shared (2 cores, several users), so
+wall times are inflated by load and the CPU times are the ones to compare.  The
+baselines, measured in the same run, are the floor any relnav command stands
+on: a bare Python (``python -c pass``) and a bare embedded SWI-Prolog
+(``import pyswip``, which boots Prolog).
+
+Where the start-up went (``python -X importtime`` and CPU time per phase, the
+phase table below): the command line imported every subcommand's module to
+register its options, and so numpy and networkx (``relnav.navigation``), about
+0.2 s; the engine consulted relnav's Prolog modules, about 0.1 s CPU, 40% of it
+loading library(http/json) (now gone from the bridge, which writes its JSON
+itself) and library(sandbox) (the safe reader's); the tilde modules import numpy
+(about 0.08 s).  The subcommand registration belongs to relnav/cli.py and the
+numpy import to the learner: the rows "import + register subcommands" and "tilde
+modules" are theirs to shrink.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ISSUE_WALL_S = 1.40
+TARGET_WALL_S = 0.5
+
+PHASES = r"""
+import json, sys, time
+t = [time.process_time()]
+import relnav.cli
+relnav.cli.build_parser()
+t.append(time.process_time())
+import pyswip
+t.append(time.process_time())
+from relnav.bridge import get_engine
+get_engine()
+t.append(time.process_time())
+import relnav.tilde.cli, relnav.tilde.data, relnav.tilde.learner
+t.append(time.process_time())
+heavy = sorted({m.split('.')[0] for m in sys.modules} & {'numpy', 'scipy', 'networkx', 'matplotlib'})
+print(json.dumps({"d": [b - a for a, b in zip(t, t[1:])], "heavy": heavy}))
+"""
+
+
+def _run(cmd: list[str], cwd: str | None = None) -> tuple[float, float, str]:
+    """(wall s, CPU s of the child, stdout) of one fresh process."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t = time.perf_counter()
+    out = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, check=True).stdout
+    wall = time.perf_counter() - t
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    return wall, cpu, out
+
+
+def _best(cmd: list[str], runs: int, cwd: str | None = None) -> tuple[float, float, str]:
+    res = [_run(cmd, cwd) for _ in range(runs)]
+    return min(r[0] for r in res), min(r[1] for r in res), res[-1][2]
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--examples", type=int, default=400)
+    ap.add_argument("--runs", type=int, default=5)
+    a = ap.parse_args(argv)
+
+    from relnav.tilde import synth
+
+    py = sys.executable
+    relnav = str(Path(py).with_name("relnav"))
+    cmd = [relnav] if os.path.exists(relnav) else [py, "-m", "relnav.cli"]
+    with tempfile.TemporaryDirectory() as d:
+        s = synth.write_dataset(d, f"bongard{a.examples}", synth.ace_bongard(a.examples, 0))
+        rows = [("python -c pass", *_best([py, "-c", "pass"], a.runs)[:2]),
+                ("python -c 'import pyswip' (boots SWI-Prolog: the floor)",
+                 *_best([py, "-c", "import pyswip"], a.runs)[:2]),
+                ("relnav's engine: get_engine()",
+                 *_best([py, "-c", "from relnav.bridge import get_engine; get_engine()"], a.runs)[:2])]
+        wall, cpu, out = _best(cmd + ["tilde", str(s), "--json"], a.runs, cwd=d)
+        info = json.loads(out)
+        rows.append((f"relnav tilde ({info['examples']} examples, {info['facts']} facts)", wall, cpu))
+        phases = [json.loads(_run([py, "-c", PHASES])[2]) for _ in range(a.runs)]
+    floor_wall, floor_cpu = rows[1][1], rows[1][2]
+    print(f"relnav tilde start-up, best of {a.runs} fresh processes each")
+    print("| process | wall | x floor (wall) | CPU | x floor (CPU) |")
+    print("|---|---:|---:|---:|---:|")
+    for name, w, c in rows:
+        print(f"| {name} | {w:.3f} s | {w / floor_wall:.1f} | {c:.3f} s | {c / floor_cpu:.1f} |")
+    ind = float(info["induction_seconds"])
+    print(f"\nrelnav tilde: {wall:.2f} s wall (issue: {ISSUE_WALL_S:.2f} s; target <= {TARGET_WALL_S} s), "
+          f"{cpu:.2f} s CPU; induction {ind:.3f} s, so start-up and output {wall - ind:.2f} s wall")
+    names = ("import relnav.cli + register subcommands", "import pyswip (SWI-Prolog boot)",
+             "consult relnav's Prolog modules", "tilde modules")
+    best = [min(p["d"][i] for p in phases) for i in range(len(names))]
+    print("\nCPU per start-up phase (in one process, best of runs)")
+    print("| phase | CPU |")
+    print("|---|---:|")
+    for n, v in zip(names, best):
+        print(f"| {n} | {v:.3f} s |")
+    print(f"\nheavy libraries imported at start-up: {', '.join(phases[-1]['heavy']) or 'none'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
