@@ -8,7 +8,8 @@ values put through the C interface, for calls made at every step of a run.
 Every call:
 
 * runs under an inference limit (``call_with_inference_limit/3``) and a
-  wall-clock limit (an alarm: sleeping costs no inferences); exceeding either
+  wall-clock limit (sleeping costs no inferences; a watchdog thread signals a
+  call past its deadline, see :func:`_watch`); exceeding either
   raises :class:`~relnav.errors.ResourceLimitError` naming the limit.  The
   defaults are :data:`DEFAULT_INFERENCE_LIMIT` and :data:`DEFAULT_TIME_LIMIT`
   seconds, overridden by the environment variables ``RELNAV_INFERENCE_LIMIT``
