@@ -286,3 +286,20 @@ def test_compiled_module_cache(tmp_path):
     assert len(dirs) == 1 and (dirs[0] / "complete").exists()
     assert sorted(p.name for p in dirs[0].glob("*.qlf")) == sorted(
         p.with_suffix(".qlf").name for p in dirs[0].glob("*.pl"))
+
+
+def test_blocking_open_is_bounded_by_the_wall_clock_limit(engine, tmp_path):
+    import os
+    import time
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    old = engine.time_limit
+    engine.time_limit = 0.5
+    try:
+        t = time.perf_counter()
+        with pytest.raises(ResourceLimitError, match="wall-clock"):
+            engine.query("open(F, read, S), read(S, _), close(S)", F=str(fifo))
+        assert time.perf_counter() - t < 10
+    finally:
+        engine.time_limit = old
+    assert engine.holds("true")
