@@ -1,4 +1,4 @@
-"""Learned navigation trees as T-R programs (relnav/tr/from_tree.py)."""
+"""Learned navigation trees as T-R programs (relnav/navigation/tr_program.py)."""
 from pathlib import Path
 
 import pytest
@@ -6,7 +6,7 @@ import pytest
 pytest.importorskip("relnav.bridge")
 
 from relnav.prolog_text import term  # noqa: E402
-from relnav.tr.from_tree import (NO_MOVE, NavigationWorld, compare, decide,  # noqa: E402
+from relnav.navigation.tr_program import (NO_MOVE, NavigationWorld, compare, decide,  # noqa: E402
                                  navigation_model, tree_program)
 from relnav.tr.program import load_programs_text, pretty  # noqa: E402
 
@@ -15,7 +15,7 @@ WORLDS = sorted((Path(__file__).resolve().parent.parent / "relnav" / "worlds").g
 
 @pytest.fixture(scope="module")
 def policy(engine):
-    from relnav.tilde.navpolicy import learn_policy
+    from relnav.navigation.treepolicy import learn_policy
     return learn_policy()           # the built-in training buildings (E1's training set)
 
 
@@ -58,8 +58,7 @@ def test_runs_on_the_hotel_with_the_interpreter(engine, policy, converted):
     from relnav.loading import read_world
     from relnav.tr.interpreter import Interpreter
     world = read_world("hotel_h", engine)
-    it = Interpreter(load_programs_text(converted.text))
-    try:
+    with Interpreter(load_programs_text(converted.text)) as it:
         for start in world.places:
             nw = NavigationWorld(world, start)
             run = it.run(nw, "navigate", max_ticks=40, raise_on_error=False)
@@ -70,8 +69,6 @@ def test_runs_on_the_hotel_with_the_interpreter(engine, policy, converted):
                 assert (nxt == place and not acts) or nxt in {str(a.args[-1]) for a in acts}
             if run.status == "goal":
                 assert nw.place in world.goals()
-    finally:
-        it.close()
 
 
 def nw_view(world, place):
