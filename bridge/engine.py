@@ -1,7 +1,8 @@
 """The one narrow door between Python and SWI-Prolog.
 
-:class:`Engine` is the only code in relnav that talks to pyswip.  It consults
-the package's Prolog modules once, and answers goals given as Prolog text with
+:class:`Engine` is the only code in relnav that talks to pyswip.  It loads
+the package's core Prolog modules at start (the others when a call first names
+them, compiled ``.qlf`` files from a cache when it can), and answers goals given as Prolog text with
 Python values passed as *bindings* (written by :func:`relnav.prolog_text.term`,
 never pasted into the goal); :meth:`Engine.apply` calls one predicate with
 values put through the C interface, for calls made at every step of a run.
@@ -53,9 +54,9 @@ from relnav.prolog_text import Compound, String, json_term_hook, term
 #: The package's Prolog modules (package data of ``relnav.prolog``).
 PROLOG_DIR = Path(str(importlib.resources.files("relnav.prolog")))
 
-#: Prolog modules consulted at start-up, in dependency order; every other
-#: module file in the prolog directory is consulted after them.
-CORE_MODULES = ("relnav_bridge.pl", "relnav_read.pl")
+#: Prolog modules loaded at start-up, in dependency order; every other module
+#: file in the prolog directory is loaded when a call first names it.
+CORE_MODULES = ("relnav_bridge.pl", "relnav_read.pl", "relnav_data_lib.pl")
 
 #: Inferences one bridge call may use (``RELNAV_INFERENCE_LIMIT`` overrides it).
 DEFAULT_INFERENCE_LIMIT = 200_000_000
@@ -233,6 +234,7 @@ class Engine:
         self._ptid = 1                        # and its Prolog thread id
         self._watchdog: threading.Thread | None = None
         self._raw("set_prolog_flag(verbose_load, silent)")
+        self._lazy: dict[str, Path] = {}      # module name -> file, loaded on first use
         files = [PROLOG_DIR / f for f in CORE_MODULES]
         files += sorted(p for p in PROLOG_DIR.glob("*.pl") if p.name not in CORE_MODULES)
         self._load_modules(files)
@@ -251,21 +253,18 @@ class Engine:
         version = str(self._raw("current_prolog_flag(version, V)")[0]["V"])
         cache = _module_cache(files, version)
         if cache is not None and (cache / _READY).exists():
-            for f in files:
-                self._raw(f"use_module({term(str(cache / f.stem))})")
+            self._load_lazily([cache / f.stem for f in files])
             return
         lock = _lock_cache(cache) if cache is not None else None
         if lock is None:
-            for f in files:
-                self._raw(f"use_module({term(str(f))})")
+            self._load_lazily(files)
             return
         try:
             for f in files:
                 (cache / f.name).write_bytes(f.read_bytes())
         except OSError:
             os.close(lock)
-            for f in files:
-                self._raw(f"use_module({term(str(f))})")
+            self._load_lazily(files)
             return
         try:
             compiled = True
@@ -285,6 +284,25 @@ class Engine:
                 os.unlink(cache / _LOCK)
             except OSError:
                 pass
+
+    def _load_lazily(self, paths: list[Path]) -> None:
+        """Load the core modules now and every other one when a call first names it.
+
+        A call names a module by writing ``relnav_x:`` in its goal text or by
+        :meth:`apply` on it; relnav's Prolog modules refer to each other only
+        through the core modules, so that is the only way to reach them.
+        """
+        core = {Path(c).stem for c in CORE_MODULES}
+        for path in paths:
+            if path.stem in core:
+                self._raw(f"use_module({term(str(path))})")
+            else:
+                self._lazy[path.stem] = path
+
+    def _need(self, text: str) -> None:
+        """Load the lazily loaded modules ``text`` names (see :meth:`_load_lazily`)."""
+        for name in [n for n in self._lazy if n in text]:
+            self._raw(f"use_module({term(str(self._lazy.pop(name)))})")
 
     # -- low level -------------------------------------------------------------
     def _raw(self, text: str) -> list[dict]:
@@ -327,6 +345,8 @@ class Engine:
         lim = self.inference_limit if limit is None else int(limit)
         pairs = "[" + ", ".join(f"bind({term(k)}, {term(v)})" for k, v in bindings.items()) + "]"
         text = f"{pred}({term(module)}, {term(String(goal))}, {pairs}, {extra}limits({lim}, {self._secs!r}))"
+        if self._lazy:
+            self._need(module + ":" + goal)
         if self._secs:
             self._arm(self._secs)
             try:
@@ -402,6 +422,8 @@ class Engine:
         which it must not change.
         """
         lim = self.inference_limit if limit is None else int(limit)
+        if module in self._lazy:
+            self._need(module)
         secs = self._secs
         if secs:
             self._arm(secs)
