@@ -14,17 +14,17 @@ on: a bare Python (``python -c pass``) and a bare embedded SWI-Prolog
 (``import pyswip``, which boots Prolog).
 
 Where the start-up went (``python -X importtime`` and CPU time per phase, the
-phase table below): the command line imported every subcommand's module to
-register its options, and so numpy and networkx (``relnav.navigation``), about
-0.2 s; the engine consulted all of relnav's Prolog modules, about 0.1 s CPU: loading
-library(http/json) (now gone from the bridge, which writes its JSON itself),
-library(sandbox) (the safe reader's, about 0.035 s) and library(readutil)
-(relnav_world's, about 0.015 s), and compiling relnav's clauses (a third of
-the rest).  Now the engine loads only the core modules at start, the others when
-a call first names them, and loads them compiled (``.qlf``, cached per source
-and SWI-Prolog version).  The tilde modules import numpy (about 0.08 s).  The subcommand registration belongs to relnav/cli.py and the
-numpy import to the learner: the rows "import + register subcommands" and "tilde
-modules" are theirs to shrink.
+phase table below), at 1.4 s: the command line imported every subcommand's module
+to register its options, and with them numpy and networkx, about 0.2 s CPU (the
+command line now registers lazily: row "import relnav.cli + register
+subcommands"); the engine consulted all of relnav's Prolog modules, about 0.1 s
+CPU: loading library(http/json) (now gone from the bridge, which writes its JSON
+itself), library(sandbox) (the safe reader's, about 0.035 s) and
+library(readutil) (relnav_world's, about 0.015 s), and compiling relnav's clauses
+(a third of the rest).  Now the engine loads only the core modules at start, the
+others when a call first names them, and loads them compiled (``.qlf``, cached
+per source and SWI-Prolog version).  The tilde modules import numpy (about
+0.08 s); reading the knowledge base and writing the answer are the rest.
 """
 from __future__ import annotations
 
