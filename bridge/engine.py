@@ -559,6 +559,7 @@ class _CCall:
         self._put_parsed.argtypes = [core.term_t, ctypes.c_int, ctypes.c_size_t, ctypes.c_char_p]
         self._put_parsed.restype = ctypes.c_int
         self._limits = core.PL_new_functor(core.PL_new_atom(b"limits"), 2)
+        self._functors: dict = {}
         self._cons_v = lib.PL_cons_functor_v
         self._exception = core.PL_exception
         self._atom = core.PL_ATOM | core.REP_UTF8
@@ -628,6 +629,25 @@ class _CCall:
                     put(head, v)
                 cons(t, head, t)
         elif tp is Compound:
+            name, cargs = value
+            if cargs and all((type(a) is float and a - a == 0.0)
+                             or (type(a) is int and -2 ** 63 <= a < 2 ** 63) for a in cargs):
+                # a compound of numbers (a tick's values): put argument by argument,
+                # nothing parsed and no list cells
+                core = self._core
+                refs = core.PL_new_term_refs(len(cargs))
+                put_float, put_int = self._put_float, self._put_int64
+                for i, a in enumerate(cargs):
+                    if type(a) is float:
+                        put_float(refs + i, a)
+                    else:
+                        put_int(refs + i, a)
+                f = self._functors.get((name, len(cargs)))
+                if f is None:
+                    f = self._functors[(name, len(cargs))] = core.PL_new_functor(
+                        core.PL_new_atom(name.encode("utf-8")), len(cargs))
+                self._cons_v(t, f, refs)
+                return
             data = term(value).encode("utf-8")
             if not self._put_parsed(t, self._core.REP_UTF8, len(data), data):
                 raise PrologError(f"apply(): cannot pass {value!r} to Prolog")

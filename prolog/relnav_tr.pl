@@ -104,8 +104,9 @@ descend(PM, Src, Call, Seen, Depth, Path) :-
 %!  tr_tick(+PM, +BM, +Names, +Values, +Atoms, +Root, +MaxDepth, -Path) is det.
 %
 %   The interpreter's fast path: tr_step/5 with the beliefs `val(Name,
-%   Value)` for the paired lists Names/Values and the atoms in Atoms (true
-%   boolean percepts), and no others.  Names = `same` reuses the previous
+%   Value)` for the paired lists Names/Values (Values may also be a compound
+%   `v(Value, ...)`) and the atoms in Atoms (true boolean percepts), and no
+%   others.  Names = `same` reuses the previous
 %   tick's names for BM.  The beliefs are not asserted: they are the source
 %   `tick(BM, Values, Atoms)` (Values as one term, looked up through the
 %   names' index), so a tick costs no database changes.  tr_clear_beliefs/1
@@ -122,7 +123,10 @@ tr_tick(PM, BM, Names, Values, Atoms, Root, MaxDepth, Path) :-
         forall(nth1(I, Names, N), assertz(tick_index(BM, N, I)))
     ),
     must_be(list, Atoms),
-    VT =.. [v|Values],
+    (   compound(Values), \+ is_list(Values)
+    ->  VT = Values
+    ;   VT =.. [v|Values]
+    ),
     nb_setval(relnav_tr_nn, []),
     descend(PM, tick(BM, VT, Atoms), Root, [], MaxDepth, Path).
 

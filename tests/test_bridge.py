@@ -303,3 +303,10 @@ def test_blocking_open_is_bounded_by_the_wall_clock_limit(engine, tmp_path):
     finally:
         engine.time_limit = old
     assert engine.holds("true")
+
+
+def test_apply_puts_compounds_of_numbers_directly(engine):
+    v = Compound("v", (1.5, 2, -3, 2 ** 62, 0.1))
+    assert engine.apply("system", "copy_term", [v]) == v
+    mixed = Compound("v", (1.5, True, "a b", [1]))
+    assert engine.apply("system", "copy_term", [mixed]) == Compound("v", (1.5, "true", "a b", [1]))

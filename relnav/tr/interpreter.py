@@ -136,8 +136,9 @@ class Interpreter:
                 self._slow = False
             same = names == self._names
             self._names = names
+            vals = Compound("v", tuple(values)) if values else []
             return list(self.eng.apply("relnav_tr", "tr_tick",
-                                       [self.pm, self.bm, "same" if same else list(names), values,
+                                       [self.pm, self.bm, "same" if same else list(names), vals,
                                         atoms, root, self.max_depth], memo=self._paths))
         if not self._slow:
             self.eng.once("relnav_tr:tr_clear_beliefs(BM)", BM=self.bm)
