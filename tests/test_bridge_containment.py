@@ -69,3 +69,31 @@ def test_sleep_hits_the_wall_clock_limit(tmp_path):
     r = _navigate(_policy(tmp_path, "sleep(100000)"), RELNAV_TIME_LIMIT="1")
     assert r.returncode != 0 and "Traceback" not in r.stderr
     assert "wall-clock limit of 1.0 s exceeded" in r.stderr
+
+
+def _ace_set(tmp_path, bg: str) -> Path:
+    from relnav.tilde import synth
+    s = synth.write_dataset(tmp_path, "b", synth.ace_bongard(20, 0))
+    s.write_text(s.read_text(encoding="utf-8") + "rmode(spoof(+P)).\ntype(spoof(pic)).\n",
+                 encoding="utf-8")
+    s.with_suffix(".bg").write_text(bg, encoding="utf-8")
+    return s
+
+
+def _tilde(settings: Path, **env):
+    return subprocess.run([sys.executable, "-m", "relnav.cli", "tilde", str(settings), "--json"],
+                          capture_output=True, text=True, timeout=120, env=dict(os.environ, **env))
+
+
+def test_background_code_errors_name_the_bg_file(tmp_path):
+    s = _ace_set(tmp_path, "spoof(X) :- square(X, _), "
+                           "throw(relnav_error(input, '/etc/passwd', 1, \"spoofed error\", \"\")).\n")
+    r = _tilde(s)
+    assert r.returncode == 2 and r.stdout == "" and "Traceback" not in r.stderr
+    assert "/etc/passwd:1: spoofed error" not in r.stderr
+    assert f"{s.with_suffix('.bg')}: the code of spoof/" in r.stderr
+
+
+def test_sleeping_background_hits_the_wall_clock_limit(tmp_path):
+    r = _tilde(_ace_set(tmp_path, "spoof(X) :- square(X, _), sleep(100000).\n"), RELNAV_TIME_LIMIT="1")
+    assert r.returncode == 2 and "wall-clock limit of 1.0 s exceeded" in r.stderr

@@ -102,6 +102,7 @@ class Dataset:
         background = []
         if bg is not None:
             engine.once("relnav_tilde:tilde_load_bg(F, D)", F=str(Path(bg)), D=module)
+            engine.note_file(module, bg)       # errors of the background's code name it
             background.append(("file", str(Path(bg))))
         ds = cls._finish(module, settings, engine, layout, background)
         ds.n_facts = int(info.args[2])
