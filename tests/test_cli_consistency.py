@@ -310,7 +310,7 @@ def test_show_of_a_world_file_is_read_through_prolog(tmp_path):
     w.write_text("world(w).\nro(a).\nmain(b).\ncon(a, b).\n")
     r = relnav("show", str(w), env={"RELNAV_CACHE_DIR": str(tmp_path / "c")})
     assert r.returncode == 0 and "a          ro     -> b" in r.stdout
-    assert not (tmp_path / "c").exists()
+    assert not list((tmp_path / "c").glob("world-*"))   # only built-in worlds are cached
     w.write_text("world(w).\nro(a).\ncon(a, b).\n")
     r = relnav("show", str(w))
     assert r.returncode == 2 and "w.pl" in r.stderr
