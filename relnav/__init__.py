@@ -32,7 +32,15 @@ checks every import, including those inside functions.
 11. Command lines: ``relnav.cli``, ``relnav.demo`` and every ``cli`` module.  They
     may import any library module, parse arguments and print; only ``relnav.cli``
     imports the other command-line modules.
+
+Python façade (imported on first use, :mod:`relnav.api`): :func:`load_world`,
+:func:`learn_policy`, :func:`navigate`, :func:`compare`.
 """
 __version__ = "0.1.0"
 
 from .errors import RelnavError  # noqa: F401
+from .facade import lazy_facade
+
+__getattr__, __dir__, _api = lazy_facade(__name__, {"api": ("compare", "learn_policy", "load_world",
+                                                            "navigate")})
+__all__ = ["RelnavError", *_api]

@@ -5,9 +5,10 @@
 2. Learn a relational decision tree (TILDE-style) from the optimal traces of
    the two E2 training buildings; print the tree and its Prolog program.
 3. On the unseen building ``e2_test``, from every non-goal place, run the
-   optimal path (full map), the tree-guided robot (unknown map) and
-   uninformed LRTA*, ``--runs`` times each (seeded), and print mean ± sd steps
-   next to the paper's figures, with Welch's t-test policy vs LRTA*.
+   optimal path (full map), the tree-guided robot (unknown map) with the paper's
+   §IV-A executor and with the bounded one, and uninformed LRTA*, ``--runs``
+   times each (seeded), and print mean ± sd steps next to the paper's figures,
+   with Welch's t-test policy (paper executor) vs LRTA*.
 
 ``--out FILE`` also saves the learned policy program.
 """
@@ -17,7 +18,7 @@ TRAIN = ("e2_train_1", "e2_train_2")
 TEST = "e2_test"
 #: Cocora et al. (2006), §IV-C: steps on the unseen building (mean, sd).
 PUBLISHED = {"optimal": (3.1, 0.99), "policy": (4.9, 2.18), "lrta": (30.7, 18.25)}
-NAMES = {"optimal": "optimal path (full map)", "policy": "learned policy (unknown map)",
+NAMES = {"optimal": "optimal path (full map)", "policy": "learned policy (paper executor)",
          "lrta": "uninformed LRTA* (unknown map)"}
 
 
@@ -59,7 +60,10 @@ def _navigate(pol, runs: int, seed: int) -> None:
 
     w = read_world(TEST)
     starts = select_starts(w, "all")
-    data = compare(w, pol, starts, runs=runs, seed=seed, methods=("optimal", "policy", "lrta"))
+    data = compare(w, pol, starts, runs=runs, seed=seed, methods=("optimal", "policy", "lrta"),
+                   executor="paper")
+    bounded = compare(w, pol, starts, runs=runs, seed=seed, methods=("policy",),
+                      executor="bounded")["policy"]
     print(f"\n== 3. unseen building {TEST}: {len(w.places)} places, {len(starts)} starts, "
           f"{runs} runs per start (seed {seed}), step limit {data['max_steps']}")
     print(f"  {'method':<32} {'steps mean ± sd':>16} {'reached':>9}   paper")
@@ -68,6 +72,8 @@ def _navigate(pol, runs: int, seed: int) -> None:
         ms = "-" if r["mean"] is None else f"{r['mean']:.2f} ± {r['sd']:.2f}"
         pm, psd = PUBLISHED[m]
         print(f"  {NAMES[m]:<32} {ms:>16} {r['reached']:>4}/{r['runs']:<4}   {pm} ± {psd}")
+    bs = "-" if bounded["mean"] is None else f"{bounded['mean']:.2f} ± {bounded['sd']:.2f}"
+    print(f"  {'  same policy, bounded executor':<32} {bs:>16} {bounded['reached']:>4}/{bounded['runs']:<4}")
     pv = data["policy_vs_lrta"]
     p = "n/a" if pv["p"] is None else f"{pv['p']:.3g}"
     print(f"  policy vs LRTA*: Welch t-test p = {p}; LRTA* needed fewer steps than the policy in "

@@ -29,7 +29,16 @@ def test_importing_a_facade_imports_no_submodule(name):
     assert out.stdout.strip() == "[]"
 
 
-@pytest.mark.parametrize("name", ("relnav.mdp",))
+def test_top_level_facade_is_lazy():
+    import relnav
+
+    assert set(relnav.__all__) == {"RelnavError", "compare", "learn_policy", "load_world", "navigate"}
+    code = "import sys, relnav; print(sorted(m for m in sys.modules if m.startswith('relnav.')))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "['relnav.errors', 'relnav.facade']"
+
+
+@pytest.mark.parametrize("name", ("relnav.mdp", "relnav.api"))
 def test_doctests(name):
     res = doctest.testmod(importlib.import_module(name))
     assert res.attempted > 0 and res.failed == 0

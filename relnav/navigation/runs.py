@@ -2,10 +2,12 @@
 the comparison of every method from many starts, and the JSON form of a run.
 
 :data:`RUNNERS` maps a method name to its runner (as pyperplan's ``SEARCHES``):
-``policy`` is the §IV-A executor (:func:`~relnav.navigation.executor.navigate`),
+``policy`` is a policy-guided executor -- ``executor="bounded"`` (the default,
+:func:`~relnav.navigation.bounded.navigate_bounded`) or ``"paper"`` (the §IV-A
+procedure, :func:`~relnav.navigation.executor.navigate`; see :data:`EXECUTORS`) --,
 ``lrta`` uninformed LRTA*, ``optimal`` the shortest path with the full map and
 ``random`` a random walk.  Every runner takes ``(world, start, *, policy, seed,
-max_steps, noise, strategy, on_enter)`` and returns a
+max_steps, noise, strategy, on_enter, executor)`` and returns a
 :class:`~relnav.navigation.executor.NavResult`; ``on_enter(here, there)`` is called
 before every place entered (the optimal path and the random walk are computed
 first and then followed).
@@ -26,9 +28,12 @@ import numpy as np
 from ..errors import InputError
 from ..stats import mean_sd, welch_tp
 from .baselines import lrta_star, optimal_path, optimal_steps, random_walk
-from .executor import default_max_steps, navigate
+from .bounded import EXECUTORS
+from .executor import default_max_steps
 
 METHODS = ("optimal", "policy", "lrta", "random")
+#: The executor of method ``policy`` when none is named: the bounded one (users' default).
+DEFAULT_EXECUTOR = "bounded"
 BUILTIN_POLICIES = ("builtin:label-preference", "builtin:all-neighbours")
 #: Methods whose runs do not depend on the seed (run once per start by :func:`compare`).
 DETERMINISTIC = frozenset({"optimal"})
@@ -62,20 +67,20 @@ def _follow(res, on_enter):
     return res
 
 
-def _run_policy(world, start, *, policy, seed, max_steps, noise, strategy, on_enter):
-    return navigate(world, policy, start, seed=seed, max_steps=max_steps, noise=noise,
-                    strategy=strategy, on_enter=on_enter)
+def _run_policy(world, start, *, policy, seed, max_steps, noise, strategy, on_enter, executor):
+    return EXECUTORS[executor](world, policy, start, seed=seed, max_steps=max_steps, noise=noise,
+                               strategy=strategy, on_enter=on_enter)
 
 
-def _run_lrta(world, start, *, policy, seed, max_steps, noise, strategy, on_enter):
+def _run_lrta(world, start, *, policy, seed, max_steps, noise, strategy, on_enter, executor):
     return lrta_star(world, start, seed=seed, max_steps=max_steps, on_enter=on_enter)
 
 
-def _run_optimal(world, start, *, policy, seed, max_steps, noise, strategy, on_enter):
+def _run_optimal(world, start, *, policy, seed, max_steps, noise, strategy, on_enter, executor):
     return _follow(optimal_path(world, start), on_enter)
 
 
-def _run_random(world, start, *, policy, seed, max_steps, noise, strategy, on_enter):
+def _run_random(world, start, *, policy, seed, max_steps, noise, strategy, on_enter, executor):
     return _follow(random_walk(world, start, seed=seed, max_steps=max_steps), on_enter)
 
 
@@ -83,21 +88,25 @@ RUNNERS: dict[str, Callable] = {"optimal": _run_optimal, "policy": _run_policy,
                                 "lrta": _run_lrta, "random": _run_random}
 
 
-def check_method(method: str, policy=None, methods=METHODS) -> None:
+def check_method(method: str, policy=None, methods=METHODS, executor: str = DEFAULT_EXECUTOR) -> None:
     """Raise :class:`InputError` unless ``method`` is one of ``methods`` and has what it needs."""
     if method not in methods or method not in RUNNERS:
         raise InputError(f"unknown method {method!r} (use {', '.join(methods)})")
+    if executor not in EXECUTORS:
+        raise InputError(f"unknown executor {executor!r} (use {', '.join(EXECUTORS)})")
     if method == "policy" and policy is None:
         raise InputError("method 'policy' needs a policy (--policy)")
 
 
 def run_method(world, method: str, start: str, *, policy=None, seed: int = 0,
                max_steps: int | None = None, noise: float = 0.0, strategy: int = 1,
-               on_enter: Callable[[str, str], None] | None = None):
-    """One run of ``method`` (a key of :data:`RUNNERS`) from ``start`` -> NavResult."""
-    check_method(method, policy)
+               on_enter: Callable[[str, str], None] | None = None,
+               executor: str = DEFAULT_EXECUTOR):
+    """One run of ``method`` (a key of :data:`RUNNERS`) from ``start`` -> NavResult;
+    ``executor`` (a key of :data:`EXECUTORS`) runs method ``policy``."""
+    check_method(method, policy, executor=executor)
     return RUNNERS[method](world, start, policy=policy, seed=seed, max_steps=max_steps,
-                           noise=noise, strategy=strategy, on_enter=on_enter)
+                           noise=noise, strategy=strategy, on_enter=on_enter, executor=executor)
 
 
 def run_seed(seed: int, k: int, method: str, start: str) -> int:
@@ -148,8 +157,10 @@ def select_starts(world, spec: str) -> list[str]:
 
 
 def compare(world, policy, starts: list[str], *, runs: int = 10, seed: int = 0,
-            max_steps: int | None = None, methods=METHODS) -> dict:
-    """Every method from every start, ``runs`` times (optimal once per start).
+            max_steps: int | None = None, methods=METHODS,
+            executor: str = DEFAULT_EXECUTOR) -> dict:
+    """Every method from every start, ``runs`` times (optimal once per start);
+    ``executor`` runs method ``policy``.
 
     Returns the ``relnav compare --json`` object: per method ``mean`` and ``sd`` of
     the steps of the runs that reached the goal, ``reached`` (count), ``runs`` and
@@ -172,7 +183,8 @@ def compare(world, policy, starts: list[str], *, runs: int = 10, seed: int = 0,
         for s in starts:
             here = []
             for k in range(k_runs):
-                r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s), max_steps=limit)
+                r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s), max_steps=limit,
+                               executor=executor)
                 n += 1
                 cell[(s, k)] = r.steps if r.reached else None
                 if r.reached:
@@ -183,7 +195,7 @@ def compare(world, policy, starts: list[str], *, runs: int = 10, seed: int = 0,
         out[m] = {"mean": mean, "sd": sd, "reached": len(ok), "runs": n, "per_start": per_start}
         steps_of[m] = cell
     meta: dict[str, Any] = {"world": world.name, "starts": list(starts), "runs_per_start": runs,
-                            "seed": seed, "max_steps": limit}
+                            "seed": seed, "max_steps": limit, "executor": executor}
     if "policy" in steps_of and "lrta" in steps_of:
         meta["policy_vs_lrta"] = _policy_vs_lrta(steps_of["policy"], steps_of["lrta"], limit)
     return {**out, **meta}

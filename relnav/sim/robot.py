@@ -89,15 +89,15 @@ def summary(res: DriveResult) -> str:
 def drive(world: World, policy=None, start: str | None = None, *, method: str = "policy",
           seed: int = 0, max_steps: int | None = None, planner: str = "astar",
           backend: str = "auto", noise: float = 0.0, strategy: int = 1,
-          grid_resolution: float = 0.2) -> DriveResult:
-    """Run ``method`` (``policy``, ``lrta`` or ``optimal``) from ``start`` and drive a simulated
-    robot along every place it enters (see the module docstring)."""
+          grid_resolution: float = 0.2, executor: str = "bounded") -> DriveResult:
+    """Run ``method`` (``policy``, ``lrta`` or ``optimal``; ``executor`` runs ``policy``) from
+    ``start`` and drive a simulated robot along every place it enters (see the module docstring)."""
     from ..navigation.baselines import optimal_steps
     from ..navigation.executor import check_run_args
     from ..navigation.runs import check_method, run_method
 
     start, max_steps = check_run_args(world, start, max_steps)
-    check_method(method, policy, METHODS)
+    check_method(method, policy, METHODS, executor=executor)
     if planner not in PLANNERS:
         raise InputError(f"unknown planner {planner!r} (use {', '.join(PLANNERS)})")
     if backend not in BACKENDS:
@@ -115,7 +115,7 @@ def drive(world: World, policy=None, start: str | None = None, *, method: str = 
             drv = KinematicDriver(world, lay, start)
         try:
             res = run_method(world, method, start, policy=policy, seed=seed, max_steps=max_steps,
-                             noise=noise, strategy=strategy, on_enter=drv.enter)
+                             noise=noise, strategy=strategy, on_enter=drv.enter, executor=executor)
         finally:
             drv.close()
     finally:
