@@ -62,7 +62,8 @@ def _runs_task(task: tuple) -> list[tuple[str, str, int, int, bool]]:
                 if m == "policy_bounded":  # the policy's seed: paired with the paper executor's run
                     r = navigate_bounded(world, policy, s, seed=run_seed(seed, k, "policy", s), max_steps=limit)
                 else:
-                    r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s), max_steps=limit)
+                    r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s), max_steps=limit,
+                                   executor="paper")
                 rows.append((m, s, k, int(r.steps), bool(r.reached)))
     return rows
 
@@ -148,7 +149,7 @@ def demo(seed: int = 0, runs: int = 10) -> str:
     policy, info = learn_policy([read_world(w) for w in cfg["train"]],
                                 max_per_start=cfg["max_per_start"], seed=seed)
     starts = [p for p in test.places if p not in set(test.goals())]
-    data = compare(test, policy, starts, runs=runs, seed=seed)
+    data = compare(test, policy, starts, runs=runs, seed=seed, executor="paper")
     rows = []
     for k in COMPARE_METHODS:
         pub = PUBLISHED[k]
