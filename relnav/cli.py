@@ -44,6 +44,7 @@ from .navigation import cli as navigation_cli
 from .rl import cli as rl_cli
 from .tilde import cli as tilde_cli
 from .tr import cli as tr_cli
+from .viz import cli as viz_cli
 
 
 def _print_json(obj: Any) -> None:
@@ -208,7 +209,7 @@ def finish_parsers(parser: argparse.ArgumentParser, path: tuple[str, ...] = ()) 
 TOP_EPILOG = """\
 The world argument: a command about one building takes it first, as WORLD (a built-in
 name such as hotel_h, or a world file): show, ground, solve, traces, sketch, navigate,
-compare, drive, policy. --world (repeatable) is for commands that take several (tr convert);
+compare, drive, plot, policy. --world (repeatable) is for commands that take several (tr convert);
 learn takes any number of worlds or trace files. T-R commands name a simulated world with
 --env botworld|corner. Counts of runs are --runs; seeds --seed; output files --out;
 machine-readable output --json; long commands show progress on a terminal (--quiet: none)."""
@@ -265,6 +266,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     tilde_cli.add_parsers(sub)
     navigation_cli.add_parsers(sub)
+    viz_cli.add_parsers(sub)
     buildings_cli.add_parsers(sub)
     rl_cli.add_parser(tr_cli.add_parser(sub))
     experiments_cli.add_parsers(sub)

@@ -15,7 +15,8 @@ from relnav.cli import EXIT_ONE, MOVED, _Moved, build_parser
 
 PY = sys.executable
 #: Commands about one building: the world is their first argument.
-WORLD_FIRST = ("show", "ground", "solve", "traces", "sketch", "navigate", "compare", "drive", "policy")
+WORLD_FIRST = ("show", "ground", "solve", "traces", "sketch", "navigate", "compare", "drive", "plot",
+               "policy")
 OLD_COUNT_NAMES = ("--n", "--count", "--episodes", "--teacher-episodes", "--eval")
 DEVELOPER_TEXT = ("``", ":mod:", ":func:", "(issue", "Only this module", "returns the exit code")
 

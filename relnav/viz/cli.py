@@ -44,7 +44,7 @@ def add_parsers(sub) -> None:
     p = sub.add_parser("plot", help="draw a building (floors side by side) and the paths of methods",
                        description="Draw WORLD: floors side by side, places coloured by label, doors, "
                                    "the goal, and the path of each method with its step numbers.")
-    p.add_argument("world", help="built-in world name or world file")
+    p.add_argument("world", metavar="WORLD", help="built-in world name or world file")
     p.add_argument("--policy", help="learned policy file or builtin:label-preference for --method policy "
                                     "(default: the shipped default policy)")
     p.add_argument("--start", help="start place (default: the world's start/1)")
