@@ -24,7 +24,7 @@ def _policy(tmp_path, body: str) -> Path:
 
 def _navigate(policy: Path, **env):
     e = dict(os.environ, **env)
-    return subprocess.run([sys.executable, "-m", "relnav.cli", "navigate", "--world", "hotel_h",
+    return subprocess.run([sys.executable, "-m", "relnav.cli", "navigate", "hotel_h",
                            "--policy", str(policy), "--json"],
                           capture_output=True, text=True, timeout=120, env=e)
 
