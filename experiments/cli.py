@@ -1,5 +1,5 @@
-"""``relnav reproduce e1|e2|e3|e4|n1|n2|n3|all [--out DIR] [--jobs N] [--seed S] [--quick]
-[--quiet]``.
+"""``relnav reproduce e1|e2|e3|e4|e5|n1|n2|n3|all [--out DIR] [--jobs N] [--seed S] [--quick]
+[--quiet] [--scheduler ADDRESS]``.
 
 ``all`` runs every experiment one after the other (each spreads its runs over
 ``--jobs`` processes) and writes ``reproduce.md``/``reproduce.json`` with the
@@ -7,7 +7,9 @@ wall time of each (:func:`relnav.experiments.reproduce.reproduce`).  ``--quick``
 runs tiny configurations (for smoke tests; the numbers are not the experiment's).
 On a terminal progress bars show on stderr; at the end each experiment's headline
 and first table are printed (:func:`relnav.experiments.reproduce.headline_table`).
-``--quiet`` drops the bars and the status lines.
+``--quiet`` drops the bars and the status lines.  ``--scheduler ADDRESS`` sends every
+experiment's jobs to a Dask distributed scheduler (``pip install 'relnav[dask]'``) instead
+of local processes; the same seed gives the same results either way.
 """
 from __future__ import annotations
 
@@ -18,7 +20,7 @@ from ..errors import InputError
 
 #: Experiment ids in the order ``all`` runs them (those of relnav.experiments.reproduce;
 #: literal so that building the parser imports no experiment code; a test checks they agree).
-EXPERIMENTS = ("e1", "e2", "e3", "e4", "n1", "n2", "n3")
+EXPERIMENTS = ("e1", "e2", "e3", "e4", "e5", "n1", "n2", "n3")
 
 
 def _status(msg: str) -> None:
@@ -27,7 +29,7 @@ def _status(msg: str) -> None:
 
 def cmd_reproduce(args) -> int:
     from .. import progress
-    from .common import default_jobs
+    from .common import default_jobs, use_scheduler
     from .reproduce import headline_table, reproduce
 
     progress.configure(quiet=args.quiet)
@@ -38,9 +40,10 @@ def cmd_reproduce(args) -> int:
     if jobs < 1:
         raise InputError("--jobs must be at least 1")
     ids = list(EXPERIMENTS) if args.experiment == "all" else [args.experiment]
-    res = reproduce(ids, out, seed=args.seed, jobs=jobs, quick=args.quick,
-                    keep_going=args.experiment == "all",
-                    progress=(lambda _: None) if args.quiet else _status)
+    with use_scheduler(args.scheduler):
+        res = reproduce(ids, out, seed=args.seed, jobs=jobs, quick=args.quick,
+                        keep_going=args.experiment == "all",
+                        progress=(lambda _: None) if args.quiet else _status)
     for eid, summary in res["summary"].items():
         print(headline_table(eid, out, summary))
         print()
@@ -53,7 +56,7 @@ def cmd_reproduce(args) -> int:
 
 def add_parsers(sub) -> None:
     """Register ``reproduce`` on an argparse subparsers object."""
-    p = sub.add_parser("reproduce", help="reproduce the papers' experiments (E1-E4, N1-N3)",
+    p = sub.add_parser("reproduce", help="reproduce the papers' experiments (E1-E5, N1-N3)",
                        description="Run the experiments of the two papers; each writes <id>.md, "
                                    "<id>.json and plots into --out. Ends by printing each "
                                    "experiment's headline table.")
@@ -65,4 +68,7 @@ def add_parsers(sub) -> None:
     p.add_argument("--quick", action="store_true",
                    help="tiny configurations (a smoke test; the numbers are not the experiment's)")
     p.add_argument("--quiet", action="store_true", help="no progress bars or status lines")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run the jobs on this Dask distributed scheduler, e.g. tcp://host:8786 "
+                        "(default: local processes)")
     p.set_defaults(func=cmd_reproduce)

@@ -23,7 +23,7 @@ from .. import progress as _progress
 from ..errors import InputError
 
 #: Experiment ids in the order ``all`` runs them.
-EXPERIMENTS = ("e1", "e2", "e3", "e4", "n1", "n2", "n3")
+EXPERIMENTS = ("e1", "e2", "e3", "e4", "e5", "n1", "n2", "n3")
 
 
 def experiment_module(eid: str):

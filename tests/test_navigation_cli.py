@@ -74,8 +74,12 @@ def test_compare_text_and_errors(capsys):
     assert "policy vs LRTA*" in text and "optimal" in text
     assert main(["compare", "office_fig3", "--policy", POL, "--starts", "s,nowhere"]) == 2
     assert "nowhere" in capsys.readouterr().err
-    assert main(["navigate", "office_fig3", "--start", "s"]) == 2
-    assert "--policy" in capsys.readouterr().err
+    # no --policy: the policy shipped with relnav, followed by the bounded executor
+    assert main(["navigate", "office_fig3", "--start", "s", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["reached"] is True
+    with pytest.raises(SystemExit) as exc:
+        main(["navigate", "office_fig3", "--start", "s", "--executor", "nosuch"])
+    assert exc.value.code == 2 and "--executor" in capsys.readouterr().err
     assert main(["navigate", "office_fig3", "--policy", "missing.pl", "--start", "s"]) == 2
     assert "missing.pl" in capsys.readouterr().err
 

@@ -19,7 +19,10 @@
   JSON keys ``steps``, ``path``, ``reached``, ``distance_m``, ``time_s``, ``hops``, ...
 
 ``--policy`` is a learned policy file (``relnav learn`` writes one) or one of the
-hand-written example policies ``builtin:label-preference`` and ``builtin:all-neighbours``.
+hand-written example policies ``builtin:label-preference`` and ``builtin:all-neighbours``;
+without it the policy shipped with relnav (learned from the default mix of building
+families, :mod:`relnav.policies`) is used.  ``--executor bounded`` (the default) or
+``paper`` runs the policy (:data:`relnav.navigation.EXECUTORS`).
 
 Seeds: run ``k`` of method ``m`` from start ``p`` draws from a seed derived from
 ``(--seed, k, m, crc32(p))`` (:func:`relnav.navigation.runs.run_seed`), so a start's results
@@ -41,6 +44,8 @@ from ..errors import InputError
 #: so that building the parser imports nothing heavy; a test checks they agree).
 METHODS = ("optimal", "policy", "lrta", "random")
 DRIVE_METHODS = ("policy", "lrta", "optimal")
+#: ``--executor`` choices: the keys of :data:`relnav.navigation.EXECUTORS` (literal, as METHODS).
+EXECUTORS = ("bounded", "paper")
 #: ``relnav compare`` prints per-start rows up to this many starts (all with ``--per-start``).
 PER_START_ROWS = 20
 WORLD_HELP = "built-in world name (relnav worlds lists them) or world file"
@@ -58,9 +63,11 @@ def _policy_arg(args, needed: bool):
     from .runs import load_policy_file
 
     if args.policy is None:
-        if needed:
-            raise InputError("--policy is required (a learned policy file, or builtin:label-preference)")
-        return None
+        if not needed:
+            return None
+        from ..policies import default_policy_path
+
+        return load_policy_file(default_policy_path())
     return load_policy_file(args.policy)
 
 
@@ -73,7 +80,8 @@ def cmd_navigate(args) -> int:
     start, _ = check_run_args(world, args.start, args.max_steps)
     policy = _policy_arg(args, args.method == "policy")
     res = run_method(world, args.method, start, policy=policy, seed=args.seed,
-                     max_steps=args.max_steps, noise=args.noise, strategy=args.strategy)
+                     max_steps=args.max_steps, noise=args.noise, strategy=args.strategy,
+                     executor=args.executor)
     data = result_json(res, world=world, method=args.method, start=start, seed=args.seed)
     if args.json:
         _print_json(data)
@@ -105,12 +113,13 @@ def cmd_compare(args) -> int:
     starts = select_starts(world, args.starts)
     policy = _policy_arg(args, True)
     progress.configure(quiet=args.quiet)
-    data = compare(world, policy, starts, runs=args.runs, seed=args.seed, max_steps=args.max_steps)
+    data = compare(world, policy, starts, runs=args.runs, seed=args.seed, max_steps=args.max_steps,
+                   executor=args.executor)
     if args.json:
         _print_json(data)
         return 0
     print(f"{world.name}: {len(starts)} starts x {args.runs} runs (seed {args.seed}, "
-          f"step limit {data['max_steps']})")
+          f"step limit {data['max_steps']}, {args.executor} executor)")
     print(f"  {'method':<8} {'mean ± sd steps':>18} {'reached':>10}")
     for m in METHODS:
         r = data[m]
@@ -151,7 +160,7 @@ def cmd_drive(args) -> int:
     policy = _policy_arg(args, args.method == "policy")
     res = robot.drive(world, policy, args.start, method=args.method, seed=args.seed,
                       max_steps=args.max_steps, planner=args.planner, backend=args.backend,
-                      noise=args.noise, strategy=args.strategy)
+                      noise=args.noise, strategy=args.strategy, executor=args.executor)
     if args.json:
         _print_json(res.to_json())
     else:
@@ -162,10 +171,10 @@ def cmd_drive(args) -> int:
 def _run_options(p, methods) -> None:
     """The options of one run, shared by ``navigate``, ``compare`` and ``drive``."""
     p.add_argument("world", metavar="WORLD", help=WORLD_HELP)
-    if methods:
-        p.add_argument("--policy", help=POLICY_HELP + " (default: none; needed by --method policy)")
-    else:
-        p.add_argument("--policy", required=True, help=POLICY_HELP)
+    p.add_argument("--policy", help=POLICY_HELP + " (default: the policy shipped with relnav)")
+    p.add_argument("--executor", choices=EXECUTORS, default="bounded",
+                   help="how the policy is followed: bounded (never much worse than uninformed "
+                        "LRTA*, whatever the advice) or paper (the paper's section IV-A procedure)")
     p.add_argument("--seed", type=int, default=0, help="seed of every random choice of the runs")
     p.add_argument("--max-steps", type=int, default=None,
                    help="step limit of a run (default: 10 x the number of places)")

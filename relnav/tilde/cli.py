@@ -42,11 +42,13 @@ def add_parsers(subparsers) -> None:
 
     p = subparsers.add_parser("learn", help="learn a navigation policy from optimal traces")
     p.add_argument("sources", nargs="*", metavar="WORLD_OR_TRACES",
-                   help="built-in world names, world files or trace files (default: the built-in "
-                        "training buildings)")
+                   help="built-in world names, world files or trace files (default: the mix of "
+                        "building families of relnav.buildings.families.default_training_worlds, "
+                        "two buildings of each family, drawn with --seed)")
     p.add_argument("--bias", help="language bias (.s; default: the built-in navigation.s)")
     p.add_argument("--out", required=True, help="policy program to write (.pl)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the choice among optimal traces")
+    p.add_argument("--seed", type=int, default=0,
+                   help="seed of the choice among optimal traces (and of the default buildings)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_learn)
@@ -140,6 +142,9 @@ def _traces_from_sources(sources: Sequence[str], seed: int):
 
     traces = []
     for src in progress.track(sources, desc="traces", unit="source"):
+        if hasattr(src, "labels"):          # a World (the default training mix)
+            traces += optimal_traces(src, solve_world(src), seed=seed)
+            continue
         try:
             world = read_world(src)
         except InputError as exc:
@@ -153,13 +158,20 @@ def _traces_from_sources(sources: Sequence[str], seed: int):
 
 
 def cmd_learn(args) -> int:
-    from ..navigation.treepolicy import TRAINING_WORLDS, learn_policy
+    from ..navigation.treepolicy import learn_policy
 
     from relnav import progress
 
     progress.configure(quiet=args.quiet)
-    sources = list(args.sources) or list(TRAINING_WORLDS)
-    traces = _traces_from_sources(sources, args.seed)
+    if args.sources:
+        sources = list(args.sources)
+        traces = _traces_from_sources(sources, args.seed)
+    else:
+        from ..buildings.families import default_training_worlds
+
+        worlds = default_training_worlds(seed=args.seed)
+        sources = [w.name for w in worlds]
+        traces = _traces_from_sources(worlds, args.seed)
     pol = learn_policy(traces=traces, bias=args.bias, seed=args.seed)
     pol.save(args.out)
     s = pol.learner.summary()
