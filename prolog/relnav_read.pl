@@ -3,7 +3,8 @@
             read_data_text/4,           % +Text, +Name, +Options, -Terms
             load_data_file/3,           % +File, +Module, +Options
             safe_body/3,                % +Body, +Allowed, -Offender
-            data_error/4                % +File, +Line, +Format-Args, +Term
+            data_error/4,               % +File, +Line, +Format-Args, +Term
+            read_limit/2                % ?Name, ?Default
           ]).
 /** <module> Reading user files as data, never as code
 
@@ -11,7 +12,11 @@ Every file a user hands to relnav (worlds, domains, ACE settings and
 knowledge bases, traces, policies, T-R programs) is read here, term by term,
 with read_term/3.  Nothing in the file is executed: directives (`:- G`, `?- G`)
 are rejected, and so are clauses that would change how Prolog reads or runs
-code (term_expansion/2, goal_expansion/2, ...).  Errors are thrown as
+code (term_expansion/2, goal_expansion/2, DCG rules, ...) and clause bodies
+that call anything but declared predicates and safe built-ins; built-ins that
+block or wait (sleep/1, thread_*, wait_for_input/3, reading user_input, ...)
+are rejected even where library(sandbox) would accept them.  Errors are
+thrown as
 
     relnav_error(Kind, File, Line, Message, TermText)
 
@@ -25,6 +30,37 @@ Options (lists):
     (relnav_data_lib), decided by library(sandbox).
   - check_bodies(Bool): check rule bodies (default true); false only for a
     first pass that collects declarations.
+  - text(Bool): give each clause's text (default true); false leaves it `""`
+    (bulk readers that format a term only when they report it).
+
+## Bounds
+
+Every clause is bounded, so that no file can exhaust a stack, crash the
+embedded Prolog or make a recursive walk (here, in the bridge's JSON encoding
+or in its Python decoding) fail.  The bounds are options with defaults given
+by read_limit/2:
+
+  - max_depth(D), default 1,000: nesting depth of a clause's term.  A
+    compound is one level deeper than the deepest of its arguments; a proper
+    list is one level deeper than its deepest element (its length does not
+    count); an atom, number, string or variable has depth 0.  So `p(a)` has
+    depth 1, `ro(f(f(x)))` depth 3, and a rule body of N conjuncts depth of
+    at least N + 1.
+  - max_size(S), default 1,000,000: size of a clause's term in cells, as
+    term_size/2 counts them.
+  - max_integer_digits(G), default 1,000: digits of an integer.
+
+A clause over a bound is rejected with its file and line.  SWI-Prolog's
+parser recurses in C for every open bracket, and the embedded engine cannot
+catch a C-stack overflow, so the text is parsed in windows of at most
+`window_chars` (2,000) characters ending at a line end; a clause longer
+than that is parsed in a thread whose C stack is sized for the number of
+brackets in its text, and its term leaves that thread only once it is
+within the bounds.
+
+Two more rules keep a term's meaning what it was written as: the term
+`'$VAR'(Name)` (which relnav uses for the variables it reads) and SWI-Prolog
+dicts are rejected in data files.
 */
 
 :- use_module(library(error)).
@@ -32,60 +68,341 @@ Options (lists):
 :- use_module(library(option)).
 :- use_module(library(sandbox)).
 :- use_module(library(varnumbers)).
+:- use_module(library(readutil)).
+
+%!  read_limit(?Name, ?Default) is nondet.
+%
+%   The bounds of a clause (see module documentation) and their defaults:
+%   `max_depth` 1,000, `max_size` 1,000,000, `max_integer_digits` 1,000.
+%   Python's decoding of read terms (relnav.prolog_text, bridge/engine.py)
+%   must handle terms of `max_depth`.
+
+read_limit(max_depth, 1000).
+read_limit(max_size, 1000000).
+read_limit(max_integer_digits, 1000).
+
+% Characters parsed at once in the calling thread: at most this many open
+% brackets, far below the nesting that overflows an 8 MB C stack (about
+% 11,000 levels in the embedded engine).
+window_chars(2000).
+
+% C stack for the thread that parses a longer clause: per open bracket of its
+% text (the parser uses about 700 bytes a level) and a base.
+c_stack_per_bracket(2048).
+c_stack_base(4 000 000).
 
 %!  read_data_file(+File, +Options, -Terms) is det.
 %
 %   Terms is a list of t(Term, Line, Text) for the clauses of File, in order.
 %   Variables of Term are bound to '$VAR'(Name); Text is the clause as written
-%   by writeq/1 with those names.  Throws relnav_error/5 on syntax errors,
-%   directives and forbidden clauses.
+%   by writeq/1 with those names (`""` with text(false)).  Throws
+%   relnav_error/5 on syntax errors, directives, forbidden clauses and
+%   clauses over a bound.
 
 read_data_file(File, Options, Terms) :-
     must_be(atom, File),
     (   exists_file(File)
     ->  true
+    ;   exists_directory(File)
+    ->  throw(relnav_error(input, File, 0, "is a directory, not a file", ""))
     ;   throw(relnav_error(input, File, 0, "file does not exist", ""))
     ),
-    setup_call_cleanup(open(File, read, S, [encoding(utf8)]),
-                       read_stream(S, File, Options, Terms),
-                       close(S)).
+    catch(read_file_to_string(File, Text, [encoding(utf8)]),
+          error(E, _),
+          ( format(string(Msg), "cannot read the file: ~q", [E]),
+            throw(relnav_error(input, File, 0, Msg, "")) )),
+    read_source(Text, File, Options, Terms).
 
 %!  read_data_text(+Text, +Name, +Options, -Terms) is det.
 %
 %   As read_data_file/3, reading from the string Text; Name is used in errors.
 
 read_data_text(Text, Name, Options, Terms) :-
-    setup_call_cleanup(open_string(Text, S),
-                       read_stream(S, Name, Options, Terms),
-                       close(S)).
+    must_be(string, Text),
+    read_source(Text, Name, Options, Terms).
 
-read_stream(S, File, Options, Terms) :-
-    read_one(S, File, T0, Line, VNs),
-    (   T0 == end_of_file
-    ->  Terms = []
-    ;   bind_var_names(T0, VNs, T),
-        check_clause(T, File, Line, Options),
-        format(string(Text), '~W', [T, [quoted(true), numbervars(true), spacing(next_argument)]]),
-        Terms = [t(T, Line, Text)|Rest],
-        read_stream(S, File, Options, Rest)
+read_source(Text, File, Options, Terms) :-
+    limits(Options, Lim),
+    string_length(Text, N),
+    read_from(Text, N, 0, 1, File, Lim, Options, Terms).
+
+limits(Options, lim(D, S, G, Big)) :-
+    read_limit(max_depth, D0), option(max_depth(D), Options, D0),
+    read_limit(max_size, S0), option(max_size(S), Options, S0),
+    read_limit(max_integer_digits, G0), option(max_integer_digits(G), Options, G0),
+    must_be(positive_integer, D), must_be(positive_integer, S), must_be(positive_integer, G),
+    Big is 10^G.
+
+% read_from(+Text, +N, +Pos, +Line, +File, +Lim, +Options, -Terms)
+%
+% Pos is a clause boundary (0-based character offset) on line Line.
+
+read_from(_, N, Pos, _, _, _, _, []) :- Pos >= N, !.
+read_from(Text, N, Pos, Line, File, Lim, Options, Terms) :-
+    window(Text, N, Pos, End, Final),
+    (   End =:= Pos
+    ->  Stop = long, Terms = Tail
+    ;   Len is End - Pos,
+        sub_string(Text, Pos, Len, _, W),
+        setup_call_cleanup(open_string(W, S),
+                           read_window(S, Final, File, Line, Lim, Options, Terms, Tail, Stop),
+                           close(S))
+    ),
+    (   Stop = at(Rel, Line1)
+    ->  Pos1 is Pos + Rel, Rest = Tail
+    ;   long_clause(Text, N, Pos, Line, File, Lim, Options, Tail, Rest, Pos1, Line1)
+    ),
+    read_from(Text, N, Pos1, Line1, File, Lim, Options, Rest).
+
+% window(+Text, +N, +Pos, -End, -Final): the window from Pos ends after the
+% last newline within window_chars characters, or at the end of Text.
+% End = Pos when there is no such newline.
+
+window(Text, N, Pos, End, Final) :-
+    window_chars(L),
+    (   N - Pos =< L
+    ->  End = N, Final = true
+    ;   Final = false,
+        sub_string(Text, Pos, L, _, W),
+        last_newline(W, L, B),
+        End is Pos + B
     ).
 
-read_one(S, File, T, Line, VNs) :-
-    stream_property(S, position(P0)),
-    stream_position_data(line_count, P0, Line0),
-    catch(read_term(S, T, [ variable_names(VNs), term_position(P),
-                            syntax_errors(error), module(relnav_read)
-                          ]),
+% last_newline(+W, +I, -End): End is one past the last newline among the
+% first I characters of W; 0 if there is none.  (string_code/3 on W: on a
+% long string it is linear in the string's length.)
+last_newline(W, I, End) :-
+    (   I =< 0
+    ->  End = 0
+    ;   string_code(I, W, 0'\n)
+    ->  End = I
+    ;   I1 is I - 1,
+        last_newline(W, I1, End)
+    ).
+
+% read_window(+S, +Final, +File, +Line0, +Lim, +Options, -Terms, -Tail, -Stop)
+%
+% Read the clauses of the window stream S into the difference list
+% Terms-Tail.  Stop is at(RelPos, Line) where reading continues (a clause
+% boundary), or `long` when the first clause does not fit in a non-final window.
+
+read_window(S, Final, File, Line0, Lim, Options, Terms, Tail, Stop) :-
+    window_clause(S, Final, File, Line0, R),
+    (   R = clause(T0, VNs, Line)
+    ->  clause_term(T0, VNs, Line, File, Lim, Options, Term),
+        Terms = [Term|Terms1],
+        read_window(S, Final, File, Line0, Lim, Options, Terms1, Tail, Stop)
+    ;   R = eof
+    ->  Terms = Tail, stream_here(S, Line0, Stop)
+    ;   R = incomplete(Here)
+    ->  Terms = Tail,
+        (   Here = at(0, _) -> Stop = long ; Stop = Here )
+    ).
+
+% Position of S as at(CharOffset, AbsoluteLine).
+stream_here(S, Line0, at(C, L)) :-
+    character_count(S, C),
+    line_count(S, L1),
+    L is Line0 + L1 - 1.
+
+window_clause(S, Final, File, Line0, R) :-
+    stream_here(S, Line0, Here),
+    catch(read_term(S, T0, [ variable_names(VNs), term_position(P),
+                             syntax_errors(error), module(relnav_read) ]),
           error(syntax_error(What), Ctx),
-          syntax_failure(File, Line0, What, Ctx)),
-    (   T == end_of_file
-    ->  Line = Line0
-    ;   stream_position_data(line_count, P, Line)
+          true),
+    (   var(What)
+    ->  (   T0 == end_of_file
+        ->  R = eof
+        ;   stream_position_data(line_count, P, L1),
+            Line is Line0 + L1 - 1,
+            R = clause(T0, VNs, Line)
+        )
+    ;   Final == true
+    ->  syntax_failure(File, Line0, What, Ctx)
+    ;   R = incomplete(Here)
+    ).
+
+% A clause that does not fit in a window: parse the text from Pos in a
+% thread with a C stack sized for its brackets, in windows that double until
+% the clause fits or the text ends.  Terms-Rest holds the clause (or nothing
+% when only layout was left).
+
+long_clause(Text, N, Pos, Line, File, Lim, Options, Terms, Rest, Pos1, Line1) :-
+    window_chars(L0),
+    long_clause(Text, N, Pos, Line, File, Lim, Options, L0, Terms, Rest, Pos1, Line1).
+
+long_clause(Text, N, Pos, Line, File, Lim, Options, L, Terms, Rest, Pos1, Line1) :-
+    L2 is 2*L,
+    (   N - Pos =< L2
+    ->  End = N, Final = true
+    ;   Final = false,
+        End is Pos + L2
+    ),
+    Len is End - Pos,
+    sub_string(Text, Pos, Len, _, W),
+    brackets(W, Brackets),
+    Lim = lim(_, MaxSize, _, _),
+    (   Brackets > MaxSize
+    ->  format(string(Msg), "clause text holds more than ~D brackets (bound max_size ~D)", [MaxSize, MaxSize]),
+        throw(relnav_error(input, File, Line, Msg, ""))
+    ;   true
+    ),
+    c_stack_per_bracket(PB), c_stack_base(CB),
+    Stack is CB + PB*Brackets,
+    thread_self(Me),
+    thread_create(long_read(Me, W, Final, File, Line, Lim), Id, [c_stack(Stack)]),
+    thread_get_message(Me, long_read(Id, R)),
+    thread_join(Id, _),
+    (   R = clause(T0, VNs, Line2, Rel)
+    ->  clause_term(T0, VNs, Line2, File, Lim, Options, Term),
+        Terms = [Term|Rest],
+        Pos1 is Pos + Rel,
+        count_lines(Text, Pos, Pos1, Line, Line1)
+    ;   R = incomplete
+    ->  long_clause(Text, N, Pos, Line, File, Lim, Options, L2, Terms, Rest, Pos1, Line1)
+    ;   R = eof
+    ->  Terms = Rest, Pos1 = End, count_lines(Text, Pos, Pos1, Line, Line1)
+    ;   R = error(E)
+    ->  throw(E)
+    ).
+
+long_read(Me, W, Final, File, Line0, Lim) :-
+    thread_self(Id),
+    catch(long_read_(W, Final, File, Line0, Lim, R), E, R = error(E)),
+    thread_send_message(Me, long_read(Id, R)).
+
+% A clause counts as read only if reading it stopped before the end of a
+% non-final window (the window may end inside a token).
+long_read_(W, Final, File, Line0, Lim, R) :-
+    string_length(W, Len),
+    setup_call_cleanup(open_string(W, S),
+                       ( window_clause(S, Final, File, Line0, R0),
+                         stream_here(S, Line0, at(Rel, _)) ),
+                       close(S)),
+    (   R0 = clause(T0, VNs, Line)
+    ->  (   Final == false, Rel >= Len
+        ->  R = incomplete
+        ;   check_limits(T0, File, Line, Lim),
+            R = clause(T0, VNs, Line, Rel)
+        )
+    ;   R0 = eof
+    ->  (   Final == true -> R = eof ; R = incomplete )
+    ;   R = incomplete
+    ).
+
+brackets(W, N) :-
+    split_string(W, "([{", "", Parts),
+    length(Parts, N1),
+    N is N1 - 1.
+
+count_lines(Text, From, To, Line0, Line) :-
+    Len is To - From,
+    sub_string(Text, From, Len, _, S),
+    split_string(S, "\n", "", Parts),
+    length(Parts, N),
+    Line is Line0 + N - 1.
+
+% clause_term(+T0, +VarNames, +Line, +File, +Lim, +Options, -t(Term, Line, Text))
+
+clause_term(T0, VNs, Line, File, Lim, Options, t(T, Line, Text)) :-
+    (   var(T0)
+    ->  data_error(File, Line, "a variable is not a clause"-[], T0)
+    ;   true
+    ),
+    check_limits(T0, File, Line, Lim),
+    (   ground(T0)
+    ->  T = T0
+    ;   bind_var_names(T0, VNs, T)
+    ),
+    check_clause(T, File, Line, Options),
+    (   option(text(false), Options)
+    ->  Text = ""
+    ;   format(string(Text), '~W', [T, [quoted(true), numbervars(true), spacing(next_argument)]])
+    ).
+
+%   check_limits(+Term, +File, +Line, +Lim) is det.
+%
+%   Throw unless Term is within the bounds and holds no '$VAR'/1 term and no
+%   dict.  A walk in Prolog (no C recursion), before any C-recursive
+%   operation (writing, asserting) sees the term.
+
+check_limits(T, File, Line, lim(MaxD, MaxS, G, Big)) :-
+    term_size(T, Size),
+    (   Size > MaxS
+    ->  format(string(Msg), "clause is too large: ~D cells (bound max_size ~D)", [Size, MaxS]),
+        throw(relnav_error(input, File, Line, Msg, ""))
+    ;   true
+    ),
+    catch(walk(T, 0, MaxD, Big), limit(Why), limit_error(Why, T, File, Line, MaxD, G)).
+
+limit_error(depth, _, File, Line, MaxD, _) :-
+    format(string(Msg), "clause is nested deeper than ~D levels (bound max_depth)", [MaxD]),
+    throw(relnav_error(input, File, Line, Msg, "")).
+limit_error(integer, _, File, Line, _, G) :-
+    format(string(Msg), "integer with more than ~D digits (bound max_integer_digits)", [G]),
+    throw(relnav_error(input, File, Line, Msg, "")).
+limit_error(var_term, T, File, Line, _, _) :-
+    data_error(File, Line, "the term '$VAR'/1 is reserved (relnav writes variables with it) and is not allowed in a data file"-[], T).
+limit_error(dict, T, File, Line, _, _) :-
+    data_error(File, Line, "dicts are not allowed in a data file"-[], T).
+
+walk(T, D, MaxD, Big) :-
+    (   compound(T)
+    ->  (   D >= MaxD
+        ->  throw(limit(depth))
+        ;   true
+        ),
+        D1 is D + 1,
+        compound_name_arity(T, Name, Arity),
+        (   Name == '[|]', Arity == 2
+        ->  walk_list(T, D1, MaxD, Big)
+        ;   Name == '$VAR', Arity == 1
+        ->  throw(limit(var_term))
+        ;   Name == dict, is_dict(T)
+        ->  throw(limit(dict))
+        ;   walk_args(1, Arity, T, D1, MaxD, Big)
+        )
+    ;   integer(T), ( T >= Big ; T =< -Big )
+    ->  throw(limit(integer))
+    ;   true
+    ).
+
+walk_args(I, A, T, D, MaxD, Big) :-
+    (   I > A
+    ->  true
+    ;   arg(I, T, X),
+        walk(X, D, MaxD, Big),
+        I1 is I + 1,
+        walk_args(I1, A, T, D, MaxD, Big)
+    ).
+
+% A proper list is one level; the cells of a partial list each count.
+walk_list(L, D, MaxD, Big) :-
+    '$skip_list'(Len, L, Tail),
+    (   Tail == []
+    ->  walk_elems(L, D, MaxD, Big)
+    ;   DT is D + Len - 1,
+        (   DT >= MaxD -> throw(limit(depth)) ; true ),
+        walk_partial(L, D, MaxD, Big)
+    ).
+
+walk_elems([], _, _, _).
+walk_elems([X|Xs], D, MaxD, Big) :-
+    walk(X, D, MaxD, Big),
+    walk_elems(Xs, D, MaxD, Big).
+
+walk_partial(L, D, MaxD, Big) :-
+    (   compound(L), L = [X|Xs]
+    ->  walk(X, D, MaxD, Big),
+        D1 is D + 1,
+        walk_partial(Xs, D1, MaxD, Big)
+    ;   walk(L, D, MaxD, Big)
     ).
 
 syntax_failure(File, Line0, What, Ctx) :-
-    (   Ctx = stream(_, L, _, _), integer(L) -> Line = L
-    ;   Ctx = file(_, L, _, _), integer(L) -> Line = L
+    (   Ctx = stream(_, L, _, _), integer(L), L > 0 -> Line is Line0 + L - 1
+    ;   Ctx = file(_, L, _, _), integer(L), L > 0 -> Line is Line0 + L - 1
     ;   Line = Line0
     ),
     format(string(Msg), "syntax error: ~w", [What]),
@@ -107,6 +424,8 @@ check_clause((:- D), File, Line, _) :- !,
     data_error(File, Line, "directive rejected (files are data; nothing in them is run)"-[], (:- D)).
 check_clause((?- D), File, Line, _) :- !,
     data_error(File, Line, "directive rejected (files are data; nothing in them is run)"-[], (?- D)).
+check_clause((H --> B), File, Line, _) :- !,
+    data_error(File, Line, "DCG rule rejected (files are data; write the clauses it stands for)"-[], (H --> B)).
 check_clause(T, File, Line, _) :-
     clause_head(T, H),
     forbidden_head(H), !,
@@ -124,6 +443,8 @@ check_clause((H :- B), File, Line, Options) :- !,
         ;   safe_body(B, Allowed, Offender)
         ->  (   Offender == none
             ->  true
+            ;   callable(Offender), functor(Offender, ON, OA), blocking(ON, OA)
+            ->  data_error(File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[Offender], (H :- B))
             ;   data_error(File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[Offender], (H :- B))
             )
         ;   data_error(File, Line, "clause body cannot be checked"-[], (H :- B))
@@ -177,7 +498,8 @@ safe_body(G, _, O) :-
     callable(G),
     functor(G, N, A),
     functor(Fresh, N, A),
-    (   visible_safe(Fresh)
+    (   \+ blocking(N, A),
+        visible_safe(Fresh)
     ->  O = none
     ;   O = G
     ).
@@ -193,6 +515,30 @@ visible_safe(G) :-
     ),
     \+ predicate_property(M:G, meta_predicate(_)),
     catch(safe_goal(M:G), _, fail).
+
+%   blocking(+Name, +Arity) is semidet.
+%
+%   Built-ins that library(sandbox) accepts but that do not belong in data:
+%   they block or wait (sleep/1, threads, mutexes, message queues, reading a
+%   stream, waiting for input), create files, or change the engine's global
+%   state (abort/0, tables, caches).
+
+blocking(sleep, 1).
+blocking(abort, 0).
+blocking(cancel_halt, 1).
+blocking(abolish_all_tables, 0).
+blocking(gc_file_search_cache, 1).
+blocking(wait_for_input, 3).
+blocking(prompt, 2).
+blocking(N, _) :-
+    member(Prefix, [thread_, mutex_, message_queue_, with_mutex, tmp_file, tty_, alarm,
+                    call_with_time_limit, set_stream, set_input, set_output, see, tell,
+                    told, seen, halt, shell, open, close, wait_for, read_pending, peek_]),
+    sub_atom(N, 0, _, _, Prefix), !.
+blocking(N, A) :-
+    memberchk(N/A, [read/1, read/2, read_term/2, read_term/3, read_clause/3, get_char/1,
+                    get_char/2, get_code/1, get_code/2, get_byte/1, get_byte/2, get0/1,
+                    get0/2, get/1, get/2, get_single_char/1, skip/1, skip/2]).
 
 safe_pair(A, B, Al, O) :-
     safe_body(A, Al, OA),

@@ -1,6 +1,8 @@
 :- module(relnav_world,
           [ add_world/5,                % +Module, +Labels, +Doors, +Floors, +Extra
-            add_world_tsv/3             % +Module, +File, +Extra
+            add_world_tsv/3,            % +Module, +File, +Extra
+            read_world_file/3,          % +File, +Spec, -World
+            read_world_file/4           % +File, +Spec, +Options, -World
           ]).
 /** <module> World modules: a building's facts, built from compact lists
 
@@ -12,6 +14,10 @@ P-F in Floors: `floor(P, F)`; and the facts of Extra as given.
 :- use_module(library(error)).
 :- use_module(library(apply)).
 :- use_module(library(readutil)).
+:- use_module(library(lists)).
+:- use_module(library(pairs)).
+:- use_module(library(ordsets)).
+:- use_module(relnav_read, [read_data_file/3, data_error/4]).
 
 %!  add_world(+Module, +Labels:list, +Doors:list, +Floors:list, +Extra:list) is det.
 %
@@ -51,6 +57,7 @@ add_world_tsv(Module, File, Extra) :-
 % Every line has three fields, so the fields of the whole text come in triples.
 tsv_lists([], [], [], []) :- !.
 tsv_lists([""], [], [], []) :- !.
+tsv_lists(["", ""], [], [], []) :- !.
 tsv_lists([T, X, Y|Fs], Ls, Ds, Ps) :-
     tsv_row(T, X, Y, Ls, Ds, Ps, Ls1, Ds1, Ps1), !,
     tsv_lists(Fs, Ls1, Ds1, Ps1).
@@ -81,3 +88,233 @@ unescape([0'\\, C|Cs], [U|Us]) :- !,
     ),
     unescape(Cs, Us).
 unescape([C|Cs], [C|Us]) :- unescape(Cs, Us).
+
+
+%!  read_world_file(+File, +Spec, -World) is det.
+%
+%   Read the world file File with the safe reader and check it against Spec,
+%   the world vocabulary `spec(Labels, Facts, Single, FloorBound, Vocabulary)`
+%   (Python's relnav.world.WORLD_FACTS: Facts a list of `Name-Kinds`; Single
+%   the names stated at most once; Vocabulary its text for messages).  The
+%   checks, each an error naming file, line and term:
+%
+%     - every fact is in the vocabulary and its arguments have their kinds:
+%       `place` an atom, `floor` an integer within FloorBound, `number` a
+%       finite number, `label` one of Labels, `probability` a number in
+%       (0, 1], `name` an atom;
+%     - a place has one label (a label fact may be repeated); every place
+%       named by another fact is declared by a label fact; a door joins two
+%       different places; at most one pos/3 and one rect/5 per place;
+%     - the facts of Single appear at most once;
+%     - the world declares at least one place.
+%
+%   World is `world(Name, Goal, Start, Prob, Cols, Counts)` with `some(Value)`,
+%   or `none` for what the file does not state, and Cols a list Key-Text of tab-joined columns
+%   (places, labels, door_a, door_b, floor_p, floor_f, pos_p, pos_x, pos_y,
+%   rect_p, rect_x0, rect_y0, rect_x1, rect_y1) and Key-Count of their
+%   lengths (counts): an atom holding a tab shows as a count mismatch, and
+%   the caller then asks again with the option escape(true) of
+%   read_world_file/4, which writes a tab in an atom as `\t` and a backslash
+%   as `\\`.  Floats are written as write/1 writes them (they read
+%   back exactly).
+
+read_world_file(File, Spec, World) :-
+    read_world_file(File, Spec, [], World).
+
+%!  read_world_file(+File, +Spec, +Options, -World) is det.
+%
+%   As read_world_file/3; Options: escape(Bool) (default false).
+
+read_world_file(File, Spec, Options, World) :-
+    Spec = spec(Labels, Facts0, Single, FloorBound, Vocab),
+    must_be(list, Labels), must_be(list, Facts0), must_be(list, Single),
+    must_be(nonneg, FloorBound),
+    maplist([N-Ks, N/A-Ks]>>length(Ks, A), Facts0, Facts),
+    read_data_file(File, [text(false)], Ts),
+    W = w(Labels, Facts, Single, FloorBound, Vocab, File),
+    foldl(world_fact(W), Ts, acc([], [], [], [], [], [], []), Acc),
+    Acc = acc(Ls0, Ds0, Fs0, Ps0, Rs0, Once0, Refs0),
+    reverse(Ls0, Ls), reverse(Ds0, Ds), reverse(Fs0, Fs), reverse(Ps0, Ps),
+    reverse(Rs0, Rs), reverse(Refs0, Refs),
+    (   Ls == []
+    ->  throw(relnav_error(input, File, 0,
+                           "the world declares no place (declare places with label facts such as ro(r1))", ""))
+    ;   true
+    ),
+    places(File, Ls, Places),
+    declared(File, Refs, Places),
+    once_per_place(File, pos/3, Ps),
+    once_per_place(File, rect/5, Rs),
+    reverse(Once0, Once),
+    single(Once, world, none, Name),
+    single(Once, goal_label, none, Goal),
+    single(Once, start, none, Start),
+    single(Once, success_probability, none, Prob),
+    option(escape(Esc), Options, false),
+    pairs_keys_values(Places, PNames, PLabels),
+    doors_columns(Ds, DA, DB),
+    floors_columns(Fs, FP, FF),
+    geometry_columns(Ps, PP, [PX, PY]),
+    geometry_columns(Rs, RP, [RX0, RY0, RX1, RY1]),
+    Cols0 = [places-PNames, labels-PLabels, door_a-DA, door_b-DB, floor_p-FP, floor_f-FF,
+             pos_p-PP, pos_x-PX, pos_y-PY, rect_p-RP, rect_x0-RX0, rect_y0-RY0,
+             rect_x1-RX1, rect_y1-RY1],
+    maplist(column(Esc), Cols0, Cols, Counts),
+    World = world(Name, Goal, Start, Prob, Cols, Counts).
+
+% world_fact(+W, +t(Term, Line, _), +Acc0, -Acc)
+world_fact(W, t(T, Line, _), Acc0, Acc) :-
+    W = w(Labels, Facts, Single, FloorBound, Vocab, File),
+    functor(T, N, A),
+    (   memberchk(N/A-Kinds, Facts)
+    ->  true
+    ;   data_error(File, Line, "~w/~w is not part of the world vocabulary (allowed: ~w)"-[N, A, Vocab], T)
+    ),
+    T =.. [_|Args],
+    maplist(world_arg(File, Line, T, Labels, FloorBound), Kinds, Args, Values),
+    Acc0 = acc(Ls, Ds, Fs, Ps, Rs, Once, Refs),
+    (   memberchk(N, Labels)
+    ->  Values = [P],
+        Acc = acc([P-l(N, Line)|Ls], Ds, Fs, Ps, Rs, Once, Refs)
+    ;   N == con
+    ->  Values = [P, Q],
+        (   P == Q
+        ->  data_error(File, Line, "con(~q, ~q) connects a place to itself"-[P, Q], T)
+        ;   true
+        ),
+        Acc = acc(Ls, [P-Q|Ds], Fs, Ps, Rs, Once, [P-r(Line, T), Q-r(Line, T)|Refs])
+    ;   N == floor
+    ->  Values = [P, F],
+        Acc = acc(Ls, Ds, [P-F|Fs], Ps, Rs, Once, [P-r(Line, T)|Refs])
+    ;   N == pos
+    ->  Values = [P|XY],
+        Acc = acc(Ls, Ds, Fs, [P-g(XY, Line, T)|Ps], Rs, Once, [P-r(Line, T)|Refs])
+    ;   N == rect
+    ->  Values = [P|XY],
+        Acc = acc(Ls, Ds, Fs, Ps, [P-g(XY, Line, T)|Rs], Once, [P-r(Line, T)|Refs])
+    ;   memberchk(N, Single)
+    ->  Values = [V],
+        (   memberchk(o(N, _, Line0), Once)
+        ->  data_error(File, Line, "second ~w/1 fact (the first is on line ~w); a world states it once"-[N, Line0], T)
+        ;   true
+        ),
+        (   N == start -> Refs1 = [V-r(Line, T)|Refs] ; Refs1 = Refs ),
+        Acc = acc(Ls, Ds, Fs, Ps, Rs, [o(N, V, Line)|Once], Refs1)
+    ;   domain_error(world_fact, T)
+    ).
+
+world_arg(File, Line, T, Labels, FloorBound, Kind, X, V) :-
+    (   arg_kind(Kind, X, Labels, FloorBound, V)
+    ->  true
+    ;   kind_text(Kind, Labels, FloorBound, What),
+        (   var(X) -> Shown = '_' ; Shown = X ),
+        data_error(File, Line, "~W is not ~w"-[Shown, [quoted(true), max_depth(6), numbervars(true)], What], T)
+    ).
+
+arg_kind(place, X, _, _, X) :- atom(X).
+arg_kind(name, X, _, _, X) :- atom(X).
+arg_kind(label, X, Labels, _, X) :- atom(X), memberchk(X, Labels).
+arg_kind(floor, X, _, Bound, X) :- integer(X), X >= -Bound, X =< Bound.
+arg_kind(number, X, _, _, V) :- finite_float(X, V).
+arg_kind(probability, X, _, _, V) :- finite_float(X, V), V > 0.0, V =< 1.0.
+
+finite_float(X, V) :-
+    number(X),
+    catch(V is float(X), _, fail),
+    V =:= V,                            % not NaN
+    abs(V) =< 1.0e308.
+
+kind_text(place, _, _, "a place name (an atom; write '7' for a place named 7)").
+kind_text(name, _, _, "a name (an atom)").
+kind_text(label, Labels, _, Text) :-
+    atomic_list_concat(Labels, ', ', L),
+    format(string(Text), "a label (one of ~w)", [L]).
+kind_text(floor, _, Bound, Text) :-
+    format(string(Text), "a floor (an integer from -~D to ~D)", [Bound, Bound]).
+kind_text(number, _, _, "a finite number").
+kind_text(probability, _, _, "a probability (a number p with 0 < p =< 1)").
+
+% places(+File, +Labelled, -Places): Labelled is Place-l(Label, Line) in file
+% order; Places the sorted Place-Label pairs.  A place with two labels is an error.
+places(File, Ls, Places) :-
+    msort(Ls, Sorted),
+    places_(Sorted, File, Places).
+
+places_([], _, []).
+places_([P-l(L, Line)|T], File, [P-L|Ps]) :-
+    skip_same(T, P, L, Line, File, T1),
+    places_(T1, File, Ps).
+
+skip_same([P-l(L2, Line2)|T], P, L, Line, File, T1) :- !,
+    (   L2 == L
+    ->  skip_same(T, P, L, Line, File, T1)
+    ;   Term =.. [L2, P],
+        data_error(File, Line2, "place ~q has two labels: ~w (line ~w) and ~w"-[P, L, Line, L2], Term)
+    ).
+skip_same(T, _, _, _, _, T).
+
+% declared(+File, +Refs, +Places): every place in Refs (Place-r(Line, Term),
+% file order) carries a label.  The first undeclared one in file order is reported.
+declared(File, Refs, Places) :-
+    pairs_keys(Places, Declared),               % sorted: Places is
+    pairs_keys(Refs, Named0),
+    sort(Named0, Named),
+    ord_subtract(Named, Declared, Missing),
+    (   Missing == []
+    ->  true
+    ;   member(P-r(Line, T), Refs),
+        ord_memberchk(P, Missing), !,
+        functor(T, N, A),
+        data_error(File, Line, "~w/~w names undeclared place ~q (declare it with a label fact such as ro(~q))"-[N, A, P, P], T)
+    ).
+
+once_per_place(File, N/_, Gs) :-
+    msort(Gs, Sorted),
+    once_per_place_(Sorted, N, File).
+
+once_per_place_([], _, _).
+once_per_place_([P-g(_, L1, _)|T], N, File) :-
+    (   T = [P-g(_, L2, T2)|_]
+    ->  data_error(File, L2, "second ~w fact for place ~q (the first is on line ~w)"-[N, P, L1], T2)
+    ;   once_per_place_(T, N, File)
+    ).
+
+single(Once, N, Default, V) :-
+    (   memberchk(o(N, V0, _), Once) -> V = some(V0) ; V = Default ).
+
+doors_columns(Ds, As, Bs) :- pairs_keys_values(Ds, As, Bs).
+
+floors_columns(Fs, Ps, Fls) :- pairs_keys_values(Fs, Ps, Fls).
+
+geometry_columns(Gs, Ps, Cols) :-
+    pairs_keys_values(Gs, Ps, Vs),
+    length(Cols, N),
+    length(Empty, N), maplist(=([]), Empty),
+    foldl(geometry_row, Vs, Empty, Rev),
+    maplist(reverse, Rev, Cols0),
+    Cols = Cols0.
+
+geometry_row(g(XY, _, _), Acc0, Acc) :-
+    maplist([X, C0, [X|C0]]>>true, XY, Acc0, Acc).
+
+% column(+Escape, +Key-Values, -Key-Text, -Key-Count)
+column(Esc, K-Vs, K-Text, K-N) :-
+    length(Vs, N),
+    (   Esc == true
+    ->  maplist(escape_field, Vs, Fs)
+    ;   Fs = Vs
+    ),
+    atomic_list_concat(Fs, '\t', Text0),
+    atom_string(Text0, Text).
+
+escape_field(V, F) :-
+    (   atom(V), ( sub_atom(V, _, _, _, '\t') ; sub_atom(V, _, _, _, '\\') )
+    ->  atom_codes(V, Cs),
+        foldl(escape_code, Cs, Es, []),
+        atom_codes(F, Es)
+    ;   F = V
+    ).
+
+escape_code(0'\t, [0'\\, 0't|T], T) :- !.
+escape_code(0'\\, [0'\\, 0'\\|T], T) :- !.
+escape_code(C, [C|T], T).

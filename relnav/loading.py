@@ -22,19 +22,13 @@ from typing import Any
 
 from .errors import InputError
 from .prolog_text import Compound, functor_args
-from .world import LABELS, World
+from .prolog_text import String
+from .world import FLOOR_BOUND, LABELS, WORLD_FACTS, WORLD_SINGLE_FACTS, World, world_vocabulary_text
 
 PACKAGE_DIR = Path(__file__).resolve().parent
 WORLDS_DIR = PACKAGE_DIR / "worlds"
 DOMAINS_DIR = PACKAGE_DIR / "domains"
 NAVIGATION_DOMAIN = DOMAINS_DIR / "navigation.pl"
-
-#: Facts a world file may contain: name -> allowed arities.
-WORLD_VOCABULARY: dict[str, tuple[int, ...]] = {
-    **{label: (1,) for label in LABELS},
-    "con": (2,), "floor": (2,), "pos": (3,), "rect": (5,), "start": (1,),
-    "goal_label": (1,), "success_probability": (1,), "world": (1,),
-}
 
 DOMAIN_FACTS = {("fluent", 1), ("world_predicate", 1), ("background", 1), ("action", 4),
                 ("value_rule", 2), ("absorbing", 1), ("constraint", 1)}
@@ -46,49 +40,101 @@ def builtin_worlds() -> list[str]:
 
 
 def world_path(name_or_path: str | Path) -> Path:
-    """The file of a built-in world name, or the given path if it exists."""
+    """The file of a built-in world name, or the given path if it exists.
+
+    An argument that names a file (it has a suffix or a directory part) and
+    does not exist is reported as a missing file, not as an unknown world.
+    """
     p = Path(name_or_path)
-    if p.suffix == ".pl" and p.exists():
+    if p.is_file():
         return p
-    builtin = WORLDS_DIR / f"{name_or_path}.pl"
-    if builtin.exists():
+    if p.is_dir():
+        raise InputError("is a directory, not a world file", path=str(p))
+    text = str(name_or_path)
+    if p.suffix or os.sep in text or (os.altsep and os.altsep in text):
+        raise InputError("world file does not exist", path=text)
+    builtin = WORLDS_DIR / f"{text}.pl"
+    if text and builtin.is_file():
         return builtin
-    if p.exists():
-        return p
-    raise InputError(f"no such world: {name_or_path!s} (built-in worlds: {', '.join(builtin_worlds())})")
+    raise InputError(f"no such world: {text} (built-in worlds: {', '.join(builtin_worlds())}; "
+                     "give a path to read a world file)")
+
+
+def _world_spec() -> Compound:
+    facts = [Compound("-", (name, list(kinds))) for name, kinds in WORLD_FACTS.items()]
+    return Compound("spec", (list(LABELS), facts, list(WORLD_SINGLE_FACTS), FLOOR_BOUND,
+                             String(world_vocabulary_text())))
 
 
 def read_world(name_or_path: str | Path, engine=None) -> World:
-    """Read and validate a world file (built-in name or path) into a :class:`World`."""
+    """Read and check a world file (built-in name or path) into a :class:`World`.
+
+    The file is read by the safe reader and checked against
+    :data:`relnav.world.WORLD_FACTS` in Prolog
+    (``relnav_world:read_world_file/4``), which hands back the world as a
+    few tab-joined columns; every error names the file and the line.
+    """
     from relnav.bridge import get_engine
 
     engine = engine or get_engine()
     path = world_path(name_or_path)
-    facts = []
-    for rt in engine.read_file(path):
-        name, args = functor_args(rt.term)
-        if len(args) not in WORLD_VOCABULARY.get(name, ()):
-            raise InputError(f"{name}/{len(args)} is not part of the world vocabulary "
-                             f"(allowed: labels {', '.join(LABELS)}; con/2, floor/2, pos/3, rect/5, "
-                             f"start/1, goal_label/1, success_probability/1, world/1)",
-                             path=str(path), line=rt.line, term=rt.text)
-        if not all(isinstance(a, (str, int, float)) for a in args):
-            raise InputError("world facts must be ground atoms or numbers", path=str(path),
-                             line=rt.line, term=rt.text)
-        facts.append((name, args, rt))
-    declared = {str(a[0]) for n, a, _ in facts if n in LABELS}
-    for name, args, rt in facts:
-        if name in ("con", "floor", "pos", "rect", "start"):
-            for p in (args[:2] if name == "con" else args[:1]):
-                if str(p) not in declared:
-                    raise InputError(f"{name}/{len(args)} names undeclared place {p!s} "
-                                     f"(declare it with a label fact such as ro({p!s}))",
-                                     path=str(path), line=rt.line, term=rt.text)
-    try:
-        return World.from_facts([(n, a) for n, a, _ in facts], source=str(path),
-                                name=None)
-    except InputError as exc:
-        raise InputError(exc.message, path=str(path)) from None
+    cols = None
+    for escape in ("false", "true"):
+        r = engine.value("relnav_world:read_world_file(F, S, [escape(E)], W)", "W",
+                         F=str(path), S=_world_spec(), E=escape)
+        name, goal, start, prob, texts, counts = r.args
+        cols = _columns(texts, counts, escaped=escape == "true")
+        if cols is not None:
+            break
+    if cols is None:  # pragma: no cover - escaped columns always split exactly
+        raise InputError("world file could not be decoded", path=str(path))
+    labels = dict(zip(cols["places"], cols["labels"]))
+    floors: dict[str, list[int]] = {}
+    for p, f in zip(cols["floor_p"], cols["floor_f"]):
+        floors.setdefault(p, []).append(int(f))
+    rects = {p: (float(a), float(b), float(c), float(d)) for p, a, b, c, d in
+             zip(cols["rect_p"], cols["rect_x0"], cols["rect_y0"], cols["rect_x1"], cols["rect_y1"])}
+    coords = {p: ((r[0] + r[2]) / 2, (r[1] + r[3]) / 2) for p, r in rects.items()}
+    coords.update((p, (float(x), float(y))) for p, x, y in zip(cols["pos_p"], cols["pos_x"], cols["pos_y"]))
+    return World(name=_some(name) or "world", labels=labels,
+                 edges=tuple(zip(cols["door_a"], cols["door_b"])),
+                 floors={p: tuple(sorted(set(f))) for p, f in floors.items()},
+                 coords=coords, rects=rects, start=_some(start),
+                 goal_label=_some(goal) or "main",
+                 success_probability=None if _some(prob) is None else float(_some(prob)),
+                 source=str(path))
+
+
+def _some(v: Any) -> Any:
+    return v.args[0] if isinstance(v, Compound) and v.name == "some" else None
+
+
+def _columns(texts, counts, *, escaped: bool) -> dict[str, list[str]] | None:
+    """The columns of ``read_world_file/4``, split; ``None`` if a field held a tab."""
+    n = {c.args[0]: int(c.args[1]) for c in counts}
+    out = {}
+    for c in texts:
+        key, text = c.args
+        fields = str(text).split("\t") if n[key] else []
+        if len(fields) != n[key]:
+            return None
+        if escaped:
+            fields = [_unescape(f) if "\\" in f else f for f in fields]
+        out[key] = fields
+    return out
+
+
+def _unescape(field: str) -> str:
+    out, i = [], 0
+    while i < len(field):
+        ch = field[i]
+        if ch == "\\" and i + 1 < len(field):
+            out.append("\t" if field[i + 1] == "t" else field[i + 1])
+            i += 2
+        else:
+            out.append(ch)
+            i += 1
+    return "".join(out)
 
 
 @dataclass

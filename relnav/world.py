@@ -30,6 +30,35 @@ from .errors import InputError
 #: The place labels, in the order used for reports.
 LABELS: tuple[str, ...] = ("ro", "hPass", "vPass", "eExit", "main")
 
+#: The vocabulary of a world file, its one definition: fact name -> the kinds of its
+#: arguments.  ``place`` is an atom naming a place that a label fact declares (a number
+#: is not a place name: write ``'7'``); ``floor`` an integer from ``-FLOOR_BOUND`` to
+#: ``FLOOR_BOUND``; ``number`` a finite integer or float; ``label`` one of :data:`LABELS`;
+#: ``probability`` a number p with 0 < p <= 1; ``name`` an atom.
+WORLD_FACTS: dict[str, tuple[str, ...]] = {
+    **{label: ("place",) for label in LABELS},
+    "con": ("place", "place"),
+    "floor": ("place", "floor"),
+    "pos": ("place", "number", "number"),
+    "rect": ("place", "number", "number", "number", "number"),
+    "start": ("place",),
+    "goal_label": ("label",),
+    "success_probability": ("probability",),
+    "world": ("name",),
+}
+
+#: Facts a world file may state at most once.
+WORLD_SINGLE_FACTS: tuple[str, ...] = ("start", "goal_label", "success_probability", "world")
+
+#: Floors are integers of at most this magnitude.
+FLOOR_BOUND = 1_000_000
+
+
+def world_vocabulary_text() -> str:
+    """The world vocabulary as error messages list it."""
+    others = ", ".join(f"{n}/{len(k)}" for n, k in WORLD_FACTS.items() if n not in LABELS)
+    return f"labels {', '.join(LABELS)} (one argument each); {others}"
+
 
 @dataclass(frozen=True)
 class World:
@@ -92,9 +121,19 @@ class World:
         return g
 
     def neighbours(self, place: str) -> list[str]:
-        """Places one door away from ``place``, sorted."""
-        out = [b for a, b in self.edges if a == place] + [a for a, b in self.edges if b == place]
-        return sorted(out)
+        """Places one door away from ``place``, sorted (from an index built on first use)."""
+        return list(self._adjacency().get(place, ()))
+
+    def _adjacency(self) -> dict[str, tuple[str, ...]]:
+        adj = self.__dict__.get("_adj")
+        if adj is None:
+            lists: dict[str, list[str]] = {}
+            for a, b in self.edges:
+                lists.setdefault(a, []).append(b)
+                lists.setdefault(b, []).append(a)
+            adj = {p: tuple(sorted(ns)) for p, ns in lists.items()}
+            object.__setattr__(self, "_adj", adj)
+        return adj
 
     def goals(self) -> list[str]:
         """Places carrying the goal label."""
@@ -124,7 +163,10 @@ class World:
         wname = name
         for functor, args in facts:
             key = (functor, len(args))
-            if functor in LABELS and len(args) == 1:
+            if len(WORLD_FACTS.get(functor, ())) != len(args):
+                raise InputError(f"{functor}/{len(args)} is not part of the world vocabulary "
+                                 f"(allowed: {world_vocabulary_text()})", path=source)
+            if functor in LABELS:
                 p = str(args[0])
                 if p in labels and labels[p] != functor:
                     raise InputError(f"place {p!r} has two labels: {labels[p]} and {functor}", path=source)
@@ -145,8 +187,6 @@ class World:
                 prob = float(args[0])
             elif key == ("world", 1):
                 wname = wname or str(args[0])
-            else:
-                raise InputError(f"{functor}/{len(args)} is not part of the world vocabulary", path=source)
         for p, r in rects.items():
             coords.setdefault(p, ((r[0] + r[2]) / 2, (r[1] + r[3]) / 2))
         return cls(name=wname or "world", labels=labels, edges=tuple(edges),
