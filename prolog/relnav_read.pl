@@ -1,6 +1,7 @@
 :- module(relnav_read,
           [ read_data_file/3,           % +File, +Options, -Terms
             read_data_text/4,           % +Text, +Name, +Options, -Terms
+            read_data_fold/5,           % +File, +Options, :Step, +A0, -A
             load_data_file/3,           % +File, +Module, +Options
             safe_body/3,                % +Body, +Allowed, -Offender
             data_error/4,               % +File, +Line, +Format-Args, +Term
@@ -70,6 +71,8 @@ dicts are rejected in data files.
 :- use_module(library(varnumbers)).
 :- use_module(library(readutil)).
 
+:- meta_predicate read_data_fold(+, +, 3, +, -).
+
 %!  read_limit(?Name, ?Default) is nondet.
 %
 %   The bounds of a clause (see module documentation) and their defaults:
@@ -100,6 +103,20 @@ c_stack_base(4 000 000).
 %   clauses over a bound.
 
 read_data_file(File, Options, Terms) :-
+    file_text(File, Text),
+    read_source(Text, File, Options, Terms).
+
+%!  read_data_fold(+File, +Options, :Step, +A0, -A) is det.
+%
+%   Fold Step over the clauses of File as read_data_file/3 reads them:
+%   call(Step, t(Term, Line, Text), Acc0, Acc) for each clause in order,
+%   without building the list (bulk readers check each clause as it comes).
+
+read_data_fold(File, Options, Step, A0, A) :-
+    file_text(File, Text),
+    read_fold(Text, File, Options, Step, A0, A).
+
+file_text(File, Text) :-
     must_be(atom, File),
     (   exists_file(File)
     ->  true
@@ -110,8 +127,7 @@ read_data_file(File, Options, Terms) :-
     catch(read_file_to_string(File, Text, [encoding(utf8)]),
           error(E, _),
           ( format(string(Msg), "cannot read the file: ~q", [E]),
-            throw(relnav_error(input, File, 0, Msg, "")) )),
-    read_source(Text, File, Options, Terms).
+            throw(relnav_error(input, File, 0, Msg, "")) )).
 
 %!  read_data_text(+Text, +Name, +Options, -Terms) is det.
 %
@@ -122,9 +138,14 @@ read_data_text(Text, Name, Options, Terms) :-
     read_source(Text, Name, Options, Terms).
 
 read_source(Text, File, Options, Terms) :-
+    read_fold(Text, File, Options, collect, Terms, []).
+
+collect(T, [T|Ts], Ts).
+
+read_fold(Text, File, Options, Step, A0, A) :-
     limits(Options, Lim),
     string_length(Text, N),
-    read_from(Text, N, 0, 1, File, Lim, Options, Terms).
+    read_from(Text, N, 0, 1, File, Lim, Options, Step, A0, A).
 
 limits(Options, lim(D, S, G, Big)) :-
     read_limit(max_depth, D0), option(max_depth(D), Options, D0),
@@ -137,22 +158,22 @@ limits(Options, lim(D, S, G, Big)) :-
 %
 % Pos is a clause boundary (0-based character offset) on line Line.
 
-read_from(_, N, Pos, _, _, _, _, []) :- Pos >= N, !.
-read_from(Text, N, Pos, Line, File, Lim, Options, Terms) :-
+read_from(_, N, Pos, _, _, _, _, _, A, A) :- Pos >= N, !.
+read_from(Text, N, Pos, Line, File, Lim, Options, Step, A0, A) :-
     window(Text, N, Pos, End, Final),
     (   End =:= Pos
-    ->  Stop = long, Terms = Tail
+    ->  Stop = long, A1 = A0
     ;   Len is End - Pos,
         sub_string(Text, Pos, Len, _, W),
         setup_call_cleanup(open_string(W, S),
-                           read_window(S, Final, File, Line, Lim, Options, Terms, Tail, Stop),
+                           read_window(S, Final, File, Line, Lim, Options, Step, A0, A1, Stop),
                            close(S))
     ),
     (   Stop = at(Rel, Line1)
-    ->  Pos1 is Pos + Rel, Rest = Tail
-    ;   long_clause(Text, N, Pos, Line, File, Lim, Options, Tail, Rest, Pos1, Line1)
+    ->  Pos1 is Pos + Rel, A2 = A1
+    ;   long_clause(Text, N, Pos, Line, File, Lim, Options, Step, A1, A2, Pos1, Line1)
     ),
-    read_from(Text, N, Pos1, Line1, File, Lim, Options, Rest).
+    read_from(Text, N, Pos1, Line1, File, Lim, Options, Step, A2, A).
 
 % window(+Text, +N, +Pos, -End, -Final): the window from Pos ends after the
 % last newline within window_chars characters, or at the end of Text.
@@ -186,16 +207,16 @@ last_newline(W, I, End) :-
 % Terms-Tail.  Stop is at(RelPos, Line) where reading continues (a clause
 % boundary), or `long` when the first clause does not fit in a non-final window.
 
-read_window(S, Final, File, Line0, Lim, Options, Terms, Tail, Stop) :-
+read_window(S, Final, File, Line0, Lim, Options, Step, A0, A, Stop) :-
     window_clause(S, Final, File, Line0, R),
     (   R = clause(T0, VNs, Line)
     ->  clause_term(T0, VNs, Line, File, Lim, Options, Term),
-        Terms = [Term|Terms1],
-        read_window(S, Final, File, Line0, Lim, Options, Terms1, Tail, Stop)
+        call(Step, Term, A0, A1),
+        read_window(S, Final, File, Line0, Lim, Options, Step, A1, A, Stop)
     ;   R = eof
-    ->  Terms = Tail, stream_here(S, Line0, Stop)
+    ->  A = A0, stream_here(S, Line0, Stop)
     ;   R = incomplete(Here)
-    ->  Terms = Tail,
+    ->  A = A0,
         (   Here = at(0, _) -> Stop = long ; Stop = Here )
     ).
 
@@ -228,11 +249,11 @@ window_clause(S, Final, File, Line0, R) :-
 % the clause fits or the text ends.  Terms-Rest holds the clause (or nothing
 % when only layout was left).
 
-long_clause(Text, N, Pos, Line, File, Lim, Options, Terms, Rest, Pos1, Line1) :-
+long_clause(Text, N, Pos, Line, File, Lim, Options, Step, A0, A, Pos1, Line1) :-
     window_chars(L0),
-    long_clause(Text, N, Pos, Line, File, Lim, Options, L0, Terms, Rest, Pos1, Line1).
+    long_clause(Text, N, Pos, Line, File, Lim, Options, Step, L0, A0, A, Pos1, Line1).
 
-long_clause(Text, N, Pos, Line, File, Lim, Options, L, Terms, Rest, Pos1, Line1) :-
+long_clause(Text, N, Pos, Line, File, Lim, Options, Step, L, A0, A, Pos1, Line1) :-
     L2 is 2*L,
     (   N - Pos =< L2
     ->  End = N, Final = true
@@ -256,13 +277,13 @@ long_clause(Text, N, Pos, Line, File, Lim, Options, L, Terms, Rest, Pos1, Line1)
     thread_join(Id, _),
     (   R = clause(T0, VNs, Line2, Rel)
     ->  clause_term(T0, VNs, Line2, File, Lim, Options, Term),
-        Terms = [Term|Rest],
+        call(Step, Term, A0, A),
         Pos1 is Pos + Rel,
         count_lines(Text, Pos, Pos1, Line, Line1)
     ;   R = incomplete
-    ->  long_clause(Text, N, Pos, Line, File, Lim, Options, L2, Terms, Rest, Pos1, Line1)
+    ->  long_clause(Text, N, Pos, Line, File, Lim, Options, Step, L2, A0, A, Pos1, Line1)
     ;   R = eof
-    ->  Terms = Rest, Pos1 = End, count_lines(Text, Pos, Pos1, Line, Line1)
+    ->  A = A0, Pos1 = End, count_lines(Text, Pos, Pos1, Line, Line1)
     ;   R = error(E)
     ->  throw(E)
     ).
@@ -316,7 +337,7 @@ clause_term(T0, VNs, Line, File, Lim, Options, t(T, Line, Text)) :-
     ;   bind_var_names(T0, VNs, T)
     ),
     check_clause(T, File, Line, Options),
-    (   option(text(false), Options)
+    (   memberchk(text(false), Options)
     ->  Text = ""
     ;   format(string(Text), '~W', [T, [quoted(true), numbervars(true), spacing(next_argument)]])
     ).
@@ -327,6 +348,8 @@ clause_term(T0, VNs, Line, File, Lim, Options, t(T, Line, Text)) :-
 %   dict.  A walk in Prolog (no C recursion), before any C-recursive
 %   operation (writing, asserting) sees the term.
 
+check_limits(T, _, _, lim(_, MaxS, _, Big)) :-
+    flat(T, MaxS, Big), !.
 check_limits(T, File, Line, lim(MaxD, MaxS, G, Big)) :-
     term_size(T, Size),
     (   Size > MaxS
@@ -346,6 +369,27 @@ limit_error(var_term, T, File, Line, _, _) :-
     data_error(File, Line, "the term '$VAR'/1 is reserved (relnav writes variables with it) and is not allowed in a data file"-[], T).
 limit_error(dict, T, File, Line, _, _) :-
     data_error(File, Line, "dicts are not allowed in a data file"-[], T).
+
+% The common case, checked without a walk: an atom, or a compound of atoms,
+% strings, floats and small integers that is not '$VAR'/1 nor a dict.
+flat(T, _, _) :- atom(T), !.
+flat(T, MaxS, Big) :-
+    compound(T),
+    compound_name_arity(T, N, A),
+    A < MaxS,
+    N \== '$VAR', N \== dict, N \== '[|]',
+    flat_args(A, T, Big).
+
+flat_args(0, _, _) :- !.
+flat_args(I, T, Big) :-
+    arg(I, T, X),
+    (   atom(X) -> true
+    ;   float(X) -> true
+    ;   integer(X) -> X < Big, X > -Big
+    ;   string(X)
+    ),
+    I1 is I - 1,
+    flat_args(I1, T, Big).
 
 walk(T, D, MaxD, Big) :-
     (   compound(T)
@@ -469,8 +513,24 @@ forbidden_head((_ --> _)).
 forbidden_head(H) :-
     callable(H),
     functor(H, N, A),
-    functor(G, N, A),
-    predicate_property(system:G, built_in).
+    system_head(N, A).
+
+% system_head(+Name, +Arity): Name/Arity is a built-in.  Answers are kept
+% (built-ins do not change), as a world file asks about the same few heads
+% hundreds of thousands of times.
+:- dynamic known_head/3.
+system_head(N, A) :-
+    (   known_head(N, A, B)
+    ->  B == true
+    ;   functor(G, N, A),
+        (   predicate_property(system:G, built_in) -> B = true ; B = false ),
+        (   predicate_property(known_head(_, _, _), number_of_clauses(C)), C > 10000
+        ->  retractall(known_head(_, _, _))
+        ;   true
+        ),
+        assertz(known_head(N, A, B)),
+        B == true
+    ).
 
 %!  safe_body(+Body, +Allowed, -Offender) is semidet.
 %

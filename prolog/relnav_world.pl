@@ -17,7 +17,7 @@ P-F in Floors: `floor(P, F)`; and the facts of Extra as given.
 :- use_module(library(lists)).
 :- use_module(library(pairs)).
 :- use_module(library(ordsets)).
-:- use_module(relnav_read, [read_data_file/3, data_error/4]).
+:- use_module(relnav_read, [read_data_fold/5, data_error/4]).
 
 %!  add_world(+Module, +Labels:list, +Doors:list, +Floors:list, +Extra:list) is det.
 %
@@ -129,10 +129,9 @@ read_world_file(File, Spec, Options, World) :-
     Spec = spec(Labels, Facts0, Single, FloorBound, Vocab),
     must_be(list, Labels), must_be(list, Facts0), must_be(list, Single),
     must_be(nonneg, FloorBound),
-    maplist([N-Ks, N/A-Ks]>>length(Ks, A), Facts0, Facts),
-    read_data_file(File, [text(false)], Ts),
-    W = w(Labels, Facts, Single, FloorBound, Vocab, File),
-    foldl(world_fact(W), Ts, acc([], [], [], [], [], [], []), Acc),
+    maplist(fact_role(Labels, Single), Facts0, Facts),
+    W = w(Labels, Facts, FloorBound, Vocab, File),
+    read_data_fold(File, [text(false)], world_fact(W), acc([], [], [], [], [], [], []), Acc),
     Acc = acc(Ls0, Ds0, Fs0, Ps0, Rs0, Once0, Refs0),
     reverse(Ls0, Ls), reverse(Ds0, Ds), reverse(Fs0, Fs), reverse(Ps0, Ps),
     reverse(Rs0, Rs), reverse(Refs0, Refs),
@@ -162,46 +161,56 @@ read_world_file(File, Spec, Options, World) :-
     maplist(column(Esc), Cols0, Cols, Counts),
     World = world(Name, Goal, Start, Prob, Cols, Counts).
 
+% fact_role(+Labels, +Single, +Name-Kinds, -(Name/Arity-f(Kinds, Role)))
+fact_role(Labels, Single, N-Kinds, N/A-f(Kinds, Role)) :-
+    length(Kinds, A),
+    (   memberchk(N, Labels) -> Role = label
+    ;   memberchk(N, [con, floor, pos, rect]) -> Role = N
+    ;   memberchk(N, Single) -> Role = single
+    ;   domain_error(world_fact, N)
+    ).
+
 % world_fact(+W, +t(Term, Line, _), +Acc0, -Acc)
 world_fact(W, t(T, Line, _), Acc0, Acc) :-
-    W = w(Labels, Facts, Single, FloorBound, Vocab, File),
+    W = w(Labels, Facts, FloorBound, Vocab, File),
     functor(T, N, A),
-    (   memberchk(N/A-Kinds, Facts)
+    (   memberchk(N/A-f(Kinds, Role), Facts)
     ->  true
     ;   data_error(File, Line, "~w/~w is not part of the world vocabulary (allowed: ~w)"-[N, A, Vocab], T)
     ),
     T =.. [_|Args],
-    maplist(world_arg(File, Line, T, Labels, FloorBound), Kinds, Args, Values),
+    world_args(Kinds, Args, Values, File, Line, T, Labels, FloorBound),
     Acc0 = acc(Ls, Ds, Fs, Ps, Rs, Once, Refs),
-    (   memberchk(N, Labels)
-    ->  Values = [P],
-        Acc = acc([P-l(N, Line)|Ls], Ds, Fs, Ps, Rs, Once, Refs)
-    ;   N == con
-    ->  Values = [P, Q],
-        (   P == Q
-        ->  data_error(File, Line, "con(~q, ~q) connects a place to itself"-[P, Q], T)
-        ;   true
-        ),
-        Acc = acc(Ls, [P-Q|Ds], Fs, Ps, Rs, Once, [P-r(Line, T), Q-r(Line, T)|Refs])
-    ;   N == floor
-    ->  Values = [P, F],
-        Acc = acc(Ls, Ds, [P-F|Fs], Ps, Rs, Once, [P-r(Line, T)|Refs])
-    ;   N == pos
-    ->  Values = [P|XY],
-        Acc = acc(Ls, Ds, Fs, [P-g(XY, Line, T)|Ps], Rs, Once, [P-r(Line, T)|Refs])
-    ;   N == rect
-    ->  Values = [P|XY],
-        Acc = acc(Ls, Ds, Fs, Ps, [P-g(XY, Line, T)|Rs], Once, [P-r(Line, T)|Refs])
-    ;   memberchk(N, Single)
-    ->  Values = [V],
-        (   memberchk(o(N, _, Line0), Once)
-        ->  data_error(File, Line, "second ~w/1 fact (the first is on line ~w); a world states it once"-[N, Line0], T)
-        ;   true
-        ),
-        (   N == start -> Refs1 = [V-r(Line, T)|Refs] ; Refs1 = Refs ),
-        Acc = acc(Ls, Ds, Fs, Ps, Rs, [o(N, V, Line)|Once], Refs1)
-    ;   domain_error(world_fact, T)
+    role_fact(Role, N, Values, Line, T, File, Ls, Ds, Fs, Ps, Rs, Once, Refs, Acc).
+
+role_fact(label, N, [P], Line, _, _, Ls, Ds, Fs, Ps, Rs, Once, Refs,
+          acc([P-l(N, Line)|Ls], Ds, Fs, Ps, Rs, Once, Refs)).
+role_fact(con, _, [P, Q], Line, T, File, Ls, Ds, Fs, Ps, Rs, Once, Refs,
+          acc(Ls, [D|Ds], Fs, Ps, Rs, Once, [P-Line, Q-Line|Refs])) :-
+    (   P == Q
+    ->  data_error(File, Line, "con(~q, ~q) connects a place to itself"-[P, Q], T)
+    ;   P @< Q
+    ->  D = P-Q
+    ;   D = Q-P
     ).
+role_fact(floor, _, [P, F], Line, _, _, Ls, Ds, Fs, Ps, Rs, Once, Refs,
+          acc(Ls, Ds, [P-F|Fs], Ps, Rs, Once, [P-Line|Refs])).
+role_fact(pos, _, [P|XY], Line, _, _, Ls, Ds, Fs, Ps, Rs, Once, Refs,
+          acc(Ls, Ds, Fs, [P-g(XY, Line)|Ps], Rs, Once, [P-Line|Refs])).
+role_fact(rect, _, [P|XY], Line, _, _, Ls, Ds, Fs, Ps, Rs, Once, Refs,
+          acc(Ls, Ds, Fs, Ps, [P-g(XY, Line)|Rs], Once, [P-Line|Refs])).
+role_fact(single, N, [V], Line, T, File, Ls, Ds, Fs, Ps, Rs, Once, Refs,
+          acc(Ls, Ds, Fs, Ps, Rs, [o(N, V, Line)|Once], Refs1)) :-
+    (   memberchk(o(N, _, Line0), Once)
+    ->  data_error(File, Line, "second ~w/1 fact (the first is on line ~w); a world states it once"-[N, Line0], T)
+    ;   true
+    ),
+    (   N == start -> Refs1 = [V-Line|Refs] ; Refs1 = Refs ).
+
+world_args([], [], [], _, _, _, _, _).
+world_args([K|Ks], [X|Xs], [V|Vs], File, Line, T, Labels, FloorBound) :-
+    world_arg(File, Line, T, Labels, FloorBound, K, X, V),
+    world_args(Ks, Xs, Vs, File, Line, T, Labels, FloorBound).
 
 world_arg(File, Line, T, Labels, FloorBound, Kind, X, V) :-
     (   arg_kind(Kind, X, Labels, FloorBound, V)
@@ -219,10 +228,14 @@ arg_kind(number, X, _, _, V) :- finite_float(X, V).
 arg_kind(probability, X, _, _, V) :- finite_float(X, V), V > 0.0, V =< 1.0.
 
 finite_float(X, V) :-
-    number(X),
-    catch(V is float(X), _, fail),
-    V =:= V,                            % not NaN
-    abs(V) =< 1.0e308.
+    (   float(X)
+    ->  X =:= X,                        % not NaN
+        abs(X) =< 1.0e308,              % nor infinite
+        V = X
+    ;   integer(X),
+        abs(X) < 10^308,
+        V is float(X)
+    ).
 
 kind_text(place, _, _, "a place name (an atom; write '7' for a place named 7)").
 kind_text(name, _, _, "a name (an atom)").
@@ -253,8 +266,8 @@ skip_same([P-l(L2, Line2)|T], P, L, Line, File, T1) :- !,
     ).
 skip_same(T, _, _, _, _, T).
 
-% declared(+File, +Refs, +Places): every place in Refs (Place-r(Line, Term),
-% file order) carries a label.  The first undeclared one in file order is reported.
+% declared(+File, +Refs, +Places): every place in Refs (Place-Line, file
+% order) carries a label.  The first undeclared one in file order is reported.
 declared(File, Refs, Places) :-
     pairs_keys(Places, Declared),               % sorted: Places is
     pairs_keys(Refs, Named0),
@@ -262,29 +275,39 @@ declared(File, Refs, Places) :-
     ord_subtract(Named, Declared, Missing),
     (   Missing == []
     ->  true
-    ;   member(P-r(Line, T), Refs),
+    ;   member(P-Line, Refs),
         ord_memberchk(P, Missing), !,
+        fact_at(File, Line, T),
         functor(T, N, A),
         data_error(File, Line, "~w/~w names undeclared place ~q (declare it with a label fact such as ro(~q))"-[N, A, P, P], T)
     ).
+
+% fact_at(+File, +Line, -Fact): the fact on Line, read again (only to report it).
+fact_at(File, Line, T) :-
+    catch(read_data_fold(File, [text(false)], fact_on(Line), none, Found), _, Found = none),
+    (   Found = some(T) -> true ; T = '?' ).
+
+fact_on(Line, t(T, Line, _), none, some(T)) :- !.
+fact_on(_, _, A, A).
 
 once_per_place(File, N/_, Gs) :-
     msort(Gs, Sorted),
     once_per_place_(Sorted, N, File).
 
 once_per_place_([], _, _).
-once_per_place_([P-g(_, L1, _)|T], N, File) :-
-    (   T = [P-g(_, L2, T2)|_]
-    ->  data_error(File, L2, "second ~w fact for place ~q (the first is on line ~w)"-[N, P, L1], T2)
+once_per_place_([P-g(_, L1)|T], N, File) :-
+    (   T = [P-g(_, L2)|_]
+    ->  fact_at(File, L2, T2),
+        data_error(File, L2, "second ~w fact for place ~q (the first is on line ~w)"-[N, P, L1], T2)
     ;   once_per_place_(T, N, File)
     ).
 
 single(Once, N, Default, V) :-
     (   memberchk(o(N, V0, _), Once) -> V = some(V0) ; V = Default ).
 
-doors_columns(Ds, As, Bs) :- pairs_keys_values(Ds, As, Bs).
+doors_columns(Ds0, As, Bs) :- sort(Ds0, Ds), pairs_keys_values(Ds, As, Bs).
 
-floors_columns(Fs, Ps, Fls) :- pairs_keys_values(Fs, Ps, Fls).
+floors_columns(Fs0, Ps, Fls) :- sort(Fs0, Fs), pairs_keys_values(Fs, Ps, Fls).
 
 geometry_columns(Gs, Ps, Cols) :-
     pairs_keys_values(Gs, Ps, Vs),
@@ -294,7 +317,7 @@ geometry_columns(Gs, Ps, Cols) :-
     maplist(reverse, Rev, Cols0),
     Cols = Cols0.
 
-geometry_row(g(XY, _, _), Acc0, Acc) :-
+geometry_row(g(XY, _), Acc0, Acc) :-
     maplist([X, C0, [X|C0]]>>true, XY, Acc0, Acc).
 
 % column(+Escape, +Key-Values, -Key-Text, -Key-Count)

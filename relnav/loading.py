@@ -90,15 +90,17 @@ def read_world(name_or_path: str | Path, engine=None) -> World:
         raise InputError("world file could not be decoded", path=str(path))
     labels = dict(zip(cols["places"], cols["labels"]))
     floors: dict[str, list[int]] = {}
-    for p, f in zip(cols["floor_p"], cols["floor_f"]):
-        floors.setdefault(p, []).append(int(f))
-    rects = {p: (float(a), float(b), float(c), float(d)) for p, a, b, c, d in
-             zip(cols["rect_p"], cols["rect_x0"], cols["rect_y0"], cols["rect_x1"], cols["rect_y1"])}
-    coords = {p: ((r[0] + r[2]) / 2, (r[1] + r[3]) / 2) for p, r in rects.items()}
-    coords.update((p, (float(x), float(y))) for p, x, y in zip(cols["pos_p"], cols["pos_x"], cols["pos_y"]))
+    for p, f in zip(cols["floor_p"], map(int, cols["floor_f"])):   # sorted, no repeats
+        floors.setdefault(p, []).append(f)
+    num = {k: list(map(float, cols[k])) for k in ("rect_x0", "rect_y0", "rect_x1", "rect_y1",
+                                                   "pos_x", "pos_y")}
+    rects = dict(zip(cols["rect_p"], zip(num["rect_x0"], num["rect_y0"], num["rect_x1"], num["rect_y1"])))
+    coords = dict(zip(cols["rect_p"], zip([(a + b) / 2 for a, b in zip(num["rect_x0"], num["rect_x1"])],
+                                          [(a + b) / 2 for a, b in zip(num["rect_y0"], num["rect_y1"])])))
+    coords.update(zip(cols["pos_p"], zip(num["pos_x"], num["pos_y"])))
     return World(name=_some(name) or "world", labels=labels,
                  edges=tuple(zip(cols["door_a"], cols["door_b"])),
-                 floors={p: tuple(sorted(set(f))) for p, f in floors.items()},
+                 floors={p: tuple(f) for p, f in floors.items()},
                  coords=coords, rects=rects, start=_some(start),
                  goal_label=_some(goal) or "main",
                  success_probability=None if _some(prob) is None else float(_some(prob)),

@@ -82,23 +82,26 @@ class World:
     source: str | None = None
 
     def __post_init__(self) -> None:
-        for place, label in self.labels.items():
-            if label not in LABELS:
-                raise InputError(f"place {place!r} has label {label!r}, not one of {', '.join(LABELS)}",
-                                 path=self.source)
-        norm = set()
-        for a, b in self.edges:
-            for p in (a, b):
-                if p not in self.labels:
-                    raise InputError(f"con({a}, {b}) names undeclared place {p!r}", path=self.source)
-            if a == b:
-                raise InputError(f"con({a}, {b}) connects a place to itself", path=self.source)
-            norm.add((a, b) if a <= b else (b, a))
+        labels = self.labels
+        if not set(labels.values()) <= set(LABELS):
+            for place, label in labels.items():
+                if label not in LABELS:
+                    raise InputError(f"place {place!r} has label {label!r}, not one of {', '.join(LABELS)}",
+                                     path=self.source)
+        edges = self.edges
+        ends = {a for a, _ in edges} | {b for _, b in edges}
+        if not ends <= labels.keys() or any(a == b for a, b in edges):
+            for a, b in edges:
+                for p in (a, b):
+                    if p not in labels:
+                        raise InputError(f"con({a}, {b}) names undeclared place {p!r}", path=self.source)
+                if a == b:
+                    raise InputError(f"con({a}, {b}) connects a place to itself", path=self.source)
+        norm = {(a, b) if a <= b else (b, a) for a, b in edges}
         object.__setattr__(self, "edges", tuple(sorted(norm)))
-        for p in list(self.floors) + list(self.coords) + list(self.rects):
-            if p not in self.labels:
-                raise InputError(f"geometry or floor given for undeclared place {p!r}", path=self.source)
-        if self.start is not None and self.start not in self.labels:
+        for p in (self.floors.keys() | self.coords.keys() | self.rects.keys()) - labels.keys():
+            raise InputError(f"geometry or floor given for undeclared place {p!r}", path=self.source)
+        if self.start is not None and self.start not in labels:
             raise InputError(f"start({self.start}) names an undeclared place", path=self.source)
 
     # -- queries -----------------------------------------------------------
