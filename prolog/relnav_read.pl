@@ -377,7 +377,8 @@ flat(T, MaxS, Big) :-
     compound(T),
     compound_name_arity(T, N, A),
     A < MaxS,
-    N \== '$VAR', N \== dict, N \== '[|]',
+    N \== '$VAR', N \== '[|]',
+    \+ is_dict(T),
     flat_args(A, T, Big).
 
 flat_args(0, _, _) :- !.
@@ -403,7 +404,7 @@ walk(T, D, MaxD, Big) :-
         ->  walk_list(T, D1, MaxD, Big)
         ;   Name == '$VAR', Arity == 1
         ->  throw(limit(var_term))
-        ;   Name == dict, is_dict(T)
+        ;   is_dict(T)
         ->  throw(limit(dict))
         ;   walk_args(1, Arity, T, D1, MaxD, Big)
         )

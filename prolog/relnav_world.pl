@@ -290,9 +290,9 @@ fact_at(File, Line, T) :-
 fact_on(Line, t(T, Line, _), none, some(T)) :- !.
 fact_on(_, _, A, A).
 
-once_per_place(File, N/_, Gs) :-
+once_per_place(File, NA, Gs) :-
     msort(Gs, Sorted),
-    once_per_place_(Sorted, N, File).
+    once_per_place_(Sorted, NA, File).
 
 once_per_place_([], _, _).
 once_per_place_([P-g(_, L1)|T], N, File) :-

@@ -52,7 +52,7 @@ def world_path(name_or_path: str | Path) -> Path:
         raise InputError("is a directory, not a world file", path=str(p))
     text = str(name_or_path)
     if p.suffix or os.sep in text or (os.altsep and os.altsep in text):
-        raise InputError("world file does not exist", path=text)
+        raise InputError("file does not exist", path=text)
     builtin = WORLDS_DIR / f"{text}.pl"
     if text and builtin.is_file():
         return builtin
