@@ -13,6 +13,25 @@ Prolog facts (read by the safe loader, never consulted)::
     goal_label(main).            % optional: the label the robot must reach (default main)
     success_probability(0.9).    % optional: overrides the domain's action success probability
 
+The vocabulary is :data:`WORLD_FACTS` (its one definition), and a file is
+checked against it as it is read (:func:`relnav.loading.read_world`; every
+error names the file and the line):
+
+* place names are atoms (``ro(7)`` is rejected: write ``ro('7')``); a place
+  has one label; every place another fact names is declared by a label fact;
+  a door joins two different places; a file declares at least one place;
+* ``floor/2`` takes an integer within :data:`FLOOR_BOUND`; ``pos/3`` and
+  ``rect/5`` finite numbers (integers become floats), at most one of each per
+  place (``pos/3`` wins over the centre of ``rect/5``);
+* ``goal_label/1`` names one of the labels; ``success_probability/1`` is a
+  number p with 0 < p <= 1; ``world/1``, ``start/1``, ``goal_label/1`` and
+  ``success_probability/1`` are stated at most once;
+* repeating a fact (``ro(a). ro(a).``, ``con(a, b). con(b, a).``) means
+  nothing more than stating it once;
+* the safe reader's rules hold as for every data file: no directives or
+  rules, no variables, no ``'$VAR'/1`` terms or dicts, and the bounds of
+  ``relnav_read:read_limit/2`` on depth, size and integer digits.
+
 The place vocabulary is the paper's: ``ro`` (room), ``hPass`` (horizontal
 passage: corridor, hall), ``vPass`` (vertical passage: stairs, elevator),
 ``eExit`` (emergency exit), ``main`` (entrance hall).  Offices, hotels with
