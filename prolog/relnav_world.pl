@@ -132,16 +132,14 @@ read_world_file(File, Spec, Options, World) :-
     maplist(fact_role(Labels, Single), Facts0, Facts),
     W = w(Labels, Facts, FloorBound, Vocab, File),
     read_data_fold(File, [text(false)], world_fact(W), acc([], [], [], [], [], [], []), Acc),
-    Acc = acc(Ls0, Ds0, Fs0, Ps0, Rs0, Once0, Refs0),
-    reverse(Ls0, Ls), reverse(Ds0, Ds), reverse(Fs0, Fs), reverse(Ps0, Ps),
-    reverse(Rs0, Rs), reverse(Refs0, Refs),
+    Acc = acc(Ls, Ds, Fs, Ps, Rs, Once0, Refs0),      % newest first
     (   Ls == []
     ->  throw(relnav_error(input, File, 0,
                            "the world declares no place (declare places with label facts such as ro(r1))", ""))
     ;   true
     ),
     places(File, Ls, Places),
-    declared(File, Refs, Places),
+    declared(File, Refs0, Places),
     once_per_place(File, pos/3, Ps),
     once_per_place(File, rect/5, Rs),
     reverse(Once0, Once),
@@ -178,8 +176,7 @@ world_fact(W, t(T, Line, _), Acc0, Acc) :-
     ->  true
     ;   data_error(File, Line, "~w/~w is not part of the world vocabulary (allowed: ~w)"-[N, A, Vocab], T)
     ),
-    T =.. [_|Args],
-    world_args(Kinds, Args, Values, File, Line, T, Labels, FloorBound),
+    world_args(Kinds, 1, T, Values, File, Line, Labels, FloorBound),
     Acc0 = acc(Ls, Ds, Fs, Ps, Rs, Once, Refs),
     role_fact(Role, N, Values, Line, T, File, Ls, Ds, Fs, Ps, Rs, Once, Refs, Acc).
 
@@ -207,10 +204,12 @@ role_fact(single, N, [V], Line, T, File, Ls, Ds, Fs, Ps, Rs, Once, Refs,
     ),
     (   N == start -> Refs1 = [V-Line|Refs] ; Refs1 = Refs ).
 
-world_args([], [], [], _, _, _, _, _).
-world_args([K|Ks], [X|Xs], [V|Vs], File, Line, T, Labels, FloorBound) :-
+world_args([], _, _, [], _, _, _, _).
+world_args([K|Ks], I, T, [V|Vs], File, Line, Labels, FloorBound) :-
+    arg(I, T, X),
     world_arg(File, Line, T, Labels, FloorBound, K, X, V),
-    world_args(Ks, Xs, Vs, File, Line, T, Labels, FloorBound).
+    I1 is I + 1,
+    world_args(Ks, I1, T, Vs, File, Line, Labels, FloorBound).
 
 world_arg(File, Line, T, Labels, FloorBound, Kind, X, V) :-
     (   arg_kind(Kind, X, Labels, FloorBound, V)
@@ -266,16 +265,17 @@ skip_same([P-l(L2, Line2)|T], P, L, Line, File, T1) :- !,
     ).
 skip_same(T, _, _, _, _, T).
 
-% declared(+File, +Refs, +Places): every place in Refs (Place-Line, file
-% order) carries a label.  The first undeclared one in file order is reported.
-declared(File, Refs, Places) :-
+% declared(+File, +Refs, +Places): every place in Refs (Place-Line, newest
+% first) carries a label.  The first undeclared one in file order is reported.
+declared(File, Refs0, Places) :-
     pairs_keys(Places, Declared),               % sorted: Places is
-    pairs_keys(Refs, Named0),
+    pairs_keys(Refs0, Named0),
     sort(Named0, Named),
     ord_subtract(Named, Declared, Missing),
     (   Missing == []
     ->  true
-    ;   member(P-Line, Refs),
+    ;   reverse(Refs0, Refs),
+        member(P-Line, Refs),
         ord_memberchk(P, Missing), !,
         fact_at(File, Line, T),
         functor(T, N, A),
@@ -309,16 +309,15 @@ doors_columns(Ds0, As, Bs) :- sort(Ds0, Ds), pairs_keys_values(Ds, As, Bs).
 
 floors_columns(Fs0, Ps, Fls) :- sort(Fs0, Fs), pairs_keys_values(Fs, Ps, Fls).
 
-geometry_columns(Gs, Ps, Cols) :-
-    pairs_keys_values(Gs, Ps, Vs),
-    length(Cols, N),
-    length(Empty, N), maplist(=([]), Empty),
-    foldl(geometry_row, Vs, Empty, Rev),
-    maplist(reverse, Rev, Cols0),
-    Cols = Cols0.
+geometry_columns([], [], Cols) :-
+    maplist(=([]), Cols).
+geometry_columns([P-g(XY, _)|Gs], [P|Ps], Cols) :-
+    heads_tails(XY, Cols, Tails),
+    geometry_columns(Gs, Ps, Tails).
 
-geometry_row(g(XY, _), Acc0, Acc) :-
-    maplist([X, C0, [X|C0]]>>true, XY, Acc0, Acc).
+heads_tails([], [], []).
+heads_tails([X|Xs], [[X|T]|Cs], [T|Ts]) :-
+    heads_tails(Xs, Cs, Ts).
 
 % column(+Escape, +Key-Values, -Key-Text, -Key-Count)
 column(Esc, K-Vs, K-Text, K-N) :-
@@ -327,8 +326,7 @@ column(Esc, K-Vs, K-Text, K-N) :-
     ->  maplist(escape_field, Vs, Fs)
     ;   Fs = Vs
     ),
-    atomic_list_concat(Fs, '\t', Text0),
-    atom_string(Text0, Text).
+    atomic_list_concat(Fs, '\t', Text).
 
 escape_field(V, F) :-
     (   atom(V), ( sub_atom(V, _, _, _, '\t') ; sub_atom(V, _, _, _, '\\') )

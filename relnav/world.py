@@ -116,8 +116,11 @@ class World:
                         raise InputError(f"con({a}, {b}) names undeclared place {p!r}", path=self.source)
                 if a == b:
                     raise InputError(f"con({a}, {b}) connects a place to itself", path=self.source)
-        norm = {(a, b) if a <= b else (b, a) for a, b in edges}
-        object.__setattr__(self, "edges", tuple(sorted(norm)))
+        if not (all(a < b for a, b in edges) and all(e < f for e, f in zip(edges, edges[1:]))):
+            norm = {(a, b) if a <= b else (b, a) for a, b in edges}
+            object.__setattr__(self, "edges", tuple(sorted(norm)))
+        elif not isinstance(edges, tuple):
+            object.__setattr__(self, "edges", tuple(edges))
         for p in (self.floors.keys() | self.coords.keys() | self.rects.keys()) - labels.keys():
             raise InputError(f"geometry or floor given for undeclared place {p!r}", path=self.source)
         if self.start is not None and self.start not in labels:

@@ -273,15 +273,28 @@ def test_syntax_error_after_many_windows(tmp_path):
 
 
 def test_code_never_runs(tmp_path):
+    """Directives and rules are rejected also where a clause is longer than a reading window
+    (and is parsed in a thread of its own)."""
     marker = tmp_path / "pwned"
-    for trick in [f":- shell('touch {marker}').", f"?- shell('touch {marker}').",
-                  f"term_expansion(_, _) :- shell('touch {marker}').",
-                  f"ro(a) :- shell('touch {marker}')."]:
-        with pytest.raises(InputError):
-            read_world(write(tmp_path, "x" * 3000 + "_long(a).\n" + trick + "\n" + GOOD))
-        with pytest.raises(InputError):
-            read_world(write(tmp_path, GOOD + trick + "\n"))
+    pad = "'" + "x" * 3000 + "'"
+    for trick in [f":- shell('touch {marker}')", f"?- shell('touch {marker}')",
+                  f":- initialization(shell('touch {marker}'))",
+                  f"term_expansion(_, _) :- shell('touch {marker}')",
+                  f"ro(a) :- shell('touch {marker}')"]:
+        for text in (GOOD + trick + ".\n", f"ro({pad}).\n" + trick + f", atom({pad}).\n" + GOOD):
+            with pytest.raises(UnsafeInputError) as ei:
+                read_world(write(tmp_path, text))
+            assert ei.value.line in (2, 4)
     assert not marker.exists()
+
+
+def test_neighbours_from_the_index_match_a_scan():
+    from relnav.buildings.generator import generate_building
+
+    w = generate_building(300, seed=4)
+    for p in w.places:
+        assert w.neighbours(p) == sorted([b for a, b in w.edges if a == p] + [a for a, b in w.edges if b == p])
+    assert w.neighbours("no such place") == []
 
 
 # -- hypothesis: any world text gives a World or an InputError naming the file ---------------------

@@ -1,0 +1,89 @@
+:- use_module('../relnav_bridge').
+:- use_module('../relnav_read').
+:- use_module(library(varnumbers)).
+
+% The windowed reader reads exactly what one plain read_term/3 pass reads,
+% whatever falls on a window boundary.
+
+plain_terms(Text, Terms) :-
+    setup_call_cleanup(open_string(Text, S), plain_(S, Terms), close(S)).
+plain_(S, Terms) :-
+    read_term(S, T, [module(relnav_read)]),
+    (   T == end_of_file -> Terms = [] ; Terms = [T|Ts], plain_(S, Ts) ).
+
+windowed_terms(Text, Terms) :-
+    read_data_text(Text, t, [facts_only(false), check_bodies(false), text(false)], Ts),
+    findall(T, ( member(t(T0, _, _), Ts), varnumbers_names(T0, T, _) ), Terms).
+
+% Clauses of every shape that could be cut badly: multi-line, comments with
+% brackets and full stops, quoted atoms and strings with ". " and newlines,
+% character codes, numbers with a dot.
+piece(I, Text) :-
+    K is I mod 9,
+    piece_(K, I, Text).
+piece_(0, I, T) :- format(string(T), "p(~w).~n", [I]).
+piece_(1, I, T) :- format(string(T), "q(~w,~n   'a. b(~w',~n   \"s. [ ~w\").~n", [I, I, I]).
+piece_(2, I, T) :- format(string(T), "% comment ( [ { . ~w~nr(~w, 0'., 0'(, 1.5e3).~n", [I, I]).
+piece_(3, I, T) :- format(string(T), "/* block ( [ {~n. ~w */ s(~w).~n", [I, I]).
+piece_(4, I, T) :- format(string(T), "t(~w) :- u(X), v(X, [a, b|_]).~n", [I]).
+piece_(5, I, T) :- format(string(T), "w('multi~nline ~w').~n", [I]).
+piece_(6, I, T) :- format(string(T), "x(~w, f(g(h(i(j(k)))))). y(~w).~n", [I, I]).
+piece_(7, I, T) :- format(string(T), "z(~w, '~w', \"\\\"q\").~n~n~n", [I, I]).
+piece_(8, I, T) :-
+    length(Cs, 2500), maplist(=(0'x), Cs), atom_codes(Long, Cs),
+    format(string(T), "long(~w, '~w',~n ~w).~n", [I, Long, I]).
+
+text(N, Text) :-
+    numlist(1, N, Is),
+    maplist(piece, Is, Pieces),
+    atomics_to_string(Pieces, Text).
+
+:- begin_tests(relnav_read_windows).
+
+test(same_terms_as_one_pass) :-
+    text(400, Text),
+    string_length(Text, Len), assertion(Len > 20000),
+    plain_terms(Text, Plain),
+    windowed_terms(Text, Windowed),
+    length(Plain, N), length(Windowed, N),
+    (   Plain =@= Windowed -> true ; first_difference(Plain, Windowed) ).
+
+first_difference([A|As], [B|Bs]) :-
+    (   A =@= B -> first_difference(As, Bs)
+    ;   format(user_error, "differ: ~q~n   and: ~q~n", [A, B]), fail
+    ).
+
+test(lines_are_absolute) :-
+    text(400, Text0),
+    string_concat(Text0, "bad(", Text),
+    catch(read_data_text(Text, t, [facts_only(false), check_bodies(false)], _),
+          relnav_error(syntax, t, Line, _, _), true),
+    split_string(Text0, "\n", "", Lines), length(Lines, NL),
+    assertion(Line == NL).
+
+test(default_bounds) :-
+    findall(N-D, read_limit(N, D), Ls),
+    assertion(Ls == [max_depth-1000, max_size-1000000, max_integer_digits-1000]).
+
+test(deep_term_rejected, [throws(relnav_error(input, t, 1, _, _))]) :-
+    length(Os, 20000), maplist(=("f("), Os),
+    length(Cs, 20000), maplist(=(")"), Cs),
+    atomics_to_string(["p("|Os], A), atomics_to_string(Cs, B),
+    atomics_to_string([A, "x", B, ").\n"], Text),
+    read_data_text(Text, t, [], _).
+
+test(depth_counts_levels) :-
+    read_data_text("p(f(f(x))).\n", t, [max_depth(3)], [t(T, 1, _)]),
+    assertion(T == p(f(f(x)))),
+    catch(read_data_text("p(f(f(x))).\n", t, [max_depth(2)], _), relnav_error(input, t, 1, Msg, _), true),
+    assertion(sub_string(Msg, _, _, _, "deeper than 2")).
+
+test(lists_are_one_level) :-
+    numlist(1, 5000, L), format(string(Text), "p(~w).~n", [L]),
+    read_data_text(Text, t, [max_depth(2)], [t(p(L1), 1, _)]),
+    assertion(L1 == L).
+
+test(sleep_rejected, [throws(relnav_error(input, t, 1, _, _))]) :-
+    read_data_text("p :- sleep(1).\n", t, [facts_only(false)], _).
+
+:- end_tests(relnav_read_windows).
