@@ -272,9 +272,9 @@ long_clause(Text, N, Pos, Line, File, Lim, Options, Step, L, A0, A, Pos1, Line1)
     c_stack_per_bracket(PB), c_stack_base(CB),
     Stack is CB + PB*Brackets,
     thread_self(Me),
-    thread_create(long_read(Me, W, Final, File, Line, Lim), Id, [c_stack(Stack)]),
-    thread_get_message(Me, long_read(Id, R)),
-    thread_join(Id, _),
+    setup_call_cleanup(thread_create(long_read(Me, W, Final, File, Line, Lim), Id, [c_stack(Stack)]),
+                       thread_get_message(Me, long_read(Id, R)),
+                       reap(Id)),
     (   R = clause(T0, VNs, Line2, Rel)
     ->  clause_term(T0, VNs, Line2, File, Lim, Options, Term),
         call(Step, Term, A0, A),
@@ -287,6 +287,12 @@ long_clause(Text, N, Pos, Line, File, Lim, Options, Step, L, A0, A, Pos1, Line1)
     ;   R = error(E)
     ->  throw(E)
     ).
+
+% The reading thread is joined however the wait ends (a time limit of the
+% caller may interrupt it).
+reap(Id) :-
+    catch(thread_signal(Id, throw(relnav_read_stop)), _, true),
+    catch(thread_join(Id, _), _, true).
 
 long_read(Me, W, Final, File, Line0, Lim) :-
     thread_self(Id),
