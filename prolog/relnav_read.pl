@@ -235,7 +235,7 @@ window_clause(S, Final, File, Line0, R) :-
     (   var(What)
     ->  (   T0 == end_of_file
         ->  R = eof
-        ;   stream_position_data(line_count, P, L1),
+        ;   arg(2, P, L1),              % '$stream_position'(Char, Line, LinePos, Byte)
             Line is Line0 + L1 - 1,
             R = clause(T0, VNs, Line)
         )
