@@ -46,40 +46,44 @@ add_world(Module, Labels, Doors, Floors, Extra) :-
 %!  add_world_tsv(+Module, +File, +Extra:list) is det.
 %
 %   As add_world/5, with Labels, Doors and Floors read from File, a UTF-8
-%   text of tab-separated lines `l Place Label`, `d A B` and `f Place Floor`
-%   (Floor an integer).  In a field, `\\`, `\t`, `\n` and `\0` stand for a
-%   backslash, a tab, a newline and a NUL character.  This is the bulk path for large
-%   buildings: reading it costs a fraction of parsing the same lists as terms.
+%   text of tab-separated fields, three to a record: `l Place Label`,
+%   `d A B` and `f Place Floor` (Floor an integer).  In a field, `\\`, `\t`,
+%   `\n` and `\0` stand for a backslash, a tab, a newline and a NUL
+%   character.  This is the bulk path for large buildings: the text is split
+%   into atoms in one call, which costs a fraction of parsing the same lists
+%   as terms.
 
 add_world_tsv(Module, File, Extra) :-
     read_file_to_string(File, Text, [encoding(utf8)]),
-    split_string(Text, "\t\n", "", Fields),
-    tsv_lists(Fields, Labels, Doors, Floors),
+    (   Text == ""
+    ->  Fields = []
+    ;   atomic_list_concat(Fields, '\t', Text)
+    ),
+    (   sub_string(Text, _, _, _, "\\") -> Esc = true ; Esc = false ),
+    tsv_lists(Fields, Esc, Labels, Doors, Floors),
     add_world(Module, Labels, Doors, Floors, Extra).
 
-% Every line has three fields, so the fields of the whole text come in triples.
-tsv_lists([], [], [], []) :- !.
-tsv_lists([""], [], [], []) :- !.
-tsv_lists(["", ""], [], [], []) :- !.
-tsv_lists([T, X, Y|Fs], Ls, Ds, Ps) :-
-    tsv_row(T, X, Y, Ls, Ds, Ps, Ls1, Ds1, Ps1), !,
-    tsv_lists(Fs, Ls1, Ds1, Ps1).
-tsv_lists(Fs, _, _, _) :-
+tsv_lists([], _, [], [], []) :- !.
+tsv_lists([T, X, Y|Fs], Esc, Ls, Ds, Ps) :-
+    tsv_row(T, Esc, X, Y, Ls, Ds, Ps, Ls1, Ds1, Ps1), !,
+    tsv_lists(Fs, Esc, Ls1, Ds1, Ps1).
+tsv_lists(Fs, _, _, _, _) :-
     (   Fs = [T, X, Y|_] -> atomic_list_concat([T, X, Y], '\t', Line) ; atomic_list_concat(Fs, '\t', Line) ),
-    domain_error(world_tsv_line, Line).
+    domain_error(world_tsv_record, Line).
 
-tsv_row("l", P, L, [PA-LA|Ls], Ds, Fs, Ls, Ds, Fs) :-
-    tsv_atom(P, PA), tsv_atom(L, LA).
-tsv_row("d", A, B, Ls, [AA-BA|Ds], Fs, Ls, Ds, Fs) :-
-    tsv_atom(A, AA), tsv_atom(B, BA).
-tsv_row("f", P, F, Ls, Ds, [PA-FN|Fs], Ls, Ds, Fs) :-
-    number_string(FN, F), integer(FN),
-    tsv_atom(P, PA).
+tsv_row(l, Esc, P, L, [PA-LA|Ls], Ds, Fs, Ls, Ds, Fs) :-
+    tsv_atom(Esc, P, PA), tsv_atom(Esc, L, LA).
+tsv_row(d, Esc, A, B, Ls, [AA-BA|Ds], Fs, Ls, Ds, Fs) :-
+    tsv_atom(Esc, A, AA), tsv_atom(Esc, B, BA).
+tsv_row(f, Esc, P, F, Ls, Ds, [PA-FN|Fs], Ls, Ds, Fs) :-
+    atom_number(F, FN), integer(FN),
+    tsv_atom(Esc, P, PA).
 
-tsv_atom(S, A) :-
-    (   sub_string(S, _, _, _, "\\")
-    ->  string_codes(S, Cs), unescape(Cs, Us), atom_codes(A, Us)
-    ;   atom_string(A, S)
+tsv_atom(false, A, A) :- !.
+tsv_atom(true, F, A) :-
+    (   sub_atom(F, _, _, _, '\\')
+    ->  atom_codes(F, Cs), unescape(Cs, Us), atom_codes(A, Us)
+    ;   A = F
     ).
 
 unescape([], []).

@@ -15,6 +15,7 @@ Two worlds loaded into one engine never see each other's facts.
 from __future__ import annotations
 
 import os
+import re
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -231,20 +232,28 @@ def _indicator(t: Any, path: Path, rt) -> tuple[str, int]:
     raise InputError("expected Name/Arity", path=str(path), line=rt.line, term=rt.text)
 
 
+_TSV_SPECIAL = re.compile("[\\\\\t\n\0]")
+
+
 def _tsv_field(text: str) -> str:
-    if "\\" in text or "\t" in text or "\n" in text or "\0" in text:
-        return (text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
-                .replace("\0", "\\0"))
-    return text
+    return (text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
+            .replace("\0", "\\0"))
 
 
 def _world_tsv(world: World) -> str:
-    """The rows ``relnav_world:add_world_tsv/3`` reads: labels, doors, floors."""
-    f = _tsv_field
-    rows = [f"l\t{f(p)}\t{f(world.labels[p])}" for p in world.places]
-    rows += [f"d\t{f(a)}\t{f(b)}" for a, b in world.edges]
-    rows += [f"f\t{f(p)}\t{int(fl)}" for p, fls in sorted(world.floors.items()) for fl in fls]
-    return "\n".join(rows) + "\n"
+    """The records ``relnav_world:add_world_tsv/3`` reads: labels, doors, floors."""
+    places, labels = world.places, world.labels
+    fields: list[str] = []
+    for p in places:
+        fields += ("l", p, labels[p])
+    for a, b in world.edges:
+        fields += ("d", a, b)
+    for p, fls in sorted(world.floors.items()):
+        for fl in fls:
+            fields += ("f", p, str(int(fl)))
+    if _TSV_SPECIAL.search("".join(places)):
+        fields = [_tsv_field(f) for f in fields]
+    return "\t".join(fields)
 
 
 def load_world(world: World, engine=None, domain: Domain | None = None) -> str:

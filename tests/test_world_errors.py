@@ -347,3 +347,12 @@ def test_any_world_text_gives_a_world_or_an_input_error(tmp_path, text):
         assert w.labels and w.source == str(f)
         assert set(w.labels.values()) <= set(LABELS)
         assert all(a in w.labels and b in w.labels and a < b for a, b in w.edges)
+
+
+@pytest.mark.parametrize("odd", ["a\tb", "a\nb", "back\\slash", "nul\0x", "it's", "", "é ü", "l", "d"])
+def test_load_world_keeps_every_place_name(engine, odd):
+    w = World("odd", {odd: "ro", "g": "main"}, ((odd, "g"),), floors={odd: (0, 2)})
+    module = load_world(w, engine=engine)
+    got = engine.value("findall([P, L], label(P, L), Ls)", "Ls", module=module)
+    assert sorted(map(tuple, got)) == sorted([(odd, "ro"), ("g", "main")])
+    assert engine.holds("con(A, g), floor(A, 2)", module=module, A=odd)
