@@ -28,10 +28,15 @@ then per-fact type checks and ``World.from_facts`` 4.4 s.  Bare ``read_term/3``
 over the file costs 0.4 s.  The bulk path (``relnav_world:read_world_file/4``)
 checks the facts in Prolog as they are read, formats a term only to report it,
 and hands back 14 tab-joined columns (one JSON string each); Python splits them
-and builds the World.  Its profile: read_term/3 about 25 %, garbage collection
-of the clause list 15-20 %, the per-clause bounds walk and clause checks about
-20 %, the world checks about 15 %; Python's part (split, dicts, World checks)
-about 1 s of 2-2.5 s CPU when idle.
+and builds the World.  Its profile on the same file (CPU, on the shared
+machine): bare read_term/3 0.6 s; the reader's own work per clause (windows,
+positions, the bounds walk, the clause checks) 1.1 s; the world checks 0.6 s
+per fact plus 0.35 s sorting and joining the columns; Python 1.0 s (splitting,
+dicts, the World's own checks 0.35 s).  What is left is spread over some 25
+small calls per clause; none dominates.  ``relnav solve --json`` on the same
+file spends, besides reading: ``load_world`` (the world into a Prolog module,
+0.9 s), grounding and value iteration (the mdp part, the largest share), and
+writing the JSON answer with ``indent=2`` (about 1 s).
 
 Run:  .venv/bin/python bench/bench_world.py [--quick]
 """

@@ -59,9 +59,9 @@ than that is parsed in a thread whose C stack is sized for the number of
 brackets in its text, and its term leaves that thread only once it is
 within the bounds.
 
-Two more rules keep a term's meaning what it was written as: the term
-`'$VAR'(Name)` (which relnav uses for the variables it reads) and SWI-Prolog
-dicts are rejected in data files.
+Three more rules keep a term's meaning what it was written as: the term
+`'$VAR'(Name)` (which relnav uses for the variables it reads), SWI-Prolog
+dicts and compounds without arguments (`f()`) are rejected in data files.
 */
 
 :- use_module(library(error)).
@@ -373,6 +373,8 @@ limit_error(integer, _, File, Line, _, G) :-
     throw(relnav_error(input, File, Line, Msg, "")).
 limit_error(var_term, T, File, Line, _, _) :-
     data_error(File, Line, "the term '$VAR'/1 is reserved (relnav writes variables with it) and is not allowed in a data file"-[], T).
+limit_error(zero_arity(Name), T, File, Line, _, _) :-
+    data_error(File, Line, "~q() is a compound without arguments, which is not data (write the atom ~q)"-[Name, Name], T).
 limit_error(dict, T, File, Line, _, _) :-
     data_error(File, Line, "dicts are not allowed in a data file"-[], T).
 
@@ -382,7 +384,7 @@ flat(T, _, _) :- atom(T), !.
 flat(T, MaxS, Big) :-
     compound(T),
     compound_name_arity(T, N, A),
-    A < MaxS,
+    A > 0, A < MaxS,
     N \== '$VAR', N \== '[|]',
     \+ is_dict(T),
     flat_args(A, T, Big).
@@ -412,6 +414,8 @@ walk(T, D, MaxD, Big) :-
         ->  throw(limit(var_term))
         ;   is_dict(T)
         ->  throw(limit(dict))
+        ;   Arity == 0
+        ->  throw(limit(zero_arity(Name)))
         ;   walk_args(1, Arity, T, D1, MaxD, Big)
         )
     ;   integer(T), ( T >= Big ; T =< -Big )

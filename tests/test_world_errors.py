@@ -356,3 +356,11 @@ def test_load_world_keeps_every_place_name(engine, odd):
     got = engine.value("findall([P, L], label(P, L), Ls)", "Ls", module=module)
     assert sorted(map(tuple, got)) == sorted([(odd, "ro"), ("g", "main")])
     assert engine.holds("con(A, g), floor(A, 2)", module=module, A=odd)
+
+
+def test_compounds_without_arguments_are_rejected(engine, tmp_path):
+    rejected(tmp_path, GOOD + "ro(a()).\n", r"a\(\) is a compound without arguments", line=4)
+    f = write(tmp_path, "ok.\ntestnr().\n", "x.kb")
+    with pytest.raises(InputError, match="testnr") as ei:
+        engine.read_file(f)
+    assert ei.value.line == 2
