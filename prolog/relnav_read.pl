@@ -158,22 +158,38 @@ limits(Options, lim(D, S, G, Big)) :-
 %
 % Pos is a clause boundary (0-based character offset) on line Line.
 
-read_from(_, N, Pos, _, _, _, _, _, A, A) :- Pos >= N, !.
 read_from(Text, N, Pos, Line, File, Lim, Options, Step, A0, A) :-
+    read_from(Text, N, Pos, Line, false, File, Lim, Options, Step, A0, A).
+
+% read_from(+Text, +N, +Pos, +Line, +Skip, +File, +Lim, +Options, +Step, +A0, -A)
+%
+% Skip: the clause at Pos was folded already (it is read again only to find
+% where it ends).
+
+read_from(_, N, Pos, _, _, _, _, _, _, A, A) :- Pos >= N, !.
+read_from(Text, N, Pos, Line, Skip, File, Lim, Options, Step, A0, A) :-
     window(Text, N, Pos, End, Final),
     (   End =:= Pos
     ->  Stop = long, A1 = A0
     ;   Len is End - Pos,
         sub_string(Text, Pos, Len, _, W),
         setup_call_cleanup(open_string(W, S),
-                           read_window(S, Final, File, Line, Lim, Options, Step, A0, A1, Stop),
+                           read_window(S, Final, File, Line, Lim, Options, Step, Skip, none,
+                                       A0, A1, Stop),
                            close(S))
     ),
-    (   Stop = at(Rel, Line1)
+    (   Stop = at(Rel, Line1, Skip1)
     ->  Pos1 is Pos + Rel, A2 = A1
-    ;   long_clause(Text, N, Pos, Line, File, Lim, Options, Step, A1, A2, Pos1, Line1)
+    ;   Stop = after_first
+    ->  sub_string(Text, Pos, Len, _, W),
+        setup_call_cleanup(open_string(W, S),
+                           ( read_term(S, _, [module(relnav_read)]), stream_here(S, Line, at(Rel, Line1)) ),
+                           close(S)),
+        Pos1 is Pos + Rel, Skip1 = false, A2 = A1
+    ;   long_clause(Text, N, Pos, Line, File, Lim, Options, Step, A1, A2, Pos1, Line1),
+        Skip1 = false
     ),
-    read_from(Text, N, Pos1, Line1, File, Lim, Options, Step, A2, A).
+    read_from(Text, N, Pos1, Line1, Skip1, File, Lim, Options, Step, A2, A).
 
 % window(+Text, +N, +Pos, -End, -Final): the window from Pos ends after the
 % last newline within window_chars characters, or at the end of Text.
@@ -201,23 +217,35 @@ last_newline(W, I, End) :-
         last_newline(W, I1, End)
     ).
 
-% read_window(+S, +Final, +File, +Line0, +Lim, +Options, -Terms, -Tail, -Stop)
+% read_window(+S, +Final, +File, +Line0, +Lim, +Options, +Step, +Skip, +Last, +A0, -A, -Stop)
 %
-% Read the clauses of the window stream S into the difference list
-% Terms-Tail.  Stop is at(RelPos, Line) where reading continues (a clause
-% boundary), or `long` when the first clause does not fit in a non-final window.
+% Fold Step over the clauses of the window stream S.  Stop tells where
+% reading goes on: at(RelPos, Line, Skip), a clause boundary (the start of
+% the last clause read, to be skipped, when the next one did not fit);
+% after_first when that would be the window's start again; `long` when the
+% first clause does not fit in a non-final window.  Last is last(RelPos,
+% Line) of the last clause read, or none.  (Asking the stream for its
+% position before every clause would cost a third of reading it.)
 
-read_window(S, Final, File, Line0, Lim, Options, Step, A0, A, Stop) :-
+read_window(S, Final, File, Line0, Lim, Options, Step, Skip, Last, A0, A, Stop) :-
     window_clause(S, Final, File, Line0, R),
-    (   R = clause(T0, VNs, Line)
-    ->  clause_term(T0, VNs, Line, File, Lim, Options, Term),
-        call(Step, Term, A0, A1),
-        read_window(S, Final, File, Line0, Lim, Options, Step, A1, A, Stop)
+    (   R = clause(T0, VNs, Line, Rel)
+    ->  (   Skip == true
+        ->  A1 = A0
+        ;   clause_term(T0, VNs, Line, File, Lim, Options, Term),
+            call(Step, Term, A0, A1)
+        ),
+        read_window(S, Final, File, Line0, Lim, Options, Step, false, last(Rel, Line), A1, A, Stop)
     ;   R = eof
-    ->  A = A0, stream_here(S, Line0, Stop)
-    ;   R = incomplete(Here)
-    ->  A = A0,
-        (   Here = at(0, _) -> Stop = long ; Stop = Here )
+    ->  A = A0, stream_here(S, Line0, at(C, L)), Stop = at(C, L, false)
+    ;   A = A0,                                     % incomplete
+        (   Last == none
+        ->  Stop = long
+        ;   Last = last(0, _)
+        ->  Stop = after_first
+        ;   Last = last(Rel, L)
+        ->  Stop = at(Rel, L, true)
+        )
     ).
 
 % Position of S as at(CharOffset, AbsoluteLine).
@@ -226,8 +254,10 @@ stream_here(S, Line0, at(C, L)) :-
     line_count(S, L1),
     L is Line0 + L1 - 1.
 
+% window_clause(+S, +Final, +File, +Line0, -R): R is clause(Term, VarNames,
+% Line, RelPos) with the line and offset where the term starts, eof, or
+% incomplete (a syntax error in a non-final window).
 window_clause(S, Final, File, Line0, R) :-
-    stream_here(S, Line0, Here),
     catch(read_term(S, T0, [ variable_names(VNs), term_position(P),
                              syntax_errors(error), module(relnav_read) ]),
           error(syntax_error(What), Ctx),
@@ -235,13 +265,13 @@ window_clause(S, Final, File, Line0, R) :-
     (   var(What)
     ->  (   T0 == end_of_file
         ->  R = eof
-        ;   arg(2, P, L1),              % '$stream_position'(Char, Line, LinePos, Byte)
+        ;   P = '$stream_position'(Rel, L1, _, _),
             Line is Line0 + L1 - 1,
-            R = clause(T0, VNs, Line)
+            R = clause(T0, VNs, Line, Rel)
         )
     ;   Final == true
     ->  syntax_failure(File, Line0, What, Ctx)
-    ;   R = incomplete(Here)
+    ;   R = incomplete
     ).
 
 % A clause that does not fit in a window: parse the text from Pos in a
@@ -307,7 +337,7 @@ long_read_(W, Final, File, Line0, Lim, R) :-
                        ( window_clause(S, Final, File, Line0, R0),
                          stream_here(S, Line0, at(Rel, _)) ),
                        close(S)),
-    (   R0 = clause(T0, VNs, Line)
+    (   R0 = clause(T0, VNs, Line, _)
     ->  (   Final == false, Rel >= Len
         ->  R = incomplete
         ;   check_limits(T0, File, Line, Lim),
