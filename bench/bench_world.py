@@ -59,6 +59,13 @@ def _timed(fn, *args, **kw):
     return out, time.perf_counter() - t
 
 
+def _timed_cpu(fn, *args, **kw):
+    """Result, wall seconds and CPU seconds of this process (Prolog runs in it too)."""
+    t, c = time.perf_counter(), time.process_time()
+    out = fn(*args, **kw)
+    return out, time.perf_counter() - t, time.process_time() - c
+
+
 def bench_read(sizes, tmp: Path) -> dict[int, Path]:
     from relnav.bridge import get_engine
     from relnav.buildings.generator import generate_building
@@ -67,7 +74,8 @@ def bench_read(sizes, tmp: Path) -> dict[int, Path]:
 
     get_engine()
     print("\n== read and check a world file vs generate + write it (in-process)")
-    print(f"{'places':>8} {'facts':>8} {'generate+write s':>17} {'read s':>8} {'read/generate':>14}")
+    print(f"{'places':>8} {'facts':>8} {'generate+write s':>17} {'read s':>8} {'read/generate':>14}"
+          f" {'cpu: generate':>14} {'read':>6} {'ratio':>6}")
     files = {}
     for n in sizes:
         path = tmp / f"building_{n}.pl"
@@ -77,11 +85,12 @@ def bench_read(sizes, tmp: Path) -> dict[int, Path]:
             write_atomic(path, w.to_prolog())
             return w
 
-        w, tg = _timed(make)
-        r, tr = _timed(read_world, path)
+        w, tg, cg = _timed_cpu(make)
+        r, tr, cr = _timed_cpu(read_world, path)
         assert r.labels == w.labels and set(r.edges) == set(w.edges) and r.floors == w.floors
         facts = sum(1 for line in path.read_text().splitlines() if line.endswith(")."))
-        print(f"{n:>8} {facts:>8} {tg:>17.2f} {tr:>8.2f} {tr / tg:>14.2f}")
+        print(f"{n:>8} {facts:>8} {tg:>17.2f} {tr:>8.2f} {tr / tg:>14.2f}"
+              f" {cg:>14.2f} {cr:>6.2f} {cr / cg:>6.2f}")
         files[n] = path
     return files
 
