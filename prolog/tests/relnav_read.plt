@@ -83,7 +83,7 @@ test(lists_are_one_level) :-
     read_data_text(Text, t, [max_depth(2)], [t(p(L1), 1, _)]),
     assertion(L1 == L).
 
-test(sleep_rejected, [throws(relnav_error(input, t, 1, _, _))]) :-
+test(sleep_rejected, [throws(relnav_error(unsafe, t, 1, _, _))]) :-
     read_data_text("p :- sleep(1).\n", t, [facts_only(false)], _).
 
 :- end_tests(relnav_read_windows).
