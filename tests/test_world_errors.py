@@ -192,14 +192,21 @@ def test_redundant_brackets_are_not_depth(tmp_path):
     assert w.labels["c"] == "hPass" and ("b", "c") in w.edges
 
 
-def test_terms_within_the_bound_are_read(engine, tmp_path):
-    f = write(tmp_path, "p(" + "f(" * 300 + "x" + ")" * 300 + ").\n", "d.pl")
+@pytest.mark.parametrize("n", [300, 998])
+def test_terms_within_the_bound_are_read(engine, tmp_path, n):
+    """Up to the bound (max_depth 1,000: p/1 around n f/1 is n + 1 levels) a term reads back
+    whole through the bridge; one level more is an error naming the line."""
+    f = write(tmp_path, "p(" + "f(" * n + "x" + ")" * n + ").\n", "d.pl")
     (rt,) = engine.read_file(f)
     t, depth = rt.term, 0
     while not isinstance(t, str):
         t = t.args[0]
         depth += 1
-    assert depth == 301
+    assert depth == n + 1
+    f = write(tmp_path, "ok.\np(" + "f(" * 1000 + "x" + ")" * 1000 + ").\n", "d.pl")
+    with pytest.raises(InputError, match="deeper than 1,000") as ei:
+        engine.read_file(f)
+    assert ei.value.line == 2
 
 
 def test_bounds_are_options_of_the_reader(engine, tmp_path):
