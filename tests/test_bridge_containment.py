@@ -65,10 +65,13 @@ def test_abort_is_reported_as_the_users(tmp_path):
     assert str(pol) in r.stderr and "abort" in r.stderr
 
 
-def test_sleep_hits_the_wall_clock_limit(tmp_path):
-    r = _navigate(_policy(tmp_path, "sleep(100000)"), RELNAV_TIME_LIMIT="1")
-    assert r.returncode != 0 and "Traceback" not in r.stderr
-    assert "wall-clock limit of 1.0 s exceeded" in r.stderr
+def test_sleep_in_a_policy_is_rejected_when_read(tmp_path):
+    """sleep/1 does not belong in data: the safe reader rejects it (the wall-clock limit that
+    ends a sleeping call is tested on the engine in test_bridge.py)."""
+    pol = _policy(tmp_path, "sleep(100000)")
+    r = _navigate(pol, RELNAV_TIME_LIMIT="1")
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert f"{pol}:1: clause body calls sleep(" in r.stderr and "blocks" in r.stderr
 
 
 def _ace_set(tmp_path, bg: str) -> Path:
@@ -94,6 +97,8 @@ def test_background_code_errors_name_the_bg_file(tmp_path):
     assert f"{s.with_suffix('.bg')}: the code of spoof/" in r.stderr
 
 
-def test_sleeping_background_hits_the_wall_clock_limit(tmp_path):
-    r = _tilde(_ace_set(tmp_path, "spoof(X) :- square(X, _), sleep(100000).\n"), RELNAV_TIME_LIMIT="1")
-    assert r.returncode == 2 and "wall-clock limit of 1.0 s exceeded" in r.stderr
+def test_sleeping_background_is_rejected_when_read(tmp_path):
+    s = _ace_set(tmp_path, "spoof(X) :- square(X, _), sleep(100000).\n")
+    r = _tilde(s, RELNAV_TIME_LIMIT="1")
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert f"{s.with_suffix('.bg')}:1: clause body calls sleep(100000)" in r.stderr
