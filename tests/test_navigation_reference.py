@@ -88,3 +88,14 @@ def test_navigate_matches_its_reference_preparation(worlds):
         for s in w.places[:5]:
             for pol in (AllNeighboursPolicy(), LabelPreferencePolicy()):
                 same(navigate(w, pol, s, seed=4), reference.navigate(w, pol, s, seed=4))
+
+
+def test_lazy_trace_reads_like_a_list():
+    import pickle
+
+    w = generate_building(40, seed=2)
+    a, b = baselines.lrta_star(w, seed=1), reference.lrta_star(w, seed=1)
+    assert a.trace == b.trace and b.trace == a.trace and len(a.trace) == len(b.trace)
+    assert a.trace[-1] == b.trace[-1] and list(a.trace) == b.trace
+    assert pickle.loads(pickle.dumps(a)).trace == b.trace
+    assert a.trace != b.trace[:-1]

@@ -27,7 +27,7 @@ import numpy as np
 
 from ..seeding import SeedLike, make_rngs
 from ..world import World
-from .executor import Decision, NavResult, check_run_args
+from .executor import Decision, LazyTrace, NavResult, check_run_args
 from .percept import adjacency, bfs_distances, indexed, shared_view, world_cache
 
 
@@ -108,7 +108,6 @@ def _lrta_core(world: World, start: str, rng: np.random.Generator, max_steps: in
     n_front = 0
     cur = ix.index[start]
     path = [cur]
-    trace: list[Decision] = []
 
     def enter(p: int) -> None:
         nonlocal n_front
@@ -121,18 +120,16 @@ def _lrta_core(world: World, start: str, rng: np.random.Generator, max_steps: in
                 frontier[q] = 1
                 n_front += 1
 
-    def view(p: int):
-        return shared_view(world, p, ix)
-
     draws = _Draws(rng, 256)
     below = draws.below
-    append = trace.append
+    log: list[tuple] = []         # (here, closest, target, first, last): path[first:last] entered
+    append = log.append
     enter(cur)
     steps = 0
     while steps < max_steps and not goal[cur]:
         here = cur
         if not n_front:
-            append(Decision(names[here], view(here), (), None, "exhausted"))
+            append((here, None, None, 0, 0))
             break
         nb = nbr[here]
         closest = [q for q in nb if frontier[q]]
@@ -158,7 +155,7 @@ def _lrta_core(world: World, start: str, rng: np.random.Generator, max_steps: in
             while parent[back[-1]] != here:
                 back.append(parent[back[-1]])
             route = back[::-1]
-        entered = []
+        first = len(path)
         for p in route:
             if steps >= max_steps or goal[cur]:
                 break
@@ -167,13 +164,23 @@ def _lrta_core(world: World, start: str, rng: np.random.Generator, max_steps: in
             path.append(p)
             steps += 1
             cur = p
-            entered.append(names[p])
             if not visited[p]:
                 enter(p)
-        append(Decision(names[here], view(here), tuple([names[c] for c in closest]), names[target], "lrta",
-                        route=tuple(entered)))
+        append((here, closest, target, first, len(path)))
+
+    def build() -> list[Decision]:
+        out = []
+        for here, closest, target, first, last in log:
+            view = shared_view(world, here, ix)
+            if closest is None:
+                out.append(Decision(names[here], view, (), None, "exhausted"))
+            else:
+                out.append(Decision(names[here], view, tuple([names[c] for c in closest]), names[target], "lrta",
+                                    route=tuple([names[q] for q in path[first:last]])))
+        return out
+
     return NavResult(steps=steps, path=[names[p] for p in path], reached=bool(goal[cur]),
-                     trace=trace, method="lrta*")
+                     trace=LazyTrace(build), method="lrta*")
 
 
 def random_walk(world: World, start: str | None = None, *, seed: SeedLike = None,

@@ -43,7 +43,7 @@ Exact formulation implemented by :func:`navigate`:
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, Mapping
+from typing import Callable, Mapping, Sequence
 
 import numpy as np
 
@@ -83,18 +83,56 @@ class NavResult:
 
     ``path`` lists every place entered, start first, so ``steps == len(path) - 1``;
     ``reached`` tells whether the run ended in a goal place; ``method`` names
-    the algorithm.  ``inconsistencies`` counts noticed label inconsistencies,
-    ``observations``/``flips`` the noisy label draws and how many were wrong.
+    the algorithm; ``trace`` the decisions, in order (a list, or a read-only
+    :class:`LazyTrace` that builds them when first read).  ``inconsistencies``
+    counts noticed label inconsistencies, ``observations``/``flips`` the noisy
+    label draws and how many were wrong.
     """
 
     steps: int
     path: list[str]
     reached: bool
-    trace: list[Decision] = field(default_factory=list)
+    trace: Sequence[Decision] = field(default_factory=list)
     method: str = "policy"
     inconsistencies: int = 0
     observations: int = 0
     flips: int = 0
+
+
+class LazyTrace(Sequence):
+    """A read-only sequence of :class:`Decision` built by ``build()`` when first read (a run that
+    nobody inspects -- ``compare`` only counts steps -- never pays for its decision objects).
+    Compares equal to any sequence of the same decisions."""
+
+    __slots__ = ("_build", "_items")
+
+    def __init__(self, build: Callable[[], list[Decision]]):
+        self._build, self._items = build, None
+
+    def _list(self) -> list[Decision]:
+        if self._items is None:
+            self._items, self._build = self._build(), None
+        return self._items
+
+    def __getitem__(self, i):
+        return self._list()[i]
+
+    def __len__(self) -> int:
+        return len(self._list())
+
+    def __iter__(self):
+        return iter(self._list())
+
+    def __eq__(self, other) -> bool:
+        if isinstance(other, Sequence) and not isinstance(other, (str, bytes)):
+            return self._list() == list(other)
+        return NotImplemented
+
+    def __repr__(self) -> str:
+        return repr(self._list())
+
+    def __reduce__(self):
+        return (list, (self._list(),))
 
 
 def default_max_steps(world: World) -> int:
