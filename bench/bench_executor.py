@@ -40,8 +40,11 @@ same seeds (steps are deterministic for a seed; nothing here is timed).
    every run, the rest the executor and the policy's memoised decisions.  Now: optimal is one
    BFS from the goals per world (the tree kept while the world lives); LRTA* runs on integer
    arrays with a bit-array known map (a visited place's doors are all known, so the search needs
-   no graph of its own) and shared views; the random walk computes numpy's bounded draws from the
-   raw bit stream in bulk; the executor shares the adjacency and goal lists of a world.
+   no graph of its own), and builds its trace (a ``Decision`` with a ``LocalView`` per decision,
+   half of what was left of its time) only when the trace is read; the random walk computes
+   numpy's bounded draws from the raw bit stream in bulk; the executor shares the adjacency and
+   goal lists of a world.  Measured (2 cores shared with other work): old 139-245 s, new
+   27-56 s for the whole call before the lazy trace, depending on the load.
 
 Every ratio is printed with PASS/FAIL against its target; the exit code is 1 when one fails.
 
