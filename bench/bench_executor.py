@@ -24,7 +24,8 @@ same seeds (steps are deterministic for a seed; nothing here is timed).
    worse); the normalised success (l*/l)·r is printed too.
 
 4. **``compare`` on a 2,000-place building** (issue 15): every start, the four methods
-   (optimal, the learned E2 policy on the paper executor, LRTA*, random walk), one run each,
+   (optimal, the learned E2 policy on the paper executor -- the one ``compare`` had when the
+   row was measured --, LRTA*, random walk), one run each,
    timed against the implementations it replaced (:mod:`relnav.navigation.reference`) in the
    same process: the old ones on every ``--every``-th start (their time scaled up), the new ones
    on the same starts and on all of them; the two must give the same ``compare`` result.
@@ -333,15 +334,23 @@ class _Old:
                 if hasattr(m, attr):
                     self.saved.append((m, attr, getattr(m, attr)))
                     setattr(m, attr, getattr(reference, attr))
+        from relnav.navigation.bounded import EXECUTORS
+
+        self.paper = EXECUTORS["paper"]
+        EXECUTORS["paper"] = reference.navigate
         return self
 
     def __exit__(self, *exc):
+        from relnav.navigation.bounded import EXECUTORS
+
+        EXECUTORS["paper"] = self.paper
         for m, attr, v in reversed(self.saved):
             setattr(m, attr, v)
 
 
 def compare_speed(seed: int, quick: bool, every: int = 10) -> list[bool]:
     """Section 4: ``compare`` on a 2,000-place building, new against old in this process."""
+    import functools
     import time
 
     from relnav.buildings import generate_building
@@ -358,6 +367,7 @@ def compare_speed(seed: int, quick: bool, every: int = 10) -> list[bool]:
     starts = select_starts(w, "all")
     sub = starts[::every]
     methods = ("optimal", "policy", "lrta", "random")
+    compare = functools.partial(compare, executor="paper")  # the executor the old code had
     for s in sub[:5]:  # warm the policy's decision memo and the bridge alike for both
         compare(w, pol, [s], runs=1, seed=seed)
     print(f"\n== 4. compare on a {n}-place building: {len(starts)} starts, methods {', '.join(methods)}, one run "
