@@ -1,15 +1,67 @@
-"""Solving a world: ground the navigation RMDP, run value iteration, read off optimal actions."""
+"""Solving a world: ground the navigation RMDP, compute its values and all optimal actions.
+
+Values are the discounted values of value iteration (``gamma``, Bellman residual
+below ``tol``).  Optimal actions are decided exactly, not by comparing those
+values with a tolerance (far from the goal every discounted value is below any
+absolute tolerance):
+
+* a *goal MDP* (every action succeeds into one state or stays; only entering a
+  state without actions is rewarded, which is what grounding a domain whose
+  value rules reward only absorbing states gives) is solved exactly in log space
+  by Dijkstra (:mod:`relnav.mdp.exact`); an action is optimal when its
+  discounted value equals the state's, up to a relative ``tie_rtol`` on the log
+  scale, at any distance from the goal.  Value iteration then starts from that
+  exact solution and checks it (one sweep normally suffices);
+* any other MDP is solved by value iteration from ``V = 0``, and an action is
+  optimal when ``Q >= V - atol`` (exact only while values stay well above
+  ``atol``).
+
+States from which no reward can be reached have no optimal action.
+"""
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..loading import Domain
 from ..world import World
+from .exact import TIE_RTOL, ExactResult, exact_values, goal_structure
 from .grounding import GroundMDP, ground
 from .value_iteration import (VIResult, compile_pairs, optimal_pairs, reward_reachable,
                               value_iteration)
+
+
+class Successors(Mapping):
+    """``(state, action) -> success state`` (the successor other than the state itself)."""
+
+    def __init__(self, n_actions: int, src, act, dst):
+        src = np.asarray(src, dtype=np.int64)
+        moved = src != np.asarray(dst)
+        keys = src[moved] * max(n_actions, 1) + np.asarray(act, dtype=np.int64)[moved]
+        order = np.argsort(keys, kind="stable")
+        self._n = max(n_actions, 1)
+        self._keys = keys[order]
+        self._src = src[moved][order]
+        self._act = np.asarray(act, dtype=np.int64)[moved][order]
+        self._dst = np.asarray(dst, dtype=np.int64)[moved][order]
+
+    def __getitem__(self, sa):
+        s, a = sa
+        if not 0 <= a < self._n:
+            raise KeyError(sa)
+        k = int(s) * self._n + int(a)
+        i = int(np.searchsorted(self._keys, k))
+        if i < len(self._keys) and self._keys[i] == k:
+            return int(self._dst[i])
+        raise KeyError(sa)
+
+    def __iter__(self):
+        return zip(self._src.tolist(), self._act.tolist())
+
+    def __len__(self):
+        return len(self._keys)
 
 
 @dataclass
@@ -18,41 +70,52 @@ class Solution:
 
     ``unreachable`` lists the non-absorbing states from which no reward can be
     reached (they have no optimal action; their value stays finite, 0).
+    ``exact`` holds the exact log-space solution when the MDP is a goal MDP.
     """
 
     mdp: GroundMDP
     vi: VIResult
     optimal: list[list[int]]
-    successors: dict[tuple[int, int], int]
+    successors: Mapping
     unreachable: list[int]
     gamma: float
+    exact: ExactResult | None = None
 
     def place_values(self) -> dict[str, float]:
-        return {p: float(self.vi.V[i]) for p, i in self.mdp.state_of_place().items()}
+        V = self.vi.V.tolist()
+        return {p: V[i] for p, i in self.mdp.state_of_place().items()}
 
     def place_optimal(self) -> dict[str, list[str]]:
-        return {p: [self.mdp.actions[a] for a in self.optimal[i]]
+        acts = self.mdp.actions
+        return {p: [acts[a] for a in self.optimal[i]]
                 for p, i in self.mdp.state_of_place().items()}
 
 
 def solve_mdp(mdp: GroundMDP, *, gamma: float = 0.9, tol: float = 1e-9,
-              max_iter: int = 10_000, atol: float = 1e-6) -> Solution:
-    """Value iteration on a ground MDP and the set of all optimal actions per state."""
+              max_iter: int = 10_000, atol: float = 1e-6,
+              tie_rtol: float = TIE_RTOL) -> Solution:
+    """Values and the set of all optimal actions per state (see module docstring)."""
     model = compile_pairs(mdp.n_states, mdp.src, mdp.act, mdp.dst, mdp.prob, mdp.reward)
-    vi = value_iteration(model, gamma=gamma, tol=tol, max_iter=max_iter)
-    useful = reward_reachable(mdp.n_states, mdp.src, mdp.dst, mdp.reward)
-    mask = optimal_pairs(vi, atol=atol, useful=useful)
-    optimal: list[list[int]] = [[] for _ in range(mdp.n_states)]
-    for k in np.flatnonzero(mask):
-        optimal[int(model.pair_state[k])].append(int(model.pair_action[k]))
-    # success outcome of each (state, action): the successor other than the state itself
-    successors: dict[tuple[int, int], int] = {}
-    moved = mdp.src != mdp.dst
-    for s, a, d in zip(mdp.src[moved], mdp.act[moved], mdp.dst[moved]):
-        successors[(int(s), int(a))] = int(d)
-    unreachable = [int(s) for s in np.flatnonzero(~useful & ~mdp.absorbing)]
+    structure = goal_structure(model, mdp.src, mdp.act, mdp.dst, mdp.prob, mdp.reward)
+    exact = None
+    if structure is not None and 0 <= gamma < 1:
+        exact = exact_values(model, structure, gamma=gamma, tie_rtol=tie_rtol)
+        vi = value_iteration(model, gamma=gamma, tol=tol, max_iter=max_iter, V0=exact.V)
+        mask = exact.optimal
+        useful = np.isfinite(exact.D) if gamma > 0 else reward_reachable(
+            mdp.n_states, mdp.src, mdp.dst, mdp.reward)
+    else:
+        vi = value_iteration(model, gamma=gamma, tol=tol, max_iter=max_iter)
+        useful = reward_reachable(mdp.n_states, mdp.src, mdp.dst, mdp.reward)
+        mask = optimal_pairs(vi, atol=atol, useful=useful)
+    idx = np.flatnonzero(mask)
+    acts = model.pair_action[idx].tolist()
+    bounds = np.searchsorted(model.pair_state[idx], np.arange(mdp.n_states + 1)).tolist()
+    optimal = [acts[bounds[i]:bounds[i + 1]] for i in range(mdp.n_states)]
+    successors = Successors(mdp.n_actions, mdp.src, mdp.act, mdp.dst)
+    unreachable = np.flatnonzero(~useful & ~mdp.absorbing).tolist()
     return Solution(mdp=mdp, vi=vi, optimal=optimal, successors=successors,
-                    unreachable=unreachable, gamma=gamma)
+                    unreachable=unreachable, gamma=gamma, exact=exact)
 
 
 def solve_world(world: World, *, domain: Domain | None = None, engine=None,
