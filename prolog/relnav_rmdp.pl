@@ -212,88 +212,295 @@ consistent_state(Domain, World, State) :-
 %!  ground_mdp(+Domain, +World, +Initial:list, +File, -Counts) is det.
 %
 %   Apply the abstract actions of Domain from the ground states Initial
-%   until no new state appears, and write the ground MDP to File:
+%   until no new state appears, and write the ground MDP to File.
 %
-%     s <Id> <Absorbing 0/1> <Value> <State as Prolog text>
-%     a <Id> <Action as Prolog text>
-%     t <StateId> <ActionId> <NextStateId> <Probability> <Reward>
+%   States and ground actions get ids from 0 in order of discovery: the
+%   initial states in order, then breadth first, round by round, each
+%   state's applicable (Action, P, Outcome) triples in standard order.  The
+%   successor of a ground action is its success outcome, taken with
+%   probability P and rewarded with the successor's value; its failure
+%   outcome (stay, probability 1 - P, reward 0) is implied and not written.
+%   Absorbing states are not expanded.  Counts is counts(States, Actions,
+%   Transitions), failures included.
 %
-%   Ids count from 0 in order of discovery.  A `t` line is the success
-%   outcome of a ground action; its failure outcome (stay in StateId with
-%   probability 1 - Probability, reward 0) is implied and not written.  The
-%   reward of a success is the value of its successor state.  Counts is
-%   counts(States, Actions, Transitions), failures included.
+%   File is UTF-8 text in blocks, each a header line and its rows:
+%
+%     S <K>   K lines, the new states as Prolog text; one line with their K
+%             absorbing flags (0/1); one line with their K values
+%     A <K>   K lines, the new ground actions as Prolog text
+%     T <K>   five lines of K numbers: state ids, action ids, successor
+%             ids, probabilities, rewards
+%
+%   Numbers in a line are separated by single spaces; the blocks come in
+%   discovery order.  The abstract actions, value rules, absorbing
+%   conditions and integrity constraints are compiled once into clauses
+%   (the same matching as applicable/5, without interpreting the model for
+%   every state), and the frontier is matched a chunk of states at a time.
 
 ground_mdp(Domain, World, Initial, File, counts(NS, NA, NT)) :-
     must_be(list, Initial),
-    setup_call_cleanup(
-        open(File, write, Out, [encoding(utf8)]),
-        ground_to_stream(Domain, World, Initial, Out, NS, NA, NT),
-        close(Out)).
-
-ground_to_stream(Domain, World, Initial, Out, NS, NA, NT) :-
     compile_model(Domain, World, Model),
-    State = g(0, 0, 0),                 % next state id, next action id, transitions
-    retractall(seen_state(_, _, _, _, _)),
-    retractall(seen_action(_, _, _)),
+    setup_call_cleanup(
+        install_matchers(Model, World),
+        setup_call_cleanup(
+            open(File, write, Out, [encoding(utf8)]),
+            ground_to_stream(Initial, Out, NS, NA, NT),
+            close(Out)),
+        remove_matchers).
+
+% The compiled model of the grounding in progress (see install_matchers/2).
+:- dynamic g_applicable/4, g_value/2, g_absorbing/1, g_violates/1.
+
+remove_matchers :-
+    retractall(g_applicable(_, _, _, _)),
+    retractall(g_value(_, _)),
+    retractall(g_absorbing(_)),
+    retractall(g_violates(_)).
+
+%   install_matchers(+Model, +World): one clause per abstract action, value
+%   rule, absorbing condition and integrity constraint, whose body is the
+%   compiled conjunction (as cq_holds/3: fluents, then static atoms called in
+%   World, then object identity, then the \= constraints).
+install_matchers(model(Acts, Values, Abs, Cons, Override), World) :-
+    remove_matchers,
+    forall(member(CQ, Cons),
+           ( cq_body(CQ, World, S, B), assertz((g_violates(S) :- B)) )),
+    copy_term(Acts, Acts1),             % the model itself stays unbound
+    maplist(action_goals(World, Override, S, A, P, O), Acts1, Seqs),
+    foldl(pack_insert([S, A, P, O]), Seqs, [], Pack),
+    pack_body(Pack, Body),
+    assertz((g_applicable(S, A, P, O) :- Body)),
+    forall(member(C-CQ, Values),
+           ( cq_body(CQ, World, S, B), assertz((g_value(S, C) :- \+ \+ B)) )),
+    forall(member(CQ, Abs),
+           ( cq_body(CQ, World, S, B), assertz((g_absorbing(S) :- B)) )).
+
+%   action_goals(+World, +Override, ?S, ?A, ?P, ?O, +Act, -Goals): the goals
+%   that make A-(P-O) an applicable action of State S by the abstract action
+%   Act, as a list: the compiled conjunction, then the outcome.
+action_goals(World, Override, S, A, P, O, act(A0, P0, CQ, BF, HF), Goals) :-
+    ( Override = just(P1) -> true ; P1 = P0 ),
+    cq_goals(CQ, World, S, Gs),
+    append(Gs, [relnav_rmdp:g_outcome(S, A0, BF, HF, O), A = A0, P = P1], Goals).
+
+%   g_outcome(+S, +A, +BF, +HF, -O): the success outcome O of the ground
+%   action A (body fluents BF replaced by head fluents HF), a state that
+%   differs from S and violates no integrity constraint.
+g_outcome(S, A, BF, HF, O) :-
+    ground(A),
+    subtract_all(S, BF, Rest),
+    append(Rest, HF, O0),
+    sort(O0, O),
+    O \== S,
+    \+ g_violates(O).
+
+%   A *pack* (Blockeel et al.'s query packs) shares the common prefixes of
+%   the actions' goal lists: a list of node(Goal, Pack) alternatives.  A goal
+%   is shared when it is identical up to the variables first bound by it.
+%   The solutions are those of the actions one by one (the goals are pure),
+%   found with each shared goal proved once.
+pack_insert(Seen, [G|Gs], Pack0, Pack) :-
+    pack_insert_(Pack0, G, Gs, Seen, Pack).
+
+pack_insert_([], G, Gs, _, [node(G, Sub)]) :-
+    chain(Gs, Sub).
+pack_insert_([node(G0, Sub0)|Ns], G, Gs, Seen, [node(G0, Sub)|Ns]) :-
+    same_goal(G, G0, Seen), !,
+    term_variables(Seen-G0, Seen1),
+    (   Gs == []
+    ->  Sub = Sub0
+    ;   Gs = [G1|Gs1], pack_insert_(Sub0, G1, Gs1, Seen1, Sub)
+    ).
+pack_insert_([N|Ns], G, Gs, Seen, [N|Ns1]) :-
+    pack_insert_(Ns, G, Gs, Seen, Ns1).
+
+chain([], []).
+chain([G|Gs], [node(G, Sub)]) :- chain(Gs, Sub).
+
+%   same_goal(?G, +G0, +Seen): G is G0 once the variables of G not in Seen
+%   are bound (in order) to those of G0 not in Seen; if so, they are.
+same_goal(G, G0, Seen) :-
+    fresh_variables(G, Seen, F),
+    fresh_variables(G0, Seen, F0),
+    \+ \+ ( F = F0, G == G0 ),
+    F = F0.
+
+fresh_variables(T, Seen, Fresh) :-
+    term_variables(T, Vs),
+    exclude(var_memberchk(Seen), Vs, Fresh).
+
+var_memberchk(Seen, V) :-
+    member(X, Seen), X == V, !.
+
+pack_body([], true).
+pack_body([N], B) :- !,
+    node_body(N, B).
+pack_body([N|Ns], (B ; Bs)) :-
+    node_body(N, B),
+    pack_body(Ns, Bs).
+
+node_body(node(G, []), G) :- !.
+node_body(node(G, Sub), (G, B)) :-
+    pack_body(Sub, B).
+
+cq_goals(cq(Vs, Cs, Fluents, Statics, Constraints), World, S, Goals) :-
+    member_goals(Fluents, S, Gf),
+    qualified_goals(Statics, World, Gs),
+    oi_goals(Vs, Cs, Go),
+    constraint_goals(Constraints, Gc),
+    append([Gf, Gs, Go, Gc], Goals).
+
+cq_body(CQ, World, S, Body) :-
+    cq_goals(CQ, World, S, Goals),
+    list_conj(Goals, Body).
+
+member_goals([], _, []).
+member_goals([F|Fs], S, [lists:member(F, S)|Gs]) :- member_goals(Fs, S, Gs).
+
+qualified_goals([], _, []).
+qualified_goals([A|As], W, [W:A|Gs]) :- qualified_goals(As, W, Gs).
+
+constraint_goals([], []).
+constraint_goals([C|Cs], [relnav_rmdp:constraint_holds(C)|Gs]) :- constraint_goals(Cs, Gs).
+
+%   The object-identity test of oi_ok/2, unfolded: bound variables pairwise
+%   \==, and none of them a constant of the conjunction.
+oi_goals(Vs, Cs, Goals) :-
+    pair_goals(Vs, Gp),
+    (   Cs == []
+    ->  Gc = []
+    ;   constant_goals(Vs, Cs, Gc)
+    ),
+    append(Gp, Gc, Goals).
+
+pair_goals([], []).
+pair_goals([V|Vs], Goals) :-
+    distinct_goals(Vs, V, Goals, Tail),
+    pair_goals(Vs, Tail).
+
+distinct_goals([], _, Tail, Tail).
+distinct_goals([W|Ws], V, [relnav_rmdp:oi_distinct(V, W)|Gs], Tail) :-
+    distinct_goals(Ws, V, Gs, Tail).
+
+constant_goals([], _, []).
+constant_goals([V|Vs], Cs, [relnav_rmdp:oi_not_constant(V, Cs)|Gs]) :-
+    constant_goals(Vs, Cs, Gs).
+
+oi_distinct(X, Y) :-
+    (   nonvar(X), nonvar(Y) -> X \== Y ; true ).
+
+oi_not_constant(X, Cs) :-
+    (   nonvar(X) -> \+ memberchk(X, Cs) ; true ).
+
+list_conj([], true).
+list_conj([G], G) :- !.
+list_conj([G|Gs], (G, C)) :- list_conj(Gs, C).
+
+ground_to_stream(Initial, Out, NS, NA, NT) :-
+    G = g(0, 0, 0),                     % next state id, next action id, transitions
+    trie_new(States),
+    trie_new(Actions),
     maplist(sort, Initial, Init),
-    foldl(enqueue(Model, World, Out, State), Init, [], Q0),
-    reverse(Q0, Q),
-    expand(Q, Model, World, Out, State),
-    arg(1, State, NS), arg(2, State, NA), arg(3, State, NT),
-    retractall(seen_state(_, _, _, _, _)),
-    retractall(seen_action(_, _, _)).
+    foldl(initial_state(States, G), Init, [], New0),
+    reverse(New0, New),
+    write_states(Out, New),
+    maplist([st(I, S, Ab, _), q(I, S, Ab)]>>true, New, Queue),
+    expand(Queue, States, Actions, G, Out),
+    arg(1, G, NS), arg(2, G, NA), arg(3, G, NT).
 
-% seen_state(Hash, State, Id, Absorbing, Value), seen_action(Hash, Action, Id):
-% keyed by term_hash/2 for first-argument indexing.
-:- dynamic seen_state/5, seen_action/3.
+initial_state(States, G, S, New0, New) :-
+    state_id(States, G, S, _, _, New0, New).
 
-%   enqueue(+D, +W, +Out, +G, +S, +Q0, -Q): number S if new (pushing it on Q).
-enqueue(Model, World, Out, G, S, Q0, Q) :-
-    state_id(Model, World, Out, G, S, _, _, New),
-    (   New == true -> Q = [S|Q0] ; Q = Q0 ).
-
-state_id(Model, World, Out, G, S, Id, V, New) :-
-    term_hash(S, H),
-    (   seen_state(H, S, Id, _, V)
-    ->  New = false
+%   state_id(+Trie, +G, +S, -Id, -Value, +New0, -New): the id and value of
+%   S, numbering it (and pushing st(Id, S, Absorbing, Value) on New) if new.
+state_id(States, G, S, Id, V, New0, New) :-
+    (   trie_lookup(States, S, Id-V)
+    ->  New = New0
     ;   arg(1, G, Id), Id1 is Id + 1, nb_setarg(1, G, Id1),
-        ( model_absorbing(Model, World, S) -> Abs = 1 ; Abs = 0 ),
-        model_value(Model, World, S, V),
-        assertz(seen_state(H, S, Id, Abs, V)),
-        New = true,
-        format(Out, 's ~d ~d ~w ~W~n', [Id, Abs, V, S, [quoted(true), spacing(next_argument)]])
+        ( \+ \+ g_absorbing(S) -> Abs = 1 ; Abs = 0 ),
+        aggregate_all(max(C), g_value(S, C), Max),
+        ( number(Max) -> V = Max ; V = 0 ),
+        trie_insert(States, S, Id-V),
+        New = [st(Id, S, Abs, V)|New0]
     ).
 
-action_id(Out, G, A, Id) :-
-    term_hash(A, H),
-    (   seen_action(H, A, Id)
-    ->  true
+action_id(Actions, G, A, Id, New0, New) :-
+    (   trie_lookup(Actions, A, Id)
+    ->  New = New0
     ;   arg(2, G, Id), Id1 is Id + 1, nb_setarg(2, G, Id1),
-        assertz(seen_action(H, A, Id)),
-        format(Out, 'a ~d ~W~n', [Id, A, [quoted(true), spacing(next_argument)]])
+        trie_insert(Actions, A, Id),
+        New = [A|New0]
     ).
 
 expand([], _, _, _, _) :- !.
-expand(Queue, Model, World, Out, G) :-
-    foldl(expand_state(Model, World, Out, G), Queue, [], Next0),
-    reverse(Next0, Next),
-    expand(Next, Model, World, Out, G).
+expand(Queue, States, Actions, G, Out) :-
+    expand_chunks(Queue, States, Actions, G, Out, Next0, []),
+    expand(Next0, States, Actions, G, Out).
 
-expand_state(Model, World, Out, G, S, Q0, Q) :-
-    term_hash(S, H), seen_state(H, S, Sid, Abs, _), !,
-    (   Abs =:= 1
-    ->  Q = Q0
-    ;   findall(A-(P-O), model_applicable(Model, World, S, A, P, O), AOs0),
-        sort(AOs0, AOs),
-        foldl(emit(Model, World, Out, G, Sid), AOs, Q0, Q)
-    ).
+%   The frontier is matched in chunks, to bound the memory of one findall/3.
+expand_chunks([], _, _, _, _, Next, Next) :- !.
+expand_chunks(Queue, States, Actions, G, Out, Next, Tail) :-
+    take_chunk(4096, Queue, Chunk, Rest),
+    findall(Sid-(A-(P-O)),
+            ( member(q(Sid, S, 0), Chunk), g_applicable(S, A, P, O) ),
+            Found),
+    group_pairs_by_key(Found, Groups),
+    foldl(emit_state(States, Actions, G), Groups, e([], [], []), e(NS0, NA0, NT0)),
+    reverse(NS0, NewStates), reverse(NA0, NewActions), reverse(NT0, Trans),
+    write_states(Out, NewStates),
+    write_actions(Out, NewActions),
+    write_transitions(Out, Trans, G),
+    maplist([st(I, S, Ab, _), q(I, S, Ab)]>>true, NewStates, Qs),
+    append(Qs, Next1, Next),
+    expand_chunks(Rest, States, Actions, G, Out, Next1, Tail).
 
-emit(Model, World, Out, G, Sid, A-(P-O), Q0, Q) :-
-    action_id(Out, G, A, Aid),
-    state_id(Model, World, Out, G, O, Oid, R, New),
-    F is 1 - P,
-    format(Out, 't ~d ~d ~d ~w ~w~n', [Sid, Aid, Oid, P, R]),
-    (   F > 0 -> T = 2 ; T = 1 ),
-    arg(3, G, NT0), NT is NT0 + T, nb_setarg(3, G, NT),
-    (   New == true -> Q = [O|Q0] ; Q = Q0 ).
+take_chunk(0, Rest, [], Rest) :- !.
+take_chunk(_, [], [], []) :- !.
+take_chunk(N, [X|Xs], [X|Ys], Rest) :-
+    N1 is N - 1,
+    take_chunk(N1, Xs, Ys, Rest).
+
+emit_state(States, Actions, G, Sid-AOs0, E0, E) :-
+    sort(AOs0, AOs),
+    foldl(emit(States, Actions, G, Sid), AOs, E0, E).
+
+emit(States, Actions, G, Sid, A-(P-O), e(S0, A0, T0), e(S, A1, [t(Sid, Aid, Oid, P, R)|T0])) :-
+    action_id(Actions, G, A, Aid, A0, A1),
+    state_id(States, G, O, Oid, R, S0, S).
+
+write_states(_, []) :- !.
+write_states(Out, New) :-
+    length(New, K),
+    format(Out, 'S ~d~n', [K]),
+    forall(member(st(_, S, _, _), New), write_text_line(Out, S)),
+    maplist([st(_, _, Ab, _), Ab]>>true, New, Abs),
+    maplist([st(_, _, _, V), V]>>true, New, Vs),
+    write_numbers(Out, Abs),
+    write_numbers(Out, Vs).
+
+write_actions(_, []) :- !.
+write_actions(Out, New) :-
+    length(New, K),
+    format(Out, 'A ~d~n', [K]),
+    forall(member(A, New), write_text_line(Out, A)).
+
+write_transitions(_, [], _) :- !.
+write_transitions(Out, Ts, G) :-
+    length(Ts, K),
+    format(Out, 'T ~d~n', [K]),
+    maplist([t(X, _, _, _, _), X]>>true, Ts, Ss), write_numbers(Out, Ss),
+    maplist([t(_, X, _, _, _), X]>>true, Ts, As), write_numbers(Out, As),
+    maplist([t(_, _, X, _, _), X]>>true, Ts, Os), write_numbers(Out, Os),
+    maplist([t(_, _, _, X, _), X]>>true, Ts, Ps), write_numbers(Out, Ps),
+    maplist([t(_, _, _, _, X), X]>>true, Ts, Rs), write_numbers(Out, Rs),
+    aggregate_all(count, ( member(P, Ps), 1 - P > 0 ), Fails),
+    arg(3, G, NT0), NT is NT0 + K + Fails, nb_setarg(3, G, NT).
+
+write_text_line(Out, T) :-
+    write_term(Out, T, [quoted(true), spacing(next_argument)]),
+    nl(Out).
+
+write_numbers(Out, Ns) :-
+    atomic_list_concat(Ns, ' ', Line),
+    write(Out, Line),
+    nl(Out).

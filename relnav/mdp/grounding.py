@@ -2,8 +2,9 @@
 
 :func:`ground` asks ``relnav_rmdp:ground_mdp/5`` to apply the domain's
 abstract actions from the initial states to a fixpoint; Prolog writes the
-states, ground actions and transitions to one temporary file, which is parsed
-here into numpy arrays (no Python round trip per state).
+states and ground actions as text lines and the transitions as five lines of
+numbers to one temporary file, which is parsed here into numpy arrays (no
+Python round trip per state or transition).
 """
 from __future__ import annotations
 
@@ -85,45 +86,55 @@ def ground(world: World, domain: Domain | None = None, engine=None,
 
 
 def parse_ground_file(path: Path) -> GroundMDP:
-    """Parse the file written by ``ground_mdp/5`` (success lines; failures are implied)."""
+    """Parse the file written by ``ground_mdp/5`` (success transitions; failures are implied)."""
+    with open(path, encoding="utf-8", newline="\n") as fh:
+        lines = fh.read().split("\n")
     states: list[str] = []
-    absorbing: list[int] = []
-    value: list[float] = []
     actions: list[str] = []
-    trans: list[str] = []
-    with open(path, encoding="utf-8") as fh:
-        for line in fh:
-            tag = line[0]
-            if tag == "t":
-                trans.append(line[2:])
-            elif tag == "s":
-                _, sid, ab, val, text = line.rstrip("\n").split(" ", 4)
-                if int(sid) != len(states):
-                    raise ModelError(f"ground file out of order at state {sid}")
-                states.append(text)
-                absorbing.append(int(ab))
-                value.append(float(val))
-            elif tag == "a":
-                _, aid, text = line.rstrip("\n").split(" ", 2)
-                if int(aid) != len(actions):
-                    raise ModelError(f"ground file out of order at action {aid}")
-                actions.append(text)
-    if trans:
-        ok = np.fromstring("".join(trans), dtype=float, sep=" ").reshape(-1, 5)
-    else:
-        ok = np.zeros((0, 5))
-    # each success line implies a failure: stay, probability 1 - p, reward 0
-    fail = ok[ok[:, 3] < 1.0].copy()
-    fail[:, 2] = fail[:, 0]
-    fail[:, 3] = 1.0 - fail[:, 3]
-    fail[:, 4] = 0.0
-    arr = np.concatenate([ok, fail])
+    absorbing: list[np.ndarray] = []
+    value: list[np.ndarray] = []
+    cols: list[list[np.ndarray]] = [[], [], [], [], []]
+    i, end = 0, len(lines) - 1          # the text ends with a newline
+    while i < end:
+        tag, _, k = lines[i].partition(" ")
+        k = int(k)
+        i += 1
+        if tag == "S":
+            states += lines[i:i + k]
+            absorbing.append(_numbers(lines[i + k], k, int))
+            value.append(_numbers(lines[i + k + 1], k, float))
+            i += k + 2
+        elif tag == "A":
+            actions += lines[i:i + k]
+            i += k
+        elif tag == "T":
+            for c in range(5):
+                cols[c].append(_numbers(lines[i + c], k, float if c >= 3 else int))
+            i += 5
+        else:
+            raise ModelError(f"ground file: unexpected block {lines[i - 1][:40]!r}")
+    src, act, dst = (np.concatenate(c) if c else np.zeros(0, dtype=np.int64) for c in cols[:3])
+    prob, reward = (np.concatenate(c) if c else np.zeros(0) for c in cols[3:])
+    # each success implies a failure: stay, probability 1 - p, reward 0
+    fails = prob < 1.0
+    src_all = np.concatenate([src, src[fails]])
     place = [_place_of(s) for s in states]
     return GroundMDP(states=states, actions=actions,
-                     src=arr[:, 0].astype(np.int64), act=arr[:, 1].astype(np.int64),
-                     dst=arr[:, 2].astype(np.int64), prob=arr[:, 3].copy(),
-                     reward=arr[:, 4].copy(), absorbing=np.array(absorbing, dtype=bool),
-                     value=np.array(value, dtype=float), place=place)
+                     src=src_all, act=np.concatenate([act, act[fails]]),
+                     dst=np.concatenate([dst, src[fails]]),
+                     prob=np.concatenate([prob, 1.0 - prob[fails]]),
+                     reward=np.concatenate([reward, np.zeros(int(fails.sum()))]),
+                     absorbing=(np.concatenate(absorbing) if absorbing else np.zeros(0, dtype=np.int64)
+                                ).astype(bool),
+                     value=np.concatenate(value) if value else np.zeros(0), place=place)
+
+
+def _numbers(line: str, k: int, kind) -> np.ndarray:
+    dtype = np.int64 if kind is int else float
+    arr = np.fromstring(line, dtype=dtype, sep=" ") if k else np.zeros(0, dtype=dtype)
+    if len(arr) != k:
+        raise ModelError(f"ground file: expected {k} numbers, got {len(arr)}")
+    return arr
 
 
 def _place_of(state_text: str) -> str | None:
