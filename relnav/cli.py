@@ -80,16 +80,14 @@ def cmd_ground(args) -> int:
 
 def cmd_solve(args) -> int:
     from .loading import read_world
+    from .mdp.report import dumps_indented, solution_data
     from .mdp.solve import solve_world
 
     w = read_world(args.world)
     sol = solve_world(w, gamma=args.gamma)
-    data = {"world": w.name, "gamma": args.gamma, "states": sol.mdp.states,
-            "iterations": sol.vi.iterations, "converged": sol.vi.converged,
-            "value": sol.place_values(), "optimal": sol.place_optimal(),
-            "unreachable": [sol.mdp.place[s] or sol.mdp.states[s] for s in sol.unreachable]}
+    data = solution_data(w.name, sol)
     if args.json:
-        _print_json(data)
+        sys.stdout.write(dumps_indented(data) + "\n")
         return 0
     print(f"{w.name}: {len(sol.mdp.states)} states, value iteration converged in "
           f"{sol.vi.iterations} sweeps (gamma {args.gamma})")

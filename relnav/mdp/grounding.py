@@ -9,6 +9,7 @@ Python round trip per state or transition).
 from __future__ import annotations
 
 import os
+import re
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -137,11 +138,40 @@ def _numbers(line: str, k: int, kind) -> np.ndarray:
     return arr
 
 
+_SIMPLE_ESCAPES = {"\\": "\\", "'": "'", '"': '"', "`": "`", "n": "\n", "t": "\t", "r": "\r",
+                   "a": "\a", "b": "\b", "f": "\f", "v": "\v", "0": "\0", "e": "\x1b",
+                   "s": " "}
+_ESC = r"\\(u[0-9a-fA-F]{4}|U[0-9a-fA-F]{8}|x[0-9a-fA-F]+\\|[0-7]+\\|.)"
+_ESCAPE = re.compile(_ESC, re.S)
+_QUOTED = re.compile(r"'(?:[^'\\]|" + _ESC + r")*'", re.S)
+
+
+def _unescape(m: re.Match) -> str:
+    e = m.group(1)
+    if e[0] in "uU":
+        return chr(int(e[1:], 16))
+    if e[0] == "x" and len(e) > 1:
+        return chr(int(e[1:-1], 16))
+    if e[0] in "01234567" and e.endswith("\\"):
+        return chr(int(e[:-1], 8))
+    if e in _SIMPLE_ESCAPES:
+        return _SIMPLE_ESCAPES[e]
+    raise ModelError(f"ground file: unknown escape \\{e} in a quoted atom")
+
+
 def _place_of(state_text: str) -> str | None:
-    """``'[in(r5)]'`` -> ``'r5'``; None for states that are not a single in/1 fluent."""
-    if state_text.startswith("[in(") and state_text.endswith(")]") and state_text.count("(") == 1:
-        inner = state_text[4:-2]
-        if inner.startswith("'"):
-            return inner[1:-1].replace("\\'", "'").replace("\\\\", "\\")
-        return inner
-    return None
+    """``'[in(r5)]'`` -> ``'r5'``; None for states that are not a single in/1 fluent.
+
+    The text is SWI-Prolog's quoted writing; quoted atoms are decoded.
+    """
+    if not (state_text.startswith("[in(") and state_text.endswith(")]")):
+        return None
+    inner = state_text[4:-2]
+    if inner.startswith("'"):
+        if not _QUOTED.fullmatch(inner):
+            return None
+        body = inner[1:-1]
+        return _ESCAPE.sub(_unescape, body) if "\\" in body else body
+    if "(" in inner or "," in inner or " " in inner or "'" in inner:
+        return None
+    return inner
