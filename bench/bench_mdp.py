@@ -1,43 +1,221 @@
-"""Benchmark: grounding and value iteration (issue 2).
+"""Benchmark: grounding and solving (issues 2 and 15).
 
-1. Generated buildings of 10^3, 10^4, 10^5 places: seconds to ground the
-   navigation RMDP in Prolog (world load + fixpoint + bulk transfer) and to
-   solve it by value iteration.
-2. A synthetic MDP of 10^6 states x 4 actions x 3 successors: seconds per
-   Bellman sweep of relnav's value iteration next to a bare scipy CSR mat-vec
-   loop doing the same sweep in the same process, and next to pymdptoolbox's
-   ValueIteration where it runs (it takes one dense-indexed matrix per action
-   and checks its input in time that grows quickly with the state count).
+The machine is shared (2 cores, other engineers' jobs): absolute times are
+rough, so every row prints its baseline measured in the same run and the ratio.
+
+Rows
+----
+1. Ground + solve a generated building of 10^3..10^5 places in-process
+   (target for 10^5: <= 3 s), next to the generator's time for the same
+   building, with the phases: loading the world into Prolog, the Prolog
+   fixpoint, parsing its file, solving.  The per-state grounding it replaced
+   (tests/data/grounding/reference.pl) is timed on the same world.
+2. Solving alone: relnav's solve (exact log-space Dijkstra + one checking
+   value-iteration sweep) next to bare scipy value iteration from V = 0 to the
+   same tolerance on the same CSR model.
+3. Ground + solve 10^6 places in a child process (target <= 60 s, peak
+   memory <= 4 GB), next to the generator's time in that process.
+4. ``relnav solve W.pl --json`` on a 10^5-place file, the whole command
+   (target <= 3x ``relnav generate`` of it), with where its time goes.
+5. A synthetic MDP of 10^6 states x 4 actions x 3 successors: seconds per
+   Bellman sweep next to a bare scipy CSR mat-vec loop and pymdptoolbox.
+
+What the profiles showed (cProfile; SWI-Prolog profile/1), 10^5 places
+----------------------------------------------------------------------
+Before: ground + solve 8.1 s wall (loaded), of which the Prolog fixpoint
+5.0 s: every state interpreted the whole model (19 abstract actions, each
+through member_all/call_all/oi_ok with include/msort/sort), ids kept as
+asserted clauses looked up by term_hash, one format/3 per state, action and
+transition (518k calls, 13%); parsing that text line by line in Python 1.0 s;
+value iteration 0.54 s (197 sweeps) plus 0.2 s of Python loops building the
+optimal-action lists and a 418k-entry successor dict.  ``relnav solve
+--json``: reading the world file 42 s of 57 s (the world engineer's part),
+grounding + solving 9.4 s, and json.dump with indent=2 3.7 s (the indenting
+encoder is pure Python).
+After: the model is compiled once into one clause whose abstract actions
+share their common prefixes (query packs: in(R) is matched once per state,
+then the label of R, then the doors), the frontier is matched 4096 states per
+findall, ids live in tries, and numbers are written as whole lines by
+atomic_list_concat/3: the fixpoint takes about 40% of the CPU time of the old
+one on the same world; what remains is mostly writing the 3x10^5 state and
+action texts (write_term/3) and the trie look-ups.  Python parses each number
+line with one numpy call.  Solving is Dijkstra on the log-space graph
+(exact at any distance, see relnav.mdp.exact) and one checking sweep.  The
+JSON is joined from C-encoded strings.  Loading the world into Prolog
+(relnav.loading.load_world) and reading the world file are not part of this
+module and are printed as their own lines.
 
 Run:  .venv/bin/python bench/bench_mdp.py [--quick]
 """
 from __future__ import annotations
 
 import argparse
+import json
+import os
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 import scipy.sparse as sp
 
+ROOT = Path(__file__).resolve().parents[1]
+REFERENCE = ROOT / "tests" / "data" / "grounding" / "reference.pl"
 
-def bench_buildings(sizes):
-    from relnav.buildings.generator import generate_building
-    from relnav.mdp.grounding import ground
+
+def _timed(fn, *a, **k):
+    w, c = time.perf_counter(), time.process_time()
+    out = fn(*a, **k)
+    return out, time.perf_counter() - w, time.process_time() - c
+
+
+def _phases(world, engine, domain):
+    """Ground + solve in the steps of relnav.mdp.grounding.ground, timed one by one."""
+    from relnav.loading import load_world
+    from relnav.mdp.grounding import parse_ground_file
     from relnav.mdp.solve import solve_mdp
 
-    print("\n== generated buildings: ground (Prolog) + value iteration (numpy)")
-    print(f"{'places':>8} {'states':>8} {'transitions':>12} {'ground s':>9} {'solve s':>8} "
-          f"{'sweeps':>6} {'total s':>8}")
+    fd, tmp = tempfile.mkstemp(suffix=".txt")
+    os.close(fd)
+    try:
+        wmod, t_load, c_load = _timed(load_world, world, engine=engine, domain=domain)
+        _, t_fix, c_fix = _timed(engine.once, "findall(S, W:initial(S), _I), "
+                                 "relnav_rmdp:ground_mdp(D, W, _I, F, _C)",
+                                 D=domain.module, W=wmod, F=tmp)
+        mdp, t_parse, c_parse = _timed(parse_ground_file, Path(tmp))
+        _, t_clear, c_clear = _timed(engine.clear_module, wmod)
+        sol, t_solve, c_solve = _timed(solve_mdp, mdp)
+    finally:
+        os.unlink(tmp)
+    return mdp, sol, dict(load=(t_load, c_load), fixpoint=(t_fix, c_fix), parse=(t_parse, c_parse),
+                          clear=(t_clear, c_clear), solve=(t_solve, c_solve))
+
+
+def _reference_fixpoint(world, engine, domain):
+    from relnav.loading import load_world
+
+    engine._raw(f"use_module({json.dumps(REFERENCE.as_posix())})")
+    fd, tmp = tempfile.mkstemp(suffix=".txt")
+    os.close(fd)
+    wmod = load_world(world, engine=engine, domain=domain)
+    try:
+        _, t, c = _timed(engine.once, "findall(S, W:initial(S), _I), "
+                         "relnav_rmdp_reference:ground_mdp_reference(D, W, _I, F, _C)",
+                         D=domain.module, W=wmod, F=tmp)
+    finally:
+        engine.clear_module(wmod)
+        os.unlink(tmp)
+    return t, c
+
+
+def bench_buildings(sizes, with_reference=True):
+    from relnav.bridge import get_engine
+    from relnav.buildings.generator import generate_building
+    from relnav.loading import load_domain
+
+    engine = get_engine()
+    domain = load_domain(engine=engine)
+    print("\n== 1. ground (Prolog) + solve, generated buildings   [wall s / CPU s]")
     for n in sizes:
-        w = generate_building(n, seed=1)
-        t0 = time.perf_counter()
-        mdp = ground(w)
-        t1 = time.perf_counter()
-        sol = solve_mdp(mdp)
-        t2 = time.perf_counter()
-        print(f"{n:>8} {mdp.n_states:>8} {len(mdp.src):>12} {t1 - t0:>9.2f} {t2 - t1:>8.2f} "
-              f"{sol.vi.iterations:>6} {t2 - t0:>8.2f}")
+        w, t_gen, c_gen = _timed(generate_building, n, seed=1)
+        mdp, sol, ph = _phases(w, engine, domain)
+        total = sum(v[0] for v in ph.values())
+        ctotal = sum(v[1] for v in ph.values())
+        print(f"{n:>8} places: {mdp.n_states} states, {len(mdp.src)} transitions")
+        print("          " + "  ".join(f"{k} {v[0]:.2f}/{v[1]:.2f}" for k, v in ph.items()))
+        target = "  (target <= 3 s)" if n == 10 ** 5 else ""
+        print(f"          ground+solve {total:.2f} s wall, {ctotal:.2f} s CPU{target}; "
+              f"generator {t_gen:.2f}/{c_gen:.2f}; ratio ground+solve/generate "
+              f"{total / t_gen:.2f} wall, {ctotal / c_gen:.2f} CPU")
+        if with_reference:
+            t_ref, c_ref = _reference_fixpoint(w, engine, domain)
+            print(f"          Prolog fixpoint {ph['fixpoint'][0]:.2f}/{ph['fixpoint'][1]:.2f} vs the "
+                  f"per-state reference {t_ref:.2f}/{c_ref:.2f}: ratio "
+                  f"{ph['fixpoint'][1] / c_ref:.2f} CPU")
+        bench_solve_only(mdp)
+
+
+def bench_solve_only(mdp, rounds=3):
+    from relnav.mdp.solve import solve_mdp
+    from relnav.mdp.value_iteration import compile_pairs
+
+    m = compile_pairs(mdp.n_states, mdp.src, mdp.act, mdp.dst, mdp.prob, mdp.reward)
+    P, R, idx = m.P, m.R, m.starts[:-1][m.has_action]
+    act_states = np.flatnonzero(m.has_action)
+
+    def bare():                       # value iteration from 0 to the same tolerance
+        V = np.zeros(m.n_states)
+        for _ in range(10_000):
+            Vn = np.zeros_like(V)
+            Vn[act_states] = np.maximum.reduceat(R + 0.9 * (P @ V), idx)
+            if np.abs(Vn - V).max() < 1e-9:
+                return Vn
+            V = Vn
+        return V
+
+    ours, theirs = [], []
+    for _ in range(rounds):
+        _, t, _ = _timed(solve_mdp, mdp)
+        ours.append(t)
+        _, t, _ = _timed(bare)
+        theirs.append(t)
+    print(f"          solve {statistics.median(ours):.3f} s (exact + check, optimal sets, successors) vs "
+          f"bare scipy value iteration {statistics.median(theirs):.3f} s: ratio "
+          f"{statistics.median(ours) / statistics.median(theirs):.2f} (median of {rounds})")
+
+
+def bench_million(n=10 ** 6):
+    """Row 3, in a child process so that its peak memory is its own."""
+    code = f"""
+import resource, time
+from relnav.buildings.generator import generate_building
+from relnav.mdp.grounding import ground
+from relnav.mdp.solve import solve_mdp
+t = time.perf_counter(); w = generate_building({n}, seed=1); g = time.perf_counter() - t
+t = time.perf_counter(); mdp = ground(w); a = time.perf_counter() - t
+t = time.perf_counter(); sol = solve_mdp(mdp); b = time.perf_counter() - t
+print(g, a, b, mdp.n_states, len(mdp.src), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+"""
+    print(f"\n== 3. ground + solve {n:,} places (child process)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    g, a, b, ns, nt, rss = out.stdout.split()
+    print(f"generator {float(g):.1f} s; ground {float(a):.1f} s + solve {float(b):.1f} s = "
+          f"{float(a) + float(b):.1f} s (target <= 60 s), ratio to generator "
+          f"{(float(a) + float(b)) / float(g):.2f}; {ns} states, {nt} transitions; "
+          f"peak memory {float(rss) / 1024:.2f} GB (target <= 4 GB)")
+
+
+def bench_solve_command(n=10 ** 5):
+    """Row 4: the whole command against the generator command, then where the time goes."""
+    relnav = [sys.executable, "-m", "relnav.cli"]
+    print(f"\n== 4. relnav solve W.pl --json, {n:,} places, whole command")
+    with tempfile.TemporaryDirectory() as d:
+        path = Path(d) / "w.pl"
+        t = time.perf_counter()
+        subprocess.run(relnav + ["generate", "--places", str(n), "--seed", "1", "--out", str(path)],
+                       check=True, capture_output=True)
+        t_gen = time.perf_counter() - t
+        t = time.perf_counter()
+        out = subprocess.run(relnav + ["solve", str(path), "--json"], check=True,
+                             capture_output=True)
+        t_solve = time.perf_counter() - t
+        print(f"relnav generate {t_gen:.1f} s; relnav solve --json {t_solve:.1f} s "
+              f"({len(out.stdout) / 1e6:.0f} MB): ratio {t_solve / t_gen:.2f} (target <= 3)")
+        from relnav.loading import read_world
+        from relnav.mdp.report import dumps_indented, solution_data
+        from relnav.mdp.solve import solve_world
+
+        w, t_read, _ = _timed(read_world, path)
+        sol, t_gs, _ = _timed(solve_world, w)
+        text, t_json, _ = _timed(lambda: dumps_indented(solution_data(w.name, sol)))
+        _, t_stdlib, _ = _timed(json.dumps, solution_data(w.name, sol), indent=2, ensure_ascii=False)
+        print(f"in-process: read the world file {t_read:.1f} s (relnav.loading, not this module); "
+              f"ground + solve {t_gs:.1f} s; report + JSON {t_json:.2f} s "
+              f"(json.dumps indent=2: {t_stdlib:.2f} s); the rest is interpreter and "
+              "Prolog start-up")
 
 
 def synthetic(n_states, n_actions=4, n_succ=3, seed=0):
@@ -54,7 +232,7 @@ def synthetic(n_states, n_actions=4, n_succ=3, seed=0):
 def bench_sweeps(n_states, sweeps, with_mdptoolbox_up_to, rounds=5):
     from relnav.mdp.value_iteration import _vi_core, compile_pairs
 
-    print(f"\n== synthetic MDP: {n_states:,} states x 4 actions x 3 successors")
+    print(f"\n== 5. synthetic MDP: {n_states:,} states x 4 actions x 3 successors")
     src, act, dst, prob, reward = synthetic(n_states)
     t = time.perf_counter()
     model = compile_pairs(n_states, src, act, dst, prob, reward)
@@ -121,9 +299,12 @@ def main():
     args = ap.parse_args()
     if args.quick:
         bench_buildings([10 ** 3, 10 ** 4])
+        bench_solve_command(10 ** 4)
         bench_sweeps(10 ** 5, 5, 10 ** 4)
     else:
         bench_buildings([10 ** 3, 10 ** 4, 10 ** 5])
+        bench_million()
+        bench_solve_command()
         bench_sweeps(10 ** 6, 10, 10 ** 5)
 
 

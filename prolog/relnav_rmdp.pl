@@ -450,9 +450,17 @@ expand_chunks(Queue, States, Actions, G, Out, Next, Tail) :-
     write_states(Out, NewStates),
     write_actions(Out, NewActions),
     write_transitions(Out, Trans, G),
+    bound_garbage,
     maplist([st(I, S, Ab, _), q(I, S, Ab)]>>true, NewStates, Qs),
     append(Qs, Next1, Next),
     expand_chunks(Rest, States, Actions, G, Out, Next1, Tail).
+
+%   What a chunk leaves on the global stack is garbage once it is written;
+%   collect it before it makes the stacks grow (SWI-Prolog would rather
+%   enlarge them than collect often).
+bound_garbage :-
+    statistics(globalused, Used),
+    (   Used > 128_000_000 -> garbage_collect ; true ).
 
 take_chunk(0, Rest, [], Rest) :- !.
 take_chunk(_, [], [], []) :- !.

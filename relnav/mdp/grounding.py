@@ -8,6 +8,7 @@ Python round trip per state or transition).
 """
 from __future__ import annotations
 
+import itertools
 import os
 import re
 import tempfile
@@ -88,32 +89,27 @@ def ground(world: World, domain: Domain | None = None, engine=None,
 
 def parse_ground_file(path: Path) -> GroundMDP:
     """Parse the file written by ``ground_mdp/5`` (success transitions; failures are implied)."""
-    with open(path, encoding="utf-8", newline="\n") as fh:
-        lines = fh.read().split("\n")
     states: list[str] = []
     actions: list[str] = []
     absorbing: list[np.ndarray] = []
     value: list[np.ndarray] = []
     cols: list[list[np.ndarray]] = [[], [], [], [], []]
-    i, end = 0, len(lines) - 1          # the text ends with a newline
-    while i < end:
-        tag, _, k = lines[i].partition(" ")
-        k = int(k)
-        i += 1
-        if tag == "S":
-            states += lines[i:i + k]
-            absorbing.append(_numbers(lines[i + k], k, int))
-            value.append(_numbers(lines[i + k + 1], k, float))
-            i += k + 2
-        elif tag == "A":
-            actions += lines[i:i + k]
-            i += k
-        elif tag == "T":
-            for c in range(5):
-                cols[c].append(_numbers(lines[i + c], k, float if c >= 3 else int))
-            i += 5
-        else:
-            raise ModelError(f"ground file: unexpected block {lines[i - 1][:40]!r}")
+    # read block by block: the whole text and its lines are never held at once
+    with open(path, encoding="utf-8", newline="\n") as fh:
+        for header in fh:
+            tag, _, k = header.partition(" ")
+            k = int(k)
+            if tag == "S":
+                states += _text_lines(fh, k)
+                absorbing.append(_numbers(_line(fh), k, int))
+                value.append(_numbers(_line(fh), k, float))
+            elif tag == "A":
+                actions += _text_lines(fh, k)
+            elif tag == "T":
+                for c in range(5):
+                    cols[c].append(_numbers(_line(fh), k, float if c >= 3 else int))
+            else:
+                raise ModelError(f"ground file: unexpected block {header[:40]!r}")
     src, act, dst = (np.concatenate(c) if c else np.zeros(0, dtype=np.int64) for c in cols[:3])
     prob, reward = (np.concatenate(c) if c else np.zeros(0) for c in cols[3:])
     # each success implies a failure: stay, probability 1 - p, reward 0
@@ -128,6 +124,20 @@ def parse_ground_file(path: Path) -> GroundMDP:
                      absorbing=(np.concatenate(absorbing) if absorbing else np.zeros(0, dtype=np.int64)
                                 ).astype(bool),
                      value=np.concatenate(value) if value else np.zeros(0), place=place)
+
+
+def _line(fh) -> str:
+    line = fh.readline()
+    if not line:
+        raise ModelError("ground file ends inside a block")
+    return line
+
+
+def _text_lines(fh, k: int) -> list[str]:
+    lines = [line[:-1] for line in itertools.islice(fh, k)]
+    if len(lines) != k:
+        raise ModelError(f"ground file: expected {k} lines, got {len(lines)}")
+    return lines
 
 
 def _numbers(line: str, k: int, kind) -> np.ndarray:
