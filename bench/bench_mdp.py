@@ -29,9 +29,11 @@ asserted clauses looked up by term_hash, one format/3 per state, action and
 transition (518k calls, 13%); parsing that text line by line in Python 1.0 s;
 value iteration 0.54 s (197 sweeps) plus 0.2 s of Python loops building the
 optimal-action lists and a 418k-entry successor dict.  ``relnav solve
---json``: reading the world file 42 s of 57 s (the world engineer's part),
-grounding + solving 9.4 s, and json.dump with indent=2 3.7 s (the indenting
-encoder is pure Python).
+--json`` under cProfile: reading the world file 42 s of 57 s (relnav.loading),
+grounding + solving 9.4 s, json.dump 3.7 s -- but that last figure is the
+profiler's overhead on the pure-Python indenting encoder: timed plainly,
+json.dump of the 10^5-place report takes 0.3-0.4 s, no more than a hand-made
+writer joining C-encoded strings (tried, and dropped).
 After: the model is compiled once into one clause whose abstract actions
 share their common prefixes (query packs: in(R) is matched once per state,
 then the label of R, then the doors), the frontier is matched 4096 states per
@@ -40,8 +42,7 @@ atomic_list_concat/3: the fixpoint takes about 40% of the CPU time of the old
 one on the same world; what remains is mostly writing the 3x10^5 state and
 action texts (write_term/3) and the trie look-ups.  Python parses each number
 line with one numpy call.  Solving is Dijkstra on the log-space graph
-(exact at any distance, see relnav.mdp.exact) and one checking sweep.  The
-JSON is joined from C-encoded strings.  Loading the world into Prolog
+(exact at any distance, see relnav.mdp.exact) and one checking sweep.  Loading the world into Prolog
 (relnav.loading.load_world) and reading the world file are not part of this
 module and are printed as their own lines.
 
@@ -205,17 +206,17 @@ def bench_solve_command(n=10 ** 5):
         print(f"relnav generate {t_gen:.1f} s; relnav solve --json {t_solve:.1f} s "
               f"({len(out.stdout) / 1e6:.0f} MB): ratio {t_solve / t_gen:.2f} (target <= 3)")
         from relnav.loading import read_world
-        from relnav.mdp.report import dumps_indented, solution_data
+        from relnav.mdp.report import solution_data
         from relnav.mdp.solve import solve_world
 
         w, t_read, _ = _timed(read_world, path)
         sol, t_gs, _ = _timed(solve_world, w)
-        text, t_json, _ = _timed(lambda: dumps_indented(solution_data(w.name, sol)))
-        _, t_stdlib, _ = _timed(json.dumps, solution_data(w.name, sol), indent=2, ensure_ascii=False)
-        print(f"in-process: read the world file {t_read:.1f} s (relnav.loading, not this module); "
-              f"ground + solve {t_gs:.1f} s; report + JSON {t_json:.2f} s "
-              f"(json.dumps indent=2: {t_stdlib:.2f} s); the rest is interpreter and "
-              "Prolog start-up")
+        data, t_data, _ = _timed(solution_data, w.name, sol)
+        _, t_json, _ = _timed(json.dumps, data, indent=2, ensure_ascii=False)
+        t_start = t_solve - t_read - t_gs - t_data - t_json
+        print(f"in-process: read the world file {t_read:.1f} s (relnav.loading); ground + solve "
+              f"{t_gs:.1f} s; report {t_data:.2f} s; JSON {t_json:.2f} s; the rest "
+              f"(about {t_start:.1f} s) is start-up: interpreter, imports, Prolog and its modules")
 
 
 def synthetic(n_states, n_actions=4, n_succ=3, seed=0):

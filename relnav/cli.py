@@ -80,14 +80,14 @@ def cmd_ground(args) -> int:
 
 def cmd_solve(args) -> int:
     from .loading import read_world
-    from .mdp.report import dumps_indented, solution_data
+    from .mdp.report import solution_data
     from .mdp.solve import solve_world
 
     w = read_world(args.world)
     sol = solve_world(w, gamma=args.gamma)
     data = solution_data(w.name, sol)
     if args.json:
-        sys.stdout.write(dumps_indented(data) + "\n")
+        _print_json(data)
         return 0
     print(f"{w.name}: {len(sol.mdp.states)} states, value iteration converged in "
           f"{sol.vi.iterations} sweeps (gamma {args.gamma})")
