@@ -154,7 +154,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("world")
     p.add_argument("--out", required=True)
     p.add_argument("--gamma", type=float, default=0.9)
-    p.add_argument("--max-per-start", type=int, default=16)
+    p.add_argument("--max-per-start", type=int, default=16,
+                   help="at most this many optimal traces per start place, where ties "
+                        "branch (default 16)")
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(func=cmd_traces)
 

@@ -23,13 +23,14 @@ Trace files are Prolog data (read back by the safe reader)::
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Sequence
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, RelnavError
 from ..prolog_text import Compound, functor_args, term
 from ..world import World
 
@@ -76,7 +77,14 @@ def local_interpretation(world: World, place: str) -> tuple:
 
 def optimal_traces(world: World, solution, *, starts: Sequence[str] | None = None,
                    max_per_start: int = 16, seed: int = 0, engine=None) -> list[Trace]:
-    """Traces from every start (default: every place that can reach the goal) along optimal actions."""
+    """Traces from every start (default: every place that can reach the goal) along optimal actions.
+
+    Where several actions are optimal a trace branches; ``max_per_start``
+    (default 16, the ``--max-per-start`` of ``relnav traces``) caps the traces
+    kept per start, chosen by a depth-first walk over the branches in an order
+    drawn from ``seed``.  The number of traces is at most ``max_per_start``
+    times the number of starts (7,834 for a 2,000-place generated building).
+    """
     if max_per_start < 1:
         raise InputError("max_per_start must be at least 1")
     from relnav.bridge import get_engine
@@ -147,15 +155,93 @@ def write_traces(path: str | Path, traces: Iterable[Trace]) -> None:
     tmp.replace(path)
 
 
-def read_traces(path: str | Path, engine=None) -> list[Trace]:
-    """Read a trace file written by :func:`write_traces` (safely; errors name file:line)."""
-    from relnav.bridge import get_engine
+#: Characters that continue a symbol atom: a '.' after one of them is not an end.
+_SYMBOL_CHARS = r"#$&*+\-./:<=>?@^~\\"
+_CLAUSE_SCAN = re.compile(
+    r"0'(?:''|\\[^\n]|[^\\\n])"            # character code: 0'a, 0''', 0'\n
+    r"|'(?:[^'\\]|\\.|'')*'"               # quoted atom
+    r'|"(?:[^"\\]|\\.|"")*"'               # string
+    r"|`(?:[^`\\]|\\.|``)*`"               # back-quoted
+    r"|%[^\n]*"                            # line comment
+    r"|/\*.*?\*/"                          # block comment
+    r"|(?<![" + _SYMBOL_CHARS + r"])\.(?=\s|%|\Z)",  # end of a clause
+    re.S)
+
+#: Text read per bridge call by :func:`iter_trace_terms` (about 10^4 steps).
+CHUNK_CHARS = 1 << 21
+
+
+def _clause_chunks(text: str, size: int):
+    """(first line, text) pieces of about ``size`` characters, each ending after a clause end.
+
+    The scan knows quoted atoms, strings, character codes and comments; where
+    it could be wrong the caller re-reads the whole file (see iter_trace_terms).
+    """
+    start, line = 0, 1
+    while start < len(text):
+        if len(text) - start <= size:
+            yield line, text[start:]
+            return
+        cut = None
+        pos = start
+        # scan from the start of the piece (a token may straddle start + size)
+        for m in _CLAUSE_SCAN.finditer(text, pos):
+            if m.group() == "." and m.end() - start >= size:
+                cut = m.end()
+                break
+        if cut is None:
+            yield line, text[start:]
+            return
+        yield line, text[start:cut]
+        line += text.count("\n", start, cut)
+        start = cut
+
+
+def iter_trace_terms(path: str | Path, engine=None, *, chunk_chars: int = CHUNK_CHARS):
+    """The clauses of a trace file, read safely a chunk at a time (bounded bridge memory).
+
+    Yields :class:`ReadTerm` with line numbers of the whole file.  A chunk
+    starts at a clause boundary found by a scan that knows Prolog's quotes and
+    comments (the traces relnav writes have one clause per line); if any chunk
+    fails to read, the rest is taken from reading the whole file in one call,
+    so that errors and results are always those of reading the file as a whole.
+    """
+    from relnav.bridge import ReadTerm, get_engine
 
     engine = engine or get_engine()
     path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        text = None                      # let the reader report it, naming the file
+    if text is None or len(text) <= chunk_chars:
+        yield from engine.read_file(path)
+        return
+    n_done = 0
+    try:
+        for first, piece in _clause_chunks(text, chunk_chars):
+            rows = engine.read_text(piece, name=str(path))
+            for rt in rows:
+                yield ReadTerm(rt.term, rt.line + first - 1, rt.text)
+            n_done += len(rows)
+    except RelnavError:
+        del text
+        for i, rt in enumerate(engine.read_file(path)):
+            if i >= n_done:
+                yield rt
+
+
+def read_traces(path: str | Path, engine=None) -> list[Trace]:
+    """Read a trace file written by :func:`write_traces` (safely; errors name file:line).
+
+    Steps may come in any order; they are sorted by (trace id, index).  The
+    file is read a chunk at a time (:func:`iter_trace_terms`): memory grows
+    with the traces themselves, not with one bridge answer for the whole file.
+    """
+    path = Path(path)
     traces: dict[int, Trace] = {}
     steps: list[tuple[int, int, tuple, Compound, int, str]] = []
-    for rt in engine.read_file(path):
+    for rt in iter_trace_terms(path, engine):
         name, args = functor_args(rt.term)
         if (name, len(args)) == ("trace", 3) and isinstance(args[0], int):
             traces[args[0]] = Trace(args[0], str(args[1]), str(args[2]))
