@@ -10,6 +10,11 @@ with ``R`` the expected immediate reward of each pair.  States without
 actions (absorbing states, dead ends) keep ``V = 0``.  Iteration stops when
 the Bellman residual ``max |V_new - V|`` falls below ``tol`` (or after
 ``max_iter`` sweeps; ``converged`` then says so).
+
+Optimal actions are not read off these values when the MDP is a goal MDP:
+:mod:`relnav.mdp.exact` decides them exactly (discounted values far from the
+goal are below any absolute tolerance).  :func:`optimal_pairs` is the
+tolerance test used for other MDPs.
 """
 from __future__ import annotations
 
@@ -129,7 +134,9 @@ def _vi_core(m: PairModel, gamma: float, tol: float, max_iter: int, V0) -> VIRes
 
 def optimal_pairs(result: VIResult, *, atol: float = 1e-6,
                   useful: np.ndarray | None = None) -> np.ndarray:
-    """Boolean mask over pairs: the action is optimal in its state (ties within ``atol``).
+    """Boolean mask over pairs: ``Q >= V - atol`` in its state (ties within ``atol``).
+
+    Exact only while values stay well above ``atol``; see :mod:`relnav.mdp.exact`.
 
     ``useful`` (a mask over states) restricts the answer to states from which
     some rewarding transition is reachable: elsewhere every action ties and
