@@ -397,7 +397,7 @@ list_conj([G], G) :- !.
 list_conj([G|Gs], (G, C)) :- list_conj(Gs, C).
 
 ground_to_stream(Initial, Out, NS, NA, NT) :-
-    G = g(0, 0, 0),                     % next state id, next action id, transitions
+    G = g(0, 0, 0, 64_000_000),         % next state id, action id, transitions; GC bound
     trie_new(States),
     trie_new(Actions),
     maplist(sort, Initial, Init),
@@ -450,17 +450,25 @@ expand_chunks(Queue, States, Actions, G, Out, Next, Tail) :-
     write_states(Out, NewStates),
     write_actions(Out, NewActions),
     write_transitions(Out, Trans, G),
-    bound_garbage,
+    bound_garbage(G),
     maplist([st(I, S, Ab, _), q(I, S, Ab)]>>true, NewStates, Qs),
     append(Qs, Next1, Next),
     expand_chunks(Rest, States, Actions, G, Out, Next1, Tail).
 
 %   What a chunk leaves on the global stack is garbage once it is written;
 %   collect it before it makes the stacks grow (SWI-Prolog would rather
-%   enlarge them than collect often).
-bound_garbage :-
+%   enlarge them than collect often): when the stack holds more than twice
+%   what was live after the last collection, plus 64 MB.
+bound_garbage(G) :-
     statistics(globalused, Used),
-    (   Used > 128_000_000 -> garbage_collect ; true ).
+    arg(4, G, Limit),
+    (   Used > Limit
+    ->  garbage_collect,
+        statistics(globalused, Live),
+        Limit1 is 2 * Live + 64_000_000,
+        nb_setarg(4, G, Limit1)
+    ;   true
+    ).
 
 take_chunk(0, Rest, [], Rest) :- !.
 take_chunk(_, [], [], []) :- !.
