@@ -48,11 +48,10 @@ from typing import Callable, Mapping
 import numpy as np
 
 from ..errors import InputError, ModelError
+from ..seeding import SeedLike, make_rngs  # noqa: F401  (re-exported)
 from ..world import World
 from .noise import LabelSensor, validate_noise
 from .percept import KnownMap, LocalView, adjacency, nearest_targets
-
-SeedLike = int | np.random.SeedSequence | np.random.Generator | None
 
 
 @dataclass(frozen=True)
@@ -103,16 +102,6 @@ def default_max_steps(world: World) -> int:
     return max(10, 10 * len(world.labels))
 
 
-def make_rngs(seed: SeedLike, n: int) -> list[np.random.Generator]:
-    """``n`` independent Generators derived from ``seed`` (int, SeedSequence, Generator or None)."""
-    if isinstance(seed, np.random.Generator):
-        return list(seed.spawn(n))
-    if isinstance(seed, bool) or not (seed is None or isinstance(seed, (int, np.integer, np.random.SeedSequence))):
-        raise InputError(f"seed must be an int, a numpy SeedSequence/Generator or None, got {seed!r}")
-    ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-    return [np.random.default_rng(s) for s in ss.spawn(n)]
-
-
 def check_run_args(world: World, start: str | None, max_steps: int | None) -> tuple[str, int]:
     """Shared validation of the public run functions; returns ``(start, max_steps)``."""
     if not isinstance(world, World):
@@ -124,7 +113,9 @@ def check_run_args(world: World, start: str | None, max_steps: int | None) -> tu
     if start not in world.labels:
         raise InputError(f"start {start!r} is not a place of world {world.name!r}", path=world.source)
     if not world.goals():
-        raise InputError(f"world {world.name!r} has no place labelled {world.goal_label!r} (the goal)",
+        raise InputError(f"world {world.name!r} has no place labelled {world.goal_label!r} (the goal); "
+                         f"re-import it with --goal ID[,ID...] naming the goal places, or with "
+                         f"--labels MAP.json mapping a label text to {world.goal_label!r}",
                          path=world.source)
     if max_steps is None:
         max_steps = default_max_steps(world)
