@@ -406,6 +406,8 @@ ground_to_stream(Initial, Out, NS, NA, NT) :-
     write_states(Out, New),
     maplist([st(I, S, Ab, _), q(I, S, Ab)]>>true, New, Queue),
     expand(Queue, States, Actions, G, Out),
+    trie_destroy(States),               % free their memory now, not at the next atom GC
+    trie_destroy(Actions),
     arg(1, G, NS), arg(2, G, NA), arg(3, G, NT).
 
 initial_state(States, G, S, New0, New) :-

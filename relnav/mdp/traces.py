@@ -171,27 +171,17 @@ CHUNK_CHARS = 1 << 21
 
 
 def _clause_chunks(text: str, size: int):
-    """(first line, text) pieces of about ``size`` characters, each ending after a clause end.
-
-    The scan knows quoted atoms, strings, character codes and comments; where
-    it could be wrong the caller re-reads the whole file (see iter_trace_terms).
-    """
+    """(first line, start, end) of pieces of about ``size`` characters, each ending after a clause end."""
     start, line = 0, 1
     while start < len(text):
-        if len(text) - start <= size:
-            yield line, text[start:]
-            return
-        cut = None
-        pos = start
-        # scan from the start of the piece (a token may straddle start + size)
-        for m in _CLAUSE_SCAN.finditer(text, pos):
-            if m.group() == "." and m.end() - start >= size:
-                cut = m.end()
-                break
-        if cut is None:
-            yield line, text[start:]
-            return
-        yield line, text[start:cut]
+        cut = len(text)
+        if len(text) - start > size:
+            # scan from the start of the piece: a quoted atom may straddle start + size
+            for m in _CLAUSE_SCAN.finditer(text, start):
+                if m.group() == "." and m.end() - start >= size:
+                    cut = m.end()
+                    break
+        yield line, start, cut
         line += text.count("\n", start, cut)
         start = cut
 
@@ -200,10 +190,13 @@ def iter_trace_terms(path: str | Path, engine=None, *, chunk_chars: int = CHUNK_
     """The clauses of a trace file, read safely a chunk at a time (bounded bridge memory).
 
     Yields :class:`ReadTerm` with line numbers of the whole file.  A chunk
-    starts at a clause boundary found by a scan that knows Prolog's quotes and
-    comments (the traces relnav writes have one clause per line); if any chunk
-    fails to read, the rest is taken from reading the whole file in one call,
-    so that errors and results are always those of reading the file as a whole.
+    ends at a clause end found by a scan that knows Prolog's quotes and
+    comments (the traces relnav writes have one clause per line).  If a chunk
+    fails to read, everything from its start to the end of the file is read
+    in one call instead: a real error is then reported exactly as reading the
+    whole file reports it (the reader stops at the first bad clause), and a
+    chunk cut in the wrong place (which makes it fail to read) costs memory,
+    never a wrong term.
     """
     from relnav.bridge import ReadTerm, get_engine
 
@@ -216,18 +209,22 @@ def iter_trace_terms(path: str | Path, engine=None, *, chunk_chars: int = CHUNK_
     if text is None or len(text) <= chunk_chars:
         yield from engine.read_file(path)
         return
-    n_done = 0
-    try:
-        for first, piece in _clause_chunks(text, chunk_chars):
-            rows = engine.read_text(piece, name=str(path))
-            for rt in rows:
-                yield ReadTerm(rt.term, rt.line + first - 1, rt.text)
-            n_done += len(rows)
-    except RelnavError:
-        del text
-        for i, rt in enumerate(engine.read_file(path)):
-            if i >= n_done:
-                yield rt
+    for first, start, end in _clause_chunks(text, chunk_chars):
+        try:
+            rows = engine.read_text(text[start:end], name=str(path))
+        except RelnavError:
+            try:
+                rows = engine.read_text(text[start:], name=str(path))
+            except RelnavError as exc:
+                if exc.line is None:
+                    raise
+                raise type(exc)(exc.message, path=exc.path, line=exc.line + first - 1,
+                                term=exc.term) from None
+            end = len(text)
+        for rt in rows:
+            yield ReadTerm(rt.term, rt.line + first - 1, rt.text)
+        if end == len(text):
+            return
 
 
 def read_traces(path: str | Path, engine=None) -> list[Trace]:
