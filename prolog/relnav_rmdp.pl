@@ -397,18 +397,22 @@ list_conj([G], G) :- !.
 list_conj([G|Gs], (G, C)) :- list_conj(Gs, C).
 
 ground_to_stream(Initial, Out, NS, NA, NT) :-
-    G = g(0, 0, 0, 64_000_000),         % next state id, action id, transitions; GC bound
+    G = g(0, 0, 0, 128_000_000),        % next state id, action id, transitions; GC bound
     trie_new(States),
     trie_new(Actions),
-    maplist(sort, Initial, Init),
-    foldl(initial_state(States, G), Init, [], New0),
-    reverse(New0, New),
-    write_states(Out, New),
-    maplist([st(I, S, Ab, _), q(I, S, Ab)]>>true, New, Queue),
+    initial_queue(Initial, States, G, Out, Queue),
     expand(Queue, States, Actions, G, Out),
     trie_destroy(States),               % free their memory now, not at the next atom GC
     trie_destroy(Actions),
     arg(1, G, NS), arg(2, G, NA), arg(3, G, NT).
+
+%   (A predicate of its own, so that its lists are garbage once it returns.)
+initial_queue(Initial, States, G, Out, Queue) :-
+    maplist(sort, Initial, Init),
+    foldl(initial_state(States, G), Init, [], New0),
+    reverse(New0, New),
+    write_states(Out, New),
+    maplist([st(I, S, Ab, _), q(I, S, Ab)]>>true, New, Queue).
 
 initial_state(States, G, S, New0, New) :-
     state_id(States, G, S, _, _, New0, New).
@@ -459,15 +463,15 @@ expand_chunks(Queue, States, Actions, G, Out, Next, Tail) :-
 
 %   What a chunk leaves on the global stack is garbage once it is written;
 %   collect it before it makes the stacks grow (SWI-Prolog would rather
-%   enlarge them than collect often): when the stack holds more than twice
-%   what was live after the last collection, plus 64 MB.
+%   enlarge them than collect often): when the stack holds 128 MB more than
+%   was live after the last collection.
 bound_garbage(G) :-
     statistics(globalused, Used),
     arg(4, G, Limit),
     (   Used > Limit
     ->  garbage_collect,
         statistics(globalused, Live),
-        Limit1 is 2 * Live + 64_000_000,
+        Limit1 is Live + 128_000_000,
         nb_setarg(4, G, Limit1)
     ;   true
     ).
