@@ -46,6 +46,16 @@ line with one numpy call.  Solving is Dijkstra on the log-space graph
 (relnav.loading.load_world) and reading the world file are not part of this
 module and are printed as their own lines.
 
+10^6 places (CPU seconds, one process, measured under load): loading the world
+into Prolog 30-32 s and 2.3 GB resident (it grows faster than the place count:
+0.8 s at 10^5, 4.7 s at 3x10^5; its profile is add_world_tsv/3: tsv_row/9
+47%, atom_string/2 12%, assertz/1 12%, split_string/4 10%, and its stacks reach
+the 1 GB default limit), the fixpoint 26-28 s (40 s while a fixed garbage bound
+made it collect after every chunk once the live data passed it), parsing 1.5 s,
+clearing the world module 3.4-3.8 s, solving 3.2 s; peak memory 4.16 GB, of
+which the fixpoint adds up to 1.9 GB (its tries of 10^6 states and 2x10^6
+ground actions take about 0.6 GB).
+
 Run:  .venv/bin/python bench/bench_mdp.py [--quick]
 """
 from __future__ import annotations
