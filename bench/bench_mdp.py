@@ -191,7 +191,9 @@ t = time.perf_counter(); sol = solve_mdp(mdp); b = time.perf_counter() - t
 print(g, a, b, mdp.n_states, len(mdp.src), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
 """
     print(f"\n== 3. ground + solve {n:,} places (child process)")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    if out.returncode:
+        raise SystemExit(f"the 10^6 run failed:\n{out.stderr}")
     g, a, b, ns, nt, rss = out.stdout.split()
     print(f"generator {float(g):.1f} s; ground {float(a):.1f} s + solve {float(b):.1f} s = "
           f"{float(a) + float(b):.1f} s (target <= 60 s), ratio to generator "
