@@ -89,14 +89,17 @@ def pool_map(fn: Callable[[Any], Any], tasks: Sequence[Any], *, jobs: int = 1, d
     on its workers (``jobs`` is ignored; each worker process runs relnav
     tasks one at a time on one thread of its own, since an embedded Prolog
     must stay on one thread); relnav must be installed on the workers.
-    ``progress=None`` shows a progress bar (stderr) only on a terminal.
+    ``progress=None``: the bar (stderr) is shown when :mod:`relnav.progress` is on
+    (the command line switches it on for a terminal, off with ``--quiet``).
     """
     from tqdm import tqdm
+
+    from relnav import progress as _progress
 
     tasks = list(tasks)
     if scheduler is None:
         scheduler = _SCHEDULER[0]
-    disable = (not sys.stderr.isatty()) if progress is None else not progress
+    disable = not (_progress.enabled() if progress is None else progress)
     bar = tqdm(total=len(tasks), desc=desc, unit="task", disable=disable, leave=False,
                dynamic_ncols=True)
     try:
