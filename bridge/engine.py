@@ -473,36 +473,45 @@ class Engine:
 
     # -- safe reading ------------------------------------------------------------------
     def read_file(self, path: str | os.PathLike, *, allow_clauses: bool = False,
-                  allowed: Iterable[tuple[str, int]] = (), check_bodies: bool = True) -> list[ReadTerm]:
+                  allowed: Iterable[tuple[str, int]] = (), check_bodies: bool = True,
+                  policy_module: bool = False) -> list[ReadTerm]:
         """Read a data file term by term without running anything in it.
 
         Directives and code-changing clauses raise :class:`UnsafeInputError`;
         syntax errors :class:`InputError`; both name file and line.  With
         ``allow_clauses``, rule bodies may call the ``allowed`` predicates
         (name, arity) and safe built-ins only (unless ``check_bodies`` is
-        false, for a first pass that only collects declarations).
+        false, for a first pass that only collects declarations).  With
+        ``policy_module`` (policy files only), the first term may be the file's
+        ``:- module(Name, [Name/Arity, ...])`` directive: it is checked (every
+        export defined in the file) and left out of the terms; a module
+        directive anywhere else is still rejected.
         """
-        opts = self._read_options(allow_clauses, allowed, check_bodies)
+        opts = self._read_options(allow_clauses, allowed, check_bodies, policy_module)
         rows = self.query("relnav_read:read_data_file(F, Os, _Ts), member(t(T, L, X), _Ts)",
                           F=str(Path(path)), Os=opts)
         return [ReadTerm(r["T"], int(r["L"]), str(r["X"])) for r in rows]
 
     def read_text(self, text: str, *, name: str = "<text>", allow_clauses: bool = False,
-                  allowed: Iterable[tuple[str, int]] = ()) -> list[ReadTerm]:
+                  allowed: Iterable[tuple[str, int]] = (),
+                  policy_module: bool = False) -> list[ReadTerm]:
         """As :meth:`read_file` on the string ``text`` (``name`` appears in errors)."""
-        opts = self._read_options(allow_clauses, allowed)
+        opts = self._read_options(allow_clauses, allowed, policy_module=policy_module)
         rows = self.query("relnav_read:read_data_text(S, N, Os, _Ts), member(t(T, L, X), _Ts)",
                           S=String(text), N=name, Os=opts)
         return [ReadTerm(r["T"], int(r["L"]), str(r["X"])) for r in rows]
 
     def load_clauses(self, module: str, path: str | os.PathLike, *, allow_clauses: bool = True,
                      allowed: Iterable[tuple[str, int]] = (),
-                     vocabulary: Iterable[tuple[str, int]] | None = None) -> None:
+                     vocabulary: Iterable[tuple[str, int]] | None = None,
+                     policy_module: bool = False) -> None:
         """Check a data file as :meth:`read_file` does and add its clauses to ``module``.
 
-        All or nothing: on any error nothing of the file is added.
+        All or nothing: on any error nothing of the file is added.  ``policy_module``
+        as for :meth:`read_file` (the directive's module name is ignored: the
+        clauses go into ``module``).
         """
-        opts = self._read_options(allow_clauses, allowed)
+        opts = self._read_options(allow_clauses, allowed, policy_module=policy_module)
         if vocabulary is not None:
             opts.append(Compound("vocabulary", ([Compound("/", (n, a)) for n, a in vocabulary],)))
         self.once("relnav_read:load_data_file(F, M, Os), relnav_bridge:note_data_file(M, F)",
@@ -515,10 +524,11 @@ class Engine:
 
     @staticmethod
     def _read_options(allow_clauses: bool, allowed: Iterable[tuple[str, int]],
-                      check_bodies: bool = True) -> list:
+                      check_bodies: bool = True, policy_module: bool = False) -> list:
         return [Compound("facts_only", ("false" if allow_clauses else "true",)),
                 Compound("check_bodies", ("true" if check_bodies else "false",)),
-                Compound("allowed", ([Compound("/", (n, int(a))) for n, a in allowed],))]
+                Compound("allowed", ([Compound("/", (n, int(a))) for n, a in allowed],)),
+                Compound("policy_module", ("true" if policy_module else "false",))]
 
 
 class _CCall:

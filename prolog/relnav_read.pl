@@ -33,6 +33,11 @@ Options (lists):
     first pass that collects declarations.
   - text(Bool): give each clause's text (default true); false leaves it `""`
     (bulk readers that format a term only when they report it).
+  - policy_module(Bool): the file is a policy and its first term may be
+    `:- module(Name, [Name/Arity, ...])` (default false).  That directive is
+    checked (each export must be defined in the file) and dropped from the
+    terms read; a module directive anywhere else, and every other directive,
+    is still rejected.
 
 ## Bounds
 
@@ -145,7 +150,38 @@ collect(T, [T|Ts], Ts).
 read_fold(Text, File, Options, Step, A0, A) :-
     limits(Options, Lim),
     string_length(Text, N),
-    read_from(Text, N, 0, 1, File, Lim, Options, Step, A0, A).
+    (   option(policy_module(true), Options)
+    ->  read_from(Text, N, 0, 1, File, Lim, Options, lead_step(Step, File),
+                  lead(0, none, [], A0), lead(_, Dir, Heads, A)),
+        check_exports(Dir, Heads, File)
+    ;   read_from(Text, N, 0, 1, File, Lim, Options, Step, A0, A)
+    ).
+
+% lead_step(+Step, +File, +T, +Lead0, -Lead): with policy_module(true), the
+% file's first term may be its `:- module(Name, Exports)` directive (checked
+% by check_clause/4).  It is not passed on to Step (relnav loads the clauses
+% into its own data module; the name is ignored); a module directive after
+% the first term is rejected.  Lead is lead(Count, Directive, Heads, Acc).
+lead_step(Step, File, t(T, Line, X), lead(K, D0, H0, A0), lead(K1, D, H, A)) :-
+    K1 is K + 1,
+    (   T = (:- module(_, _))
+    ->  (   K =:= 0
+        ->  D = dir(T, Line), H = H0, A = A0
+        ;   data_error(unsafe, File, Line, "a module/2 directive is allowed only as the first term of a policy file"-[], T)
+        )
+    ;   D = D0,
+        clause_head(T, Head),
+        (   callable(Head) -> functor(Head, HN, HA), H = [HN/HA|H0] ; H = H0 ),
+        call(Step, t(T, Line, X), A0, A)
+    ).
+
+check_exports(none, _, _).
+check_exports(dir((:- module(M, Es)), Line), Heads, File) :-
+    forall(member(E, Es),
+           (   memberchk(E, Heads)
+           ->  true
+           ;   data_error(File, Line, "module ~q exports ~q, which the file does not define"-[M, E], (:- module(M, Es)))
+           )).
 
 limits(Options, lim(D, S, G, Big)) :-
     read_limit(max_depth, D0), option(max_depth(D), Options, D0),
@@ -505,6 +541,9 @@ bind_var_names(T0, VNs, T) :-
 check_clause(T, File, Line, _) :-
     var(T), !,
     data_error(File, Line, "a variable is not a clause"-[], T).
+check_clause((:- module(M, Es)), File, Line, Options) :-
+    option(policy_module(true), Options), !,
+    check_module_directive(M, Es, File, Line).
 check_clause((:- D), File, Line, _) :- !,
     data_error(unsafe, File, Line, "directive rejected (files are data; nothing in them is run)"-[], (:- D)).
 check_clause((?- D), File, Line, _) :- !,
@@ -538,6 +577,18 @@ check_clause((H :- B), File, Line, Options) :- !,
 check_clause(T, File, Line, _) :-
     (   callable(T) -> true
     ;   data_error(File, Line, "not a fact"-[], T)
+    ).
+
+% check_module_directive(+Name, +Exports, +File, +Line): a policy file's
+% `:- module(Name, Exports)`: Name an atom, Exports a list of Name/Arity.
+check_module_directive(M, Es, File, Line) :-
+    (   atom(M)
+    ->  true
+    ;   data_error(File, Line, "the module name must be an atom"-[], (:- module(M, Es)))
+    ),
+    (   is_list(Es), forall(member(E, Es), ( nonvar(E), E = N/A, atom(N), integer(A), A >= 0 ))
+    ->  true
+    ;   data_error(File, Line, "the export list must be a list of Name/Arity"-[], (:- module(M, Es)))
     ).
 
 clause_head((H :- _), H) :- !.

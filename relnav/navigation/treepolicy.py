@@ -27,6 +27,7 @@ implements the executor's ``Policy`` protocol (``alternatives(view)``).
 from __future__ import annotations
 
 import itertools
+import re
 import tempfile
 from pathlib import Path
 from typing import Any, Iterable, Sequence
@@ -178,8 +179,111 @@ class PolicyLearner(TreeLearner):
         ds.free_nodes()
 
 
-def policy_text(model: PolicyLearner) -> str:
-    """The saved policy program of a fitted :class:`PolicyLearner`."""
+#: The predicates a policy module exports (its first term names them).
+POLICY_EXPORTS = ("policy_action/2", "policy_explain/3", "policy_leaf/2", "policy_rule/2",
+                  "policy_classes/1", "policy_check_state/1")
+
+_MODULE_RE = re.compile(r"\A(\s*):- module\(([a-z][A-Za-z0-9_]*),")
+
+
+def policy_module_name(name: str) -> str:
+    """The module name of a policy called ``name`` (a file stem or a learner's name).
+
+    Characters other than letters, digits and ``_`` become ``_``; the result
+    starts with ``policy_`` (added unless ``name`` already starts so).
+    ``policy_module_name("hotel-a")`` is ``policy_hotel_a``.
+    """
+    s = re.sub(r"[^A-Za-z0-9_]", "_", str(name)) or "learned"
+    return s if s.startswith("policy_") else "policy_" + s
+
+
+_USE_RE = re.compile(r"^% Use it from SWI-Prolog: the file is the module [A-Za-z0-9_]+\.\n"
+                     r"%   \?- use_module\('[^'\n]*'\)\.$", re.M)
+
+
+def with_module_name(text: str, name: str, file: str | None = None) -> str:
+    """``text`` of a policy module with its module renamed after ``name``
+    (:func:`policy_module_name`), the header's usage lines naming ``file``;
+    a file without the directive is returned unchanged."""
+    module = policy_module_name(name)
+    out, n = _MODULE_RE.subn(lambda m: f"{m.group(1)}:- module({module},", text, count=1)
+    if n:
+        q = (file or module[len("policy_"):] + ".pl").replace("'", "\\'")
+        out = _USE_RE.sub(lambda m: f"% Use it from SWI-Prolog: the file is the module {module}.\n"
+                                    f"%   ?- use_module('{q}').", out, count=1)
+    return out
+
+
+_HEADER = """\
+%
+% Use it from SWI-Prolog: the file is the module {module}.
+%   ?- use_module('{file}').
+%   ?- policy_action([in(r5), ro(r5), con(r5, r4), hPass(r4)], A).
+%   A = gotoRHP(r5, r4).
+% To use several policies in one session, load each without importing and
+% qualify the calls with the module names:
+%   ?- use_module('a.pl', []), use_module('b.pl', []).
+%   ?- policy_a:policy_action(S, A), policy_b:policy_action(S, B).
+% (relnav itself reads the file as data with its safe reader, which accepts this
+% leading module/2 directive and no other directive.)
+%
+% The state: a list of ground facts, the robot's local view (relnav's
+% navigation executor builds it at every step):
+%   in(P)         the place P the robot is in (exactly one such fact);
+%   Label(Q)      one label fact per place seen: P and each neighbour, e.g.
+%                 ro(Q) room, hPass(Q) horizontal passage, vPass(Q) vertical
+%                 passage, eExit(Q) emergency exit, main(Q) entrance hall;
+%   con(P, N)     one per neighbour N: a door from the robot's place P to N
+%                 (always from P: con(N, P) is an error, not a silent failure);
+%   floor(Q, F)   optional: place Q is on floor F (an integer), for P and
+%                 the neighbours; places without one count as floor 0.
+% Labels this policy tests: {labels}.
+%
+% The predicates (exported):
+%   policy_action(+State, -Action) is nondet
+%       An action the policy proposes in State: deterministic when there is
+%       one, the equally good alternatives on backtracking (in standard order)
+%       when there are several; fails when the clause that fires proposes none.
+%   policy_explain(+State, ?Action, -Rule) is nondet
+%       As policy_action/2, with Rule = policy_rule(N, Text): the clause of the
+%       decision list below that fired, N its number, Text its ACE form.
+%   policy_leaf(+State, -N) is semidet
+%       N is the number of the clause that fires in State (no state check).
+%   policy_rule(?N, ?Text) is nondet
+%       The clauses of the decision list, numbered from 1.
+%   policy_classes(-Actions) is det
+%       The action names the policy was learned over.
+%   policy_check_state(+State) is det
+%       Throws type_error(list, State), instantiation_error, or a domain_error
+%       (policy_state: not exactly one in/1 fact; con_from(P): a con/2 fact
+%       that does not start at the robot's place P) unless State has the form
+%       above.  policy_action/2 and policy_explain/3 call it first.
+"""
+
+_STATE_CHECK = [
+    "% The state check (see the header); lookups by policy_member/2, which leaves no",
+    "% choice point after the last element (as library(lists) member/2).",
+    "policy_check_state(S) :- (is_list(S)->true;throw(error(type_error(list, S), "
+    "context(policy_check_state/1, _)))), (ground(S)->true;throw(error(instantiation_error, "
+    "context(policy_check_state/1, 'a state is a list of ground facts')))), "
+    "findall(P, policy_member(in(P), S), Ps), (Ps=[P]->true;throw(error(domain_error(policy_state, S), "
+    "context(policy_check_state/1, 'a state has exactly one in(Place) fact')))), "
+    "forall(policy_member(con(X, Y), S), (X==P->true;throw(error(domain_error(con_from(P), con(X, Y)), "
+    "context(policy_check_state/1, 'con(P, N) goes from the robot''s place P, in(P), to a neighbour N'))))).",
+    "policy_member(X, [Y|T]) :- policy_member_(T, X, Y).",
+    "policy_member_(_, X, X).",
+    "policy_member_([Y|T], X, _) :- policy_member_(T, X, Y).",
+]
+
+
+def policy_text(model: PolicyLearner, name: str = "learned") -> str:
+    """The saved policy module of a fitted :class:`PolicyLearner`.
+
+    Its first term is ``:- module(policy_NAME, [policy_action/2, ...])``
+    (:func:`policy_module_name` of ``name``; :meth:`TreePolicy.save` renames
+    it after the file); its header documents the state format and the
+    exported predicates.
+    """
     from relnav.bridge import get_engine
 
     engine = get_engine()
@@ -191,14 +295,19 @@ def policy_text(model: PolicyLearner) -> str:
     rules = decision_list(model.tree_)
     root = ds.root_path()
     leaf_clauses, action_clauses, rule_facts = [], [], []
+    labels: set[str] = set()
     for i, (path, leaf) in enumerate(rules, 1):
         full = root + tuple(path)
         for v in [a.args[0] for l in [leaf.action] + list(leaf.action_pre)
                   for a in _qvars(l)]:
             names.setdefault(v, f"V{v}" if v < _FRESH else f"X{v - _FRESH}")
+        for l in list(full) + list(leaf.action_pre):
+            if isinstance(l, Compound) and len(l.args) == 1 and l.name != "in":
+                labels.add(l.name)
         lits = [thread(named(l, names), keyed) for l in full]
         head = Compound("policy_leaf", (S, i))
-        body = lits + (["!"] if i < len(rules) else [])
+        # a cut ends every clause with a body, so that policy_leaf/2 leaves no choice point
+        body = lits + (["!"] if lits or i < len(rules) else [])
         leaf_clauses.append(Compound(":-", (head, conj(body))) if body else head)
         pre = [thread(named(l, names), keyed) for l in leaf.action_pre if l not in full]
         ahead = Compound("leaf_action", (S, i, named(leaf.action, names)))
@@ -209,12 +318,14 @@ def policy_text(model: PolicyLearner) -> str:
     lt = clause_texts(engine, leaf_clauses)
     at = clause_texts(engine, action_clauses)
     s = model.summary()
-    out = ["% relnav navigation policy: a relational decision tree learned from optimal traces.",
-           "% Query: ?- policy_action(State, Action).  State = the facts of a local interpretation,",
-           "% e.g. ?- policy_action([in(r5), ro(r5), con(r5, r4), hPass(r4)], A).",
+    module = policy_module_name(name)
+    out = [f":- module({module}, [{', '.join(POLICY_EXPORTS)}]).",
+           "% relnav navigation policy: a relational decision tree learned from optimal traces.",
            f"% {ds.n} examples, {s['nodes']} nodes ({s['literals']} literals), "
-           f"training accuracy {num(s['training_accuracy'])}.",
-           "%"]
+           f"training accuracy {num(s['training_accuracy'])}."]
+    out += _HEADER.format(module=module, file=module[len("policy_"):] + ".pl",
+                          labels=", ".join(f"{l}/1" for l in sorted(labels)) or "none").splitlines()
+    out.append("%")
     out += comment_block("Compact notation of the tree:", model.compact())
     out += comment_block("Equivalent prolog program (ACE's notation):", model.program())
     out.append("")
@@ -222,8 +333,12 @@ def policy_text(model: PolicyLearner) -> str:
     out += [clause_texts(engine, [r])[0] for r in rule_facts]
     out.append("")
     out.append("% All distinct ground actions the fired leaf proposes (equally good alternatives).")
-    out.append("policy_action(S, A) :- policy_leaf(S, L), findall(X, leaf_action(S, L, X), Xs), "
-               "sort(Xs, Ys), tilde_fact(A, Ys).")
+    out.append("policy_action(S, A) :- policy_explain(S, A, _).")
+    out.append("policy_explain(S, A, policy_rule(L, T)) :- policy_check_state(S), policy_leaf(S, L), "
+               "policy_rule(L, T), findall(X, leaf_action(S, L, X), Xs), sort(Xs, Ys), "
+               "policy_member(A, Ys).")
+    out.append("")
+    out += _STATE_CHECK
     out.append("")
     out.append("% The decision list: the first clause whose path holds gives the leaf.")
     for t, (path, leaf) in zip(lt, rules):
@@ -279,6 +394,28 @@ def view_text(view) -> str:
     return "[" + ", ".join(parts) + "]"
 
 
+def _load_policy_program(path: str | Path, engine) -> str:
+    """Load a saved policy with the safe reader into a fresh data module; returns the module.
+
+    The file's leading ``:- module(...)`` directive is accepted (and its
+    name ignored); files written before policies were modules load too.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise InputError("policy file does not exist", path=str(path))
+    own = set()
+    for rt in engine.read_file(path, allow_clauses=True, check_bodies=False, policy_module=True):
+        t = rt.term
+        head = t.args[0] if isinstance(t, Compound) and t.name == ":-" and len(t.args) == 2 else t
+        if isinstance(head, Compound):
+            own.add((head.name, len(head.args)))
+        elif isinstance(head, str):
+            own.add((head, 0))
+    module = engine.new_module("program")
+    engine.load_clauses(module, path, allow_clauses=True, allowed=sorted(own), policy_module=True)
+    return module
+
+
 class TreePolicy:
     """A learned navigation policy program, loaded into Prolog.
 
@@ -305,10 +442,9 @@ class TreePolicy:
     def from_file(cls, path: str | Path, engine=None) -> "TreePolicy":
         """Load a saved policy with the safe reader."""
         from relnav.bridge import get_engine
-        from ..tilde.export import load_program
 
         engine = engine or get_engine()
-        module = load_program(path, engine)
+        module = _load_policy_program(path, engine)
         if not engine.holds("current_predicate(policy_leaf/2)", module=module):
             raise InputError("not a policy program: it defines no policy_leaf/2", path=str(path))
         rows = engine.query("policy_rule(I, T)", module=module)
@@ -324,9 +460,13 @@ class TreePolicy:
         return pol
 
     def save(self, path: str | Path) -> Path:
+        """Write the policy module to ``path``, its module named after the file's stem
+        (:func:`policy_module_name`), so that policies saved under different names
+        load side by side in one Prolog session."""
         if self.text is None:
             raise ModelError("this policy has no program text to save")
-        return write_text(path, self.text)
+        p = Path(path)
+        return write_text(p, with_module_name(self.text, p.stem, p.name))
 
     def _state_text(self, facts: Sequence[Any]) -> String:
         """The state as Prolog text; each fact is quoted once by relnav's ``term`` and cached."""
