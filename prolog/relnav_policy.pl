@@ -5,15 +5,23 @@
           ]).
 /** <module> Applying a learned navigation policy to a state
 
-A policy program (written by relnav.navigation.treepolicy, loaded by the safe
-reader into a module) defines:
+A policy program is written by relnav.navigation.treepolicy as a Prolog module
+(`:- module(policy_NAME, [policy_action/2, policy_explain/3, ...])`, usable
+in plain swipl; its header documents the state format) and loaded here by the
+safe reader, with the policy_module(true) option, into a data module of
+relnav's own (the directive's name is ignored).  It defines:
 
   - policy_leaf(State, Leaf): the decision list; the first clause whose
     path holds in State gives the leaf number (a cut ends each clause);
   - leaf_action(State, Leaf, Action): every ground instance of the leaf's
     abstract action whose domain precondition holds under a binding of
     the leaf's path;
-  - policy_action(State, Action): the two combined (distinct instances).
+  - policy_action(State, Action): the two combined (distinct instances),
+    after policy_check_state/1; policy_explain(State, Action, Rule) adds
+    Rule = policy_rule(Leaf, Text), the clause that fired.
+
+policy_decide/4 calls policy_leaf/2 and leaf_action/3 directly: the states
+the executor builds are well formed, so it skips the state check.
 
 State is the list of facts of a local interpretation, e.g.
 `[in(r5), ro(r5), con(r5, r4), hPass(r4)]`.  This module answers a whole

@@ -260,6 +260,14 @@ def test_old_and_new_policy_files_decide_alike(policies):
     assert [(x.name, x.args) for x in new.actions(facts)] == [("gotoRHP", ("r5", "r4"))]
 
 
+def test_python_decide_checks_the_state():
+    pol = TreePolicy.from_file(default_policy_path())
+    with pytest.raises(InputError, match=r"con\(r4, ?r5\)"):
+        pol.actions(_facts("[in(r5), ro(r5), con(r4, r5), hPass(r4)]"))
+    with pytest.raises(InputError, match="exactly one in"):
+        pol.actions(_facts("[ro(r5), con(r5, r4), hPass(r4)]"))
+
+
 # -- the CLI with new and old files -----------------------------------------------------------
 @pytest.mark.parametrize("which", ["new", "old"])
 def test_cli_policy_and_navigate(capsys, policies, which):

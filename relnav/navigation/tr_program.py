@@ -40,6 +40,7 @@ from relnav.tr.program import pretty
 
 #: Predicates of a saved policy program that are machinery, not background knowledge.
 MACHINERY = {"policy_classes", "policy_rule", "policy_action", "policy_leaf", "leaf_action",
+             "policy_explain", "policy_check_state", "policy_member", "policy_member_",
              "tilde_fact", "tilde_state_fact", "tilde_key"}
 NO_MOVE = "none"
 
@@ -50,14 +51,16 @@ def _policy_terms(policy) -> list:
     eng = get_engine()
     path = policy if isinstance(policy, (str, Path)) else getattr(policy, "path", None)
     if path is not None and Path(path).exists():
-        return [t.term for t in eng.read_file(path, allow_clauses=True, check_bodies=False)]
+        return [t.term for t in eng.read_file(path, allow_clauses=True, check_bodies=False,
+                                                policy_module=True)]
     text = getattr(policy, "text", None)
     if text is None:
         raise InputError("the policy has neither a file nor program text")
     with tempfile.TemporaryDirectory() as d:
         p = Path(d) / "policy.pl"
         p.write_text(text, encoding="utf-8")
-        return [t.term for t in eng.read_file(p, allow_clauses=True, check_bodies=False)]
+        return [t.term for t in eng.read_file(p, allow_clauses=True, check_bodies=False,
+                                                    policy_module=True)]
 
 
 def _split(t: Any) -> tuple[Any, Any]:

@@ -19,8 +19,12 @@ Applying the policy to a state gives every ground instance of the fired
 leaf's action whose domain precondition holds under a binding of the
 leaf's path: several instances are equally good alternatives.
 
-The saved policy (``.pl``) runs in plain ``swipl``:
-``?- policy_action([in(r5), ro(r5), con(r5, r4), hPass(r4)], A).``
+The saved policy (``.pl``) is a Prolog module, ``policy_`` + the file's stem,
+exporting :data:`POLICY_EXPORTS`; it runs in plain ``swipl``
+(``?- use_module('default.pl'), policy_action([in(r5), ro(r5), con(r5, r4),
+hPass(r4)], A).`` gives ``A = gotoRHP(r5, r4).`` with no choice point), and its
+header documents the state format, ``policy_action/2`` and ``policy_explain/3``.
+relnav reads it with the safe reader, which accepts that leading directive only.
 :class:`TreePolicy` evaluates it with one bridge call per decision and
 implements the executor's ``Policy`` protocol (``alternatives(view)``).
 """
@@ -363,6 +367,20 @@ def _qvars(t: Any) -> list:
     return []
 
 
+def check_state(facts: Sequence[Any]) -> None:
+    """Raise :class:`InputError` unless ``facts`` is a policy state: exactly one ``in(P)``
+    and every ``con(X, Y)`` starting at the robot's place ``P`` (see a policy file's header)."""
+    ins = [f.args[0] for f in facts if isinstance(f, Compound) and f.name == "in" and len(f.args) == 1]
+    if len(ins) != 1:
+        raise InputError(f"a policy state has exactly one in(Place) fact, this one has {len(ins)}",
+                         term=term(list(facts)))
+    p = ins[0]
+    for f in facts:
+        if isinstance(f, Compound) and f.name == "con" and len(f.args) == 2 and f.args[0] != p:
+            raise InputError(f"con(P, N) goes from the robot's place P = {term(p)} to a neighbour N; "
+                             f"{term(f)} does not", term=term(f))
+
+
 def view_facts(view) -> list[Compound]:
     """The local interpretation of a :class:`~relnav.navigation.percept.LocalView`."""
     facts: list = [Compound("in", (view.place,)), Compound(view.label, (view.place,))]
@@ -484,9 +502,11 @@ class TreePolicy:
     def decide(self, facts: Sequence[Any]) -> tuple[int, list[Compound]]:
         """(leaf number, sorted ground actions) for a state (list of facts).
 
-        One bridge call for a state not seen before; a state seen before (same
-        facts in the same order) is answered from :attr:`memo`.
+        The state is checked as the policy file's ``policy_check_state/1`` does
+        (:func:`check_state`).  One bridge call for a state not seen before; a
+        state seen before (same facts in the same order) is answered from :attr:`memo`.
         """
+        check_state(facts)
         return self._decide_text(self._state_text(facts))
 
     def _decide_text(self, text: str) -> tuple[int, list[Compound]]:
