@@ -25,6 +25,8 @@ Options (lists):
     (relnav_data_lib), decided by library(sandbox).
   - check_bodies(Bool): check rule bodies (default true); false only for a
     first pass that collects declarations.
+  - module(M): read (and write the texts) with the operators of module M
+    (default relnav_read), e.g. ACE's mode operators `+-` and `#`.
 */
 
 :- use_module(library(error)).
@@ -60,21 +62,22 @@ read_data_text(Text, Name, Options, Terms) :-
                        close(S)).
 
 read_stream(S, File, Options, Terms) :-
-    read_one(S, File, T0, Line, VNs),
+    option(module(M), Options, relnav_read),
+    read_one(S, File, M, T0, Line, VNs),
     (   T0 == end_of_file
     ->  Terms = []
     ;   bind_var_names(T0, VNs, T),
         check_clause(T, File, Line, Options),
-        format(string(Text), '~W', [T, [quoted(true), numbervars(true), spacing(next_argument)]]),
+        format(string(Text), '~W', [T, [quoted(true), numbervars(true), spacing(next_argument), module(M)]]),
         Terms = [t(T, Line, Text)|Rest],
         read_stream(S, File, Options, Rest)
     ).
 
-read_one(S, File, T, Line, VNs) :-
+read_one(S, File, M, T, Line, VNs) :-
     stream_property(S, position(P0)),
     stream_position_data(line_count, P0, Line0),
     catch(read_term(S, T, [ variable_names(VNs), term_position(P),
-                            syntax_errors(error), module(relnav_read)
+                            syntax_errors(error), module(M)
                           ]),
           error(syntax_error(What), Ctx),
           syntax_failure(File, Line0, What, Ctx)),

@@ -65,6 +65,8 @@ class Dataset:
     engine: Any
     background: list = field(default_factory=list)   # ("file", path) / ("clauses", terms)
     n_facts: int = 0
+    #: Notes about how the files were read (e.g. keys skipped for want of a class).
+    notes: list = field(default_factory=list)
     _consts: dict = field(default_factory=dict)
     _thresh: dict = field(default_factory=dict)
     #: Profile: scoring calls, their wall seconds (bridge included) and seconds inside Prolog;
@@ -90,21 +92,32 @@ class Dataset:
         if kb is None:
             raise InputError("no knowledge base (.kb) given")
         kb = Path(kb)
-        if not settings.classes:
-            raise InputError("the settings declare no classes/1", path=settings.path)
         module = engine.new_module("tilde")
-        engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=settings.classes)
+        engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=list(settings.classes or []))
         t = settings.target
         target = Compound("target", (t.name, t.arity, t.key_pos, t.class_pos)) if t else "none"
         info = engine.value("relnav_tilde:tilde_load_kb(F, D, T, I)", "I", F=str(kb), D=module,
                             T=target)
         layout = info.args[0]
+        n_facts = int(info.args[2])
         background = []
         if bg is not None:
             engine.once("relnav_tilde:tilde_load_bg(F, D)", F=str(Path(bg)), D=module)
             background.append(("file", str(Path(bg))))
-        ds = cls._finish(module, settings, engine, layout, background)
-        ds.n_facts = int(info.args[2])
+        res = engine.value("relnav_tilde:tilde_resolve_targets(D, I)", "I", D=module)
+        notes = []
+        if int(res.args[2]) >= 0:
+            n_facts = int(res.args[2])
+            skipped = int(res.args[1])
+            notes.append(f"{kb}: no {t.name}/{t.arity} facts; classes from the background's "
+                         f"{t.name}/{t.arity} for {int(res.args[0])} keys"
+                         + (f"; {skipped} keys without an answer skipped" if skipped else ""))
+        classes = [str(c) for c in engine.value("relnav_tilde:tilde_classes(D, Cs)", "Cs", D=module)]
+        if len(classes) < 1:
+            raise InputError("the knowledge base gives no class to any example", path=str(kb))
+        ds = cls._finish(module, settings, engine, layout, background, classes=classes)
+        ds.n_facts = n_facts
+        ds.notes = notes
         _check_language(ds)
         return ds
 

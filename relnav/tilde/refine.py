@@ -184,7 +184,7 @@ def _lookaheads(settings: Settings, cand: Candidate, ctx: Context, constants: Co
         vt = dict(ctx.var_types)
         vt.update(dict(cand.new_vars))
         nv = max([ctx.next_var - 1] + [v for v, _ in cand.new_vars]) + 1
-        for lits, new in _instances(settings, (la.then,), vt, nv, env, constants, thresholds):
+        for lits, new in _instances(settings, la.then, vt, nv, env, constants, thresholds):
             ext = Candidate(cand.lits + tuple(lits), cand.new_vars + tuple(new), cand.mode)
             yield ext
             yield from _lookaheads(settings, ext, ctx, constants, thresholds, depth - 1)

@@ -4,19 +4,26 @@ A settings file is data: it is read term by term (directives rejected, with
 file and line) with ACE's mode operators ``+-`` and ``#``.  Understood:
 
 * ``classes(L)``, ``predict(p(+Key, -Class))`` (key layout target; with
-  models the class is a bare atom of ``classes/1``);
-* ``typed_language(yes|no)``, ``type(p(T1, ..., Tn))``;
+  models the class is a bare atom of ``classes/1``); in the key layout
+  ``classes/1`` may be left out: the classes are then the values of the
+  target's class argument, in order of first appearance;
+* ``typed_language(yes|no)``, ``type(p(T1, ..., Tn))``; a variable in
+  place of a type (``type(eq(X, Y))``, ``type(member(_, _))``) leaves that
+  argument untyped: it fits any type;
 * ``rmode(M)`` and ``rmode(N: M)`` where ``M`` is a literal or a
   conjunction ``(L1, L2)``; arguments ``+X`` (input: an existing variable of
   the same type), ``-X`` (output: a new variable), ``+-X`` (either), ``#``
   (any constant found in the data at that place), ``#[c1, ...]`` (these
   constants), a bare variable (the same variable as an earlier argument of
-  the mode), a constant; ``+type``/``-type`` with an atom name a declared
+  the mode; at its first occurrence, either an existing or a new
+  variable), ``_`` (a new variable shared with nothing), a constant; ``+type``/``-type`` with an atom name a declared
   type explicitly.  ``N`` caps the occurrences of the mode in one query.
   Comparisons ``+X < #``, ``+X >= #``, ... give numeric thresholds.
 * ``lookahead(L1, L2)``: whenever a literal matching ``L1`` is a candidate,
-  so is the conjunction of it and ``L2`` (variables of ``L2`` shared with
-  ``L1`` denote the same arguments; other arguments use mode symbols);
+  so is the conjunction of it and ``L2`` (a literal or a conjunction;
+  variables of ``L2`` shared with ``L1`` denote the same arguments; other
+  arguments use mode symbols, ``#[c1, ...]`` and ``_`` as in ``rmode``);
+  several lookaheads for one literal each add their extensions;
   ``max_lookahead(N)`` bounds the chain (default 1);
 * ``minimal_cases(N)``, ``heuristic(gain|gainratio)``,
   ``confidence_level(C)``, ``pruning(c45|safe|none)``,
@@ -93,14 +100,15 @@ class Lookahead:
     """``lookahead(trigger, then)``: ``then`` may be added together with ``trigger``.
 
     ``trigger_vars[i]`` is the variable name at argument ``i`` of the
-    trigger (or ``None``); ``then`` is a mode literal whose ``same`` args
-    name trigger variables.
+    trigger (or ``None`` for ``_``); ``then`` is the conjunction of mode
+    literals added (one or more), whose bare variables that name trigger
+    variables are those arguments.
     """
 
     trigger: str
     trigger_arity: int
     trigger_vars: tuple[str | None, ...]
-    then: ModeLit
+    then: tuple[ModeLit, ...]
     line: int | None = None
 
 
@@ -140,7 +148,7 @@ class Settings:
         return t[pos] if t else "any"
 
     def declared_types(self) -> set[str]:
-        return {t for ts in self.types.values() for t in ts}
+        return {t for ts in self.types.values() for t in ts if t != "any"}
 
     def language_lines(self) -> list[str]:
         """ACE's "Language:" listing."""
@@ -186,9 +194,14 @@ def parse_settings(terms: list[tuple[Any, int, str]], path: str | None = None) -
                 raise bad("typed_language/1 must be yes or no", line, text)
             s.typed = one == "yes"
         elif name == "type" and len(args) == 1:
-            if not isinstance(one, Compound) or not all(isinstance(a, str) for a in one.args):
-                raise bad("type/1 needs a term p(Type1, ..., TypeN) with atom types", line, text)
-            s.types.setdefault((one.name, len(one.args)), tuple(one.args))
+            if isinstance(one, str):
+                one = Compound(one, ())
+            if not isinstance(one, Compound) or not all(isinstance(a, (str, Var)) for a in one.args):
+                raise bad("type/1 needs a term p(Type1, ..., TypeN) with atom types or variables",
+                          line, text)
+            # a variable (type(eq(X, Y)), type(member(_, _))) is an untyped argument: any type
+            s.types.setdefault((one.name, len(one.args)),
+                               tuple("any" if isinstance(a, Var) else a for a in one.args))
         elif name == "rmode" and len(args) == 1:
             raw_modes.append((one, line, text))
         elif name == "lookahead" and len(args) == 2:
@@ -273,13 +286,20 @@ def _mode_arg(a: Any, seen: set[str], s: Settings, bad, line: int, text: str) ->
     if a == "#":
         return ModeArg("#")
     if isinstance(a, Var):
-        if a.name == "_" or a.name not in seen:
+        if _anonymous(a):
+            return ModeArg("-")           # `_`: a fresh variable, shared with nothing
+        if a.name not in seen:
             seen.add(a.name)
             return ModeArg("+-", name=a.name)
         return ModeArg("same", name=a.name)
     if isinstance(a, (str, int, float)):
         return ModeArg("const", value=a)
     raise bad(f"cannot read mode argument {a!r}", line, text)
+
+
+def _anonymous(v: Var) -> bool:
+    """``_`` as written (the reader names anonymous variables ``_G0``, ``_G1``, ...)."""
+    return v.name == "_" or (v.name.startswith("_G") and v.name[2:].isdigit())
 
 
 def _mode_lit(t: Any, seen: set[str], s: Settings, bad, line: int, text: str) -> ModeLit:
@@ -320,10 +340,11 @@ def _lookahead(t: Compound, s: Settings, bad, line: int, text: str) -> Lookahead
     for a in trig.args:
         if isinstance(a, Compound) and len(a.args) == 1 and a.name in ("+", "-", "+-", "-+"):
             a = a.args[0]
-        tv.append(a.name if isinstance(a, Var) and a.name != "_" else None)
+        tv.append(a.name if isinstance(a, Var) and not _anonymous(a) else None)
     seen = {v for v in tv if v}
-    then_lit = _mode_lit(then, seen, s, bad, line, text)
-    if s.typed and then_lit.name not in COMPARISONS and (then_lit.name, then_lit.arity) not in s.types:
-        raise bad(f"lookahead uses {then_lit.name}/{then_lit.arity}, which has no type/1 declaration",
-                  line, text)
-    return Lookahead(trig.name, len(trig.args), tuple(tv), then_lit, line)
+    then_lits = tuple(_mode_lit(x, seen, s, bad, line, text) for x in _conj(then))
+    for lit in then_lits:
+        if s.typed and lit.name not in COMPARISONS and (lit.name, lit.arity) not in s.types:
+            raise bad(f"lookahead uses {lit.name}/{lit.arity}, which has no type/1 declaration",
+                      line, text)
+    return Lookahead(trig.name, len(trig.args), tuple(tv), then_lits, line)

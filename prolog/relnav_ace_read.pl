@@ -1,0 +1,319 @@
+:- module(relnav_ace_read,
+          [ tilde_read_settings/2,      % +File, -Terms
+            tilde_load_kb/4,            % +File, +Data, +Target, -Info
+            tilde_load_bg/2,            % +File, +Data
+            tilde_resolve_targets/2     % +Data, -Info
+          ]).
+/** <module> Reading ACE's files: settings (.s), knowledge bases (.kb), background (.bg)
+
+The files are data, read by relnav_read (directives rejected, errors
+naming file and line); their examples and background go into a data set of
+relnav_tilde_data.
+
+Knowledge bases come in ACE's two layouts:
+
+  - models: `begin(model(K)). ... end(model(K)).`, the class a bare atom
+    of classes/1 inside (or a fact of the predict/1 target);
+  - keys: every fact has the example key as its first argument.  The class
+    is the target fact's class argument; when the knowledge base has no
+    target facts, every key that is the first argument of a fact is an
+    example, and its class is the first answer of the target over that
+    key's facts and the background (tilde_resolve_targets/2, after the
+    background is loaded).
+
+Errors about input files are thrown as relnav_error/5 (see relnav_read).
+*/
+
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(pairs)).
+:- use_module(library(assoc)).
+:- use_module(library(varnumbers)).
+:- use_module(relnav_read, [read_data_file/3, data_error/4]).
+:- use_module(relnav_tilde_data).
+
+:- op(200, fy, +-).                 % ACE mode symbols, local to this module
+:- op(200, fy, -+).
+:- op(200, fy, #).
+
+:- dynamic
+    pending_target/3.               % pending_target(Data, Target, KbFile)
+
+%!  tilde_read_settings(+File, -Terms) is det.
+%
+%   Read an ACE settings file as data (facts only, directives rejected with
+%   file and line) with ACE's mode operators `+-`, `-+` and `#` (prefix,
+%   local to this module), so that `rmode(worn(+-X))` and
+%   `rmode(atom(+A, #[c, n]))` can be read.  Terms as read_data_file/3.
+
+tilde_read_settings(File, Terms) :-
+    read_data_file(File, [facts_only(true), module(relnav_ace_read)], Terms).
+
+%!  tilde_load_kb(+File, +Data, +Target, -Info) is det.
+%
+%   Load the examples of an ACE knowledge base File into Data (made by
+%   tilde_new_data/2); the layout is detected.  Target is `none` or
+%   `target(Name, Arity, KeyPos, ClassPos)` (from predict/1).
+%   Info = info(Layout, NExamples, NFacts).  In the key layout without
+%   target facts the examples' classes stay open until
+%   tilde_resolve_targets/2.
+
+tilde_load_kb(File, Data, Target, info(Layout, N, NF)) :-
+    read_data_file(File, [facts_only(true)], Terms0),
+    maplist(unbind, Terms0, Terms),
+    (   Terms == []
+    ->  end_line(File, EL),
+        throw(relnav_error(input, File, EL, "the knowledge base contains no examples (no facts at all, up to the end of the file)", ""))
+    ;   true
+    ),
+    (   memberchk(t(begin(model(_)), _, _), Terms)
+    ->  Layout = models,
+        tilde_classes(Data, Cs),
+        (   Cs == [], Target == none
+        ->  Terms = [t(_, L1, X1)|_],
+            throw(relnav_error(input, File, L1, "models layout: the settings declare neither classes/1 (the class is a bare atom of it in each model) nor a predict/1 target", X1))
+        ;   true
+        ),
+        models(Terms, File, Data, Target, none, Exs, Outside)
+    ;   Layout = keys,
+        keys_examples(Terms, File, Data, Target, Exs),
+        Outside = []
+    ),
+    (   Exs == []
+    ->  end_line(File, EL),
+        throw(relnav_error(input, File, EL, "the knowledge base contains no examples (up to the end of the file)", ""))
+    ;   true
+    ),
+    tilde_store_examples(Data, Exs, _),
+    forall(member(F, Outside), tilde_store_shared_fact(Data, F)),
+    aggregate_all(sum(L), (member(e(_, Fs, _), Exs), length(Fs, L)), NF0),
+    length(Outside, NO),
+    NF is NF0 + NO,
+    length(Exs, N).
+
+%   end_line(+File, -Line): the number of the file's last line (at least 1),
+%   the place named by errors about something missing from the whole file.
+end_line(File, Line) :-
+    read_file_to_string(File, Text, [encoding(utf8)]),
+    split_string(Text, "\n", "", Parts),
+    length(Parts, N0),
+    (   sub_string(Text, _, 1, 0, "\n") -> N1 is N0 - 1 ; N1 = N0 ),
+    Line is max(1, N1).
+
+unbind(t(T0, L, X), t(T, L, X)) :-
+    varnumbers_names(T0, T1, _),
+    varnumbers(T1, 0, T).
+
+%   models(+Terms, +File, +Data, +Target, +Open, -Examples, -Outside)
+%   Open is none or open(Key, Line, Facts, Class).
+models([], File, _, _, Open, [], []) :- !,
+    (   Open = open(K, Line, _, _)
+    ->  format(string(Msg), "unterminated model: begin(model(~q)) has no end(model(~q))", [K, K]),
+        throw(relnav_error(input, File, Line, Msg, ""))
+    ;   true
+    ).
+models([t(T, Line, Text)|Ts], File, Data, Target, Open, Exs, Out) :-
+    (   T = begin(model(K))
+    ->  (   Open = open(K0, L0, _, _)
+        ->  data_error(File, Line, "begin(model(~q)) inside model ~q (begun at line ~w, not ended)"-[K, K0, L0], T)
+        ;   models(Ts, File, Data, Target, open(K, Line, [], none), Exs, Out)
+        )
+    ;   T = end(model(K))
+    ->  (   Open = open(K0, L0, Fs, Class)
+        ->  (   K0 == K
+            ->  true
+            ;   data_error(File, Line, "end(model(~q)) closes model ~q"-[K, K0], T)
+            ),
+            (   Class == none
+            ->  data_error(File, L0, "model ~q has no class (a bare atom of classes/1)"-[K], begin(model(K)))
+            ;   true
+            ),
+            reverse(Fs, Facts),
+            Exs = [e(K, Facts, Class)|Exs1],
+            models(Ts, File, Data, Target, none, Exs1, Out)
+        ;   data_error(File, Line, "end(model(~q)) without begin(model(~q))"-[K, K], T)
+        )
+    ;   Open = open(K, L0, Fs, Class)
+    ->  model_fact(T, Line, Text, File, Data, Target, Fs, Class, Fs1, Class1),
+        models(Ts, File, Data, Target, open(K, L0, Fs1, Class1), Exs, Out)
+    ;   Out = [T|Out1],
+        models(Ts, File, Data, Target, Open, Exs, Out1)
+    ).
+
+model_fact(T, Line, _, File, Data, Target, Fs, Class0, Fs1, Class) :-
+    atom(T), !,
+    tilde_classes(Data, Cs),
+    (   memberchk(T, Cs)
+    ->  Fs1 = Fs,
+        (   Class0 == none
+        ->  Class = T
+        ;   data_error(File, Line, "second class ~q in one model (already ~q)"-[T, Class0], T)
+        )
+    ;   Target \== none
+    ->  Fs1 = [T|Fs], Class = Class0           % a propositional fact
+    ;   data_error(File, Line, "class ~q is not in classes/1 ~q"-[T, Cs], T)
+    ).
+model_fact(T, Line, _, File, Data, target(N, A, _, CP), Fs, Class0, Fs, Class) :-
+    functor(T, N, A), !,
+    arg(CP, T, C),
+    check_class(Data, File, Line, C, T),
+    (   Class0 == none -> Class = C
+    ;   data_error(File, Line, "second class ~q in one model (already ~q)"-[C, Class0], T)
+    ).
+model_fact(T, _, _, _, _, _, Fs, Class, [T|Fs], Class).
+
+check_class(Data, File, Line, C, T) :-
+    (   tilde_class_index(Data, C, _)
+    ->  true
+    ;   tilde_classes(Data, Cs),
+        data_error(File, Line, "class ~q is not in classes/1 ~q"-[C, Cs], T)
+    ).
+
+keys_examples(Terms, File, Data, Target, Exs) :-
+    (   Target = target(N, A, KP, CP)
+    ->  true
+    ;   Terms = [t(_, L1, X1)|_],
+        throw(relnav_error(input, File, L1, "the knowledge base contains no examples: no begin(model(_)) in it, and the settings declare no predict/1 target for the key layout", X1))
+    ),
+    findall(K-(C-Line), ( member(t(T, Line, _), Terms), functor(T, N, A),
+                          arg(KP, T, K), arg(CP, T, C) ), Targets),
+    (   Targets == []
+    ->  key_order(Terms, File, Keys),
+        assertz(pending_target(Data, Target, File)),
+        findall(K-('$none'-0), member(K, Keys), Pending),
+        group_facts(Terms, File, N/A, Keys, Pending, Exs)
+    ;   forall(member(_-(C-Line), Targets), check_class(Data, File, Line, C, C)),
+        check_unique_keys(Targets, File),
+        pairs_keys(Targets, Keys),
+        group_facts(Terms, File, N/A, Keys, Targets, Exs)
+    ).
+
+%   key_order(+Terms, +File, -Keys): the first arguments of the facts, in
+%   order of first appearance (the examples of a key layout without target
+%   facts).
+key_order(Terms, File, Keys) :-
+    foldl(first_key(File), Terms, t-[], _-Rev),
+    reverse(Rev, Keys).
+
+first_key(File, t(T, Line, _), S0-Ks0, S-Ks) :-
+    (   compound(T)
+    ->  arg(1, T, K),
+        (   S0 == t -> empty_assoc(A0) ; A0 = S0 ),
+        (   get_assoc(K, A0, _)
+        ->  S = A0, Ks = Ks0
+        ;   put_assoc(K, A0, true, S), Ks = [K|Ks0]
+        )
+    ;   data_error(File, Line, "fact is missing its example key (an atom, but the key layout needs the key as first argument)"-[], T)
+    ).
+
+check_unique_keys(Targets, File) :-
+    msort(Targets, Sorted),
+    (   append(_, [K-(_-_), K-(_-L2)|_], Sorted)
+    ->  data_error(File, L2, "two target facts for example key ~q"-[K], K)
+    ;   true
+    ).
+
+group_facts(Terms, File, NA, Keys, Targets, Exs) :-
+    findall(K-[], member(K, Keys), Pairs0),
+    sort(Pairs0, Pairs),
+    list_to_assoc(Pairs, Assoc0),
+    foldl(key_fact(File, NA), Terms, Assoc0, Assoc),
+    findall(e(K, Facts, C),
+            ( member(K-(C-_), Targets), get_assoc(K, Assoc, Rev), reverse(Rev, Facts) ),
+            Exs).
+
+key_fact(File, N/A, t(T, Line, _), A0, A1) :-
+    (   functor(T, N, A)
+    ->  A1 = A0
+    ;   compound(T), arg(1, T, K), get_assoc(K, A0, Fs)
+    ->  put_assoc(K, A0, [T|Fs], A1)
+    ;   compound(T)
+    ->  arg(1, T, K),
+        data_error(File, Line, "fact is missing its example key: first argument ~q is not the key of any ~w/~w example"-[K, N, A], T)
+    ;   data_error(File, Line, "fact is missing its example key (an atom, but the key layout needs the key as first argument)"-[], T)
+    ).
+
+%!  tilde_load_bg(+File, +Data) is det.
+%
+%   Read background File (clauses allowed, bodies may call the file's own
+%   predicates, the keyed predicates and safe built-ins) and add it to Data
+%   as tilde_add_clauses/2 does.
+
+tilde_load_bg(File, Data) :-
+    read_data_file(File, [facts_only(false), check_bodies(false)], Terms0),
+    findall(N/A, ( member(t(T, _, _), Terms0), clause_head(T, H), functor(H, N, A) ), Own),
+    tilde_keyed(Data, Keyed),
+    append(Own, Keyed, Allowed),
+    read_data_file(File, [facts_only(false), allowed(Allowed)], Terms1),
+    maplist(unbind, Terms1, Terms),
+    findall(C, member(t(C, _, _), Terms), Clauses),
+    tilde_add_clauses(Data, Clauses).
+
+clause_head((H :- _), H) :- !.
+clause_head(H, H).
+
+%!  tilde_resolve_targets(+Data, -Info) is det.
+%
+%   For a key-layout data set loaded without target facts: the class of
+%   every example is the first answer of the target for its key, over the
+%   key's facts and the background.  Examples without an answer are
+%   dropped (the rest renumbered 1..N in order).  Info =
+%   resolved(NExamples, NSkipped, NFacts); resolved(N, 0, -1) when nothing
+%   was pending.  Throws if the background does not define the target.
+
+tilde_resolve_targets(Data, Info) :-
+    (   retract(pending_target(Data, target(N, A, KP, CP), File))
+    ->  resolve(Data, N, A, KP, CP, File, Info)
+    ;   aggregate_all(count, tilde_example(Data, _, _, _), Count),
+        Info = resolved(Count, 0, -1)
+    ).
+
+resolve(Data, N, A, KP, CP, File, resolved(NK, NS, NF)) :-
+    functor(G0, N, A),
+    tilde_stored(Data, _, G0, S0),
+    (   functor(S0, SN, SA), current_predicate(Data:SN/SA)
+    ->  true
+    ;   end_line(File, EL),
+        format(string(Msg), "the knowledge base contains no examples: no ~w/~w facts (the predict/1 target of the key layout), and the background does not define ~w/~w", [N, A, N, A]),
+        throw(relnav_error(input, File, EL, Msg, ""))
+    ),
+    findall(Id-K, tilde_example(Data, Id, _, K), Rows),
+    foldl(resolve_one(Data, N, A, KP, CP, File), Rows, [], Rev),
+    reverse(Rev, Kept),
+    length(Rows, NAll),
+    length(Kept, NK),
+    NS is NAll - NK,
+    (   NK =:= 0
+    ->  end_line(File, EL),
+        format(string(Msg), "the knowledge base contains no examples: the target ~w/~w has an answer for none of its ~w keys", [N, A, NAll]),
+        throw(relnav_error(input, File, EL, Msg, ""))
+    ;   true
+    ),
+    (   NS =:= 0
+    ->  forall(member(Id-_-C, Kept), tilde_set_class(Data, Id, C))
+    ;   findall(Id, member(Id-_-_, Kept), Ids),
+        tilde_example_facts(Data, Ids, FactLists),
+        tilde_wipe_examples(Data),
+        findall(e(K, Fs, C), ( nth1(I, Kept, _-K-C), nth1(I, FactLists, Fs) ), Exs),
+        tilde_store_examples(Data, Exs, _)
+    ),
+    findall(Id, member(Id-_-_, Kept), Ids1),
+    (   NS =:= 0 -> Ids2 = Ids1 ; numlist(1, NK, Ids2) ),
+    tilde_example_facts(Data, Ids2, FLs),
+    aggregate_all(sum(L), (member(Fs1, FLs), length(Fs1, L)), NF).
+
+resolve_one(Data, N, A, KP, CP, File, Id-K, Acc0, Acc) :-
+    functor(G, N, A),
+    arg(KP, G, K),
+    arg(CP, G, C),
+    tilde_stored(Data, Id, G, S),
+    (   catch(Data:S, error(_, _), fail)
+    ->  (   atomic(C)
+        ->  Acc = [Id-K-C|Acc0]
+        ;   end_line(File, EL),
+            format(string(Msg), "the target ~w/~w gives key ~q the class ~q, which is not a constant", [N, A, K, C]),
+            throw(relnav_error(input, File, EL, Msg, ""))
+        )
+    ;   Acc = Acc0
+    ).
