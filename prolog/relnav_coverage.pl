@@ -2,6 +2,8 @@
           [ tilde_set_node/3,           % +Data, +Node, +Ids
             tilde_node_counts/3,        % +Data, +Node, -Counts
             tilde_score/5,              % +Data, +Node, +Path, +Candidates, -Counts
+            tilde_score_pack/6,         % +Data, +Node, +Path, +Forest, +NCand, -Counts
+            tilde_score_pack_timed/7,   % +Data, +Node, +Path, +Forest, +NCand, -Counts, -Seconds
             tilde_score_timed/6,        % +Data, +Node, +Path, +Candidates, -Counts, -Seconds
             tilde_score_per_candidate/5,% +Data, +Node, +Path, +Candidates, -Counts
             tilde_split/7,              % +Data, +Node, +Path, +Cand, +Yes, +No, -YesNoCounts
@@ -88,12 +90,44 @@ inc(Acc, C) :- arg(C, Acc, V0), V1 is V0 + 1, nb_setarg(C, Acc, V1).
 
 tilde_score(_, _, _, [], []) :- !.
 tilde_score(Data, Node, Path, Cands, Counts) :-
-    node_set(Data, Node, Pairs),
-    n_classes(Data, NC),
     length(Cands, NCand),
     numlist(1, NCand, Is),
     pairs_keys_values(Items, Is, Cands),
     build_trie(Items, [1], 2, NNodes, Kids, Anc0, []),
+    score_pack(Data, Node, Path, NCand, NNodes, Kids, Anc0, Counts).
+
+%!  tilde_score_pack(+Data, +Node, +Path, +Forest, +NCand, -Counts) is det.
+%
+%   As tilde_score/5, with the NCand candidates given as a forest of their
+%   literals: Forest is a list of p(Lit, Ends, Kids), Ends the numbers
+%   (1..NCand) of the candidates whose last literal is Lit (after the
+%   literals of the ancestors), Kids a forest of the literals that follow.
+%   Every candidate number ends exactly once.  Counts is in candidate
+%   number order.
+
+tilde_score_pack(_, _, _, _, 0, []) :- !.
+tilde_score_pack(Data, Node, Path, Forest, NCand, Counts) :-
+    must_be(list, Forest),
+    number_forest(Forest, [1], 2, NNodes, Kids, Anc0, []),
+    score_pack(Data, Node, Path, NCand, NNodes, Kids, Anc0, Counts).
+
+number_forest([], _, J, J, [], A, A).
+number_forest([p(L, Ends, Sub)|Ps], Ancs, J0, J, [n(J0, L, Ends, Kids, Under)|Ns], A0, A) :-
+    Ancs1 = [J0|Ancs],
+    findall(I-Ancs1, member(I, Ends), EndAnc),
+    append(EndAnc, A1, A0),
+    J1 is J0 + 1,
+    number_forest(Sub, Ancs1, J1, J2, Kids, A1, A2),
+    foldl(node_under, Kids, Ends, Under0),
+    sort(Under0, Under),
+    number_forest(Ps, Ancs, J2, J, Ns, A2, A).
+
+node_under(n(_, _, _, _, U), U0, U1) :-
+    append(U, U0, U1).
+
+score_pack(Data, Node, Path, NCand, NNodes, Kids, Anc0, Counts) :-
+    node_set(Data, Node, Pairs),
+    n_classes(Data, NC),
     varnumbers(k('$VAR'(0), Path, Kids), k(K, Path1, Kids1)),
     tilde_stored_conj(Data, K, Path1, PathGoal),
     resolve_goals(Kids1, Data, K, Kids2),
@@ -283,6 +317,16 @@ count_covered_guarded(Data, Pairs, NC, Counts) :-
 tilde_score_timed(Data, Node, Path, Cands, Counts, Seconds) :-
     get_time(T0),
     tilde_score(Data, Node, Path, Cands, Counts),
+    get_time(T1),
+    Seconds is T1 - T0.
+
+%!  tilde_score_pack_timed(+Data, +Node, +Path, +Forest, +NCand, -Counts, -Seconds) is det.
+%
+%   As tilde_score_pack/6; Seconds as in tilde_score_timed/6.
+
+tilde_score_pack_timed(Data, Node, Path, Forest, NCand, Counts, Seconds) :-
+    get_time(T0),
+    tilde_score_pack(Data, Node, Path, Forest, NCand, Counts),
     get_time(T1),
     Seconds is T1 - T0.
 

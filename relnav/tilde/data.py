@@ -65,6 +65,8 @@ class Dataset:
     engine: Any
     background: list = field(default_factory=list)   # ("file", path) / ("clauses", terms)
     n_facts: int = 0
+    #: Score a node's candidates as one query pack (False: one query per candidate).
+    query_packs: bool = True
     #: Notes about how the files were read (e.g. keys skipped for want of a class).
     notes: list = field(default_factory=list)
     _consts: dict = field(default_factory=dict)
@@ -237,10 +239,23 @@ class Dataset:
                          Is=[int(i) for i in ids])
 
     def score(self, node: int, path: tuple, cands: list[tuple]) -> np.ndarray:
-        """Per-class counts of the node's examples covered by ``path + c`` for every candidate."""
+        """Per-class counts of the node's examples covered by ``path + c`` for every candidate.
+
+        One query pack (``relnav_coverage``): the candidates go to Prolog as
+        the forest of their literals, so a literal shared by several
+        candidates (a literal and its lookahead extensions) is sent and
+        proved once.  With ``query_packs = False`` every candidate's query
+        is proved on its own (the reference the benchmark compares with).
+        """
         t0 = time.perf_counter()
-        r = self.engine.once("relnav_tilde:tilde_score_timed(D, N, P, Cs, R, T)", D=self.module,
-                             N=node, P=list(path), Cs=[list(c) for c in cands])
+        if self.query_packs:
+            r = self.engine.once("relnav_tilde:tilde_score_pack_timed(D, N, P, F, K, R, T)",
+                                 D=self.module, N=node, P=list(path), F=candidate_forest(cands),
+                                 K=len(cands))
+        else:
+            r = self.engine.once("get_time(T0), relnav_tilde:tilde_score_per_candidate(D, N, P, "
+                                 "Cs, R), get_time(T1), T is T1 - T0", D=self.module, N=node,
+                                 P=list(path), Cs=[list(c) for c in cands])
         self.profile["score_calls"] += 1
         self.profile["score_seconds"] += time.perf_counter() - t0
         self.profile["prolog_seconds"] += float(r["T"])
@@ -273,6 +288,30 @@ class Dataset:
         """Forget the data (the module's facts and node sets)."""
         self.free_nodes()
         self.engine.once("relnav_tilde:tilde_drop(D)", D=self.module)
+
+
+def candidate_forest(cands: Sequence[tuple]) -> list:
+    """The candidates as a forest of their literals (``relnav_coverage:tilde_score_pack/6``).
+
+    ``p(Lit, Ends, Kids)``: ``Ends`` are the numbers (from 1) of the
+    candidates whose last literal this is, ``Kids`` the literals that follow.
+    """
+    root: dict = {}
+    for i, cand in enumerate(cands, 1):
+        level = root
+        last = len(cand) - 1
+        for j, lit in enumerate(cand):
+            node = level.get(lit)
+            if node is None:
+                node = level[lit] = ([], {})
+            if j == last:
+                node[0].append(i)
+            level = node[1]
+
+    def build(level: dict) -> list:
+        return [Compound("p", (lit, ends, build(kids))) for lit, (ends, kids) in level.items()]
+
+    return build(root)
 
 
 def _check_language(ds: Dataset) -> None:

@@ -233,6 +233,127 @@ def ace_mutagenesis(n: int, seed: int = 0, noise: float = 0.03, min_atoms: int =
     return settings, "\n".join(lines) + "\n", bg
 
 
+#: Mutagenesis's 9 elements and 37 atom types (the types of each element as in the data).
+MUTA_TYPES = {
+    "c": (10, 14, 16, 19, 21, 22, 25, 26, 27, 28, 29, 35, 36, 41, 50, 51, 194, 195),
+    "h": (1, 3, 8), "n": (31, 32, 34, 38, 52, 72), "o": (40, 42, 45, 49),
+    "cl": (93,), "br": (94,), "f": (92,), "i": (95,), "s": (230, 232),
+}
+MUTA_ELEMENTS = tuple(sorted(MUTA_TYPES))
+MUTA_ATYPES = tuple(sorted(t for ts in MUTA_TYPES.values() for t in ts))
+MUTA_BTYPES = (1, 2, 3, 4, 5, 7)
+
+
+def ace_mutagenesis_keys(n: int = 230, seed: int = 0, noise: float = 0.2,
+                         unknown_keys: int = 8) -> tuple[str, str, str]:
+    """Mutagenesis in the shape of ACE's own files (key layout, target in the background).
+
+    ``.kb``: per molecule ``atm(M, A, Element, Type, Charge)`` (5 arguments;
+    9 elements, 37 atom types), ``bond(M, A1, A2, BondType)`` (each bond
+    once), ``lumo/2``, ``logp/2``, ``ind1/2``, ``inda/2``; no target facts.
+    ``.s``: no ``classes/1``; ``predict(active(+M, -C))``; untyped
+    ``type(eq(X, Y))``; ``rmode``s with constant lists of all elements and
+    all atom types; two lookaheads over ``bond/4`` adding the element or
+    the type of the bonded atom; ``max_lookahead(1)``.  ``.bg``: the numeric
+    ``activity/2`` of every molecule, plus ``unknown_keys`` molecules the
+    ``.kb`` never mentions; ``active(M, pos)``/``active(M, neg)`` defined
+    from it; ``eq/2``; a helper ``ring_atom/2`` written with a disjunction.
+
+    The concept: active iff a nitrogen of type 38 is doubly bonded to an
+    oxygen of type 40, or ``lumo =< -1.4`` and ``ind1 = 1``; labels flipped
+    with probability ``noise``.
+    """
+    rng = np.random.default_rng(seed)
+    el_list = "[" + ",".join(MUTA_ELEMENTS) + "]"
+    ty_list = "[" + ",".join(str(t) for t in MUTA_ATYPES) + "]"
+    bt_list = "[" + ",".join(str(t) for t in MUTA_BTYPES) + "]"
+    settings = "\n".join([
+        "% Mutagenesis, 230 molecules (key layout; the target is defined in the background).",
+        "load(key).",
+        "talking(0).",
+        "use_packs(ilp).",
+        "tilde_mode(classify).",
+        "output_options([c45,prolog]).",
+        "predict(active(+M,-C)).",
+        "typed_language(yes).",
+        "type(active(mol,class)).",
+        "type(atm(mol,atomid,element,atype,charge)).",
+        "type(bond(mol,atomid,atomid,btype)).",
+        "type(lumo(mol,energy)).",
+        "type(logp(mol,hydro)).",
+        "type(ind1(mol,ind)).",
+        "type(inda(mol,ind)).",
+        "type(ring_atom(mol,atomid)).",
+        "type(eq(X,Y)).",
+        f"rmode(10: atm(+M,+-A,#{el_list},-T,-Ch)).",
+        f"rmode(10: atm(+M,+-A,-E,#{ty_list},-Ch)).",
+        f"rmode(10: bond(+M,+A1,+-A2,#{bt_list})).",
+        "rmode(3: ring_atom(+M,+A)).",
+        "rmode(1: (lumo(+M,-L), +L =< #)).",
+        "rmode(1: (logp(+M,-P), +P >= #)).",
+        "rmode(1: (ind1(+M,-I), eq(+I,#[0,1]))).",
+        "rmode(1: (inda(+M,-I), eq(+I,#[0,1]))).",
+        f"lookahead(bond(M,A1,A2,_), atm(M,A2,#{el_list},_,_)).",
+        f"lookahead(bond(M,A1,A2,_), atm(M,A2,_,#{ty_list},_)).",
+        "lookahead(atm(_,_,_,_,Ch), +Ch >= #).",
+        "max_lookahead(2).",
+        "minimal_cases(4).",
+        "heuristic(gainratio).",
+        "pruning(c45).",
+        "confidence_level(0.25).",
+        "granularity(4).", ""])
+    els = list(MUTA_ELEMENTS)
+    probs = np.array([{"c": 0.5, "h": 0.3, "n": 0.06, "o": 0.1}.get(e, 0.008) for e in els])
+    probs = probs / probs.sum()
+    kb, acts = [], []
+    for k in range(1, n + 1):
+        m = f"d{k}"
+        na = int(rng.integers(14, 38))
+        elem = list(rng.choice(els, size=na, p=probs))
+        types = [int(rng.choice(MUTA_TYPES[e])) for e in elem]
+        bonds: dict[tuple[int, int], int] = {}
+        for i in range(1, na):
+            bonds[(int(rng.integers(0, i)), i)] = int(rng.choice([1, 1, 7, 7, 7, 2, 3, 4, 5]))
+        for _ in range(na // 6):
+            i, j = sorted(int(x) for x in rng.choice(na, size=2, replace=False))
+            bonds.setdefault((i, j), int(rng.choice([1, 7])))
+        if rng.random() < 0.35:                     # a nitro group: N (type 38) = O (type 40)
+            i, j = (int(x) for x in rng.choice(na, size=2, replace=False))
+            elem[i], types[i], elem[j], types[j] = "n", 38, "o", 40
+            bonds[(min(i, j), max(i, j))] = 2
+            if i > j:                                # the bond is written from the nitrogen
+                bonds.pop((j, i), None)
+                bonds[(i, j)] = 2
+        nitro = any(t == 2 and types[a] == 38 and types[b] == 40 for (a, b), t in bonds.items())
+        lumo = round(float(rng.uniform(-3.0, -0.5)), 3)
+        ind1 = int(rng.random() < 0.5)
+        act = nitro or (lumo <= -1.4 and ind1 == 1)
+        if rng.random() < noise:
+            act = not act
+        activity = round(float(rng.uniform(0.1, 3.0)) * (1 if act else -1), 2)
+        acts.append((m, activity))
+        kb += [f"lumo({m},{lumo}).", f"logp({m},{round(float(rng.uniform(0.5, 7.0)), 2)}).",
+               f"ind1({m},{ind1}).", f"inda({m},{int(rng.random() < 0.15)})."]
+        charge = [round(float(rng.normal(0.0, 0.25)), 3) for _ in range(na)]
+        kb += [f"atm({m},{m}_{i},{e},{t},{c})."
+               for i, (e, t, c) in enumerate(zip(elem, types, charge))]
+        kb += [f"bond({m},{m}_{a},{m}_{b},{t})." for (a, b), t in sorted(bonds.items())]
+    for u in range(unknown_keys):                    # molecules the .kb never mentions
+        acts.append((f"e{u + 1}", round(float(rng.uniform(-3.0, 3.0)), 2)))
+    bg = "\n".join([
+        "% Mutagenesis background: the log mutagenicity of each molecule, and the",
+        "% classes defined from it (ACE's key layout: no target facts in the .kb).",
+        "active(M, pos) :- activity(M, A), A > 0.",
+        "active(M, neg) :- activity(M, A), A =< 0.",
+        "",
+        "eq(X, Y) :- X = Y.",
+        "",
+        "% an atom in an aromatic ring (bond type 7), whichever end of the bond it is",
+        "ring_atom(M, A) :- bond(M, A, _, 7) ; bond(M, _, A, 7).",
+        ""] + [f"activity({m},{a})." for m, a in acts]) + "\n"
+    return settings, "\n".join(kb) + "\n", bg
+
+
 def write_dataset(directory: str | Path, name: str, data: tuple) -> Path:
     """Write ``name.s``, ``name.kb`` (and ``name.bg``) into ``directory``; returns the .s path."""
     d = Path(directory)
