@@ -11,10 +11,35 @@
 2. ACE-layout data sets (Bongard in both layouts, mutagenesis-style
    models): load and induction time, tree size, training and held-out
    accuracy.
-3. Navigation: 10^4 (local interpretation, action) examples from the optimal
+3. Mutagenesis-sized (issue 15): :func:`relnav.tilde.synth.ace_mutagenesis_keys`,
+   230 molecules, about 13,500 facts (5-argument ``atm/5``), modes with constant
+   lists of 9 elements and 37 atom types, two lookaheads over ``bond/4`` and a
+   charge threshold (``max_lookahead(2)``), about 10^5 candidates.  Prints the
+   induction time, candidates and coverage calls with query packs, and, in the
+   same process, the old per-candidate path (one compiled query
+   ``Path, Candidate`` per candidate, run over the node's examples) on the
+   candidates of the root and of the tree's first two test nodes (the whole
+   induction that way takes minutes: 434 s against 5.1 s on a loaded machine),
+   with the ratio; both give the same counts and the same tree.  Target: <= 4.4 s
+   (ACE's time on the real set).
+
+   Profile.  SWI-Prolog's ``profile/1`` of the per-candidate path on 600
+   candidates of the node ``atm(A,B,C,40,D), D>=0.344`` over the 230 molecules:
+   138,000 calls of ``'$tilde_key'/2`` and 146,129 of ``atm/6`` (600 x 230: the
+   node's path is proved again for every candidate and example, with all its
+   solutions when the candidate fails), 122,132 of ``>=/2``, 600 assert/erase
+   (1.1 %); 82 % of the time is the per-candidate loop's own calls of the
+   compiled queries.  The query pack proves the path once per example and
+   stops as soon as every candidate is decided.  cProfile of the whole
+   induction with packs: the scoring inside Prolog ~45 %, writing and parsing
+   the candidates' text at the bridge ~30 % (cut from ~45 % by sending the
+   forest of literals instead of each candidate's full list), generating the
+   candidates in Python (``refine.candidates``) ~25 %.  The machine is shared:
+   absolute times vary with its load, the ratios measured in one run do not.
+4. Navigation: 10^4 (local interpretation, action) examples from the optimal
    traces of generated buildings, learned with the bundled navigation bias.
    Target: <= 10 s.
-4. Per-decision latency of a learned :class:`TreePolicy` next to a trivial
+5. Per-decision latency of a learned :class:`TreePolicy` next to a trivial
    bridge query (``true``).  Target: <= 3x.
 """
 from __future__ import annotations
@@ -114,6 +139,60 @@ def ace_layouts(seed: int = 0) -> list[dict]:
     return rows
 
 
+def mutagenesis(seed: int = 0) -> dict:
+    """Induction on the Mutagenesis-sized set with query packs; per-candidate baseline on 3 nodes."""
+    from relnav.tilde import synth
+    from relnav.tilde.data import Dataset
+    from relnav.tilde.learner import TreeLearner
+    from relnav.tilde.refine import Context, candidates
+    from relnav.tilde.tree import Node
+
+    with tempfile.TemporaryDirectory() as d:
+        t0 = time.perf_counter()
+        ds = Dataset.from_ace(synth.write_dataset(d, "muta", synth.ace_mutagenesis_keys(230, seed)))
+        load = time.perf_counter() - t0
+        m = TreeLearner().fit(ds)
+        s = m.summary()
+        # the root and its first two test nodes on the yes side, scored both ways
+        nodes, t = [], m.unpruned_tree_
+        path, ctx = ds.root_path(), Context(var_types=dict(ds.key_types()),
+                                            path=frozenset(ds.root_path()), next_var=2)
+        while isinstance(t, Node) and len(nodes) < 3:
+            nodes.append((path, ctx))
+            vt = {**ctx.var_types, **dict(t.new_vars)}
+            nv = max([ctx.next_var] + [v + 1 for v, _ in t.new_vars])
+            uses = {**ctx.mode_uses, t.mode: ctx.mode_uses.get(t.mode, 0) + 1}
+            path = path + tuple(t.conj)
+            ctx = Context(var_types=vt, mode_uses=uses, path=ctx.path | frozenset(t.conj), next_var=nv)
+            t = t.yes
+        pack_s = base_s = 0.0
+        n_cands = 0
+        for i, (p, c) in enumerate(nodes):
+            cands = [x.lits for x in candidates(ds.settings, c, ds.constants, ds.thresholds)]
+            n_cands += len(cands)
+            ds.set_node(900_000 + i, ds.ids)
+            ids = [int(x) for x in ds.ids]
+            ds.set_node(900_000 + i, ids)
+            ds.query_packs = True
+            t0 = time.perf_counter()
+            a = ds.score(900_000 + i, p, cands)
+            pack_s += time.perf_counter() - t0
+            ds.query_packs = False
+            t0 = time.perf_counter()
+            b = ds.score(900_000 + i, p, cands)
+            base_s += time.perf_counter() - t0
+            ds.query_packs = True
+            assert (a == b).all(), "query pack and per-candidate counts differ"
+        ds.free_nodes()
+        ds.close()
+    return {"examples": ds.n, "facts": ds.n_facts, "load_s": load,
+            "induction_s": s["induction_seconds"], "candidates": s["candidates_evaluated"],
+            "calls": s["coverage_calls"], "prolog_s": s["coverage_prolog_seconds"],
+            "nodes": s["nodes"], "accuracy": s["training_accuracy"],
+            "sample_nodes": len(nodes), "sample_candidates": n_cands, "pack_s": pack_s,
+            "per_candidate_s": base_s, "ratio": base_s / pack_s if pack_s else float("nan")}
+
+
 def navigation(n_target: int = 10_000, seed: int = 0) -> dict:
     from relnav.buildings.generator import generate_building
     from relnav.mdp.solve import solve_world
@@ -193,7 +272,12 @@ def main(argv=None) -> int:
     ap.add_argument("--max", type=int, default=100_000, help="largest relational data set")
     ap.add_argument("--nav", type=int, default=10_000, help="navigation examples")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--only", choices=("mutagenesis",), help="run one section only")
     a = ap.parse_args(argv)
+    if a.only == "mutagenesis":
+        mu = mutagenesis(a.seed)
+        print(mu)
+        return 0
     sizes = [n for n in (100, 1_000, 10_000, 100_000) if n <= a.max]
     print("Relational (Bongard-style, key layout, 3-literal join); times in seconds, costs in us:")
     print(f"{'examples':>9} {'facts':>8} {'load':>6} {'induct':>7} {'cover':>7} {'prolog':>7} {'split':>6} "
@@ -223,6 +307,15 @@ def main(argv=None) -> int:
         print(f"{r['name']:>27} {r['examples']:>8} {r['facts']:>7} {r['load_s']:>7.2f} "
               f"{r['induction_s']:>8.2f} {r['candidates']:>6} {r['nodes']:>5} {r['train']:>6.3f} "
               f"{r['test']:>6.3f}")
+    print()
+    mu = mutagenesis(a.seed)
+    print(f"Mutagenesis-sized (synth.ace_mutagenesis_keys: {mu['examples']} molecules, {mu['facts']} "
+          f"facts): induction {mu['induction_s']:.2f} s with query packs [target <= 4.4 s], "
+          f"{mu['candidates']} candidates in {mu['calls']} coverage calls ({mu['prolog_s']:.2f} s inside "
+          f"Prolog), {mu['nodes']} nodes, training accuracy {mu['accuracy']:.4f}")
+    print(f"  same {mu['sample_candidates']} candidates of {mu['sample_nodes']} nodes (root and its "
+          f"first yes-descendants), same counts: query pack {mu['pack_s']:.2f} s, per-candidate "
+          f"queries {mu['per_candidate_s']:.2f} s, ratio {mu['ratio']:.1f} x")
     print()
     nav = navigation(a.nav, a.seed)
     print(f"Navigation: {nav['examples']} examples from {nav['buildings']} generated buildings "
