@@ -1,19 +1,22 @@
 :- module(relnav_clause_text,
           [ tilde_clause_text/2,        % +Clause, -Text
             tilde_clause_texts/2,       % +Clauses, -Texts
-            tilde_thread_clauses/3      % +Data, +Ex, -Texts
+            tilde_thread_clauses/3,     % +Data, +Ex, -Texts
+            tilde_load_program/2        % +File, +Module
           ]).
-/** <module> Clause text for the programs the tree learner writes
+/** <module> The programs the tree learner saves: their clause text, and loading them back
 
 Clauses are written on one line, quoted, ending in a full stop, with
-ACE's spacing (`p(A, b)`), for the saved programs of relnav's tree
-learner (relnav/tilde/export.py).
+spacing `p(A, b)`, for the saved programs of relnav's tree learner
+(relnav/tilde/export.py).  A saved program is loaded back as data.
 */
 
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(varnumbers)).
 :- use_module(relnav_tilde_data, [tilde_bg_clauses/2]).
+:- use_module(relnav_read, [read_data_file/3]).
+:- use_module(relnav_bridge, [data_module/1, own_predicate/2, add_module_facts/2]).
 
 %!  tilde_thread_clauses(+Data, +Ex, -Texts) is det.
 %
@@ -90,3 +93,33 @@ named_clause_text(C0, Text) :-
         format(string(Text), "~W :- ~w.", [H, Opts, BT])
     ;   format(string(Text), "~W.", [C, Opts])
     ).
+
+%!  tilde_load_program(+File, +Module) is det.
+%
+%   Load a program saved by the tree learner into the data module Module,
+%   reading it as data (relnav_read): its `:- dynamic Name/Arity`
+%   declarations (key layout: the example predicates, whose facts come from
+%   the user) declare those predicates in Module, nothing else is run; rule
+%   bodies may call the file's own and declared predicates and safe
+%   built-ins.  All or nothing: an error leaves Module as it was.
+
+tilde_load_program(File, Module) :-
+    Opts0 = [facts_only(false), dynamic_declarations(true)],
+    read_data_file(File, [check_bodies(false)|Opts0], Terms0),
+    findall(PI, ( member(t(T, _, _), Terms0), program_pi(T, PI) ), PIs0),
+    sort(PIs0, PIs),
+    read_data_file(File, [allowed(PIs)|Opts0], Terms),
+    findall(C, ( member(t(T, _, _), Terms), T \= (:- _),
+                 varnumbers_names(T, C0, _), varnumbers(C0, 0, C) ), Clauses),
+    data_module(Module),
+    forall(( member(t((:- dynamic(Spec)), _, _), Terms), spec_pi(Spec, PI) ),
+           own_predicate(Module, PI)),
+    forall(member(C, Clauses), add_module_facts(Module, [C])).
+
+program_pi((:- dynamic(Spec)), PI) :- !, spec_pi(Spec, PI).
+program_pi((H :- _), N/A) :- !, functor(H, N, A).
+program_pi(H, N/A) :- functor(H, N, A).
+
+spec_pi((A, B), PI) :- !, ( spec_pi(A, PI) ; spec_pi(B, PI) ).
+spec_pi(L, PI) :- is_list(L), !, member(X, L), spec_pi(X, PI).
+spec_pi(PI, PI).

@@ -11,7 +11,8 @@
             tilde_classify/4,           % +Data, +Rules, +Ids, -Classes
             tilde_leaf_bindings/5,      % +Data, +Node, +Path, +Options, -Scores
             tilde_native_count/4,       % +Data, +Ids, +Conj, -Count
-            tilde_program_classify/4    % +Module, +Head, +Examples, -Classes
+            tilde_program_classify/4,   % +Module, +Head, +Examples, -Classes
+            tilde_program_classify_keys/4 % +Module, +Target, +Examples, -Classes
           ]).
 /** <module> Coverage counting for relational decision trees (TILDE)
 
@@ -435,3 +436,25 @@ tilde_program_classify(M, Head, Exs, Cs) :-
 program_class(M, Head, Fs, C) :-
     G =.. [Head, Fs, C0],
     (   catch(M:G, error(_, _), fail) -> C = C0 ; C = none ).
+
+%!  tilde_program_classify_keys(+Module, +Target, +Examples, -Classes) is det.
+%
+%   Run a key-layout program loaded into Module.  Target is
+%   target(Name, Arity, KeyPos, ClassPos); Examples a list of k(Key, Facts).
+%   For each example its Facts are added to Module, the first answer C of
+%   the target for Key is taken (or `none`), and the facts are removed.
+
+tilde_program_classify_keys(M, Target, Exs, Cs) :-
+    maplist(program_key_class(M, Target), Exs, Cs).
+
+program_key_class(M, target(N, A, KP, CP), k(Key, Facts), C) :-
+    functor(G, N, A),
+    arg(KP, G, Key),
+    arg(CP, G, C0),
+    setup_call_cleanup(
+        maplist(assert_fact(M), Facts, Refs),
+        (   catch(M:G, error(_, _), fail) -> C = C0 ; C = none ),
+        maplist(erase, Refs)).
+
+assert_fact(M, F, Ref) :-
+    assertz(M:F, Ref).

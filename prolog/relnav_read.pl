@@ -27,6 +27,9 @@ Options (lists):
     first pass that collects declarations.
   - module(M): read (and write the texts) with the operators of module M
     (default relnav_read), e.g. ACE's mode operators `+-` and `#`.
+  - dynamic_declarations(Bool): accept `:- dynamic Name/Arity, ...`
+    declarations (returned as terms, not run; default false), as the
+    programs of the tree learner carry them for plain Prolog.
 */
 
 :- use_module(library(error)).
@@ -106,6 +109,12 @@ bind_var_names(T0, VNs, T) :-
 check_clause(T, File, Line, _) :-
     var(T), !,
     data_error(File, Line, "a variable is not a clause"-[], T).
+check_clause((:- dynamic(Spec)), File, Line, Options) :-
+    option(dynamic_declarations(true), Options), !,
+    (   dynamic_spec(Spec)
+    ->  true
+    ;   data_error(File, Line, "a dynamic declaration needs Name/Arity indicators"-[], (:- dynamic(Spec)))
+    ).
 check_clause((:- D), File, Line, _) :- !,
     data_error(File, Line, "directive rejected (files are data; nothing in them is run)"-[], (:- D)).
 check_clause((?- D), File, Line, _) :- !,
@@ -136,6 +145,13 @@ check_clause(T, File, Line, _) :-
     (   callable(T) -> true
     ;   data_error(File, Line, "not a fact"-[], T)
     ).
+
+dynamic_spec(V) :- var(V), !, fail.
+dynamic_spec((A, B)) :- !, dynamic_spec(A), dynamic_spec(B).
+dynamic_spec(L) :- is_list(L), !, L \== [], maplist(dynamic_spec, L).
+dynamic_spec(N/A) :- atom(N), integer(A), A >= 0, \+ forbidden_head_pi(N, A).
+
+forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
 
 clause_head((H :- _), H) :- !.
 clause_head((H --> _), H) :- !.

@@ -10,7 +10,7 @@ import pytest
 
 from relnav.prolog_text import Compound
 from relnav.tilde.data import Dataset, Example
-from relnav.tilde.export import load_program, program_predict, save_model
+from relnav.tilde.export import load_program, program_predict, program_predict_keys, save_model
 from relnav.tilde.learner import TreeLearner, cross_validate
 from relnav.tilde.settings import read_settings
 from relnav.tilde import synth
@@ -129,7 +129,9 @@ def test_relational_join_with_output_variables(tmp_path):
     assert ds.layout == "keys"
     assert model.score(ds) == 1.0 and acc >= 0.97
     text = model.compact()
-    assert "inside(A,B,C)" in text and "triangle(A,B)" in text and "circle(A,C)" in text
+    # ACE's key layout: the target's line first (key A, class B), then the tree
+    assert text.startswith("bongard(A,B)\n")
+    assert "inside(A,C,D)" in text and "triangle(A,C)" in text and "circle(A,D)" in text
 
 
 def test_lookahead_needed(tmp_path):
@@ -210,6 +212,20 @@ def _swipl_classes(path, examples):
     return out.stdout.split()
 
 
+def _swipl_key_classes(path, name, keys, examples):
+    """Plain swipl: consult the program; per key assert its facts, ask name(Key, C), retract."""
+    from relnav.prolog_text import term
+    pairs = [[k, fs] for k, fs in zip(keys, examples)]
+    goal = (f"consult({term(str(path))}), forall(member([K, Fs], {term(pairs)}), "
+            f"(maplist(assertz, Fs), ({term(name)}(K, C) -> true ; C = none), writeq(C), nl, "
+            "maplist(retract, Fs)))")
+    out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "Warning" not in out.stderr, out.stderr
+    return out.stdout.split()
+
+
 SYNTH = {"bongard_keys": (lambda: synth.bongard(80, 3), lambda: synth.bongard(40, 4)),
          "lookahead_models": (lambda: synth.lookahead_graph(80, 3), lambda: synth.lookahead_graph(40, 4)),
          "numeric_models": (lambda: synth.numeric_price(60, 3), lambda: synth.numeric_price(40, 4))}
@@ -224,6 +240,14 @@ def test_synthetic_save_load_predict_and_plain_swipl(tmp_path, name):
     path = save_model(model, tmp_path / f"{name}.pl")
     want = model.predict(tds)
     facts = tds.example_facts()
+    if tds.layout == "keys":      # ACE's program: ?- bongard(Key, C). over the key's facts
+        target = model._key_target()
+        assert program_predict_keys(load_program(path), target, tds.names, facts) == want
+        if shutil.which("swipl"):
+            assert _swipl_key_classes(path, target[0], tds.names, facts) == want
+        assert model.predict(ds) == program_predict_keys(load_program(path), target, ds.names,
+                                                         ds.example_facts())
+        return
     assert program_predict(load_program(path), facts) == want
     if shutil.which("swipl"):
         assert _swipl_classes(path, facts) == want

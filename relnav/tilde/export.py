@@ -1,12 +1,17 @@
 """Saving a learned tree as a Prolog program that runs on its own.
 
-The saved ``.pl`` file is data for relnav's safe reader (no directives) and
-plain Prolog for ``swipl``: consult it and ask ``?- class(Example, C).``
-where ``Example`` is the list of the example's facts (a model's facts as
-written in the ``.kb``; in the key layout the facts with their key).  For a
-navigation policy the query is ``?- policy_action(State, A).`` with
-``State`` the list of facts of a local interpretation (see
-:mod:`relnav.tilde.navpolicy`).
+The saved ``.pl`` file is data for relnav's safe reader (no directives but
+``:- dynamic`` declarations) and plain Prolog for ``swipl``.
+
+* Key layout (:func:`key_model_text`): ACE's program itself, e.g.
+  ``bongard(A, pos) :- triangle(A, B), config(A, B, up), !.`` ...
+  ``bongard(_, neg).``, plus the background; consult it, load the facts of
+  a key and ask ``?- bongard(Key, C).``
+* Models layout and Python examples: consult it and ask
+  ``?- class(Example, C).`` where ``Example`` is the list of the example's
+  facts (a model's facts as written in the ``.kb``).  For a navigation
+  policy the query is ``?- policy_action(State, A).`` with ``State`` the
+  list of facts of a local interpretation (see :mod:`relnav.tilde.navpolicy`).
 
 Layout of a classification file::
 
@@ -112,6 +117,8 @@ def model_text(model) -> str:
 
     engine = get_engine()
     ds = model.dataset_
+    if model._key_target() is not None:
+        return key_model_text(model, engine)
     names = model.names_
     typed = [(n, a) for (n, a) in ds.settings.types]
     acc, bg, keyed = accessor_texts(engine, ds, extra=typed)
@@ -143,6 +150,99 @@ def model_text(model) -> str:
         acc_ = leaf.correct / leaf.total if leaf.total else 0.0
         out.append(f"% {num(leaf.correct)}/{num(leaf.total)}={num(acc_)}.")
     out += _support(acc, bg)
+    return "\n".join(out) + "\n"
+
+
+def _clause_names(lits: Sequence[Any], first: tuple = ()) -> dict[int, str]:
+    """A, B, ... for the variables of a clause occurring more than once, in order of appearance.
+
+    ``first`` (the key variable) comes first; variables occurring once get ``_``.
+    """
+    from .refine import var_name
+
+    order: list[int] = list(first)
+    count: dict[int, int] = {v: 1 for v in first}
+
+    def visit(t):
+        if is_qvar(t):
+            v = t.args[0]
+            if v not in count:
+                order.append(v)
+            count[v] = count.get(v, 0) + 1
+        elif isinstance(t, Compound):
+            for a in t.args:
+                visit(a)
+
+    for l in lits:
+        visit(l)
+    names: dict[int, str] = {}
+    shared = 0
+    for v in order:
+        if count[v] > 1:
+            names[v] = var_name(shared)
+            shared += 1
+        else:
+            names[v] = "_"
+    return names
+
+
+def key_model_text(model, engine) -> str:
+    """The saved program of a key-layout tree: ACE's program as plain Prolog.
+
+    ``target(A, pos) :- triangle(A, B), ..., !.`` down to the last leaf's
+    ``target(_, neg).``, then the background's clauses (except the target's
+    own, which the tree replaces), and ``:- dynamic`` declarations of the
+    example predicates so that a key whose facts lack one of them still gets
+    its class.  Query, once the key's facts are loaded (consulted or
+    asserted): ``?- target(Key, C).``
+    """
+    from .learner import _bg_terms
+    from .data import _to_prolog_vars
+
+    ds = model.dataset_
+    name, arity, kp, cp = model._key_target()
+    rules = decision_list(model.tree_)
+    clauses = []
+    for i, (path, leaf) in enumerate(rules):
+        names = _clause_names(path, (1,))
+        lits = [named(l, names) for l in path]
+        args = [Compound("$VAR", ("_",))] * arity
+        args[kp - 1] = Compound("$VAR", (names[1],))
+        args[cp - 1] = model.classes_[leaf.klass]
+        head = Compound(name, tuple(args))
+        if i < len(rules) - 1:
+            lits.append("!")
+        clauses.append(Compound(":-", (head, conj(lits))) if lits else head)
+    texts = clause_texts(engine, clauses)
+    info = engine.value("relnav_tilde:tilde_pred_info(D, E, B)", "E", D=ds.module)
+    ex_preds = sorted({(str(p.args[0]), int(p.args[1])) for p in info} - {(name, arity)})
+    bg = []
+    for t in _bg_terms(ds):
+        head = t.args[0] if isinstance(t, Compound) and t.name == ":-" and len(t.args) == 2 else t
+        hn, ha = (head.name, len(head.args)) if isinstance(head, Compound) else (head, 0)
+        if (hn, ha) != (name, arity):
+            bg.append(_to_prolog_vars(t))
+    s = model.summary()
+    target_q = f"{term(name)}(Key, Class)" if (kp, cp) == (1, 2) else f"{term(name)}/{arity}"
+    out = ["% relnav TILDE model (learning from interpretations, ACE's key layout).",
+           f"% Query, once the facts of a key are loaded: ?- {target_q}.",
+           f"% Learned from {ds.settings.path or 'Python examples'}: {ds.n} examples, "
+           f"{s['nodes']} nodes ({s['literals']} literals), training accuracy {num(s['training_accuracy'])}.",
+           "%"]
+    out += _comment_block("Compact notation of the tree:", model.compact())
+    out += _comment_block("Equivalent prolog program:", model.program())
+    out.append("")
+    if ex_preds:
+        out.append("% The example predicates: their facts are the keys' (loaded by the user).")
+        out.append(":- dynamic " + ", ".join(f"{term(n)}/{a}" for n, a in ex_preds) + ".")
+        out.append("")
+    out.append("% The decision list: the first clause whose body holds gives the class.")
+    for t, (path, leaf) in zip(texts, rules):
+        out.append(t)
+        acc_ = leaf.correct / leaf.total if leaf.total else 0.0
+        out.append(f"% {num(leaf.correct)}/{num(leaf.total)}={num(acc_)}.")
+    if bg:
+        out += ["", "% Background knowledge."] + clause_texts(engine, bg)
     return "\n".join(out) + "\n"
 
 
@@ -180,23 +280,19 @@ def save_model(model, path: str | Path) -> Path:
 
 
 def load_program(path: str | Path, engine=None) -> str:
-    """Load a saved program with the safe reader into a fresh module; returns the module."""
+    """Load a saved program as data (safe reader) into a fresh module; returns the module.
+
+    Its ``:- dynamic`` declarations (key layout) declare predicates; nothing
+    in the file is run.
+    """
     from relnav.bridge import get_engine
 
     engine = engine or get_engine()
     path = Path(path)
     if not path.exists():
         raise InputError("program file does not exist", path=str(path))
-    own = set()
-    for rt in engine.read_file(path, allow_clauses=True, check_bodies=False):
-        t = rt.term
-        head = t.args[0] if isinstance(t, Compound) and t.name == ":-" and len(t.args) == 2 else t
-        if isinstance(head, Compound):
-            own.add((head.name, len(head.args)))
-        elif isinstance(head, str):
-            own.add((head, 0))
     module = engine.new_module("program")
-    engine.load_clauses(module, path, allow_clauses=True, allowed=sorted(own))
+    engine.once("relnav_tilde:tilde_load_program(F, M)", F=str(path), M=module)
     return module
 
 
@@ -208,4 +304,21 @@ def program_predict(module: str, examples: Sequence[Sequence[Any]], engine=None,
     engine = engine or get_engine()
     cs = engine.value("relnav_tilde:tilde_program_classify(M, H, Es, Cs)", "Cs", M=module, H=head,
                       Es=[list(e) for e in examples])
+    return [None if c == "none" else c for c in cs]
+
+
+def program_predict_keys(module: str, target: tuple[str, int, int, int], keys: Sequence[Any],
+                         examples: Sequence[Sequence[Any]], engine=None) -> list:
+    """Classes a loaded key-layout program gives to each key, its facts added for the query.
+
+    ``target`` is (name, arity, key position, class position); ``examples[i]``
+    the facts of ``keys[i]`` (key as written in them); ``None`` if no class.
+    """
+    from relnav.bridge import get_engine
+
+    engine = engine or get_engine()
+    t = Compound("target", tuple(target))
+    exs = [Compound("k", (k, list(fs))) for k, fs in zip(keys, examples)]
+    cs = engine.value("relnav_tilde:tilde_program_classify_keys(M, T, Es, Cs)", "Cs", M=module,
+                      T=t, Es=exs)
     return [None if c == "none" else c for c in cs]

@@ -42,7 +42,7 @@ from .data import Dataset, Example
 from .heuristics import leaf_error, split_scores
 from .refine import Context, candidates, lit_vars
 from .settings import Settings, read_settings
-from .tree import (Leaf, Node, Tree, compact_text, decision_list, error_estimate, internal_nodes,
+from .tree import (CLASS_VAR, Leaf, Node, Tree, compact_text, decision_list, error_estimate, internal_nodes,
                    leaves, n_literals, n_nodes, program_text, variable_names)
 
 
@@ -165,7 +165,8 @@ class TreeLearner:
         self.dataset_ = ds
         self.classes_ = list(ds.classes)
         self.train_ids_ = ids
-        self.names_ = variable_names(self.tree_, tuple(ds.key_types()))
+        first = tuple(ds.key_types())
+        self.names_ = variable_names(self.tree_, first + ((CLASS_VAR,) if first else ()))
         return self
 
     def _after_fit(self, ds: Dataset) -> None:
@@ -260,13 +261,22 @@ class TreeLearner:
         return ds, ds.ids, True
 
     # -- reports ----------------------------------------------------------------------------
+    def _key_target(self):
+        """(name, arity, key position, class position) of the key layout's target, else ``None``."""
+        t = self.dataset_.settings.target
+        if self.dataset_.layout == "keys" and t is not None:
+            return (t.name, t.arity, t.key_pos, t.class_pos)
+        return None
+
     def compact(self) -> str:
+        """ACE's compact notation of the tree (key layout: the target's line first)."""
         self._check()
-        return compact_text(self.tree_, self.classes_, self.names_)
+        return compact_text(self.tree_, self.classes_, self.names_, target=self._key_target())
 
     def program(self) -> str:
+        """ACE's equivalent Prolog program (key layout: ``target(A,pos) :- ..., !.``)."""
         self._check()
-        return program_text(self.tree_, self.classes_, self.names_)
+        return program_text(self.tree_, self.classes_, self.names_, target=self._key_target())
 
     def tree_summary(self, tree: Tree | None = None) -> dict:
         """Size, training accuracy (from the leaves' counts) and C4.5 error estimate of ``tree``.

@@ -17,8 +17,12 @@ that come with ACE (no real third-party ACE data set can be installed
 here, so these stand in for them; the target concepts are known):
 
 * :func:`ace_bongard`: Bongard pictures, keys (``bongard(1,pos).``,
-  ``triangle(1,o1).``, ``config(1,o1,up).``, ``in(1,o1,o2).``) or models
-  layout; ``pos`` iff a triangle pointing up lies inside a circle;
+  ``triangle(1,o1).``, ``config(1,o1,up).``, ``in(1,o1,o2).``, no
+  ``classes/1``) or models layout; ``pos`` iff a triangle pointing up lies
+  inside a circle;
+* :func:`ace_mutagenesis_keys`: Mutagenesis in the shape of ACE's own files
+  (key layout, the target defined in the background from a numeric
+  activity, untyped ``eq/2``, lookahead over bonds with constant lists);
 * :func:`ace_mutagenesis`: molecules in the models layout with
   ``atm(Atom, Element, Type, Charge)`` and ``bond(A1, A2, Type)`` facts,
   numeric ``lumo/1`` and ``logp/1``, a background file, ``lookahead``,
@@ -120,10 +124,11 @@ def ace_bongard(n: int, seed: int = 0, layout: str = "keys", min_objects: int = 
         f"load({'key' if keys else 'models'}).",
         "talking(3).",
         "output_options([c45,prolog]).",
-        "classes([pos,neg]).",
     ]
-    if keys:
+    if keys:                       # ACE's key layout: no classes/1, the target's values
         settings.append("predict(bongard(+B,-C)).")
+    else:
+        settings.append("classes([pos,neg]).")
     settings += [
         "typed_language(yes).",
         *(["type(bongard(pic,class))."] if keys else []),

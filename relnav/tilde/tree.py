@@ -155,10 +155,23 @@ def leaf_label(leaf: Leaf, classes: list[str], names: dict[int, str]) -> str:
     return atom(classes[leaf.klass])
 
 
-def compact_text(tree: Tree, classes: list[str], names: dict[int, str] | None = None) -> str:
-    """ACE's compact notation of the tree (lines end with a newline)."""
+#: The class argument of the key layout's target, named in the compact tree's first line.
+CLASS_VAR = -1
+
+
+def compact_text(tree: Tree, classes: list[str], names: dict[int, str] | None = None,
+                 target: tuple[str, int, int, int] | None = None) -> str:
+    """ACE's compact notation of the tree (lines end with a newline).
+
+    In the key layout (``target`` = (name, arity, key position, class
+    position), positions from 1) the tree is preceded by the target with
+    its key and class variables, e.g. ``bongard(A,B)``; ``names`` must then
+    name the key variable 1 and :data:`CLASS_VAR`.
+    """
     names = names if names is not None else variable_names(tree)
     lines: list[str] = []
+    if target is not None:
+        lines.append(_target_head(target, names.get(1, "A"), names.get(CLASS_VAR, "B")))
 
     def leaf_str(l: Leaf) -> str:
         return f"[{leaf_label(l, classes, names)}] [{num(l.correct)}/{num(l.total)}]"
@@ -184,14 +197,50 @@ def compact_text(tree: Tree, classes: list[str], names: dict[int, str] | None = 
     return "\n".join(lines) + "\n"
 
 
+def _target_head(target: tuple[str, int, int, int], key: str, klass: str) -> str:
+    from ..prolog_text import atom
+
+    name, arity, kp, cp = target
+    args = ["_"] * arity
+    args[kp - 1], args[cp - 1] = key, klass
+    return f"{atom(name)}({','.join(args)})"
+
+
+def clause_names(lits: tuple, first: tuple[int, ...] = ()) -> dict[int, str]:
+    """A, B, ... for the variables of one clause in order of appearance (``first`` first)."""
+    names: dict[int, str] = {}
+    for v in first:
+        names.setdefault(v, var_name(len(names)))
+    for lit in lits:
+        for v in _all_vars(lit):
+            names.setdefault(v, var_name(len(names)))
+    return names
+
+
 def program_text(tree: Tree, classes: list[str], names: dict[int, str] | None = None,
-                 head: str = "class") -> str:
-    """ACE's "Equivalent prolog program" (the decision list, with coverage comments)."""
+                 head: str = "class", target: tuple[str, int, int, int] | None = None) -> str:
+    """ACE's "Equivalent prolog program" (the decision list, with coverage comments).
+
+    Variables are named per clause, in order of appearance (the key
+    variable first).  The head is ``class([C])`` (models layout) or, with
+    ``target`` (key layout, see :func:`compact_text`), the target with the
+    key and the class, e.g. ``bongard(A,pos)``.  A tree whose leaves are
+    actions (a navigation policy) keeps the tree's names, which its actions
+    share.
+    """
     names = names if names is not None else variable_names(tree)
     rules = decision_list(tree)
+    per_clause = all(leaf.action is None for _, leaf in rules)
     out: list[str] = []
     for i, (path, leaf) in enumerate(rules):
-        h = f"{head}([{leaf_label(leaf, classes, names)}])"
+        if per_clause:
+            names = clause_names(path, (1,) if target is not None else ())
+        if target is not None:
+            from ..prolog_text import atom
+
+            h = _target_head(target, names.get(1, "A"), atom(classes[leaf.klass]))
+        else:
+            h = f"{head}([{leaf_label(leaf, classes, names)}])"
         if path:
             body = ",".join(lit_text(x, names) for x in path)
             out.append(f"{h} :- {body}" + (", !." if i < len(rules) - 1 else "."))
