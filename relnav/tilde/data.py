@@ -113,7 +113,8 @@ class Dataset:
             skipped = int(res.args[1])
             notes.append(f"{kb}: no {t.name}/{t.arity} facts; classes from the background's "
                          f"{t.name}/{t.arity} for {int(res.args[0])} keys"
-                         + (f"; {skipped} keys without an answer skipped" if skipped else ""))
+                         + (f"; {skipped} key{'' if skipped == 1 else 's'} without an answer "
+                            "skipped" if skipped else ""))
         classes = [str(c) for c in engine.value("relnav_tilde:tilde_classes(D, Cs)", "Cs", D=module)]
         if len(classes) < 1:
             raise InputError("the knowledge base gives no class to any example", path=str(kb))
