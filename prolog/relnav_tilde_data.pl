@@ -402,6 +402,10 @@ tilde_example_facts(Data, Ids, Lists) :-
     findall(N/A1, ( keyed(Data, N/A), A1 is A + 1 ), Ps),
     maplist(example_facts(Data, Ps), Ids, Lists).
 
+%   A background fact of a keyed predicate (stored with a variable for the
+%   example) unifies with every example's number: it is not the example's.
 example_facts(Data, Ps, Id, Facts) :-
     findall(F, ( member(N/A1, Ps), functor(S, N, A1), arg(1, S, Id),
-                 clause(Data:S, true), S =.. [N, _|Args], F =.. [N|Args] ), Facts).
+                 clause(Data:S, true, Ref),
+                 clause(Data:Own, true, Ref), arg(1, Own, K), integer(K),
+                 S =.. [N, _|Args], F =.. [N|Args] ), Facts).

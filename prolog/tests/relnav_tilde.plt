@@ -1,4 +1,5 @@
-% plunit tests of relnav_tilde (coverage counting) and relnav_policy.
+% plunit tests of the tree learner's modules (relnav_tilde_data, relnav_ace_read,
+% relnav_coverage, relnav_clause_text, through the relnav_tilde facade) and relnav_policy.
 % Run: cd prolog/tests && swipl -g run_tests -t halt relnav_tilde.plt
 
 :- use_module('../relnav_bridge').
@@ -106,3 +107,114 @@ test(empty_kb_names_last_line, throws(relnav_error(input, _, 2, _, _))) :-
     tilde_load_kb(F, plt_empty, none, _).
 
 :- end_tests(relnav_tilde).
+
+tmp_text(Text, F) :-
+    tmp_file_stream(text, F, S),
+    format(S, "~w", [Text]),
+    close(S).
+
+:- begin_tests(relnav_tilde_data).
+
+test(open_classes_in_order_of_first_appearance) :-
+    D = plt_open,
+    tilde_new_data(D, []),
+    tilde_add_examples(D, [e([p(1)], b), e([p(2)], a), e([], b)], Ids),
+    assertion(Ids == [1, 2, 3]),
+    tilde_classes(D, Cs),
+    assertion(Cs == [b, a]),
+    tilde_examples(D, Rows),
+    assertion(Rows == [ex(1, 1, 1), ex(2, 2, 2), ex(3, 1, 3)]).
+
+test(fixed_classes_reject_others, error(domain_error(class_in([a]), z))) :-
+    tilde_new_data(plt_fixed, [a]),
+    tilde_add_examples(plt_fixed, [e([], z)], _).
+
+test(background_threads_the_example) :-
+    D = plt_thread,
+    tilde_new_data(D, [y, n]),
+    tilde_add_examples(D, [e([w(g)], y), e([], n)], _),
+    tilde_add_background(D, [(h('$VAR'('X')) :- w('$VAR'('X'))), c(1)]),
+    tilde_keyed(D, K), msort(K, KS),
+    assertion(KS == [h/1, w/1]),
+    tilde_stored(D, 1, h(V), S),
+    assertion(S == h(1, V)),
+    assertion(D:h(1, g)), assertion(\+ D:h(2, _)), assertion(D:c(1)).
+
+:- end_tests(relnav_tilde_data).
+
+:- begin_tests(relnav_ace_read).
+
+test(settings_with_mode_operators) :-
+    tmp_text("rmode(worn(+-X)).\nrmode(atm(+A, #[c, n])).\n", F),
+    tilde_read_settings(F, Ts),
+    Ts = [t(T1, 1, X1), t(T2, 2, _)],
+    assertion(T1 == rmode(worn(+-('$VAR'('X'))))),
+    assertion(X1 == "rmode(worn(+-X))"),
+    assertion(T2 = rmode(atm(+('$VAR'('A')), #([c, n])))).
+
+test(settings_directive_rejected, throws(relnav_error(input, _, 1, _, _))) :-
+    tmp_text(":- halt.\n", F),
+    tilde_read_settings(F, _).
+
+test(key_layout_target_in_background) :-
+    D = plt_keys,
+    tilde_new_data(D, []),
+    tmp_text("score(k1, 3).\nscore(k2, -1).\ncolour(k3, red).\nscore(k4, 2).\n", KB),
+    tilde_load_kb(KB, D, target(t, 2, 1, 2), info(keys, 4, _)),
+    tmp_text("t(K, pos) :- score(K, S), S > 0.\nt(K, neg) :- score(K, S), S =< 0.\nscore(z9, 1).\n", BG),
+    tilde_load_bg(BG, D),
+    tilde_resolve_targets(D, resolved(N, Skipped, _)),
+    assertion(N-Skipped == 3-1),
+    tilde_classes(D, Cs), assertion(Cs == [pos, neg]),
+    tilde_examples(D, Rows),
+    assertion(Rows == [ex(1, 1, k1), ex(2, 2, k2), ex(3, 1, k4)]),
+    tilde_example_facts(D, [3], [Fs]),
+    assertion(Fs == [score(k4, 2)]).
+
+test(key_layout_target_undefined, throws(relnav_error(input, _, _, _, _))) :-
+    D = plt_keys2,
+    tilde_new_data(D, []),
+    tmp_text("score(k1, 3).\n", KB),
+    tilde_load_kb(KB, D, target(t, 2, 1, 2), _),
+    tilde_resolve_targets(D, _).
+
+:- end_tests(relnav_ace_read).
+
+:- begin_tests(relnav_coverage).
+
+test(pack_equals_per_candidate_with_errors) :-
+    D = plt_err,
+    tilde_new_data(D, [p, n]),
+    tilde_add_examples(D, [e([v(a), v(5)], p), e([v(5), v(a)], p), e([v(1)], n), e([], n)], _),
+    tilde_set_node(D, 1, [1, 2, 3, 4]),
+    Cands = [[v('$VAR'(1)), '$VAR'(1) > 3], [v('$VAR'(1))], [v('$VAR'(1)), '$VAR'(1) > 0]],
+    tilde_score(D, 1, [], Cands, C1),
+    tilde_score_per_candidate(D, 1, [], Cands, C2),
+    assertion(C1 == C2),
+    % example 1 meets the error (a > 3) before its solution 5 > 3: not covered
+    assertion(C1 == [[1, 0], [2, 1], [1, 1]]).
+
+test(pack_forest) :-
+    mach(D),
+    tilde_set_node(D, 1, [1, 2, 3, 4]),
+    F = [p(worn('$VAR'(1)), [1], [p(not_replaceable('$VAR'(1)), [2], [])])],
+    tilde_score_pack(D, 1, [], F, 2, Cs),
+    assertion(Cs == [[1, 2, 0], [0, 2, 0]]).
+
+:- end_tests(relnav_coverage).
+
+:- begin_tests(relnav_clause_text).
+
+test(load_program_with_dynamic_declarations) :-
+    tmp_text(":- dynamic tri/2.\nt(A, pos) :- tri(A, _), !.\nt(_, neg).\n", F),
+    M = plt_prog,
+    tilde_load_program(F, M),
+    assertion(M:t(k, neg)),
+    assertz(M:tri(k, o1)),
+    assertion(M:t(k, pos)).
+
+test(load_program_other_directive, throws(relnav_error(input, _, 1, _, _))) :-
+    tmp_text(":- shell(ls).\nt(_, neg).\n", F),
+    tilde_load_program(F, plt_prog2).
+
+:- end_tests(relnav_clause_text).
