@@ -93,6 +93,25 @@ def test_cross_validation(mach):
     assert cv["folds"] == 3 and cv["nodes"] >= 1 and cv["seconds"] >= 0
 
 
+def test_cross_validation_clones_the_learner(mach):
+    """scikit-learn's rule: the caller's learner is not refitted; fitted state ends with _."""
+    ds, model = mach
+    before = (model.compact(), model.train_ids_.tolist())
+    unfitted = TreeLearner(min_cases=1)
+    cross_validate(model, ds, k=3, seed=2)
+    cross_validate(unfitted, ds, k=3, seed=2)
+    assert (model.compact(), model.train_ids_.tolist()) == before
+    assert not hasattr(unfitted, "tree_")
+    fitted = {k for k in vars(model) if not k.startswith("__")} - set(TreeLearner._PARAMS)
+    assert fitted and all(k.endswith("_") for k in fitted), sorted(fitted)
+
+
+def test_package_facade():
+    import relnav.tilde as tilde
+    assert set(tilde.__all__) >= {"TreeLearner", "Dataset", "cross_validate", "save_model"}
+    assert all(hasattr(tilde, name) for name in tilde.__all__)
+
+
 def test_round_trip_safe_reader(mach, tmp_path):
     ds, model = mach
     path = save_model(model, tmp_path / "mach.pl")

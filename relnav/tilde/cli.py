@@ -86,7 +86,6 @@ def cmd_tilde(args) -> int:
         out["cv"] = cross_validate(TreeLearner(heuristic=getattr(args, "heuristic", None),
                                                min_cases=getattr(args, "min_cases", None)),
                                    ds, k=k, seed=args.seed).as_dict()
-        learner.fit(ds)
     if args.json:
         print(json.dumps(out, indent=2))
     else:

@@ -137,7 +137,7 @@ class TreeLearner:
         if len(ids) == 0:
             raise InputError("the example set is empty", path=ds.settings.path)
         t0 = time.perf_counter()
-        self._ds, self._s, self._opts = ds, s, opts
+        self.dataset_, self.settings_, self.options_ = ds, s, opts
         self._next_node = 1
         self._next_var = 1 + len(ds.key_types())
         self.n_candidates_ = 0
@@ -158,6 +158,7 @@ class TreeLearner:
             self.tree_ = tree
             self._after_fit(ds)
         finally:
+            del self._next_node, self._next_var          # scratch of one fit
             if not getattr(self, "_keep_nodes", False):
                 ds.free_nodes()
         self.induction_seconds_ = time.perf_counter() - t0
@@ -181,16 +182,16 @@ class TreeLearner:
         return Leaf(counts=counts, klass=int(np.argmax(counts)), node_id=node)
 
     def _grow(self, node: int, path: tuple, ctx: Context, counts: np.ndarray, depth: int) -> Tree:
-        o = self._opts
+        o, ds = self.options_, self.dataset_
         n = counts.sum()
         if (np.count_nonzero(counts) <= 1 or n < 2 * o["min_cases"]
                 or (o["max_depth"] is not None and depth >= o["max_depth"])):
             return self._leaf(counts, node)
         ctx.next_var = self._next_var
-        cands = candidates(self._s, ctx, self._ds.constants, self._ds.thresholds)
+        cands = candidates(self.settings_, ctx, ds.constants, ds.thresholds)
         if not cands:
             return self._leaf(counts, node)
-        yes = self._ds.score(node, path, [c.lits for c in cands])
+        yes = ds.score(node, path, [c.lits for c in cands])
         self.n_candidates_ += len(cands)
         self.n_calls_ += 1
         best, score = _choose(counts, yes, o["min_cases"], o["heuristic"])
@@ -200,7 +201,7 @@ class TreeLearner:
         ties = tuple(cands[i].lits for i in np.flatnonzero(np.abs(score - score[best]) <= 1e-12)
                      if i != best)
         yid, nid = self._new_node(), self._new_node()
-        yc, nc = self._ds.split(node, path, cand.lits, yid, nid)
+        yc, nc = ds.split(node, path, cand.lits, yid, nid)
         if cand.new_vars:
             self._next_var = max(v for v, _ in cand.new_vars) + 1
         yctx = Context(var_types={**ctx.var_types, **dict(cand.new_vars)},
@@ -288,7 +289,7 @@ class TreeLearner:
         tree = self.tree_ if tree is None else tree
         n = float(sum(l.total for l in leaves(tree)))
         correct = float(sum(l.correct for l in leaves(tree)))
-        err = error_estimate(tree, self._opts["cf"])
+        err = error_estimate(tree, self.options_["cf"])
         return {"nodes": n_nodes(tree), "literals": n_literals(tree), "correct": correct,
                 "total": n, "accuracy": correct / n if n else 0.0, "c45_error_estimate": err,
                 "c45_relative_error": err / n if n else 0.0}
@@ -299,7 +300,7 @@ class TreeLearner:
         n = int(sum(l.total for l in leaves(self.tree_)))
         correct = int(sum(l.correct for l in leaves(self.tree_)))
         acc = self.score(self.dataset_, ids=self.train_ids_)
-        err = error_estimate(self.tree_, self._opts["cf"])
+        err = error_estimate(self.tree_, self.options_["cf"])
         return {"nodes": n_nodes(self.tree_), "literals": n_literals(self.tree_),
                 "training_accuracy": acc, "training_correct": correct, "training_total": n,
                 "c45_error_estimate": err, "c45_relative_error": err / n if n else 0.0,
@@ -384,11 +385,17 @@ class CVResult:
                 "seconds": float(np.sum(self.seconds)), "per_fold": self.accuracy}
 
 
+def clone(learner: TreeLearner) -> TreeLearner:
+    """A new, unfitted learner with the same hyper-parameters (scikit-learn's ``clone``)."""
+    return type(learner)(**learner.get_params())
+
+
 def cross_validate(learner: TreeLearner, ds: Dataset, k: int | str = 10, seed: int = 0) -> CVResult:
     """k-fold (or ``k="loo"``: leave-one-out) cross-validation on a data set.
 
     Folds are a seeded permutation of the examples cut into ``k`` near-equal
-    parts; every fold's tree is learned on the others and scored on it.
+    parts; every fold's tree is learned by a clone of ``learner`` (which is
+    left as it was) on the others and scored on it.
     """
     n = ds.n
     if k == "loo":
@@ -402,9 +409,9 @@ def cross_validate(learner: TreeLearner, ds: Dataset, k: int | str = 10, seed: i
     for f in folds:
         train = np.setdiff1d(ds.ids, f)
         t0 = time.perf_counter()
-        learner.fit(ds, ids=train)
+        fold = clone(learner).fit(ds, ids=train)
         res.seconds.append(time.perf_counter() - t0)
-        res.accuracy.append(learner.score(ds, ids=f))
-        res.nodes.append(n_nodes(learner.tree_))
-        res.literals.append(n_literals(learner.tree_))
+        res.accuracy.append(fold.score(ds, ids=f))
+        res.nodes.append(n_nodes(fold.tree_))
+        res.literals.append(n_literals(fold.tree_))
     return res
