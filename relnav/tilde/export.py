@@ -11,7 +11,7 @@ The saved ``.pl`` file is data for relnav's safe reader (no directives but
   ``?- class(Example, C).`` where ``Example`` is the list of the example's
   facts (a model's facts as written in the ``.kb``).  For a navigation
   policy the query is ``?- policy_action(State, A).`` with ``State`` the
-  list of facts of a local interpretation (see :mod:`relnav.tilde.navpolicy`).
+  list of facts of a local interpretation (see :mod:`relnav.navigation.treepolicy`).
 
 Layout of a classification file::
 
@@ -107,7 +107,8 @@ def accessor_texts(engine, ds, extra: Iterable[tuple[str, int]] = ()) -> tuple[l
     return clause_texts(engine, acc), bg, keyed
 
 
-def _comment_block(title: str, text: str) -> list[str]:
+def comment_block(title: str, text: str) -> list[str]:
+    """``text`` as Prolog comment lines under the comment ``title``."""
     return [f"% {title}"] + [("%   " + l).rstrip() for l in text.rstrip("\n").split("\n")] + ["%"]
 
 
@@ -138,8 +139,8 @@ def model_text(model) -> str:
            f"% Learned from {ds.settings.path or 'Python examples'}: {ds.n} examples, "
            f"{s['nodes']} nodes ({s['literals']} literals), training accuracy {num(s['training_accuracy'])}.",
            "%"]
-    out += _comment_block("Compact notation of the tree:", model.compact())
-    out += _comment_block("Equivalent prolog program (ACE's notation, the example's facts implicit):",
+    out += comment_block("Compact notation of the tree:", model.compact())
+    out += comment_block("Equivalent prolog program (ACE's notation, the example's facts implicit):",
                           model.program())
     out.append("")
     out.append(f"tilde_classes({term(list(model.classes_))}).")
@@ -149,7 +150,7 @@ def model_text(model) -> str:
         out.append(t)
         acc_ = leaf.correct / leaf.total if leaf.total else 0.0
         out.append(f"% {num(leaf.correct)}/{num(leaf.total)}={num(acc_)}.")
-    out += _support(acc, bg)
+    out += support_lines(acc, bg)
     return "\n".join(out) + "\n"
 
 
@@ -229,8 +230,8 @@ def key_model_text(model, engine) -> str:
            f"% Learned from {ds.settings.path or 'Python examples'}: {ds.n} examples, "
            f"{s['nodes']} nodes ({s['literals']} literals), training accuracy {num(s['training_accuracy'])}.",
            "%"]
-    out += _comment_block("Compact notation of the tree:", model.compact())
-    out += _comment_block("Equivalent prolog program:", model.program())
+    out += comment_block("Compact notation of the tree:", model.compact())
+    out += comment_block("Equivalent prolog program:", model.program())
     out.append("")
     if ex_preds:
         out.append("% The example predicates: their facts are the keys' (loaded by the user).")
@@ -246,7 +247,8 @@ def key_model_text(model, engine) -> str:
     return "\n".join(out) + "\n"
 
 
-def _support(acc: list[str], bg: list[str]) -> list[str]:
+def support_lines(acc: list[str], bg: list[str]) -> list[str]:
+    """The tail of a saved program: fact accessors ``acc``, background ``bg``, lookup helpers."""
     out = [""]
     if acc or bg:
         out.append("% Facts of the example (looked up in the list Ex) and background knowledge.")
