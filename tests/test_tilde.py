@@ -107,9 +107,17 @@ def test_cross_validation_clones_the_learner(mach):
 
 
 def test_package_facade():
+    import doctest
+    import sys
     import relnav.tilde as tilde
     assert set(tilde.__all__) >= {"TreeLearner", "Dataset", "cross_validate", "save_model"}
+    assert tilde.__all__ == sorted(tilde.__all__)
     assert all(hasattr(tilde, name) for name in tilde.__all__)
+    code = "import sys, relnav.tilde; print(sorted(m for m in sys.modules if m.startswith('relnav.tilde.')))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+    res = doctest.testmod(tilde)
+    assert res.attempted > 0 and res.failed == 0
 
 
 def test_round_trip_safe_reader(mach, tmp_path):

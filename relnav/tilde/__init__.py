@@ -6,13 +6,18 @@
 * :func:`save_model`, :func:`load_program`, :func:`program_predict` and
   :func:`program_predict_keys` for the saved Prolog programs;
 * :mod:`relnav.tilde.synth`: generated data sets in ACE's layouts.
-"""
-from .data import Dataset, Example
-from .export import load_program, program_predict, program_predict_keys, save_model
-from .learner import CVResult, TreeLearner, clone, cross_validate
-from .settings import Settings, read_settings
 
-__all__ = [
-    "CVResult", "Dataset", "Example", "Settings", "TreeLearner", "clone", "cross_validate",
-    "load_program", "program_predict", "program_predict_keys", "read_settings", "save_model",
-]
+The names are imported from their submodules on first use (:func:`relnav.facade.lazy_facade`):
+
+>>> from relnav.tilde import TreeLearner
+>>> TreeLearner.__module__
+'relnav.tilde.learner'
+"""
+from ..facade import lazy_facade
+
+__getattr__, __dir__, __all__ = lazy_facade(__name__, {
+    "data": ("Dataset", "Example"),
+    "export": ("load_program", "program_predict", "program_predict_keys", "save_model"),
+    "learner": ("CVResult", "TreeLearner", "clone", "cross_validate"),
+    "settings": ("Settings", "read_settings"),
+})
