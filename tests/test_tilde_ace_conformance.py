@@ -129,6 +129,12 @@ def test_target_defined_in_background():
     assert m.program().splitlines()[0] == "reading(A,pos) :- colour(A,red), !."
 
 
+def test_cli_notes_skipped_keys(capsys):
+    from relnav.tilde.cli import main
+    assert main(["tilde", str(CONF / "target_in_bg" / "sensor.s"), "--json"]) == 0
+    assert "1 key without an answer skipped" in capsys.readouterr().err
+
+
 def test_target_nowhere_is_an_error(tmp_path):
     for f in ("sensor.s", "sensor.kb"):
         shutil.copy(CONF / "target_in_bg" / f, tmp_path / f)

@@ -63,7 +63,7 @@ def cmd_tilde(args) -> int:
     from .learner import TreeLearner, cross_validate
 
     ds = Dataset.from_ace(args.settings, kb=args.kb, bg=args.bg)
-    for note in ds.settings.notes:
+    for note in ds.settings.notes + ds.notes:
         print("note: " + note, file=sys.stderr)
     for w in ds.settings.warnings:
         print("warning: " + w, file=sys.stderr)
