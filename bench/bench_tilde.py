@@ -8,7 +8,7 @@
    (root) examples in the same process (``relnav_tilde:tilde_native_count/4``,
    timed inside Prolog), and the split of the coverage time into Prolog
    evaluation and bridge overhead.  Target: ratio <= 3.
-2. ACE-layout data sets (Bongard in both layouts, mutagenesis-style
+2. ACE-layout data sets (Bongard in both layouts, 392 pictures as ACE's set, mutagenesis-style
    models): load and induction time, tree size, training and held-out
    accuracy.
 3. Mutagenesis-sized (issue 15): :func:`relnav.tilde.synth.ace_mutagenesis_keys`,
@@ -121,8 +121,8 @@ def ace_layouts(seed: int = 0) -> list[dict]:
 
     rows = []
     with tempfile.TemporaryDirectory() as d:
-        for name, gen, n in (("bongard, keys", lambda k, s: synth.ace_bongard(k, s), 700),
-                             ("bongard, models", lambda k, s: synth.ace_bongard(k, s, "models"), 700),
+        for name, gen, n in (("bongard, keys", lambda k, s: synth.ace_bongard(k, s), 392),
+                             ("bongard, models", lambda k, s: synth.ace_bongard(k, s, "models"), 392),
                              ("mutagenesis-style, models", synth.ace_mutagenesis, 300)):
             tag = name.split(",")[0].split("-")[0] + str(len(rows))
             t0 = time.perf_counter()
@@ -181,7 +181,7 @@ def mutagenesis(seed: int = 0) -> dict:
             t0 = time.perf_counter()
             b = ds.score(900_000 + i, p, cands)
             base_s += time.perf_counter() - t0
-            ds.query_packs = True
+            ds.query_packs = None
             assert (a == b).all(), "query pack and per-candidate counts differ"
         ds.free_nodes()
         ds.close()
@@ -300,7 +300,8 @@ def main(argv=None) -> int:
     print("  same candidate over the same examples, timed inside Prolog (best of 3); ratio = "
           "root/cand / native (target <= 3).")
     print()
-    print("ACE-layout data sets (relnav.tilde.synth; held-out set of the same size, next seed):")
+    print("ACE-layout data sets (relnav.tilde.synth; held-out set of the same size, next seed; "
+          "Bongard as large as ACE's, whose induction ACE reports as 0.23 s):")
     print(f"{'data set':>27} {'examples':>8} {'facts':>7} {'load s':>7} {'induct s':>8} {'cands':>6} "
           f"{'nodes':>5} {'train':>6} {'test':>6}")
     for r in ace_layouts(a.seed):

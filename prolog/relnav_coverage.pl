@@ -115,7 +115,8 @@ tilde_score_pack(Data, Node, Path, Forest, NCand, Counts) :-
 number_forest([], _, J, J, [], A, A).
 number_forest([p(L, Ends, Sub)|Ps], Ancs, J0, J, [n(J0, L, Ends, Kids, Under)|Ns], A0, A) :-
     Ancs1 = [J0|Ancs],
-    findall(I-Ancs1, member(I, Ends), EndAnc),
+    (   Sub == [] -> EA = Ancs ; EA = Ancs1 ),   % a leaf keeps no count of its own
+    findall(I-EA, member(I, Ends), EndAnc),
     append(EndAnc, A1, A0),
     J1 is J0 + 1,
     number_forest(Sub, Ancs1, J1, J2, Kids, A1, A2),
@@ -171,7 +172,8 @@ build_groups([L-Members|Gs], Ancs, J0, J, [n(J0, L, Ends, Kids, Under)|Ns], A0, 
     findall(I, member(I-[], Members), Ends),
     findall(I-Ls, ( member(I-Ls, Members), Ls \== [] ), Deeper),
     pairs_keys(Members, Under0), sort(Under0, Under),
-    findall(I-Ancs1, member(I, Ends), EndAnc),
+    (   Deeper == [] -> EA = Ancs ; EA = Ancs1 ),
+    findall(I-EA, member(I, Ends), EndAnc),
     append(EndAnc, A1, A0),
     J1 is J0 + 1,
     (   Deeper == []
@@ -180,10 +182,19 @@ build_groups([L-Members|Gs], Ancs, J0, J, [n(J0, L, Ends, Kids, Under)|Ns], A0, 
     ),
     build_groups(Gs, Ancs, J2, J, Ns, A2, A).
 
+%   resolve_goals(+Nodes, +Data, ?K, -Goals)
+%   A trie node becomes l(Goal, Ends, Safe) (no literal below it: no count
+%   of its own) or n(J, Goal, Ends, Kids, Under, Safe); Safe is `true` when
+%   Goal is a lookup of example facts, which cannot raise an error.
 resolve_goals([], _, _, []).
-resolve_goals([n(J, L, E, Ks, U)|Ns], Data, K, [n(J, Data:S, E, Ks1, U)|Ns1]) :-
+resolve_goals([n(J, L, E, Ks, U)|Ns], Data, K, [N1|Ns1]) :-
     tilde_stored(Data, K, L, S),
-    resolve_goals(Ks, Data, K, Ks1),
+    (   tilde_fact_lookup(Data, S) -> Safe = true ; Safe = false ),
+    (   Ks == []
+    ->  N1 = l(Data:S, E, Safe)
+    ;   resolve_goals(Ks, Data, K, Ks1),
+        N1 = n(J, Data:S, E, Ks1, U, Safe)
+    ),
     resolve_goals(Ns, Data, K, Ns1).
 
 node_totals(Kids, NNodes, NCand, Tot) :-
@@ -192,7 +203,9 @@ node_totals(Kids, NNodes, NCand, Tot) :-
     set_totals(Kids, Tot).
 
 set_totals([], _).
-set_totals([n(J, _, _, Ks, U)|Ns], Tot) :-
+set_totals([l(_, _, _)|Ns], Tot) :-
+    set_totals(Ns, Tot).
+set_totals([n(J, _, _, Ks, U, _)|Ns], Tot) :-
     length(U, T),
     nb_setarg(J, Tot, T),
     set_totals(Ks, Tot),
@@ -212,24 +225,49 @@ pack_example(pack(Data, K, PathGoal, Kids, Anc, Flag, Cnt, Stamp, Rem, Tot, NC),
 
 eval_nodes([], _).
 eval_nodes([N|Ns], St) :-
-    N = n(J, _, _, _, _),
-    (   decided(J, St)
-    ->  true
-    ;   eval_node(N, St)
-    ),
+    eval_node(N, St),
     eval_nodes(Ns, St).
 
-%   The bindings of G are undone (\+ \+): siblings share variable numbers.
-eval_node(n(J, G, Ends, Kids, Under), St) :-
-    \+ \+ catch(( call(G),
+%   A leaf: its candidates are covered by the first solution of its goal.
+%   An inner node: its goal's solutions are tried until every candidate
+%   below it is decided.  The bindings of a goal are undone (\+ \+):
+%   siblings share variable numbers.
+eval_node(l(G, Ends, Safe), St) :-
+    (   flagged(Ends, St)
+    ->  true
+    ;   Safe == true
+    ->  (   \+ \+ call(G) -> mark_ends(Ends, St) ; true )
+    ;   catch(( \+ \+ call(G) -> mark_ends(Ends, St) ; true ),
+              error(_, _),
+              kill(Ends, St))
+    ).
+eval_node(n(J, G, Ends, Kids, Under, Safe), St) :-
+    (   decided(J, St)
+    ->  true
+    ;   Safe == true
+    ->  \+ \+ (   call(G),
                   mark_ends(Ends, St),
                   eval_nodes(Kids, St),
                   decided(J, St)
-                -> true
-                ;  true
-                ),
-                error(_, _),
-                kill(Under, St)).
+              ->  true
+              ;   true
+              )
+    ;   \+ \+ catch(( call(G),
+                      mark_ends(Ends, St),
+                      eval_nodes(Kids, St),
+                      decided(J, St)
+                    -> true
+                    ;  true
+                    ),
+                    error(_, _),
+                    kill(Under, St))
+    ).
+
+flagged([], _).
+flagged([I|Is], St) :-
+    St = st(Id, _, _, Flag, _, _, _, _, _),
+    arg(I, Flag, Id),
+    flagged(Is, St).
 
 decided(J, st(Id, _, _, _, _, Stamp, Rem, _, _)) :-
     arg(J, Stamp, Id),

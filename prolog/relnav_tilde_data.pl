@@ -15,6 +15,7 @@
             tilde_constants/4,          % +Data, +Name/Arity, +ArgPos, -Constants
             tilde_stored/4,             % +Data, ?Key, +UserLit, -StoredLit
             tilde_stored_conj/4,        % +Data, ?Key, +UserLits, -Conj
+            tilde_fact_lookup/2,        % +Data, +StoredLit
             tilde_bg_clauses/2,         % +Data, -Clauses
             tilde_drop/1,               % +Data
             tilde_defined/2,            % +Data, -Preds
@@ -333,6 +334,20 @@ stored(Data, K, G, S) :-
     atom(G), keyed(Data, G/0), !,
     S =.. [G, K].
 stored(_, _, G, G).
+
+%!  tilde_fact_lookup(+Data, +StoredLit) is semidet.
+%
+%   StoredLit (stored form) looks up example facts only: its predicate is
+%   keyed and has no background clauses, or it is an example's name; such
+%   a call cannot raise an error.
+
+tilde_fact_lookup(_, '$tilde_key'(_, _)) :- !.
+tilde_fact_lookup(Data, S) :-
+    compound(S),
+    functor(S, N, A1),
+    A is A1 - 1,
+    keyed(Data, N/A),
+    \+ bg_pred(Data, N/A1).
 
 %!  tilde_stored_conj(+Data, ?Key, +UserLits:list, -Conj) is det.
 %

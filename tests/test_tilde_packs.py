@@ -30,8 +30,10 @@ class Checked(Dataset):
         a = Dataset.score(self, node, path, cands)
         self.query_packs = False
         b = Dataset.score(self, node, path, cands)
-        self.query_packs = True
+        self.query_packs = None
+        c = Dataset.score(self, node, path, cands)
         assert (a == b).all(), [cands[i] for i in np.flatnonzero((a != b).any(axis=1))][:3]
+        assert (a == c).all()
         Checked.calls += 1
         return a
 

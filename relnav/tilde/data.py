@@ -7,8 +7,12 @@ the class of each example as a numpy array.  Sources:
 
 * :meth:`Dataset.from_ace`: an ACE settings file plus ``.kb`` (models or
   keys layout, detected) and optional ``.bg``; the files are read and
-  stored by Prolog (``relnav_tilde:tilde_load_kb/4``), so their facts never
-  cross the bridge;
+  stored by Prolog (``relnav_ace_read``), so their facts never cross the
+  bridge.  In the key layout ``classes/1`` is optional (the classes are the
+  target's values in order of first appearance), and the target may be
+  defined by background rules instead of ``.kb`` facts: every key of a
+  ``.kb`` fact is then an example whose class is the target's first answer
+  for it; keys without an answer are skipped, with a note in ``notes``;
 * :meth:`Dataset.from_examples`: :class:`Example` objects (facts as
   :class:`~relnav.prolog_text.Compound`), one bridge call.
 """
@@ -65,8 +69,9 @@ class Dataset:
     engine: Any
     background: list = field(default_factory=list)   # ("file", path) / ("clauses", terms)
     n_facts: int = 0
-    #: Score a node's candidates as one query pack (False: one query per candidate).
-    query_packs: bool = True
+    #: Score a node's candidates as one query pack (True), one query per candidate (False),
+    #: or choose per node (None, see :meth:`score`).
+    query_packs: bool | None = None
     #: Notes about how the files were read (e.g. keys skipped for want of a class).
     notes: list = field(default_factory=list)
     _consts: dict = field(default_factory=dict)
@@ -242,17 +247,27 @@ class Dataset:
     def score(self, node: int, path: tuple, cands: list[tuple]) -> np.ndarray:
         """Per-class counts of the node's examples covered by ``path + c`` for every candidate.
 
-        One query pack (``relnav_coverage``): the candidates go to Prolog as
-        the forest of their literals, so a literal shared by several
+        As one query pack (``relnav_coverage``): the candidates go to Prolog
+        as the forest of their literals, so a literal shared by several
         candidates (a literal and its lookahead extensions) is sent and
-        proved once.  With ``query_packs = False`` every candidate's query
-        is proved on its own (the reference the benchmark compares with).
+        proved once, and the node's path once per example.  Or every
+        candidate's query proved on its own.  ``query_packs``: ``None``
+        chooses the pack when it saves many proofs (a path of three
+        literals or more, or most literals shared), ``True``/``False`` force one way.  Both
+        ways give the same counts.
         """
         t0 = time.perf_counter()
-        if self.query_packs:
+        forest = candidate_forest(cands)
+        pack = self.query_packs
+        if pack is None:
+            # the pack's bookkeeping costs a few times a compiled query's per literal; it pays
+            # when it saves many proofs: a path of three or more literals proved once instead
+            # of once per candidate, or most literals shared by candidates (lookahead)
+            pack = (len(path) - len(self.root_path()) >= 3
+                    or _forest_size(forest) < 0.5 * sum(len(c) for c in cands))
+        if pack:
             r = self.engine.once("relnav_tilde:tilde_score_pack_timed(D, N, P, F, K, R, T)",
-                                 D=self.module, N=node, P=list(path), F=candidate_forest(cands),
-                                 K=len(cands))
+                                 D=self.module, N=node, P=list(path), F=forest, K=len(cands))
         else:
             r = self.engine.once("get_time(T0), relnav_tilde:tilde_score_per_candidate(D, N, P, "
                                  "Cs, R), get_time(T1), T is T1 - T0", D=self.module, N=node,
@@ -289,6 +304,10 @@ class Dataset:
         """Forget the data (the module's facts and node sets)."""
         self.free_nodes()
         self.engine.once("relnav_tilde:tilde_drop(D)", D=self.module)
+
+
+def _forest_size(forest: list) -> int:
+    return sum(1 + _forest_size(p.args[2]) for p in forest)
 
 
 def candidate_forest(cands: Sequence[tuple]) -> list:
