@@ -34,8 +34,15 @@
    induction with packs: the scoring inside Prolog ~45 %, writing and parsing
    the candidates' text at the bridge ~30 % (cut from ~45 % by sending the
    forest of literals instead of each candidate's full list), generating the
-   candidates in Python (``refine.candidates``) ~25 %.  The machine is shared:
-   absolute times vary with its load, the ratios measured in one run do not.
+   candidates in Python (``refine.candidates``) ~25 %.  The pack's own
+   bookkeeping (a meta-call, an error handler and counters per trie node and
+   example) costs a few times a compiled query's per literal: on the small
+   Bongard and models-layout sets it was up to 3x slower than per-candidate
+   queries, so the learner picks the pack per node only where it saves many
+   proofs (``Dataset.score``: a path of three literals or more, or most
+   literals shared); both ways give the same counts.  The machine is shared:
+   absolute times vary with its load (3.4 s idle, 10-11 s at load 8 for the
+   same induction), the ratios measured in one run much less.
 4. Navigation: 10^4 (local interpretation, action) examples from the optimal
    traces of generated buildings, learned with the bundled navigation bias.
    Target: <= 10 s.
