@@ -158,7 +158,9 @@ def mutagenesis(seed: int = 0) -> dict:
         t0 = time.perf_counter()
         ds = Dataset.from_ace(synth.write_dataset(d, "muta", synth.ace_mutagenesis_keys(230, seed)))
         load = time.perf_counter() - t0
+        c0 = time.process_time()
         m = TreeLearner().fit(ds)
+        cpu = time.process_time() - c0              # Prolog runs in this process: counted too
         s = m.summary()
         # the root and its first two test nodes on the yes side, scored both ways
         nodes, t = [], m.unpruned_tree_
@@ -193,7 +195,8 @@ def mutagenesis(seed: int = 0) -> dict:
         ds.free_nodes()
         ds.close()
     return {"examples": ds.n, "facts": ds.n_facts, "load_s": load,
-            "induction_s": s["induction_seconds"], "candidates": s["candidates_evaluated"],
+            "induction_s": s["induction_seconds"], "induction_cpu_s": cpu,
+            "candidates": s["candidates_evaluated"],
             "calls": s["coverage_calls"], "prolog_s": s["coverage_prolog_seconds"],
             "nodes": s["nodes"], "accuracy": s["training_accuracy"],
             "sample_nodes": len(nodes), "sample_candidates": n_cands, "pack_s": pack_s,
@@ -318,7 +321,8 @@ def main(argv=None) -> int:
     print()
     mu = mutagenesis(a.seed)
     print(f"Mutagenesis-sized (synth.ace_mutagenesis_keys: {mu['examples']} molecules, {mu['facts']} "
-          f"facts): induction {mu['induction_s']:.2f} s with query packs [target <= 4.4 s], "
+          f"facts): induction {mu['induction_s']:.2f} s wall, {mu['induction_cpu_s']:.2f} s CPU "
+          f"[target <= 4.4 s], "
           f"{mu['candidates']} candidates in {mu['calls']} coverage calls ({mu['prolog_s']:.2f} s inside "
           f"Prolog), {mu['nodes']} nodes, training accuracy {mu['accuracy']:.4f}")
     print(f"  same {mu['sample_candidates']} candidates of {mu['sample_nodes']} nodes (root and its "

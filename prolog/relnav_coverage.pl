@@ -4,6 +4,7 @@
             tilde_score/5,              % +Data, +Node, +Path, +Candidates, -Counts
             tilde_score_pack/6,         % +Data, +Node, +Path, +Forest, +NCand, -Counts
             tilde_score_pack_timed/7,   % +Data, +Node, +Path, +Forest, +NCand, -Counts, -Seconds
+            tilde_score_pack_vars_timed/8, % +Data, +Node, ?Key, +Path, +Forest, +NCand, -Counts, -Secs
             tilde_score_timed/6,        % +Data, +Node, +Path, +Candidates, -Counts, -Seconds
             tilde_score_per_candidate/5,% +Data, +Node, +Path, +Candidates, -Counts
             tilde_split/7,              % +Data, +Node, +Path, +Cand, +Yes, +No, -YesNoCounts
@@ -128,9 +129,29 @@ node_under(n(_, _, _, _, U), U0, U1) :-
     append(U, U0, U1).
 
 score_pack(Data, Node, Path, NCand, NNodes, Kids, Anc0, Counts) :-
+    varnumbers(k('$VAR'(0), Path, Kids), k(K, Path1, Kids1)),
+    score_pack_vars(Data, Node, K, Path1, NCand, NNodes, Kids1, Anc0, Counts).
+
+%!  tilde_score_pack_vars_timed(+Data, +Node, ?Key, +Path, +Forest, +NCand, -Counts, -Seconds) is det.
+%
+%   As tilde_score_pack_timed/7 with the query's variables as Prolog
+%   variables instead of '$VAR'(N) terms (the same variable wherever the
+%   same number would be), Key the variable of '$VAR'(0), the example.
+
+tilde_score_pack_vars_timed(Data, Node, K, Path, Forest, NCand, Counts, Seconds) :-
+    get_time(T0),
+    (   NCand =:= 0
+    ->  Counts = []
+    ;   must_be(list, Forest),
+        number_forest(Forest, [1], 2, NNodes, Kids, Anc0, []),
+        score_pack_vars(Data, Node, K, Path, NCand, NNodes, Kids, Anc0, Counts)
+    ),
+    get_time(T1),
+    Seconds is T1 - T0.
+
+score_pack_vars(Data, Node, K, Path1, NCand, NNodes, Kids1, Anc0, Counts) :-
     node_set(Data, Node, Pairs),
     n_classes(Data, NC),
-    varnumbers(k('$VAR'(0), Path, Kids), k(K, Path1, Kids1)),
     tilde_stored_conj(Data, K, Path1, PathGoal),
     resolve_goals(Kids1, Data, K, Kids2),
     keysort(Anc0, Anc1), pairs_values(Anc1, AncL),

@@ -266,8 +266,13 @@ class Dataset:
             pack = (len(path) - len(self.root_path()) >= 3
                     or _forest_size(forest) < 0.5 * sum(len(c) for c in cands))
         if pack:
-            r = self.engine.once("relnav_tilde:tilde_score_pack_timed(D, N, P, F, K, R, T)",
-                                 D=self.module, N=node, P=list(path), F=forest, K=len(cands))
+            # variables as Prolog variables (_V<n>, one per number across the whole query):
+            # shorter text than '$VAR'(n) terms to write and to parse
+            conv: dict = {}
+            r = self.engine.once("relnav_tilde:tilde_score_pack_vars_timed(D, N, _K, P, F, C, R, T)",
+                                 D=self.module, N=node, _K=Var("_V0"),
+                                 P=[_as_vars(l, conv) for l in path],
+                                 F=_forest_vars(forest, conv), C=len(cands))
         else:
             r = self.engine.once("get_time(T0), relnav_tilde:tilde_score_per_candidate(D, N, P, "
                                  "Cs, R), get_time(T1), T is T1 - T0", D=self.module, N=node,
@@ -304,6 +309,27 @@ class Dataset:
         """Forget the data (the module's facts and node sets)."""
         self.free_nodes()
         self.engine.once("relnav_tilde:tilde_drop(D)", D=self.module)
+
+
+def _as_vars(t: Any, conv: dict) -> Any:
+    """``t`` with every query variable '$VAR'(n) as the Prolog variable ``_V<n>`` (memoised)."""
+    if isinstance(t, Compound):
+        out = conv.get(t)
+        if out is None:
+            if t.name == "$VAR" and len(t.args) == 1 and isinstance(t.args[0], int):
+                out = Var(f"_V{t.args[0]}")
+            else:
+                out = Compound(t.name, tuple(_as_vars(a, conv) for a in t.args))
+            conv[t] = out
+        return out
+    if isinstance(t, list):
+        return [_as_vars(a, conv) for a in t]
+    return t
+
+
+def _forest_vars(forest: list, conv: dict) -> list:
+    return [Compound("p", (_as_vars(p.args[0], conv), p.args[1], _forest_vars(p.args[2], conv)))
+            for p in forest]
 
 
 def _forest_size(forest: list) -> int:
