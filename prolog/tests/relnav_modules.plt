@@ -1,5 +1,6 @@
 % plunit test over every module of prolog/: no module calls a predicate of
-% another relnav module that the other does not export (M:G with M one of
+% another relnav module that the other does not export (a module may name its
+% own predicates qualified, e.g. for a signal handler) (M:G with M one of
 % relnav's modules and G not in M's export list; a closure M:G passed to a
 % meta-predicate such as maplist/N may take up to 7 more arguments).
 % Run: cd prolog/tests && swipl -g run_tests -t halt relnav_modules.plt
@@ -28,8 +29,9 @@ file_private_call(F, Ms, File:Line:(M:N/A)) :-
     setup_call_cleanup(open(F, read, S),
                        findall(Line-T, stream_term(S, Line, T), Terms),
                        close(S)),
+    (   module_property(Own, file(F)) -> true ; Own = none ),
     member(Line-T, Terms),
-    sub_term(X, T), nonvar(X), X = M:G, atom(M), memberchk(M, Ms), callable(G),
+    sub_term(X, T), nonvar(X), X = M:G, atom(M), M \== Own, memberchk(M, Ms), callable(G),
     functor(G, N, A),
     module_property(M, exports(E)),
     \+ ( between(0, 7, K), A1 is A + K, memberchk(N/A1, E) ).

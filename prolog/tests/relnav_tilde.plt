@@ -152,7 +152,7 @@ test(settings_with_mode_operators) :-
     assertion(X1 == "rmode(worn(+-X))"),
     assertion(T2 = rmode(atm(+('$VAR'('A')), #([c, n])))).
 
-test(settings_directive_rejected, throws(relnav_error(input, _, 1, _, _))) :-
+test(settings_directive_rejected, throws(relnav_error(unsafe, _, 1, _, _))) :-
     tmp_text(":- halt.\n", F),
     tilde_read_settings(F, _).
 
@@ -213,7 +213,7 @@ test(load_program_with_dynamic_declarations) :-
     assertz(M:tri(k, o1)),
     assertion(M:t(k, pos)).
 
-test(load_program_other_directive, throws(relnav_error(input, _, 1, _, _))) :-
+test(load_program_other_directive, throws(relnav_error(unsafe, _, 1, _, _))) :-
     tmp_text(":- shell(ls).\nt(_, neg).\n", F),
     tilde_load_program(F, plt_prog2).
 

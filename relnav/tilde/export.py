@@ -295,6 +295,7 @@ def load_program(path: str | Path, engine=None) -> str:
         raise InputError("program file does not exist", path=str(path))
     module = engine.new_module("program")
     engine.once("relnav_tilde:tilde_load_program(F, M)", F=str(path), M=module)
+    engine.note_file(module, path)          # errors raised by the program's code name the file
     return module
 
 
