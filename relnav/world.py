@@ -13,6 +13,25 @@ Prolog facts (read by the safe loader, never consulted)::
     goal_label(main).            % optional: the label the robot must reach (default main)
     success_probability(0.9).    % optional: overrides the domain's action success probability
 
+The vocabulary is :data:`WORLD_FACTS` (its one definition), and a file is
+checked against it as it is read (:func:`relnav.loading.read_world`; every
+error names the file and the line):
+
+* place names are atoms (``ro(7)`` is rejected: write ``ro('7')``); a place
+  has one label; every place another fact names is declared by a label fact;
+  a door joins two different places; a file declares at least one place;
+* ``floor/2`` takes an integer within :data:`FLOOR_BOUND`; ``pos/3`` and
+  ``rect/5`` finite numbers (integers become floats), at most one of each per
+  place (``pos/3`` wins over the centre of ``rect/5``);
+* ``goal_label/1`` names one of the labels; ``success_probability/1`` is a
+  number p with 0 < p <= 1; ``world/1``, ``start/1``, ``goal_label/1`` and
+  ``success_probability/1`` are stated at most once;
+* repeating a fact (``ro(a). ro(a).``, ``con(a, b). con(b, a).``) means
+  nothing more than stating it once;
+* the safe reader's rules hold as for every data file: no directives or
+  rules, no variables, no ``'$VAR'/1`` terms or dicts, and the bounds of
+  ``relnav_read:read_limit/2`` on depth, size and integer digits.
+
 The place vocabulary is the paper's: ``ro`` (room), ``hPass`` (horizontal
 passage: corridor, hall), ``vPass`` (vertical passage: stairs, elevator),
 ``eExit`` (emergency exit), ``main`` (entrance hall).  Offices, hotels with
@@ -29,6 +48,35 @@ from .errors import InputError
 
 #: The place labels, in the order used for reports.
 LABELS: tuple[str, ...] = ("ro", "hPass", "vPass", "eExit", "main")
+
+#: The vocabulary of a world file, its one definition: fact name -> the kinds of its
+#: arguments.  ``place`` is an atom naming a place that a label fact declares (a number
+#: is not a place name: write ``'7'``); ``floor`` an integer from ``-FLOOR_BOUND`` to
+#: ``FLOOR_BOUND``; ``number`` a finite integer or float; ``label`` one of :data:`LABELS`;
+#: ``probability`` a number p with 0 < p <= 1; ``name`` an atom.
+WORLD_FACTS: dict[str, tuple[str, ...]] = {
+    **{label: ("place",) for label in LABELS},
+    "con": ("place", "place"),
+    "floor": ("place", "floor"),
+    "pos": ("place", "number", "number"),
+    "rect": ("place", "number", "number", "number", "number"),
+    "start": ("place",),
+    "goal_label": ("label",),
+    "success_probability": ("probability",),
+    "world": ("name",),
+}
+
+#: Facts a world file may state at most once.
+WORLD_SINGLE_FACTS: tuple[str, ...] = ("start", "goal_label", "success_probability", "world")
+
+#: Floors are integers of at most this magnitude.
+FLOOR_BOUND = 1_000_000
+
+
+def world_vocabulary_text() -> str:
+    """The world vocabulary as error messages list it."""
+    others = ", ".join(f"{n}/{len(k)}" for n, k in WORLD_FACTS.items() if n not in LABELS)
+    return f"labels {', '.join(LABELS)} (one argument each); {others}"
 
 
 @dataclass(frozen=True)
@@ -53,23 +101,29 @@ class World:
     source: str | None = None
 
     def __post_init__(self) -> None:
-        for place, label in self.labels.items():
-            if label not in LABELS:
-                raise InputError(f"place {place!r} has label {label!r}, not one of {', '.join(LABELS)}",
-                                 path=self.source)
-        norm = set()
-        for a, b in self.edges:
-            for p in (a, b):
-                if p not in self.labels:
-                    raise InputError(f"con({a}, {b}) names undeclared place {p!r}", path=self.source)
-            if a == b:
-                raise InputError(f"con({a}, {b}) connects a place to itself", path=self.source)
-            norm.add((a, b) if a <= b else (b, a))
-        object.__setattr__(self, "edges", tuple(sorted(norm)))
-        for p in list(self.floors) + list(self.coords) + list(self.rects):
-            if p not in self.labels:
-                raise InputError(f"geometry or floor given for undeclared place {p!r}", path=self.source)
-        if self.start is not None and self.start not in self.labels:
+        labels = self.labels
+        if not set(labels.values()) <= set(LABELS):
+            for place, label in labels.items():
+                if label not in LABELS:
+                    raise InputError(f"place {place!r} has label {label!r}, not one of {', '.join(LABELS)}",
+                                     path=self.source)
+        edges = self.edges
+        ends = {a for a, _ in edges} | {b for _, b in edges}
+        if not ends <= labels.keys() or any(a == b for a, b in edges):
+            for a, b in edges:
+                for p in (a, b):
+                    if p not in labels:
+                        raise InputError(f"con({a}, {b}) names undeclared place {p!r}", path=self.source)
+                if a == b:
+                    raise InputError(f"con({a}, {b}) connects a place to itself", path=self.source)
+        if not (all(a < b for a, b in edges) and all(e < f for e, f in zip(edges, edges[1:]))):
+            norm = {(a, b) if a <= b else (b, a) for a, b in edges}
+            object.__setattr__(self, "edges", tuple(sorted(norm)))
+        elif not isinstance(edges, tuple):
+            object.__setattr__(self, "edges", tuple(edges))
+        for p in (self.floors.keys() | self.coords.keys() | self.rects.keys()) - labels.keys():
+            raise InputError(f"geometry or floor given for undeclared place {p!r}", path=self.source)
+        if self.start is not None and self.start not in labels:
             raise InputError(f"start({self.start}) names an undeclared place", path=self.source)
 
     # -- queries -----------------------------------------------------------
@@ -92,9 +146,19 @@ class World:
         return g
 
     def neighbours(self, place: str) -> list[str]:
-        """Places one door away from ``place``, sorted."""
-        out = [b for a, b in self.edges if a == place] + [a for a, b in self.edges if b == place]
-        return sorted(out)
+        """Places one door away from ``place``, sorted (from an index built on first use)."""
+        return list(self._adjacency().get(place, ()))
+
+    def _adjacency(self) -> dict[str, tuple[str, ...]]:
+        adj = self.__dict__.get("_adj")
+        if adj is None:
+            lists: dict[str, list[str]] = {}
+            for a, b in self.edges:
+                lists.setdefault(a, []).append(b)
+                lists.setdefault(b, []).append(a)
+            adj = {p: tuple(sorted(ns)) for p, ns in lists.items()}
+            object.__setattr__(self, "_adj", adj)
+        return adj
 
     def goals(self) -> list[str]:
         """Places carrying the goal label."""
@@ -124,7 +188,10 @@ class World:
         wname = name
         for functor, args in facts:
             key = (functor, len(args))
-            if functor in LABELS and len(args) == 1:
+            if len(WORLD_FACTS.get(functor, ())) != len(args):
+                raise InputError(f"{functor}/{len(args)} is not part of the world vocabulary "
+                                 f"(allowed: {world_vocabulary_text()})", path=source)
+            if functor in LABELS:
                 p = str(args[0])
                 if p in labels and labels[p] != functor:
                     raise InputError(f"place {p!r} has two labels: {labels[p]} and {functor}", path=source)
@@ -145,8 +212,6 @@ class World:
                 prob = float(args[0])
             elif key == ("world", 1):
                 wname = wname or str(args[0])
-            else:
-                raise InputError(f"{functor}/{len(args)} is not part of the world vocabulary", path=source)
         for p, r in rects.items():
             coords.setdefault(p, ((r[0] + r[2]) / 2, (r[1] + r[3]) / 2))
         return cls(name=wname or "world", labels=labels, edges=tuple(edges),
