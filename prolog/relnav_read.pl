@@ -38,6 +38,11 @@ Options (lists):
   - dynamic_declarations(Bool): accept `:- dynamic Name/Arity, ...`
     declarations (returned as terms, not run; default false), as the
     programs of the tree learner carry them for plain Prolog.
+  - policy_module(Bool): the file is a policy and its first term may be
+    `:- module(Name, [Name/Arity, ...])` (default false).  That directive is
+    checked (each export must be defined in the file) and dropped from the
+    terms read; a module directive anywhere else, and every other directive,
+    is still rejected.
 
 ## Bounds
 
@@ -150,7 +155,38 @@ collect(T, [T|Ts], Ts).
 read_fold(Text, File, Options, Step, A0, A) :-
     limits(Options, Lim),
     string_length(Text, N),
-    read_from(Text, N, 0, 1, File, Lim, Options, Step, A0, A).
+    (   option(policy_module(true), Options)
+    ->  read_from(Text, N, 0, 1, File, Lim, Options, lead_step(Step, File),
+                  lead(0, none, [], A0), lead(_, Dir, Heads, A)),
+        check_exports(Dir, Heads, File)
+    ;   read_from(Text, N, 0, 1, File, Lim, Options, Step, A0, A)
+    ).
+
+% lead_step(+Step, +File, +T, +Lead0, -Lead): with policy_module(true), the
+% file's first term may be its `:- module(Name, Exports)` directive (checked
+% by check_clause/4).  It is not passed on to Step (relnav loads the clauses
+% into its own data module; the name is ignored); a module directive after
+% the first term is rejected.  Lead is lead(Count, Directive, Heads, Acc).
+lead_step(Step, File, t(T, Line, X), lead(K, D0, H0, A0), lead(K1, D, H, A)) :-
+    K1 is K + 1,
+    (   T = (:- module(_, _))
+    ->  (   K =:= 0
+        ->  D = dir(T, Line), H = H0, A = A0
+        ;   data_error(unsafe, File, Line, "a module/2 directive is allowed only as the first term of a policy file"-[], T)
+        )
+    ;   D = D0,
+        clause_head(T, Head),
+        (   callable(Head) -> functor(Head, HN, HA), H = [HN/HA|H0] ; H = H0 ),
+        call(Step, t(T, Line, X), A0, A)
+    ).
+
+check_exports(none, _, _).
+check_exports(dir((:- module(M, Es)), Line), Heads, File) :-
+    forall(member(E, Es),
+           (   memberchk(E, Heads)
+           ->  true
+           ;   data_error(File, Line, "module ~q exports ~q, which the file does not define"-[M, E], (:- module(M, Es)))
+           )).
 
 limits(Options, lim(D, S, G, Big)) :-
     read_limit(max_depth, D0), option(max_depth(D), Options, D0),
@@ -524,6 +560,9 @@ check_clause((:- dynamic(Spec)), File, Line, Options) :-
     ->  true
     ;   data_error(File, Line, "a dynamic declaration needs Name/Arity indicators"-[], (:- dynamic(Spec)))
     ).
+check_clause((:- module(M, Es)), File, Line, Options) :-
+    option(policy_module(true), Options), !,
+    check_module_directive(M, Es, File, Line).
 check_clause((:- D), File, Line, _) :- !,
     data_error(unsafe, File, Line, "directive rejected (files are data; nothing in them is run)"-[], (:- D)).
 check_clause((?- D), File, Line, _) :- !,
@@ -565,6 +604,18 @@ dynamic_spec(L) :- is_list(L), !, L \== [], maplist(dynamic_spec, L).
 dynamic_spec(N/A) :- atom(N), integer(A), A >= 0, \+ forbidden_head_pi(N, A).
 
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
+
+% check_module_directive(+Name, +Exports, +File, +Line): a policy file's
+% `:- module(Name, Exports)`: Name an atom, Exports a list of Name/Arity.
+check_module_directive(M, Es, File, Line) :-
+    (   atom(M)
+    ->  true
+    ;   data_error(File, Line, "the module name must be an atom"-[], (:- module(M, Es)))
+    ),
+    (   is_list(Es), forall(member(E, Es), ( nonvar(E), E = N/A, atom(N), integer(A), A >= 0 ))
+    ->  true
+    ;   data_error(File, Line, "the export list must be a list of Name/Arity"-[], (:- module(M, Es)))
+    ).
 
 clause_head((H :- _), H) :- !.
 clause_head((H --> _), H) :- !.

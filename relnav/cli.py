@@ -112,14 +112,12 @@ def cmd_ground(args) -> int:
 
 def cmd_solve(args) -> int:
     from .loading import read_world
+    from .mdp.report import solution_data
     from .mdp.solve import solve_world
 
     w = read_world(args.world)
     sol = solve_world(w, gamma=args.gamma)
-    data = {"world": w.name, "gamma": args.gamma, "states": sol.mdp.states,
-            "iterations": sol.vi.iterations, "converged": sol.vi.converged,
-            "value": sol.place_values(), "optimal": sol.place_optimal(),
-            "unreachable": [sol.mdp.place[s] or sol.mdp.states[s] for s in sol.unreachable]}
+    data = solution_data(w.name, sol)
     if args.json:
         _print_json(data)
         return 0

@@ -2,12 +2,15 @@
 
 :func:`ground` asks ``relnav_rmdp:ground_mdp/5`` to apply the domain's
 abstract actions from the initial states to a fixpoint; Prolog writes the
-states, ground actions and transitions to one temporary file, which is parsed
-here into numpy arrays (no Python round trip per state).
+states and ground actions as text lines and the transitions as five lines of
+numbers to one temporary file, which is parsed here into numpy arrays (no
+Python round trip per state or transition).
 """
 from __future__ import annotations
 
+import itertools
 import os
+import re
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -85,52 +88,100 @@ def ground(world: World, domain: Domain | None = None, engine=None,
 
 
 def parse_ground_file(path: Path) -> GroundMDP:
-    """Parse the file written by ``ground_mdp/5`` (success lines; failures are implied)."""
+    """Parse the file written by ``ground_mdp/5`` (success transitions; failures are implied)."""
     states: list[str] = []
-    absorbing: list[int] = []
-    value: list[float] = []
     actions: list[str] = []
-    trans: list[str] = []
-    with open(path, encoding="utf-8") as fh:
-        for line in fh:
-            tag = line[0]
-            if tag == "t":
-                trans.append(line[2:])
-            elif tag == "s":
-                _, sid, ab, val, text = line.rstrip("\n").split(" ", 4)
-                if int(sid) != len(states):
-                    raise ModelError(f"ground file out of order at state {sid}")
-                states.append(text)
-                absorbing.append(int(ab))
-                value.append(float(val))
-            elif tag == "a":
-                _, aid, text = line.rstrip("\n").split(" ", 2)
-                if int(aid) != len(actions):
-                    raise ModelError(f"ground file out of order at action {aid}")
-                actions.append(text)
-    if trans:
-        ok = np.fromstring("".join(trans), dtype=float, sep=" ").reshape(-1, 5)
-    else:
-        ok = np.zeros((0, 5))
-    # each success line implies a failure: stay, probability 1 - p, reward 0
-    fail = ok[ok[:, 3] < 1.0].copy()
-    fail[:, 2] = fail[:, 0]
-    fail[:, 3] = 1.0 - fail[:, 3]
-    fail[:, 4] = 0.0
-    arr = np.concatenate([ok, fail])
+    absorbing: list[np.ndarray] = []
+    value: list[np.ndarray] = []
+    cols: list[list[np.ndarray]] = [[], [], [], [], []]
+    # read block by block: the whole text and its lines are never held at once
+    with open(path, encoding="utf-8", newline="\n") as fh:
+        for header in fh:
+            tag, _, k = header.partition(" ")
+            k = int(k)
+            if tag == "S":
+                states += _text_lines(fh, k)
+                absorbing.append(_numbers(_line(fh), k, int))
+                value.append(_numbers(_line(fh), k, float))
+            elif tag == "A":
+                actions += _text_lines(fh, k)
+            elif tag == "T":
+                for c in range(5):
+                    cols[c].append(_numbers(_line(fh), k, float if c >= 3 else int))
+            else:
+                raise ModelError(f"ground file: unexpected block {header[:40]!r}")
+    src, act, dst = (np.concatenate(c) if c else np.zeros(0, dtype=np.int64) for c in cols[:3])
+    prob, reward = (np.concatenate(c) if c else np.zeros(0) for c in cols[3:])
+    # each success implies a failure: stay, probability 1 - p, reward 0
+    fails = prob < 1.0
+    src_all = np.concatenate([src, src[fails]])
     place = [_place_of(s) for s in states]
     return GroundMDP(states=states, actions=actions,
-                     src=arr[:, 0].astype(np.int64), act=arr[:, 1].astype(np.int64),
-                     dst=arr[:, 2].astype(np.int64), prob=arr[:, 3].copy(),
-                     reward=arr[:, 4].copy(), absorbing=np.array(absorbing, dtype=bool),
-                     value=np.array(value, dtype=float), place=place)
+                     src=src_all, act=np.concatenate([act, act[fails]]),
+                     dst=np.concatenate([dst, src[fails]]),
+                     prob=np.concatenate([prob, 1.0 - prob[fails]]),
+                     reward=np.concatenate([reward, np.zeros(int(fails.sum()))]),
+                     absorbing=(np.concatenate(absorbing) if absorbing else np.zeros(0, dtype=np.int64)
+                                ).astype(bool),
+                     value=np.concatenate(value) if value else np.zeros(0), place=place)
+
+
+def _line(fh) -> str:
+    line = fh.readline()
+    if not line:
+        raise ModelError("ground file ends inside a block")
+    return line
+
+
+def _text_lines(fh, k: int) -> list[str]:
+    lines = [line[:-1] for line in itertools.islice(fh, k)]
+    if len(lines) != k:
+        raise ModelError(f"ground file: expected {k} lines, got {len(lines)}")
+    return lines
+
+
+def _numbers(line: str, k: int, kind) -> np.ndarray:
+    dtype = np.int64 if kind is int else float
+    arr = np.fromstring(line, dtype=dtype, sep=" ") if k else np.zeros(0, dtype=dtype)
+    if len(arr) != k:
+        raise ModelError(f"ground file: expected {k} numbers, got {len(arr)}")
+    return arr
+
+
+_SIMPLE_ESCAPES = {"\\": "\\", "'": "'", '"': '"', "`": "`", "n": "\n", "t": "\t", "r": "\r",
+                   "a": "\a", "b": "\b", "f": "\f", "v": "\v", "0": "\0", "e": "\x1b",
+                   "s": " "}
+_ESC = r"\\(u[0-9a-fA-F]{4}|U[0-9a-fA-F]{8}|x[0-9a-fA-F]+\\|[0-7]+\\|.)"
+_ESCAPE = re.compile(_ESC, re.S)
+_QUOTED = re.compile(r"'(?:[^'\\]|" + _ESC + r")*'", re.S)
+
+
+def _unescape(m: re.Match) -> str:
+    e = m.group(1)
+    if e[0] in "uU":
+        return chr(int(e[1:], 16))
+    if e[0] == "x" and len(e) > 1:
+        return chr(int(e[1:-1], 16))
+    if e[0] in "01234567" and e.endswith("\\"):
+        return chr(int(e[:-1], 8))
+    if e in _SIMPLE_ESCAPES:
+        return _SIMPLE_ESCAPES[e]
+    raise ModelError(f"ground file: unknown escape \\{e} in a quoted atom")
 
 
 def _place_of(state_text: str) -> str | None:
-    """``'[in(r5)]'`` -> ``'r5'``; None for states that are not a single in/1 fluent."""
-    if state_text.startswith("[in(") and state_text.endswith(")]") and state_text.count("(") == 1:
-        inner = state_text[4:-2]
-        if inner.startswith("'"):
-            return inner[1:-1].replace("\\'", "'").replace("\\\\", "\\")
-        return inner
-    return None
+    """``'[in(r5)]'`` -> ``'r5'``; None for states that are not a single in/1 fluent.
+
+    The text is SWI-Prolog's quoted writing; quoted atoms are decoded.
+    """
+    if not (state_text.startswith("[in(") and state_text.endswith(")]")):
+        return None
+    inner = state_text[4:-2]
+    if inner.startswith("'"):
+        if not _QUOTED.fullmatch(inner):
+            return None
+        body = inner[1:-1]
+        return _ESCAPE.sub(_unescape, body) if "\\" in body else body
+    if "(" in inner or "," in inner or " " in inner or "'" in inner:
+        return None
+    return inner
