@@ -33,6 +33,11 @@ Options (lists):
     first pass that collects declarations.
   - text(Bool): give each clause's text (default true); false leaves it `""`
     (bulk readers that format a term only when they report it).
+  - module(M): read (and write the texts) with the operators of module M
+    (default relnav_read), e.g. ACE's mode operators `+-` and `#`.
+  - dynamic_declarations(Bool): accept `:- dynamic Name/Arity, ...`
+    declarations (returned as terms, not run; default false), as the
+    programs of the tree learner carry them for plain Prolog.
   - policy_module(Bool): the file is a policy and its first term may be
     `:- module(Name, [Name/Arity, ...])` (default false).  That directive is
     checked (each export must be defined in the file) and dropped from the
@@ -219,7 +224,8 @@ read_from(Text, N, Pos, Line, Skip, File, Lim, Options, Step, A0, A) :-
     ;   Stop = after_first
     ->  sub_string(Text, Pos, Len, _, W),
         setup_call_cleanup(open_string(W, S),
-                           ( read_term(S, _, [module(relnav_read)]), stream_here(S, Line, at(Rel, Line1)) ),
+                           ( read_module(Options, M),
+                             read_term(S, _, [module(M)]), stream_here(S, Line, at(Rel, Line1)) ),
                            close(S)),
         Pos1 is Pos + Rel, Skip1 = false, A2 = A1
     ;   long_clause(Text, N, Pos, Line, File, Lim, Options, Step, A1, A2, Pos1, Line1),
@@ -264,7 +270,8 @@ last_newline(W, I, End) :-
 % position before every clause would cost a third of reading it.)
 
 read_window(S, Final, File, Line0, Lim, Options, Step, Skip, Last, A0, A, Stop) :-
-    window_clause(S, Final, File, Line0, R),
+    read_module(Options, M),
+    window_clause(S, Final, File, Line0, M, R),
     (   R = clause(T0, VNs, Line, Rel)
     ->  (   Skip == true
         ->  A1 = A0
@@ -290,12 +297,16 @@ stream_here(S, Line0, at(C, L)) :-
     line_count(S, L1),
     L is Line0 + L1 - 1.
 
-% window_clause(+S, +Final, +File, +Line0, -R): R is clause(Term, VarNames,
+% read_module(+Options, -M): the module whose operators reading uses.
+read_module(Options, M) :-
+    option(module(M), Options, relnav_read).
+
+% window_clause(+S, +Final, +File, +Line0, +M, -R): R is clause(Term, VarNames,
 % Line, RelPos) with the line and offset where the term starts, eof, or
 % incomplete (a syntax error in a non-final window).
-window_clause(S, Final, File, Line0, R) :-
+window_clause(S, Final, File, Line0, M, R) :-
     catch(read_term(S, T0, [ variable_names(VNs), term_position(P),
-                             syntax_errors(error), module(relnav_read) ]),
+                             syntax_errors(error), module(M) ]),
           error(syntax_error(What), Ctx),
           true),
     (   var(What)
@@ -338,7 +349,8 @@ long_clause(Text, N, Pos, Line, File, Lim, Options, Step, L, A0, A, Pos1, Line1)
     c_stack_per_bracket(PB), c_stack_base(CB),
     Stack is CB + PB*Brackets,
     thread_self(Me),
-    setup_call_cleanup(thread_create(long_read(Me, W, Final, File, Line, Lim), Id, [c_stack(Stack)]),
+    read_module(Options, M),
+    setup_call_cleanup(thread_create(long_read(Me, W, Final, File, Line, Lim, M), Id, [c_stack(Stack)]),
                        thread_get_message(Me, long_read(Id, R)),
                        reap(Id)),
     (   R = clause(T0, VNs, Line2, Rel)
@@ -360,17 +372,17 @@ reap(Id) :-
     catch(thread_signal(Id, throw(relnav_read_stop)), _, true),
     catch(thread_join(Id, _), _, true).
 
-long_read(Me, W, Final, File, Line0, Lim) :-
+long_read(Me, W, Final, File, Line0, Lim, M) :-
     thread_self(Id),
-    catch(long_read_(W, Final, File, Line0, Lim, R), E, R = error(E)),
+    catch(long_read_(W, Final, File, Line0, Lim, M, R), E, R = error(E)),
     thread_send_message(Me, long_read(Id, R)).
 
 % A clause counts as read only if reading it stopped before the end of a
 % non-final window (the window may end inside a token).
-long_read_(W, Final, File, Line0, Lim, R) :-
+long_read_(W, Final, File, Line0, Lim, M, R) :-
     string_length(W, Len),
     setup_call_cleanup(open_string(W, S),
-                       ( window_clause(S, Final, File, Line0, R0),
+                       ( window_clause(S, Final, File, Line0, M, R0),
                          stream_here(S, Line0, at(Rel, _)) ),
                        close(S)),
     (   R0 = clause(T0, VNs, Line, _)
@@ -411,7 +423,8 @@ clause_term(T0, VNs, Line, File, Lim, Options, t(T, Line, Text)) :-
     check_clause(T, File, Line, Options),
     (   memberchk(text(false), Options)
     ->  Text = ""
-    ;   format(string(Text), '~W', [T, [quoted(true), numbervars(true), spacing(next_argument)]])
+    ;   read_module(Options, M),
+        format(string(Text), '~W', [T, [quoted(true), numbervars(true), spacing(next_argument), module(M)]])
     ).
 
 %   check_limits(+Term, +File, +Line, +Lim) is det.
@@ -541,6 +554,12 @@ bind_var_names(T0, VNs, T) :-
 check_clause(T, File, Line, _) :-
     var(T), !,
     data_error(File, Line, "a variable is not a clause"-[], T).
+check_clause((:- dynamic(Spec)), File, Line, Options) :-
+    option(dynamic_declarations(true), Options), !,
+    (   dynamic_spec(Spec)
+    ->  true
+    ;   data_error(File, Line, "a dynamic declaration needs Name/Arity indicators"-[], (:- dynamic(Spec)))
+    ).
 check_clause((:- module(M, Es)), File, Line, Options) :-
     option(policy_module(true), Options), !,
     check_module_directive(M, Es, File, Line).
@@ -578,6 +597,13 @@ check_clause(T, File, Line, _) :-
     (   callable(T) -> true
     ;   data_error(File, Line, "not a fact"-[], T)
     ).
+
+dynamic_spec(V) :- var(V), !, fail.
+dynamic_spec((A, B)) :- !, dynamic_spec(A), dynamic_spec(B).
+dynamic_spec(L) :- is_list(L), !, L \== [], maplist(dynamic_spec, L).
+dynamic_spec(N/A) :- atom(N), integer(A), A >= 0, \+ forbidden_head_pi(N, A).
+
+forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
 
 % check_module_directive(+Name, +Exports, +File, +Line): a policy file's
 % `:- module(Name, Exports)`: Name an atom, Exports a list of Name/Arity.

@@ -7,8 +7,12 @@ the class of each example as a numpy array.  Sources:
 
 * :meth:`Dataset.from_ace`: an ACE settings file plus ``.kb`` (models or
   keys layout, detected) and optional ``.bg``; the files are read and
-  stored by Prolog (``relnav_tilde:tilde_load_kb/4``), so their facts never
-  cross the bridge;
+  stored by Prolog (``relnav_ace_read``), so their facts never cross the
+  bridge.  In the key layout ``classes/1`` is optional (the classes are the
+  target's values in order of first appearance), and the target may be
+  defined by background rules instead of ``.kb`` facts: every key of a
+  ``.kb`` fact is then an example whose class is the target's first answer
+  for it; keys without an answer are skipped, with a note in ``notes``;
 * :meth:`Dataset.from_examples`: :class:`Example` objects (facts as
   :class:`~relnav.prolog_text.Compound`), one bridge call.
 """
@@ -65,6 +69,11 @@ class Dataset:
     engine: Any
     background: list = field(default_factory=list)   # ("file", path) / ("clauses", terms)
     n_facts: int = 0
+    #: Score a node's candidates as one query pack (True), one query per candidate (False),
+    #: or choose per node (None, see :meth:`score`).
+    query_packs: bool | None = None
+    #: Notes about how the files were read (e.g. keys skipped for want of a class).
+    notes: list = field(default_factory=list)
     _consts: dict = field(default_factory=dict)
     _thresh: dict = field(default_factory=dict)
     #: Profile: scoring calls, their wall seconds (bridge included) and seconds inside Prolog;
@@ -90,22 +99,34 @@ class Dataset:
         if kb is None:
             raise InputError("no knowledge base (.kb) given")
         kb = Path(kb)
-        if not settings.classes:
-            raise InputError("the settings declare no classes/1", path=settings.path)
         module = engine.new_module("tilde")
-        engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=settings.classes)
+        engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=list(settings.classes or []))
         t = settings.target
         target = Compound("target", (t.name, t.arity, t.key_pos, t.class_pos)) if t else "none"
         info = engine.value("relnav_tilde:tilde_load_kb(F, D, T, I)", "I", F=str(kb), D=module,
                             T=target)
         layout = info.args[0]
+        n_facts = int(info.args[2])
         background = []
         if bg is not None:
             engine.once("relnav_tilde:tilde_load_bg(F, D)", F=str(Path(bg)), D=module)
             engine.note_file(module, bg)       # errors of the background's code name it
             background.append(("file", str(Path(bg))))
-        ds = cls._finish(module, settings, engine, layout, background)
-        ds.n_facts = int(info.args[2])
+        res = engine.value("relnav_tilde:tilde_resolve_targets(D, I)", "I", D=module)
+        notes = []
+        if int(res.args[2]) >= 0:
+            n_facts = int(res.args[2])
+            skipped = int(res.args[1])
+            notes.append(f"{kb}: no {t.name}/{t.arity} facts; classes from the background's "
+                         f"{t.name}/{t.arity} for {int(res.args[0])} keys"
+                         + (f"; {skipped} key{'' if skipped == 1 else 's'} without an answer "
+                            "skipped" if skipped else ""))
+        classes = [str(c) for c in engine.value("relnav_tilde:tilde_classes(D, Cs)", "Cs", D=module)]
+        if len(classes) < 1:
+            raise InputError("the knowledge base gives no class to any example", path=str(kb))
+        ds = cls._finish(module, settings, engine, layout, background, classes=classes)
+        ds.n_facts = n_facts
+        ds.notes = notes
         _check_language(ds)
         return ds
 
@@ -225,10 +246,38 @@ class Dataset:
                          Is=[int(i) for i in ids])
 
     def score(self, node: int, path: tuple, cands: list[tuple]) -> np.ndarray:
-        """Per-class counts of the node's examples covered by ``path + c`` for every candidate."""
+        """Per-class counts of the node's examples covered by ``path + c`` for every candidate.
+
+        As one query pack (``relnav_coverage``): the candidates go to Prolog
+        as the forest of their literals, so a literal shared by several
+        candidates (a literal and its lookahead extensions) is sent and
+        proved once, and the node's path once per example.  Or every
+        candidate's query proved on its own.  ``query_packs``: ``None``
+        chooses the pack when it saves many proofs (a path of three
+        literals or more, or most literals shared), ``True``/``False`` force one way.  Both
+        ways give the same counts.
+        """
         t0 = time.perf_counter()
-        r = self.engine.once("relnav_tilde:tilde_score_timed(D, N, P, Cs, R, T)", D=self.module,
-                             N=node, P=list(path), Cs=[list(c) for c in cands])
+        forest = candidate_forest(cands)
+        pack = self.query_packs
+        if pack is None:
+            # the pack's bookkeeping costs a few times a compiled query's per literal; it pays
+            # when it saves many proofs: a path of three or more literals proved once instead
+            # of once per candidate, or most literals shared by candidates (lookahead)
+            pack = (len(path) - len(self.root_path()) >= 3
+                    or _forest_size(forest) < 0.5 * sum(len(c) for c in cands))
+        if pack:
+            # variables as Prolog variables (_V<n>, one per number across the whole query):
+            # shorter text than '$VAR'(n) terms to write and to parse
+            conv: dict = {}
+            r = self.engine.once("relnav_tilde:tilde_score_pack_vars_timed(D, N, _K, P, F, C, R, T)",
+                                 D=self.module, N=node, _K=Var("_V0"),
+                                 P=[_as_vars(l, conv) for l in path],
+                                 F=_forest_vars(forest, conv), C=len(cands))
+        else:
+            r = self.engine.once("get_time(T0), relnav_tilde:tilde_score_per_candidate(D, N, P, "
+                                 "Cs, R), get_time(T1), T is T1 - T0", D=self.module, N=node,
+                                 P=list(path), Cs=[list(c) for c in cands])
         self.profile["score_calls"] += 1
         self.profile["score_seconds"] += time.perf_counter() - t0
         self.profile["prolog_seconds"] += float(r["T"])
@@ -261,6 +310,55 @@ class Dataset:
         """Forget the data (the module's facts and node sets)."""
         self.free_nodes()
         self.engine.once("relnav_tilde:tilde_drop(D)", D=self.module)
+
+
+def _as_vars(t: Any, conv: dict) -> Any:
+    """``t`` with every query variable '$VAR'(n) as the Prolog variable ``_V<n>`` (memoised)."""
+    if isinstance(t, Compound):
+        out = conv.get(t)
+        if out is None:
+            if t.name == "$VAR" and len(t.args) == 1 and isinstance(t.args[0], int):
+                out = Var(f"_V{t.args[0]}")
+            else:
+                out = Compound(t.name, tuple(_as_vars(a, conv) for a in t.args))
+            conv[t] = out
+        return out
+    if isinstance(t, list):
+        return [_as_vars(a, conv) for a in t]
+    return t
+
+
+def _forest_vars(forest: list, conv: dict) -> list:
+    return [Compound("p", (_as_vars(p.args[0], conv), p.args[1], _forest_vars(p.args[2], conv)))
+            for p in forest]
+
+
+def _forest_size(forest: list) -> int:
+    return sum(1 + _forest_size(p.args[2]) for p in forest)
+
+
+def candidate_forest(cands: Sequence[tuple]) -> list:
+    """The candidates as a forest of their literals (``relnav_coverage:tilde_score_pack/6``).
+
+    ``p(Lit, Ends, Kids)``: ``Ends`` are the numbers (from 1) of the
+    candidates whose last literal this is, ``Kids`` the literals that follow.
+    """
+    root: dict = {}
+    for i, cand in enumerate(cands, 1):
+        level = root
+        last = len(cand) - 1
+        for j, lit in enumerate(cand):
+            node = level.get(lit)
+            if node is None:
+                node = level[lit] = ([], {})
+            if j == last:
+                node[0].append(i)
+            level = node[1]
+
+    def build(level: dict) -> list:
+        return [Compound("p", (lit, ends, build(kids))) for lit, (ends, kids) in level.items()]
+
+    return build(root)
 
 
 def _check_language(ds: Dataset) -> None:
