@@ -1,6 +1,6 @@
 """The README and every page of docs/ are executed, so the docs cannot drift.
 
-Rules (see docs/README.md, "Writing docs"):
+Rules (also in docs/design.md, "Writing docs"):
 
 * Blocks run in file order, all blocks of one file in one fresh temporary folder (a block
   can use a file an earlier block wrote), with the package's ``relnav``, ``python`` and

@@ -1,7 +1,49 @@
+:- module(policy_e2_policy, [policy_action/2, policy_explain/3, policy_leaf/2, policy_rule/2, policy_classes/1, policy_check_state/1]).
 % relnav navigation policy: a relational decision tree learned from optimal traces.
-% Query: ?- policy_action(State, Action).  State = the facts of a local interpretation,
-% e.g. ?- policy_action([in(r5), ro(r5), con(r5, r4), hPass(r4)], A).
 % 45 examples, 5 nodes (9 literals), training accuracy 0.977777777777778.
+%
+% Use it from SWI-Prolog: the file is the module policy_e2_policy.
+%   ?- use_module('e2_policy.pl').
+%   ?- policy_action([in(r5), ro(r5), con(r5, r4), hPass(r4)], A).
+%   A = gotoRHP(r5, r4).
+% To use several policies in one session, load each without importing and
+% qualify the calls with the module names:
+%   ?- use_module('a.pl', []), use_module('b.pl', []).
+%   ?- policy_a:policy_action(S, A), policy_b:policy_action(S, B).
+% (relnav itself reads the file as data with its safe reader, which accepts this
+% leading module/2 directive and no other directive.)
+%
+% The state: a list of ground facts, the robot's local view (relnav's
+% navigation executor builds it at every step):
+%   in(P)         the place P the robot is in (exactly one such fact);
+%   Label(Q)      one label fact per place seen: P and each neighbour, e.g.
+%                 ro(Q) room, hPass(Q) horizontal passage, vPass(Q) vertical
+%                 passage, eExit(Q) emergency exit, main(Q) entrance hall;
+%   con(P, N)     one per neighbour N: a door from the robot's place P to N
+%                 (always from P: con(N, P) is an error, not a silent failure);
+%   floor(Q, F)   optional: place Q is on floor F (an integer), for P and
+%                 the neighbours; places without one count as floor 0.
+% Labels this policy tests: eExit/1, hPass/1, main/1, ro/1, vPass/1.
+%
+% The predicates (exported):
+%   policy_action(+State, -Action) is nondet
+%       An action the policy proposes in State: deterministic when there is
+%       one, the equally good alternatives on backtracking (in standard order)
+%       when there are several; fails when the clause that fires proposes none.
+%   policy_explain(+State, ?Action, -Rule) is nondet
+%       As policy_action/2, with Rule = policy_rule(N, Text): the clause of the
+%       decision list below that fired, N its number, Text its ACE form.
+%   policy_leaf(+State, -N) is semidet
+%       N is the number of the clause that fires in State (no state check).
+%   policy_rule(?N, ?Text) is nondet
+%       The clauses of the decision list, numbered from 1.
+%   policy_classes(-Actions) is det
+%       The action names the policy was learned over.
+%   policy_check_state(+State) is det
+%       Throws type_error(list, State), instantiation_error, or a domain_error
+%       (policy_state: not exactly one in/1 fact; con_from(P): a con/2 fact
+%       that does not start at the robot's place P) unless State has the form
+%       above.  policy_action/2 and policy_explain/3 call it first.
 %
 % Compact notation of the tree:
 %   in(A),ro(A) ?
@@ -40,7 +82,15 @@ policy_rule(5, 'gotoVPLC(E,_) :- in(E),vPass(E)').
 policy_rule(6, 'gotoEEHP(_,_)').
 
 % All distinct ground actions the fired leaf proposes (equally good alternatives).
-policy_action(S, A) :- policy_leaf(S, L), findall(X, leaf_action(S, L, X), Xs), sort(Xs, Ys), tilde_fact(A, Ys).
+policy_action(S, A) :- policy_explain(S, A, _).
+policy_explain(S, A, policy_rule(L, T)) :- policy_check_state(S), policy_leaf(S, L), policy_rule(L, T), findall(X, leaf_action(S, L, X), Xs), sort(Xs, Ys), policy_member(A, Ys).
+
+% The state check (see the header); lookups by policy_member/2, which leaves no
+% choice point after the last element (as library(lists) member/2).
+policy_check_state(S) :- (is_list(S)->true;throw(error(type_error(list, S), context(policy_check_state/1, _)))), (ground(S)->true;throw(error(instantiation_error, context(policy_check_state/1, 'a state is a list of ground facts')))), findall(P, policy_member(in(P), S), Ps), (Ps=[P]->true;throw(error(domain_error(policy_state, S), context(policy_check_state/1, 'a state has exactly one in(Place) fact')))), forall(policy_member(con(X, Y), S), (X==P->true;throw(error(domain_error(con_from(P), con(X, Y)), context(policy_check_state/1, 'con(P, N) goes from the robot''s place P, in(P), to a neighbour N'))))).
+policy_member(X, [Y|T]) :- policy_member_(T, X, Y).
+policy_member_(_, X, X).
+policy_member_([Y|T], X, _) :- policy_member_(T, X, Y).
 
 % The decision list: the first clause whose path holds gives the leaf.
 policy_leaf(Ex, 1) :- in(Ex, A), ro(Ex, A), !.
