@@ -72,10 +72,17 @@ def nilsson_features(world, info: dict | None = None) -> np.ndarray:
     """x1..x9 of §VIII-D for ``world`` (see the module docstring), ``float64[9]``.
 
     ``info`` may be the dict the world's last ``step``/``reset`` returned: its
-    ``percepts`` (those of the current pose) are then reused instead of recomputed.
+    ``features`` (Botworld's x1..x9 of the same percepts, the same formula) or else
+    its ``percepts`` are then reused instead of recomputed.
     """
-    p = info.get("percepts") if info is not None else None
-    return features_from_percepts(p if p is not None else world.percepts())
+    if info is not None:
+        f = info.get("features")
+        if f is not None:
+            return f
+        p = info.get("percepts")
+        if p is not None:
+            return features_from_percepts(p)
+    return features_from_percepts(world.percepts())
 
 
 nilsson_features.uses_info = True

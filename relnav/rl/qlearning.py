@@ -67,7 +67,7 @@ def run_q_episode(world, net: TRNet, *, features: Callable, goal: Callable | Non
             res.success = True
             return res
         # the net does not change within a segment, so an unchanged input keeps its rule
-        same_x = np.array_equal(y, seg_x)
+        same_x = bool((y == seg_x).all())         # np.array_equal, without its overhead
         ended = (tau >= max_segment or (binary and not same_x)
                  or (not same_x and net.active_rule(y) != seg_rule)
                  or (teacher is not None and net.actions.index(teacher(world, y)) != a))

@@ -77,10 +77,20 @@ def _product_backward(c: np.ndarray, g_and: np.ndarray) -> np.ndarray:
     """
     m = len(c)
     P = np.concatenate(([1.0], np.cumprod(1.0 - c[:-1])))
-    H = np.zeros(m + 1)
-    for i in range(m - 1, -1, -1):
-        H[i] = g_and[i] * c[i] + H[i + 1] * (1.0 - c[i])
-    return P * (g_and - H[1:])
+    cl, gl = c.tolist(), g_and.tolist()
+    H = [0.0] * (m + 1)
+    for i in range(m - 1, -1, -1):      # Python floats: the same IEEE operations, no numpy scalars
+        H[i] = gl[i] * cl[i] + H[i + 1] * (1.0 - cl[i])
+    return P * (g_and - np.array(H[1:]))
+
+
+def _sigmoid_(z: np.ndarray) -> np.ndarray:
+    """:func:`_sigmoid` of a float64 array, computed in place (the same operations)."""
+    z *= 0.5
+    np.tanh(z, out=z)
+    z *= 0.5
+    z += 0.5
+    return z
 
 
 class EpsilonGreedy:
@@ -153,12 +163,22 @@ class TRNet(EpsilonGreedy):
     def forward(self, x) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(c, and, q)`` for input ``x``."""
         self._ensure()
-        x = np.asarray(x, dtype=float)
-        c = _sigmoid(self.cond_gain * (self.W_ @ x + self.b_))
+        return self._forward(np.asarray(x, dtype=float))
+
+    def _forward(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        # in-place numpy on the few small arrays; each operation is the one written in
+        # the module docstring, in the same order, so results are bit-for-bit those of
+        # the plain expressions (this runs two or three times per TD update)
+        z = self.W_ @ x
+        z += self.b_
+        z *= self.cond_gain
+        c = _sigmoid_(z)
         if self.last_true:
             c[-1] = 1.0
         if self.and_mode == "sigmoid":
-            g = _sigmoid(self.and_weights_ @ c + self.and_bias_)
+            g = self.and_weights_ @ c
+            g += self.and_bias_
+            _sigmoid_(g)
         else:
             g = and_product(c)
         return c, g, self.V_ @ g
@@ -180,6 +200,11 @@ class TRNet(EpsilonGreedy):
         c, g, _ = self.forward(x) if fwd is None else fwd
         gV = np.zeros_like(self.V_)
         gV[a] = g
+        g_z = self._grad_z(c, g, a)
+        return np.outer(g_z, x), g_z, gV
+
+    def _grad_z(self, c: np.ndarray, g: np.ndarray, a: int) -> np.ndarray:
+        """``dQ(x, a)/dz`` at the condition units' net inputs (``dQ/db``)."""
         g_and = self.V_[a]
         if self.and_mode == "sigmoid":
             g_c = self.and_weights_.T @ (g_and * g * (1 - g))
@@ -188,7 +213,7 @@ class TRNet(EpsilonGreedy):
         g_z = g_c * c * (1 - c) * self.cond_gain
         if self.last_true:
             g_z[-1] = 0.0
-        return np.outer(g_z, x), g_z, gV
+        return g_z
 
     def td_update(self, x, a: int | str, reward: float, y=None, terminal: bool = False,
                   discount: float | None = None) -> float:
@@ -199,14 +224,18 @@ class TRNet(EpsilonGreedy):
         self._ensure()
         a = self.actions.index(a) if isinstance(a, str) else int(a)
         g = self.gamma if discount is None else discount
-        target = reward if terminal else reward + g * float(np.max(self.q(y)))
+        if terminal:
+            target = reward
+        else:
+            target = reward + g * float(self._forward(np.asarray(y, dtype=float))[2].max())
         x = np.asarray(x, dtype=float)
-        fwd = self.forward(x)
-        delta = target - float(fwd[2][a])
-        gW, gb, gV = self.gradients(x, a, fwd)
-        self.W_ += self.lr * delta * gW
-        self.b_ += self.lr * delta * gb
-        self.V_ += self.lr * delta * gV
+        c, gand, q = self._forward(x)
+        delta = target - float(q[a])
+        g_z = self._grad_z(c, gand, a)
+        step = self.lr * delta
+        self.W_ += step * (g_z[:, None] * x)      # = step * np.outer(g_z, x)
+        self.b_ += step * g_z
+        self.V_[a] += step * gand                 # the other rows of dQ/dV are 0
         return delta
 
     # ------------------------------------------------------------ program

@@ -79,6 +79,25 @@ def wrap(angle: float) -> float:
     return a - math.pi
 
 
+def _ray_hits(x: float, y: float, h: float, lo: float, hi: float) -> bool:
+    """Whether the ray from ``(x, y)`` along heading ``h`` meets ``x = 0`` at ``lo <= y <= hi``."""
+    if abs(x) <= 1e-12:
+        return False
+    dx = math.cos(h)
+    if abs(dx) < 1e-12 or x * dx >= 0:  # parallel to or heading away from x = 0
+        return False
+    yy = y + (-x / dx) * math.sin(h)
+    return lo <= yy <= hi
+
+
+def _features(p: dict) -> np.ndarray:
+    """x1..x9 of §VIII-D from a percept dict (module docstring), ``float64[9]``."""
+    x4 = p["on_midline"]
+    return np.array([p["grabbing"], p["at_bar"], p["facing_bar"], x4, p["in_prep_box"],
+                     (not x4) and p["ccwg"], (not x4) and p["cwg"],
+                     x4 and p["ccwb"], x4 and p["cwb"]], dtype=float)
+
+
 @dataclass(frozen=True)
 class BotworldConfig:
     """Geometry, tolerances and dynamics of a Botworld (see the module docstring)."""
@@ -149,14 +168,14 @@ class Botworld:
             self._ballistic = ("grab", c.grab_ticks, p["at_bar"] and p["facing_bar"])
             done = self._advance_ballistic()
         elif action == "move":
-            x, y, h = self.pose
+            x, y, h = self.pose.tolist()
             nx, ny = x + c.speed * math.cos(h), y + c.speed * math.sin(h)
             if not self._blocked(nx, ny):
                 self.pose[0], self.pose[1] = nx, ny
         elif action == "turn_ccw":
-            self.pose[2] = wrap(self.pose[2] + c.turn_rate)
+            self.pose[2] = wrap(float(self.pose[2]) + c.turn_rate)
         elif action == "turn_cw":
-            self.pose[2] = wrap(self.pose[2] - c.turn_rate)
+            self.pose[2] = wrap(float(self.pose[2]) - c.turn_rate)
         elif action in ("nil", None):
             pass
         else:
@@ -187,53 +206,47 @@ class Botworld:
         return abs(x) <= c.bar_half and -c.body_depth < y < c.body_depth
 
     def _info(self, *, action_done: bool) -> dict:
-        return {"percepts": self.percepts(), "features": self.features(),
+        p = self.percepts()          # once per step: the features are read off the same dict
+        return {"percepts": p, "features": _features(p),
                 "busy": False, "action_done": action_done}
 
     # ------------------------------------------------------------ perception
     def percepts(self) -> dict[str, bool]:
         """The perceptual predicates of the current pose (module docstring)."""
+        # Python floats and local names: the same IEEE operations as on the numpy
+        # scalars, several times faster (this runs once per simulated tick).
         c = self.config
-        x, y, h = self.pose
-        at_bar = abs(x) <= c.at_bar_halfwidth and abs(y + c.grab_dist) <= c.at_bar_depth
+        x, y, h = self.pose.tolist()
+        ax = abs(x)
+        near_x = ax <= c.at_bar_halfwidth
+        at_bar = near_x and abs(y + c.grab_dist) <= c.at_bar_depth
         dh_bar = wrap(NORMAL - h)
-        facing_bar = abs(dh_bar) <= c.heading_tol and abs(x) <= c.at_bar_halfwidth and y < 0
-        on_midline = abs(x) <= c.midline_tol and y < 0
-        in_prep = on_midline and c.prep_y[0] <= y <= c.prep_y[1]
-        facing_mid = self._ray_hits_prep(x, y, h)
-        py = 0.5 * (c.prep_y[0] + c.prep_y[1])
-        dh_goal = wrap(math.atan2(py - y, -x) - h)
+        tol = c.heading_tol
+        facing_bar = abs(dh_bar) <= tol and near_x and y < 0
+        on_midline = ax <= c.midline_tol and y < 0
+        lo, hi = c.prep_y
+        in_prep = on_midline and lo <= y <= hi
+        facing_mid = _ray_hits(x, y, h, lo, hi)
+        dh_goal = wrap(math.atan2(0.5 * (lo + hi) - y, -x) - h)
         return {
             "grabbing": bool(self.grabbing),
-            "at_bar": bool(at_bar),
-            "facing_bar": bool(facing_bar),
-            "on_midline": bool(on_midline),
-            "facing_midline": bool(facing_mid),
-            "in_prep_box": bool(in_prep),
-            "ccwg": bool(not facing_mid and dh_goal > 0),
-            "cwg": bool(not facing_mid and dh_goal <= 0),
-            "ccwb": bool(dh_bar > c.heading_tol),
-            "cwb": bool(dh_bar < -c.heading_tol),
+            "at_bar": at_bar,
+            "facing_bar": facing_bar,
+            "on_midline": on_midline,
+            "facing_midline": facing_mid,
+            "in_prep_box": in_prep,
+            "ccwg": not facing_mid and dh_goal > 0,
+            "cwg": not facing_mid and dh_goal <= 0,
+            "ccwb": dh_bar > tol,
+            "cwb": dh_bar < -tol,
         }
 
     def _ray_hits_prep(self, x: float, y: float, h: float) -> bool:
-        c = self.config
-        dx, dy = math.cos(h), math.sin(h)
-        if abs(x) <= 1e-12:
-            return False
-        if abs(dx) < 1e-12 or x * dx >= 0:  # parallel to or heading away from x = 0
-            return False
-        t = -x / dx
-        yy = y + t * dy
-        return c.prep_y[0] <= yy <= c.prep_y[1]
+        return _ray_hits(x, y, h, *self.config.prep_y)
 
     def features(self) -> np.ndarray:
         """Nilsson's nine binary inputs x1..x9 of §VIII-D as ``float64[9]``."""
-        p = self.percepts()
-        x4 = p["on_midline"]
-        return np.array([p["grabbing"], p["at_bar"], p["facing_bar"], x4, p["in_prep_box"],
-                         (not x4) and p["ccwg"], (not x4) and p["cwg"],
-                         x4 and p["ccwb"], x4 and p["cwb"]], dtype=float)
+        return _features(self.percepts())
 
     def percept_facts(self) -> list[str]:
         """The true percepts as Prolog atoms (for a T-R belief store)."""
