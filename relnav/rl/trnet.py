@@ -75,18 +75,30 @@ def _product_backward(c: np.ndarray, g_and: np.ndarray) -> np.ndarray:
     ``H_i = g_and[i] c_i + H_{i+1} (1 - c_i)``, ``H_m = 0``, and
     ``dL/dc_j = P_j (g_and[j] - H_{j+1})``.
     """
-    m = len(c)
-    P = np.concatenate(([1.0], np.cumprod(1.0 - c[:-1])))
     cl, gl = c.tolist(), g_and.tolist()
+    m = len(cl)
+    # Python floats: the same IEEE operations in the same order as the numpy expressions
+    # (``cumprod`` accumulates left to right), without numpy's per-call overhead
+    P = [1.0] * m
+    for i in range(1, m):
+        P[i] = P[i - 1] * (1.0 - cl[i - 1])
     H = [0.0] * (m + 1)
-    for i in range(m - 1, -1, -1):      # Python floats: the same IEEE operations, no numpy scalars
+    for i in range(m - 1, -1, -1):
         H[i] = gl[i] * cl[i] + H[i + 1] * (1.0 - cl[i])
-    return P * (g_and - np.array(H[1:]))
+    return np.array([P[j] * (gl[j] - H[j + 1]) for j in range(m)])
 
 
-def _sigmoid_(z: np.ndarray) -> np.ndarray:
-    """:func:`_sigmoid` of a float64 array, computed in place (the same operations)."""
-    z *= 0.5
+def _and_product_1d(c: np.ndarray) -> np.ndarray:
+    """:func:`and_product` of one condition vector (the same operations, Python floats)."""
+    out, P = [], 1.0
+    for ci in c.tolist():
+        out.append(ci * P)
+        P *= 1.0 - ci
+    return np.array(out)
+
+
+def _half_tanh_(z: np.ndarray) -> np.ndarray:
+    """``0.5 + 0.5 tanh(z)`` (= ``_sigmoid(2 z)``) of a float64 array, in place."""
     np.tanh(z, out=z)
     z *= 0.5
     z += 0.5
@@ -169,19 +181,31 @@ class TRNet(EpsilonGreedy):
         # in-place numpy on the few small arrays; each operation is the one written in
         # the module docstring, in the same order, so results are bit-for-bit those of
         # the plain expressions (this runs two or three times per TD update)
+        # sigmoid(u) = 0.5 + 0.5 tanh(u / 2); the halving is folded into the gains, which is
+        # exact: scaling by a power of two commutes with rounding
         z = self.W_ @ x
         z += self.b_
-        z *= self.cond_gain
-        c = _sigmoid_(z)
+        z *= 0.5 * self.cond_gain
+        c = _half_tanh_(z)
         if self.last_true:
             c[-1] = 1.0
         if self.and_mode == "sigmoid":
-            g = self.and_weights_ @ c
-            g += self.and_bias_
-            _sigmoid_(g)
+            A, beta = self._and_halved()
+            g = A @ c
+            g += beta
+            _half_tanh_(g)
         else:
-            g = and_product(c)
+            g = _and_product_1d(c)
         return c, g, self.V_ @ g
+
+    def _and_halved(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(and_weights_ / 2, and_bias_ / 2)``, cached while those arrays are unchanged."""
+        A, beta = self.and_weights_, self.and_bias_
+        key = (id(A), id(beta), A.tobytes(), beta.tobytes())
+        cached = getattr(self, "_and_half", None)
+        if cached is None or cached[0] != key:
+            cached = self._and_half = (key, A * 0.5, beta * 0.5)
+        return cached[1], cached[2]
 
     def q(self, x) -> np.ndarray:
         return self.forward(x)[2]
