@@ -1,0 +1,311 @@
+"""Benchmark: ``relnav reproduce`` per experiment, wall and CPU time, with baselines run in
+the same process; and N3's hot paths against their previous implementations.
+
+``python bench/bench_reproduce.py [EXP ...] [--jobs 2] [--quick] [--no-runs]`` (default
+experiment: ``n3``; ``all`` runs E1-E5 and N1-N3 one by one).
+
+The machine these figures come from has 2 cores shared by several engineers, so wall
+times swing by a factor of 3 or more with the load: the script prints the load average,
+the CPU time of every command (user + system of the command and its worker processes,
+``getrusage(RUSAGE_CHILDREN)``), and every figure as a ratio against a baseline measured
+in this process just before it:
+
+(a) **baseline**: a bare ``Botworld.step`` loop (``BASE_TICKS`` ticks, CPU seconds);
+(b) N3's hot paths, new against the previous implementation (kept below as
+    ``_PreviousBotworld`` / ``_PreviousTRNet``, the code they replaced), with a check
+    that both give bit-identical results: one Botworld tick with the learner's
+    features, and one T-R net TD(0) update (sigmoid and product AND layers);
+(c) each ``relnav reproduce EXP --jobs J`` as a subprocess: wall, CPU, CPU per job
+    (what the wall time would be on ``J`` idle cores with perfectly balanced tasks),
+    and CPU in units of (a).
+
+What the profile showed (cProfile of single N3 tasks, ``experiments.n3._task``, and of
+``relnav reproduce n3``; ``python -X importtime`` of the CLI; N3's Prolog work is the
+interpreter and regression checks of two programs after the runs):
+
+* 13 of N3's 26 tasks are Botworld T-R net runs (1000 Q-learning episodes + 200 replayed
+  TD updates after each = 2*10^5 updates, about 4.7*10^5 world ticks, 21 greedy
+  evaluations).  In one such run 40% of the time was ``Botworld.step``, and half of that
+  was waste: ``percepts()`` ran twice per tick (once for ``info["percepts"]``, once more
+  inside ``features()`` for ``info["features"]``), on numpy scalars (``x, y, h =
+  self.pose``), and the learner's feature function then built the nine inputs a third
+  time.  Now: one percept evaluation per tick on Python floats (the same IEEE operations,
+  so the same trajectories), and :func:`relnav.rl.botworld_rl.nilsson_features` takes
+  the step's ``info["features"]``.
+* 39% was the T-R net's TD update (two forward passes and a backward pass of an 8x9 net:
+  ~45 numpy calls of ~0.5 us each on tiny arrays).  The updates are sequential (each
+  depends on the last), so they cannot be batched without changing the results; instead
+  the forward pass runs in place with the sigmoid's halving folded into the gains (exact:
+  scaling by a power of two commutes with rounding), the product AND layer and its
+  reverse accumulation run on Python floats in the numpy expressions' order, and
+  ``dQ/dV`` (one non-zero row) is added to that row only.  Bit-identical to before.
+* The two corner-world tasks spend 65% in the sonar ray casting of
+  :mod:`relnav.sim.corner` (not touched here); the prototype variants are dominated by
+  Botworld ticks in evaluation and in the empirical regression check.
+* Start-up (imports, process spawn) is under 2 s per worker and not worth attacking; the
+  serial tail after the pool (two interpreter runs of 20 episodes, two Prolog regression
+  checks, three plots) is a few seconds.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+BASE_TICKS = 100_000
+ALL = ("e1", "e2", "e3", "e4", "e5", "n1", "n2", "n3")
+
+
+# ------------------------------------------------------ previous implementations
+def _product_backward_reference(c, g_and):
+    m = len(c)
+    P = np.concatenate(([1.0], np.cumprod(1.0 - c[:-1])))
+    H = np.zeros(m + 1)
+    for i in range(m - 1, -1, -1):
+        H[i] = g_and[i] * c[i] + H[i + 1] * (1.0 - c[i])
+    return P * (g_and - H[1:])
+
+
+def _previous_classes():
+    from relnav.rl.trnet import TRNet, _sigmoid, and_product
+    from relnav.sim.botworld import NORMAL, Botworld, wrap
+
+    class _PreviousBotworld(Botworld):
+        """Botworld as it was: percepts on numpy scalars, computed twice per step."""
+
+        def step(self, action):
+            c = self.config
+            busy = self._ballistic is not None
+            was_grabbing = self.grabbing
+            done = True
+            if busy:
+                done = self._advance_ballistic()
+            elif action == "grab":
+                p = self.percepts()
+                self._ballistic = ("grab", c.grab_ticks, p["at_bar"] and p["facing_bar"])
+                done = self._advance_ballistic()
+            elif action == "move":
+                x, y, h = self.pose
+                nx, ny = x + c.speed * math.cos(h), y + c.speed * math.sin(h)
+                if not self._blocked(nx, ny):
+                    self.pose[0], self.pose[1] = nx, ny
+            elif action == "turn_ccw":
+                self.pose[2] = wrap(self.pose[2] + c.turn_rate)
+            elif action == "turn_cw":
+                self.pose[2] = wrap(self.pose[2] - c.turn_rate)
+            self.steps += 1
+            reward = 1.0 if self.grabbing and not was_grabbing else 0.0
+            terminated = self.grabbing
+            truncated = (not terminated) and self.steps >= c.max_steps
+            info = self._info(action_done=done)
+            info["busy"] = busy
+            return self.pose.copy(), reward, terminated, truncated, info
+
+        def _info(self, *, action_done):
+            return {"percepts": self.percepts(), "features": self.features(),
+                    "busy": False, "action_done": action_done}
+
+        def percepts(self):
+            c = self.config
+            x, y, h = self.pose
+            at_bar = abs(x) <= c.at_bar_halfwidth and abs(y + c.grab_dist) <= c.at_bar_depth
+            dh_bar = wrap(NORMAL - h)
+            facing_bar = abs(dh_bar) <= c.heading_tol and abs(x) <= c.at_bar_halfwidth and y < 0
+            on_midline = abs(x) <= c.midline_tol and y < 0
+            in_prep = on_midline and c.prep_y[0] <= y <= c.prep_y[1]
+            dx, dy = math.cos(h), math.sin(h)
+            facing_mid = (abs(x) > 1e-12 and not (abs(dx) < 1e-12 or x * dx >= 0)
+                          and c.prep_y[0] <= y + (-x / dx) * dy <= c.prep_y[1])
+            py = 0.5 * (c.prep_y[0] + c.prep_y[1])
+            dh_goal = wrap(math.atan2(py - y, -x) - h)
+            return {"grabbing": bool(self.grabbing), "at_bar": bool(at_bar),
+                    "facing_bar": bool(facing_bar), "on_midline": bool(on_midline),
+                    "facing_midline": bool(facing_mid), "in_prep_box": bool(in_prep),
+                    "ccwg": bool(not facing_mid and dh_goal > 0),
+                    "cwg": bool(not facing_mid and dh_goal <= 0),
+                    "ccwb": bool(dh_bar > c.heading_tol), "cwb": bool(dh_bar < -c.heading_tol)}
+
+        def features(self):
+            p = self.percepts()
+            x4 = p["on_midline"]
+            return np.array([p["grabbing"], p["at_bar"], p["facing_bar"], x4, p["in_prep_box"],
+                             (not x4) and p["ccwg"], (not x4) and p["cwg"],
+                             x4 and p["ccwb"], x4 and p["cwb"]], dtype=float)
+
+    def previous_features(world, info=None):
+        from relnav.rl.botworld_rl import features_from_percepts
+        p = info.get("percepts") if info is not None else None
+        return features_from_percepts(p if p is not None else world.percepts())
+    previous_features.uses_info = True
+
+    class _PreviousTRNet(TRNet):
+        """The T-R net's forward pass and TD update as they were (plain numpy expressions)."""
+
+        def forward(self, x):
+            self._ensure()
+            x = np.asarray(x, dtype=float)
+            c = _sigmoid(self.cond_gain * (self.W_ @ x + self.b_))
+            if self.last_true:
+                c[-1] = 1.0
+            if self.and_mode == "sigmoid":
+                g = _sigmoid(self.and_weights_ @ c + self.and_bias_)
+            else:
+                g = and_product(c)
+            return c, g, self.V_ @ g
+
+        _forward = forward
+
+        def gradients(self, x, a, fwd=None):
+            x = np.asarray(x, dtype=float)
+            c, g, _ = self.forward(x) if fwd is None else fwd
+            gV = np.zeros_like(self.V_)
+            gV[a] = g
+            g_and = self.V_[a]
+            if self.and_mode == "sigmoid":
+                g_c = self.and_weights_.T @ (g_and * g * (1 - g))
+            else:
+                g_c = _product_backward_reference(c, g_and)
+            g_z = g_c * c * (1 - c) * self.cond_gain
+            if self.last_true:
+                g_z[-1] = 0.0
+            return np.outer(g_z, x), g_z, gV
+
+        def td_update(self, x, a, reward, y=None, terminal=False, discount=None):
+            self._ensure()
+            a = self.actions.index(a) if isinstance(a, str) else int(a)
+            g = self.gamma if discount is None else discount
+            target = reward if terminal else reward + g * float(np.max(self.q(y)))
+            x = np.asarray(x, dtype=float)
+            fwd = self.forward(x)
+            delta = target - float(fwd[2][a])
+            gW, gb, gV = self.gradients(x, a, fwd)
+            self.W_ += self.lr * delta * gW
+            self.b_ += self.lr * delta * gb
+            self.V_ += self.lr * delta * gV
+            return delta
+
+    return _PreviousBotworld, previous_features, _PreviousTRNet
+
+
+# ------------------------------------------------------------------ measurements
+def _cpu() -> float:
+    return time.process_time()
+
+
+def bare_botworld(ticks: int = BASE_TICKS) -> float:
+    """(a): CPU seconds of ``ticks`` bare ``Botworld.step`` calls (turning on the spot)."""
+    from relnav.sim.botworld import Botworld
+    w = Botworld()
+    w.reset(seed=0)
+    t = _cpu()
+    for _ in range(ticks):
+        w.step("turn_ccw")
+    return _cpu() - t
+
+
+def _botworld_ticks(world, features, ticks: int):
+    """``ticks`` ticks of a fixed action pattern with the learner's features; the trace."""
+    world.reset(seed=1)
+    acts = ("move", "move", "turn_ccw", "move", "turn_cw", "move", "move", "turn_ccw")
+    trace = []
+    for k in range(ticks):
+        obs, _, term, trunc, info = world.step(acts[k % len(acts)])
+        x = features(world, info)
+        trace.append(obs.tobytes() + x.tobytes())
+        if term or trunc:
+            world.reset(seed=k)
+    return trace
+
+
+def hot_paths(ticks: int = 20_000, updates: int = 10_000) -> list[tuple[str, float, float]]:
+    """(b): ``(name, previous CPU s, new CPU s)``; raises if results differ by one bit."""
+    from relnav.rl.botworld_rl import nilsson_features
+    from relnav.rl.trnet import TRNet
+    from relnav.rl.trnet_protocol import BOT_ACTIONS, TRNET_BOT
+    from relnav.sim.botworld import Botworld
+    PrevBot, prev_features, PrevNet = _previous_classes()
+    rows = []
+    out = {}
+    for tag, world, feats in (("previous", PrevBot(), prev_features),
+                              ("new", Botworld(), nilsson_features)):
+        t = _cpu()
+        out[tag] = (_botworld_ticks(world, feats, ticks), _cpu() - t)
+    if out["previous"][0] != out["new"][0]:
+        raise AssertionError("Botworld: the new step differs from the previous one")
+    rows.append((f"Botworld tick + features ({ticks} ticks)", out["previous"][1], out["new"][1]))
+    rng = np.random.default_rng(0)
+    X = rng.integers(0, 2, (512, 9)).astype(float)
+    idx = rng.integers(512, size=(updates, 2))
+    for mode in ("sigmoid", "product"):
+        res = {}
+        for tag, cls in (("previous", PrevNet), ("new", TRNet)):
+            net = cls(9, BOT_ACTIONS, and_mode=mode, seed=5, **TRNET_BOT).reset_learning()
+            t = _cpu()
+            deltas = [net.td_update(X[i], k % 4, 0.0, X[j], False, 0.99)
+                      for k, (i, j) in enumerate(idx)]
+            res[tag] = (deltas, net.W_.tobytes() + net.b_.tobytes() + net.V_.tobytes(),
+                        _cpu() - t)
+        if res["previous"][:2] != res["new"][:2]:
+            raise AssertionError(f"T-R net ({mode}): the new TD update differs from the previous")
+        rows.append((f"T-R net TD update, {mode} AND ({updates} updates)",
+                     res["previous"][2], res["new"][2]))
+    return rows
+
+
+def reproduce(exp: str, jobs: int, quick: bool) -> tuple[float, float, int]:
+    """(c): ``(wall s, CPU s, exit code)`` of ``relnav reproduce EXP`` in a subprocess."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    with tempfile.TemporaryDirectory() as out:
+        cmd = [sys.executable, "-m", "relnav.cli", "reproduce", exp, "--jobs", str(jobs),
+               "--out", out] + (["--quick"] if quick else [])
+        t = time.perf_counter()
+        rc = subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode
+        wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu, rc
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("experiments", nargs="*", default=["n3"])
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--quick", action="store_true", help="tiny protocols (smoke test)")
+    ap.add_argument("--no-runs", action="store_true", help="only (a) and (b)")
+    args = ap.parse_args(argv)
+    exps = list(ALL) if args.experiments == ["all"] else args.experiments
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores "
+          "(shared machine: read the ratios, not the absolute times)")
+    base = bare_botworld()
+    print(f"(a) baseline: {BASE_TICKS} bare Botworld steps {base:.3f} s CPU "
+          f"({base / BASE_TICKS * 1e6:.2f} us/step)")
+    print("(b) N3 hot paths, previous implementation vs now (bit-identical results):")
+    for name, old, new in hot_paths():
+        print(f"    {name:<48} {old:7.3f} s -> {new:7.3f} s CPU   x{old / new:.2f} faster")
+    if args.no_runs:
+        return 0
+    print(f"(c) relnav reproduce, --jobs {args.jobs}{' --quick' if args.quick else ''}:")
+    total_w = total_c = 0.0
+    for exp in exps:
+        base = bare_botworld()
+        wall, cpu, rc = reproduce(exp, args.jobs, args.quick)
+        total_w, total_c = total_w + wall, total_c + cpu
+        print(f"    {exp:<4} wall {wall:7.1f} s  CPU {cpu:7.1f} s  CPU/job {cpu / args.jobs:6.1f} s"
+              f"  = {cpu / base:6.0f}x baseline (a){'' if rc == 0 else f'  EXIT {rc}'}",
+              flush=True)
+    if len(exps) > 1:
+        print(f"    all  wall {total_w:7.1f} s  CPU {total_c:7.1f} s  "
+              f"CPU/job {total_c / args.jobs:6.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
