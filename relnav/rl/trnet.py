@@ -181,8 +181,8 @@ class TRNet(EpsilonGreedy):
         # in-place numpy on the few small arrays; each operation is the one written in
         # the module docstring, in the same order, so results are bit-for-bit those of
         # the plain expressions (this runs two or three times per TD update)
-        # sigmoid(u) = 0.5 + 0.5 tanh(u / 2); the halving is folded into the gains, which is
-        # exact: scaling by a power of two commutes with rounding
+        # sigmoid(u) = 0.5 + 0.5 tanh(u / 2); for the conditions the halving is folded into
+        # the gain, which is exact: scaling by a power of two commutes with rounding
         z = self.W_ @ x
         z += self.b_
         z *= 0.5 * self.cond_gain
@@ -190,22 +190,13 @@ class TRNet(EpsilonGreedy):
         if self.last_true:
             c[-1] = 1.0
         if self.and_mode == "sigmoid":
-            A, beta = self._and_halved()
-            g = A @ c
-            g += beta
+            g = self.and_weights_ @ c
+            g += self.and_bias_
+            g *= 0.5
             _half_tanh_(g)
         else:
             g = _and_product_1d(c)
         return c, g, self.V_ @ g
-
-    def _and_halved(self) -> tuple[np.ndarray, np.ndarray]:
-        """``(and_weights_ / 2, and_bias_ / 2)``, cached while those arrays are unchanged."""
-        A, beta = self.and_weights_, self.and_bias_
-        key = (id(A), id(beta), A.tobytes(), beta.tobytes())
-        cached = getattr(self, "_and_half", None)
-        if cached is None or cached[0] != key:
-            cached = self._and_half = (key, A * 0.5, beta * 0.5)
-        return cached[1], cached[2]
 
     def q(self, x) -> np.ndarray:
         return self.forward(x)[2]
