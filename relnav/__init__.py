@@ -6,13 +6,16 @@ peer on the same line and never a command-line module.  ``tests/test_import_laye
 checks every import, including those inside functions.
 
 1. ``relnav.errors``, ``relnav.facade``, ``relnav.files``, ``relnav.prolog_text``,
-   ``relnav.stats``, ``relnav.prolog`` (the Prolog sources, data) -- what everything shares.
+   ``relnav.stats``, ``relnav.progress``, ``relnav.prolog`` (the Prolog sources, data) --
+   what everything shares.
 2. ``relnav.world``, ``relnav.seeding`` -- worlds as Python values; seeded generators.
 3. ``relnav.bridge`` -- the only user of pyswip.
 4. ``relnav.loading`` -- the safe reader of world, domain and policy files.
-5. ``relnav.mdp`` (grounding, value iteration, optimal traces), ``relnav.tilde``
-   (relational decision trees), ``relnav.tr`` (teleo-reactive programs, Squish) --
-   the generic planners and learners, independent of each other.
+5. ``relnav.catalog`` (what a world contains, cached for the built-in worlds so that
+   listing and showing them starts no Prolog), ``relnav.mdp`` (grounding, value
+   iteration, optimal traces), ``relnav.tilde`` (relational decision trees),
+   ``relnav.tr`` (teleo-reactive programs, Squish) -- the generic planners and
+   learners, independent of each other.
 6. ``relnav.navigation`` -- the §IV-A executor, baselines, runs, and the learned
    navigation policy (a ``tilde`` tree over ``mdp`` traces, convertible to a ``tr``
    program).
@@ -32,7 +35,15 @@ checks every import, including those inside functions.
 11. Command lines: ``relnav.cli``, ``relnav.demo`` and every ``cli`` module.  They
     may import any library module, parse arguments and print; only ``relnav.cli``
     imports the other command-line modules.
+
+Python façade (imported on first use, :mod:`relnav.api`): :func:`load_world`,
+:func:`learn_policy`, :func:`navigate`, :func:`compare`.
 """
 __version__ = "0.1.0"
 
 from .errors import RelnavError  # noqa: F401
+from .facade import lazy_facade
+
+__getattr__, __dir__, _api = lazy_facade(__name__, {"api": ("compare", "learn_policy", "load_world",
+                                                            "navigate")})
+__all__ = ["RelnavError", *_api]
