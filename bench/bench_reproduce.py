@@ -42,9 +42,15 @@ interpreter and regression checks of two programs after the runs):
 * The two corner-world tasks spend 65% in the sonar ray casting of
   :mod:`relnav.sim.corner` (not touched here); the prototype variants are dominated by
   Botworld ticks in evaluation and in the empirical regression check.
-* Start-up (imports, process spawn) is under 2 s per worker and not worth attacking; the
-  serial tail after the pool (two interpreter runs of 20 episodes, two Prolog regression
-  checks, three plots) is a few seconds.
+* Start-up is small: ``python -X importtime`` puts N3's imports at about 0.4 s per worker
+  (networkx, through ``relnav.loading``); the serial tail after the pool (two interpreter
+  runs of 20 episodes, two Prolog regression checks, three plots) is about 3 s of CPU.
+
+Measured (``/usr/bin/time -v relnav reproduce n3 --jobs 2``, load average 7-10 on the 2
+shared cores, so the wall times are 3x what an idle machine gives): before, 240.3 s user
+CPU (811 s wall); after, 165.5 s user CPU (545 s wall), i.e. about 83 s per core on an
+idle 2-core machine.  Every JSON result and every exported program is identical to the
+run before the change (timing fields apart).
 """
 from __future__ import annotations
 
