@@ -75,12 +75,34 @@ def _product_backward(c: np.ndarray, g_and: np.ndarray) -> np.ndarray:
     ``H_i = g_and[i] c_i + H_{i+1} (1 - c_i)``, ``H_m = 0``, and
     ``dL/dc_j = P_j (g_and[j] - H_{j+1})``.
     """
-    m = len(c)
-    P = np.concatenate(([1.0], np.cumprod(1.0 - c[:-1])))
-    H = np.zeros(m + 1)
+    cl, gl = c.tolist(), g_and.tolist()
+    m = len(cl)
+    # Python floats: the same IEEE operations in the same order as the numpy expressions
+    # (``cumprod`` accumulates left to right), without numpy's per-call overhead
+    P = [1.0] * m
+    for i in range(1, m):
+        P[i] = P[i - 1] * (1.0 - cl[i - 1])
+    H = [0.0] * (m + 1)
     for i in range(m - 1, -1, -1):
-        H[i] = g_and[i] * c[i] + H[i + 1] * (1.0 - c[i])
-    return P * (g_and - H[1:])
+        H[i] = gl[i] * cl[i] + H[i + 1] * (1.0 - cl[i])
+    return np.array([P[j] * (gl[j] - H[j + 1]) for j in range(m)])
+
+
+def _and_product_1d(c: np.ndarray) -> np.ndarray:
+    """:func:`and_product` of one condition vector (the same operations, Python floats)."""
+    out, P = [], 1.0
+    for ci in c.tolist():
+        out.append(ci * P)
+        P *= 1.0 - ci
+    return np.array(out)
+
+
+def _half_tanh_(z: np.ndarray) -> np.ndarray:
+    """``0.5 + 0.5 tanh(z)`` (= ``_sigmoid(2 z)``) of a float64 array, in place."""
+    np.tanh(z, out=z)
+    z *= 0.5
+    z += 0.5
+    return z
 
 
 class EpsilonGreedy:
@@ -153,14 +175,27 @@ class TRNet(EpsilonGreedy):
     def forward(self, x) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(c, and, q)`` for input ``x``."""
         self._ensure()
-        x = np.asarray(x, dtype=float)
-        c = _sigmoid(self.cond_gain * (self.W_ @ x + self.b_))
+        return self._forward(np.asarray(x, dtype=float))
+
+    def _forward(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        # in-place numpy on the few small arrays; each operation is the one written in
+        # the module docstring, in the same order, so results are bit-for-bit those of
+        # the plain expressions (this runs two or three times per TD update)
+        # sigmoid(u) = 0.5 + 0.5 tanh(u / 2); for the conditions the halving is folded into
+        # the gain, which is exact: scaling by a power of two commutes with rounding
+        z = self.W_ @ x
+        z += self.b_
+        z *= 0.5 * self.cond_gain
+        c = _half_tanh_(z)
         if self.last_true:
             c[-1] = 1.0
         if self.and_mode == "sigmoid":
-            g = _sigmoid(self.and_weights_ @ c + self.and_bias_)
+            g = self.and_weights_ @ c
+            g += self.and_bias_
+            g *= 0.5
+            _half_tanh_(g)
         else:
-            g = and_product(c)
+            g = _and_product_1d(c)
         return c, g, self.V_ @ g
 
     def q(self, x) -> np.ndarray:
@@ -180,6 +215,11 @@ class TRNet(EpsilonGreedy):
         c, g, _ = self.forward(x) if fwd is None else fwd
         gV = np.zeros_like(self.V_)
         gV[a] = g
+        g_z = self._grad_z(c, g, a)
+        return np.outer(g_z, x), g_z, gV
+
+    def _grad_z(self, c: np.ndarray, g: np.ndarray, a: int) -> np.ndarray:
+        """``dQ(x, a)/dz`` at the condition units' net inputs (``dQ/db``)."""
         g_and = self.V_[a]
         if self.and_mode == "sigmoid":
             g_c = self.and_weights_.T @ (g_and * g * (1 - g))
@@ -188,7 +228,7 @@ class TRNet(EpsilonGreedy):
         g_z = g_c * c * (1 - c) * self.cond_gain
         if self.last_true:
             g_z[-1] = 0.0
-        return np.outer(g_z, x), g_z, gV
+        return g_z
 
     def td_update(self, x, a: int | str, reward: float, y=None, terminal: bool = False,
                   discount: float | None = None) -> float:
@@ -199,14 +239,18 @@ class TRNet(EpsilonGreedy):
         self._ensure()
         a = self.actions.index(a) if isinstance(a, str) else int(a)
         g = self.gamma if discount is None else discount
-        target = reward if terminal else reward + g * float(np.max(self.q(y)))
+        if terminal:
+            target = reward
+        else:
+            target = reward + g * float(self._forward(np.asarray(y, dtype=float))[2].max())
         x = np.asarray(x, dtype=float)
-        fwd = self.forward(x)
-        delta = target - float(fwd[2][a])
-        gW, gb, gV = self.gradients(x, a, fwd)
-        self.W_ += self.lr * delta * gW
-        self.b_ += self.lr * delta * gb
-        self.V_ += self.lr * delta * gV
+        c, gand, q = self._forward(x)
+        delta = target - float(q[a])
+        g_z = self._grad_z(c, gand, a)
+        step = self.lr * delta
+        self.W_ += step * (g_z[:, None] * x)      # = step * np.outer(g_z, x)
+        self.b_ += step * g_z
+        self.V_[a] += step * gand                 # the other rows of dQ/dV are 0
         return delta
 
     # ------------------------------------------------------------ program
