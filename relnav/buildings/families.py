@@ -49,7 +49,6 @@ until both fit.  Every random choice comes from ``seed``.
 """
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Callable
@@ -59,7 +58,7 @@ import numpy as np
 from ..errors import InputError
 from ..seeding import SeedLike, make_rngs
 from ..world import World
-from .generator import _pick_start, auto_floors, generate_building
+from .generator import auto_floors, generate_building, with_start
 from .geometry import overlap, touch
 
 Rect = tuple[float, float, float, float]
@@ -611,13 +610,7 @@ def generate_family(name: str, *, places: int | None = None, floors: int | None 
         raise InputError(f"floors must be a positive int, got {floors!r}")
     (rng,) = make_rngs(seed, 1)
     w = _search(fam, n, int(floors), rng, wname)
-    if start == "auto":
-        start = _pick_start(w, rng)
-    elif start is not None and start not in w.labels:
-        raise InputError(f"start {start!r} is not a place of the generated building")
-    if start is not None:
-        w = dataclasses.replace(w, start=start)
-    return w
+    return with_start(w, start, rng)
 
 
 def _fits(fam: Family, n: int, F: int) -> bool:

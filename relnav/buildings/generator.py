@@ -81,6 +81,12 @@ def generate_building(n_places: int, *, floors: int | None = None, seed: SeedLik
     if corridors not in CORRIDORS:
         raise InputError(f"corridors must be one of {CORRIDORS}, got {corridors!r}")
     w = _generate(n, int(floors), rng, name or f"building_{n}", corridors)
+    return with_start(w, start, rng)
+
+
+def with_start(w: World, start: str | None, rng: np.random.Generator) -> World:
+    """``w`` with its ``start/1``: ``"auto"`` draws one with ``rng`` (as the generator does),
+    a place name is checked, ``None`` leaves the building without a start."""
     if start == "auto":
         start = _pick_start(w, rng)
     elif start is not None and start not in w.labels:

@@ -88,6 +88,7 @@ import networkx as nx
 from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, WarningCollector
+from . import xmlsafe
 from .graphio import goal_ids, mark_goals
 
 #: Default mapping from normalised class/function/usage/name texts to labels.
@@ -232,18 +233,8 @@ def _line_index(data: bytes, source) -> dict[str, int]:
             if k.split(" ")[-1] == "id" and v not in lines:
                 lines[v] = p.CurrentLineNumber
 
-    def refuse(*_a):
-        raise InputError("DTDs and entity declarations are not accepted in IndoorGML input",
-                         path=source, line=p.CurrentLineNumber)
-
     p.StartElementHandler = start
-    p.StartDoctypeDeclHandler = refuse
-    p.EntityDeclHandler = refuse
-    try:
-        p.Parse(data, True)
-    except xml.parsers.expat.ExpatError as exc:
-        raise InputError(f"not well-formed XML: {xml.parsers.expat.ErrorString(exc.code)}",
-                         path=source, line=exc.lineno) from None
+    xmlsafe.parse(p, data, source=source, what="IndoorGML")
     return lines
 
 

@@ -93,6 +93,7 @@ import networkx as nx
 from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, BuildingImportWarning, WarningCollector
+from . import xmlsafe
 from .graphio import goal_ids, world_from_nx
 from .indoorgml import LabelMatcher, label_mapping
 
@@ -208,19 +209,9 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
         else:
             table[oid] = (cur["members"], cur["tags"], line)
 
-    def refuse(*_a):
-        raise InputError("DTDs and entity declarations are not accepted in OSM input",
-                         path=source, line=p.CurrentLineNumber)
-
     p.StartElementHandler = start
     p.EndElementHandler = end
-    p.StartDoctypeDeclHandler = refuse
-    p.EntityDeclHandler = refuse
-    try:
-        p.Parse(raw, True)
-    except xml.parsers.expat.ExpatError as exc:
-        raise InputError(f"not well-formed XML: {xml.parsers.expat.ErrorString(exc.code)}",
-                         path=source, line=exc.lineno) from None
+    xmlsafe.parse(p, raw, source=source, what="OSM")
     if state["root"] is None:
         raise InputError("not an OSM XML file: empty", path=source)
     for ref, (la, lo, line) in inline.items():

@@ -13,45 +13,26 @@ from __future__ import annotations
 
 import math
 
-import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from ..errors import InputError
 from ..sim.botworld import ACTIONS, Botworld, BotworldConfig
+from .simulated import SimulatedEnv
 
 
-class BotworldEnv(gym.Env):
+class BotworldEnv(SimulatedEnv):
     """Botworld as a Gymnasium environment (module docstring)."""
 
-    metadata = {"render_modes": ["ansi"], "render_fps": 4}
     actions = ACTIONS
 
     def __init__(self, config: BotworldConfig | None = None, render_mode: str | None = None):
-        self.sim = Botworld(config)
+        super().__init__(Botworld(config), render_mode)
         c = self.sim.config
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise InputError(f"render_mode must be one of {self.metadata['render_modes']}")
-        self.render_mode = render_mode
         self.observation_space = spaces.Box(low=np.array([-c.arena, -c.arena, -math.pi]),
                                             high=np.array([c.arena, c.arena, math.pi]),
                                             dtype=np.float64)
-        self.action_space = spaces.Discrete(len(ACTIONS))
 
-    def reset(self, *, seed: int | None = None, options: dict | None = None):
-        super().reset(seed=seed)
-        self.sim.np_random = self.np_random
-        return self.sim.reset(options=options)
-
-    def step(self, action):
-        k = int(action)
-        if not 0 <= k < len(ACTIONS):
-            raise InputError(f"action {action!r} is outside Discrete({len(ACTIONS)})")
-        return self.sim.step(ACTIONS[k])
-
-    def render(self):
-        if self.render_mode != "ansi":
-            return None
+    def text(self) -> str:
         x, y, h = self.sim.pose
         true = [k for k, v in self.sim.percepts().items() if v]
         return f"pose ({x:.2f}, {y:.2f}, {math.degrees(h):.0f} deg); {' '.join(true)}\n"

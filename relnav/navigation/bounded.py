@@ -93,10 +93,10 @@ from typing import Callable, Mapping
 
 import numpy as np
 
-from ..errors import InputError, ModelError
+from ..errors import ModelError
 from ..world import World
-from .executor import Decision, NavResult, SeedLike, _Run, check_run_args, make_rngs, navigate
-from .noise import LabelSensor, validate_noise
+from .executor import Decision, NavResult, SeedLike, _Run, navigate, prepare_run
+from .noise import LabelSensor
 from .percept import LocalView, nearest_targets, shared_adjacency
 
 #: Initial and maximal credit of the advice.
@@ -124,14 +124,8 @@ def navigate_bounded(world: World, policy, start: str | None = None, *, seed: Se
     :func:`~relnav.navigation.executor.navigate`; the procedure is the module
     docstring's.
     """
-    start, max_steps = check_run_args(world, start, max_steps)
-    if not callable(getattr(policy, "alternatives", None)):
-        raise InputError(f"policy must have an alternatives(view) method, got {type(policy).__name__}")
-    eps, strategy = validate_noise(noise, strategy)
-    choice_rng, noise_rng = make_rngs(seed, 2)
-    sensor = LabelSensor(world.labels, eps, noise_rng) if eps > 0 else None
-    if on_enter is not None and not callable(on_enter):
-        raise InputError(f"on_enter must be callable, got {type(on_enter).__name__}")
+    start, max_steps, strategy, choice_rng, sensor = prepare_run(
+        world, policy, start, seed, max_steps, noise, strategy, on_enter)
     res = _bounded_core(world, shared_adjacency(world), policy.alternatives, start, choice_rng, sensor,
                         max_steps, strategy, on_enter)
     res.method = getattr(policy, "method_name", None) or type(policy).__name__

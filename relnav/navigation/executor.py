@@ -162,6 +162,22 @@ def check_run_args(world: World, start: str | None, max_steps: int | None) -> tu
     return start, int(max_steps)
 
 
+def prepare_run(world: World, policy, start: str | None, seed: SeedLike, max_steps: int | None,
+                noise: float, strategy: int, on_enter) -> tuple:
+    """The validated arguments of a policy-guided run, shared by the executors:
+    ``(start, max_steps, strategy, choice_rng, sensor)``; the choice and noise generators are
+    the two children of ``seed``, in that order, and ``sensor`` is ``None`` without noise."""
+    start, max_steps = check_run_args(world, start, max_steps)
+    if not callable(getattr(policy, "alternatives", None)):
+        raise InputError(f"policy must have an alternatives(view) method, got {type(policy).__name__}")
+    eps, strategy = validate_noise(noise, strategy)
+    choice_rng, noise_rng = make_rngs(seed, 2)
+    sensor = LabelSensor(world.labels, eps, noise_rng) if eps > 0 else None
+    if on_enter is not None and not callable(on_enter):
+        raise InputError(f"on_enter must be callable, got {type(on_enter).__name__}")
+    return start, max_steps, strategy, choice_rng, sensor
+
+
 def navigate(world: World, policy, start: str | None = None, *, seed: SeedLike = None,
              max_steps: int | None = None, noise: float = 0.0, strategy: int = 1,
              on_enter: Callable[[str, str], None] | None = None) -> NavResult:
@@ -175,14 +191,8 @@ def navigate(world: World, policy, start: str | None = None, *, seed: SeedLike =
     :class:`InputError` on bad arguments and :class:`ModelError` when the
     policy proposes a place that is not behind a door of the robot's place.
     """
-    start, max_steps = check_run_args(world, start, max_steps)
-    if not callable(getattr(policy, "alternatives", None)):
-        raise InputError(f"policy must have an alternatives(view) method, got {type(policy).__name__}")
-    eps, strategy = validate_noise(noise, strategy)
-    choice_rng, noise_rng = make_rngs(seed, 2)
-    sensor = LabelSensor(world.labels, eps, noise_rng) if eps > 0 else None
-    if on_enter is not None and not callable(on_enter):
-        raise InputError(f"on_enter must be callable, got {type(on_enter).__name__}")
+    start, max_steps, strategy, choice_rng, sensor = prepare_run(
+        world, policy, start, seed, max_steps, noise, strategy, on_enter)
     res = _navigate_core(world, shared_adjacency(world), policy.alternatives, start, choice_rng,
                          sensor, max_steps, strategy, on_enter)
     res.method = getattr(policy, "method_name", None) or type(policy).__name__
