@@ -225,6 +225,7 @@ class Engine:
         inf0, secs0 = default_limits()
         self._prolog = Prolog()
         self._pid = os.getpid()
+        self._cwd = os.getcwd()
         self._c = _CCall()
         self.inference_limit = inf0 if inference_limit is None else int(inference_limit)
         self.time_limit = secs0 if time_limit is None else time_limit
@@ -343,6 +344,12 @@ class Engine:
     def _call(self, pred: str, module: str, goal: str, bindings: Mapping[str, Any],
               extra: str, limit: int | None) -> Any:
         lim = self.inference_limit if limit is None else int(limit)
+        cwd = os.getcwd()
+        if cwd != self._cwd:
+            # SWI-Prolog keeps a working directory of its own: follow Python's, so that the
+            # relative file names a caller passes mean what they mean to the caller.
+            self._raw(f"working_directory(_, {term(cwd)})")
+            self._cwd = cwd
         pairs = "[" + ", ".join(f"bind({term(k)}, {term(v)})" for k, v in bindings.items()) + "]"
         text = f"{pred}({term(module)}, {term(String(goal))}, {pairs}, {extra}limits({lim}, {self._secs!r}))"
         if self._lazy:

@@ -16,9 +16,12 @@ POLICY = Path(__file__).resolve().parent.parent / "docs" / "results" / "e1_polic
 
 
 def _policy(tmp_path, body: str) -> Path:
+    """The policy with a first ``policy_leaf/2`` clause running ``body``, on line 2 (after the
+    policy's module directive)."""
+    head, rest = POLICY.read_text(encoding="utf-8").split("\n", 1)
+    assert head.startswith(":- module(")
     p = tmp_path / "policy.pl"
-    p.write_text(f"policy_leaf(_, 0) :- {body}, fail.\n" + POLICY.read_text(encoding="utf-8"),
-                 encoding="utf-8")
+    p.write_text(f"{head}\npolicy_leaf(_, 0) :- {body}, fail.\n{rest}", encoding="utf-8")
     return p
 
 
@@ -71,7 +74,7 @@ def test_sleep_in_a_policy_is_rejected_when_read(tmp_path):
     pol = _policy(tmp_path, "sleep(100000)")
     r = _navigate(pol, RELNAV_TIME_LIMIT="1")
     assert r.returncode == 2 and "Traceback" not in r.stderr
-    assert f"{pol}:1: clause body calls sleep(" in r.stderr and "blocks" in r.stderr
+    assert f"{pol}:2: clause body calls sleep(" in r.stderr and "blocks" in r.stderr
 
 
 def _ace_set(tmp_path, bg: str) -> Path:
