@@ -32,9 +32,6 @@ MOVED = {
     ("compare",): ("--world", "the world is the first argument: relnav compare WORLD ..."),
     ("policy",): ("--world", "the world is the first argument and the policy an option: "
                              "relnav policy WORLD --policy FILE --at PLACE"),
-    ("tr", "run"): ("--world", "the simulated world is --env botworld|corner"),
-    ("tr", "demos"): ("--world", "the simulated world is --env botworld|corner"),
-    ("tr", "rl"): ("--world", "the simulated world is --env botworld|corner"),
 }
 
 from .buildings import cli as buildings_cli

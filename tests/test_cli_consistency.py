@@ -89,8 +89,9 @@ def test_one_name_per_concept():
                 seen.setdefault(o, []).append(" ".join(path))
     for old in OLD_COUNT_NAMES:
         assert old not in seen, f"{old} still in {seen[old]}"
-    # --world (visible) is left to the command that takes several buildings
-    assert seen["--world"] == ["tr convert"]
+    # --world (visible) is left to the command that takes several buildings, and to the T-R
+    # commands, where it is another name of --env (the simulated world)
+    assert sorted(seen["--world"]) == ["tr convert", "tr demos", "tr rl", "tr run"]
     for path, parser in ALL:
         for a in options(parser):
             if "--env" in a.option_strings:
@@ -131,8 +132,10 @@ def test_help_and_exit_codes_from_the_shell():
 def test_old_spellings_stop_with_the_new_one():
     r = relnav("navigate", "--world", "hotel_h")
     assert r.returncode == 2 and "relnav navigate WORLD" in r.stderr
-    r = relnav("tr", "run", "botworld_tr", "--world", "botworld")
-    assert r.returncode == 2 and "--env botworld|corner" in r.stderr
+    r = relnav("tr", "run", "botworld_tr", "--world", "botworld", cwd="/")
+    assert r.returncode == 0 and r.stdout.startswith("goal after"), r.stderr
+    r = relnav("tr", "run", "botworld_tr", "--world", "corner", cwd="/")
+    assert r.returncode == 2 and "is not an action of world 'corner'" in r.stderr
 
 
 def test_builtin_tr_programs_by_name_from_any_folder():

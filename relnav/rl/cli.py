@@ -38,7 +38,7 @@ def add_parser(subparsers) -> None:
                                           "program.")
     p.add_argument("--method", choices=("prototypes", "trnet"), required=True,
                    help="migrating prototypes (botworld only) or a T-R net")
-    p.add_argument("--env", choices=("botworld", "corner"), default="botworld",
+    p.add_argument("--env", "--world", dest="env", choices=("botworld", "corner"), default="botworld",
                    help="simulated world: botworld (Nilsson's bar grabbing) or corner "
                         "(16 range sensors)")
     p.add_argument("--teacher", action="store_true", help="prime / start with the scripted teacher")

@@ -38,7 +38,8 @@ from relnav.files import write_atomic
 
 
 ENVS = ("botworld", "corner")
-ENV_HELP = "simulated world: botworld (Nilsson's bar grabbing) or corner (16 range sensors)"
+ENV_HELP = ("simulated world (--world is another name for it): botworld (Nilsson's bar grabbing) "
+            "or corner (16 range sensors)")
 SIM_HELP = "simulator of the corner world (default: irsim when installed, else own)"
 
 
@@ -213,7 +214,7 @@ def add_parser(subparsers):
     p = sub.add_parser("run", help="run a T-R program in a simulated world")
     p.add_argument("program", metavar="PROGRAM",
                    help="T-R program file, or a built-in program's name (relnav tr programs)")
-    p.add_argument("--env", choices=ENVS, default=None,
+    p.add_argument("--env", "--world", dest="env", choices=ENVS, default=None,
                    help=ENV_HELP + " (default: the built-in program's world; needed for a file)")
     p.add_argument("--seed", type=int, default=0, help="seed of the start")
     p.add_argument("--root", default=None, help="program to run (default: the file's first)")
@@ -225,7 +226,7 @@ def add_parser(subparsers):
     p.set_defaults(func=cmd_run)
 
     p = sub.add_parser("demos", help="record scripted teacher runs as CSV demo files")
-    p.add_argument("--env", choices=ENVS, required=True, help=ENV_HELP)
+    p.add_argument("--env", "--world", dest="env", choices=ENVS, required=True, help=ENV_HELP)
     p.add_argument("--runs", type=int, default=5, help="number of teacher runs")
     p.add_argument("--seed", type=int, default=0, help="seed of the starts")
     p.add_argument("--out", required=True, help="directory to write demo_NNN.csv into")
