@@ -42,8 +42,8 @@ from ..errors import InputError, ModelError
 from ..loading import DOMAINS_DIR, Domain, load_domain, read_world
 from ..prolog_text import Compound, String, Var, atom, functor_args, term
 from ..tilde.data import Dataset, Example
-from ..tilde.export import (EX, accessor_texts, clause_texts, comment_block, conj, named,
-                            support_lines, thread, write_text)
+from ..tilde.export import (EX, accessor_texts, clause_texts, comment_block, conj,
+                            decision_list_lines, named, support_lines, thread, write_text)
 from ..tilde.learner import TreeLearner
 from ..tilde.refine import is_qvar, lit_text, qvar
 from ..tilde.settings import Settings, read_settings
@@ -344,11 +344,8 @@ def policy_text(model: PolicyLearner, name: str = "learned") -> str:
     out.append("")
     out += _STATE_CHECK
     out.append("")
-    out.append("% The decision list: the first clause whose path holds gives the leaf.")
-    for t, (path, leaf) in zip(lt, rules):
-        out.append(t)
-        a = leaf.correct / leaf.total if leaf.total else 0.0
-        out.append(f"% {num(leaf.correct)}/{num(leaf.total)}={num(a)}.")
+    out += decision_list_lines("% The decision list: the first clause whose path holds gives the leaf.",
+                               lt, rules)
     out.append("")
     out.append("% The ground instances of each leaf's action: path bindings + the action's precondition.")
     out += at

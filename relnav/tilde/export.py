@@ -107,6 +107,16 @@ def accessor_texts(engine, ds, extra: Iterable[tuple[str, int]] = ()) -> tuple[l
     return clause_texts(engine, acc), bg, keyed
 
 
+def decision_list_lines(header: str, texts, rules) -> list[str]:
+    """``header``, then each clause text of a decision list followed by its leaf's
+    ``% covered/total=accuracy.`` comment, as ACE writes them."""
+    out = [header]
+    for t, (_path, leaf) in zip(texts, rules):
+        acc = leaf.correct / leaf.total if leaf.total else 0.0
+        out += [t, f"% {num(leaf.correct)}/{num(leaf.total)}={num(acc)}."]
+    return out
+
+
 def comment_block(title: str, text: str) -> list[str]:
     """``text`` as Prolog comment lines under the comment ``title``."""
     return [f"% {title}"] + [("%   " + l).rstrip() for l in text.rstrip("\n").split("\n")] + ["%"]
@@ -145,11 +155,8 @@ def model_text(model) -> str:
     out.append("")
     out.append(f"tilde_classes({term(list(model.classes_))}).")
     out.append("")
-    out.append("% The decision list: the first clause whose body holds gives the class.")
-    for t, (path, leaf) in zip(texts, rules):
-        out.append(t)
-        acc_ = leaf.correct / leaf.total if leaf.total else 0.0
-        out.append(f"% {num(leaf.correct)}/{num(leaf.total)}={num(acc_)}.")
+    out += decision_list_lines("% The decision list: the first clause whose body holds gives the class.",
+                               texts, rules)
     out += support_lines(acc, bg)
     return "\n".join(out) + "\n"
 
@@ -237,11 +244,8 @@ def key_model_text(model, engine) -> str:
         out.append("% The example predicates: their facts are the keys' (loaded by the user).")
         out.append(":- dynamic " + ", ".join(f"{term(n)}/{a}" for n, a in ex_preds) + ".")
         out.append("")
-    out.append("% The decision list: the first clause whose body holds gives the class.")
-    for t, (path, leaf) in zip(texts, rules):
-        out.append(t)
-        acc_ = leaf.correct / leaf.total if leaf.total else 0.0
-        out.append(f"% {num(leaf.correct)}/{num(leaf.total)}={num(acc_)}.")
+    out += decision_list_lines("% The decision list: the first clause whose body holds gives the class.",
+                               texts, rules)
     if bg:
         out += ["", "% Background knowledge."] + clause_texts(engine, bg)
     return "\n".join(out) + "\n"
