@@ -12,6 +12,8 @@ import os
 import sys
 from typing import Any, Callable
 
+from . import files
+from .cliargs import discount, nonneg_int, positive_int
 from .errors import RelnavError
 
 
@@ -105,6 +107,7 @@ def cmd_traces(args) -> int:
     from .mdp.solve import solve_world
     from .mdp.traces import optimal_traces, write_traces
 
+    files.check_output(args.out)
     w = read_world(args.world)
     traces = optimal_traces(w, solve_world(w, gamma=args.gamma), max_per_start=args.max_per_start,
                             seed=args.seed)
@@ -116,6 +119,8 @@ def cmd_traces(args) -> int:
 def cmd_demo(args) -> int:
     from . import demo
 
+    if args.out:
+        files.check_output(args.out)
     return demo.run(args)
 
 
@@ -148,21 +153,21 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("solve", help="value iteration: values and all optimal actions per place")
     p.add_argument("world")
-    p.add_argument("--gamma", type=float, default=0.9)
+    p.add_argument("--gamma", type=discount, default=0.9)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_solve)
 
     p = sub.add_parser("traces", help="write optimal traces of a world as a Prolog file")
     p.add_argument("world")
     p.add_argument("--out", required=True)
-    p.add_argument("--gamma", type=float, default=0.9)
-    p.add_argument("--max-per-start", type=int, default=16)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--gamma", type=discount, default=0.9)
+    p.add_argument("--max-per-start", type=positive_int, default=16)
+    p.add_argument("--seed", type=nonneg_int, default=0)
     p.set_defaults(func=cmd_traces)
 
     p = sub.add_parser("demo", help="the main job on the built-in worlds")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--runs", type=int, default=10, help="runs per start on the unseen building")
+    p.add_argument("--seed", type=nonneg_int, default=0)
+    p.add_argument("--runs", type=positive_int, default=10, help="runs per start on the unseen building")
     p.add_argument("--out", help="also save the learned policy program here (.pl)")
     p.set_defaults(func=cmd_demo)
 

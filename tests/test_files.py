@@ -4,6 +4,7 @@ import stat
 
 import pytest
 
+from relnav.errors import InputError
 from relnav.files import write_atomic
 
 
@@ -22,6 +23,6 @@ def test_write_atomic_replaces_whole_file_with_umask_permissions(tmp_path):
 
 def test_write_atomic_failure_leaves_nothing(tmp_path):
     (tmp_path / "d").mkdir()
-    with pytest.raises(IsADirectoryError):
-        write_atomic(tmp_path / "d", "x")                          # the rename onto a directory fails
+    with pytest.raises(InputError, match="is a directory"):
+        write_atomic(tmp_path / "d", "x")
     assert [q.name for q in tmp_path.iterdir()] == ["d"] and not list((tmp_path / "d").iterdir())

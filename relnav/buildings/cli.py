@@ -28,6 +28,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .. import files
+from ..cliargs import nonneg_float, nonneg_int, positive_int, probability
 from ..errors import InputError, RelnavWarning
 from .diagnostics import NO_GOAL_HINT
 from .generator import CORRIDORS
@@ -37,11 +38,7 @@ GOAL_HELP = ("comma-separated ids of the goal places (labelled with the goal lab
 
 
 def write_atomic(path: str | Path, text: str) -> Path:
-    """Write ``text`` to ``path`` through a temporary file in the same directory and a rename."""
-    path = Path(path)
-    parent = path.parent if str(path.parent) else Path(".")
-    if not parent.is_dir():
-        raise InputError("output directory does not exist", path=str(parent))
+    """Write ``text`` to ``path`` atomically (:func:`relnav.files.write_atomic`)."""
     return files.write_atomic(path, text)
 
 
@@ -106,6 +103,7 @@ def _read_labels(path: str | None) -> dict[str, str] | None:
 def cmd_import_indoorgml(args) -> int:
     from .indoorgml import import_indoorgml
 
+    files.check_output(args.out)
     labels = _read_labels(args.labels)
     with _report_warnings():
         w = import_indoorgml(args.file, labels, tolerance=args.tolerance, on_mismatch=args.on_mismatch,
@@ -117,6 +115,7 @@ def cmd_import_indoorgml(args) -> int:
 def cmd_import_osm(args) -> int:
     from .osm import import_osm
 
+    files.check_output(args.out)
     labels = _read_labels(args.labels)
     with _report_warnings():
         w = import_osm(args.file, labels, goal=args.goal, goal_label=args.goal_label,
@@ -146,6 +145,7 @@ def cmd_import_graph(args) -> int:
 
     from .graphio import import_graphml, import_node_link
 
+    files.check_output(args.out)
     path = Path(args.file)
     if not path.exists():
         raise InputError("graph file does not exist", path=str(path))
@@ -205,7 +205,7 @@ def add_parsers(sub) -> None:
     q.add_argument("--labels", help="JSON object: usage/function/class text -> label (added to the defaults)")
     q.add_argument("--out", required=True, help="world file to write")
     q.add_argument("--goal-label", default="main")
-    q.add_argument("--tolerance", type=float, default=0.5,
+    q.add_argument("--tolerance", type=nonneg_float, default=0.5,
                    help="metres a transition end may lie from its state (default 0.5)")
     q.add_argument("--on-mismatch", choices=("repair", "error"), default="repair")
     q.add_argument("--layer", help="gml:id(s) of the SpaceLayer(s) to read, comma-separated, or 'all' "
@@ -226,9 +226,9 @@ def add_parsers(sub) -> None:
     q.add_argument("--labels", help="JSON object: tag value text -> label (added to the defaults), "
                                     "e.g. {\"hall\": \"main\"}")
     q.add_argument("--goal-label", default="main", help="the label of goal places (default main)")
-    q.add_argument("--tolerance", type=float, default=0.5,
+    q.add_argument("--tolerance", type=nonneg_float, default=0.5,
                    help="metres a door may lie from an outline's boundary to open into it (default 0.5)")
-    q.add_argument("--open-wall", type=float, default=1.0,
+    q.add_argument("--open-wall", type=nonneg_float, default=1.0,
                    help="metres of shared boundary that join two corridors/areas without a door (default 1.0)")
     q.add_argument("--no-align", action="store_true",
                    help="keep north up (default: rotate so the building's walls run along x and y)")
@@ -248,9 +248,9 @@ def add_parsers(sub) -> None:
     q.set_defaults(func=cmd_import_graph)
 
     p = sub.add_parser("generate", help="generate a random plausible building")
-    p.add_argument("--places", type=int, required=True)
-    p.add_argument("--floors", type=int, default=None)
-    p.add_argument("--seed", type=int, required=True)
+    p.add_argument("--places", type=positive_int, required=True)
+    p.add_argument("--floors", type=positive_int, default=None)
+    p.add_argument("--seed", type=nonneg_int, required=True)
     p.add_argument("--name")
     p.add_argument("--corridors", choices=CORRIDORS, default="segments",
                    help="corridors as 6 m segments (default), cut at junctions only, or whole")
@@ -260,10 +260,10 @@ def add_parsers(sub) -> None:
     p = sub.add_parser("sketch", help="print human-like hand-drawn paths of a world")
     p.add_argument("world")
     p.add_argument("--start")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--count", type=int, default=1)
+    p.add_argument("--seed", type=nonneg_int, default=0)
+    p.add_argument("--count", type=positive_int, default=1)
     p.add_argument("--kind", choices=("human", "epsilon"), default="human")
-    p.add_argument("--mean-ratio", type=float, default=1.8)
-    p.add_argument("--eps", type=float, default=0.3)
+    p.add_argument("--mean-ratio", type=nonneg_float, default=1.8)
+    p.add_argument("--eps", type=probability, default=0.3)
     p.add_argument("--out")
     p.set_defaults(func=cmd_sketch)

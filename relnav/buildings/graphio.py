@@ -23,6 +23,7 @@ from typing import Any, Iterable, Mapping
 import networkx as nx
 
 from ..errors import InputError
+from ..files import atomic_open, write_atomic
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, WarningCollector
 
@@ -218,10 +219,11 @@ def to_node_link(world: World) -> dict:
 
 
 def write_node_link(world: World, path: str | Path) -> None:
-    """Write the world as node-link JSON."""
-    Path(path).write_text(json.dumps(to_node_link(world), indent=1), encoding="utf-8")
+    """Write the world as node-link JSON (atomically)."""
+    write_atomic(path, json.dumps(to_node_link(world), indent=1))
 
 
 def write_graphml(world: World, path: str | Path) -> None:
-    """Write the world as GraphML."""
-    nx.write_graphml(world_to_nx(world), path)
+    """Write the world as GraphML (atomically)."""
+    with atomic_open(path, "wb") as fh:
+        nx.write_graphml(world_to_nx(world), fh)

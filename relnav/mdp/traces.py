@@ -30,6 +30,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from ..errors import InputError
+from ..files import write_atomic
 from ..prolog_text import Compound, functor_args, term
 from ..world import World
 
@@ -142,9 +143,7 @@ def write_traces(path: str | Path, traces: Iterable[Trace]) -> None:
         lines.append(f"trace({tr.id}, {term(tr.world)}, {term(tr.start)}).")
         for i, st in enumerate(tr.steps):
             lines.append(f"step({tr.id}, {i}, {term(list(st.facts))}, {term(st.action)}).")
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    tmp.replace(path)
+    write_atomic(path, "\n".join(lines) + "\n")
 
 
 def read_traces(path: str | Path, engine=None) -> list[Trace]:

@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from ..cliargs import nonneg_int, positive_int, probability
 from ..errors import InputError
 
 METHODS = ("optimal", "policy", "lrta", "random")
@@ -297,9 +298,9 @@ def add_parsers(sub) -> None:
     p.add_argument("--policy", help="learned policy file or builtin:label-preference")
     p.add_argument("--start", help="start place (default: the world's start/1)")
     p.add_argument("--method", choices=METHODS, default="policy")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--max-steps", type=int, default=None)
-    p.add_argument("--noise", type=float, default=0.0, help="label flip probability (E4)")
+    p.add_argument("--seed", type=nonneg_int, default=0)
+    p.add_argument("--max-steps", type=positive_int, default=None)
+    p.add_argument("--noise", type=probability, default=0.0, help="label flip probability (E4)")
     p.add_argument("--strategy", type=int, choices=(0, 1), default=1,
                    help="on a label inconsistency: 0 go back, 1 stay and go on")
     p.add_argument("--json", action="store_true")
@@ -309,9 +310,9 @@ def add_parsers(sub) -> None:
     p.add_argument("--world", required=True)
     p.add_argument("--policy", help="learned policy file or builtin:label-preference")
     p.add_argument("--starts", default="all", help="all | rooms | P,Q,... (default all non-goal places)")
-    p.add_argument("--runs", type=int, default=10, help="runs per start and method (default 10)")
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--max-steps", type=int, default=None)
+    p.add_argument("--runs", type=positive_int, default=10, help="runs per start and method (default 10)")
+    p.add_argument("--seed", type=nonneg_int, default=0)
+    p.add_argument("--max-steps", type=positive_int, default=None)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_compare)
 
@@ -322,10 +323,10 @@ def add_parsers(sub) -> None:
     p.add_argument("--policy", help="learned policy file or builtin:label-preference")
     p.add_argument("--start", help="start place (default: the world's start/1)")
     p.add_argument("--method", choices=("policy", "lrta", "optimal"), default="policy")
-    p.add_argument("--noise", type=float, default=0.0, help="label flip probability (E4)")
+    p.add_argument("--noise", type=probability, default=0.0, help="label flip probability (E4)")
     p.add_argument("--strategy", type=int, choices=(0, 1), default=1)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--max-steps", type=int, default=None)
+    p.add_argument("--seed", type=nonneg_int, default=0)
+    p.add_argument("--max-steps", type=positive_int, default=None)
     p.add_argument("--planner", default="astar", choices=("astar", "rrt", "prm"),
                    help="pyrobosim path planner (default astar)")
     p.add_argument("--backend", default="auto", choices=("auto", "pyrobosim", "kinematic"),

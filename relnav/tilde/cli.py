@@ -22,7 +22,9 @@ import json
 import sys
 from typing import Sequence
 
+from ..cliargs import nonneg_int, positive_int
 from ..errors import InputError, RelnavError
+from ..files import check_output
 
 
 def add_parsers(subparsers) -> None:
@@ -33,9 +35,9 @@ def add_parsers(subparsers) -> None:
     p.add_argument("--bg", help="background knowledge (.bg; default: the stem's .bg if present)")
     p.add_argument("--out", help="save the equivalent program here (.pl)")
     p.add_argument("--cv", help="K-fold cross-validation (an integer, or 'loo')")
-    p.add_argument("--seed", type=int, default=0, help="seed of the cross-validation folds")
+    p.add_argument("--seed", type=nonneg_int, default=0, help="seed of the cross-validation folds")
     p.add_argument("--heuristic", choices=("gain", "gainratio"), help="override the settings")
-    p.add_argument("--min-cases", type=int, help="override minimal_cases/1")
+    p.add_argument("--min-cases", type=positive_int, help="override minimal_cases/1")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_tilde)
 
@@ -45,7 +47,7 @@ def add_parsers(subparsers) -> None:
                         "training buildings)")
     p.add_argument("--bias", help="language bias (.s; default: relnav/domains/navigation.s)")
     p.add_argument("--out", required=True, help="policy program to write (.pl)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=nonneg_int, default=0)
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=cmd_learn)
 
@@ -62,6 +64,8 @@ def cmd_tilde(args) -> int:
     from .export import save_model
     from .learner import TreeLearner, cross_validate
 
+    if args.out:
+        check_output(args.out)
     ds = Dataset.from_ace(args.settings, kb=args.kb, bg=args.bg)
     for note in ds.settings.notes:
         print("note: " + note, file=sys.stderr)
@@ -123,9 +127,12 @@ def report(learner, out: dict) -> str:
 
 def _int(text: str, what: str) -> int:
     try:
-        return int(text)
+        k = int(text)
     except ValueError:
         raise InputError(f"{what} needs an integer or 'loo', not {text!r}") from None
+    if k < 2:
+        raise InputError(f"{what} needs at least 2 folds (or 'loo'), not {text!r}")
+    return k
 
 
 def _traces_from_sources(sources: Sequence[str], seed: int):
@@ -150,6 +157,7 @@ def _traces_from_sources(sources: Sequence[str], seed: int):
 def cmd_learn(args) -> int:
     from .navpolicy import TRAINING_WORLDS, learn_policy
 
+    check_output(args.out)
     sources = list(args.sources) or list(TRAINING_WORLDS)
     traces = _traces_from_sources(sources, args.seed)
     pol = learn_policy(traces=traces, bias=args.bias, seed=args.seed)

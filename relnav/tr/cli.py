@@ -27,7 +27,9 @@ import json
 import sys
 from pathlib import Path
 
+from relnav.cliargs import nonneg_float, nonneg_int, positive_int
 from relnav.errors import InputError
+from relnav.files import check_output, make_output_dir, write_atomic
 
 DOMAINS = Path(__file__).resolve().parent.parent / "domains"
 BOT_INPUTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline", "ccwb", "ccwg")
@@ -77,8 +79,7 @@ def cmd_demos(args) -> int:
     import numpy as np
     from relnav.tr.demos import write_demo
     from relnav.tr.squish import Demo
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = make_output_dir(args.out, what="demo folder")
     if args.world == "botworld":
         from relnav.sim.botworld import Botworld, Teacher
         env, teacher, names = Botworld(), Teacher(), BOT_INPUTS
@@ -112,13 +113,14 @@ def cmd_demos(args) -> int:
 def cmd_learn(args) -> int:
     from relnav.tr.demos import read_demos
     from relnav.tr.squish import Squish
+    check_output(args.out)
     demos, names = read_demos(args.demos)
     sq = Squish(args.generalizer, willeke=not args.no_willeke, model=args.model,
                 margin=args.margin, seed=args.seed).fit(demos)
     kinds = {a: "ballistic" for a in (args.ballistic or [])}
     text = sq.to_program(args.name, names, action_kinds=kinds,
                          comment=f"learned from {len(demos)} demos in {args.demos}")
-    Path(args.out).write_text(text)
+    write_atomic(args.out, text)
     print(f"wrote a {len(sq.tree_)}-rule T-R program to {args.out}")
     return 0
 
@@ -158,10 +160,11 @@ def cmd_convert(args) -> int:
     from relnav.tr.analysis import check_program
     from relnav.tr.from_tree import compare, navigation_model, tree_program
     from relnav.tr.program import load_programs_text
+    check_output(args.out)
     eng = get_engine()
     pol = TreePolicy.from_file(args.policy, engine=eng)
     conv = tree_program(pol, name=args.name)
-    Path(args.out).write_text(conv.text)
+    write_atomic(args.out, conv.text)
     names = args.world or sorted((p.stem for p in (Path(__file__).resolve().parent.parent
                                                    / "worlds").glob("*.pl")),
                                  key=lambda n: (n != "hotel_h", n))   # hotel h first
@@ -199,10 +202,10 @@ def add_parser(subparsers) -> None:
     p = sub.add_parser("run", help="run a T-R program in a simulated world")
     p.add_argument("program")
     p.add_argument("--world", choices=("botworld", "corner"), required=True)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=nonneg_int, default=0)
     p.add_argument("--root", default=None, help="program to run (default: the first)")
-    p.add_argument("--max-ticks", type=int, default=1000)
-    p.add_argument("--confirm", type=int, default=1,
+    p.add_argument("--max-ticks", type=positive_int, default=1000)
+    p.add_argument("--confirm", type=positive_int, default=1,
                    help="evaluations that must agree before the active rule switches")
     p.add_argument("--json", action="store_true")
     p.add_argument("--sim", choices=("irsim", "own"), default=None,
@@ -211,8 +214,8 @@ def add_parser(subparsers) -> None:
 
     p = sub.add_parser("demos", help="record scripted teacher runs as CSV demo files")
     p.add_argument("--world", choices=("botworld", "corner"), required=True)
-    p.add_argument("--n", type=int, default=5)
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--n", type=positive_int, default=5)
+    p.add_argument("--seed", type=nonneg_int, default=0)
     p.add_argument("--out", required=True)
     p.add_argument("--sim", choices=("irsim", "own"), default=None,
                    help="simulator of the corner world (default: irsim when installed)")
@@ -226,9 +229,9 @@ def add_parser(subparsers) -> None:
     p.add_argument("--model", choices=("logistic", "tlu"), default="logistic")
     p.add_argument("--no-willeke", action="store_true",
                    help="keep same-action negatives (classifier)")
-    p.add_argument("--margin", type=float, default=0.1, help="box enlargement")
+    p.add_argument("--margin", type=nonneg_float, default=0.1, help="box enlargement")
     p.add_argument("--ballistic", action="append", help="an action to mark ballistic")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=nonneg_int, default=0)
     p.set_defaults(func=cmd_learn)
 
     p = sub.add_parser("check", help="check regression property and completeness")
@@ -245,7 +248,7 @@ def add_parser(subparsers) -> None:
     p.add_argument("--world", action="append",
                    help="compare on this world (repeatable; default: every built-in world, "
                         "hotel_h first); the first is the building of the regression check")
-    p.add_argument("--max-ticks", type=int, default=50)
+    p.add_argument("--max-ticks", type=positive_int, default=50)
     p.set_defaults(func=cmd_convert)
 
     from relnav.rl.cli import add_parser as add_rl_parser

@@ -14,11 +14,13 @@ from typing import Sequence
 import numpy as np
 
 from relnav.errors import InputError
+from relnav.files import atomic_open
 from relnav.tr.squish import Demo
 
 
 def write_demo(path: str | os.PathLike, demo: Demo, names: Sequence[str]) -> None:
-    with open(path, "w", newline="") as fh:
+    """Write one demo file (atomically)."""
+    with atomic_open(path, "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(list(names) + ["action"])
         for x, a in zip(demo.X, demo.actions):
