@@ -224,21 +224,31 @@ belief(S, _) :- domain_error(tr_source, S).
 %   vector nearest (squared difference) to the current vector of features;
 %   ties go to the smallest rank.  Memoised per tr_step/5 call.
 
+%   Outside tr_step/5 (the analysis evaluates conditions in model states,
+%   Source = state(Facts)) nothing is memoised.
+
 nearest(PM, S, Name, Rank) :-
-    nb_getval(relnav_tr_nn, Cache),
+    S \= state(_),
+    nb_current(relnav_tr_nn, Cache), !,
     (   memberchk(Name-Rank0, Cache)
     ->  Rank = Rank0
-    ;   PM:tr_features(Name, Fs),
-        maplist(feature_value(S), Fs, X),
-        findall(D-R, ( PM:tr_proto(Name, R, P), sqdist(X, P, 0.0, D) ), DRs),
-        DRs \== [],
-        pairs_keys(DRs, Ds),
-        min_list(Ds, Dmin),
-        Lim is Dmin + 1.0e-12,
-        aggregate_all(min(R1), ( member(D1-R1, DRs), D1 =< Lim ), Rank0),
+    ;   nearest_(PM, S, Name, Rank0),
         nb_setval(relnav_tr_nn, [Name-Rank0|Cache]),
         Rank = Rank0
     ).
+nearest(PM, S, Name, Rank) :-
+    nearest_(PM, S, Name, Rank0),
+    Rank = Rank0.
+
+nearest_(PM, S, Name, Rank) :-
+    PM:tr_features(Name, Fs),
+    maplist(feature_value(S), Fs, X),
+    findall(D-R, ( PM:tr_proto(Name, R, P), sqdist(X, P, 0.0, D) ), DRs),
+    DRs \== [],
+    pairs_keys(DRs, Ds),
+    min_list(Ds, Dmin),
+    Lim is Dmin + 1.0e-12,
+    aggregate_all(min(R1), ( member(D1-R1, DRs), D1 =< Lim ), Rank).
 
 feature_value(S, F, V) :-
     (   belief(S, val(F, V0)) -> V = V0

@@ -21,7 +21,6 @@ by an importer are printed as ``relnav: warning: ...`` on stderr.
 """
 from __future__ import annotations
 
-import json
 import sys
 import warnings
 from contextlib import contextmanager
@@ -87,17 +86,9 @@ def _write_world(world, out: str) -> int:
 def _read_labels(path: str | None) -> dict[str, str] | None:
     if path is None:
         return None
-    p = Path(path)
-    try:
-        data = json.loads(p.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(f"cannot read label mapping: {exc.strerror}", path=str(p)) from None
-    except json.JSONDecodeError as exc:
-        raise InputError(f"label mapping is not JSON: {exc.msg}", path=str(p), line=exc.lineno) from None
-    if not isinstance(data, dict) or not all(isinstance(k, str) and isinstance(v, str)
-                                             for k, v in data.items()):
-        raise InputError("label mapping must be a JSON object of strings to strings", path=str(p))
-    return data
+    from .graphio import read_label_mapping
+
+    return read_label_mapping(path)
 
 
 def cmd_import_indoorgml(args) -> int:

@@ -16,6 +16,7 @@ keys are accepted in node-link JSON.
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import replace
 from pathlib import Path
 from typing import Any, Iterable, Mapping
@@ -28,6 +29,61 @@ from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, WarningCollector
 
 
+#: Values a label mapping may give besides the labels (see relnav.buildings.indoorgml).
+MAPPING_SPECIAL = ("door", "ignore")
+
+
+def read_json(path: str | Path, what: str) -> Any:
+    """The JSON value of the file ``path``; :class:`InputError` naming the file (and the
+    line where the fault has one) when it cannot be read, is not UTF-8, is not JSON, or
+    nests too deeply for the parser."""
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read {what}: {exc.strerror}", path=str(p)) from None
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"{what} is not UTF-8 (byte {raw[exc.start]:#04x} at offset {exc.start})",
+                         path=str(p), line=raw.count(b"\n", 0, exc.start) + 1) from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError(f"{what} is not JSON: {exc.msg}", path=str(p), line=exc.lineno) from None
+    except RecursionError:
+        raise InputError(f"{what} nests arrays or objects too deeply", path=str(p)) from None
+
+
+def read_label_mapping(path: str | Path) -> dict[str, str]:
+    """A label mapping file: a JSON object from texts to relnav labels, ``"door"`` or
+    ``"ignore"``; errors name the file."""
+    data = read_json(path, "the label mapping")
+    if not isinstance(data, dict):
+        raise InputError("the label mapping must be a JSON object of texts to labels", path=str(path))
+    allowed = tuple(LABELS) + MAPPING_SPECIAL
+    for k, v in data.items():
+        if not isinstance(v, str) or v not in allowed:
+            raise InputError(f"label mapping {k!r} -> {v!r}: the value must be one of "
+                             f"{', '.join(allowed)}", path=str(path))
+    return data
+
+
+def _finite(v: Any, what: str, node: str, source) -> float:
+    try:
+        x = float(v)
+    except (TypeError, ValueError, OverflowError):
+        raise InputError(f"node {node!r}: {what} must be a number, not {_short(v)}", path=source) from None
+    if not math.isfinite(x):
+        raise InputError(f"node {node!r}: {what} must be a finite number, not {_short(v)}", path=source)
+    return x
+
+
+def _short(v: Any) -> str:
+    text = repr(v)
+    return text if len(text) <= 60 else text[:60] + "..."
+
+
 def _nums(v: Any, n: int | None, what: str, node: str, source) -> tuple[float, ...]:
     if isinstance(v, str):
         parts = [p for p in v.replace(";", ",").replace(" ", ",").split(",") if p]
@@ -35,12 +91,9 @@ def _nums(v: Any, n: int | None, what: str, node: str, source) -> tuple[float, .
         parts = list(v)
     else:
         parts = [v]
-    try:
-        out = tuple(float(p) for p in parts)
-    except (TypeError, ValueError):
-        raise InputError(f"node {node!r}: bad {what} {v!r}", path=source) from None
+    out = tuple(_finite(p, what, node, source) for p in parts)
     if n is not None and len(out) != n:
-        raise InputError(f"node {node!r}: {what} needs {n} numbers, got {v!r}", path=source)
+        raise InputError(f"node {node!r}: {what} needs {n} numbers, got {_short(v)}", path=source)
     return out
 
 
@@ -95,16 +148,17 @@ def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = 
             raise InputError(f"two nodes are both named {p!r} as text", path=source)
         ids[node] = p
         lab = attrs.get("label")
-        if lab not in LABELS:
-            raise InputError(f"node {p!r} has label {lab!r}, not one of {', '.join(LABELS)}", path=source)
+        if not isinstance(lab, str) or lab not in LABELS:
+            raise InputError(f"node {p!r} has label {_short(lab)}, not one of {', '.join(LABELS)}",
+                             path=source)
         labels[p] = lab
         if attrs.get("floor") is not None:
             fl = _nums(attrs["floor"], None, "floor", p, source)
-            if any(f != int(f) for f in fl):
+            if not fl or any(f != int(f) for f in fl):
                 raise InputError(f"node {p!r}: floors must be integers, got {attrs['floor']!r}", path=source)
             floors[p] = tuple(sorted({int(f) for f in fl}))
         if "x" in attrs and "y" in attrs:
-            coords[p] = (float(attrs["x"]), float(attrs["y"]))
+            coords[p] = (_finite(attrs["x"], "x", p, source), _finite(attrs["y"], "y", p, source))
         elif attrs.get("pos") is not None:
             coords[p] = _nums(attrs["pos"], 2, "pos", p, source)  # type: ignore[assignment]
         if attrs.get("rect") is not None:
@@ -128,10 +182,17 @@ def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = 
     ga = g.graph
     start = ga.get("start")
     goal = ga.get("goal_label", "main")
-    if goal not in LABELS:
-        raise InputError(f"graph attribute goal_label={goal!r} is not one of {', '.join(LABELS)}", path=source)
+    if not isinstance(goal, str) or goal not in LABELS:
+        raise InputError(f"graph attribute goal_label={_short(goal)} is not one of {', '.join(LABELS)}",
+                         path=source)
+    if start is not None and (not isinstance(start, (str, int)) or isinstance(start, bool)
+                              or str(start) not in labels):
+        raise InputError(f"graph attribute start={_short(start)} is not a node of the graph", path=source)
+    gname = name or ga.get("name")
+    if gname is not None and not isinstance(gname, (str, int)):
+        raise InputError(f"graph attribute name={_short(gname)} must be a text", path=source)
     labels = mark_goals(labels, goal_places, goal, source=source)
-    w = World(name=str(name or ga.get("name") or "graph"), labels=labels, edges=tuple(sorted(edges)),
+    w = World(name=str(gname or "graph"), labels=labels, edges=tuple(sorted(edges)),
               floors=floors, coords=coords, rects=rects, start=None if start is None else str(start),
               goal_label=goal, source=source)
     if not w.goals():
@@ -149,31 +210,36 @@ def world_from_node_link(data: dict, *, name: str | None = None, source: str | N
     if not isinstance(links, list):
         raise InputError("node-link JSON: 'links'/'edges' must be a list", path=source)
     g = nx.DiGraph() if data.get("directed") else nx.MultiGraph() if data.get("multigraph") else nx.Graph()
-    g.graph.update(data.get("graph") or {})
+    gattrs = data.get("graph") or {}
+    if not isinstance(gattrs, dict):
+        raise InputError("node-link JSON: 'graph' must be an object of graph attributes", path=source)
+    g.graph.update(gattrs)
     for i, nd in enumerate(data["nodes"]):
         if not isinstance(nd, dict) or "id" not in nd:
             raise InputError(f"node #{i} has no 'id'", path=source)
+        if not _is_id(nd["id"]):
+            raise InputError(f"node #{i}: the id must be a string or an integer, not {_short(nd['id'])}",
+                             path=source)
         g.add_node(nd["id"], **{k: v for k, v in nd.items() if k != "id"})
     for i, ln in enumerate(links):
         if not isinstance(ln, dict) or "source" not in ln or "target" not in ln:
             raise InputError(f"link #{i} needs 'source' and 'target'", path=source)
         for end in (ln["source"], ln["target"]):
-            if end not in g:
-                raise InputError(f"link #{i} names unknown node {end!r}", path=source)
+            if not _is_id(end) or end not in g:
+                raise InputError(f"link #{i} names unknown node {_short(end)}", path=source)
         g.add_edge(ln["source"], ln["target"])
     return world_from_nx(g, name=name, source=source, goal=goal)
+
+
+def _is_id(v: Any) -> bool:
+    return isinstance(v, str) or (isinstance(v, int) and not isinstance(v, bool))
 
 
 def import_node_link(path: str | Path, *, name: str | None = None,
                      goal: str | Iterable[str] | None = None) -> World:
     """Read a networkx node-link JSON file as a World."""
     p = Path(path)
-    try:
-        data = json.loads(p.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read graph file: {exc}", path=str(p)) from None
-    except json.JSONDecodeError as exc:
-        raise InputError(f"not JSON: {exc.msg}", path=str(p), line=exc.lineno) from None
+    data = read_json(p, "the graph file")
     return world_from_node_link(data, name=name or None, source=str(p), goal=goal)
 
 

@@ -146,34 +146,136 @@ def write_traces(path: str | Path, traces: Iterable[Trace]) -> None:
     write_atomic(path, "\n".join(lines) + "\n")
 
 
-def read_traces(path: str | Path, engine=None) -> list[Trace]:
-    """Read a trace file written by :func:`write_traces` (safely; errors name file:line)."""
+def looks_like_traces(path: str | Path) -> bool:
+    """True when the file's first clause is a ``trace/3`` or ``step/4`` fact (a cheap test on
+    the text, so that a trace file is never reported as a world with foreign facts)."""
+    import re
+
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(65536).decode("utf-8", "replace")
+    except OSError:
+        return False
+    head = re.sub(r"/\*.*?(\*/|$)", " ", head, flags=re.S)
+    for line in head.splitlines():
+        line = line.split("%", 1)[0].strip()
+        if line:
+            return re.match(r"(trace|step)\s*\(", line) is not None
+    return False
+
+
+def read_traces(path: str | Path, engine=None, *, actions: dict[str, int] | None = None) -> list[Trace]:
+    """Read a trace file written by :func:`write_traces` (safely; errors name file:line).
+
+    Every fact must be ``trace(Id, World, Start)`` (``Id`` a positive integer, ``World`` and
+    ``Start`` atoms) or ``step(TraceId, Index, Facts, Action)`` (``Index`` an integer >= 0,
+    ``Facts`` a list of ground atomic facts with ``in/1`` among them, ``Action`` a ground
+    compound); ids and (trace, index) pairs are unique.  With ``actions`` (name -> arity,
+    e.g. a domain's abstract actions) every step's action must be one of them.
+    A file without any trace is an error too.
+    """
     from relnav.bridge import get_engine
 
     engine = engine or get_engine()
     path = Path(path)
     traces: dict[int, Trace] = {}
     steps: list[tuple[int, int, tuple, Compound, int, str]] = []
+    seen: dict[tuple[int, int], int] = {}
+
+    def err(msg, rt):
+        return InputError(msg, path=str(path), line=rt.line, term=_cut(rt.text))
+
     for rt in engine.read_file(path):
-        name, args = functor_args(rt.term)
-        if (name, len(args)) == ("trace", 3) and isinstance(args[0], int):
-            traces[args[0]] = Trace(args[0], str(args[1]), str(args[2]))
-        elif (name, len(args)) == ("step", 4) and isinstance(args[0], int) and isinstance(args[2], list):
-            if not isinstance(args[3], Compound):
-                raise InputError("step action must be a compound term", path=str(path),
-                                 line=rt.line, term=rt.text)
-            steps.append((args[0], int(args[1]), tuple(args[2]), args[3], rt.line, rt.text))
+        name, args = functor_args(rt.term) if isinstance(rt.term, (str, Compound)) else (None, ())
+        if (name, len(args)) == ("trace", 3):
+            tid, world, start = args
+            if not _is_id(tid):
+                raise err("the trace id must be a positive integer", rt)
+            if not (isinstance(world, str) and isinstance(start, str)):
+                raise err("trace(Id, World, Start): World and Start must be atoms", rt)
+            if tid in traces:
+                raise err(f"trace {tid} is declared twice", rt)
+            traces[tid] = Trace(tid, world, start)
+        elif (name, len(args)) == ("step", 4):
+            tid, idx, facts, action = args
+            if not _is_id(tid):
+                raise err("the trace id of a step must be a positive integer", rt)
+            if not (isinstance(idx, int) and not isinstance(idx, bool) and idx >= 0):
+                raise err("the step index must be an integer >= 0", rt)
+            if (tid, idx) in seen:
+                raise err(f"trace {tid} has two steps with index {idx} (the other on line "
+                          f"{seen[(tid, idx)]})", rt)
+            seen[(tid, idx)] = rt.line
+            if not isinstance(facts, list):
+                raise err("the facts of a step must be a list", rt)
+            bad = next((f for f in facts if not _ground_fact(f)), _NONE)
+            if bad is not _NONE:
+                raise err(f"step facts must be ground atoms or compounds of constants and finite "
+                          f"numbers, not {_cut(_text(bad))}", rt)
+            if not isinstance(action, Compound) or not _ground_fact(action):
+                raise err("the step action must be a ground compound term", rt)
+            if actions is not None and actions.get(action.name) != len(action.args):
+                known = ", ".join(f"{a}/{n}" for a, n in actions.items())
+                raise err(f"{action.name}/{len(action.args)} is not an action of the domain "
+                          f"(actions: {known})", rt)
+            place = next((f.args[0] for f in facts if isinstance(f, Compound) and f.name == "in"
+                          and len(f.args) == 1), None)
+            if not isinstance(place, str):
+                raise err("step facts lack in(Place) with an atom Place", rt)
+            steps.append((tid, idx, tuple(facts), action, rt.line, rt.text))
         else:
-            raise InputError("expected trace(Id, World, Start) or step(TraceId, Index, Facts, Action)",
-                             path=str(path), line=rt.line, term=rt.text)
+            raise err("expected trace(Id, World, Start) or step(TraceId, Index, Facts, Action)", rt)
     for tid, idx, facts, action, line, text in sorted(steps, key=lambda s: (s[0], s[1])):
         if tid not in traces:
-            raise InputError(f"step of unknown trace {tid}", path=str(path), line=line, term=text)
-        place = next((str(f.args[0]) for f in facts if isinstance(f, Compound) and f.name == "in"), None)
-        if place is None:
-            raise InputError("step facts lack in/1", path=str(path), line=line, term=text)
+            raise InputError(f"step of undeclared trace {tid} (no trace({tid}, World, Start) fact)",
+                             path=str(path), line=line, term=_cut(text))
+        place = next(str(f.args[0]) for f in facts if isinstance(f, Compound) and f.name == "in")
         traces[tid].steps.append(TraceStep(place, facts, action))
+    if not traces:
+        raise InputError("no trace(Id, World, Start) fact: not a trace file", path=str(path))
     return [traces[k] for k in sorted(traces)]
+
+
+_NONE = object()
+
+
+def _is_id(v) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool) and v >= 1
+
+
+def _ground_fact(f) -> bool:
+    """An atom, or a compound whose arguments are atoms, integers, finite floats or such
+    compounds (iterative: any depth the reader allows)."""
+    import math
+
+    if isinstance(f, str):
+        return True
+    if not isinstance(f, Compound):
+        return False
+    stack = list(f.args)
+    while stack:
+        a = stack.pop()
+        if isinstance(a, Compound):
+            stack.extend(a.args)
+        elif isinstance(a, bool) or a is None:
+            return False
+        elif isinstance(a, float):
+            if not math.isfinite(a):
+                return False
+        elif not isinstance(a, (str, int)):
+            return False
+    return True
+
+
+def _text(t) -> str:
+    try:
+        return term(t)
+    except (TypeError, ValueError, RecursionError):
+        return repr(t)[:200]
+
+
+def _cut(text: str | None, n: int = 300) -> str | None:
+    return text if text is None or len(text) <= n else text[:n] + "..."
 
 
 def traces_from_paths(world: World, paths: Iterable[Sequence[str]], *, domain=None,

@@ -136,21 +136,28 @@ def _int(text: str, what: str) -> int:
 
 
 def _traces_from_sources(sources: Sequence[str], seed: int):
-    from relnav.loading import read_world
+    """Traces of every source: a trace file (its first fact is trace/3 or step/4) is read,
+    a world (built-in name or file) is solved and its optimal traces are taken."""
+    from pathlib import Path
+
+    from relnav.loading import load_domain, read_world
     from relnav.mdp.solve import solve_world
-    from relnav.mdp.traces import optimal_traces, read_traces
+    from relnav.mdp.traces import looks_like_traces, optimal_traces, read_traces
 
     traces = []
     for src in sources:
-        try:
-            world = read_world(src)
-        except InputError as exc:
-            try:
-                traces += read_traces(src)
-                continue
-            except RelnavError:
-                raise exc from None
-        traces += optimal_traces(world, solve_world(world), seed=seed)
+        p = Path(src)
+        if p.is_file() and looks_like_traces(p):
+            traces += read_traces(p, actions=load_domain().action_arity)
+            continue
+        if not p.exists() and (p.suffix or len(p.parts) > 1):
+            raise InputError("no such file", path=src)
+        world = read_world(src)
+        got = optimal_traces(world, solve_world(world), seed=seed)
+        if not got:
+            raise InputError(f"world {world.name} gives no traces: no place can reach the goal "
+                             f"(a place labelled {world.goal_label})", path=world.source)
+        traces += got
     return traces
 
 

@@ -102,10 +102,18 @@ class Report:
         return "\n".join(lines)
 
 
+class ModelFacts(list):
+    """The facts of a model file (a list), with the file's ``path`` and each fact's ``lines``."""
+
+    path: str | None = None
+    lines: list
+
+
 def load_model(path: str | os.PathLike, *, engine=None) -> list:
-    """Read and validate an action model file; returns its facts."""
+    """Read and validate an action model file; returns its facts (a :class:`ModelFacts`)."""
     eng = engine or _engine()
-    facts = []
+    facts = ModelFacts()
+    facts.path, facts.lines = str(path), []
     for t in eng.read_file(path):
         value = normalize(t.term)
         try:
@@ -128,6 +136,7 @@ def load_model(path: str | os.PathLike, *, engine=None) -> list:
         except ValueError as exc:
             raise InputError(str(exc), path=str(path), line=t.line, term=t.text) from None
         facts.append(value)
+        facts.lines.append(t.line)
     kinds = {functor_args(f)[0] for f in facts}
     if "state" in kinds and kinds & {"fluent", "constraint", "action"}:
         raise InputError("the action model mixes explicit states (state/2) with fluent/1, "
@@ -149,11 +158,16 @@ def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: A
     try:
         eng.set_facts(pm, programs.facts())
         eng.set_facts(mm, facts)
-        row = eng.once("relnav_tr:tr_check_regression(PM, MM, Root, Vs), "
-                       "relnav_tr:tr_check_complete(PM, MM, Root, Us)", PM=pm, MM=mm, Root=root)
+        # A model without a valid state would make both checks hold vacuously.
+        row = eng.once("relnav_tr:tr_model_states(MM, all, Ss), length(Ss, N), "
+                       "( N =:= 0 -> Vs = [], Us = [] "
+                       "; relnav_tr:tr_check_regression(PM, MM, Root, Vs), "
+                       "relnav_tr:tr_check_complete(PM, MM, Root, Us) )", PM=pm, MM=mm, Root=root)
     finally:
         eng.clear_module(pm)
         eng.clear_module(mm)
+    if row["N"] == 0:
+        _no_states(facts)
     prog = programs.programs[(functor_args(root)[0], len(functor_args(root)[1]))]
     lines = {r.index: r.line for r in prog.rules}
     rep = Report(term(root))
@@ -173,6 +187,20 @@ def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: A
                                         succ, k, lines.get(i)))
     rep.uncovered = [(u.args[0], tuple(term(f) for f in u.args[1])) for u in map(normalize, row["Us"])]
     return rep
+
+
+def _no_states(facts: list) -> None:
+    """The :class:`InputError` for a model in which no state is valid."""
+    path = getattr(facts, "path", None)
+    lines = getattr(facts, "lines", [None] * len(facts))
+    cons = [ln for f, ln in zip(facts, lines) if functor_args(f)[0] == "constraint"]
+    if cons:
+        where = ", ".join(str(ln) for ln in cons if ln is not None)
+        raise InputError("no state of the model is valid: its constraint/1 facts"
+                         + (f" (lines {where})" if where else "") + " exclude every set of fluents, "
+                         "so neither regression nor completeness can be checked",
+                         path=path, line=cons[0] if len(cons) == 1 else None)
+    raise InputError("the model has no state (no state/2 fact, or no fluent/1 fact)", path=path)
 
 
 def _engine():

@@ -36,22 +36,24 @@ BOT_INPUTS = ("grabbing", "at_bar", "facing_bar", "on_midline", "facing_midline"
 
 
 def _world(name: str, sim: str | None = None):
+    """The world, its T-R adapter and its action names."""
     if name == "botworld":
-        from relnav.sim.botworld import Botworld, TRAdapter
-        return Botworld(), TRAdapter
+        from relnav.sim.botworld import ACTIONS, Botworld, TRAdapter
+        return Botworld(), TRAdapter, ACTIONS
     if name == "corner":
-        from relnav.sim.corner import TRAdapter
+        from relnav.sim.corner import ACTIONS, TRAdapter
         from relnav.sim.corner_irsim import make_world
-        return make_world(sim), TRAdapter
+        return make_world(sim), TRAdapter, ACTIONS
     raise InputError(f"unknown world {name!r}; expected botworld or corner")
 
 
 def cmd_run(args) -> int:
     from relnav.tr.interpreter import Interpreter
-    from relnav.tr.program import load_programs
+    from relnav.tr.program import check_actions, load_programs
     ps = load_programs(args.program)
-    root = args.root or next(iter(ps.programs.values())).head
-    env, adapter = _world(args.world, args.sim)
+    root = _root(ps, args.root)
+    env, adapter, actions = _world(args.world, args.sim)
+    check_actions(ps, actions, args.world)
     env.reset(seed=args.seed)
     it = Interpreter(ps, confirm=args.confirm)
     try:
@@ -73,6 +75,18 @@ def cmd_run(args) -> int:
         for seg in out["active"]:
             print(f"  {' > '.join(seg['path'])}  x{seg['ticks']}")
     return 0 if run.status == "goal" else 1
+
+
+def _root(ps, name: str | None):
+    """The program to run: ``name`` (a program of the file) or the file's first one."""
+    if name is None:
+        return next(iter(ps.programs.values())).head
+    matches = [p.head for k, p in ps.programs.items() if k[0] == name]
+    if len(matches) != 1:
+        raise InputError(f"--root {name!r} is not a program of the file (programs: "
+                         + ", ".join(sorted(f"{k[0]}/{k[1]}" for k in ps.programs)) + ")",
+                         path=ps.path)
+    return matches[0]
 
 
 def cmd_demos(args) -> int:
@@ -136,7 +150,7 @@ def cmd_check(args) -> int:
         else:
             model = _building_model(args.model)
     ps = load_programs(args.program)
-    rep = check_program(ps, model, args.root)
+    rep = check_program(ps, model, None if args.root is None else _root(ps, args.root))
     print(rep.text())
     return 0 if rep.regression_ok and rep.complete else 1
 

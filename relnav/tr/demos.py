@@ -7,6 +7,8 @@ action ``goal``.  Every file of a directory must have the same header.
 from __future__ import annotations
 
 import csv
+import io
+import math
 import os
 from pathlib import Path
 from typing import Sequence
@@ -28,37 +30,88 @@ def write_demo(path: str | os.PathLike, demo: Demo, names: Sequence[str]) -> Non
         w.writerow([repr(float(v)) for v in demo.goal] + ["goal"])
 
 
+#: Most percept columns a demo file may have (a learned condition mentions each one).
+MAX_COLUMNS = 10_000
+
+
 def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
+    """One demo file; :class:`InputError` naming file:line for anything malformed: not
+    UTF-8, a field longer than the csv module allows, a value that is not a finite
+    number, a wrong number of columns, more than :data:`MAX_COLUMNS` percepts, or a
+    missing/duplicated goal row."""
     path = str(path)
-    with open(path, newline="") as fh:
-        rows = list(csv.reader(fh))
+    if os.path.isdir(path):
+        raise InputError("is a directory, not a demo file", path=path)
+    try:
+        with open(path, "rb") as fh:
+            raw = fh.read()
+    except OSError as exc:
+        raise InputError(f"cannot read the demo file: {exc.strerror}", path=path) from None
+    try:
+        text = raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw.count(b"\n", 0, exc.start) + 1
+        raise InputError(f"not UTF-8 text (byte {raw[exc.start]:#04x} at offset {exc.start})",
+                         path=path, line=line) from None
+    reader = csv.reader(io.StringIO(text, newline=""))
+    rows: list[list[str]] = []
+    try:
+        for row in reader:
+            rows.append(row)
+            if len(rows) == 1 and len(row) > MAX_COLUMNS + 1:
+                raise InputError(f"{len(row) - 1} percept columns; at most {MAX_COLUMNS} are supported",
+                                 path=path, line=1)
+    except csv.Error as exc:
+        raise InputError(f"malformed CSV: {exc}", path=path, line=reader.line_num) from None
     if not rows or rows[0][-1:] != ["action"] or len(rows[0]) < 2:
         raise InputError("a demo file needs a header name1,...,nameD,action", path=path, line=1)
     names = rows[0][:-1]
+    bad = next((n for n in names if not n.strip()), None)
+    if bad is not None:
+        raise InputError("a percept name in the header is empty", path=path, line=1)
+    dup = sorted({n for n in names if names.count(n) > 1}) if len(set(names)) != len(names) else []
+    if dup or "action" in names:
+        raise InputError(f"the header names a column twice: {(dup or ['action'])[0]!r}", path=path, line=1)
     X, A = [], []
     for i, row in enumerate(rows[1:], start=2):
         if len(row) != len(names) + 1:
             raise InputError(f"expected {len(names) + 1} columns, got {len(row)}", path=path, line=i)
         try:
-            X.append([float(v) for v in row[:-1]])
+            vals = [float(v) for v in row[:-1]]
         except ValueError:
             raise InputError("percept values must be numbers", path=path, line=i,
-                             term=",".join(row)) from None
+                             term=_cut(",".join(row))) from None
+        if not all(math.isfinite(v) for v in vals):
+            raise InputError("percept values must be finite numbers (no nan or inf)", path=path,
+                             line=i, term=_cut(",".join(row)))
+        if not row[-1].strip():
+            raise InputError("the action column is empty", path=path, line=i)
+        X.append(vals)
         A.append(row[-1])
     if len(A) < 2 or A[-1] != "goal" or "goal" in A[:-1]:
         raise InputError("a demo ends with exactly one goal row", path=path, line=len(rows))
     return Demo(np.array(X[:-1]), A[:-1], np.array(X[-1])), names
 
 
+def _cut(text: str, n: int = 200) -> str:
+    return text if len(text) <= n else text[:n] + "..."
+
+
 def read_demos(directory: str | os.PathLike) -> tuple[list[Demo], list[str]]:
-    files = sorted(Path(directory).glob("*.csv"))
+    """Every ``*.csv`` file of ``directory`` (sorted by name); all must share one header."""
+    d = Path(directory)
+    if not d.exists():
+        raise InputError("the demo folder does not exist", path=str(directory))
+    if not d.is_dir():
+        raise InputError("is not a folder of *.csv demo files", path=str(directory))
+    files = sorted(d.glob("*.csv"))
     if not files:
         raise InputError("no *.csv demo files", path=str(directory))
     demos, names = [], None
     for f in files:
-        d, n = read_demo(f)
+        dm, n = read_demo(f)
         if names is not None and n != names:
             raise InputError("the demo files have different headers", path=str(f), line=1)
         names = n
-        demos.append(d)
+        demos.append(dm)
     return demos, names

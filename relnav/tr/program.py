@@ -168,6 +168,7 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
     """Validate decoded facts ``(term, line, text)`` into a :class:`ProgramSet`."""
     ps = ProgramSet(path=path)
     rules: list[tuple[Rule, int | None, str | None]] = []
+    nn_refs: list = []
     for t, line, text in items:
         t = normalize(t)
         def err(msg, _line=line, _text=text):
@@ -190,10 +191,11 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
             if not isinstance(index, int) or isinstance(index, bool) or index < 1:
                 raise err("the rule index must be a positive integer")
             try:
-                check_condition(cond)
+                refs = condition_refs(cond)
                 action = parse_action(act)
             except ValueError as exc:
                 raise err(str(exc)) from None
+            nn_refs += [(ref, line, text) for ref in refs]
             rules.append((Rule(head, index, cond, action, line, text), line, text))
         elif name == "tr_define" and len(args) == 2:
             if not isinstance(args[0], (str, Compound)):
@@ -201,7 +203,7 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
             if (functor_args(args[0])[0], len(functor_args(args[0])[1])) in BUILTIN | CONTROL:
                 raise err(f"tr_define/2 cannot redefine {functor_args(args[0])[0]}")
             try:
-                check_condition(args[1])
+                nn_refs += [(ref, line, text) for ref in condition_refs(args[1])]
             except ValueError as exc:
                 raise err(str(exc)) from None
             ps.extra.append(t)
@@ -226,6 +228,18 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
             raise InputError(f"program {key[0]}/{key[1]} has two rules with index {rule.index}",
                              path=path, line=line, term=text)
         prog.rules.append(rule)
+    if not ps.programs:
+        raise InputError("no T-R program: the file declares no tr_program/1 (an empty or "
+                         "comment-only file is not a program)", path=path)
+    features = {f.args[0] for f in ps.extra if f.name == "tr_features"}
+    protos = {(f.args[0], f.args[1]) for f in ps.extra if f.name == "tr_proto"}
+    for (nm, rank), line, text in nn_refs:
+        if nm not in features:
+            raise InputError(f"nn({term(nm)}, {rank}) names no features: the file has no "
+                             f"tr_features({term(nm)}, [...]) fact", path=path, line=line, term=text)
+        if (nm, rank) not in protos:
+            raise InputError(f"nn({term(nm)}, {rank}) names no prototype: the file has no "
+                             f"tr_proto({term(nm)}, {rank}, [...]) fact", path=path, line=line, term=text)
     for prog in ps.programs.values():
         prog.rules.sort(key=lambda r: r.index)
         for r in prog.rules:
@@ -238,18 +252,32 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
 
 
 def normalize(value: Any) -> Any:
-    """Undo the JSON decoding of the atoms ``true``/``false``/``null`` as Python values."""
-    if value is True:
-        return "true"
-    if value is False:
-        return "false"
-    if value is None:
-        return "null"
-    if isinstance(value, Compound):
-        return Compound(value.name, tuple(normalize(a) for a in value.args))
-    if isinstance(value, list):
-        return [normalize(v) for v in value]
-    return value
+    """Undo the JSON decoding of the atoms ``true``/``false``/``null`` as Python values.
+
+    Iterative (no recursion), so terms as deep as the reader allows are fine."""
+    special = {True: "true", False: "false", None: "null"}
+    if not isinstance(value, (Compound, list)):
+        return special.get(value, value) if isinstance(value, bool) or value is None else value
+    # post-order rebuild with an explicit stack of (node, children-done)
+    out: list = []
+    stack: list = [(value, False)]
+    while stack:
+        node, done = stack.pop()
+        if isinstance(node, (Compound, list)):
+            kids = node.args if isinstance(node, Compound) else node
+            if not done:
+                stack.append((node, True))
+                stack.extend((k, False) for k in reversed(kids))
+                continue
+            n = len(kids)
+            vals = out[len(out) - n:] if n else []
+            del out[len(out) - n:]
+            out.append(Compound(node.name, tuple(vals)) if isinstance(node, Compound) else vals)
+        elif isinstance(node, bool) or node is None:
+            out.append(special[node])
+        else:
+            out.append(node)
+    return out[0]
 
 
 def parse_action(act: Any) -> Action:
@@ -266,24 +294,49 @@ def parse_action(act: Any) -> Action:
 
 def check_condition(cond: Any) -> None:
     """``ValueError`` unless ``cond`` is a condition of the file format."""
-    if isinstance(cond, Var):
-        raise ValueError(f"a variable ({cond.name}) cannot stand as a condition")
-    if isinstance(cond, (int, float)) or isinstance(cond, list):
-        raise ValueError(f"not a condition: {term(cond)}")
-    name, args = functor_args(cond)
-    if (name, len(args)) in CONTROL:
-        if name == "->" or name == ";" or name == ",":
-            for a in args:
-                check_condition(a)
-        else:
-            check_condition(args[0])
-    elif (name, len(args)) == ("aggregate_all", 3):
-        spec = args[0]
-        sname, sargs = functor_args(spec) if isinstance(spec, (str, Compound)) else ("", ())
-        if (sname, len(sargs)) not in AGGREGATES:
-            raise ValueError(f"aggregate_all/3: unknown aggregate {term(spec)} (expected count, "
-                             "sum(E), max(E), min(E), bag(E) or set(E))")
-        check_condition(args[1])
+    condition_refs(cond)
+
+
+def condition_refs(cond: Any) -> set[tuple[str, Any]]:
+    """Check ``cond`` (``ValueError`` unless it is a condition of the file format) and
+    return the ``nn(Name, Rank)`` references in it as ``(Name, Rank)`` pairs.
+
+    Iterative, so conjunctions of any length and depth are fine."""
+    refs: set = set()
+    stack = [cond]
+    while stack:
+        c = stack.pop()
+        if isinstance(c, Var):
+            raise ValueError(f"a variable ({c.name}) cannot stand as a condition")
+        if isinstance(c, (int, float)) or isinstance(c, list):
+            raise ValueError(f"not a condition: {_safe_text(c)[:200]}")
+        name, args = functor_args(c)
+        if (name, len(args)) in CONTROL:
+            stack.extend(args)
+        elif (name, len(args)) == ("aggregate_all", 3):
+            spec = args[0]
+            sname, sargs = functor_args(spec) if isinstance(spec, (str, Compound)) else ("", ())
+            if (sname, len(sargs)) not in AGGREGATES:
+                raise ValueError(f"aggregate_all/3: unknown aggregate {_safe_text(spec)[:200]} "
+                                 "(expected count, sum(E), max(E), min(E), bag(E) or set(E))")
+            stack.append(args[1])
+        elif (name, len(args)) == ("nn", 2):
+            if not isinstance(args[0], str) or not isinstance(args[1], int) or isinstance(args[1], bool):
+                raise ValueError("nn/2 needs a program name and an integer rank: nn(Name, Rank)")
+            refs.add((args[0], args[1]))
+    return refs
+
+
+def check_actions(ps: "ProgramSet", actions: Iterable[str], world: str) -> None:
+    """:class:`InputError` (naming the rule's file:line) unless every durative and
+    ballistic action of ``ps`` is one of ``actions``, the actions of ``world``."""
+    allowed = set(actions)
+    for prog in ps.programs.values():
+        for r in prog.rules:
+            if r.action.kind in ("durative", "ballistic") and term(r.action.term) not in allowed:
+                raise InputError(f"rule {r.index} of {term(prog.head)}: {r.action} is not an action of "
+                                 f"the {world} world (its actions: {', '.join(sorted(allowed))})",
+                                 path=ps.path, line=r.line)
 
 
 INFIX = {",": 1000, ";": 1100, "->": 1050, "<": 700, ">": 700, "=<": 700, ">=": 700,

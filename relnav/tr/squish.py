@@ -399,16 +399,26 @@ class Squish:
                     parts.append(f"{v} >= {_num(lo[j])}")
                 if not np.isinf(hi[j]):
                     parts.append(f"{v} =< {_num(hi[j])}")
-            return ", ".join(parts) if parts else "true"
+            return _conjunction(parts) if parts else "true"
         w, t = self.conditions_[i]
         used = [j for j in range(len(w)) if w[j] != 0]
         if not used:
             return "true" if 0 >= t - 1e-9 else "fail"
         for j in used:
             parts.append(f"val({atom(feats[j])}, V{j + 1})")
-        terms = " + ".join(f"{_num(w[j])}*V{j + 1}" for j in used)
+        terms = _conjunction([f"{_num(w[j])}*V{j + 1}" for j in used], sep=" + ")
         parts.append(f"{terms} >= {_num(t - 1e-9)}")
-        return ", ".join(parts)
+        return _conjunction(parts)
+
+
+def _conjunction(parts: list[str], width: int = 8, sep: str = ", ") -> str:
+    """``parts`` as one conjunction (or sum, ``sep=" + "``), grouped in parentheses ``width`` at a time so that
+    the term read back stays shallow (depth about ``width`` times log_width of the
+    number of parts, not their number): a condition on 10,000 inputs reads back as
+    easily as one on 3.  Grouping does not change the order in which parts run."""
+    while len(parts) > width:
+        parts = ["(" + sep.join(parts[k:k + width]) + ")" for k in range(0, len(parts), width)]
+    return sep.join(parts)
 
 
 def _num(x: float) -> str:
