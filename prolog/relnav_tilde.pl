@@ -341,6 +341,10 @@ add_bg(Data, Clauses) :-
 
 tilde_load_bg(File, Data) :-
     read_data_file(File, [facts_only(false), check_bodies(false)], Terms0),
+    (   member(t(T, L, _), Terms0), nonvar(T), T = (_ --> _)
+    ->  data_error(File, L, "a grammar rule (-->) is not background knowledge: relnav does not translate DCG rules; write it as a clause"-[], T)
+    ;   true
+    ),
     findall(N/A, ( member(t(T, _, _), Terms0), clause_head(T, H), functor(H, N, A) ), Own),
     tilde_keyed(Data, Keyed),
     append(Own, Keyed, Allowed),

@@ -26,12 +26,14 @@ def _float(text: str) -> float:
     return v
 
 
-def int_at_least(low: int):
-    """An argparse type: an integer ``>= low``."""
+def int_at_least(low: int, high: int | None = None):
+    """An argparse type: an integer ``>= low`` (and ``<= high`` when given)."""
     def parse(text: str) -> int:
         v = _int(text)
         if v < low:
             raise argparse.ArgumentTypeError(f"must be an integer >= {low}, got {text!r}")
+        if high is not None and v > high:
+            raise argparse.ArgumentTypeError(f"must be an integer <= {high:,}, got {text!r}")
         return v
     parse.__name__ = f"integer >= {low}"
     return parse
@@ -50,6 +52,8 @@ def float_in(low: float, high: float, *, low_open: bool = False, high_open: bool
 
 
 positive_int = int_at_least(1)
+#: Places of a generated building: relnav is measured up to 10^5 places; 10^6 is the limit.
+place_count = int_at_least(1, 1_000_000)
 nonneg_int = int_at_least(0)
 probability = float_in(0.0, 1.0)
 discount = float_in(0.0, 1.0, high_open=True)

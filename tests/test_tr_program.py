@@ -68,6 +68,9 @@ def test_bad_files_raise_input_errors_naming_the_line(lines):
     try:
         ps = load_programs_text(text, name="prog.pl")
     except InputError as exc:
+        if "declares no tr_program/1" in str(exc):     # a fault of the whole file: no line
+            assert "tr_program(p)." not in lines
+            return
         m = re.match(r"prog\.pl:(\d+):", str(exc))
         assert m and 1 <= int(m.group(1)) <= len(lines), str(exc)
     else:

@@ -27,7 +27,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .. import files
-from ..cliargs import nonneg_float, nonneg_int, positive_int, probability
+from ..cliargs import nonneg_float, nonneg_int, place_count, positive_int, probability
 from ..errors import InputError, RelnavWarning
 from .diagnostics import NO_GOAL_HINT
 from .generator import CORRIDORS
@@ -239,7 +239,7 @@ def add_parsers(sub) -> None:
     q.set_defaults(func=cmd_import_graph)
 
     p = sub.add_parser("generate", help="generate a random plausible building")
-    p.add_argument("--places", type=positive_int, required=True)
+    p.add_argument("--places", type=place_count, required=True)
     p.add_argument("--floors", type=positive_int, default=None)
     p.add_argument("--seed", type=nonneg_int, required=True)
     p.add_argument("--name")

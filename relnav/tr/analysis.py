@@ -167,7 +167,7 @@ def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: A
         eng.clear_module(pm)
         eng.clear_module(mm)
     if row["N"] == 0:
-        _no_states(facts)
+        _no_states(facts, eng)
     prog = programs.programs[(functor_args(root)[0], len(functor_args(root)[1]))]
     lines = {r.index: r.line for r in prog.rules}
     rep = Report(term(root))
@@ -189,18 +189,31 @@ def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: A
     return rep
 
 
-def _no_states(facts: list) -> None:
-    """The :class:`InputError` for a model in which no state is valid."""
+def _no_states(facts: list, eng) -> None:
+    """The :class:`InputError` for a model in which no state is valid: it names the
+    first constraint that no set of fluents satisfies on its own, if there is one."""
     path = getattr(facts, "path", None)
-    lines = getattr(facts, "lines", [None] * len(facts))
-    cons = [ln for f, ln in zip(facts, lines) if functor_args(f)[0] == "constraint"]
-    if cons:
-        where = ", ".join(str(ln) for ln in cons if ln is not None)
-        raise InputError("no state of the model is valid: its constraint/1 facts"
-                         + (f" (lines {where})" if where else "") + " exclude every set of fluents, "
-                         "so neither regression nor completeness can be checked",
-                         path=path, line=cons[0] if len(cons) == 1 else None)
-    raise InputError("the model has no state (no state/2 fact, or no fluent/1 fact)", path=path)
+    lines = getattr(facts, "lines", None) or [None] * len(facts)
+    cons = [(f, ln) for f, ln in zip(facts, lines) if functor_args(f)[0] == "constraint"]
+    if not cons:
+        raise InputError("the model has no state (no state/2 fact, or no fluent/1 fact)", path=path)
+    fluents = [f for f in facts if functor_args(f)[0] == "fluent"]
+    for c, ln in cons:
+        mm = eng.new_module("trcons")
+        try:
+            eng.set_facts(mm, fluents + [c])
+            n = eng.once("relnav_tr:tr_model_states(MM, all, Ss), length(Ss, N)", MM=mm)["N"]
+        finally:
+            eng.clear_module(mm)
+        if n == 0:
+            raise InputError("no state satisfies this constraint, so no state of the model is valid "
+                             "and neither regression nor completeness can be checked",
+                             path=path, line=ln, term=term(c))
+    where = ", ".join(str(ln) for _, ln in cons if ln is not None)
+    raise InputError("no state of the model is valid: its constraint/1 facts"
+                     + (f" (lines {where})" if where else "") + " together exclude every set of "
+                     "fluents, so neither regression nor completeness can be checked",
+                     path=path, line=cons[-1][1])
 
 
 def _engine():

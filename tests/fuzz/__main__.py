@@ -1,6 +1,6 @@
 """``python -m tests.fuzz [--cases N] [--seed S] [--jobs J] [--timeout T] [--kind K ...]``.
 
-Draws N cases (default 10,000) spread over the input kinds with hypothesis, runs them
+Runs the reproducers of issue 12, then draws N cases (default 10,000) spread over the input kinds with hypothesis, runs them
 on J worker processes (each case under a wall-clock limit of T seconds) and prints one
 row per input kind: cases, successes, clear errors, tracebacks, crashes, hangs, unclear
 errors (plus user output on stdout, and broken output promises).  Exits 1 unless there
@@ -27,9 +27,10 @@ def main(argv=None) -> int:
     ap.add_argument("--timeout", type=float, default=30.0)
     ap.add_argument("--kind", action="append", help="only these input kinds (repeatable)")
     ap.add_argument("--failures", help="write failing cases here (JSON lines)")
+    ap.add_argument("--reproducers-only", action="store_true", help="run only the issue's reproducers")
     args = ap.parse_args(argv)
     t0 = time.monotonic()
-    cases = draw_cases(args.cases, seed=args.seed, kinds=args.kind)
+    cases = draw_cases(0 if args.reproducers_only else args.cases, seed=args.seed, kinds=args.kind)
     print(f"drew {len(cases)} cases in {time.monotonic() - t0:.1f} s; running on {args.jobs} workers",
           flush=True)
     done = [0]

@@ -5,7 +5,7 @@ from collections import Counter
 
 from hypothesis import HealthCheck, Phase, given, seed as hseed, settings
 
-from .cases import KINDS
+from .cases import KINDS, reproducers
 from .runner import Case, Result
 
 COLUMNS = (("cases", None), ("success", "success"), ("clear", "clear"), ("traceback", "traceback"),
@@ -13,10 +13,11 @@ COLUMNS = (("cases", None), ("success", "success"), ("clear", "clear"), ("traceb
            ("output", "wrong"))
 
 
-def draw_cases(n: int, *, seed: int = 0, kinds=None) -> list[Case]:
-    """``n`` cases spread evenly over ``kinds`` (default: every kind), drawn reproducibly."""
+def draw_cases(n: int, *, seed: int = 0, kinds=None, with_reproducers: bool = True) -> list[Case]:
+    """The issue's reproducers (of ``kinds``), then ``n`` cases spread evenly over ``kinds``
+    (default: every kind), drawn reproducibly from ``seed``."""
     kinds = list(kinds or KINDS)
-    out: list[Case] = []
+    out: list[Case] = [c for c in reproducers() if c.kind in kinds] if with_reproducers else []
     for i, kind in enumerate(kinds):
         k = n // len(kinds) + (1 if i < n % len(kinds) else 0)
         out += draw_kind(kind, k, seed=seed)

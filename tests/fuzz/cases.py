@@ -805,3 +805,132 @@ KINDS = {
     "graph-json": json_graph_case, "labels-json": labels_case, "osm": osm_case, "out": out_case,
     "options": option_case,
 }
+
+
+# -- the named reproducers of issue 12 (always run, in CI and in make fuzz) ------------------
+def _insert_after_first_line(text: str, line: str) -> str:
+    head, _, rest = text.partition("\n")
+    return head + "\n" + line + "\n" + rest
+
+
+def reproducers() -> list[Case]:
+    """One case per reproducer the issue names, in the order it names them."""
+    hotel = _read("relnav/worlds/hotel_h.pl")
+    tr = _read("relnav/domains/botworld_tr.pl")
+    model = _read("relnav/domains/botworld_model.pl")
+    s, kb, bg = (_read(f"tests/data/ace/mach/mach.{e}") for e in ("s", "kb", "bg"))
+    pol, trc = bases()["policy"], bases()["traces"]
+    show = lambda line, note: Case("world", ["show", "{d}/w.pl"], {"w.pl": hotel + line + "\n"},
+                                   "{d}/w.pl", True, note=note)
+    body = lambda b, note, cmd=("policy", "{d}/p.pl", "--world", "hotel_h", "--at", "r5"): Case(
+        "policy", list(cmd), {"p.pl": pol.replace("policy_leaf(Ex, 1)", f"policy_leaf(_, 1) :- {b}.\npolicy_leaf(Ex, 1)", 1)},
+        "{d}/p.pl", note=note)
+    ace = lambda which, line, note: Case(
+        "ace", ["tilde", "{d}/m.s", "--kb", "{d}/m.kb", "--bg", "{d}/m.bg"],
+        {"m.s": s + (line + "\n" if which == "s" else ""), "m.kb": kb + (line + "\n" if which == "kb" else ""),
+         "m.bg": bg + (line + "\n" if which == "bg" else "")}, f"{{d}}/m.{which}", True, note=note)
+    trc_case = lambda text, note, cmd=("tr", "check", "{d}/p.pl", "--model", "botworld"), line=True: Case(
+        "tr", list(cmd), {"p.pl": text, "m.pl": model}, "{d}/p.pl", line, note=note)
+    bot7 = list(BOT_INPUTS)
+    wide = lambda n: _csv([f"s{i}" for i in range(n)], [([0.0] * n, "move"), ([0.5] * n, "move")], [1.0] * n)
+    learn = lambda files, note, subject=None, line=False: Case(
+        "csv", ["tr", "learn", "--demos", "{d}/demos", "--out", "{d}/o.pl"], {"demos": None, **files},
+        subject, line, note=note)
+    trace = lambda line, note: Case("trace", ["learn", "{d}/t.pl", "--out", "{d}/p.pl"],
+                                    {"t.pl": _insert_after_first_line(trc, line)}, "{d}/t.pl", True,
+                                    forbid=("world vocabulary",), note=note)
+    node_link = lambda doc, note: Case("graph-json", ["import", "graph", "{d}/g.json", "--out", "{d}/w.pl"],
+                                       {"g.json": doc}, "{d}/g.json", note=note)
+    nodes = lambda first_id: json.dumps({"nodes": [{"id": first_id, "label": "ro"}, {"id": "b", "label": "main"}],
+                                         "links": [{"source": "b", "target": "b"}]})
+    labels = lambda text, note: Case("labels-json", ["import", "indoorgml", "{d}/f.gml", "--labels", "{d}/l.json",
+                                                     "--out", "{d}/w.pl"],
+                                     {"f.gml": _read("tests/data/indoorgml/clean.gml"), "l.json": text},
+                                     "{d}/l.json", note=note)
+    out = []
+    # 1. deep terms
+    out.append(show(f"ro({deep(15000)}).", "world ro(f(f(...))) 15,000 deep"))
+    out.append(trc_case(tr + "tr_rule(grab_bar, 9, (" + ", ".join(["at_bar"] * 20000) + "), nil).\n",
+                        "T-R rule with 20,000 conjuncts"))
+    out.append(Case("csv", [["tr", "learn", "--demos", "{d}/demos", "--out", "{d}/o.pl"],
+                            ["tr", "check", "{d}/o.pl", "--model", "botworld"]],
+                    {"demos": None, "demos/d.csv": wide(600)}, None, note="600-column CSV, learned and read back"))
+    out.append(learn({"demos/d.csv": wide(100_000)}, "100,000-column CSV", "{d}/demos/d.csv", True))
+    # 2. hangs
+    out.append(body("sleep(100000), fail", "policy body sleep(100000)"))
+    out.append(ace("bg", "worn(X) :- sleep(100000).", "sleep/1 in an ACE .bg"))
+    # 3. user output
+    out.append(body("writeln('{\"garbage\": 1}'), writeln('" + MARK + "'), fail", "writeln in a policy body",
+                    ("navigate", "--world", "hotel_h", "--policy", "{d}/p.pl", "--json")))
+    out.append(body("print_message(error, format(\"" + MARK + "\", [])), fail", "print_message/2 in a policy"))
+    out.append(body("throw(relnav_error(input, '/etc/passwd', 1, \"spoofed error\", \"\"))",
+                    "spoofed relnav_error from a policy"))
+    out.append(body("abort", "abort in a policy"))
+    out.append(body("halt", "halt in a policy"))
+    # 4. tracebacks
+    for line in ("X.", "'$VAR'('X').", "floor(a, x).", "floor(a, 1.0Inf).", "success_probability(x).",
+                 f"floor(r1, {'9' * 4400}).", "success_probability(0).", "goal_label(foo).", "world(two).",
+                 "ro(7). ro('7').", "ro(_{a:1}).", "sleep(1)."):
+        out.append(show(line, f"world {line[:30]}"))
+    out.append(Case("world", ["show", "{d}/w.pl"], {"w.pl": ""}, "{d}/w.pl", note="empty world"))
+    out.append(Case("world", ["show", "{d}/w.pl"], {"w.pl": "world(empty).\n"}, "{d}/w.pl",
+                    note="0-place world"))
+    out.append(trc_case("", "empty T-R program", line=False))
+    out.append(trc_case("% only a comment\n", "comment-only T-R program", line=False))
+    out.append(trc_case(tr + "tr_rule(grab_bar, 9, true, durative(fly_away)).\n", "unknown action durative(fly_away)",
+                        ("tr", "run", "{d}/p.pl", "--world", "botworld", "--max-ticks", "20")))
+    out.append(Case("tr", ["tr", "run", str(REPO / "relnav/domains/botworld_tr.pl"), "--world", "corner",
+                           "--sim", "own", "--max-ticks", "5"], {},
+                    str(REPO / "relnav/domains/botworld_tr.pl"), note="T-R program run in the wrong world", expect="error"))
+    out.append(trace("step(9, x, [in(r5)], gotoRHP(r5, r4)).", "trace step(9, x, ...)"))
+    out.append(trace("step(1, 0, [in(r5)], shell(ls)).", "trace step with shell(...)"))
+    out.append(trace("step(1, 0, notalist, gotoRHP(r5, r4)).", "bad trace step"))
+    out.append(node_link(nodes([1, 2]), "node id a list"))
+    out.append(node_link(nodes({"a": 1}), "node id a dict"))
+    out.append(node_link(nodes(None), "node id null"))
+    out.append(node_link(json.dumps({"nodes": [{"id": "a", "label": "ro", "x": "abc", "y": 1}], "links": []}),
+                         '"x": "abc"'))
+    out.append(node_link("[" * 100_000 + "]" * 100_000, "deeply nested graph JSON"))
+    for what, row in (("nan", "nan"), ("field over 131,072 characters", "\"" + "1" * 140_000 + "\"")):
+        out.append(learn({"demos/d.csv": ",".join(bot7 + ["action"]) + "\n" + ",".join([row] + ["0"] * 6 + ["move"])
+                          + "\n" + ",".join(["1"] * 7 + ["goal"]) + "\n"}, f"CSV {what}", "{d}/demos/d.csv", True))
+    out.append(learn({"demos/d.csv": b"a,action\n\xff\xfe,move\n1,goal\n"}, "CSV not UTF-8", "{d}/demos/d.csv", True))
+    out.append(learn({"demos/x.csv": None, "demos/y.csv": _csv(["a"], [([0.0], "move")], [1.0])},
+                     "a directory named x.csv", "{d}/demos/x.csv"))
+    out.append(ace("s", "max_lookahead(1000000).", "max_lookahead(1000000)"))
+    out.append(labels(b'{"office": "\xff"}', "labels JSON not UTF-8"))
+    out.append(labels('{"a": ' + "[" * 100_000 + "]" * 100_000 + "}", "labels JSON deeply nested"))
+    for cmd, args in (("learn", ["learn", "hotel_h", "--out"]), ("traces", ["traces", "hotel_h", "--out"]),
+                      ("tilde", ["tilde", str(REPO / "tests/data/ace/mach/mach.s"), "--out"]),
+                      ("demo", ["demo", "--runs", "1", "--out"]),
+                      ("tr learn", ["tr", "learn", "--demos", "{d}/demos", "--out"]),
+                      ("tr convert", ["tr", "convert", "{d}/p.pl", "--world", "hotel_h", "--out"])):
+        for target, (path, files, subject) in (("a directory", OUT_TARGETS["directory"]),
+                                               ("a missing folder", OUT_TARGETS["missing-folder"]),
+                                               ("/proc", OUT_TARGETS["proc"])):
+            files = {**files, "demos/d.csv": _csv(bot7, [([0.0] * 7, "move")], [1.0] * 7), "p.pl": pol}
+            out.append(Case("out", args + [path], files, subject, note=f"{cmd} --out {target}"))
+    # 5. unclear messages
+    out.append(ace("kb", "testnr().", ".kb testnr()."))
+    out.append(ace("bg", "X.", ".bg X."))
+    out.append(trc_case(tr + "tr_rule(grab_bar, 9, nn(missing, 1), nil).\n", "nn(missing,1) in tr check"))
+    out[-1].expect = "error"
+    out.append(Case("options", ["learn", "{d}/nosuch.pl", "--out", "{d}/p.pl"], {}, "{d}/nosuch.pl",
+                    note="learn nosuch.pl"))
+    out.append(Case("options", ["generate", "--places", "-5", "--seed", "1", "--out", "{d}/w.pl"], {}, "--places",
+                    note="--places -5"))
+    # 6. silently accepted
+    out.append(ace("bg", "x --> [a].", "DCG rule in .bg"))
+    out[-1].expect = "error"
+    out.append(Case("tr", ["tr", "check", str(REPO / "relnav/domains/botworld_tr.pl"), "--model", "{d}/m.pl"],
+                    {"m.pl": model + "constraint(fail).\n"}, "{d}/m.pl", True, note="always-false constraint/1", expect="error"))
+    # 7. outputs
+    out.append(Case("out", ["traces", "{d}/w.pl", "--out", "{d}/t.pl"], {"w.pl": "ro(r1).\n"}, "{d}/w.pl",
+                    note="failed traces leaves no .tmp"))
+    for cmd, args in (("traces", ["traces", "hotel_h", "--out"]), ("tr learn", ["tr", "learn", "--demos", "{d}/demos", "--out"]),
+                      ("learn", ["learn", "hotel_h", "--out"])):
+        c = Case("out", args + ["{d}/link.pl"], {"real.pl": b"old\n", "link.pl": Link("{d}/real.pl"),
+                                                   "demos/d.csv": _csv(bot7, [([0.0] * 7, "move")], [1.0] * 7)},
+                 None, note=f"{cmd} --out a symlink", post="symlink")
+        out.append(c)
+    return out

@@ -59,6 +59,7 @@ class Case:
     forbid: tuple = ()
     note: str = ""
     post: str | None = None   # "symlink": the output path is a link that must survive
+    expect: str | None = None  # "error": success means the input was accepted silently
 
     @property
     def commands(self) -> list[list[str]]:
@@ -230,6 +231,8 @@ def _post(case: Case, res: Result, d: str, before: set[str]) -> Result:
     left = sorted(p for p in _listing(d) - before if p.endswith(".tmp"))
     if left:
         return Result(case, "wrong", f"left {os.path.relpath(left[0], d)} behind", res.seconds)
+    if case.expect == "error" and res.outcome == "success":
+        return Result(case, "wrong", "accepted silently (must be rejected)", res.seconds)
     if case.post == "symlink" and res.outcome == "success":
         link = os.path.join(d, "link.pl")
         if not os.path.islink(link):
