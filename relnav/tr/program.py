@@ -327,18 +327,6 @@ def condition_refs(cond: Any) -> set[tuple[str, Any]]:
     return refs
 
 
-def check_actions(ps: "ProgramSet", actions: Iterable[str], world: str) -> None:
-    """:class:`InputError` (naming the rule's file:line) unless every durative and
-    ballistic action of ``ps`` is one of ``actions``, the actions of ``world``."""
-    allowed = set(actions)
-    for prog in ps.programs.values():
-        for r in prog.rules:
-            if r.action.kind in ("durative", "ballistic") and term(r.action.term) not in allowed:
-                raise InputError(f"rule {r.index} of {term(prog.head)}: {r.action} is not an action of "
-                                 f"the {world} world (its actions: {', '.join(sorted(allowed))})",
-                                 path=ps.path, line=r.line)
-
-
 INFIX = {",": 1000, ";": 1100, "->": 1050, "<": 700, ">": 700, "=<": 700, ">=": 700,
          "=:=": 700, "=\\=": 700, "is": 700, "=": 700, "\\=": 700, "==": 700, "\\==": 700,
          "+": 500, "-": 500, "*": 400, "/": 400}
