@@ -8,7 +8,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.relnav-installed
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: demo test deps swipl bench clean reproduce
+.PHONY: demo test deps swipl bench clean reproduce fuzz
 
 deps: swipl $(STAMP)
 
@@ -32,6 +32,15 @@ demo: deps
 
 test: deps
 	$(PY) -m pytest
+
+# The long fuzz campaign over every input kind the CLI reads (tests/fuzz): prints
+# a table per kind and fails unless every error is clear and nothing crashed,
+# hung or printed a traceback.  FUZZ_CASES, FUZZ_SEED, FUZZ_JOBS override.
+FUZZ_CASES ?= 10000
+FUZZ_SEED  ?= 0
+FUZZ_JOBS  ?= 2
+fuzz: deps
+	nice $(PY) -m tests.fuzz --cases $(FUZZ_CASES) --seed $(FUZZ_SEED) --jobs $(FUZZ_JOBS)
 
 bench: deps
 	$(PY) -m pip install -q -e '.[bench]'

@@ -24,7 +24,9 @@ def main(argv=None) -> int:
     ap.add_argument("--cases", type=int, default=10_000)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--timeout", type=float, default=30.0)
+    ap.add_argument("--timeout", type=float, default=30.0, help="seconds before a case is a hang")
+    ap.add_argument("--bridge-seconds", type=float, default=8.0,
+                    help="the bridge's wall-clock limit per Prolog call in the workers")
     ap.add_argument("--kind", action="append", help="only these input kinds (repeatable)")
     ap.add_argument("--failures", help="write failing cases here (JSON lines)")
     ap.add_argument("--reproducers-only", action="store_true", help="run only the issue's reproducers")
@@ -42,7 +44,8 @@ def main(argv=None) -> int:
         if done[0] % 500 == 0:
             print(f"  ... {done[0]}/{len(cases)} ({time.monotonic() - t0:.0f} s)", flush=True)
 
-    results = run_parallel(cases, jobs=args.jobs, timeout=args.timeout, progress=progress)
+    results = run_parallel(cases, jobs=args.jobs, timeout=args.timeout, bridge_seconds=args.bridge_seconds,
+                           progress=progress)
     print()
     print(table(results))
     print(f"\n{len(results)} cases in {time.monotonic() - t0:.0f} s")

@@ -127,11 +127,11 @@ def classify(case: Case, answer: dict, d: str) -> tuple[str, str]:
 
 
 class _Worker:
-    def __init__(self, ctx):
+    def __init__(self, ctx, bridge_seconds: float | None):
         from . import worker
 
         self.conn, child = ctx.Pipe()
-        self.proc = ctx.Process(target=worker.serve, args=(child,), daemon=True)
+        self.proc = ctx.Process(target=worker.serve, args=(child, bridge_seconds), daemon=True)
         self.proc.start()
         child.close()
         if not self.conn.poll(120) or self.conn.recv() != "ready":
@@ -157,11 +157,14 @@ class Pool:
     """Long-lived workers that run cases under a wall-clock limit.
 
     ``recycle``: a worker is replaced after that many cases, so state a case leaves
-    in the Prolog engine cannot pile up.
+    in the Prolog engine cannot pile up.  ``bridge_seconds``: the bridge's wall-clock
+    limit per Prolog call in the workers (well below ``timeout``, so that a bounded
+    call is told apart from a hang).
     """
 
-    def __init__(self, timeout: float = 30.0, recycle: int = 300):
+    def __init__(self, timeout: float = 30.0, recycle: int = 300, bridge_seconds: float | None = 8.0):
         self.timeout = timeout
+        self.bridge_seconds = bridge_seconds
         self.recycle = recycle
         self.ctx = mp.get_context("spawn")
         self.root = tempfile.mkdtemp(prefix="relnav-fuzz-")
@@ -198,7 +201,7 @@ class Pool:
             self._worker.stop()
             self._worker = None
         if self._worker is None:
-            self._worker = _Worker(self.ctx)
+            self._worker = _Worker(self.ctx, self.bridge_seconds)
         w = self._worker
         w.conn.send((argv, d))
         w.cases += 1
@@ -243,7 +246,8 @@ def _post(case: Case, res: Result, d: str, before: set[str]) -> Result:
     return res
 
 
-def run_parallel(cases: list[Case], *, jobs: int = 2, timeout: float = 30.0, progress=None) -> list[Result]:
+def run_parallel(cases: list[Case], *, jobs: int = 2, timeout: float = 30.0,
+                 bridge_seconds: float | None = 8.0, progress=None) -> list[Result]:
     """Run ``cases`` on ``jobs`` pools in threads (each pool drives one worker process)."""
     import threading
 
@@ -252,7 +256,7 @@ def run_parallel(cases: list[Case], *, jobs: int = 2, timeout: float = 30.0, pro
     nxt = [0]
 
     def loop():
-        with Pool(timeout=timeout) as pool:
+        with Pool(timeout=timeout, bridge_seconds=bridge_seconds) as pool:
             while True:
                 with lock:
                     i = nxt[0]

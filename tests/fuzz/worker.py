@@ -52,9 +52,14 @@ def _run(argv: list[str], cwd: str) -> dict:
     return result
 
 
-def serve(conn) -> None:
-    """Answer cases from ``conn`` until it sends ``None``."""
-    sys.setrecursionlimit(max(sys.getrecursionlimit(), 1000))
+def serve(conn, bridge_seconds: float | None = None) -> None:
+    """Answer cases from ``conn`` until it sends ``None``.
+
+    ``bridge_seconds`` sets the bridge's wall-clock limit per Prolog call
+    (``RELNAV_TIME_LIMIT``) for this worker, so that a case that sleeps ends as an error
+    well within the harness's own time limit instead of counting as a hang."""
+    if bridge_seconds is not None:
+        os.environ["RELNAV_TIME_LIMIT"] = f"{bridge_seconds:g}"
     import relnav.cli  # noqa: F401 - warm start: import once, not per case
     conn.send("ready")
     while True:

@@ -1,0 +1,99 @@
+"""The fuzz suite in CI: a bounded budget of generated cases per input kind, plus every
+reproducer of issue 12 (``make fuzz`` runs the long campaign; see tests/fuzz).
+
+Each case runs ``relnav.cli.main`` in a worker process under a wall-clock limit and must
+end in success or a clear error (exit 2, the message naming the file, and the line where
+the fault has one): never a traceback, a crash, a hang, user output on stdout or a broken
+promise about output files.  Kinds and reproducers whose remaining failures lie in the
+reader, the bridge or the ACE reader (fixed on their own branches) are ``xfail``
+(non-strict) until those fixes land.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, Phase, given, settings
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from tests.fuzz.cases import KINDS, reproducers  # noqa: E402
+from tests.fuzz.runner import BAD, Pool  # noqa: E402
+
+#: Generated cases per input kind in CI (about 200 in all).
+PER_KIND = 15
+
+#: Kinds whose generated cases can still hit failures owned by other branches.
+READER = "term depth and size bounds at the safe reader (world branch)"
+BRIDGE = "bridge: wall-clock limit, contained user output and exceptions (bridge branch)"
+ACE = "ACE .s/.kb/.bg reading (ace branch)"
+OTHER_AREAS: dict[str, str] = {"world": READER, "trace": READER, "policy": BRIDGE, "ace": ACE,
+                               "tr": READER}
+#: Reproducers (by note) whose failure is owned by other branches.
+OTHER_REPRODUCERS: dict[str, str] = {
+    "world ro(f(f(...))) 15,000 deep": READER, "T-R rule with 20,000 conjuncts": READER,
+    "policy body sleep(100000)": BRIDGE, "sleep/1 in an ACE .bg": BRIDGE,
+    "writeln in a policy body": BRIDGE, "spoofed relnav_error from a policy": BRIDGE,
+    "abort in a policy": BRIDGE, "world X.": READER, "world '$VAR'('X').": READER,
+    "world success_probability(x).": READER, "world floor(r1, 99999999999999999999": READER,
+    "world ro(_{a:1}).": READER, ".kb testnr().": ACE, ".bg X.": ACE,
+}
+
+
+@pytest.fixture(scope="module")
+def pool():
+    with Pool(timeout=20.0, bridge_seconds=4.0) as p:
+        yield p
+
+
+def _check(pool, case):
+    res = pool.run(case)
+    assert res.outcome not in BAD, f"{res.outcome}: {case.describe()[:300]}\n  -> {res.detail[:400]}"
+    return res
+
+
+def _marks(reasons: dict, key: str):
+    return [pytest.mark.xfail(reason=reasons[key], strict=False)] if key in reasons else []
+
+
+@pytest.mark.parametrize("kind", [pytest.param(k, marks=_marks(OTHER_AREAS, k)) for k in KINDS])
+def test_generated_cases_end_in_success_or_a_clear_error(pool, kind):
+    @settings(max_examples=PER_KIND, deadline=None, database=None, derandomize=True,
+              phases=[Phase.generate], suppress_health_check=list(HealthCheck))
+    @given(KINDS[kind]())
+    def run(case):
+        _check(pool, case)
+
+    run()
+
+
+REPRODUCERS = reproducers()
+
+
+@pytest.mark.parametrize("case", [pytest.param(c, id=c.note, marks=_marks(OTHER_REPRODUCERS, c.note))
+                                  for c in REPRODUCERS])
+def test_issue_reproducer(pool, case):
+    _check(pool, case)
+
+
+def test_the_classifier_catches_each_bad_outcome(pool, tmp_path):
+    """The harness itself: a traceback, user output on stdout and a message that names no
+    file are told apart from success and clear errors."""
+    from tests.fuzz.runner import MARK, Case, classify
+
+    ok = {"status": "returned", "code": 0, "stdout": "", "stderr": "", "traceback": None}
+    assert classify(Case("x", []), ok, "/d")[0] == "success"
+    assert classify(Case("x", []), {**ok, "status": "exception", "traceback": "Traceback\nKeyError: 1"},
+                    "/d")[0] == "traceback"
+    assert classify(Case("x", []), {**ok, "stdout": MARK}, "/d")[0] == "foreign"
+    err = {**ok, "code": 2, "stderr": "relnav: error: /d/w.pl:3: bad\n"}
+    assert classify(Case("x", [], subject="{d}/w.pl", line=True), err, "/d")[0] == "clear"
+    assert classify(Case("x", [], subject="{d}/v.pl"), err, "/d")[0] == "unclear"
+    nolines = {**err, "stderr": "relnav: error: /d/w.pl: bad\n"}
+    assert classify(Case("x", [], subject="{d}/w.pl", line=True), nolines, "/d")[0] == "unclear"
+    internal = {**err, "stderr": "relnav: error: /d/w.pl:3: nb_getval/2: variable x does not exist\n"}
+    assert classify(Case("x", [], subject="{d}/w.pl"), internal, "/d")[0] == "unclear"
+    # and a real case through a worker: stdout and stderr are captured at the fd level
+    res = pool.run(Case("x", ["show", "{d}/w.pl"], {"w.pl": "nonsense((.\n"}, subject="{d}/w.pl"))
+    assert res.outcome == "clear" and "w.pl" in res.detail
