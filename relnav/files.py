@@ -64,6 +64,12 @@ def check_output(path: str | os.PathLike, *, what: str = "output file") -> Path:
                          path=str(given))
     if not os.access(parent, os.W_OK | os.X_OK):
         raise InputError(f"no permission to create files in {parent}{link}", path=str(given))
+    try:  # the only sure test (permissions say nothing for root, or on /proc)
+        fd, probe = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=str(parent))
+    except OSError as exc:
+        raise InputError(f"cannot create files in {parent}{link}: {exc.strerror}", path=str(given)) from None
+    os.close(fd)
+    os.unlink(probe)
     return given
 
 

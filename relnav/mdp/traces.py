@@ -147,8 +147,9 @@ def write_traces(path: str | Path, traces: Iterable[Trace]) -> None:
 
 
 def looks_like_traces(path: str | Path) -> bool:
-    """True when the file's first clause is a ``trace/3`` or ``step/4`` fact (a cheap test on
-    the text, so that a trace file is never reported as a world with foreign facts)."""
+    """True when a line of the file's first 64 KiB starts a ``trace/3`` or ``step/4`` fact
+    (a cheap test on the text: a world file has neither, so a trace file with a bad
+    fact is reported as a bad trace file, not as a world with foreign facts)."""
     import re
 
     try:
@@ -156,12 +157,7 @@ def looks_like_traces(path: str | Path) -> bool:
             head = fh.read(65536).decode("utf-8", "replace")
     except OSError:
         return False
-    head = re.sub(r"/\*.*?(\*/|$)", " ", head, flags=re.S)
-    for line in head.splitlines():
-        line = line.split("%", 1)[0].strip()
-        if line:
-            return re.match(r"(trace|step)\s*\(", line) is not None
-    return False
+    return re.search(r"^\s*(trace|step)\s*\(", head, flags=re.M) is not None
 
 
 def read_traces(path: str | Path, engine=None, *, actions: dict[str, int] | None = None) -> list[Trace]:
