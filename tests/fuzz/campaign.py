@@ -25,18 +25,22 @@ def draw_cases(n: int, *, seed: int = 0, kinds=None, with_reproducers: bool = Tr
 
 
 def draw_kind(kind: str, n: int, *, seed: int = 0) -> list[Case]:
+    """``n`` cases of ``kind``.  Hypothesis stops early when a strategy's space is small or
+    it sees repeats, so rounds with derived seeds top the list up to ``n``."""
     got: list[Case] = []
-    if n <= 0:
-        return got
+    rnd = 0
+    while len(got) < n and rnd < 50:
+        want = n - len(got)
 
-    @hseed(seed)
-    @settings(max_examples=n, database=None, phases=[Phase.generate], deadline=None,
-              suppress_health_check=list(HealthCheck))
-    @given(KINDS[kind]())
-    def collect(case):
-        got.append(case)
+        @hseed(seed * 1000 + rnd)
+        @settings(max_examples=want, database=None, phases=[Phase.generate], deadline=None,
+                  suppress_health_check=list(HealthCheck))
+        @given(KINDS[kind]())
+        def collect(case):
+            got.append(case)
 
-    collect()
+        collect()
+        rnd += 1
     return got[:n]
 
 
