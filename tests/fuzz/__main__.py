@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import signal
 import sys
 import time
 
@@ -31,6 +32,7 @@ def main(argv=None) -> int:
     ap.add_argument("--failures", help="write failing cases here (JSON lines)")
     ap.add_argument("--reproducers-only", action="store_true", help="run only the issue's reproducers")
     args = ap.parse_args(argv)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))   # atexit then kills the workers
     t0 = time.monotonic()
     cases = draw_cases(0 if args.reproducers_only else args.cases, seed=args.seed, kinds=args.kind)
     print(f"drew {len(cases)} cases in {time.monotonic() - t0:.1f} s; running on {args.jobs} workers",

@@ -9,6 +9,7 @@ replaced.  :func:`classify` turns a worker's answer into one of :data:`OUTCOMES`
 """
 from __future__ import annotations
 
+import atexit
 import multiprocessing as mp
 import os
 import re
@@ -126,6 +127,16 @@ def classify(case: Case, answer: dict, d: str) -> tuple[str, str]:
     return "clear", line[:300]
 
 
+_LIVE: set = set()
+
+
+@atexit.register
+def _kill_live_workers() -> None:
+    """Workers never outlive the harness (also when it is stopped by a signal)."""
+    for w in list(_LIVE):
+        w.kill()
+
+
 class _Worker:
     def __init__(self, ctx, bridge_seconds: float | None):
         from . import worker
@@ -133,12 +144,14 @@ class _Worker:
         self.conn, child = ctx.Pipe()
         self.proc = ctx.Process(target=worker.serve, args=(child, bridge_seconds), daemon=True)
         self.proc.start()
+        _LIVE.add(self)
         child.close()
         if not self.conn.poll(120) or self.conn.recv() != "ready":
             raise RuntimeError("fuzz worker did not start")
         self.cases = 0
 
     def kill(self) -> None:
+        _LIVE.discard(self)
         if self.proc.is_alive():
             os.kill(self.proc.pid, signal.SIGKILL)
         self.proc.join(5)
@@ -268,7 +281,7 @@ def run_parallel(cases: list[Case], *, jobs: int = 2, timeout: float = 30.0,
                     with lock:
                         progress(results[i])
 
-    threads = [threading.Thread(target=loop) for _ in range(max(1, jobs))]
+    threads = [threading.Thread(target=loop, daemon=True) for _ in range(max(1, jobs))]
     for t in threads:
         t.start()
     for t in threads:
