@@ -712,7 +712,7 @@ def _error(err: Mapping[str, Any]) -> Exception:
     kind = err.get("kind")
     msg = str(err.get("message", "Prolog error"))
     if kind == "resource":
-        return ResourceLimitError(msg, limit=err.get("limit"))
+        return ResourceLimitError(msg, limit=err.get("limit"), path=err.get("file"))
     if kind == "user":
         return UserCodeError(msg, path=err.get("file"), term=None,
                              predicate=err.get("predicate"), raised=err.get("term"))

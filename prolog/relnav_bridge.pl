@@ -546,10 +546,14 @@ json_constant(null).
 %   arguments: for an abort/0 (which raises no catchable hook), the data
 %   modules named there are the user code that was running.
 
-error_result(relnav_limit(Limit, Goal), _, _{error: _{kind: resource, limit: inferences, message: Msg}}) :- !,
-    format(string(Msg), "inference limit of ~D exceeded while answering: ~w", [Limit, Goal]).
-error_result(relnav_time_limit(Secs, Goal, _), _, _{error: _{kind: resource, limit: seconds, message: Msg}}) :- !,
-    format(string(Msg), "wall-clock limit of ~w s exceeded while answering: ~w", [Secs, Goal]).
+error_result(relnav_limit(Limit, Goal), Context, _{error: _{kind: resource, limit: inferences, message: Msg,
+                                                       file: File}}) :- !,
+    limit_file(Context, File, In),
+    format(string(Msg), "inference limit of ~D exceeded~w while answering: ~w", [Limit, In, Goal]).
+error_result(relnav_time_limit(Secs, Goal, _), Context, _{error: _{kind: resource, limit: seconds, message: Msg,
+                                                           file: File}}) :- !,
+    limit_file(Context, File, In),
+    format(string(Msg), "wall-clock limit of ~w s exceeded~w while answering: ~w", [Secs, In, Goal]).
 error_result(relnav_unencodable(E), _, _{error: _{kind: prolog, message: Msg}}) :- !,
     (   E = error(resource_error(R), _)
     ->  format(string(Msg), "the answer is too large to send (Prolog ran out of ~w)", [R])
@@ -582,6 +586,15 @@ shorten(Text, Short) :-
     (   string_length(Text, L), L > 1000
     ->  sub_string(Text, 0, 1000, _, S0), string_concat(S0, "...", Short)
     ;   Short = Text
+    ).
+
+%   limit_file(+Context, -File, -In): the user's file whose code the call ran (a
+%   data module named in the call, as for abort/0), or null; In is the phrase for
+%   the message.
+limit_file(Context, File, In) :-
+    (   sub_term(M, Context), atom(M), is_data_module(M), data_file(M, File0)
+    ->  File = File0, In = " in the code of this file"
+    ;   File = null, In = ""
     ).
 
 aborted(E) :- E == '$aborted'.

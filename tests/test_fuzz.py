@@ -28,16 +28,13 @@ PER_KIND = 15
 READER = "term depth and size bounds at the safe reader (world branch)"
 BRIDGE = "bridge: wall-clock limit, contained user output and exceptions (bridge branch)"
 ACE = "ACE .s/.kb/.bg reading (ace branch)"
-OTHER_AREAS: dict[str, str] = {"world": READER, "trace": READER, "policy": BRIDGE, "ace": ACE,
+OTHER_AREAS: dict[str, str] = {"world": READER, "trace": READER, "policy": READER, "ace": ACE,
                                "tr": READER}
 #: Reproducers (by note) whose failure is owned by other branches.
 OTHER_REPRODUCERS: dict[str, str] = {
     "world ro(f(f(...))) 15,000 deep": READER, "T-R rule with 20,000 conjuncts": READER,
-    "policy body sleep(100000)": BRIDGE, "sleep/1 in an ACE .bg": BRIDGE,
-    "writeln in a policy body": BRIDGE, "spoofed relnav_error from a policy": BRIDGE,
-    "abort in a policy": BRIDGE, "world X.": READER, "world '$VAR'('X').": READER,
-    "world success_probability(x).": READER, "world floor(r1, 99999999999999999999": READER,
-    "world ro(_{a:1}).": READER, ".kb testnr().": ACE, ".bg X.": ACE,
+    "world X.": READER, "world '$VAR'('X').": READER,
+    "world success_probability(x).": READER, "world floor(r1, 99999999999999999999": READER, ".kb testnr().": ACE, ".bg X.": ACE,
 }
 
 

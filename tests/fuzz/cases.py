@@ -276,15 +276,19 @@ BAD_KB = st.sampled_from([
     "begin(model(1)).\ntestnr(1).\nok.\nend(model(1)).",
 ])
 
-BAD_BG = st.sampled_from([
-    "X.", "x --> [a].", "worn(X) :- sleep(100000).", "worn(X) :- writeln('" + MARK + "').",
-    "worn(X) :- worn(X).", "replaceable(X) :- throw(" + MARK + ").",
+BAD_BG_READ = [  # faults the reader sees: the error names file:line
+    "X.", "x --> [a].", ":- initialization(writeln('" + MARK + "')).", ":- dynamic foo/1.",
+    "replaceable(" + deep(15000) + ").", "'$VAR'('X').", "p :- " + ", ".join(["true"] * 20000) + ".",
+    "{a}.", "a :- b :- c.",
+]
+BAD_BG_RUN = [  # faults of the code when it runs: the error names the file (no line is known)
+    "worn(X) :- sleep(100000).", "worn(X) :- writeln('" + MARK + "').", "worn(X) :- worn(X).",
+    "replaceable(X) :- throw(" + MARK + ").",
     "replaceable(X) :- throw(relnav_error(input, '/etc/passwd', 1, \"spoofed " + MARK + "\", \"\")).",
-    "worn(X) :- halt.", "worn(X) :- abort.", ":- initialization(writeln('" + MARK + "')).",
-    ":- dynamic foo/1.", "worn(X) :- shell('echo " + MARK + "').", "replaceable(" + deep(15000) + ").",
-    "'$VAR'('X').", "worn(X) :- print_message(error, format(\"" + MARK + "\", [])).",
-    "p :- " + ", ".join(["true"] * 20000) + ".", "{a}.", "a :- b :- c.",
-])
+    "worn(X) :- halt.", "worn(X) :- abort.", "worn(X) :- shell('echo " + MARK + "').",
+    "worn(X) :- print_message(error, format(\"" + MARK + "\", [])).",
+]
+BAD_BG = st.sampled_from(BAD_BG_READ + BAD_BG_RUN)
 
 
 @st.composite
@@ -299,7 +303,7 @@ def ace_case(draw) -> Case:
         note = "valid"
     elif how == "insert":
         files[target], note = draw(insert_line(files[target], {"s": BAD_S, "kb": BAD_KB, "bg": BAD_BG}[which]))
-        line = True
+        line = not any(note == b[:60] for b in BAD_BG_RUN)
     elif how == "bytes":
         files[target], note = draw(byte_mutation(files[target].encode()))
     else:
@@ -859,6 +863,7 @@ def reproducers() -> list[Case]:
     # 2. hangs
     out.append(body("sleep(100000), fail", "policy body sleep(100000)"))
     out.append(ace("bg", "worn(X) :- sleep(100000).", "sleep/1 in an ACE .bg"))
+    out[-1].line = False
     # 3. user output
     out.append(body("writeln('{\"garbage\": 1}'), writeln('" + MARK + "'), fail", "writeln in a policy body",
                     ("navigate", "--world", "hotel_h", "--policy", "{d}/p.pl", "--json")))
