@@ -68,7 +68,7 @@ def demos(tmp_path, text, name="d.csv"):
 def test_empty_or_comment_only_program_is_a_clear_error(capsys, tmp_path, text):
     p = tmp_path / "p.pl"
     p.write_text(text)
-    for argv in (["tr", "run", p, "--world", "botworld"], ["tr", "check", p, "--model", "botworld"]):
+    for argv in (["tr", "run", p, "--env", "botworld"], ["tr", "check", p, "--model", "botworld"]):
         msg = clear_error(capsys, argv, p)
         assert "no T-R program" in msg
 
@@ -77,12 +77,12 @@ def test_unknown_action_is_named_with_its_rule_line(capsys, tmp_path):
     p = tmp_path / "p.pl"
     p.write_text(BOT_TR.read_text() + "tr_rule(grab_bar, 9, true, durative(fly_away)).\n")
     line = len(p.read_text().splitlines())
-    msg = clear_error(capsys, ["tr", "run", p, "--world", "botworld", "--max-ticks", "5"], p, line)
+    msg = clear_error(capsys, ["tr", "run", p, "--env", "botworld", "--max-ticks", "5"], p, line)
     assert "fly_away" in msg
 
 
 def test_program_of_another_world_is_a_clear_error(capsys):
-    msg = clear_error(capsys, ["tr", "run", BOT_TR, "--world", "corner", "--sim", "own",
+    msg = clear_error(capsys, ["tr", "run", BOT_TR, "--env", "corner", "--sim", "own",
                                "--max-ticks", "5"], BOT_TR, True)
     assert "not an action of world" in msg
 
@@ -114,7 +114,7 @@ def test_always_false_constraint_is_rejected_not_reported_as_holding(capsys, tmp
 
 
 def test_root_naming_no_program_is_a_clear_error(capsys):
-    msg = clear_error(capsys, ["tr", "run", BOT_TR, "--world", "botworld", "--root", "nosuch"], BOT_TR)
+    msg = clear_error(capsys, ["tr", "run", BOT_TR, "--env", "botworld", "--root", "nosuch"], BOT_TR)
     assert "--root" in msg
 
 
@@ -397,11 +397,11 @@ def test_failed_traces_leaves_no_tmp(capsys, tmp_path, monkeypatch):
 
 
 def test_tr_demos_writes_its_folder_and_refuses_a_file(capsys, tmp_path):
-    code, _, err = run(capsys, "tr", "demos", "--world", "botworld", "--n", "1", "--out", tmp_path / "d")
+    code, _, err = run(capsys, "tr", "demos", "--env", "botworld", "--runs", "1", "--out", tmp_path / "d")
     assert code == 0, err
     assert [p.name for p in (tmp_path / "d").iterdir()] == ["demo_000.csv"]
     (tmp_path / "f").write_text("x")
-    clear_error(capsys, ["tr", "demos", "--world", "botworld", "--n", "1", "--out", tmp_path / "f"],
+    clear_error(capsys, ["tr", "demos", "--env", "botworld", "--runs", "1", "--out", tmp_path / "f"],
                 tmp_path / "f")
 
 

@@ -250,9 +250,9 @@ def policy_case(draw) -> Case:
         w = draw(whole_file())
         (text, line), note = WHOLE_FILES[w], "whole:" + w
     cmd = draw(st.sampled_from((
-        ["policy", "{d}/p.pl", "--world", "hotel_h", "--at", "r5"],
-        ["policy", "{d}/p.pl", "--world", "hotel_h", "--at", "r4"],
-        ["navigate", "--world", "hotel_h", "--policy", "{d}/p.pl", "--json"],
+        ["policy", "hotel_h", "--policy", "{d}/p.pl", "--at", "r5"],
+        ["policy", "hotel_h", "--policy", "{d}/p.pl", "--at", "r4"],
+        ["navigate", "hotel_h", "--policy", "{d}/p.pl", "--json"],
     )))
     return Case("policy", cmd, {"p.pl": text}, "{d}/p.pl", line, note=note)
 
@@ -369,8 +369,8 @@ def tr_case(draw) -> Case:
     else:
         cmd = draw(st.sampled_from((["tr", "check", "{d}/p.pl", "--model", "{d}/m.pl"],
                                     ["tr", "check", "{d}/p.pl", "--model", "botworld"],
-                                    ["tr", "run", "{d}/p.pl", "--world", "botworld", "--max-ticks", "40"],
-                                    ["tr", "run", "{d}/p.pl", "--world", "corner", "--sim", "own",
+                                    ["tr", "run", "{d}/p.pl", "--env", "botworld", "--max-ticks", "40"],
+                                    ["tr", "run", "{d}/p.pl", "--env", "corner", "--sim", "own",
                                      "--max-ticks", "5"])))
     return Case("tr", cmd, files, "{d}/" + target, line, note=note)
 
@@ -462,7 +462,7 @@ def csv_case(draw) -> Case:
     case = Case("csv", cmd, files, "{d}/" + target, line, note=note)
     if how == "valid" and names == list(BOT_INPUTS):
         # read the learned program back and run it
-        case.argv = [cmd, ["tr", "run", "{d}/o.pl", "--world", "botworld", "--max-ticks", "20"]]
+        case.argv = [cmd, ["tr", "run", "{d}/o.pl", "--env", "botworld", "--max-ticks", "20"]]
         case.subject = None
     elif how == "valid":
         case.argv = [cmd, ["tr", "check", "{d}/o.pl", "--model", "botworld"]]
@@ -722,7 +722,7 @@ OUT_COMMANDS = {
     "demo": ["demo", "--runs", "1", "--out"],
     "tr learn": ["tr", "learn", "--demos", "{d}/demos", "--out"],
     "tr convert": ["tr", "convert", "{d}/p.pl", "--world", "hotel_h", "--out"],
-    "tr demos": ["tr", "demos", "--world", "botworld", "--n", "1", "--out"],
+    "tr demos": ["tr", "demos", "--env", "botworld", "--runs", "1", "--out"],
     "import graph": ["import", "graph", "{d}/g.json", "--out"],
     "generate": ["generate", "--places", "6", "--seed", "1", "--out"],
     "sketch": ["sketch", "hotel_h", "--out"],
@@ -773,17 +773,17 @@ OPTION_CASES = [
     (["traces", "hotel_h", "--gamma", "nan", "--out", "{d}/t.pl"], "--gamma"),
     (["solve", "hotel_h", "--gamma", "0"], "--gamma"),
     (["solve", "hotel_h", "--gamma", "-1"], "--gamma"),
-    (["navigate", "--world", "hotel_h", "--method", "lrta", "--max-steps", "-3"], "--max-steps"),
-    (["navigate", "--world", "hotel_h", "--method", "lrta", "--noise", "2"], "--noise"),
-    (["navigate", "--world", "hotel_h", "--method", "lrta", "--noise", "nan"], "--noise"),
-    (["navigate", "--world", "hotel_h", "--method", "lrta", "--start", "nowhere"], "nowhere"),
-    (["compare", "--world", "hotel_h", "--policy", "builtin:label-preference", "--runs", "0"], "--runs"),
-    (["compare", "--world", "hotel_h", "--policy", "builtin:label-preference", "--runs", "-2"], "--runs"),
-    (["sketch", "hotel_h", "--start", "r5", "--count", "0"], "--count"),
-    (["tr", "demos", "--world", "botworld", "--n", "-1", "--out", "{d}/dd"], "--n"),
-    (["tr", "run", str(REPO / "relnav/domains/botworld_tr.pl"), "--world", "botworld", "--max-ticks", "-1"],
+    (["navigate", "hotel_h", "--method", "lrta", "--max-steps", "-3"], "--max-steps"),
+    (["navigate", "hotel_h", "--method", "lrta", "--noise", "2"], "--noise"),
+    (["navigate", "hotel_h", "--method", "lrta", "--noise", "nan"], "--noise"),
+    (["navigate", "hotel_h", "--method", "lrta", "--start", "nowhere"], "nowhere"),
+    (["compare", "hotel_h", "--policy", "builtin:label-preference", "--runs", "0"], "--runs"),
+    (["compare", "hotel_h", "--policy", "builtin:label-preference", "--runs", "-2"], "--runs"),
+    (["sketch", "hotel_h", "--start", "r5", "--runs", "0"], "--runs"),
+    (["tr", "demos", "--env", "botworld", "--runs", "-1", "--out", "{d}/dd"], "--runs"),
+    (["tr", "run", str(REPO / "relnav/domains/botworld_tr.pl"), "--env", "botworld", "--max-ticks", "-1"],
      "--max-ticks"),
-    (["tr", "run", str(REPO / "relnav/domains/botworld_tr.pl"), "--world", "botworld", "--root", "nosuch"],
+    (["tr", "run", str(REPO / "relnav/domains/botworld_tr.pl"), "--env", "botworld", "--root", "nosuch"],
      "nosuch"),
     (["tr", "learn", "--demos", "{d}/demos", "--margin", "-1", "--out", "{d}/o.pl"], "--margin"),
     (["tr", "learn", "--demos", "{d}/demos", "--margin", "nan", "--out", "{d}/o.pl"], "--margin"),
@@ -826,7 +826,7 @@ def reproducers() -> list[Case]:
     pol, trc = bases()["policy"], bases()["traces"]
     show = lambda line, note: Case("world", ["show", "{d}/w.pl"], {"w.pl": hotel + line + "\n"},
                                    "{d}/w.pl", True, note=note)
-    body = lambda b, note, cmd=("policy", "{d}/p.pl", "--world", "hotel_h", "--at", "r5"): Case(
+    body = lambda b, note, cmd=("policy", "hotel_h", "--policy", "{d}/p.pl", "--at", "r5"): Case(
         "policy", list(cmd), {"p.pl": pol.replace("policy_leaf(Ex, 1)", f"policy_leaf(_, 1) :- {b}.\npolicy_leaf(Ex, 1)", 1)},
         "{d}/p.pl", note=note)
     ace = lambda which, line, note: Case(
@@ -866,7 +866,7 @@ def reproducers() -> list[Case]:
     out[-1].line = False
     # 3. user output
     out.append(body("writeln('{\"garbage\": 1}'), writeln('" + MARK + "'), fail", "writeln in a policy body",
-                    ("navigate", "--world", "hotel_h", "--policy", "{d}/p.pl", "--json")))
+                    ("navigate", "hotel_h", "--policy", "{d}/p.pl", "--json")))
     out.append(body("print_message(error, format(\"" + MARK + "\", [])), fail", "print_message/2 in a policy"))
     out.append(body("throw(relnav_error(input, '/etc/passwd', 1, \"spoofed error\", \"\"))",
                     "spoofed relnav_error from a policy"))
@@ -883,8 +883,8 @@ def reproducers() -> list[Case]:
     out.append(trc_case("", "empty T-R program", line=False))
     out.append(trc_case("% only a comment\n", "comment-only T-R program", line=False))
     out.append(trc_case(tr + "tr_rule(grab_bar, 9, true, durative(fly_away)).\n", "unknown action durative(fly_away)",
-                        ("tr", "run", "{d}/p.pl", "--world", "botworld", "--max-ticks", "20")))
-    out.append(Case("tr", ["tr", "run", str(REPO / "relnav/domains/botworld_tr.pl"), "--world", "corner",
+                        ("tr", "run", "{d}/p.pl", "--env", "botworld", "--max-ticks", "20")))
+    out.append(Case("tr", ["tr", "run", str(REPO / "relnav/domains/botworld_tr.pl"), "--env", "corner",
                            "--sim", "own", "--max-ticks", "5"], {},
                     str(REPO / "relnav/domains/botworld_tr.pl"), note="T-R program run in the wrong world", expect="error"))
     out.append(trace("step(9, x, [in(r5)], gotoRHP(r5, r4)).", "trace step(9, x, ...)"))
