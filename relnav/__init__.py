@@ -5,9 +5,10 @@ imports only modules of layers above its own (and of its own subpackage), never 
 peer on the same line and never a command-line module.  ``tests/test_import_layers.py``
 checks every import, including those inside functions.
 
-1. ``relnav.errors``, ``relnav.facade``, ``relnav.files``, ``relnav.prolog_text``,
-   ``relnav.stats``, ``relnav.progress``, ``relnav.prolog`` (the Prolog sources, data) --
-   what everything shares.
+1. ``relnav.errors`` (the exception hierarchy every module raises), then, importing only it,
+   ``relnav.facade``, ``relnav.files``, ``relnav.prolog_text``, ``relnav.stats``,
+   ``relnav.progress``, ``relnav.prolog`` (the Prolog sources, data), ``relnav.cliargs``
+   (argument types of the command lines) -- what everything shares.
 2. ``relnav.world``, ``relnav.seeding`` -- worlds as Python values; seeded generators.
 3. ``relnav.bridge`` -- the only user of pyswip.
 4. ``relnav.loading`` -- the safe reader of world, domain and policy files.

@@ -20,8 +20,9 @@ import relnav
 ROOT = Path(relnav.__file__).resolve().parent.parent
 #: Top (imported by all) to bottom; units on one line are peers and may not import each other.
 LAYERS = (
-    ("relnav.errors", "relnav.facade", "relnav.files", "relnav.prolog_text", "relnav.stats",
-     "relnav.progress", "relnav.prolog"),
+    ("relnav.errors",),
+    ("relnav.facade", "relnav.files", "relnav.prolog_text", "relnav.stats", "relnav.progress",
+     "relnav.prolog", "relnav.cliargs"),
     ("relnav.world", "relnav.seeding", "relnav"),
     ("relnav.bridge",),
     ("relnav.loading",),
