@@ -42,7 +42,7 @@ import os
 from dataclasses import dataclass, field
 from typing import Any
 
-from relnav.errors import InputError
+from relnav.errors import InputError, ResourceLimitError
 from relnav.prolog_text import Compound, functor_args, term
 from relnav.tr.program import ProgramSet, check_condition, normalize
 
@@ -159,10 +159,16 @@ def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: A
         eng.set_facts(pm, programs.facts())
         eng.set_facts(mm, facts)
         # A model without a valid state would make both checks hold vacuously.
-        row = eng.once("relnav_tr:tr_model_states(MM, all, Ss), length(Ss, N), "
-                       "( N =:= 0 -> Vs = [], Us = [] "
-                       "; relnav_tr:tr_check_regression(PM, MM, Root, Vs), "
-                       "relnav_tr:tr_check_complete(PM, MM, Root, Us) )", PM=pm, MM=mm, Root=root)
+        try:
+            row = eng.once("relnav_tr:tr_model_states(MM, all, Ss), length(Ss, N), "
+                           "( N =:= 0 -> Vs = [], Us = [] "
+                           "; relnav_tr:tr_check_regression(PM, MM, Root, Vs), "
+                           "relnav_tr:tr_check_complete(PM, MM, Root, Us) )", PM=pm, MM=mm, Root=root)
+        except ResourceLimitError as exc:
+            what = "inference" if exc.limit == "inferences" else "wall-clock"
+            raise ResourceLimitError(f"checking {term(root)} against the model hit the {what} limit: "
+                                     "a condition takes too long in some state, or the model has "
+                                     "too many states", limit=exc.limit, path=programs.path) from None
     finally:
         eng.clear_module(pm)
         eng.clear_module(mm)

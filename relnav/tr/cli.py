@@ -33,7 +33,7 @@ import sys
 from pathlib import Path
 
 from relnav.cliargs import nonneg_float, nonneg_int, positive_int
-from relnav.errors import InputError
+from relnav.errors import InputError, ResourceLimitError
 from relnav.files import check_output, make_output_dir, write_atomic
 
 
@@ -90,7 +90,11 @@ def cmd_run(args) -> int:
     root = _root(ps, args.root)
     env.reset(seed=args.seed)
     with Interpreter(ps, confirm=args.confirm) as it:
-        run = it.run(adapter(env), root, max_ticks=args.max_ticks, raise_on_error=False)
+        try:
+            run = it.run(adapter(env), root, max_ticks=args.max_ticks, raise_on_error=False)
+        except ResourceLimitError as exc:
+            raise ResourceLimitError(f"a condition of the program hit the bridge's {exc.limit} limit "
+                                     "while it ran", limit=exc.limit, path=ps.path) from None
     segments = [(k, len(list(g))) for k, g in itertools.groupby(t.path for t in run.ticks)]
     out = {"status": run.status, "detail": run.detail, "ticks": len(run.ticks),
            "active": [{"path": [f"{c}#{i}" for c, i in k], "ticks": n} for k, n in segments]}

@@ -430,6 +430,10 @@ def csv_case(draw) -> Case:
         note += " whole:" + w
         line = WHOLE_FILES[w][1]
     elif how == "special":
+        if ncol > 600:  # one fault per case: the special one, not also the width
+            names = list(BOT_INPUTS)
+            docs = [draw(valid_demo(names))]
+            note = f"{len(names)} columns"
         what = draw(st.sampled_from(("dir-named-csv", "no-csv", "headers-differ", "header-only",
                                      "missing-dir", "demos-is-file", "long-header", "dup-header")))
         note += " " + what
