@@ -457,4 +457,4 @@ def test_dcg_rule_in_background_is_rejected_with_its_line(capsys, tmp_path):
     bg.write_text(bg.read_text() + "x --> [a].\n")
     line = len(bg.read_text().splitlines())
     msg = clear_error(capsys, ["tilde", tmp_path / "m.s"], bg, line)
-    assert "grammar rule" in msg
+    assert "DCG" in msg

@@ -23,6 +23,7 @@ Trace files are Prolog data (read back by the safe reader)::
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Sequence
@@ -30,7 +31,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from .. import progress
-from ..errors import InputError
+from ..errors import InputError, RelnavError
 from ..files import write_atomic
 from ..prolog_text import Compound, functor_args, term
 from ..world import World
@@ -78,7 +79,14 @@ def local_interpretation(world: World, place: str) -> tuple:
 
 def optimal_traces(world: World, solution, *, starts: Sequence[str] | None = None,
                    max_per_start: int = 16, seed: int = 0, engine=None) -> list[Trace]:
-    """Traces from every start (default: every place that can reach the goal) along optimal actions."""
+    """Traces from every start (default: every place that can reach the goal) along optimal actions.
+
+    Where several actions are optimal a trace branches; ``max_per_start``
+    (default 16, the ``--max-per-start`` of ``relnav traces``) caps the traces
+    kept per start, chosen by a depth-first walk over the branches in an order
+    drawn from ``seed``.  The number of traces is at most ``max_per_start``
+    times the number of starts (7,834 for a 2,000-place generated building).
+    """
     if max_per_start < 1:
         raise InputError("max_per_start must be at least 1")
     from relnav.bridge import get_engine
@@ -147,12 +155,83 @@ def write_traces(path: str | Path, traces: Iterable[Trace]) -> None:
     write_atomic(path, "\n".join(lines) + "\n")
 
 
+#: Characters that continue a symbol atom: a '.' after one of them is not an end.
+_SYMBOL_CHARS = r"#$&*+\-./:<=>?@^~\\"
+_CLAUSE_SCAN = re.compile(
+    r"0'(?:''|\\[^\n]|[^\\\n])"            # character code: 0'a, 0''', 0'\n
+    r"|'(?:[^'\\]|\\.|'')*'"               # quoted atom
+    r'|"(?:[^"\\]|\\.|"")*"'               # string
+    r"|`(?:[^`\\]|\\.|``)*`"               # back-quoted
+    r"|%[^\n]*"                            # line comment
+    r"|/\*.*?\*/"                          # block comment
+    r"|(?<![" + _SYMBOL_CHARS + r"])\.(?=\s|%|\Z)",  # end of a clause
+    re.S)
+
+#: Text read per bridge call by :func:`iter_trace_terms` (about 10^4 steps).
+CHUNK_CHARS = 1 << 21
+
+
+def _clause_chunks(text: str, size: int):
+    """(first line, start, end) of pieces of about ``size`` characters, each ending after a clause end."""
+    start, line = 0, 1
+    while start < len(text):
+        cut = len(text)
+        if len(text) - start > size:
+            # scan from the start of the piece: a quoted atom may straddle start + size
+            for m in _CLAUSE_SCAN.finditer(text, start):
+                if m.group() == "." and m.end() - start >= size:
+                    cut = m.end()
+                    break
+        yield line, start, cut
+        line += text.count("\n", start, cut)
+        start = cut
+
+
+def iter_trace_terms(path: str | Path, engine=None, *, chunk_chars: int = CHUNK_CHARS):
+    """The clauses of a trace file, read safely a chunk at a time (bounded bridge memory).
+
+    Yields :class:`ReadTerm` with line numbers of the whole file.  A chunk
+    ends at a clause end found by a scan that knows Prolog's quotes and
+    comments (the traces relnav writes have one clause per line).  If a chunk
+    fails to read, everything from its start to the end of the file is read
+    in one call instead: a real error is then reported exactly as reading the
+    whole file reports it (the reader stops at the first bad clause), and a
+    chunk cut in the wrong place (which makes it fail to read) costs memory,
+    never a wrong term.
+    """
+    from relnav.bridge import ReadTerm, get_engine
+
+    engine = engine or get_engine()
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        text = None                      # let the reader report it, naming the file
+    if text is None or len(text) <= chunk_chars:
+        yield from engine.read_file(path)
+        return
+    for first, start, end in _clause_chunks(text, chunk_chars):
+        try:
+            rows = engine.read_text(text[start:end], name=str(path))
+        except RelnavError:
+            try:
+                rows = engine.read_text(text[start:], name=str(path))
+            except RelnavError as exc:
+                if exc.line is None:
+                    raise
+                raise type(exc)(exc.message, path=exc.path, line=exc.line + first - 1,
+                                term=exc.term) from None
+            end = len(text)
+        for rt in rows:
+            yield ReadTerm(rt.term, rt.line + first - 1, rt.text)
+        if end == len(text):
+            return
+
+
 def looks_like_traces(path: str | Path) -> bool:
     """True when a line of the file's first 64 KiB starts a ``trace/3`` or ``step/4`` fact
     (a cheap test on the text: a world file has neither, so a trace file with a bad
     fact is reported as a bad trace file, not as a world with foreign facts)."""
-    import re
-
     try:
         with open(path, "rb") as fh:
             head = fh.read(65536).decode("utf-8", "replace")
@@ -169,11 +248,11 @@ def read_traces(path: str | Path, engine=None, *, actions: dict[str, int] | None
     ``Facts`` a list of ground atomic facts with ``in/1`` among them, ``Action`` a ground
     compound); ids and (trace, index) pairs are unique.  With ``actions`` (name -> arity,
     e.g. a domain's abstract actions) every step's action must be one of them.
-    A file without any trace is an error too.
+    A file without any trace is an error too.  Steps may come in any order; they are
+    sorted by (trace id, index).  The file is read a chunk at a time
+    (:func:`iter_trace_terms`): memory grows with the traces themselves, not with one
+    bridge answer for the whole file.
     """
-    from relnav.bridge import get_engine
-
-    engine = engine or get_engine()
     path = Path(path)
     traces: dict[int, Trace] = {}
     steps: list[tuple[int, int, tuple, Compound, int, str]] = []
@@ -182,7 +261,7 @@ def read_traces(path: str | Path, engine=None, *, actions: dict[str, int] | None
     def err(msg, rt):
         return InputError(msg, path=str(path), line=rt.line, term=_cut(rt.text))
 
-    for rt in engine.read_file(path):
+    for rt in iter_trace_terms(path, engine):
         name, args = functor_args(rt.term) if isinstance(rt.term, (str, Compound)) else (None, ())
         if (name, len(args)) == ("trace", 3):
             tid, world, start = args
