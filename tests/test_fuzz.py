@@ -91,6 +91,9 @@ def test_the_classifier_catches_each_bad_outcome(pool, tmp_path):
     assert classify(Case("x", [], subject="{d}/w.pl", line=True), nolines, "/d")[0] == "unclear"
     internal = {**err, "stderr": "relnav: error: /d/w.pl:3: nb_getval/2: variable x does not exist\n"}
     assert classify(Case("x", [], subject="{d}/w.pl"), internal, "/d")[0] == "unclear"
+    user = {**err, "stderr": "relnav: error: /d/w.pl: the code of p/1 raised error(existence_error("
+                             "variable,x),context(system:nb_getval/2,_))\n"}
+    assert classify(Case("x", [], subject="{d}/w.pl"), user, "/d")[0] == "clear"
     # and a real case through a worker: stdout and stderr are captured at the fd level
     res = pool.run(Case("x", ["show", "{d}/w.pl"], {"w.pl": "nonsense((.\n"}, subject="{d}/w.pl"))
     assert res.outcome == "clear" and "w.pl" in res.detail

@@ -115,8 +115,10 @@ def classify(case: Case, answer: dict, d: str) -> tuple[str, str]:
     line = _first_error_line(err)
     if line is None:
         return "unclear", "exit 2 without an error line: " + err.strip()[-200:]
+    # "FILE: the code of PRED raised TERM" shows the user's own term, internals and all
+    shown = err if " the code of " not in line else err.replace(line, line.split(" raised ", 1)[0])
     for frag in INTERNALS + tuple(case.forbid):
-        if frag in err:
+        if frag in shown:
             return "unclear", f"shows {frag!r}: {line[:300]}"
     if case.subject is not None:
         subject = case.subject.replace("{d}", d)
