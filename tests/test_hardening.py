@@ -458,3 +458,18 @@ def test_dcg_rule_in_background_is_rejected_with_its_line(capsys, tmp_path):
     line = len(bg.read_text().splitlines())
     msg = clear_error(capsys, ["tilde", tmp_path / "m.s"], bg, line)
     assert "DCG" in msg
+
+
+def test_recursive_definition_is_rejected_at_its_line(capsys, tmp_path):
+    """A tr_define that calls itself would never end (found by the fuzz suite)."""
+    p = tmp_path / "p.pl"
+    p.write_text(BOT_TR.read_text() + "tr_define(grabbing, grabbing).\n")
+    line = len(p.read_text().splitlines())
+    assert "recursive" in clear_error(capsys, ["tr", "check", p, "--model", "botworld"], p, line)
+
+
+def test_different_headers_name_both_demo_files(capsys, tmp_path):
+    d, first = demos(tmp_path, csv_text(["a"], [([0.0], "move")], [1.0]), "a.csv")
+    _, second = demos(tmp_path, csv_text(["b"], [([0.0], "move")], [1.0]), "b.csv")
+    msg = clear_error(capsys, ["tr", "learn", "--demos", d, "--out", tmp_path / "o.pl"], second, 1)
+    assert str(first) in msg

@@ -112,7 +112,8 @@ def read_demos(directory: str | os.PathLike) -> tuple[list[Demo], list[str]]:
     for f in files:
         dm, n = read_demo(f)
         if names is not None and n != names:
-            raise InputError("the demo files have different headers", path=str(f), line=1)
+            raise InputError(f"the header differs from that of {files[0]} (every demo file of a "
+                             "folder must have the same header)", path=str(f), line=1)
         names = n
         demos.append(dm)
     return demos, names

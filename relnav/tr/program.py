@@ -169,6 +169,7 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
     ps = ProgramSet(path=path)
     rules: list[tuple[Rule, int | None, str | None]] = []
     nn_refs: list = []
+    define_lines: dict = {}
     for t, line, text in items:
         t = normalize(t)
         def err(msg, _line=line, _text=text):
@@ -207,6 +208,8 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
             except ValueError as exc:
                 raise err(str(exc)) from None
             ps.extra.append(t)
+            dname, dargs = functor_args(args[0])
+            define_lines.setdefault((dname, len(dargs)), line)
         elif name in ("tr_features", "tr_proto", "tr_doc") and len(args) in (2, 3):
             if name == "tr_features" and not (len(args) == 2 and isinstance(args[1], list)):
                 raise err("tr_features/2 needs a program name and a list of feature names")
@@ -228,6 +231,8 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
             raise InputError(f"program {key[0]}/{key[1]} has two rules with index {rule.index}",
                              path=path, line=line, term=text)
         prog.rules.append(rule)
+    ps.define_lines = define_lines
+    _check_definitions_not_recursive(ps, path)
     if not ps.programs:
         raise InputError("no T-R program: the file declares no tr_program/1 (an empty or "
                          "comment-only file is not a program)", path=path)
@@ -249,6 +254,45 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
                     raise InputError(f"call of undeclared program {k[0]}/{len(k[1])}",
                                      path=path, line=r.line, term=r.text)
     return ps
+
+
+def _called(cond: Any) -> set[tuple[str, int]]:
+    """The (name, arity) of every atom a condition calls that is not control or built-in."""
+    out: set = set()
+    stack = [cond]
+    while stack:
+        c = stack.pop()
+        if not isinstance(c, (str, Compound)):
+            continue
+        name, args = functor_args(c)
+        if (name, len(args)) in CONTROL:
+            stack.extend(args)
+        elif (name, len(args)) == ("aggregate_all", 3):
+            stack.append(args[1])
+        elif (name, len(args)) not in BUILTIN:
+            out.add((name, len(args)))
+    return out
+
+
+def _check_definitions_not_recursive(ps: "ProgramSet", path: str | None) -> None:
+    """:class:`InputError` at the line of a ``tr_define/2`` that reaches itself: the
+    conditions' meta-interpreter would never end on a recursive definition."""
+    defs: dict = {}
+    for f in ps.extra:
+        if f.name == "tr_define":
+            name, args = functor_args(f.args[0])
+            defs.setdefault((name, len(args)), set()).update(_called(f.args[1]))
+    for start in defs:
+        seen, stack = set(), list(defs[start])
+        while stack:
+            k = stack.pop()
+            if k == start:
+                raise InputError(f"tr_define of {start[0]}/{start[1]} is recursive (it calls itself, "
+                                 "directly or through other definitions); conditions must end",
+                                 path=path, line=getattr(ps, "define_lines", {}).get(start))
+            if k in defs and k not in seen:
+                seen.add(k)
+                stack.extend(defs[k])
 
 
 def normalize(value: Any) -> Any:
