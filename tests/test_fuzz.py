@@ -4,9 +4,8 @@ reproducer of issue 12 (``make fuzz`` runs the long campaign; see tests/fuzz).
 Each case runs ``relnav.cli.main`` in a worker process under a wall-clock limit and must
 end in success or a clear error (exit 2, the message naming the file, and the line where
 the fault has one): never a traceback, a crash, a hang, user output on stdout or a broken
-promise about output files.  Kinds and reproducers whose remaining failures lie in the
-reader, the bridge or the ACE reader (fixed on their own branches) are ``xfail``
-(non-strict) until those fixes land.
+promise about output files.  Hypothesis runs derandomized here, so CI sees the same
+cases every time; ``make fuzz`` draws 10,000 fresh ones.
 """
 from __future__ import annotations
 
@@ -25,17 +24,10 @@ from tests.fuzz.runner import BAD, Pool  # noqa: E402
 PER_KIND = 15
 
 #: Kinds whose generated cases can still hit failures owned by other branches.
-READER = "term depth and size bounds at the safe reader (world branch)"
-BRIDGE = "bridge: wall-clock limit, contained user output and exceptions (bridge branch)"
-ACE = "ACE .s/.kb/.bg reading (ace branch)"
-OTHER_AREAS: dict[str, str] = {"world": READER, "trace": READER, "policy": READER, "ace": ACE,
-                               "tr": READER}
-#: Reproducers (by note) whose failure is owned by other branches.
-OTHER_REPRODUCERS: dict[str, str] = {
-    "world ro(f(f(...))) 15,000 deep": READER, "T-R rule with 20,000 conjuncts": READER,
-    "world X.": READER, "world '$VAR'('X').": READER,
-    "world success_probability(x).": READER, "world floor(r1, 99999999999999999999": READER, ".kb testnr().": ACE, ".bg X.": ACE,
-}
+#: Kinds and reproducers (by note) whose remaining failures belong to other branches
+#: (xfail, non-strict, with the reason); empty since the reader, bridge and ACE fixes landed.
+OTHER_AREAS: dict[str, str] = {}
+OTHER_REPRODUCERS: dict[str, str] = {}
 
 
 @pytest.fixture(scope="module")
