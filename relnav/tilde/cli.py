@@ -72,7 +72,7 @@ def cmd_tilde(args) -> int:
     if args.out:
         check_output(args.out)
     ds = Dataset.from_ace(args.settings, kb=args.kb, bg=args.bg)
-    for note in ds.settings.notes:
+    for note in ds.settings.notes + ds.notes:
         print("note: " + note, file=sys.stderr)
     for w in ds.settings.warnings:
         print("warning: " + w, file=sys.stderr)
@@ -95,7 +95,6 @@ def cmd_tilde(args) -> int:
         out["cv"] = cross_validate(TreeLearner(heuristic=getattr(args, "heuristic", None),
                                                min_cases=getattr(args, "min_cases", None)),
                                    ds, k=k, seed=args.seed).as_dict()
-        learner.fit(ds)
     if args.json:
         print(json.dumps(out, indent=2))
     else:
