@@ -223,10 +223,10 @@ read_from(Text, N, Pos, Line, Skip, File, Lim, Options, Step, A0, A) :-
     ->  Pos1 is Pos + Rel, A2 = A1
     ;   Stop = after_first
     ->  sub_string(Text, Pos, Len, _, W),
-        setup_call_cleanup(open_string(W, S),
+        setup_call_cleanup(open_string(W, S2),      % S is the closed first window's stream
                            ( read_module(Options, M),
-                             read_term(S, _, [module(M)]), stream_here(S, Line, at(Rel, Line1)) ),
-                           close(S)),
+                             read_term(S2, _, [module(M)]), stream_here(S2, Line, at(Rel, Line1)) ),
+                           close(S2)),
         Pos1 is Pos + Rel, Skip1 = false, A2 = A1
     ;   long_clause(Text, N, Pos, Line, File, Lim, Options, Step, A1, A2, Pos1, Line1),
         Skip1 = false

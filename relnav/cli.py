@@ -34,7 +34,9 @@ MOVED = {
                              "relnav policy WORLD --policy FILE --at PLACE"),
 }
 
+from . import files
 from .buildings import cli as buildings_cli
+from .cliargs import discount, nonneg_int, positive_int
 from .errors import RelnavError
 from .experiments import cli as experiments_cli
 from .navigation import cli as navigation_cli
@@ -134,6 +136,7 @@ def cmd_traces(args) -> int:
     from .mdp.traces import optimal_traces, write_traces
 
     progress.configure(quiet=args.quiet)
+    files.check_output(args.out)
     w = read_world(args.world)
     traces = optimal_traces(w, solve_world(w, gamma=args.gamma), max_per_start=args.max_per_start,
                             seed=args.seed)
@@ -145,6 +148,8 @@ def cmd_traces(args) -> int:
 def cmd_demo(args) -> int:
     from . import demo
 
+    if args.out:
+        files.check_output(args.out)
     return demo.run(args)
 
 
@@ -236,7 +241,7 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Value iteration on the grounded MDP: the value of each place "
                                    "and every optimal action there.")
     p.add_argument("world", metavar="WORLD", help=WORLD_HELP)
-    p.add_argument("--gamma", type=float, default=0.9, help="discount factor")
+    p.add_argument("--gamma", type=discount, default=0.9, help="discount factor")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_solve)
 
@@ -245,17 +250,17 @@ def build_parser() -> argparse.ArgumentParser:
                                    "trace file relnav learn reads.")
     p.add_argument("world", metavar="WORLD", help=WORLD_HELP)
     p.add_argument("--out", required=True, help="trace file to write (.pl)")
-    p.add_argument("--gamma", type=float, default=0.9, help="discount factor")
-    p.add_argument("--max-per-start", type=int, default=16, help="traces per start at most")
-    p.add_argument("--seed", type=int, default=0, help="seed of the choice among optimal traces")
+    p.add_argument("--gamma", type=discount, default=0.9, help="discount factor")
+    p.add_argument("--max-per-start", type=positive_int, default=16, help="traces per start at most")
+    p.add_argument("--seed", type=nonneg_int, default=0, help="seed of the choice among optimal traces")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_traces)
 
     p = sub.add_parser("demo", help="the main job on the built-in worlds",
                        description="Hotel h solved, a policy learned from two buildings, and "
                                    "that policy against LRTA* on an unseen one.")
-    p.add_argument("--seed", type=int, default=0, help="seed of every random choice")
-    p.add_argument("--runs", type=int, default=10, help="runs per start on the unseen building")
+    p.add_argument("--seed", type=nonneg_int, default=0, help="seed of every random choice")
+    p.add_argument("--runs", type=positive_int, default=10, help="runs per start on the unseen building")
     p.add_argument("--out", help="also save the learned policy program here (.pl; default: not saved)")
     p.set_defaults(func=cmd_demo)
 

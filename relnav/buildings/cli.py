@@ -22,13 +22,13 @@ by an importer are printed as ``relnav: warning: ...`` on stderr.
 """
 from __future__ import annotations
 
-import json
 import sys
 import warnings
 from contextlib import contextmanager
 from pathlib import Path
 
 from .. import files
+from ..cliargs import nonneg_float, nonneg_int, place_count, positive_int, probability
 from ..errors import InputError, RelnavWarning
 from .diagnostics import NO_GOAL_HINT
 
@@ -43,11 +43,7 @@ GOAL_HELP = ("comma-separated {ids} of the goal places (labelled with the goal l
 
 
 def write_atomic(path: str | Path, text: str) -> Path:
-    """Write ``text`` to ``path`` through a temporary file in the same directory and a rename."""
-    path = Path(path)
-    parent = path.parent if str(path.parent) else Path(".")
-    if not parent.is_dir():
-        raise InputError("output directory does not exist", path=str(parent))
+    """Write ``text`` to ``path`` atomically (:func:`relnav.files.write_atomic`)."""
     return files.write_atomic(path, text)
 
 
@@ -96,22 +92,15 @@ def _write_world(world, out: str) -> int:
 def _read_labels(path: str | None) -> dict[str, str] | None:
     if path is None:
         return None
-    p = Path(path)
-    try:
-        data = json.loads(p.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(f"cannot read label mapping: {exc.strerror}", path=str(p)) from None
-    except json.JSONDecodeError as exc:
-        raise InputError(f"label mapping is not JSON: {exc.msg}", path=str(p), line=exc.lineno) from None
-    if not isinstance(data, dict) or not all(isinstance(k, str) and isinstance(v, str)
-                                             for k, v in data.items()):
-        raise InputError("label mapping must be a JSON object of strings to strings", path=str(p))
-    return data
+    from .graphio import read_label_mapping
+
+    return read_label_mapping(path)
 
 
 def cmd_import_indoorgml(args) -> int:
     from .indoorgml import import_indoorgml
 
+    files.check_output(args.out)
     labels = _read_labels(args.labels)
     with _report_warnings():
         w = import_indoorgml(args.file, labels, tolerance=args.tolerance, on_mismatch=args.on_mismatch,
@@ -123,6 +112,7 @@ def cmd_import_indoorgml(args) -> int:
 def cmd_import_osm(args) -> int:
     from .osm import import_osm
 
+    files.check_output(args.out)
     labels = _read_labels(args.labels)
     with _report_warnings():
         w = import_osm(args.file, labels, goal=args.goal, goal_label=args.goal_label,
@@ -152,6 +142,7 @@ def cmd_import_graph(args) -> int:
 
     from .graphio import import_graphml, import_node_link
 
+    files.check_output(args.out)
     path = Path(args.file)
     if not path.exists():
         raise InputError("graph file does not exist", path=str(path))
@@ -220,7 +211,7 @@ def add_parsers(sub) -> None:
     q.add_argument("--labels", help="JSON object: usage/function/class text -> label (added to the defaults)")
     q.add_argument("--out", required=True, help="world file to write")
     q.add_argument("--goal-label", default="main", help="the label of goal places")
-    q.add_argument("--tolerance", type=float, default=0.5,
+    q.add_argument("--tolerance", type=nonneg_float, default=0.5,
                    help="metres a transition end may lie from its state (default 0.5)")
     q.add_argument("--on-mismatch", choices=("repair", "error"), default="repair",
                    help="a transition whose ends do not touch its states: repair it (with a "
@@ -243,9 +234,9 @@ def add_parsers(sub) -> None:
     q.add_argument("--labels", help="JSON object: tag value text -> label (added to the defaults), "
                                     "e.g. {\"hall\": \"main\"}")
     q.add_argument("--goal-label", default="main", help="the label of goal places (default main)")
-    q.add_argument("--tolerance", type=float, default=0.5,
+    q.add_argument("--tolerance", type=nonneg_float, default=0.5,
                    help="metres a door may lie from an outline's boundary to open into it (default 0.5)")
-    q.add_argument("--open-wall", type=float, default=1.0,
+    q.add_argument("--open-wall", type=nonneg_float, default=1.0,
                    help="metres of shared boundary that join two corridors/areas without a door (default 1.0)")
     q.add_argument("--no-align", action="store_true",
                    help="keep north up (default: rotate so the building's walls run along x and y)")
@@ -266,14 +257,14 @@ def add_parsers(sub) -> None:
     q.set_defaults(func=cmd_import_graph)
 
     p = sub.add_parser("generate", help="generate a random plausible building")
-    p.add_argument("--places", type=int, default=None,
+    p.add_argument("--places", type=place_count, default=None,
                    help="number of places (required without --family; default with it: 20)")
     p.add_argument("--family", default=None, metavar="NAME",
                    help="a building family: hotel, office_ring, foyer, atrium, entrances, l_corridor, "
                         "t_corridor, stair_core, campus (default: the comb hotel generator)")
-    p.add_argument("--floors", type=int, default=None,
+    p.add_argument("--floors", type=positive_int, default=None,
                    help="number of floors (default: chosen from the number of places)")
-    p.add_argument("--seed", type=int, required=True, help="seed of the building")
+    p.add_argument("--seed", type=nonneg_int, required=True, help="seed of the building")
     p.add_argument("--name", help="world name (default: building_N for N places)")
     p.add_argument("--corridors", choices=CORRIDORS, default="segments",
                    help="corridors as 6 m segments, cut at junctions only, or whole")
@@ -284,12 +275,12 @@ def add_parsers(sub) -> None:
     p.add_argument("world", metavar="WORLD",
                    help="built-in world name (relnav worlds lists them) or world file")
     p.add_argument("--start", help="start place (default: the world's start/1)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the sketches")
-    p.add_argument("--runs", type=int, default=1, help="number of paths (one per teacher run)")
+    p.add_argument("--seed", type=nonneg_int, default=0, help="seed of the sketches")
+    p.add_argument("--runs", type=positive_int, default=1, help="number of paths (one per teacher run)")
     p.add_argument("--kind", choices=("human", "epsilon"), default="human",
                    help="a human-like sketch, or an epsilon-greedy teacher")
-    p.add_argument("--mean-ratio", type=float, default=1.8,
+    p.add_argument("--mean-ratio", type=nonneg_float, default=1.8,
                    help="human: mean length of a sketch over the optimal path's")
-    p.add_argument("--eps", type=float, default=0.3, help="epsilon: probability of a random door")
+    p.add_argument("--eps", type=probability, default=0.3, help="epsilon: probability of a random door")
     p.add_argument("--out", help="file to write (default: print to stdout)")
     p.set_defaults(func=cmd_sketch)

@@ -38,6 +38,7 @@ import sys
 from typing import Any
 
 from .. import progress
+from ..cliargs import nonneg_int, positive_int, probability
 from ..errors import InputError
 
 #: ``--method`` choices: the keys of :data:`relnav.navigation.runs.RUNNERS` (kept literal here
@@ -175,8 +176,8 @@ def _run_options(p, methods) -> None:
     p.add_argument("--executor", choices=EXECUTORS, default="bounded",
                    help="how the policy is followed: bounded (never much worse than uninformed "
                         "LRTA*, whatever the advice) or paper (the paper's section IV-A procedure)")
-    p.add_argument("--seed", type=int, default=0, help="seed of every random choice of the runs")
-    p.add_argument("--max-steps", type=int, default=None,
+    p.add_argument("--seed", type=nonneg_int, default=0, help="seed of every random choice of the runs")
+    p.add_argument("--max-steps", type=positive_int, default=None,
                    help="step limit of a run (default: 10 x the number of places)")
     if methods is not None:
         p.add_argument("--method", choices=methods, default="policy",
@@ -184,7 +185,7 @@ def _run_options(p, methods) -> None:
 
 
 def _noise_options(p) -> None:
-    p.add_argument("--noise", type=float, default=0.0,
+    p.add_argument("--noise", type=probability, default=0.0,
                    help="probability that a label the robot sees is wrong (E4)")
     p.add_argument("--strategy", type=int, choices=(0, 1), default=1,
                    help="on a label inconsistency: 0 go back, 1 stay and go on")
@@ -208,7 +209,7 @@ def add_parsers(sub) -> None:
     _run_options(p, None)
     p.add_argument("--starts", default="all",
                    help="all (every non-goal place), rooms, or P,Q,... (places)")
-    p.add_argument("--runs", type=int, default=10, help="runs per start and method (optimal: one)")
+    p.add_argument("--runs", type=positive_int, default=10, help="runs per start and method (optimal: one)")
     p.add_argument("--per-start", action="store_true",
                    help=f"print a row per start also for more than {PER_START_ROWS} starts")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

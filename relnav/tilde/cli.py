@@ -22,7 +22,9 @@ import json
 import sys
 from typing import Sequence
 
+from ..cliargs import nonneg_int, positive_int
 from ..errors import InputError, RelnavError
+from ..files import check_output
 
 
 def add_parsers(subparsers) -> None:
@@ -33,10 +35,10 @@ def add_parsers(subparsers) -> None:
     p.add_argument("--bg", help="background knowledge (.bg; default: the stem's .bg if present)")
     p.add_argument("--out", help="save the equivalent program here (.pl; default: not saved)")
     p.add_argument("--cv", help="K-fold cross-validation: an integer K, or 'loo' (default: none)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the cross-validation folds")
+    p.add_argument("--seed", type=nonneg_int, default=0, help="seed of the cross-validation folds")
     p.add_argument("--heuristic", choices=("gain", "gainratio"),
                    help="override the settings' heuristic/1 (default: the settings')")
-    p.add_argument("--min-cases", type=int, help="override minimal_cases/1 (default: the settings')")
+    p.add_argument("--min-cases", type=positive_int, help="override minimal_cases/1 (default: the settings')")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_tilde)
 
@@ -47,7 +49,7 @@ def add_parsers(subparsers) -> None:
                         "two buildings of each family, drawn with --seed)")
     p.add_argument("--bias", help="language bias (.s; default: the built-in navigation.s)")
     p.add_argument("--out", required=True, help="policy program to write (.pl)")
-    p.add_argument("--seed", type=int, default=0,
+    p.add_argument("--seed", type=nonneg_int, default=0,
                    help="seed of the choice among optimal traces (and of the default buildings)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--json", action="store_true", help="print JSON")
@@ -67,6 +69,8 @@ def cmd_tilde(args) -> int:
     from .export import save_model
     from .learner import TreeLearner, cross_validate
 
+    if args.out:
+        check_output(args.out)
     ds = Dataset.from_ace(args.settings, kb=args.kb, bg=args.bg)
     for note in ds.settings.notes + ds.notes:
         print("note: " + note, file=sys.stderr)
@@ -127,32 +131,41 @@ def report(learner, out: dict) -> str:
 
 def _int(text: str, what: str) -> int:
     try:
-        return int(text)
+        k = int(text)
     except ValueError:
         raise InputError(f"{what} needs an integer or 'loo', not {text!r}") from None
+    if k < 2:
+        raise InputError(f"{what} needs at least 2 folds (or 'loo'), not {text!r}")
+    return k
 
 
 def _traces_from_sources(sources: Sequence[str], seed: int):
-    from relnav.loading import read_world
-    from relnav.mdp.solve import solve_world
-    from relnav.mdp.traces import optimal_traces, read_traces
+    """Traces of every source: a trace file (one with a trace/3 or step/4 fact) is read,
+    a world (built-in name or file) is solved and its optimal traces are taken."""
+    from pathlib import Path
 
     from relnav import progress
+    from relnav.loading import load_domain, read_world
+    from relnav.mdp.solve import solve_world
+    from relnav.mdp.traces import looks_like_traces, optimal_traces, read_traces
 
     traces = []
     for src in progress.track(sources, desc="traces", unit="source"):
         if hasattr(src, "labels"):          # a World (the default training mix)
             traces += optimal_traces(src, solve_world(src), seed=seed)
             continue
-        try:
-            world = read_world(src)
-        except InputError as exc:
-            try:
-                traces += read_traces(src)
-                continue
-            except RelnavError:
-                raise exc from None
-        traces += optimal_traces(world, solve_world(world), seed=seed)
+        p = Path(src)
+        if p.is_file() and looks_like_traces(p):
+            traces += read_traces(p, actions=load_domain().action_arity)
+            continue
+        if not p.exists() and (p.suffix or len(p.parts) > 1):
+            raise InputError("no such file", path=src)
+        world = read_world(src)
+        got = optimal_traces(world, solve_world(world), seed=seed)
+        if not got:
+            raise InputError(f"world {world.name} gives no traces: no place can reach the goal "
+                             f"(a place labelled {world.goal_label})", path=world.source)
+        traces += got
     return traces
 
 
@@ -162,6 +175,7 @@ def cmd_learn(args) -> int:
     from relnav import progress
 
     progress.configure(quiet=args.quiet)
+    check_output(args.out)
     if args.sources:
         sources = list(args.sources)
         traces = _traces_from_sources(sources, args.seed)

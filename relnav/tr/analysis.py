@@ -42,7 +42,7 @@ import os
 from dataclasses import dataclass, field
 from typing import Any
 
-from relnav.errors import InputError
+from relnav.errors import InputError, ResourceLimitError
 from relnav.prolog_text import Compound, functor_args, term
 from relnav.tr.program import ProgramSet, check_condition, normalize
 
@@ -102,10 +102,18 @@ class Report:
         return "\n".join(lines)
 
 
+class ModelFacts(list):
+    """The facts of a model file (a list), with the file's ``path`` and each fact's ``lines``."""
+
+    path: str | None = None
+    lines: list
+
+
 def load_model(path: str | os.PathLike, *, engine=None) -> list:
-    """Read and validate an action model file; returns its facts."""
+    """Read and validate an action model file; returns its facts (a :class:`ModelFacts`)."""
     eng = engine or _engine()
-    facts = []
+    facts = ModelFacts()
+    facts.path, facts.lines = str(path), []
     for t in eng.read_file(path):
         value = normalize(t.term)
         try:
@@ -128,6 +136,7 @@ def load_model(path: str | os.PathLike, *, engine=None) -> list:
         except ValueError as exc:
             raise InputError(str(exc), path=str(path), line=t.line, term=t.text) from None
         facts.append(value)
+        facts.lines.append(t.line)
     kinds = {functor_args(f)[0] for f in facts}
     if "state" in kinds and kinds & {"fluent", "constraint", "action"}:
         raise InputError("the action model mixes explicit states (state/2) with fluent/1, "
@@ -149,11 +158,22 @@ def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: A
     try:
         eng.set_facts(pm, programs.facts())
         eng.set_facts(mm, facts)
-        row = eng.once("relnav_tr:tr_check_regression(PM, MM, Root, Vs), "
-                       "relnav_tr:tr_check_complete(PM, MM, Root, Us)", PM=pm, MM=mm, Root=root)
+        # A model without a valid state would make both checks hold vacuously.
+        try:
+            row = eng.once("relnav_tr:tr_model_states(MM, all, Ss), length(Ss, N), "
+                           "( N =:= 0 -> Vs = [], Us = [] "
+                           "; relnav_tr:tr_check_regression(PM, MM, Root, Vs), "
+                           "relnav_tr:tr_check_complete(PM, MM, Root, Us) )", PM=pm, MM=mm, Root=root)
+        except ResourceLimitError as exc:
+            what = "inference" if exc.limit == "inferences" else "wall-clock"
+            raise ResourceLimitError(f"checking {term(root)} against the model hit the {what} limit: "
+                                     "a condition takes too long in some state, or the model has "
+                                     "too many states", limit=exc.limit, path=programs.path) from None
     finally:
         eng.clear_module(pm)
         eng.clear_module(mm)
+    if row["N"] == 0:
+        _no_states(facts, eng)
     prog = programs.programs[(functor_args(root)[0], len(functor_args(root)[1]))]
     lines = {r.index: r.line for r in prog.rules}
     rep = Report(term(root))
@@ -173,6 +193,33 @@ def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: A
                                         succ, k, lines.get(i)))
     rep.uncovered = [(u.args[0], tuple(term(f) for f in u.args[1])) for u in map(normalize, row["Us"])]
     return rep
+
+
+def _no_states(facts: list, eng) -> None:
+    """The :class:`InputError` for a model in which no state is valid: it names the
+    first constraint that no set of fluents satisfies on its own, if there is one."""
+    path = getattr(facts, "path", None)
+    lines = getattr(facts, "lines", None) or [None] * len(facts)
+    cons = [(f, ln) for f, ln in zip(facts, lines) if functor_args(f)[0] == "constraint"]
+    if not cons:
+        raise InputError("the model has no state (no state/2 fact, or no fluent/1 fact)", path=path)
+    fluents = [f for f in facts if functor_args(f)[0] == "fluent"]
+    for c, ln in cons:
+        mm = eng.new_module("trcons")
+        try:
+            eng.set_facts(mm, fluents + [c])
+            n = eng.once("relnav_tr:tr_model_states(MM, all, Ss), length(Ss, N)", MM=mm)["N"]
+        finally:
+            eng.clear_module(mm)
+        if n == 0:
+            raise InputError("no state satisfies this constraint, so no state of the model is valid "
+                             "and neither regression nor completeness can be checked",
+                             path=path, line=ln, term=term(c))
+    where = ", ".join(str(ln) for _, ln in cons if ln is not None)
+    raise InputError("no state of the model is valid: its constraint/1 facts"
+                     + (f" (lines {where})" if where else "") + " together exclude every set of "
+                     "fluents, so neither regression nor completeness can be checked",
+                     path=path, line=cons[-1][1])
 
 
 def _engine():

@@ -32,8 +32,9 @@ import json
 import sys
 from pathlib import Path
 
-from relnav.errors import InputError
-from relnav.files import write_atomic
+from relnav.cliargs import nonneg_float, nonneg_int, positive_int
+from relnav.errors import InputError, ResourceLimitError
+from relnav.files import check_output, make_output_dir, write_atomic
 
 
 
@@ -87,10 +88,14 @@ def cmd_run(args) -> int:
     ps = load_programs(program_path(args.program))
     env, adapter, actions = _env(env_name, args.sim)
     check_actions(ps, actions, env_name)
-    root = args.root or next(iter(ps.programs.values())).head
+    root = _root(ps, args.root)
     env.reset(seed=args.seed)
     with Interpreter(ps, confirm=args.confirm) as it:
-        run = it.run(adapter(env), root, max_ticks=args.max_ticks, raise_on_error=False)
+        try:
+            run = it.run(adapter(env), root, max_ticks=args.max_ticks, raise_on_error=False)
+        except ResourceLimitError as exc:
+            raise ResourceLimitError(f"a condition of the program hit the bridge's {exc.limit} limit "
+                                     "while it ran", limit=exc.limit, path=ps.path) from None
     segments = [(k, len(list(g))) for k, g in itertools.groupby(t.path for t in run.ticks)]
     out = {"status": run.status, "detail": run.detail, "ticks": len(run.ticks),
            "active": [{"path": [f"{c}#{i}" for c, i in k], "ticks": n} for k, n in segments]}
@@ -108,6 +113,18 @@ def cmd_run(args) -> int:
     return 0 if run.status == "goal" else 1
 
 
+def _root(ps, name: str | None):
+    """The program to run: ``name`` (a program of the file) or the file's first one."""
+    if name is None:
+        return next(iter(ps.programs.values())).head
+    matches = [p.head for k, p in ps.programs.items() if k[0] == name]
+    if len(matches) != 1:
+        raise InputError(f"--root {name!r} is not a program of the file (programs: "
+                         + ", ".join(sorted(f"{k[0]}/{k[1]}" for k in ps.programs)) + ")",
+                         path=ps.path)
+    return matches[0]
+
+
 def cmd_demos(args) -> int:
     from relnav import progress
     from relnav.sim.demos import record_teacher_runs
@@ -115,8 +132,7 @@ def cmd_demos(args) -> int:
     if args.runs < 1:
         raise InputError("--runs must be at least 1")
     progress.configure(quiet=args.quiet)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = make_output_dir(args.out, what="demo folder")
     demos, names = record_teacher_runs(args.env, args.runs, seed=args.seed, sim=args.sim)
     for i, demo in enumerate(demos):
         write_demo(out / f"demo_{i:03d}.csv", demo, names)
@@ -127,6 +143,7 @@ def cmd_demos(args) -> int:
 def cmd_learn(args) -> int:
     from relnav.tr.demos import read_demos
     from relnav.tr.squish import Squish
+    check_output(args.out)
     demos, names = read_demos(args.demos)
     sq = Squish(args.generalizer, willeke=not args.no_willeke, model=args.model,
                 margin=args.margin, seed=args.seed).fit(demos)
@@ -147,7 +164,7 @@ def cmd_check(args) -> int:
     else:
         model = _building_model(args.model)
     ps = load_programs(program_path(args.program))
-    rep = check_program(ps, model, args.root)
+    rep = check_program(ps, model, None if args.root is None else _root(ps, args.root))
     print(rep.text())
     return 0 if rep.regression_ok and rep.complete else 1
 
@@ -173,6 +190,7 @@ def cmd_convert(args) -> int:
     from relnav.navigation.tr_program import (compare, navigation_model, run_from_every_place,
                                               tree_program)
     from relnav.tr.program import load_programs_text
+    check_output(args.out)
     eng = get_engine()
     pol = TreePolicy.from_file(args.policy, engine=eng)
     conv = tree_program(pol, name=args.name)
@@ -216,10 +234,10 @@ def add_parser(subparsers):
                    help="T-R program file, or a built-in program's name (relnav tr programs)")
     p.add_argument("--env", "--world", dest="env", choices=ENVS, default=None,
                    help=ENV_HELP + " (default: the built-in program's world; needed for a file)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the start")
+    p.add_argument("--seed", type=nonneg_int, default=0, help="seed of the start")
     p.add_argument("--root", default=None, help="program to run (default: the file's first)")
-    p.add_argument("--max-ticks", type=int, default=1000, help="tick limit of the run")
-    p.add_argument("--confirm", type=int, default=1,
+    p.add_argument("--max-ticks", type=positive_int, default=1000, help="tick limit of the run")
+    p.add_argument("--confirm", type=positive_int, default=1,
                    help="evaluations that must agree before the active rule switches")
     p.add_argument("--sim", choices=("irsim", "own"), default=None, help=SIM_HELP)
     p.add_argument("--json", action="store_true", help="print JSON")
@@ -227,8 +245,8 @@ def add_parser(subparsers):
 
     p = sub.add_parser("demos", help="record scripted teacher runs as CSV demo files")
     p.add_argument("--env", "--world", dest="env", choices=ENVS, required=True, help=ENV_HELP)
-    p.add_argument("--runs", type=int, default=5, help="number of teacher runs")
-    p.add_argument("--seed", type=int, default=0, help="seed of the starts")
+    p.add_argument("--runs", type=positive_int, default=5, help="number of teacher runs")
+    p.add_argument("--seed", type=nonneg_int, default=0, help="seed of the starts")
     p.add_argument("--out", required=True, help="directory to write demo_NNN.csv into")
     p.add_argument("--sim", choices=("irsim", "own"), default=None, help=SIM_HELP)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -244,10 +262,10 @@ def add_parser(subparsers):
                    help="classifier: the per-node model")
     p.add_argument("--no-willeke", action="store_true",
                    help="classifier: keep same-action negatives (Willeke's rule drops them)")
-    p.add_argument("--margin", type=float, default=0.1, help="box: enlargement of each box")
+    p.add_argument("--margin", type=nonneg_float, default=0.1, help="box: enlargement of each box")
     p.add_argument("--ballistic", action="append",
                    help="an action to mark ballistic (repeatable; default: all durative)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the generaliser")
+    p.add_argument("--seed", type=nonneg_int, default=0, help="seed of the generaliser")
     p.set_defaults(func=cmd_learn)
 
     p = sub.add_parser("check", help="check regression property and completeness")
@@ -265,6 +283,6 @@ def add_parser(subparsers):
     p.add_argument("--world", action="append",
                    help="compare on this world (repeatable; default: every built-in world, "
                         "hotel_h first); the first is the building of the regression check")
-    p.add_argument("--max-ticks", type=int, default=50, help="tick limit of each run")
+    p.add_argument("--max-ticks", type=positive_int, default=50, help="tick limit of each run")
     p.set_defaults(func=cmd_convert)
     return sub
