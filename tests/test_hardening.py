@@ -473,3 +473,19 @@ def test_different_headers_name_both_demo_files(capsys, tmp_path):
     _, second = demos(tmp_path, csv_text(["b"], [([0.0], "move")], [1.0]), "b.csv")
     msg = clear_error(capsys, ["tr", "learn", "--demos", d, "--out", tmp_path / "o.pl"], second, 1)
     assert str(first) in msg
+
+
+def test_unknown_xml_encoding_and_non_utf8_policy_are_clear_errors(tmp_path, capsys):
+    from relnav.cli import main
+
+    osm = tmp_path / "bad.osm"
+    osm.write_text('<?xml version="1.0" encoding="nan"?>\n<osm version="0.6"></osm>\n')
+    gml = tmp_path / "bad.gml"
+    gml.write_text('<?xml version="1.0" encoding="nan"?>\n<IndoorFeatures/>\n')
+    for kind, f in (("osm", osm), ("indoorgml", gml)):
+        assert main(["import", kind, str(f), "--out", str(tmp_path / "w.pl")]) == 2
+        assert f"{f}:1: unreadable XML: unknown encoding: nan" in capsys.readouterr().err
+    pol = tmp_path / "bad_pol.pl"
+    pol.write_bytes(b"\xff\xfe policy_leaf(_, 1).\n")
+    assert main(["navigate", "hotel_h", "--policy", str(pol)]) == 2
+    assert f"{pol}: not UTF-8 text" in capsys.readouterr().err

@@ -26,3 +26,6 @@ def parse(parser, data: bytes | str, *, source: str, what: str) -> None:
     except xml.parsers.expat.ExpatError as exc:
         raise InputError(f"not well-formed XML: {xml.parsers.expat.ErrorString(exc.code)}",
                          path=source, line=exc.lineno) from None
+    except (LookupError, ValueError, UnicodeError) as exc:   # e.g. encoding="nan" in the declaration
+        raise InputError(f"unreadable XML: {exc}", path=source,
+                         line=parser.CurrentLineNumber or None) from None

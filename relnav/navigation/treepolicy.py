@@ -459,12 +459,18 @@ class TreePolicy:
         from relnav.bridge import get_engine
 
         engine = engine or get_engine()
+        try:
+            text = Path(path).read_text(encoding="utf-8")
+        except UnicodeDecodeError as exc:
+            raise InputError(f"not UTF-8 text (byte {exc.start}): a policy file is UTF-8 Prolog text",
+                             path=str(path)) from None
+        except OSError as exc:
+            raise InputError(f"cannot read the file: {exc.strerror}", path=str(path)) from None
         module = _load_policy_program(path, engine)
         if not engine.holds("current_predicate(policy_leaf/2)", module=module):
             raise InputError("not a policy program: it defines no policy_leaf/2", path=str(path))
         rows = engine.query("policy_rule(I, T)", module=module)
-        return cls(module, str(path), {int(r["I"]): str(r["T"]) for r in rows},
-                   Path(path).read_text(encoding="utf-8"), engine=engine)
+        return cls(module, str(path), {int(r["I"]): str(r["T"]) for r in rows}, text, engine=engine)
 
     @classmethod
     def from_text(cls, text: str, learner: PolicyLearner | None = None, engine=None) -> "TreePolicy":
