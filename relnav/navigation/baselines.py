@@ -165,14 +165,7 @@ def _lrta_core(world: World, start: str, rng: np.random.Generator, max_steps: in
             steps += 1
             cur = p
             if not visited[p]:  # enter p: the places behind its doors become frontier
-                visited[p] = 1
-                if frontier[p]:
-                    frontier[p] = 0
-                    n_front -= 1
-                for q in nbr[p]:
-                    if not visited[q] and not frontier[q]:
-                        frontier[q] = 1
-                        n_front += 1
+                enter(p)
         append((here, closest, target, first, len(path)))
 
     def build() -> list[Decision]:
