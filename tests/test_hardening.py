@@ -250,7 +250,7 @@ def test_a_trace_file_without_traces(capsys, tmp_path):
 def test_learn_names_a_missing_file(capsys, tmp_path):
     msg = clear_error(capsys, ["learn", tmp_path / "nosuch.pl", "--out", tmp_path / "p.pl"],
                       tmp_path / "nosuch.pl")
-    assert "no such file" in msg
+    assert "file does not exist" in msg
 
 
 def test_learn_names_a_world_without_traces(capsys, tmp_path):

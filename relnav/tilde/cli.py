@@ -159,7 +159,7 @@ def _traces_from_sources(sources: Sequence[str], seed: int):
             traces += read_traces(p, actions=load_domain().action_arity)
             continue
         if not p.exists() and (p.suffix or len(p.parts) > 1):
-            raise InputError("no such file", path=src)
+            raise InputError("file does not exist", path=src)
         world = read_world(src)
         got = optimal_traces(world, solve_world(world), seed=seed)
         if not got:
