@@ -488,4 +488,4 @@ def test_unknown_xml_encoding_and_non_utf8_policy_are_clear_errors(tmp_path, cap
     pol = tmp_path / "bad_pol.pl"
     pol.write_bytes(b"\xff\xfe policy_leaf(_, 1).\n")
     assert main(["navigate", "hotel_h", "--policy", str(pol)]) == 2
-    assert f"{pol}: not UTF-8 text" in capsys.readouterr().err
+    assert f"{pol}:1: not UTF-8 text" in capsys.readouterr().err

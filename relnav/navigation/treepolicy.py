@@ -460,12 +460,14 @@ class TreePolicy:
 
         engine = engine or get_engine()
         try:
-            text = Path(path).read_text(encoding="utf-8")
-        except UnicodeDecodeError as exc:
-            raise InputError(f"not UTF-8 text (byte {exc.start}): a policy file is UTF-8 Prolog text",
-                             path=str(path)) from None
+            raw = Path(path).read_bytes()
         except OSError as exc:
             raise InputError(f"cannot read the file: {exc.strerror}", path=str(path)) from None
+        try:
+            text = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise InputError(f"not UTF-8 text (byte {exc.start}): a policy file is UTF-8 Prolog text",
+                             path=str(path), line=raw[:exc.start].count(b"\n") + 1) from None
         module = _load_policy_program(path, engine)
         if not engine.holds("current_predicate(policy_leaf/2)", module=module):
             raise InputError("not a policy program: it defines no policy_leaf/2", path=str(path))
