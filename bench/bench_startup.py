@@ -59,7 +59,8 @@ t = [time.process_time()]
 import relnav.cli
 relnav.cli.build_parser()
 t.append(time.process_time())
-import pyswip
+from relnav.bridge.engine import boot_prolog
+boot_prolog()
 t.append(time.process_time())
 from relnav.bridge import get_engine
 get_engine()
@@ -101,8 +102,9 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as d:
         s = synth.write_dataset(d, f"bongard{a.examples}", synth.ace_bongard(a.examples, 0))
         rows = [("python -c pass", *_best([py, "-c", "pass"], a.runs)[:2]),
-                ("python -c 'import pyswip' (boots SWI-Prolog: the floor)",
-                 *_best([py, "-c", "import pyswip"], a.runs)[:2]),
+                ("SWI-Prolog booted by pyswip, no relnav module (the floor)",
+                 *_best([py, "-c", "from relnav.bridge.engine import boot_prolog; boot_prolog()"],
+                        a.runs)[:2]),
                 ("relnav's engine: get_engine()",
                  *_best([py, "-c", "from relnav.bridge import get_engine; get_engine()"], a.runs)[:2])]
         wall, cpu, out = _best(cmd + ["tilde", str(s), "--json"], a.runs, cwd=d)

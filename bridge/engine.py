@@ -199,6 +199,12 @@ def _install_kick() -> bool:
         return False
 
 
+def boot_prolog() -> None:
+    """Start the embedded SWI-Prolog without loading relnav's modules: the floor that the
+    start-up benchmark (``bench/bench_startup.py``) compares relnav's engine with."""
+    import pyswip  # noqa: F401  (importing pyswip boots SWI-Prolog)
+
+
 def get_engine() -> "Engine":
     """The process-wide engine (created on first use)."""
     global _engine
