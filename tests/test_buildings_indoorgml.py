@@ -121,6 +121,16 @@ def test_minimal_text_and_security():
         import_indoorgml(DATA / "missing.gml")
 
 
+@pytest.mark.parametrize("pos", ["-1", "1 2 3 4"])
+def test_a_point_that_is_not_2d_or_3d_names_its_state_line(pos):
+    text = _minimal().replace('<gml:name>Lobby</gml:name>',
+                              '<gml:name>Lobby</gml:name>\n <geometry><gml:Point><gml:pos>'
+                              + pos + '</gml:pos></gml:Point></geometry>')
+    with pytest.raises(InputError, match="not a 2-D or 3-D point") as ei:
+        parse_indoorgml(text, source="x.gml")
+    assert ei.value.path == "x.gml" and ei.value.line == 4      # the State's line
+
+
 # -- node-link JSON and GraphML ---------------------------------------------------
 
 def test_node_link_and_graphml_roundtrip(tmp_path):

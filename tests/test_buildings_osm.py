@@ -298,7 +298,7 @@ def test_parse_levels(value, levels, frac):
 def test_parse_levels_floorrange_and_rejects():
     assert parse_levels("-1;2", as_range=True) == ({-1, 0, 1, 2}, False)
     assert parse_levels("-1 to 2", as_range=True) == ({-1, 0, 1, 2}, False)
-    for bad in ("", "ground", "1-", "0;;x", "1-100000", "nan", "1e3"):
+    for bad in ("", "ground", "1-", "0;;x", "1-100000", "nan", "1e3", "9" * 400, "0-" + "9" * 400):
         with pytest.raises(ValueError):
             parse_levels(bad)
 

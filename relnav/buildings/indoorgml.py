@@ -210,6 +210,9 @@ def _coords(el: ET.Element, source, line) -> list[tuple[float, ...]]:
         t = _local(g.tag)
         if t == "pos":
             v = _floats(g.text, "gml:pos", source, line)
+            if v and len(v) not in (2, 3):
+                raise InputError(f"gml:pos {g.text.strip()[:60]!r} is not a 2-D or 3-D point",
+                                 path=source, line=line)
             if v:
                 pts.append(tuple(v))
         elif t == "posList":

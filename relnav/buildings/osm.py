@@ -299,6 +299,8 @@ def parse_levels(value: str, *, as_range: bool = False) -> tuple[set[int], bool]
         m = _SINGLE.match(part)
         if m:
             v = float(m.group(1))
+            if not math.isfinite(v):
+                raise ValueError(f"{part.strip()[:20]}... is too large for a level")
             frac |= v != int(v)
             out.add(math.floor(v))
             continue
@@ -306,6 +308,8 @@ def parse_levels(value: str, *, as_range: bool = False) -> tuple[set[int], bool]
         if not m:
             raise ValueError(part)
         a, b = float(m.group(1)), float(m.group(2))
+        if not (math.isfinite(a) and math.isfinite(b)):
+            raise ValueError(f"{part.strip()[:20]}... is too large for a level")
         lo, hi = min(a, b), max(a, b)
         frac |= lo != int(lo) or hi != int(hi)
         lo_i, hi_i = math.floor(lo), math.floor(hi)
