@@ -487,7 +487,9 @@ class Engine:
     # -- safe reading ------------------------------------------------------------------
     def read_file(self, path: str | os.PathLike, *, allow_clauses: bool = False,
                   allowed: Iterable[tuple[str, int]] = (), check_bodies: bool = True,
-                  policy_module: bool = False) -> list[ReadTerm]:
+                  policy_module: bool = False, max_depth: int | None = None,
+                  max_size: int | None = None,
+                  max_integer_digits: int | None = None) -> list[ReadTerm]:
         """Read a data file term by term without running anything in it.
 
         Directives and code-changing clauses raise :class:`UnsafeInputError`;
@@ -499,17 +501,28 @@ class Engine:
         ``:- module(Name, [Name/Arity, ...])`` directive: it is checked (every
         export defined in the file) and left out of the terms; a module
         directive anywhere else is still rejected.
+
+        ``max_depth``, ``max_size`` and ``max_integer_digits`` override the reader's
+        bounds on a clause (nesting depth, size in cells, digits of an integer; the
+        defaults are ``relnav_read:read_limit/2``'s, 1,000, 1,000,000 and 1,000); a
+        clause over a bound is an :class:`InputError` naming file and line.  Python's
+        decoding handles depths up to :data:`relnav.prolog_text.MAX_TERM_DEPTH`, so
+        ``max_depth`` may not exceed it.
         """
-        opts = self._read_options(allow_clauses, allowed, check_bodies, policy_module)
+        opts = self._read_options(allow_clauses, allowed, check_bodies, policy_module,
+                                  _bounds(max_depth, max_size, max_integer_digits))
         rows = self.query("relnav_read:read_data_file(F, Os, _Ts), member(t(T, L, X), _Ts)",
                           F=str(Path(path)), Os=opts)
         return [ReadTerm(r["T"], int(r["L"]), str(r["X"])) for r in rows]
 
     def read_text(self, text: str, *, name: str = "<text>", allow_clauses: bool = False,
                   allowed: Iterable[tuple[str, int]] = (),
-                  policy_module: bool = False) -> list[ReadTerm]:
+                  policy_module: bool = False, max_depth: int | None = None,
+                  max_size: int | None = None,
+                  max_integer_digits: int | None = None) -> list[ReadTerm]:
         """As :meth:`read_file` on the string ``text`` (``name`` appears in errors)."""
-        opts = self._read_options(allow_clauses, allowed, policy_module=policy_module)
+        opts = self._read_options(allow_clauses, allowed, policy_module=policy_module,
+                                  bounds=_bounds(max_depth, max_size, max_integer_digits))
         rows = self.query("relnav_read:read_data_text(S, N, Os, _Ts), member(t(T, L, X), _Ts)",
                           S=String(text), N=name, Os=opts)
         return [ReadTerm(r["T"], int(r["L"]), str(r["X"])) for r in rows]
@@ -517,14 +530,17 @@ class Engine:
     def load_clauses(self, module: str, path: str | os.PathLike, *, allow_clauses: bool = True,
                      allowed: Iterable[tuple[str, int]] = (),
                      vocabulary: Iterable[tuple[str, int]] | None = None,
-                     policy_module: bool = False) -> None:
+                     policy_module: bool = False, max_depth: int | None = None,
+                     max_size: int | None = None,
+                     max_integer_digits: int | None = None) -> None:
         """Check a data file as :meth:`read_file` does and add its clauses to ``module``.
 
         All or nothing: on any error nothing of the file is added.  ``policy_module``
-        as for :meth:`read_file` (the directive's module name is ignored: the
-        clauses go into ``module``).
+        and the bounds as for :meth:`read_file` (the directive's module name is
+        ignored: the clauses go into ``module``).
         """
-        opts = self._read_options(allow_clauses, allowed, policy_module=policy_module)
+        opts = self._read_options(allow_clauses, allowed, policy_module=policy_module,
+                                  bounds=_bounds(max_depth, max_size, max_integer_digits))
         if vocabulary is not None:
             opts.append(Compound("vocabulary", ([Compound("/", (n, a)) for n, a in vocabulary],)))
         self.once("relnav_read:load_data_file(F, M, Os), relnav_bridge:note_data_file(M, F)",
@@ -537,11 +553,29 @@ class Engine:
 
     @staticmethod
     def _read_options(allow_clauses: bool, allowed: Iterable[tuple[str, int]],
-                      check_bodies: bool = True, policy_module: bool = False) -> list:
+                      check_bodies: bool = True, policy_module: bool = False,
+                      bounds: list | None = None) -> list:
         return [Compound("facts_only", ("false" if allow_clauses else "true",)),
                 Compound("check_bodies", ("true" if check_bodies else "false",)),
                 Compound("allowed", ([Compound("/", (n, int(a))) for n, a in allowed],)),
-                Compound("policy_module", ("true" if policy_module else "false",))]
+                Compound("policy_module", ("true" if policy_module else "false",))] + (bounds or [])
+
+
+def _bounds(max_depth, max_size, max_integer_digits) -> list:
+    """The reader's bound options (``relnav_read``'s ``max_depth(D)``, ...) that are set."""
+    from relnav.prolog_text import MAX_TERM_DEPTH
+
+    out = []
+    for name, value in (("max_depth", max_depth), ("max_size", max_size),
+                        ("max_integer_digits", max_integer_digits)):
+        if value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ValueError(f"{name} must be a positive integer, not {value!r}")
+        if name == "max_depth" and value > MAX_TERM_DEPTH:
+            raise ValueError(f"max_depth may be at most {MAX_TERM_DEPTH} (what Python decodes), not {value}")
+        out.append(Compound(name, (value,)))
+    return out
 
 
 class _CCall:

@@ -2,7 +2,8 @@
           [ tilde_read_settings/2,      % +File, -Terms
             tilde_load_kb/4,            % +File, +Data, +Target, -Info
             tilde_load_bg/2,            % +File, +Data
-            tilde_resolve_targets/2     % +Data, -Info
+            tilde_resolve_targets/2,    % +Data, -Info
+            tilde_note_settings/3       % +Data, +SettingsFile, +ClassesLine
           ]).
 /** <module> Reading ACE's files: settings (.s), knowledge bases (.kb), background (.bg)
 
@@ -38,7 +39,27 @@ Errors about input files are thrown as relnav_error/5 (see relnav_read).
 :- op(200, fy, #).
 
 :- dynamic
-    pending_target/3.               % pending_target(Data, Target, KbFile)
+    pending_target/3,               % pending_target(Data, Target, KbFile)
+    settings_of/3.                  % settings_of(Data, SettingsFile, ClassesLine)
+
+%!  tilde_note_settings(+Data, +File, +ClassesLine) is det.
+%
+%   The settings of Data come from File, its classes/1 on line ClassesLine
+%   (0: none): errors about the classes of a knowledge base name them.
+
+tilde_note_settings(Data, File, Line) :-
+    must_be(atom, File),
+    must_be(nonneg, Line),
+    retractall(settings_of(Data, _, _)),
+    assertz(settings_of(Data, File, Line)).
+
+%   classes_origin(+Data, -Text): " of FILE:LINE" naming the classes/1 of the
+%   settings file, or "".
+classes_origin(Data, Text) :-
+    (   settings_of(Data, F, L), L > 0
+    ->  format(string(Text), " (declared at ~w:~w)", [F, L])
+    ;   Text = ""
+    ).
 
 %!  tilde_read_settings(+File, -Terms) is det.
 %
@@ -72,7 +93,11 @@ tilde_load_kb(File, Data, Target, info(Layout, N, NF)) :-
         tilde_classes(Data, Cs),
         (   Cs == [], Target == none
         ->  Terms = [t(_, L1, X1)|_],
-            throw(relnav_error(input, File, L1, "models layout: the settings declare neither classes/1 (the class is a bare atom of it in each model) nor a predict/1 target", X1))
+            (   settings_of(Data, SF, _)
+            ->  format(string(Msg), "the settings declare neither classes/1 (the class is a bare atom of it in each model) nor a predict/1 target, which the models layout of ~w (from line ~w) needs", [File, L1]),
+                throw(relnav_error(input, SF, 0, Msg, ""))
+            ;   throw(relnav_error(input, File, L1, "models layout: the settings declare neither classes/1 (the class is a bare atom of it in each model) nor a predict/1 target", X1))
+            )
         ;   true
         ),
         models(Terms, File, Data, Target, none, Exs, Outside)
@@ -152,7 +177,8 @@ model_fact(T, Line, _, File, Data, Target, Fs, Class0, Fs1, Class) :-
         )
     ;   Target \== none
     ->  Fs1 = [T|Fs], Class = Class0           % a propositional fact
-    ;   data_error(File, Line, "class ~q is not in classes/1 ~q"-[T, Cs], T)
+    ;   classes_origin(Data, Where),
+        data_error(File, Line, "class ~q is not in classes/1 ~q~w"-[T, Cs, Where], T)
     ).
 model_fact(T, Line, _, File, Data, target(N, A, _, CP), Fs, Class0, Fs, Class) :-
     functor(T, N, A), !,
@@ -167,7 +193,8 @@ check_class(Data, File, Line, C, T) :-
     (   tilde_class_index(Data, C, _)
     ->  true
     ;   tilde_classes(Data, Cs),
-        data_error(File, Line, "class ~q is not in classes/1 ~q"-[C, Cs], T)
+        classes_origin(Data, Where),
+        data_error(File, Line, "class ~q is not in classes/1 ~q~w"-[C, Cs, Where], T)
     ).
 
 keys_examples(Terms, File, Data, Target, Exs) :-
@@ -308,7 +335,7 @@ resolve_one(Data, N, A, KP, CP, File, Id-K, Acc0, Acc) :-
     arg(KP, G, K),
     arg(CP, G, C),
     tilde_stored(Data, Id, G, S),
-    (   catch(Data:S, error(_, _), fail)
+    (   relnav_bridge:user_holds(Data:S)
     ->  (   atomic(C)
         ->  Acc = [Id-K-C|Acc0]
         ;   end_line(File, EL),

@@ -7,6 +7,9 @@
             note_data_file/2,           % +Module, +File
             take_aborted/1,             % -Json
             user_call/1,                % :Goal
+            user_holds/1,               % :Goal
+            user_exception/2,           % +Exception, :Goal
+            user_error_fails/2,         % +Exception, :Goal
             data_module/1,              % +Module
             set_module_facts/2,         % +Module, +Facts
             add_module_facts/2,         % +Module, +Facts
@@ -322,24 +325,126 @@ user_raised(E, M, PI) :-
 
 %!  user_call(:Goal) is nondet.
 %
-%   Call Goal, code of a data module, so that an exception it raises is
-%   attributed to the user's predicate (last-call optimisation is off while
-%   Goal runs, so every frame of the user's clauses stays on the stack).
-%   Relnav code calls the predicates of data modules through this.
+%   Call Goal, code of a data module, contained: an exception it raises
+%   (other than the bridge's own limit and abort exceptions) leaves as
+%   `relnav_user_exception(Module, PI, E)`, so it is reported as the user
+%   code's and never as one of relnav's own errors (see user_exception/2).
+%   Last-call optimisation is off while Goal runs, so every frame of the
+%   user's clauses stays on the stack and the raising predicate is found.
+%   Relnav code calls the predicates of data modules through this (or, in
+%   a loop that catches errors anyway, hands what it catches to
+%   user_exception/2).
 
 :- meta_predicate user_call(0).
 user_call(Goal) :-
     current_prolog_flag(last_call_optimisation, Old),
     setup_call_cleanup(set_prolog_flag(last_call_optimisation, false),
-                       Goal,
+                       catch(Goal, E, user_exception(E, Goal)),
                        set_prolog_flag(last_call_optimisation, Old)).
+
+%!  user_exception(+E, :Goal) is det.
+%
+%   Throw E, raised while Goal (a call into a data module) ran, as the user
+%   code's: `relnav_user_exception(Module, PI, E)` with PI the predicate of
+%   the data module that raised it (recorded by the exception hook), or
+%   else the user's predicates Goal calls.  The bridge's own exceptions
+%   (limits, abort, an exception already attributed) are thrown unchanged.
+
+:- meta_predicate user_exception(+, 0).
+user_exception(E, _) :-
+    bridge_exception(E), !,
+    throw(E).
+user_exception(E, _) :-
+    user_raised(E, M, PI), !,
+    throw(relnav_user_exception(M, PI, E)).
+user_exception(E, Goal) :-
+    strip_module(Goal, M, G),
+    goal_indicator(M, G, PI),
+    throw(relnav_user_exception(M, PI, E)).
+
+%!  user_holds(:Goal) is nondet.
+%
+%   Call Goal, code of a data module, where an error it raises means that
+%   it does not hold (a test of the background such as comparing an atom
+%   with a number): Goal's solutions, and failure on an error(Formal, _)
+%   other than a resource error.  Anything else Goal raises leaves through
+%   user_exception/2, as the user code's.
+
+:- meta_predicate user_holds(0).
+user_holds(Goal) :-
+    catch(Goal, E, ( user_error_fails(E, Goal), fail )).
+
+%!  user_error_fails(+E, :Goal) is semidet.
+%
+%   Succeed if E, raised by Goal, is an error that only makes Goal false
+%   (see user_holds/1); otherwise throw it as user_exception/2 does.
+
+:- meta_predicate user_error_fails(+, 0).
+user_error_fails(error(Formal, _), _) :-
+    \+ Formal = resource_error(_), !.
+user_error_fails(E, Goal) :-
+    user_exception(E, Goal).
+
+bridge_exception(E) :- var(E), !.
+bridge_exception(relnav_user_exception(_, _, _)).
+bridge_exception(relnav_time_limit(_, _, _)).
+bridge_exception(relnav_limit(_, _)).
+bridge_exception(inference_limit_exceeded).
+bridge_exception('$aborted').
+bridge_exception(unwind(_)).
+bridge_exception(time_limit_exceeded).
+
+%   goal_indicator(+M, +G, -PI): the predicate(s) of data module M that G
+%   calls: one Name/Arity, or one_of(PIs) when G calls several rules of M
+%   (a conjunction of literals), preferring predicates with rules (facts
+%   cannot raise).
+goal_indicator(M, G, PI) :-
+    conj_literals(G, Ls0, []),
+    foldl(own_clause_literals(M), Ls0, Ls, []),
+    findall(N/A, ( member(L, Ls), callable(L), functor(L, N, A),
+                   \+ sub_atom(N, 0, _, _, '$'), current_predicate(M:N/A) ), PIs0),
+    sort(PIs0, PIs1),
+    include(has_rules(M), PIs1, Rules),
+    (   Rules = [PI] -> true
+    ;   Rules = [_|_] -> PI = one_of(Rules)
+    ;   PIs1 = [PI] -> true
+    ;   PIs1 = [_|_] -> PI = one_of(PIs1)
+    ;   callable(G), functor(G, N, A) -> PI = N/A
+    ;   PI = unknown/0
+    ).
+
+%   own_clause_literals(+M, +L, -Ls0, ?Ls): a call of one of relnav's own
+%   clauses in M (a '$...' predicate asserted there, e.g. a coverage query)
+%   stands for the literals of its bodies.
+own_clause_literals(M, L, Ls0, Ls) :-
+    (   callable(L), functor(L, N, A), sub_atom(N, 0, _, _, '$'),
+        functor(H, N, A), current_predicate(M:N/A)
+    ->  findall(B, clause(M:H, B), Bs),
+        foldl(body_literals, Bs, Ls0, Ls)
+    ;   Ls0 = [L|Ls]
+    ).
+
+body_literals(B, L0, L) :- conj_literals(B, L0, L).
+
+has_rules(M, N/A) :-
+    functor(H, N, A),
+    predicate_property(M:H, number_of_rules(R)), R > 0.
+
+conj_literals(G, L0, L) :- var(G), !, L0 = L.
+conj_literals(_:G, L0, L) :- !, conj_literals(G, L0, L).
+conj_literals((A, B), L0, L) :- !, conj_literals(A, L0, L1), conj_literals(B, L1, L).
+conj_literals((A ; B), L0, L) :- !, conj_literals(A, L0, L1), conj_literals(B, L1, L).
+conj_literals((A -> B), L0, L) :- !, conj_literals(A, L0, L1), conj_literals(B, L1, L).
+conj_literals(\+ A, L0, L) :- !, conj_literals(A, L0, L).
+conj_literals(G, [G|L], L).
 
 %   user_frame(+Frame, +MaxUp, -Module, -PI): the innermost frame from Frame
 %   up (at most MaxUp parents) running a predicate of a data module.
 user_frame(Frame, N, M, PI) :-
     N > 0,
     (   prolog_frame_attribute(Frame, predicate_indicator, M0:PI0),
-        is_data_module(M0)
+        is_data_module(M0),
+        \+ ( PI0 = N0/_, sub_atom(N0, 0, _, _, '$') )   % relnav's own clauses in the module
     ->  M = M0, PI = PI0
     ;   prolog_frame_attribute(Frame, parent, Parent),
         N1 is N - 1,
@@ -603,7 +708,10 @@ aborted(unwind(abort)).
 user_result(M, PI, E, _{error: _{kind: user, file: File, module: M, predicate: PIText,
                                  message: Msg, term: TermText}}) :-
     (   data_file(M, File0) -> File = File0 ; File = null ),
-    format(string(PIText), '~q', [PI]),
+    (   PI = one_of(PIs)
+    ->  atomic_list_concat_q(PIs, PIText)
+    ;   format(string(PIText), '~q', [PI])
+    ),
     format(string(TermText), '~W', [E, [quoted(true), max_depth(10), portray(false)]]),
     (   string_length(TermText, L), L > 500
     ->  sub_string(TermText, 0, 500, _, T0), string_concat(T0, "...", Shown)
@@ -614,12 +722,23 @@ user_result(M, PI, E, _{error: _{kind: user, file: File, module: M, predicate: P
     ;   E == halt
     ->  Verb = "called halt/1:", format(string(What), "the code of ~w", [PIText]),
         Shown1 = "halting was cancelled"
+    ;   E = error(resource_error(_), _)
+    ->  Verb = "ran out of a Prolog resource:", format(string(What), "the code of ~w", [PIText]),
+        message_string(E, Full),
+        split_string(Full, "\n", " ", [Shown1|_])
     ;   Verb = "raised", format(string(What), "the code of ~w", [PIText]), Shown1 = Shown
     ),
     (   File == null, M \== none
     ->  format(string(Msg), "~w (data module ~q) ~w ~w", [What, M, Verb, Shown1])
     ;   format(string(Msg), "~w ~w ~w", [What, Verb, Shown1])
     ).
+
+atomic_list_concat_q(PIs, Text) :-
+    maplist(pi_text, PIs, Ts),
+    atomic_list_concat(Ts, ' or ', A),
+    atom_string(A, Text).
+
+pi_text(PI, T) :- format(string(T), '~q', [PI]).
 
 message_string(Error, Msg) :-
     (   catch(message_to_codes(Error, Msg0), _, fail)

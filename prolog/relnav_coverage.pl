@@ -39,7 +39,10 @@ proving each candidate's query `Path, Candidate` on its own, in Prolog's
 order: a candidate is covered iff a solution is found before an error
 (e.g. comparing an atom with a number) is raised in its own search; an
 error decides the candidates below the failing literal as not covered.
-Only error(_, _) is caught, never the bridge's inference-limit exception.
+Only error(_, _) other than a resource error is caught that way: any other
+exception raised by the background (a resource error, a thrown term) is
+reported as the user code's (relnav_bridge:user_exception/2), and the
+bridge's limit exceptions pass unchanged.
 */
 
 :- use_module(library(error)).
@@ -241,8 +244,8 @@ pack_example(pack(Data, K, PathGoal, Kids, Anc, Flag, Cnt, Stamp, Rem, Tot, NC),
                   -> true
                   ;  true
                   ),
-                  error(_, _),
-                  true) ).
+                  E,
+                  not_covered(E, Data:PathGoal)) ).
 
 eval_nodes([], _).
 eval_nodes([N|Ns], St) :-
@@ -259,8 +262,8 @@ eval_node(l(G, Ends, Safe), St) :-
     ;   Safe == true
     ->  (   \+ \+ call(G) -> mark_ends(Ends, St) ; true )
     ;   catch(( \+ \+ call(G) -> mark_ends(Ends, St) ; true ),
-              error(_, _),
-              kill(Ends, St))
+              E,
+              ( not_covered(E, G), kill(Ends, St) ))
     ).
 eval_node(n(J, G, Ends, Kids, Under, Safe), St) :-
     (   decided(J, St)
@@ -280,8 +283,8 @@ eval_node(n(J, G, Ends, Kids, Under, Safe), St) :-
                     -> true
                     ;  true
                     ),
-                    error(_, _),
-                    kill(Under, St))
+                    E,
+                    ( not_covered(E, G), kill(Under, St) ))
     ).
 
 flagged([], _).
@@ -349,7 +352,8 @@ score_candidate(Data, Pairs, NC, Path, Cand, Counts) :-
     tilde_stored_conj(Data, K, Lits, Body),
     setup_call_cleanup(
         assertz(Data:('$tilde_q'(K) :- Body), Ref),
-        (   catch(count_covered(Data, Pairs, NC, Counts), error(_, _), fail)
+        (   catch(count_covered(Data, Pairs, NC, Counts), E,
+                  ( not_covered(E, Data:'$tilde_q'(K)), fail ))
         ->  true
         ;   count_covered_guarded(Data, Pairs, NC, Counts)
         ),
@@ -366,8 +370,22 @@ count_covered(Data, Pairs, NC, Counts) :-
 
 count_covered_guarded(Data, Pairs, NC, Counts) :-
     length(L, NC), maplist(=(0), L), Acc =.. [c|L],
-    forall(( member(Id-C, Pairs), \+ \+ catch(Data:'$tilde_q'(Id), error(_, _), fail) ), inc(Acc, C)),
+    forall(( member(Id-C, Pairs), \+ \+ covered(Data:'$tilde_q'(Id)) ), inc(Acc, C)),
     Acc =.. [_|Counts].
+
+%   covered(:Goal): Goal (a call into the data module: the background, the
+%   examples or a program) succeeds; an error it raises means it does not,
+%   and anything else leaves as the user code's (relnav_bridge:user_holds/1).
+covered(Goal) :-
+    relnav_bridge:user_holds(Goal).
+
+%   not_covered(+E, :Goal): E, raised by Goal, decides "not covered" (the
+%   caller goes on), or it is thrown on as the user code's (see
+%   relnav_bridge:user_error_fails/2), so that neither a resource error nor a
+%   term the background throws (say a forged relnav_error/5) is taken for
+%   relnav's own; the bridge's own exceptions (limits, abort) pass unchanged.
+not_covered(E, Goal) :-
+    relnav_bridge:user_error_fails(E, Goal).
 
 %!  tilde_score_timed(+Data, +Node, +Path, +Candidates, -Counts, -Seconds) is det.
 %
@@ -409,7 +427,7 @@ tilde_split(Data, Node, Path, Cand, Yes, No, YC-NC) :-
     class_counts(Data, YP, YC),
     class_counts(Data, NP, NC).
 
-covers(Data, Id-_) :- \+ \+ catch(Data:'$tilde_q'(Id), error(_, _), fail).
+covers(Data, Id-_) :- \+ \+ covered(Data:'$tilde_q'(Id)).
 
 %!  tilde_free_nodes(+Data) is det.
 %
@@ -437,7 +455,7 @@ assert_rule(Data, K, r(Lits, C), Ref) :-
     assertz(Data:('$tilde_r'(K1, C) :- Body, !), Ref).
 
 classify_one(Data, Id, C) :-
-    (   catch(Data:'$tilde_r'(Id, C0), error(_, _), fail) -> C = C0 ; C = 0 ).
+    (   covered(Data:'$tilde_r'(Id, C0)) -> C = C0 ; C = 0 ).
 
 %!  tilde_leaf_bindings(+Data, +Node, +Path, +Options, -Scores) is det.
 %
@@ -465,7 +483,7 @@ leaf_option(Data, Pairs, Path, a(Action, Pre), s(Hits, Alts)) :-
 
 leaf_example(Data, Id-_, H0-A0, H-A) :-
     tilde_example(Data, Id, _, Demo),
-    findall(X, catch(Data:'$tilde_a'(Id, X), error(_, _), fail), Xs0),
+    findall(X, covered(Data:'$tilde_a'(Id, X)), Xs0),
     sort(Xs0, Xs),
     length(Xs, NX),
     A is A0 + NX,
@@ -481,7 +499,7 @@ tilde_native_count(Data, Ids, Lits0, Count) :-
     tilde_stored_conj(Data, K, Lits, Body),
     setup_call_cleanup(
         assertz(Data:('$tilde_q'(K) :- Body), Ref),
-        aggregate_all(count, ( member(Id, Ids), \+ \+ Data:'$tilde_q'(Id) ), Count),
+        aggregate_all(count, ( member(Id, Ids), \+ \+ covered(Data:'$tilde_q'(Id)) ), Count),
         erase(Ref)).
 
 %!  tilde_program_classify(+Module, +Head, +Examples, -Classes) is det.
@@ -494,7 +512,7 @@ tilde_program_classify(M, Head, Exs, Cs) :-
 
 program_class(M, Head, Fs, C) :-
     G =.. [Head, Fs, C0],
-    (   catch(M:G, error(_, _), fail) -> C = C0 ; C = none ).
+    (   covered(M:G) -> C = C0 ; C = none ).
 
 %!  tilde_program_classify_keys(+Module, +Target, +Examples, -Classes) is det.
 %
@@ -512,7 +530,7 @@ program_key_class(M, target(N, A, KP, CP), k(Key, Facts), C) :-
     arg(CP, G, C0),
     setup_call_cleanup(
         maplist(assert_fact(M), Facts, Refs),
-        (   catch(M:G, error(_, _), fail) -> C = C0 ; C = none ),
+        (   covered(M:G) -> C = C0 ; C = none ),
         maplist(erase, Refs)).
 
 assert_fact(M, F, Ref) :-

@@ -72,6 +72,9 @@ within the bounds.
 Three more rules keep a term's meaning what it was written as: the term
 `'$VAR'(Name)` (which relnav uses for the variables it reads), SWI-Prolog
 dicts and compounds without arguments (`f()`) are rejected in data files.
+A clause whose head has more arguments than a predicate may have (the flag
+`max_procedure_arity`, 1,024) is rejected at its line, before anything tries
+to add it.
 */
 
 :- use_module(library(error)).
@@ -569,6 +572,14 @@ check_clause((?- D), File, Line, _) :- !,
     data_error(unsafe, File, Line, "directive rejected (files are data; nothing in them is run)"-[], (?- D)).
 check_clause((H --> B), File, Line, _) :- !,
     data_error(unsafe, File, Line, "DCG rule rejected (files are data; write the clauses it stands for)"-[], (H --> B)).
+check_clause(T, File, Line, _) :-
+    clause_head(T, H),
+    callable(H),
+    functor(H, N, A),
+    A > 1024,
+    current_prolog_flag(max_procedure_arity, Max),
+    A > Max, !,
+    data_error(File, Line, "~q/~w has more arguments than a Prolog predicate may have (~w)"-[N, A, Max], N/A).
 check_clause(T, File, Line, _) :-
     clause_head(T, H),
     forbidden_head(H), !,

@@ -147,7 +147,14 @@ member_all([], _).
 member_all([A|As], State) :- member(A, State), member_all(As, State).
 
 call_all([], _).
-call_all([A|As], World) :- World:A, call_all(As, World).
+call_all([A|As], World) :-
+    catch(World:A, E, relnav_bridge:user_exception(E, World:A)),
+    call_all(As, World).
+
+%   A static atom is a fact of the world or a call of the domain's background
+%   rules (user code, installed in the world module): the calls of rules are
+%   contained (relnav_bridge:user_exception/2), so whatever they raise is
+%   reported as the code of the domain file, never as relnav's own error.
 
 %   cq_matches(+CQ, +World, +State): semidet test; bindings are undone.
 cq_matches(CQ, World, State) :-
@@ -358,7 +365,12 @@ member_goals([], _, []).
 member_goals([F|Fs], S, [lists:member(F, S)|Gs]) :- member_goals(Fs, S, Gs).
 
 qualified_goals([], _, []).
-qualified_goals([A|As], W, [W:A|Gs]) :- qualified_goals(As, W, Gs).
+qualified_goals([A|As], W, [G|Gs]) :-
+    (   callable(A), predicate_property(W:A, number_of_rules(R)), R > 0
+    ->  G = catch(W:A, E, relnav_bridge:user_exception(E, W:A))
+    ;   G = W:A
+    ),
+    qualified_goals(As, W, Gs).
 
 constraint_goals([], []).
 constraint_goals([C|Cs], [relnav_rmdp:constraint_holds(C)|Gs]) :- constraint_goals(Cs, Gs).

@@ -314,7 +314,7 @@ tilde_bg_clauses(Data, Clauses) :-
 tilde_constants(Data, N/A, P, Cs) :-
     functor(G, N, A),
     tilde_stored(Data, _, G, S),
-    findall(X, ( catch(Data:S, error(_, _), fail), arg(P, G, X), ground(X) ), Xs),
+    findall(X, ( relnav_bridge:user_holds(Data:S), arg(P, G, X), ground(X) ), Xs),
     sort(Xs, Cs).
 
 %!  tilde_stored(+Data, ?Key, +UserLit, -StoredLit) is det.

@@ -280,6 +280,8 @@ def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
         os.unlink(tmp)
     if domain is not None:
         domain.install(engine, module)
+        if domain.bk_clauses:       # the module now runs the domain file's code: its errors name it
+            engine.note_file(module, domain.path)
         for name, arity in domain.world_predicates:
             engine.once("dynamic(M:N/A)", M=module, N=name, A=arity)
     return module

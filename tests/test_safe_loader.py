@@ -103,3 +103,28 @@ def test_bodies_may_call_safe_library_predicates(engine, tmp_path):
     bad.write_text("ok.\np(L) :- maplist(writeln, L).\n")
     with pytest.raises(UnsafeInputError, match=r"bad\.pl:2.*maplist"):
         engine.load_clauses(engine.new_module("bg"), bad)
+
+
+def test_read_file_passes_the_readers_bounds(tmp_path):
+    from relnav.bridge import get_engine
+
+    eng = get_engine()
+    p = tmp_path / "w.pl"
+    p.write_text("ro(a).\nro(f(f(f(x)))).\nn(123456).\nl([a, b, c, d, e, f]).\n")
+    assert len(eng.read_file(p)) == 4                         # within the default bounds
+    with pytest.raises(InputError, match="nested deeper than 3 levels") as e:
+        eng.read_file(p, max_depth=3)
+    assert e.value.path == str(p) and e.value.line == 2
+    with pytest.raises(InputError, match="more than 5 digits") as e:
+        eng.read_file(p, max_integer_digits=5)
+    assert e.value.line == 3
+    with pytest.raises(InputError, match="too large") as e:
+        eng.read_text(p.read_text(), name="t.pl", max_size=12)
+    assert e.value.path == "t.pl" and e.value.line == 4
+    m = eng.new_module("bounds")
+    with pytest.raises(InputError, match="nested deeper"):
+        eng.load_clauses(m, p, allow_clauses=False, max_depth=3)
+    assert not eng.holds("ro(_)", module=m)                   # all or nothing
+    for bad in ({"max_depth": 0}, {"max_size": "9"}, {"max_depth": 10 ** 6}, {"max_integer_digits": True}):
+        with pytest.raises(ValueError):
+            eng.read_file(p, **bad)

@@ -199,3 +199,15 @@ def test_key_layout_loader_groups_facts(tmp_path_factory, pics, rnd):
     for i, (c, kinds) in enumerate(pics, 1):
         cls, facts = by_key[f"p{i}" if i % 2 else str(i)]
         assert cls == c and sorted(f.args[2] for f in facts) == sorted(kinds)
+
+
+def test_settings_without_classes_for_a_models_kb_name_the_settings_file(tmp_path):
+    e = err(tmp_path, s=S.replace("classes([fix, sendback, ok]).\n", ""))
+    assert e.path == str(tmp_path / "d.s") and e.line is None
+    assert "declare neither classes/1" in str(e) and str(tmp_path / "d.kb") in str(e)
+
+
+def test_a_class_missing_from_classes_names_the_kb_line_and_the_settings_line(tmp_path):
+    e = err(tmp_path, s=S.replace("sendback, ", ""))
+    assert e.path == str(tmp_path / "d.kb") and e.line == 2
+    assert f"(declared at {tmp_path / 'd.s'}:1)" in str(e)

@@ -74,7 +74,7 @@ def ground(world: World, domain: Domain | None = None, engine=None,
         os.close(fd)
         try:
             if initial is None:
-                goal = ("findall(S, W:initial(S), _Init), "
+                goal = ("findall(S, relnav_bridge:user_call(W:initial(S)), _Init), "
                         "relnav_rmdp:ground_mdp(D, W, _Init, F, _C)")
                 engine.once(goal, D=domain.module, W=wmod, F=tmp)
             else:

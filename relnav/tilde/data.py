@@ -101,6 +101,9 @@ class Dataset:
         kb = Path(kb)
         module = engine.new_module("tilde")
         engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=list(settings.classes or []))
+        if settings.path is not None:     # errors about the classes name the settings file too
+            engine.once("relnav_ace_read:tilde_note_settings(D, F, L)", D=module, F=str(settings.path),
+                        L=settings.classes_line or 0)
         t = settings.target
         target = Compound("target", (t.name, t.arity, t.key_pos, t.class_pos)) if t else "none"
         info = engine.value("relnav_tilde:tilde_load_kb(F, D, T, I)", "I", F=str(kb), D=module,
