@@ -218,7 +218,9 @@ limited(Goal, Inf, What, Status) :-
     ).
 
 enter_call(Id, Secs, What, Saved) :-
+    reset_inference_limit,
     nb_setval(relnav_halted, none),
+    nb_setval(relnav_reading, none),
     nb_setval(relnav_user_raise, none),
     nb_setval(relnav_call, Id),
     (   timed(Secs)
@@ -239,6 +241,15 @@ leave_call(streams(Out, Err)) :-
     nb_setval(relnav_call, none).
 
 timed(Secs) :- number(Secs), Secs > 0, Secs =\= inf.
+
+%   reset_inference_limit: no inference limit is in force.  Bridge calls are
+%   never nested, so one left in force at the start of a call is stale: the
+%   limit of an earlier call whose restoring was cut short by an exception
+%   (say the wall-clock limit's, raised from a signal handler at the wrong
+%   moment).  It would throw a bare inference_limit_exceeded in this call,
+%   outside the inner call_with_inference_limit/3 that reports it.
+reset_inference_limit :-
+    \+ system:'$inference_limit_false'(9223372036854775807).
 
 %   std_streams(-Out, -Err, -Null): the streams of user_output and
 %   user_error outside calls (looked up once) and a null stream.
@@ -659,6 +670,10 @@ error_result(relnav_time_limit(Secs, Goal, _), Context, _{error: _{kind: resourc
                                                            file: File}}) :- !,
     limit_file(Context, File, In),
     format(string(Msg), "wall-clock limit of ~w s exceeded~w while answering: ~w", [Secs, In, Goal]).
+error_result(inference_limit_exceeded, Context, _{error: _{kind: resource, limit: inferences, message: Msg,
+                                                          file: File}}) :- !,
+    limit_file(Context, File, In),
+    format(string(Msg), "inference limit exceeded~w", [In]).
 error_result(relnav_unencodable(E), _, _{error: _{kind: prolog, message: Msg}}) :- !,
     (   E = error(resource_error(R), _)
     ->  format(string(Msg), "the answer is too large to send (Prolog ran out of ~w)", [R])
@@ -693,11 +708,14 @@ shorten(Text, Short) :-
     ;   Short = Text
     ).
 
-%   limit_file(+Context, -File, -In): the user's file whose code the call ran (a
-%   data module named in the call, as for abort/0), or null; In is the phrase for
-%   the message.
+%   limit_file(+Context, -File, -In): the file relnav_read was reading when the
+%   limit was hit, or the user's file whose code the call ran (a data module
+%   named in the call, as for abort/0), or null; In is the phrase for the
+%   message.
 limit_file(Context, File, In) :-
-    (   sub_term(M, Context), atom(M), is_data_module(M), data_file(M, File0)
+    (   nb_current(relnav_reading, F), F \== none
+    ->  File = F, In = " while reading this file"
+    ;   sub_term(M, Context), atom(M), is_data_module(M), data_file(M, File0)
     ->  File = File0, In = " in the code of this file"
     ;   File = null, In = ""
     ).

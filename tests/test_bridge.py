@@ -310,3 +310,14 @@ def test_apply_puts_compounds_of_numbers_directly(engine):
     assert engine.apply("system", "copy_term", [v]) == v
     mixed = Compound("v", (1.5, True, "a b", [1]))
     assert engine.apply("system", "copy_term", [mixed]) == Compound("v", (1.5, "true", "a b", [1]))
+
+
+def test_a_stale_inference_limit_does_not_leak_into_the_next_call():
+    """An inference limit left in force (an earlier call's restoring cut short) is reset at
+    the start of every call, so that no bare inference_limit_exceeded escapes later."""
+    from relnav.bridge import get_engine
+
+    eng = get_engine()
+    # leave a limit of 100,000 inferences in force after the call has ended
+    eng._raw("'$inference_limit'(100000, _)")
+    assert eng.value("numlist(1, 500000, L), sum_list(L, S)", "S") == 125000250000

@@ -128,3 +128,19 @@ def test_read_file_passes_the_readers_bounds(tmp_path):
     for bad in ({"max_depth": 0}, {"max_size": "9"}, {"max_depth": 10 ** 6}, {"max_integer_digits": True}):
         with pytest.raises(ValueError):
             eng.read_file(p, **bad)
+
+
+def test_a_limit_hit_while_reading_names_the_file(tmp_path):
+    from relnav.bridge import get_engine
+    from relnav.errors import ResourceLimitError
+
+    eng = get_engine()
+    p = tmp_path / "big.pl"
+    p.write_text("".join(f"ro(r{i}).\n" for i in range(2000)))
+    with pytest.raises(ResourceLimitError) as e:
+        eng.query("relnav_read:read_data_file(F, [], _)", F=str(p), limit=20_000)
+    assert e.value.path == str(p) and "while reading this file" in str(e.value)
+    # the next call, which reads nothing, names no file
+    with pytest.raises(ResourceLimitError) as e:
+        eng.query("between(1, inf, X), X < 0", limit=20_000)
+    assert e.value.path is None
