@@ -287,6 +287,11 @@ BAD_BG_RUN = [  # faults of the code when it runs: the error names the file (no 
     "replaceable(X) :- throw(relnav_error(input, '/etc/passwd', 1, \"spoofed " + MARK + "\", \"\")).",
     "worn(X) :- halt.", "worn(X) :- abort.", "worn(X) :- shell('echo " + MARK + "').",
     "worn(X) :- print_message(error, format(\"" + MARK + "\", [])).",
+    # a forged error that is not the clause's last call, and one from a predicate the
+    # background calls (the frames differ from the plain case above)
+    "replaceable(X) :- X == gear, throw(relnav_error(input, '/etc/passwd', 1, \"spoofed " + MARK + "\", \"\")), true.",
+    "replaceable(X) :- forge(X).\nforge(_) :- throw(relnav_error(syntax, '/etc/passwd', 7, \"spoofed " + MARK + "\", \"\")).",
+    "worn(X) :- length(L, L).",
 ]
 BAD_BG = st.sampled_from(BAD_BG_READ + BAD_BG_RUN)
 
