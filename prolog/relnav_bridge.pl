@@ -480,7 +480,11 @@ free_names([N=V|T], Names) :-
 
 run(Runner, Module, Goal, Names, Out) :-
     (   is_data_module(Module)
-    ->  user_call(run_(Runner, Module, Goal, Names, Out))
+    ->  current_prolog_flag(last_call_optimisation, Old),
+        setup_call_cleanup(set_prolog_flag(last_call_optimisation, false),
+                           catch(run_(Runner, Module, Goal, Names, Out), E,
+                                 user_exception(E, Module:Goal)),
+                           set_prolog_flag(last_call_optimisation, Old))
     ;   run_(Runner, Module, Goal, Names, Out)
     ).
 

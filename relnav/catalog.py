@@ -107,6 +107,18 @@ def _read(spec: str) -> dict:
     return to_data(read_world(spec))
 
 
+def neighbour_map(data: dict) -> dict[str, list[str]]:
+    """Every place's neighbours (places one door away), sorted, from one pass over the doors."""
+    out: dict[str, list[str]] = {p: [] for p in data["labels"]}
+    for a, b in data["edges"]:
+        out.setdefault(a, []).append(b)
+        out.setdefault(b, []).append(a)
+    for v in out.values():
+        v.sort()
+    return out
+
+
 def neighbours(data: dict, place: str) -> list[str]:
-    """Places one door away from ``place``, sorted."""
+    """Places one door away from ``place``, sorted (one pass over the doors: for every
+    place at once use :func:`neighbour_map`)."""
     return sorted([b for a, b in data["edges"] if a == place] + [a for a, b in data["edges"] if b == place])

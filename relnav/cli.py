@@ -72,7 +72,7 @@ def cmd_worlds(args) -> int:
 
 
 def cmd_show(args) -> int:
-    from .catalog import neighbours, world_data
+    from .catalog import neighbour_map, world_data
 
     w = world_data(args.world)
     places = sorted(w["labels"])
@@ -83,9 +83,10 @@ def cmd_show(args) -> int:
         _print_json(data)
     else:
         print(f"world {w['name']} ({w['source']})")
+        nbrs = neighbour_map(w)
         for p in places:
             fl = f"  floor {','.join(map(str, w['floors'][p]))}" if p in w["floors"] else ""
-            print(f"  {p:<10} {w['labels'][p]:<6} -> {', '.join(neighbours(w, p))}{fl}")
+            print(f"  {p:<10} {w['labels'][p]:<6} -> {', '.join(nbrs[p])}{fl}")
     return 0
 
 

@@ -112,3 +112,15 @@ def test_a_domain_background_rule_that_throws_names_the_domain_file(tmp_path):
     assert err.path == str(dom) and "/etc/passwd" not in str(err).split(" raised ")[0]
     assert str(err).startswith(f"{dom}: the code of lowest_floor/2 raised relnav_error(")
 
+
+
+def test_a_query_in_a_data_module_attributes_its_error_to_the_users_predicate(tmp_path):
+    eng = get_engine()
+    p = tmp_path / "code.pl"
+    p.write_text(f"helper(X) :- X > 0, {SPOOF}.\n")
+    m = eng.new_module("code")
+    eng.load_clauses(m, p, allowed=[("helper", 1)])
+    with pytest.raises(UserCodeError) as ei:
+        eng.query("helper(1)", module=m)
+    assert ei.value.path == str(p) and str(ei.value).startswith(f"{p}: the code of helper/1 raised")
+    assert eng.query("helper(0)", module=m) == []

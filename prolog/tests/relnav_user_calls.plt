@@ -44,7 +44,7 @@ fact_only(tilde_state_fact/2).  % asserted by relnav_policy itself
 
 %   contained_site(?Module:Name/Arity): clauses whose calls into a data module
 %   are contained by every caller.
-contained_site(relnav_bridge:run_/5).          % run/5 calls it through user_call/1 for a data module
+contained_site(relnav_bridge:run_/5).          % run/5 contains it (user_exception/2) for a data module
 contained_site(relnav_bridge:collect/5).       % (the same call, one level down)
 contained_site(relnav_coverage:count_covered/4).  % only called inside score_candidate/6's catch/3,
                                                % whose recovery is not_covered/2

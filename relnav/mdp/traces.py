@@ -101,13 +101,21 @@ def optimal_traces(world: World, solution, *, starts: Sequence[str] | None = Non
                   if p in sid and not mdp.absorbing[sid[p]] and sid[p] not in unreachable]
     rng = np.random.default_rng(seed)
     traces: list[Trace] = []
+    # a (state, action) recurs in the traces of many starts: one (frozen) step object each,
+    # so the interpretation is built once and the traces share it
+    made: dict[tuple[int, int], TraceStep] = {}
     for start in progress.track(starts, desc="traces", unit="start"):
         if start not in sid:
             raise InputError(f"start {start!r} is not a place of world {world.name}")
         paths = _optimal_paths(solution, sid[start], max_per_start, rng)
         for path in paths:
-            steps = [TraceStep(mdp.place[s], local_interpretation(world, mdp.place[s]), actions[a])
-                     for s, a in path]
+            steps = []
+            for s, a in path:
+                st = made.get((s, a))
+                if st is None:
+                    st = made[(s, a)] = TraceStep(mdp.place[s], local_interpretation(world, mdp.place[s]),
+                                                  actions[a])
+                steps.append(st)
             traces.append(Trace(len(traces) + 1, world.name, start, steps))
     return traces
 
