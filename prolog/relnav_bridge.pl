@@ -155,7 +155,11 @@ apply_(Module, Name, Args, Limits, Out) :-
     append(Args, [Out], CallArgs),
     Goal =.. [Name|CallArgs],
     length(Args, N),
-    (   bounded_call(once(Module:Goal), Limits, Module:Name/N)
+    (   is_data_module(Module)                  % the user's predicate itself: contained
+    ->  Call = user_call(Module:Goal)
+    ;   Call = Module:Goal
+    ),
+    (   bounded_call(once(Call), Limits, Module:Name/N)
     ->  true
     ;   throw(relnav_failed(Module:Name/N))
     ).

@@ -124,3 +124,15 @@ def test_a_query_in_a_data_module_attributes_its_error_to_the_users_predicate(tm
         eng.query("helper(1)", module=m)
     assert ei.value.path == str(p) and str(ei.value).startswith(f"{p}: the code of helper/1 raised")
     assert eng.query("helper(0)", module=m) == []
+
+
+def test_apply_on_a_users_predicate_is_contained(tmp_path):
+    eng = get_engine()
+    p = tmp_path / "code.pl"
+    p.write_text(f"decide(X, _) :- X > 0, {SPOOF}.\ndecide(_, ok).\n")
+    m = eng.new_module("code")
+    eng.load_clauses(m, p, allowed=[("decide", 2)])
+    assert eng.apply(m, "decide", [0]) == "ok"
+    with pytest.raises(UserCodeError) as ei:
+        eng.apply(m, "decide", [1])
+    assert str(ei.value).startswith(f"{p}: the code of decide/2 raised relnav_error(")

@@ -99,6 +99,7 @@ meta_goal(call_cleanup(G, C), [G, C]).
 meta_goal(with_output_to(_, G), [G]).
 meta_goal(call_with_inference_limit(G, _, _), [G]).
 meta_goal(call_with_depth_limit(G, _, _), [G]).
+meta_goal(bounded_call(G, _, _), [G]).
 
 :- begin_tests(relnav_user_calls).
 
