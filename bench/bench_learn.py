@@ -18,6 +18,13 @@ with its ratio against a baseline measured in the same run:
 (``--max-per-start``), from every one of the N starts, and de-duplicates the local
 interpretations before learning (a building has few distinct ones); the work is
 therefore linear in the total length of the traces.
+
+What the split showed (10^5 places, generated with seed 1, on the shared machine): 261,185
+traces of 12.5 M steps, 104,489 distinct examples; CPU: the optimal traces 38 s (the
+depth-first walk copying each path, and the step lists), the tree 23 s, the examples
+6.5 s, reading the world 5.3 s, ground + solve 3.3 s.  Before one step object per
+(state, action) was shared between the traces, every step built its interpretation
+afresh: 10^4 places took 27.6 s of CPU and 1.65 GB, now 6.7 s and 0.28 GB.
 """
 from __future__ import annotations
 

@@ -499,7 +499,7 @@ tilde_native_count(Data, Ids, Lits0, Count) :-
     tilde_stored_conj(Data, K, Lits, Body),
     setup_call_cleanup(
         assertz(Data:('$tilde_q'(K) :- Body), Ref),
-        aggregate_all(count, ( member(Id, Ids), \+ \+ covered(Data:'$tilde_q'(Id)) ), Count),
+        aggregate_all(count, ( member(Id, Ids), \+ \+ Data:'$tilde_q'(Id) ), Count),
         erase(Ref)).
 
 %!  tilde_program_classify(+Module, +Head, +Examples, -Classes) is det.

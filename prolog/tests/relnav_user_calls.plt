@@ -48,6 +48,7 @@ contained_site(relnav_bridge:run_/5).          % run/5 contains it (user_excepti
 contained_site(relnav_bridge:collect/5).       % (the same call, one level down)
 contained_site(relnav_coverage:count_covered/4).  % only called inside score_candidate/6's catch/3,
                                                % whose recovery is not_covered/2
+contained_site(relnav_coverage:tilde_native_count/4). % the benchmarks' bare reference query
 contained_site(relnav_tr:belief/2).            % calls dynamic predicates only (beliefs relnav asserts)
 
 uncontained(Where) :-
