@@ -116,16 +116,33 @@ def test_on_enter_sees_every_place():
 
 
 # -- the guarantee -----------------------------------------------------------------------------
+class Scripted:
+    """Proposes ``script[place]`` (default: nothing)."""
+
+    def __init__(self, script):
+        self.script = script
+
+    def alternatives(self, view):
+        return list(self.script.get(view.place, []))
+
+
 def test_hall_behind_a_room_is_entered_when_seen(learned):
     # in the lobby the learned policy proposes the corridor (gotoRHP), not the hall it sees
     from relnav.navigation import true_view
 
     assert learned.alternatives(true_view(OFFICE, "lobby")) == ["f2"]
+    back = Scripted({"f2": ["lobby"], "lobby": ["f2"]})
     for seed in range(10):
         paper = navigate(OFFICE, learned, "lobby", seed=seed)
         assert paper.path[1] == "f2" and paper.steps > 1
+        # arriving in the lobby with labels confirmed (f2 was entered without an inconsistency)
+        res = navigate_bounded(OFFICE, back, "f2", seed=seed)
+        assert res.path == ["f2", "lobby", "e"] and res.trace[-1].reason == "goal-seen"
+        # starting there, nothing has confirmed the labels yet: the first decision follows the
+        # advice; the next one takes the hall, two doors away, past the closer unvisited places
         res = navigate_bounded(OFFICE, learned, "lobby", seed=seed)
-        assert res.path == ["lobby", "e"] and res.trace[0].reason == "goal-seen"
+        assert res.path == ["lobby", "f2", "lobby", "e"], res.path
+        assert [d.reason for d in res.trace] == ["policy", "goal-seen"]
 
 
 def test_hall_behind_a_room_from_far_away(learned):
@@ -149,9 +166,43 @@ def test_visible_goal_that_is_not_proposed():
     w = comb(5, goal_at=2)
     follower = LabelPreferencePolicy(("hPass",))
     for seed in range(10):
-        res = navigate_bounded(w, follower, "c2", seed=seed)
-        assert res.path == ["c2", "hall"]
         assert navigate(w, follower, "c2", seed=seed).path[1] != "hall"
+        # from c4 the robot reaches c2 with labels confirmed and enters the hall from there
+        res = navigate_bounded(w, follower, "c4", seed=seed)
+        assert res.reached and "c2" in res.path and res.path[res.path.index("c2") + 1] == "hall"
+        # from c2 itself the first decision follows the advice (labels unconfirmed), the second
+        # goes back for the hall
+        res = navigate_bounded(w, follower, "c2", seed=seed)
+        assert res.path[2:] == ["c2", "hall"] and res.trace[-1].reason == "goal-seen"
+
+
+def test_at_noise_one_the_first_decision_is_lrta_s():
+    # every label is wrong at noise 1: a "hall" seen at the start is never the hall.  Nothing
+    # has confirmed the labels at the first decision, so without advice it is LRTA*'s (same seed)
+    w = comb(6, goal_at=3)
+    fooled = 0
+    for seed in range(60):
+        res = navigate_bounded(w, NoAdvice(), "c3", seed=seed, noise=1.0)
+        first = res.trace[0]
+        fooled += any(lab == "main" for lab in first.view.doors.values())
+        assert first.reason == "frontier"
+        assert first.route == lrta_star(w, "c3", seed=seed).trace[0].route
+    assert fooled > 0  # some starts did see a false hall
+
+
+def test_at_noise_one_it_scores_as_lrta(learned):
+    # E4's target in miniature: at noise 1 the normalised success is LRTA*'s (paired seeds)
+    from relnav.navigation import optimal_steps
+
+    w = comb(6, goal_at=3)
+    d = optimal_steps(w)
+    starts = ["c2", "c4", "r3a", "r2b", "c0", "r5a"]
+
+    def score(r, s):
+        return d[s] / r.steps if r.reached else 0.0
+    diff = [score(navigate_bounded(w, learned, s, seed=k, noise=1.0), s) - score(lrta_star(w, s, seed=k), s)
+            for s in starts for k in range(40)]
+    assert np.mean(diff) >= -0.02, np.mean(diff)
 
 
 @pytest.mark.parametrize("goal_at", [0, 2, 5])

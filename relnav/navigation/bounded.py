@@ -29,11 +29,12 @@ advice is *trusted* while ``credit > 0``.  Each decision at place ``x``:
    at most ``CREDIT``) otherwise.  Every label inconsistency noticed on entering
    a place, whatever led there, costs ``INCONSISTENCY``.  The credit never goes
    below 0.
-3. Candidates.  While the advice is trusted the candidates are the frontier
-   places that are not rejected, plus every frontier place whose believed label
-   is the goal label (while the labels are trusted, see 4a); if there are none,
-   and whenever the advice is not trusted, the candidates are the whole
-   frontier.  ``C`` are the candidates at the smallest known distance ``d`` from
+3. Candidates.  While the labels are trusted (see 4a) and some frontier place
+   is believed to be the goal, the candidates are those places: a hall seen
+   behind a door is entered next, even if it was seen a few doors back.
+   Otherwise, while the advice is trusted, the candidates are the frontier
+   places that are not rejected; if there are none, and whenever the advice is
+   not trusted, the candidates are the whole frontier.  ``C`` are the candidates at the smallest known distance ``d`` from
    ``x`` (door count over known doors), in breadth-first discovery order
    (neighbours in sorted order).  **The robot only heads for a member of ``C``**:
    it never walks past an unvisited candidate that is closer than its target --
@@ -48,11 +49,13 @@ advice is *trusted* while ``credit > 0``.  Each decision at place ``x``:
    a. ``"goal-seen"`` (trusted labels): members whose believed label is the goal
       label (a hall seen behind a door is entered whether the advice proposed it
       or not).  The labels have their own credit in ``[LABEL_FLOOR,
-      LABEL_CREDIT]``, starting at ``LABEL_START``: every noticed inconsistency
-      costs 1, every place entered for the first time without one earns
-      ``LABEL_SUCCESS``; the labels are trusted while it is positive.  (Under
-      heavy noise a believed goal is worse than none: with every label wrong it
-      is never the goal, and preferring it delays the true one.)
+      LABEL_CREDIT]``, starting at ``LABEL_START = 0``: every noticed
+      inconsistency costs 1, every place entered for the first time without one
+      earns ``LABEL_SUCCESS``; the labels are trusted while it is positive --
+      so not at the first decision, before any entry has confirmed a label.
+      (Under heavy noise a believed goal is worse than none: with every label
+      wrong it is never the goal, and preferring it delays the true one; at
+      the first decision nothing tells the two cases apart.)
    b. ``"policy"`` (trusted advice): fresh proposals (only when ``d == 1``);
    c. ``"backtrack"`` (trusted advice): the AltS entries proposed last;
    d. ``"frontier"``: all of ``C``.
@@ -72,9 +75,10 @@ advice is *trusted* while ``credit > 0``.  Each decision at place ``x``:
 Consequences.  Without advice (empty proposals: nothing is rejected, nothing is
 ever scored) and once the advice is discounted the run is uninformed LRTA* with
 maximal lookahead (greedy mapping, :mod:`relnav.navigation.baselines`; the same
-seed gives the same choices) except that a goal seen among the closest places
-is entered at once -- so without noise it never needs more steps than LRTA* on
-the same run.  Advice that keeps leading into loops, dead ends or
+seed gives the same choices) except that, once the labels are confirmed, a goal
+seen behind a door is entered next -- so without noise it never needs more
+steps than LRTA* on the same run, and at noise 1 (every label wrong) it makes
+LRTA*'s first decision and scores as LRTA* (E4).  Advice that keeps leading into loops, dead ends or
 inconsistencies loses its credit after ``CREDIT / FAILURE`` net loops and dead
 ends or one inconsistency (``SUCCESS`` per success earns some back).  Advice that keeps proposing new
 places keeps it and is followed much as the paper's executor follows it (a
@@ -109,8 +113,11 @@ INCONSISTENCY = 2.0
 SUCCESS = 0.5
 #: The labels' credit (it gates the goal-seen rule): starts at LABEL_START, at most
 #: LABEL_CREDIT, at least LABEL_FLOOR; a noticed inconsistency costs 1, a place entered
-#: for the first time without one earns LABEL_SUCCESS.
-LABEL_START = LABEL_CREDIT = 1.0
+#: for the first time without one earns LABEL_SUCCESS.  Starting at 0, the labels are
+#: trusted only once a place has been entered without an inconsistency: at the first
+#: decision nothing tells right labels from wrong ones.
+LABEL_START = 0.0
+LABEL_CREDIT = 1.0
 LABEL_FLOOR = -2.0
 LABEL_SUCCESS = 0.25
 
@@ -206,8 +213,8 @@ def _bounded_core(world: World, adj: Mapping[str, list[str]],
             trace.append(Decision(here, view, tuple(props), None, "exhausted", cause))
             break
         goals = {c for c in frontier if km.labels.get(c) == goal} if labels_ok > 0 else set()
-        cands = (frontier - rejected) | goals if trusted else frontier
-        closest, paths = nearest_targets(km.graph.adj, here, cands or frontier)
+        cands = goals or ((frontier - rejected) if trusted else frontier) or frontier
+        closest, paths = nearest_targets(km.graph.adj, here, cands)
         if not closest:  # cannot happen: frontier places are seen, the known map is connected
             trace.append(Decision(here, view, tuple(props), None, "exhausted", cause))
             break
