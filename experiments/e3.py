@@ -129,20 +129,27 @@ def _demo_task(task):
     return traces, ratios
 
 
-def _learner_sources() -> bytes:
-    """The learner's source files (part of the policy cache key)."""
+def _learner_files() -> list[Path]:
+    """The source files of the learner and of the policy writer: a change in any of them
+    makes a cached policy file stale (see :func:`_learner_sources`)."""
     from relnav.loading import DOMAINS_DIR, PACKAGE_DIR
 
     root = PACKAGE_DIR
-    files = sorted((root / "tilde").glob("*.py")) + [DOMAINS_DIR / "navigation.s", DOMAINS_DIR / "navigation.pl"]
+    files = (sorted((root / "tilde").glob("*.py")) + [root / "navigation" / "treepolicy.py"]
+             + [DOMAINS_DIR / "navigation.s", DOMAINS_DIR / "navigation.pl"])
     try:
         import relnav.prolog as rp
 
         files += sorted(Path(next(iter(rp.__path__))).glob("relnav_*.pl"))
     except (ImportError, StopIteration):  # pragma: no cover
         pass
+    return files
+
+
+def _learner_sources() -> bytes:
+    """A digest of :func:`_learner_files` (part of the policy cache key)."""
     h = hashlib.sha256()
-    for f in files:
+    for f in _learner_files():
         if f.exists():
             h.update(f.name.encode() + b"\0" + f.read_bytes())
     return h.digest()

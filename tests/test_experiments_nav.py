@@ -97,6 +97,21 @@ def test_e3_small_protocol(tmp_path):
     assert keys == sorted(f"{k}_hotel{i:02d}" for k in e3.KINDS for i in range(2))
 
 
+def test_e3_policy_cache_key_covers_the_learner_and_the_policy_writer(tmp_path, monkeypatch):
+    from relnav.loading import PACKAGE_DIR
+
+    files = e3._learner_files()
+    assert PACKAGE_DIR / "navigation" / "treepolicy.py" in files
+    assert any(f.parent.name == "tilde" for f in files)
+    # the digest follows the files' contents
+    a, b = tmp_path / "treepolicy.py", tmp_path / "x.py"
+    a.write_text("one"), b.write_text("two")
+    monkeypatch.setattr(e3, "_learner_files", lambda: [a, b])
+    before = e3._learner_sources()
+    a.write_text("one, changed")
+    assert e3._learner_sources() != before
+
+
 def test_e4_small_protocol(tmp_path):
     cfg = {"n_hotels": 2, "pool": 3, "levels": [0.0, 1.0], "runs": 3, "cache": False}
     e4.run(tmp_path, seed=1, config=cfg)
