@@ -288,6 +288,8 @@ def _noise_one(hotels, pols, starts, opt, seed, e4cfg, reps) -> bool:
     own_p = np.mean([sc(h, s, navigate(hotels[h], pols[h], s, seed=derive_seed(seed, e4._RUN, h, r, li),
                                        noise=eps)) for h, r, s in tasks])
     own_l = np.mean([sc(h, s, lrta_star(hotels[h], s, seed=derive_seed(seed, e4._RUN, h, r, 99))) for h, r, s in tasks])
+    own_lp = np.mean([sc(h, s, lrta_star(hotels[h], s, seed=derive_seed(seed, e4._RUN, h, r, li)))
+                      for h, r, s in tasks])
     d, lr, b = [], [], []
     for rep in range(reps):
         for h, r, s in tasks:
@@ -297,8 +299,9 @@ def _noise_one(hotels, pols, starts, opt, seed, e4cfg, reps) -> bool:
             d.append(b[-1] - lr[-1])
     se = float(np.std(d, ddof=1) / np.sqrt(len(d)))
     print(f"\nE4 at noise {eps:g}, normalised success: E4's own runs ({len(tasks)}): bounded S1 {own_b:.3f}, "
-          f"paper S1 {own_p:.3f}, LRTA* {own_l:.3f} (different seeds: LRTA*'s own score varies by about "
-          f"+-0.05 between seed sets); paired over {reps} more seed sets ({len(d)} runs): bounded S1 "
+          f"paper S1 {own_p:.3f}, LRTA* with the same seeds {own_lp:.3f}, LRTA* with E4's reference seeds "
+          f"{own_l:.3f} (LRTA*'s own score varies by about +-0.05 between seed sets); paired over {reps} more "
+          f"seed sets ({len(d)} runs): bounded S1 "
           f"{np.mean(b):.3f}, LRTA* {np.mean(lr):.3f}, difference {np.mean(d):+.3f} +- {se:.3f} (s.e.) "
           f"-> target bounded >= LRTA*: {'PASS' if np.mean(d) >= 0 else 'FAIL'}"
           f"{' (within 2 s.e.)' if np.mean(d) < 0 and np.mean(d) >= -2 * se else ''}")

@@ -19,14 +19,21 @@ Protocol (everything seeded from ``seed``):
    not change;
 5. normalised success ``(1/N) Σ (l*/l_i)·r_i`` (r_i: reached within the step limit) and mean
    steps per level and method; Welch t-tests Strategy 1 vs Strategy 0 per level, and bounded
-   Strategy 1 vs paper Strategy 1.
+   Strategy 1 vs paper Strategy 1;
+6. the target (``target`` in the JSON): the bounded Strategy 1 at the highest level against
+   LRTA* from the same starts *with the same seeds* (``lrta_paired``; common random numbers, as
+   between the strategies -- LRTA*'s own reference runs use other seeds, and its score moves by
+   several points between seed sets); and, as the evidence's strength, the per-run differences
+   over these runs and ``paired_sets`` (8) more seed sets per start at that level
+   (``extra_lrta``/``extra_bounded_strategy1`` rows): mean and standard error.
 
 ``runs = 13`` gives 11 levels x 5 hotels x 2 strategies x 13 = 1430 runs of the paper's executor
 (and as many of the bounded one) plus
 65 LRTA* runs (the paper: 1470 runs in five hotels), 65 more LRTA* runs with the seeds of the
 policy runs at the highest noise level (``lrta_paired``), plus 65 runs of the executor without
 advice (:class:`~relnav.navigation.AllNeighboursPolicy`: every neighbour proposed), the
-reference for "the policy's advice is worth nothing".
+reference for "the policy's advice is worth nothing", plus 2 x 8 x 65 paired runs at the highest
+level (item 6).
 
 Outputs in ``out_dir``: ``e4.md``, ``e4.json``, ``e4.png``.
 """
@@ -40,8 +47,9 @@ from .common import (Timer, derive_seed, md_table, mean_sd, pool_map, pyplot, rn
                      welch, write_json, write_text)
 
 DEFAULT = {"n_hotels": 5, "pool": 20, "levels": [round(0.1 * i, 1) for i in range(11)], "runs": 13,
-           "cache": True}
-QUICK = {**DEFAULT, "n_hotels": 2, "pool": 4, "levels": [0.0, 0.5, 1.0], "runs": 3, "cache": False}
+           "paired_sets": 8, "cache": True}
+QUICK = {**DEFAULT, "n_hotels": 2, "pool": 4, "levels": [0.0, 0.5, 1.0], "runs": 3, "paired_sets": 1,
+         "cache": False}
 
 _START, _RUN = 42, 43
 
@@ -57,7 +65,7 @@ def _hotel_task(task):
 
     from .e3 import _learn_cached
 
-    h, hotels, traces, starts, levels, seed, e3cfg, cache = task
+    h, hotels, traces, starts, levels, seed, e3cfg, cache, paired_sets = task
     test = hotels[h]
     train = [w for i, w in enumerate(hotels) if i != h]
     tr = [t for i, ts in enumerate(traces) if i != h for t in ts]
@@ -76,6 +84,14 @@ def _hotel_task(task):
         li = len(levels) - 1
         lp = lrta_star(test, s, seed=derive_seed(seed, _RUN, h, r, li), max_steps=limit)
         rows.append(("lrta_paired", None, h, r, s, int(lp.steps), bool(lp.reached), 0))
+        # more seed sets at the highest level, LRTA* and the bounded Strategy 1 with the same seed
+        for k in range(paired_sets):
+            sd = derive_seed(seed, _RUN, h, r, 1000 + k)
+            a = lrta_star(test, s, seed=sd, max_steps=limit)
+            b = navigate_bounded(test, pol, s, seed=sd, max_steps=limit, noise=levels[-1], strategy=1)
+            rows.append(("extra_lrta", levels[-1], h, r, s, int(a.steps), bool(a.reached), 0))
+            rows.append(("extra_bounded_strategy1", levels[-1], h, r, s, int(b.steps), bool(b.reached),
+                         int(b.inconsistencies)))
         for li, eps in enumerate(levels):
             for prefix, run_fn in (("", navigate), ("bounded_", navigate_bounded)):
                 for strategy in (0, 1):
@@ -114,7 +130,7 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     traces = [d[0] for d in demo]
     with Timer() as t:
         parts = pool_map(_hotel_task, [(h, hotels, traces, starts[h], cfg["levels"], seed, e3cfg,
-                                        str(cache) if cfg["cache"] else None)
+                                        str(cache) if cfg["cache"] else None, cfg.get("paired_sets", 0))
                                        for h in range(cfg["n_hotels"])], jobs=jobs, desc="e4 hotels")
     timing["runs_seconds"] = round(t.seconds, 2)
     timing["policies_from_cache"] = sum(1 for _, i in parts if i["cached"])
@@ -132,12 +148,13 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     b1 = res["curves"]["bounded_strategy1"]
     wins = sum(1 for a, b in zip(s0, s1) if b > a)
     lr = res["lrta"]["normalised_success"]
+    tg = res["target"]
     head = (f"normalised success S1/S0 at noise 0: {s1[0]:.2f}/{s0[0]:.2f}, at noise 0.5: "
             f"{_at(res, 0.5, 'strategy1')}/{_at(res, 0.5, 'strategy0')}, at 1: {s1[-1]:.2f}/{s0[-1]:.2f}; "
             f"LRTA* {lr:.2f}; S1 > S0 at {wins} of {len(s0)} levels; bounded executor S1 "
-            f"{b1[0]:.2f} at noise 0, {b1[-1]:.2f} at {cfg['levels'][-1]:g} "
-            f"({'>=' if b1[-1] >= lr else '<'} LRTA*)")
-    return {"headline": head, "curves": res["curves"], "lrta": res["lrta"]}
+            f"{b1[0]:.2f} at noise 0, {b1[-1]:.3f} at {cfg['levels'][-1]:g} "
+            f"({'>=' if tg['pass'] else '<'} LRTA* with the same seeds, {tg['lrta_same_seeds']:.3f})")
+    return {"headline": head, "curves": res["curves"], "lrta": res["lrta"], "target": tg}
 
 
 def _end_txt(c, lr, na) -> str:
@@ -168,18 +185,26 @@ def _fmt(x) -> str:
     return "-" if x is None else f"{x:.1f}"
 
 
-def _bounded_txt(c, lr, lp) -> str:
-    """The bounded executor's end point against LRTA* (the paper's Fig. 6: the curves meet LRTA*)."""
-    end, l = c["bounded_strategy1"][-1], lr["normalised_success"]
-    verdict = ("at least LRTA*'s, as the curves of the paper's Fig. 6 end" if end >= l
-               else "**below** LRTA*'s")
-    out = (f"At the highest noise level the bounded executor's Strategy 1 scores {end:.3f}, "
-           f"{verdict} ({l:.3f}); the paper's executor scores {c['strategy1'][-1]:.3f}.")
-    if lp and lp.get("normalised_success") is not None:
-        out += (f" LRTA* from the same starts with the seeds of these runs scores "
-                f"{lp['normalised_success']:.3f}: with every label wrong the bounded executor is LRTA* "
-                f"after its first inconsistencies, and LRTA*'s own score moves by several points between "
-                f"seed sets (`bench/bench_executor.py` compares the two over more seeds).")
+def _bounded_txt(t) -> str:
+    """The target's verdict: the bounded executor's Strategy 1 at the highest level against LRTA*
+    with the same seeds (the paper's Fig. 6: the curves meet LRTA* at noise 1)."""
+    end, same, own = t["bounded_strategy1"], t["lrta_same_seeds"], t["lrta_own_seeds"]
+    verdict = "at least" if t["pass"] else "**below**"
+    out = (f"**Target** (bounded Strategy 1 at noise {t['noise']:g} at least LRTA*'s normalised success): "
+           f"{end:.3f}, {verdict} LRTA*'s {same:.3f} from the same starts with the same seeds "
+           f"({'PASS' if t['pass'] else 'FAIL'}). LRTA*'s reference runs above, with seeds of their own, "
+           f"score {own:.3f}: LRTA*'s score moves by several points between seed sets, so the target is "
+           f"judged on common random numbers, as the strategies are.")
+    d = t["paired_difference"]
+    if d["mean"] is not None and d["se"] is not None:
+        close = abs(d["mean"]) <= 2 * d["se"]
+        out += (f" Over {d['runs']} paired runs (these and the extra seed sets) the bounded executor scores "
+                f"{d['bounded']:.3f} and LRTA* {d['lrta']:.3f}, difference {d['mean']:+.3f} ± {d['se']:.3f} "
+                f"(s.e.)" + (": with every label wrong the bounded executor searches as LRTA* does -- it "
+                             "meets LRTA*, it is not measurably above it, and whether one seed set puts it "
+                             "above or below is chance. What remains of a deficit is the first decision, "
+                             "taken on the policy's advice before any entry can show that the labels are "
+                             "wrong." if close else "."))
     return out
 
 
@@ -223,9 +248,34 @@ def _analyse(rows, opt, levels) -> dict:
         return {"normalised_success": float(np.mean(lsc)) if lsc else None, "steps_mean": mu,
                 "steps_sd": sd, "reached": sum(r[6] for r in lr), "runs": len(lr)}
 
-    return {"levels": list(levels), "curves": curves, "steps": steps, "inconsistencies": incons,
-            "reached": reached, "tests_s1_vs_s0": tests, "tests_bounded_s1_vs_s1": bounded_tests,
-            "lrta": ref("lrta"), "lrta_paired": ref("lrta_paired"), "noadvice": ref("noadvice")}
+    out = {"levels": list(levels), "curves": curves, "steps": steps, "inconsistencies": incons,
+           "reached": reached, "tests_s1_vs_s0": tests, "tests_bounded_s1_vs_s1": bounded_tests,
+           "lrta": ref("lrta"), "lrta_paired": ref("lrta_paired"), "noadvice": ref("noadvice")}
+    out["target"] = _target(rows, levels, curves, out, score)
+    return out
+
+
+def _target(rows, levels, curves, res, score) -> dict:
+    """The bounded executor's Strategy 1 at the highest level against LRTA* with the same seeds
+    (E4's own runs, and every extra seed set: per-run differences, their mean and standard error)."""
+    top = levels[-1]
+    own_b = {(r[2], r[3]): score(r[2], r[4], r[5], r[6]) for r in rows if r[0] == "bounded_strategy1" and r[1] == top}
+    own_l = {(r[2], r[3]): score(r[2], r[4], r[5], r[6]) for r in rows if r[0] == "lrta_paired"}
+    diffs = [own_b[k] - own_l[k] for k in own_b if k in own_l]
+    xb = [score(r[2], r[4], r[5], r[6]) for r in rows if r[0] == "extra_bounded_strategy1"]
+    xl = [score(r[2], r[4], r[5], r[6]) for r in rows if r[0] == "extra_lrta"]
+    diffs += [a - b for a, b in zip(xb, xl)]
+    mean = float(np.mean(diffs)) if diffs else None
+    se = float(np.std(diffs, ddof=1) / np.sqrt(len(diffs))) if len(diffs) > 1 else None
+    b, lp = curves["bounded_strategy1"][-1], res["lrta_paired"]["normalised_success"]
+    return {"target": f"bounded Strategy 1 at noise {top:g} >= LRTA* (same starts, same seeds)",
+            "noise": top, "bounded_strategy1": b, "lrta_same_seeds": lp,
+            "lrta_own_seeds": res["lrta"]["normalised_success"],
+            "paired_difference": {"mean": mean, "se": se, "runs": len(diffs),
+                                  "bounded": float(np.mean(list(own_b.values()) + xb)) if own_b else None,
+                                  "lrta": float(np.mean(list(own_l.values()) + xl)) if own_l else None},
+            "pass": b is not None and lp is not None and b >= lp,
+            "not_significantly_below": mean is not None and se is not None and mean >= -2 * se}
 
 
 def _plot(res, levels, path: Path) -> None:
@@ -298,7 +348,7 @@ def _markdown(data, cfg) -> str:
         md_table(("noise", "norm. success bounded S0", "norm. success bounded S1", "steps bounded S0",
                   "steps bounded S1", "norm. success paper S1", "Welch p (bounded S1 vs paper S1)"), brows),
         "",
-        _bounded_txt(c, lr, data.get("lrta_paired")),
+        _bounded_txt(data["target"]),
         "",
         f"Uninformed LRTA* (does not use labels; same starts): normalised success "
         f"{lr['normalised_success']:.3f}, {lr['steps_mean']:.1f} ± {lr['steps_sd']:.1f} steps, "
@@ -319,8 +369,9 @@ def _markdown(data, cfg) -> str:
              f"{na['normalised_success']:.2f}"),
             ("bounded executor, Strategy 1", "(not in the paper; relnav's target: at least LRTA* at noise 1, "
              "where Fig. 6's curves meet LRTA*)",
-             f"{c['bounded_strategy1'][0]:.2f} → {c['bounded_strategy1'][-1]:.2f} vs LRTA* "
-             f"{lr['normalised_success']:.2f}"),
+             f"{c['bounded_strategy1'][0]:.2f} → {c['bounded_strategy1'][-1]:.3f} vs LRTA* "
+             f"{data['target']['lrta_same_seeds']:.3f} (same seeds; "
+             f"{'PASS' if data['target']['pass'] else 'FAIL'})"),
         ]),
         "",
         _end_txt(c, lr, na),

@@ -10,16 +10,22 @@ Protocol (everything seeded from ``seed``):
 3. For every family ``F`` (a fold): a policy is learned from the traces of the
    training buildings of all the *other* families and tested on the test
    buildings of ``F`` from ``restarts`` random non-goal starts each (the same
-   starts for every method):
+   starts for every method), ``runs`` seeded runs per start:
 
-   * ``optimal`` -- the shortest path with the full map;
+   * ``optimal`` -- the shortest path with the full map (deterministic: the same
+     path in every run);
    * ``policy`` -- the learned policy with the bounded executor (the users'
      default, ``relnav.navigation.EXECUTORS["bounded"]``);
    * ``policy_paper`` -- the learned policy with the paper's §IV-A executor;
    * ``lrta`` -- uninformed LRTA* with maximal lookahead.
 
    Step limit ``10 x places``; a run that does not reach the goal counts its
-   steps at the limit (reported beside).
+   steps at the limit (reported beside).  Run 0 of a start has the seeds
+   ``derive_seed(seed, 53, family, building, start, m)`` (``m`` 0 for the policy
+   runs, 1 for LRTA*), run ``k > 0`` the same key with ``k`` appended.  With one
+   run per start a family's mean rests on 32 runs and the median ratio moves by
+   several hundredths between seeds; ten runs per start make it an estimate of
+   the executors' expected steps on these starts.
 4. Per family: mean and sd of the steps of every method; the targets:
    policy <= LRTA* on every family, policy <= 0.5 x LRTA* on the median
    family, median over families of policy/optimal <= 1.5 (ratios of means).
@@ -42,8 +48,8 @@ NAMES = {"optimal": "optimal path", "policy": "policy, bounded executor",
          "policy_paper": "policy, paper executor", "lrta": "uninformed LRTA*"}
 COLOURS = {"optimal": "#222222", "policy": "#1f77b4", "policy_paper": "#9ecae1", "lrta": "#bdbdbd"}
 
-DEFAULT = {"n_train": 4, "n_test": 4, "sizes": (16, 30), "restarts": 8, "max_per_start": 8}
-QUICK = {"n_train": 1, "n_test": 1, "sizes": (12, 15), "restarts": 2, "max_per_start": 4}
+DEFAULT = {"n_train": 4, "n_test": 4, "sizes": (16, 30), "restarts": 8, "runs": 10, "max_per_start": 8}
+QUICK = {"n_train": 1, "n_test": 1, "sizes": (12, 15), "restarts": 2, "runs": 2, "max_per_start": 4}
 
 # key namespaces of derive_seed
 _BUILD, _TRACE, _START, _RUN = 5, 51, 52, 53
@@ -111,6 +117,11 @@ def executor(name: str):
     return reg[name]
 
 
+def run_seed(seed: int, key: tuple, m: int, k: int) -> int:
+    """The seed of run ``k`` of method group ``m`` (0 policy, 1 LRTA*) from start ``key``."""
+    return derive_seed(seed, _RUN, *key, m) if k == 0 else derive_seed(seed, _RUN, *key, m, k)
+
+
 def fold_task(task):
     """Learn without family ``fam`` and run every method on its test buildings."""
     from relnav.navigation import lrta_star, optimal_path
@@ -134,12 +145,13 @@ def fold_task(task):
         for r, s in enumerate(ss):
             key = (fi, b, r)
             o = optimal_path(w, s)
-            rows.append(("optimal", b, r, s, o.steps, o.reached))
-            for m, run in (("policy", bounded), ("policy_paper", paper)):
-                res = run(w, pol, s, seed=derive_seed(seed, _RUN, *key, 0), max_steps=limit)
-                rows.append((m, b, r, s, int(res.steps), bool(res.reached)))
-            lr_ = lrta_star(w, s, seed=derive_seed(seed, _RUN, *key, 1), max_steps=limit)
-            rows.append(("lrta", b, r, s, int(lr_.steps), bool(lr_.reached)))
+            for k in range(cfg.get("runs", 1)):
+                rows.append(("optimal", b, r, s, o.steps, o.reached, k))
+                for m, run in (("policy", bounded), ("policy_paper", paper)):
+                    res = run(w, pol, s, seed=run_seed(seed, key, 0, k), max_steps=limit)
+                    rows.append((m, b, r, s, int(res.steps), bool(res.reached), k))
+                lr_ = lrta_star(w, s, seed=run_seed(seed, key, 1, k), max_steps=limit)
+                rows.append(("lrta", b, r, s, int(lr_.steps), bool(lr_.reached), k))
     return {"family": fam, "rows": rows, "tree": tree, "policy_file": ref if isinstance(ref, str) else None,
             "policy_kind": info["kind"], "learn_seconds": t.seconds,
             "examples": sum(len(tr.steps) for tr in traces)}
@@ -217,7 +229,7 @@ def analyse(folds: list[dict]) -> dict:
     for f in folds:
         per = {m: [] for m in METHODS}
         ok = {m: 0 for m in METHODS}
-        for m, b, r, s, steps, reached in f["rows"]:
+        for m, b, r, s, steps, reached, *_ in f["rows"]:
             per[m].append(steps)
             ok[m] += bool(reached)
         st = {}
@@ -336,8 +348,9 @@ def _markdown(data, cfg, typical) -> str:
         f"{n_fam} building families; per family {cfg['n_train']} training and {cfg['n_test']} test buildings "
         f"({cfg['sizes'][0]}–{cfg['sizes'][1]} places, one or two floors). For each held-out family a policy "
         f"is learned from the optimal traces of the training buildings of the other {n_fam - 1} families and "
-        f"run on the held-out family's test buildings from {cfg['restarts']} random starts each (the same "
-        f"starts for every method; step limit 10 × places, a run that misses the goal counts its steps). "
+        f"run on the held-out family's test buildings from {cfg['restarts']} random starts each, "
+        f"{cfg.get('runs', 1)} seeded runs per start (the same starts for every method; step limit 10 × "
+        f"places, a run that misses the goal counts its steps). "
         f"Seed {data['seed']}.",
         "",
         "![E5: steps per held-out family and method](e5.png)",
@@ -412,8 +425,9 @@ def _discussion(fs, tg, trees) -> list[str]:
              and v["policy"]["mean"] > v["policy_paper"]["mean"]]
     if worse:
         out.append("* The bounded executor needs more steps than the paper's on " + ", ".join(worse) +
-                   ": it never walks past a closer unvisited candidate place (its guard against bad "
-                   "advice), and here that costs steps the paper's executor, following the advice, saves.")
+                   ": where the corridor advice runs into several dead-end arms before the right one, it "
+                   "loses its credit (its guard against bad advice) and the robot searches nearest-first "
+                   "like LRTA*, while the paper's executor keeps following the corridors.")
     if all(v["pass"] for v in tg.values()):
         out.append("* Every target is met.")
     return out

@@ -28,7 +28,7 @@ def test_outputs_and_layout(quick):
     for fam, st in data["families"].items():
         for m in METHODS:
             assert set(st[m]) >= {"mean", "sd"}
-            assert st[m]["runs"] == e5.QUICK["n_test"] * e5.QUICK["restarts"]
+            assert st[m]["runs"] == e5.QUICK["n_test"] * e5.QUICK["restarts"] * e5.QUICK["runs"]
         assert st["optimal"]["mean"] <= min(st[m]["mean"] for m in METHODS)
         assert st["optimal"]["reached"] == st["optimal"]["runs"]
     md = (out / "e5.md").read_text(encoding="utf-8")

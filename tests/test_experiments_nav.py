@@ -113,12 +113,12 @@ def test_e3_policy_cache_key_covers_the_learner_and_the_policy_writer(tmp_path, 
 
 
 def test_e4_small_protocol(tmp_path):
-    cfg = {"n_hotels": 2, "pool": 3, "levels": [0.0, 1.0], "runs": 3, "cache": False}
+    cfg = {"n_hotels": 2, "pool": 3, "levels": [0.0, 1.0], "runs": 3, "paired_sets": 1, "cache": False}
     e4.run(tmp_path, seed=1, config=cfg)
     d = load(tmp_path / "e4.json")
-    # per start: LRTA* (twice: its own seeds, the last level's), no advice, and 2 levels x 2
-    # strategies x 2 executors (paper, bounded)
-    assert d["n_runs"] == 2 * 3 * (2 * 2 * 2 + 3)
+    # per start: LRTA* (twice: its own seeds, the last level's), no advice, 2 levels x 2
+    # strategies x 2 executors (paper, bounded), and one extra paired seed set (LRTA*, bounded S1)
+    assert d["n_runs"] == 2 * 3 * (2 * 2 * 2 + 3 + 2)
     # noise 0: both strategies are the noise-free executor, run by run
     rows = {(r[0], r[1], r[2], r[3]): r for r in d["runs"]}
     for h in range(2):
@@ -135,6 +135,14 @@ def test_e4_small_protocol(tmp_path):
     assert 0 < d["lrta"]["normalised_success"] <= 1 and 0 < d["noadvice"]["normalised_success"] <= 1
     assert (tmp_path / "e4.png").stat().st_size > 0 and "Strategy 1" in (tmp_path / "e4.md").read_text()
     assert "bounded executor" in (tmp_path / "e4.md").read_text()
+    # the target: bounded S1 at the highest level against LRTA* with the same seeds, run by run
+    t = d["target"]
+    assert t["bounded_strategy1"] == d["curves"]["bounded_strategy1"][-1]
+    assert t["lrta_same_seeds"] == d["lrta_paired"]["normalised_success"]
+    assert t["pass"] == (t["bounded_strategy1"] >= t["lrta_same_seeds"])
+    assert t["paired_difference"]["runs"] == 2 * 3 * 2
+    extra = [r for r in d["runs"] if r[0].startswith("extra_")]
+    assert len(extra) == 2 * 2 * 3 and {r[1] for r in extra} == {1.0}
 
 
 def test_experiment_registry():
