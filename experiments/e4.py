@@ -341,9 +341,9 @@ def _markdown(data, cfg) -> str:
                   "inconsistencies S0 / S1", "Welch p (S1 vs S0)"), rows),
         "",
         "The same runs with the bounded executor (`--executor bounded`, the users' default: it follows "
-        "the advice while it makes progress, always enters a goal it sees, and falls back on uninformed "
-        "LRTA* when the advice keeps leading into loops, dead ends or label inconsistencies; same starts "
-        "and seeds):",
+        "the advice while it makes progress, enters a goal it sees once an entry has confirmed the labels, "
+        "and falls back on uninformed LRTA* when the advice keeps leading into loops, dead ends or label "
+        "inconsistencies; same starts and seeds):",
         "",
         md_table(("noise", "norm. success bounded S0", "norm. success bounded S1", "steps bounded S0",
                   "steps bounded S1", "norm. success paper S1", "Welch p (bounded S1 vs paper S1)"), brows),
