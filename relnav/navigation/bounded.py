@@ -76,9 +76,10 @@ Consequences.  Without advice (empty proposals: nothing is rejected, nothing is
 ever scored) and once the advice is discounted the run is uninformed LRTA* with
 maximal lookahead (greedy mapping, :mod:`relnav.navigation.baselines`; the same
 seed gives the same choices) except that, once the labels are confirmed, a goal
-seen behind a door is entered next -- so without noise it never needs more
-steps than LRTA* on the same run, and at noise 1 (every label wrong) it makes
-LRTA*'s first decision and scores as LRTA* (E4).  Advice that keeps leading into loops, dead ends or
+seen behind a door is entered next, by the shortest known way -- so without
+noise it needs more steps than LRTA* on the same run only where LRTA*, by
+luck, reaches a goal through a loop not yet seen; at noise 1 (every label
+wrong) it makes LRTA*'s first decision and scores as LRTA* (E4).  Advice that keeps leading into loops, dead ends or
 inconsistencies loses its credit after ``CREDIT / FAILURE`` net loops and dead
 ends or one inconsistency (``SUCCESS`` per success earns some back).  Advice that keeps proposing new
 places keeps it and is followed much as the paper's executor follows it (a
