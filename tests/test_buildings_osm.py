@@ -519,9 +519,16 @@ def test_multipolygon_with_tagged_outer_way_and_a_room_as_inner_ring():
             "<tag k='entrance' v='no'/></node>"
             "<relation id='3'><member type='way' ref='10' role='outer'/><member type='way' ref='20' role='inner'/>"
             "<tag k='type' v='multipolygon'/><tag k='indoor' v='area'/><tag k='level' v='0'/></relation>")
-    w = parse_osm(_osm(body), goal="r3")
-    assert sorted(w.labels) == ["r3", "w20"]              # w10 is the relation's outer ring, not a place
-    assert w.edges == (("r3", "w20"),)                    # the door on the room, the hall's inner ring
+    with pytest.warns(BuildingImportWarning, match="outline is not a rectangle .*: r3 -> r3, r3_2, r3_3, r3_4"):
+        w = parse_osm(_osm(body), goal="r3")
+    # w10 is the relation's outer ring, not a place; the hall around the room is four rectangles
+    assert sorted(w.labels) == ["r3", "r3_2", "r3_3", "r3_4", "w20"]
+    assert all(w.labels[p] == "main" for p in ("r3", "r3_2", "r3_3", "r3_4"))   # --goal names the outline
+    door = [e for e in w.edges if "w20" in e]
+    assert len(door) == 1                                 # the door on the room, the hall's inner ring
+    hall_piece = next(p for p in door[0] if p != "w20")
+    assert w.rects[hall_piece][3] == pytest.approx(4.0, abs=0.01)   # the piece below the room's door wall
+    assert geometry_problems(w, overlaps=True) == []
 
 
 def test_overpass_out_geom_coordinates_on_nd():

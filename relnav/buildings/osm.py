@@ -42,6 +42,16 @@ level of its range.  Fractional levels (mezzanines) are rounded down with a
 warning.  When no outline has a level, the world has no ``floor/2``; else an
 outline without one is put on level 0, with a warning.
 
+**Elevators mapped as points**: a ``highway=elevator`` node that lies in no
+vertical-passage outline is a vertical passage ``n<id>`` on each of its levels
+(``level=0;1;2``, ``repeat_on``, else the levels of the outlines around it),
+joined on each level to the smallest outline it lies in, else to those whose
+boundary passes within ``tolerance``; a level where it lies in no outline is
+left off (reported), a node in no outline at all is dropped (reported).  Its
+``rect/5`` is a cabin of :data:`CABIN` metres outside the nearest wall of that
+outline whose cabin overlaps no other place.  A ``highway=elevator`` node in a
+vertical-passage outline is that passage (it may still be one of its doors).
+
 **Doors** are nodes tagged ``door=*`` (not ``no``), ``indoor=door`` or
 ``entrance=*`` (not ``no``).  A door is on the levels of its own
 ``level``/``repeat_on`` tags, else on those of the outlines it is a vertex of,
@@ -70,10 +80,25 @@ metres by a local equirectangular projection around the outlines' mean
 position, then (``align=True``) rotated so that the building's dominant wall
 direction (the length-weighted mean edge angle modulo 90 degrees) is the x
 axis, and shifted so that the smallest coordinates are 0.  ``pos/3`` is an
-outline's area centroid, ``rect/5`` its bounding box; rectangle edges closer
+outline's area centroid, ``rect/5`` its bounding box; vertex coordinates closer
 than ``tolerance`` (at least 5 cm, at most 0.5 m: a wall's thickness) are
 snapped together, so that rooms on both sides of a wall have touching
 rectangles and ``relnav drive`` can run on the import.
+
+**Outlines that are not rectangles.**  A world has one ``rect/5`` per place, and
+an L-shaped corridor's bounding box would cover the rooms in its notch.  So a
+rectilinear outline (at least :data:`AXIS_SHARE` of its boundary along x or y
+after the alignment) is tiled by rectangles
+(:func:`~relnav.buildings.geometry.rect_partition`, largest first; pieces
+thinner than :data:`MIN_PART` -- niches -- left out) and each tile is a place:
+``w12`` (the largest), ``w12_2``, ``w12_3``, ... with the outline's label and
+levels, joined to each other without doors where they touch (reported once
+per outline).  Inner rings are cut out when another outline of a common level
+lies in them (a room in a hall), not when nothing does (a pillar, a shaft).  A
+door joins the pieces of its two outlines that touch next to it; ``goal=``,
+``start=`` and entrances name the outline (every piece is a goal; the start
+is the first piece).  An outline with slanted or curved walls keeps its
+bounding box.
 """
 from __future__ import annotations
 
@@ -94,6 +119,7 @@ from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, BuildingImportWarning, WarningCollector
 from . import xmlsafe
+from .geometry import axis_share, overlap, rect_partition, rects_connected, shared_length, touch
 from .graphio import goal_ids, world_from_nx
 from .indoorgml import LabelMatcher, label_mapping
 
@@ -103,6 +129,9 @@ __all__ = ["OSM_LABELS", "OsmData", "import_osm", "parse_osm", "parse_levels", "
 EARTH_RADIUS = 6371008.8          #: metres (IUGG mean radius)
 SNAP_MIN, SNAP_MAX = 0.05, 0.5   #: metres: rectangle edges closer than the tolerance (clamped) are snapped
 MAX_LEVELS = 200                  #: a level range spanning more levels is rejected
+AXIS_SHARE = 0.9                  #: an outline with this share of its boundary along x or y is rectilinear
+MIN_PART = 1.0                    #: metres: a thinner piece of a split outline (a niche) is left out
+CABIN = 2.0                       #: metres: the side of the cabin drawn for an elevator mapped as a node
 
 #: Labels of OSM tag values, over :data:`relnav.buildings.indoorgml.DEFAULT_LABELS`.
 OSM_LABELS: dict[str, str] = {
@@ -437,6 +466,8 @@ class _Outline:
     box: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
     label: str = "ro"
     open: bool = False
+    parts: list[tuple[float, float, float, float]] = field(default_factory=list)   # rect/5 of each piece
+    names: list[str] = field(default_factory=list)      # the place of each piece (the first: ``place``)
 
     @property
     def what(self) -> str:
@@ -573,16 +604,22 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
                          "hall|verticalpassage on a closed way or multipolygon)", path=src)
     _levels(osm, outlines, warn)
     proj = _project(osm, outlines, align)
-    doors = _doors(osm, outlines, proj, tolerance, strict, warn)
+    _parts(outlines, min(max(SNAP_MIN, tolerance), SNAP_MAX), warn)
+    elevators, absorbed = _elevator_nodes(osm, outlines, proj, tolerance, matcher, warn)
+    doors = _doors(osm, outlines, proj, tolerance, strict, warn, skip=set(elevators) - absorbed)
     g = nx.Graph()
     for o in outlines:
-        g.add_node(o.place)
-    for a, b in doors["edges"]:
-        g.add_edge(a, b)
+        g.add_nodes_from(o.names)
+        for i, a in enumerate(o.parts):                  # the pieces of a non-rectangular outline
+            for j in range(i + 1, len(o.parts)):
+                if touch(a, o.parts[j]):
+                    g.add_edge(o.names[i], o.names[j])
+    for i, j, pt in doors["edges"]:
+        g.add_edge(*_part_pair(outlines[i], outlines[j], pt))
     for a, b in _open_links(outlines, tolerance, open_wall):
-        g.add_edge(a, b)
+        g.add_edge(*_part_pair(a, b, None))
     for a, b in _stacked_passages(outlines):
-        g.add_edge(a, b)
+        g.add_edge(a.place, b.place)
     by_place = {o.place: o for o in outlines}
     labels_of = {o.place: o.label for o in outlines}
     if goal_ids(goal):
@@ -597,23 +634,28 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
     if start is not None:
         start = _resolve_id(start, by_place, src)
     has_levels = any(o.levels is not None for o in outlines)
-    rects = _rects(outlines, min(max(SNAP_MIN, tolerance), SNAP_MAX), warn)
+    owner = {}
     for o in outlines:
-        attrs = {"label": labels_of[o.place]}
-        if has_levels:
-            attrs["floor"] = sorted(o.levels or {0})
         c = _centroid(o)
-        attrs["x"], attrs["y"] = round(c[0], 3), round(c[1], 3)
-        if o.place in rects:
-            attrs["rect"] = rects[o.place]
-        g.nodes[o.place].update(attrs)
+        for k, (n, r) in enumerate(zip(o.names, o.parts or [None])):
+            owner[n] = o
+            attrs = {"label": labels_of[o.place]}
+            if has_levels:
+                attrs["floor"] = sorted(o.levels or {0})
+            if r is not None:
+                attrs["rect"] = r
+            if len(o.parts) <= 1:
+                attrs["x"], attrs["y"] = round(c[0], 3), round(c[1], 3)
+            g.nodes[n].update(attrs)
+    _place_elevators(elevators, outlines, g, has_levels, warn)
     g.graph.update(name=name or _building_name(osm) or default_name, goal_label=goal_label)
     if start is not None:
         g.graph["start"] = start
     for p in sorted(g.nodes):
         if g.degree(p) == 0:
-            warn.add("outline without any door", f"{p} ({by_place[p].what}, line {by_place[p].line})")
-    goals = [p for p in g.nodes if labels_of[p] == goal_label]
+            o = owner[p]
+            warn.add("outline without any door", f"{p} ({o.what}, line {o.line})")
+    goals = [p for p in g.nodes if g.nodes[p]["label"] == goal_label]
     if not goals:
         warn.add(f"no place labelled {goal_label} (the goal; no entrance=* node touches an outline)",
                  NO_GOAL_HINT)
@@ -789,7 +831,7 @@ def _project(osm: OsmData, outlines: list[_Outline], align: bool) -> _Projection
     return proj
 
 
-def _doors(osm, outlines, proj, tol, strict, warn) -> dict:
+def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
     vertex_of: dict[int, list[int]] = defaultdict(list)
     for i, o in enumerate(outlines):
         for ring in o.rings + o.inner:
@@ -799,7 +841,7 @@ def _doors(osm, outlines, proj, tol, strict, warn) -> dict:
     for i, o in enumerate(outlines):
         b = o.box
         grid.add(i, (b[0] - tol, b[1] - tol, b[2] + tol, b[3] + tol))
-    edges: set[tuple[str, str]] = set()
+    edges: dict[tuple[int, int], tuple[float, float]] = {}
     entrances: set[str] = set()
     emergency: set[str] = set()
 
@@ -809,6 +851,8 @@ def _doors(osm, outlines, proj, tol, strict, warn) -> dict:
         warn.add(kind, detail)
 
     for nid, (lat, lon, tags, line) in sorted(osm.nodes.items()):
+        if nid in skip:
+            continue
         entrance = tags.get("entrance")
         is_entrance = entrance not in (None, "no")
         if not (is_entrance or tags.get("door") not in (None, "no") or tags.get("indoor") == "door"):
@@ -841,13 +885,16 @@ def _doors(osm, outlines, proj, tol, strict, warn) -> dict:
             side = [(d, i) for d, i in near if lv in (outlines[i].levels or {0})]
             names = [outlines[i].place for _, i in side]
             touched.update(names)
+
+            def join(a, b):
+                edges.setdefault((min(a, b), max(a, b)), pt)
             if len(side) == 2:
-                edges.add(tuple(sorted(names)))          # type: ignore[arg-type]
+                join(side[0][1], side[1][1])
             elif len(side) == 1 and not is_entrance:
                 report("door touches one outline only", f"node {nid} ({names[0]}, level {lv})")
             elif len(side) >= 3:
                 if side[2][0] - side[1][0] > 1e-6:
-                    edges.add(tuple(sorted(names[:2])))   # type: ignore[arg-type]
+                    join(side[0][1], side[1][1])
                     report("door touches three or more outlines (joined the two nearest)",
                            f"node {nid} ({', '.join(names)}; joined {names[0]}, {names[1]})")
                 else:
@@ -855,7 +902,141 @@ def _doors(osm, outlines, proj, tol, strict, warn) -> dict:
                            f"node {nid} ({', '.join(names)})")
         if is_entrance:
             (emergency if entrance == "emergency" else entrances).update(touched)
-    return {"edges": edges, "entrances": entrances, "emergency": emergency}
+    return {"edges": [(i, j, pt) for (i, j), pt in sorted(edges.items())], "entrances": entrances,
+            "emergency": emergency}
+
+
+@dataclass
+class _Elevator:
+    place: str
+    nid: int
+    line: int | None
+    pt: tuple[float, float]
+    label: str
+    sides: dict[int, list[int]]           # level -> indices of the outlines it opens into
+
+
+def _in_outline(pt, o: _Outline) -> bool:
+    n = len(o.outer_xy)
+    return any(_inside(pt, r) for r in o.outer_xy) and not any(_inside(pt, r) for r in o.xy[n:])
+
+
+def _elevator_nodes(osm, outlines, proj, tol, matcher, warn) -> tuple[dict[int, _Elevator], set[int]]:
+    """``highway=elevator`` nodes: an elevator mapped as a point.
+
+    A node in or on (within ``tol``) a vertical-passage outline is that passage (the
+    second set: it may still be one of its doors).  Any other becomes a vertical passage
+    ``n<id>`` on each of its levels (its own ``level``/``repeat_on``, else those of the
+    outlines around it), opening on each level into the smallest outline it lies in, or
+    else into those whose boundary passes within ``tol``.
+    """
+    out: dict[int, _Elevator] = {}
+    absorbed: set[int] = set()
+    vertex_of: dict[int, set[int]] = defaultdict(set)
+    for i, o in enumerate(outlines):
+        for ring in o.rings + o.inner:
+            for r in ring:
+                vertex_of[r].add(i)
+    for nid, (lat, lon, tags, line) in sorted(osm.nodes.items()):
+        if tags.get("highway") != "elevator":
+            continue
+        what = f"node {nid} (line {line})" if line else f"node {nid}"
+        pt = proj(lat, lon)
+        own = _tag_levels(tags, f"node {nid}", warn)
+        inside, near = [], []
+        for i, o in enumerate(outlines):
+            b = o.box
+            if not (b[0] - tol <= pt[0] <= b[2] + tol and b[1] - tol <= pt[1] <= b[3] + tol):
+                continue
+            if own and not own & (o.levels or {0}):
+                continue
+            if i in vertex_of.get(nid, ()) or min(_ring_dist(pt, r) for r in o.xy) <= tol:
+                near.append(i)
+            elif _in_outline(pt, o):
+                inside.append(i)
+        if any(outlines[i].label == "vPass" for i in inside + near):
+            absorbed.add(nid)
+            continue
+        lab = matcher.match(["elevator"])
+        if lab in ("ignore", "door", None):
+            continue
+        levels = sorted(own) if own else sorted({lv for i in inside + near for lv in (outlines[i].levels or {0})})
+        sides: dict[int, list[int]] = {}
+        missed = []
+        for lv in levels or [0]:
+            ins = sorted((i for i in inside if lv in (outlines[i].levels or {0})),
+                         key=lambda i: _box_area(outlines[i].box))
+            nr = [i for i in near if lv in (outlines[i].levels or {0})]
+            if ins:
+                sides[lv] = ins[:1]
+            elif nr:
+                sides[lv] = nr
+            else:
+                missed.append(lv)
+        if not sides:
+            warn.add("elevator node lies in no indoor outline (dropped)", what)
+            continue
+        if missed:
+            warn.add("elevator node opens into no indoor outline on some of its levels (left off them)",
+                     f"{what}, level {', '.join(map(str, missed))}")
+        out[nid] = _Elevator(_place_name("n", nid), nid, line, pt, lab, sides)
+    return out, absorbed
+
+
+def _box_area(b) -> float:
+    return (b[2] - b[0]) * (b[3] - b[1])
+
+
+def _place_elevators(elevators: dict[int, _Elevator], outlines, g, has_levels, warn) -> None:
+    """Add each elevator node to ``g``: its floors, doors and a cabin rectangle of side
+    :data:`CABIN` outside the nearest wall of the piece it opens into (the first wall
+    whose cabin overlaps no other place on a common level)."""
+    taken: list[tuple[tuple[float, float, float, float], set[int]]] = [
+        (r, set(o.levels or {0})) for o in outlines for r in o.parts]
+    for e in elevators.values():
+        levels = set(e.sides)
+        lv0 = min(levels)
+        host = outlines[e.sides[lv0][0]]
+        cabin = None
+        if host.parts:
+            k = min(range(len(host.parts)), key=lambda k: (_rect_dist(e.pt, host.parts[k]), k))
+            cands = _cabins(e.pt, host.parts[k])
+            free = [c for c in cands
+                    if not any(overlap(c, r) and fl & levels for r, fl in taken)]
+            cabin = free[0] if free else cands[0]
+            if not free:
+                warn.add("no free wall for an elevator node's cabin (its rect/5 overlaps another place)",
+                         f"node {e.nid} ({e.place} at {host.names[k]})")
+            taken.append((cabin, levels))
+        attrs = {"label": e.label, "x": round(e.pt[0], 3), "y": round(e.pt[1], 3)}
+        if has_levels:
+            attrs["floor"] = sorted(levels)
+        if cabin is not None:
+            attrs["rect"] = cabin
+        g.add_node(e.place, **attrs)
+        for lv in sorted(levels):
+            for i in e.sides[lv]:
+                o = outlines[i]
+                if not o.parts or cabin is None:
+                    g.add_edge(e.place, o.names[0])
+                    continue
+                k = min(range(len(o.parts)),
+                        key=lambda k: (not touch(cabin, o.parts[k]), _rect_dist(e.pt, o.parts[k]), k))
+                g.add_edge(e.place, o.names[k])
+
+
+def _cabins(pt, r) -> list[tuple[float, float, float, float]]:
+    """Cabins of side :data:`CABIN` just outside each wall of rectangle ``r``, centred on
+    ``pt``'s projection on the wall (clipped to the wall), nearest wall first."""
+    x0, y0, x1, y1 = r
+    h = CABIN / 2
+    cx = min(max(pt[0], x0 + min(h, (x1 - x0) / 2)), x1 - min(h, (x1 - x0) / 2))
+    cy = min(max(pt[1], y0 + min(h, (y1 - y0) / 2)), y1 - min(h, (y1 - y0) / 2))
+    ax0, ax1 = max(x0, cx - h), min(x1, cx + h)
+    ay0, ay1 = max(y0, cy - h), min(y1, cy + h)
+    walls = [(abs(pt[1] - y0), (ax0, y0 - CABIN, ax1, y0)), (abs(y1 - pt[1]), (ax0, y1, ax1, y1 + CABIN)),
+             (abs(pt[0] - x0), (x0 - CABIN, ay0, x0, ay1)), (abs(x1 - pt[0]), (x1, ay0, x1 + CABIN, ay1))]
+    return [tuple(round(v, 3) for v in c) for _, c in sorted(walls, key=lambda dc: dc[0])]
 
 
 def _common_level(a: _Outline, b: _Outline) -> bool:
@@ -866,7 +1047,7 @@ def _boxes_meet(a, b, tol) -> bool:
     return a[0] - tol <= b[2] and b[0] - tol <= a[2] and a[1] - tol <= b[3] and b[1] - tol <= a[3]
 
 
-def _open_links(outlines, tol, open_wall) -> list[tuple[str, str]]:
+def _open_links(outlines, tol, open_wall) -> list[tuple[_Outline, _Outline]]:
     opens = [o for o in outlines if o.open]
     grid = _Grid(10.0)
     for i, o in enumerate(opens):
@@ -884,11 +1065,11 @@ def _open_links(outlines, tol, open_wall) -> list[tuple[str, str]]:
             ca, cb = _centroid(a), _centroid(b)
             inside = any(_inside(ca, r) for r in b.outer_xy) or any(_inside(cb, r) for r in a.outer_xy)
             if shared >= open_wall or inside:
-                out.append((a.place, b.place))
+                out.append((a, b))
     return out
 
 
-def _stacked_passages(outlines) -> list[tuple[str, str]]:
+def _stacked_passages(outlines) -> list[tuple[_Outline, _Outline]]:
     vps = [o for o in outlines if o.label == "vPass" and o.levels]
     out = []
     for i, a in enumerate(vps):
@@ -900,7 +1081,7 @@ def _stacked_passages(outlines) -> list[tuple[str, str]]:
             oy = min(a.box[3], b.box[3]) - max(a.box[1], b.box[1])
             small = min((a.box[2] - a.box[0]) * (a.box[3] - a.box[1]), (b.box[2] - b.box[0]) * (b.box[3] - b.box[1]))
             if ox > 0 and oy > 0 and small > 0 and ox * oy >= 0.25 * small:
-                out.append((a.place, b.place))
+                out.append((a, b))
     return out
 
 
@@ -924,14 +1105,65 @@ def _snap(values: list[float], snap: float) -> dict[float, float]:
     return out
 
 
-def _rects(outlines, snap, warn) -> dict[str, tuple[float, float, float, float]]:
-    sx = _snap([v for o in outlines for v in (o.box[0], o.box[2])], snap)
-    sy = _snap([v for o in outlines for v in (o.box[1], o.box[3])], snap)
-    out = {}
+def _parts(outlines, snap, warn) -> None:
+    """Set each outline's ``parts`` (its rectangles, largest first) and their place ``names``.
+
+    Every vertex coordinate is snapped (edges closer than ``snap`` meet).  A rectilinear
+    outline (at least :data:`AXIS_SHARE` of its boundary along x or y) is tiled by
+    :func:`~relnav.buildings.geometry.rect_partition`, cutting out the inner rings that
+    another outline of a common level lies in (a room in a hall; a pillar or a shaft no
+    place lies in is not cut out); any other outline gets its bounding box.
+    """
+    sx = _snap([x for o in outlines for ring in o.xy for x, _ in ring], snap)
+    sy = _snap([y for o in outlines for ring in o.xy for _, y in ring], snap)
     for o in outlines:
-        r = (sx[o.box[0]], sy[o.box[1]], sx[o.box[2]], sy[o.box[3]])
-        if r[2] - r[0] <= 0 or r[3] - r[1] <= 0:
+        box = (sx[o.box[0]], sy[o.box[1]], sx[o.box[2]], sy[o.box[3]])
+        parts: list = []
+        if axis_share(o.xy, snap) >= AXIS_SHARE:
+            outer = [[(sx[x], sy[y]) for x, y in ring] for ring in o.outer_xy]
+            inner = [[(sx[x], sy[y]) for x, y in ring] for ring in o.xy[len(o.outer_xy):]
+                     if _hole_holds_a_place(ring, o, outlines)]
+            parts = rect_partition(outer, inner, min_side=MIN_PART)
+        if not parts and box[2] > box[0] and box[3] > box[1]:
+            parts = [box]
+        if not parts:
             warn.add("outline without area (no rect/5)", f"{o.place} (line {o.line})")
-            continue
-        out[o.place] = r
-    return out
+        o.parts = [tuple(round(v, 3) for v in r) for r in parts]
+        o.names = [o.place] + [f"{o.place}_{k}" for k in range(2, len(o.parts) + 1)]
+        if len(o.parts) > 1:
+            warn.add("outline is not a rectangle (split into places joined without doors)",
+                     f"{o.place} -> {', '.join(o.names)}")
+            if not rects_connected(o.parts):
+                warn.add("outline in separate pieces (pieces without a door of their own are unreachable)",
+                         f"{o.place} ({o.what}, line {o.line})")
+
+
+def _hole_holds_a_place(ring, o: _Outline, outlines) -> bool:
+    xs, ys = [x for x, _ in ring], [y for _, y in ring]
+    hole = (min(xs), min(ys), max(xs), max(ys))
+    return any(q is not o and _common_level(o, q) and overlap(hole, q.box, 0.01) for q in outlines)
+
+
+def _rect_dist(pt, r) -> float:
+    dx = max(r[0] - pt[0], 0.0, pt[0] - r[2])
+    dy = max(r[1] - pt[1], 0.0, pt[1] - r[3])
+    return math.hypot(dx, dy)
+
+
+def _part_pair(a: _Outline, b: _Outline, pt) -> tuple[str, str]:
+    """The pieces of ``a`` and ``b`` that a door at ``pt`` joins (touching pieces near the
+    door, else the nearest), or for ``pt=None`` (an open link) the pieces sharing the
+    longest wall."""
+    if len(a.parts) <= 1 and len(b.parts) <= 1:
+        return a.names[0], b.names[0]
+    best, key = (a.names[0], b.names[0]), None
+    for ia, ra in enumerate(a.parts):
+        for ib, rb in enumerate(b.parts):
+            if pt is None:
+                k: tuple = (-shared_length(ra, rb), ia + ib)
+            else:
+                d = _rect_dist(pt, ra) + _rect_dist(pt, rb)
+                k = (not (touch(ra, rb) and d <= 1.0), d, ia + ib)
+            if key is None or k < key:
+                best, key = (a.names[ia], b.names[ib]), k
+    return best
