@@ -5,7 +5,8 @@ documented behaviour (the user manual's ``.s``/``.kb``/``.bg`` conventions:
 ``load(key)``, ``predict``, ``classes``, ``typed_language``, ``type``,
 ``rmode``, ``lookahead``, ``max_lookahead``, ``minimal_cases``,
 ``heuristic``, ``pruning``, ``tilde_mode``, ``use_packs``,
-``output_options``, ``warmode``) and ACE's output format (the real mach
+``output_options``, ``warmode``, Warmr's settings, ``execute/1`` commands,
+``#(Counts*Var: Query, Mode)`` constant generators) and ACE's output format (the real mach
 example in ``tests/data/ace/mach``).  ACE's Bongard and Mutagenesis files
 are not here; :mod:`relnav.tilde.synth` builds stand-ins of their shapes,
 and the last tests check the figures the issue gives for the real ones
@@ -214,6 +215,85 @@ def test_settings_conventions():
     assert (s.minimal_cases, s.heuristic, s.pruning, s.max_lookahead) == (1, "gain", "none", 1)
     assert m._resolved(s)["prune"] is False and m._resolved(s)["min_cases"] == 1
     assert m.compact().splitlines()[0] == "worn(A) ? "
+
+
+def test_settings_of_a_batch_run():
+    """An ACE .s with the run-control, output and Warmr settings of a batch run loads unedited:
+    each gets a note naming its line, none a warning, and the tree is the one without them."""
+    ds, m = _fit(CONF / "settings_full" / "bongard.s")
+    s = ds.settings
+    assert s.warnings == []
+    noted = "\n".join(s.notes)
+    for line, text in [(5, "load(key)"), (6, "talking(3)"), (7, "tilde_mode(classify)"), (8, "use_packs(ilp)"),
+                       (9, "output_options([c45, c45c, c45e, lp, prolog])"), (11, "sampling_strategy(none)"),
+                       (36, "accuracy(1.0)"), (38, "discretization(bounds(4))"),
+                       (40, "warmode_key(bongard(A))"), (42, "warmr_maxdepth(4)"), (43, "minfreq(0.1)"),
+                       (45, "command execute(t) not run"), (46, "execute(nfold(tilde, 10)) not run"),
+                       (47, "execute(quit) not run")]:
+        assert f"bongard.s:{line}: " in noted and text in noted, text
+    assert s.pruning == "c45" and s.heuristic == "gainratio"          # pruning(c45_safe_pruning)
+    assert [mode.max_occ for mode in s.modes] == [5] * 5              # rmode(5: ...)
+    _, plain = _fit(CONF / "keys_no_classes" / "bongard.s")
+    assert m.compact() == plain.compact() and m.score(ds) == 1.0
+
+
+def test_execute_commands_are_never_run(tmp_path):
+    for f in ("bongard.s", "bongard.kb"):
+        shutil.copy(CONF / "settings_full" / f, tmp_path / f)
+    flag = tmp_path / "ran"
+    with (tmp_path / "bongard.s").open("a") as fh:
+        fh.write(f"execute(shell({term('touch ' + str(flag))})).\nexecute(halt).\n")
+    ds = Dataset.from_ace(tmp_path / "bongard.s")
+    assert not flag.exists()
+    assert any("command execute(shell(" in n and "not run" in n for n in ds.settings.notes)
+
+
+@pytest.mark.parametrize("value,short", [("c45_safe_pruning", "c45"), ("safe_pruning", "safe"),
+                                         ("none", "none"), ("c45", "c45"), ("safe", "safe")])
+def test_pruning_names(value, short):
+    from relnav.tilde.settings import parse_settings
+    assert parse_settings([(Compound("pruning", (value,)), 3, f"pruning({value})")]).pruning == short
+
+
+def test_settings_that_change_the_learning_task_are_refused(tmp_path):
+    for f in ("bongard.s", "bongard.kb"):
+        shutil.copy(CONF / "settings_full" / f, tmp_path / f)
+    text = (tmp_path / "bongard.s").read_text()
+    for bad, why in [("tilde_mode(regression).", r"bongard\.s:7: tilde_mode\(regression\) is not supported: "
+                                                  r"relnav learns classification trees only"),
+                     ("pruning(vsb).", r"bongard\.s:7: pruning/1 must be one of c45, c45_safe_pruning")]:
+        (tmp_path / "bongard.s").write_text(text.replace("tilde_mode(classify).", bad))
+        with pytest.raises(InputError, match=why):
+            Dataset.from_ace(tmp_path / "bongard.s")
+
+
+def test_rmode_constant_generator(tmp_path):
+    """ACE's ``#(Counts*Var: Query, Mode)``: Var takes the answers of a member/2 or between/3 query
+    (at most the last count of them); any other query is refused (it is not run), with the line."""
+    from relnav.tilde.settings import parse_settings
+    from relnav.prolog_text import Var
+
+    def mode(t):
+        return parse_settings([(Compound("rmode", (t,)), 4, "rmode(...)")], path="g.s").modes[0]
+    cfg = Compound("config", (Compound("+", (Var("P"),)), Compound("+", (Var("S"),)), Var("X")))
+
+    def gen(counts, query):
+        return Compound("#", (Compound(":", (counts, query)), cfg))
+    m = mode(gen(Compound("*", (Compound("*", (1, 5)), Var("X"))),
+                 Compound("member", (Var("X"), ["up", "down", "up"]))))
+    assert m.lits[0].args[2].kind == "#" and m.lits[0].args[2].consts == ("up", "down")
+    m = mode(Compound(":", (3, gen(Compound("*", (2, Var("X"))), Compound("between", (1, 9, Var("X")))))))
+    assert m.max_occ == 3 and m.lits[0].args[2].consts == (1, 2)
+    with pytest.raises(InputError, match=r"g\.s:4: rmode\(#\(Counts\*Var: Query, Mode\)\): the query is not run"):
+        mode(gen(Var("X"), Compound("config", (Var("_A"), Var("_B"), Var("X")))))
+    # a whole file: the generated constants are the test's constants
+    for f in ("bongard.s", "bongard.kb"):
+        shutil.copy(CONF / "settings_full" / f, tmp_path / f)
+    text = (tmp_path / "bongard.s").read_text()
+    (tmp_path / "bongard.s").write_text(text.replace(
+        "rmode(5: config(+P,+S,#)).", "rmode(5: #(1*5*D: member(D,[up,down]), config(+P,+S,D)))."))
+    ds, m = _fit(tmp_path / "bongard.s")
+    assert m.score(ds) == 1.0 and ds.settings.modes[4].lits[0].args[2].consts == ("up", "down")
 
 
 # -- the shapes of ACE's Bongard and Mutagenesis sets ---------------------------------------------------

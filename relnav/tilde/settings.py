@@ -26,13 +26,17 @@ file and line) with ACE's mode operators ``+-`` and ``#``.  Understood:
   several lookaheads for one literal each add their extensions;
   ``max_lookahead(N)`` bounds the chain (default 1);
 * ``minimal_cases(N)``, ``heuristic(gain|gainratio)``,
-  ``confidence_level(C)``, ``pruning(c45|safe|none)``,
-  ``discretization``/``granularity(N)`` (thresholds tried per numeric mode).
+  ``confidence_level(C)``, ``pruning(P)`` (ACE's ``c45_safe_pruning``,
+  ``safe_pruning``, ``none``, or ``c45``/``safe``),
+  ``discretization``/``granularity(N)`` (thresholds tried per numeric mode);
+* ``tilde_mode(classify)`` (any other mode, e.g. ``regression``, is refused).
 
 Settings that do not change what is learned (``load``, ``talking``,
-``use_packs``, ``resume``, ...) are accepted with a note; unknown settings
-give a warning; malformed ones raise :class:`~relnav.errors.InputError`
-naming file and line.
+``use_packs``, ``resume``, ``accuracy``, ``output_options``, ...), Warmr's
+settings (``warmode``, ``warmode_key``, ``warmr_*``, ``minfreq``, ...) and
+``execute/1`` commands (never run: a settings file is data) are accepted
+with a note; unknown settings give a warning; malformed ones raise
+:class:`~relnav.errors.InputError` naming file and line.
 """
 from __future__ import annotations
 
@@ -47,13 +51,21 @@ from ..prolog_text import Compound, Var
 IGNORED = {
     "load", "talking", "use_packs", "resume", "sampling_strategy", "outerloop", "huge",
     "odbc", "expert_implicit_language", "mi_distance_maxsample", "generation_order",
-    "old_expand", "default_preprocessing", "default_min", "leave_out", "tilde_mode",
+    "old_expand", "default_preprocessing", "default_min", "leave_out",
     "ftest", "multiscore", "accuracy", "random_validation_set", "output_options",
-    "prune_rules", "precompute", "complexity_penalty", "warmode", "bias", "query_batch_size",
+    "prune_rules", "precompute", "complexity_penalty", "bias", "query_batch_size",
     "compatibility", "write_predictions", "show_averages", "nfold", "random_test_set",
     "transform_queries", "language", "exhaustive_lookahead", "stopping_criterion",
     "max_query_len", "m_estimate", "report_timings", "tilde_test",
 }
+
+#: Settings of Warmr (frequent patterns), which Tilde does not read: these prefixes and names.
+WARMR_PREFIXES = ("warmr", "warmode")
+WARMR_ONLY = {"minfreq", "minconf", "maxfreq", "max_support", "min_support"}
+
+#: ``pruning/1`` values: ACE's names and relnav's short ones.
+PRUNING = {"c45": "c45", "c45_safe_pruning": "c45", "c45_pruning": "c45", "safe": "safe",
+           "safe_pruning": "safe", "none": "none", "no_pruning": "none", "off": "none"}
 
 COMPARISONS = ("<", "=<", ">", ">=")
 
@@ -223,9 +235,19 @@ def parse_settings(terms: list[tuple[Any, int, str]], path: str | None = None) -
                 raise bad("confidence_level/1 needs a number in (0, 1)", line, text)
             s.confidence_level = float(one)
         elif name == "pruning" and len(args) == 1:
-            if one not in ("c45", "safe", "none"):
-                raise bad("pruning/1 must be c45, safe or none", line, text)
-            s.pruning = one
+            if one not in PRUNING:
+                raise bad(f"pruning/1 must be one of {', '.join(PRUNING)}", line, text)
+            s.pruning = PRUNING[one]
+        elif name == "tilde_mode" and len(args) == 1:
+            if one != "classify":
+                raise bad(f"tilde_mode({one}) is not supported: relnav learns classification trees "
+                          "only (tilde_mode(classify))", line, text)
+            s.notes.append(f"{path}:{line}: setting {text} is relnav's only mode; noted")
+        elif name == "execute":
+            s.notes.append(f"{path}:{line}: command {text} not run (settings are data; "
+                           "relnav learn does the induction)")
+        elif name.startswith(WARMR_PREFIXES) or name in WARMR_ONLY:
+            s.notes.append(f"{path}:{line}: setting {text} is read by Warmr only; ignored")
         elif name in ("granularity",) and len(args) == 1:
             if not isinstance(one, int) or one < 1:
                 raise bad("granularity/1 needs a positive integer", line, text)
@@ -266,7 +288,10 @@ def _conj(t: Any) -> list[Any]:
     return [t]
 
 
-def _mode_arg(a: Any, seen: set[str], s: Settings, bad, line: int, text: str) -> ModeArg:
+def _mode_arg(a: Any, seen: set[str], s: Settings, bad, line: int, text: str,
+              gen: dict[str, tuple] | None = None) -> ModeArg:
+    if gen and isinstance(a, Var) and a.name in gen:
+        return ModeArg("#", consts=gen[a.name])
     if isinstance(a, Compound) and len(a.args) == 1 and a.name in ("+", "-", "+-", "-+"):
         kind = "+-" if a.name in ("+-", "-+") else a.name
         x = a.args[0]
@@ -302,12 +327,13 @@ def _anonymous(v: Var) -> bool:
     return v.name == "_" or (v.name.startswith("_G") and v.name[2:].isdigit())
 
 
-def _mode_lit(t: Any, seen: set[str], s: Settings, bad, line: int, text: str) -> ModeLit:
+def _mode_lit(t: Any, seen: set[str], s: Settings, bad, line: int, text: str,
+              gen: dict[str, tuple] | None = None) -> ModeLit:
     if isinstance(t, str):
         return ModeLit(t, ())
     if not isinstance(t, Compound):
         raise bad("rmode/1 needs a literal or a conjunction of literals", line, text)
-    args = tuple(_mode_arg(a, seen, s, bad, line, text) for a in t.args)
+    args = tuple(_mode_arg(a, seen, s, bad, line, text, gen) for a in t.args)
     if t.name in COMPARISONS:
         if len(args) != 2:
             raise bad("a comparison mode needs two arguments", line, text)
@@ -323,13 +349,60 @@ def _mode(t: Any, s: Settings, bad, line: int, text: str) -> Mode:
         if not isinstance(t.args[0], int) or t.args[0] < 1:
             raise bad("rmode(N: Mode) needs a positive integer N", line, text)
         max_occ, body = t.args[0], t.args[1]
+    gen = None
+    if isinstance(body, Compound) and body.name == "#" and len(body.args) == 2:
+        gen, body = _generated(body.args[0], bad, line, text), body.args[1]
     seen: set[str] = set()
-    lits = tuple(_mode_lit(x, seen, s, bad, line, text) for x in _conj(body))
+    lits = tuple(_mode_lit(x, seen, s, bad, line, text, gen) for x in _conj(body))
     for lit in lits:
         if s.typed and lit.name not in COMPARISONS and (lit.name, lit.arity) not in s.types:
             raise bad(f"rmode uses {lit.name}/{lit.arity}, which has no type/1 declaration "
                       "(typed_language(yes))", line, text)
     return Mode(lits, max_occ, line, text[len("rmode("):-1] if text.startswith("rmode(") else text)
+
+
+def _generated(spec: Any, bad, line: int, text: str) -> dict[str, tuple]:
+    """The constants of ACE's ``#(Counts*Var: Query, Mode)``: ``Var`` takes the answers of
+    ``Query`` (``member(Var, [c1, ...])`` or ``between(Low, High, Var)``), at most
+    ``NConstants`` of them for ``NExamples*NConstants*Var`` or ``NConstants*Var``."""
+    if not (isinstance(spec, Compound) and spec.name == ":" and len(spec.args) == 2):
+        raise bad("rmode(#(Counts*Var: Query, Mode)) needs a generator Counts*Var: Query", line, text)
+    counts, query = spec.args
+    var = _last_var(counts)
+    nums = _spec_numbers(counts)
+    if var is None or not all(isinstance(n, int) and n > 0 for n in nums):
+        raise bad("rmode(#(Counts*Var: Query, Mode)): Counts*Var must be positive integers times "
+                  "a variable, e.g. 1*5*C", line, text)
+    if isinstance(query, Compound) and query.name == "member" and len(query.args) == 2 \
+            and query.args[0] == var and isinstance(query.args[1], list) and query.args[1]:
+        consts = list(dict.fromkeys(query.args[1]))
+    elif isinstance(query, Compound) and query.name == "between" and len(query.args) == 3 \
+            and query.args[2] == var and all(isinstance(x, int) for x in query.args[:2]) \
+            and query.args[1] - query.args[0] < 10_000:
+        consts = list(range(query.args[0], query.args[1] + 1))
+    else:
+        raise bad("rmode(#(Counts*Var: Query, Mode)): the query is not run (settings are data); "
+                  "relnav reads member(Var, [c1, ...]) and between(Low, High, Var); "
+                  "write the constants as #[c1, ...] instead", line, text)
+    if not consts or any(isinstance(c, (Var, Compound)) for c in consts):
+        raise bad("rmode(#(...)): the generated constants must be atoms or numbers", line, text)
+    if nums:
+        consts = consts[:nums[-1]]
+    return {var.name: tuple(consts)}
+
+
+def _spec_numbers(t: Any) -> list:
+    if isinstance(t, Compound) and t.name == "*" and len(t.args) == 2:
+        return _spec_numbers(t.args[0]) + _spec_numbers(t.args[1])
+    return [] if isinstance(t, Var) else [t]
+
+
+def _last_var(t: Any) -> Var | None:
+    if isinstance(t, Var):
+        return t
+    if isinstance(t, Compound) and t.name == "*" and len(t.args) == 2:
+        return _last_var(t.args[1])
+    return None
 
 
 def _lookahead(t: Compound, s: Settings, bad, line: int, text: str) -> Lookahead:
