@@ -1,8 +1,14 @@
 """Import IndoorGML 1.0.x / 1.1 (OGC 14-005) core + navigation files as relnav worlds.
 
 What is read (namespace-agnostic: elements are matched by local name, so
-``core:``/``navi:`` prefixed files, unprefixed ones and slightly off
-namespaces all work):
+``core:``/``navi:`` prefixed files, other prefixes, a default namespace,
+unprefixed files and the 1.0, 1.1 and 2.0 namespace URIs all work; IndoorGML
+2.0's ``Node``, ``Edge`` and ``DualSpaceLayer`` are read as ``State``,
+``Transition`` and ``SpaceLayer``, ``connectedNodes`` as ``interConnects``, and
+``layer=`` may name a ``ThematicLayer``; references are ``xlink:href="#id"``,
+``"file.gml#id"`` or a bare ``"id"``; boundaries -- ``CellSpaceBoundary``,
+``ConnectionBoundary``, ``CellBoundary`` -- and a transition's duality to one
+are not needed and skipped):
 
 * cells -- ``CellSpace``, ``NavigableSpace``, ``GeneralSpace``,
   ``TransitionSpace``, ``ConnectionSpace``, ``AnchorSpace``,
@@ -10,7 +16,8 @@ namespaces all work):
   navigation attributes ``class``, ``function``, ``usage``, ``duality`` and
   the bounding box of the ``cellSpaceGeometry`` (becomes ``rect/5``);
 * ``State`` nodes -- ``gml:id`` (the relnav place name), ``duality`` (its
-  cell), its own ``class``/``function``/``usage``/``gml:name``/
+  cell; a state without one is the dual of the cell whose ``duality`` names
+  it), its own ``class``/``function``/``usage``/``gml:name``/
   ``gml:description`` (converters often write them on the State, not on the
   cell), ``geometry`` ``gml:Point``/``gml:pos`` (becomes ``pos/3``; a third
   coordinate gives the floor);
@@ -29,8 +36,11 @@ mapping by :class:`LabelMatcher`: an exact match (also without blanks, also
 without a plural ``s``), then the longest mapping key contained as whole
 words; then code numbers (``<class>1000</class>``) as the keys ``"<cell kind>
 <attribute> <code>"`` and ``"<attribute> <code>"`` (a state without a cell
-counts as a ``GeneralSpace``; unknown codes are reported); last the cell kind
-(``transitionspace`` -> ``hPass``, ``connectionspace`` -> ``door``, ...).
+counts as a ``GeneralSpace``; unknown codes are reported; the defaults know
+CityGML's room ``class`` codes on a GeneralSpace, :data:`CITYGML_ROOM_CLASS`);
+last the cell kind (``GeneralSpace`` -> ``ro``, ``TransitionSpace`` -> ``hPass``,
+``ConnectionSpace`` -> ``door``, ``AnchorSpace`` -- the passage to the outside --
+-> ``main``, the goal; ``NonNavigableSpace`` dropped).
 Mapping values are relnav labels, ``"door"`` (the state is a door: it is
 removed and the places it joins get a door between them) or ``"ignore"``
 (the state is dropped).  ``labels=`` entries are added to (and override)
@@ -114,12 +124,24 @@ DEFAULT_LABELS: dict[str, str] = {
     # doors are edges in relnav
     "door": "door", "doorway": "door", "opening": "door", "gate": "door",
     # cell kinds (the last resort)
-    "transitionspace": "hPass", "connectionspace": "door", "anchorspace": "eExit",
+    "transitionspace": "hPass", "connectionspace": "door", "anchorspace": "main",
     "generalspace": "ro", "navigablespace": "ro", "cellspace": "ro", "nonnavigablespace": "ignore",
     # code numbers of class/function/usage ("<cell kind> <attribute> <code>" or
-    # "<attribute> <code>"; a state without a cell counts as a GeneralSpace)
-    "generalspace class 1000": "ro",
+    # "<attribute> <code>"; a state without a cell counts as a GeneralSpace): below
 }
+
+#: CityGML 2.0's code list of a room's ``class`` (SIG3D ``Room_class``), which IndoorGML files
+#: written from CityGML or IFC carry on GeneralSpace cells: every class is a room, but
+#: ``traffic`` (circulation areas), a horizontal passage.
+CITYGML_ROOM_CLASS: dict[str, str] = {
+    "1000": "habitation", "1010": "administration", "1020": "business, trade", "1030": "catering",
+    "1040": "recreation", "1050": "sport", "1060": "culture", "1070": "church institution",
+    "1080": "agriculture, forestry", "1090": "schools, education, research",
+    "1100": "maintenance, waste management", "1110": "healthcare", "1120": "communicating",
+    "1130": "security", "1140": "store", "1150": "industry", "1160": "traffic", "1170": "function",
+}
+DEFAULT_LABELS.update({f"generalspace class {code}": ("hPass" if name == "traffic" else "ro")
+                       for code, name in CITYGML_ROOM_CLASS.items()})
 
 _CELL_KINDS = {"CellSpace", "NavigableSpace", "GeneralSpace", "TransitionSpace", "ConnectionSpace",
                "AnchorSpace", "NonNavigableSpace"}
@@ -137,6 +159,7 @@ class _Cell:
     attrs: dict[str, str]
     line: int | None
     bbox: tuple[float, float, float, float] | None = None
+    duality: str | None = None          # the cell's own duality (its state), as some files give only it
 
 
 @dataclass
@@ -161,6 +184,20 @@ def _local(tag: str) -> str:
     return tag.rsplit("}", 1)[-1]
 
 
+#: IndoorGML 2.0 names of the 1.x dual-space elements (matched in IndoorGML namespaces only:
+#: ``gml:Node``/``gml:Edge`` are GML topology).
+_V2_NAMES = {"Node": "State", "Edge": "Transition", "DualSpaceLayer": "SpaceLayer"}
+
+
+def _kind(el: ET.Element) -> str:
+    """The element's local name, with IndoorGML 2.0's ``Node``/``Edge``/``DualSpaceLayer``
+    read as 1.x's ``State``/``Transition``/``SpaceLayer``."""
+    t = _local(el.tag)
+    if t in _V2_NAMES and "indoorgml" in el.tag.lower():
+        return _V2_NAMES[t]
+    return t
+
+
 def _attr(el: ET.Element, name: str) -> str | None:
     for k, v in el.attrib.items():
         if _local(k) == name:
@@ -173,7 +210,7 @@ def _href(el: ET.Element) -> str | None:
     if h is None:
         return None
     h = h.strip()
-    return h[1:] if h.startswith("#") else h
+    return h.rsplit("#", 1)[1] if "#" in h else h       # "#id", "file.gml#id" or a bare "id"
 
 
 _CAMEL = re.compile(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])|(?<=[A-Za-z])(?=[0-9])")
@@ -360,8 +397,15 @@ def _root_name(root: ET.Element) -> str | None:
     return None
 
 
+def _cell_dual(el) -> str | None:
+    for ch in el:
+        if _local(ch.tag) == "duality":
+            return _href(ch)
+    return None
+
+
 def _layer_states(layer_el):
-    return [el for el in layer_el.iter() if _local(el.tag) == "State"]
+    return [el for el in layer_el.iter() if _kind(el) == "State"]
 
 
 def _state_z(el) -> float | None:
@@ -386,7 +430,7 @@ def _pick_layers(root, layer, source, warn, level_gap):
     when they are storeys (the median z of their states differ by more than
     ``level_gap``), else the first.
     """
-    layers = [(_attr(el, "id"), el) for el in root.iter() if _local(el.tag) == "SpaceLayer"]
+    layers = [(_attr(el, "id"), el) for el in root.iter() if _kind(el) == "SpaceLayer"]
     if not layers:
         return [root]
     if layer is not None:
@@ -394,6 +438,9 @@ def _pick_layers(root, layer, source, warn, level_gap):
             return [el for _, el in layers]
         want = [x.strip() for x in layer.split(",") if x.strip()]
         known = {lid: el for lid, el in layers}
+        for el in root.iter():                     # IndoorGML 2.0: a ThematicLayer's id names its dual layer
+            if _local(el.tag) == "ThematicLayer" and _attr(el, "id") not in known:
+                known[_attr(el, "id")] = el
         missing = [x for x in want if x not in known]
         if missing:
             raise InputError(f"no SpaceLayer with gml:id {missing[0]!r} (layers: {[lid for lid, _ in layers]})",
@@ -402,10 +449,12 @@ def _pick_layers(root, layer, source, warn, level_gap):
     if len(layers) == 1:
         return [layers[0][1]]
     cell_ids = {_attr(el, "id") for el in root.iter() if _local(el.tag) in _CELL_KINDS}
+    cell_duals = {_cell_dual(el) for el in root.iter() if _local(el.tag) in _CELL_KINDS} - {None}
     topo = []
     for lid, el in layers:
         if any(_href(ch) in cell_ids for st in _layer_states(el) for ch in st
-               if _local(ch.tag) == "duality"):
+               if _local(ch.tag) == "duality") or any(_attr(st, "id") in cell_duals
+                                                      for st in _layer_states(el)):
             topo.append((lid, el))
     if not topo:
         topo = layers[:1]
@@ -431,12 +480,13 @@ def _collect(root, graph_roots, lines, source, warn):
     links: list[_Transition] = []
     in_graph = {id(el) for g in graph_roots for el in g.iter()}
     for el in root.iter():
-        t = _local(el.tag)
+        t = _kind(el)
         if t in ("State", "Transition") and id(el) not in in_graph:
             continue
         if t == "InterLayerConnection":
             lid = _attr(el, "id")
-            refs = [h for ch in el if _local(ch.tag) == "interConnects" for h in [_href(ch)] if h]
+            refs = [h for ch in el if _local(ch.tag) in ("interConnects", "connectedNodes")
+                    for h in [_href(ch)] if h]
             links.append(_Transition(lid, refs, [], lines.get(lid) if lid else None))
             continue
         if t in _CELL_KINDS:
@@ -445,10 +495,13 @@ def _collect(root, graph_roots, lines, source, warn):
                 continue
             texts: dict[str, str] = {}
             bbox = None
+            dual = None
             for ch in el:
                 ct = _local(ch.tag)
                 if ct in _TEXT_ATTRS and ch.text and ch.text.strip():
                     texts.setdefault(ct, ch.text.strip())
+                elif ct == "duality" and dual is None:
+                    dual = _href(ch)
                 elif ct == "cellSpaceGeometry":
                     pts = _coords(ch, source, lines.get(cid))
                     if pts:
@@ -457,7 +510,7 @@ def _collect(root, graph_roots, lines, source, warn):
             if cid in cells:
                 warn.add("duplicated gml:id (first kept)", f"{cid} (line {lines.get(cid)})")
                 continue
-            cells[cid] = _Cell(cid, t, texts, lines.get(cid), bbox)
+            cells[cid] = _Cell(cid, t, texts, lines.get(cid), bbox, dual)
         elif t == "State":
             sid = _attr(el, "id")
             if sid is None:
@@ -494,6 +547,14 @@ def _collect(root, graph_roots, lines, source, warn):
                 elif ct == "geometry":
                     coords = _coords(ch, source, lines.get(tid) if tid else None)
             transitions.append(_Transition(tid, refs, coords, lines.get(tid) if tid else None))
+    # a state without a duality of its own is the dual of the cell whose duality names it
+    by_state = {}
+    for c in cells.values():
+        if c.duality:
+            by_state.setdefault(c.duality, c.id)
+    for st in states.values():
+        if st.duality is None and st.id in by_state:
+            st.duality = by_state[st.id]
     # an InterLayerConnection joins two layers that are both read: a passage between them
     transitions += [ln for ln in links if len(ln.refs) == 2 and all(r in states for r in ln.refs)]
     return cells, states, transitions

@@ -1,0 +1,118 @@
+"""IndoorGML conformance, construct by construct, from the documented structure of the standard.
+
+``tests/data/indoorgml/navi_jaxb.gml`` is IndoorGML 1.0 core + navigation in the form JAXB-based
+converters write (prefixes ``ns2`` gml, ``ns3`` xlink, ``ns4`` core, ``ns5`` navigation): an
+``AnchorSpace`` with no label text (the passage to the outside: the goal), ``TransitionSpace``
+corridors without texts, ``GeneralSpace`` rooms labelled only by CityGML room ``class`` codes
+(1010 administration, 1000 habitation, 1160 traffic), a ``ConnectionSpace`` door state, a
+``NonNavigableSpace`` shaft, ``ConnectionBoundary`` and ``CellSpaceBoundary`` boundaries
+(``partialboundedBy``, a transition's ``duality``), a state whose duality is given only on its
+cell's side, ``State/connects`` to its transitions, ``weight``, a bare ``xlink:href`` without
+``#``, one ``SpaceLayer`` per storey and an ``InterLayerConnection`` (``interConnects``,
+``ConnectedLayers``) joining the stair core's two states.
+
+``tests/data/indoorgml/indoorgml2.gml`` has IndoorGML 2.0's structure: the 2.0 namespace as the
+default one, ``ThematicLayer`` with ``PrimalSpaceLayer`` (``CellSpace``, ``CellBoundary``) and
+``DualSpaceLayer`` (``Node``, ``Edge``), a second, virtual (WiFi) thematic layer whose nodes have no
+cells, and an ``InterLayerConnection`` with ``connectedNodes``/``connectedLayers``.
+"""
+import warnings
+from pathlib import Path
+
+import pytest
+
+from relnav.buildings import BuildingImportWarning
+from relnav.buildings.indoorgml import (CITYGML_ROOM_CLASS, LabelMatcher, import_indoorgml, label_mapping,
+                                        parse_indoorgml)
+from relnav.errors import InputError
+from relnav.navigation import LabelPreferencePolicy, navigate
+
+DATA = Path(__file__).parent / "data" / "indoorgml"
+JAXB = DATA / "navi_jaxb.gml"
+V2 = DATA / "indoorgml2.gml"
+
+
+def _clean(path, **kw):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        return import_indoorgml(path, **kw)
+
+
+def test_navi_classes_as_converters_write_them():
+    w = _clean(JAXB)
+    assert w.name == "navi_jaxb"
+    assert w.labels == {
+        "S_A0": "main",        # AnchorSpace, no text: the passage to the outside is the goal
+        "S_C0": "hPass", "S_C1": "hPass",      # TransitionSpace, no text
+        "S_R1": "ro",          # GeneralSpace class 1010 (administration)
+        "S_R2": "hPass",       # class 1160 (traffic), duality only on the cell's side
+        "S_R3": "ro",          # class 1000 (habitation)
+        "S_ST0": "vPass", "S_ST1": "vPass",    # TransitionSpace function Stairs
+    }                          # the ConnectionSpace state S_D1 is a door; the shaft is not a place
+    assert set(w.edges) == {("S_A0", "S_C0"), ("S_C0", "S_R1"), ("S_C0", "S_R2"), ("S_C0", "S_ST0"),
+                            ("S_C1", "S_R3"), ("S_C1", "S_ST1"), ("S_ST0", "S_ST1")}
+    # T5 names S_ST0 by a bare id; the InterLayerConnection joins the two storeys' stair states
+    assert w.floors["S_R3"] == (1,) and w.floors["S_C0"] == (0,)
+    assert w.rects["S_R2"] == (5.0, 7.0, 9.0, 11.0)
+    res = navigate(w, LabelPreferencePolicy(), "S_R3", seed=0)
+    assert res.reached and res.path == ["S_R3", "S_C1", "S_ST1", "S_ST0", "S_C0", "S_A0"]
+
+
+def test_every_citygml_room_class_code_is_known():
+    m = LabelMatcher(label_mapping(None))
+    for code, name in CITYGML_ROOM_CLASS.items():
+        assert m.match([], "GeneralSpace", [("class", code)], use_kind=False) == \
+            ("hPass" if name == "traffic" else "ro"), code
+    # an unknown code is reported with the state, and the cell kind labels it
+    text = JAXB.read_text().replace("<ns5:class>1010</ns5:class>", "<ns5:class>4711</ns5:class>")
+    with pytest.warns(BuildingImportWarning, match=r"unknown class/function/usage codes.*S_R1 class=4711"):
+        w = parse_indoorgml(text, source="x.gml")
+    assert w.labels["S_R1"] == "ro"
+
+
+def test_other_namespace_uris_and_prefixes():
+    text = JAXB.read_text()
+    for core, navi in [("http://www.opengis.net/indoorgml/1.0/core", "http://www.opengis.net/indoorgml/1.0/navigation"),
+                       ("http://www.opengis.net/indoorgml/1.1/core", "http://www.opengis.net/indoorgml/1.1/navigation")]:
+        t = text.replace("http://www.opengis.net/indoorgml/1.0/core", core).replace(
+            "http://www.opengis.net/indoorgml/1.0/navigation", navi)
+        t = t.replace("ns4:", "core:").replace("xmlns:ns4=", "xmlns:core=").replace("ns5:", "navi:").replace(
+            "xmlns:ns5=", "xmlns:navi=")
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            w = parse_indoorgml(t)
+        assert w.labels == _clean(JAXB).labels
+
+
+def test_indoorgml_2_thematic_layers_nodes_and_edges():
+    with pytest.warns(BuildingImportWarning, match=r"several space layers .*using DL_topo, ignoring \['DL_wifi'\]"):
+        w = import_indoorgml(V2)
+    assert w.name == "indoorgml2"
+    assert w.labels == {"N_entr": "main", "N_corr": "hPass", "N_off": "ro", "N_st0": "vPass", "N_st1": "vPass",
+                        "N_corr1": "hPass", "N_lab": "ro"}
+    assert set(w.edges) == {("N_corr", "N_entr"), ("N_corr", "N_off"), ("N_corr", "N_st0"), ("N_st0", "N_st1"),
+                            ("N_corr1", "N_st1"), ("N_corr1", "N_lab")}
+    assert w.floors["N_lab"] == (1,) and w.rects["N_off"] == (0.0, 7.0, 5.0, 11.0)
+    # layer= may name the ThematicLayer (its dual layer is read) or the DualSpaceLayer
+    assert _clean(V2, layer="TL_topo").labels == w.labels
+    assert _clean(V2, layer="DL_topo").labels == w.labels
+    with pytest.raises(InputError, match="no SpaceLayer with gml:id 'TL_none'"):
+        import_indoorgml(V2, layer="TL_none")
+
+
+def test_gml_topology_nodes_are_not_states():
+    """``gml:Node``/``gml:Edge`` (GML topology) are not IndoorGML 2.0's Node/Edge."""
+    text = V2.read_text().replace("</IndoorFeatures>", '<gml:Node gml:id="G1"/><gml:Edge gml:id="G2"/></IndoorFeatures>')
+    with pytest.warns(BuildingImportWarning):
+        w = parse_indoorgml(text)
+    assert "G1" not in w.labels
+
+
+def test_broken_references_name_file_and_id():
+    text = JAXB.read_text().replace('<ns4:connects ns3:href="#S_R1"/>', '<ns4:connects ns3:href="#S_R9"/>')
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = parse_indoorgml(text, source="b.gml")
+    msgs = "\n".join(str(r.message) for r in rec)
+    assert "b.gml: transition repaired from its geometry: 1: T3 (line " in msgs
+    assert "references missing state(s) ['S_R9'] -> S_D1-S_R1" in msgs
+    assert ("S_C0", "S_R1") in w.edges
