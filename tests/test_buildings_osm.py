@@ -324,10 +324,18 @@ def test_areas_inside_corridors_and_stairs_mapped_per_level():
             + _square(41, 50, 0, 0, 10, {"indoor": "corridor", "level": "1"})
             + f"<node id='99' lat='{lat0 + 2 / mlat:.8f}' lon='{lon0 + 10 / mlon:.8f}'>"
               "<tag k='door' v='yes'/><tag k='level' v='0;1'/></node>")
-    w = _quiet(parse_osm, _osm(body), goal="w10")
-    assert ("w10", "w20") in w.edges                     # the area lies inside the corridor
-    assert ("w30", "w40") in w.edges                     # stairs of level 0 under stairs of level 1
-    assert ("w10", "w30") in w.edges and ("w40", "w50") in w.edges   # the door with level=0;1
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = parse_osm(_osm(body), goal="w10", start="w40", source="s.osm")
+    # the area lies inside the corridor: cut out of it (the corridor is four rectangles around it)
+    # and joined, without a door, to the piece sharing the longest wall with it
+    assert [p for p in w.labels if p.startswith("w10")] == ["w10", "w10_2", "w10_3", "w10_4"]
+    assert [e for e in w.edges if "w20" in e] == [("w10", "w20")]
+    # stairs of level 0 under stairs of level 1: one place on both levels, as drive needs
+    assert "w40" not in w.labels and w.floors["w30"] == (0, 1) and w.start == "w30"
+    assert ("s.osm: vertical passage mapped once per level (one place on all its levels): 1: w30 + w40 -> w30"
+            in [str(r.message) for r in rec])
+    assert ("w10_2", "w30") in w.edges and ("w30", "w50") in w.edges   # the door with level=0;1
+    assert geometry_problems(w, overlaps=True) == []
 
 
 def test_rotated_building_is_aligned_for_the_simulator():
@@ -519,7 +527,7 @@ def test_multipolygon_with_tagged_outer_way_and_a_room_as_inner_ring():
             "<tag k='entrance' v='no'/></node>"
             "<relation id='3'><member type='way' ref='10' role='outer'/><member type='way' ref='20' role='inner'/>"
             "<tag k='type' v='multipolygon'/><tag k='indoor' v='area'/><tag k='level' v='0'/></relation>")
-    with pytest.warns(BuildingImportWarning, match="outline is not a rectangle .*: r3 -> r3, r3_2, r3_3, r3_4"):
+    with pytest.warns(BuildingImportWarning, match="outline split into rectangles .*: r3 -> r3, r3_2, r3_3, r3_4"):
         w = parse_osm(_osm(body), goal="r3")
     # w10 is the relation's outer ring, not a place; the hall around the room is four rectangles
     assert sorted(w.labels) == ["r3", "r3_2", "r3_3", "r3_4", "w20"]

@@ -112,7 +112,7 @@ def test_level_values_as_mappers_write_them(value, levels):
 def test_l_shaped_corridor_is_split_into_touching_rectangles():
     w, msgs = _import()
     corr = _way(indoor="corridor", level="0")
-    assert f"outline is not a rectangle (split into places joined without doors): 1: {corr} -> {corr}, " \
+    assert f"outline split into rectangles (places joined without doors): 1: {corr} -> {corr}, " \
            f"{corr}_2" in msgs
     body, arm = w.rects[corr], w.rects[corr + "_2"]
     assert (body[2] - body[0], body[3] - body[1]) == pytest.approx((20, 3), abs=0.02)

@@ -129,6 +129,51 @@ def with_goals(world: World, goal: str | Iterable[str] | None) -> World:
     return replace(world, labels=mark_goals(world.labels, goal, world.goal_label, source=world.source))
 
 
+def stacked_groups(pairs: Iterable[tuple[str, str]], key=None) -> list[list[str]]:
+    """The connected groups of the ``pairs`` (union-find), each sorted by ``key``
+    (default: the name); groups of one are left out."""
+    parent: dict[str, str] = {}
+
+    def find(x):
+        while parent.setdefault(x, x) != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+    for a, b in pairs:
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)
+    groups: dict[str, list[str]] = {}
+    for x in list(parent):
+        groups.setdefault(find(x), []).append(x)
+    return sorted((sorted(v, key=key) for v in groups.values() if len(v) > 1), key=lambda v: v[0])
+
+
+def merge_places(g: nx.Graph, groups: Iterable[list[str]]) -> dict[str, str]:
+    """Contract each group of nodes of ``g`` into its first node, in place: the first keeps
+    its attributes, its ``floor`` becomes the union of the group's floors, the others'
+    edges are moved to it.  Returns ``{merged node: kept node}``.
+
+    The importers use it for a vertical passage mapped once per storey (a stair cell per
+    level, joined from level to level): one place on all its floors, as a world describes a
+    staircase, and as ``relnav drive`` needs (a door joins two places on a common floor).
+    """
+    alias: dict[str, str] = {}
+    for group in groups:
+        keep, rest = group[0], group[1:]
+        floors = set(g.nodes[keep].get("floor") or ())
+        for other in rest:
+            floors |= set(g.nodes[other].get("floor") or ())
+            for n in list(g.neighbors(other)):
+                if n != keep and n not in rest:
+                    g.add_edge(keep, n)
+            g.remove_node(other)
+            alias[other] = keep
+        if floors:
+            g.nodes[keep]["floor"] = sorted(floors)
+    return alias
+
+
 def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = None,
                   goal: str | Iterable[str] | None = None) -> World:
     """A World from a networkx graph with node attribute ``label`` (see the module docstring).

@@ -67,8 +67,10 @@ turns these reports into errors.
 **Open spaces.**  Corridors, areas and halls that share at least
 ``open_wall`` metres of boundary, or where one's centroid lies inside the
 other, on a common level, are joined without a door (no wall between them).
-Vertical passages mapped once per level are joined to the vertical passage
-whose outline overlaps theirs on the level above.
+A vertical passage mapped once per level (a stair outline on each level,
+overlapping the one on the level above) is one place on all those levels,
+named after its lowest outline (reported; ``goal=``/``start=`` may name any of
+them).
 
 **Goal.**  ``goal=`` names goal places (``w123``, ``way/123``, ``123``,
 ``r5``, ``relation/5``); without it the outlines that ``entrance=*`` nodes
@@ -94,7 +96,9 @@ thinner than :data:`MIN_PART` -- niches -- left out) and each tile is a place:
 ``w12`` (the largest), ``w12_2``, ``w12_3``, ... with the outline's label and
 levels, joined to each other without doors where they touch (reported once
 per outline).  Inner rings are cut out when another outline of a common level
-lies in them (a room in a hall), not when nothing does (a pillar, a shaft).  A
+lies in them (a room in a hall), not when nothing does (a pillar, a shaft);
+so are outlines mapped inside another one without an inner ring (an
+``indoor=area`` inside a corridor).  A
 door joins the pieces of its two outlines that touch next to it; ``goal=``,
 ``start=`` and entrances name the outline (every piece is a goal; the start
 is the first piece).  An outline with slanted or curved walls keeps its
@@ -120,7 +124,7 @@ from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, BuildingImportWarning, WarningCollector
 from . import xmlsafe
 from .geometry import axis_share, overlap, rect_partition, rects_connected, shared_length, touch
-from .graphio import goal_ids, world_from_nx
+from .graphio import goal_ids, merge_places, stacked_groups, world_from_nx
 from .indoorgml import LabelMatcher, label_mapping
 
 __all__ = ["OSM_LABELS", "OsmData", "import_osm", "parse_osm", "parse_levels", "read_osm",
@@ -618,8 +622,6 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
         g.add_edge(*_part_pair(outlines[i], outlines[j], pt))
     for a, b in _open_links(outlines, tolerance, open_wall):
         g.add_edge(*_part_pair(a, b, None))
-    for a, b in _stacked_passages(outlines):
-        g.add_edge(a.place, b.place)
     by_place = {o.place: o for o in outlines}
     labels_of = {o.place: o.label for o in outlines}
     if goal_ids(goal):
@@ -648,6 +650,17 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
                 attrs["x"], attrs["y"] = round(c[0], 3), round(c[1], 3)
             g.nodes[n].update(attrs)
     _place_elevators(elevators, outlines, g, has_levels, warn)
+    lowest = {o.place: (min(o.levels or {0}), o.place) for o in outlines}
+    groups = stacked_groups(((a.place, b.place) for a, b in _stacked_passages(outlines)), key=lowest.get)
+    for group in groups:
+        if any(g.nodes[p]["label"] == goal_label for p in group):
+            g.nodes[group[0]]["label"] = goal_label
+    alias = merge_places(g, groups)
+    if alias:
+        warn.add("vertical passage mapped once per level (one place on all its levels)",
+                 "; ".join(f"{' + '.join(gr)} -> {gr[0]}" for gr in groups))
+    if start in alias:
+        start = alias[start]
     g.graph.update(name=name or _building_name(osm) or default_name, goal_label=goal_label)
     if start is not None:
         g.graph["start"] = start
@@ -1112,7 +1125,8 @@ def _parts(outlines, snap, warn) -> None:
     outline (at least :data:`AXIS_SHARE` of its boundary along x or y) is tiled by
     :func:`~relnav.buildings.geometry.rect_partition`, cutting out the inner rings that
     another outline of a common level lies in (a room in a hall; a pillar or a shaft no
-    place lies in is not cut out); any other outline gets its bounding box.
+    place lies in is not cut out) and the outlines mapped inside it (an area inside a
+    corridor); any other outline gets its bounding box.
     """
     sx = _snap([x for o in outlines for ring in o.xy for x, _ in ring], snap)
     sy = _snap([y for o in outlines for ring in o.xy for _, y in ring], snap)
@@ -1121,8 +1135,9 @@ def _parts(outlines, snap, warn) -> None:
         parts: list = []
         if axis_share(o.xy, snap) >= AXIS_SHARE:
             outer = [[(sx[x], sy[y]) for x, y in ring] for ring in o.outer_xy]
-            inner = [[(sx[x], sy[y]) for x, y in ring] for ring in o.xy[len(o.outer_xy):]
-                     if _hole_holds_a_place(ring, o, outlines)]
+            holes = [ring for ring in o.xy[len(o.outer_xy):] if _hole_holds_a_place(ring, o, outlines)]
+            holes += [ring for q in _contained(o, outlines, snap) for ring in q.outer_xy]
+            inner = [[(sx[x], sy[y]) for x, y in ring] for ring in holes]
             parts = rect_partition(outer, inner, min_side=MIN_PART)
         if not parts and box[2] > box[0] and box[3] > box[1]:
             parts = [box]
@@ -1131,11 +1146,29 @@ def _parts(outlines, snap, warn) -> None:
         o.parts = [tuple(round(v, 3) for v in r) for r in parts]
         o.names = [o.place] + [f"{o.place}_{k}" for k in range(2, len(o.parts) + 1)]
         if len(o.parts) > 1:
-            warn.add("outline is not a rectangle (split into places joined without doors)",
+            warn.add("outline split into rectangles (places joined without doors)",
                      f"{o.place} -> {', '.join(o.names)}")
             if not rects_connected(o.parts):
                 warn.add("outline in separate pieces (pieces without a door of their own are unreachable)",
                          f"{o.place} ({o.what}, line {o.line})")
+
+
+def _contained(o: _Outline, outlines, snap) -> list[_Outline]:
+    """The outlines of a common level that lie inside ``o`` (an area mapped inside a corridor,
+    a closet inside a room): their boxes within ``o``'s, their centroids inside ``o``."""
+    b = o.box
+    out = []
+    for q in outlines:
+        if q is o or not _common_level(o, q):
+            continue
+        qb = q.box
+        if not (qb[0] >= b[0] - snap and qb[1] >= b[1] - snap and qb[2] <= b[2] + snap and qb[3] <= b[3] + snap):
+            continue
+        if _box_area(qb) >= _box_area(b) - 1e-9:
+            continue
+        if _in_outline(_centroid(q), o):
+            out.append(q)
+    return out
 
 
 def _hole_holds_a_place(ring, o: _Outline, outlines) -> bool:
