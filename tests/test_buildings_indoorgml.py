@@ -243,18 +243,21 @@ def test_converter_file_state_usage_codes_spellings_and_storey_layers():
         "ST_F1_corr": "hPass",   # State function "horizontal_passage"
         "ST_F1_201": "ro",       # State usage "Guest-Room"
         "ST_F1_202": "ro",       # State usage code 1010, cell name "Room 202"
-        "ST_F1_stair": "vPass",  # cell function "vertical_passage"
-        "ST_F1_lift": "vPass",   # State class "VERTICAL-PASSAGE"
         "ST_F1_link": "hPass",   # unknown function code: the TransitionSpace kind
         "ST_F1_exit": "eExit",   # State usage "EmergencyExit"
     }
     assert "ST_F0_d101" not in w.labels and ("ST_F0_101", "ST_F0_corr") in w.edges   # the door state
-    # the storeys' layers are joined by the InterLayerConnections of the stairs and the lift
-    assert ("ST_F0_stair", "ST_F1_stair") in w.edges and ("ST_F0_lift", "ST_F1_lift") in w.edges
+    # the storeys' layers are joined by the InterLayerConnections of the stairs and the lift; each
+    # of them, a state per storey (ST_F1_stair: cell function "vertical_passage", ST_F1_lift: State
+    # class "VERTICAL-PASSAGE"), is one place on both floors
+    assert w.floors["ST_F0_stair"] == w.floors["ST_F0_lift"] == (0, 1)
+    assert ("ST_F0_stair", "ST_F1_corr") in w.edges and ("ST_F0_lift", "ST_F1_202") in w.edges
     assert not any("ST_AP1" in e for e in w.edges)
     assert {p for p, f in w.floors.items() if f == (1,)} == {p for p in w.labels if p.startswith("ST_F1")}
+    with pytest.warns(BuildingImportWarning):
+        assert import_indoorgml(DATA / "converter.gml", start="ST_F1_lift").start == "ST_F0_lift"
     assert w.rects["ST_F1_201"] == (0.0, 7.0, 5.0, 11.0)        # bounding box of the 3-D solid
-    assert nx.shortest_path_length(w.graph(), "ST_F1_201", "ST_F0_hall") == 5
+    assert nx.shortest_path_length(w.graph(), "ST_F1_201", "ST_F0_hall") == 4     # the stairs: one place
     res = navigate(w, LabelPreferencePolicy(), "ST_F1_201", seed=0)
     assert res.reached and res.path[-1] == "ST_F0_hall"
     with warnings.catch_warnings():
@@ -276,7 +279,7 @@ def test_storey_layers_without_distinct_heights_read_the_first():
     with pytest.warns(BuildingImportWarning) as rec:
         w_all = parse_indoorgml(text, layer="all")
     assert any("unknown class/function/usage codes" in str(r.message) for r in rec)
-    assert "ST_AP1" in w_all.labels and ("ST_F0_stair", "ST_F1_stair") in w_all.edges
+    assert "ST_AP1" in w_all.labels and ("ST_F0_stair", "ST_F1_stair") in w_all.edges   # one level: not merged
 
 
 def test_hall_is_a_corridor_and_goal_or_labels_name_the_goal():

@@ -47,15 +47,17 @@ def test_navi_classes_as_converters_write_them():
         "S_R1": "ro",          # GeneralSpace class 1010 (administration)
         "S_R2": "hPass",       # class 1160 (traffic), duality only on the cell's side
         "S_R3": "ro",          # class 1000 (habitation)
-        "S_ST0": "vPass", "S_ST1": "vPass",    # TransitionSpace function Stairs
+        "S_ST0": "vPass",      # TransitionSpace function Stairs, on both storeys (S_ST1 is its upper state)
     }                          # the ConnectionSpace state S_D1 is a door; the shaft is not a place
     assert set(w.edges) == {("S_A0", "S_C0"), ("S_C0", "S_R1"), ("S_C0", "S_R2"), ("S_C0", "S_ST0"),
-                            ("S_C1", "S_R3"), ("S_C1", "S_ST1"), ("S_ST0", "S_ST1")}
+                            ("S_C1", "S_R3"), ("S_C1", "S_ST0")}
     # T5 names S_ST0 by a bare id; the InterLayerConnection joins the two storeys' stair states
-    assert w.floors["S_R3"] == (1,) and w.floors["S_C0"] == (0,)
+    assert w.floors["S_R3"] == (1,) and w.floors["S_C0"] == (0,) and w.floors["S_ST0"] == (0, 1)
     assert w.rects["S_R2"] == (5.0, 7.0, 9.0, 11.0)
+    assert import_indoorgml(JAXB, start="S_ST1", goal="C_ST1").start == "S_ST0"       # the upper state's ids
+    assert import_indoorgml(JAXB, goal="S_ST1").labels["S_ST0"] == "main"
     res = navigate(w, LabelPreferencePolicy(), "S_R3", seed=0)
-    assert res.reached and res.path == ["S_R3", "S_C1", "S_ST1", "S_ST0", "S_C0", "S_A0"]
+    assert res.reached and res.path == ["S_R3", "S_C1", "S_ST0", "S_C0", "S_A0"]
 
 
 def test_every_citygml_room_class_code_is_known():
@@ -88,10 +90,10 @@ def test_indoorgml_2_thematic_layers_nodes_and_edges():
     with pytest.warns(BuildingImportWarning, match=r"several space layers .*using DL_topo, ignoring \['DL_wifi'\]"):
         w = import_indoorgml(V2)
     assert w.name == "indoorgml2"
-    assert w.labels == {"N_entr": "main", "N_corr": "hPass", "N_off": "ro", "N_st0": "vPass", "N_st1": "vPass",
-                        "N_corr1": "hPass", "N_lab": "ro"}
-    assert set(w.edges) == {("N_corr", "N_entr"), ("N_corr", "N_off"), ("N_corr", "N_st0"), ("N_st0", "N_st1"),
-                            ("N_corr1", "N_st1"), ("N_corr1", "N_lab")}
+    assert w.labels == {"N_entr": "main", "N_corr": "hPass", "N_off": "ro", "N_st0": "vPass",
+                        "N_corr1": "hPass", "N_lab": "ro"}      # N_st1: the stairs' upper node
+    assert set(w.edges) == {("N_corr", "N_entr"), ("N_corr", "N_off"), ("N_corr", "N_st0"),
+                            ("N_corr1", "N_st0"), ("N_corr1", "N_lab")}
     assert w.floors["N_lab"] == (1,) and w.rects["N_off"] == (0.0, 7.0, 5.0, 11.0)
     # layer= may name the ThematicLayer (its dual layer is read) or the DualSpaceLayer
     assert _clean(V2, layer="TL_topo").labels == w.labels
@@ -116,3 +118,18 @@ def test_broken_references_name_file_and_id():
     assert "b.gml: transition repaired from its geometry: 1: T3 (line " in msgs
     assert "references missing state(s) ['S_R9'] -> S_D1-S_R1" in msgs
     assert ("S_C0", "S_R1") in w.edges
+
+
+@pytest.mark.parametrize("name,start", [("navi_jaxb", "S_R3"), ("indoorgml2", "N_lab"),
+                                        ("converter", "ST_F1_201"), ("clean", "S_r3")])
+def test_import_then_navigate_and_drive(tmp_path, capsys, name, start):
+    """Multi-storey files, a stair cell per storey: the import is one that relnav drive runs."""
+    from relnav.cli import main
+
+    out = tmp_path / f"{name}.pl"
+    assert main(["import", "indoorgml", str(DATA / f"{name}.gml"), "--out", str(out)]) == 0
+    assert main(["navigate", str(out), "--policy", "builtin:label-preference", "--start", start]) == 0
+    assert "reached the goal" in capsys.readouterr().out
+    assert main(["drive", str(out), "--policy", "builtin:label-preference", "--start", start,
+                 "--backend", "kinematic"]) == 0
+    assert "reached the goal" in capsys.readouterr().out

@@ -79,7 +79,12 @@ with a warning naming the layers left out.
 Floors (only when states carry a z coordinate): the z values of the
 non-vertical states are clustered into levels (a gap larger than
 ``level_gap`` starts a new level), numbered 0, 1, ... from the lowest; a
-vertical passage is on its own level and on its neighbours' levels.
+vertical passage is on its own level and on its neighbours' levels.  A
+vertical passage with a state per storey (a stair cell on each storey, joined
+by transitions or InterLayerConnections, the cells overlapping in plan) is
+one place on all those floors, named after its lowest state (as a world
+describes a staircase, and as ``relnav drive`` needs: a door joins two places
+on a common floor); ``goal=``/``start=`` may name any of its states.
 
 DTDs and entity declarations are refused (no entity expansion).
 """
@@ -99,7 +104,8 @@ from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, WarningCollector
 from . import xmlsafe
-from .graphio import goal_ids, mark_goals
+from .geometry import overlap
+from .graphio import goal_ids, mark_goals, merge_places, stacked_groups
 
 #: Default mapping from normalised class/function/usage/name texts to labels.
 DEFAULT_LABELS: dict[str, str] = {
@@ -701,14 +707,26 @@ def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, so
         for i in range(len(nb)):
             for j in range(i + 1, len(nb)):
                 g.add_edge(nb[i], nb[j])
+    by_dual = {c.id: c for c in cells.values()}
+    rects = {}
+    for p in g.nodes:
+        c = by_dual.get(states[p].duality) if states[p].duality else None
+        if c is not None and c.bbox is not None and c.bbox[2] > c.bbox[0] and c.bbox[3] > c.bbox[1]:
+            rects[p] = c.bbox
+    floors = _floors(g, states, {p: place_label[p] for p in g.nodes}, level_gap)
+    merged = _merge_stacked(g, place_label, floors, rects)
     places = sorted(g.nodes)
     for p in places:
         if g.degree(p) == 0:
             warn.add("place without any transition", f"{p} (line {states[p].line})")
     labels = {p: place_label[p] for p in places}
     aliases = {s.duality: s.id for s in states.values() if s.duality and s.id in labels}
+    for gone, kept in merged.items():
+        aliases[gone] = kept
+        if states[gone].duality:
+            aliases[states[gone].duality] = kept
     for gid in goal_ids(goal):
-        if gid in states and gid not in labels:
+        if gid in states and gid not in labels and gid not in merged:
             raise InputError(f"goal {gid!r} is a {place_label[gid]} state, not a place", path=source)
     labels = mark_goals(labels, goal, goal_label, aliases=aliases, source=source)
     goals = [p for p in places if labels[p] == goal_label]
@@ -723,17 +741,39 @@ def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, so
         if bad:
             warn.add(f"places that cannot reach a {goal_label} place", ", ".join(bad))
     coords = {p: (states[p].pos[0], states[p].pos[1]) for p in places if states[p].pos is not None}
-    by_dual = {c.id: c for c in cells.values()}
-    rects = {}
-    for p in places:
-        c = by_dual.get(states[p].duality) if states[p].duality else None
-        if c is not None and c.bbox is not None and c.bbox[2] > c.bbox[0] and c.bbox[3] > c.bbox[1]:
-            rects[p] = c.bbox
-    floors = _floors(g, states, labels, level_gap)
+    rects = {p: r for p, r in rects.items() if p in labels}
+    floors = {p: f for p, f in floors.items() if p in labels}
+    start = merged.get(start, start)
     if start is not None and start not in labels:
         raise InputError(f"start {start!r} is not a state of the file", path=source)
     return World(name=name, labels=labels, edges=tuple(g.edges), floors=floors, coords=coords,
                  rects=rects, start=start, goal_label=goal_label, source=source)
+
+
+def _merge_stacked(g, place_label, floors, rects) -> dict[str, str]:
+    """Vertical passages joined from storey to storey (one stair cell per storey) whose
+    cells overlap in plan: one place on all their floors (:func:`~relnav.buildings.graphio.merge_places`),
+    named after the lowest; ``floors`` is updated.  Returns ``{merged state: kept state}``."""
+    pairs = []
+    for a, b in g.edges:
+        if place_label[a] != "vPass" or place_label[b] != "vPass":
+            continue
+        fa, fb = set(floors.get(a, ())), set(floors.get(b, ()))
+        if not fa or not fb or fa & fb:
+            continue
+        if a in rects and b in rects and not overlap(rects[a], rects[b]):
+            continue
+        pairs.append((a, b))
+    if not pairs:
+        return {}
+    groups = stacked_groups(pairs, key=lambda p: (min(floors[p]), p))
+    for n in g.nodes:
+        if n in floors:
+            g.nodes[n]["floor"] = floors[n]
+    alias = merge_places(g, groups)
+    for gr in groups:
+        floors[gr[0]] = tuple(g.nodes[gr[0]]["floor"])
+    return alias
 
 
 def _floors(g, states, labels, gap) -> dict[str, tuple[int, ...]]:
