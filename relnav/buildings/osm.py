@@ -69,8 +69,7 @@ turns these reports into errors.
 other, on a common level, are joined without a door (no wall between them).
 A vertical passage mapped once per level (a stair outline on each level,
 overlapping the one on the level above) is one place on all those levels,
-named after its lowest outline (reported; ``goal=``/``start=`` may name any of
-them).
+named after its lowest outline (``goal=``/``start=`` may name any of them).
 
 **Goal.**  ``goal=`` names goal places (``w123``, ``way/123``, ``123``,
 ``r5``, ``relation/5``); without it the outlines that ``entrance=*`` nodes
@@ -656,9 +655,6 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
         if any(g.nodes[p]["label"] == goal_label for p in group):
             g.nodes[group[0]]["label"] = goal_label
     alias = merge_places(g, groups)
-    if alias:
-        warn.add("vertical passage mapped once per level (one place on all its levels)",
-                 "; ".join(f"{' + '.join(gr)} -> {gr[0]}" for gr in groups))
     if start in alias:
         start = alias[start]
     g.graph.update(name=name or _building_name(osm) or default_name, goal_label=goal_label)
@@ -1130,13 +1126,19 @@ def _parts(outlines, snap, warn) -> None:
     """
     sx = _snap([x for o in outlines for ring in o.xy for x, _ in ring], snap)
     sy = _snap([y for o in outlines for ring in o.xy for _, y in ring], snap)
+    grid = _Grid(10.0)
+    for i, o in enumerate(outlines):
+        grid.add(i, o.box)
+
+    def near(box):
+        return [outlines[i] for i in sorted(grid.near(box))]
     for o in outlines:
         box = (sx[o.box[0]], sy[o.box[1]], sx[o.box[2]], sy[o.box[3]])
         parts: list = []
         if axis_share(o.xy, snap) >= AXIS_SHARE:
             outer = [[(sx[x], sy[y]) for x, y in ring] for ring in o.outer_xy]
-            holes = [ring for ring in o.xy[len(o.outer_xy):] if _hole_holds_a_place(ring, o, outlines)]
-            holes += [ring for q in _contained(o, outlines, snap) for ring in q.outer_xy]
+            holes = [ring for ring in o.xy[len(o.outer_xy):] if _hole_holds_a_place(ring, o, near)]
+            holes += [ring for q in _contained(o, near(o.box), snap) for ring in q.outer_xy]
             inner = [[(sx[x], sy[y]) for x, y in ring] for ring in holes]
             parts = rect_partition(outer, inner, min_side=MIN_PART)
         if not parts and box[2] > box[0] and box[3] > box[1]:
@@ -1159,10 +1161,10 @@ def _contained(o: _Outline, outlines, snap) -> list[_Outline]:
     b = o.box
     out = []
     for q in outlines:
-        if q is o or not _common_level(o, q):
-            continue
         qb = q.box
         if not (qb[0] >= b[0] - snap and qb[1] >= b[1] - snap and qb[2] <= b[2] + snap and qb[3] <= b[3] + snap):
+            continue
+        if q is o or not _common_level(o, q):
             continue
         if _box_area(qb) >= _box_area(b) - 1e-9:
             continue
@@ -1171,10 +1173,10 @@ def _contained(o: _Outline, outlines, snap) -> list[_Outline]:
     return out
 
 
-def _hole_holds_a_place(ring, o: _Outline, outlines) -> bool:
+def _hole_holds_a_place(ring, o: _Outline, near) -> bool:
     xs, ys = [x for x, _ in ring], [y for _, y in ring]
     hole = (min(xs), min(ys), max(xs), max(ys))
-    return any(q is not o and _common_level(o, q) and overlap(hole, q.box, 0.01) for q in outlines)
+    return any(q is not o and overlap(hole, q.box, 0.01) and _common_level(o, q) for q in near(hole))
 
 
 def _rect_dist(pt, r) -> float:
