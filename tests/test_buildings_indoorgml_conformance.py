@@ -11,6 +11,10 @@ cell's side, ``State/connects`` to its transitions, ``weight``, a bare ``xlink:h
 ``#``, one ``SpaceLayer`` per storey and an ``InterLayerConnection`` (``interConnects``,
 ``ConnectedLayers``) joining the stair core's two states.
 
+``tests/data/indoorgml/l_corridor.gml`` is IndoorGML 1.0 with an L-shaped corridor (a 3-D solid:
+its floor face is its plan) and rooms in its notch, the spaces separated by 0.2 m walls as IFC
+spaces are.
+
 ``tests/data/indoorgml/indoorgml2.gml`` has IndoorGML 2.0's structure: the 2.0 namespace as the
 default one, ``ThematicLayer`` with ``PrimalSpaceLayer`` (``CellSpace``, ``CellBoundary``) and
 ``DualSpaceLayer`` (``Node``, ``Edge``), a second, virtual (WiFi) thematic layer whose nodes have no
@@ -102,6 +106,25 @@ def test_indoorgml_2_thematic_layers_nodes_and_edges():
         import_indoorgml(V2, layer="TL_none")
 
 
+def test_l_shaped_cell_is_split_and_walls_are_closed():
+    from relnav.buildings import geometry_problems
+
+    with pytest.warns(BuildingImportWarning, match=r"cell split into rectangles .*: 1: S_corr -> S_corr, S_corr_2"):
+        w = import_indoorgml(DATA / "l_corridor.gml")
+    assert w.labels["S_corr"] == w.labels["S_corr_2"] == "hPass"
+    assert w.rects["S_corr"] == (-0.2, 0.0, 20.0, 3.0) and w.rects["S_corr_2"] == (-0.2, 3.0, 3.0, 12.0)
+    # the rooms' edges 0.2 m from the corridor's (a wall) are snapped onto them
+    assert w.rects["S_r1"] == (3.0, 3.0, 10.0, 8.0) and w.rects["S_r3"][2] == -0.2
+    # each transition goes to the piece it shares the longest wall with; the door state S_d1 is a door
+    assert set(w.edges) == {("S_corr", "S_corr_2"), ("S_corr", "S_entr"), ("S_corr", "S_r1"),
+                            ("S_corr", "S_r2"), ("S_corr_2", "S_r3")}
+    assert "S_corr" not in w.coords                     # its state's point lies in the arm: no pos/3
+    assert geometry_problems(w, overlaps=True) == []
+    # without the split, the corridor's bounding box covers the rooms in its notch
+    from relnav.buildings.geometry import overlap
+    assert overlap((-0.2, 0.0, 20.0, 12.0), w.rects["S_r1"])
+
+
 def test_gml_topology_nodes_are_not_states():
     """``gml:Node``/``gml:Edge`` (GML topology) are not IndoorGML 2.0's Node/Edge."""
     text = V2.read_text().replace("</IndoorFeatures>", '<gml:Node gml:id="G1"/><gml:Edge gml:id="G2"/></IndoorFeatures>')
@@ -121,7 +144,7 @@ def test_broken_references_name_file_and_id():
 
 
 @pytest.mark.parametrize("name,start", [("navi_jaxb", "S_R3"), ("indoorgml2", "N_lab"),
-                                        ("converter", "ST_F1_201"), ("clean", "S_r3")])
+                                        ("converter", "ST_F1_201"), ("clean", "S_r3"), ("l_corridor", "S_r3")])
 def test_import_then_navigate_and_drive(tmp_path, capsys, name, start):
     """Multi-storey files, a stair cell per storey: the import is one that relnav drive runs."""
     from relnav.cli import main

@@ -67,6 +67,9 @@ def geometry_problems(world: World, *, overlaps: bool = False, tol: float = 1e-6
 
 Point = tuple[float, float]
 MAX_CELLS = 4000      #: a polygon cut into more cells than this is not partitioned (rect_partition -> [])
+SNAP_MIN, SNAP_MAX = 0.05, 0.5   #: metres: importers snap edges closer than their tolerance, clamped to these
+AXIS_SHARE = 0.9      #: an outline with this share of its boundary along x or y is rectilinear
+MIN_PART = 1.0        #: metres: a thinner piece of a split outline (a niche) is left out
 
 
 def axis_share(rings: list[list[Point]], tol: float) -> float:
@@ -176,3 +179,28 @@ def shared_length(a: Rect, b: Rect, tol: float = 1e-6) -> float:
     ox = min(a[2], b[2]) - max(a[0], b[0])
     oy = min(a[3], b[3]) - max(a[1], b[1])
     return max(ox, oy)
+
+
+def snap_map(values, snap: float) -> dict[float, float]:
+    """Each value to the smallest value of its cluster (sorted values closer than ``snap``
+    to the cluster's first one), rounded to mm: edges of rectangles on both sides of a
+    wall thinner than ``snap`` meet."""
+    out: dict[float, float] = {}
+    anchor = None
+    for v in sorted(set(values)):
+        if anchor is None or v - anchor > snap:
+            anchor = v
+        out[v] = round(anchor, 3)
+    return out
+
+
+def best_pair(parts_a: list[Rect], parts_b: list[Rect]) -> tuple[int, int] | None:
+    """The indices of the pieces of two split places that share the longest wall, or
+    None when no piece of one touches a piece of the other."""
+    best, key = None, 0.0
+    for i, ra in enumerate(parts_a):
+        for j, rb in enumerate(parts_b):
+            length = shared_length(ra, rb)
+            if length > key + 1e-9:
+                best, key = (i, j), length
+    return best

@@ -14,7 +14,14 @@ are not needed and skipped):
   ``TransitionSpace``, ``ConnectionSpace``, ``AnchorSpace``,
   ``NonNavigableSpace``: ``gml:id``, ``gml:name``, ``gml:description``, the
   navigation attributes ``class``, ``function``, ``usage``, ``duality`` and
-  the bounding box of the ``cellSpaceGeometry`` (becomes ``rect/5``);
+  the ``cellSpaceGeometry``: its bounding box becomes ``rect/5`` (edges closer
+  than ``tolerance``, clamped to 5 cm .. 0.5 m, snapped together: spaces on
+  both sides of a wall touch), and a cell whose floor plan (a 2-D polygon, or
+  a solid's lowest horizontal face) is rectilinear but not a rectangle -- an
+  L-shaped corridor -- is tiled by rectangles, one place per tile (``S``,
+  ``S_2``, ... with the state's label and floors, joined without doors; each
+  transition goes to the tile sharing the longest wall with its other place;
+  reported);
 * ``State`` nodes -- ``gml:id`` (the relnav place name), ``duality`` (its
   cell; a state without one is the dual of the cell whose ``duality`` names
   it), its own ``class``/``function``/``usage``/``gml:name``/
@@ -104,7 +111,8 @@ from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, WarningCollector
 from . import xmlsafe
-from .geometry import overlap
+from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, best_pair, overlap, rect_partition,
+                       snap_map, touch)
 from .graphio import goal_ids, mark_goals, merge_places, stacked_groups
 
 #: Default mapping from normalised class/function/usage/name texts to labels.
@@ -166,6 +174,7 @@ class _Cell:
     line: int | None
     bbox: tuple[float, float, float, float] | None = None
     duality: str | None = None          # the cell's own duality (its state), as some files give only it
+    plan: list = field(default_factory=list)   # the floor plan's outer rings (x, y), closed
 
 
 @dataclass
@@ -264,6 +273,30 @@ def _coords(el: ET.Element, source, line) -> list[tuple[float, ...]]:
                                  path=source, line=line)
             pts.extend(tuple(v[i:i + d]) for i in range(0, len(v), d))
     return pts
+
+
+def _footprint(geom: ET.Element, source, line) -> list[list[tuple[float, float]]]:
+    """The floor plan of a cell geometry: the exteriors of its polygons (a 2-D geometry) or
+    of a solid's horizontal faces at its lowest height (the floor), as closed (x, y) rings."""
+    faces = []
+    for poly in geom.iter():
+        if _local(poly.tag) != "Polygon":
+            continue
+        ext = next((c for c in poly if _local(c.tag) == "exterior"), None)
+        pts = _coords(ext, source, line) if ext is not None else []
+        if len(pts) >= 3:
+            faces.append(pts)
+    flat = [f for f in faces if min(len(p) for p in f) < 3 or max(p[2] for p in f) - min(p[2] for p in f) < 1e-6]
+    if any(min(len(p) for p in f) >= 3 for f in flat):
+        z0 = min(f[0][2] for f in flat if min(len(p) for p in f) >= 3)
+        flat = [f for f in flat if min(len(p) for p in f) < 3 or abs(f[0][2] - z0) < 1e-6]
+    rings = []
+    for f in flat:
+        ring = [(p[0], p[1]) for p in f]
+        if ring[0] != ring[-1]:
+            ring.append(ring[0])
+        rings.append(ring)
+    return rings
 
 
 def _line_index(data: bytes, source) -> dict[str, int]:
@@ -391,7 +424,7 @@ def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_ga
     place_label = _labels(states, cells, LabelMatcher(mapping), warn)
     pairs = _edges(states, transitions, tolerance, on_mismatch, source, warn)
     world = _assemble(states, cells, place_label, pairs, goal_label, level_gap,
-                      name or _root_name(root) or "indoorgml", source, start, warn, goal)
+                      name or _root_name(root) or "indoorgml", source, start, warn, goal, tolerance)
     warn.emit(stacklevel=stacklevel)
     return world
 
@@ -502,6 +535,7 @@ def _collect(root, graph_roots, lines, source, warn):
             texts: dict[str, str] = {}
             bbox = None
             dual = None
+            plan: list = []
             for ch in el:
                 ct = _local(ch.tag)
                 if ct in _TEXT_ATTRS and ch.text and ch.text.strip():
@@ -513,10 +547,11 @@ def _collect(root, graph_roots, lines, source, warn):
                     if pts:
                         xs, ys = [q[0] for q in pts], [q[1] for q in pts]
                         bbox = (min(xs), min(ys), max(xs), max(ys))
+                        plan = _footprint(ch, source, lines.get(cid))
             if cid in cells:
                 warn.add("duplicated gml:id (first kept)", f"{cid} (line {lines.get(cid)})")
                 continue
-            cells[cid] = _Cell(cid, t, texts, lines.get(cid), bbox, dual)
+            cells[cid] = _Cell(cid, t, texts, lines.get(cid), bbox, dual, plan)
         elif t == "State":
             sid = _attr(el, "id")
             if sid is None:
@@ -692,7 +727,7 @@ def _edges(states, transitions, tol, on_mismatch, source, warn) -> list[tuple[st
 
 
 def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, source, start, warn,
-              goal=None) -> World:
+              goal=None, tolerance: float = 0.5) -> World:
     g = nx.Graph()
     g.add_nodes_from(states)
     g.add_edges_from(pairs)
@@ -743,11 +778,72 @@ def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, so
     coords = {p: (states[p].pos[0], states[p].pos[1]) for p in places if states[p].pos is not None}
     rects = {p: r for p, r in rects.items() if p in labels}
     floors = {p: f for p, f in floors.items() if p in labels}
+    plans = {p: by_dual[states[p].duality].plan for p in rects
+             if states[p].duality in by_dual and by_dual[states[p].duality].plan}
+    _split_cells(g, labels, floors, coords, rects, plans, tolerance, warn)
     start = merged.get(start, start)
     if start is not None and start not in labels:
         raise InputError(f"start {start!r} is not a state of the file", path=source)
     return World(name=name, labels=labels, edges=tuple(g.edges), floors=floors, coords=coords,
                  rects=rects, start=start, goal_label=goal_label, source=source)
+
+
+def _split_cells(g, labels, floors, coords, rects, plans, tolerance, warn) -> None:
+    """Snap the rectangles' edges (closer than ``tolerance``, clamped to 5 cm .. 0.5 m: a
+    wall's thickness, so that spaces on both sides of a wall touch) and tile a cell whose
+    floor plan is rectilinear but not a rectangle (an L-shaped corridor) by rectangles: one
+    place per tile, ``S``, ``S_2``, ... with the state's label and floors, joined without
+    doors; each transition goes to the tiles sharing the longest wall (else the first tile).
+    Everything is changed in place."""
+    snap = min(max(SNAP_MIN, tolerance), SNAP_MAX)
+    xs = [x for r in rects.values() for x in (r[0], r[2])] + [x for rs in plans.values() for ring in rs for x, _ in ring]
+    ys = [y for r in rects.values() for y in (r[1], r[3])] + [y for rs in plans.values() for ring in rs for _, y in ring]
+    sx, sy = snap_map(xs, snap), snap_map(ys, snap)
+    parts: dict[str, list] = {}
+    for p, r in rects.items():
+        box = (sx[r[0]], sy[r[1]], sx[r[2]], sy[r[3]])
+        tiles: list = []
+        plan = plans.get(p)
+        if plan and axis_share(plan, snap) >= AXIS_SHARE:
+            tiles = rect_partition([[(sx[x], sy[y]) for x, y in ring] for ring in plan], min_side=MIN_PART)
+        parts[p] = [tuple(t) for t in tiles] if tiles else [box]
+    names: dict[str, list[str]] = {}
+    taken = set(labels)
+    for p, ps in parts.items():
+        ns = [p]
+        for k in range(2, len(ps) + 1):
+            n = f"{p}_{k}"
+            while n in taken:
+                n += "_"
+            taken.add(n)
+            ns.append(n)
+        names[p] = ns
+    split = {p: ns for p, ns in names.items() if len(ns) > 1}
+    for a, b in list(g.edges):
+        if a in split or b in split:
+            pa, pb = parts.get(a), parts.get(b)
+            ij = best_pair(pa, pb) if pa and pb else None
+            na = names[a][ij[0]] if ij and a in names else a
+            nb = names[b][ij[1]] if ij and b in names else b
+            if (na, nb) != (a, b):
+                g.remove_edge(a, b)
+                g.add_edge(na, nb)
+    for p, ns in split.items():
+        for i, n in enumerate(ns):
+            labels[n] = labels[p]
+            if p in floors:
+                floors[n] = floors[p]
+            g.add_node(n)
+            for j in range(i):
+                if touch(parts[p][i], parts[p][j]):
+                    g.add_edge(ns[j], n)
+        coords.pop(p, None)
+    for p, ps in parts.items():
+        for n, r in zip(names[p], ps):
+            rects[n] = r
+    if split:
+        warn.add("cell split into rectangles (places joined without doors)",
+                 "; ".join(f"{p} -> {', '.join(ns)}" for p, ns in split.items()))
 
 
 def _merge_stacked(g, place_label, floors, rects) -> dict[str, str]:

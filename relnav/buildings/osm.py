@@ -122,7 +122,8 @@ from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, BuildingImportWarning, WarningCollector
 from . import xmlsafe
-from .geometry import axis_share, overlap, rect_partition, rects_connected, shared_length, touch
+from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, overlap, rect_partition,
+                       rects_connected, shared_length, snap_map, touch)
 from .graphio import goal_ids, merge_places, stacked_groups, world_from_nx
 from .indoorgml import LabelMatcher, label_mapping
 
@@ -130,10 +131,7 @@ __all__ = ["OSM_LABELS", "OsmData", "import_osm", "parse_osm", "parse_levels", "
            "world_from_osm"]
 
 EARTH_RADIUS = 6371008.8          #: metres (IUGG mean radius)
-SNAP_MIN, SNAP_MAX = 0.05, 0.5   #: metres: rectangle edges closer than the tolerance (clamped) are snapped
 MAX_LEVELS = 200                  #: a level range spanning more levels is rejected
-AXIS_SHARE = 0.9                  #: an outline with this share of its boundary along x or y is rectilinear
-MIN_PART = 1.0                    #: metres: a thinner piece of a split outline (a niche) is left out
 CABIN = 2.0                       #: metres: the side of the cabin drawn for an elevator mapped as a node
 
 #: Labels of OSM tag values, over :data:`relnav.buildings.indoorgml.DEFAULT_LABELS`.
@@ -1103,17 +1101,6 @@ def _centroid(o: _Outline) -> tuple[float, float]:
     return c
 
 
-def _snap(values: list[float], snap: float) -> dict[float, float]:
-    out: dict[float, float] = {}
-    vs = sorted(set(values))
-    anchor = None
-    for v in vs:
-        if anchor is None or v - anchor > snap:
-            anchor = v
-        out[v] = round(anchor, 3)
-    return out
-
-
 def _parts(outlines, snap, warn) -> None:
     """Set each outline's ``parts`` (its rectangles, largest first) and their place ``names``.
 
@@ -1124,8 +1111,8 @@ def _parts(outlines, snap, warn) -> None:
     place lies in is not cut out) and the outlines mapped inside it (an area inside a
     corridor); any other outline gets its bounding box.
     """
-    sx = _snap([x for o in outlines for ring in o.xy for x, _ in ring], snap)
-    sy = _snap([y for o in outlines for ring in o.xy for _, y in ring], snap)
+    sx = snap_map([x for o in outlines for ring in o.xy for x, _ in ring], snap)
+    sy = snap_map([y for o in outlines for ring in o.xy for _, y in ring], snap)
     grid = _Grid(10.0)
     for i, o in enumerate(outlines):
         grid.add(i, o.box)
