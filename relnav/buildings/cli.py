@@ -212,7 +212,8 @@ def add_parsers(sub) -> None:
     q.add_argument("--out", required=True, help="world file to write")
     q.add_argument("--goal-label", default="main", help="the label of goal places")
     q.add_argument("--tolerance", type=nonneg_float, default=0.5,
-                   help="metres a transition end may lie from its state (default 0.5)")
+                   help="metres a transition end may lie from its state, and the wall thickness below which "
+                        "the edges of two cells' rectangles are joined (default 0.5)")
     q.add_argument("--on-mismatch", choices=("repair", "error"), default="repair",
                    help="a transition whose ends do not touch its states: repair it (with a "
                         "warning) or stop with an error")
