@@ -206,3 +206,32 @@ def test_multipolygon_room_of_two_outer_ways_is_an_l():
     with pytest.warns(BuildingImportWarning, match="r900 -> r900, r900_2"):
         w = parse_osm(f"<osm version='0.6'>{body}</osm>", goal="relation/900")
     assert sorted(w.labels) == ["r900", "r900_2"] and w.edges == (("r900", "r900_2"),)
+
+
+def test_elevator_node_beside_a_wall_opens_into_the_outline_it_stands_in():
+    """A lift mapped 0.2 m from the corridor's wall (within the door tolerance of the room behind it)
+    opens into the corridor only; a lift on no level of the building's outlines is dropped."""
+    mlat, mlon = 111194.93, 111194.93 * math.cos(math.radians(48.0))
+
+    def square(nid0, wid, x0, y0, w, h, tags):
+        pts = [(x0, y0), (x0 + w, y0), (x0 + w, y0 + h), (x0, y0 + h)]
+        nodes = "".join(f"<node id='{nid0 + i}' lat='{48.0 + y / mlat:.9f}' lon='{7.8 + x / mlon:.9f}'/>"
+                        for i, (x, y) in enumerate(pts))
+        tg = "".join(f"<tag k='{k}' v='{v}'/>" for k, v in tags.items())
+        return nodes + f"<way id='{wid}'>" + "".join(f"<nd ref='{nid0 + i}'/>" for i in (0, 1, 2, 3, 0)) + tg + "</way>"
+
+    def node(nid, x, y, tags):
+        tg = "".join(f"<tag k='{k}' v='{v}'/>" for k, v in tags.items())
+        return f"<node id='{nid}' lat='{48.0 + y / mlat:.9f}' lon='{7.8 + x / mlon:.9f}'>{tg}</node>"
+    body = (square(1, 10, 0, 0, 12, 3, {"indoor": "corridor", "level": "0"})
+            + square(11, 20, 0, 3, 6, 5, {"indoor": "room", "level": "0"})
+            + node(30, 3, 3, {"door": "yes"}) + node(31, 0, 1.5, {"entrance": "main"})
+            + node(32, 4, 2.8, {"highway": "elevator", "level": "0;1"})
+            + node(33, 9, 1.5, {"highway": "elevator", "level": "5"}))
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = parse_osm(f"<osm version='0.6'>{body}</osm>", source="lift.osm")
+    msgs = "\n".join(str(r.message) for r in rec)
+    assert [e for e in w.edges if "n32" in e] == [("n32", "w10")] and w.floors["n32"] == (0,)
+    assert "lift.osm: elevator node opens into no indoor outline on some of its levels (left off them): 1: node 32 (line 1), level 1" in msgs
+    assert "lift.osm: elevator node lies in no indoor outline (dropped): 1: node 33 (line 1)" in msgs and "n33" not in w.labels
+    assert touch(w.rects["n32"], w.rects["w10"]) and geometry_problems(w, overlaps=True) == []

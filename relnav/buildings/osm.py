@@ -931,8 +931,8 @@ def _in_outline(pt, o: _Outline) -> bool:
 def _elevator_nodes(osm, outlines, proj, tol, matcher, warn) -> tuple[dict[int, _Elevator], set[int]]:
     """``highway=elevator`` nodes: an elevator mapped as a point.
 
-    A node in or on (within ``tol``) a vertical-passage outline is that passage (the
-    second set: it may still be one of its doors).  Any other becomes a vertical passage
+    A node in a vertical-passage outline, or on one (within ``tol``) and in no other
+    outline, is that passage (the second set: it may still be one of its doors).  Any other becomes a vertical passage
     ``n<id>`` on each of its levels (its own ``level``/``repeat_on``, else those of the
     outlines around it), opening on each level into the smallest outline it lies in, or
     else into those whose boundary passes within ``tol``.
@@ -944,24 +944,31 @@ def _elevator_nodes(osm, outlines, proj, tol, matcher, warn) -> tuple[dict[int, 
         for ring in o.rings + o.inner:
             for r in ring:
                 vertex_of[r].add(i)
-    for nid, (lat, lon, tags, line) in sorted(osm.nodes.items()):
-        if tags.get("highway") != "elevator":
-            continue
+    lifts = [(nid, n) for nid, n in sorted(osm.nodes.items()) if n[2].get("highway") == "elevator"]
+    grid = _Grid(max(10.0, 4 * tol))
+    if lifts:
+        for i, o in enumerate(outlines):
+            b = o.box
+            grid.add(i, (b[0] - tol, b[1] - tol, b[2] + tol, b[3] + tol))
+    for nid, (lat, lon, tags, line) in lifts:
         what = f"node {nid} (line {line})" if line else f"node {nid}"
         pt = proj(lat, lon)
         own = _tag_levels(tags, f"node {nid}", warn)
         inside, near = [], []
-        for i, o in enumerate(outlines):
+        for i in sorted(grid.near((pt[0], pt[1], pt[0], pt[1]))):
+            o = outlines[i]
             b = o.box
             if not (b[0] - tol <= pt[0] <= b[2] + tol and b[1] - tol <= pt[1] <= b[3] + tol):
                 continue
             if own and not own & (o.levels or {0}):
                 continue
-            if i in vertex_of.get(nid, ()) or min(_ring_dist(pt, r) for r in o.xy) <= tol:
-                near.append(i)
-            elif _in_outline(pt, o):
+            if i not in vertex_of.get(nid, ()) and _in_outline(pt, o):
                 inside.append(i)
-        if any(outlines[i].label == "vPass" for i in inside + near):
+            elif i in vertex_of.get(nid, ()) or min(_ring_dist(pt, r) for r in o.xy) <= tol:
+                near.append(i)
+        vp_in = any(outlines[i].label == "vPass" for i in inside)
+        vp_on = not inside and any(outlines[i].label == "vPass" for i in near)
+        if vp_in or vp_on:                  # the elevator's own outline is mapped: it is that place
             absorbed.add(nid)
             continue
         lab = matcher.match(["elevator"])
