@@ -248,6 +248,15 @@ def test_execute_commands_are_never_run(tmp_path):
     assert any("command execute(shell(" in n and "not run" in n for n in ds.settings.notes)
 
 
+def test_accuracy_below_one_is_warned_about():
+    from relnav.tilde.settings import parse_settings
+    s = parse_settings([(Compound("accuracy", (0.9,)), 8, "accuracy(0.9)")], path="a.s")
+    assert s.warnings == ["a.s:8: setting accuracy(0.9) is not used: relnav splits a node until it is pure "
+                          "or minimal_cases/1 stops it, as ACE does with accuracy(1.0)"]
+    with pytest.raises(InputError, match=r"a\.s:8: accuracy/1 needs a number in \(0, 1\]"):
+        parse_settings([(Compound("accuracy", (2,)), 8, "accuracy(2)")], path="a.s")
+
+
 @pytest.mark.parametrize("value,short", [("c45_safe_pruning", "c45"), ("safe_pruning", "safe"),
                                          ("none", "none"), ("c45", "c45"), ("safe", "safe")])
 def test_pruning_names(value, short):

@@ -32,10 +32,11 @@ file and line) with ACE's mode operators ``+-`` and ``#``.  Understood:
 * ``tilde_mode(classify)`` (any other mode, e.g. ``regression``, is refused).
 
 Settings that do not change what is learned (``load``, ``talking``,
-``use_packs``, ``resume``, ``accuracy``, ``output_options``, ...), Warmr's
+``use_packs``, ``resume``, ``output_options``, ``accuracy(1.0)``, ...), Warmr's
 settings (``warmode``, ``warmode_key``, ``warmr_*``, ``minfreq``, ...) and
 ``execute/1`` commands (never run: a settings file is data) are accepted
-with a note; unknown settings give a warning; malformed ones raise
+with a note; ``accuracy(A)`` below 1 (a leaf when a node is that pure) is
+not used and warned about; unknown settings give a warning; malformed ones raise
 :class:`~relnav.errors.InputError` naming file and line.
 """
 from __future__ import annotations
@@ -52,7 +53,7 @@ IGNORED = {
     "load", "talking", "use_packs", "resume", "sampling_strategy", "outerloop", "huge",
     "odbc", "expert_implicit_language", "mi_distance_maxsample", "generation_order",
     "old_expand", "default_preprocessing", "default_min", "leave_out",
-    "ftest", "multiscore", "accuracy", "random_validation_set", "output_options",
+    "ftest", "multiscore", "random_validation_set", "output_options",
     "prune_rules", "precompute", "complexity_penalty", "bias", "query_batch_size",
     "compatibility", "write_predictions", "show_averages", "nfold", "random_test_set",
     "transform_queries", "language", "exhaustive_lookahead", "stopping_criterion",
@@ -243,6 +244,15 @@ def parse_settings(terms: list[tuple[Any, int, str]], path: str | None = None) -
                 raise bad(f"tilde_mode({one}) is not supported: relnav learns classification trees "
                           "only (tilde_mode(classify))", line, text)
             s.notes.append(f"{path}:{line}: setting {text} is relnav's only mode; noted")
+        elif name == "accuracy" and len(args) == 1:
+            if not isinstance(one, (int, float)) or not 0 < float(one) <= 1:
+                raise bad("accuracy/1 needs a number in (0, 1]", line, text)
+            if float(one) == 1.0:
+                s.notes.append(f"{path}:{line}: setting {text} is ACE's default (nodes are split "
+                               "until they are pure); noted")
+            else:
+                s.warnings.append(f"{path}:{line}: setting {text} is not used: relnav splits a node "
+                                  "until it is pure or minimal_cases/1 stops it, as ACE does with accuracy(1.0)")
         elif name == "execute":
             s.notes.append(f"{path}:{line}: command {text} not run (settings are data; "
                            "relnav learn does the induction)")
