@@ -248,6 +248,25 @@ def test_execute_commands_are_never_run(tmp_path):
     assert any("command execute(shell(" in n and "not run" in n for n in ds.settings.notes)
 
 
+def test_a_kb_that_disagrees_with_the_settings_names_both(tmp_path):
+    for f in ("mach.s", "mach.kb", "mach.bg"):
+        shutil.copy(CONF / "settings" / f, tmp_path / f)
+    s = tmp_path / "mach.s"
+    text = s.read_text()
+    s.write_text(text.replace("classes([fix,sendback,ok]).", "classes([fix,sendbak,ok])."))
+    line = 1 + next(i for i, l in enumerate(text.splitlines()) if l.startswith("classes("))
+    with pytest.raises(InputError, match=rf"mach\.kb:\d+: class sendback is not in classes/1 \[fix,sendbak,ok\]; "
+                                         rf"classes/1 is at {re.escape(str(s))}:{line}"):
+        Dataset.from_ace(s)
+    s.write_text(text.replace("classes([fix,sendback,ok]).", ""))
+    with pytest.raises(InputError, match=rf"mach\.kb:\d+: models layout: the settings declare neither classes/1 .*; "
+                                         rf"the settings are {re.escape(str(s))}"):
+        Dataset.from_ace(s)
+    s.write_text(text.replace("classes([fix,sendback,ok]).", "classes([fix,ok,fix])."))
+    with pytest.raises(InputError, match=rf"mach\.s:{line}: classes/1 lists fix twice"):
+        Dataset.from_ace(s)
+
+
 def test_accuracy_below_one_is_warned_about():
     from relnav.tilde.settings import parse_settings
     s = parse_settings([(Compound("accuracy", (0.9,)), 8, "accuracy(0.9)")], path="a.s")

@@ -140,6 +140,7 @@ class Settings:
     """Everything a settings file says (defaults are ACE's)."""
 
     classes: list[str] | None = None
+    classes_line: int | None = None       #: the line of classes/1 in the settings file
     typed: bool = False
     types: dict[tuple[str, int], tuple[str, ...]] = field(default_factory=dict)
     modes: list[Mode] = field(default_factory=list)
@@ -201,7 +202,11 @@ def parse_settings(terms: list[tuple[Any, int, str]], path: str | None = None) -
         if name == "classes" and len(args) == 1:
             if not isinstance(one, list) or not one or not all(isinstance(c, (str, int)) for c in one):
                 raise bad("classes/1 needs a non-empty list of atoms", line, text)
+            dup = next((str(c) for i, c in enumerate(one) if c in one[:i]), None)
+            if dup is not None:
+                raise bad(f"classes/1 lists {dup} twice", line, text)
             s.classes = [str(c) for c in one]
+            s.classes_line = line
         elif name == "typed_language" and len(args) == 1:
             if one not in ("yes", "no"):
                 raise bad("typed_language/1 must be yes or no", line, text)
