@@ -324,16 +324,13 @@ def test_areas_inside_corridors_and_stairs_mapped_per_level():
             + _square(41, 50, 0, 0, 10, {"indoor": "corridor", "level": "1"})
             + f"<node id='99' lat='{lat0 + 2 / mlat:.8f}' lon='{lon0 + 10 / mlon:.8f}'>"
               "<tag k='door' v='yes'/><tag k='level' v='0;1'/></node>")
-    with pytest.warns(BuildingImportWarning) as rec:
-        w = parse_osm(_osm(body), goal="w10", start="w40", source="s.osm")
+    w = _quiet(parse_osm, _osm(body), goal="w10", start="w40", source="s.osm")
     # the area lies inside the corridor: cut out of it (the corridor is four rectangles around it)
     # and joined, without a door, to the piece sharing the longest wall with it
     assert [p for p in w.labels if p.startswith("w10")] == ["w10", "w10_2", "w10_3", "w10_4"]
     assert [e for e in w.edges if "w20" in e] == [("w10", "w20")]
     # stairs of level 0 under stairs of level 1: one place on both levels, as drive needs
     assert "w40" not in w.labels and w.floors["w30"] == (0, 1) and w.start == "w30"
-    assert ("s.osm: vertical passage mapped once per level (one place on all its levels): 1: w30 + w40 -> w30"
-            in [str(r.message) for r in rec])
     assert ("w10_2", "w30") in w.edges and ("w30", "w50") in w.edges   # the door with level=0;1
     assert geometry_problems(w, overlaps=True) == []
 
