@@ -101,13 +101,20 @@ class Dataset:
         kb = Path(kb)
         module = engine.new_module("tilde")
         engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=list(settings.classes or []))
-        if settings.path is not None:     # errors about the classes name the settings file too
-            engine.once("relnav_ace_read:tilde_note_settings(D, F, L)", D=module, F=str(settings.path),
-                        L=settings.classes_line or 0)
         t = settings.target
         target = Compound("target", (t.name, t.arity, t.key_pos, t.class_pos)) if t else "none"
-        info = engine.value("relnav_tilde:tilde_load_kb(F, D, T, I)", "I", F=str(kb), D=module,
-                            T=target)
+        try:
+            info = engine.value("relnav_tilde:tilde_load_kb(F, D, T, I)", "I", F=str(kb), D=module,
+                                T=target)
+        except InputError as exc:
+            # a knowledge base that disagrees with the settings: name the settings file too
+            if settings.path and ("classes/1" in exc.message or "predict/1" in exc.message):
+                where = (f"classes/1 is at {settings.path}:{settings.classes_line}"
+                         if settings.classes_line and "is not in classes/1" in exc.message
+                         else f"the settings are {settings.path}")
+                raise type(exc)(f"{exc.message}; {where}", path=exc.path, line=exc.line,
+                                term=exc.term) from None
+            raise
         layout = info.args[0]
         n_facts = int(info.args[2])
         background = []
