@@ -67,18 +67,31 @@ def _world_spec() -> Compound:
                              String(world_vocabulary_text())))
 
 
-def read_world(name_or_path: str | Path, engine=None) -> World:
+def read_world(name_or_path: str | Path, engine=None, *, plain: bool = True) -> World:
     """Read and check a world file (built-in name or path) into a :class:`World`.
 
-    The file is read by the safe reader and checked against
-    :data:`relnav.world.WORLD_FACTS` in Prolog
-    (``relnav_world:read_world_file/4``), which hands back the world as a
-    few tab-joined columns; every error names the file and the line.
+    A file of one plain fact a line (every file relnav writes) is read and
+    checked in bulk by :func:`relnav.world_lines.read_plain_world`, without
+    Prolog.  Any other file, and any file that fails a check, is read by the
+    safe reader and checked against :data:`relnav.world.WORLD_FACTS` in
+    Prolog (``relnav_world:read_world_file/4``), which hands back the world as
+    a few tab-joined columns; every error names the file and the line.  Both
+    give the same world; ``plain=False`` always takes the Prolog reader.
     """
+    from .world_lines import read_plain_world
+
+    path = world_path(name_or_path)
+    if plain:
+        world = read_plain_world(path)
+        if world is not None:
+            return world
+    return _read_world_prolog(path, engine)
+
+
+def _read_world_prolog(path: Path, engine) -> World:
     from relnav.bridge import get_engine
 
     engine = engine or get_engine()
-    path = world_path(name_or_path)
     cols = None
     for escape in ("false", "true"):
         r = engine.value("relnav_world:read_world_file(F, S, [escape(E)], W)", "W",

@@ -40,6 +40,8 @@ several floors and imported IndoorGML maps all use these five labels.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from itertools import chain, islice, starmap
+from operator import eq, lt
 from typing import Iterable, Mapping
 
 import networkx as nx
@@ -108,15 +110,15 @@ class World:
                     raise InputError(f"place {place!r} has label {label!r}, not one of {', '.join(LABELS)}",
                                      path=self.source)
         edges = self.edges
-        ends = {a for a, _ in edges} | {b for _, b in edges}
-        if not ends <= labels.keys() or any(a == b for a, b in edges):
+        ends = set(chain.from_iterable(edges))
+        if not ends <= labels.keys() or any(starmap(eq, edges)):
             for a, b in edges:
                 for p in (a, b):
                     if p not in labels:
                         raise InputError(f"con({a}, {b}) names undeclared place {p!r}", path=self.source)
                 if a == b:
                     raise InputError(f"con({a}, {b}) connects a place to itself", path=self.source)
-        if not (all(a < b for a, b in edges) and all(e < f for e, f in zip(edges, edges[1:]))):
+        if not (all(starmap(lt, edges)) and all(map(lt, edges, islice(edges, 1, None)))):
             norm = {(a, b) if a <= b else (b, a) for a, b in edges}
             object.__setattr__(self, "edges", tuple(sorted(norm)))
         elif not isinstance(edges, tuple):
