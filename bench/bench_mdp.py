@@ -85,7 +85,7 @@ def _timed(fn, *a, **k):
 
 def _phases(world, engine, domain):
     """Ground + solve in the steps of relnav.mdp.grounding.ground, timed one by one."""
-    from relnav.loading import load_world
+    from relnav.loading import load_world, remove_world
     from relnav.mdp.grounding import parse_ground_file
     from relnav.mdp.solve import solve_mdp
 
@@ -97,7 +97,7 @@ def _phases(world, engine, domain):
                                  "relnav_rmdp:ground_mdp(D, W, _I, F, _C)",
                                  D=domain.module, W=wmod, F=tmp)
         mdp, t_parse, c_parse = _timed(parse_ground_file, Path(tmp))
-        _, t_clear, c_clear = _timed(engine.clear_module, wmod)
+        _, t_clear, c_clear = _timed(remove_world, wmod, engine)
         sol, t_solve, c_solve = _timed(solve_mdp, mdp)
     finally:
         os.unlink(tmp)

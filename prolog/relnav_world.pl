@@ -1,6 +1,8 @@
 :- module(relnav_world,
           [ add_world/5,                % +Module, +Labels, +Doors, +Floors, +Extra
             add_world_tsv/3,            % +Module, +File, +Extra
+            add_world_tsv/4,            % +Module, +File, +Extra, +Options
+            remove_world/1,             % +Module
             read_world_file/3,          % +File, +Spec, -World
             read_world_file/4           % +File, +Spec, +Options, -World
           ]).
@@ -17,6 +19,7 @@ P-F in Floors: `floor(P, F)`; and the facts of Extra as given.
 :- use_module(library(lists)).
 :- use_module(library(pairs)).
 :- use_module(library(ordsets)).
+:- use_module(library(option)).
 :- use_module(relnav_read, [read_data_fold/5, data_error/4]).
 
 %!  add_world(+Module, +Labels:list, +Doors:list, +Floors:list, +Extra:list) is det.
@@ -26,8 +29,15 @@ P-F in Floors: `floor(P, F)`; and the facts of Extra as given.
 
 add_world(Module, Labels, Doors, Floors, Extra) :-
     must_be(list, Labels), must_be(list, Doors), must_be(list, Floors),
+    world_module(Module),
+    add_world_facts(Module, Labels, Doors, Floors),
+    relnav_bridge:add_module_facts(Module, Extra).
+
+world_module(Module) :-
     relnav_bridge:data_module(Module),
-    maplist(relnav_bridge:own_predicate(Module), [place/1, label/2, con/2, floor/2]),
+    maplist(relnav_bridge:own_predicate(Module), [place/1, label/2, con/2, floor/2]).
+
+add_world_facts(Module, Labels, Doors, Floors) :-
     pairs_values(Labels, Ls0),
     sort(Ls0, Ls),
     forall(member(L, Ls),
@@ -40,28 +50,68 @@ add_world(Module, Labels, Doors, Floors, Extra) :-
              assertz(Module:label(P, L)) )),
     forall(member(A-B, Doors),
            ( assertz(Module:con(A, B)), assertz(Module:con(B, A)) )),
-    forall(member(P-Fl, Floors), assertz(Module:floor(P, Fl))),
-    relnav_bridge:add_module_facts(Module, Extra).
+    forall(member(P-Fl, Floors), assertz(Module:floor(P, Fl))).
 
 %!  add_world_tsv(+Module, +File, +Extra:list) is det.
 %
 %   As add_world/5, with Labels, Doors and Floors read from File, a UTF-8
 %   text of tab-separated fields, three to a record: `l Place Label`,
-%   `d A B` and `f Place Floor` (Floor an integer).  In a field, `\\`, `\t`,
-%   `\n` and `\0` stand for a backslash, a tab, a newline and a NUL
-%   character.  This is the bulk path for large buildings: the text is split
-%   into atoms in one call, which costs a fraction of parsing the same lists
-%   as terms.
+%   `d A B` and `f Place Floor` (Floor an integer).  A line holds any number
+%   of whole records (a newline ends the last field of a line, as a tab ends
+%   the others).  In a field, `\\`, `\t`, `\n`, `\r` and `\0` stand for
+%   a backslash, a tab, a newline, a carriage return and a NUL character.  This is the bulk path
+%   for large buildings: each line is split into atoms in one call, which
+%   costs a fraction of parsing the same lists as terms, and its facts are
+%   added before the next line is read, so that what is live at once stays
+%   small (one line of some thousand records).
 
 add_world_tsv(Module, File, Extra) :-
-    read_file_to_string(File, Text, [encoding(utf8)]),
-    (   Text == ""
-    ->  Fields = []
-    ;   atomic_list_concat(Fields, '\t', Text)
-    ),
-    (   sub_string(Text, _, _, _, "\\") -> Esc = true ; Esc = false ),
-    tsv_lists(Fields, Esc, Labels, Doors, Floors),
-    add_world(Module, Labels, Doors, Floors, Extra).
+    add_world_tsv(Module, File, Extra, []).
+
+%!  add_world_tsv(+Module, +File, +Extra:list, +Options) is det.
+%
+%   As add_world_tsv/3.  Options: escaped(Bool): whether fields may hold
+%   escapes (default: looked for in each line); escaped(false) when the
+%   writer knows none does.
+
+add_world_tsv(Module, File, Extra, Options) :-
+    option(escaped(Esc0), Options, check),
+    world_module(Module),
+    setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
+                       tsv_lines(In, Esc0, Module),
+                       close(In)),
+    relnav_bridge:add_module_facts(Module, Extra).
+
+tsv_lines(In, Esc0, Module) :-
+    read_line_to_string(In, Line),
+    (   Line == end_of_file
+    ->  true
+    ;   (   Line == ""
+        ->  Fields = []
+        ;   atomic_list_concat(Fields, '\t', Line)
+        ),
+        (   Esc0 \== check
+        ->  Esc = Esc0
+        ;   sub_string(Line, _, _, _, "\\")
+        ->  Esc = true
+        ;   Esc = false
+        ),
+        tsv_lists(Fields, Esc, Labels, Doors, Floors),
+        add_world_facts(Module, Labels, Doors, Floors),
+        tsv_lines(In, Esc0, Module)
+    ).
+
+%!  remove_world(+Module) is det.
+%
+%   Remove every predicate the bridge made in the world module Module: its
+%   facts and the clauses installed in it.  Abolishing a predicate costs a fraction of
+%   retracting its clauses one by one (a world of 10^6 places has about
+%   6x10^6 clauses).
+
+remove_world(Module) :-
+    must_be(atom, Module),
+    forall(relnav_bridge:owned(Module, N/A), abolish(Module:N/A)),
+    relnav_bridge:clear_module_facts(Module).
 
 tsv_lists([], _, [], [], []) :- !.
 tsv_lists([T, X, Y|Fs], Esc, Ls, Ds, Ps) :-
@@ -90,6 +140,7 @@ unescape([], []).
 unescape([0'\\, C|Cs], [U|Us]) :- !,
     (   C == 0't -> U = 0'\t
     ;   C == 0'n -> U = 0'\n
+    ;   C == 0'r -> U = 0'\r
     ;   C == 0'0 -> U = 0
     ;   U = C
     ),

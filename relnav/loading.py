@@ -245,16 +245,21 @@ def _indicator(t: Any, path: Path, rt) -> tuple[str, int]:
     raise InputError("expected Name/Arity", path=str(path), line=rt.line, term=rt.text)
 
 
-_TSV_SPECIAL = re.compile("[\\\\\t\n\0]")
+_TSV_SPECIAL = re.compile("[\\\\\t\n\r\0]")
+
+#: Records per line of the file ``add_world_tsv/3`` reads (it adds a line's facts before
+#: reading the next, so this bounds what Prolog holds at once).
+TSV_RECORDS_PER_LINE = 4096
 
 
 def _tsv_field(text: str) -> str:
     return (text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
-            .replace("\0", "\\0"))
+            .replace("\r", "\\r").replace("\0", "\\0"))
 
 
-def _world_tsv(world: World) -> str:
-    """The records ``relnav_world:add_world_tsv/3`` reads: labels, doors, floors."""
+def _world_tsv(world: World) -> tuple[str, bool]:
+    """The records ``relnav_world:add_world_tsv/4`` reads (labels, doors, floors), and
+    whether any field is escaped."""
     places, labels = world.places, world.labels
     fields: list[str] = []
     for p in places:
@@ -264,9 +269,11 @@ def _world_tsv(world: World) -> str:
     for p, fls in sorted(world.floors.items()):
         for fl in fls:
             fields += ("f", p, str(int(fl)))
-    if _TSV_SPECIAL.search("".join(places)):
+    escaped = bool(_TSV_SPECIAL.search("".join(places)))
+    if escaped:
         fields = [_tsv_field(f) for f in fields]
-    return "\t".join(fields)
+    step = 3 * TSV_RECORDS_PER_LINE
+    return "\n".join("\t".join(fields[i:i + step]) for i in range(0, len(fields), step)), escaped
 
 
 def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
@@ -275,8 +282,9 @@ def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
     The module gets, for every place P labelled L, ``L(P)``, ``place(P)`` and
     ``label(P, L)``; doors ``con/2`` in both directions; ``floor/2``; and
     ``success_probability/1`` when the world sets it.  They cross the bridge
-    as one tab-separated file read by ``relnav_world:add_world_tsv/3`` (parsing
-    the same facts as one large term costs several times more).
+    as one tab-separated file read by ``relnav_world:add_world_tsv/4`` (parsing
+    the same facts as one large term costs several times more).  Remove the
+    module with :func:`remove_world`.
     """
     from relnav.bridge import get_engine
 
@@ -287,8 +295,10 @@ def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
     fd, tmp = tempfile.mkstemp(prefix="relnav-world-", suffix=".tsv")
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(_world_tsv(world))
-        engine.once("relnav_world:add_world_tsv(M, F, Xs)", M=module, F=tmp, Xs=extra)
+            text, escaped = _world_tsv(world)
+            fh.write(text)
+        engine.once("relnav_world:add_world_tsv(M, F, Xs, [escaped(E)])", M=module, F=tmp, Xs=extra,
+                    E="true" if escaped else "false")
     finally:
         os.unlink(tmp)
     if domain is not None:
@@ -296,3 +306,10 @@ def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
         for name, arity in domain.world_predicates:
             engine.once("dynamic(M:N/A)", M=module, N=name, A=arity)
     return module
+
+
+def remove_world(module: str, engine=None) -> None:
+    """Remove a world module made by :func:`load_world` (every predicate in it, at once)."""
+    from relnav.bridge import get_engine
+
+    (engine or get_engine()).once("relnav_world:remove_world(M)", M=module)

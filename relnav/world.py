@@ -222,7 +222,12 @@ class World:
                    success_probability=prob, source=source)
 
     def to_prolog(self) -> str:
-        """The world as a world file (facts only), readable by the safe loader."""
+        """The world as a world file (facts only), readable by the safe loader.
+
+        Reading it back gives the same world: ``rect/5`` for every rectangle and
+        ``pos/3`` for every position that is not the centre of its place's
+        rectangle (a reader takes that centre when no ``pos/3`` is given).
+        """
         from .prolog_text import atom  # local import: prolog_text is tiny and pure
 
         lines = [f"% relnav world file: {self.name}", f"world({atom(self.name)}).", ""]
@@ -240,14 +245,18 @@ class World:
             lines.append("")
             for p in self.places:
                 if p in self.rects:
-                    x0, y0, x1, y1 = self.rects[p]
+                    x0, y0, x1, y1 = (float(c) for c in self.rects[p])
                     lines.append(f"rect({atom(p)}, {x0!r}, {y0!r}, {x1!r}, {y1!r}).")
-        elif self.coords:
+        pos = []
+        for p in self.places:
+            if p in self.coords:
+                x, y = (float(c) for c in self.coords[p])
+                r = self.rects.get(p)
+                if r is None or (x, y) != ((float(r[0]) + float(r[2])) / 2, (float(r[1]) + float(r[3])) / 2):
+                    pos.append(f"pos({atom(p)}, {x!r}, {y!r}).")
+        if pos:
             lines.append("")
-            for p in self.places:
-                if p in self.coords:
-                    x, y = self.coords[p]
-                    lines.append(f"pos({atom(p)}, {float(x)!r}, {float(y)!r}).")
+            lines += pos
         lines.append("")
         if self.start is not None:
             lines.append(f"start({atom(self.start)}).")

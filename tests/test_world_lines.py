@@ -168,3 +168,17 @@ def test_a_plain_file_of_every_fact_kind(tmp_path):
     _same_world(w, read_world(f, plain=False))
     assert w.floors == {"v": (-1, 2)} and w.coords == {"a": (1.0, 2.5), "b": (2.0, 6.0)}
     assert (w.name, w.start, w.goal_label, w.success_probability) == ("w1", "a", "eExit", 1.0)
+
+
+def test_to_prolog_round_trips_positions_and_rectangles(tmp_path):
+    w = World("geo", {"a": "ro", "b": "hPass", "c": "main", "d": "ro"}, (("a", "b"), ("b", "c"), ("b", "d")),
+              rects={"a": (0.0, 0.0, 2.0, 2.0), "b": (0, 0, 1, 3)},
+              coords={"a": (1.0, 1.0), "b": (0.25, 1.5), "c": (7.5, -1.0)})
+    text = w.to_prolog()
+    assert "pos(a," not in text and "pos(b, 0.25, 1.5)." in text and "pos(c, 7.5, -1.0)." in text
+    f = tmp_path / "geo.pl"
+    f.write_text(text, encoding="utf-8")
+    for plain in (True, False):
+        r = read_world(f, plain=plain)
+        assert r.coords == {"a": (1.0, 1.0), "b": (0.25, 1.5), "c": (7.5, -1.0)}
+        assert r.rects == {"a": (0.0, 0.0, 2.0, 2.0), "b": (0.0, 0.0, 1.0, 3.0)}

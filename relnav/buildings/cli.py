@@ -61,25 +61,8 @@ def _report_warnings():
                     warnings.showwarning(w.message, w.category, w.filename, w.lineno)
 
 
-def world_text(world) -> str:
-    """The world file of ``world``: :meth:`World.to_prolog` plus ``pos/3`` for places whose
-    position is not the centre of their rectangle (``to_prolog`` writes ``pos/3`` only for
-    worlds without rectangles; an imported outline's centroid is its position)."""
-    from ..prolog_text import atom
-
-    text = world.to_prolog()
-    extra = []
-    for p in world.places:
-        if p in world.rects and p in world.coords:
-            x0, y0, x1, y1 = world.rects[p]
-            x, y = (float(c) for c in world.coords[p])
-            if abs(x - (x0 + x1) / 2) > 1e-9 or abs(y - (y0 + y1) / 2) > 1e-9:
-                extra.append(f"pos({atom(p)}, {x!r}, {y!r}).")
-    return text + ("\n" + "\n".join(extra) + "\n" if extra else "")
-
-
 def _write_world(world, out: str) -> int:
-    write_atomic(out, world_text(world))
+    write_atomic(out, world.to_prolog())
     floors = sorted({f for fl in world.floors.values() for f in fl})
     fl = f", floors {floors[0]}..{floors[-1]}" if floors else ""
     print(f"wrote world {world.name}: {len(world.labels)} places, {len(world.edges)} doors{fl} -> {out}")

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ModelError
-from ..loading import Domain, load_domain, load_world
+from ..loading import Domain, load_domain, load_world, remove_world
 from ..world import World
 
 
@@ -84,7 +84,7 @@ def ground(world: World, domain: Domain | None = None, engine=None,
         finally:
             os.unlink(tmp)
     finally:
-        engine.clear_module(wmod)
+        remove_world(wmod, engine)
 
 
 def parse_ground_file(path: Path) -> GroundMDP:
