@@ -513,8 +513,8 @@ write_transitions(Out, Ts, G) :-
     maplist([t(X, _, _, _, _), X]>>true, Ts, Ss), write_numbers(Out, Ss),
     maplist([t(_, X, _, _, _), X]>>true, Ts, As), write_numbers(Out, As),
     maplist([t(_, _, X, _, _), X]>>true, Ts, Os), write_numbers(Out, Os),
-    maplist([t(_, _, _, X, _), X]>>true, Ts, Ps), write_numbers(Out, Ps),
-    maplist([t(_, _, _, _, X), X]>>true, Ts, Rs), write_numbers(Out, Rs),
+    maplist([t(_, _, _, X, _), X]>>true, Ts, Ps), write_numbers_memo(Out, Ps),
+    maplist([t(_, _, _, _, X), X]>>true, Ts, Rs), write_numbers_memo(Out, Rs),
     aggregate_all(count, ( member(P, Ps), 1 - P > 0 ), Fails),
     arg(3, G, NT0), NT is NT0 + K + Fails, nb_setarg(3, G, NT).
 
@@ -526,3 +526,21 @@ write_numbers(Out, Ns) :-
     atomic_list_concat(Ns, ' ', Line),
     write(Out, Line),
     nl(Out).
+
+%   As write_numbers/2 for a column of few distinct numbers (probabilities,
+%   rewards): each distinct one among the first 16 is written to text once
+%   (writing a float costs ten times writing an atom).
+write_numbers_memo(Out, Ns) :-
+    number_texts(Ns, [], 0, Ts),
+    write_numbers(Out, Ts).
+
+number_texts([], _, _, []).
+number_texts([N|Ns], Memo, K, [T|Ts]) :-
+    (   integer(N)
+    ->  T = N, Memo1 = Memo, K1 = K
+    ;   memberchk(N-T0, Memo)
+    ->  T = T0, Memo1 = Memo, K1 = K
+    ;   format(atom(T), '~w', [N]),
+        (   K < 16 -> Memo1 = [N-T|Memo], K1 is K + 1 ; Memo1 = Memo, K1 = K )
+    ),
+    number_texts(Ns, Memo1, K1, Ts).

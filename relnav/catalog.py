@@ -108,5 +108,16 @@ def _read(spec: str) -> dict:
 
 
 def neighbours(data: dict, place: str) -> list[str]:
-    """Places one door away from ``place``, sorted."""
-    return sorted([b for a, b in data["edges"] if a == place] + [a for a, b in data["edges"] if b == place])
+    """Places one door away from ``place``, sorted (from an index of ``data``'s doors,
+    built once per edge list: a scan per place would make showing a world quadratic)."""
+    edges = data["edges"]
+    if _ADJACENCY[0] is not edges:
+        adj: dict[str, list[str]] = {}
+        for a, b in edges:
+            adj.setdefault(a, []).append(b)
+            adj.setdefault(b, []).append(a)
+        _ADJACENCY[:] = [edges, {p: sorted(ns) for p, ns in adj.items()}]
+    return list(_ADJACENCY[1].get(place, ()))
+
+
+_ADJACENCY: list = [None, {}]       # [the edge list indexed, its adjacency]

@@ -305,7 +305,8 @@ def test_worlds_and_show_start_no_prolog_once_cached(tmp_path):
         return r.stdout, r.stderr.strip().splitlines()[-1]
     cold_out, cold_prolog = run()
     warm_out, warm_prolog = run()
-    assert (cold_prolog, warm_prolog) == ("True", "False") and warm_out == cold_out
+    # a plain world file is read without Prolog even when not cached
+    assert (cold_prolog, warm_prolog) == ("False", "False") and warm_out == cold_out
     assert json.loads(warm_out.split("\n}\n")[0] + "\n}")["places"]["r1"] == "main"
 
 

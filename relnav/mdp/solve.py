@@ -20,7 +20,7 @@ States from which no reward can be reached have no optimal action.
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -64,6 +64,36 @@ class Successors(Mapping):
         return len(self._keys)
 
 
+class OptimalActions(Sequence):
+    """``optimal[s]``: the ids of the optimal ground actions of state ``s``, as a list.
+
+    Built from the optimal pairs (sorted by state) without a list per state.
+    """
+
+    def __init__(self, actions: list[int], bounds: list[int]):
+        self._acts = actions
+        self._bounds = bounds
+
+    def __len__(self) -> int:
+        return len(self._bounds) - 1
+
+    def __getitem__(self, s):
+        if isinstance(s, slice):
+            return [self[i] for i in range(*s.indices(len(self)))]
+        n = len(self)
+        if s < 0:
+            s += n
+        if not 0 <= s < n:
+            raise IndexError(s)
+        return self._acts[self._bounds[s]:self._bounds[s + 1]]
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Sequence) and list(self) == list(other)
+
+    def __repr__(self) -> str:
+        return f"OptimalActions({list(self)!r})"
+
+
 @dataclass
 class Solution:
     """A solved MDP: ``optimal[s]`` lists the ids of all optimal ground actions in state ``s``.
@@ -75,7 +105,7 @@ class Solution:
 
     mdp: GroundMDP
     vi: VIResult
-    optimal: list[list[int]]
+    optimal: Sequence[list[int]]
     successors: Mapping
     unreachable: list[int]
     gamma: float
@@ -111,7 +141,7 @@ def solve_mdp(mdp: GroundMDP, *, gamma: float = 0.9, tol: float = 1e-9,
     idx = np.flatnonzero(mask)
     acts = model.pair_action[idx].tolist()
     bounds = np.searchsorted(model.pair_state[idx], np.arange(mdp.n_states + 1)).tolist()
-    optimal = [acts[bounds[i]:bounds[i + 1]] for i in range(mdp.n_states)]
+    optimal = OptimalActions(acts, bounds)
     successors = Successors(mdp.n_actions, mdp.src, mdp.act, mdp.dst)
     unreachable = np.flatnonzero(~useful & ~mdp.absorbing).tolist()
     return Solution(mdp=mdp, vi=vi, optimal=optimal, successors=successors,
