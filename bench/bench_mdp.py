@@ -8,13 +8,14 @@ Rows
 1. Ground + solve a generated building of 10^3..10^5 places in-process
    (target for 10^5: <= 3 s), next to the generator's time for the same
    building, with the phases: loading the world into Prolog, the Prolog
-   fixpoint, parsing its file, solving.  The per-state grounding it replaced
+   fixpoint, parsing its file, removing the world module, solving.  The per-state grounding it replaced
    (tests/data/grounding/reference.pl) is timed on the same world.
 2. Solving alone: relnav's solve (exact log-space Dijkstra + one checking
    value-iteration sweep) next to bare scipy value iteration from V = 0 to the
    same tolerance on the same CSR model.
 3. Ground + solve 10^6 places in a child process (target <= 60 s, peak
-   memory <= 4 GB), next to the generator's time in that process.
+   memory <= 4 GB), next to the generator's time in that process; wall and
+   CPU seconds.
 4. ``relnav solve W.pl --json`` on a 10^5-place file, the whole command
    (target <= 3x ``relnav generate`` of it), with where its time goes.
 5. A synthetic MDP of 10^6 states x 4 actions x 3 successors: seconds per
@@ -46,15 +47,26 @@ line with one numpy call.  Solving is Dijkstra on the log-space graph
 (relnav.loading.load_world) and reading the world file are not part of this
 module and are printed as their own lines.
 
-10^6 places (CPU seconds, one process, measured under load): loading the world
-into Prolog 30-32 s and 2.3 GB resident (it grows faster than the place count:
-0.8 s at 10^5, 4.7 s at 3x10^5; its profile is add_world_tsv/3: tsv_row/9
-47%, atom_string/2 12%, assertz/1 12%, split_string/4 10%, and its stacks reach
-the 1 GB default limit), the fixpoint 26-28 s (40 s while a fixed garbage bound
-made it collect after every chunk once the live data passed it), parsing 1.5 s,
-clearing the world module 3.4-3.8 s, solving 3.2 s; peak memory 4.16 GB, of
-which the fixpoint adds up to 1.9 GB (its tries of 10^6 states and 2x10^6
-ground actions take about 0.6 GB).
+Profile of this round (SWI-Prolog profile/1 on the fixpoint and the world
+load, cProfile on the solve), 10^5 places: loading the world into Prolog
+0.9 s, of which splitting the tab-separated text into atoms 28% and assertz
+of its 609,037 facts 21%; the fixpoint 2.3-2.6 s, spread thin: matching the
+packed actions (g_applicable/4 and the world look-ups below it) 30%,
+numbering states and actions in tries 20% (trie_destroy/1 alone 7-10%),
+writing 3x10^5 texts (write_term/3) 9% and the number columns 14%, of which
+formatting 2x10^5 equal probabilities as floats was half (each distinct
+float is now written once); clearing the world module by retracting 6x10^5
+clauses 0.3 s; in the solve, building 10^5 lists of optimal actions took
+half of its 0.28 s (they are a view over the optimal pairs now).
+At 10^6 places the load grew faster than the place count (0.8 s at 10^5,
+4.7 s at 3x10^5, 30-32 s at 10^6, stacks at their 1 GB limit): the whole
+world was one list of 1.2x10^7 atoms on the global stack, walked by every
+garbage collection.  It is now read a line of 4096 records at a time, each
+line's facts added before the next is read (2.5 s at 3x10^5: linear), and
+the module is removed by abolishing its predicates (remove_world/1, a
+seventh of retracting them in a micro-benchmark).  Before this round, 10^6
+places took about 66 s of CPU and 4.06-4.2 GB; the fixpoint adds up to
+1.9 GB (its tries of 10^6 states and 2x10^6 ground actions about 0.6 GB).
 
 Run:  .venv/bin/python bench/bench_mdp.py [--quick]
 """
@@ -102,7 +114,7 @@ def _phases(world, engine, domain):
     finally:
         os.unlink(tmp)
     return mdp, sol, dict(load=(t_load, c_load), fixpoint=(t_fix, c_fix), parse=(t_parse, c_parse),
-                          clear=(t_clear, c_clear), solve=(t_solve, c_solve))
+                          remove=(t_clear, c_clear), solve=(t_solve, c_solve))
 
 
 def _reference_fixpoint(world, engine, domain):
@@ -185,50 +197,64 @@ import resource, time
 from relnav.buildings.generator import generate_building
 from relnav.mdp.grounding import ground
 from relnav.mdp.solve import solve_mdp
-t = time.perf_counter(); w = generate_building({n}, seed=1); g = time.perf_counter() - t
-t = time.perf_counter(); mdp = ground(w); a = time.perf_counter() - t
-t = time.perf_counter(); sol = solve_mdp(mdp); b = time.perf_counter() - t
-print(g, a, b, mdp.n_states, len(mdp.src), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+def timed(f, *a):
+    w, c = time.perf_counter(), time.process_time()
+    out = f(*a)
+    return out, time.perf_counter() - w, time.process_time() - c
+w, gw, gc = timed(generate_building, {n}, 1)
+mdp, aw, ac = timed(ground, w)
+sol, bw, bc = timed(solve_mdp, mdp)
+print(gw, gc, aw, ac, bw, bc, mdp.n_states, len(mdp.src),
+      resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
 """
-    print(f"\n== 3. ground + solve {n:,} places (child process)")
+    print(f"\n== 3. ground + solve {n:,} places (child process)   [wall s / CPU s]")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     if out.returncode:
         raise SystemExit(f"the 10^6 run failed:\n{out.stderr}")
-    g, a, b, ns, nt, rss = out.stdout.split()
-    print(f"generator {float(g):.1f} s; ground {float(a):.1f} s + solve {float(b):.1f} s = "
-          f"{float(a) + float(b):.1f} s (target <= 60 s), ratio to generator "
-          f"{(float(a) + float(b)) / float(g):.2f}; {ns} states, {nt} transitions; "
+    gw, gc, aw, ac, bw, bc, ns, nt, rss = out.stdout.split()
+    gw, gc, aw, ac, bw, bc = map(float, (gw, gc, aw, ac, bw, bc))
+    print(f"generator {gw:.1f}/{gc:.1f}; ground {aw:.1f}/{ac:.1f} + solve {bw:.1f}/{bc:.1f} = "
+          f"{aw + bw:.1f}/{ac + bc:.1f} (target <= 60 s), ratio to generator "
+          f"{(aw + bw) / gw:.2f} wall, {(ac + bc) / gc:.2f} CPU; {ns} states, {nt} transitions; "
           f"peak memory {float(rss) / 1024:.2f} GB (target <= 4 GB)")
+
+
+def _command(cmd: list[str]) -> tuple[float, float, bytes]:
+    """Wall and CPU seconds (the child's user + system time) and output of a command."""
+    import resource
+
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t = time.perf_counter()
+    out = subprocess.run(cmd, check=True, capture_output=True)
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime), out.stdout
 
 
 def bench_solve_command(n=10 ** 5):
     """Row 4: the whole command against the generator command, then where the time goes."""
     relnav = [sys.executable, "-m", "relnav.cli"]
-    print(f"\n== 4. relnav solve W.pl --json, {n:,} places, whole command")
+    print(f"\n== 4. relnav solve W.pl --json, {n:,} places, whole command   [wall s / CPU s]")
     with tempfile.TemporaryDirectory() as d:
         path = Path(d) / "w.pl"
-        t = time.perf_counter()
-        subprocess.run(relnav + ["generate", "--places", str(n), "--seed", "1", "--out", str(path)],
-                       check=True, capture_output=True)
-        t_gen = time.perf_counter() - t
-        t = time.perf_counter()
-        out = subprocess.run(relnav + ["solve", str(path), "--json"], check=True,
-                             capture_output=True)
-        t_solve = time.perf_counter() - t
-        print(f"relnav generate {t_gen:.1f} s; relnav solve --json {t_solve:.1f} s "
-              f"({len(out.stdout) / 1e6:.0f} MB): ratio {t_solve / t_gen:.2f} (target <= 3)")
+        t_gen, c_gen, _ = _command(relnav + ["generate", "--places", str(n), "--seed", "1",
+                                             "--out", str(path)])
+        t_solve, c_solve, out = _command(relnav + ["solve", str(path), "--json"])
+        print(f"relnav generate {t_gen:.1f}/{c_gen:.1f}; relnav solve --json {t_solve:.1f}/{c_solve:.1f} "
+              f"({len(out) / 1e6:.0f} MB): ratio {t_solve / t_gen:.2f} wall, {c_solve / c_gen:.2f} CPU "
+              "(target <= 3)")
         from relnav.loading import read_world
         from relnav.mdp.report import solution_data
         from relnav.mdp.solve import solve_world
 
-        w, t_read, _ = _timed(read_world, path)
-        sol, t_gs, _ = _timed(solve_world, w)
-        data, t_data, _ = _timed(solution_data, w.name, sol)
-        _, t_json, _ = _timed(json.dumps, data, indent=2, ensure_ascii=False)
-        t_start = t_solve - t_read - t_gs - t_data - t_json
-        print(f"in-process: read the world file {t_read:.1f} s (relnav.loading); ground + solve "
-              f"{t_gs:.1f} s; report {t_data:.2f} s; JSON {t_json:.2f} s; the rest "
-              f"(about {t_start:.1f} s) is start-up: interpreter, imports, Prolog and its modules")
+        w, _, c_read = _timed(read_world, path)
+        sol, _, c_gs = _timed(solve_world, w)
+        data, _, c_data = _timed(solution_data, w.name, sol)
+        _, _, c_json = _timed(json.dumps, data, indent=2, ensure_ascii=False)
+        c_start = c_solve - c_read - c_gs - c_data - c_json
+        print(f"in-process CPU: read the world file {c_read:.1f} s (relnav.loading); ground + solve "
+              f"{c_gs:.1f} s; report {c_data:.2f} s; JSON {c_json:.2f} s; the rest "
+              f"(about {c_start:.1f} s) is start-up: interpreter, imports, Prolog and its modules")
 
 
 def synthetic(n_states, n_actions=4, n_succ=3, seed=0):

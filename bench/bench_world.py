@@ -4,39 +4,52 @@ Rows, each with its baseline measured in the same run (the machine is shared
 with other work, so absolute times are rough and the ratios are what holds):
 
 1. read and check a generated world file of 10^4 and 10^5 places
-   (``relnav.loading.read_world``: the safe reader, every world check, the
-   :class:`~relnav.world.World`) against generating the same building and
-   writing its file (``generate_building`` + ``World.to_prolog`` + write), in
-   this process.  Target (issue 15): read <= 2 s for 10^5 places.
+   (``relnav.loading.read_world``: every world check, the
+   :class:`~relnav.world.World`; a plain file takes the bulk path of
+   ``relnav.world_lines``) against generating the same building and writing
+   its file (``generate_building`` + ``World.to_prolog`` + write), and the
+   safe Prolog reader on the same file (``read_world(plain=False)``, the path
+   of every file that is not plain), in this process.  Target (issue 15):
+   read <= 2 s for 10^5 places.
 2. ``relnav show`` of a 10^5-place building and of a 10^5-place star (one hub,
    every other place a room on it), in this process, against reading the file.
    ``World.neighbours`` used to scan every door (quadratic in places); it is
    indexed now.
 3. whole commands in subprocesses: ``relnav generate --places 10^5``, then
-   ``relnav show`` and ``relnav solve --json`` of its file; ratios against the
+   ``relnav show`` and ``relnav solve --json`` of its file; wall and CPU
+   seconds (the children's user + system time) and their ratios against the
    generate command.  Target (issue 15): solve <= 3x generate.  The in-process
    split of the solve command (read, ground, value iteration, answer) shows
    where the rest goes.
 
-What the profiles showed (cProfile on the Python side, SWI-Prolog's
-``profile/1`` on the reader), for the 10^5-place file of 404,620 facts, before
-the bulk path: 17 s of CPU, of which reading in Prolog 2.9 s (read_term/3 with
-term positions 55 %, writing every clause's text with format/3 12 %), encoding
-all 404,620 terms and texts as one 39 MB JSON answer 4.9 s, decoding it in
-Python 8.7 s (1.2 M ``json_term_hook`` calls building ``Compound`` tuples),
-then per-fact type checks and ``World.from_facts`` 4.4 s.  Bare ``read_term/3``
-over the file costs 0.4 s.  The bulk path (``relnav_world:read_world_file/4``)
-checks the facts in Prolog as they are read, formats a term only to report it,
-and hands back 14 tab-joined columns (one JSON string each); Python splits them
-and builds the World.  Its profile on the same file (CPU, on the shared
-machine): bare read_term/3 0.6 s; the reader's own work per clause (windows,
-positions, the bounds walk, the clause checks) 1.1 s; the world checks 0.6 s
-per fact plus 0.35 s sorting and joining the columns; Python 1.0 s (splitting,
-dicts, the World's own checks 0.35 s).  What is left is spread over some 25
-small calls per clause; none dominates.  ``relnav solve --json`` on the same
-file spends, besides reading: ``load_world`` (the world into a Prolog module,
-0.9 s), grounding and value iteration (the mdp part, the largest share), and
-writing the JSON answer with ``indent=2`` (about 1 s).
+What the profiles showed (cProfile and line_profiler on the Python side,
+SWI-Prolog's ``profile/1`` on the reader), for the 10^5-place file of 404,620
+facts.  The safe Prolog reader (``relnav_world:read_world_file/4``, which
+every file that is not plain still takes) costs 5.5-5.8 s of CPU: bare
+read_term/3 0.6 s; the reader's own work per clause (windows, positions, the
+bounds walk, the clause checks) 1.1 s; the world checks 0.6 s plus 0.35 s
+sorting and joining the columns; the bridge answer and Python 1.0 s; what is
+left is spread over some 25 small calls per clause.  No single cost
+dominates, so the plain path (``relnav.world_lines``) avoids the per-clause
+machinery instead: the lines are sorted (30 ms), so the lines of each fact
+name are one slice; one regular expression per fact name splits its slice
+into argument columns (0.2 s for all 404,620 lines); the world checks run on
+the columns with set and dict operations (0.15 s); building the World's
+dicts and tuples is the rest (0.4 s).  Python's cyclic garbage collector,
+walking the growing heap while 10^6 small objects are made, cost another
+third; the reader turns it off while it builds the columns.  Result: about
+1 s of CPU, 0.7-0.9x generating the same building.
+
+``relnav solve --json`` on the same file spends, besides reading: start-up
+(interpreter, numpy/scipy, Prolog and its modules, about 1 s), ``load_world``
+(the world into a Prolog module, 0.75 s), grounding and value iteration (see
+bench_mdp.py), the report (0.2 s) and ``json.dump`` with ``indent=2``
+(0.3 s timed plainly; cProfile's figure of 4 s is its own overhead on the
+pure-Python indenting encoder).
+
+``relnav show`` of 10^5 places took 565 s in this benchmark before
+``relnav.catalog.neighbours`` indexed the doors (it scanned every door for
+every place).
 
 Run:  .venv/bin/python bench/bench_world.py [--quick]
 """
@@ -73,9 +86,10 @@ def bench_read(sizes, tmp: Path) -> dict[int, Path]:
     from relnav.loading import read_world
 
     get_engine()
-    print("\n== read and check a world file vs generate + write it (in-process)")
-    print(f"{'places':>8} {'facts':>8} {'generate+write s':>17} {'read s':>8} {'read/generate':>14}"
-          f" {'cpu: generate':>14} {'read':>6} {'ratio':>6}")
+    print("\n== read and check a world file vs generate + write it, and vs the Prolog reader "
+          "(in-process)   [wall s / CPU s]")
+    print(f"{'places':>8} {'facts':>8} {'generate+write':>15} {'read':>12} {'Prolog reader':>14}"
+          f" {'read/generate':>14} {'read/Prolog':>12}  (CPU ratios)")
     files = {}
     for n in sizes:
         path = tmp / f"building_{n}.pl"
@@ -87,10 +101,12 @@ def bench_read(sizes, tmp: Path) -> dict[int, Path]:
 
         w, tg, cg = _timed_cpu(make)
         r, tr, cr = _timed_cpu(read_world, path)
-        assert r.labels == w.labels and set(r.edges) == set(w.edges) and r.floors == w.floors
+        p, tp, cp = _timed_cpu(read_world, path, plain=False)
+        assert r == p and r.labels == w.labels and set(r.edges) == set(w.edges) and r.floors == w.floors
         facts = sum(1 for line in path.read_text().splitlines() if line.endswith(")."))
-        print(f"{n:>8} {facts:>8} {tg:>17.2f} {tr:>8.2f} {tr / tg:>14.2f}"
-              f" {cg:>14.2f} {cr:>6.2f} {cr / cg:>6.2f}")
+        target = "   (target: read <= 2 s)" if n == 100_000 else ""
+        print(f"{n:>8} {facts:>8} {tg:>7.2f}/{cg:<7.2f} {tr:>5.2f}/{cr:<6.2f} {tp:>6.2f}/{cp:<7.2f}"
+              f" {cr / cg:>14.2f} {cr / cp:>12.2f}{target}")
         files[n] = path
     return files
 
@@ -119,16 +135,25 @@ def bench_show(files: dict[str, Path]) -> None:
         print(f"{label:>22} {tr:>8.2f} {ts:>8.2f} {ts / tr:>10.2f}")
 
 
-def _command(args: list[str]) -> float:
+def _command(args: list[str]) -> tuple[float, float]:
+    """Wall and CPU seconds (user + system of the child) of one relnav command."""
+    import resource
+
     exe = Path(sys.executable).with_name("relnav")
     cmd = [str(exe)] if exe.exists() else [sys.executable, "-m", "relnav.cli"]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     subprocess.run(cmd + args, check=True, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - t
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def bench_commands(n: int, tmp: Path) -> None:
+    import json
+
     from relnav.loading import read_world
+    from relnav.mdp.report import solution_data
     from relnav.mdp.solve import solve_world
 
     path = tmp / f"cmd_{n}.pl"
@@ -136,18 +161,17 @@ def bench_commands(n: int, tmp: Path) -> None:
     tg = _command(["generate", "--places", str(n), "--seed", "1", "--out", str(path)])
     tshow = _command(["show", str(path)])
     tsolve = _command(["solve", str(path), "--json"])
-    print(f"{'command':>22} {'s':>8} {'/generate':>10}")
-    for name, t in (("generate", tg), ("show", tshow), ("solve --json", tsolve)):
-        print(f"{name:>22} {t:>8.2f} {t / tg:>10.2f}")
-    print("  solve split in this process:")
-    w, tr = _timed(read_world, path)
-    sol, ts = _timed(solve_world, w)
-    def answer():
-        import json
-        data = {"value": sol.place_values(), "optimal": sol.place_optimal()}
-        return json.dumps(data)
-    _, ta = _timed(answer)
-    print(f"    read {tr:.2f} s, ground + value iteration {ts:.2f} s, answer {ta:.2f} s")
+    print(f"{'command':>22} {'wall s':>8} {'CPU s':>8} {'/generate wall':>15} {'CPU':>6}")
+    for name, (t, c) in (("generate", tg), ("show", tshow), ("solve --json", tsolve)):
+        target = "   (target <= 3)" if name == "solve --json" else ""
+        print(f"{name:>22} {t:>8.2f} {c:>8.2f} {t / tg[0]:>15.2f} {c / tg[1]:>6.2f}{target}")
+    print("  solve split in this process [CPU s]:")
+    w, _, cr = _timed_cpu(read_world, path)
+    sol, _, cs = _timed_cpu(solve_world, w)
+    data, _, cd = _timed_cpu(solution_data, w.name, sol)
+    _, _, cj = _timed_cpu(json.dumps, data, indent=2, ensure_ascii=False)
+    print(f"    read {cr:.2f}, ground + solve {cs:.2f}, report {cd:.2f}, JSON {cj:.2f}; the rest of "
+          f"the command (about {tsolve[1] - cr - cs - cd - cj:.1f}) is start-up")
 
 
 def main(argv=None) -> None:

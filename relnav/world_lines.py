@@ -8,9 +8,10 @@ line, in the plainest Prolog form::
     con(r4, r5).
     rect(r4, 10.0, 2.0, 14.0, 5.0).
 
-:func:`read_plain_world` reads such a file with one regular expression over the
-whole text and runs every world check of :func:`relnav.loading.read_world` on
-the columns it finds (the vocabulary of :data:`relnav.world.WORLD_FACTS`, the
+:func:`read_plain_world` sorts the lines, so that the lines of each fact name
+are one slice, splits each slice into argument columns with one regular
+expression, and runs every world check of :func:`relnav.loading.read_world`
+on the columns (the vocabulary of :data:`relnav.world.WORLD_FACTS`, the
 kind of each argument, one label per place, every named place declared, no
 door from a place to itself, at most one ``pos/3`` and one ``rect/5`` per place,
 the single facts stated once, at least one place).  It answers ``None``, and
@@ -21,9 +22,9 @@ file, line and term, always come from that one reader.
 The plain form, chosen so that its meaning under SWI-Prolog's ``read_term/3``
 is the obvious one (``tests/test_world_lines.py`` checks the two readers agree):
 
-* a line is blank, a ``%`` comment, or ``name(Arg, ...).`` with spaces or tabs
-  allowed at its start, around the arguments and after the full stop, nothing
-  else (no second clause on the line, no trailing comment);
+* a line is blank, a ``%`` comment, or ``name(Arg, ...).`` starting the line,
+  with spaces or tabs allowed around the arguments and after the full stop,
+  nothing else (no second clause on the line, no trailing comment);
 * an atom is unquoted (``[a-z][A-Za-z0-9_]*``; operators such as ``is`` or
   ``dynamic`` read as plain atoms there) or quoted without escapes, quotes,
   backslashes or control characters inside;
@@ -66,7 +67,7 @@ def _patterns() -> dict[str, tuple[re.Pattern, tuple[str, ...]]]:
 
 
 _FACTS = _patterns()
-_BLANK = re.compile(r"^[ \t\r]*(?:%[^\n]*)?$", re.M)
+_BLANK = re.compile(r"^[ \t\r]*(?:%[^\n\x00]*)?$", re.M)
 
 
 def _unquote(col: list[str]) -> list[str]:
