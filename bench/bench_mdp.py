@@ -68,7 +68,7 @@ seventh of retracting them in a micro-benchmark).  Before this round, 10^6
 places took about 66 s of CPU and 4.06-4.2 GB; the fixpoint adds up to
 1.9 GB (its tries of 10^6 states and 2x10^6 ground actions about 0.6 GB).
 
-Run:  .venv/bin/python bench/bench_mdp.py [--quick]
+Run:  .venv/bin/python bench/bench_mdp.py [--quick] [--only buildings|million|command|sweeps]
 """
 from __future__ import annotations
 
@@ -201,7 +201,7 @@ def timed(f, *a):
     w, c = time.perf_counter(), time.process_time()
     out = f(*a)
     return out, time.perf_counter() - w, time.process_time() - c
-w, gw, gc = timed(generate_building, {n}, 1)
+w, gw, gc = timed(lambda: generate_building({n}, seed=1))
 mdp, aw, ac = timed(ground, w)
 sol, bw, bc = timed(solve_mdp, mdp)
 print(gw, gc, aw, ac, bw, bc, mdp.n_states, len(mdp.src),
@@ -335,16 +335,23 @@ def bench_sweeps(n_states, sweeps, with_mdptoolbox_up_to, rounds=5):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="smaller sizes (seconds, not minutes)")
+    ap.add_argument("--only", choices=["buildings", "million", "command", "sweeps"], action="append",
+                    help="run only these rows (repeatable)")
     args = ap.parse_args()
+    only = set(args.only or ["buildings", "million", "command", "sweeps"])
     if args.quick:
-        bench_buildings([10 ** 3, 10 ** 4])
-        bench_solve_command(10 ** 4)
-        bench_sweeps(10 ** 5, 5, 10 ** 4)
-    else:
-        bench_buildings([10 ** 3, 10 ** 4, 10 ** 5])
+        only.discard("million")
+    if "buildings" in only:
+        bench_buildings([10 ** 3, 10 ** 4] if args.quick else [10 ** 3, 10 ** 4, 10 ** 5])
+    if "million" in only:
         bench_million()
-        bench_solve_command()
-        bench_sweeps(10 ** 6, 10, 10 ** 5)
+    if "command" in only:
+        bench_solve_command(10 ** 4 if args.quick else 10 ** 5)
+    if "sweeps" in only:
+        if args.quick:
+            bench_sweeps(10 ** 5, 5, 10 ** 4)
+        else:
+            bench_sweeps(10 ** 6, 10, 10 ** 5)
 
 
 if __name__ == "__main__":
