@@ -103,14 +103,17 @@ tsv_lines(In, Esc0, Module) :-
 
 %!  remove_world(+Module) is det.
 %
-%   Remove every predicate the bridge made in the world module Module: its
-%   facts and the clauses installed in it.  Abolishing a predicate costs a fraction of
+%   Remove every predicate of the world module Module: its facts and the
+%   clauses installed in it.  Abolishing a predicate costs a fraction of
 %   retracting its clauses one by one (a world of 10^6 places has about
 %   6x10^6 clauses).
 
 remove_world(Module) :-
     must_be(atom, Module),
-    forall(relnav_bridge:owned(Module, N/A), abolish(Module:N/A)),
+    forall(( current_predicate(Module:N/A),
+             functor(H, N, A),
+             \+ predicate_property(Module:H, imported_from(_)) ),
+           abolish(Module:N/A)),
     relnav_bridge:clear_module_facts(Module).
 
 tsv_lists([], _, [], [], []) :- !.
