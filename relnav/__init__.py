@@ -10,7 +10,8 @@ checks every import, including those inside functions.
    ``relnav.progress``, ``relnav.prolog`` (the Prolog sources, data), ``relnav.cliargs``
    (argument types of the command lines) -- what everything shares.
 2. ``relnav.world``, ``relnav.seeding`` -- worlds as Python values; seeded generators.
-3. ``relnav.bridge`` -- the only user of pyswip.
+3. ``relnav.bridge`` -- the only user of pyswip; ``relnav.world_lines`` -- plain world files
+   read and checked without Prolog.
 4. ``relnav.loading`` -- the safe reader of world, domain and policy files.
 5. ``relnav.catalog`` (what a world contains, cached for the built-in worlds so that
    listing and showing them starts no Prolog), ``relnav.mdp`` (grounding, value

@@ -24,7 +24,7 @@ LAYERS = (
     ("relnav.facade", "relnav.files", "relnav.prolog_text", "relnav.stats", "relnav.progress",
      "relnav.prolog", "relnav.cliargs"),
     ("relnav.world", "relnav.seeding", "relnav"),
-    ("relnav.bridge",),
+    ("relnav.bridge", "relnav.world_lines"),
     ("relnav.loading",),
     ("relnav.catalog", "relnav.mdp", "relnav.tilde", "relnav.tr"),
     ("relnav.navigation",),
