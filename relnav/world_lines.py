@@ -102,7 +102,7 @@ def _columns(lines: list[str], quoted: bool) -> dict[str, list[list[str]]] | Non
         ranges.append((lo, hi))
         cs = [parts[i::k] for i in range(1, k)]
         if quoted:
-            cs = [_unquote(c) if k in ("place", "name", "label") else c for c, k in zip(cs, kinds)]
+            cs = [_unquote(c) if kind in ("place", "name", "label") else c for c, kind in zip(cs, kinds)]
         cols[name] = cs
     ranges.sort()
     rest, at = [], 0
