@@ -67,18 +67,31 @@ def _world_spec() -> Compound:
                              String(world_vocabulary_text())))
 
 
-def read_world(name_or_path: str | Path, engine=None) -> World:
+def read_world(name_or_path: str | Path, engine=None, *, plain: bool = True) -> World:
     """Read and check a world file (built-in name or path) into a :class:`World`.
 
-    The file is read by the safe reader and checked against
-    :data:`relnav.world.WORLD_FACTS` in Prolog
-    (``relnav_world:read_world_file/4``), which hands back the world as a
-    few tab-joined columns; every error names the file and the line.
+    A file of one plain fact a line (every file relnav writes) is read and
+    checked in bulk by :func:`relnav.world_lines.read_plain_world`, without
+    Prolog.  Any other file, and any file that fails a check, is read by the
+    safe reader and checked against :data:`relnav.world.WORLD_FACTS` in
+    Prolog (``relnav_world:read_world_file/4``), which hands back the world as
+    a few tab-joined columns; every error names the file and the line.  Both
+    give the same world; ``plain=False`` always takes the Prolog reader.
     """
+    from .world_lines import read_plain_world
+
+    path = world_path(name_or_path)
+    if plain:
+        world = read_plain_world(path)
+        if world is not None:
+            return world
+    return _read_world_prolog(path, engine)
+
+
+def _read_world_prolog(path: Path, engine) -> World:
     from relnav.bridge import get_engine
 
     engine = engine or get_engine()
-    path = world_path(name_or_path)
     cols = None
     for escape in ("false", "true"):
         r = engine.value("relnav_world:read_world_file(F, S, [escape(E)], W)", "W",
@@ -232,16 +245,21 @@ def _indicator(t: Any, path: Path, rt) -> tuple[str, int]:
     raise InputError("expected Name/Arity", path=str(path), line=rt.line, term=rt.text)
 
 
-_TSV_SPECIAL = re.compile("[\\\\\t\n\0]")
+_TSV_SPECIAL = re.compile("[\\\\\t\n\r\0]")
+
+#: Records per line of the file ``add_world_tsv/3`` reads (it adds a line's facts before
+#: reading the next, so this bounds what Prolog holds at once).
+TSV_RECORDS_PER_LINE = 4096
 
 
 def _tsv_field(text: str) -> str:
     return (text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
-            .replace("\0", "\\0"))
+            .replace("\r", "\\r").replace("\0", "\\0"))
 
 
-def _world_tsv(world: World) -> str:
-    """The records ``relnav_world:add_world_tsv/3`` reads: labels, doors, floors."""
+def _world_tsv(world: World) -> tuple[str, bool]:
+    """The records ``relnav_world:add_world_tsv/4`` reads (labels, doors, floors), and
+    whether any field is escaped."""
     places, labels = world.places, world.labels
     fields: list[str] = []
     for p in places:
@@ -251,9 +269,11 @@ def _world_tsv(world: World) -> str:
     for p, fls in sorted(world.floors.items()):
         for fl in fls:
             fields += ("f", p, str(int(fl)))
-    if _TSV_SPECIAL.search("".join(places)):
+    escaped = bool(_TSV_SPECIAL.search("".join(places)))
+    if escaped:
         fields = [_tsv_field(f) for f in fields]
-    return "\t".join(fields)
+    step = 3 * TSV_RECORDS_PER_LINE
+    return "\n".join("\t".join(fields[i:i + step]) for i in range(0, len(fields), step)), escaped
 
 
 def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
@@ -262,8 +282,9 @@ def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
     The module gets, for every place P labelled L, ``L(P)``, ``place(P)`` and
     ``label(P, L)``; doors ``con/2`` in both directions; ``floor/2``; and
     ``success_probability/1`` when the world sets it.  They cross the bridge
-    as one tab-separated file read by ``relnav_world:add_world_tsv/3`` (parsing
-    the same facts as one large term costs several times more).
+    as one tab-separated file read by ``relnav_world:add_world_tsv/4`` (parsing
+    the same facts as one large term costs several times more).  Remove the
+    module with :func:`remove_world`.
     """
     from relnav.bridge import get_engine
 
@@ -274,8 +295,10 @@ def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
     fd, tmp = tempfile.mkstemp(prefix="relnav-world-", suffix=".tsv")
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(_world_tsv(world))
-        engine.once("relnav_world:add_world_tsv(M, F, Xs)", M=module, F=tmp, Xs=extra)
+            text, escaped = _world_tsv(world)
+            fh.write(text)
+        engine.once("relnav_world:add_world_tsv(M, F, Xs, [escaped(E)])", M=module, F=tmp, Xs=extra,
+                    E="true" if escaped else "false")
     finally:
         os.unlink(tmp)
     if domain is not None:
@@ -285,3 +308,10 @@ def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
         for name, arity in domain.world_predicates:
             engine.once("dynamic(M:N/A)", M=module, N=name, A=arity)
     return module
+
+
+def remove_world(module: str, engine=None) -> None:
+    """Remove a world module made by :func:`load_world` (every predicate in it, at once)."""
+    from relnav.bridge import get_engine
+
+    (engine or get_engine()).once("relnav_world:remove_world(M)", M=module)

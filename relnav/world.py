@@ -40,6 +40,8 @@ several floors and imported IndoorGML maps all use these five labels.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from itertools import chain, islice, starmap
+from operator import eq, lt
 from typing import Iterable, Mapping
 
 import networkx as nx
@@ -108,15 +110,15 @@ class World:
                     raise InputError(f"place {place!r} has label {label!r}, not one of {', '.join(LABELS)}",
                                      path=self.source)
         edges = self.edges
-        ends = {a for a, _ in edges} | {b for _, b in edges}
-        if not ends <= labels.keys() or any(a == b for a, b in edges):
+        ends = set(chain.from_iterable(edges))
+        if not ends <= labels.keys() or any(starmap(eq, edges)):
             for a, b in edges:
                 for p in (a, b):
                     if p not in labels:
                         raise InputError(f"con({a}, {b}) names undeclared place {p!r}", path=self.source)
                 if a == b:
                     raise InputError(f"con({a}, {b}) connects a place to itself", path=self.source)
-        if not (all(a < b for a, b in edges) and all(e < f for e, f in zip(edges, edges[1:]))):
+        if not (all(starmap(lt, edges)) and all(map(lt, edges, islice(edges, 1, None)))):
             norm = {(a, b) if a <= b else (b, a) for a, b in edges}
             object.__setattr__(self, "edges", tuple(sorted(norm)))
         elif not isinstance(edges, tuple):
@@ -220,7 +222,12 @@ class World:
                    success_probability=prob, source=source)
 
     def to_prolog(self) -> str:
-        """The world as a world file (facts only), readable by the safe loader."""
+        """The world as a world file (facts only), readable by the safe loader.
+
+        Reading it back gives the same world: ``rect/5`` for every rectangle and
+        ``pos/3`` for every position that is not the centre of its place's
+        rectangle (a reader takes that centre when no ``pos/3`` is given).
+        """
         from .prolog_text import atom  # local import: prolog_text is tiny and pure
 
         lines = [f"% relnav world file: {self.name}", f"world({atom(self.name)}).", ""]
@@ -238,14 +245,18 @@ class World:
             lines.append("")
             for p in self.places:
                 if p in self.rects:
-                    x0, y0, x1, y1 = self.rects[p]
+                    x0, y0, x1, y1 = (float(c) for c in self.rects[p])
                     lines.append(f"rect({atom(p)}, {x0!r}, {y0!r}, {x1!r}, {y1!r}).")
-        elif self.coords:
+        pos = []
+        for p in self.places:
+            if p in self.coords:
+                x, y = (float(c) for c in self.coords[p])
+                r = self.rects.get(p)
+                if r is None or (x, y) != ((float(r[0]) + float(r[2])) / 2, (float(r[1]) + float(r[3])) / 2):
+                    pos.append(f"pos({atom(p)}, {x!r}, {y!r}).")
+        if pos:
             lines.append("")
-            for p in self.places:
-                if p in self.coords:
-                    x, y = self.coords[p]
-                    lines.append(f"pos({atom(p)}, {float(x)!r}, {float(y)!r}).")
+            lines += pos
         lines.append("")
         if self.start is not None:
             lines.append(f"start({atom(self.start)}).")
