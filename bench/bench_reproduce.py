@@ -201,6 +201,109 @@ def _previous_classes():
     return _PreviousBotworld, previous_features, _PreviousTRNet
 
 
+def _cast_reference(segs, x, y, angles, range_max):
+    """The corner world's ray casting as it was: every array built from ``segs`` per call."""
+    d = np.stack([np.cos(angles), np.sin(angles)], axis=1)[:, None, :]   # (b,1,2)
+    p = segs[None, :, :2]
+    e = (segs[:, 2:] - segs[:, :2])[None, :, :]                         # (1,s,2)
+    denom = d[..., 0] * e[..., 1] - d[..., 1] * e[..., 0]                # (b,s)
+    qx, qy = p[..., 0] - x, p[..., 1] - y
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (qx * e[..., 1] - qy * e[..., 0]) / denom
+        u = (qx * d[..., 1] - qy * d[..., 0]) / denom
+    ok = (np.abs(denom) > 1e-12) & (t > 1e-9) & (u >= 0) & (u <= 1)
+    t = np.where(ok, t, np.inf)
+    k = np.argmin(t, axis=1)
+    dist = t[np.arange(len(angles)), k]
+    ev = e[0, k]
+    ev = ev / np.linalg.norm(ev, axis=1, keepdims=True)
+    cosang = np.abs(d[:, 0, 0] * ev[:, 0] + d[:, 0, 1] * ev[:, 1])       # |cos(ray, edge)|
+    incidence = np.pi / 2 - np.arccos(np.clip(cosang, 0, 1))             # from the normal
+    hit = np.isfinite(dist) & (dist <= range_max)
+    return np.where(hit, dist, range_max), np.where(hit, incidence, np.pi / 2)
+
+
+def _seg_dist_reference(segs, x, y):
+    a, b = segs[:, :2], segs[:, 2:]
+    ab = b - a
+    t = np.clip(((x - a[:, 0]) * ab[:, 0] + (y - a[:, 1]) * ab[:, 1]) / (ab ** 2).sum(1), 0, 1)
+    px, py = a[:, 0] + t * ab[:, 0], a[:, 1] + t * ab[:, 1]
+    return float(np.min(np.hypot(px - x, py - y)))
+
+
+def _previous_corner_world():
+    from relnav.errors import InputError
+    from relnav.sim.corner import ACTIONS, N_BEAMS, CornerWorld
+
+    class _PreviousCornerWorld(CornerWorld):
+        """The corner world as it was: the segments' arrays rebuilt for every cast and every
+        collision test, the mean of the history taken even for one reading."""
+
+        def step(self, action):
+            c = self.config
+            x, y, h = self.pose
+            if action == "forward":
+                nx, ny = x + c.speed * math.cos(h), y + c.speed * math.sin(h)
+                if _seg_dist_reference(self.segs, nx, ny) < c.radius:
+                    self.collisions += 1
+                else:
+                    self.pose[:2] = nx, ny
+            elif action == "turn_right":
+                self.pose[2] = h - c.turn_rate
+            elif action == "turn_left":
+                self.pose[2] = h + c.turn_rate
+            elif action not in ("stop", "nil", None):
+                raise InputError(f"unknown corner-world action {action!r}; expected one of {ACTIONS}")
+            self.pose[2] = math.atan2(math.sin(self.pose[2]), math.cos(self.pose[2]))
+            self.steps += 1
+            self._reading = self._sense()
+            terminated = self.in_corner() and action == "stop"
+            truncated = self.steps >= c.max_steps
+            return self._reading.copy(), float(terminated), terminated, truncated, self._info()
+
+        def _sense(self):
+            c = self.config
+            r, inc = self._ranges_and_incidence()
+            rng = self.np_random
+            r = r + rng.normal(0, 1, N_BEAMS) * (c.sigma + c.sigma_rel * r)
+            lost = (inc > c.specular_angle) & (rng.random(N_BEAMS) < c.specular_p)
+            r = np.clip(np.where(lost, c.range_max, r), 0.0, c.range_max)
+            self._history.append(r)
+            self._history = self._history[-max(1, c.average):]
+            return np.mean(self._history, axis=0)
+
+        def _angles(self):
+            x, y, h = self.pose
+            return x, y, h + np.arange(N_BEAMS) * (2 * math.pi / N_BEAMS)
+
+        def true_ranges(self):
+            x, y, a = self._angles()
+            return _cast_reference(self.segs, x, y, a, self.config.range_max)[0]
+
+        def _ranges_and_incidence(self):
+            x, y, a = self._angles()
+            return _cast_reference(self.segs, x, y, a, self.config.range_max)
+
+    return _PreviousCornerWorld
+
+
+def _corner_ticks(world, ticks: int):
+    """``ticks`` corner-world ticks, the teacher driving with a turn mixed in every 7th tick,
+    a new seeded layout at every episode end; the trace of poses, readings and true ranges."""
+    from relnav.sim.corner import Teacher
+    teacher = Teacher()
+    world.reset(seed=3)
+    trace = []
+    for k in range(ticks):
+        a = "turn_left" if k % 7 == 6 else teacher(world)
+        obs, _, term, trunc, _ = world.step(a)
+        trace.append(obs.tobytes() + world.pose.tobytes() + world.true_ranges().tobytes())
+        if term or trunc or k % 300 == 299:
+            teacher.reset()
+            world.reset(seed=k)
+    return trace
+
+
 # ------------------------------------------------------------------ measurements
 def _cpu() -> float:
     return time.process_time()
@@ -231,7 +334,8 @@ def _botworld_ticks(world, features, ticks: int):
     return trace
 
 
-def hot_paths(ticks: int = 20_000, updates: int = 10_000) -> list[tuple[str, float, float]]:
+def hot_paths(ticks: int = 20_000, updates: int = 10_000, corner_ticks: int = 10_000
+              ) -> list[tuple[str, float, float]]:
     """(b): ``(name, previous CPU s, new CPU s)``; raises if results differ by one bit."""
     from relnav.rl.botworld_rl import nilsson_features
     from relnav.rl.trnet import TRNet
@@ -247,6 +351,14 @@ def hot_paths(ticks: int = 20_000, updates: int = 10_000) -> list[tuple[str, flo
     if out["previous"][0] != out["new"][0]:
         raise AssertionError("Botworld: the new step differs from the previous one")
     rows.append((f"Botworld tick + features ({ticks} ticks)", out["previous"][1], out["new"][1]))
+    from relnav.sim.corner import CornerWorld
+    for tag, world in (("previous", _previous_corner_world()()), ("new", CornerWorld())):
+        t = _cpu()
+        out[tag] = (_corner_ticks(world, corner_ticks), _cpu() - t)
+    if out["previous"][0] != out["new"][0]:
+        raise AssertionError("corner world: the new ray casting differs from the previous one")
+    rows.append((f"corner world tick + teacher ({corner_ticks} ticks)", out["previous"][1],
+                 out["new"][1]))
     rng = np.random.default_rng(0)
     X = rng.integers(0, 2, (512, 9)).astype(float)
     idx = rng.integers(512, size=(updates, 2))

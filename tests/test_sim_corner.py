@@ -4,8 +4,68 @@ import math
 import numpy as np
 import pytest
 
-from relnav.sim.corner import (BEAM_NAMES, CornerConfig, CornerWorld, Teacher, cast,
+from relnav.sim.corner import (BEAM_NAMES, CornerConfig, CornerWorld, RayCaster, Teacher, cast,
                                random_layout, segments)
+
+
+def _cast_plain(segs, x, y, angles, range_max):
+    """The ray casting written out directly on the segment array (the reference)."""
+    d = np.stack([np.cos(angles), np.sin(angles)], axis=1)[:, None, :]
+    p = segs[None, :, :2]
+    e = (segs[:, 2:] - segs[:, :2])[None, :, :]
+    denom = d[..., 0] * e[..., 1] - d[..., 1] * e[..., 0]
+    qx, qy = p[..., 0] - x, p[..., 1] - y
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (qx * e[..., 1] - qy * e[..., 0]) / denom
+        u = (qx * d[..., 1] - qy * d[..., 0]) / denom
+    ok = (np.abs(denom) > 1e-12) & (t > 1e-9) & (u >= 0) & (u <= 1)
+    t = np.where(ok, t, np.inf)
+    k = np.argmin(t, axis=1)
+    dist = t[np.arange(len(angles)), k]
+    ev = e[0, k]
+    ev = ev / np.linalg.norm(ev, axis=1, keepdims=True)
+    cosang = np.abs(d[:, 0, 0] * ev[:, 0] + d[:, 0, 1] * ev[:, 1])
+    incidence = np.pi / 2 - np.arccos(np.clip(cosang, 0, 1))
+    hit = np.isfinite(dist) & (dist <= range_max)
+    return np.where(hit, dist, range_max), np.where(hit, incidence, np.pi / 2)
+
+
+def _seg_dist_plain(segs, x, y):
+    a, b = segs[:, :2], segs[:, 2:]
+    ab = b - a
+    t = np.clip(((x - a[:, 0]) * ab[:, 0] + (y - a[:, 1]) * ab[:, 1]) / (ab ** 2).sum(1), 0, 1)
+    return float(np.min(np.hypot(a[:, 0] + t * ab[:, 0] - x, a[:, 1] + t * ab[:, 1] - y)))
+
+
+def test_ray_caster_is_bit_identical_to_the_plain_formulation():
+    # inside and outside the enclosure, on grid points (rays through segment ends and along
+    # walls), at headings that are multiples of 90 degrees (rays parallel to every edge)
+    cfg = CornerConfig()
+    rng = np.random.default_rng(7)
+    for _ in range(60):
+        segs = segments(cfg, random_layout(rng, cfg, n=int(rng.integers(0, 3))))
+        geom = RayCaster(segs)
+        for _ in range(40):
+            x, y = rng.uniform(-0.5, cfg.width + 0.5), rng.uniform(-0.5, cfg.height + 0.5)
+            if rng.random() < 0.3:
+                x, y = float(np.round(x, 1)), float(np.round(y, 1))
+            h = rng.uniform(-4, 4) if rng.random() < 0.6 else int(rng.integers(0, 4)) * math.pi / 2
+            angles = h + np.arange(16) * (2 * math.pi / 16)
+            want, got = _cast_plain(segs, x, y, angles, cfg.range_max), geom.cast(x, y, angles, cfg.range_max)
+            assert want[0].tobytes() == got[0].tobytes() and want[1].tobytes() == got[1].tobytes()
+            assert geom.distance(x, y) == _seg_dist_plain(segs, x, y)
+
+
+def test_the_teacher_reads_the_ranges_the_step_sensed():
+    w = CornerWorld()
+    w.reset(seed=2)
+    for a in ("forward", "turn_left", "forward"):
+        w.step(a)
+        x, y, h = w.pose
+        want = _cast_plain(w.segs, x, y, h + np.arange(16) * (2 * math.pi / 16), w.config.range_max)[0]
+        assert w.true_ranges().tobytes() == want.tobytes()
+        w.true_ranges()[:] = -1.0           # a copy: the kept cast is not changed through it
+        assert w.true_ranges().tobytes() == want.tobytes()
 
 
 def test_ray_casting_is_exact_in_an_empty_box():

@@ -77,35 +77,75 @@ def segments(cfg: CornerConfig, obstacles) -> np.ndarray:
     return np.array(segs, dtype=float)
 
 
+class RayCaster:
+    """Exact ray casting against fixed segments (a layout's walls and box edges).
+
+    Everything that depends only on the segments -- their start points, edge vectors, unit
+    edge vectors and, for the collision test, squared lengths -- is computed once here;
+    :meth:`cast` then runs every beam against every segment in one set of ``(beams,
+    segments)`` numpy operations.  The arithmetic is element for element the one of the
+    plain formulation (the same IEEE operations in the same order), so the ranges and
+    incidence angles are bit-identical to it (``tests/test_sim_corner.py`` checks against
+    the plain version)."""
+
+    __slots__ = ("segs", "px", "py", "e0", "e1", "ev0", "ev1", "abx", "aby", "ab2")
+
+    def __init__(self, segs: np.ndarray):
+        segs = np.asarray(segs, dtype=float)
+        self.segs = segs
+        e = segs[:, 2:] - segs[:, :2]
+        self.px, self.py = segs[:, 0].copy(), segs[:, 1].copy()
+        self.e0, self.e1 = e[:, 0].copy(), e[:, 1].copy()
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ev = e / np.linalg.norm(e, axis=1, keepdims=True)
+        self.ev0, self.ev1 = ev[:, 0].copy(), ev[:, 1].copy()
+        self.abx, self.aby = self.e0, self.e1
+        self.ab2 = (e ** 2).sum(1)
+
+    def cast(self, x: float, y: float, angles: np.ndarray, range_max: float):
+        """Distance along each angle to the first segment, and the angle between the ray and
+        that segment's normal (``pi/2`` for misses); see :func:`cast`."""
+        dx = np.cos(angles)[:, None]
+        dy = np.sin(angles)[:, None]
+        e0, e1 = self.e0, self.e1
+        denom = dx * e1 - dy * e0                                         # (b, s)
+        qx, qy = self.px - x, self.py - y
+        ok = np.abs(denom) > 1e-12
+        den = np.where(ok, denom, 1.0)        # t and u are only read where ok: no 0/0 there
+        t = (qx * e1 - qy * e0) / den
+        u = (qx * dy - qy * dx) / den
+        ok &= t > 1e-9
+        ok &= u >= 0
+        ok &= u <= 1
+        t = np.where(ok, t, np.inf)
+        k = t.argmin(axis=1)
+        dist = t.min(axis=1)
+        cosang = np.abs(dx[:, 0] * self.ev0[k] + dy[:, 0] * self.ev1[k])  # |cos(ray, edge)|
+        incidence = np.pi / 2 - np.arccos(np.clip(cosang, 0, 1))          # from the normal
+        hit = dist <= range_max                                           # inf: a miss
+        return np.where(hit, dist, range_max), np.where(hit, incidence, np.pi / 2)
+
+    def distance(self, x: float, y: float) -> float:
+        """Distance from ``(x, y)`` to the nearest segment."""
+        px, py = self.px, self.py
+        t = np.clip(((x - px) * self.abx + (y - py) * self.aby) / self.ab2, 0, 1)
+        qx, qy = px + t * self.abx, py + t * self.aby
+        return float(np.min(np.hypot(qx - x, qy - y)))
+
+
 def cast(segs: np.ndarray, x: float, y: float, angles: np.ndarray, range_max: float):
     """Exact ray casting: distance along each angle to the first segment, and the
-    angle between the ray and that segment's normal (``pi/2`` for misses)."""
-    d = np.stack([np.cos(angles), np.sin(angles)], axis=1)[:, None, :]   # (b,1,2)
-    p = segs[None, :, :2]
-    e = (segs[:, 2:] - segs[:, :2])[None, :, :]                         # (1,s,2)
-    denom = d[..., 0] * e[..., 1] - d[..., 1] * e[..., 0]                # (b,s)
-    qx, qy = p[..., 0] - x, p[..., 1] - y
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = (qx * e[..., 1] - qy * e[..., 0]) / denom
-        u = (qx * d[..., 1] - qy * d[..., 0]) / denom
-    ok = (np.abs(denom) > 1e-12) & (t > 1e-9) & (u >= 0) & (u <= 1)
-    t = np.where(ok, t, np.inf)
-    k = np.argmin(t, axis=1)
-    dist = t[np.arange(len(angles)), k]
-    ev = e[0, k]
-    ev = ev / np.linalg.norm(ev, axis=1, keepdims=True)
-    cosang = np.abs(d[:, 0, 0] * ev[:, 0] + d[:, 0, 1] * ev[:, 1])       # |cos(ray, edge)|
-    incidence = np.pi / 2 - np.arccos(np.clip(cosang, 0, 1))             # from the normal
-    hit = np.isfinite(dist) & (dist <= range_max)
-    return np.where(hit, dist, range_max), np.where(hit, incidence, np.pi / 2)
+    angle between the ray and that segment's normal (``pi/2`` for misses).
+
+    A ray from ``(x, y)`` with direction ``d`` meets segment ``p + u e`` (``0 <= u <= 1``)
+    at distance ``t`` solving ``(x, y) + t d = p + u e``; parallel segments
+    (``|d x e| <= 1e-12``) and hits at ``t <= 1e-9`` do not count.  Repeated casts against
+    the same segments should build a :class:`RayCaster` once."""
+    return RayCaster(segs).cast(x, y, angles, range_max)
 
 
 def _seg_dist(segs: np.ndarray, x: float, y: float) -> float:
-    a, b = segs[:, :2], segs[:, 2:]
-    ab = b - a
-    t = np.clip(((x - a[:, 0]) * ab[:, 0] + (y - a[:, 1]) * ab[:, 1]) / (ab ** 2).sum(1), 0, 1)
-    px, py = a[:, 0] + t * ab[:, 0], a[:, 1] + t * ab[:, 1]
-    return float(np.min(np.hypot(px - x, py - y)))
+    return RayCaster(segs).distance(x, y)
 
 
 def random_layout(rng: np.random.Generator, cfg: CornerConfig, n: int | None = None,
@@ -132,9 +172,10 @@ def random_layout(rng: np.random.Generator, cfg: CornerConfig, n: int | None = N
 def random_pose(rng: np.random.Generator, cfg: CornerConfig, segs: np.ndarray) -> tuple:
     """A start pose ``(x, y, heading)``: a point at least 0.6 m from every wall and obstacle
     (1000 tries), heading a multiple of 90 degrees plus up to 5 degrees of jitter."""
+    geom = RayCaster(segs)
     for _ in range(1000):
         x, y = rng.uniform(0.6, cfg.width - 0.6), rng.uniform(0.6, cfg.height - 0.6)
-        if _seg_dist(segs, x, y) >= 0.6:
+        if geom.distance(x, y) >= 0.6:
             break
     h = rng.integers(0, 4) * math.pi / 2 + rng.uniform(-1, 1) * math.radians(5)
     return x, y, h
@@ -153,6 +194,13 @@ class SonarSensing:
         """Exact ranges of the 16 beams and their angles of incidence (rad)."""
         raise TypeError(f"{type(self).__name__} must define _ranges_and_incidence")
 
+    def _geometry(self) -> RayCaster:
+        """The :class:`RayCaster` of ``self.segs`` (rebuilt when ``segs`` is replaced)."""
+        g = getattr(self, "_caster", None)
+        if g is None or g.segs is not self.segs:
+            g = self._caster = RayCaster(self.segs)
+        return g
+
     def _info(self) -> dict:
         return {"collisions": self.collisions, "in_corner": self.in_corner(),
                 "action_done": True}
@@ -164,8 +212,11 @@ class SonarSensing:
         r = r + rng.normal(0, 1, N_BEAMS) * (c.sigma + c.sigma_rel * r)
         lost = (inc > c.specular_angle) & (rng.random(N_BEAMS) < c.specular_p)
         r = np.clip(np.where(lost, c.range_max, r), 0.0, c.range_max)
+        if c.average <= 1:           # the mean of one reading is the reading, bit for bit
+            self._history = [r]
+            return r.copy()
         self._history.append(r)
-        self._history = self._history[-max(1, c.average):]
+        self._history = self._history[-c.average:]
         return np.mean(self._history, axis=0)
 
     def reading(self) -> np.ndarray:
@@ -226,7 +277,7 @@ class CornerWorld(SonarSensing):
         x, y, h = self.pose
         if action == "forward":
             nx, ny = x + c.speed * math.cos(h), y + c.speed * math.sin(h)
-            if _seg_dist(self.segs, nx, ny) < c.radius:
+            if self._geometry().distance(nx, ny) < c.radius:
                 self.collisions += 1
             else:
                 self.pose[:2] = nx, ny
@@ -247,14 +298,25 @@ class CornerWorld(SonarSensing):
 
     # ---------------------------------------------------------- sensing
     def true_ranges(self) -> np.ndarray:
-        x, y, h = self.pose
-        angles = h + np.arange(N_BEAMS) * (2 * math.pi / N_BEAMS)
-        return cast(self.segs, x, y, angles, self.config.range_max)[0]
+        return self._cast_at_pose()[0].copy()
 
     def _ranges_and_incidence(self) -> tuple[np.ndarray, np.ndarray]:
+        r, inc = self._cast_at_pose()
+        return r.copy(), inc.copy()
+
+    def _cast_at_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        # the teacher reads the true ranges at the pose the step has just sensed from: the
+        # last cast is kept, keyed by the pose and the segments
+        key = self.pose.tobytes()
+        geom = self._geometry()
+        memo = getattr(self, "_last_cast", None)
+        if memo is not None and memo[0] == key and memo[1] is geom:
+            return memo[2]
         x, y, h = self.pose
         angles = h + np.arange(N_BEAMS) * (2 * math.pi / N_BEAMS)
-        return cast(self.segs, x, y, angles, self.config.range_max)
+        out = geom.cast(x, y, angles, self.config.range_max)
+        self._last_cast = (key, geom, out)
+        return out
 
 
 # ----------------------------------------------------------------- teacher

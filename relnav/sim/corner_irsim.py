@@ -45,7 +45,7 @@ from pathlib import Path
 import numpy as np
 
 from relnav.errors import InputError
-from relnav.sim.corner import (ACTIONS, N_BEAMS, CornerConfig, SonarSensing, cast, random_layout,
+from relnav.sim.corner import (ACTIONS, N_BEAMS, CornerConfig, SonarSensing, random_layout,
                                random_pose, segments)
 
 STEP_TIME = 0.1
@@ -214,7 +214,7 @@ class IrsimCornerWorld(SonarSensing):
         """IR-SIM's lidar ranges; the incidence angles (for the sonar model) by ray casting."""
         x, y, h = self.pose
         angles = h + np.arange(N_BEAMS) * (2 * math.pi / N_BEAMS)
-        _, inc = cast(self.segs, x, y, angles, self.config.range_max)
+        _, inc = self._geometry().cast(x, y, angles, self.config.range_max)
         return self.true_ranges(), inc
 
 
