@@ -335,15 +335,21 @@ class _Old:
                     self.saved.append((m, attr, getattr(m, attr)))
                     setattr(m, attr, getattr(reference, attr))
         from relnav.navigation.bounded import EXECUTORS
+        from relnav.navigation.runs import BATCH_RUNNERS
 
         self.paper = EXECUTORS["paper"]
         EXECUTORS["paper"] = reference.navigate
+        self.batch = dict(BATCH_RUNNERS)
+        BATCH_RUNNERS.clear()   # compare then runs LRTA* and the random walk one run at a time
         return self
 
     def __exit__(self, *exc):
         from relnav.navigation.bounded import EXECUTORS
 
+        from relnav.navigation.runs import BATCH_RUNNERS
+
         EXECUTORS["paper"] = self.paper
+        BATCH_RUNNERS.update(self.batch)
         for m, attr, v in reversed(self.saved):
             setattr(m, attr, v)
 

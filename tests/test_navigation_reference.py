@@ -99,3 +99,50 @@ def test_lazy_trace_reads_like_a_list():
     assert a.trace[-1] == b.trace[-1] and list(a.trace) == b.trace
     assert pickle.loads(pickle.dumps(a)).trace == b.trace
     assert a.trace != b.trace[:-1]
+
+
+def test_runs_at_once_match_the_runs_one_at_a_time(worlds, monkeypatch):
+    # (the runs one at a time match the step-by-step reference: the tests above.)  Tail 0:
+    # every run stays in the numpy steps to its end; 24 (the default): the last runs finish one
+    # by one from the state the numpy steps left them in; several batches on the larger worlds
+    monkeypatch.setattr(baselines, "_BATCH_CELLS", 4000)
+    for w in worlds:
+        starts = (w.places * 3)[: max(30, min(len(w.places), 150))]   # goals too, repeated
+        seeds = [1000 * i + 7 for i in range(len(starts))]
+        for limit in (None, 0, 37):
+            for many, one in ((baselines.lrta_star_runs, baselines.lrta_star),
+                              (baselines.random_walk_runs, baselines.random_walk)):
+                want = [one(w, s, seed=k, max_steps=limit) for s, k in zip(starts, seeds)]
+                want = [(r.steps, bool(r.reached)) for r in want]
+                for tail in (0, 24):
+                    monkeypatch.setattr(baselines, "_TAIL", tail)
+                    steps, reached = many(w, starts, seeds, max_steps=limit)
+                    assert list(zip(steps.tolist(), reached.tolist())) == want, (w.name, limit, tail)
+
+
+@given(st.integers(0, 2 ** 32), st.integers(8, 400), st.integers(0, 2 ** 20), st.sampled_from([0, 24]))
+@settings(max_examples=15, deadline=None)
+def test_runs_at_once_on_random_buildings(bseed, n, seed, tail):
+    w = generate_building(n, seed=bseed)
+    starts = [w.places[(seed + 7 * i) % len(w.places)] for i in range(40)]
+    seeds = [seed + i for i in range(40)]
+    saved = baselines._TAIL
+    baselines._TAIL = tail
+    try:
+        for many, one in ((baselines.lrta_star_runs, baselines.lrta_star),
+                          (baselines.random_walk_runs, baselines.random_walk)):
+            steps, reached = many(w, starts, seeds)
+            want = [one(w, s, seed=k) for s, k in zip(starts, seeds)]
+            assert list(zip(steps.tolist(), reached.tolist())) == [(r.steps, bool(r.reached)) for r in want]
+    finally:
+        baselines._TAIL = saved
+
+
+def test_runs_at_once_check_their_arguments(worlds):
+    w = worlds[0]
+    with pytest.raises(ValueError):
+        baselines.lrta_star_runs(w, w.places[:2], [1])
+    with pytest.raises(Exception, match="not a place"):
+        baselines.random_walk_runs(w, ["no-such-place"], [1])
+    steps, reached = baselines.lrta_star_runs(w, [], [])
+    assert steps.tolist() == [] and reached.tolist() == []

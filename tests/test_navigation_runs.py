@@ -29,3 +29,17 @@ def test_unknown_method_and_missing_policy():
         runs.run_method(w, "astar", "r1")
     with pytest.raises(InputError, match="needs a policy"):
         runs.run_method(w, "policy", "r1")
+
+
+def test_compare_runs_the_batched_methods_as_one_run_at_a_time(monkeypatch):
+    from relnav.buildings import generate_building
+    from relnav.navigation import LabelPreferencePolicy
+
+    w = generate_building(150, seed=4)
+    starts = runs.select_starts(w, "all")
+    pol = LabelPreferencePolicy()
+    fast = runs.compare(w, pol, starts, runs=3, seed=11, max_steps=400)
+    monkeypatch.setattr(runs, "BATCH_RUNNERS", {})
+    slow = runs.compare(w, pol, starts, runs=3, seed=11, max_steps=400)
+    assert fast == slow
+    assert fast["lrta"]["runs"] == 3 * len(starts) and fast["random"]["reached"] > 0

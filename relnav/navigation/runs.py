@@ -28,7 +28,7 @@ import numpy as np
 from .. import progress
 from ..errors import InputError
 from ..stats import mean_sd, welch_tp
-from .baselines import lrta_star, optimal_path, optimal_steps, random_walk
+from .baselines import lrta_star, lrta_star_runs, optimal_path, optimal_steps, random_walk, random_walk_runs
 from .bounded import EXECUTORS
 from .executor import default_max_steps
 
@@ -87,6 +87,9 @@ def _run_random(world, start, *, policy, seed, max_steps, noise, strategy, on_en
 
 RUNNERS: dict[str, Callable] = {"optimal": _run_optimal, "policy": _run_policy,
                                 "lrta": _run_lrta, "random": _run_random}
+#: Methods :func:`compare` runs all at once: ``f(world, starts, seeds, max_steps=) -> (steps,
+#: reached)``, the same numbers as one :data:`RUNNERS` call per run.
+BATCH_RUNNERS: dict[str, Callable] = {"lrta": lrta_star_runs, "random": random_walk_runs}
 
 
 def check_method(method: str, policy=None, methods=METHODS, executor: str = DEFAULT_EXECUTOR) -> None:
@@ -179,24 +182,33 @@ def compare(world, policy, starts: list[str], *, runs: int = 10, seed: int = 0,
     with progress.bar(total=total, desc="compare", unit="run") as advance:
         for m in methods:
             k_runs = 1 if m in DETERMINISTIC else runs
-            per_start: dict[str, float | None] = {}
-            ok: list[int] = []
-            n = 0
-            cell: dict[tuple[str, int], int | None] = {}
-            for s in starts:
-                here = []
-                for k in range(k_runs):
+            keys = [(s, k) for s in starts for k in range(k_runs)]
+            if m in BATCH_RUNNERS:
+                st, ok_ = BATCH_RUNNERS[m](world, [s for s, _ in keys],
+                                           [run_seed(seed, k, m, s) for s, k in keys], max_steps=limit)
+                results = list(zip(st.tolist(), ok_.tolist()))
+                advance(len(keys))
+            else:
+                results = []
+                for s, k in keys:
                     r = run_method(world, m, s, policy=policy, seed=run_seed(seed, k, m, s),
                                    max_steps=limit, executor=executor)
                     advance(1)
-                    n += 1
-                    cell[(s, k)] = r.steps if r.reached else None
-                    if r.reached:
-                        here.append(r.steps)
-                        ok.append(r.steps)
-                per_start[s] = float(np.mean(here)) if here else None
+                    results.append((r.steps, bool(r.reached)))
+            per_start: dict[str, float | None] = {}
+            ok: list[int] = []
+            cell: dict[tuple[str, int], int | None] = {}
+            here: list[int] = []
+            for (s, k), (steps, reached) in zip(keys, results):
+                cell[(s, k)] = steps if reached else None
+                if reached:
+                    here.append(steps)
+                    ok.append(steps)
+                if k == k_runs - 1:
+                    per_start[s] = float(np.mean(here)) if here else None
+                    here = []
             mean, sd = mean_sd(ok)
-            out[m] = {"mean": mean, "sd": sd, "reached": len(ok), "runs": n, "per_start": per_start}
+            out[m] = {"mean": mean, "sd": sd, "reached": len(ok), "runs": len(keys), "per_start": per_start}
             steps_of[m] = cell
     meta: dict[str, Any] = {"world": world.name, "starts": list(starts), "runs_per_start": runs,
                             "seed": seed, "max_steps": limit, "executor": executor}
