@@ -61,6 +61,22 @@ def _task(args) -> dict:
     return out
 
 
+#: Relative run times of N3's tasks (seconds of one run of ``relnav reproduce n3 --jobs 2``
+#: on a shared machine), for scheduling only: the Botworld T-R nets and tabular Q are the long
+#: tasks, the prototype variants without exploration the short ones.
+_COSTS = {("botworld", "trnet", "product", 0): 30, ("botworld", "trnet", "product", 100): 18,
+          ("botworld", "trnet", "sigmoid", 0): 15, ("botworld", "trnet", "sigmoid", 100): 15,
+          ("botworld", "tabular", None, 0): 19, ("corner", "trnet", "sigmoid", 0): 14,
+          ("corner", "trnet", "sigmoid", 100): 8, "paper": 2, "repel": 2, "paper+eps0.05": 3,
+          "paper+eps0.2": 10, "repel+eps0.2": 14, "no-teacher": 9, "squish": 2}
+
+
+def task_cost(task) -> float:
+    """The expected run time of a task of :func:`run` (:data:`_COSTS`; unknown kinds 10 s)."""
+    kind, what = task[0], task[1]
+    return _COSTS.get("squish" if kind == "squish" else tuple(what) if kind == "trnet" else what, 10)
+
+
 def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False) -> dict:
     """N3 and the T-R net experiment, all runs spread over ``jobs`` processes.
 
@@ -78,9 +94,8 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False) -> dic
              + [("trnet", t, s_, quick) for s_ in extra[:TRNET_EXTRA_SEEDS] for t in TRNET_TASKS
                 if t[:2] == ("botworld", "trnet")]
              + [("squish", None, seed, quick)])
-    # longest first (the corner world's ray casting dominates), so the workers end together
-    order = sorted(range(len(tasks)), key=lambda i: (tasks[i][0] != "trnet" or
-                                                      tasks[i][1][0] != "corner", i))
+    # longest first, so that the workers end together (results are put back in task order)
+    order = sorted(range(len(tasks)), key=lambda i: (-task_cost(tasks[i]), i))
     done = pool_map(_task, [tasks[i] for i in order], jobs=jobs, desc="n3")
     outs = [None] * len(tasks)
     for i, o in zip(order, done):

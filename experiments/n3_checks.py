@@ -6,6 +6,7 @@ import re
 from pathlib import Path
 from typing import Callable
 
+from relnav.errors import RelnavError
 from relnav.rl import botworld_rl as br
 
 EVAL_SEED_BASE = 1_000_000
@@ -18,20 +19,24 @@ def botworld():
 
 
 def run_in_interpreter(program: str, seeds, max_steps: int, policy) -> dict:
-    """Run the exported program with :mod:`relnav.tr.interpreter` from ``seeds``; a failure is
-    reported in the result (``available: False``), not raised."""
+    """Run the exported program with :mod:`relnav.tr.interpreter` from ``seeds``.
+
+    A program the T-R loader or Prolog rejects (a :class:`~relnav.errors.RelnavError`: a
+    malformed rule, a resource limit) is a result of the experiment and is reported
+    (``available: False`` and the reason); any other exception is a bug and propagates."""
     try:
         return run_program_on_botworld(program, seeds, max_steps, policy=policy)
-    except Exception as e:   # the interpreter is owned elsewhere; report, do not fail N3
+    except RelnavError as e:
         return {"available": False, "reason": f"{type(e).__name__}: {e}"}
 
 
 def prolog_regression(program: str, model: str, workdir: Path) -> dict:
-    """:func:`relnav.rl.regression.prolog_check` of ``program`` against ``model`` (text)."""
+    """:func:`relnav.rl.regression.prolog_check` of ``program`` against ``model`` (text); a
+    :class:`~relnav.errors.RelnavError` is reported as for :func:`run_in_interpreter`."""
+    from relnav.rl.regression import prolog_check
     try:
-        from relnav.rl.regression import prolog_check
         return prolog_check(program, model, workdir)
-    except Exception as e:
+    except RelnavError as e:
         return {"available": False, "reason": f"{type(e).__name__}: {e}"}
 
 
@@ -40,6 +45,8 @@ def run_program_on_botworld(text: str, seeds, max_ticks: int = 1000, workdir=Non
     """The N3 check: an exported nine-input program run by the interpreter on Botworld."""
     from relnav.rl.tr_run import run_program
 
-    root = re.search(r"tr_program\(([^)]+)\)", text).group(1)
-    return run_program(text, root, botworld(), br.nilsson_features, br.FEATURE_NAMES, seeds,
+    m = re.search(r"tr_program\(([^)]+)\)", text)
+    if m is None:
+        raise ValueError("the exported program declares no tr_program/1")
+    return run_program(text, m.group(1), botworld(), br.nilsson_features, br.FEATURE_NAMES, seeds,
                        policy=policy, max_ticks=max_ticks, binary=True)

@@ -136,32 +136,27 @@ def trnet_task(args) -> dict:
 
 
 def squish_curve(seed: int, quick: bool = False):
-    """Squish (N1 inputs) success vs number of teacher runs, Python evaluation.
+    """Squish (N1 inputs) success vs number of teacher runs, Python evaluation: one row per
+    generaliser and number of demonstrations."""
+    from relnav.experiments.n1 import INPUTS, teacher_demos
+    from relnav.tr.squish import Squish
+    world = botworld()
+    seeds = bot_eval_seeds(bot_protocol(quick))
+    demos_n = SQUISH_DEMOS[:2] if quick else SQUISH_DEMOS
 
-    Returns the rows, or ``{"error": ...}`` if Squish (owned by the T-R issue) fails.
-    """
-    try:
-        from relnav.experiments.n1 import INPUTS, teacher_demos
-        from relnav.tr.squish import Squish
-        world = botworld()
-        seeds = bot_eval_seeds(bot_protocol(quick))
-        demos_n = SQUISH_DEMOS[:2] if quick else SQUISH_DEMOS
+    def vec(w):
+        p = w.percepts()
+        return np.array([float(p[k]) for k in INPUTS])
+    rows = []
+    demos_all, _ = teacher_demos(max(demos_n), seed)
+    for gen, kw in (("box", {}), ("classifier", {"willeke": True}), ("nn", {})):
+        for n in demos_n:
+            sq = Squish(gen, seed=seed, **kw).fit(demos_all[:n])
 
-        def vec(w):
-            p = w.percepts()
-            return np.array([float(p[k]) for k in INPUTS])
-        rows = []
-        demos_all, _ = teacher_demos(max(demos_n), seed)
-        for gen, kw in (("box", {}), ("classifier", {"willeke": True}), ("nn", {})):
-            for n in demos_n:
-                sq = Squish(gen, seed=seed, **kw).fit(demos_all[:n])
-
-                def pol(x, sq=sq):
-                    a = sq.predict(x[None, :])[0]
-                    return "nil" if a is None else a
-                rate = success_rate(world, pol, seeds, features=vec,
-                                    goal=lambda x: bool(x[0] >= 0.5), max_steps=1000)[0]
-                rows.append({"generalizer": gen, "demos": n, "success": rate})
-        return rows
-    except Exception as e:       # Squish is owned elsewhere; report, do not fail N3
-        return {"error": f"{type(e).__name__}: {e}"}
+            def pol(x, sq=sq):
+                a = sq.predict(x[None, :])[0]
+                return "nil" if a is None else a
+            rate = success_rate(world, pol, seeds, features=vec,
+                                goal=lambda x: bool(x[0] >= 0.5), max_steps=1000)[0]
+            rows.append({"generalizer": gen, "demos": n, "success": rate})
+    return rows

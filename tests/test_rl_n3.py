@@ -171,3 +171,21 @@ def test_reproduce_n3_quick_writes_reports(tmp_path):
     assert rep["results"]["paper"]["interpreter"]["available"] is True
     labels = [r["label"] for r in json.loads((tmp_path / "trnet.json").read_text())["runs"]]
     assert any(lb.startswith("corner") for lb in labels) and any("tabular" in lb for lb in labels)
+
+
+def test_n3_checks_report_rejected_programs_and_raise_on_bugs(monkeypatch, tmp_path):
+    from relnav.experiments import n3_checks
+
+    bad = "tr_program(p).\nrule(p, r1, (x1 >= ), grab).\n"   # a program Prolog cannot read
+    res = n3_checks.run_in_interpreter(bad, [1], 10, None)
+    assert res["available"] is False and res["reason"]
+
+    def broken(*a, **kw):
+        raise TypeError("a bug in the check")
+    monkeypatch.setattr(n3_checks, "run_program_on_botworld", broken)
+    with pytest.raises(TypeError):
+        n3_checks.run_in_interpreter(bad, [1], 10, None)
+    import relnav.rl.regression as regression
+    monkeypatch.setattr(regression, "prolog_check", broken)
+    with pytest.raises(TypeError):
+        n3_checks.prolog_regression(bad, "", tmp_path)
