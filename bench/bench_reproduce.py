@@ -12,9 +12,10 @@ in this process just before it:
 
 (a) **baseline**: a bare ``Botworld.step`` loop (``BASE_TICKS`` ticks, CPU seconds);
 (b) N3's hot paths, new against the previous implementation (kept below as
-    ``_PreviousBotworld`` / ``_PreviousTRNet``, the code they replaced), with a check
-    that both give bit-identical results: one Botworld tick with the learner's
-    features, and one T-R net TD(0) update (sigmoid and product AND layers);
+    ``_PreviousBotworld`` / ``_PreviousTRNet`` / ``_PreviousCornerWorld``, the code they
+    replaced), with a check that both give bit-identical results: one Botworld tick with
+    the learner's features, one corner-world tick with the teacher reading the true
+    ranges, and one T-R net TD(0) update (sigmoid and product AND layers);
 (c) each ``relnav reproduce EXP --jobs J`` as a subprocess: wall, CPU, CPU per job
     (what the wall time would be on ``J`` idle cores with perfectly balanced tasks),
     and CPU in units of (a).
@@ -39,9 +40,20 @@ interpreter and regression checks of two programs after the runs):
   scaling by a power of two commutes with rounding), the product AND layer and its
   reverse accumulation run on Python floats in the numpy expressions' order, and
   ``dQ/dV`` (one non-zero row) is added to that row only.  Bit-identical to before.
-* The two corner-world tasks spend 65% in the sonar ray casting of
-  :mod:`relnav.sim.corner` (not touched here); the prototype variants are dominated by
-  Botworld ticks in evaluation and in the empirical regression check.
+* The two corner-world tasks spent 65% in the sonar ray casting of
+  :mod:`relnav.sim.corner` (cProfile of the task with 100 teacher episodes: 12 s CPU,
+  74,271 casts of 16 beams against 4-12 segments, 63 us of numpy overhead each on such
+  small arrays, plus 10 us stacking the ray directions and 10 us normalising the edges
+  hit).  Now the segments' start points, edge vectors, unit edges and squared lengths are
+  computed once per layout (:class:`relnav.sim.corner.RayCaster`), a cast is the same
+  element-wise IEEE operations on them in about half the numpy calls, the teacher's
+  ``true_ranges()`` reuses the cast the step has just made at the same pose, and a single
+  reading is not averaged (``np.mean`` of one row is that row).  Bit-identical; the
+  corner tasks went from the two longest of N3 (39 and 65 s wall under load) to 8 and
+  14 s, so :func:`relnav.experiments.n3.run` now orders the tasks by their measured run
+  times (longest first) rather than putting the corner world first.
+* The prototype variants are dominated by Botworld ticks in evaluation and in the
+  empirical regression check.
 * Start-up is small: ``python -X importtime`` puts N3's imports at about 0.4 s per worker
   (networkx, through ``relnav.loading``); the serial tail after the pool (two interpreter
   runs of 20 episodes, two Prolog regression checks, three plots) is about 3 s of CPU.
