@@ -122,7 +122,7 @@ class RayCaster:
         dist = t.min(axis=1)
         cosang = np.abs(dx[:, 0] * self.ev0[k] + dy[:, 0] * self.ev1[k])  # |cos(ray, edge)|
         incidence = np.pi / 2 - np.arccos(np.clip(cosang, 0, 1))          # from the normal
-        hit = dist <= range_max                                           # inf: a miss
+        hit = np.isfinite(dist) & (dist <= range_max)
         return np.where(hit, dist, range_max), np.where(hit, incidence, np.pi / 2)
 
     def distance(self, x: float, y: float) -> float:
@@ -142,10 +142,6 @@ def cast(segs: np.ndarray, x: float, y: float, angles: np.ndarray, range_max: fl
     (``|d x e| <= 1e-12``) and hits at ``t <= 1e-9`` do not count.  Repeated casts against
     the same segments should build a :class:`RayCaster` once."""
     return RayCaster(segs).cast(x, y, angles, range_max)
-
-
-def _seg_dist(segs: np.ndarray, x: float, y: float) -> float:
-    return RayCaster(segs).distance(x, y)
 
 
 def random_layout(rng: np.random.Generator, cfg: CornerConfig, n: int | None = None,
