@@ -63,6 +63,14 @@ shared cores, so the wall times are 3x what an idle machine gives): before, 240.
 CPU (811 s wall); after, 165.5 s user CPU (545 s wall), i.e. about 83 s per core on an
 idle 2-core machine.  Every JSON result and every exported program is identical to the
 run before the change (timing fields apart).
+
+After the corner world's change, the previous code and the new one run back to back
+(load average 4-8): previous 139.8 s user CPU (252 s wall), new 127.9 s (273 s wall, the
+load having risen); this script's (c) gave 139.2 s CPU at load 7-8.5.  That is 64-70 s
+per core, about 75 s wall on two idle cores with the 3 s serial tail.  CPU time itself
+rises by about 10% under heavy load (shared caches), so the two runs are the comparison.
+``relnav reproduce all`` (E1-E5, N1-N3, ``--jobs 2``): 292 s CPU, 581 s wall at load
+4-7; the wall time is spent in N3 (46%), E3 (18%), N2 on IR-SIM (17%) and E2 (8%).
 """
 from __future__ import annotations
 

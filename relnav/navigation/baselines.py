@@ -273,8 +273,8 @@ def _halves(bits, n: int) -> list[int]:
 #: Below this many unfinished runs, :func:`lrta_star_runs` and :func:`random_walk_runs` finish
 #: them one by one (a numpy step over a handful of runs costs more than a Python step).
 _TAIL = 24
-#: Runs held in the ``(runs, places)`` state arrays of one batch (about 16 MB each at most).
-_BATCH_CELLS = 1 << 24
+#: (run, place) cells of one batch of :func:`lrta_star_runs` (its state: 10 bytes a cell).
+_BATCH_CELLS = 1 << 22
 
 
 def _padded(nbr, n: int, unique: bool = False) -> np.ndarray:
@@ -447,11 +447,11 @@ def _lrta_batch(world: World, starts: list[int], seeds: list, max_steps: int):
     steps = np.zeros(R, dtype=np.int64)
     reached = goal[cur].copy()
     bits = _BitRows(_seed_rngs(seeds), 64)
-    seen = np.full(R * N1, -1, dtype=np.int64)     # cell -> id of the search that reached it
-    search_id = np.zeros(R, dtype=np.int64)
+    seen = np.full(R * N1, -1, dtype=np.int32)     # cell -> id of the search that reached it
+    search_id = np.zeros(R, dtype=np.int32)
     began = np.zeros(R, dtype=np.int64)            # the iteration a run's search began in
     searching = np.zeros(R, dtype=bool)
-    first_at = np.full(R * N1, np.iinfo(np.int64).max, dtype=np.int64)  # scratch for dedup
+    first_at = np.full(R * N1, np.iinfo(np.int32).max, dtype=np.int32)  # scratch for dedup
     hit = np.zeros(R, dtype=bool)                  # scratch: the runs whose search ended
 
     def enter(rows, places):
@@ -521,10 +521,10 @@ def _lrta_batch(world: World, starts: list[int], seeds: list, max_steps: int):
             fresh = (seen[cell] != search_id[crow]) & (cand != n)
             cell, crow, cand = cell[fresh], crow[fresh], cand[fresh]
             # keep each place's first discovery (the order of the layer is the search's order)
-            pos = np.arange(len(cell))
+            pos = np.arange(len(cell), dtype=np.int32)
             np.minimum.at(first_at, cell, pos)
             keep = first_at[cell] == pos
-            first_at[cell] = np.iinfo(np.int64).max
+            first_at[cell] = np.iinfo(np.int32).max
             cell, crow, cand = cell[keep], crow[keep], cand[keep]
             seen[cell] = search_id[crow]
             isf = frontier[cell]
