@@ -69,8 +69,9 @@ After the corner world's change, the previous code and the new one run back to b
 load having risen); this script's (c) gave 139.2 s CPU at load 7-8.5.  That is 64-70 s
 per core, about 75 s wall on two idle cores with the 3 s serial tail.  CPU time itself
 rises by about 10% under heavy load (shared caches), so the two runs are the comparison.
-``relnav reproduce all`` (E1-E5, N1-N3, ``--jobs 2``): 292 s CPU, 581 s wall at load
-4-7; the wall time is spent in N3 (46%), E3 (18%), N2 on IR-SIM (17%) and E2 (8%).
+``relnav reproduce all`` (E1-E5, N1-N3, ``--jobs 2``, ``/usr/bin/time``): 251 s CPU, 499 s
+wall at load 5.6-6.3 (an earlier run 292 s CPU, 581 s wall at load 4-7); the wall time is
+spent in N3 (37%), E3 (30%), N2 on IR-SIM (12%) and E2 (10%).
 """
 from __future__ import annotations
 
