@@ -161,6 +161,7 @@ def test_wide_squish_conditions_are_written_shallow():
         depth -= ch == ")"
         best = max(best, depth)
     assert best <= 6 and re.findall(r"p\d+", text) == parts       # same parts, same order
+    assert _conjunction([f"p{i}" for i in range(17)]) == ", ".join(f"p{i}" for i in range(17))
 
 
 def test_600_column_csv_learns_a_program_that_reads_back(capsys, tmp_path):

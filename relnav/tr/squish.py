@@ -411,11 +411,13 @@ class Squish:
         return _conjunction(parts)
 
 
-def _conjunction(parts: list[str], width: int = 8, sep: str = ", ") -> str:
-    """``parts`` as one conjunction (or sum, ``sep=" + "``), grouped in parentheses ``width`` at a time so that
-    the term read back stays shallow (depth about ``width`` times log_width of the
-    number of parts, not their number): a condition on 10,000 inputs reads back as
-    easily as one on 3.  Grouping does not change the order in which parts run."""
+def _conjunction(parts: list[str], width: int = 64, sep: str = ", ") -> str:
+    """``parts`` as one conjunction (or sum, ``sep=" + "``); more than ``width`` parts are
+    grouped in parentheses ``width`` at a time so that the term read back stays shallow
+    (depth about ``width`` times log_width of the number of parts, not their number, far
+    below the reader's depth bound): a condition on 100,000 inputs reads back as easily
+    as one on 3, and one on up to ``width`` inputs is written flat.  Grouping does not
+    change the order in which parts run."""
     while len(parts) > width:
         parts = ["(" + sep.join(parts[k:k + width]) + ")" for k in range(0, len(parts), width)]
     return sep.join(parts)
