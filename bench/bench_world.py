@@ -47,9 +47,9 @@ bench_mdp.py), the report (0.2 s) and ``json.dump`` with ``indent=2``
 (0.3 s timed plainly; cProfile's figure of 4 s is its own overhead on the
 pure-Python indenting encoder).
 
-``relnav show`` of 10^5 places took 565 s in this benchmark before
-``relnav.catalog.neighbours`` indexed the doors (it scanned every door for
-every place).
+``relnav show`` lists each place's neighbours from one pass over the doors
+(``relnav.catalog.neighbour_map``); a scan of every door per place makes it
+quadratic, 565 s on 10^5 places here.
 
 Run:  .venv/bin/python bench/bench_world.py [--quick]
 """

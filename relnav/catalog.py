@@ -25,7 +25,8 @@ from pathlib import Path
 _PACKAGE = Path(__file__).resolve().parent
 WORLDS_DIR = _PACKAGE / "worlds"
 #: Sources whose change invalidates the cache: the reader, the world type, the Prolog reader.
-_READER_SOURCES = (_PACKAGE / "loading.py", _PACKAGE / "world.py", _PACKAGE / "catalog.py")
+_READER_SOURCES = (_PACKAGE / "loading.py", _PACKAGE / "world.py", _PACKAGE / "world_lines.py",
+                   _PACKAGE / "catalog.py")
 
 
 def builtin_names() -> list[str]:
@@ -60,7 +61,7 @@ def _reader_fingerprint() -> bytes:
         prolog_dir = Path(_p.__file__).resolve().parent
     except ImportError:  # pragma: no cover
         pass
-    for f in (*_READER_SOURCES, prolog_dir / "relnav_read.pl"):
+    for f in (*_READER_SOURCES, prolog_dir / "relnav_read.pl", prolog_dir / "relnav_world.pl"):
         try:
             h.update(f.read_bytes())
         except OSError:
@@ -117,14 +118,3 @@ def neighbour_map(data: dict) -> dict[str, list[str]]:
         v.sort()
     return out
 
-
-def neighbours(data: dict, place: str) -> list[str]:
-    """Places one door away from ``place``, sorted (from :func:`neighbour_map`, built once
-    per edge list: a scan per place would make showing a world quadratic)."""
-    edges = data["edges"]
-    if _ADJACENCY[0] is not edges:
-        _ADJACENCY[:] = [edges, neighbour_map(data)]
-    return list(_ADJACENCY[1].get(place, ()))
-
-
-_ADJACENCY: list = [None, {}]       # [the edge list indexed, its neighbour map]

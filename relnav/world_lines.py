@@ -74,9 +74,17 @@ def _unquote(col: list[str]) -> list[str]:
     return [a[1:-1] if a[:1] == "'" else a for a in col]
 
 
+def _in_range(x: float) -> bool:
+    return -1.0e308 <= x <= 1.0e308              # the Prolog reader's bound (NaN fails it)
+
+
 def _floats(col: list[str]) -> list[float] | None:
     xs = list(map(float, col))
-    return xs if all(map(math.isfinite, xs)) else None
+    if not all(map(_in_range, xs)):
+        return None
+    if 0.0 in xs:                                # Prolog reads the integer -0 as 0, so 0.0
+        xs = [0.0 if x == 0.0 and not any(c in t for c in ".eE") else x for x, t in zip(xs, col)]
+    return xs
 
 
 def _columns(lines: list[str], quoted: bool) -> dict[str, list[list[str]]] | None:
@@ -130,7 +138,7 @@ def read_plain_world(path: Path) -> World | None:
 
 def _read_plain_world(path: Path) -> World | None:
     try:
-        text = path.read_bytes().decode("utf-8")
+        text = path.read_bytes().decode("utf-8-sig")
     except (OSError, UnicodeDecodeError):
         return None
     lines = text.split("\n")

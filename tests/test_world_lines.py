@@ -33,6 +33,7 @@ def _same_world(a: World, b: World) -> None:
     assert a == b
     assert list(a.labels) == list(b.labels)          # sorted by place in both
     assert list(a.floors.items()) == list(b.floors.items())
+    assert a.to_prolog() == b.to_prolog()            # numbers to the sign of a zero
 
 
 @pytest.mark.parametrize("name", builtin_worlds())
@@ -70,7 +71,7 @@ _ATOMS = st.sampled_from(["a", "b", "r1", "c_2", "aB", "is", "dynamic", "mod", "
 _INTS = st.sampled_from(["0", "1", "-3", "007", "-0", "1000000", "1000001", "-1000001",
                          "123456789012345", "1234567890123456", "1.0", "x", "0x1F", "1_000", "- 1"])
 _NUMS = st.sampled_from(["0", "1", "-3", "2.5", "-0.0", "1e5", "1.5e+16", "1e-05", "1.0E5",
-                         "0.1", "1.0e308", "1.0e309", "1.0e-400", "1.5NaN", "1.0Inf", "inf", "x",
+                         "0.1", "1.0e308", "1.5e308", "1.0e309", "-0", "-00", "1.0e-400", "1.5NaN", "1.0Inf", "inf", "x",
                          "12345678901234567890.5", "9" * 16, "1.", ".5", "0'a", "1r3"])
 _SP = st.sampled_from(["", "", "", " ", "\t", "  "])
 _TAIL = st.sampled_from(["", "", "", " ", "\r", " % note", "%x", " ro(z)."])
@@ -107,7 +108,7 @@ def plain_world(draw):
 
 _GOOD_PLACES = ["a", "b", "c_2", "is", "dynamic", "'a b'", "'é'", "'%'", "''", "end_of_file"]
 _GOOD_NUMS = st.sampled_from(["0", "1", "-3", "2.5", "-0.0", "1e5", "1.5e+16", "1e-05", "1.0E5",
-                              "0.1", "007", "1.0e-400", "123456789012345", "3.141592653589793"])
+                              "0.1", "007", "-0", "-00", "1.0e-400", "123456789012345", "3.141592653589793"])
 
 
 @st.composite
