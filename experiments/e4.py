@@ -23,9 +23,10 @@ Protocol (everything seeded from ``seed``):
 6. the target (``target`` in the JSON): the bounded Strategy 1 at the highest level against
    LRTA* from the same starts *with the same seeds* (``lrta_paired``; common random numbers, as
    between the strategies -- LRTA*'s own reference runs use other seeds, and its score moves by
-   several points between seed sets); and, as the evidence's strength, the per-run differences
-   over these runs and ``paired_sets`` (8) more seed sets per start at that level
-   (``extra_lrta``/``extra_bounded_strategy1`` rows): mean and standard error.
+   several points between seed sets): the per-run differences over these runs and
+   ``paired_sets`` (8) more seed sets per start at that level
+   (``extra_lrta``/``extra_bounded_strategy1`` rows); ``pass`` when their mean is at least 0,
+   with the standard error beside it.
 
 ``runs = 13`` gives 11 levels x 5 hotels x 2 strategies x 13 = 1430 runs of the paper's executor
 (and as many of the bounded one) plus
@@ -153,7 +154,8 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
             f"{_at(res, 0.5, 'strategy1')}/{_at(res, 0.5, 'strategy0')}, at 1: {s1[-1]:.2f}/{s0[-1]:.2f}; "
             f"LRTA* {lr:.2f}; S1 > S0 at {wins} of {len(s0)} levels; bounded executor S1 "
             f"{b1[0]:.2f} at noise 0, {b1[-1]:.3f} at {cfg['levels'][-1]:g} "
-            f"({'>=' if tg['pass'] else '<'} LRTA* with the same seeds, {tg['lrta_same_seeds']:.3f})")
+            f"(LRTA* with the same seeds {tg['lrta_same_seeds']:.3f}; paired difference "
+            f"{tg['paired_difference']['mean']:+.4f}: {'PASS' if tg['pass'] else 'FAIL'})")
     return {"headline": head, "curves": res["curves"], "lrta": res["lrta"], "target": tg}
 
 
@@ -189,22 +191,16 @@ def _bounded_txt(t) -> str:
     """The target's verdict: the bounded executor's Strategy 1 at the highest level against LRTA*
     with the same seeds (the paper's Fig. 6: the curves meet LRTA* at noise 1)."""
     end, same, own = t["bounded_strategy1"], t["lrta_same_seeds"], t["lrta_own_seeds"]
-    verdict = "at least" if t["pass"] else "**below**"
-    out = (f"**Target** (bounded Strategy 1 at noise {t['noise']:g} at least LRTA*'s normalised success): "
-           f"{end:.3f}, {verdict} LRTA*'s {same:.3f} from the same starts with the same seeds "
-           f"({'PASS' if t['pass'] else 'FAIL'}). LRTA*'s reference runs above, with seeds of their own, "
-           f"score {own:.3f}: LRTA*'s score moves by several points between seed sets, so the target is "
-           f"judged on common random numbers, as the strategies are.")
     d = t["paired_difference"]
+    out = (f"**Target** (bounded Strategy 1 at noise {t['noise']:g} at least LRTA*'s normalised success, "
+           f"judged on the mean per-run difference from LRTA* with the same starts and seeds): "
+           f"{'PASS' if t['pass'] else 'FAIL'}. E4's own runs: bounded {end:.3f}, LRTA* {same:.3f} with "
+           f"the same seeds; LRTA*'s reference runs above, with seeds of their own, score {own:.3f}.")
     if d["mean"] is not None and d["se"] is not None:
         close = abs(d["mean"]) <= 2 * d["se"]
         out += (f" Over {d['runs']} paired runs (these and the extra seed sets) the bounded executor scores "
-                f"{d['bounded']:.3f} and LRTA* {d['lrta']:.3f}, difference {d['mean']:+.3f} ± {d['se']:.3f} "
-                f"(s.e.)" + (": with every label wrong the bounded executor searches as LRTA* does -- it "
-                             "meets LRTA*, it is not measurably above it, and whether one seed set puts it "
-                             "above or below is chance. What remains of a deficit is the first decision, "
-                             "taken on the policy's advice before any entry can show that the labels are "
-                             "wrong." if close else "."))
+                f"{d['bounded']:.3f} and LRTA* {d['lrta']:.3f}: difference {d['mean']:+.4f} ± {d['se']:.4f} "
+                f"(s.e.)" + (", within two standard errors of zero." if close else "."))
     return out
 
 
@@ -274,7 +270,7 @@ def _target(rows, levels, curves, res, score) -> dict:
             "paired_difference": {"mean": mean, "se": se, "runs": len(diffs),
                                   "bounded": float(np.mean(list(own_b.values()) + xb)) if own_b else None,
                                   "lrta": float(np.mean(list(own_l.values()) + xl)) if own_l else None},
-            "pass": b is not None and lp is not None and b >= lp,
+            "pass": mean is not None and mean >= 0.0,
             "not_significantly_below": mean is not None and se is not None and mean >= -2 * se}
 
 
@@ -370,8 +366,10 @@ def _markdown(data, cfg) -> str:
             ("bounded executor, Strategy 1", "(not in the paper; relnav's target: at least LRTA* at noise 1, "
              "where Fig. 6's curves meet LRTA*)",
              f"{c['bounded_strategy1'][0]:.2f} → {c['bounded_strategy1'][-1]:.3f} vs LRTA* "
-             f"{data['target']['lrta_same_seeds']:.3f} (same seeds; "
-             f"{'PASS' if data['target']['pass'] else 'FAIL'})"),
+             f"{data['target']['lrta_same_seeds']:.3f} (same seeds); mean paired difference over "
+             f"{data['target']['paired_difference']['runs']} runs "
+             f"{data['target']['paired_difference']['mean']:+.4f}: "
+             f"{'PASS' if data['target']['pass'] else 'FAIL'}"),
         ]),
         "",
         _end_txt(c, lr, na),

@@ -139,7 +139,7 @@ def test_e4_small_protocol(tmp_path):
     t = d["target"]
     assert t["bounded_strategy1"] == d["curves"]["bounded_strategy1"][-1]
     assert t["lrta_same_seeds"] == d["lrta_paired"]["normalised_success"]
-    assert t["pass"] == (t["bounded_strategy1"] >= t["lrta_same_seeds"])
+    assert t["pass"] == (t["paired_difference"]["mean"] >= 0)
     assert t["paired_difference"]["runs"] == 2 * 3 * 2
     extra = [r for r in d["runs"] if r[0].startswith("extra_")]
     assert len(extra) == 2 * 2 * 3 and {r[1] for r in extra} == {1.0}
