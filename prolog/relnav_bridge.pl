@@ -352,9 +352,16 @@ user_raised(E, M, PI) :-
 
 :- meta_predicate user_call(0).
 user_call(Goal) :-
+    user_call(Goal, Goal).
+
+%   user_call(:Goal, :Blame): as user_call/1, with an exception attributed
+%   to the data module's predicates that Blame calls (Goal may be relnav
+%   code that runs Blame).
+:- meta_predicate user_call(0, 0).
+user_call(Goal, Blame) :-
     current_prolog_flag(last_call_optimisation, Old),
     setup_call_cleanup(set_prolog_flag(last_call_optimisation, false),
-                       catch(Goal, E, user_exception(E, Goal)),
+                       catch(Goal, E, user_exception(E, Blame)),
                        set_prolog_flag(last_call_optimisation, Old)).
 
 %!  user_exception(+E, :Goal) is det.
@@ -484,11 +491,7 @@ free_names([N=V|T], Names) :-
 
 run(Runner, Module, Goal, Names, Out) :-
     (   is_data_module(Module)
-    ->  current_prolog_flag(last_call_optimisation, Old),
-        setup_call_cleanup(set_prolog_flag(last_call_optimisation, false),
-                           catch(run_(Runner, Module, Goal, Names, Out), E,
-                                 user_exception(E, Module:Goal)),
-                           set_prolog_flag(last_call_optimisation, Old))
+    ->  user_call(run_(Runner, Module, Goal, Names, Out), Module:Goal)
     ;   run_(Runner, Module, Goal, Names, Out)
     ).
 

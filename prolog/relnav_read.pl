@@ -158,12 +158,15 @@ collect(T, [T|Ts], Ts).
 %   The file being read is kept in the global variable relnav_reading while it
 %   is read (and left there if reading ends in an exception): a limit of the
 %   bridge call that is hit meanwhile names the file (relnav_bridge resets it
-%   at the start of every call).
+%   at the start of every call).  If reading fails, the previous value is back.
 read_fold(Text, File, Options, Step, A0, A) :-
     (   nb_current(relnav_reading, Prev) -> true ; Prev = none ),
     nb_setval(relnav_reading, File),
-    read_fold_(Text, File, Options, Step, A0, A),
-    nb_setval(relnav_reading, Prev).
+    (   read_fold_(Text, File, Options, Step, A0, A)
+    ->  nb_setval(relnav_reading, Prev)
+    ;   nb_setval(relnav_reading, Prev),
+        fail
+    ).
 
 read_fold_(Text, File, Options, Step, A0, A) :-
     limits(Options, Lim),
