@@ -221,7 +221,7 @@ world_args([K|Ks], I, T, [V|Vs], File, Line, Labels, FloorBound) :-
 world_arg(File, Line, T, Labels, FloorBound, Kind, X, V) :-
     (   arg_kind(Kind, X, Labels, FloorBound, V)
     ->  true
-    ;   kind_text(Kind, Labels, FloorBound, What),
+    ;   kind_hint(Kind, X, Labels, FloorBound, What),
         (   var(X) -> Shown = '_' ; Shown = X ),
         data_error(File, Line, "~W is not ~w"-[Shown, [quoted(true), max_depth(6), numbervars(true)], What], T)
     ).
@@ -243,7 +243,15 @@ finite_float(X, V) :-
         V is float(X)
     ).
 
-kind_text(place, _, _, "a place name (an atom; write '7' for a place named 7)").
+% kind_hint(+Kind, +Arg, +Labels, +FloorBound, -Text): what Arg should have been.
+kind_hint(place, X, _, _, Text) :- !,
+    (   atomic(X), \+ atom(X)                  % a number or a string
+    ->  format(string(Text), "a place name (an atom: write '~w' for a place named ~w)", [X, X])
+    ;   Text = "a place name (an atom such as r1 or 'Room 3')"
+    ).
+kind_hint(Kind, _, Labels, FloorBound, Text) :-
+    kind_text(Kind, Labels, FloorBound, Text).
+
 kind_text(name, _, _, "a name (an atom)").
 kind_text(label, Labels, _, Text) :-
     atomic_list_concat(Labels, ', ', L),
@@ -284,18 +292,23 @@ declared(File, Refs0, Places) :-
     ;   reverse(Refs0, Refs),
         member(P-Line, Refs),
         ord_memberchk(P, Missing), !,
-        fact_at(File, Line, T),
+        fact_at(File, Line, names_place(P), T),
         functor(T, N, A),
         data_error(File, Line, "~w/~w names undeclared place ~q (declare it with a label fact such as ro(~q))"-[N, A, P, P], T)
     ).
 
-% fact_at(+File, +Line, -Fact): the fact on Line, read again (only to report it).
-fact_at(File, Line, T) :-
-    catch(read_data_fold(File, [text(false)], fact_on(Line), none, Found), _, Found = none),
+% fact_at(+File, +Line, :Test, -Fact): the first fact on Line for which call(Test, Fact)
+% holds, read again (only to report it; a line may hold several facts).
+fact_at(File, Line, Test, T) :-
+    catch(read_data_fold(File, [text(false)], fact_on(Line, Test), none, Found), _, Found = none),
     (   Found = some(T) -> true ; T = '?' ).
 
-fact_on(Line, t(T, Line, _), none, some(T)) :- !.
-fact_on(_, _, A, A).
+fact_on(Line, Test, t(T, Line, _), none, some(T)) :- call(Test, T), !.
+fact_on(_, _, _, A, A).
+
+names_place(P, T) :- compound(T), T =.. [_|As], member(A, As), A == P, !.
+
+place_fact(N/A, P, T) :- functor(T, N, A), arg(1, T, X), X == P.
 
 once_per_place(File, NA, Gs) :-
     msort(Gs, Sorted),
@@ -304,7 +317,7 @@ once_per_place(File, NA, Gs) :-
 once_per_place_([], _, _).
 once_per_place_([P-g(_, L1)|T], N, File) :-
     (   T = [P-g(_, L2)|_]
-    ->  fact_at(File, L2, T2),
+    ->  fact_at(File, L2, place_fact(N, P), T2),
         data_error(File, L2, "second ~w fact for place ~q (the first is on line ~w)"-[N, P, L1], T2)
     ;   once_per_place_(T, N, File)
     ).

@@ -56,6 +56,8 @@ def _report_warnings():
         finally:
             for w in caught:
                 if issubclass(w.category, RelnavWarning):
+                    if NO_GOAL_HINT in str(w.message):
+                        continue            # _write_world says it once, in the CLI's words
                     print(f"relnav: warning: {w.message}", file=sys.stderr)
                 else:
                     warnings.showwarning(w.message, w.category, w.filename, w.lineno)
@@ -84,8 +86,9 @@ def _write_world(world, out: str) -> int:
     fl = f", floors {floors[0]}..{floors[-1]}" if floors else ""
     print(f"wrote world {world.name}: {len(world.labels)} places, {len(world.edges)} doors{fl} -> {out}")
     if not world.goals():
-        print(f"relnav: warning: no place is labelled {world.goal_label!r} (the goal): {NO_GOAL_HINT}",
-              file=sys.stderr)
+        print(f"relnav: warning: {out}: no place is labelled {world.goal_label!r} (the goal): re-import "
+              f"with --goal ID[,ID...] naming the goal places, or with --labels MAP.json mapping a "
+              f"label text to {world.goal_label!r}", file=sys.stderr)
     return 0
 
 

@@ -88,13 +88,18 @@ def cmd_navigate(args) -> int:
         _print_json(data)
     else:
         status = "reached the goal" if res.reached else "did NOT reach the goal"
+        noticed = (f"; label inconsistencies noticed: {data['inconsistencies']}"
+                   if args.noise and "inconsistencies" in data else "")
         print(f"{args.method} from {start} in {world.name}: {res.steps} steps, {status} "
-              f"(optimal {data['optimal_steps']})")
+              f"(optimal {data['optimal_steps']}{noticed})")
         print("  path: " + " -> ".join(res.path))
+        goals = set(world.goals())
         for d in res.trace:
             if d.reason in ("policy",) and len(d.alternatives) <= 1:
                 continue
             extra = f" ({d.cause})" if d.cause else ""
+            if d.reason == "goal-seen" and d.choice not in goals:
+                extra += " (a wrong label: it is not the goal)"
             print(f"  at {d.place}: {d.reason}{extra} -> {d.choice}"
                   + (f" via {' '.join(d.route)}" if len(d.route) > 1 else "")
                   + (f"  [alternatives {', '.join(d.alternatives)}]" if len(d.alternatives) > 1 else ""))

@@ -147,7 +147,8 @@ def check_run_args(world: World, start: str | None, max_steps: int | None) -> tu
     if start is None:
         start = world.start
         if start is None:
-            raise InputError(f"world {world.name!r} declares no start/1; give start=", path=world.source)
+            raise InputError(f"world {world.name!r} declares no start/1; give a start place "
+                             f"(--start PLACE; start= in Python)", path=world.source)
     if start not in world.labels:
         raise InputError(f"start {start!r} is not a place of world {world.name!r}", path=world.source)
     if not shared_goals(world):

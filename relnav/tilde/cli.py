@@ -139,6 +139,23 @@ def _int(text: str, what: str) -> int:
     return k
 
 
+def _looks_like_sketches(path) -> bool:
+    """True when the file starts like a sketch file: a ``world:`` header line before any fact."""
+    import re
+
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(4096).decode("utf-8", "replace")
+    except OSError:
+        return False
+    for line in head.splitlines():
+        s = line.strip()
+        if not s or s.startswith(("#", "%")):
+            continue
+        return re.match(r"world\s*:", s) is not None
+    return False
+
+
 def _traces_from_sources(sources: Sequence[str], seed: int):
     """Traces of every source: a trace file (one with a trace/3 or step/4 fact) is read,
     a world (built-in name or file) is solved and its optimal traces are taken."""
@@ -160,6 +177,9 @@ def _traces_from_sources(sources: Sequence[str], seed: int):
             continue
         if not p.exists() and (p.suffix or len(p.parts) > 1):
             raise InputError("file does not exist", path=src)
+        if p.is_file() and _looks_like_sketches(p):
+            raise InputError("a sketch file (relnav sketch), not a world or trace file: turn its "
+                             "paths into a trace file first (docs/formats.md, sketch files)", path=src)
         world = read_world(src)
         got = optimal_traces(world, solve_world(world), seed=seed)
         if not got:

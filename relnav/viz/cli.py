@@ -51,8 +51,8 @@ def add_parsers(sub) -> None:
     p.add_argument("--method", action="append", choices=("optimal", "policy", "lrta", "random", "none"),
                    help="a method whose path is drawn; repeat for several (default: optimal, policy "
                         "and lrta; none: the building only)")
-    p.add_argument("--executor", default=None,
-                   help="executor of the policy: paper or bounded (default: bounded when installed)")
+    p.add_argument("--executor", choices=("bounded", "paper"), default=None,
+                   help="executor of the policy: bounded or paper (default: bounded)")
     p.add_argument("--seed", type=int, default=0, help="seed of the runs (default 0)")
     p.add_argument("--max-steps", type=int, default=None, help="step limit (default 10 x places)")
     p.add_argument("--title", default=None, help="figure title (default: the world's name)")
