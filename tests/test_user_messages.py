@@ -97,3 +97,11 @@ def test_learn_refuses_a_sketch_file_with_a_pointer(tmp_path):
 def test_plot_executor_choices_are_checked_by_the_parser(tmp_path):
     r = relnav("plot", "hotel_h", "--executor", "foo", "--out", "x.png", cwd=tmp_path)
     assert r.returncode == 2 and "invalid choice: 'foo'" in r.stderr, r.stderr
+
+
+def test_a_graph_label_text_says_graph_files_carry_relnav_labels(tmp_path):
+    (tmp_path / "g.json").write_text(
+        '{"nodes": [{"id": "a", "label": "office"}, {"id": "b", "label": "main"}],'
+        ' "links": [{"source": "a", "target": "b"}]}', encoding="utf-8")
+    r = relnav("import", "graph", "g.json", "--out", "g.pl", cwd=tmp_path)
+    assert r.returncode == 2 and "'office'" in r.stderr and "texts are not mapped" in r.stderr, r.stderr

@@ -149,8 +149,8 @@ def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = 
         ids[node] = p
         lab = attrs.get("label")
         if not isinstance(lab, str) or lab not in LABELS:
-            raise InputError(f"node {p!r} has label {_short(lab)}, not one of {', '.join(LABELS)}",
-                             path=source)
+            raise InputError(f"node {p!r} has label {_short(lab)}, not one of {', '.join(LABELS)} "
+                             f"(graph files carry relnav's labels; texts are not mapped)", path=source)
         labels[p] = lab
         if attrs.get("floor") is not None:
             fl = _nums(attrs["floor"], None, "floor", p, source)
