@@ -105,3 +105,13 @@ def test_a_graph_label_text_says_graph_files_carry_relnav_labels(tmp_path):
         ' "links": [{"source": "a", "target": "b"}]}', encoding="utf-8")
     r = relnav("import", "graph", "g.json", "--out", "g.pl", cwd=tmp_path)
     assert r.returncode == 2 and "'office'" in r.stderr and "texts are not mapped" in r.stderr, r.stderr
+
+
+def test_tr_check_against_another_world_model_is_an_error_not_a_pass(tmp_path):
+    # Nilsson's Botworld program against a building's model: no rule could ever be checked
+    r = relnav("tr", "check", "botworld_tr", "--model", "hotel_h", cwd=tmp_path)
+    assert r.returncode == 2, r.stdout + r.stderr
+    assert "none of the program's actions" in r.stderr and "'hotel_h'" in r.stderr
+    assert "regression property" not in r.stdout
+    r = relnav("tr", "check", "botworld_tr", "--model", "botworld", cwd=tmp_path)
+    assert r.returncode == 0 and "regression property: holds" in r.stdout, r.stdout + r.stderr

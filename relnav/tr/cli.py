@@ -156,7 +156,7 @@ def cmd_learn(args) -> int:
 
 
 def cmd_check(args) -> int:
-    from relnav.tr.analysis import check_program
+    from relnav.tr.analysis import check_program, load_model
     from relnav.tr.builtin import MODELS, model_path, program_path
     from relnav.tr.program import load_programs
     if args.model in MODELS or Path(args.model).exists():
@@ -164,9 +164,26 @@ def cmd_check(args) -> int:
     else:
         model = _building_model(args.model)
     ps = load_programs(program_path(args.program))
-    rep = check_program(ps, model, None if args.root is None else _root(ps, args.root))
+    facts = model if isinstance(model, list) else load_model(model)
+    _check_model_fits(ps, facts, args.model)
+    rep = check_program(ps, facts, None if args.root is None else _root(ps, args.root))
     print(rep.text())
     return 0 if rep.regression_ok and rep.complete else 1
+
+
+def _check_model_fits(programs, facts: list, model: str) -> None:
+    """A program none of whose actions the model has would pass both checks vacuously:
+    that is a program written for another world (an InputError, as in ``tr run``)."""
+    from relnav.tr.builtin import primitive_actions
+    from relnav.prolog_text import functor_args
+
+    acts = {functor_args(f.args[0] if f.name == "action" else f.args[1])[0]
+            for f in facts if getattr(f, "name", None) in ("action", "next")}
+    used = primitive_actions(programs)
+    if used and acts and not used & acts:
+        raise InputError(f"none of the program's actions ({', '.join(sorted(used))}) is an action of "
+                         f"model {model!r} (its actions: {', '.join(sorted(acts))}); is the program "
+                         f"written for another world?", path=programs.path)
 
 
 def _building_model(name: str) -> list:
