@@ -115,3 +115,9 @@ def test_tr_check_against_another_world_model_is_an_error_not_a_pass(tmp_path):
     assert "regression property" not in r.stdout
     r = relnav("tr", "check", "botworld_tr", "--model", "botworld", cwd=tmp_path)
     assert r.returncode == 0 and "regression property: holds" in r.stdout, r.stdout + r.stderr
+
+
+def test_generate_too_few_places_is_a_usage_error_in_option_words(tmp_path):
+    r = relnav("generate", "--places", "2", "--seed", "1", "--out", "t.pl", cwd=tmp_path)
+    assert r.returncode == 2 and "argument --places: must be an integer >= 4" in r.stderr, r.stderr
+    assert "n_places" not in r.stderr

@@ -28,13 +28,16 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .. import files
-from ..cliargs import nonneg_float, nonneg_int, place_count, positive_int, probability
+from ..cliargs import int_at_least, nonneg_float, nonneg_int, positive_int, probability
 from ..errors import InputError, RelnavWarning
 from .diagnostics import NO_GOAL_HINT
 
 #: ``--corridors`` choices: relnav.buildings.generator.CORRIDORS, literal here so that building
 #: the parser imports no numpy (a test checks they agree).
 CORRIDORS = ("segments", "junctions", "corridors")
+
+#: ``--places`` of generate: the generator's smallest building has 4 places.
+BUILDING_PLACES = int_at_least(4, 1_000_000)
 
 NAME_HELP = "world name (default: from the file)"
 START_HELP = "default start place of the world (default: none)"
@@ -260,7 +263,7 @@ def add_parsers(sub) -> None:
     q.set_defaults(func=cmd_import_graph)
 
     p = sub.add_parser("generate", help="generate a random plausible building")
-    p.add_argument("--places", type=place_count, default=None,
+    p.add_argument("--places", type=BUILDING_PLACES, default=None,
                    help="number of places (required without --family; default with it: 20)")
     p.add_argument("--family", default=None, metavar="NAME",
                    help="a building family: hotel, office_ring, foyer, atrium, entrances, l_corridor, "
