@@ -308,7 +308,7 @@ resolve_one(Data, N, A, KP, CP, File, Id-K, Acc0, Acc) :-
     arg(KP, G, K),
     arg(CP, G, C),
     tilde_stored(Data, Id, G, S),
-    (   catch(Data:S, error(_, _), fail)
+    (   relnav_bridge:user_holds(Data:S)
     ->  (   atomic(C)
         ->  Acc = [Id-K-C|Acc0]
         ;   end_line(File, EL),

@@ -72,6 +72,9 @@ within the bounds.
 Three more rules keep a term's meaning what it was written as: the term
 `'$VAR'(Name)` (which relnav uses for the variables it reads), SWI-Prolog
 dicts and compounds without arguments (`f()`) are rejected in data files.
+A clause whose head has more arguments than a predicate may have (the flag
+`max_procedure_arity`, 1,024) is rejected at its line, before anything tries
+to add it.
 */
 
 :- use_module(library(error)).
@@ -152,7 +155,17 @@ read_source(Text, File, Options, Terms) :-
 
 collect(T, [T|Ts], Ts).
 
+%   The file being read is kept in the global variable relnav_reading while it
+%   is read (and left there if reading ends in an exception): a limit of the
+%   bridge call that is hit meanwhile names the file (relnav_bridge resets it
+%   at the start of every call).
 read_fold(Text, File, Options, Step, A0, A) :-
+    (   nb_current(relnav_reading, Prev) -> true ; Prev = none ),
+    nb_setval(relnav_reading, File),
+    read_fold_(Text, File, Options, Step, A0, A),
+    nb_setval(relnav_reading, Prev).
+
+read_fold_(Text, File, Options, Step, A0, A) :-
     limits(Options, Lim),
     string_length(Text, N),
     (   option(policy_module(true), Options)
@@ -569,6 +582,14 @@ check_clause((?- D), File, Line, _) :- !,
     data_error(unsafe, File, Line, "directive rejected (files are data; nothing in them is run)"-[], (?- D)).
 check_clause((H --> B), File, Line, _) :- !,
     data_error(unsafe, File, Line, "DCG rule rejected (files are data; write the clauses it stands for)"-[], (H --> B)).
+check_clause(T, File, Line, _) :-
+    clause_head(T, H),
+    callable(H),
+    functor(H, N, A),
+    A > 1024,
+    current_prolog_flag(max_procedure_arity, Max),
+    A > Max, !,
+    data_error(File, Line, "~q/~w has more arguments than a Prolog predicate may have (~w)"-[N, A, Max], N/A).
 check_clause(T, File, Line, _) :-
     clause_head(T, H),
     forbidden_head(H), !,

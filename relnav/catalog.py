@@ -1,15 +1,15 @@
 """What a world contains, for listing and showing it, without starting Prolog for a
 built-in world that was read before.
 
-A world is read and validated by the safe Prolog reader
-(:func:`relnav.loading.read_world`), and starting the embedded Prolog costs about half
-a second.  ``relnav worlds`` and ``relnav show`` need only the world's places, labels,
+A world is read and validated by :func:`relnav.loading.read_world` (in bulk for a
+plain file, one fact a line, else by the safe Prolog reader; starting the embedded
+Prolog costs about half a second).  ``relnav worlds`` and ``relnav show`` need only the world's places, labels,
 doors, floors and start, so for the built-in worlds the result of that read is kept
 in a cache file keyed by a hash of the world file and of the reader's own sources:
-any change to either is read again through Prolog.  The cache lives in
+any change to either is read again.  The cache lives in
 ``$RELNAV_CACHE_DIR``, else ``$XDG_CACHE_HOME/relnav``, else ``~/.cache/relnav``;
 ``RELNAV_CACHE_DIR=""`` turns it off, and a folder that cannot be written is skipped
-silently.  Other world files are always read through Prolog.
+silently.  Other world files are read every time.
 
 :func:`world_data` returns a plain dict (JSON-able): ``name``, ``source``, ``labels``
 {place: label}, ``edges`` [[a, b], ...] (each door once, sorted), ``floors``
@@ -107,6 +107,24 @@ def _read(spec: str) -> dict:
     return to_data(read_world(spec))
 
 
+def neighbour_map(data: dict) -> dict[str, list[str]]:
+    """Every place's neighbours (places one door away), sorted, from one pass over the doors."""
+    out: dict[str, list[str]] = {p: [] for p in data["labels"]}
+    for a, b in data["edges"]:
+        out.setdefault(a, []).append(b)
+        out.setdefault(b, []).append(a)
+    for v in out.values():
+        v.sort()
+    return out
+
+
 def neighbours(data: dict, place: str) -> list[str]:
-    """Places one door away from ``place``, sorted."""
-    return sorted([b for a, b in data["edges"] if a == place] + [a for a, b in data["edges"] if b == place])
+    """Places one door away from ``place``, sorted (from :func:`neighbour_map`, built once
+    per edge list: a scan per place would make showing a world quadratic)."""
+    edges = data["edges"]
+    if _ADJACENCY[0] is not edges:
+        _ADJACENCY[:] = [edges, neighbour_map(data)]
+    return list(_ADJACENCY[1].get(place, ()))
+
+
+_ADJACENCY: list = [None, {}]       # [the edge list indexed, its neighbour map]

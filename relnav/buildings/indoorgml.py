@@ -1,16 +1,30 @@
 """Import IndoorGML 1.0.x / 1.1 (OGC 14-005) core + navigation files as relnav worlds.
 
 What is read (namespace-agnostic: elements are matched by local name, so
-``core:``/``navi:`` prefixed files, unprefixed ones and slightly off
-namespaces all work):
+``core:``/``navi:`` prefixed files, other prefixes, a default namespace,
+unprefixed files and the 1.0, 1.1 and 2.0 namespace URIs all work; IndoorGML
+2.0's ``Node``, ``Edge`` and ``DualSpaceLayer`` are read as ``State``,
+``Transition`` and ``SpaceLayer``, ``connectedNodes`` as ``interConnects``, and
+``layer=`` may name a ``ThematicLayer``; references are ``xlink:href="#id"``,
+``"file.gml#id"`` or a bare ``"id"``; boundaries -- ``CellSpaceBoundary``,
+``ConnectionBoundary``, ``CellBoundary`` -- and a transition's duality to one
+are not needed and skipped):
 
 * cells -- ``CellSpace``, ``NavigableSpace``, ``GeneralSpace``,
   ``TransitionSpace``, ``ConnectionSpace``, ``AnchorSpace``,
   ``NonNavigableSpace``: ``gml:id``, ``gml:name``, ``gml:description``, the
   navigation attributes ``class``, ``function``, ``usage``, ``duality`` and
-  the bounding box of the ``cellSpaceGeometry`` (becomes ``rect/5``);
+  the ``cellSpaceGeometry``: its bounding box becomes ``rect/5`` (edges closer
+  than ``tolerance``, clamped to 5 cm .. 0.5 m, snapped together: spaces on
+  both sides of a wall touch), and a cell whose floor plan (a 2-D polygon, or
+  a solid's lowest horizontal face) is rectilinear but not a rectangle -- an
+  L-shaped corridor -- is tiled by rectangles, one place per tile (``S``,
+  ``S_2``, ... with the state's label and floors, joined without doors; each
+  transition goes to the tile sharing the longest wall with its other place;
+  reported);
 * ``State`` nodes -- ``gml:id`` (the relnav place name), ``duality`` (its
-  cell), its own ``class``/``function``/``usage``/``gml:name``/
+  cell; a state without one is the dual of the cell whose ``duality`` names
+  it), its own ``class``/``function``/``usage``/``gml:name``/
   ``gml:description`` (converters often write them on the State, not on the
   cell), ``geometry`` ``gml:Point``/``gml:pos`` (becomes ``pos/3``; a third
   coordinate gives the floor);
@@ -29,8 +43,11 @@ mapping by :class:`LabelMatcher`: an exact match (also without blanks, also
 without a plural ``s``), then the longest mapping key contained as whole
 words; then code numbers (``<class>1000</class>``) as the keys ``"<cell kind>
 <attribute> <code>"`` and ``"<attribute> <code>"`` (a state without a cell
-counts as a ``GeneralSpace``; unknown codes are reported); last the cell kind
-(``transitionspace`` -> ``hPass``, ``connectionspace`` -> ``door``, ...).
+counts as a ``GeneralSpace``; unknown codes are reported; the defaults know
+CityGML's room ``class`` codes on a GeneralSpace, :data:`CITYGML_ROOM_CLASS`);
+last the cell kind (``GeneralSpace`` -> ``ro``, ``TransitionSpace`` -> ``hPass``,
+``ConnectionSpace`` -> ``door``, ``AnchorSpace`` -- the passage to the outside --
+-> ``main``, the goal; ``NonNavigableSpace`` dropped).
 Mapping values are relnav labels, ``"door"`` (the state is a door: it is
 removed and the places it joins get a door between them) or ``"ignore"``
 (the state is dropped).  ``labels=`` entries are added to (and override)
@@ -69,7 +86,12 @@ with a warning naming the layers left out.
 Floors (only when states carry a z coordinate): the z values of the
 non-vertical states are clustered into levels (a gap larger than
 ``level_gap`` starts a new level), numbered 0, 1, ... from the lowest; a
-vertical passage is on its own level and on its neighbours' levels.
+vertical passage is on its own level and on its neighbours' levels.  A
+vertical passage with a state per storey (a stair cell on each storey, joined
+by transitions or InterLayerConnections, the cells overlapping in plan) is
+one place on all those floors, named after its lowest state (as a world
+describes a staircase, and as ``relnav drive`` needs: a door joins two places
+on a common floor); ``goal=``/``start=`` may name any of its states.
 
 DTDs and entity declarations are refused (no entity expansion).
 """
@@ -89,7 +111,9 @@ from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, WarningCollector
 from . import xmlsafe
-from .graphio import goal_ids, mark_goals
+from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, best_pair, overlap, rect_partition,
+                       snap_map, touch)
+from .graphio import goal_ids, mark_goals, merge_places, stacked_groups
 
 #: Default mapping from normalised class/function/usage/name texts to labels.
 DEFAULT_LABELS: dict[str, str] = {
@@ -114,12 +138,24 @@ DEFAULT_LABELS: dict[str, str] = {
     # doors are edges in relnav
     "door": "door", "doorway": "door", "opening": "door", "gate": "door",
     # cell kinds (the last resort)
-    "transitionspace": "hPass", "connectionspace": "door", "anchorspace": "eExit",
+    "transitionspace": "hPass", "connectionspace": "door", "anchorspace": "main",
     "generalspace": "ro", "navigablespace": "ro", "cellspace": "ro", "nonnavigablespace": "ignore",
     # code numbers of class/function/usage ("<cell kind> <attribute> <code>" or
-    # "<attribute> <code>"; a state without a cell counts as a GeneralSpace)
-    "generalspace class 1000": "ro",
+    # "<attribute> <code>"; a state without a cell counts as a GeneralSpace): below
 }
+
+#: CityGML 2.0's code list of a room's ``class`` (SIG3D ``Room_class``), which IndoorGML files
+#: written from CityGML or IFC carry on GeneralSpace cells: every class is a room, but
+#: ``traffic`` (circulation areas), a horizontal passage.
+CITYGML_ROOM_CLASS: dict[str, str] = {
+    "1000": "habitation", "1010": "administration", "1020": "business, trade", "1030": "catering",
+    "1040": "recreation", "1050": "sport", "1060": "culture", "1070": "church institution",
+    "1080": "agriculture, forestry", "1090": "schools, education, research",
+    "1100": "maintenance, waste management", "1110": "healthcare", "1120": "communicating",
+    "1130": "security", "1140": "store", "1150": "industry", "1160": "traffic", "1170": "function",
+}
+DEFAULT_LABELS.update({f"generalspace class {code}": ("hPass" if name == "traffic" else "ro")
+                       for code, name in CITYGML_ROOM_CLASS.items()})
 
 _CELL_KINDS = {"CellSpace", "NavigableSpace", "GeneralSpace", "TransitionSpace", "ConnectionSpace",
                "AnchorSpace", "NonNavigableSpace"}
@@ -137,6 +173,8 @@ class _Cell:
     attrs: dict[str, str]
     line: int | None
     bbox: tuple[float, float, float, float] | None = None
+    duality: str | None = None          # the cell's own duality (its state), as some files give only it
+    plan: list = field(default_factory=list)   # the floor plan's outer rings (x, y), closed
 
 
 @dataclass
@@ -161,6 +199,20 @@ def _local(tag: str) -> str:
     return tag.rsplit("}", 1)[-1]
 
 
+#: IndoorGML 2.0 names of the 1.x dual-space elements (matched in IndoorGML namespaces only:
+#: ``gml:Node``/``gml:Edge`` are GML topology).
+_V2_NAMES = {"Node": "State", "Edge": "Transition", "DualSpaceLayer": "SpaceLayer"}
+
+
+def _kind(el: ET.Element) -> str:
+    """The element's local name, with IndoorGML 2.0's ``Node``/``Edge``/``DualSpaceLayer``
+    read as 1.x's ``State``/``Transition``/``SpaceLayer``."""
+    t = _local(el.tag)
+    if t in _V2_NAMES and "indoorgml" in el.tag.lower():
+        return _V2_NAMES[t]
+    return t
+
+
 def _attr(el: ET.Element, name: str) -> str | None:
     for k, v in el.attrib.items():
         if _local(k) == name:
@@ -173,7 +225,7 @@ def _href(el: ET.Element) -> str | None:
     if h is None:
         return None
     h = h.strip()
-    return h[1:] if h.startswith("#") else h
+    return h.rsplit("#", 1)[1] if "#" in h else h       # "#id", "file.gml#id" or a bare "id"
 
 
 _CAMEL = re.compile(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])|(?<=[A-Za-z])(?=[0-9])")
@@ -210,6 +262,9 @@ def _coords(el: ET.Element, source, line) -> list[tuple[float, ...]]:
         t = _local(g.tag)
         if t == "pos":
             v = _floats(g.text, "gml:pos", source, line)
+            if v and len(v) not in (2, 3):
+                raise InputError(f"gml:pos {g.text.strip()[:60]!r} is not a 2-D or 3-D point",
+                                 path=source, line=line)
             if v:
                 pts.append(tuple(v))
         elif t == "posList":
@@ -221,6 +276,30 @@ def _coords(el: ET.Element, source, line) -> list[tuple[float, ...]]:
                                  path=source, line=line)
             pts.extend(tuple(v[i:i + d]) for i in range(0, len(v), d))
     return pts
+
+
+def _footprint(geom: ET.Element, source, line) -> list[list[tuple[float, float]]]:
+    """The floor plan of a cell geometry: the exteriors of its polygons (a 2-D geometry) or
+    of a solid's horizontal faces at its lowest height (the floor), as closed (x, y) rings."""
+    faces = []
+    for poly in geom.iter():
+        if _local(poly.tag) != "Polygon":
+            continue
+        ext = next((c for c in poly if _local(c.tag) == "exterior"), None)
+        pts = _coords(ext, source, line) if ext is not None else []
+        if len(pts) >= 3:
+            faces.append(pts)
+    flat = [f for f in faces if min(len(p) for p in f) < 3 or max(p[2] for p in f) - min(p[2] for p in f) < 1e-6]
+    if any(min(len(p) for p in f) >= 3 for f in flat):
+        z0 = min(f[0][2] for f in flat if min(len(p) for p in f) >= 3)
+        flat = [f for f in flat if min(len(p) for p in f) < 3 or abs(f[0][2] - z0) < 1e-6]
+    rings = []
+    for f in flat:
+        ring = [(p[0], p[1]) for p in f]
+        if ring[0] != ring[-1]:
+            ring.append(ring[0])
+        rings.append(ring)
+    return rings
 
 
 def _line_index(data: bytes, source) -> dict[str, int]:
@@ -348,7 +427,7 @@ def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_ga
     place_label = _labels(states, cells, LabelMatcher(mapping), warn)
     pairs = _edges(states, transitions, tolerance, on_mismatch, source, warn)
     world = _assemble(states, cells, place_label, pairs, goal_label, level_gap,
-                      name or _root_name(root) or "indoorgml", source, start, warn, goal)
+                      name or _root_name(root) or "indoorgml", source, start, warn, goal, tolerance)
     warn.emit(stacklevel=stacklevel)
     return world
 
@@ -360,8 +439,15 @@ def _root_name(root: ET.Element) -> str | None:
     return None
 
 
+def _cell_dual(el) -> str | None:
+    for ch in el:
+        if _local(ch.tag) == "duality":
+            return _href(ch)
+    return None
+
+
 def _layer_states(layer_el):
-    return [el for el in layer_el.iter() if _local(el.tag) == "State"]
+    return [el for el in layer_el.iter() if _kind(el) == "State"]
 
 
 def _state_z(el) -> float | None:
@@ -386,7 +472,7 @@ def _pick_layers(root, layer, source, warn, level_gap):
     when they are storeys (the median z of their states differ by more than
     ``level_gap``), else the first.
     """
-    layers = [(_attr(el, "id"), el) for el in root.iter() if _local(el.tag) == "SpaceLayer"]
+    layers = [(_attr(el, "id"), el) for el in root.iter() if _kind(el) == "SpaceLayer"]
     if not layers:
         return [root]
     if layer is not None:
@@ -394,6 +480,9 @@ def _pick_layers(root, layer, source, warn, level_gap):
             return [el for _, el in layers]
         want = [x.strip() for x in layer.split(",") if x.strip()]
         known = {lid: el for lid, el in layers}
+        for el in root.iter():                     # IndoorGML 2.0: a ThematicLayer's id names its dual layer
+            if _local(el.tag) == "ThematicLayer" and _attr(el, "id") not in known:
+                known[_attr(el, "id")] = el
         missing = [x for x in want if x not in known]
         if missing:
             raise InputError(f"no SpaceLayer with gml:id {missing[0]!r} (layers: {[lid for lid, _ in layers]})",
@@ -402,10 +491,12 @@ def _pick_layers(root, layer, source, warn, level_gap):
     if len(layers) == 1:
         return [layers[0][1]]
     cell_ids = {_attr(el, "id") for el in root.iter() if _local(el.tag) in _CELL_KINDS}
+    cell_duals = {_cell_dual(el) for el in root.iter() if _local(el.tag) in _CELL_KINDS} - {None}
     topo = []
     for lid, el in layers:
         if any(_href(ch) in cell_ids for st in _layer_states(el) for ch in st
-               if _local(ch.tag) == "duality"):
+               if _local(ch.tag) == "duality") or any(_attr(st, "id") in cell_duals
+                                                      for st in _layer_states(el)):
             topo.append((lid, el))
     if not topo:
         topo = layers[:1]
@@ -431,12 +522,13 @@ def _collect(root, graph_roots, lines, source, warn):
     links: list[_Transition] = []
     in_graph = {id(el) for g in graph_roots for el in g.iter()}
     for el in root.iter():
-        t = _local(el.tag)
+        t = _kind(el)
         if t in ("State", "Transition") and id(el) not in in_graph:
             continue
         if t == "InterLayerConnection":
             lid = _attr(el, "id")
-            refs = [h for ch in el if _local(ch.tag) == "interConnects" for h in [_href(ch)] if h]
+            refs = [h for ch in el if _local(ch.tag) in ("interConnects", "connectedNodes")
+                    for h in [_href(ch)] if h]
             links.append(_Transition(lid, refs, [], lines.get(lid) if lid else None))
             continue
         if t in _CELL_KINDS:
@@ -445,19 +537,24 @@ def _collect(root, graph_roots, lines, source, warn):
                 continue
             texts: dict[str, str] = {}
             bbox = None
+            dual = None
+            plan: list = []
             for ch in el:
                 ct = _local(ch.tag)
                 if ct in _TEXT_ATTRS and ch.text and ch.text.strip():
                     texts.setdefault(ct, ch.text.strip())
+                elif ct == "duality" and dual is None:
+                    dual = _href(ch)
                 elif ct == "cellSpaceGeometry":
                     pts = _coords(ch, source, lines.get(cid))
                     if pts:
                         xs, ys = [q[0] for q in pts], [q[1] for q in pts]
                         bbox = (min(xs), min(ys), max(xs), max(ys))
+                        plan = _footprint(ch, source, lines.get(cid))
             if cid in cells:
                 warn.add("duplicated gml:id (first kept)", f"{cid} (line {lines.get(cid)})")
                 continue
-            cells[cid] = _Cell(cid, t, texts, lines.get(cid), bbox)
+            cells[cid] = _Cell(cid, t, texts, lines.get(cid), bbox, dual, plan)
         elif t == "State":
             sid = _attr(el, "id")
             if sid is None:
@@ -494,6 +591,14 @@ def _collect(root, graph_roots, lines, source, warn):
                 elif ct == "geometry":
                     coords = _coords(ch, source, lines.get(tid) if tid else None)
             transitions.append(_Transition(tid, refs, coords, lines.get(tid) if tid else None))
+    # a state without a duality of its own is the dual of the cell whose duality names it
+    by_state = {}
+    for c in cells.values():
+        if c.duality:
+            by_state.setdefault(c.duality, c.id)
+    for st in states.values():
+        if st.duality is None and st.id in by_state:
+            st.duality = by_state[st.id]
     # an InterLayerConnection joins two layers that are both read: a passage between them
     transitions += [ln for ln in links if len(ln.refs) == 2 and all(r in states for r in ln.refs)]
     return cells, states, transitions
@@ -625,7 +730,7 @@ def _edges(states, transitions, tol, on_mismatch, source, warn) -> list[tuple[st
 
 
 def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, source, start, warn,
-              goal=None) -> World:
+              goal=None, tolerance: float = 0.5) -> World:
     g = nx.Graph()
     g.add_nodes_from(states)
     g.add_edges_from(pairs)
@@ -640,14 +745,26 @@ def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, so
         for i in range(len(nb)):
             for j in range(i + 1, len(nb)):
                 g.add_edge(nb[i], nb[j])
+    by_dual = {c.id: c for c in cells.values()}
+    rects = {}
+    for p in g.nodes:
+        c = by_dual.get(states[p].duality) if states[p].duality else None
+        if c is not None and c.bbox is not None and c.bbox[2] > c.bbox[0] and c.bbox[3] > c.bbox[1]:
+            rects[p] = c.bbox
+    floors = _floors(g, states, {p: place_label[p] for p in g.nodes}, level_gap)
+    merged = _merge_stacked(g, place_label, floors, rects)
     places = sorted(g.nodes)
     for p in places:
         if g.degree(p) == 0:
             warn.add("place without any transition", f"{p} (line {states[p].line})")
     labels = {p: place_label[p] for p in places}
     aliases = {s.duality: s.id for s in states.values() if s.duality and s.id in labels}
+    for gone, kept in merged.items():
+        aliases[gone] = kept
+        if states[gone].duality:
+            aliases[states[gone].duality] = kept
     for gid in goal_ids(goal):
-        if gid in states and gid not in labels:
+        if gid in states and gid not in labels and gid not in merged:
             raise InputError(f"goal {gid!r} is a {place_label[gid]} state, not a place", path=source)
     labels = mark_goals(labels, goal, goal_label, aliases=aliases, source=source)
     goals = [p for p in places if labels[p] == goal_label]
@@ -662,17 +779,100 @@ def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, so
         if bad:
             warn.add(f"places that cannot reach a {goal_label} place", ", ".join(bad))
     coords = {p: (states[p].pos[0], states[p].pos[1]) for p in places if states[p].pos is not None}
-    by_dual = {c.id: c for c in cells.values()}
-    rects = {}
-    for p in places:
-        c = by_dual.get(states[p].duality) if states[p].duality else None
-        if c is not None and c.bbox is not None and c.bbox[2] > c.bbox[0] and c.bbox[3] > c.bbox[1]:
-            rects[p] = c.bbox
-    floors = _floors(g, states, labels, level_gap)
+    rects = {p: r for p, r in rects.items() if p in labels}
+    floors = {p: f for p, f in floors.items() if p in labels}
+    plans = {p: by_dual[states[p].duality].plan for p in rects
+             if states[p].duality in by_dual and by_dual[states[p].duality].plan}
+    _split_cells(g, labels, floors, coords, rects, plans, tolerance, warn)
+    start = merged.get(start, start)
     if start is not None and start not in labels:
         raise InputError(f"start {start!r} is not a state of the file", path=source)
     return World(name=name, labels=labels, edges=tuple(g.edges), floors=floors, coords=coords,
                  rects=rects, start=start, goal_label=goal_label, source=source)
+
+
+def _split_cells(g, labels, floors, coords, rects, plans, tolerance, warn) -> None:
+    """Snap the rectangles' edges (closer than ``tolerance``, clamped to 5 cm .. 0.5 m: a
+    wall's thickness, so that spaces on both sides of a wall touch) and tile a cell whose
+    floor plan is rectilinear but not a rectangle (an L-shaped corridor) by rectangles: one
+    place per tile, ``S``, ``S_2``, ... with the state's label and floors, joined without
+    doors; each transition goes to the tiles sharing the longest wall (else the first tile).
+    Everything is changed in place."""
+    snap = min(max(SNAP_MIN, tolerance), SNAP_MAX)
+    xs = [x for r in rects.values() for x in (r[0], r[2])] + [x for rs in plans.values() for ring in rs for x, _ in ring]
+    ys = [y for r in rects.values() for y in (r[1], r[3])] + [y for rs in plans.values() for ring in rs for _, y in ring]
+    sx, sy = snap_map(xs, snap), snap_map(ys, snap)
+    parts: dict[str, list] = {}
+    for p, r in rects.items():
+        box = (sx[r[0]], sy[r[1]], sx[r[2]], sy[r[3]])
+        tiles: list = []
+        plan = plans.get(p)
+        if plan and axis_share(plan, snap) >= AXIS_SHARE:
+            tiles = rect_partition([[(sx[x], sy[y]) for x, y in ring] for ring in plan], min_side=MIN_PART)
+        parts[p] = [tuple(t) for t in tiles] if tiles else [box]
+    names: dict[str, list[str]] = {}
+    taken = set(labels)
+    for p, ps in parts.items():
+        ns = [p]
+        for k in range(2, len(ps) + 1):
+            n = f"{p}_{k}"
+            while n in taken:
+                n += "_"
+            taken.add(n)
+            ns.append(n)
+        names[p] = ns
+    split = {p: ns for p, ns in names.items() if len(ns) > 1}
+    for a, b in list(g.edges):
+        if a in split or b in split:
+            pa, pb = parts.get(a), parts.get(b)
+            ij = best_pair(pa, pb) if pa and pb else None
+            na = names[a][ij[0]] if ij and a in names else a
+            nb = names[b][ij[1]] if ij and b in names else b
+            if (na, nb) != (a, b):
+                g.remove_edge(a, b)
+                g.add_edge(na, nb)
+    for p, ns in split.items():
+        for i, n in enumerate(ns):
+            labels[n] = labels[p]
+            if p in floors:
+                floors[n] = floors[p]
+            g.add_node(n)
+            for j in range(i):
+                if touch(parts[p][i], parts[p][j]):
+                    g.add_edge(ns[j], n)
+        coords.pop(p, None)
+    for p, ps in parts.items():
+        for n, r in zip(names[p], ps):
+            rects[n] = r
+    if split:
+        warn.add("cell split into rectangles (places joined without doors)",
+                 "; ".join(f"{p} -> {', '.join(ns)}" for p, ns in split.items()))
+
+
+def _merge_stacked(g, place_label, floors, rects) -> dict[str, str]:
+    """Vertical passages joined from storey to storey (one stair cell per storey) whose
+    cells overlap in plan: one place on all their floors (:func:`~relnav.buildings.graphio.merge_places`),
+    named after the lowest; ``floors`` is updated.  Returns ``{merged state: kept state}``."""
+    pairs = []
+    for a, b in g.edges:
+        if place_label[a] != "vPass" or place_label[b] != "vPass":
+            continue
+        fa, fb = set(floors.get(a, ())), set(floors.get(b, ()))
+        if not fa or not fb or fa & fb:
+            continue
+        if a in rects and b in rects and not overlap(rects[a], rects[b]):
+            continue
+        pairs.append((a, b))
+    if not pairs:
+        return {}
+    groups = stacked_groups(pairs, key=lambda p: (min(floors[p]), p))
+    for n in g.nodes:
+        if n in floors:
+            g.nodes[n]["floor"] = floors[n]
+    alias = merge_places(g, groups)
+    for gr in groups:
+        floors[gr[0]] = tuple(g.nodes[gr[0]]["floor"])
+    return alias
 
 
 def _floors(g, states, labels, gap) -> dict[str, tuple[int, ...]]:

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ModelError
-from ..loading import Domain, load_domain, load_world
+from ..loading import Domain, load_domain, load_world, remove_world
 from ..world import World
 
 
@@ -74,7 +74,7 @@ def ground(world: World, domain: Domain | None = None, engine=None,
         os.close(fd)
         try:
             if initial is None:
-                goal = ("findall(S, W:initial(S), _Init), "
+                goal = ("findall(S, relnav_bridge:user_call(W:initial(S)), _Init), "
                         "relnav_rmdp:ground_mdp(D, W, _Init, F, _C)")
                 engine.once(goal, D=domain.module, W=wmod, F=tmp)
             else:
@@ -84,7 +84,7 @@ def ground(world: World, domain: Domain | None = None, engine=None,
         finally:
             os.unlink(tmp)
     finally:
-        engine.clear_module(wmod)
+        remove_world(wmod, engine)
 
 
 def parse_ground_file(path: Path) -> GroundMDP:
