@@ -28,13 +28,16 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .. import files
-from ..cliargs import nonneg_float, nonneg_int, place_count, positive_int, probability
+from ..cliargs import int_at_least, nonneg_float, nonneg_int, positive_int, probability
 from ..errors import InputError, RelnavWarning
 from .diagnostics import NO_GOAL_HINT
 
 #: ``--corridors`` choices: relnav.buildings.generator.CORRIDORS, literal here so that building
 #: the parser imports no numpy (a test checks they agree).
 CORRIDORS = ("segments", "junctions", "corridors")
+
+#: ``--places`` of generate: the generator's smallest building has 4 places.
+BUILDING_PLACES = int_at_least(4, 1_000_000)
 
 NAME_HELP = "world name (default: from the file)"
 START_HELP = "default start place of the world (default: none)"
@@ -56,6 +59,8 @@ def _report_warnings():
         finally:
             for w in caught:
                 if issubclass(w.category, RelnavWarning):
+                    if NO_GOAL_HINT in str(w.message):
+                        continue            # _write_world says it once, in the CLI's words
                     print(f"relnav: warning: {w.message}", file=sys.stderr)
                 else:
                     warnings.showwarning(w.message, w.category, w.filename, w.lineno)
@@ -67,8 +72,9 @@ def _write_world(world, out: str) -> int:
     fl = f", floors {floors[0]}..{floors[-1]}" if floors else ""
     print(f"wrote world {world.name}: {len(world.labels)} places, {len(world.edges)} doors{fl} -> {out}")
     if not world.goals():
-        print(f"relnav: warning: no place is labelled {world.goal_label!r} (the goal): {NO_GOAL_HINT}",
-              file=sys.stderr)
+        print(f"relnav: warning: {out}: no place is labelled {world.goal_label!r} (the goal): re-import "
+              f"with --goal ID[,ID...] naming the goal places, or with --labels MAP.json mapping a "
+              f"label text to {world.goal_label!r}", file=sys.stderr)
     return 0
 
 
@@ -241,7 +247,7 @@ def add_parsers(sub) -> None:
     q.set_defaults(func=cmd_import_graph)
 
     p = sub.add_parser("generate", help="generate a random plausible building")
-    p.add_argument("--places", type=place_count, default=None,
+    p.add_argument("--places", type=BUILDING_PLACES, default=None,
                    help="number of places (required without --family; default with it: 20)")
     p.add_argument("--family", default=None, metavar="NAME",
                    help="a building family: hotel, office_ring, foyer, atrium, entrances, l_corridor, "
