@@ -551,3 +551,14 @@ def test_overpass_out_geom_coordinates_on_nd():
     a = _quiet(import_osm, SIT)
     b = _quiet(parse_osm, _osm(doors + ways + "<relation" + rels))
     assert (a.labels, a.edges, a.floors) == (b.labels, b.edges, b.floors)
+
+
+def test_door_no_is_an_opening_and_still_a_passage():
+    """OSM's ``door=no`` tags a doorway without a door leaf: the two rooms are joined."""
+    a = _square(1, 10, 0, 0, 4, {"indoor": "room", "level": "0"})
+    b = _square(11, 20, 4, 0, 4, {"indoor": "corridor", "level": "0"})
+    lat = 48.0 + 2 / 111194.93
+    lon = 7.8 + 4 / (111194.93 * math.cos(math.radians(48.0)))
+    opening = f"<node id='50' lat='{lat:.8f}' lon='{lon:.8f}'><tag k='door' v='no'/></node>"
+    w = parse_osm(_osm(a + b + opening), goal="w20")
+    assert [tuple(sorted(e)) for e in w.edges] == [("w10", "w20")]

@@ -52,8 +52,9 @@ left off (reported), a node in no outline at all is dropped (reported).  Its
 outline whose cabin overlaps no other place.  A ``highway=elevator`` node in a
 vertical-passage outline is that passage (it may still be one of its doors).
 
-**Doors** are nodes tagged ``door=*`` (not ``no``), ``indoor=door`` or
-``entrance=*`` (not ``no``).  A door is on the levels of its own
+**Doors** are nodes tagged ``door=*`` (``door=no`` too: an opening without a
+door leaf is a passage all the same), ``indoor=door`` or ``entrance=*`` (not
+``no``).  A door is on the levels of its own
 ``level``/``repeat_on`` tags, else on those of the outlines it is a vertex of,
 else on those of the outlines near it.
 On each of its levels, the outlines of that level whose boundary passes
@@ -866,7 +867,7 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
             continue
         entrance = tags.get("entrance")
         is_entrance = entrance not in (None, "no")
-        if not (is_entrance or tags.get("door") not in (None, "no") or tags.get("indoor") == "door"):
+        if not (is_entrance or "door" in tags or tags.get("indoor") == "door"):
             continue
         pt = proj(lat, lon)
         own = _tag_levels(tags, f"node {nid}", warn)
