@@ -204,6 +204,7 @@ def finish_parsers(parser: argparse.ArgumentParser, path: tuple[str, ...] = ()) 
         for name, sub in action.choices.items():
             if sub.description is None and helps.get(name):
                 sub.description = helps[name][0].upper() + helps[name][1:] + "."
+            sub.set_defaults(command_parser=sub)      # the deepest one wins: errors show its usage
             finish_parsers(sub, path + (name,))
 
 
@@ -276,7 +277,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args, extra = parser.parse_known_args(argv)
+    if extra:
+        getattr(args, "command_parser", parser).error(f"unrecognized arguments: {' '.join(extra)}")
     try:
         return int(args.func(args) or 0)
     except RelnavError as exc:

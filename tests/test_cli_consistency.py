@@ -342,3 +342,13 @@ def test_tr_rl_export_is_refused_where_it_has_no_meaning():
     assert r.returncode == 2 and "--method trnet" in r.stderr
     r = relnav("tr", "rl", "--method", "trnet", "--env", "corner", "--export", "calibrated")
     assert r.returncode == 2 and "only the argmax reading" in r.stderr
+
+
+def test_an_unknown_option_shows_the_subcommand_usage(capsys):
+    from relnav.cli import main
+
+    with pytest.raises(SystemExit) as exc:
+        main(["import", "graph", "g.json", "--labels", "m.json", "--out", "g.pl"])
+    err = capsys.readouterr().err
+    assert exc.value.code == 2
+    assert "usage: relnav import graph" in err and "unrecognized arguments: --labels m.json" in err
