@@ -314,6 +314,9 @@ def test_rmode_constant_generator(tmp_path):
     assert m.max_occ == 3 and m.lits[0].args[2].consts == (1, 2)
     with pytest.raises(InputError, match=r"g\.s:4: rmode\(#\(Counts\*Var: Query, Mode\)\): the query is not run"):
         mode(gen(Var("X"), Compound("config", (Var("_A"), Var("_B"), Var("X")))))
+    # an argument no mode reading knows is shown as Prolog text, with the line
+    with pytest.raises(InputError, match=r"g\.s:4: cannot read mode argument '>='\('\+'\(N\), '#'\)"):
+        mode(Compound("load", (Compound(">=", (Compound("+", (Var("N"),)), "#")),)))
     # a whole file: the generated constants are the test's constants
     for f in ("bongard.s", "bongard.kb"):
         shutil.copy(CONF / "settings_full" / f, tmp_path / f)

@@ -46,7 +46,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import InputError
-from ..prolog_text import Compound, Var
+from ..prolog_text import Compound, Var, term
 
 #: Settings accepted and ignored (they only affect ACE's I/O, speed or other tools).
 IGNORED = {
@@ -334,7 +334,8 @@ def _mode_arg(a: Any, seen: set[str], s: Settings, bad, line: int, text: str,
         return ModeArg("same", name=a.name)
     if isinstance(a, (str, int, float)):
         return ModeArg("const", value=a)
-    raise bad(f"cannot read mode argument {a!r}", line, text)
+    raise bad(f"cannot read mode argument {term(a)} (one of +T, -T, +-T, #, #[...], a variable "
+              "or a constant)", line, text)
 
 
 def _anonymous(v: Var) -> bool:
