@@ -112,7 +112,7 @@ def _read_world_prolog(path: Path, engine) -> World:
     coords = dict(zip(cols["rect_p"], zip([(a + b) / 2 for a, b in zip(num["rect_x0"], num["rect_x1"])],
                                           [(a + b) / 2 for a, b in zip(num["rect_y0"], num["rect_y1"])])))
     coords.update(zip(cols["pos_p"], zip(num["pos_x"], num["pos_y"])))
-    return World(name=_some(name) or "world", labels=labels,
+    return World(name=_some(name) or Path(path).stem, labels=labels,
                  edges=tuple(zip(cols["door_a"], cols["door_b"])),
                  floors={p: tuple(f) for p, f in floors.items()},
                  coords=coords, rects=rects, start=_some(start),

@@ -202,7 +202,7 @@ def _read_plain_world(path: Path) -> World | None:
             if r is not None:
                 coords[p] = ((r[0] + r[2]) / 2, (r[1] + r[3]) / 2)
     edges = sorted({(a, b) if a < b else (b, a) for a, b in zip(door_a, door_b)})
-    return World(name=single["world"] or "world", labels={p: labels[p] for p in order},
+    return World(name=single["world"] or path.stem, labels={p: labels[p] for p in order},
                  edges=tuple(edges),
                  floors={p: tuple(sorted(set(floors[p]))) for p in order if p in floors},
                  coords=coords, rects={p: rect_of[p] for p in order if p in rect_of},

@@ -183,3 +183,10 @@ def test_to_prolog_round_trips_positions_and_rectangles(tmp_path):
         r = read_world(f, plain=plain)
         assert r.coords == {"a": (1.0, 1.0), "b": (0.25, 1.5), "c": (7.5, -1.0)}
         assert r.rects == {"a": (0.0, 0.0, 2.0, 2.0), "b": (0.0, 0.0, 1.0, 3.0)}
+
+
+@pytest.mark.parametrize("plain", [True, False])
+def test_a_world_without_world_1_is_named_after_its_file(tmp_path, plain):
+    p = tmp_path / "east_wing.pl"
+    p.write_text("ro(a).\nmain(b).\ncon(a, b).\n")
+    assert read_world(p, plain=plain).name == "east_wing"
