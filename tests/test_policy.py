@@ -156,3 +156,13 @@ def test_view_text_quotes_any_place_name(hotel_policy, names, labels, floors):
                   {n: (i % 2, 1) for i, n in enumerate(names)} if floors else {})
     assert view_text(v) == "[" + ", ".join(term(f) for f in view_facts(v)) + "]"
     assert hotel_policy.alternatives(v) == _alternatives_from_facts(hotel_policy, v)
+
+
+def test_policy_command_defaults_to_the_shipped_policy_and_names_a_goal_place(capsys):
+    from relnav.cli import main
+
+    assert main(["policy", "hotel_h", "--at", "r1"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("at r1 in hotel_h (a goal place: the run ends here):")
+    assert main(["policy", "hotel_h", "--at", "r4"]) == 0
+    assert "goal place" not in capsys.readouterr().out

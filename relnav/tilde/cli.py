@@ -58,7 +58,8 @@ def add_parsers(subparsers) -> None:
     p = subparsers.add_parser("policy", help="apply a learned policy at a place of a world")
     p.add_argument("world", metavar="WORLD",
                    help="built-in world name (relnav worlds lists them) or world file")
-    p.add_argument("--policy", required=True, help="policy program (.pl) written by relnav learn")
+    p.add_argument("--policy", help="policy program (.pl) written by relnav learn "
+                                    "(default: the policy shipped with relnav)")
     p.add_argument("--at", required=True, metavar="PLACE", help="the robot's place")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=cmd_policy)
@@ -230,6 +231,10 @@ def cmd_policy(args) -> int:
 
     from ..navigation.treepolicy import TreePolicy
 
+    if args.policy is None:
+        from ..policies import default_policy_path
+
+        args.policy = default_policy_path()
     pol = TreePolicy.from_file(args.policy)
     world = read_world(args.world)
     if args.at not in world.labels:
@@ -242,7 +247,8 @@ def cmd_policy(args) -> int:
                           "actions": ex["actions"], "leaf": ex["leaf"], "clause": ex["clause"]},
                          indent=2))
     else:
-        print(f"at {args.at} in {world.name}: " + (", ".join(ex["actions"]) or "no advice"))
+        at_goal = " (a goal place: the run ends here)" if args.at in world.goals() else ""
+        print(f"at {args.at} in {world.name}{at_goal}: " + (", ".join(ex["actions"]) or "no advice"))
         print(f"alternatives: {', '.join(alts) or '-'}")
         print(f"fired: clause {ex['leaf']}: {ex['clause']}")
     return 0
