@@ -24,6 +24,8 @@ def test_solve_json(capsys):
     assert code == 0 and len(data["states"]) == 6
     assert set(data["value"]) == {f"r{i}" for i in range(1, 7)}
     assert sorted(data["optimal"]["r4"]) == ["gotoHPVP(r4, r2)", "gotoHPVP(r4, r6)"]
+    # the layout of --json: indented by two, non-ASCII kept, one newline at the end
+    assert out == json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
 def test_traces_round_trip(capsys, tmp_path):

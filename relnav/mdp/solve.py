@@ -117,8 +117,12 @@ class Solution:
 
     def place_optimal(self) -> dict[str, list[str]]:
         acts = self.mdp.actions
-        return {p: [acts[a] for a in self.optimal[i]]
-                for p, i in self.mdp.state_of_place().items()}
+        opt = self.optimal
+        if isinstance(opt, OptimalActions):     # slices of one list of names, no call per state
+            names = [acts[a] for a in opt._acts]
+            b = opt._bounds
+            return {p: names[b[i]:b[i + 1]] for p, i in self.mdp.state_of_place().items()}
+        return {p: [acts[a] for a in opt[i]] for p, i in self.mdp.state_of_place().items()}
 
 
 def solve_mdp(mdp: GroundMDP, *, gamma: float = 0.9, tol: float = 1e-9,
