@@ -235,8 +235,9 @@ consistent_state(Domain, World, State) :-
 %     S <K>   K lines, the new states as Prolog text; one line with their K
 %             absorbing flags (0/1); one line with their K values
 %     A <K>   K lines, the new ground actions as Prolog text
-%     T <K>   five lines of K numbers: state ids, action ids, successor
-%             ids, probabilities, rewards
+%     T <K>   four lines of K numbers: state ids, action ids, successor
+%             ids, probabilities (the reward of each is the successor's
+%             value, written with that state)
 %
 %   Numbers in a line are separated by single spaces; the blocks come in
 %   discovery order.  The abstract actions, value rules, absorbing
@@ -427,18 +428,18 @@ initial_queue(Initial, States, G, Out, Queue) :-
     maplist([st(I, S, Ab, _), q(I, S, Ab)]>>true, New, Queue).
 
 initial_state(States, G, S, New0, New) :-
-    state_id(States, G, S, _, _, New0, New).
+    state_id(States, G, S, _, New0, New).
 
-%   state_id(+Trie, +G, +S, -Id, -Value, +New0, -New): the id and value of
-%   S, numbering it (and pushing st(Id, S, Absorbing, Value) on New) if new.
-state_id(States, G, S, Id, V, New0, New) :-
-    (   trie_lookup(States, S, Id-V)
+%   state_id(+Trie, +G, +S, -Id, +New0, -New): the id of S, numbering it
+%   (and pushing st(Id, S, Absorbing, Value) on New) if new.
+state_id(States, G, S, Id, New0, New) :-
+    (   trie_lookup(States, S, Id)
     ->  New = New0
     ;   arg(1, G, Id), Id1 is Id + 1, nb_setarg(1, G, Id1),
         ( \+ \+ g_absorbing(S) -> Abs = 1 ; Abs = 0 ),
         aggregate_all(max(C), g_value(S, C), Max),
         ( number(Max) -> V = Max ; V = 0 ),
-        trie_insert(States, S, Id-V),
+        trie_insert(States, S, Id),
         New = [st(Id, S, Abs, V)|New0]
     ).
 
@@ -498,9 +499,9 @@ emit_state(States, Actions, G, Sid-AOs0, E0, E) :-
     sort(AOs0, AOs),
     foldl(emit(States, Actions, G, Sid), AOs, E0, E).
 
-emit(States, Actions, G, Sid, A-(P-O), e(S0, A0, T0), e(S, A1, [t(Sid, Aid, Oid, P, R)|T0])) :-
+emit(States, Actions, G, Sid, A-(P-O), e(S0, A0, T0), e(S, A1, [t(Sid, Aid, Oid, P)|T0])) :-
     action_id(Actions, G, A, Aid, A0, A1),
-    state_id(States, G, O, Oid, R, S0, S).
+    state_id(States, G, O, Oid, S0, S).
 
 write_states(_, []) :- !.
 write_states(Out, New) :-
@@ -522,11 +523,10 @@ write_transitions(_, [], _) :- !.
 write_transitions(Out, Ts, G) :-
     length(Ts, K),
     format(Out, 'T ~d~n', [K]),
-    maplist([t(X, _, _, _, _), X]>>true, Ts, Ss), write_numbers(Out, Ss),
-    maplist([t(_, X, _, _, _), X]>>true, Ts, As), write_numbers(Out, As),
-    maplist([t(_, _, X, _, _), X]>>true, Ts, Os), write_numbers(Out, Os),
-    maplist([t(_, _, _, X, _), X]>>true, Ts, Ps), write_numbers_memo(Out, Ps),
-    maplist([t(_, _, _, _, X), X]>>true, Ts, Rs), write_numbers_memo(Out, Rs),
+    maplist([t(X, _, _, _), X]>>true, Ts, Ss), write_numbers(Out, Ss),
+    maplist([t(_, X, _, _), X]>>true, Ts, As), write_numbers(Out, As),
+    maplist([t(_, _, X, _), X]>>true, Ts, Os), write_numbers(Out, Os),
+    maplist([t(_, _, _, X), X]>>true, Ts, Ps), write_numbers_memo(Out, Ps),
     aggregate_all(count, ( member(P, Ps), 1 - P > 0 ), Fails),
     arg(3, G, NT0), NT is NT0 + K + Fails, nb_setarg(3, G, NT).
 
@@ -539,8 +539,7 @@ write_numbers(Out, Ns) :-
     write(Out, Line),
     nl(Out).
 
-%   As write_numbers/2 for a column of few distinct numbers (probabilities,
-%   rewards): each distinct one among the first 16 is written to text once
+%   As write_numbers/2 for a column of few distinct numbers (probabilities): each distinct one among the first 16 is written to text once
 %   (writing a float costs ten times writing an atom).
 write_numbers_memo(Out, Ns) :-
     number_texts(Ns, [], 0, Ts),

@@ -46,8 +46,9 @@ test(chain_ground_mdp) :-
     read_file_to_string(F, S, []),
     delete_file(F),
     assertion(Counts == counts(3, 3, 6)),
-    % from b (state 1): step(b, a) (action 1) back to a, step(b, c) (action 2) into c, reward 1
-    assertion(sub_string(S, _, _, _, "T 2\n1 1\n1 2\n0 2\n0.5 0.5\n0 1\n")),
+    % from b (state 1): step(b, a) (action 1) back to a, step(b, c) (action 2) into c
+    % (rewarded with the value of c, 1)
+    assertion(sub_string(S, _, _, _, "T 2\n1 1\n1 2\n0 2\n0.5 0.5\n")),
     assertion(sub_string(S, _, _, _, "S 1\n[at(c)]\n1\n1\n")).
 
 test(absorbing_state_has_no_actions) :-

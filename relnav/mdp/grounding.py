@@ -2,8 +2,8 @@
 
 :func:`ground` asks ``relnav_rmdp:ground_mdp/5`` to apply the domain's
 abstract actions from the initial states to a fixpoint; Prolog writes the
-states and ground actions as text lines and the transitions as five lines of
-numbers to one temporary file, which is parsed here into numpy arrays (no
+states and ground actions as text lines and the transitions as four lines of
+numbers (the reward of a transition is its successor's value) to one temporary file, which is parsed here into numpy arrays (no
 Python round trip per state or transition).
 """
 from __future__ import annotations
@@ -93,7 +93,7 @@ def parse_ground_file(path: Path) -> GroundMDP:
     actions: list[str] = []
     absorbing: list[np.ndarray] = []
     value: list[np.ndarray] = []
-    cols: list[list[np.ndarray]] = [[], [], [], [], []]
+    cols: list[list[np.ndarray]] = [[], [], [], []]
     # read block by block: the whole text and its lines are never held at once
     with open(path, encoding="utf-8", newline="\n") as fh:
         for header in fh:
@@ -106,12 +106,16 @@ def parse_ground_file(path: Path) -> GroundMDP:
             elif tag == "A":
                 actions += _text_lines(fh, k)
             elif tag == "T":
-                for c in range(5):
-                    cols[c].append(_numbers(_line(fh), k, float if c >= 3 else int))
+                for c in range(4):
+                    cols[c].append(_numbers(_line(fh), k, float if c == 3 else int))
             else:
                 raise ModelError(f"ground file: unexpected block {header[:40]!r}")
     src, act, dst = (np.concatenate(c) if c else np.zeros(0, dtype=np.int64) for c in cols[:3])
-    prob, reward = (np.concatenate(c) if c else np.zeros(0) for c in cols[3:])
+    prob = np.concatenate(cols[3]) if cols[3] else np.zeros(0)
+    values = np.concatenate(value) if value else np.zeros(0)
+    if len(dst) and (dst.min() < 0 or dst.max() >= len(values)):
+        raise ModelError("ground file: a transition leads to a state it does not list")
+    reward = values[dst]                # a success is rewarded with its successor's value
     # each success implies a failure: stay, probability 1 - p, reward 0
     fails = prob < 1.0
     src_all = np.concatenate([src, src[fails]])
@@ -123,7 +127,7 @@ def parse_ground_file(path: Path) -> GroundMDP:
                      reward=np.concatenate([reward, np.zeros(int(fails.sum()))]),
                      absorbing=(np.concatenate(absorbing) if absorbing else np.zeros(0, dtype=np.int64)
                                 ).astype(bool),
-                     value=np.concatenate(value) if value else np.zeros(0), place=place)
+                     value=values, place=place)
 
 
 def _line(fh) -> str:
