@@ -68,6 +68,32 @@ seventh of retracting them in a micro-benchmark).  Before this round, 10^6
 places took about 66 s of CPU and 4.06-4.2 GB; the fixpoint adds up to
 1.9 GB (its tries of 10^6 states and 2x10^6 ground actions about 0.6 GB).
 
+Profile of the last round (profile/1, cProfile, statistics/2 around single
+steps; load 2-5), 10^5 places.  ``relnav solve --json``: json.dump(indent=2)
+to sys.stdout cost 0.74 s CPU, json.dumps and one write of the same text 0.29 s
+(the stream path writes 1.1x10^6 pieces through the text stream); the CLI now
+writes once.  A hand-made writer producing the same bytes (C string encoder per
+item, containers joined) also took 0.29 s: not kept.  The per-place optimal
+action names took 0.20 s (one sequence look-up per place); now slices of one
+list of names, 0.12 s.  In a fresh process every phase costs what it costs in
+this one; start-up is imports 0.4 s (numpy + scipy 0.2, networkx 0.085 -- but
+``relnav generate`` imports it too) and Prolog with the domain 0.12 s.  The
+fixpoint (2.0-2.3 s) stays spread thin: trie_destroy/1 of the two tries
+0.19 s (8%), the world look-ups 20% (each neighbour is tried against up to
+five label predicates of the packed actions), write_term/3 7%, trie_lookup/3
+6%, garbage collection 6%.  Numbering a ground action by trying
+trie_insert/3 first does not work: it raises a permission error, not a
+failure, for a key held with another value.  Removing the world module:
+abolishing its 6x10^5 clauses takes 0.10-0.18 s on a fresh module but 0.22 s
+after the fixpoint, because the indexes the grounding made (con/2, ro/1,
+floor/2: 0.05-0.07 s each against 0.015-0.025) are taken down clause by
+clause; static predicates (compile_predicates/1) abolish in two thirds of the
+time in a micro-benchmark.  States are now numbered in their trie by the id
+alone and Prolog no longer writes a reward column: a success is rewarded with
+its successor's value, which the state block already holds, so Python takes
+it from there (fixpoint + parse 1.82-1.95 s against 2.04-2.07 s in
+alternating runs).
+
 Run:  .venv/bin/python bench/bench_mdp.py [--quick] [--only buildings|million|command|sweeps]
 """
 from __future__ import annotations
