@@ -14,7 +14,8 @@
             set_module_facts/2,         % +Module, +Facts
             add_module_facts/2,         % +Module, +Facts
             own_predicate/2,            % +Module, +Name/Arity
-            clear_module_facts/1        % +Module
+            clear_module_facts/1,       % +Module
+            forget_module/1             % +Module
           ]).
 /** <module> The Python side's single entry point into SWI-Prolog
 
@@ -852,3 +853,15 @@ own_predicate(Module, N/A) :-
 clear_module_facts(Module) :-
     forall(owned(Module, N/A),
            ( functor(H, N, A), retractall(Module:H) )).
+
+%!  forget_module(+Module) is det.
+%
+%   Drop the bridge's records of Module (its owned predicates, that it is a
+%   data module and the file its code came from), once its predicates are
+%   gone.  Module names are never reused (Engine.new_module counts up).
+
+forget_module(Module) :-
+    must_be(atom, Module),
+    retractall(owned(Module, _)),
+    retractall(is_data_module(Module)),
+    retractall(data_file(Module, _)).

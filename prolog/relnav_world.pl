@@ -103,10 +103,10 @@ tsv_lines(In, Esc0, Module) :-
 
 %!  remove_world(+Module) is det.
 %
-%   Remove every predicate of the world module Module: its facts and the
-%   clauses installed in it.  Abolishing a predicate costs a fraction of
-%   retracting its clauses one by one (a world of 10^6 places has about
-%   6x10^6 clauses).
+%   Remove every predicate of the world module Module (its facts and the
+%   clauses installed in it) and the bridge's records of it.  Abolishing a
+%   predicate costs a fraction of retracting its clauses one by one (a world
+%   of 10^6 places has about 6x10^6 clauses).
 
 remove_world(Module) :-
     must_be(atom, Module),
@@ -114,7 +114,8 @@ remove_world(Module) :-
              functor(H, N, A),
              \+ predicate_property(Module:H, imported_from(_)) ),
            abolish(Module:N/A)),
-    relnav_bridge:clear_module_facts(Module).
+    relnav_bridge:clear_module_facts(Module),
+    relnav_bridge:forget_module(Module).
 
 tsv_lists([], _, [], [], []) :- !.
 tsv_lists([T, X, Y|Fs], Esc, Ls, Ds, Ps) :-

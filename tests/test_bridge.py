@@ -321,3 +321,17 @@ def test_a_stale_inference_limit_does_not_leak_into_the_next_call():
     # leave a limit of 100,000 inferences in force after the call has ended
     eng._raw("'$inference_limit'(100000, _)")
     assert eng.value("numlist(1, 500000, L), sum_list(L, S)", "S") == 125000250000
+
+
+def test_a_removed_world_leaves_no_records_in_the_bridge():
+    from relnav.bridge import get_engine
+    from relnav.loading import load_world, read_world, remove_world
+
+    e = get_engine()
+    m = load_world(read_world("hotel_h"), engine=e)
+    assert e.query("relnav_bridge:is_data_module(M)", M=m)
+    remove_world(m, e)
+    for goal in ("relnav_bridge:is_data_module(M)", "relnav_bridge:owned(M, _)",
+                 "relnav_bridge:data_file(M, _)",
+                 "current_predicate(M:N/A), functor(H, N, A), clause(M:H, _)"):
+        assert e.query(goal, M=m) == [], goal

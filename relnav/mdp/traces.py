@@ -373,7 +373,7 @@ def traces_from_paths(world: World, paths: Iterable[Sequence[str]], *, domain=No
     need not end at a goal; they stop where they stop.
     """
     from relnav.bridge import get_engine
-    from ..loading import load_domain, load_world
+    from ..loading import load_domain, load_world, remove_world
 
     engine = engine or get_engine()
     domain = domain or load_domain(engine=engine)
@@ -385,7 +385,7 @@ def traces_from_paths(world: World, paths: Iterable[Sequence[str]], *, domain=No
             "member(P-Q, Moves), once(relnav_rmdp:applicable(D, W, [in(P)], A, [in(Q)]))",
             Moves=[Compound("-", m) for m in moves], D=domain.module, W=wmod)
     finally:
-        engine.clear_module(wmod)
+        remove_world(wmod, engine)
     action = {(r["P"], r["Q"]): r["A"] for r in rows}
     traces: list[Trace] = []
     for path in paths:
