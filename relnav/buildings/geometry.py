@@ -86,7 +86,8 @@ def axis_share(rings: list[list[Point]], tol: float) -> float:
     return axis / total if total > 0 else 0.0
 
 
-def _inside(p: Point, ring: list[Point]) -> bool:
+def inside_ring(p: Point, ring: list[Point]) -> bool:
+    """Whether ``p`` is inside the closed ``ring`` (even-odd rule; a ring repeats its first point)."""
     x, y = p
     c = False
     for (x0, y0), (x1, y1) in zip(ring, ring[1:]):
@@ -118,8 +119,8 @@ def rect_partition(outer: list[list[Point]], inner: list[list[Point]] = (), *,
         cy = (ys[j] + ys[j + 1]) / 2
         for i in range(nx_):
             c = ((xs[i] + xs[i + 1]) / 2, cy)
-            cell[j][i] = (sum(_inside(c, r) for r in outer) % 2 == 1
-                          and not any(_inside(c, r) for r in inner))
+            cell[j][i] = (sum(inside_ring(c, r) for r in outer) % 2 == 1
+                          and not any(inside_ring(c, r) for r in inner))
     rects: list[Rect] = []
     while True:
         best = _largest(cell, xs, ys)

@@ -123,8 +123,8 @@ from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, BuildingImportWarning, WarningCollector
 from . import xmlsafe
-from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, overlap, rect_partition,
-                       rects_connected, shared_length, snap_map, touch)
+from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, inside_ring, overlap,
+                       rect_partition, rects_connected, shared_length, snap_map, touch)
 from .graphio import goal_ids, merge_places, stacked_groups, world_from_nx
 from .indoorgml import LabelMatcher, label_mapping
 
@@ -364,15 +364,6 @@ def _seg_dist(p, a, b) -> float:
 
 def _ring_dist(p, ring) -> float:
     return min((_seg_dist(p, ring[i], ring[i + 1]) for i in range(len(ring) - 1)), default=math.inf)
-
-
-def _inside(p, ring) -> bool:
-    x, y = p
-    c = False
-    for (x0, y0), (x1, y1) in zip(ring, ring[1:]):
-        if (y0 > y) != (y1 > y) and x < x0 + (y - y0) * (x1 - x0) / (y1 - y0):
-            c = not c
-    return c
 
 
 def _area_centroid(rings_signed) -> tuple[float, tuple[float, float] | None]:
@@ -930,7 +921,7 @@ class _Elevator:
 
 def _in_outline(pt, o: _Outline) -> bool:
     n = len(o.outer_xy)
-    return any(_inside(pt, r) for r in o.outer_xy) and not any(_inside(pt, r) for r in o.xy[n:])
+    return any(inside_ring(pt, r) for r in o.outer_xy) and not any(inside_ring(pt, r) for r in o.xy[n:])
 
 
 def _elevator_nodes(osm, outlines, proj, tol, matcher, warn) -> tuple[dict[int, _Elevator], set[int]]:
@@ -1082,7 +1073,7 @@ def _open_links(outlines, tol, open_wall) -> list[tuple[_Outline, _Outline]]:
                 continue
             shared = sum(_shared_length(ra, rb, tol) for ra in a.outer_xy for rb in b.outer_xy)
             ca, cb = _centroid(a), _centroid(b)
-            inside = any(_inside(ca, r) for r in b.outer_xy) or any(_inside(cb, r) for r in a.outer_xy)
+            inside = any(inside_ring(ca, r) for r in b.outer_xy) or any(inside_ring(cb, r) for r in a.outer_xy)
             if shared >= open_wall or inside:
                 out.append((a, b))
     return out
