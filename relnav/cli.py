@@ -88,7 +88,7 @@ def cmd_show(args) -> int:
         nbrs = neighbour_map(w)
         for p in places:
             fl = f"  floor {','.join(map(str, w['floors'][p]))}" if p in w["floors"] else ""
-            print(f"  {p:<10} {w['labels'][p]:<6} -> {', '.join(nbrs[p])}{fl}")
+            print(f"  {p:<10} {w['labels'][p]:<6} -> {', '.join(nbrs[p]) or '(no doors)'}{fl}")
     return 0
 
 

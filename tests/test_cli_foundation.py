@@ -18,6 +18,13 @@ def test_show_json(capsys):
     assert data["floors"]["r2"] == [0, 1]
 
 
+def test_show_says_when_a_place_has_no_doors(capsys, tmp_path):
+    w = tmp_path / "iso.pl"
+    w.write_text("ro(a).\nmain(b).\nro(c).\ncon(a, b).\n")
+    code, out, _ = run(capsys, "show", str(w))
+    assert code == 0 and "  c          ro     -> (no doors)\n" in out and "-> b\n" in out
+
+
 def test_solve_json(capsys):
     code, out, _ = run(capsys, "solve", "hotel_h", "--json")
     data = json.loads(out)
