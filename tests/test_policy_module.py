@@ -278,3 +278,13 @@ def test_cli_policy_and_navigate(capsys, policies, which):
     assert main(["navigate", "hotel_h", "--policy", f, "--start", "r5", "--json"]) == 0
     nav = json.loads(capsys.readouterr().out)
     assert nav["reached"] and nav["path"][0] == "r5"
+
+
+def test_a_tilde_model_given_as_a_policy_is_named_as_such(tmp_path):
+    from relnav.errors import InputError
+    from relnav.navigation.treepolicy import TreePolicy
+
+    model = tmp_path / "model.pl"
+    model.write_text(":- dynamic triangle/2.\nbongard(A, pos) :- triangle(A, _), !.\nbongard(_, neg).\n")
+    with pytest.raises(InputError, match=r"model\.pl: not a policy program: it defines no policy_leaf/2"):
+        TreePolicy.from_file(model)

@@ -468,6 +468,10 @@ class TreePolicy:
         except UnicodeDecodeError as exc:
             raise InputError(f"not UTF-8 text (byte {exc.start}): a policy file is UTF-8 Prolog text",
                              path=str(path), line=raw[:exc.start].count(b"\n") + 1) from None
+        if "policy_leaf(" not in text:        # before reading: a model's directives would be the error
+            raise InputError("not a policy program: it defines no policy_leaf/2 (policies are written "
+                             "by relnav learn; a relnav tilde model is queried in Prolog, not run)",
+                             path=str(path))
         module = _load_policy_program(path, engine)
         if not engine.holds("current_predicate(policy_leaf/2)", module=module):
             raise InputError("not a policy program: it defines no policy_leaf/2", path=str(path))
