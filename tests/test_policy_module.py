@@ -286,5 +286,6 @@ def test_a_tilde_model_given_as_a_policy_is_named_as_such(tmp_path):
 
     model = tmp_path / "model.pl"
     model.write_text(":- dynamic triangle/2.\nbongard(A, pos) :- triangle(A, _), !.\nbongard(_, neg).\n")
-    with pytest.raises(InputError, match=r"model\.pl: not a policy program: it defines no policy_leaf/2"):
+    with pytest.raises(InputError, match=r"model\.pl:1: directive rejected .*; the file defines no policy_leaf/2, "
+                                         r"so it is not a policy program"):
         TreePolicy.from_file(model)

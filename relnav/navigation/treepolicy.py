@@ -38,7 +38,7 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 
-from ..errors import InputError, ModelError
+from ..errors import InputError, ModelError, UnsafeInputError
 from ..loading import DOMAINS_DIR, Domain, load_domain, read_world
 from ..prolog_text import Compound, String, Var, atom, functor_args, term
 from ..tilde.data import Dataset, Example
@@ -468,11 +468,15 @@ class TreePolicy:
         except UnicodeDecodeError as exc:
             raise InputError(f"not UTF-8 text (byte {exc.start}): a policy file is UTF-8 Prolog text",
                              path=str(path), line=raw[:exc.start].count(b"\n") + 1) from None
-        if "policy_leaf(" not in text:        # before reading: a model's directives would be the error
-            raise InputError("not a policy program: it defines no policy_leaf/2 (policies are written "
-                             "by relnav learn; a relnav tilde model is queried in Prolog, not run)",
-                             path=str(path))
-        module = _load_policy_program(path, engine)
+        try:
+            module = _load_policy_program(path, engine)
+        except UnsafeInputError as exc:
+            if "policy_leaf(" in text:
+                raise
+            # a relnav tilde model, say, whose directives the reader refuses
+            raise UnsafeInputError(f"{exc.message}; the file defines no policy_leaf/2, so it is not a policy "
+                                   "program (relnav learn writes those; a relnav tilde model is queried in "
+                                   "Prolog)", path=exc.path, line=exc.line, term=exc.term) from None
         if not engine.holds("current_predicate(policy_leaf/2)", module=module):
             raise InputError("not a policy program: it defines no policy_leaf/2", path=str(path))
         rows = engine.query("policy_rule(I, T)", module=module)
