@@ -155,7 +155,7 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
             f"LRTA* {lr:.2f}; S1 > S0 at {wins} of {len(s0)} levels; bounded executor S1 "
             f"{b1[0]:.2f} at noise 0, {b1[-1]:.3f} at {cfg['levels'][-1]:g} "
             f"(LRTA* with the same seeds {tg['lrta_same_seeds']:.3f}; paired difference "
-            f"{tg['paired_difference']['mean']:+.4f}: {'PASS' if tg['pass'] else 'FAIL'})")
+            f"{_signed(tg['paired_difference']['mean'])}: {'PASS' if tg['pass'] else 'FAIL'})")
     return {"headline": head, "curves": res["curves"], "lrta": res["lrta"], "target": tg}
 
 
@@ -185,6 +185,10 @@ def _end_txt(c, lr, na) -> str:
 
 def _fmt(x) -> str:
     return "-" if x is None else f"{x:.1f}"
+
+
+def _signed(x) -> str:
+    return "-" if x is None else f"{x:+.4f}"
 
 
 def _bounded_txt(t) -> str:
@@ -368,7 +372,7 @@ def _markdown(data, cfg) -> str:
              f"{c['bounded_strategy1'][0]:.2f} → {c['bounded_strategy1'][-1]:.3f} vs LRTA* "
              f"{data['target']['lrta_same_seeds']:.3f} (same seeds); mean paired difference over "
              f"{data['target']['paired_difference']['runs']} runs "
-             f"{data['target']['paired_difference']['mean']:+.4f}: "
+             f"{_signed(data['target']['paired_difference']['mean'])}: "
              f"{'PASS' if data['target']['pass'] else 'FAIL'}"),
         ]),
         "",
