@@ -29,6 +29,24 @@ from typing import IO, Iterator
 from .errors import InputError
 
 
+def read_text(path: str | os.PathLike, what: str = "the file") -> str:
+    """The text of the UTF-8 file ``path``, a leading byte-order mark dropped.
+
+    :class:`InputError` naming the file when it cannot be read (``cannot read WHAT:
+    REASON``), and the line of the first byte that is not UTF-8 (``not UTF-8 text (byte
+    0xff at offset N)``)."""
+    p = str(path)
+    try:
+        raw = Path(p).read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read {what}: {exc.strerror}", path=p) from None
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError(f"not UTF-8 text (byte {raw[exc.start]:#04x} at offset {exc.start}): {what} "
+                         "must be UTF-8", path=p, line=raw.count(b"\n", 0, exc.start) + 1) from None
+
+
 def _target(path: Path) -> Path:
     """The file a write to ``path`` must replace: symlinks followed (also dangling ones)."""
     if path.is_symlink():

@@ -24,7 +24,7 @@ from typing import Any, Iterable, Mapping
 import networkx as nx
 
 from ..errors import InputError
-from ..files import atomic_open, write_atomic
+from ..files import atomic_open, read_text, write_atomic
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, WarningCollector
 
@@ -38,15 +38,7 @@ def read_json(path: str | Path, what: str) -> Any:
     line where the fault has one) when it cannot be read, is not UTF-8, is not JSON, or
     nests too deeply for the parser."""
     p = Path(path)
-    try:
-        raw = p.read_bytes()
-    except OSError as exc:
-        raise InputError(f"cannot read {what}: {exc.strerror}", path=str(p)) from None
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise InputError(f"{what} is not UTF-8 (byte {raw[exc.start]:#04x} at offset {exc.start})",
-                         path=str(p), line=raw.count(b"\n", 0, exc.start) + 1) from None
+    text = read_text(p, what)
     try:
         return json.loads(text)
     except json.JSONDecodeError as exc:

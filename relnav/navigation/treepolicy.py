@@ -39,6 +39,7 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 
 from ..errors import InputError, ModelError, UnsafeInputError
+from ..files import read_text
 from ..loading import DOMAINS_DIR, Domain, load_domain, read_world
 from ..prolog_text import Compound, String, Var, atom, functor_args, term
 from ..tilde.data import Dataset, Example
@@ -459,15 +460,7 @@ class TreePolicy:
         from relnav.bridge import get_engine
 
         engine = engine or get_engine()
-        try:
-            raw = Path(path).read_bytes()
-        except OSError as exc:
-            raise InputError(f"cannot read the file: {exc.strerror}", path=str(path)) from None
-        try:
-            text = raw.decode("utf-8")
-        except UnicodeDecodeError as exc:
-            raise InputError(f"not UTF-8 text (byte {exc.start}): a policy file is UTF-8 Prolog text",
-                             path=str(path), line=raw[:exc.start].count(b"\n") + 1) from None
+        text = read_text(path, "a policy file")
         try:
             module = _load_policy_program(path, engine)
         except UnsafeInputError as exc:

@@ -16,7 +16,7 @@ from typing import Sequence
 import numpy as np
 
 from relnav.errors import InputError
-from relnav.files import write_atomic
+from relnav.files import read_text, write_atomic
 from relnav.tr.squish import Demo
 
 
@@ -43,17 +43,7 @@ def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
     path = str(path)
     if os.path.isdir(path):
         raise InputError("is a directory, not a demo file", path=path)
-    try:
-        with open(path, "rb") as fh:
-            raw = fh.read()
-    except OSError as exc:
-        raise InputError(f"cannot read the demo file: {exc.strerror}", path=path) from None
-    try:
-        text = raw.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line = raw.count(b"\n", 0, exc.start) + 1
-        raise InputError(f"not UTF-8 text (byte {raw[exc.start]:#04x} at offset {exc.start})",
-                         path=path, line=line) from None
+    text = read_text(path, "the demo file")
     reader = csv.reader(io.StringIO(text, newline=""))
     rows: list[list[str]] = []
     try:
