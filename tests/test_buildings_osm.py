@@ -562,3 +562,83 @@ def test_door_no_is_an_opening_and_still_a_passage():
     opening = f"<node id='50' lat='{lat:.8f}' lon='{lon:.8f}'><tag k='door' v='no'/></node>"
     w = parse_osm(_osm(a + b + opening), goal="w20")
     assert [tuple(sorted(e)) for e in w.edges] == [("w10", "w20")]
+
+
+# -- OSM JSON and Overpass remarks --------------------------------------------------------------
+
+def _osm_json(osm, geom: bool = False) -> dict:
+    """The objects of ``osm`` in OSM JSON, as the OSM wiki documents it (the API's ``.json`` and
+    Overpass's ``[out:json]``); ``geom`` writes Overpass's ``out geom`` form: untagged nodes left
+    out, each way's node coordinates in its ``geometry``."""
+    els = []
+    for nid, (la, lo, t, _l) in osm.nodes.items():
+        if t or not geom:
+            els.append({"type": "node", "id": nid, "lat": la, "lon": lo, **({"tags": t} if t else {})})
+    for wid, (refs, t, _l) in osm.ways.items():
+        e = {"type": "way", "id": wid, "nodes": refs, "tags": t}
+        if geom:
+            e["geometry"] = [{"lat": osm.nodes[r][0], "lon": osm.nodes[r][1]} for r in refs]
+        els.append(e)
+    for rid, (members, t, _l) in osm.relations.items():
+        kinds = {"n": "node", "w": "way", "r": "relation"}
+        els.append({"type": "relation", "id": rid, "tags": t,
+                    "members": [{"type": kinds[k], "ref": r, "role": role} for k, r, role in members]})
+    return {"version": 0.6, "generator": "Overpass API 0.7.62", "osm3s": {"copyright": "ODbL"},
+            "elements": els}
+
+
+@pytest.mark.parametrize("path", [SIT, HOTEL], ids=["sit", "indoorosm"])
+@pytest.mark.parametrize("geom", [False, True], ids=["plain", "out-geom"])
+def test_osm_json_gives_the_world_of_the_xml(tmp_path, path, geom):
+    import gzip
+    import json
+
+    a = _quiet(import_osm, path)
+    text = json.dumps(_osm_json(read_osm(path), geom), indent=1)
+    for name, data in (("b.json", text.encode()), ("b.osm", text.encode()),     # told apart by content
+                       ("b.osm.json.gz", gzip.compress(text.encode()))):
+        f = tmp_path / name
+        f.write_bytes(data)
+        b = _quiet(import_osm, f)
+        assert (b.labels, b.edges, b.floors) == (a.labels, a.edges, a.floors)
+        for p in a.rects:
+            assert b.rects[p] == pytest.approx(a.rects[p], abs=1e-6)
+    assert _quiet(parse_osm, text).labels == a.labels
+
+
+def test_osm_json_errors_name_the_element(tmp_path):
+    import json
+
+    doc = _osm_json(read_osm(SIT))
+    way = next(e for e in doc["elements"] if e["type"] == "way" and e["tags"].get("indoor") == "room")
+    way["nodes"][1] = 6100009999
+    with pytest.raises(InputError, match=r"missing node: 6100009999 \(in way"):
+        parse_osm(json.dumps(doc))
+    node = next(e for e in doc["elements"] if e["type"] == "node")
+    node["lat"] = "north"
+    with pytest.raises(InputError, match=rf"bad coordinates: node {node['id']}"):
+        parse_osm(json.dumps(doc))
+    f = tmp_path / "cut.json"
+    f.write_text('{"version": 0.6,\n "elements": [\n {"type": "node", "id": 1, ')
+    with pytest.raises(InputError, match=r"cut\.json:3: not valid JSON"):
+        import_osm(f)
+    with pytest.raises(InputError, match="not an OSM JSON file: GeoJSON"):
+        parse_osm('{"type": "FeatureCollection", "features": []}')
+    with pytest.raises(InputError, match='no "elements" list'):
+        parse_osm('{"version": 0.6}')
+    with pytest.raises(InputError, match="not an OSM JSON file"):
+        parse_osm("[" * 100000)
+
+
+def test_overpass_runtime_error_is_refused_other_remarks_reported():
+    """Overpass ends an answer with ``remark`` when a query failed: its data is incomplete."""
+    with pytest.raises(InputError, match=r"overpass_timeout\.osm:9: Overpass stopped with an error.*"
+                                         r"Query timed out"):
+        import_osm(DATA / "overpass_timeout.osm")
+    doc = _osm_json(read_osm(SIT))
+    doc["remark"] = 'runtime error: Query ran out of memory in "query" at line 1.'
+    with pytest.raises(InputError, match="Overpass stopped with an error.*out of memory"):
+        parse_osm(__import__("json").dumps(doc))
+    body = SIT.read_text().split("?>", 1)[1].replace("</osm>", "<remark> runtime remark: Test </remark></osm>")
+    with pytest.warns(BuildingImportWarning, match=r"Overpass remark: 1: runtime remark: Test \(line \d+\)"):
+        parse_osm(body)

@@ -213,10 +213,11 @@ def add_parsers(sub) -> None:
     q.add_argument("--start", help=START_HELP)
     q.set_defaults(func=cmd_import_indoorgml)
 
-    q = isub.add_parser("osm", help="an OpenStreetMap indoor map (.osm XML; .osm.pbf with relnav[osm])",
+    q = isub.add_parser("osm", help="an OpenStreetMap indoor map (.osm XML or OSM JSON; .osm.pbf with relnav[osm])",
                         description="IndoorOSM (buildingpart=*) and Simple Indoor Tagging (indoor=*) outlines "
                                     "become places, door nodes become doors, entrance=* nodes mark the goal.")
-    q.add_argument("file", help=".osm, .osm.gz, .osm.bz2 or .osm.pbf (pbf needs: pip install 'relnav[osm]')")
+    q.add_argument("file", help=".osm, .osm.gz, .osm.bz2, OSM JSON (Overpass [out:json]) or .osm.pbf "
+                                "(pbf needs: pip install 'relnav[osm]')")
     q.add_argument("--out", required=True, help="world file to write")
     q.add_argument("--goal", metavar="ID[,ID...]",
                    help="the goal outlines (w123, way/123, r5, relation/5, or a bare id) instead of the "

@@ -3,9 +3,13 @@
 Input: OSM XML (``.osm``, also ``.osm.gz``/``.osm.bz2``; coordinates on the ``nd``
 elements, as Overpass's ``out geom`` writes them, stand for missing nodes), read with the standard
 library (DTDs and entity declarations are refused, as in the IndoorGML
-reader), or ``.osm.pbf`` through pyosmium (the optional extra
-``relnav[osm]``).  Objects with ``action="delete"`` (JOSM) or
-``visible="false"`` are skipped.
+reader), OSM JSON (the API's and Overpass's ``[out:json]``: an object with an
+``elements`` list; recognised by its content, whatever the file is called; a way's
+``geometry`` stands for missing nodes, as ``out geom`` on ``nd`` does in XML), or
+``.osm.pbf`` through pyosmium (the optional extra ``relnav[osm]``).  Objects with
+``action="delete"`` (JOSM) or ``visible="false"`` are skipped.  Overpass writes a
+``remark`` when a query failed (``runtime error: Query timed out ...``): the data is then
+incomplete, and the file is refused with the remark; other remarks are reported.
 
 **Outlines** (each becomes a place named ``w<id>`` for a way, ``r<id>`` for a
 multipolygon relation; a negative JOSM id ``-5`` gives ``wm5``):
@@ -108,6 +112,7 @@ from __future__ import annotations
 
 import bz2
 import gzip
+import json
 import math
 import re
 import warnings
@@ -129,7 +134,7 @@ from .graphio import goal_ids, merge_places, stacked_groups, world_from_nx
 from .indoorgml import LabelMatcher, label_mapping
 
 __all__ = ["OSM_LABELS", "OsmData", "import_osm", "parse_osm", "parse_levels", "read_osm",
-           "world_from_osm"]
+           "read_osm_data", "read_osm_json", "read_osm_xml", "world_from_osm"]
 
 EARTH_RADIUS = 6371008.8          #: metres (IUGG mean radius)
 MAX_LEVELS = 200                  #: a level range spanning more levels is rejected
@@ -163,6 +168,7 @@ class OsmData:
         field(default_factory=dict)
     source: str | None = None
     duplicates: list[str] = field(default_factory=list)
+    remarks: list[str] = field(default_factory=list)
 
 
 def _int(v, what, source, line) -> int:
@@ -177,11 +183,14 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
     raw = data.encode("utf-8") if isinstance(data, str) else data
     out = OsmData(source=source)
     p = xml.parsers.expat.ParserCreate()
-    state: dict = {"cur": None, "root": None}
+    state: dict = {"cur": None, "root": None, "remark": None}
     inline: dict[int, tuple[str, str, int]] = {}
 
     def start(name, a):
         line = p.CurrentLineNumber
+        if name == "remark" and state["cur"] is None and state["root"] is not None:
+            state["remark"] = ([], line)
+            return
         if state["root"] is None:
             state["root"] = name
             if name != "osm":
@@ -221,8 +230,17 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
             cur["members"].append((kind, _int(a.get("ref"), "member reference", source, line),
                                    a.get("role", "")))
 
+    def text(data):
+        if state["remark"] is not None:
+            state["remark"][0].append(data)
+
     def end(name):
         cur = state["cur"]
+        if name == "remark" and state["remark"] is not None:
+            parts, line = state["remark"]
+            state["remark"] = None
+            _remark("".join(parts), out, line)
+            return
         if cur is None or name != cur["kind"]:
             return
         state["cur"] = None
@@ -242,6 +260,7 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
 
     p.StartElementHandler = start
     p.EndElementHandler = end
+    p.CharacterDataHandler = text
     xmlsafe.parse(p, raw, source=source, what="OSM")
     if state["root"] is None:
         raise InputError("not an OSM XML file: empty", path=source)
@@ -255,6 +274,113 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
                 raise InputError(f"bad coordinates: node {ref}", path=source, line=line)
             out.nodes[ref] = (lat, lon, {}, line)
     return out
+
+
+def _remark(msg: str, out: OsmData, line: int | None) -> None:
+    """An Overpass ``remark``: a runtime error means the answer is incomplete (refused)."""
+    msg = " ".join(str(msg).split())
+    if msg.lower().startswith("runtime error"):
+        raise InputError(f"Overpass stopped with an error, so the data is incomplete (run the query "
+                         f"again, e.g. with a larger [timeout:...] or [maxsize:...]): {msg}",
+                         path=out.source, line=line)
+    if msg:
+        out.remarks.append(msg if line is None else f"{msg} (line {line})")
+
+
+def _is_json(raw: bytes) -> bool:
+    head = raw[:64].lstrip(b"\xef\xbb\xbf \t\r\n")
+    return head[:1] in (b"{", b"[")
+
+
+def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
+    """Parse OSM JSON (the OSM API's ``.json`` and Overpass's ``[out:json]``).
+
+    The documented shape: ``{"version": 0.6, "elements": [...]}`` with elements
+    ``{"type": "node", "id", "lat", "lon", "tags"}``, ``{"type": "way", "id", "nodes",
+    "tags"}`` (Overpass ``out geom`` adds ``geometry``, a ``{"lat", "lon"}`` per node) and
+    ``{"type": "relation", "id", "members": [{"type", "ref", "role"}], "tags"}``.  JSON has
+    no lines to name, so errors name the element (``way 12``).  Other keys (``osm3s``,
+    ``bounds``, ``center``, metadata) are ignored; a ``remark`` is handled as in XML.
+    """
+    try:
+        doc = json.loads(data.decode("utf-8-sig") if isinstance(data, bytes) else data)
+    except UnicodeDecodeError as exc:
+        raise InputError(f"not UTF-8 text: byte {exc.start}", path=source) from None
+    except json.JSONDecodeError as exc:
+        raise InputError(f"not valid JSON: {exc.msg} (column {exc.colno})", path=source,
+                         line=exc.lineno) from None
+    except RecursionError:
+        raise InputError("not an OSM JSON file: nested too deeply", path=source) from None
+    out = OsmData(source=source)
+    if not isinstance(doc, dict) or not isinstance(doc.get("elements"), list):
+        what = ("GeoJSON (convert the OSM data itself: OSM XML, OSM JSON or .osm.pbf)"
+                if isinstance(doc, dict) and doc.get("type") in ("FeatureCollection", "Feature")
+                else "no \"elements\" list")
+        raise InputError(f"not an OSM JSON file: {what}", path=source)
+    if "remark" in doc:
+        _remark(doc["remark"], out, None)
+
+    def tags_of(e, what):
+        t = e.get("tags", {})
+        if not isinstance(t, dict):
+            raise InputError(f"bad tags: {what}", path=source)
+        return {str(k): v if isinstance(v, str) else json.dumps(v) for k, v in t.items()}
+
+    inline: dict[int, tuple[object, object, str]] = {}
+    for e in doc["elements"]:
+        if not isinstance(e, dict):
+            raise InputError(f"bad element: {json.dumps(e)[:60]}", path=source)
+        kind = e.get("type")
+        if kind not in ("node", "way", "relation"):
+            continue                                   # "area", "count", ... of Overpass queries
+        oid = _int(e.get("id"), f"{kind} id", source, None)
+        what = f"{kind} {oid}"
+        if e.get("visible") is False or e.get("action") == "delete":
+            continue
+        table = {"node": out.nodes, "way": out.ways, "relation": out.relations}[kind]
+        if oid in table:
+            out.duplicates.append(what)
+            continue
+        tags = tags_of(e, what)
+        if kind == "node":
+            lat, lon = e.get("lat"), e.get("lon")
+            if not (isinstance(lat, (int, float)) and isinstance(lon, (int, float))
+                    and math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180):
+                raise InputError(f"bad coordinates: node {oid} ({lat!r}, {lon!r})", path=source)
+            table[oid] = (float(lat), float(lon), tags, None)
+        elif kind == "way":
+            nodes = e.get("nodes", [])
+            if not isinstance(nodes, list):
+                raise InputError(f"bad node list: {what}", path=source)
+            refs = [_int(r, f"node reference in {what}", source, None) for r in nodes]
+            geom = e.get("geometry")
+            if isinstance(geom, list) and len(geom) == len(refs):
+                for r, g in zip(refs, geom):
+                    if isinstance(g, dict):              # Overpass writes null for a node outside the bbox
+                        inline.setdefault(r, (g.get("lat"), g.get("lon"), what))
+            table[oid] = (refs, tags, None)
+        else:
+            members = []
+            for m in e.get("members", []) if isinstance(e.get("members"), list) else []:
+                mk = _KIND.get(m.get("type", "") if isinstance(m, dict) else "")
+                if mk is None:
+                    raise InputError(f"bad member type: {m!r} ({what})", path=source)
+                members.append((mk, _int(m.get("ref"), f"member reference in {what}", source, None),
+                                str(m.get("role", ""))))
+            table[oid] = (members, tags, None)
+    for ref, (la, lo, what) in inline.items():
+        if ref not in out.nodes:
+            if not (isinstance(la, (int, float)) and isinstance(lo, (int, float))
+                    and math.isfinite(la) and math.isfinite(lo) and abs(la) <= 90 and abs(lo) <= 180):
+                raise InputError(f"bad coordinates: node {ref} (geometry of {what})", path=source)
+            out.nodes[ref] = (float(la), float(lo), {}, None)
+    return out
+
+
+def read_osm_data(data: bytes | str, source: str | None = None) -> OsmData:
+    """OSM XML or OSM JSON text or bytes, told apart by the content."""
+    raw = data.encode("utf-8") if isinstance(data, str) else data
+    return read_osm_json(raw, source) if _is_json(raw) else read_osm_xml(raw, source)
 
 
 def read_osm_pbf(path: str | Path) -> OsmData:
@@ -287,7 +413,8 @@ def read_osm_pbf(path: str | Path) -> OsmData:
 
 
 def read_osm(path: str | Path) -> OsmData:
-    """Read an OSM file by its extension: ``.pbf`` via pyosmium, else XML (``.gz``/``.bz2`` too)."""
+    """Read an OSM file: ``.pbf`` (by its extension) via pyosmium, else XML or JSON by the
+    content (``.gz``/``.bz2`` decompressed first)."""
     p = Path(path)
     name = p.name.lower()
     if name.endswith(".pbf"):
@@ -303,7 +430,7 @@ def read_osm(path: str | Path) -> OsmData:
             data = p.read_bytes()
     except (OSError, EOFError, ValueError) as exc:      # missing, unreadable, truncated or bad archives
         raise InputError(f"cannot read OSM file: {getattr(exc, 'strerror', None) or exc}", path=str(p)) from None
-    return read_osm_xml(data, source=str(p))
+    return read_osm_data(data, source=str(p))
 
 
 # -- levels ------------------------------------------------------------------------------------
@@ -572,8 +699,8 @@ def parse_osm(data: bytes | str, labels: Mapping[str, str] | None = None, *, sou
               goal=None, goal_label: str = "main", tolerance: float = 0.5, open_wall: float = 1.0,
               align: bool = True, strict: bool = False, name: str | None = None,
               start: str | None = None) -> World:
-    """:func:`import_osm` of OSM XML text or bytes."""
-    osm = read_osm_xml(data, source)
+    """:func:`import_osm` of OSM XML or OSM JSON text or bytes."""
+    osm = read_osm_data(data, source)
     return world_from_osm(osm, labels, goal=goal, goal_label=goal_label, tolerance=tolerance,
                           open_wall=open_wall, align=align, strict=strict, name=name, start=start,
                           stacklevel=4)
@@ -594,6 +721,8 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
     warn = WarningCollector(src)
     for d in osm.duplicates:
         warn.add("duplicated id (first kept)", d)
+    for r in osm.remarks:
+        warn.add("Overpass remark", r)
     matcher = LabelMatcher(label_mapping({**OSM_LABELS, **(labels or {})}))
     outlines = [o for o in _outlines(osm) if _label(o, matcher, warn)]
     if not outlines:
