@@ -238,17 +238,29 @@ key_fact(File, N/A, t(T, Line, _), A0, A1) :-
 %
 %   Read background File (clauses allowed, bodies may call the file's own
 %   predicates, the keyed predicates and safe built-ins) and add it to Data
-%   as tilde_add_clauses/2 does.
+%   as tilde_add_clauses/2 does.  The declarations of ordinary Prolog
+%   programs are accepted and not run (relnav_read's declarations(true)):
+%   a predicate declared `dynamic` and given no clauses is defined in Data
+%   without clauses, so calling it fails; the other declarations change
+%   nothing.
 
 tilde_load_bg(File, Data) :-
-    read_data_file(File, [facts_only(false), check_bodies(false)], Terms0),
-    findall(N/A, ( member(t(T, _, _), Terms0), clause_head(T, H), functor(H, N, A) ), Own),
+    Opts = [facts_only(false), declarations(true)],
+    read_data_file(File, [check_bodies(false)|Opts], Terms0),
+    findall(N/A, ( member(t(T, _, _), Terms0), T \= (:- _), clause_head(T, H), functor(H, N, A) ), Own),
+    findall(PI, ( member(t((:- dynamic(Spec)), _, _), Terms0), spec_pi(Spec, PI) ), Declared),
     tilde_keyed(Data, Keyed),
-    append(Own, Keyed, Allowed),
-    read_data_file(File, [facts_only(false), allowed(Allowed)], Terms1),
+    append([Own, Declared, Keyed], Allowed),
+    read_data_file(File, [allowed(Allowed)|Opts], Terms1),
     maplist(unbind, Terms1, Terms),
-    findall(C, member(t(C, _, _), Terms), Clauses),
+    findall(C, ( member(t(C, _, _), Terms), C \= (:- _) ), Clauses),
+    forall(( member(PI, Declared), \+ memberchk(PI, Own), \+ memberchk(PI, Keyed) ),
+           relnav_bridge:own_predicate(Data, PI)),
     tilde_add_clauses(Data, Clauses).
+
+spec_pi((A, B), PI) :- !, ( spec_pi(A, PI) ; spec_pi(B, PI) ).
+spec_pi(L, PI) :- is_list(L), !, member(X, L), spec_pi(X, PI).
+spec_pi(PI, PI).
 
 clause_head((H :- _), H) :- !.
 clause_head(H, H).

@@ -38,6 +38,13 @@ Options (lists):
   - dynamic_declarations(Bool): accept `:- dynamic Name/Arity, ...`
     declarations (returned as terms, not run; default false), as the
     programs of the tree learner carry them for plain Prolog.
+  - declarations(Bool): also accept the declarations ordinary Prolog
+    programs carry (returned as terms, not run; default false), as ACE's
+    background files are plain Prolog: `:- dynamic PIs`, `:- discontiguous
+    PIs`, `:- use_module(library(L))` (also with an import list) and `:-
+    ensure_loaded(library(L))` for the libraries data modules already see
+    (lists, apply, aggregate, pairs, ordsets: nothing is loaded).  Any other
+    directive is still rejected.
   - policy_module(Bool): the file is a policy and its first term may be
     `:- module(Name, [Name/Arity, ...])` (default false).  That directive is
     checked (each export must be defined in the file) and dropped from the
@@ -570,8 +577,16 @@ bind_var_names(T0, VNs, T) :-
 check_clause(T, File, Line, _) :-
     var(T), !,
     data_error(File, Line, "a variable is not a clause"-[], T).
+check_clause((:- D), File, Line, Options) :-
+    option(declarations(true), Options),
+    nonvar(D), D \= dynamic(_),
+    declaration(D, Kind), !,
+    check_declaration(Kind, D, File, Line).
 check_clause((:- dynamic(Spec)), File, Line, Options) :-
-    option(dynamic_declarations(true), Options), !,
+    (   option(dynamic_declarations(true), Options)
+    ->  true
+    ;   option(declarations(true), Options)
+    ), !,
     (   dynamic_spec(Spec)
     ->  true
     ;   data_error(File, Line, "a dynamic declaration needs Name/Arity indicators"-[], (:- dynamic(Spec)))
@@ -610,7 +625,8 @@ check_clause((H :- B), File, Line, Options) :- !,
         ;   safe_body(B, Allowed, Offender)
         ->  (   Offender == none
             ->  true
-            ;   callable(Offender), functor(Offender, ON, OA), blocking(ON, OA)
+            ;   callable(Offender), functor(Offender, ON, OA), blocking(ON, OA),
+                system_or_library(Offender)
             ->  data_error(unsafe, File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[Offender], (H :- B))
             ;   data_error(unsafe, File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[Offender], (H :- B))
             )
@@ -628,6 +644,39 @@ dynamic_spec(L) :- is_list(L), !, L \== [], maplist(dynamic_spec, L).
 dynamic_spec(N/A) :- atom(N), integer(A), A >= 0, \+ forbidden_head_pi(N, A).
 
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
+
+% declaration(+Directive, -Kind): the declarations of ordinary Prolog
+% programs that option declarations(true) accepts without running them.
+declaration(discontiguous(_), pis).
+declaration(use_module(_), library).
+declaration(use_module(_, _), library).
+declaration(ensure_loaded(_), library).
+
+%!  data_library(?Name) is nondet.
+%
+%   The libraries whose safe predicates data modules see (relnav_data_lib).
+
+data_library(lists).
+data_library(apply).
+data_library(aggregate).
+data_library(pairs).
+data_library(ordsets).
+
+check_declaration(pis, D, File, Line) :-
+    arg(1, D, Spec),
+    (   dynamic_spec(Spec)
+    ->  true
+    ;   functor(D, N, _),
+        data_error(File, Line, "a ~w declaration needs Name/Arity indicators"-[N], (:- D))
+    ).
+check_declaration(library, D, File, Line) :-
+    arg(1, D, Lib),
+    (   nonvar(Lib), Lib = library(L), atom(L), data_library(L)
+    ->  true
+    ;   findall(X, data_library(X), Xs),
+        atomic_list_concat(Xs, ', ', Known),
+        data_error(unsafe, File, Line, "directive rejected: only the libraries a data file already sees may be named (~w); nothing is loaded"-[Known], (:- D))
+    ).
 
 % check_module_directive(+Name, +Exports, +File, +Line): a policy file's
 % `:- module(Name, Exports)`: Name an atom, Exports a list of Name/Arity.
@@ -724,6 +773,15 @@ visible_safe(G) :-
 %   they block or wait (sleep/1, threads, mutexes, message queues, reading a
 %   stream, waiting for input), create files, or change the engine's global
 %   state (abort/0, tables, caches).
+
+% system_or_library(+Goal): Goal is a built-in or a library predicate, not
+% a user's predicate that only shares a prefix with one (`opens/2`, `seen/1`).
+system_or_library(G) :-
+    (   predicate_property(system:G, defined)
+    ->  true
+    ;   functor(G, N, A),
+        catch('$find_library'(_, N, A, _, _), _, fail)
+    ).
 
 blocking(sleep, 1).
 blocking(abort, 0).

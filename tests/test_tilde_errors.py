@@ -126,6 +126,59 @@ def test_directive_rejected(tmp_path, which):
     assert "directive" in str(e.value)
 
 
+def test_bg_declarations_of_plain_prolog_accepted_not_run(tmp_path):
+    """ACE consults the .bg as a Prolog program, so background files carry the declarations of
+    one: dynamic, discontiguous, use_module/ensure_loaded of a library.  They are read, not run;
+    a predicate declared dynamic without clauses fails when called."""
+    import shutil
+    from pathlib import Path
+
+    mach = Path(__file__).parent / "data" / "ace" / "mach"
+    for f in mach.glob("mach.*"):
+        shutil.copy(f, tmp_path / f.name)
+    bg = (tmp_path / "mach.bg").read_text()
+    (tmp_path / "mach.s").write_text((tmp_path / "mach.s").read_text().replace(
+        "rmode(not_replaceable(+X)).", "rmode(unfixable(+X)).").replace(
+        "type(worn(comp)).", "type(worn(comp)).\ntype(unfixable(comp))."))
+    (tmp_path / "mach.bg").write_text(bg + "unfixable(X) :- not_replaceable(X).\n")
+    plain = Dataset.from_ace(tmp_path / "mach.s")
+    a = TreeLearner().fit(plain)
+    (tmp_path / "mach.bg").write_text(
+        ":- use_module(library(lists)).\n:- use_module(library(apply), [maplist/3]).\n"
+        ":- ensure_loaded(library(ordsets)).\n:- dynamic broken/1, mark/2.\n"
+        ":- discontiguous replaceable/1.\n" + bg + "unfixable(X) :- not_replaceable(X), \\+ broken(X).\n")
+    ds = Dataset.from_ace(tmp_path / "mach.s")
+    b = TreeLearner().fit(ds)
+    assert ds.n == plain.n == 15
+    assert "unfixable(" in a.program() and b.program() == a.program()
+    assert b.predict(ds) == a.predict(plain)
+
+
+@pytest.mark.parametrize("directive, why", [
+    (":- use_module(library(process)).", "only the libraries"),
+    (":- use_module(library(lists)), shell(ls).", "directive rejected"),
+    (":- initialization(main).", "directive rejected"),
+    (":- dynamic(foo).", "needs Name/Arity"),
+    (":- discontiguous 3.", "needs Name/Arity"),
+    (":- ensure_loaded('/etc/passwd').", "only the libraries"),
+])
+def test_bg_other_directives_still_rejected(tmp_path, directive, why):
+    with pytest.raises(InputError) as e:
+        Dataset.from_ace(write(tmp_path, bg=BG + directive + "\n"))
+    assert e.value.path.endswith("d.bg") and e.value.line == 2 and why in str(e.value)
+
+
+def test_bg_undefined_predicate_named_like_a_builtin(tmp_path):
+    """A user predicate that merely starts like an I/O built-in (seen/1, opens/2) is reported
+    as undeclared, not as a predicate that blocks."""
+    for call in ("seen(X)", "opens(X, Y)", "closed(X)"):
+        with pytest.raises(UnsafeInputError) as e:
+            Dataset.from_ace(write(tmp_path, bg=BG + f"p(X) :- worn(X), {call}.\n"))
+        assert "neither a declared predicate" in str(e.value), call
+    with pytest.raises(UnsafeInputError, match="blocks, waits"):
+        Dataset.from_ace(write(tmp_path, bg=BG + "p(X) :- worn(X), see(X).\n"))
+
+
 def test_bg_body_calling_unsafe(tmp_path):
     with pytest.raises(UnsafeInputError) as e:
         Dataset.from_ace(write(tmp_path, bg=BG + "p(X) :- worn(X), shell(ls).\n"))
