@@ -20,6 +20,7 @@ default one, ``ThematicLayer`` with ``PrimalSpaceLayer`` (``CellSpace``, ``CellB
 ``DualSpaceLayer`` (``Node``, ``Edge``), a second, virtual (WiFi) thematic layer whose nodes have no
 cells, and an ``InterLayerConnection`` with ``connectedNodes``/``connectedLayers``.
 """
+import re
 import warnings
 from pathlib import Path
 
@@ -156,3 +157,50 @@ def test_import_then_navigate_and_drive(tmp_path, capsys, name, start):
     assert main(["drive", str(out), "--policy", "builtin:label-preference", "--start", start,
                  "--backend", "kinematic"]) == 0
     assert "reached the goal" in capsys.readouterr().out
+
+
+def _recoded(text: str, how) -> str:
+    """``text`` with every ``<gml:posList srsDimension="D">`` replaced by ``how(D, numbers)``."""
+    return re.sub(r'<gml:posList srsDimension="(\d)">([^<]*)</gml:posList>',
+                  lambda m: how(int(m.group(1)), m.group(2).split()), text)
+
+
+@pytest.mark.parametrize("how", [
+    # one gml:pos per point (GML 3.2: LinearRing = pos+ | posList)
+    lambda d, v: "".join(f"<gml:pos>{' '.join(v[i:i + d])}</gml:pos>" for i in range(0, len(v), d)),
+    # gml:pointProperty around a gml:Point
+    lambda d, v: "".join(f"<gml:pointProperty><gml:Point><gml:pos>{' '.join(v[i:i + d])}</gml:pos>"
+                         "</gml:Point></gml:pointProperty>" for i in range(0, len(v), d)),
+    # the deprecated gml:coordinates, with its defaults (cs ",", ts " ") and with its attributes
+    lambda d, v: "<gml:coordinates>" + " ".join(",".join(v[i:i + d]) for i in range(0, len(v), d))
+                 + "</gml:coordinates>",
+    lambda d, v: '<gml:coordinates decimal="," cs=";" ts="|">'
+                 + "|".join(";".join(x.replace(".", ",") for x in v[i:i + d]) for i in range(0, len(v), d))
+                 + "</gml:coordinates>",
+    # posList without srsDimension (it may be on an enclosing geometry, or come from the CRS)
+    lambda d, v: f"<gml:posList>{' '.join(v)}</gml:posList>",
+], ids=["pos", "pointProperty", "coordinates", "coordinates-cs-ts-decimal", "posList-no-dimension"])
+def test_gml_point_encodings_give_the_same_plan(how):
+    text = (DATA / "clean.gml").read_text()
+    a = import_indoorgml(DATA / "clean.gml")
+    b = parse_indoorgml(_recoded(text, how))
+    assert (b.rects, b.edges, b.floors, b.coords) == (a.rects, a.edges, a.floors, a.coords)
+
+
+def test_srs_dimension_on_an_enclosing_geometry():
+    """A 2-D ring of 9 points (18 numbers, also a multiple of 3) read in the dimension that the
+    enclosing ``gml:Polygon`` declares, or when nothing declares one, the one that closes it."""
+    u = [(0, 0), (9, 0), (9, 6), (6, 6), (6, 3), (3, 3), (3, 6), (0, 6), (0, 0)]    # a U-shaped room
+    nums = " ".join(f"{x} {y}" for x, y in u)
+    text = (DATA / "clean.gml").read_text()
+    ring = re.search(r'<gml:Polygon gml:id="G_C_r1">.*?</gml:Polygon>', text).group(0)
+    for poly in (f'<gml:Polygon gml:id="G_C_r1" srsDimension="2"><gml:exterior><gml:LinearRing>'
+                 f'<gml:posList>{nums}</gml:posList></gml:LinearRing></gml:exterior></gml:Polygon>',
+                 f'<gml:Polygon gml:id="G_C_r1"><gml:exterior><gml:LinearRing>'
+                 f'<gml:posList>{nums}</gml:posList></gml:LinearRing></gml:exterior></gml:Polygon>'):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", BuildingImportWarning)
+            w = parse_indoorgml(text.replace(ring, poly))
+        pieces = sorted(w.rects[p] for p in w.labels if p.startswith("S_r1"))
+        assert min(r[0] for r in pieces) == 0.0 and max(r[2] for r in pieces) == 9.0
+        assert max(r[3] for r in pieces) == 6.0 and len(pieces) == 3     # the U: a base and two arms

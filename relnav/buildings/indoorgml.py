@@ -255,10 +255,42 @@ def _floats(text: str | None, where: str, source, line) -> list[float]:
         raise InputError(f"bad coordinates in {where}: {text!r}", path=source, line=line) from None
 
 
-def _coords(el: ET.Element, source, line) -> list[tuple[float, ...]]:
-    """All points of the GML geometry below ``el`` (pos, posList, coordinates)."""
+def _guess_dim(v: list[float]) -> int:
+    """The dimension of a ``gml:posList`` that no ``srsDimension`` gives: the one that makes it
+    a closed ring (rings are closed), else the one that divides it, 3 first."""
+    ok = [d for d in (3, 2) if v and len(v) % d == 0]
+    closed = [d for d in ok if len(v) >= 2 * d and v[:d] == v[-d:]]
+    return (closed or ok or [3])[0]
+
+
+def _coordinates(g: ET.Element, source, line) -> list[tuple[float, ...]]:
+    """The points of a ``gml:coordinates`` element (``cs``, ``ts`` and ``decimal`` as GML
+    defines them: defaults ``","``, a blank and ``"."``)."""
+    cs, ts, dec = _attr(g, "cs") or ",", _attr(g, "ts") or " ", _attr(g, "decimal") or "."
+    text = (g.text or "").strip()
+    tuples = text.split() if ts.isspace() else [t for t in text.split(ts) if t.strip()]
+    pts = []
+    for t in tuples:
+        try:
+            v = tuple(float(x.strip().replace(dec, ".")) for x in t.split(cs))
+        except ValueError:
+            raise InputError(f"bad coordinates in gml:coordinates: {t[:60]!r}", path=source,
+                             line=line) from None
+        if len(v) not in (2, 3):
+            raise InputError(f"gml:coordinates tuple {t[:60]!r} is not a 2-D or 3-D point",
+                             path=source, line=line)
+        pts.append(v)
+    return pts
+
+
+def _coords(el: ET.Element, source, line, dim: str | None = None) -> list[tuple[float, ...]]:
+    """All points of the GML geometry below ``el`` (pos, posList, coordinates), in document
+    order; a ``srsDimension`` holds for the geometry that carries it and everything in it."""
     pts: list[tuple[float, ...]] = []
-    for g in el.iter():
+    stack = [(el, dim)]
+    while stack:
+        g, d_in = stack.pop()
+        d_in = _attr(g, "srsDimension") or d_in
         t = _local(g.tag)
         if t == "pos":
             v = _floats(g.text, "gml:pos", source, line)
@@ -269,24 +301,36 @@ def _coords(el: ET.Element, source, line) -> list[tuple[float, ...]]:
                 pts.append(tuple(v))
         elif t == "posList":
             v = _floats(g.text, "gml:posList", source, line)
-            dim = _attr(g, "srsDimension") or _attr(el, "srsDimension")
-            d = int(dim) if dim and dim.isdigit() else (3 if len(v) % 3 == 0 else 2)
+            d = int(d_in) if d_in and d_in.strip().isdigit() else _guess_dim(v)
             if d not in (2, 3) or len(v) % d:
                 raise InputError(f"gml:posList of {len(v)} numbers is not a list of {d}-D points",
                                  path=source, line=line)
             pts.extend(tuple(v[i:i + d]) for i in range(0, len(v), d))
+        elif t == "coordinates":
+            pts.extend(_coordinates(g, source, line))
+        stack.extend((c, d_in) for c in reversed(list(g)))
     return pts
+
+
+def _iter_dims(el: ET.Element):
+    """``(element, srsDimension in force)`` for ``el`` and everything below it, in document order."""
+    stack = [(el, None)]
+    while stack:
+        g, d = stack.pop()
+        d = _attr(g, "srsDimension") or d
+        yield g, d
+        stack.extend((c, d) for c in reversed(list(g)))
 
 
 def _footprint(geom: ET.Element, source, line) -> list[list[tuple[float, float]]]:
     """The floor plan of a cell geometry: the exteriors of its polygons (a 2-D geometry) or
     of a solid's horizontal faces at its lowest height (the floor), as closed (x, y) rings."""
     faces = []
-    for poly in geom.iter():
+    for poly, dim in _iter_dims(geom):
         if _local(poly.tag) != "Polygon":
             continue
         ext = next((c for c in poly if _local(c.tag) == "exterior"), None)
-        pts = _coords(ext, source, line) if ext is not None else []
+        pts = _coords(ext, source, line, dim) if ext is not None else []
         if len(pts) >= 3:
             faces.append(pts)
     flat = [f for f in faces if min(len(p) for p in f) < 3 or max(p[2] for p in f) - min(p[2] for p in f) < 1e-6]
