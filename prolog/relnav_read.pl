@@ -242,7 +242,9 @@ read_from(Text, N, Pos, Line, Skip, File, Lim, Options, Step, A0, A) :-
                                        A0, A1, Stop),
                            close(S))
     ),
-    (   Stop = at(Rel, Line1, Skip1)
+    (   Stop == stop
+    ->  Pos1 = N, Line1 = Line, Skip1 = false, A2 = A1      % an `end_of_file.` clause ends the file
+    ;   Stop = at(Rel, Line1, Skip1)
     ->  Pos1 is Pos + Rel, A2 = A1
     ;   Stop = after_first
     ->  sub_string(Text, Pos, Len, _, W),
@@ -304,6 +306,8 @@ read_window(S, Final, File, Line0, Lim, Options, Step, Skip, Last, A0, A, Stop) 
         read_window(S, Final, File, Line0, Lim, Options, Step, false, last(Rel, Line), A1, A, Stop)
     ;   R = eof
     ->  A = A0, stream_here(S, Line0, at(C, L)), Stop = at(C, L, false)
+    ;   R = stop
+    ->  A = A0, Stop = stop
     ;   A = A0,                                     % incomplete
         (   Last == none
         ->  Stop = long
@@ -325,8 +329,10 @@ read_module(Options, M) :-
     option(module(M), Options, relnav_read).
 
 % window_clause(+S, +Final, +File, +Line0, +M, -R): R is clause(Term, VarNames,
-% Line, RelPos) with the line and offset where the term starts, eof, or
-% incomplete (a syntax error in a non-final window).
+% Line, RelPos) with the line and offset where the term starts, eof, stop
+% (the clause `end_of_file.`, which ends a Prolog file as in consult/1:
+% nothing after it is read), or incomplete (a syntax error in a non-final
+% window).
 window_clause(S, Final, File, Line0, M, R) :-
     catch(read_term(S, T0, [ variable_names(VNs), term_position(P),
                              syntax_errors(error), module(M) ]),
@@ -334,7 +340,12 @@ window_clause(S, Final, File, Line0, M, R) :-
           true),
     (   var(What)
     ->  (   T0 == end_of_file
-        ->  R = eof
+        ->  (   P = '$stream_position'(Start, _, _, _),
+                character_count(S, C),
+                C - Start > 1                           % the clause `end_of_file.` was read
+            ->  R = stop
+            ;   R = eof
+            )
         ;   P = '$stream_position'(Rel, L1, _, _),
             Line is Line0 + L1 - 1,
             R = clause(T0, VNs, Line, Rel)

@@ -61,6 +61,24 @@ test(lines_are_absolute) :-
     split_string(Text0, "\n", "", Lines), length(Lines, NL),
     assertion(Line == NL).
 
+% `end_of_file.` ends a Prolog file, as consult/1 reads it: what follows it
+% (notes, anything) is not read, wherever a window boundary falls.
+test(end_of_file_clause_ends_the_file) :-
+    windowed_terms("a.\nend_of_file.\nnotes: ((( not Prolog\n", Ts),
+    assertion(Ts == [a]),
+    windowed_terms("a.\n'end_of_file'.\n", Ts2),
+    assertion(Ts2 == [a]),
+    forall(between(1, 9, K),
+           ( N is K*37, text(N, Text0),
+             atomics_to_string([Text0, "end_of_file.\n", "bad( (( ", Text0], Text),
+             plain_terms(Text0, Plain),
+             windowed_terms(Text, Windowed),
+             assertion(Plain =@= Windowed) )).
+
+test(end_of_file_as_an_argument_is_data) :-
+    windowed_terms("a(end_of_file).\nb.\n", Ts),
+    assertion(Ts == [a(end_of_file), b]).
+
 test(default_bounds) :-
     findall(N-D, read_limit(N, D), Ls),
     assertion(Ls == [max_depth-1000, max_size-1000000, max_integer_digits-1000]).
