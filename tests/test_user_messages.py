@@ -85,13 +85,43 @@ def test_import_without_a_goal_warns_once_in_the_cli_words(tmp_path):
     assert "goal=)" not in lines[0] and "labels=)" not in lines[0]
 
 
-def test_learn_refuses_a_sketch_file_with_a_pointer(tmp_path):
-    r = relnav("sketch", "e2_test", "--start", "r6", "--runs", "2", "--out", "s.txt", cwd=tmp_path)
+def test_learn_reads_sketch_files_in_the_world_they_name(tmp_path):
+    """Sketch paths become traces: the policy is the one learned from the trace file that
+    traces_from_paths writes for the same paths (docs/formats.md, sketch files)."""
+    from relnav.buildings.sketch import read_sketches
+    from relnav.loading import read_world
+    from relnav.mdp.traces import traces_from_paths, write_traces
+
+    r = relnav("sketch", "e2_test", "--start", "r6", "--runs", "3", "--out", "s.txt", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    r = relnav("learn", "s.txt", "--out", "p.pl", cwd=tmp_path)
-    assert r.returncode == 2
-    assert "a sketch file" in r.stderr and "docs/formats.md" in r.stderr, r.stderr
-    assert not (tmp_path / "p.pl").exists()
+    r = relnav("learn", "s.txt", "--out", "p.pl", "--quiet", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    world = read_world("e2_test")
+    paths = [s.places for s in read_sketches(tmp_path / "s.txt", world)]
+    write_traces(tmp_path / "t.pl", traces_from_paths(world, paths))
+    r = relnav("learn", "t.pl", "--out", "q.pl", "--quiet", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    body = lambda f: [l for l in (tmp_path / f).read_text().splitlines()
+                      if not l.startswith(("%", ":- module("))]
+    assert body("p.pl") == body("q.pl") and any("policy_leaf" in l for l in body("p.pl"))
+    # a world that is not built in is given with --world; a header that names another world,
+    # or none, is an error naming the file
+    r = relnav("generate", "--places", "30", "--seed", "2", "--out", "b.pl", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    r = relnav("sketch", "b.pl", "--runs", "2", "--out", "b.txt", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    r = relnav("learn", "b.txt", "--out", "x.pl", cwd=tmp_path)
+    assert r.returncode == 2 and "b.txt: " in r.stderr and "--world FILE" in r.stderr, r.stderr
+    r = relnav("learn", "b.txt", "--world", "b.pl", "--out", "x.pl", "--quiet", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    r = relnav("learn", "b.txt", "--world", "hotel_h", "--out", "y.pl", cwd=tmp_path)
+    assert r.returncode == 2 and "b.txt:2: sketch file is for world" in r.stderr, r.stderr
+    (tmp_path / "n.txt").write_text("# no header\nr6 n_c w_c s_c lobby\n")
+    r = relnav("learn", "n.txt", "--out", "z.pl", cwd=tmp_path)
+    assert r.returncode == 2 and "n.txt:2: a sketch file without a 'world:' header" in r.stderr, r.stderr
+    assert not (tmp_path / "y.pl").exists() and not (tmp_path / "z.pl").exists()
+    r = relnav("learn", "n.txt", "--world", "e2_test", "--out", "z.pl", "--quiet", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
 
 
 def test_plot_executor_choices_are_checked_by_the_parser(tmp_path):

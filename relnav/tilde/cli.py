@@ -44,9 +44,13 @@ def add_parsers(subparsers) -> None:
 
     p = subparsers.add_parser("learn", help="learn a navigation policy from optimal traces")
     p.add_argument("sources", nargs="*", metavar="WORLD_OR_TRACES",
-                   help="built-in world names, world files or trace files (default: the mix of "
-                        "building families of relnav.buildings.families.default_training_worlds, "
-                        "two buildings of each family, drawn with --seed)")
+                   help="built-in world names, world files, trace files or sketch files (hand-drawn "
+                        "paths; default: the mix of building families of "
+                        "relnav.buildings.families.default_training_worlds, two buildings of each "
+                        "family, drawn with --seed)")
+    p.add_argument("--world", metavar="WORLD",
+                   help="the world of the sketch files (default: the built-in world their "
+                        "'world:' header names)")
     p.add_argument("--bias", help="language bias (.s; default: the built-in navigation.s)")
     p.add_argument("--out", required=True, help="policy program to write (.pl)")
     p.add_argument("--seed", type=nonneg_int, default=0,
@@ -141,7 +145,8 @@ def _int(text: str, what: str) -> int:
 
 
 def _looks_like_sketches(path) -> bool:
-    """True when the file starts like a sketch file: a ``world:`` header line before any fact."""
+    """True when the file starts like a sketch file: a ``world:`` header line before any fact,
+    or a first line that is a path (no bracket, no closing full stop: no Prolog clause)."""
     import re
 
     try:
@@ -153,13 +158,40 @@ def _looks_like_sketches(path) -> bool:
         s = line.strip()
         if not s or s.startswith(("#", "%")):
             continue
-        return re.match(r"world\s*:", s) is not None
+        return (re.match(r"world\s*:", s) is not None
+                or re.fullmatch(r"[A-Za-z0-9_]+(?:\s*(?:->|,|\s)\s*[A-Za-z0-9_]+)+", s) is not None)
     return False
 
 
-def _traces_from_sources(sources: Sequence[str], seed: int):
+def _sketch_traces(path, world_src):
+    """The traces of a sketch file's paths, in ``world_src`` or the built-in world its
+    ``world:`` header names."""
+    from relnav.buildings.sketch import parse_sketches, read_sketches
+    from relnav.catalog import builtin_names
+    from relnav.files import read_text
+    from relnav.loading import read_world
+    from relnav.mdp.traces import traces_from_paths
+
+    if world_src is None:
+        name, sketches = parse_sketches(read_text(path, "sketch file"), source=str(path))
+        if name is None:
+            raise InputError("a sketch file without a 'world:' header: name its world with "
+                             "--world WORLD", path=str(path),
+                             line=sketches[0].line if sketches else None)
+        if name not in builtin_names():
+            raise InputError(f"the sketch file is for world {name!r}, which is not built in: "
+                             f"give its world file with --world FILE", path=str(path))
+        world_src = name
+    world = read_world(world_src)
+    sketches = read_sketches(path, world)
+    return traces_from_paths(world, [s.places for s in sketches])
+
+
+def _traces_from_sources(sources: Sequence[str], seed: int, sketch_world=None):
     """Traces of every source: a trace file (one with a trace/3 or step/4 fact) is read,
-    a world (built-in name or file) is solved and its optimal traces are taken."""
+    a sketch file's paths (in ``sketch_world`` or the built-in world its header names)
+    become traces, a world (built-in name or file) is solved and its optimal traces are
+    taken."""
     from pathlib import Path
 
     from relnav import progress
@@ -179,8 +211,8 @@ def _traces_from_sources(sources: Sequence[str], seed: int):
         if not p.exists() and (p.suffix or len(p.parts) > 1):
             raise InputError("file does not exist", path=src)
         if p.is_file() and _looks_like_sketches(p):
-            raise InputError("a sketch file (relnav sketch), not a world or trace file: turn its "
-                             "paths into a trace file first (docs/formats.md, sketch files)", path=src)
+            traces += _sketch_traces(p, sketch_world)
+            continue
         world = read_world(src)
         got = optimal_traces(world, solve_world(world), seed=seed)
         if not got:
@@ -199,8 +231,10 @@ def cmd_learn(args) -> int:
     check_output(args.out)
     if args.sources:
         sources = list(args.sources)
-        traces = _traces_from_sources(sources, args.seed)
+        traces = _traces_from_sources(sources, args.seed, args.world)
     else:
+        if args.world is not None:
+            raise InputError("--world names the world of sketch files; give them as sources")
         from ..buildings.families import default_training_worlds
 
         worlds = default_training_worlds(seed=args.seed)
