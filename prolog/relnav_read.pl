@@ -573,8 +573,20 @@ syntax_failure(File, Line0, What, Ctx) :-
     ;   Ctx = file(_, L, _, _), integer(L), L > 0 -> Line is Line0 + L - 1
     ;   Line = Line0
     ),
-    format(string(Msg), "syntax error: ~w", [What]),
+    syntax_words(What, Words),
+    format(string(Msg), "syntax error: ~w", [Words]),
     throw(relnav_error(syntax, File, Line, Msg, "")).
+
+% syntax_words(+What, -Words): SWI-Prolog's syntax error term in words.
+syntax_words(end_of_file, "the file ends inside a clause (is a full stop missing?)") :- !.
+syntax_words(end_of_clause_expected, "end of clause expected (is a full stop missing?)") :- !.
+syntax_words(end_of_file_in_quoted(Q), Words) :- !,
+    format(string(Words), "the file ends inside a quoted text opened by ~w (is a closing ~w missing?)", [Q, Q]).
+syntax_words(What, Words) :-
+    atom(What), !,
+    split_string(What, "_", "", Parts),
+    atomic_list_concat(Parts, ' ', Words).
+syntax_words(What, What).
 
 bind_var_names(T0, VNs, T) :-
     copy_term(T0-VNs, T-VNs1),

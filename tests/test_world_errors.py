@@ -371,3 +371,14 @@ def test_compounds_without_arguments_are_rejected(engine, tmp_path):
     with pytest.raises(InputError, match="testnr") as ei:
         engine.read_file(f)
     assert ei.value.line == 2
+
+
+@pytest.mark.parametrize("tail, words, line", [
+    ("con(a, b)\n", r"the file ends inside a clause \(is a full stop missing\?\)", 4),
+    ("con(a, 'b).\n", r"the file ends inside a quoted text opened by ' \(is a closing ' missing\?\)", 4),
+    ('con(a, "b).\n', r'the file ends inside a quoted text opened by " \(is a closing " missing\?\)', 4),
+    ("con(a b).\n", r"syntax error: operator expected$", 4),
+])
+def test_syntax_errors_in_words(tmp_path, tail, words, line):
+    """SWI-Prolog's error terms (end_of_file, operator_expected, ...) are said in words."""
+    rejected(tmp_path, GOOD + tail, words, line=line)
