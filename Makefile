@@ -23,6 +23,7 @@ $(STAMP): pyproject.toml
 	  $(SUDO) apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-venv; }
 	@[ -x $(PY) ] || $(PYTHON) -m venv $(VENV)
+	@echo "installing relnav and its extras into $(VENV) (a minute or two the first time)"
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q -e '.[test,sim,gym]'
 	@touch $(STAMP)
