@@ -104,23 +104,23 @@ def test_learn_reads_sketch_files_in_the_world_they_name(tmp_path):
     body = lambda f: [l for l in (tmp_path / f).read_text().splitlines()
                       if not l.startswith(("%", ":- module("))]
     assert body("p.pl") == body("q.pl") and any("policy_leaf" in l for l in body("p.pl"))
-    # a world that is not built in is given with --world; a header that names another world,
+    # a world that is not built in is given with --sketch-world; a header that names another world,
     # or none, is an error naming the file
     r = relnav("generate", "--places", "30", "--seed", "2", "--out", "b.pl", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     r = relnav("sketch", "b.pl", "--runs", "2", "--out", "b.txt", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     r = relnav("learn", "b.txt", "--out", "x.pl", cwd=tmp_path)
-    assert r.returncode == 2 and "b.txt: " in r.stderr and "--world FILE" in r.stderr, r.stderr
-    r = relnav("learn", "b.txt", "--world", "b.pl", "--out", "x.pl", "--quiet", cwd=tmp_path)
+    assert r.returncode == 2 and "b.txt: " in r.stderr and "--sketch-world FILE" in r.stderr, r.stderr
+    r = relnav("learn", "b.txt", "--sketch-world", "b.pl", "--out", "x.pl", "--quiet", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
-    r = relnav("learn", "b.txt", "--world", "hotel_h", "--out", "y.pl", cwd=tmp_path)
+    r = relnav("learn", "b.txt", "--sketch-world", "hotel_h", "--out", "y.pl", cwd=tmp_path)
     assert r.returncode == 2 and "b.txt:2: sketch file is for world" in r.stderr, r.stderr
     (tmp_path / "n.txt").write_text("# no header\nr6 n_c w_c s_c lobby\n")
     r = relnav("learn", "n.txt", "--out", "z.pl", cwd=tmp_path)
     assert r.returncode == 2 and "n.txt:2: a sketch file without a 'world:' header" in r.stderr, r.stderr
     assert not (tmp_path / "y.pl").exists() and not (tmp_path / "z.pl").exists()
-    r = relnav("learn", "n.txt", "--world", "e2_test", "--out", "z.pl", "--quiet", cwd=tmp_path)
+    r = relnav("learn", "n.txt", "--sketch-world", "e2_test", "--out", "z.pl", "--quiet", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
 
 

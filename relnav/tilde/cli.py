@@ -48,7 +48,7 @@ def add_parsers(subparsers) -> None:
                         "paths; default: the mix of building families of "
                         "relnav.buildings.families.default_training_worlds, two buildings of each "
                         "family, drawn with --seed)")
-    p.add_argument("--world", metavar="WORLD",
+    p.add_argument("--sketch-world", metavar="WORLD",
                    help="the world of the sketch files (default: the built-in world their "
                         "'world:' header names)")
     p.add_argument("--bias", help="language bias (.s; default: the built-in navigation.s)")
@@ -176,11 +176,11 @@ def _sketch_traces(path, world_src):
         name, sketches = parse_sketches(read_text(path, "sketch file"), source=str(path))
         if name is None:
             raise InputError("a sketch file without a 'world:' header: name its world with "
-                             "--world WORLD", path=str(path),
+                             "--sketch-world WORLD", path=str(path),
                              line=sketches[0].line if sketches else None)
         if name not in builtin_names():
             raise InputError(f"the sketch file is for world {name!r}, which is not built in: "
-                             f"give its world file with --world FILE", path=str(path))
+                             f"give its world file with --sketch-world FILE", path=str(path))
         world_src = name
     world = read_world(world_src)
     sketches = read_sketches(path, world)
@@ -231,10 +231,10 @@ def cmd_learn(args) -> int:
     check_output(args.out)
     if args.sources:
         sources = list(args.sources)
-        traces = _traces_from_sources(sources, args.seed, args.world)
+        traces = _traces_from_sources(sources, args.seed, args.sketch_world)
     else:
-        if args.world is not None:
-            raise InputError("--world names the world of sketch files; give them as sources")
+        if args.sketch_world is not None:
+            raise InputError("--sketch-world names the world of sketch files; give them as sources")
         from ..buildings.families import default_training_worlds
 
         worlds = default_training_worlds(seed=args.seed)
