@@ -370,3 +370,26 @@ def test_state_with_its_cell_inline():
         warnings.simplefilter("error")
         w = parse_indoorgml(text)
     assert w.labels == {"s1": "main", "s2": "hPass"}
+
+
+def test_graphml_key_defaults_apply_to_nodes_without_data(tmp_path):
+    """GraphML: a <key>'s <default> is the value of every element without <data> for it."""
+    f = tmp_path / "d.graphml"
+    f.write_text("""<?xml version="1.0" encoding="UTF-8"?>
+<graphml xmlns="http://graphml.graphdrawing.org/xmlns">
+  <key attr.name="label" attr.type="string" for="node" id="d0"><default>ro</default></key>
+  <key attr.name="floor" attr.type="int" for="node" id="d1"><default>0</default></key>
+  <key attr.name="weight" attr.type="double" for="edge" id="d2"><default>1.0</default></key>
+  <graph edgedefault="undirected" id="G">
+    <node id="r1"/>
+    <node id="r2"/>
+    <node id="c"><data key="d0">hPass</data></node>
+    <node id="h"><data key="d0">main</data><data key="d1">1</data></node>
+    <edge source="r1" target="c"/><edge source="r2" target="c"/><edge source="c" target="h"/>
+  </graph>
+</graphml>
+""")
+    w = import_graphml(f)
+    assert w.labels == {"r1": "ro", "r2": "ro", "c": "hPass", "h": "main"}
+    assert w.floors == {"r1": (0,), "r2": (0,), "c": (0,), "h": (1,)}
+    assert w.name == "graph"                      # node_default/edge_default are not graph attributes

@@ -8,6 +8,10 @@ Node attributes:
 * ``rect`` (optional): ``[x0, y0, x1, y1]`` or ``"x0,y0,x1,y1"``.
 
 Graph attributes ``name``, ``start`` and ``goal_label`` are used when present.
+In GraphML a key's ``<default>`` is the value of every node without ``<data>`` for
+that key, as the GraphML specification defines it (``<key attr.name="label"
+for="node"><default>ro</default></key>``: every node is a room unless it says
+otherwise).
 Node ids become place names (``str``).  Directed graphs are read as
 undirected (a warning lists edges with no reverse); self-loops and
 multi-edges are dropped with a warning.  Both ``"links"`` and ``"edges"``
@@ -292,6 +296,11 @@ def import_graphml(path: str | Path, *, name: str | None = None,
         raise InputError(f"not a readable GraphML file: {exc}", path=str(p)) from None
     if isinstance(g, (nx.MultiGraph, nx.MultiDiGraph)):
         g = nx.DiGraph(g) if g.is_directed() else nx.Graph(g)
+    defaults = g.graph.pop("node_default", None) or {}
+    g.graph.pop("edge_default", None)
+    for _n, attrs in g.nodes(data=True):
+        for k, v in defaults.items():
+            attrs.setdefault(k, v)
     return world_from_nx(g, name=name, source=str(p), goal=goal)
 
 
