@@ -33,6 +33,10 @@ Protocol (everything seeded from ``seed``):
 Outputs in ``out_dir``: ``e5.md``, ``e5.json``, ``e5.png`` (steps per held-out
 family and method), ``e5_run.png`` (a typical run: the median family's first
 test building) and ``e5_policies/<family>.pl`` (each fold's policy).
+
+:func:`measure` runs the same protocol in this process for a few held-out families and an
+executor of the caller's choice and writes nothing: the way to try an executor variant
+(``measure(my_executor, seed=1, held_out=["foyer", "entrances"])`` takes a few seconds).
 """
 from __future__ import annotations
 
@@ -122,11 +126,33 @@ def run_seed(seed: int, key: tuple, m: int, k: int) -> int:
     return derive_seed(seed, _RUN, *key, m) if k == 0 else derive_seed(seed, _RUN, *key, m, k)
 
 
-def fold_task(task):
-    """Learn without family ``fam`` and run every method on its test buildings."""
+def family_rows(fam: str, pol, tests, starts, seed: int, cfg: dict, policy_runs) -> list[tuple]:
+    """The run rows ``(method, building, start index, start, steps, reached, k)`` of held-out family
+    ``fam``: per test building and start, the optimal path, ``pol`` run by every
+    ``(method, executor)`` of ``policy_runs`` and LRTA*, ``cfg["runs"]`` times (the seeds of
+    :func:`run_seed`; run ``k`` of every policy method shares one seed)."""
     from relnav.navigation import lrta_star, optimal_path
     from relnav.navigation.executor import default_max_steps
 
+    fi = families().index(fam)
+    rows = []
+    for b, (w, ss) in enumerate(zip(tests, starts)):
+        limit = default_max_steps(w)
+        for r, s in enumerate(ss):
+            key = (fi, b, r)
+            o = optimal_path(w, s)
+            for k in range(cfg.get("runs", 1)):
+                rows.append(("optimal", b, r, s, o.steps, o.reached, k))
+                for m, run in policy_runs:
+                    res = run(w, pol, s, seed=run_seed(seed, key, 0, k), max_steps=limit)
+                    rows.append((m, b, r, s, int(res.steps), bool(res.reached), k))
+                lr_ = lrta_star(w, s, seed=run_seed(seed, key, 1, k), max_steps=limit)
+                rows.append(("lrta", b, r, s, int(lr_.steps), bool(lr_.reached), k))
+    return rows
+
+
+def fold_task(task):
+    """Learn without family ``fam`` and run every method on its test buildings."""
     from .common import policy_ref
 
     fam, train, traces, tests, starts, seed, cfg, policy_dir = task
@@ -137,24 +163,71 @@ def fold_task(task):
     if lr is not None and hasattr(lr, "compact"):
         tree = lr.compact()
     ref = policy_ref(pol, Path(policy_dir) / f"{fam}.pl") if policy_dir else None
-    bounded, paper = executor("bounded"), executor("paper")
-    fi = families().index(fam)
-    rows = []
-    for b, (w, ss) in enumerate(zip(tests, starts)):
-        limit = default_max_steps(w)
-        for r, s in enumerate(ss):
-            key = (fi, b, r)
-            o = optimal_path(w, s)
-            for k in range(cfg.get("runs", 1)):
-                rows.append(("optimal", b, r, s, o.steps, o.reached, k))
-                for m, run in (("policy", bounded), ("policy_paper", paper)):
-                    res = run(w, pol, s, seed=run_seed(seed, key, 0, k), max_steps=limit)
-                    rows.append((m, b, r, s, int(res.steps), bool(res.reached), k))
-                lr_ = lrta_star(w, s, seed=run_seed(seed, key, 1, k), max_steps=limit)
-                rows.append(("lrta", b, r, s, int(lr_.steps), bool(lr_.reached), k))
+    rows = family_rows(fam, pol, tests, starts, seed, cfg,
+                       (("policy", executor("bounded")), ("policy_paper", executor("paper"))))
     return {"family": fam, "rows": rows, "tree": tree, "policy_file": ref if isinstance(ref, str) else None,
             "policy_kind": info["kind"], "learn_seconds": t.seconds,
             "examples": sum(len(tr.steps) for tr in traces)}
+
+
+def setup(seed: int, cfg: dict, *, jobs: int = 1, scheduler=None) -> tuple[dict, dict, dict]:
+    """Steps 1-2 of the protocol and the starts: ``(buildings, traces, starts)``, where
+    ``buildings`` is :func:`make_buildings`'s, ``traces[family]`` the optimal traces of the
+    family's training buildings and ``starts[family][b]`` the starts on its test building ``b``."""
+    fams = families()
+    build = make_buildings(seed, cfg)
+    train_list = [(f, i, w) for f in fams for i, w in enumerate(build[f]["train"])]
+    tr = pool_map(trace_task, [(w, derive_seed(seed, _TRACE, fams.index(f), i), cfg["max_per_start"])
+                               for f, i, w in train_list],
+                  jobs=jobs, desc="e5 optimal traces", scheduler=scheduler)
+    traces = {f: [] for f in fams}
+    for (f, _, _), ts in zip(train_list, tr):
+        traces[f].extend(ts)
+    starts = {}
+    for k, f in enumerate(fams):
+        starts[f] = []
+        for b, w in enumerate(build[f]["test"]):
+            cand = non_goal_starts(w)
+            r = rng(seed, _START, k, b)
+            starts[f].append([cand[int(r.integers(len(cand)))] for _ in range(cfg["restarts"])])
+    return build, traces, starts
+
+
+def measure(run_policy=None, seed: int = 0, held_out: list[str] | None = None, quick: bool = False, *,
+            config: dict | None = None) -> dict:
+    """E5's protocol in this process for the ``held_out`` families (default: all), with the fold's
+    policy run by ``run_policy`` (an executor with the signature of
+    :func:`relnav.navigation.navigate`; default the bounded one): the buildings, traces, starts,
+    policies and run seeds of :func:`run` with the same ``seed``, ``quick`` and ``config``, so
+    ``policy`` here is :func:`run`'s ``policy`` (or ``policy_paper``) for the executor it ran.
+    Writes nothing: it is for measuring an executor variant on a few families.
+
+    Returns ``{"families": {F: {"optimal", "policy", "lrta": mean steps, "policy_over_lrta",
+    "policy_over_optimal"}}, "median_policy_over_lrta", "median_policy_over_optimal"}``; the
+    medians are over the families measured.
+    """
+    cfg = {**(QUICK if quick else DEFAULT), **(config or {})}
+    fams = families()
+    wanted = fams if held_out is None else list(held_out)
+    unknown = sorted(set(wanted) - set(fams))
+    if unknown:
+        from relnav.errors import InputError
+
+        raise InputError(f"unknown building families {', '.join(unknown)} (known: {', '.join(fams)})")
+    run_policy = run_policy or executor("bounded")
+    build, traces, starts = setup(seed, cfg)
+    out = {}
+    for f in wanted:
+        pol, _ = learn_policy([w for g in fams if g != f for w in build[g]["train"]],
+                              traces=[x for g in fams if g != f for x in traces[g]])
+        rows = family_rows(f, pol, build[f]["test"], starts[f], seed, cfg, (("policy", run_policy),))
+        st = {m: float(np.mean([r[4] for r in rows if r[0] == m])) for m in ("optimal", "policy", "lrta")}
+        st["policy_over_lrta"] = _ratio(st["policy"], st["lrta"])
+        st["policy_over_optimal"] = _ratio(st["policy"], st["optimal"])
+        out[f] = st
+    return {"families": out,
+            "median_policy_over_lrta": float(np.median([v["policy_over_lrta"] for v in out.values()])),
+            "median_policy_over_optimal": float(np.median([v["policy_over_optimal"] for v in out.values()]))}
 
 
 def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False, *,
@@ -169,24 +242,10 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False, *,
     pdir = out_dir / "e5_policies"
     pdir.mkdir(exist_ok=True)
     fams = families()
-    build = make_buildings(seed, cfg)
-    train_list = [(f, i, w) for f in fams for i, w in enumerate(build[f]["train"])]
     timing = {}
     with Timer() as t:
-        tr = pool_map(trace_task, [(w, derive_seed(seed, _TRACE, fams.index(f), i), cfg["max_per_start"])
-                                   for f, i, w in train_list],
-                      jobs=jobs, desc="e5 optimal traces", scheduler=scheduler)
+        build, traces, starts = setup(seed, cfg, jobs=jobs, scheduler=scheduler)
     timing["traces_seconds"] = round(t.seconds, 2)
-    traces = {f: [] for f in fams}
-    for (f, _, _), ts in zip(train_list, tr):
-        traces[f].extend(ts)
-    starts = {}
-    for k, f in enumerate(fams):
-        starts[f] = []
-        for b, w in enumerate(build[f]["test"]):
-            cand = non_goal_starts(w)
-            r = rng(seed, _START, k, b)
-            starts[f].append([cand[int(r.integers(len(cand)))] for _ in range(cfg["restarts"])])
     tasks = [(f, [w for g in fams if g != f for w in build[g]["train"]],
               [x for g in fams if g != f for x in traces[g]], build[f]["test"], starts[f], seed, cfg, str(pdir))
              for f in fams]

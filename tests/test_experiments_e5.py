@@ -74,3 +74,27 @@ def test_same_json_on_processes_and_on_a_dask_cluster(tmp_path, quick):
     on_dask = json.loads((tmp_path / "dask" / "e5.json").read_text(encoding="utf-8"))
     assert strip_timing(procs) == strip_timing(here)
     assert strip_timing(on_dask) == strip_timing(here)
+
+
+def test_measure_repeats_the_protocol_in_process(quick):
+    """e5.measure (for trying an executor on a few families) runs exactly run()'s protocol."""
+    _, _, data = quick
+    fams = ["foyer", "hotel"]
+    for name, method in (("bounded", "policy"), ("paper", "policy_paper")):
+        got = e5.measure(e5.executor(name), seed=0, held_out=fams, quick=True)
+        assert list(got["families"]) == fams
+        for f in fams:
+            want = data["families"][f]
+            assert got["families"][f]["policy"] == pytest.approx(want[method]["mean"])
+            assert got["families"][f]["lrta"] == pytest.approx(want["lrta"]["mean"])
+            assert got["families"][f]["optimal"] == pytest.approx(want["optimal"]["mean"])
+        assert got["median_policy_over_lrta"] == pytest.approx(
+            float(np.median([data["families"][f][method]["mean"] / data["families"][f]["lrta"]["mean"]
+                             for f in fams])))
+
+
+def test_measure_names_an_unknown_family():
+    from relnav.errors import InputError
+
+    with pytest.raises(InputError, match="no_such_family"):
+        e5.measure(held_out=["no_such_family"], quick=True)
