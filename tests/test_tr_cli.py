@@ -39,6 +39,32 @@ def test_bad_demo_file_names_the_line(tmp_path):
         read_demos(tmp_path)
 
 
+def test_demo_files_as_spreadsheets_and_pandas_write_them(tmp_path):
+    """Blank lines (a trailing one too) are skipped, blanks after commas are not part of a
+    field, CRLF line ends are read; errors name the line of the file, blank lines counted;
+    an empty first header field (pandas' index) gets a hint."""
+    from relnav.errors import InputError
+    from relnav.tr.demos import read_demo
+
+    plain = "x,y,action\n1.0,2.0,move\n3.0,4.0,goal\n"
+    f = tmp_path / "a.csv"
+    f.write_text(plain)
+    ref, names = read_demo(f)
+    for text in ("x, y, action\r\n1.0, 2.0, move\r\n3.0, 4.0, goal\r\n\r\n",
+                 "\nx,y,action\n\n1.0,2.0,move\n3.0,4.0,goal\n\n\n"):
+        f.write_bytes(text.encode())
+        d, n = read_demo(f)
+        assert n == names == ["x", "y"]
+        assert d.actions == ref.actions and (d.X == ref.X).all() and (d.goal == ref.goal).all()
+    f.write_text("x,y,action\n\n1.0,2.0,move\n\nfoo,4.0,goal\n")
+    with pytest.raises(InputError, match=r"a\.csv:5: percept values must be numbers"):
+        read_demo(f)
+    f.write_text(",x,y,action\n0,1.0,2.0,move\n1,3.0,4.0,goal\n")
+    with pytest.raises(InputError, match=r"a\.csv:1: a percept name in the header is empty "
+                                         r"\(an index column, as pandas writes it"):
+        read_demo(f)
+
+
 def test_corner_world_run_on_both_simulators(capsys):
     pytest.importorskip("irsim")
     hand = str(DOMAINS_DIR / "corner_tr.pl")

@@ -46,9 +46,13 @@ def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
     text = read_text(path, "the demo file")
     reader = csv.reader(io.StringIO(text, newline=""))
     rows: list[list[str]] = []
+    lines: list[int] = []
     try:
         for row in reader:
-            rows.append(row)
+            if not any(v.strip() for v in row):
+                continue                      # blank lines (a trailing one, spacing)
+            rows.append([v.strip() for v in row])   # "a, b, action" as spreadsheets write it
+            lines.append(reader.line_num)
             if len(rows) == 1 and len(row) > MAX_COLUMNS + 1:
                 raise InputError(f"{len(row) - 1} percept columns; at most {MAX_COLUMNS} are supported",
                                  path=path, line=1)
@@ -59,12 +63,14 @@ def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
     names = rows[0][:-1]
     bad = next((n for n in names if not n.strip()), None)
     if bad is not None:
-        raise InputError("a percept name in the header is empty", path=path, line=1)
+        hint = (" (an index column, as pandas writes it? write the file with index=False)"
+                if not names[0] else "")
+        raise InputError("a percept name in the header is empty" + hint, path=path, line=lines[0])
     dup = sorted({n for n in names if names.count(n) > 1}) if len(set(names)) != len(names) else []
     if dup or "action" in names:
         raise InputError(f"the header names a column twice: {(dup or ['action'])[0]!r}", path=path, line=1)
     X, A = [], []
-    for i, row in enumerate(rows[1:], start=2):
+    for i, row in zip(lines[1:], rows[1:]):
         if len(row) != len(names) + 1:
             raise InputError(f"expected {len(names) + 1} columns, got {len(row)}", path=path, line=i)
         try:
@@ -80,7 +86,7 @@ def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
         X.append(vals)
         A.append(row[-1])
     if len(A) < 2 or A[-1] != "goal" or "goal" in A[:-1]:
-        raise InputError("a demo ends with exactly one goal row", path=path, line=len(rows))
+        raise InputError("a demo ends with exactly one goal row", path=path, line=lines[-1])
     return Demo(np.array(X[:-1]), A[:-1], np.array(X[-1])), names
 
 
