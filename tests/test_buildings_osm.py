@@ -6,6 +6,7 @@ way OSM editors and extracts write XML (API 0.6 attributes, <bounds>, real-looki
 in Freiburg).
 """
 import math
+import re
 import sys
 import warnings
 from pathlib import Path
@@ -640,5 +641,8 @@ def test_overpass_runtime_error_is_refused_other_remarks_reported():
     with pytest.raises(InputError, match="Overpass stopped with an error.*out of memory"):
         parse_osm(__import__("json").dumps(doc))
     body = SIT.read_text().split("?>", 1)[1].replace("</osm>", "<remark> runtime remark: Test </remark></osm>")
-    with pytest.warns(BuildingImportWarning, match=r"Overpass remark: 1: runtime remark: Test \(line \d+\)"):
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always", BuildingImportWarning)
         parse_osm(body)
+    assert any(re.search(r"Overpass remark: 1: runtime remark: Test \(line \d+\)", str(r.message))
+               for r in rec), [str(r.message) for r in rec]
