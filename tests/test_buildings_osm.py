@@ -646,3 +646,57 @@ def test_overpass_runtime_error_is_refused_other_remarks_reported():
         parse_osm(body)
     assert any(re.search(r"Overpass remark: 1: runtime remark: Test \(line \d+\)", str(r.message))
                for r in rec), [str(r.message) for r in rec]
+
+
+def _member_geometry_only(osm):
+    """The relations' member ways that carry no tags and belong to no other way's use, left out
+    of the file; their coordinates given inside each relation's member, as Overpass's
+    ``out geom`` writes a relation."""
+    members = {r for m, _t, _l in osm.relations.values() for k, r, _role in m if k == "w"}
+    drop = {w for w in members if not osm.ways[w][1]}
+    assert drop, "the file needs a multipolygon with untagged member ways"
+    return drop
+
+
+def test_overpass_out_geom_relation_members_without_their_ways():
+    osm = read_osm(SIT)
+    drop = _member_geometry_only(osm)
+    q = lambda k, v: f"<tag k={quoteattr(k)} v={quoteattr(v)}/>"
+    body = "".join(f"<node id='{n}' lat='{la:.7f}' lon='{lo:.7f}'>" + "".join(q(k, v) for k, v in t.items())
+                   + "</node>\n" for n, (la, lo, t, _l) in osm.nodes.items() if t)
+    for wid, (refs, tags, _l) in osm.ways.items():
+        if wid not in drop:
+            body += (f"<way id='{wid}'>" + "".join(f"<nd ref='{r}' lat='{osm.nodes[r][0]:.7f}' "
+                                                   f"lon='{osm.nodes[r][1]:.7f}'/>" for r in refs)
+                     + "".join(q(k, v) for k, v in tags.items()) + "</way>\n")
+    for rid, (members, tags, _l) in osm.relations.items():
+        body += f"<relation id='{rid}'>"
+        for k, r, role in members:
+            kind = {"n": "node", "w": "way", "r": "relation"}[k]
+            geom = "".join(f"<nd lat='{osm.nodes[n][0]:.7f}' lon='{osm.nodes[n][1]:.7f}'/>"
+                           for n in osm.ways[r][0]) if k == "w" else ""
+            body += f"<member type='{kind}' ref='{r}' role={quoteattr(role)}>{geom}</member>"
+        body += "".join(q(k, v) for k, v in tags.items()) + "</relation>\n"
+    a = _quiet(import_osm, SIT)
+    b = _quiet(parse_osm, _osm(body))
+    assert (a.labels, a.edges, a.floors) == (b.labels, b.edges, b.floors)
+    for p in a.rects:
+        assert b.rects[p] == pytest.approx(a.rects[p], abs=0.01)
+    # the same in OSM JSON
+    import json
+    doc = _osm_json(osm, geom=True)
+    doc["elements"] = [e for e in doc["elements"] if not (e["type"] == "way" and e["id"] in drop)]
+    for e in doc["elements"]:
+        if e["type"] == "relation":
+            for m in e["members"]:
+                if m["type"] == "way":
+                    m["geometry"] = [{"lat": osm.nodes[n][0], "lon": osm.nodes[n][1]}
+                                     for n in osm.ways[m["ref"]][0]]
+    c = _quiet(parse_osm, json.dumps(doc))
+    assert (a.labels, a.edges, a.floors) == (c.labels, c.edges, c.floors)
+    # without the member coordinates, the missing way is named
+    doc["elements"] = [e for e in doc["elements"] if e["type"] != "relation"] + [
+        {**e, "members": [{k: v for k, v in m.items() if k != "geometry"} for m in e["members"]]}
+        for e in doc["elements"] if e["type"] == "relation"]
+    with pytest.raises(InputError, match=r"missing way: \d+ \(member of relation"):
+        _quiet(parse_osm, json.dumps(doc))

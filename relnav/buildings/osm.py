@@ -1,7 +1,8 @@
 """Import OpenStreetMap indoor maps (IndoorOSM and Simple Indoor Tagging) as relnav worlds.
 
 Input: OSM XML (``.osm``, also ``.osm.gz``/``.osm.bz2``; coordinates on the ``nd``
-elements, as Overpass's ``out geom`` writes them, stand for missing nodes), read with the standard
+elements, as Overpass's ``out geom`` writes them, stand for missing nodes, and those on a
+relation's ``member`` for a member way that is not in the file), read with the standard
 library (DTDs and entity declarations are refused, as in the IndoorGML
 reader), OSM JSON (the API's and Overpass's ``[out:json]``: an object with an
 ``elements`` list; recognised by its content, whatever the file is called; a way's
@@ -185,6 +186,7 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
     p = xml.parsers.expat.ParserCreate()
     state: dict = {"cur": None, "root": None, "remark": None}
     inline: dict[int, tuple[str, str, int]] = {}
+    member_geoms: dict[int, tuple[list, str]] = {}
 
     def start(name, a):
         line = p.CurrentLineNumber
@@ -222,13 +224,17 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
             cur["refs"].append(ref)
             if "lat" in a and "lon" in a:            # Overpass "out geom": coordinates on the nd
                 inline[ref] = (a["lat"], a["lon"], line)
+        elif name == "nd" and cur["kind"] == "relation" and cur.get("geom") is not None:
+            if "lat" in a and "lon" in a:            # "out geom": a member way's coordinates
+                cur["geom"][1].append((a["lat"], a["lon"], line))
         elif name == "member" and cur["kind"] == "relation":
             kind = _KIND.get(a.get("type", ""))
             if kind is None:
                 raise InputError(f"bad member type: {a.get('type')!r} (relation {cur['id']})",
                                  path=source, line=line)
-            cur["members"].append((kind, _int(a.get("ref"), "member reference", source, line),
-                                   a.get("role", "")))
+            ref = _int(a.get("ref"), "member reference", source, line)
+            cur["members"].append((kind, ref, a.get("role", "")))
+            cur["geom"] = (ref, []) if kind == "w" else None
 
     def text(data):
         if state["remark"] is not None:
@@ -236,6 +242,11 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
 
     def end(name):
         cur = state["cur"]
+        if name == "member" and cur is not None and cur.get("geom") is not None:
+            ref, pts = cur.pop("geom")
+            if pts and not cur["skip"]:
+                member_geoms.setdefault(ref, (pts, f"relation {cur['id']}"))
+            return
         if name == "remark" and state["remark"] is not None:
             parts, line = state["remark"]
             state["remark"] = None
@@ -273,7 +284,34 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
             if not (math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180):
                 raise InputError(f"bad coordinates: node {ref}", path=source, line=line)
             out.nodes[ref] = (lat, lon, {}, line)
+    _member_ways(out, member_geoms)
     return out
+
+
+def _member_ways(out: OsmData, geoms: Mapping[int, tuple[list, str]]) -> None:
+    """The member ways that Overpass's ``out geom`` gives only as coordinates inside their
+    relation (the way itself not in the file): each becomes a way through nodes of those
+    coordinates, the same coordinates one node, so that rings join end to end."""
+    ids: dict[tuple[float, float], int] = {}
+    next_id = min([0, *out.nodes]) - 1_000_000_000
+    for ref, (pts, what) in geoms.items():
+        if ref in out.ways:
+            continue
+        refs = []
+        for la, lo, line in pts:
+            try:
+                lat, lon = float(la), float(lo)
+            except (TypeError, ValueError):
+                lat = lon = math.nan
+            if not (math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180):
+                raise InputError(f"bad coordinates in member way {ref} of {what}", path=out.source,
+                                 line=line)
+            if (lat, lon) not in ids:
+                ids[(lat, lon)] = next_id
+                out.nodes[next_id] = (lat, lon, {}, line)
+                next_id -= 1
+            refs.append(ids[(lat, lon)])
+        out.ways[ref] = (refs, {}, pts[0][2])
 
 
 def _remark(msg: str, out: OsmData, line: int | None) -> None:
@@ -327,6 +365,7 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
         return {str(k): v if isinstance(v, str) else json.dumps(v) for k, v in t.items()}
 
     inline: dict[int, tuple[object, object, str]] = {}
+    member_geoms: dict[int, tuple[list, str]] = {}
     for e in doc["elements"]:
         if not isinstance(e, dict):
             raise InputError(f"bad element: {json.dumps(e)[:60]}", path=source)
@@ -365,8 +404,13 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
                 mk = _KIND.get(m.get("type", "") if isinstance(m, dict) else "")
                 if mk is None:
                     raise InputError(f"bad member type: {m!r} ({what})", path=source)
-                members.append((mk, _int(m.get("ref"), f"member reference in {what}", source, None),
-                                str(m.get("role", ""))))
+                mref = _int(m.get("ref"), f"member reference in {what}", source, None)
+                members.append((mk, mref, str(m.get("role", ""))))
+                geom = m.get("geometry")
+                if mk == "w" and isinstance(geom, list):      # out geom: the member way's coordinates
+                    pts = [(g.get("lat"), g.get("lon"), None) for g in geom if isinstance(g, dict)]
+                    if pts:
+                        member_geoms.setdefault(mref, (pts, what))
             table[oid] = (members, tags, None)
     for ref, (la, lo, what) in inline.items():
         if ref not in out.nodes:
@@ -374,6 +418,7 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
                     and math.isfinite(la) and math.isfinite(lo) and abs(la) <= 90 and abs(lo) <= 180):
                 raise InputError(f"bad coordinates: node {ref} (geometry of {what})", path=source)
             out.nodes[ref] = (float(la), float(lo), {}, None)
+    _member_ways(out, member_geoms)
     return out
 
 
