@@ -86,10 +86,16 @@ def cmd_show(args) -> int:
     else:
         print(f"world {w['name']} ({w['source']})")
         nbrs = neighbour_map(w)
+        width = _name_width(places)
         for p in places:
             fl = f"  floor {','.join(map(str, w['floors'][p]))}" if p in w["floors"] else ""
-            print(f"  {p:<10} {w['labels'][p]:<6} -> {', '.join(nbrs[p]) or '(no doors)'}{fl}")
+            print(f"  {p:<{width}} {w['labels'][p]:<6} -> {', '.join(nbrs[p]) or '(no doors)'}{fl}")
     return 0
+
+
+def _name_width(names) -> int:
+    """The width of a place-name column: the longest name, at least 10 and at most 32."""
+    return min(32, max([10, *map(len, names)]))
 
 
 def cmd_ground(args) -> int:
@@ -124,9 +130,10 @@ def cmd_solve(args) -> int:
         _print_json(data)
         return 0
     print(f"{w.name}: {len(sol.mdp.states)} states, value iteration converged in "
-          f"{sol.vi.iterations} sweeps (gamma {args.gamma})")
+          f"{sol.vi.iterations} sweep{'' if sol.vi.iterations == 1 else 's'} (gamma {args.gamma})")
+    width = _name_width(data["value"])
     for p, v in data["value"].items():
-        print(f"  {p:<10} V={v:8.4f}  optimal: {', '.join(data['optimal'][p]) or '-'}")
+        print(f"  {p:<{width}} V={v:8.4f}  optimal: {', '.join(data['optimal'][p]) or '-'}")
     if data["unreachable"]:
         print(f"  warning: the goal cannot be reached from {', '.join(data['unreachable'])}")
     return 0

@@ -151,3 +151,15 @@ def test_generate_too_few_places_is_a_usage_error_in_option_words(tmp_path):
     r = relnav("generate", "--places", "2", "--seed", "1", "--out", "t.pl", cwd=tmp_path)
     assert r.returncode == 2 and "argument --places: must be an integer >= 4" in r.stderr, r.stderr
     assert "n_places" not in r.stderr
+
+
+def test_show_and_solve_align_long_place_names(tmp_path):
+    (tmp_path / "w.pl").write_text("main('Eingang (Haupt)').\nro(r1).\nhPass(flur).\n"
+                                   "con(r1, flur).\ncon(flur, 'Eingang (Haupt)').\n")
+    r = relnav("show", "w.pl", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    rows = r.stdout.splitlines()[1:]
+    assert len({row.index(" -> ") for row in rows}) == 1, r.stdout    # one column for the labels
+    r = relnav("solve", "w.pl", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert len({row.index(" V=") for row in r.stdout.splitlines()[1:4]}) == 1, r.stdout

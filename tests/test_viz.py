@@ -87,3 +87,22 @@ def test_plot_command(tmp_path, capsys):
     assert _plot(["plot", "hotel_h", "--out", str(tmp_path / "d.png")]) == 0     # the default policy
     printed = capsys.readouterr().out
     assert "default policy" in printed and "policy:" in printed and (tmp_path / "d.png").exists()
+
+
+def test_plot_of_an_imported_building_without_a_start(tmp_path, capsys):
+    """An import declares no start/1: without --start the building is drawn without paths;
+    --start draws them; an explicit --method still needs a start."""
+    from dataclasses import replace
+
+    w = replace(generate_family("office_ring", places=20, seed=1), start=None)
+    wf = tmp_path / "w.pl"
+    wf.write_text(w.to_prolog(), encoding="utf-8")
+    assert read_world(wf).start is None
+    assert _plot(["plot", str(wf), "--out", str(tmp_path / "a.png")]) == 0
+    printed = capsys.readouterr().out
+    assert "the building only" in printed and "--start PLACE" in printed and "steps" not in printed
+    room = next(p for p, lab in sorted(w.labels.items()) if lab == "ro")
+    assert _plot(["plot", str(wf), "--start", room, "--out", str(tmp_path / "b.png")]) == 0
+    assert "optimal:" in capsys.readouterr().out
+    with pytest.raises(InputError, match="start"):
+        _plot(["plot", str(wf), "--method", "optimal", "--out", str(tmp_path / "c.png")])

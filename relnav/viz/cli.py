@@ -14,6 +14,10 @@ def cmd_plot(args) -> int:
     if not str(args.out).lower().endswith(FORMATS):
         raise InputError(f"--out must end in {' or '.join(FORMATS)}", path=args.out)
     methods = args.method or ["optimal", "policy", "lrta"]
+    if args.method is None and args.start is None and world.start is None:
+        methods = ["none"]          # an imported building: no start/1, and no start was asked for
+        print(f"the building only: world {world.name!r} declares no start/1 "
+              f"(--start PLACE draws the paths from PLACE)")
     paths = {}
     if methods != ["none"]:
         start, _ = check_run_args(world, args.start, args.max_steps)
@@ -47,7 +51,8 @@ def add_parsers(sub) -> None:
     p.add_argument("world", metavar="WORLD", help="built-in world name or world file")
     p.add_argument("--policy", help="learned policy file or builtin:label-preference for --method policy "
                                     "(default: the shipped default policy)")
-    p.add_argument("--start", help="start place (default: the world's start/1)")
+    p.add_argument("--start", help="start place (default: the world's start/1; without either, "
+                                   "the building is drawn without paths)")
     p.add_argument("--method", action="append", choices=("optimal", "policy", "lrta", "random", "none"),
                    help="a method whose path is drawn; repeat for several (default: optimal, policy "
                         "and lrta; none: the building only)")
