@@ -76,6 +76,18 @@ def test_broken_file_strict_mode_names_line():
     assert 'gml:id="T_wrong"' in text[ei.value.line - 1]
 
 
+def test_cli_strict_is_on_mismatch_error(tmp_path, capsys):
+    """import indoorgml takes --strict as import osm does."""
+    from relnav.cli import main
+
+    out = tmp_path / "w.pl"
+    assert main(["import", "indoorgml", str(DATA / "broken.gml"), "--strict", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "broken.gml:" in err and "T_wrong" in err and not out.exists()
+    assert main(["import", "indoorgml", str(DATA / "broken.gml"), "--out", str(out)]) == 0
+    assert out.exists()
+
+
 def test_unrepairable_geometry_is_rejected():
     with pytest.raises(InputError, match="cannot repair") as ei:
         import_indoorgml(DATA / "reject.gml")

@@ -92,7 +92,8 @@ def cmd_import_indoorgml(args) -> int:
     files.check_output(args.out)
     labels = _read_labels(args.labels)
     with _report_warnings():
-        w = import_indoorgml(args.file, labels, tolerance=args.tolerance, on_mismatch=args.on_mismatch,
+        mismatch = "error" if args.strict else args.on_mismatch
+        w = import_indoorgml(args.file, labels, tolerance=args.tolerance, on_mismatch=mismatch,
                              goal_label=args.goal_label, name=args.name, start=args.start,
                              layer=args.layer, goal=args.goal)
     return _write_world(w, args.out)
@@ -206,6 +207,9 @@ def add_parsers(sub) -> None:
     q.add_argument("--on-mismatch", choices=("repair", "error"), default="repair",
                    help="a transition whose ends do not touch its states: repair it (with a "
                         "warning) or stop with an error")
+    q.add_argument("--strict", action="store_true",
+                   help="defects that would be repaired are errors (--on-mismatch error), as "
+                        "--strict of import osm")
     q.add_argument("--layer", help="gml:id(s) of the SpaceLayer(s) to read, comma-separated, or 'all' "
                    "(default: the topographic layers when they are storeys, else the first)")
     q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP.format(ids="State or cell gml:ids"))
