@@ -190,6 +190,25 @@ def test_at_noise_one_the_first_decision_is_lrta_s():
     assert fooled > 0  # some starts did see a false hall
 
 
+@given(st.integers(0, 10 ** 6), st.integers(8, 40))
+@settings(max_examples=25, deadline=None)
+def test_at_noise_one_without_advice_it_is_lrta_until_a_label_is_trusted(seed, n):
+    # at noise 1 no label is ever right; without advice the only rule that reads labels is
+    # "goal-seen", and until it fires every route is LRTA*'s with the same seed
+    from relnav.buildings import generate_building
+
+    w = generate_building(n, seed=seed)
+    lr = lrta_star(w, seed=seed)
+    res = navigate_bounded(w, NoAdvice(), seed=seed, noise=1.0)
+    assert_valid(w, res)
+    k = next((i for i, d in enumerate(res.trace) if d.reason == "goal-seen"), None)
+    if k is None:
+        assert res.path == lr.path and res.reached == lr.reached
+    else:
+        assert [d.route for d in res.trace[:k]] == [d.route for d in lr.trace[:k]]
+        assert w.labels[res.trace[k].choice] != w.goal_label  # a believed hall is never one here
+
+
 def test_at_noise_one_it_scores_as_lrta(learned):
     # E4's target in miniature: at noise 1 the normalised success is LRTA*'s (paired seeds)
     from relnav.navigation import optimal_steps

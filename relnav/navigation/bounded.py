@@ -89,6 +89,18 @@ only, a visible goal is always entered, and when no AltS entry is left the
 robot explores the nearest unvisited places.  ``on_enter`` is called as in
 :func:`~relnav.navigation.executor.navigate`.
 
+At noise 1 (every label observation wrong: labels and advice carry no information) the
+difference from LRTA* comes from three places, measured on E4's runs by
+``bench/bench_noise_floor.py``: the first decision, which follows the advice because no place
+has been entered yet and nothing tells noise 0 from noise 1 (ignoring the advice there would
+cost 11-21% of E4's normalised success at noise 0); the labels, trusted after one entry without
+an inconsistency (at noise 1 one entry in four is consistent by chance), which let rule 4a head
+for a believed hall that is never the hall; and advice that earns its credit back later.  The
+first is the floor of every executor that follows advice before any evidence: on E4's 585
+paired runs an executor that is greedy mapping from its second decision on is -0.012 below
+LRTA* at seed 1 (-0.005 +- 0.003 over 40 seed sets per start), so the target "at least LRTA*"
+is met or missed there by the draw, not by a rule.
+
 :func:`navigate_bounded` validates its arguments and calls the pure core
 :func:`_bounded_core`; nothing here does I/O.
 """
