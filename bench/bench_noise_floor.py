@@ -36,6 +36,8 @@ matches exactly there).
 
 Figures are normalised success (l*/l)·r differences, deterministic for a seed; nothing is timed
 (the machine may be shared with other jobs: the figures do not depend on its load).
+The exit code is 1 when a variant is not built as described (its trace shape, or the last
+variant not LRTA* run for run); the target itself is E4's verdict, printed here per seed.
 
 Run:  .venv/bin/python bench/bench_noise_floor.py [--seeds 0 1 2 3 4] [--more 40] [--cache DIR]
 """
