@@ -38,6 +38,13 @@ Options (lists):
   - dynamic_declarations(Bool): accept `:- dynamic Name/Arity, ...`
     declarations (returned as terms, not run; default false), as the
     programs of the tree learner carry them for plain Prolog.
+  - declarations(Bool): also accept the declarations ordinary Prolog
+    programs carry (returned as terms, not run; default false), as ACE's
+    background files are plain Prolog: `:- dynamic PIs`, `:- discontiguous
+    PIs`, `:- use_module(library(L))` (also with an import list) and `:-
+    ensure_loaded(library(L))` for the libraries data modules already see
+    (lists, apply, aggregate, pairs, ordsets: nothing is loaded).  Any other
+    directive is still rejected.
   - policy_module(Bool): the file is a policy and its first term may be
     `:- module(Name, [Name/Arity, ...])` (default false).  That directive is
     checked (each export must be defined in the file) and dropped from the
@@ -235,7 +242,9 @@ read_from(Text, N, Pos, Line, Skip, File, Lim, Options, Step, A0, A) :-
                                        A0, A1, Stop),
                            close(S))
     ),
-    (   Stop = at(Rel, Line1, Skip1)
+    (   Stop == stop
+    ->  Pos1 = N, Line1 = Line, Skip1 = false, A2 = A1      % an `end_of_file.` clause ends the file
+    ;   Stop = at(Rel, Line1, Skip1)
     ->  Pos1 is Pos + Rel, A2 = A1
     ;   Stop = after_first
     ->  sub_string(Text, Pos, Len, _, W),
@@ -297,6 +306,8 @@ read_window(S, Final, File, Line0, Lim, Options, Step, Skip, Last, A0, A, Stop) 
         read_window(S, Final, File, Line0, Lim, Options, Step, false, last(Rel, Line), A1, A, Stop)
     ;   R = eof
     ->  A = A0, stream_here(S, Line0, at(C, L)), Stop = at(C, L, false)
+    ;   R = stop
+    ->  A = A0, Stop = stop
     ;   A = A0,                                     % incomplete
         (   Last == none
         ->  Stop = long
@@ -318,8 +329,10 @@ read_module(Options, M) :-
     option(module(M), Options, relnav_read).
 
 % window_clause(+S, +Final, +File, +Line0, +M, -R): R is clause(Term, VarNames,
-% Line, RelPos) with the line and offset where the term starts, eof, or
-% incomplete (a syntax error in a non-final window).
+% Line, RelPos) with the line and offset where the term starts, eof, stop
+% (the clause `end_of_file.`, which ends a Prolog file as in consult/1:
+% nothing after it is read), or incomplete (a syntax error in a non-final
+% window).
 window_clause(S, Final, File, Line0, M, R) :-
     catch(read_term(S, T0, [ variable_names(VNs), term_position(P),
                              syntax_errors(error), module(M) ]),
@@ -327,7 +340,12 @@ window_clause(S, Final, File, Line0, M, R) :-
           true),
     (   var(What)
     ->  (   T0 == end_of_file
-        ->  R = eof
+        ->  (   P = '$stream_position'(Start, _, _, _),
+                character_count(S, C),
+                C - Start > 1                           % the clause `end_of_file.` was read
+            ->  R = stop
+            ;   R = eof
+            )
         ;   P = '$stream_position'(Rel, L1, _, _),
             Line is Line0 + L1 - 1,
             R = clause(T0, VNs, Line, Rel)
@@ -555,8 +573,20 @@ syntax_failure(File, Line0, What, Ctx) :-
     ;   Ctx = file(_, L, _, _), integer(L), L > 0 -> Line is Line0 + L - 1
     ;   Line = Line0
     ),
-    format(string(Msg), "syntax error: ~w", [What]),
+    syntax_words(What, Words),
+    format(string(Msg), "syntax error: ~w", [Words]),
     throw(relnav_error(syntax, File, Line, Msg, "")).
+
+% syntax_words(+What, -Words): SWI-Prolog's syntax error term in words.
+syntax_words(end_of_file, "the file ends inside a clause (is a full stop missing?)") :- !.
+syntax_words(end_of_clause_expected, "end of clause expected (is a full stop missing?)") :- !.
+syntax_words(end_of_file_in_quoted(Q), Words) :- !,
+    format(string(Words), "the file ends inside a quoted text opened by ~w (is a closing ~w missing?)", [Q, Q]).
+syntax_words(What, Words) :-
+    atom(What), !,
+    split_string(What, "_", "", Parts),
+    atomic_list_concat(Parts, ' ', Words).
+syntax_words(What, What).
 
 bind_var_names(T0, VNs, T) :-
     copy_term(T0-VNs, T-VNs1),
@@ -570,8 +600,16 @@ bind_var_names(T0, VNs, T) :-
 check_clause(T, File, Line, _) :-
     var(T), !,
     data_error(File, Line, "a variable is not a clause"-[], T).
+check_clause((:- D), File, Line, Options) :-
+    option(declarations(true), Options),
+    nonvar(D), D \= dynamic(_),
+    declaration(D, Kind), !,
+    check_declaration(Kind, D, File, Line).
 check_clause((:- dynamic(Spec)), File, Line, Options) :-
-    option(dynamic_declarations(true), Options), !,
+    (   option(dynamic_declarations(true), Options)
+    ->  true
+    ;   option(declarations(true), Options)
+    ), !,
     (   dynamic_spec(Spec)
     ->  true
     ;   data_error(File, Line, "a dynamic declaration needs Name/Arity indicators"-[], (:- dynamic(Spec)))
@@ -610,7 +648,8 @@ check_clause((H :- B), File, Line, Options) :- !,
         ;   safe_body(B, Allowed, Offender)
         ->  (   Offender == none
             ->  true
-            ;   callable(Offender), functor(Offender, ON, OA), blocking(ON, OA)
+            ;   callable(Offender), functor(Offender, ON, OA), blocking(ON, OA),
+                system_or_library(Offender)
             ->  data_error(unsafe, File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[Offender], (H :- B))
             ;   data_error(unsafe, File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[Offender], (H :- B))
             )
@@ -628,6 +667,39 @@ dynamic_spec(L) :- is_list(L), !, L \== [], maplist(dynamic_spec, L).
 dynamic_spec(N/A) :- atom(N), integer(A), A >= 0, \+ forbidden_head_pi(N, A).
 
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
+
+% declaration(+Directive, -Kind): the declarations of ordinary Prolog
+% programs that option declarations(true) accepts without running them.
+declaration(discontiguous(_), pis).
+declaration(use_module(_), library).
+declaration(use_module(_, _), library).
+declaration(ensure_loaded(_), library).
+
+%!  data_library(?Name) is nondet.
+%
+%   The libraries whose safe predicates data modules see (relnav_data_lib).
+
+data_library(lists).
+data_library(apply).
+data_library(aggregate).
+data_library(pairs).
+data_library(ordsets).
+
+check_declaration(pis, D, File, Line) :-
+    arg(1, D, Spec),
+    (   dynamic_spec(Spec)
+    ->  true
+    ;   functor(D, N, _),
+        data_error(File, Line, "a ~w declaration needs Name/Arity indicators"-[N], (:- D))
+    ).
+check_declaration(library, D, File, Line) :-
+    arg(1, D, Lib),
+    (   nonvar(Lib), Lib = library(L), atom(L), data_library(L)
+    ->  true
+    ;   findall(X, data_library(X), Xs),
+        atomic_list_concat(Xs, ', ', Known),
+        data_error(unsafe, File, Line, "directive rejected: only the libraries a data file already sees may be named (~w); nothing is loaded"-[Known], (:- D))
+    ).
 
 % check_module_directive(+Name, +Exports, +File, +Line): a policy file's
 % `:- module(Name, Exports)`: Name an atom, Exports a list of Name/Arity.
@@ -724,6 +796,15 @@ visible_safe(G) :-
 %   they block or wait (sleep/1, threads, mutexes, message queues, reading a
 %   stream, waiting for input), create files, or change the engine's global
 %   state (abort/0, tables, caches).
+
+% system_or_library(+Goal): Goal is a built-in or a library predicate, not
+% a user's predicate that only shares a prefix with one (`opens/2`, `seen/1`).
+system_or_library(G) :-
+    (   predicate_property(system:G, defined)
+    ->  true
+    ;   functor(G, N, A),
+        catch('$find_library'(_, N, A, _, _), _, fail)
+    ).
 
 blocking(sleep, 1).
 blocking(abort, 0).
