@@ -15,16 +15,36 @@ with its ratio against a baseline measured in the same run:
    above can be traced to its part.
 
 ``learn`` keeps *all* optimal actions per state and up to 16 traces per start
-(``--max-per-start``), from every one of the N starts, and de-duplicates the local
-interpretations before learning (a building has few distinct ones); the work is
-therefore linear in the total length of the traces.
+(``--max-per-start``), from every one of the N starts, and learns from the distinct
+(local interpretation, ground action) pairs of those traces.  It never keeps the
+traces (:mod:`relnav.policies.learning`): the walk of each start's optimal paths
+emits each (state, action) the first time it is met, its interpretation goes into the
+learner's example store (:class:`relnav.tilde.data.ExampleStore`) as Prolog text, sent
+a batch at a time.  Memory is bounded by the building (its world, its MDP, one
+example per (state, optimal action)), not by the traces.
 
-What the split showed (10^5 places, generated with seed 1, on the shared machine): 261,185
-traces of 12.5 M steps, 104,489 distinct examples; CPU: the optimal traces 38 s (the
-depth-first walk copying each path, and the step lists), the tree 23 s, the examples
-6.5 s, reading the world 5.3 s, ground + solve 3.3 s.  Before one step object per
-(state, action) was shared between the traces, every step built its interpretation
-afresh: 10^4 places took 27.6 s of CPU and 1.65 GB, now 6.7 s and 0.28 GB.
+What profiling found (10^5 places, generated with seed 1; cProfile, tracemalloc and
+RSS per stage).  The trace-keeping learner peaked at 1.97 GB and 77 s CPU for
+261,185 traces of 12.5 M steps that gave 104,489 distinct examples:
+
+* the traces themselves, about 730 MB: 12.5 M step references in 261,185 trace
+  lists, and each start's depth-first walk copying its path at every branch (196 MB
+  of live path copies at the worst start);
+* parsing the text of every ground action of the MDP with the safe reader, 550 MB
+  and 6 s, though only the actions of the examples are needed;
+* the examples crossing the bridge as one term, about 480 MB for a moment;
+* the walk's CPU: ``solution.optimal[s]`` and ``successors.get`` (a binary search
+  each) asked at every step, and a permutation drawn even at a state with one
+  optimal action (which draws no random number).
+
+The streamed learner keeps a tree of shared path prefixes per start, emits only the
+steps after the part an earlier path of the start already had, memoises the two
+lookups, parses only the examples' actions (a batch at a time), and stores the
+examples a batch at a time: peak 0.66 GB and 28 s CPU at 10^5 places, with the
+byte-identical policy file (``tests/test_policy_streaming.py`` pins the examples and
+the file to the trace-keeping path).  What is left is the building: reading and
+solving it (about 465 MB at 10^5 places, what ``relnav solve`` needs too), the
+examples in Prolog, and the tree.
 """
 from __future__ import annotations
 
@@ -73,31 +93,41 @@ def bench_commands(n: int, tmp: Path) -> Path:
 
 
 def bench_learn_split(path: Path) -> None:
-    from relnav.bridge import get_engine
-    from relnav.loading import read_world
-    from relnav.mdp.solve import solve_world
-    from relnav.mdp.traces import optimal_traces
-    from relnav.navigation.treepolicy import learn_policy, trace_examples
+    import resource
 
-    get_engine()
+    from relnav.bridge import get_engine
+    from relnav.loading import load_domain, read_world
+    from relnav.mdp.solve import solve_world
+    from relnav.navigation.treepolicy import (NAVIGATION_BIAS, PolicyLearner, _bg_clauses,
+                                              policy_text)
+    from relnav.policies.learning import add_optimal_examples
+    from relnav.tilde.data import ExampleStore
+    from relnav.tilde.settings import read_settings
+
+    engine = get_engine()
+    settings, domain = read_settings(NAVIGATION_BIAS, engine), load_domain(engine=engine)
 
     def timed(fn, *a, **kw):
         t, c = time.perf_counter(), time.process_time()
         out = fn(*a, **kw)
         return out, time.perf_counter() - t, time.process_time() - c
 
+    def tree(store):
+        ds = store.dataset(_bg_clauses(domain, engine), classes=domain.actions)
+        with contextlib.redirect_stderr(io.StringIO()):
+            return policy_text(PolicyLearner(domain=domain).fit(ds)), ds.n
+
     w, tr, cr = timed(read_world, path)
     sol, ts, cs = timed(solve_world, w)
-    traces, tt, ct = timed(optimal_traces, w, sol, max_per_start=16, seed=0)
-    ex, te, ce = timed(trace_examples, traces)
-    with contextlib.redirect_stderr(io.StringIO()):
-        _, tl, cl = timed(learn_policy, traces=traces)
-    steps = sum(len(t.steps) for t in traces)
-    print(f"  learn split in this process ({len(traces):,} traces, {steps:,} steps, "
-          f"{len(ex):,} distinct examples):")
+    store = ExampleStore(settings, engine=engine, distinct=True)
+    n_traces, te, ce = timed(add_optimal_examples, store, w, sol)
+    (_, n_ex), tl, cl = timed(tree, store)
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"  learn split in this process ({n_traces:,} traces walked, {n_ex:,} distinct examples, "
+          f"peak {peak:.0f} MB):")
     print(f"{'part':>22} {'wall s':>8} {'cpu s':>8} {'/read':>7}")
-    for name, t, c in (("read world", tr, cr), ("ground + solve", ts, cs), ("optimal traces", tt, ct),
-                       ("examples", te, ce), ("examples + tree", tl, cl)):
+    for name, t, c in (("read world", tr, cr), ("ground + solve", ts, cs),
+                       ("walk traces, examples", te, ce), ("tree + policy text", tl, cl)):
         print(f"{name:>22} {t:>8.2f} {c:>8.2f} {c / cr:>7.2f}")
 
 

@@ -476,9 +476,11 @@ leaf_option(Data, Pairs, Path, a(Action, Pre), s(Hits, Alts)) :-
     varnumbers(k('$VAR'(0), Path, Action, Pre), k(K, P1, A1, Pre1)),
     append(P1, Pre1, Lits),
     tilde_stored_conj(Data, K, Lits, Body),
+    % once/1: a choice point left by the count would postpone the erase to the
+    % end of the bridge call, and the next option's count would see this clause too
     setup_call_cleanup(
         assertz(Data:('$tilde_a'(K, A1) :- Body), Ref),
-        foldl(leaf_example(Data), Pairs, 0-0, Hits-Alts),
+        once(foldl(leaf_example(Data), Pairs, 0-0, Hits-Alts)),
         erase(Ref)).
 
 leaf_example(Data, Id-_, H0-A0, H-A) :-

@@ -2,6 +2,8 @@
           [ tilde_new_data/2,           % +Data, +Classes
             tilde_classes/2,            % +Data, -Classes
             tilde_add_examples/3,       % +Data, +Examples, -Ids
+            tilde_add_examples_text/3,  % +Data, +Text, -Count
+            tilde_order_classes/2,      % +Data, +Classes
             tilde_store_examples/3,     % +Data, +Examples, -Ids
             tilde_store_shared_fact/2,  % +Data, +Fact
             tilde_wipe_examples/1,      % +Data
@@ -115,6 +117,43 @@ tilde_add_examples(Data, Examples, Ids) :-
            ;   classes(Data, Cs), domain_error(class_in(Cs), C)
            )),
     tilde_store_examples(Data, Exs, Ids).
+
+%!  tilde_add_examples_text(+Data, +Text:string, -Count:integer) is det.
+%
+%   As tilde_add_examples/3 for the examples written as the text of one
+%   Prolog list (relnav writes it from ground terms with its term writer, so
+%   the text is parsed once and never crosses the bridge as a term); Count
+%   is the number of examples added.  Syntax errors are raised as by
+%   term_string/2.
+
+tilde_add_examples_text(Data, Text, Count) :-
+    must_be(string, Text),
+    term_string(Examples, Text),
+    must_be(list, Examples),
+    tilde_add_examples(Data, Examples, Ids),
+    length(Ids, Count).
+
+%!  tilde_order_classes(+Data, +Classes:list) is det.
+%
+%   Make Classes the class labels of Data, in this order, from now on fixed
+%   (as given to tilde_new_data/2): the class index of every example is
+%   renumbered, its label unchanged.  A label of a stored example that is
+%   not in Classes is a domain error.
+
+tilde_order_classes(Data, Classes) :-
+    must_be(list(atomic), Classes),
+    classes(Data, Old),
+    forall(( example(Data, _, CI, _), CI > 0, nth1(CI, Old, C) ),
+           (   memberchk(C, Classes) -> true ; domain_error(class_in(Classes), C) )),
+    findall(CI-NI, ( nth1(CI, Old, C), nth1(NI, Classes, C) ), Map),
+    findall(example(Data, Id, NI, Name),
+            ( retract(example(Data, Id, CI, Name)),
+              (   CI =:= 0 -> NI = 0 ; memberchk(CI-NI, Map) ) ),
+            Rows),
+    maplist(assertz, Rows),
+    retractall(classes(Data, _)),
+    retractall(open_classes(Data)),
+    assertz(classes(Data, Classes)).
 
 %!  tilde_store_examples(+Data, +Examples, -Ids) is det.
 %

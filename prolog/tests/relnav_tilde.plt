@@ -125,6 +125,35 @@ test(open_classes_in_order_of_first_appearance) :-
     tilde_examples(D, Rows),
     assertion(Rows == [ex(1, 1, 1), ex(2, 2, 2), ex(3, 1, 3)]).
 
+test(examples_as_text_in_batches) :-
+    D = plt_text,
+    tilde_new_data(D, []),
+    tilde_add_examples_text(D, "[e([p(1), q('A b')], b, n1), e([p(2)], a, n2)]", N1),
+    tilde_add_examples_text(D, "[e([], b, n3)]", N2),
+    assertion(N1-N2 == 2-1),
+    tilde_examples(D, Rows),
+    assertion(Rows == [ex(1, 1, n1), ex(2, 2, n2), ex(3, 1, n3)]),
+    tilde_example_facts(D, [1], [Fs]),
+    assertion(Fs == [p(1), q('A b')]).
+
+test(order_classes_renumbers) :-
+    D = plt_order,
+    tilde_new_data(D, []),
+    tilde_add_examples(D, [e([p(1)], b), e([p(2)], a), e([], b)], _),
+    tilde_order_classes(D, [c, a, b]),
+    tilde_classes(D, Cs),
+    assertion(Cs == [c, a, b]),
+    tilde_examples(D, Rows),
+    assertion(Rows == [ex(1, 3, 1), ex(2, 2, 2), ex(3, 3, 3)]),
+    catch(tilde_add_examples(D, [e([], z)], _), E, true),
+    assertion(E = error(domain_error(class_in([c, a, b]), z), _)).
+
+test(order_classes_needs_every_label, error(domain_error(class_in([a]), b))) :-
+    D = plt_order2,
+    tilde_new_data(D, []),
+    tilde_add_examples(D, [e([], b), e([], a)], _),
+    tilde_order_classes(D, [a]).
+
 test(fixed_classes_reject_others, error(domain_error(class_in([a]), z))) :-
     tilde_new_data(plt_fixed, [a]),
     tilde_add_examples(plt_fixed, [e([], z)], _).

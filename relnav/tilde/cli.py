@@ -140,73 +140,21 @@ def _int(text: str, what: str) -> int:
     return k
 
 
-def _looks_like_sketches(path) -> bool:
-    """True when the file starts like a sketch file: a ``world:`` header line before any fact."""
-    import re
-
-    try:
-        with open(path, "rb") as fh:
-            head = fh.read(4096).decode("utf-8", "replace")
-    except OSError:
-        return False
-    for line in head.splitlines():
-        s = line.strip()
-        if not s or s.startswith(("#", "%")):
-            continue
-        return re.match(r"world\s*:", s) is not None
-    return False
-
-
-def _traces_from_sources(sources: Sequence[str], seed: int):
-    """Traces of every source: a trace file (one with a trace/3 or step/4 fact) is read,
-    a world (built-in name or file) is solved and its optimal traces are taken."""
-    from pathlib import Path
-
-    from relnav import progress
-    from relnav.loading import load_domain, read_world
-    from relnav.mdp.solve import solve_world
-    from relnav.mdp.traces import looks_like_traces, optimal_traces, read_traces
-
-    traces = []
-    for src in progress.track(sources, desc="traces", unit="source"):
-        if hasattr(src, "labels"):          # a World (the default training mix)
-            traces += optimal_traces(src, solve_world(src), seed=seed)
-            continue
-        p = Path(src)
-        if p.is_file() and looks_like_traces(p):
-            traces += read_traces(p, actions=load_domain().action_arity)
-            continue
-        if not p.exists() and (p.suffix or len(p.parts) > 1):
-            raise InputError("file does not exist", path=src)
-        if p.is_file() and _looks_like_sketches(p):
-            raise InputError("a sketch file (relnav sketch), not a world or trace file: turn its "
-                             "paths into a trace file first (docs/formats.md, sketch files)", path=src)
-        world = read_world(src)
-        got = optimal_traces(world, solve_world(world), seed=seed)
-        if not got:
-            raise InputError(f"world {world.name} gives no traces: no place can reach the goal "
-                             f"(a place labelled {world.goal_label})", path=world.source)
-        traces += got
-    return traces
-
-
 def cmd_learn(args) -> int:
-    from ..navigation.treepolicy import learn_policy
-
     from relnav import progress
+    from relnav.policies.learning import learn_from_sources
 
     progress.configure(quiet=args.quiet)
     check_output(args.out)
     if args.sources:
         sources = list(args.sources)
-        traces = _traces_from_sources(sources, args.seed)
+        pol = learn_from_sources(sources, bias=args.bias, seed=args.seed)
     else:
         from ..buildings.families import default_training_worlds
 
         worlds = default_training_worlds(seed=args.seed)
         sources = [w.name for w in worlds]
-        traces = _traces_from_sources(worlds, args.seed)
-    pol = learn_policy(traces=traces, bias=args.bias, seed=args.seed)
+        pol = learn_from_sources(worlds, bias=args.bias, seed=args.seed)
     pol.save(args.out)
     s = pol.learner.summary()
     if args.json:

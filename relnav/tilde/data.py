@@ -14,7 +14,9 @@ the class of each example as a numpy array.  Sources:
   ``.kb`` fact is then an example whose class is the target's first answer
   for it; keys without an answer are skipped, with a note in ``notes``;
 * :meth:`Dataset.from_examples`: :class:`Example` objects (facts as
-  :class:`~relnav.prolog_text.Compound`), one bridge call.
+  :class:`~relnav.prolog_text.Compound`), stored a batch at a time by an
+  :class:`ExampleStore`, which a caller can also fill as examples stream
+  in (one bridge call per batch, an example's facts written once).
 """
 from __future__ import annotations
 
@@ -26,7 +28,7 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 
 from ..errors import InputError
-from ..prolog_text import Compound, Var, functor_args
+from ..prolog_text import Compound, String, Var, atom, functor_args, term
 from .refine import qvar
 from .settings import COMPARISONS, Settings, read_settings
 
@@ -144,38 +146,20 @@ class Dataset:
     def from_examples(cls, examples: Iterable[Example | tuple], settings: Settings,
                       background: Sequence[Any] = (), engine=None,
                       classes: Sequence[str] | None = None) -> "Dataset":
-        """A data set of Python examples; ``background`` are clause terms (Var for variables)."""
-        from relnav.bridge import get_engine
+        """A data set of Python examples; ``background`` are clause terms (Var for variables).
 
-        engine = engine or get_engine()
-        exs = [e if isinstance(e, Example) else Example(tuple(e[0]), str(e[1]),
-                                                        e[2] if len(e) > 2 else None)
-               for e in examples]
-        if not exs:
-            raise InputError("the example set is empty")
-        classes = list(classes or settings.classes or [])
-        if not classes:
-            for e in exs:
-                if e.label not in classes:
-                    classes.append(e.label)
-        for e in exs:
-            if e.label not in classes:
-                raise InputError(f"class {e.label!r} is not in classes/1 {classes}",
-                                 path=settings.path)
-        module = engine.new_module("tilde")
-        engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=classes)
-        rows = [Compound("e", (list(e.facts), e.label) + ((e.name,) if e.name is not None else ()))
-                for e in exs]
-        engine.once("relnav_tilde:tilde_add_examples(D, Es, _Ids)", D=module, Es=rows)
-        background = list(background)
-        if background:
-            engine.once("relnav_tilde:tilde_add_background(D, Cs)", D=module,
-                        Cs=[_to_prolog_vars(c) for c in background])
-        ds = cls._finish(module, settings, engine, "examples",
-                         [("clauses", background)] if background else [], classes=classes)
-        ds.names = [e.name if e.name is not None else i + 1 for i, e in enumerate(exs)]
-        ds.n_facts = sum(len(e.facts) for e in exs)
-        return ds
+        The examples are stored through an :class:`ExampleStore` as they are
+        iterated (each example's name defaults to its number, from 1); the
+        classes are ``classes``, else ``settings.classes``, else the labels in
+        order of first appearance.
+        """
+        with ExampleStore(settings, classes=classes, engine=engine) as store:
+            for e in examples:
+                if isinstance(e, Example):
+                    store.add(e.facts, e.label, e.name)
+                else:
+                    store.add(tuple(e[0]), str(e[1]), e[2] if len(e) > 2 else None)
+            return store.dataset(background)
 
     @classmethod
     def _finish(cls, module, settings, engine, layout, background, classes=None) -> "Dataset":
@@ -320,6 +304,136 @@ class Dataset:
         """Forget the data (the module's facts and node sets)."""
         self.free_nodes()
         self.engine.once("relnav_tilde:tilde_drop(D)", D=self.module)
+
+
+class ExampleStore:
+    """Examples stored into a new data module a batch at a time, as they arrive.
+
+    The learner's example store: :meth:`add` writes an example's facts as
+    Prolog text once (:func:`~relnav.prolog_text.term`) and stores the
+    pending text with one bridge call per ``batch_chars`` characters (the
+    text is parsed once, in Prolog; no bridge term is larger than a batch),
+    so memory on the Python side stays at one batch plus, with
+    ``distinct=True``, the texts of the examples stored.  :meth:`dataset`
+    turns the store into a :class:`Dataset` (numbered 1..N in the order
+    added).
+
+    ``classes`` (else ``settings.classes``) fixes the class labels: a label
+    outside them is an :class:`InputError` naming the settings file.
+    Without them the labels are those of the examples in order of first
+    appearance, until :meth:`dataset` gets an order.
+
+    With ``distinct=True`` an example whose ``group`` (for traces: the
+    world), facts, label and name were all added before is skipped.  Used
+    as a context manager, the store drops its data module when the block
+    raises; otherwise the data module belongs to the :class:`Dataset`.
+    """
+
+    def __init__(self, settings: Settings, *, classes: Sequence[str] | None = None, engine=None,
+                 distinct: bool = False, batch_chars: int = 1 << 21):
+        from relnav.bridge import get_engine
+
+        self.settings = settings
+        self.engine = engine or get_engine()
+        self.classes = list(classes or settings.classes or [])
+        self._fixed = bool(self.classes)
+        self.distinct = distinct
+        self.batch_chars = int(batch_chars)
+        #: examples stored or pending, and their facts
+        self.n = 0
+        self.n_facts = 0
+        self.module = self.engine.new_module("tilde")
+        self.engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=self.module, Cs=self.classes)
+        self._seen: dict = {}
+        self._buf: list[str] = []
+        self._chars = 0
+        self._done = False
+
+    def __enter__(self) -> "ExampleStore":
+        return self
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        if exc_type is not None and not self._done:
+            self.close()
+
+    def __len__(self) -> int:
+        return self.n
+
+    def add(self, facts: Sequence[Any], label: str, name: Any = None, group: Any = None) -> bool:
+        """Add one example: ground ``facts``, class ``label``, ``name`` (default: its number).
+
+        Returns ``False`` when ``distinct`` and the example was added before (it is skipped).
+        """
+        if self._done:
+            raise RuntimeError("the examples of this store are already a data set")
+        if not isinstance(label, str):
+            raise InputError(f"a class label is an atom (a str), not {label!r}", path=self.settings.path)
+        text = term(list(facts))
+        ntext = term(name) if name is not None else None
+        if self.distinct:
+            seen = self._seen.setdefault(group, set())
+            key = (text, label, ntext)
+            if key in seen:
+                return False
+            seen.add(key)
+        if label not in self.classes:
+            if self._fixed:
+                raise InputError(f"class {label!r} is not in classes/1 {self.classes}",
+                                 path=self.settings.path)
+            self.classes.append(label)
+        self.n += 1
+        self.n_facts += len(facts)
+        row = f"e({text}, {atom(label)}, {ntext if ntext is not None else self.n})"
+        self._buf.append(row)
+        self._chars += len(row)
+        if self._chars >= self.batch_chars:
+            self.flush()
+        return True
+
+    def flush(self) -> None:
+        """Store the pending examples (one bridge call)."""
+        if self._buf:
+            text = "[" + ",\n".join(self._buf) + "]"
+            self._buf, self._chars = [], 0
+            self.engine.once("relnav_tilde:tilde_add_examples_text(D, T, _N)", D=self.module,
+                             T=String(text))
+
+    def dataset(self, background: Sequence[Any] = (), classes: Sequence[str] | None = None) -> Dataset:
+        """The examples as a :class:`Dataset`; ``background`` are clause terms (Var for variables).
+
+        ``classes`` orders the class labels (it must contain every label added;
+        default: as they are).
+        """
+        self.flush()
+        if not self.n:
+            self.close()
+            raise InputError("the example set is empty")
+        engine, module = self.engine, self.module
+        if classes is not None and list(classes) != self.classes:
+            missing = [c for c in self.classes if c not in classes]
+            if missing:
+                self.close()
+                raise InputError(f"class {missing[0]!r} is not in classes/1 {list(classes)}",
+                                 path=self.settings.path)
+            self.classes = list(classes)
+            engine.once("relnav_tilde:tilde_order_classes(D, Cs)", D=module, Cs=self.classes)
+        background = list(background)
+        if background:
+            engine.once("relnav_tilde:tilde_add_background(D, Cs)", D=module,
+                        Cs=[_to_prolog_vars(c) for c in background])
+        ds = Dataset._finish(module, self.settings, engine, "examples",
+                             [("clauses", background)] if background else [], classes=self.classes)
+        ds.n_facts = self.n_facts
+        self._done = True
+        self._seen = {}
+        return ds
+
+    def close(self) -> None:
+        """Forget the examples (drop the data module), unless they became a data set."""
+        if not self._done:
+            self._done = True
+            self._buf, self._seen = [], {}
+            self.engine.once("relnav_tilde:tilde_drop(D)", D=self.module)
 
 
 def _as_vars(t: Any, conv: dict) -> Any:

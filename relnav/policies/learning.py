@@ -1,0 +1,250 @@
+"""Learning a navigation policy from worlds and trace files, in memory bounded by the building.
+
+``relnav learn`` learns from the *distinct* (local interpretation, ground
+action) examples of its sources' traces (:func:`relnav.navigation.treepolicy.
+trace_examples`), and a building has few of them: at most one per (state,
+optimal action).  Its traces are many more (up to ``max_per_start`` per
+start, each as long as the way out).  So the traces are never kept:
+
+* a world's optimal traces are walked start by start, exactly as
+  :func:`relnav.mdp.traces.optimal_traces` walks them (same starts, same
+  depth-first order drawn from ``seed``), and each (state, action) met for
+  the first time becomes an example at once: its interpretation is built
+  once and written into the learner's example store
+  (:class:`~relnav.tilde.data.ExampleStore`), which sends it to Prolog a
+  batch at a time; the world and its solution are freed before the next
+  source is read;
+* a trace file is read (:func:`relnav.mdp.traces.read_traces`: the file's
+  checks and errors) and its steps go into the store the same way.
+
+The examples, their order and so the learned policy are those of
+``learn_policy(traces=...)`` on the same traces: byte-identical policy files
+for the same sources and seed.
+"""
+from __future__ import annotations
+
+import gc
+import re
+from pathlib import Path
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+from .. import progress
+from ..errors import InputError
+
+#: Traces kept per start when none is given (``relnav traces --max-per-start``'s default).
+MAX_PER_START = 16
+
+
+def _first_steps(start: int, limit: int, rng, absorbing, optimal, successor, n_states: int,
+                 emit) -> int:
+    """Walk the optimal paths from ``start`` as :func:`relnav.mdp.traces._optimal_paths` does
+    (depth first, up to ``limit`` paths, each state's branches in an order drawn from
+    ``rng``, the same draws); call ``emit((s, a))`` for every step of the paths in order,
+    except steps of a prefix some earlier path of this start already had (they were
+    emitted then).  Returns the number of paths.
+
+    The paths share their prefixes as a tree of nodes ``[s, a, parent, emitted]``, so
+    no path is copied; a state with one optimal action draws nothing (a permutation of
+    one element consumes no random numbers), so it is not asked for one.
+    """
+    out = 0
+    stack: list = [(start, None, 0)]
+    pop, push = stack.pop, stack.append
+    while stack and out < limit:
+        s, node, depth = pop()
+        if absorbing[s]:
+            out += 1
+            new = []
+            while node is not None and not node[3]:
+                node[3] = True
+                new.append(node)
+                node = node[2]
+            for n in reversed(new):
+                emit((n[0], n[1]))
+            continue
+        acts = optimal[s]
+        if not acts or depth > n_states:
+            continue
+        if len(acts) == 1:
+            nxt = successor((s, acts[0]))
+            if nxt is not None:
+                push((nxt, [s, acts[0], node, False], depth + 1))
+            continue
+        order = rng.permutation(len(acts))
+        for i in order[::-1]:
+            a = acts[int(i)]
+            nxt = successor((s, a))
+            if nxt is not None:
+                push((nxt, [s, a, node, False], depth + 1))
+    return out
+
+
+class _Memo(dict):
+    """``fn(key)``, computed once per key (the walk asks for the same states start after start)."""
+
+    def __init__(self, fn):
+        super().__init__()
+        self._fn = fn
+
+    def __missing__(self, key):
+        v = self[key] = self._fn(key)
+        return v
+
+
+#: Steps whose actions are parsed (one bridge call) and whose examples are stored together.
+_BATCH = 4096
+
+
+def add_optimal_examples(store, world, solution, *, max_per_start: int = MAX_PER_START,
+                         seed: int = 0, engine=None) -> int:
+    """Add the distinct examples of ``world``'s optimal traces to ``store``; the number of traces.
+
+    The traces are those of :func:`relnav.mdp.traces.optimal_traces` with the
+    same arguments, walked in the same order (:func:`_first_steps`) and never
+    kept: each (state, action) met for the first time becomes the example
+    (its local interpretation, the action's name, the ground action), in the
+    world's group of ``store`` (an :class:`~relnav.tilde.data.ExampleStore`
+    with ``distinct=True``).  Only the ground actions of examples are parsed
+    from the MDP's text, a batch at a time.
+    """
+    from relnav.bridge import get_engine
+    from relnav.mdp.traces import local_interpretation
+    from relnav.prolog_text import String
+
+    if max_per_start < 1:
+        raise InputError("max_per_start must be at least 1")
+    engine = engine or get_engine()
+    mdp = solution.mdp
+    sid = mdp.state_of_place()
+    unreachable = set(solution.unreachable)
+    absorbing = np.asarray(mdp.absorbing, dtype=bool).tolist()
+    starts = [p for p in world.places
+              if p in sid and not absorbing[sid[p]] and sid[p] not in unreachable]
+    opt, succ = solution.optimal, solution.successors
+    optimal = _Memo(lambda s: list(opt[s]))
+    successor = _Memo(succ.get).__getitem__
+    rng = np.random.default_rng(seed)
+    made: set[tuple[int, int]] = set()
+    pending: list[tuple[int, int]] = []
+    place, name, texts = mdp.place, world.name, mdp.actions
+
+    def store_pending():
+        acts = engine.value("maplist(term_string, Ts, Ss)", "Ts",
+                            Ss=[String(texts[a]) for _, a in pending])
+        for (s, _), act in zip(pending, acts):
+            store.add(local_interpretation(world, place[s]), act.name, act, group=name)
+        pending.clear()
+
+    def emit(sa):
+        if sa not in made:
+            made.add(sa)
+            pending.append(sa)
+            if len(pending) >= _BATCH:
+                store_pending()
+
+    n_traces = 0
+    for start in progress.track(starts, desc="traces", unit="start"):
+        n_traces += _first_steps(sid[start], max_per_start, rng, absorbing, optimal, successor,
+                                 mdp.n_states, emit)
+    if pending:
+        store_pending()
+    return n_traces
+
+
+def add_trace_examples(store, traces: Iterable) -> int:
+    """Add the distinct examples of ``traces`` (each step: its facts, its action's name and
+    the action, in the trace's world's group) to ``store``; the number of traces."""
+    n = 0
+    for tr in traces:
+        n += 1
+        group = getattr(tr, "world", None)
+        for st in tr.steps:
+            store.add(st.facts, st.action.name, st.action, group=group)
+    return n
+
+
+def _looks_like_sketches(path: Path) -> bool:
+    """True when the first non-comment line of the file starts ``world:`` (a sketch file)."""
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(4096).decode("utf-8", "replace")
+    except OSError:
+        return False
+    for line in head.splitlines():
+        s = line.strip()
+        if not s or s.startswith(("#", "%")):
+            continue
+        return re.match(r"world\s*:", s) is not None
+    return False
+
+
+def add_source_examples(store, source: Any, *, seed: int = 0, max_per_start: int = MAX_PER_START,
+                        domain=None, engine=None) -> None:
+    """Add the examples of one source: a :class:`~relnav.world.World`, a trace file (one
+    with a ``trace/3`` or ``step/4`` fact), or a world (built-in name or file), whose
+    optimal traces are walked.  A world from which no place reaches the goal is an error."""
+    from relnav.loading import load_domain, read_world
+    from relnav.mdp.solve import solve_world
+    from relnav.mdp.traces import looks_like_traces, read_traces
+
+    if hasattr(source, "labels"):
+        world = source
+    else:
+        p = Path(source)
+        if p.is_file() and looks_like_traces(p):
+            domain = domain or load_domain(engine=engine)
+            traces = read_traces(p, engine, actions=domain.action_arity)
+            add_trace_examples(store, traces)
+            return
+        if not p.exists() and (p.suffix or len(p.parts) > 1):
+            raise InputError("file does not exist", path=str(source))
+        if p.is_file() and _looks_like_sketches(p):
+            raise InputError("a sketch file (relnav sketch), not a world or trace file: turn its "
+                             "paths into a trace file first (docs/formats.md, sketch files)",
+                             path=str(source))
+        world = read_world(source, engine)
+    solution = solve_world(world, engine=engine)
+    n = add_optimal_examples(store, world, solution, max_per_start=max_per_start, seed=seed,
+                             engine=engine)
+    if not n:
+        raise InputError(f"world {world.name} gives no traces: no place can reach the goal "
+                         f"(a place labelled {world.goal_label})", path=world.source)
+
+
+def learn_from_sources(sources: Sequence[Any], *, bias=None, seed: int = 0,
+                       max_per_start: int = MAX_PER_START, domain=None, engine=None, **params):
+    """A :class:`~relnav.navigation.treepolicy.TreePolicy` learned from ``sources`` (see
+    :func:`add_source_examples`), one source at a time, each freed before the next.
+
+    The same policy as ``learn_policy(traces=...)`` on the traces of the same
+    sources (``seed`` and ``max_per_start`` as for
+    :func:`relnav.mdp.traces.optimal_traces`); ``bias`` defaults to the bundled
+    ``navigation.s``, ``params`` go to the learner.
+    """
+    from relnav.bridge import get_engine
+    from relnav.loading import load_domain
+    from relnav.navigation.treepolicy import (NAVIGATION_BIAS, PolicyLearner, TreePolicy,
+                                              _bg_clauses, policy_text)
+    from relnav.tilde.data import ExampleStore
+    from relnav.tilde.settings import Settings, read_settings
+
+    engine = engine or get_engine()
+    settings = bias if isinstance(bias, Settings) else read_settings(bias or NAVIGATION_BIAS, engine)
+    domain = domain or load_domain(engine=engine)
+    with ExampleStore(settings, engine=engine, distinct=True) as store:
+        for src in progress.track(list(sources), desc="sources", unit="source"):
+            add_source_examples(store, src, seed=seed, max_per_start=max_per_start, domain=domain,
+                                engine=engine)
+            gc.collect()            # the source's world, solution and traces, before the next
+        if not len(store):
+            raise InputError("no examples: the traces are empty")
+        # the classes: the domain's actions in its order, then any other label, sorted
+        # (as learn_policy orders them)
+        labels = set(store.classes)
+        order = [a for a in domain.actions if a in labels]
+        order += sorted(labels - set(order))
+        ds = store.dataset(_bg_clauses(domain, engine), classes=settings.classes or order)
+    learner = PolicyLearner(domain=domain, **params).fit(ds)
+    return TreePolicy.from_text(policy_text(learner), learner=learner, engine=engine)
