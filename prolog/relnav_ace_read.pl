@@ -1,6 +1,7 @@
 :- module(relnav_ace_read,
           [ tilde_read_settings/2,      % +File, -Terms
             tilde_load_kb/4,            % +File, +Data, +Target, -Info
+            tilde_load_kb/5,            % +File, +Data, +Target, +Settings, -Info
             tilde_load_bg/2,            % +File, +Data
             tilde_resolve_targets/2     % +Data, -Info
           ]).
@@ -59,7 +60,44 @@ tilde_read_settings(File, Terms) :-
 %   target facts the examples' classes stay open until
 %   tilde_resolve_targets/2.
 
-tilde_load_kb(File, Data, Target, info(Layout, N, NF)) :-
+tilde_load_kb(File, Data, Target, Info) :-
+    tilde_load_kb(File, Data, Target, none, Info).
+
+%!  tilde_load_kb(+File, +Data, +Target, +Settings, -Info) is det.
+%
+%   As tilde_load_kb/4.  Settings is `none` or `settings(Path, ClassesLine)`,
+%   the settings file the classes and the target came from and the line of
+%   its classes/1 (0 if it has none): an error raised because the knowledge
+%   base disagrees with them names that file too, appending to the message
+%   "; classes/1 is at Path:ClassesLine" (a class outside classes/1, when
+%   the settings have one) or "; the settings are Path" (a missing class or
+%   target declaration).
+
+tilde_load_kb(File, Data, Target, Settings, Info) :-
+    catch(load_kb(File, Data, Target, Info),
+          relnav_ace_settings(About, Error),
+          settings_context(Settings, About, Error)).
+
+%   settings_error(+About, +File, +Line, +Fmt-Args, +Term): throw data_error/4's
+%   error, marked as one about the settings' classes/1 (About = classes) or
+%   their declarations (About = settings), for tilde_load_kb/5 to complete.
+settings_error(About, File, Line, FA, Term) :-
+    catch(data_error(File, Line, FA, Term), E, throw(relnav_ace_settings(About, E))).
+
+settings_throw(About, Error) :-
+    throw(relnav_ace_settings(About, Error)).
+
+settings_context(Settings, About, relnav_error(Kind, File, Line, Msg0, Term)) :-
+    (   Settings = settings(S, CL)
+    ->  (   About == classes, integer(CL), CL > 0
+        ->  format(string(Msg), "~w; classes/1 is at ~w:~w", [Msg0, S, CL])
+        ;   format(string(Msg), "~w; the settings are ~w", [Msg0, S])
+        )
+    ;   Msg = Msg0
+    ),
+    throw(relnav_error(Kind, File, Line, Msg, Term)).
+
+load_kb(File, Data, Target, info(Layout, N, NF)) :-
     read_data_file(File, [facts_only(true)], Terms0),
     maplist(unbind, Terms0, Terms),
     (   Terms == []
@@ -72,7 +110,7 @@ tilde_load_kb(File, Data, Target, info(Layout, N, NF)) :-
         tilde_classes(Data, Cs),
         (   Cs == [], Target == none
         ->  Terms = [t(_, L1, X1)|_],
-            throw(relnav_error(input, File, L1, "models layout: the settings declare neither classes/1 (the class is a bare atom of it in each model) nor a predict/1 target", X1))
+            settings_throw(settings, relnav_error(input, File, L1, "models layout: the settings declare neither classes/1 (the class is a bare atom of it in each model) nor a predict/1 target", X1))
         ;   true
         ),
         models(Terms, File, Data, Target, none, Exs, Outside)
@@ -126,7 +164,7 @@ models([t(T, Line, Text)|Ts], File, Data, Target, Open, Exs, Out) :-
             ;   data_error(File, Line, "end(model(~q)) closes model ~q"-[K, K0], T)
             ),
             (   Class == none
-            ->  data_error(File, L0, "model ~q has no class (a bare atom of classes/1)"-[K], begin(model(K)))
+            ->  settings_error(settings, File, L0, "model ~q has no class (a bare atom of classes/1)"-[K], begin(model(K)))
             ;   true
             ),
             reverse(Fs, Facts),
@@ -152,7 +190,7 @@ model_fact(T, Line, _, File, Data, Target, Fs, Class0, Fs1, Class) :-
         )
     ;   Target \== none
     ->  Fs1 = [T|Fs], Class = Class0           % a propositional fact
-    ;   data_error(File, Line, "class ~q is not in classes/1 ~q"-[T, Cs], T)
+    ;   settings_error(classes, File, Line, "class ~q is not in classes/1 ~q"-[T, Cs], T)
     ).
 model_fact(T, Line, _, File, Data, target(N, A, _, CP), Fs, Class0, Fs, Class) :-
     functor(T, N, A), !,
@@ -167,14 +205,14 @@ check_class(Data, File, Line, C, T) :-
     (   tilde_class_index(Data, C, _)
     ->  true
     ;   tilde_classes(Data, Cs),
-        data_error(File, Line, "class ~q is not in classes/1 ~q"-[C, Cs], T)
+        settings_error(classes, File, Line, "class ~q is not in classes/1 ~q"-[C, Cs], T)
     ).
 
 keys_examples(Terms, File, Data, Target, Exs) :-
     (   Target = target(N, A, KP, CP)
     ->  true
     ;   Terms = [t(_, L1, X1)|_],
-        throw(relnav_error(input, File, L1, "the knowledge base contains no examples: no begin(model(_)) in it, and the settings declare no predict/1 target for the key layout", X1))
+        settings_throw(settings, relnav_error(input, File, L1, "the knowledge base contains no examples: no begin(model(_)) in it, and the settings declare no predict/1 target for the key layout", X1))
     ),
     findall(K-(C-Line), ( member(t(T, Line, _), Terms), functor(T, N, A),
                           arg(KP, T, K), arg(CP, T, C) ), Targets),

@@ -69,6 +69,20 @@ test(unterminated, throws(relnav_error(input, _, 1, _, _))) :-
     format(S, "begin(model(1)).~na.~n", []), close(S),
     tilde_load_kb(F, plt_bad, none, _).
 
+test(kb_errors_name_the_settings) :-
+    tmp_file_stream(text, F, S),
+    format(S, "begin(model(1)).~nz.~nend(model(1)).~n", []), close(S),
+    tilde_new_data(plt_ctx, [a]),
+    catch(tilde_load_kb(F, plt_ctx, none, _), E0, true),
+    assertion(E0 = relnav_error(input, F, 2, "class z is not in classes/1 [a]", _)),
+    tilde_new_data(plt_ctx, [a]),
+    catch(tilde_load_kb(F, plt_ctx, none, settings('x.s', 4), _), E1, true),
+    assertion(E1 = relnav_error(input, F, 2, "class z is not in classes/1 [a]; classes/1 is at x.s:4", _)),
+    tilde_new_data(plt_ctx, []),
+    catch(tilde_load_kb(F, plt_ctx, none, settings('x.s', 0), _), E2, true),
+    E2 = relnav_error(input, F, 1, Msg, _),
+    assertion(sub_string(Msg, _, _, 0, "nor a predict/1 target; the settings are x.s")).
+
 test(clause_text) :-
     tilde_clause_texts([(p('$VAR'('X'), '$VAR'('Y')) :- q('$VAR'('X')))], [T]),
     assertion(T == "p(X, _) :- q(X).").

@@ -105,18 +105,11 @@ class Dataset:
         engine.once("relnav_tilde:tilde_new_data(D, Cs)", D=module, Cs=list(settings.classes or []))
         t = settings.target
         target = Compound("target", (t.name, t.arity, t.key_pos, t.class_pos)) if t else "none"
-        try:
-            info = engine.value("relnav_tilde:tilde_load_kb(F, D, T, I)", "I", F=str(kb), D=module,
-                                T=target)
-        except InputError as exc:
-            # a knowledge base that disagrees with the settings: name the settings file too
-            if settings.path and ("classes/1" in exc.message or "predict/1" in exc.message):
-                where = (f"classes/1 is at {settings.path}:{settings.classes_line}"
-                         if settings.classes_line and "is not in classes/1" in exc.message
-                         else f"the settings are {settings.path}")
-                raise type(exc)(f"{exc.message}; {where}", path=exc.path, line=exc.line,
-                                term=exc.term) from None
-            raise
+        # a knowledge base that disagrees with the settings names the settings file too
+        where = (Compound("settings", (str(settings.path), int(settings.classes_line or 0)))
+                 if settings.path else "none")
+        info = engine.value("relnav_tilde:tilde_load_kb(F, D, T, S, I)", "I", F=str(kb), D=module,
+                            T=target, S=where)
         layout = info.args[0]
         n_facts = int(info.args[2])
         background = []
