@@ -15,6 +15,8 @@ not a rectangle (an L-shaped corridor, a hall around a room) with
 """
 from __future__ import annotations
 
+import math
+
 from ..world import World
 
 Rect = tuple[float, float, float, float]
@@ -195,13 +197,44 @@ def snap_map(values, snap: float) -> dict[float, float]:
     return out
 
 
-def best_pair(parts_a: list[Rect], parts_b: list[Rect]) -> tuple[int, int] | None:
-    """The indices of the pieces of two split places that share the longest wall, or
-    None when no piece of one touches a piece of the other."""
-    best, key = None, 0.0
+def joining_pieces(parts_a: list[Rect], parts_b: list[Rect], door=None, *, near: float = 1.0,
+                   tol: float = 1e-9) -> tuple[int, int]:
+    """The indices ``(i, j)`` of the pieces of two places that a link between them joins.
+
+    An importer tiles an outline that is not a rectangle into pieces, largest first
+    (:func:`rect_partition`); a door or an opening between two such places joins one
+    piece of each:
+
+    * ``door=None`` (an opening, or a link whose position is unknown): the pieces that
+      share the longest wall (lengths within ``tol`` count as equal); ``(0, 0)`` when no
+      piece of one touches a piece of the other;
+    * ``door=(x, y)``: the touching pieces whose distances from the door add up to at most
+      ``near`` metres, the nearest such pair; when no touching pair is that near, the
+      nearest pair of pieces.
+
+    Ties go to the smallest ``i + j``, then the smallest ``i``: the larger pieces, the
+    bodies of the two places rather than their side tiles.
+    """
+    if door is None:
+        lengths = [(shared_length(ra, rb), i, j)
+                   for i, ra in enumerate(parts_a) for j, rb in enumerate(parts_b)]
+        top = max((length for length, _, _ in lengths), default=0.0)
+        if top <= 0.0:
+            return (0, 0)
+        _, i, j = min((i + j, i, j) for length, i, j in lengths if length >= top - tol)
+        return (i, j)
+    best = None
     for i, ra in enumerate(parts_a):
         for j, rb in enumerate(parts_b):
-            length = shared_length(ra, rb)
-            if length > key + 1e-9:
-                best, key = (i, j), length
-    return best
+            d = rect_distance(door, ra) + rect_distance(door, rb)
+            k = (not (touch(ra, rb) and d <= near), d, i + j, i, j)
+            if best is None or k < best:
+                best = k
+    return (best[3], best[4]) if best is not None else (0, 0)
+
+
+def rect_distance(pt, r: Rect) -> float:
+    """The distance from point ``pt`` to rectangle ``r`` (0 inside it)."""
+    dx = max(r[0] - pt[0], 0.0, pt[0] - r[2])
+    dy = max(r[1] - pt[1], 0.0, pt[1] - r[3])
+    return math.hypot(dx, dy)

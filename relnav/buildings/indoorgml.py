@@ -111,7 +111,7 @@ from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, WarningCollector
 from . import xmlsafe
-from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, best_pair, overlap, rect_partition,
+from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, joining_pieces, overlap, rect_partition,
                        snap_map, touch)
 from .graphio import goal_ids, mark_goals, merge_places, stacked_groups
 
@@ -825,7 +825,7 @@ def _split_cells(g, labels, floors, coords, rects, plans, tolerance, warn) -> No
     for a, b in list(g.edges):
         if a in split or b in split:
             pa, pb = parts.get(a), parts.get(b)
-            ij = best_pair(pa, pb) if pa and pb else None
+            ij = joining_pieces(pa, pb) if pa and pb else None
             na = names[a][ij[0]] if ij and a in names else a
             nb = names[b][ij[1]] if ij and b in names else b
             if (na, nb) != (a, b):

@@ -123,8 +123,9 @@ from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, BuildingImportWarning, WarningCollector
 from . import xmlsafe
-from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, inside_ring, overlap,
-                       rect_partition, rects_connected, shared_length, snap_map, touch)
+from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, inside_ring,
+                       joining_pieces, overlap, rect_distance, rect_partition, rects_connected,
+                       snap_map, touch)
 from .graphio import goal_ids, merge_places, stacked_groups, world_from_nx
 from .indoorgml import LabelMatcher, label_mapping
 
@@ -1009,7 +1010,7 @@ def _place_elevators(elevators: dict[int, _Elevator], outlines, g, has_levels, w
         host = outlines[e.sides[lv0][0]]
         cabin = None
         if host.parts:
-            k = min(range(len(host.parts)), key=lambda k: (_rect_dist(e.pt, host.parts[k]), k))
+            k = min(range(len(host.parts)), key=lambda k: (rect_distance(e.pt, host.parts[k]), k))
             cands = _cabins(e.pt, host.parts[k])
             free = [c for c in cands
                     if not any(overlap(c, r) and fl & levels for r, fl in taken)]
@@ -1031,7 +1032,7 @@ def _place_elevators(elevators: dict[int, _Elevator], outlines, g, has_levels, w
                     g.add_edge(e.place, o.names[0])
                     continue
                 k = min(range(len(o.parts)),
-                        key=lambda k: (not touch(cabin, o.parts[k]), _rect_dist(e.pt, o.parts[k]), k))
+                        key=lambda k: (not touch(cabin, o.parts[k]), rect_distance(e.pt, o.parts[k]), k))
                 g.add_edge(e.place, o.names[k])
 
 
@@ -1169,26 +1170,10 @@ def _hole_holds_a_place(ring, o: _Outline, near) -> bool:
     return any(q is not o and overlap(hole, q.box, 0.01) and _common_level(o, q) for q in near(hole))
 
 
-def _rect_dist(pt, r) -> float:
-    dx = max(r[0] - pt[0], 0.0, pt[0] - r[2])
-    dy = max(r[1] - pt[1], 0.0, pt[1] - r[3])
-    return math.hypot(dx, dy)
-
-
 def _part_pair(a: _Outline, b: _Outline, pt) -> tuple[str, str]:
-    """The pieces of ``a`` and ``b`` that a door at ``pt`` joins (touching pieces near the
-    door, else the nearest), or for ``pt=None`` (an open link) the pieces sharing the
-    longest wall."""
+    """The pieces of ``a`` and ``b`` that a door at ``pt`` (``None``: an open link) joins
+    (:func:`~relnav.buildings.geometry.joining_pieces`)."""
     if len(a.parts) <= 1 and len(b.parts) <= 1:
         return a.names[0], b.names[0]
-    best, key = (a.names[0], b.names[0]), None
-    for ia, ra in enumerate(a.parts):
-        for ib, rb in enumerate(b.parts):
-            if pt is None:
-                k: tuple = (-shared_length(ra, rb), ia + ib)
-            else:
-                d = _rect_dist(pt, ra) + _rect_dist(pt, rb)
-                k = (not (touch(ra, rb) and d <= 1.0), d, ia + ib)
-            if key is None or k < key:
-                best, key = (a.names[ia], b.names[ib]), k
-    return best
+    i, j = joining_pieces(a.parts, b.parts, pt)
+    return a.names[i], b.names[j]
