@@ -26,6 +26,14 @@ model has an action named ``P``; otherwise they are listed as unchecked.
 *Completeness*: every valid state (and every state reachable from the
 ``init/1`` states) makes some condition true.
 
+*Percepts*.  A belief atom of a condition that is no percept of the world is
+silently false (a misspelt percept is not an error of the file format).  The
+check names each such atom as a warning (:attr:`Report.warnings`, with the
+program file's line), against the model's percepts: the functors of its
+fluents, or of the facts of its states and initial states
+(:func:`model_percepts`).  :class:`PerceptWarnings` does the same once for a run,
+against the names of the world's first percepts.
+
 Explicit models (relational domains, e.g. a building; see
 :func:`relnav.navigation.tr_program.navigation_model`) list their states instead::
 
@@ -44,7 +52,7 @@ from typing import Any
 
 from relnav.errors import InputError, ResourceLimitError
 from relnav.prolog_text import Compound, functor_args, term
-from relnav.tr.program import ProgramSet, check_condition, normalize
+from relnav.tr.program import ProgramSet, called_atoms, check_condition, normalize
 
 MODEL_FACTS = {("fluent", 1), ("constraint", 1), ("init", 1), ("action", 4),
                ("state", 2), ("next", 3)}
@@ -78,6 +86,8 @@ class Report:
     violations: list = field(default_factory=list)
     unchecked: list = field(default_factory=list)
     uncovered: list = field(default_factory=list)   # (mode, state)
+    #: condition atoms that are no percept of the model ("FILE:LINE: ..." texts)
+    warnings: list = field(default_factory=list)
 
     @property
     def regression_ok(self) -> bool:
@@ -147,9 +157,14 @@ def load_model(path: str | os.PathLike, *, engine=None) -> list:
 
 
 def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: Any = None, *,
-                  engine=None) -> Report:
+                  engine=None, percepts: set[tuple[str, int]] | None = None) -> Report:
     """Check the regression property and completeness of program ``root`` (default: the
-    only or first program of the set) against ``model`` (a path or its facts)."""
+    only or first program of the set) against ``model`` (a path or its facts).
+
+    The report warns about condition atoms that are not ``percepts`` (default: the
+    model's, :func:`model_percepts`; for a building's model, say, the navigation
+    domain's, :func:`building_percepts`, so that a label the building lacks is no
+    warning)."""
     eng = engine or _engine()
     if root is None:
         root = next(iter(programs.programs.values())).head
@@ -192,7 +207,109 @@ def check_program(programs: ProgramSet, model: str | os.PathLike | list, root: A
         rep.violations.append(Violation(i, term(act), tuple(term(f) for f in state), reason,
                                         succ, k, lines.get(i)))
     rep.uncovered = [(u.args[0], tuple(term(f) for f in u.args[1])) for u in map(normalize, row["Us"])]
+    what = f"the model {facts.path}" if getattr(facts, "path", None) else "the model"
+    if percepts is None:
+        percepts = model_percepts(facts)
+    else:
+        what = "the navigation domain"
+    rep.warnings = unknown_atoms(programs, percepts, what)
     return rep
+
+
+def model_percepts(facts: list) -> set[tuple[str, int]]:
+    """The percepts a model's states are made of, as (name, arity): the functors of its
+    ``fluent/1`` facts, or of the facts in its ``state/2`` and ``init/1`` lists."""
+    out: set = set()
+    for f in facts:
+        name, args = functor_args(f)
+        items = ([args[0]] if name == "fluent" else args[-1] if name in ("state", "init") else [])
+        for x in items if isinstance(items, list) else ():
+            if isinstance(x, (str, Compound)):
+                n, a = functor_args(x)
+                out.add((n, len(a)))
+    return out
+
+
+def building_percepts() -> set[tuple[str, int]]:
+    """The percepts of the navigation domain (a policy state, see a policy file's header):
+    ``in/1``, ``con/2``, ``floor/2`` and one ``Label/1`` per place label."""
+    from relnav.world import LABELS
+
+    return {("in", 1), ("con", 2), ("floor", 2)} | {(label, 1) for label in LABELS}
+
+
+def percept_names(percepts: Any) -> set[tuple[str, int]] | None:
+    """The belief atoms a tick's percepts (a dict, see
+    :func:`relnav.tr.program.percept_facts`) can give, as (name, arity): ``name/0`` for
+    a boolean, ``val/2`` for a number or a boolean, ``name/1`` for a term.  ``None``
+    for percepts given as facts (their set may change from tick to tick)."""
+    if not isinstance(percepts, dict):
+        return None
+    out: set = set()
+    for k, v in percepts.items():
+        if hasattr(v, "item"):
+            v = v.item()
+        if isinstance(v, bool):
+            out.update({(k, 0), ("val", 2)})
+        elif isinstance(v, (int, float)):
+            out.add(("val", 2))
+        else:
+            out.add((k, 1))
+    return out
+
+
+def unknown_atoms(programs: ProgramSet, percepts: set[tuple[str, int]], what: str) -> list[str]:
+    """One warning per rule (or ``tr_define/2``) and condition atom that is neither
+    defined in the file nor one of ``percepts``: such an atom never holds.  The texts
+    name the program file and line (``what`` names the percepts' source)."""
+    defined = {(functor_args(f.args[0])[0], len(functor_args(f.args[0])[1]))
+               for f in programs.extra if getattr(f, "name", None) == "tr_define"}
+    known = sorted(f"{n}/{a}" for n, a in percepts)
+    shown = ", ".join(known[:12]) + (", ..." if len(known) > 12 else "")
+    path = programs.path or "<program>"
+    out: list[str] = []
+
+    def check(cond, line, where):
+        for n, a in sorted(called_atoms(cond)):
+            if (n, a) not in defined and (n, a) not in percepts:
+                at = f"{path}:{line}" if line else path
+                out.append(f"{at}: {n}/{a} in the condition of {where} is not a percept of {what} "
+                           f"(percepts: {shown or 'none'}) and not defined by tr_define/2, so it "
+                           "never holds")
+
+    for prog in programs.programs.values():
+        for r in prog.rules:
+            check(r.condition, r.line, f"rule {r.index} of {term(prog.head)}")
+    lines = getattr(programs, "define_lines", {})
+    for f in programs.extra:
+        if getattr(f, "name", None) == "tr_define":
+            n, a = functor_args(f.args[0])
+            check(f.args[1], lines.get((n, len(a))), f"the definition of {n}/{len(a)}")
+    return out
+
+
+class PerceptWarnings:
+    """A T-R world (:class:`relnav.tr.interpreter.TRWorld`) that passes ``world`` through
+    and, at its first percepts, calls ``warn(text)`` once for every condition atom of
+    ``programs`` that is not one of them (:func:`unknown_atoms`; percepts given as
+    facts, not as a dict, are not checked)."""
+
+    def __init__(self, world, programs: ProgramSet, warn, what: str = "the world"):
+        self.world, self.programs, self.warn, self.what = world, programs, warn, what
+        self._first = True
+
+    def percepts(self):
+        p = self.world.percepts()
+        if self._first:
+            self._first = False
+            names = percept_names(p)
+            if names is not None:
+                for w in unknown_atoms(self.programs, names, self.what):
+                    self.warn(w)
+        return p
+
+    def execute(self, action) -> bool:
+        return self.world.execute(action)
 
 
 def _no_states(facts: list, eng) -> None:

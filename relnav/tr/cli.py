@@ -6,7 +6,8 @@ also adds ``relnav tr rl`` from :mod:`relnav.rl.cli`).
 * ``relnav tr run PROGRAM [--env botworld|corner] [--seed S]`` -- run the program's first
   (or ``--root``) program from a random start; ``PROGRAM`` is a file or a built-in name
   (whose world is then the default ``--env``); a program whose actions are not the
-  world's is refused before it runs (exit 2); exit 1 when the goal is not reached.
+  world's is refused before it runs (exit 2); exit 1 when the goal is not reached.  A
+  condition atom that is no percept of the world is warned about once, at the first tick.
 * ``relnav tr demos --env botworld|corner --runs N --out DIR`` -- record scripted
   teacher runs as CSV demo files.
 * ``relnav tr learn --demos DIR --generalizer box|classifier|nn --out program.pl``
@@ -14,7 +15,8 @@ also adds ``relnav tr rl`` from :mod:`relnav.rl.cli`).
 * ``relnav tr check PROGRAM --model MODEL`` -- regression property and completeness
   (``MODEL`` a model file, a built-in model name such as ``botworld``, or a building --
   world name or file -- whose explicit model is built from its places); exit 1 when a
-  check fails.
+  check fails.  Condition atoms that are no percept of the model (a misspelt percept is
+  silently false) are warned about on stderr, with the file and line.
 * ``relnav tr convert POLICY.pl --out program.pl [--world W ...]`` -- a learned
   navigation policy (``relnav learn`` output) as a T-R program; prints how often
   its decisions agree with the tree's on every place of the built-in worlds (or of
@@ -76,6 +78,7 @@ def cmd_programs(args) -> int:
 
 
 def cmd_run(args) -> int:
+    from relnav.tr.analysis import PerceptWarnings
     from relnav.tr.builtin import PROGRAMS, check_actions, program_path
     from relnav.tr.interpreter import Interpreter
     from relnav.tr.program import load_programs
@@ -92,7 +95,9 @@ def cmd_run(args) -> int:
     env.reset(seed=args.seed)
     with Interpreter(ps, confirm=args.confirm) as it:
         try:
-            run = it.run(adapter(env), root, max_ticks=args.max_ticks, raise_on_error=False)
+            world = PerceptWarnings(adapter(env), ps, lambda w: print("warning: " + w, file=sys.stderr),
+                                    what=f"world {env_name}")
+            run = it.run(world, root, max_ticks=args.max_ticks, raise_on_error=False)
         except ResourceLimitError as exc:
             raise ResourceLimitError(f"a condition of the program hit the bridge's {exc.limit} limit "
                                      "while it ran", limit=exc.limit, path=ps.path) from None
@@ -156,17 +161,22 @@ def cmd_learn(args) -> int:
 
 
 def cmd_check(args) -> int:
-    from relnav.tr.analysis import check_program, load_model
+    from relnav.tr.analysis import building_percepts, check_program, load_model
     from relnav.tr.builtin import MODELS, model_path, program_path
     from relnav.tr.program import load_programs
+    percepts = None
     if args.model in MODELS or Path(args.model).exists():
         model = model_path(args.model)
     else:
         model = _building_model(args.model)
+        percepts = building_percepts()
     ps = load_programs(program_path(args.program))
     facts = model if isinstance(model, list) else load_model(model)
     _check_model_fits(ps, facts, args.model)
-    rep = check_program(ps, facts, None if args.root is None else _root(ps, args.root))
+    rep = check_program(ps, facts, None if args.root is None else _root(ps, args.root),
+                        percepts=percepts)
+    for w in rep.warnings:
+        print("warning: " + w, file=sys.stderr)
     print(rep.text())
     return 0 if rep.regression_ok and rep.complete else 1
 

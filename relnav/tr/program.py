@@ -256,8 +256,9 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
     return ps
 
 
-def _called(cond: Any) -> set[tuple[str, int]]:
-    """The (name, arity) of every atom a condition calls that is not control or built-in."""
+def called_atoms(cond: Any) -> set[tuple[str, int]]:
+    """The (name, arity) of every atom a condition calls that is not control or built-in:
+    its belief and defined atoms."""
     out: set = set()
     stack = [cond]
     while stack:
@@ -281,7 +282,7 @@ def _check_definitions_not_recursive(ps: "ProgramSet", path: str | None) -> None
     for f in ps.extra:
         if f.name == "tr_define":
             name, args = functor_args(f.args[0])
-            defs.setdefault((name, len(args)), set()).update(_called(f.args[1]))
+            defs.setdefault((name, len(args)), set()).update(called_atoms(f.args[1]))
     for start in defs:
         seen, stack = set(), list(defs[start])
         while stack:
