@@ -562,3 +562,40 @@ def test_door_no_is_an_opening_and_still_a_passage():
     opening = f"<node id='50' lat='{lat:.8f}' lon='{lon:.8f}'><tag k='door' v='no'/></node>"
     w = parse_osm(_osm(a + b + opening), goal="w20")
     assert [tuple(sorted(e)) for e in w.edges] == [("w10", "w20")]
+
+
+def test_a_door_of_a_stairway_on_several_levels_is_on_the_levels_it_joins():
+    # one stairway way on levels 0-2 beside a corridor of level 1; the door between them
+    # carries no level, so it is looked for on every level the two outlines have
+    lat0, lon0 = 48.0, 7.8
+    mlat, mlon = 111194.93, 111194.93 * math.cos(math.radians(lat0))
+
+    def door(nid, x, y):
+        return (f"<node id='{nid}' lat='{lat0 + y / mlat:.8f}' lon='{lon0 + x / mlon:.8f}'>"
+                "<tag k='door' v='yes'/></node>")
+
+    body = (_square(1, 10, 0, 0, 10, {"indoor": "corridor", "level": "1"})
+            + _square(21, 30, 10, 0, 4, {"indoor": "room", "stairs": "yes", "level": "0-2"})
+            + door(99, 10, 2))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", BuildingImportWarning)
+        w = parse_osm(_osm(body), goal="w10", source="s.osm")
+    assert ("w10", "w30") in w.edges and w.floors["w30"] == (0, 1, 2)
+    # a door on the stairway's outside wall, meeting nothing: warned once, all its levels
+    with pytest.warns(BuildingImportWarning) as rec:
+        parse_osm(_osm(body + door(98, 14, 2)), goal="w10", source="s.osm")
+    msgs = [str(r.message) for r in rec]
+    assert len(msgs) == 1 and "door touches one outline only: 1: node 98 (w30, levels 0, 1, 2)" in msgs[0]
+    # the same for a corridor mapped on two levels with a room beside it on one of them
+    body2 = (_square(1, 10, 0, 0, 10, {"indoor": "corridor", "level": "0;1"})
+             + _square(21, 30, 10, 0, 4, {"indoor": "room", "level": "1"}) + door(99, 10, 2))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", BuildingImportWarning)
+        w = parse_osm(_osm(body2), goal="w10", source="s.osm")
+    assert ("w10", "w30") in w.edges
+    # a door that names its levels itself is alone on a level it names
+    tagged = door(99, 10, 2).replace("<tag k='door' v='yes'/>", "<tag k='door' v='yes'/><tag k='level' v='1;2'/>")
+    body3 = (_square(1, 10, 0, 0, 10, {"indoor": "corridor", "level": "1"})
+             + _square(21, 30, 10, 0, 4, {"indoor": "room", "stairs": "yes", "level": "0-2"}) + tagged)
+    with pytest.warns(BuildingImportWarning, match=r"door touches one outline only: 1: node 99 \(w30, level 2\)"):
+        parse_osm(_osm(body3), goal="w10", source="s.osm")

@@ -863,6 +863,7 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
             continue
         pt = proj(lat, lon)
         own = _tag_levels(tags, f"node {nid}", warn)
+        tagged = own is not None
         if own is None:
             own = set()
             for i in vertex_of.get(nid, ()):
@@ -885,17 +886,20 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
             report("entrance touches no indoor outline" if is_entrance else "door touches no indoor outline",
                    f"node {nid} (line {line})" if line else f"node {nid}")
             continue
+        lonely: dict[int, list[int]] = {}     # outline -> the levels where only it touches the door
+        joins = False
         for lv in levels or [0]:
             side = [(d, i) for d, i in near if lv in (outlines[i].levels or {0})]
             names = [outlines[i].place for _, i in side]
             touched.update(names)
+            joins = joins or len(side) >= 2
 
             def join(a, b):
                 edges.setdefault((min(a, b), max(a, b)), pt)
             if len(side) == 2:
                 join(side[0][1], side[1][1])
             elif len(side) == 1 and not is_entrance:
-                report("door touches one outline only", f"node {nid} ({names[0]}, level {lv})")
+                lonely.setdefault(side[0][1], []).append(lv)
             elif len(side) >= 3:
                 if side[2][0] - side[1][0] > 1e-6:
                     join(side[0][1], side[1][1])
@@ -904,6 +908,19 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
                 else:
                     report("door touches three or more outlines (dropped: cannot tell which two)",
                            f"node {nid} ({', '.join(names)})")
+        for i, lvs in lonely.items():
+            o = outlines[i]
+            if not tagged and len(o.levels or {0}) > 1:
+                # a door without a level of its own on an outline of several levels (a
+                # stairway way tagged level=0-3): it is on the levels where it meets another
+                # outline; the outline's other levels are no missing side
+                if not joins:
+                    report("door touches one outline only",
+                           f"node {nid} ({o.place}, level{'s' if len(lvs) > 1 else ''} "
+                           f"{', '.join(map(str, lvs))})")
+            else:
+                for lv in lvs:
+                    report("door touches one outline only", f"node {nid} ({o.place}, level {lv})")
         if is_entrance:
             (emergency if entrance == "emergency" else entrances).update(touched)
     return {"edges": [(i, j, pt) for (i, j), pt in sorted(edges.items())], "entrances": entrances,
