@@ -40,7 +40,7 @@ RSS per stage).  The trace-keeping learner peaked at 1.97 GB and 77 s CPU for
 The streamed learner keeps a tree of shared path prefixes per start, emits only the
 steps after the part an earlier path of the start already had, memoises the two
 lookups, parses only the examples' actions (a batch at a time), and stores the
-examples a batch at a time: peak 0.66 GB and 28 s CPU at 10^5 places, with the
+examples a batch at a time: peak 0.64-0.66 GB and 28-33 s CPU at 10^5 places, with the
 byte-identical policy file (``tests/test_policy_streaming.py`` pins the examples and
 the file to the trace-keeping path).  What is left is the building: reading and
 solving it (about 465 MB at 10^5 places, what ``relnav solve`` needs too), the
