@@ -38,12 +38,12 @@ MAX_PER_START = 16
 
 
 def _first_steps(start: int, limit: int, rng, absorbing, optimal, successor, n_states: int,
-                 emit) -> int:
+                 made: set, emit) -> int:
     """Walk the optimal paths from ``start`` as :func:`relnav.mdp.traces._optimal_paths` does
     (depth first, up to ``limit`` paths, each state's branches in an order drawn from
-    ``rng``, the same draws); call ``emit((s, a))`` for every step of the paths in order,
-    except steps of a prefix some earlier path of this start already had (they were
-    emitted then).  Returns the number of paths.
+    ``rng``, the same draws); call ``emit((s, a))`` for every step of the paths, in order,
+    that is not in ``made`` yet, and add it there (steps of a prefix an earlier path of
+    this start had are not looked at again).  Returns the number of paths.
 
     The paths share their prefixes as a tree of nodes ``[s, a, parent, emitted]``, so
     no path is copied; a state with one optimal action draws nothing (a permutation of
@@ -62,7 +62,10 @@ def _first_steps(start: int, limit: int, rng, absorbing, optimal, successor, n_s
                 new.append(node)
                 node = node[2]
             for n in reversed(new):
-                emit((n[0], n[1]))
+                sa = (n[0], n[1])
+                if sa not in made:
+                    made.add(sa)
+                    emit(sa)
             continue
         acts = optimal[s]
         if not acts or depth > n_states:
@@ -138,16 +141,14 @@ def add_optimal_examples(store, world, solution, *, max_per_start: int = MAX_PER
         pending.clear()
 
     def emit(sa):
-        if sa not in made:
-            made.add(sa)
-            pending.append(sa)
-            if len(pending) >= _BATCH:
-                store_pending()
+        pending.append(sa)
+        if len(pending) >= _BATCH:
+            store_pending()
 
     n_traces = 0
     for start in progress.track(starts, desc="traces", unit="start"):
         n_traces += _first_steps(sid[start], max_per_start, rng, absorbing, optimal, successor,
-                                 mdp.n_states, emit)
+                                 mdp.n_states, made, emit)
     if pending:
         store_pending()
     return n_traces
