@@ -129,8 +129,9 @@ from ..errors import InputError
 from ..world import LABELS, World
 from .diagnostics import NO_GOAL_HINT, BuildingImportWarning, WarningCollector
 from . import xmlsafe
-from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, inside_ring, overlap,
-                       rect_partition, rects_connected, shared_length, snap_map, touch)
+from .geometry import (AXIS_SHARE, MIN_PART, SNAP_MAX, SNAP_MIN, axis_share, inside_ring,
+                       joining_pieces, overlap, rect_distance, rect_partition, rects_connected,
+                       snap_map, touch)
 from .graphio import goal_ids, merge_places, stacked_groups, world_from_nx
 from .indoorgml import LabelMatcher, label_mapping
 
@@ -1036,6 +1037,7 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
             continue
         pt = proj(lat, lon)
         own = _tag_levels(tags, f"node {nid}", warn)
+        tagged = own is not None
         if own is None:
             own = set()
             for i in vertex_of.get(nid, ()):
@@ -1058,17 +1060,20 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
             report("entrance touches no indoor outline" if is_entrance else "door touches no indoor outline",
                    f"node {nid} (line {line})" if line else f"node {nid}")
             continue
+        lonely: dict[int, list[int]] = {}     # outline -> the levels where only it touches the door
+        joins = False
         for lv in levels or [0]:
             side = [(d, i) for d, i in near if lv in (outlines[i].levels or {0})]
             names = [outlines[i].place for _, i in side]
             touched.update(names)
+            joins = joins or len(side) >= 2
 
             def join(a, b):
                 edges.setdefault((min(a, b), max(a, b)), pt)
             if len(side) == 2:
                 join(side[0][1], side[1][1])
             elif len(side) == 1 and not is_entrance:
-                report("door touches one outline only", f"node {nid} ({names[0]}, level {lv})")
+                lonely.setdefault(side[0][1], []).append(lv)
             elif len(side) >= 3:
                 if side[2][0] - side[1][0] > 1e-6:
                     join(side[0][1], side[1][1])
@@ -1077,6 +1082,19 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
                 else:
                     report("door touches three or more outlines (dropped: cannot tell which two)",
                            f"node {nid} ({', '.join(names)})")
+        for i, lvs in lonely.items():
+            o = outlines[i]
+            if not tagged and len(o.levels or {0}) > 1:
+                # a door without a level of its own on an outline of several levels (a
+                # stairway way tagged level=0-3): it is on the levels where it meets another
+                # outline; the outline's other levels are no missing side
+                if not joins:
+                    report("door touches one outline only",
+                           f"node {nid} ({o.place}, level{'s' if len(lvs) > 1 else ''} "
+                           f"{', '.join(map(str, lvs))})")
+            else:
+                for lv in lvs:
+                    report("door touches one outline only", f"node {nid} ({o.place}, level {lv})")
         if is_entrance:
             (emergency if entrance == "emergency" else entrances).update(touched)
     return {"edges": [(i, j, pt) for (i, j), pt in sorted(edges.items())], "entrances": entrances,
@@ -1183,7 +1201,7 @@ def _place_elevators(elevators: dict[int, _Elevator], outlines, g, has_levels, w
         host = outlines[e.sides[lv0][0]]
         cabin = None
         if host.parts:
-            k = min(range(len(host.parts)), key=lambda k: (_rect_dist(e.pt, host.parts[k]), k))
+            k = min(range(len(host.parts)), key=lambda k: (rect_distance(e.pt, host.parts[k]), k))
             cands = _cabins(e.pt, host.parts[k])
             free = [c for c in cands
                     if not any(overlap(c, r) and fl & levels for r, fl in taken)]
@@ -1205,7 +1223,7 @@ def _place_elevators(elevators: dict[int, _Elevator], outlines, g, has_levels, w
                     g.add_edge(e.place, o.names[0])
                     continue
                 k = min(range(len(o.parts)),
-                        key=lambda k: (not touch(cabin, o.parts[k]), _rect_dist(e.pt, o.parts[k]), k))
+                        key=lambda k: (not touch(cabin, o.parts[k]), rect_distance(e.pt, o.parts[k]), k))
                 g.add_edge(e.place, o.names[k])
 
 
@@ -1343,26 +1361,10 @@ def _hole_holds_a_place(ring, o: _Outline, near) -> bool:
     return any(q is not o and overlap(hole, q.box, 0.01) and _common_level(o, q) for q in near(hole))
 
 
-def _rect_dist(pt, r) -> float:
-    dx = max(r[0] - pt[0], 0.0, pt[0] - r[2])
-    dy = max(r[1] - pt[1], 0.0, pt[1] - r[3])
-    return math.hypot(dx, dy)
-
-
 def _part_pair(a: _Outline, b: _Outline, pt) -> tuple[str, str]:
-    """The pieces of ``a`` and ``b`` that a door at ``pt`` joins (touching pieces near the
-    door, else the nearest), or for ``pt=None`` (an open link) the pieces sharing the
-    longest wall."""
+    """The pieces of ``a`` and ``b`` that a door at ``pt`` (``None``: an open link) joins
+    (:func:`~relnav.buildings.geometry.joining_pieces`)."""
     if len(a.parts) <= 1 and len(b.parts) <= 1:
         return a.names[0], b.names[0]
-    best, key = (a.names[0], b.names[0]), None
-    for ia, ra in enumerate(a.parts):
-        for ib, rb in enumerate(b.parts):
-            if pt is None:
-                k: tuple = (-shared_length(ra, rb), ia + ib)
-            else:
-                d = _rect_dist(pt, ra) + _rect_dist(pt, rb)
-                k = (not (touch(ra, rb) and d <= 1.0), d, ia + ib)
-            if key is None or k < key:
-                best, key = (a.names[ia], b.names[ib]), k
-    return best
+    i, j = joining_pieces(a.parts, b.parts, pt)
+    return a.names[i], b.names[j]
