@@ -242,6 +242,7 @@ def test_converter_file_state_usage_codes_spellings_and_storey_layers():
     msgs = "\n".join(str(r.message) for r in rec)
     assert "several space layers (pass layer= to choose): 1: using SL_F0, SL_F1, ignoring ['SL_WIFI']" in msgs
     assert "unknown class/function/usage codes" in msgs and "ST_F1_link function=1120 (line" in msgs
+    assert "states labelled by a CityGML Room class code" in msgs and "ST_F0_101 class=1000 -> ro" in msgs
     assert w.name == "converter"
     assert w.labels == {
         "ST_F0_hall": "main",    # State usage "Entrance Hall"
@@ -272,7 +273,8 @@ def test_converter_file_state_usage_codes_spellings_and_storey_layers():
     assert res.reached and res.path[-1] == "ST_F0_hall"
     with warnings.catch_warnings():
         warnings.simplefilter("error")                 # mapping the code and choosing the layers: no warning
-        w2 = import_indoorgml(DATA / "converter.gml", {"transitionspace function 1120": "hPass"},
+        w2 = import_indoorgml(DATA / "converter.gml", {"transitionspace function 1120": "hPass",
+                                                       "generalspace class 1000": "ro"},
                               layer="SL_F0,SL_F1")
     assert w2.labels == w.labels and w2.edges == w.edges
     with pytest.warns(BuildingImportWarning) as rec:
@@ -295,12 +297,13 @@ def test_storey_layers_without_distinct_heights_read_the_first():
 def test_hall_is_a_corridor_and_goal_or_labels_name_the_goal():
     with pytest.warns(BuildingImportWarning, match="--goal ID") as rec:
         w = import_indoorgml(DATA / "hall.gml")
-    assert "--labels" in str(rec[0].message)
+    assert any("--goal ID" in str(r.message) and "--labels" in str(r.message) for r in rec)
     assert w.labels == {"N-HALL": "hPass", "N-CORR": "hPass", "N-1": "ro", "N-2": "ro", "N-ST": "vPass"}
     with pytest.raises(InputError, match="--goal ID.*--labels"):
         navigate(w, LabelPreferencePolicy(), "N-1", seed=0)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
+        warnings.filterwarnings("ignore", message=".*states labelled by a CityGML Room class code")  # N-2
         by_goal = import_indoorgml(DATA / "hall.gml", goal="N-HALL")
         by_cell = import_indoorgml(DATA / "hall.gml", goal=["R-HALL"])       # a cell id names its state
         by_map = import_indoorgml(DATA / "hall.gml", {"hall": "main"})

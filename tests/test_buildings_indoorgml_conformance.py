@@ -36,14 +36,23 @@ JAXB = DATA / "navi_jaxb.gml"
 V2 = DATA / "indoorgml2.gml"
 
 
+#: the warning every import of a file labelled by CityGML room class codes gives
+ROOM_CODES = "states labelled by a CityGML Room class code"
+
+
 def _clean(path, **kw):
+    """Import with no warning but the room class codes' one."""
     with warnings.catch_warnings():
         warnings.simplefilter("error")
+        warnings.filterwarnings("ignore", message=f".*{ROOM_CODES}")
         return import_indoorgml(path, **kw)
 
 
 def test_navi_classes_as_converters_write_them():
     w = _clean(JAXB)
+    with pytest.warns(BuildingImportWarning, match=rf"{ROOM_CODES} .*: 3: S_R1 class=1010 -> ro; "
+                                                  r"S_R2 class=1160 -> hPass; S_R3 class=1000 -> ro"):
+        import_indoorgml(JAXB)
     assert w.name == "navi_jaxb"
     assert w.labels == {
         "S_A0": "main",        # AnchorSpace, no text: the passage to the outside is the goal
@@ -76,6 +85,46 @@ def test_every_citygml_room_class_code_is_known():
     assert w.labels["S_R1"] == "ro"
 
 
+# gml:CodeType (GML basicTypes.xsd): a text with an optional codeSpace naming its dictionary.
+# The CityGML room class table is for codes of its own list, or of none named.
+SIG3D = "http://www.sig3d.org/codelists/standard/building/2.0/Room_class.xml"
+
+
+@pytest.mark.parametrize("space,label", [
+    (SIG3D, "hPass"),                                                  # the room class list: 1160 traffic
+    ("http://www.sig3d.org/codelists/citygml/1.0/building/RoomClassType.xml", "hPass"),   # CityGML 1.0's
+    ("urn:example:omniclass:table13", None),                           # another list: unknown, reported
+    ("", "hPass"),                                                     # an empty codeSpace names none
+])
+def test_code_space_decides_whether_the_room_class_table_applies(space, label):
+    text = JAXB.read_text().replace("<ns5:class>1160</ns5:class>",
+                                    f'<ns5:class codeSpace="{space}">1160</ns5:class>')
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = parse_indoorgml(text, source="x.gml")
+    msgs = "\n".join(str(r.message) for r in rec)
+    if label is None:
+        assert w.labels["S_R2"] == "ro"                    # the GeneralSpace kind
+        assert f"unknown class/function/usage codes" in msgs and \
+            f"S_R2 class=1160 (codeSpace {space}) (line " in msgs
+        assert "S_R2 class=1160 -> hPass" not in msgs
+    else:
+        assert w.labels["S_R2"] == label and "S_R2 class=1160 -> hPass" in msgs
+    # a code mapped with labels= is used whatever its code space, and is not reported
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        w2 = parse_indoorgml(text, {"class 1160": "vPass", "generalspace class 1010": "ro",
+                                    "generalspace class 1000": "ro"})
+    assert w2.labels["S_R2"] == "vPass"
+
+
+def test_labels_override_the_built_in_room_class_codes_in_either_key_form():
+    m = LabelMatcher(label_mapping({"class 1000": "hPass"}))
+    assert m.code_label([("class", "1000")], "GeneralSpace") == ("hPass", "class 1000")
+    assert LabelMatcher(label_mapping(None)).code_label([("class", "1000", "urn:other")]) is None
+    assert LabelMatcher(label_mapping(None)).code_label([("class", "1000", SIG3D)]) == \
+        ("ro", "generalspace class 1000")
+
+
 def test_other_namespace_uris_and_prefixes():
     text = JAXB.read_text()
     for core, navi in [("http://www.opengis.net/indoorgml/1.0/core", "http://www.opengis.net/indoorgml/1.0/navigation"),
@@ -86,6 +135,7 @@ def test_other_namespace_uris_and_prefixes():
             "xmlns:ns5=", "xmlns:navi=")
         with warnings.catch_warnings():
             warnings.simplefilter("error")
+            warnings.filterwarnings("ignore", message=f".*{ROOM_CODES}")
             w = parse_indoorgml(t)
         assert w.labels == _clean(JAXB).labels
 

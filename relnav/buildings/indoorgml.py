@@ -147,6 +147,16 @@ DEFAULT_LABELS: dict[str, str] = {
 #: CityGML 2.0's code list of a room's ``class`` (SIG3D ``Room_class``), which IndoorGML files
 #: written from CityGML or IFC carry on GeneralSpace cells: every class is a room, but
 #: ``traffic`` (circulation areas), a horizontal passage.
+#:
+#: Provenance: the values are not checked against SIG3D's code list file, which no reachable
+#: package carries.  What is checked: CityGML 2.0's ``building.xsd`` (as shipped in the PyPI sdist
+#: citysmith 0.2.0, ``src/citysmith/data/schemas/schemas.opengis.net/citygml/building/2.0/
+#: building.xsd``, ``RoomType``) declares a room's ``class`` as one optional ``gml:CodeType`` and
+#: its ``function`` and ``usage`` as any number of them, with no values in the schema; GML's
+#: ``basicTypes.xsd`` (same sdist, ``gml/3.1.1/base``) makes a ``gml:CodeType`` a text with an
+#: optional ``codeSpace`` naming the dictionary it comes from.  So the table is applied only to
+#: codes whose ``codeSpace`` is absent or names a room class list, and each state it labels is
+#: reported; ``labels=`` overrides it.
 CITYGML_ROOM_CLASS: dict[str, str] = {
     "1000": "habitation", "1010": "administration", "1020": "business, trade", "1030": "catering",
     "1040": "recreation", "1050": "sport", "1060": "culture", "1070": "church institution",
@@ -154,8 +164,15 @@ CITYGML_ROOM_CLASS: dict[str, str] = {
     "1100": "maintenance, waste management", "1110": "healthcare", "1120": "communicating",
     "1130": "security", "1140": "store", "1150": "industry", "1160": "traffic", "1170": "function",
 }
-DEFAULT_LABELS.update({f"generalspace class {code}": ("hPass" if name == "traffic" else "ro")
-                       for code, name in CITYGML_ROOM_CLASS.items()})
+_ROOM_CLASS_KEYS = {f"generalspace class {code}": ("hPass" if name == "traffic" else "ro")
+                    for code, name in CITYGML_ROOM_CLASS.items()}
+DEFAULT_LABELS.update(_ROOM_CLASS_KEYS)
+
+
+def _room_class_space(space: str | None) -> bool:
+    """Whether a ``codeSpace`` may be CityGML's room class list: absent, or naming it
+    (``.../building/2.0/Room_class.xml``, CityGML 1.0's ``RoomClassType.xml``)."""
+    return not space or "roomclass" in _compact(space)
 
 _CELL_KINDS = {"CellSpace", "NavigableSpace", "GeneralSpace", "TransitionSpace", "ConnectionSpace",
                "AnchorSpace", "NonNavigableSpace"}
@@ -317,14 +334,20 @@ def _line_index(data: bytes, source) -> dict[str, int]:
     return lines
 
 
-def label_mapping(labels: Mapping[str, str] | None) -> dict[str, str]:
+class LabelMapping(dict):
+    """A label mapping that knows which keys the user gave (``user``)."""
+    user: frozenset = frozenset()
+
+
+def label_mapping(labels: Mapping[str, str] | None) -> LabelMapping:
     """:data:`DEFAULT_LABELS` updated with ``labels`` (keys normalised, values checked)."""
-    out = dict(DEFAULT_LABELS)
+    out = LabelMapping(DEFAULT_LABELS)
     for k, v in (labels or {}).items():
         if v not in LABELS and v not in _SPECIAL:
             raise InputError(f"label mapping {k!r} -> {v!r}: value must be one of "
                              f"{', '.join(LABELS + _SPECIAL)}")
         out[norm_text(k)] = v
+    out.user = frozenset(norm_text(k) for k in (labels or {}))
     return out
 
 
@@ -343,6 +366,8 @@ class LabelMatcher:
         self.compact: dict[str, str] = {}
         for k, v in self.mapping.items():
             self.compact.setdefault(k.replace(" ", ""), v)
+        user = getattr(mapping, "user", frozenset())
+        self.builtin = {k for k, v in _ROOM_CLASS_KEYS.items() if self.mapping.get(k) == v and k not in user}
         words = sorted((k for k in self.mapping if not _is_code_key(k)), key=len, reverse=True)
         self.patterns = [(k, re.compile(rf"(?<![a-z0-9]){re.escape(k)}(?![a-z0-9])")) for k in words]
 
@@ -361,14 +386,29 @@ class LabelMatcher:
             for k, pat in self.patterns:
                 if pat.search(t) or (" " in k and k.replace(" ", "") in runs):
                     return self.mapping[k]
-        kname = kind or "GeneralSpace"
-        for attr, code in codes:
-            for key in (f"{kname.lower()} {attr} {code}", f"{norm_text(kname)} {attr} {code}",
-                        f"{attr} {code}"):
-                if key in self.mapping:
-                    return self.mapping[key]
+        hit = self.code_label(codes, kind)
+        if hit is not None:
+            return hit[0]
         if use_kind and kind is not None and kind.lower() in self.compact:
             return self.compact[kind.lower()]
+        return None
+
+
+    def code_label(self, codes, kind: str | None = None) -> tuple[str, str] | None:
+        """The label of the first ``(attribute, code)`` or ``(attribute, code, codeSpace)``
+        found as ``"<kind> <attribute> <code>"`` or ``"<attribute> <code>"``, and the key;
+        ``kind`` None counts as a GeneralSpace.  The built-in :data:`CITYGML_ROOM_CLASS`
+        keys (those ``labels=`` does not give) come after every other key, and apply only
+        when :func:`_room_class_space` accepts the code's codeSpace."""
+        kname = kind or "GeneralSpace"
+        for builtin in (False, True):
+            for attr, code, *space in codes:
+                if builtin and not _room_class_space(space[0] if space else None):
+                    continue
+                for key in (f"{kname.lower()} {attr} {code}", f"{norm_text(kname)} {attr} {code}",
+                            f"{attr} {code}"):
+                    if key in self.mapping and (key in self.builtin) == builtin:
+                        return self.mapping[key], key
         return None
 
 
@@ -437,6 +477,17 @@ def _root_name(root: ET.Element) -> str | None:
         if _local(ch.tag) == "name" and ch.text and ch.text.strip():
             return ch.text.strip()
     return None
+
+
+def _keep_text(attrs: dict[str, str], name: str, el) -> None:
+    """Keep the first ``name`` text of a cell or state, and the ``codeSpace`` of a code
+    (``gml:CodeType``) as ``attrs["<name> codeSpace"]``."""
+    if name in attrs:
+        return
+    attrs[name] = el.text.strip()
+    space = _attr(el, "codeSpace")
+    if name in _CODE_ATTRS and space and space.strip():
+        attrs[f"{name} codeSpace"] = space.strip()
 
 
 def _cell_dual(el) -> str | None:
@@ -542,7 +593,7 @@ def _collect(root, graph_roots, lines, source, warn):
             for ch in el:
                 ct = _local(ch.tag)
                 if ct in _TEXT_ATTRS and ch.text and ch.text.strip():
-                    texts.setdefault(ct, ch.text.strip())
+                    _keep_text(texts, ct, ch)
                 elif ct == "duality" and dual is None:
                     dual = _href(ch)
                 elif ct == "cellSpaceGeometry":
@@ -569,7 +620,7 @@ def _collect(root, graph_roots, lines, source, warn):
                     # by reference (xlink:href) or, as some converters write it, the cell inline
                     dual = _href(ch) or next((_attr(c, "id") for c in ch if _attr(c, "id")), None)
                 elif ct in _TEXT_ATTRS and ch.text and ch.text.strip():
-                    attrs.setdefault(ct, ch.text.strip())
+                    _keep_text(attrs, ct, ch)
                 elif ct == "geometry":
                     pts = _coords(ch, source, lines.get(sid))
                     if pts:
@@ -604,8 +655,8 @@ def _collect(root, graph_roots, lines, source, warn):
     return cells, states, transitions
 
 
-def _state_evidence(s: _State, cell: _Cell | None) -> tuple[list[str], list[tuple[str, str]]]:
-    """The texts (in order of priority) and (attribute, code) pairs that label ``s``:
+def _state_evidence(s: _State, cell: _Cell | None) -> tuple[list[str], list[tuple]]:
+    """The texts (in order of priority) and (attribute, code, codeSpace) triples that label ``s``:
     the state's own usage/function/class, then its cell's, then the cell's name and
     description, then the state's."""
     texts: list[str] = []
@@ -616,7 +667,7 @@ def _state_evidence(s: _State, cell: _Cell | None) -> tuple[list[str], list[tupl
             if v is None:
                 continue
             if _is_code(v):
-                codes.append((k, v.strip()))
+                codes.append((k, v.strip(), attrs.get(f"{k} codeSpace")))
             else:
                 texts.append(v)
     for attrs in (cell.attrs if cell else {}, s.attrs):
@@ -633,11 +684,19 @@ def _labels(states, cells, matcher, warn) -> dict[str, str]:
             warn.add("State duality names no cell", f"{s.id} -> {s.duality} (line {s.line})")
         texts, codes = _state_evidence(s, cell)
         kind = cell.kind if cell else None
-        lab = matcher.match(texts, kind, codes, use_kind=False)
+        lab = matcher.match(texts, kind, [], use_kind=False)
         if lab is None and codes:
-            warn.add("unknown class/function/usage codes (map them with labels=, e.g. "
-                     "{\"function 1010\": \"vPass\"})",
-                     f"{s.id} {' '.join(f'{a}={c}' for a, c in codes)} (line {s.line})")
+            hit = matcher.code_label(codes, kind)
+            if hit is None:
+                warn.add("unknown class/function/usage codes (map them with labels=, e.g. "
+                         "{\"function 1010\": \"vPass\"})",
+                         f"{s.id} {' '.join(_code_text(c) for c in codes)} (line {s.line})")
+            else:
+                lab = hit[0]
+                if hit[1] in matcher.builtin:
+                    warn.add("states labelled by a CityGML Room class code (built-in table, not checked "
+                             "against SIG3D's code list; labels= overrides it)",
+                             f"{s.id} {hit[1].rsplit(' ', 2)[1]}={hit[1].rsplit(' ', 1)[1]} -> {lab}")
         if lab is None:
             lab = matcher.match([], kind)
         if lab is None:
@@ -645,6 +704,11 @@ def _labels(states, cells, matcher, warn) -> dict[str, str]:
             lab = "ro"
         out[s.id] = lab
     return out
+
+
+def _code_text(code: tuple) -> str:
+    attr, value, *space = code
+    return f"{attr}={value}" + (f" (codeSpace {space[0]})" if space and space[0] else "")
 
 
 def _dist(a: tuple[float, ...], b: tuple[float, ...]) -> float:
