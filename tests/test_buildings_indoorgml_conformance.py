@@ -175,6 +175,17 @@ def test_l_shaped_cell_is_split_and_walls_are_closed():
     assert overlap((-0.2, 0.0, 20.0, 12.0), w.rects["S_r1"])
 
 
+def test_a_real_citygml_file_is_named_as_such(tmp_path, capsys):
+    """``citygml_lod0.gml``: an excerpt of a CityGML 2.0 file nobody here wrote (see its header)."""
+    from relnav.cli import main
+
+    with pytest.raises(InputError, match=r"citygml_lod0.gml: a CityGML file \(CityModel, 0 Room elements\), "
+                                         r"not IndoorGML: .*State and Transition, or Node and Edge"):
+        import_indoorgml(DATA / "citygml_lod0.gml")
+    assert main(["import", "indoorgml", str(DATA / "citygml_lod0.gml"), "--out", str(tmp_path / "x.pl")]) != 0
+    assert "a CityGML file" in capsys.readouterr().err and not (tmp_path / "x.pl").exists()
+
+
 def test_gml_topology_nodes_are_not_states():
     """``gml:Node``/``gml:Edge`` (GML topology) are not IndoorGML 2.0's Node/Edge."""
     text = V2.read_text().replace("</IndoorFeatures>", '<gml:Node gml:id="G1"/><gml:Edge gml:id="G2"/></IndoorFeatures>')

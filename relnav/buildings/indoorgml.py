@@ -463,6 +463,11 @@ def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_ga
     graph_roots = _pick_layers(root, layer, source, warn, level_gap)
     cells, states, transitions = _collect(root, graph_roots, lines, source, warn)
     if not states:
+        if _local(root.tag) == "CityModel":
+            rooms = sum(1 for el in root.iter() if _local(el.tag) == "Room")
+            raise InputError(f"a CityGML file (CityModel, {rooms} Room elements), not IndoorGML: relnav reads "
+                             "IndoorGML's navigation graph (State and Transition, or Node and Edge)",
+                             path=source)
         raise InputError("no State found: not an IndoorGML navigation graph", path=source)
     place_label = _labels(states, cells, LabelMatcher(mapping), warn)
     pairs = _edges(states, transitions, tolerance, on_mismatch, source, warn)
