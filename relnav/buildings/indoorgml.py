@@ -43,8 +43,11 @@ mapping by :class:`LabelMatcher`: an exact match (also without blanks, also
 without a plural ``s``), then the longest mapping key contained as whole
 words; then code numbers (``<class>1000</class>``) as the keys ``"<cell kind>
 <attribute> <code>"`` and ``"<attribute> <code>"`` (a state without a cell
-counts as a ``GeneralSpace``; unknown codes are reported; the defaults know
-CityGML's room ``class`` codes on a GeneralSpace, :data:`CITYGML_ROOM_CLASS`);
+counts as a ``GeneralSpace``; unknown codes are reported with their
+``codeSpace``; ``labels=`` keys come first, the defaults' CityGML room ``class``
+codes on a GeneralSpace, :data:`CITYGML_ROOM_CLASS`, last and only for a code
+whose ``codeSpace`` is absent or names that list; each state they label is
+reported, as the table is not checked against its source);
 last the cell kind (``GeneralSpace`` -> ``ro``, ``TransitionSpace`` -> ``hPass``,
 ``ConnectionSpace`` -> ``door``, ``AnchorSpace`` -- the passage to the outside --
 -> ``main``, the goal; ``NonNavigableSpace`` dropped).
