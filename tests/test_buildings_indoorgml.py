@@ -15,6 +15,9 @@ from relnav.buildings.indoorgml import DEFAULT_LABELS, import_indoorgml, norm_te
 from relnav.errors import InputError
 from relnav.navigation import LabelPreferencePolicy, navigate
 
+# the report of the room class codes' labels is asserted where it matters; elsewhere it is expected
+pytestmark = pytest.mark.filterwarnings("ignore:.*states labelled by a CityGML Room class code")
+
 DATA = Path(__file__).parent / "data" / "indoorgml"
 
 

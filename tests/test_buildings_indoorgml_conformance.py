@@ -31,6 +31,9 @@ from relnav.buildings.indoorgml import (CITYGML_ROOM_CLASS, LabelMatcher, import
 from relnav.errors import InputError
 from relnav.navigation import LabelPreferencePolicy, navigate
 
+# the report of the room class codes' labels is asserted where it matters; elsewhere it is expected
+pytestmark = pytest.mark.filterwarnings("ignore:.*states labelled by a CityGML Room class code")
+
 DATA = Path(__file__).parent / "data" / "indoorgml"
 JAXB = DATA / "navi_jaxb.gml"
 V2 = DATA / "indoorgml2.gml"
