@@ -3,6 +3,7 @@
             tilde_load_kb/4,            % +File, +Data, +Target, -Info
             tilde_load_kb/5,            % +File, +Data, +Target, +Settings, -Info
             tilde_load_bg/2,            % +File, +Data
+            tilde_load_bg/3,            % +File, +Data, -Terms
             tilde_resolve_targets/2     % +Data, -Info
           ]).
 /** <module> Reading ACE's files: settings (.s), knowledge bases (.kb), background (.bg)
@@ -31,7 +32,7 @@ Errors about input files are thrown as relnav_error/5 (see relnav_read).
 :- use_module(library(pairs)).
 :- use_module(library(assoc)).
 :- use_module(library(varnumbers)).
-:- use_module(relnav_read, [read_data_file/3, data_error/4]).
+:- use_module(relnav_read, [read_data_file/3, data_error/4, spec_pi/2]).
 :- use_module(relnav_tilde_data).
 
 :- op(200, fy, +-).                 % ACE mode symbols, local to this module
@@ -273,6 +274,7 @@ key_fact(File, N/A, t(T, Line, _), A0, A1) :-
     ).
 
 %!  tilde_load_bg(+File, +Data) is det.
+%!  tilde_load_bg(+File, +Data, -Terms) is det.
 %
 %   Read background File (clauses allowed, bodies may call the file's own
 %   predicates, the keyed predicates and safe built-ins) and add it to Data
@@ -280,9 +282,13 @@ key_fact(File, N/A, t(T, Line, _), A0, A1) :-
 %   programs are accepted and not run (relnav_read's declarations(true)):
 %   a predicate declared `dynamic` and given no clauses is defined in Data
 %   without clauses, so calling it fails; the other declarations change
-%   nothing.
+%   nothing.  Terms are the file's clauses and declarations as read
+%   (variables '$VAR'(Name)), for tilde_add_background/2 and saved programs.
 
 tilde_load_bg(File, Data) :-
+    tilde_load_bg(File, Data, _).
+
+tilde_load_bg(File, Data, Terms) :-
     Opts = [facts_only(false), declarations(true)],
     read_data_file(File, [check_bodies(false)|Opts], Terms0),
     findall(N/A, ( member(t(T, _, _), Terms0), T \= (:- _), clause_head(T, H), functor(H, N, A) ), Own),
@@ -290,15 +296,12 @@ tilde_load_bg(File, Data) :-
     tilde_keyed(Data, Keyed),
     append([Own, Declared, Keyed], Allowed),
     read_data_file(File, [allowed(Allowed)|Opts], Terms1),
-    maplist(unbind, Terms1, Terms),
-    findall(C, ( member(t(C, _, _), Terms), C \= (:- _) ), Clauses),
+    findall(T, member(t(T, _, _), Terms1), Terms),
+    maplist(unbind, Terms1, Terms2),
+    findall(C, ( member(t(C, _, _), Terms2), C \= (:- _) ), Clauses),
     forall(( member(PI, Declared), \+ memberchk(PI, Own), \+ memberchk(PI, Keyed) ),
            relnav_bridge:own_predicate(Data, PI)),
     tilde_add_clauses(Data, Clauses).
-
-spec_pi((A, B), PI) :- !, ( spec_pi(A, PI) ; spec_pi(B, PI) ).
-spec_pi(L, PI) :- is_list(L), !, member(X, L), spec_pi(X, PI).
-spec_pi(PI, PI).
 
 clause_head((H :- _), H) :- !.
 clause_head(H, H).

@@ -15,7 +15,7 @@ spacing `p(A, b)`, for the saved programs of relnav's tree learner
 :- use_module(library(apply)).
 :- use_module(library(varnumbers)).
 :- use_module(relnav_tilde_data, [tilde_bg_clauses/2]).
-:- use_module(relnav_read, [read_data_file/3]).
+:- use_module(relnav_read, [read_data_file/3, spec_pi/2]).
 :- use_module(relnav_bridge, [data_module/1, own_predicate/2, add_module_facts/2]).
 
 %!  tilde_thread_clauses(+Data, +Ex, -Texts) is det.
@@ -97,14 +97,16 @@ named_clause_text(C0, Text) :-
 %!  tilde_load_program(+File, +Module) is det.
 %
 %   Load a program saved by the tree learner into the data module Module,
-%   reading it as data (relnav_read): its `:- dynamic Name/Arity`
-%   declarations (key layout: the example predicates, whose facts come from
-%   the user) declare those predicates in Module, nothing else is run; rule
+%   reading it as data (relnav_read, declarations(true)): its `:- dynamic
+%   Name/Arity` declarations (the example predicates of the key layout,
+%   whose facts come from the user, and the background's predicates
+%   declared without clauses) declare those predicates in Module; its other
+%   declarations (discontiguous) change nothing; nothing is run; rule
 %   bodies may call the file's own and declared predicates and safe
 %   built-ins.  All or nothing: an error leaves Module as it was.
 
 tilde_load_program(File, Module) :-
-    Opts0 = [facts_only(false), dynamic_declarations(true)],
+    Opts0 = [facts_only(false), declarations(true)],
     read_data_file(File, [check_bodies(false)|Opts0], Terms0),
     findall(PI, ( member(t(T, _, _), Terms0), program_pi(T, PI) ), PIs0),
     sort(PIs0, PIs),
@@ -117,9 +119,6 @@ tilde_load_program(File, Module) :-
     forall(member(C, Clauses), add_module_facts(Module, [C])).
 
 program_pi((:- dynamic(Spec)), PI) :- !, spec_pi(Spec, PI).
+program_pi((:- _), _) :- !, fail.
 program_pi((H :- _), N/A) :- !, functor(H, N, A).
 program_pi(H, N/A) :- functor(H, N, A).
-
-spec_pi((A, B), PI) :- !, ( spec_pi(A, PI) ; spec_pi(B, PI) ).
-spec_pi(L, PI) :- is_list(L), !, member(X, L), spec_pi(X, PI).
-spec_pi(PI, PI).

@@ -4,6 +4,7 @@
             read_data_fold/5,           % +File, +Options, :Step, +A0, -A
             load_data_file/3,           % +File, +Module, +Options
             safe_body/3,                % +Body, +Allowed, -Offender
+            spec_pi/2,                  % +Spec, -Name/Arity
             data_error/4,               % +File, +Line, +Format-Args, +Term
             read_limit/2                % ?Name, ?Default
           ]).
@@ -667,6 +668,16 @@ dynamic_spec(L) :- is_list(L), !, L \== [], maplist(dynamic_spec, L).
 dynamic_spec(N/A) :- atom(N), integer(A), A >= 0, \+ forbidden_head_pi(N, A).
 
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
+
+%!  spec_pi(+Spec, -PI) is nondet.
+%
+%   PI is each Name/Arity of the predicate indicators Spec of a `dynamic`
+%   or `discontiguous` declaration (`p/1, q/2` or `[p/1, q/2]`), as read
+%   by read_data_file/3.
+
+spec_pi((A, B), PI) :- !, ( spec_pi(A, PI) ; spec_pi(B, PI) ).
+spec_pi(L, PI) :- is_list(L), !, member(X, L), spec_pi(X, PI).
+spec_pi(PI, PI).
 
 % declaration(+Directive, -Kind): the declarations of ordinary Prolog
 % programs that option declarations(true) accepts without running them.

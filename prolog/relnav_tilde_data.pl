@@ -49,6 +49,7 @@ appearance.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(varnumbers)).
+:- use_module(relnav_read, [spec_pi/2]).
 :- use_module(relnav_bridge, [data_module/1, add_module_facts/2, clear_module_facts/1]).
 
 :- dynamic
@@ -254,11 +255,28 @@ tilde_examples(Data, Rows) :-
 %   Add background Clauses (terms with variables as '$VAR'(Name), one
 %   variable scope per clause) to Data, threading the example number through
 %   calls of keyed predicates.  Call after the examples are stored.
+%   Clauses may hold the declarations tilde_load_bg/3 returns, which are
+%   not run: a predicate declared `:- dynamic` and given no clauses is
+%   defined in Data without clauses; `discontiguous`, `use_module` and
+%   `ensure_loaded` declarations change nothing.
 
-tilde_add_background(Data, Clauses0) :-
-    must_be(list, Clauses0),
-    maplist([C0, C]>>(varnumbers_names(C0, C, _)), Clauses0, Clauses),
+tilde_add_background(Data, Terms0) :-
+    must_be(list, Terms0),
+    maplist([C0, C]>>(varnumbers_names(C0, C, _)), Terms0, Terms),
+    partition([T]>>(T = (:- _)), Terms, Decls, Clauses),
+    maplist(background_declaration, Decls),
+    findall(N/A, ( member(C, Clauses), clause_head(C, H), functor(H, N, A) ), Own),
+    forall(( member((:- dynamic(Spec)), Decls), spec_pi(Spec, PI),
+             \+ memberchk(PI, Own), \+ keyed(Data, PI) ),
+           relnav_bridge:own_predicate(Data, PI)),
     tilde_add_clauses(Data, Clauses).
+
+background_declaration((:- D)) :-
+    (   nonvar(D), functor(D, N, A),
+        memberchk(N/A, [(dynamic)/1, (discontiguous)/1, use_module/1, use_module/2, ensure_loaded/1])
+    ->  true
+    ;   domain_error(background_clause, (:- D))
+    ).
 
 %!  tilde_add_clauses(+Data, +Clauses) is det.
 %

@@ -252,3 +252,82 @@ def test_key_layout_loader_groups_facts(tmp_path_factory, pics, rnd):
     for i, (c, kinds) in enumerate(pics, 1):
         cls, facts = by_key[f"p{i}" if i % 2 else str(i)]
         assert cls == c and sorted(f.args[2] for f in facts) == sorted(kinds)
+
+
+def _mach_with_bg(tmp_path, bg_extra):
+    """The mach example with ``unfixable/1`` in the language and ``bg_extra`` put before its
+    background; returns the settings path."""
+    import shutil
+    from pathlib import Path
+
+    mach = Path(__file__).parent / "data" / "ace" / "mach"
+    for f in mach.glob("mach.*"):
+        shutil.copy(f, tmp_path / f.name)
+    bg = (tmp_path / "mach.bg").read_text()
+    (tmp_path / "mach.s").write_text((tmp_path / "mach.s").read_text().replace(
+        "rmode(not_replaceable(+X)).", "rmode(unfixable(+X)).").replace(
+        "type(worn(comp)).", "type(worn(comp)).\ntype(unfixable(comp))."))
+    (tmp_path / "mach.bg").write_text(bg_extra + bg)
+    return tmp_path / "mach.s"
+
+
+@pytest.mark.parametrize("decl", [":- dynamic broken/1.\n", ":- use_module(library(lists)).\n",
+                                  ":- discontiguous replaceable/1.\n"])
+def test_bg_declarations_predict_on_python_examples(tmp_path, decl):
+    """Predicting raw Examples re-uses the background as learning read it, declarations too."""
+    from relnav.prolog_text import Compound
+    from relnav.tilde.data import Example
+
+    body = ", \\+ broken(X)" if "broken" in decl else ""
+    s = _mach_with_bg(tmp_path, decl + f"unfixable(X) :- not_replaceable(X){body}.\n")
+    m = TreeLearner().fit(Dataset.from_ace(s))
+    exs = [Example((Compound("worn", ("engine",)),), "ok"), Example((Compound("worn", ("gear",)),), "ok"),
+           Example((), "ok")]
+    assert m.predict(exs) == ["sendback", "fix", "ok"]
+
+
+@pytest.mark.skipif(__import__("shutil").which("swipl") is None, reason="swipl not installed")
+def test_saved_program_keeps_declared_dynamic_predicates(tmp_path):
+    """A predicate the .bg declares dynamic and gives no clauses is declared in the saved
+    program, so that plain SWI-Prolog consults it and the call fails instead of raising."""
+    import subprocess
+    from relnav.prolog_text import term
+    from relnav.tilde.export import load_program, program_predict, save_model
+
+    s = _mach_with_bg(tmp_path, ":- dynamic broken/1.\n"
+                      "unfixable(X) :- not_replaceable(X), \\+ broken(X).\n")
+    ds = Dataset.from_ace(s)
+    m = TreeLearner().fit(ds)
+    path = save_model(m, tmp_path / "m.pl")
+    assert ":- dynamic broken/1.\n" in path.read_text()
+    assert program_predict(load_program(path), [["worn(engine)"]]) is not None
+    goal = (f"consult({term(str(path))}), class([worn(engine)], C), writeq(C), nl, "
+            "(catch(broken(x), E, (print_message(error, E), fail)) -> true ; true)")
+    out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True,
+                         text=True, timeout=60)
+    assert out.returncode == 0 and out.stderr == "", out.stderr
+    assert out.stdout.strip() == "sendback"
+
+
+@pytest.mark.parametrize("decl", [":- dynamic unused/1.\n", ":- use_module(library(lists)).\n"])
+def test_key_layout_bg_declarations_saved(tmp_path, decl):
+    """Key layout: a .bg with declarations learns, saves (--out), loads back and consults."""
+    import shutil
+    import subprocess
+    from pathlib import Path
+    from relnav.prolog_text import term
+    from relnav.tilde.export import load_program, program_predict_keys, save_model
+
+    src = Path(__file__).parent / "data" / "ace" / "conformance" / "keys_no_classes"
+    for f in src.glob("bongard.*"):
+        shutil.copy(f, tmp_path / f.name)
+    (tmp_path / "bongard.bg").write_text(decl + "helper(X) :- X = X.\n")
+    ds = Dataset.from_ace(tmp_path / "bongard.s")
+    m = TreeLearner().fit(ds)
+    path = save_model(m, tmp_path / "k1.pl")
+    got = program_predict_keys(load_program(path), m._key_target(), ds.names, ds.example_facts())
+    assert got == m.predict(ds)
+    if shutil.which("swipl"):
+        out = subprocess.run(["swipl", "-q", "-g", f"consult({term(str(path))}), helper(a)",
+                              "-t", "halt"], capture_output=True, text=True, timeout=60)
+        assert out.returncode == 0 and "Warning" not in out.stderr, out.stderr

@@ -69,7 +69,7 @@ class Dataset:
     names: list
     layout: str
     engine: Any
-    background: list = field(default_factory=list)   # ("file", path) / ("clauses", terms)
+    background: list = field(default_factory=list)   # ("clauses", terms as read, declarations too)
     n_facts: int = 0
     #: Score a node's candidates as one query pack (True), one query per candidate (False),
     #: or choose per node (None, see :meth:`score`).
@@ -114,9 +114,10 @@ class Dataset:
         n_facts = int(info.args[2])
         background = []
         if bg is not None:
-            engine.once("relnav_tilde:tilde_load_bg(F, D)", F=str(Path(bg)), D=module)
+            terms = engine.value("relnav_tilde:tilde_load_bg(F, D, Ts)", "Ts", F=str(Path(bg)),
+                                 D=module)
             engine.note_file(module, bg)       # errors of the background's code name it
-            background.append(("file", str(Path(bg))))
+            background.append(("clauses", list(terms)))
         res = engine.value("relnav_tilde:tilde_resolve_targets(D, I)", "I", D=module)
         notes = []
         if int(res.args[2]) >= 0:
@@ -161,6 +162,10 @@ class Dataset:
         names = [r.args[2] for r in rows]
         return cls(module=module, settings=settings, classes=list(classes or settings.classes),
                    y=y, names=names, layout=layout, engine=engine, background=background)
+
+    def background_terms(self) -> list:
+        """The background as it was read: clause terms and declarations (Var variables)."""
+        return [t for _kind, terms in self.background for t in terms]
 
     # -- facts about the data --------------------------------------------------------------
     @property

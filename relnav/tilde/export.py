@@ -1,7 +1,9 @@
 """Saving a learned tree as a Prolog program that runs on its own.
 
 The saved ``.pl`` file is data for relnav's safe reader (no directives but
-``:- dynamic`` declarations) and plain Prolog for ``swipl``.
+``:- dynamic`` and ``:- discontiguous`` declarations) and plain Prolog for
+``swipl``.  A predicate the background declares ``dynamic`` without giving
+it clauses is declared so in the saved program too (calling it fails).
 
 * Key layout (:func:`key_model_text`): ACE's program itself, e.g.
   ``bongard(A, pos) :- triangle(A, B), config(A, B, up), !.`` ...
@@ -107,6 +109,46 @@ def accessor_texts(engine, ds, extra: Iterable[tuple[str, int]] = ()) -> tuple[l
     return clause_texts(engine, acc), bg, keyed
 
 
+def _spec_pis(spec: Any) -> list[tuple[str, int]]:
+    """The Name/Arity pairs of a declaration's predicate indicators (``p/1, q/2`` or a list)."""
+    if isinstance(spec, list):
+        return [pi for x in spec for pi in _spec_pis(x)]
+    if isinstance(spec, Compound) and spec.name == "," and len(spec.args) == 2:
+        return _spec_pis(spec.args[0]) + _spec_pis(spec.args[1])
+    return [(str(spec.args[0]), int(spec.args[1]))]
+
+
+def _declaration(t: Any) -> Any:
+    """The declaration ``D`` of a background term ``:- D``, else ``None``."""
+    if isinstance(t, Compound) and t.name == ":-" and len(t.args) == 1:
+        return t.args[0]
+    return None
+
+
+def _head_pi(t: Any) -> tuple[str, int]:
+    head = t.args[0] if isinstance(t, Compound) and t.name == ":-" and len(t.args) == 2 else t
+    return (head.name, len(head.args)) if isinstance(head, Compound) else (str(head), 0)
+
+
+def declared_only(terms: Sequence[Any], exclude: Iterable[tuple[str, int]] = ()) -> list[tuple[str, int]]:
+    """Predicates the background declares ``dynamic`` and gives no clauses (in order), except
+    ``exclude``: a saved program declares them, so that calling one fails as in learning."""
+    own = {_head_pi(t) for t in terms if _declaration(t) is None} | set(exclude)
+    out: list[tuple[str, int]] = []
+    for t in terms:
+        d = _declaration(t)
+        if isinstance(d, Compound) and d.name == "dynamic" and len(d.args) == 1:
+            out += [pi for pi in _spec_pis(d.args[0]) if pi not in own and pi not in out]
+    return out
+
+
+def dynamic_lines(comment: str, pis: Sequence[tuple[str, int]]) -> list[str]:
+    """``comment`` and one ``:- dynamic`` declaration of ``pis`` (nothing if there are none)."""
+    if not pis:
+        return []
+    return [comment, ":- dynamic " + ", ".join(f"{term(n)}/{a}" for n, a in pis) + ".", ""]
+
+
 def decision_list_lines(header: str, texts, rules) -> list[str]:
     """``header``, then each clause text of a decision list followed by its leaf's
     ``% covered/total=accuracy.`` comment, as ACE writes them."""
@@ -155,6 +197,8 @@ def model_text(model) -> str:
     out.append("")
     out.append(f"tilde_classes({term(list(model.classes_))}).")
     out.append("")
+    out += dynamic_lines("% Declared dynamic by the background, without clauses: calling them fails.",
+                         declared_only(ds.background_terms(), exclude=keyed))
     out += decision_list_lines("% The decision list: the first clause whose body holds gives the class.",
                                texts, rules)
     out += support_lines(acc, bg)
@@ -204,7 +248,6 @@ def key_model_text(model, engine) -> str:
     its class.  Query, once the key's facts are loaded (consulted or
     asserted): ``?- target(Key, C).``
     """
-    from .learner import _bg_terms
     from .data import _to_prolog_vars
 
     ds = model.dataset_
@@ -224,12 +267,15 @@ def key_model_text(model, engine) -> str:
     texts = clause_texts(engine, clauses)
     info = engine.value("relnav_tilde:tilde_pred_info(D, E, B)", "E", D=ds.module)
     ex_preds = sorted({(str(p.args[0]), int(p.args[1])) for p in info} - {(name, arity)})
+    terms = ds.background_terms()
     bg = []
-    for t in _bg_terms(ds):
-        head = t.args[0] if isinstance(t, Compound) and t.name == ":-" and len(t.args) == 2 else t
-        hn, ha = (head.name, len(head.args)) if isinstance(head, Compound) else (head, 0)
-        if (hn, ha) != (name, arity):
+    for t in terms:
+        d = _declaration(t)
+        if d is None and _head_pi(t) != (name, arity):
             bg.append(_to_prolog_vars(t))
+        elif isinstance(d, Compound) and d.name == "discontiguous":
+            bg.append(_to_prolog_vars(t))       # the clauses keep the file's order
+    declared = declared_only(terms, exclude=set(ex_preds) | {(name, arity)})
     s = model.summary()
     target_q = f"{term(name)}(Key, Class)" if (kp, cp) == (1, 2) else f"{term(name)}/{arity}"
     out = ["% relnav TILDE model (learning from interpretations, ACE's key layout).",
@@ -244,6 +290,8 @@ def key_model_text(model, engine) -> str:
         out.append("% The example predicates: their facts are the keys' (loaded by the user).")
         out.append(":- dynamic " + ", ".join(f"{term(n)}/{a}" for n, a in ex_preds) + ".")
         out.append("")
+    out += dynamic_lines("% Declared dynamic by the background, without clauses: calling them fails.",
+                         declared)
     out += decision_list_lines("% The decision list: the first clause whose body holds gives the class.",
                                texts, rules)
     if bg:

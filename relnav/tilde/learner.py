@@ -257,7 +257,7 @@ class TreeLearner:
         if isinstance(X, Dataset):
             return X, (X.ids if ids is None else np.asarray(ids, dtype=int)), False
         exs = [e if isinstance(e, Example) else Example(tuple(e), self.classes_[0]) for e in X]
-        ds = Dataset.from_examples(exs, self.dataset_.settings, background=_bg_terms(self.dataset_),
+        ds = Dataset.from_examples(exs, self.dataset_.settings, background=self.dataset_.background_terms(),
                                    classes=self.classes_)
         return ds, ds.ids, True
 
@@ -309,18 +309,6 @@ class TreeLearner:
                 "coverage_seconds": self.profile_["score_seconds"],
                 "coverage_prolog_seconds": self.profile_["prolog_seconds"],
                 "split_seconds": self.profile_["split_seconds"]}
-
-
-def _bg_terms(ds: Dataset) -> list:
-    out: list = []
-    from relnav.bridge import get_engine
-
-    for kind, src in ds.background:
-        if kind == "clauses":
-            out += list(src)
-        else:
-            out += [rt.term for rt in get_engine().read_file(src, allow_clauses=True, check_bodies=False)]
-    return out
 
 
 def choose(parent: np.ndarray, yes: np.ndarray, min_cases: int, heuristic: str) -> int | None:
