@@ -5,6 +5,7 @@
             load_data_file/3,           % +File, +Module, +Options
             safe_body/3,                % +Body, +Allowed, -Offender
             spec_pi/2,                  % +Spec, -Name/Arity
+            apply_closure/3,            % +Goal, -Closure, -Call
             data_error/4,               % +File, +Line, +Format-Args, +Term
             read_limit/2                % ?Name, ?Default
           ]).
@@ -760,9 +761,12 @@ system_head(N, A) :-
 %!  safe_body(+Body, +Allowed, -Offender) is semidet.
 %
 %   Offender is `none` if every goal of Body is a control construct, a call
-%   of a predicate in Allowed (Name/Arity), or a built-in or library
+%   of a predicate in Allowed (Name/Arity), a built-in or library
 %   predicate visible in data modules (relnav_data_lib) that
-%   library(sandbox) accepts as safe; otherwise the first offending goal.
+%   library(sandbox) accepts as safe, or a call of one of library(apply)'s
+%   meta-predicates (apply_closure/3) whose closure, with its extra
+%   arguments, is such a call; otherwise the first offending goal (the
+%   meta-call itself if its closure is a variable or not callable).
 
 safe_body(B, _, Offender) :- var(B), !, Offender = B.
 safe_body((A, B), Al, O) :- !, safe_pair(A, B, Al, O).
@@ -777,6 +781,14 @@ safe_body(G, Al, none) :-
     callable(G),
     functor(G, N, A),
     memberchk(N/A, Al), !.
+safe_body(G, Al, O) :-
+    apply_closure(G, C, G1), !,
+    (   var(C)
+    ->  O = G
+    ;   G1 = none
+    ->  O = G
+    ;   safe_body(G1, Al, O)
+    ).
 safe_body(!, _, none) :- !.
 safe_body(true, _, none) :- !.
 safe_body(G, _, O) :-
@@ -788,6 +800,43 @@ safe_body(G, _, O) :-
     ->  O = none
     ;   O = G
     ).
+
+%!  apply_closure(+Goal, -Closure, -Call) is semidet.
+%
+%   Goal is a call of one of library(apply)'s meta-predicates maplist/2..5,
+%   include/3, exclude/3, partition/4, convlist/3 or foldl/4..6 with
+%   Closure as its closure; Call is the goal Closure stands for, with fresh
+%   variables as its extra arguments, or `none` if Closure is not callable
+%   (Closure may be unbound).
+
+apply_closure(G, C, Call) :-
+    callable(G),
+    functor(G, N, A),
+    apply_meta(N, A, Extra),
+    arg(1, G, C),
+    (   var(C)
+    ->  Call = none
+    ;   callable(C)
+    ->  length(Xs, Extra),
+        C =.. L0,
+        append(L0, Xs, L),
+        Call =.. L
+    ;   Call = none
+    ).
+
+% apply_meta(?Name, ?Arity, ?Extra): library(apply)'s meta-predicate
+% Name/Arity calls its first argument with Extra more arguments.
+apply_meta(maplist, 2, 1).
+apply_meta(maplist, 3, 2).
+apply_meta(maplist, 4, 3).
+apply_meta(maplist, 5, 4).
+apply_meta(include, 3, 1).
+apply_meta(exclude, 3, 1).
+apply_meta(partition, 4, 1).
+apply_meta(convlist, 3, 2).
+apply_meta(foldl, 4, 3).
+apply_meta(foldl, 5, 4).
+apply_meta(foldl, 6, 5).
 
 % A built-in, or a library predicate that data modules import through
 % relnav_data_lib (sum_list/2, nth1/3, pairs_keys_values/3, ...), that is not a

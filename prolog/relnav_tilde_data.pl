@@ -49,7 +49,7 @@ appearance.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(varnumbers)).
-:- use_module(relnav_read, [spec_pi/2]).
+:- use_module(relnav_read, [spec_pi/2, apply_closure/3]).
 :- use_module(relnav_bridge, [data_module/1, add_module_facts/2, clear_module_facts/1]).
 
 :- dynamic
@@ -318,6 +318,7 @@ body_goal(\+ A, G) :- !, body_goal(A, G).
 body_goal(findall(_, A, _), G) :- !, body_goal(A, G).
 body_goal(forall(A, B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
 body_goal(aggregate_all(_, A, _), G) :- !, body_goal(A, G).
+body_goal(M, G) :- apply_closure(M, C, G1), callable(C), G1 \== none, !, G = G1.
 body_goal(G, G).
 
 thread_clause(Data, (H :- B), (H1 :- B1)) :- !,
@@ -341,6 +342,13 @@ thread_body(D, K, \+ A, \+ A1) :- !, thread_body(D, K, A, A1).
 thread_body(D, K, findall(T, A, L), findall(T, A1, L)) :- !, thread_body(D, K, A, A1).
 thread_body(D, K, forall(A, B), forall(A1, B1)) :- !, thread_body(D, K, A, A1), thread_body(D, K, B, B1).
 thread_body(D, K, aggregate_all(S, A, R), aggregate_all(S, A1, R)) :- !, thread_body(D, K, A, A1).
+thread_body(D, K, M, M1) :-
+    apply_closure(M, C, G), callable(C), G \== none,
+    functor(G, N, A), keyed(D, N/A), !,
+    C =.. [CN|CArgs],
+    C1 =.. [CN, K|CArgs],
+    M =.. [MN, _|MArgs],
+    M1 =.. [MN, C1|MArgs].
 thread_body(D, K, G, G1) :- thread_goal(D, K, G, G1).
 
 %!  tilde_bg_clauses(+Data, -Clauses:list) is det.

@@ -88,8 +88,8 @@ def test_builtin_worlds_load():
 
 def test_bodies_may_call_safe_library_predicates(engine, tmp_path):
     """Library predicates that data modules see (lists, pairs, ordsets) are accepted when
-    library(sandbox) finds them safe, and they work in the loaded module; meta-predicates and
-    unsafe calls are still rejected with file and line."""
+    library(sandbox) finds them safe, and they work in the loaded module; apply's
+    meta-predicates with an unsafe closure, and unsafe calls, are rejected with file and line."""
     from relnav.errors import UnsafeInputError
 
     f = tmp_path / "bg.pl"
@@ -100,7 +100,7 @@ def test_bodies_may_call_safe_library_predicates(engine, tmp_path):
     assert engine.value("weight(S)", "S", module=m) == 7
     assert engine.value("second(X)", "X", module=m) == "b"
     bad = tmp_path / "bad.pl"
-    bad.write_text("ok.\np(L) :- maplist(writeln, L).\n")
+    bad.write_text("ok.\np(L) :- maplist(shell, L).\n")
     with pytest.raises(UnsafeInputError, match=r"bad\.pl:2.*maplist"):
         engine.load_clauses(engine.new_module("bg"), bad)
 

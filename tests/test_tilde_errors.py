@@ -146,7 +146,8 @@ def test_bg_declarations_of_plain_prolog_accepted_not_run(tmp_path):
     (tmp_path / "mach.bg").write_text(
         ":- use_module(library(lists)).\n:- use_module(library(apply), [maplist/3]).\n"
         ":- ensure_loaded(library(ordsets)).\n:- dynamic broken/1, mark/2.\n"
-        ":- discontiguous replaceable/1.\n" + bg + "unfixable(X) :- not_replaceable(X), \\+ broken(X).\n")
+        ":- discontiguous replaceable/1.\n" + bg
+        + "unfixable(X) :- maplist(not_replaceable, [X]), \\+ broken(X).\n")
     ds = Dataset.from_ace(tmp_path / "mach.s")
     b = TreeLearner().fit(ds)
     assert ds.n == plain.n == 15
@@ -300,7 +301,8 @@ def test_saved_program_keeps_declared_dynamic_predicates(tmp_path):
     m = TreeLearner().fit(ds)
     path = save_model(m, tmp_path / "m.pl")
     assert ":- dynamic broken/1.\n" in path.read_text()
-    assert program_predict(load_program(path), [["worn(engine)"]]) is not None
+    from relnav.prolog_text import Compound
+    assert program_predict(load_program(path), [[Compound("worn", ("engine",))]]) == ["sendback"]
     goal = (f"consult({term(str(path))}), class([worn(engine)], C), writeq(C), nl, "
             "(catch(broken(x), E, (print_message(error, E), fail)) -> true ; true)")
     out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True,
@@ -331,3 +333,42 @@ def test_key_layout_bg_declarations_saved(tmp_path, decl):
         out = subprocess.run(["swipl", "-q", "-g", f"consult({term(str(path))}), helper(a)",
                               "-t", "halt"], capture_output=True, text=True, timeout=60)
         assert out.returncode == 0 and "Warning" not in out.stderr, out.stderr
+
+
+def test_bg_calls_apply_meta_predicates(tmp_path):
+    """library(apply)'s maplist/include/exclude/partition/foldl may be called with a closure that
+    is a declared or safe predicate (an example predicate too: the key is threaded into it)."""
+    import shutil
+    import subprocess
+    from relnav.prolog_text import term
+    from relnav.tilde.export import load_program, program_predict, save_model
+
+    s = _mach_with_bg(tmp_path, "unfixable(X) :- not_replaceable(X), worn(X).\n")
+    plain = TreeLearner().fit(Dataset.from_ace(s))
+    s = _mach_with_bg(tmp_path, (
+        ":- use_module(library(apply), [maplist/2, include/3, foldl/4]).\n"
+        "unfixable(X) :- maplist(not_replaceable, [X]), include(worn, [X], [_]),\n"
+        "    exclude(replaceable, [X], [X]), partition(atom, [X], [X], []),\n"
+        "    foldl(plus1, [X], 0, 1), maplist(atom, [X]), maplist(=(X), [X]).\n"
+        "plus1(_, A, B) :- B is A + 1.\n"))
+    ds = Dataset.from_ace(s)
+    m = TreeLearner().fit(ds)
+    assert "unfixable(" in m.program() and m.program() == plain.program()
+    path = save_model(m, tmp_path / "m.pl")
+    from relnav.prolog_text import Compound
+    exs = [[Compound("worn", ("engine",))], [Compound("worn", ("gear",))]]
+    assert program_predict(load_program(path), exs) == ["sendback", "fix"]
+    if shutil.which("swipl"):
+        goal = (f"consult({term(str(path))}), class([worn(engine)], C), writeq(C), nl")
+        out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True,
+                             text=True, timeout=60)
+        assert out.returncode == 0 and out.stderr == "" and out.stdout.strip() == "sendback", out
+
+
+@pytest.mark.parametrize("call", ["maplist(shell, [X])", "maplist(G, [X])", "include(nope, [X], _)",
+                                  "foldl(3, [X], 0, _)", "maplist(call, [X])",
+                                  "maplist([Y]>>shell(Y), [X])"])
+def test_bg_apply_closure_unsafe_rejected(tmp_path, call):
+    with pytest.raises(UnsafeInputError) as e:
+        Dataset.from_ace(write(tmp_path, bg=BG + f"p(X) :- worn(X), {call}.\n"))
+    assert e.value.path.endswith("d.bg") and e.value.line == 2
