@@ -13,9 +13,17 @@
 
 Every file a user hands to relnav (worlds, domains, ACE settings and
 knowledge bases, traces, policies, T-R programs) is read here, term by term,
-with read_term/3.  Nothing in the file is executed: directives (`:- G`, `?- G`)
-are rejected, and so are clauses that would change how Prolog reads or runs
-code (term_expansion/2, goal_expansion/2, DCG rules, ...) and clause bodies
+with read_term/3.  Nothing in the file is executed.  Directives (`:- G`, `?- G`)
+are rejected, except the declarations options name, which are checked,
+returned as terms and never run: `:- dynamic PIs` (options
+dynamic_declarations and declarations), `:- discontiguous PIs`, `:-
+use_module(library(L))`, `:- use_module(library(L), Imports)` and `:-
+ensure_loaded(library(L))` for the libraries data modules already see
+(option declarations; Imports must be exports of L), and a policy's leading
+`:- module(Name, Exports)` (option policy_module).  A declaration may not
+name a built-in or reserved predicate.  Rejected too are clauses that would
+change how Prolog reads or runs code (term_expansion/2, goal_expansion/2,
+DCG rules, ...) and clause bodies
 that call anything but declared predicates and safe built-ins; built-ins that
 block or wait (sleep/1, thread_*, wait_for_input/3, reading user_input, ...)
 are rejected even where library(sandbox) would accept them.  Errors are
@@ -45,8 +53,9 @@ Options (lists):
     background files are plain Prolog: `:- dynamic PIs`, `:- discontiguous
     PIs`, `:- use_module(library(L))` (also with an import list) and `:-
     ensure_loaded(library(L))` for the libraries data modules already see
-    (lists, apply, aggregate, pairs, ordsets: nothing is loaded).  Any other
-    directive is still rejected.
+    (lists, apply, aggregate, pairs, ordsets: nothing is loaded; an import
+    list may name only the library's exports).  Any other directive is
+    still rejected.
   - policy_module(Bool): the file is a policy and its first term may be
     `:- module(Name, [Name/Arity, ...])` (default false).  That directive is
     checked (each export must be defined in the file) and dropped from the
@@ -92,6 +101,7 @@ to add it.
 :- use_module(library(sandbox)).
 :- use_module(library(varnumbers)).
 :- use_module(library(readutil)).
+:- use_module(relnav_data_lib, []).      % data_library/2 reads its imports
 
 :- meta_predicate read_data_fold(+, +, 3, +, -).
 
@@ -612,10 +622,7 @@ check_clause((:- dynamic(Spec)), File, Line, Options) :-
     ->  true
     ;   option(declarations(true), Options)
     ), !,
-    (   dynamic_spec(Spec)
-    ->  true
-    ;   data_error(File, Line, "a dynamic declaration needs Name/Arity indicators"-[], (:- dynamic(Spec)))
-    ).
+    check_spec(dynamic, Spec, dynamic(Spec), File, Line).
 check_clause((:- module(M, Es)), File, Line, Options) :-
     option(policy_module(true), Options), !,
     check_module_directive(M, Es, File, Line).
@@ -663,11 +670,6 @@ check_clause(T, File, Line, _) :-
     ;   data_error(File, Line, "not a fact"-[], T)
     ).
 
-dynamic_spec(V) :- var(V), !, fail.
-dynamic_spec((A, B)) :- !, dynamic_spec(A), dynamic_spec(B).
-dynamic_spec(L) :- is_list(L), !, L \== [], maplist(dynamic_spec, L).
-dynamic_spec(N/A) :- atom(N), integer(A), A >= 0, \+ forbidden_head_pi(N, A).
-
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
 
 %!  spec_pi(+Spec, -PI) is nondet.
@@ -687,31 +689,70 @@ declaration(use_module(_), library).
 declaration(use_module(_, _), library).
 declaration(ensure_loaded(_), library).
 
-%!  data_library(?Name) is nondet.
+%!  data_library(?Name, ?Module) is nondet.
 %
-%   The libraries whose safe predicates data modules see (relnav_data_lib).
+%   library(Name), module Module, is one of the libraries whose predicates
+%   data modules see: those relnav_data_lib imports (lists, apply,
+%   aggregate, pairs, ordsets), read off its imports.
 
-data_library(lists).
-data_library(apply).
-data_library(aggregate).
-data_library(pairs).
-data_library(ordsets).
+data_library(L, M) :-
+    setof(L0-M0, data_library_(L0, M0), LMs),
+    member(L-M, LMs).
+
+data_library_(L, M) :-
+    predicate_property(relnav_data_lib:P, imported_from(M)),
+    \+ predicate_property(relnav_data_lib:P, built_in),
+    module_property(M, file(F)),
+    file_base_name(F, B),
+    file_name_extension(L, _, B).
 
 check_declaration(pis, D, File, Line) :-
     arg(1, D, Spec),
-    (   dynamic_spec(Spec)
-    ->  true
-    ;   functor(D, N, _),
-        data_error(File, Line, "a ~w declaration needs Name/Arity indicators"-[N], (:- D))
-    ).
+    functor(D, N, _),
+    check_spec(N, Spec, D, File, Line).
 check_declaration(library, D, File, Line) :-
     arg(1, D, Lib),
-    (   nonvar(Lib), Lib = library(L), atom(L), data_library(L)
-    ->  true
-    ;   findall(X, data_library(X), Xs),
+    (   nonvar(Lib), Lib = library(L), atom(L), data_library(L, M)
+    ->  (   D = use_module(_, Imports)
+        ->  check_imports(Imports, L, M, D, File, Line)
+        ;   true
+        )
+    ;   findall(X, data_library(X, _), Xs),
         atomic_list_concat(Xs, ', ', Known),
         data_error(unsafe, File, Line, "directive rejected: only the libraries a data file already sees may be named (~w); nothing is loaded"-[Known], (:- D))
     ).
+
+% check_spec(+Kind, +Spec, +Declaration, +File, +Line): Spec are Name/Arity
+% indicators of predicates a data file may declare.
+check_spec(Kind, Spec, D, File, Line) :-
+    (   \+ pi_spec(Spec)
+    ->  data_error(File, Line, "a ~w declaration needs Name/Arity indicators"-[Kind], (:- D))
+    ;   spec_pi(Spec, N/A), forbidden_head_pi(N, A)
+    ->  data_error(unsafe, File, Line, "~q/~w is a built-in or reserved predicate and cannot be declared ~w"-[N, A, Kind], (:- D))
+    ;   true
+    ).
+
+pi_spec(V) :- var(V), !, fail.
+pi_spec((A, B)) :- !, pi_spec(A), pi_spec(B).
+pi_spec(L) :- is_list(L), !, L \== [], maplist(pi_spec, L).
+pi_spec(N/A) :- atom(N), integer(A), A >= 0.
+
+% check_imports(+Imports, +Library, +Module, +Declaration, +File, +Line):
+% the import list of `use_module(library(Library), Imports)` names only
+% predicates Module exports, as Name/Arity or Name//Arity.
+check_imports(Is, L, M, D, File, Line) :-
+    (   is_list(Is), forall(member(I, Is), import_pi(I, _))
+    ->  module_property(M, exports(Es)),
+        (   member(I, Is), import_pi(I, PI), \+ memberchk(PI, Es)
+        ->  data_error(unsafe, File, Line, "~q is not exported by library(~w)"-[I, L], (:- D))
+        ;   true
+        )
+    ;   data_error(File, Line, "the import list of library(~w) must be a list of Name/Arity"-[L], (:- D))
+    ).
+
+import_pi(V, _) :- var(V), !, fail.
+import_pi(N/A, N/A) :- atom(N), integer(A), A >= 0.
+import_pi(N//A0, N/A) :- atom(N), integer(A0), A0 >= 0, A is A0 + 2.
 
 % check_module_directive(+Name, +Exports, +File, +Line): a policy file's
 % `:- module(Name, Exports)`: Name an atom, Exports a list of Name/Arity.

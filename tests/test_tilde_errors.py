@@ -153,6 +153,19 @@ def test_bg_declarations_of_plain_prolog_accepted_not_run(tmp_path):
     assert ds.n == plain.n == 15
     assert "unfixable(" in a.program() and b.program() == a.program()
     assert b.predict(ds) == a.predict(plain)
+    # not run: the file was never loaded as a source file, and its declarations (run in any
+    # module, e.g. user, by consulting it) defined nothing outside the data set's module
+    from relnav.bridge import get_engine
+    engine = get_engine()
+    bg_path = str((tmp_path / "mach.bg").resolve())
+    assert engine.value("(source_file(F) -> R = yes ; R = no)", "R", F=bg_path) == "no"
+    leaked = engine.value("findall(M, ( current_module(M), M \\== D, member(P, [broken/1, mark/2]),"
+                          " current_predicate(M:P) ), Ms)", "Ms", D=ds.module)
+    assert leaked == []
+    # read: in the data set's module the declared predicates exist without clauses
+    assert engine.value("aggregate_all(count, ( member(N/A, [broken/1, mark/2]), functor(H, N, A),"
+                        " predicate_property(D:H, dynamic), \\+ clause(D:H, _) ), C)", "C",
+                        D=ds.module) == 2
 
 
 @pytest.mark.parametrize("directive, why", [
@@ -162,11 +175,19 @@ def test_bg_declarations_of_plain_prolog_accepted_not_run(tmp_path):
     (":- dynamic(foo).", "needs Name/Arity"),
     (":- discontiguous 3.", "needs Name/Arity"),
     (":- ensure_loaded('/etc/passwd').", "only the libraries"),
+    (":- dynamic format/2.", "format/2 is a built-in or reserved predicate and cannot be declared dynamic"),
+    (":- dynamic term_expansion/2.", "term_expansion/2 is a built-in or reserved predicate"),
+    (":- discontiguous shell/1.", "shell/1 is a built-in or reserved predicate and cannot be declared discontiguous"),
+    (":- use_module(library(lists), [shell/1]).", "shell/1 is not exported by library(lists)"),
+    (":- use_module(library(lists), [append/3, shell//0]).", "shell//0 is not exported by library(lists)"),
+    (":- use_module(library(apply), [maplist]).", "import list of library(apply) must be a list of Name/Arity"),
+    (":- use_module(library(lists), except([append/3])).", "must be a list of Name/Arity"),
 ])
 def test_bg_other_directives_still_rejected(tmp_path, directive, why):
     with pytest.raises(InputError) as e:
         Dataset.from_ace(write(tmp_path, bg=BG + directive + "\n"))
     assert e.value.path.endswith("d.bg") and e.value.line == 2 and why in str(e.value)
+    assert directive.rstrip(".").replace(":- ", ":-").split("(")[0] in str(e.value)   # the term
 
 
 def test_bg_undefined_predicate_named_like_a_builtin(tmp_path):

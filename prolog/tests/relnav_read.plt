@@ -105,3 +105,42 @@ test(sleep_rejected, [throws(relnav_error(unsafe, t, 1, _, _))]) :-
     read_data_text("p :- sleep(1).\n", t, [facts_only(false)], _).
 
 :- end_tests(relnav_read_windows).
+
+% Declarations of ordinary Prolog programs (option declarations(true)):
+% read and returned, never run; apply's meta-predicates with safe closures.
+:- begin_tests(relnav_read_declarations).
+
+decl_error(Text, Kind, Msg) :-
+    catch(( read_data_text(Text, t, [facts_only(false), declarations(true)], _), Kind = none, Msg = "" ),
+          relnav_error(Kind, t, 1, Msg, _), true).
+
+test(declarations_returned) :-
+    read_data_text(":- dynamic p/1.\n:- use_module(library(lists), [append/3]).\nq.\n", t,
+                   [declarations(true)], Ts),
+    findall(T, member(t(T, _, _), Ts), Terms),
+    assertion(Terms == [(:- dynamic(p/1)), (:- use_module(library(lists), [append/3])), q]),
+    assertion(\+ current_predicate(relnav_read:p/1)),
+    assertion(\+ current_predicate(user:p/1)).
+
+test(builtin_not_declarable) :-
+    decl_error(":- dynamic format/2.\n", K, M),
+    assertion(K == unsafe),
+    assertion(sub_string(M, _, _, _, "format/2 is a built-in or reserved predicate")).
+
+test(import_list_checked) :-
+    decl_error(":- use_module(library(lists), [shell/1]).\n", K, M),
+    assertion(K == unsafe),
+    assertion(sub_string(M, _, _, _, "shell/1 is not exported by library(lists)")).
+
+test(data_libraries_from_relnav_data_lib) :-
+    findall(L, relnav_read:data_library(L, _), Ls),
+    assertion(Ls == [aggregate, apply, lists, ordsets, pairs]).
+
+test(apply_closure_checked) :-
+    safe_body((maplist(p, L), include(atom, L, _), foldl(q, L, 0, _)), [p/1, q/3], O1),
+    assertion(O1 == none),
+    safe_body(maplist(shell, _), [], O2), assertion(O2 = shell(_)),
+    safe_body(maplist(G, _), [], O3), assertion(O3 = maplist(G, _)),
+    safe_body(maplist(p, _), [], O4), assertion(O4 = p(_)).
+
+:- end_tests(relnav_read_declarations).
