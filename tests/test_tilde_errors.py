@@ -334,7 +334,8 @@ def test_saved_program_keeps_declared_dynamic_predicates(tmp_path):
 
 @pytest.mark.parametrize("decl", [":- dynamic unused/1.\n", ":- use_module(library(lists)).\n"])
 def test_key_layout_bg_declarations_saved(tmp_path, decl):
-    """Key layout: a .bg with declarations learns, saves (--out), loads back and consults."""
+    """Key layout: a .bg with declarations learns, saves (--out), loads back and consults
+    (its clauses in the file's order, so the discontiguous declaration is kept)."""
     import shutil
     import subprocess
     from pathlib import Path
@@ -344,7 +345,8 @@ def test_key_layout_bg_declarations_saved(tmp_path, decl):
     src = Path(__file__).parent / "data" / "ace" / "conformance" / "keys_no_classes"
     for f in src.glob("bongard.*"):
         shutil.copy(f, tmp_path / f.name)
-    (tmp_path / "bongard.bg").write_text(decl + "helper(X) :- X = X.\n")
+    (tmp_path / "bongard.bg").write_text(":- discontiguous helper/1.\n" + decl
+                                         + "helper(a).\nother(b).\nhelper(X) :- X = X.\n")
     ds = Dataset.from_ace(tmp_path / "bongard.s")
     m = TreeLearner().fit(ds)
     path = save_model(m, tmp_path / "k1.pl")
