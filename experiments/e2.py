@@ -86,6 +86,22 @@ def _robot_task(task: tuple) -> list[tuple[str, str, int, float, float, bool]]:
     return rows
 
 
+def robot_rows(world_name: str, pref, starts: list[str], seed: int, jobs: int = 1) -> list[tuple]:
+    """The simulated-robot runs of E2: rows (method, start, steps, metres, seconds, reached), one
+    per start and method of :data:`ROBOT_METHODS`, in the order of ``starts`` and then of the
+    methods, whatever ``jobs`` or scheduler ran them (the order fixes the float sums of the means)."""
+    parts = pool_map(_robot_task, [(world_name, pref, c, seed) for c in _chunks(starts, jobs)], jobs=jobs,
+                     desc="e2 simulated robot")
+    where = {s: i for i, s in enumerate(starts)}
+    return sorted((tuple(r) for part in parts for r in part),
+                  key=lambda r: (where[r[1]], ROBOT_METHODS.index(r[0])))
+
+
+def _chunks(starts: list[str], jobs: int) -> list[list[str]]:
+    """``starts`` dealt round-robin into ``jobs`` tasks (at most one per start)."""
+    return [starts[i::max(1, jobs)] for i in range(max(1, min(jobs, len(starts))))]
+
+
 def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
         config: dict | None = None) -> dict:
     """Run E2 and write its results into ``out_dir`` (see the module docstring)."""
@@ -102,7 +118,7 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     pref = policy_ref(policy, out_dir / "e2_policy.pl")
     tree = _tree_text(policy)
     starts = [p for p in test.places if p not in set(test.goals())]
-    chunks = [starts[i::max(1, jobs)] for i in range(max(1, min(jobs, len(starts))))]
+    chunks = _chunks(starts, jobs)
     with Timer() as t_runs:
         parts = pool_map(_runs_task, [(cfg["test"], pref, c, cfg["runs"], seed) for c in chunks],
                          jobs=jobs, desc="e2 runs")
@@ -114,9 +130,8 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
 
         if pyrobosim_available():
             with Timer() as t_robot:
-                rparts = pool_map(_robot_task, [(cfg["test"], pref, c, seed) for c in chunks], jobs=jobs,
-                                  desc="e2 simulated robot")
-            robot = _robot_summary([r for part in rparts for r in part], t_robot.seconds, rows)
+                rrows = robot_rows(cfg["test"], pref, starts, seed, jobs=jobs)
+            robot = _robot_summary(rrows, t_robot.seconds, rows)
     data = {"experiment": "e2", "seed": seed, "config": {**cfg, "train": list(cfg["train"])},
             "policy_kind": info["kind"], "starts": starts,
             "methods": res["methods"], "policy_vs_lrta": res["policy_vs_lrta"],
