@@ -175,7 +175,7 @@ def test_sampling_planners(planner):
     kin = robot.drive(w, None, "r5", method="lrta", seed=2, backend="kinematic")
     assert a.reached and a.planner == planner and a.path == kin.path
     assert a.distance_m >= kin.distance_m - 1e-6
-    assert a.distance_m == pytest.approx(b.distance_m)  # seeded sampling
+    assert a.distance_m == b.distance_m and a.to_json()["hops"] == b.to_json()["hops"]  # seeded sampling
 
 
 @pytest.mark.slow

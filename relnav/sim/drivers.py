@@ -317,8 +317,10 @@ def _build(world: World, lay: Layout, planner: str, grid_resolution: float, star
     elif planner == "rrt":
         from pyrobosim.navigation.rrt import RRTPlanner
 
+        # The node budget bounds the search; no wall-clock limit, which would make the path
+        # depend on the machine's load rather than only on the seed.
         pl = RRTPlanner(bidirectional=True, rrt_connect=True, max_connection_dist=0.5,
-                        max_nodes_sampled=5000, max_time=10.0, compress_path=True)
+                        max_nodes_sampled=5000, max_time=math.inf, compress_path=True)
     else:
         pl = _prm(lay)
     start_room = start_room or sorted(lay.rooms)[0]

@@ -16,7 +16,9 @@ with the driver as ``on_enter``.
 
 Randomness: the executor's choices come from ``seed`` as in ``relnav
 navigate``; RRT and PRM sample with numpy's global generator, which is seeded
-from ``seed`` for the run and restored afterwards, so a run is reproducible.
+from ``seed`` for the run and restored afterwards, and RRT stops at a node budget (never
+at a wall-clock limit), so a run depends on ``seed`` only, not on earlier work in the
+process or on the machine's load.
 
 ``backend="kinematic"`` is the secondary fallback without pyrobosim;
 ``backend="auto"`` uses pyrobosim when it is installed.
