@@ -42,14 +42,24 @@ def learn_policy(worlds: Iterable[Any] | None = None, *, traces: Iterable | None
     """A relational decision-tree policy learned from the optimal traces of ``worlds`` (names,
     files or ``World`` objects; default: the documented mix of building families,
     :func:`relnav.buildings.families.default_training_worlds`) or from ``traces``
-    (:func:`relnav.navigation.treepolicy.learn_policy`; ``params`` go to the learner)."""
-    from .navigation.treepolicy import learn_policy as _learn
+    (:func:`relnav.navigation.treepolicy.learn_policy`; ``params`` go to the learner).
 
-    if worlds is None and traces is None:
+    From worlds the traces are walked one world at a time and never kept
+    (:func:`relnav.policies.learning.learn_from_sources`: memory bounded by the largest
+    building); the policy is the same as from their traces."""
+    if traces is not None or params.get("dedupe") is False:
+        from .navigation.treepolicy import learn_policy as _learn
+
+        return _learn(worlds=() if worlds is None else list(worlds), traces=traces, seed=seed,
+                      **params)
+    from .policies.learning import learn_from_sources
+
+    params.pop("dedupe", None)
+    if worlds is None:
         from .buildings.families import default_training_worlds
 
         worlds = default_training_worlds(seed=seed)
-    return _learn(worlds=() if worlds is None else list(worlds), traces=traces, seed=seed, **params)
+    return learn_from_sources(list(worlds), seed=seed, **params)
 
 
 def _policy(policy: Any):

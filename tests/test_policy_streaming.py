@@ -167,3 +167,12 @@ def test_leaf_actions_do_not_depend_on_earlier_learning():
     texts = [learn_policy(traces=traces).text for _ in range(6)]
     assert all(t == texts[0] for t in texts)
     assert "gotoHPVP(A,_) :- in(A),hPass(A)" in texts[0]
+
+
+def test_the_api_learns_from_worlds_without_keeping_traces_and_gives_the_same_policy():
+    import relnav
+    from relnav.navigation.treepolicy import learn_policy as keep_traces
+
+    worlds = ["hotel_h", "e2_train_1"]
+    assert relnav.learn_policy(worlds, seed=2).text == keep_traces(worlds, seed=2).text
+    assert relnav.learn_policy(worlds, dedupe=False).text == keep_traces(worlds, dedupe=False).text
