@@ -5,7 +5,12 @@
             state_value/4,              % +Domain, +World, +State, -Value
             absorbing_state/3,          % +Domain, +World, +State
             consistent_state/3,         % +Domain, +World, +State
-            ground_mdp/5                % +Domain, +World, +Initial, +File, -Counts
+            ground_mdp/5,               % +Domain, +World, +Initial, +File, -Counts
+            token_begin/5,              % +Domain, +World, +Initial, +File, -Spec
+            token_call/6,               % +Domain, +World, +Where, +Bound, +In, +Out
+            token_info/3,               % +Fluent, +In, +Out
+            token_texts/2,              % +In, +Out
+            token_end/0
           ]).
 /** <module> Relational MDPs: abstract states, OI-subsumption, abstract actions, grounding
 
@@ -39,6 +44,8 @@ A domain module holds the RMDP (all as data, read by relnav_read):
 :- use_module(library(error)).
 :- use_module(library(pairs)).
 :- use_module(library(yall)).
+:- use_module(library(readutil)).
+:- use_module(library(aggregate)).
 
 :- meta_predicate oi_subsumes(+, 1, -), oi_subsumes_bound(+, 1), match_atoms(+, 1, +, +).
 
@@ -555,3 +562,350 @@ number_texts([N|Ns], Memo, K, [T|Ts]) :-
         (   K < 16 -> Memo1 = [N-T|Memo], K1 is K + 1 ; Memo1 = Memo, K1 = K )
     ),
     number_texts(Ns, Memo1, K1, Ts).
+
+
+                 /*******************************
+                 *   TOKEN MODELS, IN BULK      *
+                 *******************************/
+
+%   A *token model* is an RMDP whose states are single fluents F(X) over one
+%   fluent predicate F/1: every initial state is [F(X)], every abstract action
+%   has exactly one body fluent F(V) and one head fluent F(U), and every
+%   argument in the model is a variable, an atom or an integer.  Its ground
+%   actions are the solutions of a join of the world's facts, which
+%   relnav.mdp.tokens computes on integer-coded columns; the predicates below
+%   hand it the model as data, the facts as columns, and evaluate in Prolog,
+%   in bulk, everything that is not a plain fact: background rules and other
+%   calls (on the tuples the join reaches, bound as ground_mdp/5 binds them),
+%   value rules, absorbing conditions and integrity constraints (through the
+%   same compiled clauses as ground_mdp/5).  Values cross in files of
+%   columns:
+%
+%     a K N   then N characters: K atoms joined by tabs
+%     i K N   then N characters: K integers joined by spaces
+%     m K N   a line of K type flags (0 atom, 1 integer), then N
+%             characters: the K values joined by tabs
+%     n K N   then N characters: K numbers as write/1 writes them
+%
+%   each block followed by a newline.
+
+%!  token_begin(+Domain, +World, +Initial:list, +File, -Spec) is det.
+%
+%   If Domain on World with the initial states Initial is a token model,
+%   install the compiled model (as ground_mdp/5 does; token_end/0 removes
+%   it), write to File the columns of the initial states (their fluent
+%   arguments, absorbing flags, values and, when the integrity constraints
+%   call no user code, whether each violates them) and of every fact
+%   predicate the action bodies match, and unify Spec with
+%   `spec(F, Acts, Preds, Eager, Ops)`: the fluent name, one
+%   `act(Name, Arity, PText, Fluent, Statics, Head, U, NVars, Consts, Cons)`
+%   per abstract action (variables as v(I), constants as a(Atom) or
+%   i(Integer); Statics a list of fact(PredIndex, Args) or call(Args)), the
+%   fact predicates Name/Arity in the order of their columns, whether the
+%   violation flags were written, and the operator names (whose atoms
+%   write_term/3 may not write plainly).  Otherwise Spec is `none` and
+%   nothing stays installed.
+
+token_begin(Domain, World, Initial, File, Spec) :-
+    must_be(list, Initial),
+    compile_model(Domain, World, Model),
+    (   token_spec(Domain, World, Model, F, Acts, Preds, Eager),
+        maplist(sort, Initial, Init),
+        maplist(initial_token(F), Init, Tokens)
+    ->  install_matchers(Model, World),
+        (   catch(setup_call_cleanup(
+                      open(File, write, Out, [encoding(utf8)]),
+                      token_write_begin(Out, World, F, Tokens, Preds, Eager),
+                      close(Out)),
+                  E, (remove_matchers, throw(E)))
+        ->  findall(N, current_op(_, _, N), Ops0),
+            sort(Ops0, Ops),
+            Spec = spec(F, Acts, Preds, Eager, Ops)
+        ;   remove_matchers,
+            Spec = none
+        )
+    ;   Spec = none
+    ).
+
+%!  token_end is det.
+%
+%   Remove the compiled model token_begin/5 installed.
+token_end :-
+    remove_matchers.
+
+token_spec(Domain, World, model(Acts0, _, _, Cons, Override), F, Acts, Preds, Eager) :-
+    findall(N/A, Domain:fluent(N/A), [F/1]),
+    maplist(token_act(World, F, Override), Acts0, Acts1),
+    findall(P, ( member(act(_, _, _, _, Ss, _, _, _, _, _), Acts1), member(fact(P, _), Ss) ), Ps0),
+    sort(Ps0, Preds),
+    maplist(index_facts(Preds), Acts1, Acts),
+    (   forall(member(cq(_, _, _, Statics, _), Cons),
+               forall(member(S, Statics), fact_predicate(World, S)))
+    ->  Eager = true
+    ;   Eager = false
+    ).
+
+token_act(World, F, Override, act(A0, P0, CQ, BF, HF),
+          act(Name, Arity, PText, FT, Statics, HeadT, UT, NVars, CsT, ConsT)) :-
+    copy_term(A0-CQ-BF-HF, A-cq(Vs0, Cs, [FA], Statics0, Cons)-BF1-[FH]),
+    BF1 = [FA],
+    FA =.. [F, X], FH =.. [F, U],
+    term_variables(Vs0-A-U, Vs),
+    length(Vs0, NVars),
+    callable(A),
+    A =.. [Name|Args],
+    length(Args, Arity),
+    ( Override = just(P) -> true ; P = P0 ),
+    number_text(P, PText),
+    tok_arg(Vs, X, FT),
+    maplist(tok_arg(Vs), Args, HeadT),
+    tok_arg(Vs, U, UT),
+    maplist(tok_arg(Vs), Cs, CsT),
+    maplist(token_static(World, Vs), Statics0, Statics),
+    maplist(token_ne(Vs), Cons, ConsT).
+
+number_text(N, T) :-
+    (   integer(N) -> T = N ; format(atom(T), '~w', [N]) ).
+
+token_static(World, Vs, Atom, S) :-
+    callable(Atom),
+    Atom =.. [N|Args],
+    maplist(tok_arg(Vs), Args, ArgsT),
+    length(Args, A),
+    (   fact_predicate(World, Atom) -> S = fact(N/A, ArgsT) ; S = call(ArgsT) ).
+
+token_ne(Vs, X \= Y, ne(XT, YT)) :-
+    tok_arg(Vs, X, XT),
+    tok_arg(Vs, Y, YT).
+
+index_facts(Preds, act(N, Ar, P, FT, Ss0, H, U, NV, Cs, Co), act(N, Ar, P, FT, Ss, H, U, NV, Cs, Co)) :-
+    maplist(index_fact(Preds), Ss0, Ss).
+
+index_fact(Preds, fact(P, Args), fact(I, Args)) :- !,
+    nth0(I, Preds, P), !.
+index_fact(_, S, S).
+
+tok_arg(Vs, X, v(I)) :- var(X), !,
+    nth0(I, Vs, V), V == X, !.
+tok_arg(_, X, a(X)) :- token_atom(X), !.
+tok_arg(_, X, i(X)) :- integer(X).
+
+token_atom(X) :- atom(X), X \== [], X \== '[]'.
+token_value(X) :- ( token_atom(X) -> true ; integer(X) ).
+
+%   fact_predicate(+World, +Atom): Atom's predicate is defined in World by
+%   facts only (no rules): calling it runs no user code.
+fact_predicate(World, Atom) :-
+    callable(Atom),
+    functor(Atom, N, A), functor(H, N, A),
+    predicate_property(World:H, defined),
+    \+ predicate_property(World:H, imported_from(_)),
+    predicate_property(World:H, number_of_rules(0)).
+
+initial_token(F, [S], X) :-
+    compound(S), S =.. [F, X],
+    token_value(X).
+
+token_write_begin(Out, World, F, Tokens, Preds, Eager) :-
+    write_column(Out, Tokens),
+    maplist(token_state(F), Tokens, States),
+    maplist([S, Ab]>>( \+ \+ g_absorbing(S) -> Ab = 1 ; Ab = 0 ), States, Abs),
+    write_column(Out, Abs),
+    maplist(state_value_, States, Vs),
+    write_number_column(Out, Vs),
+    (   Eager == true
+    ->  maplist([S, V]>>( \+ \+ g_violates(S) -> V = 1 ; V = 0 ), States, Viol),
+        write_column(Out, Viol)
+    ;   true
+    ),
+    forall(member(N/A, Preds), write_fact_columns(Out, World, N, A)).
+
+token_state(F, X, [S]) :- S =.. [F, X].
+
+state_value_(S, V) :-
+    aggregate_all(max(C), g_value(S, C), Max),
+    ( number(Max) -> V = Max ; V = 0 ).
+
+write_fact_columns(Out, World, N, A) :-
+    functor(H, N, A),
+    findall(H, catch(World:H, E, relnav_bridge:user_exception(E, World:H)), Hs),
+    forall(between(1, A, I),
+           ( maplist(arg(I), Hs, Col), write_column(Out, Col) )).
+
+%   write_column(+Out, +Values): fails unless every value is an atom or an
+%   integer.
+write_column(Out, Vals) :-
+    length(Vals, K),
+    (   maplist(token_atom, Vals)
+    ->  atomic_list_concat(Vals, '\t', Text), Kind = a
+    ;   maplist(integer, Vals)
+    ->  atomic_list_concat(Vals, ' ', Text), Kind = i
+    ;   maplist(type_flag, Vals, Flags)
+    ->  atomic_list_concat(Vals, '\t', Text), Kind = m
+    ),
+    atom_length(Text, Len),
+    format(Out, '~w ~d ~d~n', [Kind, K, Len]),
+    (   Kind == m -> write_numbers(Out, Flags) ; true ),
+    write(Out, Text),
+    nl(Out).
+
+type_flag(X, 0) :- token_atom(X), !.
+type_flag(X, 1) :- integer(X).
+
+write_number_column(Out, Ns) :-
+    length(Ns, K),
+    atomic_list_concat(Ns, ' ', Text),
+    atom_length(Text, Len),
+    format(Out, 'n ~d ~d~n', [K, Len]),
+    write(Out, Text),
+    nl(Out).
+
+%!  token_call(+Domain, +World, +Where, +Bound:list, +In, +Out) is det.
+%
+%   Where is `at(ActionIndex, StaticIndex)`, a static atom of the token
+%   model that is not a plain fact (a background rule, a built-in).  In is
+%   a file of tuples, one a line: the values (typed fields, see
+%   read_token_fields/2) of the variables numbered Bound, in that order.
+%   Call the atom, as ground_mdp/5 calls it, once per tuple with those
+%   variables bound, and write to Out a line per solution: the tuple's index
+%   and the values of the atom's other variables (in the order they first
+%   occur in the atom).  Fails if a solution leaves one of them unbound or bound to
+%   anything but an atom or an integer.
+
+token_call(Domain, World, at(AI, SI), Bound, In, Out) :-
+    compile_model(Domain, World, model(Acts, _, _, _, _)),
+    nth0(AI, Acts, act(A0, _, CQ, _, HF)),
+    copy_term(A0-CQ-HF, A-cq(Vs0, _, _, Statics, _)-[FH]),
+    FH =.. [_, U],
+    term_variables(Vs0-A-U, Vs),
+    nth0(SI, Statics, Atom),
+    qualified_goals([Atom], World, [Goal]),
+    term_variables(Atom, AVs),
+    exclude(bound_var(Vs, Bound), AVs, Free),
+    setup_call_cleanup(open(In, read, IS, [encoding(utf8)]),
+        setup_call_cleanup(open(Out, write, OS, [encoding(utf8)]),
+                           call_tuples(IS, OS, 0, Vs, Bound, Free, Goal),
+                           close(OS)),
+        close(IS)).
+
+bound_var(Vs, Bound, V) :-
+    member(I, Bound), nth0(I, Vs, W), W == V, !.
+
+call_tuples(IS, OS, K, Vs, Bound, Free, Goal) :-
+    read_line_to_string(IS, Line),
+    (   Line == end_of_file
+    ->  true
+    ;   read_token_fields(Line, Values),
+        \+ \+ ( bind_numbered(Bound, Values, Vs),
+                forall(call(Goal),
+                       ( maplist(token_value, Free),
+                         write_token_fields(OS, [K|Free]) )) ),
+        K1 is K + 1,
+        call_tuples(IS, OS, K1, Vs, Bound, Free, Goal)
+    ).
+
+bind_numbered([], [], _).
+bind_numbered([I|Is], [X|Xs], Vs) :-
+    nth0(I, Vs, X),
+    bind_numbered(Is, Xs, Vs).
+
+%   A line of typed fields, joined by tabs: `a` and the atom's text, or `i`
+%   and the integer; in a text, `\\`, `\t` and `\n` stand for a backslash, a
+%   tab and a newline.
+read_token_fields("", []) :- !.
+read_token_fields(Line, Values) :-
+    split_string(Line, "\t", "", Fields),
+    maplist(token_field, Fields, Values).
+
+token_field(S, X) :-
+    sub_string(S, 0, 1, _, T),
+    sub_string(S, 1, _, 0, R),
+    (   T == "a" -> unescape_field(R, X)
+    ;   T == "i" -> number_string(X, R), integer(X)
+    ).
+
+unescape_field(S, A) :-
+    (   sub_string(S, _, _, _, "\\")
+    ->  string_codes(S, Cs), field_unescape(Cs, Us), atom_codes(A, Us)
+    ;   atom_string(A, S)
+    ).
+
+field_unescape([], []).
+field_unescape([0'\\, C|Cs], [U|Us]) :- !,
+    (   C == 0't -> U = 0'\t ; C == 0'n -> U = 0'\n ; U = C ),
+    field_unescape(Cs, Us).
+field_unescape([C|Cs], [C|Us]) :- field_unescape(Cs, Us).
+
+write_token_fields(OS, Values) :-
+    maplist(field_text, Values, Texts),
+    atomic_list_concat(Texts, '\t', Line),
+    write(OS, Line),
+    nl(OS).
+
+field_text(X, T) :-
+    (   integer(X)
+    ->  atom_concat(i, X, T)
+    ;   atom_codes(X, Cs),
+        field_escape(Cs, Es),
+        atom_codes(E, Es),
+        atom_concat(a, E, T)
+    ).
+
+field_escape([], []).
+field_escape([C|Cs], Es) :-
+    (   C == 0'\\ -> Es = [0'\\, 0'\\|T]
+    ;   C == 0'\t -> Es = [0'\\, 0't|T]
+    ;   C == 0'\n -> Es = [0'\\, 0'n|T]
+    ;   Es = [C|T]
+    ),
+    field_escape(Cs, T).
+
+%!  token_info(+Fluent, +In, +Out) is det.
+%
+%   For each value X in In (typed fields, one a line), write a line to Out:
+%   `1` if the state [Fluent(X)] violates an integrity constraint of the
+%   installed model, else `0 Absorbing Value` (as ground_mdp/5 numbers a
+%   new state).
+token_info(F, In, Out) :-
+    setup_call_cleanup(open(In, read, IS, [encoding(utf8)]),
+        setup_call_cleanup(open(Out, write, OS, [encoding(utf8)]),
+                           info_lines(IS, OS, F),
+                           close(OS)),
+        close(IS)).
+
+info_lines(IS, OS, F) :-
+    read_line_to_string(IS, Line),
+    (   Line == end_of_file
+    ->  true
+    ;   read_token_fields(Line, [X]),
+        token_state(F, X, S),
+        (   \+ \+ g_violates(S)
+        ->  format(OS, '1~n', [])
+        ;   ( \+ \+ g_absorbing(S) -> Ab = 1 ; Ab = 0 ),
+            state_value_(S, V),
+            format(OS, '0 ~w ~w~n', [Ab, V])
+        ),
+        info_lines(IS, OS, F)
+    ).
+
+%!  token_texts(+In, +Out) is det.
+%
+%   For each line of In, write the text ground_mdp/5 writes for the term it
+%   describes: `s` and a fluent name and value (typed fields): the state
+%   [Name(Value)]; `c`, a name and values: the compound (or atom) Name(Values).
+token_texts(In, Out) :-
+    setup_call_cleanup(open(In, read, IS, [encoding(utf8)]),
+        setup_call_cleanup(open(Out, write, OS, [encoding(utf8)]),
+                           text_lines(IS, OS),
+                           close(OS)),
+        close(IS)).
+
+text_lines(IS, OS) :-
+    read_line_to_string(IS, Line),
+    (   Line == end_of_file
+    ->  true
+    ;   read_token_fields(Line, [Kind, Name|Args]),
+        T =.. [Name|Args],
+        (   Kind == s -> write_text_line(OS, [T]) ; write_text_line(OS, T) ),
+        text_lines(IS, OS)
+    ).

@@ -58,18 +58,33 @@ class GroundMDP:
 
 
 def ground(world: World, domain: Domain | None = None, engine=None,
-           initial: list[list] | None = None) -> GroundMDP:
+           initial: list[list] | None = None, *, method: str = "auto") -> GroundMDP:
     """Ground ``domain`` (default: the navigation domain) on ``world``.
 
     ``initial`` lists initial ground states as lists of fluent terms; by
-    default the domain's ``initial/1`` rule enumerates them.
+    default the domain's ``initial/1`` rule enumerates them.  ``method``:
+    ``"general"`` is ``ground_mdp/5``; ``"tokens"`` the bulk path of
+    :mod:`relnav.mdp.tokens` (a :class:`ModelError` when the model is not a
+    token model); ``"auto"`` the bulk path where it applies, else the general
+    one.  All give the same :class:`GroundMDP`.
     """
     from relnav.bridge import get_engine
 
+    if method not in ("auto", "general", "tokens"):
+        raise ValueError(f"method must be 'auto', 'general' or 'tokens', not {method!r}")
     engine = engine or get_engine()
     domain = domain or load_domain(engine=engine)
     wmod = load_world(world, engine=engine, domain=domain)
     try:
+        if method != "general":
+            from .tokens import ground_tokens
+
+            mdp = ground_tokens(engine, domain.module, wmod, initial)
+            if mdp is not None:
+                return mdp
+            if method == "tokens":
+                raise ModelError("the domain is not a token model on this world "
+                                 "(see relnav.mdp.tokens); ground it with method='general'")
         fd, tmp = tempfile.mkstemp(prefix="relnav-ground-", suffix=".txt")
         os.close(fd)
         try:
@@ -113,20 +128,29 @@ def parse_ground_file(path: Path) -> GroundMDP:
     src, act, dst = (np.concatenate(c) if c else np.zeros(0, dtype=np.int64) for c in cols[:3])
     prob = np.concatenate(cols[3]) if cols[3] else np.zeros(0)
     values = np.concatenate(value) if value else np.zeros(0)
+    flags = np.concatenate(absorbing) if absorbing else np.zeros(0, dtype=np.int64)
+    return assemble(states, actions, src, act, dst, prob, values, flags)
+
+
+def assemble(states: list[str], actions: list[str], src, act, dst, prob, values,
+             absorbing, place: list[str | None] | None = None) -> GroundMDP:
+    """The :class:`GroundMDP` of the success transitions ``src --act--> dst`` (probability
+    ``prob``): each success is rewarded with its successor's value, and each one with
+    ``prob < 1`` implies a failure (stay, probability ``1 - prob``, reward 0), appended after
+    the successes in the same order.  ``place`` defaults to :func:`place_of` of each state."""
     if len(dst) and (dst.min() < 0 or dst.max() >= len(values)):
         raise ModelError("ground file: a transition leads to a state it does not list")
-    reward = values[dst]                # a success is rewarded with its successor's value
-    # each success implies a failure: stay, probability 1 - p, reward 0
+    reward = values[dst]
     fails = prob < 1.0
     src_all = np.concatenate([src, src[fails]])
-    place = [_place_of(s) for s in states]
+    if place is None:
+        place = [place_of(s) for s in states]
     return GroundMDP(states=states, actions=actions,
                      src=src_all, act=np.concatenate([act, act[fails]]),
                      dst=np.concatenate([dst, src[fails]]),
                      prob=np.concatenate([prob, 1.0 - prob[fails]]),
                      reward=np.concatenate([reward, np.zeros(int(fails.sum()))]),
-                     absorbing=(np.concatenate(absorbing) if absorbing else np.zeros(0, dtype=np.int64)
-                                ).astype(bool),
+                     absorbing=np.asarray(absorbing).astype(bool),
                      value=values, place=place)
 
 
@@ -173,7 +197,7 @@ def _unescape(m: re.Match) -> str:
     raise ModelError(f"ground file: unknown escape \\{e} in a quoted atom")
 
 
-def _place_of(state_text: str) -> str | None:
+def place_of(state_text: str) -> str | None:
     """``'[in(r5)]'`` -> ``'r5'``; None for states that are not a single in/1 fluent.
 
     The text is SWI-Prolog's quoted writing; quoted atoms are decoded.

@@ -1,0 +1,635 @@
+"""Grounding a *token model* in bulk: the relation of its actions as a join of fact columns.
+
+A token model is an RMDP whose states are single fluents ``F(X)`` over one fluent
+predicate (navigation: ``[in(r5)]``), whose abstract actions each replace the body
+fluent ``F(V)`` by the head fluent ``F(U)``, and whose every argument is a variable,
+an atom or an integer (``relnav_rmdp:token_begin/5`` decides; it answers ``none``
+for any other model, and :func:`ground_tokens` then returns ``None``).  For such a
+model the ground actions of state ``[F(x)]`` are the solutions of the action body
+with ``V = x``: a conjunctive query over the world's facts, computed here for a
+whole frontier of states at once on integer-coded columns (sort-merge joins in
+numpy), with exactly the semantics of ``ground_mdp/5``:
+
+* body atoms are joined left to right; an atom of a predicate the world defines by
+  facts only is joined with its columns (fetched from the world module once); any
+  other atom (a background rule, a built-in) is called in Prolog, as
+  ``ground_mdp/5`` calls it, once per distinct tuple of the variables bound before
+  it (``token_call/6``);
+* then object identity (bound variables pairwise distinct, none a constant of the
+  body), the ``\\=`` constraints, a ground action, an outcome other than the state,
+  and no integrity constraint violated by the outcome (checked in Prolog);
+* each state's (action, probability, outcome) triples are deduplicated and taken in
+  Prolog's standard order of terms (integers before atoms, atoms by code point,
+  compounds by arity, name, arguments); states and actions are numbered in order of
+  discovery, breadth first, round by round; value and absorbing flag of a state are
+  computed in Prolog when it is numbered.
+
+So the :class:`~relnav.mdp.grounding.GroundMDP` is the one ``ground_mdp/5`` gives,
+array for array and text for text (``tests/test_grounding_tokens.py`` checks both
+on generated worlds and domains).  Texts of states and actions are written here
+when every name and value in them is a plain atom (``[a-z][A-Za-z0-9_]*``, not an
+operator) or a non-negative integer, and by Prolog's ``write_term/3`` otherwise.
+More than :data:`MAX_ROUNDS` breadth-first rounds (a deep search from few initial
+states, where one numpy pass per round costs more than it saves) also answers
+``None``: the general grounding takes over.
+"""
+from __future__ import annotations
+
+import itertools
+import os
+import re
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from ..prolog_text import Compound
+
+#: Breadth-first rounds after which the bulk grounding gives way to the general one.
+MAX_ROUNDS = 16
+
+_LONG_INT = re.compile(r"\d{19}")
+_EMPTY = np.zeros(0, dtype=np.int64)
+
+
+class NotTokenModel(Exception):
+    """The model, or a value met while grounding it, is outside the bulk path."""
+
+
+# -- reading the column files of relnav_rmdp -------------------------------------------------
+
+class _Columns:
+    """A file of columns written by ``relnav_rmdp`` (see ``token_begin/5``)."""
+
+    def __init__(self, path: Path):
+        with open(path, encoding="utf-8", newline="") as fh:
+            self.text = fh.read()
+        self.i = 0
+
+    def _line(self) -> str:
+        j = self.text.index("\n", self.i)
+        line = self.text[self.i:j]
+        self.i = j + 1
+        return line
+
+    def column(self) -> list | np.ndarray:
+        """The next column: a list of values (str for atoms, int), or a float array for ``n``."""
+        kind, k, n = self._line().split(" ")
+        k, n = int(k), int(n)
+        flags = np.fromstring(self._line(), dtype=np.int64, sep=" ") if kind == "m" else None
+        body = self.text[self.i:self.i + n]
+        self.i += n
+        if self.text[self.i:self.i + 1] != "\n":
+            raise NotTokenModel("column file out of step")
+        self.i += 1
+        if k == 0:
+            return np.zeros(0) if kind == "n" else []
+        if kind == "n":
+            return np.fromstring(body, dtype=float, sep=" ")
+        if kind == "i":
+            return _ints(body, " ", k)
+        vals = body.split("\t")
+        if len(vals) != k:              # an atom holds a tab
+            raise NotTokenModel("an atom holds a tab")
+        if kind == "a":
+            return vals
+        if flags is None or len(flags) != k:
+            raise NotTokenModel("column file out of step")
+        return [int(v) if f else v for v, f in zip(vals, flags.tolist())]
+
+
+def _ints(body: str, sep: str, k: int) -> list[int]:
+    if _LONG_INT.search(body):          # beyond int64: not for numpy
+        raise NotTokenModel("an integer beyond 64 bits")
+    arr = np.fromstring(body, dtype=np.int64, sep=sep)
+    if len(arr) != k:
+        raise NotTokenModel("column file out of step")
+    return arr.tolist()
+
+
+def _field(v) -> str:
+    if isinstance(v, int):
+        return f"i{v}"
+    return "a" + v.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
+
+
+def _unfield(f: str):
+    if f[0] == "i":
+        return int(f[1:])
+    if f[0] != "a":
+        raise NotTokenModel(f"bad field {f!r}")
+    s = f[1:]
+    if "\\" not in s:
+        return s
+    return re.sub(r"\\(.)", lambda m: {"t": "\t", "n": "\n"}.get(m.group(1), m.group(1)), s,
+                  flags=re.S)
+
+
+def _write_fields(path: str, rows) -> None:
+    with open(path, "w", encoding="utf-8", newline="") as fh:
+        fh.write("".join("\t".join(map(_field, r)) + "\n" for r in rows))
+
+
+def _read_lines(path: str) -> list[str]:
+    with open(path, encoding="utf-8", newline="") as fh:
+        text = fh.read()
+    return text.split("\n")[:-1] if text else []
+
+
+# -- values as integer codes -----------------------------------------------------------------
+
+class _Codes:
+    """Atoms (str) and integers (int) as int64 codes: equal codes, equal terms."""
+
+    def __init__(self):
+        self.of: dict = {}
+        self.next = 0
+
+    def encode(self, vals) -> np.ndarray:
+        if len(vals) == 0:
+            return _EMPTY
+        out = np.fromiter(map(self.of.setdefault, vals, itertools.count(self.next)),
+                          dtype=np.int64, count=len(vals))
+        self.next += len(vals)
+        return out
+
+    def code(self, v) -> int | None:
+        return self.of.get(v)
+
+    def values(self) -> np.ndarray:
+        """``values()[code]`` is the value of a code (object array, gaps are None)."""
+        rev = np.empty(self.next, dtype=object)
+        rev[np.fromiter(self.of.values(), dtype=np.int64, count=len(self.of))] = list(self.of)
+        return rev
+
+
+def _std_rank(vals: list) -> np.ndarray:
+    """Rank of each value in Prolog's standard order (integers by value, then atoms by code point)."""
+    ints = [i for i, v in enumerate(vals) if isinstance(v, int)]
+    strs = [i for i, v in enumerate(vals) if not isinstance(v, int)]
+    ints.sort(key=vals.__getitem__)
+    strs.sort(key=vals.__getitem__)
+    rank = np.empty(len(vals), dtype=np.int64)
+    rank[np.asarray(ints + strs, dtype=np.int64)] = np.arange(len(vals))
+    return rank
+
+
+def _dense(cols: list[np.ndarray], compact: bool = False) -> np.ndarray:
+    """One int64 key per row of several code columns: equal rows, equal keys (with
+    ``compact``, keys ``0..distinct-1``)."""
+    k = cols[0]
+    for c in cols[1:]:
+        _, k = np.unique(k, return_inverse=True)
+        lo = int(c.min()) if len(c) else 0
+        k = k.astype(np.int64) * (int(c.max()) - lo + 1 if len(c) else 1) + (c - lo)
+    if compact:
+        _, k = np.unique(k, return_inverse=True)
+    return k.astype(np.int64).ravel()
+
+
+def _join(left: np.ndarray, right: np.ndarray, order: np.ndarray | None = None):
+    """Row pairs (i, j) with ``left[i] == right[j]``, i ascending, j in ``right``'s order."""
+    if order is None:
+        order = np.argsort(right, kind="stable")
+    rs = right[order]
+    lo = np.searchsorted(rs, left, "left")
+    hi = np.searchsorted(rs, left, "right")
+    cnt = hi - lo
+    li = np.repeat(np.arange(len(left)), cnt)
+    starts = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
+    return li, order[starts + np.arange(len(li))]
+
+
+# -- the grounding ---------------------------------------------------------------------------
+
+def _tag(t):
+    """A tagged spec argument: ('v', index) or ('c', value)."""
+    if isinstance(t, Compound) and len(t.args) == 1:
+        if t.name == "v":
+            return ("v", int(t.args[0]))
+        if t.name == "a" and isinstance(t.args[0], str):
+            return ("c", t.args[0])
+        if t.name == "i" and isinstance(t.args[0], int) and not isinstance(t.args[0], bool):
+            return ("c", int(t.args[0]))
+    raise NotTokenModel(f"unexpected spec argument {t!r}")
+
+
+class _Action:
+    def __init__(self, index: int, t: Compound):
+        name, arity, ptext, fl, statics, head, u, nvars, consts, cons = t.args
+        self.index = index
+        self.name = str(name)
+        self.arity = int(arity)
+        self.ptext = str(ptext)
+        self.prob = float(self.ptext)
+        self.p_is_int = isinstance(ptext, int) and not isinstance(ptext, bool)
+        self.fluent = _tag(fl)
+        self.statics = []
+        for s in statics:
+            if s.name == "fact":
+                self.statics.append(("fact", int(s.args[0]), tuple(_tag(a) for a in s.args[1])))
+            else:
+                self.statics.append(("call", None, tuple(_tag(a) for a in s.args[0])))
+        self.head = tuple(_tag(a) for a in head)
+        self.u = _tag(u)
+        self.nvars = int(nvars)
+        self.consts = [_tag(c)[1] for c in consts]
+        self.cons = [(_tag(c.args[0]), _tag(c.args[1])) for c in cons]
+
+
+class _Grounder:
+    def __init__(self, engine, domain_module: str, world_module: str, spec: Compound,
+                 cols: _Columns, tmpdir: str):
+        self.engine = engine
+        self.dmod, self.wmod = domain_module, world_module
+        fluent, acts, preds, eager, ops = spec.args
+        self.fluent = str(fluent)
+        self.actions = [_Action(i, a) for i, a in enumerate(acts)]
+        self.ops = set(map(str, ops))
+        self.tmpdir = tmpdir
+        self.codes = _Codes()
+        init = cols.column()
+        self.init_codes = self.codes.encode(init)
+        self.init_abs = np.asarray(cols.column(), dtype=np.int64)
+        self.init_val = cols.column()
+        init_viol = np.asarray(cols.column(), dtype=np.int64) if eager == "true" else None
+        self.facts = []
+        for p in preds:
+            arity = int(p.args[1])
+            self.facts.append([self.codes.encode(cols.column()) for _ in range(arity)])
+        self.viol_of = np.full(self.codes.next, -1, dtype=np.int64)  # code -> violates (-1: not known)
+        self.info = {}                  # code -> (absorbing, value text) of a state not yet numbered
+        if init_viol is not None:
+            self.viol_of[self.init_codes] = init_viol
+        self._order_cache: dict = {}
+        self._prefix_cache: dict = {}
+
+    def _tmp(self, name: str) -> str:
+        return os.path.join(self.tmpdir, name)
+
+    # one action over a frontier of state codes
+    def _bind(self, act: _Action, frontier: np.ndarray):
+        pos = np.arange(len(frontier))
+        cols: dict[int, np.ndarray] = {}
+        kind, x = act.fluent
+        if kind == "v":
+            cols[x] = frontier
+        else:
+            c = self.codes.code(x)
+            keep = frontier == (-1 if c is None else c)
+            pos = pos[keep]
+        prefix: tuple = (act.fluent,)
+        for si, st in enumerate(act.statics):
+            prefix = prefix + (st,)
+            hit = self._prefix_cache.get(prefix)
+            if hit is not None:
+                pos, cols = hit
+                continue
+            if st[0] == "fact":
+                pos, cols = self._fact(st[1], st[2], pos, cols)
+            else:
+                pos, cols = self._call(act, si, st[2], pos, cols)
+            if len(pos) == 0:
+                return pos, cols
+            self._prefix_cache[prefix] = (pos, cols)
+        return pos, cols
+
+    def _fact(self, pi: int, args, pos, cols):
+        table = self.facts[pi]
+        n = len(table[0]) if table else 0
+        mask = np.ones(n, dtype=bool)
+        first: dict[int, int] = {}
+        bound, free = [], []
+        for j, (kind, x) in enumerate(args):
+            if kind == "c":
+                c = self.codes.code(x)
+                mask &= table[j] == (-1 if c is None else c)
+            elif x in cols:
+                bound.append((j, x))
+            elif x in first:
+                mask &= table[j] == table[first[x]]
+            else:
+                first[x] = j
+                free.append((j, x))
+        tix = np.flatnonzero(mask) if not mask.all() else None
+        if bound:
+            if len(bound) == 1 and tix is None:
+                j, v = bound[0]
+                key = (pi, j)
+                order = self._order_cache.get(key)
+                if order is None:
+                    order = self._order_cache[key] = np.argsort(table[j], kind="stable")
+                li, tj = _join(cols[v], table[j], order)
+            else:
+                sel = np.arange(n) if tix is None else tix
+                lk = [cols[v] for _, v in bound]
+                rk = [table[j][sel] for j, _ in bound]
+                k = _dense([np.concatenate([a, b]) for a, b in zip(lk, rk)])
+                li, tj = _join(k[:len(pos)], k[len(pos):])
+                tj = sel[tj]
+        else:
+            sel = np.arange(n) if tix is None else tix
+            li = np.repeat(np.arange(len(pos)), len(sel))
+            tj = np.tile(sel, len(pos))
+        out = {v: c[li] for v, c in cols.items()}
+        for j, v in free:
+            out[v] = table[j][tj]
+        return pos[li], out
+
+    def _call(self, act: _Action, si: int, args, pos, cols):
+        bound = [x for kind, x in args if kind == "v" and x in cols]
+        bound = list(dict.fromkeys(bound))
+        free = list(dict.fromkeys(x for kind, x in args if kind == "v" and x not in cols))
+        if bound:
+            key = _dense([cols[b] for b in bound])
+            uniq, first, inv = np.unique(key, return_index=True, return_inverse=True)
+        else:
+            first, inv = np.zeros(1 if len(pos) else 0, dtype=np.int64), np.zeros(len(pos), dtype=np.int64)
+        if len(first) == 0:
+            return pos, cols
+        rev = self.codes.values()
+        tuples = [[rev[cols[b][i]] for b in bound] for i in first.tolist()]
+        src, dst = self._tmp("call-in.txt"), self._tmp("call-out.txt")
+        _write_fields(src, tuples)
+        ok = self.engine.once("relnav_rmdp:token_call(D, W, at(A, S), B, I, O)", D=self.dmod,
+                              W=self.wmod, A=act.index, S=si, B=bound, I=src, O=dst)
+        if ok is None:
+            raise NotTokenModel("a call answered a value other than an atom or an integer")
+        lines = [ln.split("\t") for ln in _read_lines(dst)]
+        if any(len(ln) != len(free) + 1 for ln in lines):
+            raise NotTokenModel("call answers out of step")
+        idx = np.asarray([_unfield(ln[0]) for ln in lines], dtype=np.int64)
+        li, rj = _join(inv.astype(np.int64), idx)
+        out = {v: c[li] for v, c in cols.items()}
+        for k, v in enumerate(free):
+            vals = self.codes.encode([_unfield(ln[k + 1]) for ln in lines])
+            out[v] = vals[rj]
+        return pos[li], out
+
+    def _rows(self, act: _Action, frontier: np.ndarray):
+        """(pos, head arg codes, outcome codes) of the action's solutions over the frontier."""
+        pos, cols = self._bind(act, frontier)
+        if len(pos) == 0:
+            return None
+        keep = np.ones(len(pos), dtype=bool)
+        bound_vars = [v for v in range(act.nvars) if v in cols]
+        for a, b in itertools.combinations(bound_vars, 2):
+            keep &= cols[a] != cols[b]
+        cc = [c for c in (self.codes.code(v) for v in act.consts) if c is not None]
+        if cc:
+            for v in bound_vars:
+                keep &= ~np.isin(cols[v], cc)
+        for x, y in act.cons:
+            if x == y:
+                return None
+            if (x[0] == "v" and x[1] not in cols) or (y[0] == "v" and y[1] not in cols):
+                continue
+            if x[0] == "c" and y[0] == "c":
+                continue
+            keep &= self._column(x, cols, len(pos)) != self._column(y, cols, len(pos))
+        if any(k == "v" and x not in cols for k, x in act.head):
+            return None                 # never ground
+        if act.u[0] == "v" and act.u[1] not in cols:
+            raise NotTokenModel("an outcome left unbound")
+        head = [self._column(h, cols, len(pos)) for h in act.head]
+        u = self._column(act.u, cols, len(pos))
+        keep &= u != frontier[pos]
+        if not keep.all():
+            pos, u = pos[keep], u[keep]
+            head = [h[keep] for h in head]
+        return pos, head, u
+
+    def _column(self, t, cols, n: int) -> np.ndarray:
+        kind, x = t
+        if kind == "v":
+            return cols[x]
+        c = self.codes.code(x)
+        if c is None:
+            c = int(self.codes.encode([x])[0])
+        return np.full(n, c, dtype=np.int64)
+
+    def _state_info(self, codes: np.ndarray) -> None:
+        """Violation flags (and absorbing flag, value) of outcome codes not yet known."""
+        self.viol_of = _grow(self.viol_of, self.codes.next, -1)
+        cand = np.unique(codes)
+        todo = cand[self.viol_of[cand] < 0].tolist()
+        if not todo:
+            return
+        rev = self.codes.values()
+        src, dst = self._tmp("info-in.txt"), self._tmp("info-out.txt")
+        _write_fields(src, [[rev[c]] for c in todo])
+        self.engine.once("relnav_rmdp:token_info(F, I, O)", F=self.fluent, I=src, O=dst)
+        lines = _read_lines(dst)
+        if len(lines) != len(todo):
+            raise NotTokenModel("state answers out of step")
+        for c, ln in zip(todo, lines):
+            f = ln.split(" ")
+            self.viol_of[c] = int(f[0])
+            if f[0] == "0":
+                self.info[c] = (int(f[1]), f[2])
+
+    def run(self):
+        """The ground MDP (see :func:`relnav.mdp.grounding.assemble`)."""
+        from .grounding import assemble
+
+        codes = self.codes
+        # the initial states, numbered in order, duplicates dropped
+        _, first = np.unique(self.init_codes, return_index=True)
+        first.sort()
+        st_codes = [self.init_codes[first]]
+        st_abs = [self.init_abs[first]]
+        st_val = [np.asarray(self.init_val, dtype=float)[first]]
+        sid = _grow(np.zeros(0, dtype=np.int64), codes.next, -1)
+        sid[st_codes[0]] = np.arange(len(first))
+        n_states = len(first)
+        frontier_ids = np.flatnonzero(st_abs[0] == 0)
+        frontier = st_codes[0][frontier_ids]
+
+        names = sorted({(a.arity > 0, a.arity, a.name) for a in self.actions})
+        name_rank = {k: i for i, k in enumerate(names)}
+        ps = sorted({(a.prob, a.p_is_int, a.ptext) for a in self.actions})
+        p_rank = {k[2]: i for i, k in enumerate(ps)}
+        width = max((a.arity for a in self.actions), default=0)
+
+        act_keys: list[np.ndarray] = []   # (name rank, argument codes...) of the numbered actions
+        trans = []
+        rounds = 0
+        while len(frontier):
+            rounds += 1
+            if rounds > MAX_ROUNDS:
+                raise NotTokenModel("too many breadth-first rounds")
+            self._prefix_cache.clear()
+            parts = []
+            for act in self.actions:
+                r = self._rows(act, frontier)
+                if r is not None and len(r[0]):
+                    parts.append((act, *r))
+            if not parts:
+                break
+            u = np.concatenate([p[3] for p in parts])
+            self._state_info(u)
+            ok = self.viol_of[u] == 0
+            n = [len(p[1]) for p in parts]
+            pos = np.concatenate([p[1] for p in parts])[ok]
+            aidx = np.repeat([p[0].index for p in parts], n)[ok]
+            nrank = np.repeat([name_rank[(p[0].arity > 0, p[0].arity, p[0].name)] for p in parts], n)[ok]
+            prank = np.repeat([p_rank[p[0].ptext] for p in parts], n)[ok]
+            args = [np.concatenate([p[2][k] if k < len(p[2]) else np.full(len(p[1]), -1, dtype=np.int64)
+                                    for p in parts])[ok] for k in range(width)]
+            u = u[ok]
+            if len(pos) == 0:
+                break
+            # each state's triples A-(P-O) in standard order, deduplicated; states in frontier order
+            used = np.unique(np.concatenate([u] + [a[a >= 0] for a in args]))
+            rank_of = np.full(codes.next, -1, dtype=np.int64)
+            rank_of[used] = _std_rank(codes.values()[used].tolist())
+            keys = ([rank_of[u], prank] + [np.where(a >= 0, rank_of[a], -1) for a in reversed(args)]
+                    + [nrank, pos])
+            order = np.lexsort(keys)
+            sk = np.stack([k[order] for k in keys])
+            keep = np.ones(len(order), dtype=bool)
+            keep[1:] = (sk[:, 1:] != sk[:, :-1]).any(axis=0)
+            order = order[keep]
+            pos, aidx, nrank, u = pos[order], aidx[order], nrank[order], u[order]
+            args = [a[order] for a in args]
+            # actions, numbered by first occurrence
+            rows = np.stack([nrank] + args, axis=1)
+            n_old = sum(len(k) for k in act_keys)
+            allk = np.concatenate(act_keys + [rows])
+            dense = _dense([allk[:, j] for j in range(allk.shape[1])], compact=True)
+            ids_of = np.full(int(dense.max()) + 1, -1, dtype=np.int64)
+            ids_of[dense[:n_old]] = np.arange(n_old)
+            nd = dense[n_old:]
+            _, firsts = np.unique(nd, return_index=True)
+            firsts = np.sort(firsts[ids_of[nd[firsts]] < 0])
+            ids_of[nd[firsts]] = n_old + np.arange(len(firsts))
+            act_keys.append(rows[firsts])
+            # states, numbered by first occurrence of the outcome
+            sid = _grow(sid, codes.next, -1)
+            fresh = u[sid[u] < 0]
+            _, f_first = np.unique(fresh, return_index=True)
+            new = fresh[np.sort(f_first)]
+            sid[new] = n_states + np.arange(len(new))
+            trans.append((frontier_ids[pos], ids_of[nd], sid[u], aidx))
+            if len(new):
+                ab = np.asarray([self.info[c][0] for c in new.tolist()], dtype=np.int64)
+                st_codes.append(new)
+                st_abs.append(ab)
+                st_val.append(np.fromstring(" ".join(self.info[c][1] for c in new.tolist()),
+                                            dtype=float, sep=" "))
+                frontier_ids = n_states + np.flatnonzero(ab == 0)
+                frontier = new[ab == 0]
+                n_states += len(new)
+            else:
+                frontier = _EMPTY
+
+        state_codes = np.concatenate(st_codes)
+        probs = np.array([a.prob for a in self.actions] + [0.0])
+        src = np.concatenate([t[0] for t in trans]) if trans else _EMPTY
+        act = np.concatenate([t[1] for t in trans]) if trans else _EMPTY
+        dst = np.concatenate([t[2] for t in trans]) if trans else _EMPTY
+        prob = probs[np.concatenate([t[3] for t in trans])] if trans else np.zeros(0)
+        keys = np.concatenate(act_keys) if act_keys else np.zeros((0, width + 1), dtype=np.int64)
+        states, actions, place = self._texts(state_codes, keys, names)
+        return assemble(states, actions, src, act, dst, prob, np.concatenate(st_val),
+                        np.concatenate(st_abs), place=place)
+
+    def _texts(self, state_codes, keys, names):
+        """The texts of the states and actions as ``ground_mdp/5`` writes them (``write_term/3``,
+        quoted), and the place of each state (see :func:`relnav.mdp.grounding.place_of`)."""
+        from .grounding import place_of
+
+        rev = self.codes.values()
+        text = np.empty(len(rev), dtype=object)
+        plain = np.zeros(len(rev), dtype=bool)
+        used = np.unique(np.concatenate([state_codes, keys[:, 1:].ravel()]))
+        used = used[used >= 0]
+        vals = rev[used].tolist()
+        ops = self.ops
+        plain[used] = np.fromiter(
+            ((v >= 0) if isinstance(v, int) else _plain(v, ops) for v in vals),
+            dtype=bool, count=len(vals))
+        text[used] = [str(v) if isinstance(v, int) else v for v in vals]
+        ask = []
+        f = self.fluent
+        toks = text[state_codes].tolist()
+        ok = plain[state_codes] if _plain(f, ops) else np.zeros(len(state_codes), dtype=bool)
+        states = [f"[{f}({t})]" for t in toks]
+        ask += [(("s", f, rev[state_codes[i]]), 0, i) for i in np.flatnonzero(~ok).tolist()]
+        actions = np.empty(len(keys), dtype=object)
+        for r, (_, arity, name) in enumerate(names):
+            idx = np.flatnonzero(keys[:, 0] == r)
+            if not len(idx):
+                continue
+            cols = [keys[idx, 1 + j] for j in range(arity)]
+            if not arity:
+                actions[idx] = name
+            elif arity == 2:
+                a, b = (text[c].tolist() for c in cols)
+                actions[idx] = [f"{name}({x}, {y})" for x, y in zip(a, b)]
+            else:
+                ts = [text[c].tolist() for c in cols]
+                actions[idx] = [f"{name}({', '.join(t)})" for t in zip(*ts)]
+            good = np.ones(len(idx), dtype=bool) if _plain(name, ops) else np.zeros(len(idx), dtype=bool)
+            for c in cols:
+                good &= plain[c]
+            ask += [(("c", name, *[rev[c[k]] for c in cols]), 1, int(idx[k]))
+                    for k in np.flatnonzero(~good).tolist()]
+        actions = actions.tolist()
+        if ask:
+            src, dst = self._tmp("texts-in.txt"), self._tmp("texts-out.txt")
+            _write_fields(src, [q for q, _, _ in ask])
+            self.engine.once("relnav_rmdp:token_texts(I, O)", I=src, O=dst)
+            lines = _read_lines(dst)
+            if len(lines) != len(ask):
+                raise NotTokenModel("texts out of step")
+            for (_, kind, i), line in zip(ask, lines):
+                (actions if kind else states)[i] = line
+        if f == "in":                   # the place of [in(t)] with t plain is t's text
+            place = toks
+            for i in np.flatnonzero(~ok).tolist():
+                place[i] = place_of(states[i])
+        else:
+            place = [place_of(s) for s in states]
+        return states, actions, place
+
+
+def _plain(v: str, ops) -> bool:
+    """``write_term/3`` writes the atom ``v`` as it is: ``[a-z][A-Za-z0-9_]*``, not an operator."""
+    return v.isascii() and v.isidentifier() and v[0].islower() and v not in ops
+
+
+def _grow(arr: np.ndarray, n: int, fill) -> np.ndarray:
+    if len(arr) >= n:
+        return arr
+    out = np.full(n, fill, dtype=arr.dtype)
+    out[:len(arr)] = arr
+    return out
+
+
+def ground_tokens(engine, domain_module: str, world_module: str, initial=None):
+    """The ground MDP of a token model by the bulk path, or ``None`` when it does not apply.
+
+    ``initial`` lists the initial states (lists of fluent terms); ``None`` takes
+    the domain's ``initial/1`` rule, as :func:`relnav.mdp.grounding.ground` does.
+    The compiled model is removed again in every case.
+    """
+    with tempfile.TemporaryDirectory(prefix="relnav-tokens-") as tmpdir:
+        path = os.path.join(tmpdir, "begin.txt")
+        if initial is None:
+            row = engine.once("findall(S, relnav_bridge:user_call(W:initial(S)), _Init), "
+                              "relnav_rmdp:token_begin(D, W, _Init, F, Spec)",
+                              D=domain_module, W=world_module, F=path)
+        else:
+            row = engine.once("relnav_rmdp:token_begin(D, W, Init, F, Spec)",
+                              D=domain_module, W=world_module, Init=initial, F=path)
+        spec = row["Spec"] if row else None
+        if not isinstance(spec, Compound):
+            return None
+        try:
+            g = _Grounder(engine, domain_module, world_module, spec, _Columns(Path(path)), tmpdir)
+            return g.run()
+        except NotTokenModel:
+            return None
+        finally:
+            engine.once("relnav_rmdp:token_end")

@@ -1,0 +1,244 @@
+"""The bulk grounding of token models (relnav.mdp.tokens) gives exactly ground_mdp/5's MDP.
+
+Every comparison is array for array and text for text: states, actions, ids
+and their order, transitions, probabilities, rewards, values, absorbing flags
+and places.  Worlds and domains are drawn by hypothesis as well as taken from
+the built-in worlds and the generator's families; the drawn domains use
+constants, ``\\=`` constraints, a background rule, several abstract actions
+with one name, integer arguments, value rules, absorbing conditions and
+integrity constraints with and without user code, and initial states that
+leave part of the world to the breadth-first rounds.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from relnav.bridge import get_engine
+from relnav.errors import ModelError
+from relnav.loading import builtin_worlds, load_domain, load_world, read_world, remove_world
+from relnav.mdp import tokens
+from relnav.mdp.grounding import ground
+from relnav.prolog_text import Compound
+from relnav.world import World
+
+FIELDS = ("src", "act", "dst", "prob", "reward", "absorbing", "value")
+
+
+def assert_same(a, b):
+    assert a.states == b.states
+    assert a.actions == b.actions
+    for f in FIELDS:
+        x, y = getattr(a, f), getattr(b, f)
+        assert x.dtype == y.dtype, f
+        assert np.array_equal(x, y), f
+    assert a.place == b.place
+
+
+def bulk(world, domain=None, initial=None):
+    """The bulk path alone (None when it does not apply)."""
+    e = get_engine()
+    domain = domain or load_domain(engine=e)
+    wmod = load_world(world, engine=e, domain=domain)
+    try:
+        return tokens.ground_tokens(e, domain.module, wmod, initial)
+    finally:
+        remove_world(wmod, e)
+
+
+@pytest.mark.parametrize("name", builtin_worlds())
+def test_builtin_worlds(name):
+    w = read_world(name)
+    fast = ground(w, method="tokens")
+    assert_same(fast, ground(w, method="general"))
+    assert_same(ground(w), fast)
+
+
+@pytest.mark.parametrize("family", ["hotel", "office_ring", "foyer", "atrium", "entrances",
+                                    "l_corridor", "t_corridor", "stair_core", "campus"])
+def test_families(family):
+    from relnav.buildings.families import generate_family
+
+    w = generate_family(family, places=300, seed=3)
+    assert_same(ground(w, method="tokens"), ground(w, method="general"))
+
+
+@pytest.mark.parametrize("n,seed,corridors", [(60, 1, "segments"), (800, 2, "junctions"),
+                                              (3000, 3, "corridors")])
+def test_generated_buildings(n, seed, corridors):
+    from relnav.buildings.generator import generate_building
+
+    w = generate_building(n, seed=seed, corridors=corridors)
+    assert_same(ground(w, method="tokens"), ground(w, method="general"))
+
+
+def test_names_prolog_must_quote_are_written_by_prolog():
+    w = World("odd", {"it's": "ro", "a b": "hPass", "Ü": "vPass", "m": "main", "is": "eExit",
+                      "Upper": "ro", "_x": "hPass", "é": "ro", "r1": "ro"},
+              (("it's", "a b"), ("a b", "Ü"), ("Ü", "m"), ("a b", "is"), ("Upper", "a b"),
+               ("_x", "Ü"), ("é", "_x"), ("r1", "_x")),
+              floors={"Ü": (0, 1), "_x": (1,)}, success_probability=1.0)
+    fast = bulk(w)
+    assert fast is not None
+    assert "[in('it''s')]" in fast.states or "[in('it\\'s')]" in fast.states
+    assert_same(fast, ground(w, method="general"))
+
+
+def test_an_atom_holding_a_tab_takes_the_general_path():
+    w = World("tab", {"x\ty": "ro", "m": "main"}, (("x\ty", "m"),))
+    assert bulk(w) is None
+    assert_same(ground(w), ground(w, method="general"))
+    with pytest.raises(ModelError, match="not a token model"):
+        ground(w, method="tokens")
+
+
+def test_given_initial_states_take_breadth_first_rounds():
+    w = read_world("hotel_h")
+    init = [[Compound("in", ("r5",))]]
+    fast = bulk(w, initial=init)
+    assert fast is not None and fast.n_states == 6
+    assert_same(fast, ground(w, initial=init, method="general"))
+
+
+def test_a_deep_search_gives_way_to_the_general_path():
+    n = tokens.MAX_ROUNDS + 5
+    labels = {f"c{i}": "hPass" for i in range(n)} | {"m": "main"}
+    edges = tuple((f"c{i}", f"c{i + 1}") for i in range(n - 1)) + ((f"c{n - 1}", "m"),)
+    w = World("corridor", labels, edges)
+    init = [[Compound("in", ("c0",))]]
+    assert bulk(w, initial=init) is None
+    assert bulk(w) is not None
+    assert_same(ground(w, initial=init), ground(w, initial=init, method="general"))
+
+
+def test_a_domain_with_several_fluents_is_not_a_token_model(tmp_path):
+    from test_grounding_identity import KEY_DOMAIN
+
+    path = tmp_path / "key.pl"
+    path.write_text(KEY_DOMAIN, encoding="utf-8")
+    domain = load_domain(path, engine=get_engine())
+    init = [[Compound("in", ("r5",)), "nokey"]]
+    assert bulk(read_world("hotel_h"), domain, init) is None
+
+
+def test_the_model_is_removed_after_the_bulk_path():
+    w = read_world("hotel_h")
+    bulk(w)
+    e = get_engine()
+    assert not e.holds("clause(relnav_rmdp:g_applicable(_, _, _, _), _)")
+    assert not e.holds("clause(relnav_rmdp:g_value(_, _), _)")
+
+
+# -- drawn worlds and domains ----------------------------------------------------------------
+
+LABELS = ("ro", "hPass", "vPass", "eExit", "main")
+NAMES = ("r1", "r2", "r3", "a_b", "x9", "it's", "Ü", "is", "Big", "k")
+
+
+@st.composite
+def worlds(draw):
+    n = draw(st.integers(3, 9))
+    places = draw(st.lists(st.sampled_from(NAMES), min_size=n, max_size=n, unique=True))
+    labels = {p: draw(st.sampled_from(LABELS)) for p in places}
+    pairs = [(a, b) for i, a in enumerate(places) for b in places[i + 1:]]
+    edges = draw(st.lists(st.sampled_from(pairs), min_size=n - 1, max_size=2 * n, unique=True))
+    floors = {p: tuple(sorted(draw(st.sets(st.integers(0, 2), max_size=2))))
+              for p in places if draw(st.booleans())}
+    floors = {p: f for p, f in floors.items() if f}
+    prob = draw(st.sampled_from([None, 1.0, 0.5]))
+    return World("drawn", labels, tuple(edges), floors=floors, success_probability=prob)
+
+
+VARS = ("R", "X", "Y")
+
+
+def _quoted(atom: str) -> str:
+    return "'" + atom.replace("\\", "\\\\").replace("'", "\\'") + "'"
+
+
+def _term(draw, bound, new=True):
+    """A variable (bound before, or new if ``new``) or a constant."""
+    kind = draw(st.sampled_from(["bound", "bound", "bound", "new", "new", "place", "int"]))
+    if kind == "new" and new and len(bound) < len(VARS):
+        v = [v for v in VARS if v not in bound][0]
+        bound.add(v)
+        return v
+    if kind == "place":
+        return _quoted(draw(st.sampled_from(NAMES))) if draw(st.booleans()) else "r1"
+    if kind == "int":
+        return str(draw(st.integers(0, 2)))
+    return draw(st.sampled_from(sorted(bound)))
+
+
+@st.composite
+def actions(draw, name):
+    bound = {"R", "X"}
+    body = ["in(R)", draw(st.sampled_from(["con(R, X)", "near(R, X)", "con(X, R)"]))]
+    for _ in range(draw(st.integers(0, 3))):
+        kind = draw(st.sampled_from(["label", "con", "con", "con", "floor", "near", "ne"]))
+        if kind == "label":
+            body.append(f"{draw(st.sampled_from(LABELS))}({_term(draw, bound, new=False)})")
+        elif kind == "con":
+            body.append(f"con({draw(st.sampled_from(sorted(bound)))}, {_term(draw, bound)})")
+        elif kind == "floor":
+            body.append(f"floor({_term(draw, bound)}, {_term(draw, bound)})")
+        elif kind == "near":
+            body.append(f"near({draw(st.sampled_from(sorted(bound)))}, {_term(draw, bound)})")
+        else:
+            body.append(f"{_term(draw, bound, new=False)} \\= {_term(draw, set(bound))}")
+    others = sorted(bound - {"R"})
+    head_args = ["R", "X"][:draw(st.integers(0, 2))]
+    head_args += [draw(st.sampled_from(["R"] + others + ["r2", "1"]))
+                  for _ in range(draw(st.integers(0, 2)))]
+    u = draw(st.sampled_from(others + ["r2"]))
+    p = draw(st.sampled_from(["0.9", "1", "0.5", "1.0"]))
+    head = f"{name}({', '.join(head_args)})" if head_args else name
+    return f"action({head}, {p}, [{', '.join(body)}], [in({u})])."
+
+
+@st.composite
+def domains(draw):
+    names = draw(st.lists(st.sampled_from(["go", "step", "zap", "is"]), min_size=1, max_size=4))
+    acts = [draw(actions(n)) for n in names]
+    values = [f"value_rule({draw(st.sampled_from(['10', '1', '2.5']))}, [in(R), "
+              f"{draw(st.sampled_from(LABELS))}(R)])." for _ in range(draw(st.integers(0, 2)))]
+    cons = ["constraint([in(R), in(R1)])."]
+    extra = draw(st.sampled_from(["", "constraint([in(R), eExit(R), ro(R)]).",
+                                  "constraint([in(R), near(R, R)])."]))
+    initial = draw(st.sampled_from(["place(P)", "ro(P)", "hPass(P)"]))
+    return "\n".join([
+        "fluent(in/1).",
+        *[f"world_predicate({lab}/1)." for lab in LABELS],
+        "world_predicate(con/2).", "world_predicate(floor/2).", "world_predicate(place/1).",
+        "background(near/2).",
+        *acts, *values, "value_rule(0, []).",
+        f"absorbing([in(R), {draw(st.sampled_from(LABELS))}(R)]).",
+        *cons, extra,
+        f"initial([in(P)]) :- {initial}.",
+        "near(A, B) :- con(A, C), con(C, B), A \\== B.",
+    ]) + "\n"
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                 HealthCheck.function_scoped_fixture])
+@given(w=worlds(), text=domains())
+def test_drawn_domains_and_worlds(tmp_path, w, text):
+    path = tmp_path / "d.pl"
+    path.write_text(text, encoding="utf-8")
+    e = get_engine()
+    domain = load_domain(path, engine=e)
+    fast = bulk(w, domain)
+    general = ground(w, domain=domain, engine=e, method="general")
+    if fast is not None:
+        assert_same(fast, general)
+    assert_same(ground(w, domain=domain, engine=e), general)
+
+
+@settings(max_examples=40, deadline=None)
+@given(w=worlds())
+def test_drawn_worlds_navigation(w):
+    fast = bulk(w)
+    assert fast is not None
+    assert_same(fast, ground(w, method="general"))
