@@ -55,15 +55,17 @@ add_world_facts(Module, Labels, Doors, Floors) :-
 %!  add_world_tsv(+Module, +File, +Extra:list) is det.
 %
 %   As add_world/5, with Labels, Doors and Floors read from File, a UTF-8
-%   text of tab-separated fields, three to a record: `l Place Label`,
-%   `d A B` and `f Place Floor` (Floor an integer).  A line holds any number
-%   of whole records (a newline ends the last field of a line, as a tab ends
-%   the others).  In a field, `\\`, `\t`, `\n`, `\r` and `\0` stand for
-%   a backslash, a tab, a newline, a carriage return and a NUL character.  This is the bulk path
-%   for large buildings: each line is split into atoms in one call, which
-%   costs a fraction of parsing the same lists as terms, and its facts are
-%   added before the next line is read, so that what is live at once stays
-%   small (one line of some thousand records).
+%   text of blocks.  A block is a header line `l K`, `d K` or `f K` and two
+%   lines of K tab-separated fields each: for `l` the places and their
+%   labels, for `d` the two ends of the doors, for `f` the places and their
+%   floors (integers); a newline ends the last field of a line.  In a field,
+%   `\\`, `\t`, `\n`, `\r` and `\0` stand for a backslash, a tab, a
+%   newline, a carriage return and a NUL character.  The facts come in the
+%   order of the blocks and of the fields in them.  This is the bulk path for
+%   large buildings: each line is split into atoms in one call, which costs a
+%   fraction of parsing the same lists as terms, and a block's facts are
+%   added before the next block is read, so that what is live at once stays
+%   small (some thousand records).
 
 add_world_tsv(Module, File, Extra) :-
     add_world_tsv(Module, File, Extra, []).
@@ -71,34 +73,77 @@ add_world_tsv(Module, File, Extra) :-
 %!  add_world_tsv(+Module, +File, +Extra:list, +Options) is det.
 %
 %   As add_world_tsv/3.  Options: escaped(Bool): whether fields may hold
-%   escapes (default: looked for in each line); escaped(false) when the
+%   escapes (default: looked for in each block); escaped(false) when the
 %   writer knows none does.
 
 add_world_tsv(Module, File, Extra, Options) :-
     option(escaped(Esc0), Options, check),
     world_module(Module),
     setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
-                       tsv_lines(In, Esc0, Module),
+                       tsv_blocks(In, Esc0, Module),
                        close(In)),
     relnav_bridge:add_module_facts(Module, Extra).
 
-tsv_lines(In, Esc0, Module) :-
-    read_line_to_string(In, Line),
-    (   Line == end_of_file
+tsv_blocks(In, Esc0, Module) :-
+    read_line_to_string(In, Header),
+    (   Header == end_of_file
     ->  true
-    ;   (   Line == ""
-        ->  Fields = []
-        ;   atomic_list_concat(Fields, '\t', Line)
+    ;   (   split_string(Header, " ", "", [T, KS]),
+            number_string(K, KS), integer(K), K >= 0,
+            memberchk(T, ["l", "d", "f"])
+        ->  true
+        ;   domain_error(world_tsv_block, Header)
         ),
+        read_line_to_string(In, L1),
+        read_line_to_string(In, L2),
         (   Esc0 \== check
         ->  Esc = Esc0
-        ;   sub_string(Line, _, _, _, "\\")
+        ;   ( sub_string(L1, _, _, _, "\\") ; sub_string(L2, _, _, _, "\\") )
         ->  Esc = true
         ;   Esc = false
         ),
-        tsv_lists(Fields, Esc, Labels, Doors, Floors),
-        add_world_facts(Module, Labels, Doors, Floors),
-        tsv_lines(In, Esc0, Module)
+        tsv_fields(L1, K, Header, Xs0),
+        tsv_fields(L2, K, Header, Ys0),
+        maplist(tsv_atom(Esc), Xs0, Xs),
+        tsv_block(T, Esc, Module, Xs, Ys0),
+        tsv_blocks(In, Esc0, Module)
+    ).
+
+tsv_fields(Line, K, Header, Fs) :-
+    (   K =:= 0, Line == ""
+    ->  Fs = []
+    ;   string(Line), atomic_list_concat(Fs, '\t', Line), length(Fs, K)
+    ->  true
+    ;   domain_error(world_tsv_block, Header)
+    ).
+
+tsv_block("l", Esc, Module, Ps, Ls0) :-
+    maplist(tsv_atom(Esc), Ls0, Ls),
+    sort(Ls, Distinct),
+    forall(member(L, Distinct),
+           ( must_be(atom, L),
+             relnav_bridge:own_predicate(Module, L/1) )),
+    maplist(add_label(Module), Ps, Ls).
+tsv_block("d", Esc, Module, As, Bs0) :-
+    maplist(tsv_atom(Esc), Bs0, Bs),
+    maplist(add_door(Module), As, Bs).
+tsv_block("f", _, Module, Ps, Fs) :-
+    maplist(add_floor(Module), Ps, Fs).
+
+add_label(Module, P, L) :-
+    F =.. [L, P],
+    assertz(Module:F),
+    assertz(Module:place(P)),
+    assertz(Module:label(P, L)).
+
+add_door(Module, A, B) :-
+    assertz(Module:con(A, B)),
+    assertz(Module:con(B, A)).
+
+add_floor(Module, P, F) :-
+    (   atom_number(F, FN), integer(FN)
+    ->  assertz(Module:floor(P, FN))
+    ;   domain_error(world_tsv_floor, F)
     ).
 
 %!  remove_world(+Module) is det.
@@ -116,22 +161,6 @@ remove_world(Module) :-
            abolish(Module:N/A)),
     relnav_bridge:clear_module_facts(Module),
     relnav_bridge:forget_module(Module).
-
-tsv_lists([], _, [], [], []) :- !.
-tsv_lists([T, X, Y|Fs], Esc, Ls, Ds, Ps) :-
-    tsv_row(T, Esc, X, Y, Ls, Ds, Ps, Ls1, Ds1, Ps1), !,
-    tsv_lists(Fs, Esc, Ls1, Ds1, Ps1).
-tsv_lists(Fs, _, _, _, _) :-
-    (   Fs = [T, X, Y|_] -> atomic_list_concat([T, X, Y], '\t', Line) ; atomic_list_concat(Fs, '\t', Line) ),
-    domain_error(world_tsv_record, Line).
-
-tsv_row(l, Esc, P, L, [PA-LA|Ls], Ds, Fs, Ls, Ds, Fs) :-
-    tsv_atom(Esc, P, PA), tsv_atom(Esc, L, LA).
-tsv_row(d, Esc, A, B, Ls, [AA-BA|Ds], Fs, Ls, Ds, Fs) :-
-    tsv_atom(Esc, A, AA), tsv_atom(Esc, B, BA).
-tsv_row(f, Esc, P, F, Ls, Ds, [PA-FN|Fs], Ls, Ds, Fs) :-
-    atom_number(F, FN), integer(FN),
-    tsv_atom(Esc, P, PA).
 
 tsv_atom(false, A, A) :- !.
 tsv_atom(true, F, A) :-

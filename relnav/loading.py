@@ -247,7 +247,7 @@ def _indicator(t: Any, path: Path, rt) -> tuple[str, int]:
 
 _TSV_SPECIAL = re.compile("[\\\\\t\n\r\0]")
 
-#: Records per line of the file ``add_world_tsv/3`` reads (it adds a line's facts before
+#: Records per block of the file ``add_world_tsv/3`` reads (it adds a block's facts before
 #: reading the next, so this bounds what Prolog holds at once).
 TSV_RECORDS_PER_LINE = 4096
 
@@ -258,22 +258,26 @@ def _tsv_field(text: str) -> str:
 
 
 def _world_tsv(world: World) -> tuple[str, bool]:
-    """The records ``relnav_world:add_world_tsv/4`` reads (labels, doors, floors), and
+    """The blocks ``relnav_world:add_world_tsv/4`` reads (labels, doors, floors), and
     whether any field is escaped."""
     places, labels = world.places, world.labels
-    fields: list[str] = []
-    for p in places:
-        fields += ("l", p, labels[p])
-    for a, b in world.edges:
-        fields += ("d", a, b)
-    for p, fls in sorted(world.floors.items()):
-        for fl in fls:
-            fields += ("f", p, str(int(fl)))
+    fl = world.floors
+    floors = ([(p, fl[p]) for p in places if p in fl] if fl.keys() <= labels.keys()
+              else sorted(fl.items()))
+    fp = [p for p, fls in floors for _ in fls]
+    text = {}                       # few distinct floors: each written once
+    ff = [text[fl] if fl in text else text.setdefault(fl, str(int(fl)))
+          for _, fls in floors for fl in fls]
+    cols = [("l", places, list(map(labels.__getitem__, places))),
+            ("d", [a for a, _ in world.edges], [b for _, b in world.edges]),
+            ("f", fp, ff)]
     escaped = bool(_TSV_SPECIAL.search("".join(places)))
     if escaped:
-        fields = [_tsv_field(f) for f in fields]
-    step = 3 * TSV_RECORDS_PER_LINE
-    return "\n".join("\t".join(fields[i:i + step]) for i in range(0, len(fields), step)), escaped
+        cols = [(k, [_tsv_field(f) for f in xs], [_tsv_field(f) for f in ys]) for k, xs, ys in cols]
+    step = TSV_RECORDS_PER_LINE
+    return "".join(f"{k} {len(xs[i:i + step])}\n" + "\t".join(xs[i:i + step]) + "\n"
+                   + "\t".join(ys[i:i + step]) + "\n"
+                   for k, xs, ys in cols for i in range(0, len(xs), step)), escaped
 
 
 def load_world(world: World, engine=None, domain: Domain | None = None) -> str:
