@@ -122,25 +122,45 @@ def _timed(fn, *a, **k):
 
 
 def _phases(world, engine, domain):
-    """Ground + solve in the steps of relnav.mdp.grounding.ground, timed one by one."""
+    """Ground + solve as relnav.mdp.grounding.ground does it (the bulk path of
+    relnav.mdp.tokens for the navigation domain), timed step by step."""
+    from relnav.loading import load_world, remove_world
+    from relnav.mdp.solve import solve_mdp
+    from relnav.mdp.tokens import ground_tokens
+
+    wmod, t_load, c_load = _timed(load_world, world, engine=engine, domain=domain)
+    mdp, t_fix, c_fix = _timed(ground_tokens, engine, domain.module, wmod)
+    _, t_clear, c_clear = _timed(remove_world, wmod, engine)
+    if mdp is None:
+        raise SystemExit("the navigation domain did not take the bulk path")
+    sol, t_solve, c_solve = _timed(solve_mdp, mdp)
+    return mdp, sol, dict(load=(t_load, c_load), ground=(t_fix, c_fix),
+                          remove=(t_clear, c_clear), solve=(t_solve, c_solve))
+
+
+def _general_phases(world, engine, domain):
+    """The general grounding (ground_mdp/5 and parsing its file) on the same world."""
     from relnav.loading import load_world, remove_world
     from relnav.mdp.grounding import parse_ground_file
-    from relnav.mdp.solve import solve_mdp
 
     fd, tmp = tempfile.mkstemp(suffix=".txt")
     os.close(fd)
+    wmod = load_world(world, engine=engine, domain=domain)
     try:
-        wmod, t_load, c_load = _timed(load_world, world, engine=engine, domain=domain)
         _, t_fix, c_fix = _timed(engine.once, "findall(S, W:initial(S), _I), "
                                  "relnav_rmdp:ground_mdp(D, W, _I, F, _C)",
                                  D=domain.module, W=wmod, F=tmp)
         mdp, t_parse, c_parse = _timed(parse_ground_file, Path(tmp))
-        _, t_clear, c_clear = _timed(remove_world, wmod, engine)
-        sol, t_solve, c_solve = _timed(solve_mdp, mdp)
     finally:
+        remove_world(wmod, engine)
         os.unlink(tmp)
-    return mdp, sol, dict(load=(t_load, c_load), fixpoint=(t_fix, c_fix), parse=(t_parse, c_parse),
-                          remove=(t_clear, c_clear), solve=(t_solve, c_solve))
+    return mdp, (t_fix + t_parse, c_fix + c_parse)
+
+
+def _same_mdp(a, b) -> bool:
+    return (a.states == b.states and a.actions == b.actions and a.place == b.place
+            and all(np.array_equal(getattr(a, f), getattr(b, f))
+                    for f in ("src", "act", "dst", "prob", "reward", "absorbing", "value")))
 
 
 def _reference_fixpoint(world, engine, domain):
@@ -167,7 +187,7 @@ def bench_buildings(sizes, with_reference=True):
 
     engine = get_engine()
     domain = load_domain(engine=engine)
-    print("\n== 1. ground (Prolog) + solve, generated buildings   [wall s / CPU s]")
+    print("\n== 1. ground + solve, generated buildings   [wall s / CPU s]")
     for n in sizes:
         w, t_gen, c_gen = _timed(generate_building, n, seed=1)
         mdp, sol, ph = _phases(w, engine, domain)
@@ -179,11 +199,14 @@ def bench_buildings(sizes, with_reference=True):
         print(f"          ground+solve {total:.2f} s wall, {ctotal:.2f} s CPU{target}; "
               f"generator {t_gen:.2f}/{c_gen:.2f}; ratio ground+solve/generate "
               f"{total / t_gen:.2f} wall, {ctotal / c_gen:.2f} CPU")
+        general, (t_g, c_g) = _general_phases(w, engine, domain)
+        print(f"          bulk grounding {ph['ground'][0]:.2f}/{ph['ground'][1]:.2f} vs the general "
+              f"ground_mdp/5 + parse {t_g:.2f}/{c_g:.2f}: ratio {ph['ground'][1] / c_g:.2f} CPU; "
+              f"identical MDP: {_same_mdp(mdp, general)}")
         if with_reference:
             t_ref, c_ref = _reference_fixpoint(w, engine, domain)
-            print(f"          Prolog fixpoint {ph['fixpoint'][0]:.2f}/{ph['fixpoint'][1]:.2f} vs the "
-                  f"per-state reference {t_ref:.2f}/{c_ref:.2f}: ratio "
-                  f"{ph['fixpoint'][1] / c_ref:.2f} CPU")
+            print(f"          general grounding vs the per-state reference {t_ref:.2f}/{c_ref:.2f}: "
+                  f"ratio {c_g / c_ref:.2f} CPU")
         bench_solve_only(mdp)
 
 

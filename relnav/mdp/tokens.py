@@ -35,6 +35,7 @@ states, where one numpy pass per round costs more than it saves) also answers
 """
 from __future__ import annotations
 
+import gc
 import itertools
 import os
 import re
@@ -49,6 +50,7 @@ from ..prolog_text import Compound
 MAX_ROUNDS = 16
 
 _LONG_INT = re.compile(r"\d{19}")
+_PLAIN = re.compile(r"[a-z][A-Za-z0-9_]*")
 _EMPTY = np.zeros(0, dtype=np.int64)
 
 
@@ -143,34 +145,61 @@ class _Codes:
 
     def __init__(self):
         self.of: dict = {}
-        self.next = 0
+        self.rev: list = []             # rev[code] is the value of a code
+        self._array = None
+
+    @property
+    def next(self) -> int:
+        return len(self.rev)
 
     def encode(self, vals) -> np.ndarray:
         if len(vals) == 0:
             return _EMPTY
-        out = np.fromiter(map(self.of.setdefault, vals, itertools.count(self.next)),
-                          dtype=np.int64, count=len(vals))
-        self.next += len(vals)
+        of = self.of
+        if not of:                      # the first column: every value is new
+            n0 = len(self.rev)
+            of.update(zip(vals, range(n0, n0 + len(vals))))
+            self.rev.extend(vals)
+            self._array = None
+            return np.fromiter(map(of.__getitem__, vals), dtype=np.int64, count=len(vals))
+        out = np.fromiter(map(of.get, vals, itertools.repeat(-1)), dtype=np.int64, count=len(vals))
+        missing = np.flatnonzero(out < 0)
+        if len(missing):
+            self._array = None
+            for i in missing.tolist():
+                v = vals[i]
+                c = of.get(v)
+                if c is None:
+                    c = of[v] = len(self.rev)
+                    self.rev.append(v)
+                out[i] = c
         return out
 
     def code(self, v) -> int | None:
         return self.of.get(v)
 
     def values(self) -> np.ndarray:
-        """``values()[code]`` is the value of a code (object array, gaps are None)."""
-        rev = np.empty(self.next, dtype=object)
-        rev[np.fromiter(self.of.values(), dtype=np.int64, count=len(self.of))] = list(self.of)
-        return rev
+        """``values()[code]`` is the value of a code (an object array)."""
+        if self._array is None or len(self._array) != len(self.rev):
+            self._array = np.empty(len(self.rev), dtype=object)
+            self._array[:] = self.rev
+        return self._array
 
 
 def _std_rank(vals: list) -> np.ndarray:
-    """Rank of each value in Prolog's standard order (integers by value, then atoms by code point)."""
+    """Rank of each value in Prolog's standard order (integers by value, then atoms by code
+    point: the order of Python's ``str`` comparison, and of numpy's when no text holds a NUL)."""
     ints = [i for i, v in enumerate(vals) if isinstance(v, int)]
     strs = [i for i, v in enumerate(vals) if not isinstance(v, int)]
     ints.sort(key=vals.__getitem__)
-    strs.sort(key=vals.__getitem__)
+    texts = [vals[i] for i in strs]
+    if texts and max(map(len, texts)) <= 64 and "\0" not in "".join(texts):
+        order = np.asarray(strs, dtype=np.int64)[np.argsort(np.array(texts), kind="stable")]
+    else:
+        strs.sort(key=vals.__getitem__)
+        order = np.asarray(strs, dtype=np.int64)
     rank = np.empty(len(vals), dtype=np.int64)
-    rank[np.asarray(ints + strs, dtype=np.int64)] = np.arange(len(vals))
+    rank[np.concatenate([np.asarray(ints, dtype=np.int64), order])] = np.arange(len(vals))
     return rank
 
 
@@ -411,10 +440,10 @@ class _Grounder:
     def _state_info(self, codes: np.ndarray) -> None:
         """Violation flags (and absorbing flag, value) of outcome codes not yet known."""
         self.viol_of = _grow(self.viol_of, self.codes.next, -1)
-        cand = np.unique(codes)
-        todo = cand[self.viol_of[cand] < 0].tolist()
-        if not todo:
+        unknown = self.viol_of[codes] < 0
+        if not unknown.any():
             return
+        todo = np.unique(codes[unknown]).tolist()
         rev = self.codes.values()
         src, dst = self._tmp("info-in.txt"), self._tmp("info-out.txt")
         _write_fields(src, [[rev[c]] for c in todo])
@@ -434,8 +463,11 @@ class _Grounder:
 
         codes = self.codes
         # the initial states, numbered in order, duplicates dropped
-        _, first = np.unique(self.init_codes, return_index=True)
-        first.sort()
+        if len(_present([self.init_codes], codes.next)) == len(self.init_codes):
+            first = np.arange(len(self.init_codes))
+        else:
+            _, first = np.unique(self.init_codes, return_index=True)
+            first.sort()
         st_codes = [self.init_codes[first]]
         st_abs = [self.init_abs[first]]
         st_val = [np.asarray(self.init_val, dtype=float)[first]]
@@ -480,7 +512,7 @@ class _Grounder:
             if len(pos) == 0:
                 break
             # each state's triples A-(P-O) in standard order, deduplicated; states in frontier order
-            used = np.unique(np.concatenate([u] + [a[a >= 0] for a in args]))
+            used = _present([u] + args, codes.next)
             rank_of = np.full(codes.next, -1, dtype=np.int64)
             rank_of[used] = _std_rank(codes.values()[used].tolist())
             keys = ([rank_of[u], prank] + [np.where(a >= 0, rank_of[a], -1) for a in reversed(args)]
@@ -542,13 +574,12 @@ class _Grounder:
         rev = self.codes.values()
         text = np.empty(len(rev), dtype=object)
         plain = np.zeros(len(rev), dtype=bool)
-        used = np.unique(np.concatenate([state_codes, keys[:, 1:].ravel()]))
-        used = used[used >= 0]
+        used = _present([state_codes, keys[:, 1:].ravel()], len(rev))
         vals = rev[used].tolist()
         ops = self.ops
-        plain[used] = np.fromiter(
-            ((v >= 0) if isinstance(v, int) else _plain(v, ops) for v in vals),
-            dtype=bool, count=len(vals))
+        match = _PLAIN.fullmatch
+        plain[used] = [(v >= 0) if isinstance(v, int) else (match(v) is not None and v not in ops)
+                       for v in vals]
         text[used] = [str(v) if isinstance(v, int) else v for v in vals]
         ask = []
         f = self.fluent
@@ -596,7 +627,15 @@ class _Grounder:
 
 def _plain(v: str, ops) -> bool:
     """``write_term/3`` writes the atom ``v`` as it is: ``[a-z][A-Za-z0-9_]*``, not an operator."""
-    return v.isascii() and v.isidentifier() and v[0].islower() and v not in ops
+    return _PLAIN.fullmatch(v) is not None and v not in ops
+
+
+def _present(arrs: list[np.ndarray], n: int) -> np.ndarray:
+    """The distinct codes (``0 <= code < n``; -1 is padding) of the arrays, ascending."""
+    seen = np.zeros(n + 1, dtype=bool)
+    for a in arrs:
+        seen[a] = True                  # -1 marks the extra last slot
+    return np.flatnonzero(seen[:n])
 
 
 def _grow(arr: np.ndarray, n: int, fill) -> np.ndarray:
@@ -626,10 +665,16 @@ def ground_tokens(engine, domain_module: str, world_module: str, initial=None):
         spec = row["Spec"] if row else None
         if not isinstance(spec, Compound):
             return None
+        # the cyclic collector would walk the growing heap again and again (a tenth of the
+        # time); nothing here makes a cycle
+        enabled = gc.isenabled()
+        gc.disable()
         try:
             g = _Grounder(engine, domain_module, world_module, spec, _Columns(Path(path)), tmpdir)
             return g.run()
         except NotTokenModel:
             return None
         finally:
+            if enabled:
+                gc.enable()
             engine.once("relnav_rmdp:token_end")
