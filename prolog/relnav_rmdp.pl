@@ -594,33 +594,38 @@ number_texts([N|Ns], Memo, K, [T|Ts]) :-
 %   If Domain on World with the initial states Initial is a token model,
 %   install the compiled model (as ground_mdp/5 does; token_end/0 removes
 %   it), write to File the columns of the initial states (their fluent
-%   arguments, absorbing flags, values and, when the integrity constraints
-%   call no user code, whether each violates them) and of every fact
-%   predicate the action bodies match, and unify Spec with
-%   `spec(F, Acts, Preds, Eager, Ops)`: the fluent name, one
+%   arguments, then those of their absorbing flags, values and violation
+%   flags that Python does not compute itself, see below) and of every fact
+%   predicate the model's conjunctions match, and unify Spec with
+%   `spec(F, Acts, Preds, States, Ops)`: the fluent name; one
 %   `act(Name, Arity, PText, Fluent, Statics, Head, U, NVars, Consts, Cons)`
 %   per abstract action (variables as v(I), constants as a(Atom) or
-%   i(Integer); Statics a list of fact(PredIndex, Args) or call(Args)), the
-%   fact predicates Name/Arity in the order of their columns, whether the
-%   violation flags were written, and the operator names (whose atoms
-%   write_term/3 may not write plainly).  Otherwise Spec is `none` and
-%   nothing stays installed.
+%   i(Integer); Statics a list of fact(PredIndex, Args) or call(Args)); the
+%   fact predicates Name/Arity in the order of their columns;
+%   `states(Values, Absorbing, Violations)`, each `py(Conds)` when every
+%   conjunction of its kind matches fluents and facts only, so that Python
+%   evaluates it (Conds a list of `cond(Fluents, Statics, NVars, Consts,
+%   Cons)`, for values `C-cond(...)` with C's text), else `pl` (written
+%   here; for violations, `pl` when the constraints call no user code and
+%   `lazy` when they do: then only the outcomes met are checked, by
+%   token_info/3); and the operator names (whose atoms write_term/3 may not
+%   write plainly).  Otherwise Spec is `none` and nothing stays installed.
 
 token_begin(Domain, World, Initial, File, Spec) :-
     must_be(list, Initial),
     compile_model(Domain, World, Model),
-    (   token_spec(Domain, World, Model, F, Acts, Preds, Eager),
+    (   token_spec(Domain, World, Model, F, Acts, Preds, States),
         maplist(sort, Initial, Init),
         maplist(initial_token(F), Init, Tokens)
     ->  install_matchers(Model, World),
         (   catch(setup_call_cleanup(
                       open(File, write, Out, [encoding(utf8)]),
-                      token_write_begin(Out, World, F, Tokens, Preds, Eager),
+                      token_write_begin(Out, World, F, Tokens, Preds, States),
                       close(Out)),
                   E, (remove_matchers, throw(E)))
         ->  findall(N, current_op(_, _, N), Ops0),
             sort(Ops0, Ops),
-            Spec = spec(F, Acts, Preds, Eager, Ops)
+            Spec = spec(F, Acts, Preds, States, Ops)
         ;   remove_matchers,
             Spec = none
         )
@@ -633,17 +638,55 @@ token_begin(Domain, World, Initial, File, Spec) :-
 token_end :-
     remove_matchers.
 
-token_spec(Domain, World, model(Acts0, _, _, Cons, Override), F, Acts, Preds, Eager) :-
+token_spec(Domain, World, model(Acts0, Values0, Abs0, Cons0, Override), F, Acts, Preds,
+           states(Values, Abs, Viol)) :-
     findall(N/A, Domain:fluent(N/A), [F/1]),
     maplist(token_act(World, F, Override), Acts0, Acts1),
-    findall(P, ( member(act(_, _, _, _, Ss, _, _, _, _, _), Acts1), member(fact(P, _), Ss) ), Ps0),
+    (   maplist(value_cond(World, F), Values0, Vs) -> Values1 = py(Vs) ; Values1 = pl ),
+    (   maplist(token_cond(World, F), Abs0, As) -> Abs1 = py(As) ; Abs1 = pl ),
+    (   maplist(token_cond(World, F), Cons0, Cs)
+    ->  Viol1 = py(Cs)
+    ;   forall(member(cq(_, _, _, Statics, _), Cons0),
+               forall(member(S, Statics), fact_predicate(World, S)))
+    ->  Viol1 = pl
+    ;   Viol1 = lazy
+    ),
+    findall(P, ( ( member(act(_, _, _, _, Ss, _, _, _, _, _), Acts1)
+                 ; member(py(Conds), [Values1, Abs1, Viol1]), member(Cond, Conds),
+                   ( Cond = _-cond(_, Ss, _, _, _) ; Cond = cond(_, Ss, _, _, _) ) ),
+                 member(fact(P, _), Ss) ),
+            Ps0),
     sort(Ps0, Preds),
     maplist(index_facts(Preds), Acts1, Acts),
-    (   forall(member(cq(_, _, _, Statics, _), Cons),
-               forall(member(S, Statics), fact_predicate(World, S)))
-    ->  Eager = true
-    ;   Eager = false
-    ).
+    maplist(index_cond_kind(Preds), [Values1, Abs1, Viol1], [Values, Abs, Viol]).
+
+%   A conjunction of the fluent F/1 and fact predicates only, as data.
+token_cond(World, F, cq(Vs, Cs, Fluents, Statics0, Cons), cond(FTs, Statics, NVars, CsT, ConsT)) :-
+    copy_term(cq(Vs, Cs, Fluents, Statics0, Cons), cq(Vs1, Cs1, Fl1, St1, Co1)),
+    length(Vs1, NVars),
+    maplist(fluent_arg(Vs1, F), Fl1, FTs),
+    maplist(fact_predicate(World), St1),
+    maplist(token_static(World, Vs1), St1, Statics),
+    maplist(tok_arg(Vs1), Cs1, CsT),
+    maplist(token_ne(Vs1), Co1, ConsT).
+
+value_cond(World, F, C-CQ, CT-Cond) :-
+    number(C),
+    number_text(C, CT),
+    token_cond(World, F, CQ, Cond).
+
+fluent_arg(Vs, F, Atom, T) :-
+    Atom =.. [F, X],
+    tok_arg(Vs, X, T).
+
+index_cond_kind(Preds, py(Conds0), py(Conds)) :- !,
+    maplist(index_cond(Preds), Conds0, Conds).
+index_cond_kind(_, K, K).
+
+index_cond(Preds, C-cond(Fl, Ss0, N, Cs, Co), C-cond(Fl, Ss, N, Cs, Co)) :- !,
+    maplist(index_fact(Preds), Ss0, Ss).
+index_cond(Preds, cond(Fl, Ss0, N, Cs, Co), cond(Fl, Ss, N, Cs, Co)) :-
+    maplist(index_fact(Preds), Ss0, Ss).
 
 token_act(World, F, Override, act(A0, P0, CQ, BF, HF),
           act(Name, Arity, PText, FT, Statics, HeadT, UT, NVars, CsT, ConsT)) :-
@@ -706,14 +749,20 @@ initial_token(F, [S], X) :-
     compound(S), S =.. [F, X],
     token_value(X).
 
-token_write_begin(Out, World, F, Tokens, Preds, Eager) :-
+token_write_begin(Out, World, F, Tokens, Preds, states(Values, Absorbing, Violations)) :-
     write_column(Out, Tokens),
     maplist(token_state(F), Tokens, States),
-    maplist([S, Ab]>>( \+ \+ g_absorbing(S) -> Ab = 1 ; Ab = 0 ), States, Abs),
-    write_column(Out, Abs),
-    maplist(state_value_, States, Vs),
-    write_number_column(Out, Vs),
-    (   Eager == true
+    (   Absorbing == pl
+    ->  maplist([S, Ab]>>( \+ \+ g_absorbing(S) -> Ab = 1 ; Ab = 0 ), States, Abs),
+        write_column(Out, Abs)
+    ;   true
+    ),
+    (   Values == pl
+    ->  maplist(state_value_, States, Vs),
+        write_number_column(Out, Vs)
+    ;   true
+    ),
+    (   Violations == pl
     ->  maplist([S, V]>>( \+ \+ g_violates(S) -> V = 1 ; V = 0 ), States, Viol),
         write_column(Out, Viol)
     ;   true

@@ -199,11 +199,21 @@ def actions(draw, name):
 
 
 @st.composite
+def conditions(draw):
+    """The body of a value rule or an absorbing condition."""
+    lab = draw(st.sampled_from(LABELS))
+    return draw(st.sampled_from([
+        f"[in(R), {lab}(R)]", f"[in(R), con(R, X), {lab}(X)]", f"[in(R), near(R, X), {lab}(X)]",
+        "[in(r1)]", f"[{lab}(r2)]", f"[in(R), {lab}(R), R \\= r1]", "[in(R), in(X)]",
+        "[in(R), floor(R, 1)]", "[]"]))
+
+
+@st.composite
 def domains(draw):
     names = draw(st.lists(st.sampled_from(["go", "step", "zap", "is"]), min_size=1, max_size=4))
     acts = [draw(actions(n)) for n in names]
-    values = [f"value_rule({draw(st.sampled_from(['10', '1', '2.5']))}, [in(R), "
-              f"{draw(st.sampled_from(LABELS))}(R)])." for _ in range(draw(st.integers(0, 2)))]
+    values = [f"value_rule({draw(st.sampled_from(['10', '1', '2.5', '10.0']))}, "
+              f"{draw(conditions())})." for _ in range(draw(st.integers(0, 3)))]
     cons = ["constraint([in(R), in(R1)])."]
     extra = draw(st.sampled_from(["", "constraint([in(R), eExit(R), ro(R)]).",
                                   "constraint([in(R), near(R, R)])."]))
@@ -214,7 +224,7 @@ def domains(draw):
         "world_predicate(con/2).", "world_predicate(floor/2).", "world_predicate(place/1).",
         "background(near/2).",
         *acts, *values, "value_rule(0, []).",
-        f"absorbing([in(R), {draw(st.sampled_from(LABELS))}(R)]).",
+        f"absorbing({draw(conditions())}).",
         *cons, extra,
         f"initial([in(P)]) :- {initial}.",
         "near(A, B) :- con(A, C), con(C, B), A \\== B.",

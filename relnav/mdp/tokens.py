@@ -266,32 +266,114 @@ class _Action:
         self.cons = [(_tag(c.args[0]), _tag(c.args[1])) for c in cons]
 
 
+def _cond(t: Compound) -> tuple:
+    fl, statics, nvars, consts, cons = t.args
+    return (tuple(dict.fromkeys(_tag(a) for a in fl)),
+            tuple(("fact", int(s.args[0]), tuple(_tag(a) for a in s.args[1])) for s in statics),
+            int(nvars), [_tag(c)[1] for c in consts],
+            [(_tag(c.args[0]), _tag(c.args[1])) for c in cons])
+
+
+def _kind(t):
+    """``("py", conditions)`` or ``"pl"`` / ``"lazy"`` (see ``token_begin/5``)."""
+    if isinstance(t, Compound) and t.name == "py":
+        return ("py", list(t.args[0]))
+    return str(t)
+
+
+def _number(text) -> float:
+    """A number as Prolog wrote it, decoded as the general path decodes it."""
+    arr = np.fromstring(str(text), dtype=float, sep=" ")
+    if len(arr) != 1:
+        raise NotTokenModel(f"not a number: {text!r}")
+    return float(arr[0])
+
+
 class _Grounder:
     def __init__(self, engine, domain_module: str, world_module: str, spec: Compound,
                  cols: _Columns, tmpdir: str):
         self.engine = engine
         self.dmod, self.wmod = domain_module, world_module
-        fluent, acts, preds, eager, ops = spec.args
+        fluent, acts, preds, states, ops = spec.args
         self.fluent = str(fluent)
         self.actions = [_Action(i, a) for i, a in enumerate(acts)]
         self.ops = set(map(str, ops))
         self.tmpdir = tmpdir
         self.codes = _Codes()
+        values, absorbing, violations = (_kind(k) for k in states.args)
+        self.values = (values[0], [(_number(c.args[0]), _cond(c.args[1])) for c in values[1]]) \
+            if values != "pl" else "pl"
+        self.absorbing = ("py", [_cond(c) for c in absorbing[1]]) if absorbing != "pl" else "pl"
+        self.violations = ("py", [_cond(c) for c in violations[1]]) \
+            if isinstance(violations, tuple) else violations
         init = cols.column()
         self.init_codes = self.codes.encode(init)
-        self.init_abs = np.asarray(cols.column(), dtype=np.int64)
-        self.init_val = cols.column()
-        init_viol = np.asarray(cols.column(), dtype=np.int64) if eager == "true" else None
+        init_abs = np.asarray(cols.column(), dtype=np.int64) if self.absorbing == "pl" else None
+        init_val = cols.column() if self.values == "pl" else None
+        init_viol = np.asarray(cols.column(), dtype=np.int64) if self.violations == "pl" else None
         self.facts = []
         for p in preds:
             arity = int(p.args[1])
             self.facts.append([self.codes.encode(cols.column()) for _ in range(arity)])
-        self.viol_of = np.full(self.codes.next, -1, dtype=np.int64)  # code -> violates (-1: not known)
-        self.info = {}                  # code -> (absorbing, value text) of a state not yet numbered
-        if init_viol is not None:
-            self.viol_of[self.init_codes] = init_viol
         self._order_cache: dict = {}
         self._prefix_cache: dict = {}
+        self.init_abs = init_abs if init_abs is not None else self._any(self.absorbing[1], self.init_codes)
+        self.init_val = init_val if init_val is not None else self._value(self.init_codes)
+        self.viol_of = np.full(self.codes.next, -1, dtype=np.int64)  # code -> violates (-1: not known)
+        self.info = {}                  # code -> (absorbing, value) of a state not yet numbered
+        if init_viol is not None:
+            self.viol_of[self.init_codes] = init_viol
+        elif self.violations != "lazy":
+            self.viol_of[self.init_codes] = self._any(self.violations[1], self.init_codes)
+
+    # conjunctions of fluents and facts over states (value rules, absorbing, constraints)
+    def _matches(self, cond, states: np.ndarray) -> np.ndarray:
+        fluents, statics, nvars, consts, cons = cond
+        n = len(states)
+        out = np.zeros(n, dtype=bool)
+        if len(fluents) > 1:            # F(a), F(b) on a single fluent: a = b, against OI
+            return out
+        cols: dict[int, np.ndarray] = {}
+        if not fluents:                 # the same for every state: matched once
+            if not statics:
+                return ~out
+            pos = np.zeros(1, dtype=np.int64)
+        else:
+            kind, x = fluents[0]
+            pos = np.arange(n)
+            if kind == "v":
+                cols[x] = states
+            else:
+                c = self.codes.code(x)
+                pos = pos[states == (-1 if c is None else c)]
+        for st in statics:
+            pos, cols = self._fact(st[1], st[2], pos, cols)
+            if not len(pos):
+                return out
+        keep = self._identity(nvars, consts, cons, pos, cols)
+        if keep is None:
+            return out
+        if not fluents:
+            return out | bool(keep.any())
+        out[pos[keep]] = True
+        return out
+
+    def _any(self, conds, states: np.ndarray) -> np.ndarray:
+        out = np.zeros(len(states), dtype=bool)
+        for cond in conds:
+            out |= self._matches(cond, states)
+        return out.astype(np.int64)
+
+    def _value(self, states: np.ndarray) -> np.ndarray:
+        """The value rules' maximum over the states (0 where none matches)."""
+        best = np.full(len(states), -np.inf)
+        hit = np.zeros(len(states), dtype=bool)
+        for c, cond in self.values[1]:
+            m = self._matches(cond, states)
+            best[m] = np.maximum(best[m], c)
+            hit |= m
+        best[~hit] = 0.0
+        return best
 
     def _tmp(self, name: str) -> str:
         return os.path.join(self.tmpdir, name)
@@ -400,22 +482,9 @@ class _Grounder:
         pos, cols = self._bind(act, frontier)
         if len(pos) == 0:
             return None
-        keep = np.ones(len(pos), dtype=bool)
-        bound_vars = [v for v in range(act.nvars) if v in cols]
-        for a, b in itertools.combinations(bound_vars, 2):
-            keep &= cols[a] != cols[b]
-        cc = [c for c in (self.codes.code(v) for v in act.consts) if c is not None]
-        if cc:
-            for v in bound_vars:
-                keep &= ~np.isin(cols[v], cc)
-        for x, y in act.cons:
-            if x == y:
-                return None
-            if (x[0] == "v" and x[1] not in cols) or (y[0] == "v" and y[1] not in cols):
-                continue
-            if x[0] == "c" and y[0] == "c":
-                continue
-            keep &= self._column(x, cols, len(pos)) != self._column(y, cols, len(pos))
+        keep = self._identity(act.nvars, act.consts, act.cons, pos, cols)
+        if keep is None:
+            return None
         if any(k == "v" and x not in cols for k, x in act.head):
             return None                 # never ground
         if act.u[0] == "v" and act.u[1] not in cols:
@@ -427,6 +496,27 @@ class _Grounder:
             pos, u = pos[keep], u[keep]
             head = [h[keep] for h in head]
         return pos, head, u
+
+    def _identity(self, nvars, consts, cons, pos, cols):
+        """Object identity and the ``\\=`` constraints over the rows: a mask, or None if no
+        row can pass."""
+        keep = np.ones(len(pos), dtype=bool)
+        bound_vars = [v for v in range(nvars) if v in cols]
+        for a, b in itertools.combinations(bound_vars, 2):
+            keep &= cols[a] != cols[b]
+        cc = [c for c in (self.codes.code(v) for v in consts) if c is not None]
+        if cc:
+            for v in bound_vars:
+                keep &= ~np.isin(cols[v], cc)
+        for x, y in cons:
+            if x == y:
+                return None
+            if (x[0] == "v" and x[1] not in cols) or (y[0] == "v" and y[1] not in cols):
+                continue
+            if x[0] == "c" and y[0] == "c":
+                continue
+            keep &= self._column(x, cols, len(pos)) != self._column(y, cols, len(pos))
+        return keep
 
     def _column(self, t, cols, n: int) -> np.ndarray:
         kind, x = t
@@ -443,7 +533,15 @@ class _Grounder:
         unknown = self.viol_of[codes] < 0
         if not unknown.any():
             return
-        todo = np.unique(codes[unknown]).tolist()
+        todo = np.unique(codes[unknown])
+        if "pl" not in (self.values, self.absorbing) and self.violations != "lazy":
+            viol = self._any(self.violations[1], todo)
+            self.viol_of[todo] = viol
+            ok = todo[viol == 0]
+            self.info.update(zip(ok.tolist(), zip(self._any(self.absorbing[1], ok).tolist(),
+                                                  self._value(ok).tolist())))
+            return
+        todo = todo.tolist()
         rev = self.codes.values()
         src, dst = self._tmp("info-in.txt"), self._tmp("info-out.txt")
         _write_fields(src, [[rev[c]] for c in todo])
@@ -455,7 +553,7 @@ class _Grounder:
             f = ln.split(" ")
             self.viol_of[c] = int(f[0])
             if f[0] == "0":
-                self.info[c] = (int(f[1]), f[2])
+                self.info[c] = (int(f[1]), _number(f[2]))
 
     def run(self):
         """The ground MDP (see :func:`relnav.mdp.grounding.assemble`)."""
@@ -547,8 +645,7 @@ class _Grounder:
                 ab = np.asarray([self.info[c][0] for c in new.tolist()], dtype=np.int64)
                 st_codes.append(new)
                 st_abs.append(ab)
-                st_val.append(np.fromstring(" ".join(self.info[c][1] for c in new.tolist()),
-                                            dtype=float, sep=" "))
+                st_val.append(np.asarray([self.info[c][1] for c in new.tolist()], dtype=float))
                 frontier_ids = n_states + np.flatnonzero(ab == 0)
                 frontier = new[ab == 0]
                 n_states += len(new)
