@@ -779,7 +779,23 @@ write_fact_columns(Out, World, N, A) :-
     functor(H, N, A),
     findall(H, catch(World:H, E, relnav_bridge:user_exception(E, World:H)), Hs),
     forall(between(1, A, I),
-           ( maplist(arg(I), Hs, Col), write_column(Out, Col) )).
+           ( maplist(arg(I), Hs, Col), write_column(Out, Col) )),
+    first_argument_lookup(World, Hs).
+
+%   first_argument_lookup(+World, +Facts): look a fact predicate up once
+%   with its first argument bound, as ground_mdp/5 first looks up the facts
+%   an action body matches, so that SWI-Prolog's just-in-time indexing builds
+%   the index it builds there.  (Left to a background rule calling con(R, R1)
+%   with both bound, it would build a two-argument index instead: over the
+%   2x10^5 doors of a 10^5-place building 0.1 s to build and as much again to
+%   free with the world.)
+first_argument_lookup(World, [H|_]) :-
+    compound(H), functor(H, N, A), A >= 2, !,
+    arg(1, H, X),
+    functor(G, N, A),
+    arg(1, G, X),
+    \+ \+ catch(World:G, E, relnav_bridge:user_exception(E, World:G)).
+first_argument_lookup(_, _).
 
 %   write_column(+Out, +Values): fails unless every value is an atom or an
 %   integer.
