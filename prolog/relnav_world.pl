@@ -104,7 +104,7 @@ tsv_blocks(In, Esc0, Module) :-
         ),
         tsv_fields(L1, K, Header, Xs0),
         tsv_fields(L2, K, Header, Ys0),
-        maplist(tsv_atom(Esc), Xs0, Xs),
+        tsv_atoms(Esc, Xs0, Xs),
         tsv_block(T, Esc, Module, Xs, Ys0),
         tsv_blocks(In, Esc0, Module)
     ).
@@ -118,14 +118,14 @@ tsv_fields(Line, K, Header, Fs) :-
     ).
 
 tsv_block("l", Esc, Module, Ps, Ls0) :-
-    maplist(tsv_atom(Esc), Ls0, Ls),
+    tsv_atoms(Esc, Ls0, Ls),
     sort(Ls, Distinct),
     forall(member(L, Distinct),
            ( must_be(atom, L),
              relnav_bridge:own_predicate(Module, L/1) )),
     maplist(add_label(Module), Ps, Ls).
 tsv_block("d", Esc, Module, As, Bs0) :-
-    maplist(tsv_atom(Esc), Bs0, Bs),
+    tsv_atoms(Esc, Bs0, Bs),
     maplist(add_door(Module), As, Bs).
 tsv_block("f", _, Module, Ps, Fs) :-
     maplist(add_floor(Module), Ps, Fs).
@@ -161,6 +161,9 @@ remove_world(Module) :-
            abolish(Module:N/A)),
     relnav_bridge:clear_module_facts(Module),
     relnav_bridge:forget_module(Module).
+
+tsv_atoms(false, As, As) :- !.
+tsv_atoms(true, Fs, As) :- maplist(tsv_atom(true), Fs, As).
 
 tsv_atom(false, A, A) :- !.
 tsv_atom(true, F, A) :-
