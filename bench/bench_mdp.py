@@ -7,9 +7,12 @@ Rows
 ----
 1. Ground + solve a generated building of 10^3..10^5 places in-process
    (target for 10^5: <= 3 s), next to the generator's time for the same
-   building, with the phases: loading the world into Prolog, the Prolog
-   fixpoint, parsing its file, removing the world module, solving.  The per-state grounding it replaced
-   (tests/data/grounding/reference.pl) is timed on the same world.
+   building, with the phases of relnav.mdp.grounding.ground: loading the
+   world into Prolog, grounding (the bulk path of relnav.mdp.tokens, which
+   the navigation domain takes), removing the world module, solving.  The
+   general grounding (ground_mdp/5 and parsing its file) is timed on the same
+   world, its MDP compared with the bulk one, and the per-state grounding it
+   replaced (tests/data/grounding/reference.pl) timed beside it.
 2. Solving alone: relnav's solve (exact log-space Dijkstra + one checking
    value-iteration sweep) next to bare scipy value iteration from V = 0 to the
    same tolerance on the same CSR model.
@@ -93,6 +96,34 @@ alone and Prolog no longer writes a reward column: a success is rewarded with
 its successor's value, which the state block already holds, so Python takes
 it from there (fixpoint + parse 1.82-1.95 s against 2.04-2.07 s in
 alternating runs).
+
+Profile of this round (statistics/2 around each bridge call, profile/1 on
+the Prolog ones, a timer on each step of the Python one), 10^5 places,
+load 2-5: the fixpoint of ground_mdp/5 (1.9-2.2 s CPU) stays spread thin
+(write_term/3 9%, trie_destroy/1 8%, the world look-ups 20%, trie_lookup/3
+and trie_insert/3 11%, garbage collection 6%): numbering 3x10^5 terms in
+tries, matching each state on its own and writing each term as text cost
+about the same, and no single change halves it.  The navigation domain is a
+*token model* (one fluent in/1; every action replaces in(R) by in(R1)), so
+its ground actions are the solutions of a join of fact columns: the bulk
+path (relnav.mdp.tokens) fetches the facts the actions match once (0.1 s),
+joins them on integer codes in numpy (0.1 s), calls the background rule
+lowestconnected/2 in Prolog on the 314 (place, door) tuples that reach it,
+sorts and numbers the (action, probability, outcome) triples as
+ground_mdp/5 does (0.1 s) and writes the texts only where a name is not a
+plain atom (0.12-0.15 s for the plain ones).  It took 1.0-1.4 s at first:
+numpy's hashed unique on codes (0.17 s of the texts alone; now a mask), the
+cyclic garbage collector walking the growing heap (0.05-0.2 s; paused),
+value rules and absorbing conditions evaluated per state in Prolog (0.1 s;
+now the same joins), and a two-argument index SWI-Prolog built on con/2
+because the first call of it came from lowestconnected/2 with both
+arguments bound (0.1 s to build, 0.07 s more to free with the world; the
+facts are now looked up once first-argument-first, as under ground_mdp/5).
+Loading the world: splitting the text into atoms was 37% of it and a third
+of the fields were record tags; the facts now cross as column blocks.
+Removing the world is 0.25 s, mostly the hash indexes of con/2 and floor/2
+taken down clause by clause (0.1 s of the 0.3 s); without them abolishing
+the 6x10^5 clauses takes 0.1 s.
 
 Run:  .venv/bin/python bench/bench_mdp.py [--quick] [--only buildings|million|command|sweeps]
 """

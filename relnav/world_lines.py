@@ -192,19 +192,20 @@ def _read_plain_world(path: Path) -> World | None:
         floors.setdefault(p, []).append(f)
     rect_of = dict(zip(rect_p, zip(*rect_v))) if rect_p else {}
     pos_of = dict(zip(pos_p, zip(*pos_v))) if pos_p else {}
-    coords = {}
-    for p in order:
-        r = pos_of.get(p)
-        if r is not None:
-            coords[p] = r
-        else:
-            r = rect_of.get(p)
-            if r is not None:
-                coords[p] = ((r[0] + r[2]) / 2, (r[1] + r[3]) / 2)
+    # a place's coordinates: its pos/3, else the centre of its rect/5
+    centre = {}
+    if rect_p:
+        x0, y0, x1, y1 = rect_v
+        centre = dict(zip(rect_p, zip([(a + b) / 2 for a, b in zip(x0, x1)],
+                                      [(a + b) / 2 for a, b in zip(y0, y1)])))
+    centre.update(pos_of)
+    coords = {p: centre[p] for p in order if p in centre}
     edges = sorted({(a, b) if a < b else (b, a) for a, b in zip(door_a, door_b)})
-    return World(name=single["world"] or path.stem, labels={p: labels[p] for p in order},
+    return World(name=single["world"] or path.stem,
+                 labels=dict(zip(order, map(labels.__getitem__, order))),
                  edges=tuple(edges),
-                 floors={p: tuple(sorted(set(floors[p]))) for p in order if p in floors},
+                 floors={p: (fs[0],) if len(fs) == 1 else tuple(sorted(set(fs)))
+                         for p in order if (fs := floors.get(p)) is not None},
                  coords=coords, rects={p: rect_of[p] for p in order if p in rect_of},
                  start=start, goal_label=goal or "main",
                  success_probability=prob, source=str(path))
