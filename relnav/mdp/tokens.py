@@ -250,7 +250,7 @@ class _Action:
         self.name = str(name)
         self.arity = int(arity)
         self.ptext = str(ptext)
-        self.prob = float(self.ptext)
+        self.prob = _number(self.ptext)
         self.p_is_int = isinstance(ptext, int) and not isinstance(ptext, bool)
         self.fluent = _tag(fl)
         self.statics = []
