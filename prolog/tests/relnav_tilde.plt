@@ -69,6 +69,20 @@ test(unterminated, throws(relnav_error(input, _, 1, _, _))) :-
     format(S, "begin(model(1)).~na.~n", []), close(S),
     tilde_load_kb(F, plt_bad, none, _).
 
+test(kb_errors_name_the_settings) :-
+    tmp_file_stream(text, F, S),
+    format(S, "begin(model(1)).~nz.~nend(model(1)).~n", []), close(S),
+    tilde_new_data(plt_ctx, [a]),
+    catch(tilde_load_kb(F, plt_ctx, none, _), E0, true),
+    assertion(E0 = relnav_error(input, F, 2, "class z is not in classes/1 [a]", _)),
+    tilde_new_data(plt_ctx, [a]),
+    catch(tilde_load_kb(F, plt_ctx, none, settings('x.s', 4), _), E1, true),
+    assertion(E1 = relnav_error(input, F, 2, "class z is not in classes/1 [a]; classes/1 is at x.s:4", _)),
+    tilde_new_data(plt_ctx, []),
+    catch(tilde_load_kb(F, plt_ctx, none, settings('x.s', 0), _), E2, true),
+    E2 = relnav_error(input, F, 1, Msg, _),
+    assertion(sub_string(Msg, _, _, 0, "nor a predict/1 target; the settings are x.s")).
+
 test(clause_text) :-
     tilde_clause_texts([(p('$VAR'('X'), '$VAR'('Y')) :- q('$VAR'('X')))], [T]),
     assertion(T == "p(X, _) :- q(X).").
@@ -124,6 +138,35 @@ test(open_classes_in_order_of_first_appearance) :-
     assertion(Cs == [b, a]),
     tilde_examples(D, Rows),
     assertion(Rows == [ex(1, 1, 1), ex(2, 2, 2), ex(3, 1, 3)]).
+
+test(examples_as_text_in_batches) :-
+    D = plt_text,
+    tilde_new_data(D, []),
+    tilde_add_examples_text(D, "[e([p(1), q('A b')], b, n1), e([p(2)], a, n2)]", N1),
+    tilde_add_examples_text(D, "[e([], b, n3)]", N2),
+    assertion(N1-N2 == 2-1),
+    tilde_examples(D, Rows),
+    assertion(Rows == [ex(1, 1, n1), ex(2, 2, n2), ex(3, 1, n3)]),
+    tilde_example_facts(D, [1], [Fs]),
+    assertion(Fs == [p(1), q('A b')]).
+
+test(order_classes_renumbers) :-
+    D = plt_order,
+    tilde_new_data(D, []),
+    tilde_add_examples(D, [e([p(1)], b), e([p(2)], a), e([], b)], _),
+    tilde_order_classes(D, [c, a, b]),
+    tilde_classes(D, Cs),
+    assertion(Cs == [c, a, b]),
+    tilde_examples(D, Rows),
+    assertion(Rows == [ex(1, 3, 1), ex(2, 2, 2), ex(3, 3, 3)]),
+    catch(tilde_add_examples(D, [e([], z)], _), E, true),
+    assertion(E = error(domain_error(class_in([c, a, b]), z), _)).
+
+test(order_classes_needs_every_label, error(domain_error(class_in([a]), b))) :-
+    D = plt_order2,
+    tilde_new_data(D, []),
+    tilde_add_examples(D, [e([], b), e([], a)], _),
+    tilde_order_classes(D, [a]).
 
 test(fixed_classes_reject_others, error(domain_error(class_in([a]), z))) :-
     tilde_new_data(plt_fixed, [a]),

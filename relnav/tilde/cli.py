@@ -144,94 +144,16 @@ def _int(text: str, what: str) -> int:
     return k
 
 
-def _looks_like_sketches(path) -> bool:
-    """True when the file starts like a sketch file: a ``world:`` header line before any fact,
-    or a first line that is a path (no bracket, no closing full stop: no Prolog clause)."""
-    import re
-
-    try:
-        with open(path, "rb") as fh:
-            head = fh.read(4096).decode("utf-8", "replace")
-    except OSError:
-        return False
-    for line in head.splitlines():
-        s = line.strip()
-        if not s or s.startswith(("#", "%")):
-            continue
-        return (re.match(r"world\s*:", s) is not None
-                or re.fullmatch(r"[A-Za-z0-9_]+(?:\s*(?:->|,|\s)\s*[A-Za-z0-9_]+)+", s) is not None)
-    return False
-
-
-def _sketch_traces(path, world_src):
-    """The traces of a sketch file's paths, in ``world_src`` or the built-in world its
-    ``world:`` header names."""
-    from relnav.buildings.sketch import parse_sketches, read_sketches
-    from relnav.catalog import builtin_names
-    from relnav.files import read_text
-    from relnav.loading import read_world
-    from relnav.mdp.traces import traces_from_paths
-
-    if world_src is None:
-        name, sketches = parse_sketches(read_text(path, "sketch file"), source=str(path))
-        if name is None:
-            raise InputError("a sketch file without a 'world:' header: name its world with "
-                             "--sketch-world WORLD", path=str(path),
-                             line=sketches[0].line if sketches else None)
-        if name not in builtin_names():
-            raise InputError(f"the sketch file is for world {name!r}, which is not built in: "
-                             f"give its world file with --sketch-world FILE", path=str(path))
-        world_src = name
-    world = read_world(world_src)
-    sketches = read_sketches(path, world)
-    return traces_from_paths(world, [s.places for s in sketches])
-
-
-def _traces_from_sources(sources: Sequence[str], seed: int, sketch_world=None):
-    """Traces of every source: a trace file (one with a trace/3 or step/4 fact) is read,
-    a sketch file's paths (in ``sketch_world`` or the built-in world its header names)
-    become traces, a world (built-in name or file) is solved and its optimal traces are
-    taken."""
-    from pathlib import Path
-
-    from relnav import progress
-    from relnav.loading import load_domain, read_world
-    from relnav.mdp.solve import solve_world
-    from relnav.mdp.traces import looks_like_traces, optimal_traces, read_traces
-
-    traces = []
-    for src in progress.track(sources, desc="traces", unit="source"):
-        if hasattr(src, "labels"):          # a World (the default training mix)
-            traces += optimal_traces(src, solve_world(src), seed=seed)
-            continue
-        p = Path(src)
-        if p.is_file() and looks_like_traces(p):
-            traces += read_traces(p, actions=load_domain().action_arity)
-            continue
-        if not p.exists() and (p.suffix or len(p.parts) > 1):
-            raise InputError("file does not exist", path=src)
-        if p.is_file() and _looks_like_sketches(p):
-            traces += _sketch_traces(p, sketch_world)
-            continue
-        world = read_world(src)
-        got = optimal_traces(world, solve_world(world), seed=seed)
-        if not got:
-            raise InputError(f"world {world.name} gives no traces: no place can reach the goal "
-                             f"(a place labelled {world.goal_label})", path=world.source)
-        traces += got
-    return traces
-
-
 def cmd_learn(args) -> int:
-    from ..navigation.treepolicy import learn_policy
-
     from relnav import progress
+    from relnav.policies.learning import learn_from_sources
 
     progress.configure(quiet=args.quiet)
     check_output(args.out)
     if args.sources:
         sources = list(args.sources)
-        traces = _traces_from_sources(sources, args.seed, args.sketch_world)
+        pol = learn_from_sources(sources, bias=args.bias, seed=args.seed,
+                                 sketch_world=args.sketch_world)
     else:
         if args.sketch_world is not None:
             raise InputError("--sketch-world names the world of sketch files; give them as sources")
@@ -239,8 +161,7 @@ def cmd_learn(args) -> int:
 
         worlds = default_training_worlds(seed=args.seed)
         sources = [w.name for w in worlds]
-        traces = _traces_from_sources(worlds, args.seed)
-    pol = learn_policy(traces=traces, bias=args.bias, seed=args.seed)
+        pol = learn_from_sources(worlds, bias=args.bias, seed=args.seed)
     pol.save(args.out)
     s = pol.learner.summary()
     if args.json:
