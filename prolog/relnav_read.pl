@@ -4,6 +4,8 @@
             read_data_fold/5,           % +File, +Options, :Step, +A0, -A
             load_data_file/3,           % +File, +Module, +Options
             safe_body/3,                % +Body, +Allowed, -Offender
+            spec_pi/2,                  % +Spec, -Name/Arity
+            apply_closure/3,            % +Goal, -Closure, -Call
             data_error/4,               % +File, +Line, +Format-Args, +Term
             read_limit/2                % ?Name, ?Default
           ]).
@@ -11,9 +13,17 @@
 
 Every file a user hands to relnav (worlds, domains, ACE settings and
 knowledge bases, traces, policies, T-R programs) is read here, term by term,
-with read_term/3.  Nothing in the file is executed: directives (`:- G`, `?- G`)
-are rejected, and so are clauses that would change how Prolog reads or runs
-code (term_expansion/2, goal_expansion/2, DCG rules, ...) and clause bodies
+with read_term/3.  Nothing in the file is executed.  Directives (`:- G`, `?- G`)
+are rejected, except the declarations options name, which are checked,
+returned as terms and never run: `:- dynamic PIs` (options
+dynamic_declarations and declarations), `:- discontiguous PIs`, `:-
+use_module(library(L))`, `:- use_module(library(L), Imports)` and `:-
+ensure_loaded(library(L))` for the libraries data modules already see
+(option declarations; Imports must be exports of L), and a policy's leading
+`:- module(Name, Exports)` (option policy_module).  A declaration may not
+name a built-in or reserved predicate.  Rejected too are clauses that would
+change how Prolog reads or runs code (term_expansion/2, goal_expansion/2,
+DCG rules, ...) and clause bodies
 that call anything but declared predicates and safe built-ins; built-ins that
 block or wait (sleep/1, thread_*, wait_for_input/3, reading user_input, ...)
 are rejected even where library(sandbox) would accept them.  Errors are
@@ -43,8 +53,9 @@ Options (lists):
     background files are plain Prolog: `:- dynamic PIs`, `:- discontiguous
     PIs`, `:- use_module(library(L))` (also with an import list) and `:-
     ensure_loaded(library(L))` for the libraries data modules already see
-    (lists, apply, aggregate, pairs, ordsets: nothing is loaded).  Any other
-    directive is still rejected.
+    (lists, apply, aggregate, pairs, ordsets: nothing is loaded; an import
+    list may name only the library's exports).  Any other directive is
+    still rejected.
   - policy_module(Bool): the file is a policy and its first term may be
     `:- module(Name, [Name/Arity, ...])` (default false).  That directive is
     checked (each export must be defined in the file) and dropped from the
@@ -90,6 +101,7 @@ to add it.
 :- use_module(library(sandbox)).
 :- use_module(library(varnumbers)).
 :- use_module(library(readutil)).
+:- use_module(relnav_data_lib, []).      % data_library/2 reads its imports
 
 :- meta_predicate read_data_fold(+, +, 3, +, -).
 
@@ -610,10 +622,7 @@ check_clause((:- dynamic(Spec)), File, Line, Options) :-
     ->  true
     ;   option(declarations(true), Options)
     ), !,
-    (   dynamic_spec(Spec)
-    ->  true
-    ;   data_error(File, Line, "a dynamic declaration needs Name/Arity indicators"-[], (:- dynamic(Spec)))
-    ).
+    check_spec(dynamic, Spec, dynamic(Spec), File, Line).
 check_clause((:- module(M, Es)), File, Line, Options) :-
     option(policy_module(true), Options), !,
     check_module_directive(M, Es, File, Line).
@@ -661,12 +670,17 @@ check_clause(T, File, Line, _) :-
     ;   data_error(File, Line, "not a fact"-[], T)
     ).
 
-dynamic_spec(V) :- var(V), !, fail.
-dynamic_spec((A, B)) :- !, dynamic_spec(A), dynamic_spec(B).
-dynamic_spec(L) :- is_list(L), !, L \== [], maplist(dynamic_spec, L).
-dynamic_spec(N/A) :- atom(N), integer(A), A >= 0, \+ forbidden_head_pi(N, A).
-
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
+
+%!  spec_pi(+Spec, -PI) is nondet.
+%
+%   PI is each Name/Arity of the predicate indicators Spec of a `dynamic`
+%   or `discontiguous` declaration (`p/1, q/2` or `[p/1, q/2]`), as read
+%   by read_data_file/3.
+
+spec_pi((A, B), PI) :- !, ( spec_pi(A, PI) ; spec_pi(B, PI) ).
+spec_pi(L, PI) :- is_list(L), !, member(X, L), spec_pi(X, PI).
+spec_pi(PI, PI).
 
 % declaration(+Directive, -Kind): the declarations of ordinary Prolog
 % programs that option declarations(true) accepts without running them.
@@ -675,31 +689,70 @@ declaration(use_module(_), library).
 declaration(use_module(_, _), library).
 declaration(ensure_loaded(_), library).
 
-%!  data_library(?Name) is nondet.
+%!  data_library(?Name, ?Module) is nondet.
 %
-%   The libraries whose safe predicates data modules see (relnav_data_lib).
+%   library(Name), module Module, is one of the libraries whose predicates
+%   data modules see: those relnav_data_lib imports (lists, apply,
+%   aggregate, pairs, ordsets), read off its imports.
 
-data_library(lists).
-data_library(apply).
-data_library(aggregate).
-data_library(pairs).
-data_library(ordsets).
+data_library(L, M) :-
+    setof(L0-M0, data_library_(L0, M0), LMs),
+    member(L-M, LMs).
+
+data_library_(L, M) :-
+    predicate_property(relnav_data_lib:P, imported_from(M)),
+    \+ predicate_property(relnav_data_lib:P, built_in),
+    module_property(M, file(F)),
+    file_base_name(F, B),
+    file_name_extension(L, _, B).
 
 check_declaration(pis, D, File, Line) :-
     arg(1, D, Spec),
-    (   dynamic_spec(Spec)
-    ->  true
-    ;   functor(D, N, _),
-        data_error(File, Line, "a ~w declaration needs Name/Arity indicators"-[N], (:- D))
-    ).
+    functor(D, N, _),
+    check_spec(N, Spec, D, File, Line).
 check_declaration(library, D, File, Line) :-
     arg(1, D, Lib),
-    (   nonvar(Lib), Lib = library(L), atom(L), data_library(L)
-    ->  true
-    ;   findall(X, data_library(X), Xs),
+    (   nonvar(Lib), Lib = library(L), atom(L), data_library(L, M)
+    ->  (   D = use_module(_, Imports)
+        ->  check_imports(Imports, L, M, D, File, Line)
+        ;   true
+        )
+    ;   findall(X, data_library(X, _), Xs),
         atomic_list_concat(Xs, ', ', Known),
         data_error(unsafe, File, Line, "directive rejected: only the libraries a data file already sees may be named (~w); nothing is loaded"-[Known], (:- D))
     ).
+
+% check_spec(+Kind, +Spec, +Declaration, +File, +Line): Spec are Name/Arity
+% indicators of predicates a data file may declare.
+check_spec(Kind, Spec, D, File, Line) :-
+    (   \+ pi_spec(Spec)
+    ->  data_error(File, Line, "a ~w declaration needs Name/Arity indicators"-[Kind], (:- D))
+    ;   spec_pi(Spec, N/A), forbidden_head_pi(N, A)
+    ->  data_error(unsafe, File, Line, "~q/~w is a built-in or reserved predicate and cannot be declared ~w"-[N, A, Kind], (:- D))
+    ;   true
+    ).
+
+pi_spec(V) :- var(V), !, fail.
+pi_spec((A, B)) :- !, pi_spec(A), pi_spec(B).
+pi_spec(L) :- is_list(L), !, L \== [], maplist(pi_spec, L).
+pi_spec(N/A) :- atom(N), integer(A), A >= 0.
+
+% check_imports(+Imports, +Library, +Module, +Declaration, +File, +Line):
+% the import list of `use_module(library(Library), Imports)` names only
+% predicates Module exports, as Name/Arity or Name//Arity.
+check_imports(Is, L, M, D, File, Line) :-
+    (   is_list(Is), forall(member(I, Is), import_pi(I, _))
+    ->  module_property(M, exports(Es)),
+        (   member(I, Is), import_pi(I, PI), \+ memberchk(PI, Es)
+        ->  data_error(unsafe, File, Line, "~q is not exported by library(~w)"-[I, L], (:- D))
+        ;   true
+        )
+    ;   data_error(File, Line, "the import list of library(~w) must be a list of Name/Arity"-[L], (:- D))
+    ).
+
+import_pi(V, _) :- var(V), !, fail.
+import_pi(N/A, N/A) :- atom(N), integer(A), A >= 0.
+import_pi(N//A0, N/A) :- atom(N), integer(A0), A0 >= 0, A is A0 + 2.
 
 % check_module_directive(+Name, +Exports, +File, +Line): a policy file's
 % `:- module(Name, Exports)`: Name an atom, Exports a list of Name/Arity.
@@ -749,9 +802,12 @@ system_head(N, A) :-
 %!  safe_body(+Body, +Allowed, -Offender) is semidet.
 %
 %   Offender is `none` if every goal of Body is a control construct, a call
-%   of a predicate in Allowed (Name/Arity), or a built-in or library
+%   of a predicate in Allowed (Name/Arity), a built-in or library
 %   predicate visible in data modules (relnav_data_lib) that
-%   library(sandbox) accepts as safe; otherwise the first offending goal.
+%   library(sandbox) accepts as safe, or a call of one of library(apply)'s
+%   meta-predicates (apply_closure/3) whose closure, with its extra
+%   arguments, is such a call; otherwise the first offending goal (the
+%   meta-call itself if its closure is a variable or not callable).
 
 safe_body(B, _, Offender) :- var(B), !, Offender = B.
 safe_body((A, B), Al, O) :- !, safe_pair(A, B, Al, O).
@@ -766,6 +822,14 @@ safe_body(G, Al, none) :-
     callable(G),
     functor(G, N, A),
     memberchk(N/A, Al), !.
+safe_body(G, Al, O) :-
+    apply_closure(G, C, G1), !,
+    (   var(C)
+    ->  O = G
+    ;   G1 = none
+    ->  O = G
+    ;   safe_body(G1, Al, O)
+    ).
 safe_body(!, _, none) :- !.
 safe_body(true, _, none) :- !.
 safe_body(G, _, O) :-
@@ -777,6 +841,43 @@ safe_body(G, _, O) :-
     ->  O = none
     ;   O = G
     ).
+
+%!  apply_closure(+Goal, -Closure, -Call) is semidet.
+%
+%   Goal is a call of one of library(apply)'s meta-predicates maplist/2..5,
+%   include/3, exclude/3, partition/4, convlist/3 or foldl/4..6 with
+%   Closure as its closure; Call is the goal Closure stands for, with fresh
+%   variables as its extra arguments, or `none` if Closure is not callable
+%   (Closure may be unbound).
+
+apply_closure(G, C, Call) :-
+    callable(G),
+    functor(G, N, A),
+    apply_meta(N, A, Extra),
+    arg(1, G, C),
+    (   var(C)
+    ->  Call = none
+    ;   callable(C)
+    ->  length(Xs, Extra),
+        C =.. L0,
+        append(L0, Xs, L),
+        Call =.. L
+    ;   Call = none
+    ).
+
+% apply_meta(?Name, ?Arity, ?Extra): library(apply)'s meta-predicate
+% Name/Arity calls its first argument with Extra more arguments.
+apply_meta(maplist, 2, 1).
+apply_meta(maplist, 3, 2).
+apply_meta(maplist, 4, 3).
+apply_meta(maplist, 5, 4).
+apply_meta(include, 3, 1).
+apply_meta(exclude, 3, 1).
+apply_meta(partition, 4, 1).
+apply_meta(convlist, 3, 2).
+apply_meta(foldl, 4, 3).
+apply_meta(foldl, 5, 4).
+apply_meta(foldl, 6, 5).
 
 % A built-in, or a library predicate that data modules import through
 % relnav_data_lib (sum_list/2, nth1/3, pairs_keys_values/3, ...), that is not a
