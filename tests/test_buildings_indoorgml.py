@@ -79,16 +79,56 @@ def test_broken_file_strict_mode_names_line():
     assert 'gml:id="T_wrong"' in text[ei.value.line - 1]
 
 
-def test_cli_strict_is_on_mismatch_error(tmp_path, capsys):
-    """import indoorgml takes --strict as import osm does."""
+def test_cli_strict_stops_at_the_first_defect(tmp_path, capsys):
+    """import indoorgml --strict stops at broken.gml's first repair, naming its line."""
     from relnav.cli import main
 
     out = tmp_path / "w.pl"
     assert main(["import", "indoorgml", str(DATA / "broken.gml"), "--strict", "--out", str(out)]) == 2
     err = capsys.readouterr().err
-    assert "broken.gml:" in err and "T_wrong" in err and not out.exists()
+    assert "broken.gml:295: transition repaired from its geometry" in err and "T_missing_geo" in err
+    assert not out.exists()
     assert main(["import", "indoorgml", str(DATA / "broken.gml"), "--out", str(out)]) == 0
     assert out.exists()
+
+
+def test_cli_strict_makes_repairs_and_drops_errors(tmp_path, capsys):
+    """--strict turns a transition repaired from its geometry into an error naming its line."""
+    from relnav.cli import main
+
+    text = (DATA / "clean.gml").read_text().splitlines(keepends=True)
+    assert 'xlink:href="#S_lobby"' in text[164]
+    text[164] = text[164].replace("#S_lobby", "#S_nosuch")
+    miss = tmp_path / "miss.gml"
+    miss.write_text("".join(text))
+    out = tmp_path / "w.pl"
+    assert main(["import", "indoorgml", str(miss), "--strict", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert f"{miss}:163:" in err and "transition repaired from its geometry" in err
+    assert "T_lobby_corridor0" in err and not out.exists()
+    assert main(["import", "indoorgml", str(miss), "--out", str(out)]) == 0
+    assert "transition repaired from its geometry" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("edit, kind", [
+    (lambda t: t.replace('<core:connects xlink:href="#S_corridor0"/>', "", 1).replace(
+        '<gml:posList srsDimension="3">5 2 0 5 5.5 0</gml:posList>', "<gml:posList/>", 1),
+     "transition dropped"),
+    (lambda t: t.replace('<core:connects xlink:href="#S_corridor0"/>',
+                         '<core:connects xlink:href="#S_lobby"/>', 1).replace(
+         "5 2 0 5 5.5 0", "5 2 0 5 2 0", 1), "self-loop transition dropped"),
+])
+def test_strict_drops_are_errors(edit, kind):
+    from relnav.buildings.indoorgml import parse_indoorgml
+
+    text = edit((DATA / "clean.gml").read_text())
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
+        parse_indoorgml(text, source="x.gml")
+    assert any(kind in str(r.message) for r in rec)
+    with pytest.raises(InputError, match=kind) as ei:
+        parse_indoorgml(text, source="x.gml", strict=True)
+    assert ei.value.line is not None
 
 
 def test_unrepairable_geometry_is_rejected():

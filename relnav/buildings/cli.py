@@ -92,10 +92,9 @@ def cmd_import_indoorgml(args) -> int:
     files.check_output(args.out)
     labels = _read_labels(args.labels)
     with _report_warnings():
-        mismatch = "error" if args.strict else args.on_mismatch
-        w = import_indoorgml(args.file, labels, tolerance=args.tolerance, on_mismatch=mismatch,
+        w = import_indoorgml(args.file, labels, tolerance=args.tolerance, on_mismatch=args.on_mismatch,
                              goal_label=args.goal_label, name=args.name, start=args.start,
-                             layer=args.layer, goal=args.goal)
+                             layer=args.layer, goal=args.goal, strict=args.strict)
     return _write_world(w, args.out)
 
 
@@ -208,8 +207,8 @@ def add_parsers(sub) -> None:
                    help="a transition whose ends do not touch its states: repair it (with a "
                         "warning) or stop with an error")
     q.add_argument("--strict", action="store_true",
-                   help="defects that would be repaired are errors (--on-mismatch error), as "
-                        "--strict of import osm")
+                   help="repairs and drops (of transitions, self-loops, door states, duplicated or "
+                        "missing ids) are errors, not warnings (implies --on-mismatch error)")
     q.add_argument("--layer", help="gml:id(s) of the SpaceLayer(s) to read, comma-separated, or 'all' "
                    "(default: the topographic layers when they are storeys, else the first)")
     q.add_argument("--goal", metavar="ID[,ID...]", help=GOAL_HELP.format(ids="State or cell gml:ids"))
@@ -236,7 +235,8 @@ def add_parsers(sub) -> None:
     q.add_argument("--no-align", action="store_true",
                    help="keep north up (default: rotate so the building's walls run along x and y)")
     q.add_argument("--strict", action="store_true",
-                   help="doors touching one or three and more outlines are errors, not warnings")
+                   help="door reports (a door touching no, one, or three and more outlines) are "
+                        "errors, not warnings")
     q.add_argument("--name", help="world name (default: the building's name tag, else the file name)")
     q.add_argument("--start", help="default start place of the world")
     q.set_defaults(func=cmd_import_osm)

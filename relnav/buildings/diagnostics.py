@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import warnings
 
-from ..errors import RelnavWarning
+from ..errors import InputError, RelnavWarning
 
 __all__ = ["NO_GOAL_HINT", "RelnavWarning", "BuildingImportWarning", "WarningCollector"]
 
@@ -23,15 +23,27 @@ class BuildingImportWarning(RelnavWarning):
 
 
 class WarningCollector:
-    """Collects problems by kind and emits one warning per kind."""
+    """Collects problems by kind and emits one warning per kind.
 
-    def __init__(self, source: str | None, category: type[Warning] = BuildingImportWarning):
+    :meth:`defect` is for what an importer repairs or drops: with ``strict=True`` it raises
+    an :class:`~relnav.errors.InputError` (``file:line: kind: detail``) instead of collecting.
+    """
+
+    def __init__(self, source: str | None, category: type[Warning] = BuildingImportWarning,
+                 strict: bool = False):
         self.source = source
         self.category = category
+        self.strict = strict
         self.items: dict[str, list[str]] = {}
 
     def add(self, kind: str, detail: str) -> None:
         self.items.setdefault(kind, []).append(detail)
+
+    def defect(self, kind: str, detail: str, line: int | None = None) -> None:
+        """A repair or drop: an error when strict, else a warning of ``kind``."""
+        if self.strict:
+            raise InputError(f"{kind}: {detail}", path=self.source, line=line)
+        self.add(kind, detail)
 
     def emit(self, stacklevel: int = 3) -> None:
         where = f"{self.source}: " if self.source else ""

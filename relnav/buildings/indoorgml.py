@@ -79,6 +79,13 @@ nothing is changed silently):
 * states without any transition and places that cannot reach a place with
   ``goal_label`` are reported (and kept); duplicated ``gml:id`` keep the first.
 
+``strict=True`` makes every repair and every drop an
+:class:`~relnav.errors.InputError` naming the file and line: a transition
+repaired from its geometry or dropped, a self-loop, a door state joining fewer
+than two places, a duplicated or missing ``gml:id`` (and implies
+``on_mismatch="error"``).  Merged duplicates, one-way transitions used both
+ways, unreachable places and unlabelled states stay warnings.
+
 Space layers.  ``layer=`` names the ``gml:id`` of the layer to read, several
 joined by commas, or ``"all"``.  By default the topographic layers (those
 with a state that is the dual of a cell; a sensor or WiFi layer has none)
@@ -472,7 +479,7 @@ def _is_code_key(key: str) -> bool:
 def import_indoorgml(path: str | Path, labels: Mapping[str, str] | None = None, *,
                      tolerance: float = 0.5, on_mismatch: str = "repair", goal_label: str = "main",
                      level_gap: float = 1.5, name: str | None = None, start: str | None = None,
-                     layer: str | None = None, goal=None) -> World:
+                     layer: str | None = None, goal=None, strict: bool = False) -> World:
     """Read an IndoorGML file as a :class:`~relnav.world.World` (see the module docstring)."""
     p = Path(path)
     try:
@@ -481,21 +488,22 @@ def import_indoorgml(path: str | Path, labels: Mapping[str, str] | None = None, 
         raise InputError(f"cannot read IndoorGML file: {exc}", path=str(p)) from None
     return _parse(data, labels, source=str(p), tolerance=tolerance, on_mismatch=on_mismatch,
                   goal_label=goal_label, level_gap=level_gap, name=name or p.stem, start=start,
-                  layer=layer, goal=goal, stacklevel=4)
+                  layer=layer, goal=goal, strict=strict, stacklevel=4)
 
 
 def parse_indoorgml(data: bytes | str, labels: Mapping[str, str] | None = None, *,
                     source: str | None = None, tolerance: float = 0.5, on_mismatch: str = "repair",
                     goal_label: str = "main", level_gap: float = 1.5, name: str | None = None,
-                    start: str | None = None, layer: str | None = None, goal=None) -> World:
+                    start: str | None = None, layer: str | None = None, goal=None,
+                    strict: bool = False) -> World:
     """The pure core of :func:`import_indoorgml`: IndoorGML text/bytes in, a World out."""
     return _parse(data, labels, source=source, tolerance=tolerance, on_mismatch=on_mismatch,
                   goal_label=goal_label, level_gap=level_gap, name=name, start=start,
-                  layer=layer, goal=goal, stacklevel=4)
+                  layer=layer, goal=goal, strict=strict, stacklevel=4)
 
 
 def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_gap, name, start,
-           layer, goal, stacklevel) -> World:
+           layer, goal, strict, stacklevel) -> World:
     if on_mismatch not in ("repair", "error"):
         raise InputError(f"on_mismatch must be 'repair' or 'error', got {on_mismatch!r}")
     if goal_label not in LABELS:
@@ -506,7 +514,9 @@ def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_ga
     raw = data.encode("utf-8") if isinstance(data, str) else data
     lines = _line_index(raw, source)
     root = ET.fromstring(raw)
-    warn = WarningCollector(source)
+    warn = WarningCollector(source, strict=strict)
+    if strict:
+        on_mismatch = "error"
     graph_roots = _pick_layers(root, layer, source, warn, level_gap)
     cells, states, transitions = _collect(root, graph_roots, lines, source, warn)
     if not states:
@@ -655,13 +665,14 @@ def _collect(root, graph_roots, lines, source, warn):
                         bbox = (min(xs), min(ys), max(xs), max(ys))
                         plan = _footprint(ch, source, lines.get(cid))
             if cid in cells:
-                warn.add("duplicated gml:id (first kept)", f"{cid} (line {lines.get(cid)})")
+                warn.defect("duplicated gml:id (first kept)", f"{cid} (line {lines.get(cid)})",
+                            lines.get(cid))
                 continue
             cells[cid] = _Cell(cid, t, texts, lines.get(cid), bbox, dual, plan)
         elif t == "State":
             sid = _attr(el, "id")
             if sid is None:
-                warn.add("State without gml:id (dropped)", "a State")
+                warn.defect("State without gml:id (dropped)", "a State")
                 continue
             dual = None
             pos = None
@@ -678,7 +689,7 @@ def _collect(root, graph_roots, lines, source, warn):
                     if pts:
                         pos = pts[0]
             if sid in states:
-                warn.add("duplicated State gml:id (first kept)", f"{sid}")
+                warn.defect("duplicated State gml:id (first kept)", f"{sid}", lines.get(sid))
                 continue
             states[sid] = _State(sid, dual, attrs, pos, lines.get(sid))
         elif t == "Transition":
@@ -801,10 +812,12 @@ def _edges(states, transitions, tol, on_mismatch, source, warn) -> list[tuple[st
             missing = [r for r in refs if r not in states]
             what = f"references missing state(s) {missing}" if missing else f"connects {len(refs)} states"
             if fixed:
-                warn.add("transition repaired from its geometry", f"{tname(tr)} {what} -> {fixed[0]}-{fixed[1]}")
+                warn.defect("transition repaired from its geometry",
+                            f"{tname(tr)} {what} -> {fixed[0]}-{fixed[1]}", tr.line)
                 directed.append(fixed)
             else:
-                warn.add("transition dropped (bad references, no usable geometry)", f"{tname(tr)} {what}")
+                warn.defect("transition dropped (bad references, no usable geometry)", f"{tname(tr)} {what}",
+                            tr.line)
             continue
         a, b = refs
         if len(tr.coords) >= 2:
@@ -822,11 +835,11 @@ def _edges(states, transitions, tol, on_mismatch, source, warn) -> list[tuple[st
                     raise InputError(f"transition {tr.id or ''} connects {a} and {b} but its geometry runs "
                                      f"from {e0} to {e1}, and no states lie within {tol} of its end points "
                                      f"(cannot repair)", path=source, line=tr.line)
-                warn.add("transition geometry disagrees with its states (repaired by geometry)",
-                         f"{tname(tr)} {a}-{b} -> {fixed[0]}-{fixed[1]}")
+                warn.defect("transition geometry disagrees with its states (repaired by geometry)",
+                            f"{tname(tr)} {a}-{b} -> {fixed[0]}-{fixed[1]}", tr.line)
                 a, b = fixed
         if a == b:
-            warn.add("self-loop transition dropped", tname(tr))
+            warn.defect("self-loop transition dropped", tname(tr), tr.line)
             continue
         directed.append((a, b))
     # duplicates, directions
@@ -856,7 +869,8 @@ def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, so
     for sid in [s for s, lab in place_label.items() if lab == "door" and s in g]:
         nb = list(g.neighbors(sid))
         if len(nb) < 2:
-            warn.add("door state joining fewer than two places dropped", f"{sid} -> {nb}")
+            warn.defect("door state joining fewer than two places dropped", f"{sid} -> {nb}",
+                        states[sid].line)
         g.remove_node(sid)
         for i in range(len(nb)):
             for j in range(i + 1, len(nb)):
