@@ -631,6 +631,33 @@ def test_osm_json_errors_name_the_element(tmp_path):
         parse_osm("[" * 100000)
 
 
+def test_osm_json_warnings_leave_out_the_missing_line():
+    """OSM JSON has no lines: warnings name the element only, never ``line None``."""
+    import json
+
+    doc = _osm_json(read_osm(SIT))
+    room = next(e for e in doc["elements"] if e["type"] == "way" and e["tags"].get("indoor") == "room")
+    room["tags"] = {"indoor": "room"}                          # no level, no name: three reports
+    for e in doc["elements"]:
+        if e["type"] == "node":
+            e.pop("tags", None)                                # no doors, no entrances
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
+        parse_osm(json.dumps(doc), source="b.json")
+    text = " ".join(str(r.message) for r in rec)
+    assert "outline without any door: " in text and f"w{room['id']} (way {room['id']})" in text
+    assert "line None" not in text and "(line" not in text
+
+
+@pytest.mark.parametrize("lat, lon", [(True, 7.8), ("48.0", 7.8), (10 ** 400, 7.8), (48.0, 181)])
+def test_osm_json_coordinates_must_be_numbers_on_the_globe(lat, lon):
+    import json
+
+    doc = {"elements": [{"type": "node", "id": 1, "lat": lat, "lon": lon}]}
+    with pytest.raises(InputError, match=r"bad coordinates: node 1"):
+        parse_osm(json.dumps(doc))
+
+
 def test_overpass_runtime_error_is_refused_other_remarks_reported():
     """Overpass ends an answer with ``remark`` when a query failed: its data is incomplete."""
     with pytest.raises(InputError, match=r"overpass_timeout\.osm:9: Overpass stopped with an error.*"

@@ -173,6 +173,20 @@ class OsmData:
     remarks: list[str] = field(default_factory=list)
 
 
+def _latlon(lat, lon, *, text: bool = True) -> tuple[float, float] | None:
+    """``(lat, lon)`` as floats when they are a point on the globe, else None.  ``text``: XML
+    attribute strings (converted); else OSM JSON, where only numbers are coordinates."""
+    if not text and not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (lat, lon)):
+        return None
+    try:
+        lat, lon = float(lat), float(lon)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    if math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180:
+        return lat, lon
+    return None
+
+
 def _int(v, what, source, line) -> int:
     try:
         return int(str(v).strip())
@@ -205,14 +219,11 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
             skip = a.get("action") == "delete" or a.get("visible") == "false"
             obj = {"kind": name, "id": oid, "tags": {}, "refs": [], "members": [], "line": line, "skip": skip}
             if name == "node" and not skip:
-                try:
-                    lat, lon = float(a["lat"]), float(a["lon"])
-                except (KeyError, ValueError):
-                    raise InputError(f"bad coordinates: node {oid}", path=source, line=line) from None
-                if not (math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180):
+                pt = _latlon(a.get("lat"), a.get("lon"))
+                if pt is None:
                     raise InputError(f"bad coordinates: node {oid} ({a.get('lat')}, {a.get('lon')})",
                                      path=source, line=line)
-                obj["lat"], obj["lon"] = lat, lon
+                obj["lat"], obj["lon"] = pt
             state["cur"] = obj
         elif cur is None:
             return                          # <bounds>, <note>, <meta>, ...
@@ -278,13 +289,10 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
         raise InputError("not an OSM XML file: empty", path=source)
     for ref, (la, lo, line) in inline.items():
         if ref not in out.nodes:
-            try:
-                lat, lon = float(la), float(lo)
-            except ValueError:
-                raise InputError(f"bad coordinates: node {ref}", path=source, line=line) from None
-            if not (math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180):
-                raise InputError(f"bad coordinates: node {ref}", path=source, line=line)
-            out.nodes[ref] = (lat, lon, {}, line)
+            pt = _latlon(la, lo)
+            if pt is None:
+                raise InputError(f"bad coordinates: node {ref} ({la}, {lo})", path=source, line=line)
+            out.nodes[ref] = (*pt, {}, line)
     _member_ways(out, member_geoms)
     return out
 
@@ -300,13 +308,11 @@ def _member_ways(out: OsmData, geoms: Mapping[int, tuple[list, str]]) -> None:
             continue
         refs = []
         for la, lo, line in pts:
-            try:
-                lat, lon = float(la), float(lo)
-            except (TypeError, ValueError):
-                lat = lon = math.nan
-            if not (math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180):
+            pt = _latlon(la, lo)
+            if pt is None:
                 raise InputError(f"bad coordinates in member way {ref} of {what}", path=out.source,
                                  line=line)
+            lat, lon = pt
             if (lat, lon) not in ids:
                 ids[(lat, lon)] = next_id
                 out.nodes[next_id] = (lat, lon, {}, line)
@@ -383,11 +389,11 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
             continue
         tags = tags_of(e, what)
         if kind == "node":
-            lat, lon = e.get("lat"), e.get("lon")
-            if not (isinstance(lat, (int, float)) and isinstance(lon, (int, float))
-                    and math.isfinite(lat) and math.isfinite(lon) and abs(lat) <= 90 and abs(lon) <= 180):
-                raise InputError(f"bad coordinates: node {oid} ({lat!r}, {lon!r})", path=source)
-            table[oid] = (float(lat), float(lon), tags, None)
+            pt = _latlon(e.get("lat"), e.get("lon"), text=False)
+            if pt is None:
+                raise InputError(f"bad coordinates: node {oid} ({e.get('lat')!r}, {e.get('lon')!r})",
+                                 path=source)
+            table[oid] = (*pt, tags, None)
         elif kind == "way":
             nodes = e.get("nodes", [])
             if not isinstance(nodes, list):
@@ -415,10 +421,10 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
             table[oid] = (members, tags, None)
     for ref, (la, lo, what) in inline.items():
         if ref not in out.nodes:
-            if not (isinstance(la, (int, float)) and isinstance(lo, (int, float))
-                    and math.isfinite(la) and math.isfinite(lo) and abs(la) <= 90 and abs(lo) <= 180):
+            pt = _latlon(la, lo, text=False)
+            if pt is None:
                 raise InputError(f"bad coordinates: node {ref} (geometry of {what})", path=source)
-            out.nodes[ref] = (float(la), float(lo), {}, None)
+            out.nodes[ref] = (*pt, {}, None)
     _member_ways(out, member_geoms)
     return out
 
@@ -652,14 +658,20 @@ def _is_place(tags: Mapping[str, str]) -> bool:
     return tags.get("indoor") in _PLACE_INDOOR or tags.get("buildingpart") in _PLACE_BUILDINGPART
 
 
-def _where(osm: OsmData, line: int | None) -> dict:
+def _at(osm: OsmData, line: int | None) -> dict:
     return {"path": osm.source, "line": line}
+
+
+def _where(name: str, line: int | None, what: str | None = None) -> str:
+    """``w1 (way 1, line 5)``; without the line where the input has none (OSM JSON)."""
+    inside = [x for x in (what, None if line is None else f"line {line}") if x]
+    return f"{name} ({', '.join(inside)})" if inside else name
 
 
 def _check_nodes(osm: OsmData, refs: list[int], what: str, line) -> None:
     for r in refs:
         if r not in osm.nodes:
-            raise InputError(f"missing node: {r} (in {what})", **_where(osm, line))
+            raise InputError(f"missing node: {r} (in {what})", **_at(osm, line))
 
 
 def _join_rings(osm: OsmData, rid: int, ways: list[int], line) -> list[list[int]]:
@@ -682,12 +694,12 @@ def _join_rings(osm: OsmData, rid: int, ways: list[int], line) -> list[list[int]
                 break
             else:
                 raise InputError(f"unclosed multipolygon ring: relation {rid} (ends at nodes {ring[0]} "
-                                 f"and {ring[-1]})", **_where(osm, line))
+                                 f"and {ring[-1]})", **_at(osm, line))
             if guard > len(segs) + 1:
-                raise InputError(f"unclosed multipolygon ring: relation {rid}", **_where(osm, line))
+                raise InputError(f"unclosed multipolygon ring: relation {rid}", **_at(osm, line))
         if len(ring) < 4:
             raise InputError(f"degenerate multipolygon ring: relation {rid} ({len(ring) - 1} nodes)",
-                             **_where(osm, line))
+                             **_at(osm, line))
         rings.append(ring)
     return rings
 
@@ -703,13 +715,13 @@ def _outlines(osm: OsmData) -> list[_Outline]:
             if kind != "w":
                 continue
             if ref not in osm.ways:
-                raise InputError(f"missing way: {ref} (member of relation {rid})", **_where(osm, line))
+                raise InputError(f"missing way: {ref} (member of relation {rid})", **_at(osm, line))
             _check_nodes(osm, osm.ways[ref][0], f"way {ref}, member of relation {rid}", osm.ways[ref][2] or line)
             (inner if role == "inner" else outer).append(ref)
             if role != "inner":
                 outer_of_mp.add(ref)
         if not outer:
-            raise InputError(f"multipolygon without outer ways: relation {rid}", **_where(osm, line))
+            raise InputError(f"multipolygon without outer ways: relation {rid}", **_at(osm, line))
         out.append(_Outline(_place_name("r", rid), "relation", rid, tags, line,
                             _join_rings(osm, rid, outer, line),
                             _join_rings(osm, rid, inner, line) if inner else []))
@@ -720,7 +732,7 @@ def _outlines(osm: OsmData) -> list[_Outline]:
         if len(refs) < 4 or refs[0] != refs[-1]:
             raise InputError(f"unclosed way: {wid} (an indoor outline must end at its first node; "
                              f"{len(refs)} nodes, {refs[0] if refs else '-'} ... {refs[-1] if refs else '-'})",
-                             **_where(osm, line))
+                             **_at(osm, line))
         out.append(_Outline(_place_name("w", wid), "way", wid, tags, line, [list(refs)], []))
     return out
 
@@ -832,7 +844,7 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
     for p in sorted(g.nodes):
         if g.degree(p) == 0:
             o = owner[p]
-            warn.add("outline without any door", f"{p} ({o.what}, line {o.line})")
+            warn.add("outline without any door", _where(p, o.line, o.what))
     goals = [p for p in g.nodes if g.nodes[p]["label"] == goal_label]
     if not goals:
         warn.add(f"no place labelled {goal_label} (the goal; no entrance=* node touches an outline)",
@@ -897,7 +909,7 @@ def _label(o: _Outline, matcher: LabelMatcher, warn) -> bool:
     if vp and lab != "vPass":
         lab = "vPass"
     if lab is None:
-        warn.add("no label for outline (using ro)", f"{o.place} {texts!r} (line {o.line})")
+        warn.add("no label for outline (using ro)", f"{_where(o.place, o.line, o.what)} {texts!r}")
         lab = "ro"
     o.label = lab
     o.open = any((k, t.get(k)) in _OPEN for k in ("indoor", "buildingpart")) and lab != "vPass"
@@ -953,7 +965,7 @@ def _levels(osm: OsmData, outlines: list[_Outline], warn) -> None:
             missing.append(o)
     if len(missing) < len(outlines):
         for o in missing:
-            warn.add("outline without a level (put on level 0)", f"{o.place} (line {o.line})")
+            warn.add("outline without a level (put on level 0)", _where(o.place, o.line, o.what))
             o.levels = {0}
 
 
@@ -1058,7 +1070,7 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
         touched: set[str] = set()
         if not near:
             report("entrance touches no indoor outline" if is_entrance else "door touches no indoor outline",
-                   f"node {nid} (line {line})" if line else f"node {nid}")
+                   _where(f"node {nid}", line))
             continue
         lonely: dict[int, list[int]] = {}     # outline -> the levels where only it touches the door
         joins = False
@@ -1139,7 +1151,7 @@ def _elevator_nodes(osm, outlines, proj, tol, matcher, warn) -> tuple[dict[int, 
             b = o.box
             grid.add(i, (b[0] - tol, b[1] - tol, b[2] + tol, b[3] + tol))
     for nid, (lat, lon, tags, line) in lifts:
-        what = f"node {nid} (line {line})" if line else f"node {nid}"
+        what = _where(f"node {nid}", line)
         pt = proj(lat, lon)
         own = _tag_levels(tags, f"node {nid}", warn)
         inside, near = [], []
@@ -1326,7 +1338,7 @@ def _parts(outlines, snap, warn) -> None:
         if not parts and box[2] > box[0] and box[3] > box[1]:
             parts = [box]
         if not parts:
-            warn.add("outline without area (no rect/5)", f"{o.place} (line {o.line})")
+            warn.add("outline without area (no rect/5)", _where(o.place, o.line, o.what))
         o.parts = [tuple(round(v, 3) for v in r) for r in parts]
         o.names = [o.place] + [f"{o.place}_{k}" for k in range(2, len(o.parts) + 1)]
         if len(o.parts) > 1:
@@ -1334,7 +1346,7 @@ def _parts(outlines, snap, warn) -> None:
                      f"{o.place} -> {', '.join(o.names)}")
             if not rects_connected(o.parts):
                 warn.add("outline in separate pieces (pieces without a door of their own are unreachable)",
-                         f"{o.place} ({o.what}, line {o.line})")
+                         _where(o.place, o.line, o.what))
 
 
 def _contained(o: _Outline, outlines, snap) -> list[_Outline]:
