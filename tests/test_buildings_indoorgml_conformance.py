@@ -241,9 +241,15 @@ def _recoded(text: str, how) -> str:
     lambda d, v: '<gml:coordinates decimal="," cs=";" ts="|">'
                  + "|".join(";".join(x.replace(".", ",") for x in v[i:i + d]) for i in range(0, len(v), d))
                  + "</gml:coordinates>",
+    # both separators blanks: a point a line (cs=" " ts="&#10;"), or tab within, blank between
+    lambda d, v: '<gml:coordinates cs=" " ts="&#10;">\n'
+                 + "\n".join("  " + " ".join(v[i:i + d]) for i in range(0, len(v), d)) + "\n</gml:coordinates>",
+    lambda d, v: '<gml:coordinates cs="&#9;" ts=" ">'
+                 + " ".join("\t".join(v[i:i + d]) for i in range(0, len(v), d)) + "</gml:coordinates>",
     # posList without srsDimension (it may be on an enclosing geometry, or come from the CRS)
     lambda d, v: f"<gml:posList>{' '.join(v)}</gml:posList>",
-], ids=["pos", "pointProperty", "coordinates", "coordinates-cs-ts-decimal", "posList-no-dimension"])
+], ids=["pos", "pointProperty", "coordinates", "coordinates-cs-ts-decimal", "coordinates-cs-blank-ts-newline",
+        "coordinates-cs-tab-ts-blank", "posList-no-dimension"])
 def test_gml_point_encodings_give_the_same_plan(how):
     text = (DATA / "clean.gml").read_text()
     a = import_indoorgml(DATA / "clean.gml")

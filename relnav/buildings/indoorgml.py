@@ -292,14 +292,19 @@ def _guess_dim(v: list[float]) -> int:
 
 def _coordinates(g: ET.Element, source, line) -> list[tuple[float, ...]]:
     """The points of a ``gml:coordinates`` element (``cs``, ``ts`` and ``decimal`` as GML
-    defines them: defaults ``","``, a blank and ``"."``)."""
+    3.1.1's CoordinatesType defines them: defaults ``","``, a blank and ``"."``).  A blank
+    separator stands for any run of blanks; when both are blanks (``cs=" " ts="&#10;"``) the
+    text is split into tuples at ``ts`` first."""
     cs, ts, dec = _attr(g, "cs") or ",", _attr(g, "ts") or " ", _attr(g, "decimal") or "."
     text = (g.text or "").strip()
-    tuples = text.split() if ts.isspace() else [t for t in text.split(ts) if t.strip()]
+    if ts.isspace() and not cs.isspace():
+        tuples = text.split()
+    else:
+        tuples = [t for t in text.split(ts) if t.strip()]
     pts = []
     for t in tuples:
         try:
-            v = tuple(float(x.strip().replace(dec, ".")) for x in t.split(cs))
+            v = tuple(float(x.strip().replace(dec, ".")) for x in (t.split() if cs.isspace() else t.split(cs)))
         except ValueError:
             raise InputError(f"bad coordinates in gml:coordinates: {t[:60]!r}", path=source,
                              line=line) from None
@@ -314,10 +319,7 @@ def _coords(el: ET.Element, source, line, dim: str | None = None) -> list[tuple[
     """All points of the GML geometry below ``el`` (pos, posList, coordinates), in document
     order; a ``srsDimension`` holds for the geometry that carries it and everything in it."""
     pts: list[tuple[float, ...]] = []
-    stack = [(el, dim)]
-    while stack:
-        g, d_in = stack.pop()
-        d_in = _attr(g, "srsDimension") or d_in
+    for g, d_in in _iter_dims(el, dim):
         t = _local(g.tag)
         if t == "pos":
             v = _floats(g.text, "gml:pos", source, line)
@@ -335,13 +337,13 @@ def _coords(el: ET.Element, source, line, dim: str | None = None) -> list[tuple[
             pts.extend(tuple(v[i:i + d]) for i in range(0, len(v), d))
         elif t == "coordinates":
             pts.extend(_coordinates(g, source, line))
-        stack.extend((c, d_in) for c in reversed(list(g)))
     return pts
 
 
-def _iter_dims(el: ET.Element):
-    """``(element, srsDimension in force)`` for ``el`` and everything below it, in document order."""
-    stack = [(el, None)]
+def _iter_dims(el: ET.Element, dim: str | None = None):
+    """``(element, srsDimension in force)`` for ``el`` and everything below it, in document
+    order; ``dim`` is the one in force above ``el``."""
+    stack = [(el, dim)]
     while stack:
         g, d = stack.pop()
         d = _attr(g, "srsDimension") or d
