@@ -84,6 +84,36 @@ def test_a_world_without_traces_is_an_error(tmp_path):
         learn_from_sources([str(p)])
 
 
+def test_sketch_world_without_a_sketch_source_is_an_error():
+    with pytest.raises(InputError, match=r"--sketch-world .*no source is a sketch file"):
+        learn_from_sources(["hotel_h"], sketch_world="e2_test")
+
+
+def test_sketch_file_for_a_world_not_built_in_names_the_header_line(tmp_path):
+    p = tmp_path / "s.txt"
+    p.write_text("# drawn by hand\n\nworld: building_30\nr1 r2 r3\n")
+    with pytest.raises(InputError, match="which is not built in") as ei:
+        learn_from_sources([str(p)])
+    assert str(ei.value).startswith(f"{p}:3: ")
+
+
+def test_sketch_file_is_read_once(tmp_path, monkeypatch):
+    """The sketch file is parsed once, and the paths are validated against the built-in world."""
+    import relnav.buildings.sketch as sketch
+
+    calls = []
+    real = sketch.parse_sketch_file
+    monkeypatch.setattr(sketch, "parse_sketch_file", lambda *a, **k: calls.append(1) or real(*a, **k))
+    p = tmp_path / "s.txt"
+    p.write_text("world: e2_test\nr6 n_c w_c s_c lobby\n")
+    learn_from_sources([str(p)])
+    assert len(calls) == 1
+    p.write_text("world: e2_test\nr6 n_c lobby\n")
+    with pytest.raises(InputError, match="no door between") as ei:
+        learn_from_sources([str(p)])
+    assert ei.value.line == 2
+
+
 # -- the example store ---------------------------------------------------------------------
 
 SETTINGS = None

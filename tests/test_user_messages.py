@@ -111,7 +111,7 @@ def test_learn_reads_sketch_files_in_the_world_they_name(tmp_path):
     r = relnav("sketch", "b.pl", "--runs", "2", "--out", "b.txt", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     r = relnav("learn", "b.txt", "--out", "x.pl", cwd=tmp_path)
-    assert r.returncode == 2 and "b.txt: " in r.stderr and "--sketch-world FILE" in r.stderr, r.stderr
+    assert r.returncode == 2 and "b.txt:2: " in r.stderr and "--sketch-world FILE" in r.stderr, r.stderr
     r = relnav("learn", "b.txt", "--sketch-world", "b.pl", "--out", "x.pl", "--quiet", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     r = relnav("learn", "b.txt", "--sketch-world", "hotel_h", "--out", "y.pl", cwd=tmp_path)
@@ -122,6 +122,8 @@ def test_learn_reads_sketch_files_in_the_world_they_name(tmp_path):
     assert not (tmp_path / "y.pl").exists() and not (tmp_path / "z.pl").exists()
     r = relnav("learn", "n.txt", "--sketch-world", "e2_test", "--out", "z.pl", "--quiet", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
+    r = relnav("learn", "hotel_h", "--sketch-world", "e2_test", "--out", "q1.pl", cwd=tmp_path)
+    assert r.returncode == 2 and "--sketch-world" in r.stderr and not (tmp_path / "q1.pl").exists()
 
 
 def test_plot_executor_choices_are_checked_by_the_parser(tmp_path):

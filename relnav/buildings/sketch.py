@@ -27,7 +27,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Iterable, NamedTuple, Sequence
 
 import numpy as np
 
@@ -51,6 +51,14 @@ class Sketch:
     line: int | None = None
 
 
+class SketchFile(NamedTuple):
+    """A parsed sketch file: the world its header names (or None), the header's line, the paths."""
+
+    world: str | None
+    line: int | None
+    sketches: list[Sketch]
+
+
 def parse_sketches(text: str, *, source: str | None = None,
                    world: World | None = None) -> tuple[str | None, list[Sketch]]:
     """Parse sketch-file text; returns ``(world name or None, sketches)``.
@@ -58,7 +66,15 @@ def parse_sketches(text: str, *, source: str | None = None,
     With ``world`` every sketch is validated (:func:`validate_sketch`) and a
     ``world:`` header naming another world is an error.
     """
+    name, _, out = parse_sketch_file(text, source=source, world=world)
+    return name, out
+
+
+def parse_sketch_file(text: str, *, source: str | None = None,
+                      world: World | None = None) -> SketchFile:
+    """:func:`parse_sketches`, with the line of the ``world:`` header."""
     name: str | None = None
+    header: int | None = None
     out: list[Sketch] = []
     for n, raw in enumerate(text.splitlines(), 1):
         line = raw.strip()
@@ -68,7 +84,7 @@ def parse_sketches(text: str, *, source: str | None = None,
         if m:
             if name is not None or out:
                 raise InputError("'world:' must come once, before the paths", path=source, line=n)
-            name = m.group(1)
+            name, header = m.group(1), n
             if world is not None and name != world.name:
                 raise InputError(f"sketch file is for world {name!r}, not {world.name!r}", path=source, line=n)
             continue
@@ -80,7 +96,7 @@ def parse_sketches(text: str, *, source: str | None = None,
         if world is not None:
             validate_sketch(world, sk.places, source=source, line=n)
         out.append(sk)
-    return name, out
+    return SketchFile(name, header, out)
 
 
 def read_sketches(path: str | Path, world: World | None = None) -> list[Sketch]:

@@ -186,24 +186,28 @@ def _looks_like_sketches(path: Path) -> bool:
 def _sketch_traces(path: Path, world_src, engine=None) -> list:
     """The traces of a sketch file's paths, in ``world_src`` or the built-in world its
     ``world:`` header names."""
-    from relnav.buildings.sketch import parse_sketches, read_sketches
+    from relnav.buildings.sketch import parse_sketch_file, validate_sketch
     from relnav.catalog import builtin_names
     from relnav.files import read_text
     from relnav.loading import read_world
     from relnav.mdp.traces import traces_from_paths
 
+    text, source = read_text(path, "sketch file"), str(path)
     if world_src is None:
-        name, sketches = parse_sketches(read_text(path, "sketch file"), source=str(path))
+        name, line, sketches = parse_sketch_file(text, source=source)
         if name is None:
             raise InputError("a sketch file without a 'world:' header: name its world with "
-                             "--sketch-world WORLD", path=str(path),
+                             "--sketch-world WORLD", path=source,
                              line=sketches[0].line if sketches else None)
         if name not in builtin_names():
             raise InputError(f"the sketch file is for world {name!r}, which is not built in: "
-                             f"give its world file with --sketch-world FILE", path=str(path))
-        world_src = name
-    world = read_world(world_src, engine)
-    sketches = read_sketches(path, world)
+                             f"give its world file with --sketch-world FILE", path=source, line=line)
+        world = read_world(name, engine)
+        for sk in sketches:
+            validate_sketch(world, sk.places, source=source, line=sk.line)
+    else:
+        world = read_world(world_src, engine)
+        sketches = parse_sketch_file(text, source=source, world=world).sketches
     return traces_from_paths(world, [s.places for s in sketches])
 
 
@@ -259,11 +263,17 @@ def learn_from_sources(sources: Sequence[Any], *, bias=None, seed: int = 0,
     from relnav.tilde.data import ExampleStore
     from relnav.tilde.settings import Settings, read_settings
 
+    sources = list(sources)
+    if sketch_world is not None and not any(
+            not hasattr(s, "labels") and Path(s).is_file() and _looks_like_sketches(Path(s))
+            for s in sources):
+        raise InputError("--sketch-world (sketch_world=) names the world of sketch files, but no "
+                         "source is a sketch file")
     engine = engine or get_engine()
     settings = bias if isinstance(bias, Settings) else read_settings(bias or NAVIGATION_BIAS, engine)
     domain = domain or load_domain(engine=engine)
     with ExampleStore(settings, engine=engine, distinct=True) as store:
-        for src in progress.track(list(sources), desc="sources", unit="source"):
+        for src in progress.track(sources, desc="sources", unit="source"):
             add_source_examples(store, src, seed=seed, max_per_start=max_per_start, domain=domain,
                                 engine=engine, sketch_world=sketch_world)
             gc.collect()            # the source's world, solution and traces, before the next
