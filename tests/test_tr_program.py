@@ -95,3 +95,27 @@ def test_demo_reader_accepts_or_names_the_line(tmp_path_factory, rows, acts):
     else:
         assert names == ["x", "y"] and len(demo.actions) == len(demo.X) >= 1
         assert "goal" not in demo.actions
+
+
+@pytest.mark.parametrize("header, msg", [
+    ("x,x,action", "the header names a column twice"),
+    ("x,action,action", "the header names a column twice"),
+    (",y,action", "a percept name in the header is empty"),
+    ("x,y,move", "a demo file needs a header"),
+])
+def test_demo_header_errors_name_the_header_line(tmp_path, header, msg):
+    from relnav.tr.demos import read_demo
+    f = tmp_path / "d.csv"
+    f.write_text(f"\n\n{header}\n1,2,move\n3,4,goal\n")
+    with pytest.raises(InputError, match=msg) as ei:
+        read_demo(f)
+    assert str(ei.value).startswith(f"{f}:3: ")
+
+
+def test_demo_folder_header_mismatch_names_the_header_line(tmp_path):
+    from relnav.tr.demos import read_demos
+    (tmp_path / "a.csv").write_text("x,y,action\n1,2,move\n3,4,goal\n")
+    (tmp_path / "b.csv").write_text("\n\nx,z,action\n1,2,move\n3,4,goal\n")
+    with pytest.raises(InputError, match="the header differs") as ei:
+        read_demos(tmp_path)
+    assert str(ei.value).startswith(f"{tmp_path / 'b.csv'}:3: ")

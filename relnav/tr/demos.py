@@ -40,6 +40,12 @@ def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
     UTF-8, a field longer than the csv module allows, a value that is not a finite
     number, a wrong number of columns, more than :data:`MAX_COLUMNS` percepts, or a
     missing/duplicated goal row."""
+    demo, names, _ = _read_demo(path)
+    return demo, names
+
+
+def _read_demo(path) -> tuple[Demo, list[str], int]:
+    """:func:`read_demo`, and the line of the header."""
     path = str(path)
     if os.path.isdir(path):
         raise InputError("is a directory, not a demo file", path=path)
@@ -55,11 +61,12 @@ def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
             lines.append(reader.line_num)
             if len(rows) == 1 and len(row) > MAX_COLUMNS + 1:
                 raise InputError(f"{len(row) - 1} percept columns; at most {MAX_COLUMNS} are supported",
-                                 path=path, line=1)
+                                 path=path, line=lines[0])
     except csv.Error as exc:
         raise InputError(f"malformed CSV: {exc}", path=path, line=reader.line_num) from None
     if not rows or rows[0][-1:] != ["action"] or len(rows[0]) < 2:
-        raise InputError("a demo file needs a header name1,...,nameD,action", path=path, line=1)
+        raise InputError("a demo file needs a header name1,...,nameD,action", path=path,
+                         line=lines[0] if lines else None)
     names = rows[0][:-1]
     bad = next((n for n in names if not n.strip()), None)
     if bad is not None:
@@ -68,7 +75,8 @@ def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
         raise InputError("a percept name in the header is empty" + hint, path=path, line=lines[0])
     dup = sorted({n for n in names if names.count(n) > 1}) if len(set(names)) != len(names) else []
     if dup or "action" in names:
-        raise InputError(f"the header names a column twice: {(dup or ['action'])[0]!r}", path=path, line=1)
+        raise InputError(f"the header names a column twice: {(dup or ['action'])[0]!r}", path=path,
+                         line=lines[0])
     X, A = [], []
     for i, row in zip(lines[1:], rows[1:]):
         if len(row) != len(names) + 1:
@@ -87,7 +95,7 @@ def read_demo(path: str | os.PathLike) -> tuple[Demo, list[str]]:
         A.append(row[-1])
     if len(A) < 2 or A[-1] != "goal" or "goal" in A[:-1]:
         raise InputError("a demo ends with exactly one goal row", path=path, line=lines[-1])
-    return Demo(np.array(X[:-1]), A[:-1], np.array(X[-1])), names
+    return Demo(np.array(X[:-1]), A[:-1], np.array(X[-1])), names, lines[0]
 
 
 def _cut(text: str, n: int = 200) -> str:
@@ -106,10 +114,10 @@ def read_demos(directory: str | os.PathLike) -> tuple[list[Demo], list[str]]:
         raise InputError("no *.csv demo files", path=str(directory))
     demos, names = [], None
     for f in files:
-        dm, n = read_demo(f)
+        dm, n, line = _read_demo(f)
         if names is not None and n != names:
             raise InputError(f"the header differs from that of {files[0]} (every demo file of a "
-                             "folder must have the same header)", path=str(f), line=1)
+                             "folder must have the same header)", path=str(f), line=line)
         names = n
         demos.append(dm)
     return demos, names
