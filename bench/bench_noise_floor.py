@@ -80,33 +80,24 @@ def _constants(labels_trusted: bool, drop_on_dead_end: bool):
 
 
 def _setup(seed: int, cache: Path):
-    """E4's hotels, starts and leave-one-out policies for ``seed`` (E4's own construction)."""
-    from relnav.experiments import e3, e4
-    from relnav.experiments.common import rng
+    """E4's hotels, starts, leave-one-out policies and step limits for ``seed``
+    (:func:`relnav.experiments.e4.setup` and :func:`~relnav.experiments.e4.policy`)."""
+    from relnav.experiments import e4
     from relnav.navigation import optimal_steps
+    from relnav.navigation.executor import default_max_steps
 
-    cfg, e3cfg = e4.DEFAULT, {**e3.DEFAULT, "n_hotels": e4.DEFAULT["pool"]}
-    hotels = e3.make_hotels(seed, cfg["pool"], e3cfg["sizes"], e3cfg["floors"])
-    traces = [e3._demo_task((h, "optimal", seed, i, e3cfg))[0] for i, h in enumerate(hotels)]
-    out = []
-    for i in range(cfg["n_hotels"]):
-        cand = e3.non_goal_starts(hotels[i])
-        r = rng(seed, e4._START, i)
-        starts = [cand[int(r.integers(len(cand)))] for _ in range(cfg["runs"])]
-        train = [w for j, w in enumerate(hotels) if j != i]
-        tr = [t for j, ts in enumerate(traces) if j != i for t in ts]
-        pol, _ = e3._learn_cached(train, tr, cache, f"optimal_{hotels[i].name}", {"dedupe": e3cfg["dedupe"]})
-        out.append((hotels[i], starts, pol, optimal_steps(hotels[i])))
-    return out
+    cfg, e3cfg = e4.configs()
+    hotels, traces, starts = e4.setup(seed, cfg, e3cfg)
+    return [(hotels[i], starts[i], e4.policy(i, hotels, traces, e3cfg, cache)[0], optimal_steps(hotels[i]),
+             default_max_steps(hotels[i])) for i in range(cfg["n_hotels"])]
 
 
 def _seeds(seed: int, h: int, r: int, sets: int, own: bool) -> list[int]:
     from relnav.experiments import e4
-    from relnav.experiments.common import derive_seed
 
     li = len(e4.DEFAULT["levels"]) - 1
-    return ([derive_seed(seed, e4._RUN, h, r, li)] if own else []) + \
-        [derive_seed(seed, e4._RUN, h, r, 1000 + k) for k in range(sets)]
+    return ([e4.run_seed(seed, h, r, li)] if own else []) + \
+        [e4.run_seed(seed, h, r, 1000 + k) for k in range(sets)]
 
 
 def _score(opt, s, res) -> float:
@@ -140,11 +131,11 @@ def paired(setup, seed: int, variant: str, sets: int, own: bool, noise: float = 
     wrap, consts, check = _variant(variant)
     d, ok = [], True
     with consts():
-        for h, (w, starts, pol, opt) in enumerate(setup):
+        for h, (w, starts, pol, opt, limit) in enumerate(setup):
             for r, s in enumerate(starts):
                 for sd in _seeds(seed, h, r, sets, own):
-                    b = navigate_bounded(w, wrap(pol), s, seed=sd, noise=noise, strategy=1)
-                    a = lrta_star(w, s, seed=sd)
+                    b = navigate_bounded(w, wrap(pol), s, seed=sd, noise=noise, strategy=1, max_steps=limit)
+                    a = lrta_star(w, s, seed=sd, max_steps=limit)
                     ok = ok and check(b.trace)
                     d.append(_score(opt, s, b) - _score(opt, s, a))
     return np.array(d), ok
@@ -154,15 +145,14 @@ def noise0_price(setup, seed: int, sets: int) -> tuple[float, float]:
     """Normalised success at noise 0 of the bounded executor, and of the same with the advice
     ignored at the first decision (E4's noise-0 runs and ``sets`` more seed sets)."""
     from relnav.experiments import e4
-    from relnav.experiments.common import derive_seed
     from relnav.navigation import navigate_bounded
 
     a, b = [], []
-    for h, (w, starts, pol, opt) in enumerate(setup):
+    for h, (w, starts, pol, opt, limit) in enumerate(setup):
         for r, s in enumerate(starts):
-            for sd in [derive_seed(seed, e4._RUN, h, r, 0)] + _seeds(seed, h, r, sets, False):
-                a.append(_score(opt, s, navigate_bounded(w, pol, s, seed=sd)))
-                b.append(_score(opt, s, navigate_bounded(w, _Window(pol, 2), s, seed=sd)))
+            for sd in [e4.run_seed(seed, h, r, 0)] + _seeds(seed, h, r, sets, False):
+                a.append(_score(opt, s, navigate_bounded(w, pol, s, seed=sd, max_steps=limit)))
+                b.append(_score(opt, s, navigate_bounded(w, _Window(pol, 2), s, seed=sd, max_steps=limit)))
     return float(np.mean(a)), float(np.mean(b))
 
 

@@ -59,35 +59,73 @@ _START, _RUN = 42, 43
 CURVES = ("strategy0", "strategy1", "bounded_strategy0", "bounded_strategy1")
 
 
+def configs(quick: bool = False, config: dict | None = None) -> tuple[dict, dict]:
+    """E4's configuration (``DEFAULT`` or ``QUICK``, updated by ``config``) and the E3
+    configuration its hotels and policies come from."""
+    from . import e3
+
+    cfg = {**(QUICK if quick else DEFAULT), **(config or {})}
+    return cfg, {**(e3.QUICK if quick else e3.DEFAULT), "n_hotels": cfg["pool"]}
+
+
+def setup(seed: int, cfg: dict, e3cfg: dict, *, jobs: int = 1) -> tuple[list, list, list]:
+    """Step 1 of the protocol without the policies, and the starts: ``(hotels, traces, starts)``:
+    E3's ``cfg["pool"]`` hotels, the optimal traces of each, and ``starts[h]`` the
+    ``cfg["runs"]`` starts on hotel ``h`` for the first ``cfg["n_hotels"]``."""
+    from . import e3
+
+    hotels = e3.make_hotels(seed, cfg["pool"], e3cfg["sizes"], e3cfg["floors"])
+    starts = []
+    for i in range(cfg["n_hotels"]):
+        cand = e3.non_goal_starts(hotels[i])
+        r = rng(seed, _START, i)
+        starts.append([cand[int(r.integers(len(cand)))] for _ in range(cfg["runs"])])
+    demo = pool_map(e3._demo_task, [(h, "optimal", seed, i, e3cfg) for i, h in enumerate(hotels)],
+                    jobs=jobs, desc="e4 optimal traces")
+    return hotels, [d[0] for d in demo], starts
+
+
+def policy(h: int, hotels: list, traces: list, e3cfg: dict, cache: Path | None = None):
+    """``(policy, info)``: hotel ``h``'s policy, learned from the other hotels' traces (E3's
+    leave-one-out policy; reused from ``cache`` when it holds it)."""
+    from .e3 import _learn_cached
+
+    train = [w for i, w in enumerate(hotels) if i != h]
+    tr = [t for i, ts in enumerate(traces) if i != h for t in ts]
+    return _learn_cached(train, tr, cache, f"optimal_{hotels[h].name}", {"dedupe": e3cfg["dedupe"]})
+
+
+def run_seed(seed: int, h: int, r: int, key: int) -> int:
+    """The seed of run ``r`` on hotel ``h``: ``key`` is the noise level's index for the policy
+    runs (and ``lrta_paired`` at the highest level), 99 for LRTA*, 98 without advice, ``1000 + k``
+    for the ``k``-th extra seed set at the highest level."""
+    return derive_seed(seed, _RUN, h, r, key)
+
+
 def _hotel_task(task):
     """Learn (or reuse) the hotel's leave-one-out policy and run every level and strategy."""
     from relnav.navigation import AllNeighboursPolicy, lrta_star, navigate, navigate_bounded
     from relnav.navigation.executor import default_max_steps
 
-    from .e3 import _learn_cached
-
     h, hotels, traces, starts, levels, seed, e3cfg, cache, paired_sets = task
     test = hotels[h]
-    train = [w for i, w in enumerate(hotels) if i != h]
-    tr = [t for i, ts in enumerate(traces) if i != h for t in ts]
     with Timer() as t:
-        pol, info = _learn_cached(train, tr, Path(cache) if cache else None, f"optimal_{test.name}",
-                                  {"dedupe": e3cfg["dedupe"]})
+        pol, info = policy(h, hotels, traces, e3cfg, Path(cache) if cache else None)
     limit = default_max_steps(test)
     rows = []
     for r, s in enumerate(starts):
-        lr = lrta_star(test, s, seed=derive_seed(seed, _RUN, h, r, 99), max_steps=limit)
+        lr = lrta_star(test, s, seed=run_seed(seed, h, r, 99), max_steps=limit)
         rows.append(("lrta", None, h, r, s, int(lr.steps), bool(lr.reached), 0))
-        na = navigate(test, AllNeighboursPolicy(), s, seed=derive_seed(seed, _RUN, h, r, 98), max_steps=limit)
+        na = navigate(test, AllNeighboursPolicy(), s, seed=run_seed(seed, h, r, 98), max_steps=limit)
         rows.append(("noadvice", None, h, r, s, int(na.steps), bool(na.reached), 0))
         # LRTA* with the seeds of the policy runs at the highest level: the bounded executor degrades
         # to LRTA* there, and LRTA*'s score varies by several points between seed sets
         li = len(levels) - 1
-        lp = lrta_star(test, s, seed=derive_seed(seed, _RUN, h, r, li), max_steps=limit)
+        lp = lrta_star(test, s, seed=run_seed(seed, h, r, li), max_steps=limit)
         rows.append(("lrta_paired", None, h, r, s, int(lp.steps), bool(lp.reached), 0))
         # more seed sets at the highest level, LRTA* and the bounded Strategy 1 with the same seed
         for k in range(paired_sets):
-            sd = derive_seed(seed, _RUN, h, r, 1000 + k)
+            sd = run_seed(seed, h, r, 1000 + k)
             a = lrta_star(test, s, seed=sd, max_steps=limit)
             b = navigate_bounded(test, pol, s, seed=sd, max_steps=limit, noise=levels[-1], strategy=1)
             rows.append(("extra_lrta", levels[-1], h, r, s, int(a.steps), bool(a.reached), 0))
@@ -96,7 +134,7 @@ def _hotel_task(task):
         for li, eps in enumerate(levels):
             for prefix, run_fn in (("", navigate), ("bounded_", navigate_bounded)):
                 for strategy in (0, 1):
-                    res = run_fn(test, pol, s, seed=derive_seed(seed, _RUN, h, r, li), max_steps=limit,
+                    res = run_fn(test, pol, s, seed=run_seed(seed, h, r, li), max_steps=limit,
                                  noise=eps, strategy=strategy)
                     rows.append((f"{prefix}strategy{strategy}", eps, h, r, s, int(res.steps),
                                  bool(res.reached), int(res.inconsistencies)))
@@ -109,26 +147,15 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     """Run E4 and write its results into ``out_dir`` (see the module docstring)."""
     from relnav.navigation import optimal_steps
 
-    from . import e3
-
-    cfg = {**(QUICK if quick else DEFAULT), **(config or {})}
-    e3cfg = {**(e3.QUICK if quick else e3.DEFAULT), "n_hotels": cfg["pool"]}
+    cfg, e3cfg = configs(quick, config)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     cache = out_dir / "e3_policies"
     cache.mkdir(exist_ok=True)
-    hotels = e3.make_hotels(seed, cfg["pool"], e3cfg["sizes"], e3cfg["floors"])
-    starts = []
-    for i in range(cfg["n_hotels"]):
-        cand = e3.non_goal_starts(hotels[i])
-        r = rng(seed, _START, i)
-        starts.append([cand[int(r.integers(len(cand)))] for _ in range(cfg["runs"])])
     timing = {}
     with Timer() as t:
-        demo = pool_map(e3._demo_task, [(h, "optimal", seed, i, e3cfg) for i, h in enumerate(hotels)],
-                        jobs=jobs, desc="e4 optimal traces")
+        hotels, traces, starts = setup(seed, cfg, e3cfg, jobs=jobs)
     timing["traces_seconds"] = round(t.seconds, 2)
-    traces = [d[0] for d in demo]
     with Timer() as t:
         parts = pool_map(_hotel_task, [(h, hotels, traces, starts[h], cfg["levels"], seed, e3cfg,
                                         str(cache) if cfg["cache"] else None, cfg.get("paired_sets", 0))

@@ -193,6 +193,13 @@ def setup(seed: int, cfg: dict, *, jobs: int = 1, scheduler=None) -> tuple[dict,
     return build, traces, starts
 
 
+def training_set(build: dict, traces: dict, family: str) -> tuple[list, list]:
+    """``(worlds, traces)`` of ``family``'s fold: the training buildings of every other family
+    and their optimal traces (leave one family out)."""
+    others = [g for g in families() if g != family]
+    return [w for g in others for w in build[g]["train"]], [x for g in others for x in traces[g]]
+
+
 def measure(run_policy=None, seed: int = 0, held_out: list[str] | None = None, quick: bool = False, *,
             config: dict | None = None) -> dict:
     """E5's protocol in this process for the ``held_out`` families (default: all), with the fold's
@@ -218,8 +225,8 @@ def measure(run_policy=None, seed: int = 0, held_out: list[str] | None = None, q
     build, traces, starts = setup(seed, cfg)
     out = {}
     for f in wanted:
-        pol, _ = learn_policy([w for g in fams if g != f for w in build[g]["train"]],
-                              traces=[x for g in fams if g != f for x in traces[g]])
+        worlds, tr = training_set(build, traces, f)
+        pol, _ = learn_policy(worlds, traces=tr)
         rows = family_rows(f, pol, build[f]["test"], starts[f], seed, cfg, (("policy", run_policy),))
         st = {m: float(np.mean([r[4] for r in rows if r[0] == m])) for m in ("optimal", "policy", "lrta")}
         st["policy_over_lrta"] = _ratio(st["policy"], st["lrta"])
@@ -246,8 +253,7 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False, *,
     with Timer() as t:
         build, traces, starts = setup(seed, cfg, jobs=jobs, scheduler=scheduler)
     timing["traces_seconds"] = round(t.seconds, 2)
-    tasks = [(f, [w for g in fams if g != f for w in build[g]["train"]],
-              [x for g in fams if g != f for x in traces[g]], build[f]["test"], starts[f], seed, cfg, str(pdir))
+    tasks = [(f, *training_set(build, traces, f), build[f]["test"], starts[f], seed, cfg, str(pdir))
              for f in fams]
     with Timer() as t:
         folds = pool_map(fold_task, tasks, jobs=jobs, desc="e5 folds (learn + test)", scheduler=scheduler)
@@ -257,7 +263,7 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, quick: bool = False, *,
     for f in fams:
         res["families"][f]["hall_room_share"] = {
             "test": _hall_room_share(build[f]["test"]),
-            "training": _hall_room_share([w for g in fams if g != f for w in build[g]["train"]])}
+            "training": _hall_room_share(training_set(build, traces, f)[0])}
     data = {"experiment": "e5", "seed": seed,
             "config": {k: (list(v) if isinstance(v, tuple) else v) for k, v in cfg.items()},
             "policy_kind": folds[0]["policy_kind"] if folds else None,
