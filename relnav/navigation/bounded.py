@@ -90,16 +90,15 @@ robot explores the nearest unvisited places.  ``on_enter`` is called as in
 :func:`~relnav.navigation.executor.navigate`.
 
 At noise 1 (every label observation wrong: labels and advice carry no information) the
-difference from LRTA* comes from three places, measured on E4's runs by
-``bench/bench_noise_floor.py``: the first decision, which follows the advice because no place
-has been entered yet and nothing tells noise 0 from noise 1 (ignoring the advice there would
-cost 11-21% of E4's normalised success at noise 0); the labels, trusted after one entry without
-an inconsistency (at noise 1 one entry in four is consistent by chance), which let rule 4a head
-for a believed hall that is never the hall; and advice that earns its credit back later.  The
-first is the floor of every executor that follows advice before any evidence: on E4's 585
-paired runs an executor that is greedy mapping from its second decision on is -0.012 below
-LRTA* at seed 1 (-0.005 +- 0.003 over 40 seed sets per start), so the target "at least LRTA*"
-is met or missed there by the draw, not by a rule.
+difference from LRTA* on the same run comes from three places: the first decision; the labels,
+trusted after one entry without an inconsistency (at noise 1 some entries are consistent by
+chance), which let rule 4a head for a believed hall that is never the hall; and advice that
+earns its credit back later.  The first decision cannot be helped: it is made before any place
+has been entered, where noise 0 and noise 1 look the same, so an executor that follows advice
+at all follows it there, and only ignoring the advice at the first decision (which costs at
+noise 0) removes it.  It is the floor of every executor that follows advice before any
+evidence: against LRTA* at noise 1 it is met or missed by the draw, not by a rule.  The
+figures (``bench/bench_noise_floor.py``) are in ``docs/navigation.md``, "At noise 1".
 
 :func:`navigate_bounded` validates its arguments and calls the pure core
 :func:`_bounded_core`; nothing here does I/O.
