@@ -4,6 +4,7 @@
             read_data_fold/5,           % +File, +Options, :Step, +A0, -A
             load_data_file/3,           % +File, +Module, +Options
             safe_body/3,                % +Body, +Allowed, -Offender
+            declared_foreign/3,         % +Kind, +Name, +Arity
             spec_pi/2,                  % +Spec, -Name/Arity
             apply_closure/3,            % +Goal, -Closure, -Call
             data_error/4,               % +File, +Line, +Format-Args, +Term
@@ -802,7 +803,9 @@ system_head(N, A) :-
 %!  safe_body(+Body, +Allowed, -Offender) is semidet.
 %
 %   Offender is `none` if every goal of Body is a control construct, a call
-%   of a predicate in Allowed (Name/Arity), a built-in or library
+%   of a predicate in Allowed (Name/Arity; one that names a built-in or a
+%   predicate of relnav_data_lib is checked as that predicate, as a name
+%   the file does not define resolves to it), a built-in or library
 %   predicate visible in data modules (relnav_data_lib) that
 %   library(sandbox) accepts as safe, or a call of one of library(apply)'s
 %   meta-predicates (apply_closure/3) whose closure, with its extra
@@ -821,7 +824,8 @@ safe_body(aggregate_all(_, G, _), Al, O) :- !, safe_body(G, Al, O).
 safe_body(G, Al, none) :-
     callable(G),
     functor(G, N, A),
-    memberchk(N/A, Al), !.
+    memberchk(N/A, Al),
+    \+ declared_foreign(world_predicate, N, A), !.
 safe_body(G, Al, O) :-
     apply_closure(G, C, G1), !,
     (   var(C)
@@ -897,6 +901,39 @@ visible_safe(G) :-
 %   they block or wait (sleep/1, threads, mutexes, message queues, reading a
 %   stream, waiting for input), create files, or change the engine's global
 %   state (abort/0, tables, caches).
+
+%!  declared_foreign(+Kind, +Name, +Arity) is semidet.
+%
+%   A domain may not declare Name/Arity as Kind (`world_predicate` or
+%   `background`): it is a built-in, or a predicate data modules see
+%   through relnav_data_lib (lists, apply, aggregate, pairs, ordsets), or,
+%   for `background`, any library predicate.  A call of a declared
+%   predicate is allowed in rule bodies unchecked, and a name the world or
+%   the domain's clauses do not define resolves to that predicate.  (World
+%   predicates may share a name with a predicate of another library, as
+%   floor/2 does with library(quintus): the world defines them.)
+
+declared_foreign(Kind, N, A) :-
+    functor(G, N, A),
+    (   predicate_property(system:G, built_in)
+    ->  true
+    ;   data_lib_export(N/A)
+    ->  true
+    ;   Kind == background
+    ->  system_or_library(G)
+    ).
+
+% data_lib_export(?PI): PI is exported by a library of data_library/2 (kept
+% once computed: safe_body/3 asks for every call of an allowed predicate).
+:- dynamic data_lib_exports/1.
+data_lib_export(PI) :-
+    (   data_lib_exports(PIs)
+    ->  true
+    ;   findall(PI0, ( data_library(_, M), module_property(M, exports(Es)), member(PI0, Es) ), L),
+        sort(L, PIs),
+        assertz(data_lib_exports(PIs))
+    ),
+    (   ground(PI) -> memberchk(PI, PIs) ; member(PI, PIs) ).
 
 % system_or_library(+Goal): Goal is a built-in or a library predicate, not
 % a user's predicate that only shares a prefix with one (`opens/2`, `seen/1`).

@@ -21,6 +21,7 @@
             tilde_bg_clauses/2,         % +Data, -Clauses
             tilde_drop/1,               % +Data
             tilde_defined/2,            % +Data, -Preds
+            tilde_foreign_literal/3,    % +Data, +Name, +Arity
             tilde_pred_info/3,          % +Data, -ExamplePreds, -BackgroundPreds
             tilde_example_facts/3       % +Data, +Ids, -FactLists
           ]).
@@ -459,6 +460,25 @@ tilde_defined(Data, Preds) :-
             ),
             Ps0),
     sort(Ps0, Preds).
+
+%!  tilde_foreign_literal(+Data, +Name, +Arity) is semidet.
+%
+%   Name/Arity (user form) has no facts or clauses of Data's own (keyed or
+%   not) but names a built-in, a library predicate or a predicate Data
+%   imports: a refinement literal of it would run that predicate (shell/1,
+%   maplist/2, ...) rather than look anything up in the data.
+
+tilde_foreign_literal(Data, N, A) :-
+    \+ keyed(Data, N/A),
+    functor(H, N, A),
+    \+ ( current_predicate(Data:N/A),
+          \+ predicate_property(Data:H, imported_from(_)) ),
+    (   predicate_property(Data:H, imported_from(_))
+    ->  true
+    ;   predicate_property(system:H, defined)
+    ->  true
+    ;   catch('$find_library'(_, N, A, _, _), _, fail)
+    ).
 
 %!  tilde_pred_info(+Data, -ExamplePreds, -BackgroundPreds) is det.
 %

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from .errors import InputError
+from .errors import InputError, UnsafeInputError
 from .prolog_text import Compound, functor_args
 from .prolog_text import String
 from .world import FLOOR_BOUND, LABELS, WORLD_FACTS, WORLD_SINGLE_FACTS, World, world_vocabulary_text
@@ -235,7 +235,14 @@ def _declared_calls(engine, path: Path) -> list[tuple[str, int]]:
     for rt in engine.read_file(path, allow_clauses=True, check_bodies=False):
         t = rt.term
         if isinstance(t, Compound) and t.name in ("world_predicate", "background") and len(t.args) == 1:
-            allowed.append(_indicator(t.args[0], path, rt))
+            name, arity = _indicator(t.args[0], path, rt)
+            if engine.once("relnav_read:declared_foreign(K, N, A)", K=t.name, N=name,
+                           A=arity) is not None:
+                raise UnsafeInputError(
+                    f"{name}/{arity} is a built-in or library predicate; a domain may declare as "
+                    f"{t.name} only predicates its own clauses or the world define",
+                    path=str(path), line=rt.line, term=rt.text)
+            allowed.append((name, arity))
     return allowed
 
 

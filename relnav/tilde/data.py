@@ -27,7 +27,7 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, UnsafeInputError
 from ..prolog_text import Compound, String, Var, atom, functor_args, term
 from .refine import qvar
 from .settings import COMPARISONS, Settings, read_settings
@@ -160,6 +160,7 @@ class Dataset:
         rows = engine.value("relnav_tilde:tilde_examples(D, Rs)", "Rs", D=module)
         y = np.array([int(r.args[1]) - 1 for r in rows], dtype=np.int64)
         names = [r.args[2] for r in rows]
+        _check_literals(engine, module, settings)
         return cls(module=module, settings=settings, classes=list(classes or settings.classes),
                    y=y, names=names, layout=layout, engine=engine, background=background)
 
@@ -483,20 +484,63 @@ def candidate_forest(cands: Sequence[tuple]) -> list:
     return build(root)
 
 
+def _mode_literals(settings: Settings):
+    """``(kind, line, text, lit)`` for every literal of an rmode or of a lookahead's extension."""
+    for mode in settings.modes:
+        for lit in mode.lits:
+            yield "rmode", mode.line, mode.text, lit
+    for la in settings.lookaheads:
+        for lit in la.then:
+            yield "lookahead", la.line, None, lit
+
+
+def _check_literals(engine, module, settings: Settings) -> None:
+    """No refinement literal may run a built-in or library predicate (else an unsafe error).
+
+    A literal is evaluated as a goal in the data module; one whose predicate
+    has no facts or clauses there would call the system or library
+    predicate of that name (``shell/1``, ``maplist/2``).  Only the
+    comparisons of the ACE language are built-ins a literal may name.
+    """
+    seen: set = set()
+    for kind, line, text, lit in _mode_literals(settings):
+        key = (lit.name, lit.arity)
+        if lit.name in COMPARISONS or key in seen:
+            continue
+        seen.add(key)
+        if engine.once("relnav_tilde:tilde_foreign_literal(D, N, A)", D=module, N=lit.name,
+                       A=lit.arity) is not None:
+            raise UnsafeInputError(
+                f"{kind} names {lit.name}/{lit.arity}, a built-in or library predicate that the "
+                "data does not define; a refinement literal may only name predicates of the "
+                "knowledge base or background (or a comparison " + ", ".join(COMPARISONS) + ")",
+                path=settings.path, line=line, term=text or _lit_text(lit))
+
+
+def _lit_text(lit) -> str:
+    """A mode literal as Prolog text (its constants as written, ``+X``/``-X``/``#`` otherwise)."""
+    def arg(a) -> str:
+        if a.kind == "const":
+            return term(a.value)
+        if a.kind == "#":
+            return "#"
+        return ("" if a.kind == "same" else a.kind) + (a.name or "_")
+    return f"{atom(lit.name)}({', '.join(arg(a) for a in lit.args)})" if lit.args else atom(lit.name)
+
+
 def _check_language(ds: Dataset) -> None:
     """Every rmode predicate must exist in the examples or background (else file:line error)."""
     rows = ds.engine.value("relnav_tilde:tilde_defined(D, Ps)", "Ps", D=ds.module)
     defined = {(str(r.args[0]), int(r.args[1])) for r in rows}
-    for mode in ds.settings.modes:
-        for lit in mode.lits:
-            if lit.name in COMPARISONS:
+    for kind, line, text, lit in _mode_literals(ds.settings):
+        if lit.name in COMPARISONS:
+            continue
+        if (lit.name, lit.arity) not in defined:
+            if (lit.name, lit.arity) in ds.settings.types:
+                ds.settings.warnings.append(
+                    f"{ds.settings.path}:{line}: {lit.name}/{lit.arity} is declared but has "
+                    "no facts or clauses in the data")
                 continue
-            if (lit.name, lit.arity) not in defined:
-                if (lit.name, lit.arity) in ds.settings.types:
-                    ds.settings.warnings.append(
-                        f"{ds.settings.path}:{mode.line}: {lit.name}/{lit.arity} is declared but has "
-                        "no facts or clauses in the data")
-                    continue
-                raise InputError(f"rmode names predicate {lit.name}/{lit.arity}, which is defined "
-                                 "neither in the knowledge base nor in the background",
-                                 path=ds.settings.path, line=mode.line, term=mode.text)
+            raise InputError(f"{kind} names predicate {lit.name}/{lit.arity}, which is defined "
+                             "neither in the knowledge base nor in the background",
+                             path=ds.settings.path, line=line, term=text or _lit_text(lit))
