@@ -227,6 +227,7 @@ enter_call(Id, Secs, What, Saved) :-
     nb_setval(relnav_halted, none),
     nb_setval(relnav_reading, none),
     nb_setval(relnav_user_raise, none),
+    nb_setval(relnav_wrapped, none),
     nb_setval(relnav_call, Id),
     (   timed(Secs)
     ->  get_time(Now),
@@ -327,11 +328,15 @@ note_raise(E, Frame) :-
     ;   nb_setval(relnav_user_raise, none)
     ).
 
+%   own_exception(+E, +Id): E may be raised by the engine or the bridge in a
+%   frame of user code (a limit, abort) and is not recorded as the user's.
+%   The time limit only with the current call's Id: a user's throw of a
+%   look-alike is the user's exception.
 own_exception(E, _) :- var(E), !.
-own_exception(relnav_time_limit(_, _, Id), Id).
+own_exception(relnav_time_limit(_, _, Id0), Id) :- Id0 == Id.
 own_exception(inference_limit_exceeded, _).
 own_exception('$aborted', _).
-own_exception(unwind(_), _).
+own_exception(unwind(abort), _).
 
 %   user_raised(+E, -M, -PI): E is the exception last raised by the code of
 %   data module M (predicate PI) in the current call.
@@ -371,19 +376,45 @@ user_call(Goal, Blame) :-
 %   code's: `relnav_user_exception(Module, PI, E)` with PI the predicate of
 %   the data module that raised it (recorded by the exception hook), or
 %   else the user's predicates Goal calls.  The bridge's own exceptions
-%   (limits, abort, an exception already attributed) are thrown unchanged.
+%   (limits, abort, an exception already attributed) are thrown unchanged,
+%   but only when relnav raised them: a term of theirs that the user's code
+%   threw is the user's exception.
 
 :- meta_predicate user_exception(+, 0).
 user_exception(E, _) :-
-    bridge_exception(E), !,
+    bridge_exception(E),
+    relnav_raised(E), !,
     throw(E).
 user_exception(E, _) :-
     user_raised(E, M, PI), !,
-    throw(relnav_user_exception(M, PI, E)).
+    throw_user_exception(M, PI, E).
 user_exception(E, Goal) :-
     strip_module(Goal, M, G),
     goal_indicator(M, G, PI),
-    throw(relnav_user_exception(M, PI, E)).
+    throw_user_exception(M, PI, E).
+
+%   throw_user_exception(+M, +PI, +E): throw relnav_user_exception(M, PI, E),
+%   remembered as relnav's (relnav_raised/1) on its way through enclosing
+%   containments.
+throw_user_exception(M, PI, E) :-
+    X = relnav_user_exception(M, PI, E),
+    nb_setval(relnav_wrapped, X),
+    throw(X).
+
+%   relnav_raised(+E): E, one of bridge_exception/1's terms caught inside a
+%   call, was raised by relnav or the engine, not thrown by the user's code
+%   as a look-alike: an attribution made by throw_user_exception/3, the
+%   current call's time limit, the engine's limit and abort exceptions.
+%   relnav_limit/2 is raised outside the user's code, so never caught there.
+relnav_raised(E) :- var(E), !.
+relnav_raised(relnav_user_exception(M, PI, E)) :- !,
+    nb_current(relnav_wrapped, X),
+    X =@= relnav_user_exception(M, PI, E).
+relnav_raised(relnav_time_limit(_, _, Id0)) :- !,
+    nb_current(relnav_call, Id), Id \== none, Id0 == Id.
+relnav_raised(relnav_limit(_, _)) :- !, fail.
+relnav_raised(unwind(U)) :- !, U == abort.
+relnav_raised(_).
 
 %!  user_holds(:Goal) is nondet.
 %
@@ -674,6 +705,10 @@ json_constant(null).
 %   arguments: for an abort/0 (which raises no catchable hook), the data
 %   modules named there are the user code that was running.
 
+error_result(E, _, Result) :-
+    nonvar(E),
+    user_raised(E, M, PI), !,               % before relnav's own terms, which user code may throw
+    user_result(M, PI, E, Result).
 error_result(relnav_limit(Limit, Goal), Context, _{error: _{kind: resource, limit: inferences, message: Msg,
                                                        file: File}}) :- !,
     limit_file(Context, File, In),
@@ -696,9 +731,6 @@ error_result(relnav_failed(Goal), _, _{error: _{kind: prolog, message: Msg, term
     format(string(Msg), "goal failed: ~q (with an output argument added)", [Goal]),
     format(string(TermText), '~q', [Goal]).
 error_result(relnav_user_exception(M, PI, E), _, Result) :- !,
-    user_result(M, PI, E, Result).
-error_result(E, _, Result) :-
-    user_raised(E, M, PI), !,
     user_result(M, PI, E, Result).
 error_result(Abort, Context, Result) :-
     aborted(Abort), !,

@@ -900,7 +900,8 @@ visible_safe(G) :-
 %   Built-ins that library(sandbox) accepts but that do not belong in data:
 %   they block or wait (sleep/1, threads, mutexes, message queues, reading a
 %   stream, waiting for input), create files, or change the engine's global
-%   state (abort/0, tables, caches).
+%   state (abort/0, tables, caches), or print through the message system
+%   and its hooks (print_message/2).
 
 %!  declared_foreign(+Kind, +Name, +Arity) is semidet.
 %
@@ -959,7 +960,8 @@ blocking(N, _) :-
 blocking(N, A) :-
     memberchk(N/A, [read/1, read/2, read_term/2, read_term/3, read_clause/3, get_char/1,
                     get_char/2, get_code/1, get_code/2, get_byte/1, get_byte/2, get0/1,
-                    get0/2, get/1, get/2, get_single_char/1, skip/1, skip/2]).
+                    get0/2, get/1, get/2, get_single_char/1, skip/1, skip/2,
+                    print_message/2]).
 
 safe_pair(A, B, Al, O) :-
     safe_body(A, Al, OA),

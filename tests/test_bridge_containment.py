@@ -45,11 +45,12 @@ def test_printing_policy_does_not_corrupt_json(tmp_path):
     assert out["reached"] is True and "garbage" not in r.stdout and "garbage" not in r.stderr
 
 
-def test_print_message_is_silenced(tmp_path):
+def test_print_message_is_refused(tmp_path):
+    """print_message/2 runs the message system's hooks: a policy may not call it."""
     r = _navigate(_policy(tmp_path, "print_message(error, format(\"fake failure\", []))"))
-    assert r.returncode == 0, r.stderr
-    assert json.loads(r.stdout)["reached"] is True
-    assert "fake failure" not in r.stderr and "ERROR" not in r.stderr
+    assert r.returncode == 2, r.stderr
+    assert "clause body calls print_message(" in r.stderr and "not allowed in data" in r.stderr
+    assert "ERROR" not in r.stderr and "Traceback" not in r.stderr
 
 
 def test_spoofed_relnav_error_names_the_users_file(tmp_path):

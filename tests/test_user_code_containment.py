@@ -136,3 +136,33 @@ def test_apply_on_a_users_predicate_is_contained(tmp_path):
     with pytest.raises(UserCodeError) as ei:
         eng.apply(m, "decide", [1])
     assert str(ei.value).startswith(f"{p}: the code of decide/2 raised relnav_error(")
+
+
+#: relnav's own exception terms, thrown by the user's code: each is reported as the user's.
+LOOKALIKES = ["relnav_user_exception(a,b,c)", "relnav_time_limit(1,a,b)", "relnav_time_limit(1,a,_)",
+              "unwind(halt(3))", "relnav_limit(5,x)"]
+
+
+@pytest.mark.parametrize("thrown", LOOKALIKES)
+def test_a_policy_throwing_relnavs_own_exception_terms_is_reported_as_its_code(capsys, tmp_path, thrown):
+    p = _policy(tmp_path, f"policy_leaf(_, 1) :- throw({thrown}).")
+    code, msg = run(capsys, "policy", "hotel_h", "--policy", p, "--at", "r5")
+    assert code == 2
+    assert msg.startswith(f"relnav: error: {p}: the code of policy_leaf/2 raised {thrown[:9]}"), msg
+    assert "exceeded" not in msg and "Traceback" not in msg
+
+
+@pytest.mark.parametrize("thrown", LOOKALIKES)
+def test_a_background_throwing_relnavs_own_exception_terms_is_reported_as_its_code(capsys, tmp_path,
+                                                                                  thrown):
+    s, kb, bg = _ace(tmp_path, f"replaceable(X) :- throw({thrown}).")
+    code, msg = run(capsys, "tilde", s, "--kb", kb, "--bg", bg)
+    assert code == 2
+    assert msg.startswith(f"relnav: error: {bg}: the code of replaceable/1 raised {thrown[:9]}"), msg
+    assert "exceeded" not in msg
+
+
+def test_print_message_is_not_allowed_in_a_data_file(capsys, tmp_path):
+    p = _policy(tmp_path, "policy_leaf(_, 1) :- print_message(error, format(\"x\", [])).")
+    code, msg = run(capsys, "policy", "hotel_h", "--policy", p, "--at", "r5")
+    assert code == 2 and "print_message(" in msg and "not allowed in data" in msg, msg
