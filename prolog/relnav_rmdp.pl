@@ -600,7 +600,8 @@ number_texts([N|Ns], Memo, K, [T|Ts]) :-
 %   `spec(F, Acts, Preds, States, Ops)`: the fluent name; one
 %   `act(Name, Arity, PText, Fluent, Statics, Head, U, NVars, Consts, Cons)`
 %   per abstract action (variables as v(I), constants as a(Atom) or
-%   i(Integer); Statics a list of fact(PredIndex, Args) or call(Args)); the
+%   i(Integer); Statics a list of fact(PredIndex, Args) or call(Name/Arity,
+%   Args)); the
 %   fact predicates Name/Arity in the order of their columns;
 %   `states(Values, Absorbing, Violations)`, each `py(Conds)` when every
 %   conjunction of its kind matches fluents and facts only, so that Python
@@ -667,6 +668,7 @@ token_cond(World, F, cq(Vs, Cs, Fluents, Statics0, Cons), cond(FTs, Statics, NVa
     maplist(fluent_arg(Vs1, F), Fl1, FTs),
     maplist(fact_predicate(World), St1),
     maplist(token_static(World, Vs1), St1, Statics),
+    forall(member(S, Statics), S = fact(_, _)),
     maplist(tok_arg(Vs1), Cs1, CsT),
     maplist(token_ne(Vs1), Co1, ConsT).
 
@@ -710,12 +712,25 @@ token_act(World, F, Override, act(A0, P0, CQ, BF, HF),
 number_text(N, T) :-
     (   integer(N) -> T = N ; format(atom(T), '~w', [N]) ).
 
+%   token_static(+World, +Vs, +Atom, -S): Atom as fact(N/A, Args) (a fact
+%   predicate of positive arity: joined on its columns) or call(N/A, Args)
+%   (called in Prolog per tuple, see token_call/6).  Fails on a control
+%   construct (see control_construct/1): called on its own it would not do
+%   what it does in the body of a clause.
 token_static(World, Vs, Atom, S) :-
     callable(Atom),
+    \+ control_construct(Atom),
     Atom =.. [N|Args],
     maplist(tok_arg(Vs), Args, ArgsT),
     length(Args, A),
-    (   fact_predicate(World, Atom) -> S = fact(N/A, ArgsT) ; S = call(ArgsT) ).
+    (   A > 0, fact_predicate(World, Atom) -> S = fact(N/A, ArgsT) ; S = call(N/A, ArgsT) ).
+
+%   control_construct(+Goal): a goal whose meaning in a clause body is not
+%   that of calling it on its own: the cut (and the cut inside the
+%   transparent control constructs).
+control_construct(G) :-
+    functor(G, N, A),
+    memberchk(N/A, [!/0, (',')/2, (;)/2, (->)/2, (*->)/2, ('|')/2, (\+)/1, not/1, call/1]).
 
 token_ne(Vs, X \= Y, ne(XT, YT)) :-
     tok_arg(Vs, X, XT),

@@ -4,7 +4,7 @@ Every comparison is array for array and text for text: states, actions, ids
 and their order, transitions, probabilities, rewards, values, absorbing flags
 and places.  Worlds and domains are drawn by hypothesis as well as taken from
 the built-in worlds and the generator's families; the drawn domains use
-constants, ``\\=`` constraints, a background rule, several abstract actions
+constants, ``\\=`` constraints, three background rules called alike, several abstract actions
 with one name, integer arguments, value rules, absorbing conditions and
 integrity constraints with and without user code, and initial states that
 leave part of the world to the breadth-first rounds.
@@ -131,6 +131,80 @@ def test_the_model_is_removed_after_the_bulk_path():
     assert not e.holds("clause(relnav_rmdp:g_value(_, _), _)")
 
 
+# -- cases the bulk path once got wrong ------------------------------------------------------
+
+HEAD = """fluent(in/1).
+world_predicate(ro/1). world_predicate(hPass/1). world_predicate(vPass/1).
+world_predicate(eExit/1). world_predicate(main/1).
+world_predicate(con/2). world_predicate(floor/2). world_predicate(place/1).
+value_rule(10, [in(R), main(R)]).
+value_rule(0, []).
+absorbing([in(R), main(R)]).
+constraint([in(R), in(R1)]).
+"""
+ALL_PLACES = "initial([in(P)]) :- place(P).\n"
+SMALL = World("w", {"a": "ro", "b": "hPass", "c": "ro", "m": "main"},
+              (("a", "b"), ("b", "c"), ("c", "m")), floors={"a": (1,)})
+
+
+def same_both_ways(tmp_path, text, world=SMALL, initial=None, expect_bulk=True):
+    """The bulk path (if it applies, which ``expect_bulk`` asserts) gives the general MDP."""
+    path = tmp_path / "d.pl"
+    path.write_text(text, encoding="utf-8")
+    e = get_engine()
+    domain = load_domain(path, engine=e)
+    fast = bulk(world, domain, initial)
+    general = ground(world, domain=domain, engine=e, initial=initial, method="general")
+    assert (fast is not None) == expect_bulk
+    if fast is not None:
+        assert_same(fast, general)
+    assert_same(ground(world, domain=domain, engine=e, initial=initial), general)
+    return general
+
+
+def test_two_background_rules_called_alike_are_not_confused(tmp_path):
+    g = same_both_ways(tmp_path, HEAD + ALL_PLACES + """background(near/2). background(far/2).
+action(go(R, X), 1, [in(R), near(R, X)], [in(X)]).
+action(jump(R, X), 1, [in(R), far(R, X)], [in(X)]).
+near(A, B) :- con(A, B).
+far(A, B) :- con(A, C), con(C, B), A \\== B.
+""")
+    assert "jump(a, c)" in g.actions and "jump(a, b)" not in g.actions
+
+
+@pytest.mark.parametrize("static", ["daytime.", "daytime :- true.", "daytime :- con(_, _)."])
+def test_a_zero_arity_background_predicate_holds(tmp_path, static):
+    g = same_both_ways(tmp_path, HEAD + ALL_PLACES + f"""background(daytime/0).
+{static}
+action(go(R, X), 1, [in(R), daytime, con(R, X)], [in(X)]).
+""")
+    assert g.n_actions == 5
+
+
+def test_a_zero_arity_fact_in_a_value_rule(tmp_path):
+    g = same_both_ways(tmp_path, HEAD + ALL_PLACES + """background(ok/0). ok.
+action(go(R, X), 1, [in(R), con(R, X)], [in(X)]).
+value_rule(4, [ok]).
+""")
+    assert 4.0 in g.value
+
+
+def test_a_facts_only_constraint_with_a_float_and_initial_states_a_subset(tmp_path):
+    same_both_ways(tmp_path, HEAD + """initial([in(P)]) :- ro(P).
+constraint([in(R), floor(R, 1.5)]).
+action(go(R, X), 1, [in(R), con(R, X)], [in(X)]).
+""")
+
+
+@pytest.mark.parametrize("goal", ["!", "(!, true)", "(true ; !)", "(true -> !)", "\\+ !"])
+def test_a_cut_in_an_action_body_takes_the_general_path(tmp_path, goal):
+    g = same_both_ways(tmp_path, HEAD + ALL_PLACES
+                       + f"action(go(R, X), 1, [in(R), con(R, X), {goal}], [in(X)]).\n",
+                       expect_bulk=False)
+    if goal == "!":
+        assert g.n_actions == 3         # one door per state: the cut stops the search
+
+
 # -- drawn worlds and domains ----------------------------------------------------------------
 
 LABELS = ("ro", "hPass", "vPass", "eExit", "main")
@@ -175,17 +249,19 @@ def _term(draw, bound, new=True):
 @st.composite
 def actions(draw, name):
     bound = {"R", "X"}
-    body = ["in(R)", draw(st.sampled_from(["con(R, X)", "near(R, X)", "con(X, R)"]))]
+    body = ["in(R)", draw(st.sampled_from(["con(R, X)", "near(R, X)", "far(R, X)", "step(R, X)",
+                                           "con(X, R)"]))]
     for _ in range(draw(st.integers(0, 3))):
-        kind = draw(st.sampled_from(["label", "con", "con", "con", "floor", "near", "ne"]))
+        kind = draw(st.sampled_from(["label", "con", "con", "con", "floor", "near", "far", "step",
+                                     "ne"]))
         if kind == "label":
             body.append(f"{draw(st.sampled_from(LABELS))}({_term(draw, bound, new=False)})")
         elif kind == "con":
             body.append(f"con({draw(st.sampled_from(sorted(bound)))}, {_term(draw, bound)})")
         elif kind == "floor":
             body.append(f"floor({_term(draw, bound)}, {_term(draw, bound)})")
-        elif kind == "near":
-            body.append(f"near({draw(st.sampled_from(sorted(bound)))}, {_term(draw, bound)})")
+        elif kind in ("near", "far", "step"):
+            body.append(f"{kind}({draw(st.sampled_from(sorted(bound)))}, {_term(draw, bound)})")
         else:
             body.append(f"{_term(draw, bound, new=False)} \\= {_term(draw, set(bound))}")
     others = sorted(bound - {"R"})
@@ -222,12 +298,16 @@ def domains(draw):
         "fluent(in/1).",
         *[f"world_predicate({lab}/1)." for lab in LABELS],
         "world_predicate(con/2).", "world_predicate(floor/2).", "world_predicate(place/1).",
-        "background(near/2).",
+        "background(near/2). background(far/2). background(step/2).",
         *acts, *values, "value_rule(0, []).",
         f"absorbing({draw(conditions())}).",
         *cons, extra,
         f"initial([in(P)]) :- {initial}.",
         "near(A, B) :- con(A, C), con(C, B), A \\== B.",
+        # far/2 and step/2 are called with near/2's argument pattern: answers must not mix
+        "far(A, B) :- con(A, C), con(C, D), con(D, B), A \\== B.",
+        "step(A, B) :- con(A, B), ro(B).",
+        "step(A, B) :- con(A, B), main(B).",
     ]) + "\n"
 
 

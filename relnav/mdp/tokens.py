@@ -258,7 +258,9 @@ class _Action:
             if s.name == "fact":
                 self.statics.append(("fact", int(s.args[0]), tuple(_tag(a) for a in s.args[1])))
             else:
-                self.statics.append(("call", None, tuple(_tag(a) for a in s.args[0])))
+                pred = s.args[0]        # Name/Arity: part of the within-round cache key
+                self.statics.append(("call", (str(pred.args[0]), int(pred.args[1])),
+                                     tuple(_tag(a) for a in s.args[1])))
         self.head = tuple(_tag(a) for a in head)
         self.u = _tag(u)
         self.nvars = int(nvars)
@@ -534,7 +536,7 @@ class _Grounder:
         if not unknown.any():
             return
         todo = np.unique(codes[unknown])
-        if "pl" not in (self.values, self.absorbing) and self.violations != "lazy":
+        if "pl" not in (self.values, self.absorbing) and isinstance(self.violations, tuple):
             viol = self._any(self.violations[1], todo)
             self.viol_of[todo] = viol
             ok = todo[viol == 0]
