@@ -46,6 +46,7 @@ A domain module holds the RMDP (all as data, read by relnav_read):
 :- use_module(library(yall)).
 :- use_module(library(readutil)).
 :- use_module(library(aggregate)).
+:- use_module(relnav_world, [field_escape/2, field_unescape/2]).
 
 :- meta_predicate oi_subsumes(+, 1, -), oi_subsumes_bound(+, 1), match_atoms(+, 1, +, +).
 
@@ -890,8 +891,7 @@ bind_numbered([I|Is], [X|Xs], Vs) :-
     bind_numbered(Is, Xs, Vs).
 
 %   A line of typed fields, joined by tabs: `a` and the atom's text, or `i`
-%   and the integer; in a text, `\\`, `\t` and `\n` stand for a backslash, a
-%   tab and a newline.
+%   and the integer; the text is escaped by relnav_world:field_escape/2.
 read_token_fields("", []) :- !.
 read_token_fields(Line, Values) :-
     split_string(Line, "\t", "", Fields),
@@ -900,21 +900,9 @@ read_token_fields(Line, Values) :-
 token_field(S, X) :-
     sub_string(S, 0, 1, _, T),
     sub_string(S, 1, _, 0, R),
-    (   T == "a" -> unescape_field(R, X)
+    (   T == "a" -> field_unescape(R, X)
     ;   T == "i" -> number_string(X, R), integer(X)
     ).
-
-unescape_field(S, A) :-
-    (   sub_string(S, _, _, _, "\\")
-    ->  string_codes(S, Cs), field_unescape(Cs, Us), atom_codes(A, Us)
-    ;   atom_string(A, S)
-    ).
-
-field_unescape([], []).
-field_unescape([0'\\, C|Cs], [U|Us]) :- !,
-    (   C == 0't -> U = 0'\t ; C == 0'n -> U = 0'\n ; U = C ),
-    field_unescape(Cs, Us).
-field_unescape([C|Cs], [C|Us]) :- field_unescape(Cs, Us).
 
 write_token_fields(OS, Values) :-
     maplist(field_text, Values, Texts),
@@ -925,20 +913,9 @@ write_token_fields(OS, Values) :-
 field_text(X, T) :-
     (   integer(X)
     ->  atom_concat(i, X, T)
-    ;   atom_codes(X, Cs),
-        field_escape(Cs, Es),
-        atom_codes(E, Es),
+    ;   field_escape(X, E),
         atom_concat(a, E, T)
     ).
-
-field_escape([], []).
-field_escape([C|Cs], Es) :-
-    (   C == 0'\\ -> Es = [0'\\, 0'\\|T]
-    ;   C == 0'\t -> Es = [0'\\, 0't|T]
-    ;   C == 0'\n -> Es = [0'\\, 0'n|T]
-    ;   Es = [C|T]
-    ),
-    field_escape(Cs, T).
 
 %!  token_info(+Fluent, +In, +Out) is det.
 %

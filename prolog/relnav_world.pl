@@ -4,7 +4,9 @@
             add_world_tsv/4,            % +Module, +File, +Extra, +Options
             remove_world/1,             % +Module
             read_world_file/3,          % +File, +Spec, -World
-            read_world_file/4           % +File, +Spec, +Options, -World
+            read_world_file/4,          % +File, +Spec, +Options, -World
+            field_escape/2,             % +Value, -Field
+            field_unescape/2            % +Field, -Atom
           ]).
 /** <module> World modules: a building's facts, built from compact lists
 
@@ -167,19 +169,50 @@ tsv_atoms(true, Fs, As) :- maplist(tsv_atom(true), Fs, As).
 
 tsv_atom(false, A, A) :- !.
 tsv_atom(true, F, A) :-
-    (   sub_atom(F, _, _, _, '\\')
-    ->  atom_codes(F, Cs), unescape(Cs, Us), atom_codes(A, Us)
-    ;   A = F
+    field_unescape(F, A).
+
+%!  field_escape(+Value, -Field) is det.
+%
+%   The one escape of the tab-separated fields relnav's files hold (the
+%   world blocks of add_world_tsv/4, the columns of read_world_file/4, the
+%   tuples of relnav_rmdp's token files; Python's relnav.loading.escape_field
+%   is the same): in an atom, a backslash, a tab, a newline, a carriage
+%   return and a NUL are written `\\`, `\t`, `\n`, `\r` and `\0`, so that a
+%   field holds no tab and a line no line terminator (read_line_to_string/2
+%   drops a trailing carriage return).  Any other value is its own field.
+
+field_escape(V, F) :-
+    (   atom(V),
+        atom_codes(V, Cs),
+        member(C, Cs), escaped_code(C, _), !
+    ->  foldl(escape_code, Cs, Es, []),
+        atom_codes(F, Es)
+    ;   F = V
+    ).
+
+escape_code(C, [0'\\, E|T], T) :- escaped_code(C, E), !.
+escape_code(C, [C|T], T).
+
+escaped_code(0'\\, 0'\\).
+escaped_code(0'\t, 0't).
+escaped_code(0'\n, 0'n).
+escaped_code(0'\r, 0'r).
+escaped_code(0, 0'0).
+
+%!  field_unescape(+Field, -Atom) is det.
+%
+%   The atom whose field_escape/2 is the text Field (an atom or a string);
+%   a backslash before any other character stands for that character.
+
+field_unescape(F, A) :-
+    (   sub_string(F, _, _, _, "\\")
+    ->  string_codes(F, Cs), unescape(Cs, Us), atom_codes(A, Us)
+    ;   atom_string(A, F)
     ).
 
 unescape([], []).
 unescape([0'\\, C|Cs], [U|Us]) :- !,
-    (   C == 0't -> U = 0'\t
-    ;   C == 0'n -> U = 0'\n
-    ;   C == 0'r -> U = 0'\r
-    ;   C == 0'0 -> U = 0
-    ;   U = C
-    ),
+    (   escaped_code(U0, C) -> U = U0 ; U = C ),
     unescape(Cs, Us).
 unescape([C|Cs], [C|Us]) :- unescape(Cs, Us).
 
@@ -430,19 +463,8 @@ heads_tails([X|Xs], [[X|T]|Cs], [T|Ts]) :-
 column(Esc, K-Vs, K-Text, K-N) :-
     length(Vs, N),
     (   Esc == true
-    ->  maplist(escape_field, Vs, Fs)
+    ->  maplist(field_escape, Vs, Fs)
     ;   Fs = Vs
     ),
     atomic_list_concat(Fs, '\t', Text).
 
-escape_field(V, F) :-
-    (   atom(V), ( sub_atom(V, _, _, _, '\t') ; sub_atom(V, _, _, _, '\\') )
-    ->  atom_codes(V, Cs),
-        foldl(escape_code, Cs, Es, []),
-        atom_codes(F, Es)
-    ;   F = V
-    ).
-
-escape_code(0'\t, [0'\\, 0't|T], T) :- !.
-escape_code(0'\\, [0'\\, 0'\\|T], T) :- !.
-escape_code(C, [C|T], T).

@@ -135,22 +135,33 @@ def _columns(texts, counts, *, escaped: bool) -> dict[str, list[str]] | None:
         if len(fields) != n[key]:
             return None
         if escaped:
-            fields = [_unescape(f) if "\\" in f else f for f in fields]
+            fields = [unescape_field(f) for f in fields]
         out[key] = fields
     return out
 
 
-def _unescape(field: str) -> str:
-    out, i = [], 0
-    while i < len(field):
-        ch = field[i]
-        if ch == "\\" and i + 1 < len(field):
-            out.append("\t" if field[i + 1] == "t" else field[i + 1])
-            i += 2
-        else:
-            out.append(ch)
-            i += 1
-    return "".join(out)
+_FIELD_ESCAPES = {"\\": "\\\\", "\t": "\\t", "\n": "\\n", "\r": "\\r", "\0": "\\0"}
+_FIELD_SPECIAL = re.compile("[\\\\\t\n\r\0]")
+_FIELD_UNESCAPES = {"t": "\t", "n": "\n", "r": "\r", "0": "\0"}
+_FIELD_ESCAPED = re.compile(r"\\(.)", re.S)
+
+
+def escape_field(text: str) -> str:
+    """``text`` as a field of relnav's tab-separated files: a backslash, a tab, a newline,
+    a carriage return and a NUL are written ``\\\\``, ``\\t``, ``\\n``, ``\\r``, ``\\0``
+    (so a field holds no tab and a line no line terminator).  The same escape as
+    ``relnav_world:field_escape/2``; :func:`unescape_field` inverts it."""
+    if _FIELD_SPECIAL.search(text) is None:
+        return text
+    return _FIELD_SPECIAL.sub(lambda m: _FIELD_ESCAPES[m.group()], text)
+
+
+def unescape_field(field: str) -> str:
+    """The text whose :func:`escape_field` is ``field`` (a backslash before any other
+    character stands for that character, as in ``relnav_world:field_unescape/2``)."""
+    if "\\" not in field:
+        return field
+    return _FIELD_ESCAPED.sub(lambda m: _FIELD_UNESCAPES.get(m.group(1), m.group(1)), field)
 
 
 @dataclass
@@ -245,16 +256,9 @@ def _indicator(t: Any, path: Path, rt) -> tuple[str, int]:
     raise InputError("expected Name/Arity", path=str(path), line=rt.line, term=rt.text)
 
 
-_TSV_SPECIAL = re.compile("[\\\\\t\n\r\0]")
-
 #: Records per block of the file ``add_world_tsv/3`` reads (it adds a block's facts before
 #: reading the next, so this bounds what Prolog holds at once).
 TSV_RECORDS_PER_LINE = 4096
-
-
-def _tsv_field(text: str) -> str:
-    return (text.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
-            .replace("\r", "\\r").replace("\0", "\\0"))
 
 
 def _world_tsv(world: World) -> tuple[str, bool]:
@@ -271,9 +275,10 @@ def _world_tsv(world: World) -> tuple[str, bool]:
     cols = [("l", places, list(map(labels.__getitem__, places))),
             ("d", [a for a, _ in world.edges], [b for _, b in world.edges]),
             ("f", fp, ff)]
-    escaped = bool(_TSV_SPECIAL.search("".join(places)))
+    escaped = bool(_FIELD_SPECIAL.search("".join(places)))
     if escaped:
-        cols = [(k, [_tsv_field(f) for f in xs], [_tsv_field(f) for f in ys]) for k, xs, ys in cols]
+        cols = [(k, [escape_field(f) for f in xs], [escape_field(f) for f in ys])
+                for k, xs, ys in cols]
     step = TSV_RECORDS_PER_LINE
     return "".join(f"{k} {len(xs[i:i + step])}\n" + "\t".join(xs[i:i + step]) + "\n"
                    + "\t".join(ys[i:i + step]) + "\n"

@@ -205,6 +205,34 @@ def test_a_cut_in_an_action_body_takes_the_general_path(tmp_path, goal):
         assert g.n_actions == 3         # one door per state: the cut stops the search
 
 
+@pytest.mark.parametrize("odd", ["a\r", "\rb", "q\0z", "a\\r", "x\\", "\n"])
+def test_place_names_with_line_ends_and_nul_keep_their_text(tmp_path, odd):
+    w = World("odd", {odd: "ro", "b": "hPass", "m": "main"}, ((odd, "b"), ("b", "m")))
+    fast = bulk(w)
+    assert fast is not None and odd in fast.place
+    assert_same(fast, ground(w, method="general"))
+    same_both_ways(tmp_path, HEAD + ALL_PLACES + """background(near/2).
+near(A, B) :- con(A, B).
+action(go(R, X), 1, [in(R), near(R, X)], [in(X)]).
+""", world=w)
+
+
+@settings(max_examples=200, deadline=None)
+@given(text=st.text())
+def test_one_field_escape_on_both_sides(text):
+    from relnav.loading import escape_field, unescape_field
+
+    field = escape_field(text)
+    assert not set("\t\n\r\0") & set(field)
+    assert unescape_field(field) == text
+    e = get_engine()
+    row = e.once("relnav_world:field_escape(T, F), relnav_world:field_unescape(P, A)",
+                 T=text, P=field)
+    assert row["F"] == field            # Prolog writes what Python writes
+    assert row["A"] == text             # and reads it back
+    assert tokens._unfield(tokens._field(text)) == text
+
+
 # -- drawn worlds and domains ----------------------------------------------------------------
 
 LABELS = ("ro", "hPass", "vPass", "eExit", "main")

@@ -44,6 +44,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..loading import escape_field, unescape_field
 from ..prolog_text import Compound
 
 #: Breadth-first rounds after which the bulk grounding gives way to the general one.
@@ -110,9 +111,8 @@ def _ints(body: str, sep: str, k: int) -> list[int]:
 
 
 def _field(v) -> str:
-    if isinstance(v, int):
-        return f"i{v}"
-    return "a" + v.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
+    """A typed field of the token files: ``i`` and an integer, ``a`` and an escaped atom."""
+    return f"i{v}" if isinstance(v, int) else "a" + escape_field(v)
 
 
 def _unfield(f: str):
@@ -120,11 +120,7 @@ def _unfield(f: str):
         return int(f[1:])
     if f[0] != "a":
         raise NotTokenModel(f"bad field {f!r}")
-    s = f[1:]
-    if "\\" not in s:
-        return s
-    return re.sub(r"\\(.)", lambda m: {"t": "\t", "n": "\n"}.get(m.group(1), m.group(1)), s,
-                  flags=re.S)
+    return unescape_field(f[1:])
 
 
 def _write_fields(path: str, rows) -> None:
