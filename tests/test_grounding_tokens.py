@@ -205,6 +205,20 @@ def test_a_cut_in_an_action_body_takes_the_general_path(tmp_path, goal):
         assert g.n_actions == 3         # one door per state: the cut stops the search
 
 
+@pytest.mark.parametrize("budget", [1, 7, 50, 10 ** 9])
+def test_a_join_wider_than_the_row_budget_is_done_in_slices(tmp_path, monkeypatch, budget):
+    from relnav.buildings.generator import generate_building
+
+    monkeypatch.setattr(tokens, "ROW_BUDGET", budget)
+    text = HEAD + ALL_PLACES + """background(near/2).
+near(A, B) :- con(A, B).
+action(go(R, X), 1, [in(R), place(X), con(R, X), ro(X)], [in(X)]).
+action(hop(R, X), 0.5, [in(R), ro(Y), near(R, X), Y \\= X], [in(X)]).
+action(any(R, X), 0.9, [in(R), near(R, Y), place(X), con(X, Y), X \\= R], [in(X)]).
+"""
+    same_both_ways(tmp_path, text, world=generate_building(40, seed=2))
+
+
 @pytest.mark.parametrize("odd", ["a\r", "\rb", "q\0z", "a\\r", "x\\", "\n"])
 def test_place_names_with_line_ends_and_nul_keep_their_text(tmp_path, odd):
     w = World("odd", {odd: "ro", "b": "hPass", "m": "main"}, ((odd, "b"), ("b", "m")))

@@ -50,6 +50,11 @@ from ..prolog_text import Compound
 #: Breadth-first rounds after which the bulk grounding gives way to the general one.
 MAX_ROUNDS = 16
 
+#: Rows a join of an action body may build at once before its frontier is split into
+#: slices (an atom none of whose variables is bound yet joins every frontier row with
+#: every fact: ``[in(R), place(R1), con(R, R1)]`` over 6000 places is 3.6x10^7 rows).
+ROW_BUDGET = 1 << 21
+
 _LONG_INT = re.compile(r"\d{19}")
 _PLAIN = re.compile(r"[a-z][A-Za-z0-9_]*")
 _EMPTY = np.zeros(0, dtype=np.int64)
@@ -57,6 +62,14 @@ _EMPTY = np.zeros(0, dtype=np.int64)
 
 class NotTokenModel(Exception):
     """The model, or a value met while grounding it, is outside the bulk path."""
+
+
+class _TooWide(Exception):
+    """A join over the whole frontier would build more than :data:`ROW_BUDGET` rows."""
+
+    def __init__(self, rows: int):
+        super().__init__(rows)
+        self.rows = rows
 
 
 # -- reading the column files of relnav_rmdp -------------------------------------------------
@@ -257,11 +270,38 @@ class _Action:
                 pred = s.args[0]        # Name/Arity: part of the within-round cache key
                 self.statics.append(("call", (str(pred.args[0]), int(pred.args[1])),
                                      tuple(_tag(a) for a in s.args[1])))
+        self.statics = _join_order(self.statics, {self.fluent[1]} if self.fluent[0] == "v" else set())
         self.head = tuple(_tag(a) for a in head)
         self.u = _tag(u)
         self.nvars = int(nvars)
         self.consts = [_tag(c)[1] for c in consts]
         self.cons = [(_tag(c.args[0]), _tag(c.args[1])) for c in cons]
+
+
+def _join_order(statics: list, bound: set) -> list:
+    """The statics with each run of fact atoms between calls reordered: next the first atom
+    that shares a variable with those bound before it, else the first left.  A run of
+    facts has the same solutions in any order (and the rows are deduplicated and sorted
+    afterwards), and a call still sees the bindings it saw; but joining on a bound
+    variable first never builds the product of the frontier with a whole table."""
+    out, run = [], []
+
+    def flush():
+        while run:
+            pick = next((st for st in run if any(k == "v" and x in bound for k, x in st[2])), run[0])
+            run.remove(pick)
+            out.append(pick)
+            bound.update(x for k, x in pick[2] if k == "v")
+
+    for st in statics:
+        if st[0] == "fact":
+            run.append(st)
+        else:
+            flush()
+            out.append(st)
+            bound.update(x for k, x in st[2] if k == "v")
+    flush()
+    return out
 
 
 def _cond(t: Compound) -> tuple:
@@ -315,6 +355,7 @@ class _Grounder:
             self.facts.append([self.codes.encode(cols.column()) for _ in range(arity)])
         self._order_cache: dict = {}
         self._prefix_cache: dict = {}
+        self._split_ok = False          # may a join raise _TooWide (see _rows)
         self.init_abs = init_abs if init_abs is not None else self._any(self.absorbing[1], self.init_codes)
         self.init_val = init_val if init_val is not None else self._value(self.init_codes)
         self.viol_of = np.full(self.codes.next, -1, dtype=np.int64)  # code -> violates (-1: not known)
@@ -377,7 +418,7 @@ class _Grounder:
         return os.path.join(self.tmpdir, name)
 
     # one action over a frontier of state codes
-    def _bind(self, act: _Action, frontier: np.ndarray):
+    def _bind(self, act: _Action, frontier: np.ndarray, cache: bool = True):
         pos = np.arange(len(frontier))
         cols: dict[int, np.ndarray] = {}
         kind, x = act.fluent
@@ -390,7 +431,7 @@ class _Grounder:
         prefix: tuple = (act.fluent,)
         for si, st in enumerate(act.statics):
             prefix = prefix + (st,)
-            hit = self._prefix_cache.get(prefix)
+            hit = self._prefix_cache.get(prefix) if cache else None
             if hit is not None:
                 pos, cols = hit
                 continue
@@ -400,7 +441,8 @@ class _Grounder:
                 pos, cols = self._call(act, si, st[2], pos, cols)
             if len(pos) == 0:
                 return pos, cols
-            self._prefix_cache[prefix] = (pos, cols)
+            if cache:
+                self._prefix_cache[prefix] = (pos, cols)
         return pos, cols
 
     def _fact(self, pi: int, args, pos, cols):
@@ -438,6 +480,8 @@ class _Grounder:
                 tj = sel[tj]
         else:
             sel = np.arange(n) if tix is None else tix
+            if self._split_ok and len(pos) * len(sel) > ROW_BUDGET:
+                raise _TooWide(len(pos) * len(sel))
             li = np.repeat(np.arange(len(pos)), len(sel))
             tj = np.tile(sel, len(pos))
         out = {v: c[li] for v, c in cols.items()}
@@ -468,6 +512,10 @@ class _Grounder:
         if any(len(ln) != len(free) + 1 for ln in lines):
             raise NotTokenModel("call answers out of step")
         idx = np.asarray([_unfield(ln[0]) for ln in lines], dtype=np.int64)
+        if self._split_ok and len(idx) and len(pos) > ROW_BUDGET // max(1, len(idx)):
+            rows = int(np.bincount(idx, minlength=len(first))[inv].sum())
+            if rows > ROW_BUDGET:
+                raise _TooWide(rows)
         li, rj = _join(inv.astype(np.int64), idx)
         out = {v: c[li] for v, c in cols.items()}
         for k, v in enumerate(free):
@@ -475,9 +523,19 @@ class _Grounder:
             out[v] = vals[rj]
         return pos[li], out
 
-    def _rows(self, act: _Action, frontier: np.ndarray):
-        """(pos, head arg codes, outcome codes) of the action's solutions over the frontier."""
-        pos, cols = self._bind(act, frontier)
+    def _rows(self, act: _Action, frontier: np.ndarray, cache: bool = True):
+        """(pos, head arg codes, outcome codes) of the action's solutions over the frontier.
+
+        A join that would build more than :data:`ROW_BUDGET` rows is done again on slices
+        of the frontier (without the within-round cache, which holds whole frontiers);
+        a single state's join is built whatever its size, as ``ground_mdp/5`` builds it."""
+        self._split_ok = len(frontier) > 1
+        try:
+            pos, cols = self._bind(act, frontier, cache)
+        except _TooWide as wide:
+            return self._sliced(act, frontier, wide.rows)
+        finally:
+            self._split_ok = False
         if len(pos) == 0:
             return None
         keep = self._identity(act.nvars, act.consts, act.cons, pos, cols)
@@ -494,6 +552,22 @@ class _Grounder:
             pos, u = pos[keep], u[keep]
             head = [h[keep] for h in head]
         return pos, head, u
+
+    def _sliced(self, act: _Action, frontier: np.ndarray, rows: int):
+        """:meth:`_rows` over slices of the frontier, each about :data:`ROW_BUDGET` rows
+        wide (the rows of the frontier's first too wide join are spread evenly)."""
+        k = min(len(frontier), -(-2 * rows // ROW_BUDGET))
+        step = -(-len(frontier) // k)
+        parts = []
+        for s in range(0, len(frontier), step):
+            r = self._rows(act, frontier[s:s + step], cache=False)
+            if r is not None and len(r[0]):
+                parts.append((r[0] + s, r[1], r[2]))
+        if not parts:
+            return None
+        return (np.concatenate([p[0] for p in parts]),
+                [np.concatenate([p[1][j] for p in parts]) for j in range(len(act.head))],
+                np.concatenate([p[2] for p in parts]))
 
     def _identity(self, nvars, consts, cons, pos, cols):
         """Object identity and the ``\\=`` constraints over the rows: a mask, or None if no
