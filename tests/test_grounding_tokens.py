@@ -109,6 +109,8 @@ def test_a_deep_search_gives_way_to_the_general_path():
     w = World("corridor", labels, edges)
     init = [[Compound("in", ("c0",))]]
     assert bulk(w, initial=init) is None
+    import gc
+    assert gc.isenabled()               # restored after the grounder gave up
     assert bulk(w) is not None
     assert_same(ground(w, initial=init), ground(w, initial=init, method="general"))
 
@@ -217,6 +219,14 @@ action(hop(R, X), 0.5, [in(R), ro(Y), near(R, X), Y \\= X], [in(X)]).
 action(any(R, X), 0.9, [in(R), near(R, Y), place(X), con(X, Y), X \\= R], [in(X)]).
 """
     same_both_ways(tmp_path, text, world=generate_building(40, seed=2))
+
+
+@pytest.mark.parametrize("fact", ["w(a, 1.5). w(b, 2).", "w(a, x). w(b, 1.0e3)."])
+def test_a_float_in_a_fact_the_body_joins_takes_the_general_path(tmp_path, fact):
+    same_both_ways(tmp_path, HEAD + "initial([in(P)]) :- ro(P).\n" + f"""background(w/2). {fact}
+action(go(R, X, N), 1, [in(R), w(R, N), con(R, X)], [in(X)]).
+action(go(R, X), 1, [in(R), con(R, X)], [in(X)]).
+""", expect_bulk=False)
 
 
 @pytest.mark.parametrize("odd", ["a\r", "\rb", "q\0z", "a\\r", "x\\", "\n"])

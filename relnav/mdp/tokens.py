@@ -21,8 +21,12 @@ numpy), with exactly the semantics of ``ground_mdp/5``:
 * each state's (action, probability, outcome) triples are deduplicated and taken in
   Prolog's standard order of terms (integers before atoms, atoms by code point,
   compounds by arity, name, arguments); states and actions are numbered in order of
-  discovery, breadth first, round by round; value and absorbing flag of a state are
-  computed in Prolog when it is numbered.
+  discovery, breadth first, round by round;
+* the value, absorbing flag and violation flag of a state are those of the compiled
+  clauses ``ground_mdp/5`` uses: computed here with the same joins when every value
+  rule (absorbing condition, constraint) of the model matches the fluent and facts only
+  (``py`` in ``token_begin/5``'s spec), else in Prolog, for the initial states when the
+  model is installed and for each new outcome by ``token_info/3``.
 
 So the :class:`~relnav.mdp.grounding.GroundMDP` is the one ``ground_mdp/5`` gives,
 array for array and text for text (``tests/test_grounding_tokens.py`` checks both
@@ -253,6 +257,16 @@ def _tag(t):
 
 
 class _Action:
+    """One abstract action of a token model, decoded from ``token_begin/5``'s spec.
+
+    ``fluent`` is the body fluent's argument, ``head`` the action's arguments and ``u``
+    the outcome's, each ``('v', var)`` or ``('c', value)``; ``statics`` the other body
+    atoms in join order (see :func:`_join_order`): ``('fact', pred_index, args)``, joined
+    on the fact columns, or ``('call', (name, arity), args)``, called in Prolog;
+    ``consts`` the constants of the body (object identity), ``cons`` its ``\\=`` pairs;
+    ``prob``/``ptext`` the success probability as a float and as Prolog wrote it.
+    """
+
     def __init__(self, index: int, t: Compound):
         name, arity, ptext, fl, statics, head, u, nvars, consts, cons = t.args
         self.index = index
@@ -328,6 +342,17 @@ def _number(text) -> float:
 
 
 class _Grounder:
+    """The breadth-first grounding of one token model over one world (:meth:`run`).
+
+    Values (atoms as ``str``, integers as ``int``) are coded as int64 by ``codes``;
+    ``facts[i]`` holds the code columns of the spec's i-th fact predicate.  Per round,
+    every action's body is joined over the whole frontier (``_prefix_cache`` shares the
+    joins of equal body prefixes between the actions of a round); outcomes get their
+    violation flag, absorbing flag and value once (``viol_of``, ``info``), and states and
+    actions are numbered as ``ground_mdp/5`` numbers them.  Anything outside the bulk
+    path raises :class:`NotTokenModel`.
+    """
+
     def __init__(self, engine, domain_module: str, world_module: str, spec: Compound,
                  cols: _Columns, tmpdir: str):
         self.engine = engine
@@ -834,8 +859,9 @@ def ground_tokens(engine, domain_module: str, world_module: str, initial=None):
         spec = row["Spec"] if row else None
         if not isinstance(spec, Compound):
             return None
-        # the cyclic collector would walk the growing heap again and again (a tenth of the
-        # time); nothing here makes a cycle
+        # The cyclic collector would walk the growing heap of small objects (the values'
+        # lists and dicts) again and again, a tenth of the time; nothing here makes a
+        # cycle, so it is off while grounding and always restored (finally) as it was.
         enabled = gc.isenabled()
         gc.disable()
         try:
