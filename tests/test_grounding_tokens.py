@@ -115,6 +115,41 @@ def test_a_deep_search_gives_way_to_the_general_path():
     assert_same(ground(w, initial=init), ground(w, initial=init, method="general"))
 
 
+def test_a_deep_search_with_a_wide_frontier_stays_in_bulk(tmp_path, monkeypatch):
+    from relnav.buildings.generator import generate_building
+
+    w = generate_building(800, seed=4)
+    exits = [[Compound("in", (p,))] for p, lab in sorted(w.labels.items()) if lab == "eExit"]
+    general = ground(w, initial=exits, method="general")
+    monkeypatch.setattr(tokens, "MAX_ROUNDS", 2)
+    monkeypatch.setattr(tokens, "MIN_STATES_PER_ROUND", 1)
+    fast = bulk(w, initial=exits)
+    assert fast is not None
+    assert_same(fast, general)
+    monkeypatch.setattr(tokens, "MIN_STATES_PER_ROUND", 10 ** 6)
+    assert bulk(w, initial=exits) is None
+
+
+@pytest.mark.parametrize("arity", [3, 30])
+def test_actions_numbered_over_rounds_packed_or_not(tmp_path, monkeypatch, arity):
+    """Ground actions are numbered by first occurrence over all rounds, whether their
+    codes pack into one int64 key (few arguments) or not (30 arguments)."""
+    monkeypatch.setattr(tokens, "MIN_STATES_PER_ROUND", 0)
+    args = ", ".join(["R", "X"] + ["R" if i % 2 else "X" for i in range(arity - 2)])
+    text = HEAD + f"""background(near/2).
+near(A, B) :- con(A, B), con(B, C), A \\== C.
+action(go({args}), 1, [in(R), con(R, X)], [in(X)]).
+action(go({args}), 0.5, [in(R), near(R, X)], [in(X)]).
+action(back(X, R), 0.9, [in(R), con(X, R)], [in(X)]).
+"""
+    from relnav.buildings.generator import generate_building
+
+    w = generate_building(120, seed=5)
+    start = [[Compound("in", (sorted(w.labels)[0],))]]
+    g = same_both_ways(tmp_path, text + "initial([in(P)]) :- place(P).\n", world=w, initial=start)
+    assert g.n_states > 10
+
+
 def test_a_domain_with_several_fluents_is_not_a_token_model(tmp_path):
     from test_grounding_identity import KEY_DOMAIN
 

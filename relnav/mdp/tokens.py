@@ -33,9 +33,10 @@ array for array and text for text (``tests/test_grounding_tokens.py`` checks bot
 on generated worlds and domains).  Texts of states and actions are written here
 when every name and value in them is a plain atom (``[a-z][A-Za-z0-9_]*``, not an
 operator) or a non-negative integer, and by Prolog's ``write_term/3`` otherwise.
-More than :data:`MAX_ROUNDS` breadth-first rounds (a deep search from few initial
-states, where one numpy pass per round costs more than it saves) also answers
-``None``: the general grounding takes over.
+More than :data:`MAX_ROUNDS` breadth-first rounds with fewer than
+:data:`MIN_STATES_PER_ROUND` states a round on average (a deep, thin search, where
+one numpy pass per round costs more than it saves) also answers ``None``: the
+general grounding takes over.
 """
 from __future__ import annotations
 
@@ -51,8 +52,13 @@ import numpy as np
 from ..loading import escape_field, unescape_field
 from ..prolog_text import Compound
 
-#: Breadth-first rounds after which the bulk grounding gives way to the general one.
+#: Breadth-first rounds after which the bulk grounding gives way to the general one,
+#: unless the rounds so far numbered at least :data:`MIN_STATES_PER_ROUND` states each
+#: on average (a round costs about what ``ground_mdp/5`` spends on 20-30 states, plus
+#: less than it per state of the frontier: a deep search with a wide frontier, as from
+#: the exits of a large building, is still faster in bulk; a thin one is not).
 MAX_ROUNDS = 16
+MIN_STATES_PER_ROUND = 100
 
 #: Rows a join of an action body may build at once before its frontier is split into
 #: slices (an atom none of whose variables is bound yet joins every frontier row with
@@ -678,13 +684,13 @@ class _Grounder:
         p_rank = {k[2]: i for i, k in enumerate(ps)}
         width = max((a.arity for a in self.actions), default=0)
 
-        act_keys: list[np.ndarray] = []   # (name rank, argument codes...) of the numbered actions
+        act_ids = _ActionIds(len(names))  # (name rank, argument codes...) of the numbered actions
         trans = []
         rounds = 0
         while len(frontier):
             rounds += 1
-            if rounds > MAX_ROUNDS:
-                raise NotTokenModel("too many breadth-first rounds")
+            if rounds > MAX_ROUNDS and n_states < MIN_STATES_PER_ROUND * rounds:
+                raise NotTokenModel("too many breadth-first rounds for their states")
             self._prefix_cache.clear()
             parts = []
             for act in self.actions:
@@ -721,23 +727,14 @@ class _Grounder:
             args = [a[order] for a in args]
             # actions, numbered by first occurrence
             rows = np.stack([nrank] + args, axis=1)
-            n_old = sum(len(k) for k in act_keys)
-            allk = np.concatenate(act_keys + [rows])
-            dense = _dense([allk[:, j] for j in range(allk.shape[1])], compact=True)
-            ids_of = np.full(int(dense.max()) + 1, -1, dtype=np.int64)
-            ids_of[dense[:n_old]] = np.arange(n_old)
-            nd = dense[n_old:]
-            _, firsts = np.unique(nd, return_index=True)
-            firsts = np.sort(firsts[ids_of[nd[firsts]] < 0])
-            ids_of[nd[firsts]] = n_old + np.arange(len(firsts))
-            act_keys.append(rows[firsts])
+            aid = act_ids.ids(rows, codes.next)
             # states, numbered by first occurrence of the outcome
             sid = _grow(sid, codes.next, -1)
             fresh = u[sid[u] < 0]
             _, f_first = np.unique(fresh, return_index=True)
             new = fresh[np.sort(f_first)]
             sid[new] = n_states + np.arange(len(new))
-            trans.append((frontier_ids[pos], ids_of[nd], sid[u], aidx))
+            trans.append((frontier_ids[pos], aid, sid[u], aidx))
             if len(new):
                 ab = np.asarray([self.info[c][0] for c in new.tolist()], dtype=np.int64)
                 st_codes.append(new)
@@ -755,7 +752,7 @@ class _Grounder:
         act = np.concatenate([t[1] for t in trans]) if trans else _EMPTY
         dst = np.concatenate([t[2] for t in trans]) if trans else _EMPTY
         prob = probs[np.concatenate([t[3] for t in trans])] if trans else np.zeros(0)
-        keys = np.concatenate(act_keys) if act_keys else np.zeros((0, width + 1), dtype=np.int64)
+        keys = np.concatenate(act_ids.rows) if act_ids.rows else np.zeros((0, width + 1), dtype=np.int64)
         states, actions, place = self._texts(state_codes, keys, names)
         return assemble(states, actions, src, act, dst, prob, np.concatenate(st_val),
                         np.concatenate(st_abs), place=place)
@@ -817,6 +814,75 @@ class _Grounder:
         else:
             place = [place_of(s) for s in states]
         return states, actions, place
+
+
+class _ActionIds:
+    """Ids of ground actions, given as rows (name rank, argument codes, -1 for padding),
+    numbered by first occurrence over all the rounds; ``rows`` holds them in id order.
+
+    Where a row fits 63 bits (the codes packed side by side) the numbered actions are
+    kept as sorted packed keys, so a round costs a search of its own rows; else all the
+    rows so far are ranked again each round."""
+
+    def __init__(self, n_names: int):
+        self.rows: list[np.ndarray] = []
+        self.n = 0
+        self.name_bits = max(1, int(n_names).bit_length())
+        self.bits = 0                   # bits per argument code in the packed keys (0: none yet)
+        self.keys = _EMPTY              # packed keys of the numbered actions, ascending
+        self.kid = _EMPTY               # their ids
+
+    def _pack(self, rows: np.ndarray) -> np.ndarray:
+        k = rows[:, 0].copy()
+        for j in range(1, rows.shape[1]):
+            k = (k << self.bits) | (rows[:, j] + 1)
+        return k
+
+    def ids(self, rows: np.ndarray, n_codes: int) -> np.ndarray:
+        need = max(1, int(n_codes + 1).bit_length())
+        width = rows.shape[1] - 1
+        if self.name_bits + width * need > 62:
+            return self._ranked(rows)
+        if need > self.bits:            # codes outgrew the packing: pack everything again
+            self.bits = need + 2 if self.name_bits + width * (need + 2) <= 62 else need
+            if self.rows:
+                allk = self._pack(np.concatenate(self.rows))
+                order = np.argsort(allk, kind="stable")
+                self.keys, self.kid = allk[order], order.astype(np.int64)
+        k = self._pack(rows)
+        i = np.searchsorted(self.keys, k)
+        found = np.zeros(len(k), dtype=bool)
+        if len(self.keys):
+            ic = np.minimum(i, len(self.keys) - 1)
+            found = self.keys[ic] == k
+        out = np.empty(len(k), dtype=np.int64)
+        out[found] = self.kid[ic[found]] if len(self.keys) else _EMPTY
+        miss = np.flatnonzero(~found)
+        uk, first, inv = np.unique(k[miss], return_index=True, return_inverse=True)
+        rank = np.empty(len(uk), dtype=np.int64)
+        rank[np.argsort(first, kind="stable")] = np.arange(len(uk))
+        new_id = self.n + rank
+        out[miss] = new_id[inv.ravel()]
+        self.rows.append(rows[miss[np.sort(first)]])
+        self.n += len(uk)
+        at = np.searchsorted(self.keys, uk)
+        self.keys = np.insert(self.keys, at, uk)
+        self.kid = np.insert(self.kid, at, new_id)
+        return out
+
+    def _ranked(self, rows: np.ndarray) -> np.ndarray:
+        n_old = self.n
+        allk = np.concatenate(self.rows + [rows])
+        dense = _dense([allk[:, j] for j in range(allk.shape[1])], compact=True)
+        ids_of = np.full(int(dense.max()) + 1, -1, dtype=np.int64)
+        ids_of[dense[:n_old]] = np.arange(n_old)
+        nd = dense[n_old:]
+        _, firsts = np.unique(nd, return_index=True)
+        firsts = np.sort(firsts[ids_of[nd[firsts]] < 0])
+        ids_of[nd[firsts]] = n_old + np.arange(len(firsts))
+        self.rows.append(rows[firsts])
+        self.n += len(firsts)           # (codes only grow: the packed keys are not used again)
+        return ids_of[nd]
 
 
 def _plain(v: str, ops) -> bool:
