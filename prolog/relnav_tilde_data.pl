@@ -49,6 +49,7 @@ appearance.
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(varnumbers)).
+:- use_module(relnav_read, [spec_pi/2, apply_closure/3]).
 :- use_module(relnav_bridge, [data_module/1, add_module_facts/2, clear_module_facts/1]).
 
 :- dynamic
@@ -254,11 +255,28 @@ tilde_examples(Data, Rows) :-
 %   Add background Clauses (terms with variables as '$VAR'(Name), one
 %   variable scope per clause) to Data, threading the example number through
 %   calls of keyed predicates.  Call after the examples are stored.
+%   Clauses may hold the declarations tilde_load_bg/3 returns, which are
+%   not run: a predicate declared `:- dynamic` and given no clauses is
+%   defined in Data without clauses; `discontiguous`, `use_module` and
+%   `ensure_loaded` declarations change nothing.
 
-tilde_add_background(Data, Clauses0) :-
-    must_be(list, Clauses0),
-    maplist([C0, C]>>(varnumbers_names(C0, C, _)), Clauses0, Clauses),
+tilde_add_background(Data, Terms0) :-
+    must_be(list, Terms0),
+    maplist([C0, C]>>(varnumbers_names(C0, C, _)), Terms0, Terms),
+    partition([T]>>(T = (:- _)), Terms, Decls, Clauses),
+    maplist(background_declaration, Decls),
+    findall(N/A, ( member(C, Clauses), clause_head(C, H), functor(H, N, A) ), Own),
+    forall(( member((:- dynamic(Spec)), Decls), spec_pi(Spec, PI),
+             \+ memberchk(PI, Own), \+ keyed(Data, PI) ),
+           relnav_bridge:own_predicate(Data, PI)),
     tilde_add_clauses(Data, Clauses).
+
+background_declaration((:- D)) :-
+    (   nonvar(D), functor(D, N, A),
+        memberchk(N/A, [(dynamic)/1, (discontiguous)/1, use_module/1, use_module/2, ensure_loaded/1])
+    ->  true
+    ;   domain_error(background_clause, (:- D))
+    ).
 
 %!  tilde_add_clauses(+Data, +Clauses) is det.
 %
@@ -300,6 +318,7 @@ body_goal(\+ A, G) :- !, body_goal(A, G).
 body_goal(findall(_, A, _), G) :- !, body_goal(A, G).
 body_goal(forall(A, B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
 body_goal(aggregate_all(_, A, _), G) :- !, body_goal(A, G).
+body_goal(M, G) :- apply_closure(M, C, G1), callable(C), G1 \== none, !, G = G1.
 body_goal(G, G).
 
 thread_clause(Data, (H :- B), (H1 :- B1)) :- !,
@@ -323,6 +342,13 @@ thread_body(D, K, \+ A, \+ A1) :- !, thread_body(D, K, A, A1).
 thread_body(D, K, findall(T, A, L), findall(T, A1, L)) :- !, thread_body(D, K, A, A1).
 thread_body(D, K, forall(A, B), forall(A1, B1)) :- !, thread_body(D, K, A, A1), thread_body(D, K, B, B1).
 thread_body(D, K, aggregate_all(S, A, R), aggregate_all(S, A1, R)) :- !, thread_body(D, K, A, A1).
+thread_body(D, K, M, M1) :-
+    apply_closure(M, C, G), callable(C), G \== none,
+    functor(G, N, A), keyed(D, N/A), !,
+    C =.. [CN|CArgs],
+    C1 =.. [CN, K|CArgs],
+    M =.. [MN, _|MArgs],
+    M1 =.. [MN, C1|MArgs].
 thread_body(D, K, G, G1) :- thread_goal(D, K, G, G1).
 
 %!  tilde_bg_clauses(+Data, -Clauses:list) is det.

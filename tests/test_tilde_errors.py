@@ -146,12 +146,26 @@ def test_bg_declarations_of_plain_prolog_accepted_not_run(tmp_path):
     (tmp_path / "mach.bg").write_text(
         ":- use_module(library(lists)).\n:- use_module(library(apply), [maplist/3]).\n"
         ":- ensure_loaded(library(ordsets)).\n:- dynamic broken/1, mark/2.\n"
-        ":- discontiguous replaceable/1.\n" + bg + "unfixable(X) :- not_replaceable(X), \\+ broken(X).\n")
+        ":- discontiguous replaceable/1.\n" + bg
+        + "unfixable(X) :- maplist(not_replaceable, [X]), \\+ broken(X).\n")
     ds = Dataset.from_ace(tmp_path / "mach.s")
     b = TreeLearner().fit(ds)
     assert ds.n == plain.n == 15
     assert "unfixable(" in a.program() and b.program() == a.program()
     assert b.predict(ds) == a.predict(plain)
+    # not run: the file was never loaded as a source file, and its declarations (run in any
+    # module, e.g. user, by consulting it) defined nothing outside the data set's module
+    from relnav.bridge import get_engine
+    engine = get_engine()
+    bg_path = str((tmp_path / "mach.bg").resolve())
+    assert engine.value("(source_file(F) -> R = yes ; R = no)", "R", F=bg_path) == "no"
+    leaked = engine.value("findall(M, ( current_module(M), M \\== D, member(P, [broken/1, mark/2]),"
+                          " current_predicate(M:P) ), Ms)", "Ms", D=ds.module)
+    assert leaked == []
+    # read: in the data set's module the declared predicates exist without clauses
+    assert engine.value("aggregate_all(count, ( member(N/A, [broken/1, mark/2]), functor(H, N, A),"
+                        " predicate_property(D:H, dynamic), \\+ clause(D:H, _) ), C)", "C",
+                        D=ds.module) == 2
 
 
 @pytest.mark.parametrize("directive, why", [
@@ -161,11 +175,19 @@ def test_bg_declarations_of_plain_prolog_accepted_not_run(tmp_path):
     (":- dynamic(foo).", "needs Name/Arity"),
     (":- discontiguous 3.", "needs Name/Arity"),
     (":- ensure_loaded('/etc/passwd').", "only the libraries"),
+    (":- dynamic format/2.", "format/2 is a built-in or reserved predicate and cannot be declared dynamic"),
+    (":- dynamic term_expansion/2.", "term_expansion/2 is a built-in or reserved predicate"),
+    (":- discontiguous shell/1.", "shell/1 is a built-in or reserved predicate and cannot be declared discontiguous"),
+    (":- use_module(library(lists), [shell/1]).", "shell/1 is not exported by library(lists)"),
+    (":- use_module(library(lists), [append/3, shell//0]).", "shell//0 is not exported by library(lists)"),
+    (":- use_module(library(apply), [maplist]).", "import list of library(apply) must be a list of Name/Arity"),
+    (":- use_module(library(lists), except([append/3])).", "must be a list of Name/Arity"),
 ])
 def test_bg_other_directives_still_rejected(tmp_path, directive, why):
     with pytest.raises(InputError) as e:
         Dataset.from_ace(write(tmp_path, bg=BG + directive + "\n"))
     assert e.value.path.endswith("d.bg") and e.value.line == 2 and why in str(e.value)
+    assert directive.rstrip(".").replace(":- ", ":-").split("(")[0] in str(e.value)   # the term
 
 
 def test_bg_undefined_predicate_named_like_a_builtin(tmp_path):
@@ -252,3 +274,124 @@ def test_key_layout_loader_groups_facts(tmp_path_factory, pics, rnd):
     for i, (c, kinds) in enumerate(pics, 1):
         cls, facts = by_key[f"p{i}" if i % 2 else str(i)]
         assert cls == c and sorted(f.args[2] for f in facts) == sorted(kinds)
+
+
+def _mach_with_bg(tmp_path, bg_extra):
+    """The mach example with ``unfixable/1`` in the language and ``bg_extra`` put before its
+    background; returns the settings path."""
+    import shutil
+    from pathlib import Path
+
+    mach = Path(__file__).parent / "data" / "ace" / "mach"
+    for f in mach.glob("mach.*"):
+        shutil.copy(f, tmp_path / f.name)
+    bg = (tmp_path / "mach.bg").read_text()
+    (tmp_path / "mach.s").write_text((tmp_path / "mach.s").read_text().replace(
+        "rmode(not_replaceable(+X)).", "rmode(unfixable(+X)).").replace(
+        "type(worn(comp)).", "type(worn(comp)).\ntype(unfixable(comp))."))
+    (tmp_path / "mach.bg").write_text(bg_extra + bg)
+    return tmp_path / "mach.s"
+
+
+@pytest.mark.parametrize("decl", [":- dynamic broken/1.\n", ":- use_module(library(lists)).\n",
+                                  ":- discontiguous replaceable/1.\n"])
+def test_bg_declarations_predict_on_python_examples(tmp_path, decl):
+    """Predicting raw Examples re-uses the background as learning read it, declarations too."""
+    from relnav.prolog_text import Compound
+    from relnav.tilde.data import Example
+
+    body = ", \\+ broken(X)" if "broken" in decl else ""
+    s = _mach_with_bg(tmp_path, decl + f"unfixable(X) :- not_replaceable(X){body}.\n")
+    m = TreeLearner().fit(Dataset.from_ace(s))
+    exs = [Example((Compound("worn", ("engine",)),), "ok"), Example((Compound("worn", ("gear",)),), "ok"),
+           Example((), "ok")]
+    assert m.predict(exs) == ["sendback", "fix", "ok"]
+
+
+@pytest.mark.skipif(__import__("shutil").which("swipl") is None, reason="swipl not installed")
+def test_saved_program_keeps_declared_dynamic_predicates(tmp_path):
+    """A predicate the .bg declares dynamic and gives no clauses is declared in the saved
+    program, so that plain SWI-Prolog consults it and the call fails instead of raising."""
+    import subprocess
+    from relnav.prolog_text import term
+    from relnav.tilde.export import load_program, program_predict, save_model
+
+    s = _mach_with_bg(tmp_path, ":- dynamic broken/1.\n"
+                      "unfixable(X) :- not_replaceable(X), \\+ broken(X).\n")
+    ds = Dataset.from_ace(s)
+    m = TreeLearner().fit(ds)
+    path = save_model(m, tmp_path / "m.pl")
+    assert ":- dynamic broken/1.\n" in path.read_text()
+    from relnav.prolog_text import Compound
+    assert program_predict(load_program(path), [[Compound("worn", ("engine",))]]) == ["sendback"]
+    goal = (f"consult({term(str(path))}), class([worn(engine)], C), writeq(C), nl, "
+            "(catch(broken(x), E, (print_message(error, E), fail)) -> true ; true)")
+    out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True,
+                         text=True, timeout=60)
+    assert out.returncode == 0 and out.stderr == "", out.stderr
+    assert out.stdout.strip() == "sendback"
+
+
+@pytest.mark.parametrize("decl", [":- dynamic unused/1.\n", ":- use_module(library(lists)).\n"])
+def test_key_layout_bg_declarations_saved(tmp_path, decl):
+    """Key layout: a .bg with declarations learns, saves (--out), loads back and consults
+    (its clauses in the file's order, so the discontiguous declaration is kept)."""
+    import shutil
+    import subprocess
+    from pathlib import Path
+    from relnav.prolog_text import term
+    from relnav.tilde.export import load_program, program_predict_keys, save_model
+
+    src = Path(__file__).parent / "data" / "ace" / "conformance" / "keys_no_classes"
+    for f in src.glob("bongard.*"):
+        shutil.copy(f, tmp_path / f.name)
+    (tmp_path / "bongard.bg").write_text(":- discontiguous helper/1.\n" + decl
+                                         + "helper(a).\nother(b).\nhelper(X) :- X = X.\n")
+    ds = Dataset.from_ace(tmp_path / "bongard.s")
+    m = TreeLearner().fit(ds)
+    path = save_model(m, tmp_path / "k1.pl")
+    got = program_predict_keys(load_program(path), m._key_target(), ds.names, ds.example_facts())
+    assert got == m.predict(ds)
+    if shutil.which("swipl"):
+        out = subprocess.run(["swipl", "-q", "-g", f"consult({term(str(path))}), helper(a)",
+                              "-t", "halt"], capture_output=True, text=True, timeout=60)
+        assert out.returncode == 0 and "Warning" not in out.stderr, out.stderr
+
+
+def test_bg_calls_apply_meta_predicates(tmp_path):
+    """library(apply)'s maplist/include/exclude/partition/foldl may be called with a closure that
+    is a declared or safe predicate (an example predicate too: the key is threaded into it)."""
+    import shutil
+    import subprocess
+    from relnav.prolog_text import term
+    from relnav.tilde.export import load_program, program_predict, save_model
+
+    s = _mach_with_bg(tmp_path, "unfixable(X) :- not_replaceable(X), worn(X).\n")
+    plain = TreeLearner().fit(Dataset.from_ace(s))
+    s = _mach_with_bg(tmp_path, (
+        ":- use_module(library(apply), [maplist/2, include/3, foldl/4]).\n"
+        "unfixable(X) :- maplist(not_replaceable, [X]), include(worn, [X], [_]),\n"
+        "    exclude(replaceable, [X], [X]), partition(atom, [X], [X], []),\n"
+        "    foldl(plus1, [X], 0, 1), maplist(atom, [X]), maplist(=(X), [X]).\n"
+        "plus1(_, A, B) :- B is A + 1.\n"))
+    ds = Dataset.from_ace(s)
+    m = TreeLearner().fit(ds)
+    assert "unfixable(" in m.program() and m.program() == plain.program()
+    path = save_model(m, tmp_path / "m.pl")
+    from relnav.prolog_text import Compound
+    exs = [[Compound("worn", ("engine",))], [Compound("worn", ("gear",))]]
+    assert program_predict(load_program(path), exs) == ["sendback", "fix"]
+    if shutil.which("swipl"):
+        goal = (f"consult({term(str(path))}), class([worn(engine)], C), writeq(C), nl")
+        out = subprocess.run(["swipl", "-q", "-g", goal, "-t", "halt"], capture_output=True,
+                             text=True, timeout=60)
+        assert out.returncode == 0 and out.stderr == "" and out.stdout.strip() == "sendback", out
+
+
+@pytest.mark.parametrize("call", ["maplist(shell, [X])", "maplist(G, [X])", "include(nope, [X], _)",
+                                  "foldl(3, [X], 0, _)", "maplist(call, [X])",
+                                  "maplist([Y]>>shell(Y), [X])"])
+def test_bg_apply_closure_unsafe_rejected(tmp_path, call):
+    with pytest.raises(UnsafeInputError) as e:
+        Dataset.from_ace(write(tmp_path, bg=BG + f"p(X) :- worn(X), {call}.\n"))
+    assert e.value.path.endswith("d.bg") and e.value.line == 2
