@@ -46,6 +46,7 @@ A domain module holds the RMDP (all as data, read by relnav_read):
 :- use_module(library(yall)).
 :- use_module(library(readutil)).
 :- use_module(library(aggregate)).
+:- use_module(relnav_world, [field_escape/2, field_unescape/2]).
 
 :- meta_predicate oi_subsumes(+, 1, -), oi_subsumes_bound(+, 1), match_atoms(+, 1, +, +).
 
@@ -600,7 +601,8 @@ number_texts([N|Ns], Memo, K, [T|Ts]) :-
 %   `spec(F, Acts, Preds, States, Ops)`: the fluent name; one
 %   `act(Name, Arity, PText, Fluent, Statics, Head, U, NVars, Consts, Cons)`
 %   per abstract action (variables as v(I), constants as a(Atom) or
-%   i(Integer); Statics a list of fact(PredIndex, Args) or call(Args)); the
+%   i(Integer); Statics a list of fact(PredIndex, Args) or call(Name/Arity,
+%   Args)); the
 %   fact predicates Name/Arity in the order of their columns;
 %   `states(Values, Absorbing, Violations)`, each `py(Conds)` when every
 %   conjunction of its kind matches fluents and facts only, so that Python
@@ -667,6 +669,7 @@ token_cond(World, F, cq(Vs, Cs, Fluents, Statics0, Cons), cond(FTs, Statics, NVa
     maplist(fluent_arg(Vs1, F), Fl1, FTs),
     maplist(fact_predicate(World), St1),
     maplist(token_static(World, Vs1), St1, Statics),
+    forall(member(S, Statics), S = fact(_, _)),
     maplist(tok_arg(Vs1), Cs1, CsT),
     maplist(token_ne(Vs1), Co1, ConsT).
 
@@ -710,12 +713,25 @@ token_act(World, F, Override, act(A0, P0, CQ, BF, HF),
 number_text(N, T) :-
     (   integer(N) -> T = N ; format(atom(T), '~w', [N]) ).
 
+%   token_static(+World, +Vs, +Atom, -S): Atom as fact(N/A, Args) (a fact
+%   predicate of positive arity: joined on its columns) or call(N/A, Args)
+%   (called in Prolog per tuple, see token_call/6).  Fails on a control
+%   construct (see control_construct/1): called on its own it would not do
+%   what it does in the body of a clause.
 token_static(World, Vs, Atom, S) :-
     callable(Atom),
+    \+ control_construct(Atom),
     Atom =.. [N|Args],
     maplist(tok_arg(Vs), Args, ArgsT),
     length(Args, A),
-    (   fact_predicate(World, Atom) -> S = fact(N/A, ArgsT) ; S = call(ArgsT) ).
+    (   A > 0, fact_predicate(World, Atom) -> S = fact(N/A, ArgsT) ; S = call(N/A, ArgsT) ).
+
+%   control_construct(+Goal): a goal whose meaning in a clause body is not
+%   that of calling it on its own: the cut (and the cut inside the
+%   transparent control constructs).
+control_construct(G) :-
+    functor(G, N, A),
+    memberchk(N/A, [!/0, (',')/2, (;)/2, (->)/2, (*->)/2, ('|')/2, (\+)/1, not/1, call/1]).
 
 token_ne(Vs, X \= Y, ne(XT, YT)) :-
     tok_arg(Vs, X, XT),
@@ -875,8 +891,7 @@ bind_numbered([I|Is], [X|Xs], Vs) :-
     bind_numbered(Is, Xs, Vs).
 
 %   A line of typed fields, joined by tabs: `a` and the atom's text, or `i`
-%   and the integer; in a text, `\\`, `\t` and `\n` stand for a backslash, a
-%   tab and a newline.
+%   and the integer; the text is escaped by relnav_world:field_escape/2.
 read_token_fields("", []) :- !.
 read_token_fields(Line, Values) :-
     split_string(Line, "\t", "", Fields),
@@ -885,21 +900,9 @@ read_token_fields(Line, Values) :-
 token_field(S, X) :-
     sub_string(S, 0, 1, _, T),
     sub_string(S, 1, _, 0, R),
-    (   T == "a" -> unescape_field(R, X)
+    (   T == "a" -> field_unescape(R, X)
     ;   T == "i" -> number_string(X, R), integer(X)
     ).
-
-unescape_field(S, A) :-
-    (   sub_string(S, _, _, _, "\\")
-    ->  string_codes(S, Cs), field_unescape(Cs, Us), atom_codes(A, Us)
-    ;   atom_string(A, S)
-    ).
-
-field_unescape([], []).
-field_unescape([0'\\, C|Cs], [U|Us]) :- !,
-    (   C == 0't -> U = 0'\t ; C == 0'n -> U = 0'\n ; U = C ),
-    field_unescape(Cs, Us).
-field_unescape([C|Cs], [C|Us]) :- field_unescape(Cs, Us).
 
 write_token_fields(OS, Values) :-
     maplist(field_text, Values, Texts),
@@ -910,20 +913,9 @@ write_token_fields(OS, Values) :-
 field_text(X, T) :-
     (   integer(X)
     ->  atom_concat(i, X, T)
-    ;   atom_codes(X, Cs),
-        field_escape(Cs, Es),
-        atom_codes(E, Es),
+    ;   field_escape(X, E),
         atom_concat(a, E, T)
     ).
-
-field_escape([], []).
-field_escape([C|Cs], Es) :-
-    (   C == 0'\\ -> Es = [0'\\, 0'\\|T]
-    ;   C == 0'\t -> Es = [0'\\, 0't|T]
-    ;   C == 0'\n -> Es = [0'\\, 0'n|T]
-    ;   Es = [C|T]
-    ),
-    field_escape(Cs, T).
 
 %!  token_info(+Fluent, +In, +Out) is det.
 %

@@ -21,17 +21,22 @@ numpy), with exactly the semantics of ``ground_mdp/5``:
 * each state's (action, probability, outcome) triples are deduplicated and taken in
   Prolog's standard order of terms (integers before atoms, atoms by code point,
   compounds by arity, name, arguments); states and actions are numbered in order of
-  discovery, breadth first, round by round; value and absorbing flag of a state are
-  computed in Prolog when it is numbered.
+  discovery, breadth first, round by round;
+* the value, absorbing flag and violation flag of a state are those of the compiled
+  clauses ``ground_mdp/5`` uses: computed here with the same joins when every value
+  rule (absorbing condition, constraint) of the model matches the fluent and facts only
+  (``py`` in ``token_begin/5``'s spec), else in Prolog, for the initial states when the
+  model is installed and for each new outcome by ``token_info/3``.
 
 So the :class:`~relnav.mdp.grounding.GroundMDP` is the one ``ground_mdp/5`` gives,
 array for array and text for text (``tests/test_grounding_tokens.py`` checks both
 on generated worlds and domains).  Texts of states and actions are written here
 when every name and value in them is a plain atom (``[a-z][A-Za-z0-9_]*``, not an
 operator) or a non-negative integer, and by Prolog's ``write_term/3`` otherwise.
-More than :data:`MAX_ROUNDS` breadth-first rounds (a deep search from few initial
-states, where one numpy pass per round costs more than it saves) also answers
-``None``: the general grounding takes over.
+More than :data:`MAX_ROUNDS` breadth-first rounds with fewer than
+:data:`MIN_STATES_PER_ROUND` states a round on average (a deep, thin search, where
+one numpy pass per round costs more than it saves) also answers ``None``: the
+general grounding takes over.
 """
 from __future__ import annotations
 
@@ -44,10 +49,21 @@ from pathlib import Path
 
 import numpy as np
 
+from ..loading import escape_field, unescape_field
 from ..prolog_text import Compound
 
-#: Breadth-first rounds after which the bulk grounding gives way to the general one.
+#: Breadth-first rounds after which the bulk grounding gives way to the general one,
+#: unless the rounds so far numbered at least :data:`MIN_STATES_PER_ROUND` states each
+#: on average (a round costs about what ``ground_mdp/5`` spends on 20-30 states, plus
+#: less than it per state of the frontier: a deep search with a wide frontier, as from
+#: the exits of a large building, is still faster in bulk; a thin one is not).
 MAX_ROUNDS = 16
+MIN_STATES_PER_ROUND = 100
+
+#: Rows a join of an action body may build at once before its frontier is split into
+#: slices (an atom none of whose variables is bound yet joins every frontier row with
+#: every fact: ``[in(R), place(R1), con(R, R1)]`` over 6000 places is 3.6x10^7 rows).
+ROW_BUDGET = 1 << 21
 
 _LONG_INT = re.compile(r"\d{19}")
 _PLAIN = re.compile(r"[a-z][A-Za-z0-9_]*")
@@ -56,6 +72,14 @@ _EMPTY = np.zeros(0, dtype=np.int64)
 
 class NotTokenModel(Exception):
     """The model, or a value met while grounding it, is outside the bulk path."""
+
+
+class _TooWide(Exception):
+    """A join over the whole frontier would build more than :data:`ROW_BUDGET` rows."""
+
+    def __init__(self, rows: int):
+        super().__init__(rows)
+        self.rows = rows
 
 
 # -- reading the column files of relnav_rmdp -------------------------------------------------
@@ -110,9 +134,8 @@ def _ints(body: str, sep: str, k: int) -> list[int]:
 
 
 def _field(v) -> str:
-    if isinstance(v, int):
-        return f"i{v}"
-    return "a" + v.replace("\\", "\\\\").replace("\t", "\\t").replace("\n", "\\n")
+    """A typed field of the token files: ``i`` and an integer, ``a`` and an escaped atom."""
+    return f"i{v}" if isinstance(v, int) else "a" + escape_field(v)
 
 
 def _unfield(f: str):
@@ -120,11 +143,7 @@ def _unfield(f: str):
         return int(f[1:])
     if f[0] != "a":
         raise NotTokenModel(f"bad field {f!r}")
-    s = f[1:]
-    if "\\" not in s:
-        return s
-    return re.sub(r"\\(.)", lambda m: {"t": "\t", "n": "\n"}.get(m.group(1), m.group(1)), s,
-                  flags=re.S)
+    return unescape_field(f[1:])
 
 
 def _write_fields(path: str, rows) -> None:
@@ -244,6 +263,16 @@ def _tag(t):
 
 
 class _Action:
+    """One abstract action of a token model, decoded from ``token_begin/5``'s spec.
+
+    ``fluent`` is the body fluent's argument, ``head`` the action's arguments and ``u``
+    the outcome's, each ``('v', var)`` or ``('c', value)``; ``statics`` the other body
+    atoms in join order (see :func:`_join_order`): ``('fact', pred_index, args)``, joined
+    on the fact columns, or ``('call', (name, arity), args)``, called in Prolog;
+    ``consts`` the constants of the body (object identity), ``cons`` its ``\\=`` pairs;
+    ``prob``/``ptext`` the success probability as a float and as Prolog wrote it.
+    """
+
     def __init__(self, index: int, t: Compound):
         name, arity, ptext, fl, statics, head, u, nvars, consts, cons = t.args
         self.index = index
@@ -258,12 +287,41 @@ class _Action:
             if s.name == "fact":
                 self.statics.append(("fact", int(s.args[0]), tuple(_tag(a) for a in s.args[1])))
             else:
-                self.statics.append(("call", None, tuple(_tag(a) for a in s.args[0])))
+                pred = s.args[0]        # Name/Arity: part of the within-round cache key
+                self.statics.append(("call", (str(pred.args[0]), int(pred.args[1])),
+                                     tuple(_tag(a) for a in s.args[1])))
+        self.statics = _join_order(self.statics, {self.fluent[1]} if self.fluent[0] == "v" else set())
         self.head = tuple(_tag(a) for a in head)
         self.u = _tag(u)
         self.nvars = int(nvars)
         self.consts = [_tag(c)[1] for c in consts]
         self.cons = [(_tag(c.args[0]), _tag(c.args[1])) for c in cons]
+
+
+def _join_order(statics: list, bound: set) -> list:
+    """The statics with each run of fact atoms between calls reordered: next the first atom
+    that shares a variable with those bound before it, else the first left.  A run of
+    facts has the same solutions in any order (and the rows are deduplicated and sorted
+    afterwards), and a call still sees the bindings it saw; but joining on a bound
+    variable first never builds the product of the frontier with a whole table."""
+    out, run = [], []
+
+    def flush():
+        while run:
+            pick = next((st for st in run if any(k == "v" and x in bound for k, x in st[2])), run[0])
+            run.remove(pick)
+            out.append(pick)
+            bound.update(x for k, x in pick[2] if k == "v")
+
+    for st in statics:
+        if st[0] == "fact":
+            run.append(st)
+        else:
+            flush()
+            out.append(st)
+            bound.update(x for k, x in st[2] if k == "v")
+    flush()
+    return out
 
 
 def _cond(t: Compound) -> tuple:
@@ -290,6 +348,17 @@ def _number(text) -> float:
 
 
 class _Grounder:
+    """The breadth-first grounding of one token model over one world (:meth:`run`).
+
+    Values (atoms as ``str``, integers as ``int``) are coded as int64 by ``codes``;
+    ``facts[i]`` holds the code columns of the spec's i-th fact predicate.  Per round,
+    every action's body is joined over the whole frontier (``_prefix_cache`` shares the
+    joins of equal body prefixes between the actions of a round); outcomes get their
+    violation flag, absorbing flag and value once (``viol_of``, ``info``), and states and
+    actions are numbered as ``ground_mdp/5`` numbers them.  Anything outside the bulk
+    path raises :class:`NotTokenModel`.
+    """
+
     def __init__(self, engine, domain_module: str, world_module: str, spec: Compound,
                  cols: _Columns, tmpdir: str):
         self.engine = engine
@@ -317,6 +386,7 @@ class _Grounder:
             self.facts.append([self.codes.encode(cols.column()) for _ in range(arity)])
         self._order_cache: dict = {}
         self._prefix_cache: dict = {}
+        self._split_ok = False          # may a join raise _TooWide (see _rows)
         self.init_abs = init_abs if init_abs is not None else self._any(self.absorbing[1], self.init_codes)
         self.init_val = init_val if init_val is not None else self._value(self.init_codes)
         self.viol_of = np.full(self.codes.next, -1, dtype=np.int64)  # code -> violates (-1: not known)
@@ -379,7 +449,7 @@ class _Grounder:
         return os.path.join(self.tmpdir, name)
 
     # one action over a frontier of state codes
-    def _bind(self, act: _Action, frontier: np.ndarray):
+    def _bind(self, act: _Action, frontier: np.ndarray, cache: bool = True):
         pos = np.arange(len(frontier))
         cols: dict[int, np.ndarray] = {}
         kind, x = act.fluent
@@ -392,7 +462,7 @@ class _Grounder:
         prefix: tuple = (act.fluent,)
         for si, st in enumerate(act.statics):
             prefix = prefix + (st,)
-            hit = self._prefix_cache.get(prefix)
+            hit = self._prefix_cache.get(prefix) if cache else None
             if hit is not None:
                 pos, cols = hit
                 continue
@@ -402,7 +472,8 @@ class _Grounder:
                 pos, cols = self._call(act, si, st[2], pos, cols)
             if len(pos) == 0:
                 return pos, cols
-            self._prefix_cache[prefix] = (pos, cols)
+            if cache:
+                self._prefix_cache[prefix] = (pos, cols)
         return pos, cols
 
     def _fact(self, pi: int, args, pos, cols):
@@ -440,6 +511,8 @@ class _Grounder:
                 tj = sel[tj]
         else:
             sel = np.arange(n) if tix is None else tix
+            if self._split_ok and len(pos) * len(sel) > ROW_BUDGET:
+                raise _TooWide(len(pos) * len(sel))
             li = np.repeat(np.arange(len(pos)), len(sel))
             tj = np.tile(sel, len(pos))
         out = {v: c[li] for v, c in cols.items()}
@@ -470,6 +543,10 @@ class _Grounder:
         if any(len(ln) != len(free) + 1 for ln in lines):
             raise NotTokenModel("call answers out of step")
         idx = np.asarray([_unfield(ln[0]) for ln in lines], dtype=np.int64)
+        if self._split_ok and len(idx) and len(pos) > ROW_BUDGET // max(1, len(idx)):
+            rows = int(np.bincount(idx, minlength=len(first))[inv].sum())
+            if rows > ROW_BUDGET:
+                raise _TooWide(rows)
         li, rj = _join(inv.astype(np.int64), idx)
         out = {v: c[li] for v, c in cols.items()}
         for k, v in enumerate(free):
@@ -477,9 +554,19 @@ class _Grounder:
             out[v] = vals[rj]
         return pos[li], out
 
-    def _rows(self, act: _Action, frontier: np.ndarray):
-        """(pos, head arg codes, outcome codes) of the action's solutions over the frontier."""
-        pos, cols = self._bind(act, frontier)
+    def _rows(self, act: _Action, frontier: np.ndarray, cache: bool = True):
+        """(pos, head arg codes, outcome codes) of the action's solutions over the frontier.
+
+        A join that would build more than :data:`ROW_BUDGET` rows is done again on slices
+        of the frontier (without the within-round cache, which holds whole frontiers);
+        a single state's join is built whatever its size, as ``ground_mdp/5`` builds it."""
+        self._split_ok = len(frontier) > 1
+        try:
+            pos, cols = self._bind(act, frontier, cache)
+        except _TooWide as wide:
+            return self._sliced(act, frontier, wide.rows)
+        finally:
+            self._split_ok = False
         if len(pos) == 0:
             return None
         keep = self._identity(act.nvars, act.consts, act.cons, pos, cols)
@@ -496,6 +583,22 @@ class _Grounder:
             pos, u = pos[keep], u[keep]
             head = [h[keep] for h in head]
         return pos, head, u
+
+    def _sliced(self, act: _Action, frontier: np.ndarray, rows: int):
+        """:meth:`_rows` over slices of the frontier, each about :data:`ROW_BUDGET` rows
+        wide (the rows of the frontier's first too wide join are spread evenly)."""
+        k = min(len(frontier), -(-2 * rows // ROW_BUDGET))
+        step = -(-len(frontier) // k)
+        parts = []
+        for s in range(0, len(frontier), step):
+            r = self._rows(act, frontier[s:s + step], cache=False)
+            if r is not None and len(r[0]):
+                parts.append((r[0] + s, r[1], r[2]))
+        if not parts:
+            return None
+        return (np.concatenate([p[0] for p in parts]),
+                [np.concatenate([p[1][j] for p in parts]) for j in range(len(act.head))],
+                np.concatenate([p[2] for p in parts]))
 
     def _identity(self, nvars, consts, cons, pos, cols):
         """Object identity and the ``\\=`` constraints over the rows: a mask, or None if no
@@ -534,7 +637,7 @@ class _Grounder:
         if not unknown.any():
             return
         todo = np.unique(codes[unknown])
-        if "pl" not in (self.values, self.absorbing) and self.violations != "lazy":
+        if "pl" not in (self.values, self.absorbing) and isinstance(self.violations, tuple):
             viol = self._any(self.violations[1], todo)
             self.viol_of[todo] = viol
             ok = todo[viol == 0]
@@ -581,13 +684,13 @@ class _Grounder:
         p_rank = {k[2]: i for i, k in enumerate(ps)}
         width = max((a.arity for a in self.actions), default=0)
 
-        act_keys: list[np.ndarray] = []   # (name rank, argument codes...) of the numbered actions
+        act_ids = _ActionIds(len(names))  # (name rank, argument codes...) of the numbered actions
         trans = []
         rounds = 0
         while len(frontier):
             rounds += 1
-            if rounds > MAX_ROUNDS:
-                raise NotTokenModel("too many breadth-first rounds")
+            if rounds > MAX_ROUNDS and n_states < MIN_STATES_PER_ROUND * rounds:
+                raise NotTokenModel("too many breadth-first rounds for their states")
             self._prefix_cache.clear()
             parts = []
             for act in self.actions:
@@ -624,23 +727,14 @@ class _Grounder:
             args = [a[order] for a in args]
             # actions, numbered by first occurrence
             rows = np.stack([nrank] + args, axis=1)
-            n_old = sum(len(k) for k in act_keys)
-            allk = np.concatenate(act_keys + [rows])
-            dense = _dense([allk[:, j] for j in range(allk.shape[1])], compact=True)
-            ids_of = np.full(int(dense.max()) + 1, -1, dtype=np.int64)
-            ids_of[dense[:n_old]] = np.arange(n_old)
-            nd = dense[n_old:]
-            _, firsts = np.unique(nd, return_index=True)
-            firsts = np.sort(firsts[ids_of[nd[firsts]] < 0])
-            ids_of[nd[firsts]] = n_old + np.arange(len(firsts))
-            act_keys.append(rows[firsts])
+            aid = act_ids.ids(rows, codes.next)
             # states, numbered by first occurrence of the outcome
             sid = _grow(sid, codes.next, -1)
             fresh = u[sid[u] < 0]
             _, f_first = np.unique(fresh, return_index=True)
             new = fresh[np.sort(f_first)]
             sid[new] = n_states + np.arange(len(new))
-            trans.append((frontier_ids[pos], ids_of[nd], sid[u], aidx))
+            trans.append((frontier_ids[pos], aid, sid[u], aidx))
             if len(new):
                 ab = np.asarray([self.info[c][0] for c in new.tolist()], dtype=np.int64)
                 st_codes.append(new)
@@ -658,7 +752,7 @@ class _Grounder:
         act = np.concatenate([t[1] for t in trans]) if trans else _EMPTY
         dst = np.concatenate([t[2] for t in trans]) if trans else _EMPTY
         prob = probs[np.concatenate([t[3] for t in trans])] if trans else np.zeros(0)
-        keys = np.concatenate(act_keys) if act_keys else np.zeros((0, width + 1), dtype=np.int64)
+        keys = np.concatenate(act_ids.rows) if act_ids.rows else np.zeros((0, width + 1), dtype=np.int64)
         states, actions, place = self._texts(state_codes, keys, names)
         return assemble(states, actions, src, act, dst, prob, np.concatenate(st_val),
                         np.concatenate(st_abs), place=place)
@@ -722,6 +816,75 @@ class _Grounder:
         return states, actions, place
 
 
+class _ActionIds:
+    """Ids of ground actions, given as rows (name rank, argument codes, -1 for padding),
+    numbered by first occurrence over all the rounds; ``rows`` holds them in id order.
+
+    Where a row fits 63 bits (the codes packed side by side) the numbered actions are
+    kept as sorted packed keys, so a round costs a search of its own rows; else all the
+    rows so far are ranked again each round."""
+
+    def __init__(self, n_names: int):
+        self.rows: list[np.ndarray] = []
+        self.n = 0
+        self.name_bits = max(1, int(n_names).bit_length())
+        self.bits = 0                   # bits per argument code in the packed keys (0: none yet)
+        self.keys = _EMPTY              # packed keys of the numbered actions, ascending
+        self.kid = _EMPTY               # their ids
+
+    def _pack(self, rows: np.ndarray) -> np.ndarray:
+        k = rows[:, 0].copy()
+        for j in range(1, rows.shape[1]):
+            k = (k << self.bits) | (rows[:, j] + 1)
+        return k
+
+    def ids(self, rows: np.ndarray, n_codes: int) -> np.ndarray:
+        need = max(1, int(n_codes + 1).bit_length())
+        width = rows.shape[1] - 1
+        if self.name_bits + width * need > 62:
+            return self._ranked(rows)
+        if need > self.bits:            # codes outgrew the packing: pack everything again
+            self.bits = need + 2 if self.name_bits + width * (need + 2) <= 62 else need
+            if self.rows:
+                allk = self._pack(np.concatenate(self.rows))
+                order = np.argsort(allk, kind="stable")
+                self.keys, self.kid = allk[order], order.astype(np.int64)
+        k = self._pack(rows)
+        i = np.searchsorted(self.keys, k)
+        found = np.zeros(len(k), dtype=bool)
+        if len(self.keys):
+            ic = np.minimum(i, len(self.keys) - 1)
+            found = self.keys[ic] == k
+        out = np.empty(len(k), dtype=np.int64)
+        out[found] = self.kid[ic[found]] if len(self.keys) else _EMPTY
+        miss = np.flatnonzero(~found)
+        uk, first, inv = np.unique(k[miss], return_index=True, return_inverse=True)
+        rank = np.empty(len(uk), dtype=np.int64)
+        rank[np.argsort(first, kind="stable")] = np.arange(len(uk))
+        new_id = self.n + rank
+        out[miss] = new_id[inv.ravel()]
+        self.rows.append(rows[miss[np.sort(first)]])
+        self.n += len(uk)
+        at = np.searchsorted(self.keys, uk)
+        self.keys = np.insert(self.keys, at, uk)
+        self.kid = np.insert(self.kid, at, new_id)
+        return out
+
+    def _ranked(self, rows: np.ndarray) -> np.ndarray:
+        n_old = self.n
+        allk = np.concatenate(self.rows + [rows])
+        dense = _dense([allk[:, j] for j in range(allk.shape[1])], compact=True)
+        ids_of = np.full(int(dense.max()) + 1, -1, dtype=np.int64)
+        ids_of[dense[:n_old]] = np.arange(n_old)
+        nd = dense[n_old:]
+        _, firsts = np.unique(nd, return_index=True)
+        firsts = np.sort(firsts[ids_of[nd[firsts]] < 0])
+        ids_of[nd[firsts]] = n_old + np.arange(len(firsts))
+        self.rows.append(rows[firsts])
+        self.n += len(firsts)           # (codes only grow: the packed keys are not used again)
+        return ids_of[nd]
+
+
 def _plain(v: str, ops) -> bool:
     """``write_term/3`` writes the atom ``v`` as it is: ``[a-z][A-Za-z0-9_]*``, not an operator."""
     return _PLAIN.fullmatch(v) is not None and v not in ops
@@ -762,8 +925,9 @@ def ground_tokens(engine, domain_module: str, world_module: str, initial=None):
         spec = row["Spec"] if row else None
         if not isinstance(spec, Compound):
             return None
-        # the cyclic collector would walk the growing heap again and again (a tenth of the
-        # time); nothing here makes a cycle
+        # The cyclic collector would walk the growing heap of small objects (the values'
+        # lists and dicts) again and again, a tenth of the time; nothing here makes a
+        # cycle, so it is off while grounding and always restored (finally) as it was.
         enabled = gc.isenabled()
         gc.disable()
         try:
