@@ -98,7 +98,7 @@ def bench_learn_split(path: Path) -> None:
     from relnav.bridge import get_engine
     from relnav.loading import load_domain, read_world
     from relnav.mdp.solve import solve_world
-    from relnav.navigation.treepolicy import (NAVIGATION_BIAS, PolicyLearner, _bg_clauses,
+    from relnav.navigation.treepolicy import (NAVIGATION_BIAS, PolicyLearner, background_clauses,
                                               policy_text)
     from relnav.policies.learning import add_optimal_examples
     from relnav.tilde.data import ExampleStore
@@ -113,7 +113,7 @@ def bench_learn_split(path: Path) -> None:
         return out, time.perf_counter() - t, time.process_time() - c
 
     def tree(store):
-        ds = store.dataset(_bg_clauses(domain, engine), classes=domain.actions)
+        ds = store.dataset(background_clauses(domain, engine), classes=domain.actions)
         with contextlib.redirect_stderr(io.StringIO()):
             return policy_text(PolicyLearner(domain=domain).fit(ds)), ds.n
 

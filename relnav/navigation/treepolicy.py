@@ -81,7 +81,15 @@ def _domain_actions(domain: Domain, engine) -> dict[str, tuple[Compound, list]]:
     return out
 
 
-def _bg_clauses(domain: Domain, engine) -> list:
+def class_order(domain: Domain, labels) -> list[str]:
+    """The classes of a policy learned from examples labelled ``labels``: the domain's actions
+    in the domain's order, then any other label, sorted."""
+    labels = set(labels)
+    order = [a for a in domain.actions if a in labels]
+    return order + sorted(labels - set(order))
+
+
+def background_clauses(domain: Domain, engine) -> list:
     """The domain's background clauses as terms (variables Var), read with the safe reader."""
     heads = set(domain.background)
     out = []
@@ -574,9 +582,8 @@ def learn_policy(worlds: Iterable[Any] = TRAINING_WORLDS, traces: Iterable | Non
     examples = trace_examples(traces, dedupe=dedupe)
     if not examples:
         raise InputError("no examples: the traces are empty")
-    order = [a for a in domain.actions if any(e.label == a for e in examples)]
-    order += sorted({e.label for e in examples} - set(order))
-    ds = Dataset.from_examples(examples, settings, background=_bg_clauses(domain, engine),
-                               engine=engine, classes=settings.classes or order)
+    ds = Dataset.from_examples(examples, settings, background=background_clauses(domain, engine),
+                               engine=engine,
+                               classes=settings.classes or class_order(domain, {e.label for e in examples}))
     learner = PolicyLearner(domain=domain, **params).fit(ds)
     return TreePolicy.from_text(policy_text(learner), learner=learner, engine=engine)

@@ -259,7 +259,8 @@ def learn_from_sources(sources: Sequence[Any], *, bias=None, seed: int = 0,
     from relnav.bridge import get_engine
     from relnav.loading import load_domain
     from relnav.navigation.treepolicy import (NAVIGATION_BIAS, PolicyLearner, TreePolicy,
-                                              _bg_clauses, policy_text)
+                                              background_clauses, class_order,
+                                              policy_text)
     from relnav.tilde.data import ExampleStore
     from relnav.tilde.settings import Settings, read_settings
 
@@ -279,11 +280,7 @@ def learn_from_sources(sources: Sequence[Any], *, bias=None, seed: int = 0,
             gc.collect()            # the source's world, solution and traces, before the next
         if not len(store):
             raise InputError("no examples: the traces are empty")
-        # the classes: the domain's actions in its order, then any other label, sorted
-        # (as learn_policy orders them)
-        labels = set(store.classes)
-        order = [a for a in domain.actions if a in labels]
-        order += sorted(labels - set(order))
-        ds = store.dataset(_bg_clauses(domain, engine), classes=settings.classes or order)
+        ds = store.dataset(background_clauses(domain, engine),
+                           classes=settings.classes or class_order(domain, store.classes))
     learner = PolicyLearner(domain=domain, **params).fit(ds)
     return TreePolicy.from_text(policy_text(learner), learner=learner, engine=engine)
