@@ -83,7 +83,9 @@ def test_cli_strict_stops_at_the_first_defect(tmp_path, capsys):
     out = tmp_path / "w.pl"
     assert main(["import", "indoorgml", str(DATA / "broken.gml"), "--strict", "--out", str(out)]) == 2
     err = capsys.readouterr().err
-    assert "broken.gml:295: transition repaired from its geometry" in err and "T_missing_geo" in err
+    assert ("broken.gml:295: transition T_missing_geo names the missing state S_nowhere (no State has "
+            "that gml:id); its geometry runs between the states S_r3 and S_corridor1") in err
+    assert err.count("295") == 1 and "(line" not in err and "['" not in err   # one file:line, in words
     assert not out.exists()
     assert main(["import", "indoorgml", str(DATA / "broken.gml"), "--out", str(out)]) == 0
     assert out.exists()
@@ -101,21 +103,23 @@ def test_cli_strict_makes_repairs_and_drops_errors(tmp_path, capsys):
     out = tmp_path / "w.pl"
     assert main(["import", "indoorgml", str(miss), "--strict", "--out", str(out)]) == 2
     err = capsys.readouterr().err
-    assert f"{miss}:163:" in err and "transition repaired from its geometry" in err
-    assert "T_lobby_corridor0" in err and not out.exists()
+    assert f"{miss}:163: transition T_lobby_corridor0 names the missing state S_nosuch" in err
+    assert "(line" not in err and not out.exists()
     assert main(["import", "indoorgml", str(miss), "--out", str(out)]) == 0
     assert "transition repaired from its geometry" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("edit, kind", [
+@pytest.mark.parametrize("edit, kind, error", [
     (lambda t: t.replace('<core:connects xlink:href="#S_corridor0"/>', "", 1).replace(
         '<gml:posList srsDimension="3">5 2 0 5 5.5 0</gml:posList>', "<gml:posList/>", 1),
-     "transition dropped"),
+     "transition dropped", "transition T_lobby_corridor0 connects 1 state, not two, and no geometry ends "
+                           "at two states (without --strict it is dropped)"),
     (lambda t: t.replace('<core:connects xlink:href="#S_corridor0"/>',
                          '<core:connects xlink:href="#S_lobby"/>', 1).replace(
-         "5 2 0 5 5.5 0", "5 2 0 5 2 0", 1), "self-loop transition dropped"),
+         "5 2 0 5 5.5 0", "5 2 0 5 2 0", 1), "self-loop transition dropped",
+     "transition T_lobby_corridor0 joins the state S_lobby to itself (without --strict it is dropped)"),
 ])
-def test_strict_drops_are_errors(edit, kind):
+def test_strict_drops_are_errors(edit, kind, error):
     from relnav.buildings.indoorgml import parse_indoorgml
 
     text = edit((DATA / "clean.gml").read_text())
@@ -123,9 +127,36 @@ def test_strict_drops_are_errors(edit, kind):
         warnings.simplefilter("always")
         parse_indoorgml(text, source="x.gml")
     assert any(kind in str(r.message) for r in rec)
-    with pytest.raises(InputError, match=kind) as ei:
+    with pytest.raises(InputError) as ei:
         parse_indoorgml(text, source="x.gml", strict=True)
-    assert ei.value.line is not None
+    assert str(ei.value) == f"x.gml:{ei.value.line}: {error}"
+
+
+@pytest.mark.parametrize("old, new, line, warning, error", [
+    ('<navi:GeneralSpace gml:id="C_r2">', '<navi:GeneralSpace gml:id="C_r1">', 33,
+     "duplicated gml:id (first kept): 1: C_r1 (line 33)",
+     "gml:id 'C_r1' is used twice: this GeneralSpace repeats the id of the GeneralSpace at line 25 "
+     "(an id names one element)"),
+    ('<core:State gml:id="S_r2">', '<core:State gml:id="S_r1">', 113,
+     "duplicated State gml:id (first kept): 1: S_r1 (line 113)",
+     "State gml:id 'S_r1' is used twice: this State repeats the id of the State at line 107 "
+     "(an id names one element)"),
+    ('<core:State gml:id="S_r1">', '<core:State>', 107, "State without gml:id (dropped): 1: a State (line 107)",
+     "a State without a gml:id (the id names the place; without --strict the State is dropped)"),
+])
+def test_strict_id_errors_name_the_offending_element_once(old, new, line, warning, error):
+    """Duplicated and missing ids: the warning and the --strict error name the line of the
+    element at fault (the repeat, not the first use), the error once, as ``file:line:``."""
+    text = (DATA / "clean.gml").read_text()
+    assert text.splitlines()[line - 1].strip().startswith(old)
+    text = text.replace(old, new, 1)
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
+        parse_indoorgml(text, source="x.gml")
+    assert any(warning in str(r.message) for r in rec), [str(r.message) for r in rec]
+    with pytest.raises(InputError) as ei:
+        parse_indoorgml(text, source="x.gml", strict=True)
+    assert str(ei.value) == f"x.gml:{line}: {error}"
 
 
 def test_unrepairable_geometry_is_rejected():

@@ -274,3 +274,35 @@ def test_srs_dimension_on_an_enclosing_geometry():
         pieces = sorted(w.rects[p] for p in w.labels if p.startswith("S_r1"))
         assert min(r[0] for r in pieces) == 0.0 and max(r[2] for r in pieces) == 9.0
         assert max(r[3] for r in pieces) == 6.0 and len(pieces) == 3     # the U: a base and two arms
+
+
+# CityGML 2.0's RoomType (building.xsd) has any number of function and usage values, each a
+# gml:CodeType; files converted from CityGML rooms carry them all on the cell, in schema order
+# (class, function, usage).  Every value is read; the first one a label names decides.
+ROOM_FUNCTION = "http://www.sig3d.org/codelists/standard/building/2.0/Room_function.xml"
+
+
+def test_every_function_and_usage_value_of_a_cell_is_read():
+    funcs = "".join(f'<ns5:function codeSpace="{ROOM_FUNCTION}">{c}</ns5:function>' for c in ("1000", "1020"))
+    text = JAXB.read_text().replace("<ns5:class>1010</ns5:class>", f"<ns5:class>1010</ns5:class>{funcs}", 1)
+    # the second function code is the one the mapping names
+    with pytest.warns(BuildingImportWarning, match="S_R1: main .function=1020., not ro .class=1010."):
+        w = parse_indoorgml(text, {"function 1020": "main"}, source="x.gml")
+    assert w.labels["S_R1"] == "main"
+    # texts: the first usage names nothing, the second does
+    usages = "<ns5:usage>Lager</ns5:usage><ns5:usage>Lobby</ns5:usage>"
+    text = JAXB.read_text().replace("<ns5:class>1000</ns5:class>", f"<ns5:class>1000</ns5:class>{usages}", 1)
+    with pytest.warns(BuildingImportWarning, match=r"S_R3: main \(usage=Lobby\), not ro \(class=1000\)"):
+        assert parse_indoorgml(text, source="x.gml").labels["S_R3"] == "main"
+
+
+def test_values_naming_different_labels_are_reported_and_the_first_decides():
+    usages = "<ns5:usage>Office</ns5:usage><ns5:usage>Corridor</ns5:usage>"
+    text = JAXB.read_text().replace("<ns5:class>1000</ns5:class>", f"<ns5:class>1000</ns5:class>{usages}", 1)
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = parse_indoorgml(text, source="x.gml")
+    assert w.labels["S_R3"] == "ro"
+    msgs = "\n".join(str(r.message) for r in rec)
+    assert ("class/function/usage values naming different labels (the first by priority is used: usage, "
+            "function, class; texts before codes): 1: S_R3: ro (usage=Office, class=1000), "
+            "not hPass (usage=Corridor) (line ") in msgs

@@ -26,7 +26,7 @@ class WarningCollector:
     """Collects problems by kind and emits one warning per kind.
 
     :meth:`defect` is for what an importer repairs or drops: with ``strict=True`` it raises
-    an :class:`~relnav.errors.InputError` (``file:line: kind: detail``) instead of collecting.
+    an :class:`~relnav.errors.InputError` (``file:line: message``) instead of collecting.
     """
 
     def __init__(self, source: str | None, category: type[Warning] = BuildingImportWarning,
@@ -39,10 +39,13 @@ class WarningCollector:
     def add(self, kind: str, detail: str) -> None:
         self.items.setdefault(kind, []).append(detail)
 
-    def defect(self, kind: str, detail: str, line: int | None = None) -> None:
-        """A repair or drop: an error when strict, else a warning of ``kind``."""
+    def defect(self, kind: str, detail: str, line: int | None = None, error: str | None = None) -> None:
+        """A repair or drop: an error when strict, else a warning of ``kind``.
+
+        The error is ``error`` (a sentence saying what is wrong with the input, without the
+        line: ``file:line:`` is put first once), else ``kind: detail``."""
         if self.strict:
-            raise InputError(f"{kind}: {detail}", path=self.source, line=line)
+            raise InputError(error or f"{kind}: {detail}", path=self.source, line=line)
         self.add(kind, detail)
 
     def emit(self, stacklevel: int = 3) -> None:

@@ -36,7 +36,10 @@ are not needed and skipped):
 
 Labels.  The evidence of a state, in order: its own ``usage``, ``function``,
 ``class``; its cell's; the cell's ``gml:name``, ``gml:description``; the
-state's.  Texts are normalised (:func:`norm_text`: camelCase split, lower
+state's.  Every occurrence of each is read, in file order (CityGML gives a room
+any number of ``function`` and ``usage`` values, and converted files carry them
+all): the first value, in this order, that names a label decides, and a state
+whose values name different labels is reported.  Texts are normalised (:func:`norm_text`: camelCase split, lower
 case, ``_``/``-`` as blanks, so ``VerticalPassage``, ``vertical_passage`` and
 ``verticalpassage`` all match ``vertical passage``) and looked up in the label
 mapping by :class:`LabelMatcher`: an exact match (also without blanks, also
@@ -80,7 +83,8 @@ nothing is changed silently):
   ``goal_label`` are reported (and kept); duplicated ``gml:id`` keep the first.
 
 ``strict=True`` makes every repair and every drop an
-:class:`~relnav.errors.InputError` naming the file and line: a transition
+:class:`~relnav.errors.InputError` naming the file and the line of the element
+at fault once (``file:line: message``, the message a sentence): a transition
 repaired from its geometry or dropped, a self-loop, a door state joining fewer
 than two places, a duplicated or missing ``gml:id`` (and implies
 ``on_mismatch="error"``).  Merged duplicates, one-way transitions used both
@@ -375,19 +379,22 @@ def _footprint(geom: ET.Element, source, line) -> list[list[tuple[float, float]]
     return rings
 
 
-def _line_index(data: bytes, source) -> dict[str, int]:
-    """gml:id -> line number, and refuse DTDs/entities (expat pre-pass)."""
+def _line_index(data: bytes, source) -> tuple[dict[str, int], list[int]]:
+    """gml:id -> the line of its first element, and the line of every element's start tag in
+    document order (the order of ``ElementTree.iter``); refuses DTDs/entities (expat pre-pass)."""
     lines: dict[str, int] = {}
+    order: list[int] = []
     p = xml.parsers.expat.ParserCreate(namespace_separator=" ")
 
     def start(name, attrs):
+        order.append(p.CurrentLineNumber)
         for k, v in attrs.items():
             if k.split(" ")[-1] == "id" and v not in lines:
                 lines[v] = p.CurrentLineNumber
 
     p.StartElementHandler = start
     xmlsafe.parse(p, data, source=source, what="IndoorGML")
-    return lines
+    return lines, order
 
 
 class LabelMapping(dict):
@@ -514,13 +521,14 @@ def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_ga
         raise InputError(f"tolerance must be >= 0, got {tolerance!r}")
     mapping = label_mapping(labels)
     raw = data.encode("utf-8") if isinstance(data, str) else data
-    lines = _line_index(raw, source)
+    lines, order = _line_index(raw, source)
     root = ET.fromstring(raw)
+    at = dict(zip(root.iter(), order))          # element -> the line of its start tag
     warn = WarningCollector(source, strict=strict)
     if strict:
         on_mismatch = "error"
     graph_roots = _pick_layers(root, layer, source, warn, level_gap)
-    cells, states, transitions = _collect(root, graph_roots, lines, source, warn)
+    cells, states, transitions = _collect(root, graph_roots, lines, at, source, warn)
     if not states:
         if _local(root.tag) == "CityModel":
             rooms = sum(1 for el in root.iter() if _local(el.tag) == "Room")
@@ -543,15 +551,14 @@ def _root_name(root: ET.Element) -> str | None:
     return None
 
 
-def _keep_text(attrs: dict[str, str], name: str, el) -> None:
-    """Keep the first ``name`` text of a cell or state, and the ``codeSpace`` of a code
-    (``gml:CodeType``) as ``attrs["<name> codeSpace"]``."""
-    if name in attrs:
-        return
-    attrs[name] = el.text.strip()
+def _keep_text(attrs: dict[str, list], name: str, el) -> None:
+    """Add a ``name`` text of a cell or state to ``attrs[name]`` as ``(text, codeSpace)``
+    (the ``codeSpace`` of a ``gml:CodeType``, None when absent or not a code attribute).
+    Every occurrence is kept, in document order: CityGML gives a room any number of
+    ``function`` and ``usage`` values (and GML any number of ``gml:name``)."""
     space = _attr(el, "codeSpace")
-    if name in _CODE_ATTRS and space and space.strip():
-        attrs[f"{name} codeSpace"] = space.strip()
+    space = space.strip() if name in _CODE_ATTRS and space and space.strip() else None
+    attrs.setdefault(name, []).append((el.text.strip(), space))
 
 
 def _cell_dual(el) -> str | None:
@@ -630,7 +637,9 @@ def _pick_layers(root, layer, source, warn, level_gap):
     return [el for _, el in chosen]
 
 
-def _collect(root, graph_roots, lines, source, warn):
+def _collect(root, graph_roots, lines, at, source, warn):
+    """Cells, states and transitions of the chosen layers; ``at`` maps each element to the
+    line of its start tag."""
     cells: dict[str, _Cell] = {}
     states: dict[str, _State] = {}
     transitions: list[_Transition] = []
@@ -640,17 +649,18 @@ def _collect(root, graph_roots, lines, source, warn):
         t = _kind(el)
         if t in ("State", "Transition") and id(el) not in in_graph:
             continue
+        line = at.get(el)
         if t == "InterLayerConnection":
             lid = _attr(el, "id")
             refs = [h for ch in el if _local(ch.tag) in ("interConnects", "connectedNodes")
                     for h in [_href(ch)] if h]
-            links.append(_Transition(lid, refs, [], lines.get(lid) if lid else None))
+            links.append(_Transition(lid, refs, [], line))
             continue
         if t in _CELL_KINDS:
             cid = _attr(el, "id")
             if cid is None:
                 continue
-            texts: dict[str, str] = {}
+            texts: dict[str, list] = {}
             bbox = None
             dual = None
             plan: list = []
@@ -661,24 +671,28 @@ def _collect(root, graph_roots, lines, source, warn):
                 elif ct == "duality" and dual is None:
                     dual = _href(ch)
                 elif ct == "cellSpaceGeometry":
-                    pts = _coords(ch, source, lines.get(cid))
+                    pts = _coords(ch, source, line)
                     if pts:
                         xs, ys = [q[0] for q in pts], [q[1] for q in pts]
                         bbox = (min(xs), min(ys), max(xs), max(ys))
-                        plan = _footprint(ch, source, lines.get(cid))
+                        plan = _footprint(ch, source, line)
             if cid in cells:
-                warn.defect("duplicated gml:id (first kept)", f"{cid} (line {lines.get(cid)})",
-                            lines.get(cid))
+                first = cells[cid]
+                warn.defect("duplicated gml:id (first kept)", f"{cid} (line {line})", line,
+                            error=f"gml:id {cid!r} is used twice: this {t} repeats the id of the "
+                                  f"{first.kind} at line {first.line} (an id names one element)")
                 continue
-            cells[cid] = _Cell(cid, t, texts, lines.get(cid), bbox, dual, plan)
+            cells[cid] = _Cell(cid, t, texts, line, bbox, dual, plan)
         elif t == "State":
             sid = _attr(el, "id")
             if sid is None:
-                warn.defect("State without gml:id (dropped)", "a State")
+                warn.defect("State without gml:id (dropped)", f"a State (line {line})", line,
+                            error="a State without a gml:id (the id names the place; without --strict "
+                                  "the State is dropped)")
                 continue
             dual = None
             pos = None
-            attrs: dict[str, str] = {}
+            attrs: dict[str, list] = {}
             for ch in el:
                 ct = _local(ch.tag)
                 if ct == "duality":
@@ -687,13 +701,15 @@ def _collect(root, graph_roots, lines, source, warn):
                 elif ct in _TEXT_ATTRS and ch.text and ch.text.strip():
                     _keep_text(attrs, ct, ch)
                 elif ct == "geometry":
-                    pts = _coords(ch, source, lines.get(sid))
+                    pts = _coords(ch, source, line)
                     if pts:
                         pos = pts[0]
             if sid in states:
-                warn.defect("duplicated State gml:id (first kept)", f"{sid}", lines.get(sid))
+                warn.defect("duplicated State gml:id (first kept)", f"{sid} (line {line})", line,
+                            error=f"State gml:id {sid!r} is used twice: this State repeats the id of the "
+                                  f"State at line {states[sid].line} (an id names one element)")
                 continue
-            states[sid] = _State(sid, dual, attrs, pos, lines.get(sid))
+            states[sid] = _State(sid, dual, attrs, pos, line)
         elif t == "Transition":
             tid = _attr(el, "id")
             refs: list[str] = []
@@ -705,8 +721,8 @@ def _collect(root, graph_roots, lines, source, warn):
                     if h:
                         refs.append(h)
                 elif ct == "geometry":
-                    coords = _coords(ch, source, lines.get(tid) if tid else None)
-            transitions.append(_Transition(tid, refs, coords, lines.get(tid) if tid else None))
+                    coords = _coords(ch, source, line)
+            transitions.append(_Transition(tid, refs, coords, line))
     # a state without a duality of its own is the dual of the cell whose duality names it
     by_state = {}
     for c in cells.values():
@@ -723,21 +739,38 @@ def _collect(root, graph_roots, lines, source, warn):
 def _state_evidence(s: _State, cell: _Cell | None) -> tuple[list[str], list[tuple]]:
     """The texts (in order of priority) and (attribute, code, codeSpace) triples that label ``s``:
     the state's own usage/function/class, then its cell's, then the cell's name and
-    description, then the state's."""
+    description, then the state's; every value of an attribute that occurs several times,
+    in document order."""
     texts: list[str] = []
-    codes: list[tuple[str, str]] = []
+    codes: list[tuple[str, str, str | None]] = []
     for attrs in (s.attrs, cell.attrs if cell else {}):
         for k in _CODE_ATTRS:
-            v = attrs.get(k)
-            if v is None:
-                continue
-            if _is_code(v):
-                codes.append((k, v.strip(), attrs.get(f"{k} codeSpace")))
-            else:
-                texts.append(v)
+            for v, space in attrs.get(k, ()):
+                if _is_code(v):
+                    codes.append((k, v.strip(), space))
+                else:
+                    texts.append(v)
     for attrs in (cell.attrs if cell else {}, s.attrs):
-        texts += [attrs[k] for k in ("name", "description") if k in attrs]
+        texts += [v for k in ("name", "description") for v, _ in attrs.get(k, ())]
     return texts, codes
+
+
+def _value_labels(s: _State, cell: _Cell | None, matcher) -> dict[str, list[str]]:
+    """label -> the usage/function/class values of ``s`` (and its cell) that name it, each
+    value looked up on its own (to report states whose values disagree)."""
+    kind = cell.kind if cell else None
+    out: dict[str, list[str]] = {}
+    for attrs in (s.attrs, cell.attrs if cell else {}):
+        for k in _CODE_ATTRS:
+            for v, space in attrs.get(k, ()):
+                if _is_code(v):
+                    hit = matcher.code_label([(k, v.strip(), space)], kind)
+                    lab = hit[0] if hit else None
+                else:
+                    lab = matcher.match([v], kind, [], use_kind=False)
+                if lab is not None:
+                    out.setdefault(lab, []).append(f"{k}={v}")
+    return out
 
 
 def _labels(states, cells, matcher, warn) -> dict[str, str]:
@@ -762,6 +795,13 @@ def _labels(states, cells, matcher, warn) -> dict[str, str]:
                     warn.add("states labelled by a CityGML Room class code (built-in table, not checked "
                              "against SIG3D's code list; labels= overrides it)",
                              f"{s.id} {hit[1].rsplit(' ', 2)[1]}={hit[1].rsplit(' ', 1)[1]} -> {lab}")
+        if lab is not None:
+            named = _value_labels(s, cell, matcher)
+            if len(named) > 1:
+                others = "; ".join(f"not {o} ({', '.join(vs)})" for o, vs in named.items() if o != lab)
+                warn.add("class/function/usage values naming different labels (the first by priority "
+                         "is used: usage, function, class; texts before codes)",
+                         f"{s.id}: {lab} ({', '.join(named.get(lab, ()))}), {others} (line {s.line})")
         if lab is None:
             lab = matcher.match([], kind)
         if lab is None:
@@ -769,6 +809,17 @@ def _labels(states, cells, matcher, warn) -> dict[str, str]:
             lab = "ro"
         out[s.id] = lab
     return out
+
+
+def _pt(p) -> str:
+    """A point as ``(5, 2.5, 0)``."""
+    return "(" + ", ".join(f"{c:g}" for c in p) + ")"
+
+
+def _and(items) -> str:
+    """``a``, ``a and b``, ``a, b and c``."""
+    items = [str(i) for i in items]
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
 def _code_text(code: tuple) -> str:
@@ -797,6 +848,9 @@ def _edges(states, transitions, tol, on_mismatch, source, warn) -> list[tuple[st
     def tname(tr):
         return f"{tr.id or 'Transition'} (line {tr.line})" if tr.line else (tr.id or "a Transition")
 
+    def ename(tr):
+        return f"transition {tr.id}" if tr.id else "a Transition without gml:id"
+
     def by_geometry(tr):
         if len(tr.coords) < 2 or not positioned:
             return None
@@ -813,13 +867,21 @@ def _edges(states, transitions, tol, on_mismatch, source, warn) -> list[tuple[st
             fixed = by_geometry(tr)
             missing = [r for r in refs if r not in states]
             what = f"references missing state(s) {missing}" if missing else f"connects {len(refs)} states"
+            if missing:
+                said = (f"names the missing state{'s' if len(missing) > 1 else ''} "
+                        f"{_and(missing)} (no State has that gml:id)")
+            else:
+                said = f"connects {len(refs)} state{'' if len(refs) == 1 else 's'}, not two"
             if fixed:
                 warn.defect("transition repaired from its geometry",
-                            f"{tname(tr)} {what} -> {fixed[0]}-{fixed[1]}", tr.line)
+                            f"{tname(tr)} {what} -> {fixed[0]}-{fixed[1]}", tr.line,
+                            error=f"{ename(tr)} {said}; its geometry runs between the states {fixed[0]} "
+                                  f"and {fixed[1]} (without --strict it is repaired to join them)")
                 directed.append(fixed)
             else:
                 warn.defect("transition dropped (bad references, no usable geometry)", f"{tname(tr)} {what}",
-                            tr.line)
+                            tr.line, error=f"{ename(tr)} {said}, and no geometry ends at two states "
+                                           f"(without --strict it is dropped)")
             continue
         a, b = refs
         if len(tr.coords) >= 2:
@@ -829,19 +891,22 @@ def _edges(states, transitions, tol, on_mismatch, source, warn) -> list[tuple[st
             def ok(p, e):
                 return p is None or _dist(p, e) <= tol
             if not ((ok(pa, e0) and ok(pb, e1)) or (ok(pa, e1) and ok(pb, e0))):
+                runs = (f"{ename(tr)} connects {a} and {b}, but its geometry runs from {_pt(e0)} to "
+                        f"{_pt(e1)}, more than the tolerance ({tol:g}) from their positions")
                 if on_mismatch == "error":
-                    raise InputError(f"transition {tr.id or ''} connects {a} and {b} but its geometry runs "
-                                     f"from {e0} to {e1}", path=source, line=tr.line)
+                    raise InputError(runs, path=source, line=tr.line)
                 fixed = by_geometry(tr)
                 if fixed is None:
-                    raise InputError(f"transition {tr.id or ''} connects {a} and {b} but its geometry runs "
-                                     f"from {e0} to {e1}, and no states lie within {tol} of its end points "
+                    raise InputError(f"{runs}, and no states lie within {tol:g} of its end points "
                                      f"(cannot repair)", path=source, line=tr.line)
                 warn.defect("transition geometry disagrees with its states (repaired by geometry)",
-                            f"{tname(tr)} {a}-{b} -> {fixed[0]}-{fixed[1]}", tr.line)
+                            f"{tname(tr)} {a}-{b} -> {fixed[0]}-{fixed[1]}", tr.line,
+                            error=f"{ename(tr)} connects {a} and {b}, but its geometry runs between "
+                                  f"{fixed[0]} and {fixed[1]} (without --strict it is repaired to join those)")
                 a, b = fixed
         if a == b:
-            warn.defect("self-loop transition dropped", tname(tr), tr.line)
+            warn.defect("self-loop transition dropped", tname(tr), tr.line,
+                        error=f"{ename(tr)} joins the state {a} to itself (without --strict it is dropped)")
             continue
         directed.append((a, b))
     # duplicates, directions
@@ -871,8 +936,11 @@ def _assemble(states, cells, place_label, pairs, goal_label, level_gap, name, so
     for sid in [s for s, lab in place_label.items() if lab == "door" and s in g]:
         nb = list(g.neighbors(sid))
         if len(nb) < 2:
+            joins = f"joins only {nb[0]}" if nb else "joins no place"
             warn.defect("door state joining fewer than two places dropped", f"{sid} -> {nb}",
-                        states[sid].line)
+                        states[sid].line,
+                        error=f"door state {sid} {joins}, and a door joins two places (without --strict "
+                              f"it is dropped)")
         g.remove_node(sid)
         for i in range(len(nb)):
             for j in range(i + 1, len(nb)):
