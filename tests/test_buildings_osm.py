@@ -238,8 +238,12 @@ def test_doors_between_three_outlines_and_one_sided_doors():
     assert "door touches one outline only: 1: node" in msgs and f"({r3}, level 0)" in msgs
     assert set(w.edges) == {tuple(sorted((corr, r2)))}
     assert w.labels[r1] == "main"                        # entrance=yes on R1's outside wall
-    with pytest.raises(InputError, match=f"door touches three or more outlines.*: node {t_node}"):
+    with pytest.raises(InputError) as ei:
         _quiet(import_osm, f, strict=True)
+    msg = str(ei.value)
+    assert msg.startswith(f"{f}:{ei.value.line}: door node {t_node} touches 3 outlines on level 0 (")
+    assert msg.endswith(") at the same distance, and a door joins two (without --strict it is dropped)")
+    assert f"id='{t_node}'" in f.read_text().splitlines()[ei.value.line - 1]
 
 
 def _osm(body: str) -> str:
@@ -487,7 +491,9 @@ def test_import_osm_then_navigate_and_compare(tmp_path, capsys):
     assert "door touches one outline only: 3:" in err and f"node {toilets_door} (" in err
     assert read_world(str(out)).goals() == [kitchen]
     assert main(["import", "osm", str(SIT), "--strict", "--out", str(tmp_path / "s.pl")]) == 2
-    assert "door touches one outline only: node" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert re.search(r"sit_office.osm:\d+: door node \d+ opens from w\d+ into no other outline on level -?\d: "
+                     r"a door joins two places", err) and "(line" not in err, err
     assert not (tmp_path / "s.pl").exists()
     assert main(["import", "osm", str(DATA / "broken_missing_node.osm"), "--out", str(tmp_path / "b.pl")]) == 2
     assert "missing node: 6100009999" in capsys.readouterr().err

@@ -235,8 +235,9 @@ def add_parsers(sub) -> None:
     q.add_argument("--no-align", action="store_true",
                    help="keep north up (default: rotate so the building's walls run along x and y)")
     q.add_argument("--strict", action="store_true",
-                   help="door reports (a door touching no, one, or three and more outlines) are "
-                        "errors, not warnings")
+                   help="repairs and drops are errors, not warnings: door reports (a door touching "
+                        "no, one, or three and more outlines), duplicated element ids, elevator nodes "
+                        "outside the outlines, unreadable level values")
     q.add_argument("--name", help="world name (default: the building's name tag, else the file name)")
     q.add_argument("--start", help="default start place of the world")
     q.set_defaults(func=cmd_import_osm)

@@ -39,7 +39,8 @@ vertical passage), ``stairs=yes``, ``highway=elevator|steps``,
 nothing is a room, with a warning.
 
 **Levels** (``floor/2``): ``level=*`` (``0``, ``-1``, ``0;1``, ranges ``-1-2``
-or ``1 to 3``), plus ``repeat_on=*``, plus IndoorOSM's
+or ``1 to 3``; spellings the wiki does not document, ``0,1`` or ``G``, are ignored and
+reported with what was expected), plus ``repeat_on=*``, plus IndoorOSM's
 ``buildingpart:verticalpassage:floorrange`` (``-1 to 2``, ``-1;2``: a range)
 and membership in an IndoorOSM ``type=level`` relation with ``level=N`` (or
 a building relation's ``level_N`` role).  A vertical passage is on every
@@ -67,8 +68,13 @@ within ``tolerance`` metres of the door are its sides (a door node often lies
 on the room's outline only; the corridor's wall passes by).  Two sides: a
 door ``con/2`` between them.  One side: reported with the node id (an
 entrance needs only one).  Three or more: reported; the two nearest are
-joined when the third is farther, else the door is dropped.  ``strict=True``
-turns these reports into errors.
+joined when the third is farther, else the door is dropped.
+
+``strict=True`` turns every repair and drop into an
+:class:`~relnav.errors.InputError` (``file:line: message``, the line of the element; OSM
+JSON has none, and the message names the element): these door reports, an element id
+that appears twice (else the first is kept), an elevator node outside every outline or
+outside the outlines of one of its levels, an unreadable level value.
 
 **Open spaces.**  Corridors, areas and halls that share at least
 ``open_wall`` metres of boundary, or where one's centroid lies inside the
@@ -169,7 +175,9 @@ class OsmData:
     relations: dict[int, tuple[list[tuple[str, int, str]], dict[str, str], int | None]] = \
         field(default_factory=dict)
     source: str | None = None
-    duplicates: list[str] = field(default_factory=list)
+    #: ``(kind, id, line, line of the first)`` of each element whose type and id an earlier
+    #: element has (the first is kept); the lines are None in OSM JSON
+    duplicates: list[tuple[str, int, int | None, int | None]] = field(default_factory=list)
     remarks: list[str] = field(default_factory=list)
 
 
@@ -272,7 +280,7 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
         oid, line = cur["id"], cur["line"]
         table = {"node": out.nodes, "way": out.ways, "relation": out.relations}[name]
         if oid in table:
-            out.duplicates.append(f"{name} {oid} (line {line})")
+            out.duplicates.append((name, oid, line, table[oid][-1]))
             return
         if name == "node":
             table[oid] = (cur["lat"], cur["lon"], cur["tags"], line)
@@ -385,7 +393,7 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
             continue
         table = {"node": out.nodes, "way": out.ways, "relation": out.relations}[kind]
         if oid in table:
-            out.duplicates.append(what)
+            out.duplicates.append((kind, oid, None, None))
             continue
         tags = tags_of(e, what)
         if kind == "node":
@@ -487,20 +495,50 @@ def read_osm(path: str | Path) -> OsmData:
 
 # -- levels ------------------------------------------------------------------------------------
 
-_NUM = r"-?\d+(?:\.\d+)?"
+_NUM = r"-?[0-9]+(?:\.[0-9]+)?"
 _RANGE = re.compile(rf"^\s*({_NUM})\s*(?:-|to|\.\.)\s*({_NUM})\s*$")
 _SINGLE = re.compile(rf"^\s*({_NUM})\s*$")
+
+
+#: What a level value may be (the OSM wiki's ``level=*``), for the messages.
+_LEVEL_FORMS = "a level is a number (0, -1, 0.5), several are separated by ';' (0;1), a range is -1-2"
+
+
+def _level_hint(part: str) -> str:
+    """Why ``part`` of a level value is unreadable, and what was expected."""
+    p = part.strip()
+    items = [x.strip() for x in p.split(",")]
+    if len(items) > 1 and all(_SINGLE.match(x) or _RANGE.match(x) for x in items):
+        decimal = (f" (a decimal level is written {items[0]}.{items[1]})"
+                   if len(items) == 2 and all(re.fullmatch("-?[0-9]+", x) for x in items[:1])
+                   and re.fullmatch("[0-9]+", items[1]) else "")
+        return f"{p!r} uses ',', which a level value does not: a list is written {';'.join(items)}{decimal}"
+    if re.search(r"[^\W\d_]", p) and not _is_float(p):
+        return (f"{p!r} is not a number: {_LEVEL_FORMS}; a level's name (such as G or UG) "
+                f"belongs in level:ref")
+    return f"{p!r}: {_LEVEL_FORMS}"
+
+
+def _is_float(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 def parse_levels(value: str, *, as_range: bool = False) -> tuple[set[int], bool]:
     """The levels of a ``level``/``repeat_on`` value and whether one was fractional.
 
-    ``"0"``, ``"-1"``, ``"0;1"``, ``"-1-2"`` (-1 to 2), ``"-2--1"``, ``"1 to 3"``;
-    with ``as_range`` (``floorrange``) ``"-1;2"`` is a range too.  Raises ``ValueError``.
+    The OSM wiki's forms: ``"0"``, ``"-1"``, ``"0.5"`` (a mezzanine: rounded down, and
+    reported), lists ``"0;1"``, ranges ``"-1-2"`` (-1 to 2), ``"-2--1"``; also IndoorOSM's
+    ``"1 to 3"``; with ``as_range`` (``floorrange``) ``"-1;2"`` is a range too.  Raises
+    ``ValueError`` saying what was expected (``"0,1"``: the list is written ``0;1``; ``"G"``:
+    a level is a number, its name belongs in ``level:ref``).
     """
     parts = [x for x in str(value).split(";") if x.strip()]
     if not parts:
-        raise ValueError("empty")
+        raise ValueError(f"empty: {_LEVEL_FORMS}")
     if as_range and len(parts) == 2 and all(_SINGLE.match(x) for x in parts):
         parts = [f"{parts[0].strip()} to {parts[1].strip()}"]
     out: set[int] = set()
@@ -516,7 +554,7 @@ def parse_levels(value: str, *, as_range: bool = False) -> tuple[set[int], bool]
             continue
         m = _RANGE.match(part)
         if not m:
-            raise ValueError(part)
+            raise ValueError(_level_hint(part))
         a, b = float(m.group(1)), float(m.group(2))
         if not (math.isfinite(a) and math.isfinite(b)):
             raise ValueError(f"{part.strip()[:20]}... is too large for a level")
@@ -776,9 +814,12 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
     if not (isinstance(open_wall, (int, float)) and math.isfinite(open_wall) and open_wall > 0):
         raise InputError(f"open_wall must be a finite number > 0, got {open_wall!r}")
     src = osm.source
-    warn = WarningCollector(src)
-    for d in osm.duplicates:
-        warn.add("duplicated id (first kept)", d)
+    warn = WarningCollector(src, strict=strict)
+    for kind, oid, line, first in osm.duplicates:
+        where = "in the elements list" if line is None else f"(the first at line {first})"
+        warn.defect("duplicated id (first kept)", _where(f"{kind} {oid}", line), line,
+                    error=f"{kind} {oid} appears twice {where}: an OSM id names one {kind} (without "
+                          f"--strict the first is kept)")
     for r in osm.remarks:
         warn.add("Overpass remark", r)
     matcher = LabelMatcher(label_mapping({**OSM_LABELS, **(labels or {})}))
@@ -790,7 +831,7 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
     proj = _project(osm, outlines, align)
     _parts(outlines, min(max(SNAP_MIN, tolerance), SNAP_MAX), warn)
     elevators, absorbed = _elevator_nodes(osm, outlines, proj, tolerance, matcher, warn)
-    doors = _doors(osm, outlines, proj, tolerance, strict, warn, skip=set(elevators) - absorbed)
+    doors = _doors(osm, outlines, proj, tolerance, warn, skip=set(elevators) - absorbed)
     g = nx.Graph()
     for o in outlines:
         g.add_nodes_from(o.names)
@@ -916,7 +957,10 @@ def _label(o: _Outline, matcher: LabelMatcher, warn) -> bool:
     return True
 
 
-def _tag_levels(tags, what, warn) -> set[int] | None:
+def _tag_levels(tags, what, warn, line: int | None = None) -> set[int] | None:
+    """The levels of an element's ``level``, ``repeat_on`` and ``floorrange`` tags (None
+    when it has none); an unreadable value is ignored and reported (``strict``: an error
+    at ``line``, the element's)."""
     out: set[int] | None = None
     for key, as_range in (("level", False), ("repeat_on", False),
                           ("buildingpart:verticalpassage:floorrange", True)):
@@ -925,8 +969,9 @@ def _tag_levels(tags, what, warn) -> set[int] | None:
             continue
         try:
             lv, frac = parse_levels(v, as_range=as_range)
-        except ValueError:
-            warn.add("unreadable level (ignored)", f"{what} {key}={v!r}")
+        except ValueError as exc:
+            warn.defect("unreadable level (ignored)", f"{what} {key}={v!r}: {exc}", line,
+                        error=f"{what}: {key}={v!r} is not a level value: {exc}")
             continue
         if frac:
             warn.add("fractional level (rounded down)", f"{what} {key}={v!r}")
@@ -944,10 +989,10 @@ def _levels(osm: OsmData, outlines: list[_Outline], warn) -> None:
                 m = re.fullmatch(r"level_?(-?\d+)", role or "")
                 if kind == "r" and m:
                     role_level[ref] = int(m.group(1))
-    for rid, (members, tags, _line) in osm.relations.items():
+    for rid, (members, tags, line) in osm.relations.items():
         if tags.get("type") != "level":
             continue
-        lv = _tag_levels(tags, f"relation {rid}", warn)
+        lv = _tag_levels(tags, f"relation {rid}", warn, line)
         if lv is None and rid in role_level:
             lv = {role_level[rid]}
         if not lv:
@@ -957,7 +1002,7 @@ def _levels(osm: OsmData, outlines: list[_Outline], warn) -> None:
                 inherited[(kind, ref)] |= lv
     missing = []
     for o in outlines:
-        lv = _tag_levels(o.tags, o.what, warn)
+        lv = _tag_levels(o.tags, o.what, warn, o.line)
         if lv is None:
             lv = inherited.get((o.kind[0], o.oid)) or None
         o.levels = lv
@@ -1021,7 +1066,7 @@ def _project(osm: OsmData, outlines: list[_Outline], align: bool) -> _Projection
     return proj
 
 
-def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
+def _doors(osm, outlines, proj, tol, warn, skip=frozenset()) -> dict:
     vertex_of: dict[int, list[int]] = defaultdict(list)
     for i, o in enumerate(outlines):
         for ring in o.rings + o.inner:
@@ -1035,10 +1080,13 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
     entrances: set[str] = set()
     emergency: set[str] = set()
 
-    def report(kind, detail):
-        if strict:
-            raise InputError(f"{kind}: {detail}", path=osm.source, line=line)
-        warn.add(kind, detail)
+    def report(kind, detail, error):
+        warn.defect(kind, detail, line, error=error)
+
+    leveled = any(o.levels is not None for o in outlines)
+
+    def on(lv):
+        return f" on level {lv}" if leveled else ""
 
     for nid, (lat, lon, tags, line) in sorted(osm.nodes.items()):
         if nid in skip:
@@ -1048,7 +1096,7 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
         if not (is_entrance or "door" in tags or tags.get("indoor") == "door"):
             continue
         pt = proj(lat, lon)
-        own = _tag_levels(tags, f"node {nid}", warn)
+        own = _tag_levels(tags, f"node {nid}", warn, line)
         tagged = own is not None
         if own is None:
             own = set()
@@ -1069,8 +1117,12 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
         levels = sorted(own) if own else sorted({lv for _, i in near for lv in (outlines[i].levels or {0})})
         touched: set[str] = set()
         if not near:
+            at = f" on level{'s' if len(levels) > 1 else ''} {_and(levels)}" if levels and leveled else ""
             report("entrance touches no indoor outline" if is_entrance else "door touches no indoor outline",
-                   _where(f"node {nid}", line))
+                   _where(f"node {nid}", line),
+                   f"{'entrance' if is_entrance else 'door'} node {nid} touches no indoor outline{at}: no "
+                   f"outline's boundary passes within the tolerance ({tol:g} m) of it (without --strict "
+                   f"it is left out)")
             continue
         lonely: dict[int, list[int]] = {}     # outline -> the levels where only it touches the door
         joins = False
@@ -1090,10 +1142,15 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
                 if side[2][0] - side[1][0] > 1e-6:
                     join(side[0][1], side[1][1])
                     report("door touches three or more outlines (joined the two nearest)",
-                           f"node {nid} ({', '.join(names)}; joined {names[0]}, {names[1]})")
+                           f"node {nid} ({', '.join(names)}; joined {names[0]}, {names[1]})",
+                           f"door node {nid} touches {len(names)} outlines{on(lv)} ({_and(names)}), "
+                           f"and a door joins two (without --strict the two nearest, {names[0]} and "
+                           f"{names[1]}, are joined)")
                 else:
                     report("door touches three or more outlines (dropped: cannot tell which two)",
-                           f"node {nid} ({', '.join(names)})")
+                           f"node {nid} ({', '.join(names)})",
+                           f"door node {nid} touches {len(names)} outlines{on(lv)} ({_and(names)}) "
+                           f"at the same distance, and a door joins two (without --strict it is dropped)")
         for i, lvs in lonely.items():
             o = outlines[i]
             if not tagged and len(o.levels or {0}) > 1:
@@ -1103,14 +1160,28 @@ def _doors(osm, outlines, proj, tol, strict, warn, skip=frozenset()) -> dict:
                 if not joins:
                     report("door touches one outline only",
                            f"node {nid} ({o.place}, level{'s' if len(lvs) > 1 else ''} "
-                           f"{', '.join(map(str, lvs))})")
+                           f"{', '.join(map(str, lvs))})", _one_side(nid, o.place, lvs, tol, leveled))
             else:
                 for lv in lvs:
-                    report("door touches one outline only", f"node {nid} ({o.place}, level {lv})")
+                    report("door touches one outline only", f"node {nid} ({o.place}, level {lv})",
+                           _one_side(nid, o.place, [lv], tol, leveled))
         if is_entrance:
             (emergency if entrance == "emergency" else entrances).update(touched)
     return {"edges": [(i, j, pt) for (i, j), pt in sorted(edges.items())], "entrances": entrances,
             "emergency": emergency}
+
+
+def _one_side(nid, place, levels, tol, leveled=True) -> str:
+    on = f" on level{'s' if len(levels) > 1 else ''} {_and(levels)}" if leveled else ""
+    return (f"door node {nid} opens from {place} into no other outline{on}: a door joins two places, and no other outline's boundary passes within the "
+            f"tolerance ({tol:g} m) of it (an entrance=* node needs one side only; without --strict the "
+            f"door is left out there)")
+
+
+def _and(items) -> str:
+    """``a``, ``a and b``, ``a, b and c``."""
+    items = [str(i) for i in items]
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
 @dataclass
@@ -1153,7 +1224,7 @@ def _elevator_nodes(osm, outlines, proj, tol, matcher, warn) -> tuple[dict[int, 
     for nid, (lat, lon, tags, line) in lifts:
         what = _where(f"node {nid}", line)
         pt = proj(lat, lon)
-        own = _tag_levels(tags, f"node {nid}", warn)
+        own = _tag_levels(tags, f"node {nid}", warn, line)
         inside, near = [], []
         for i in sorted(grid.near((pt[0], pt[1], pt[0], pt[1]))):
             o = outlines[i]
@@ -1187,14 +1258,28 @@ def _elevator_nodes(osm, outlines, proj, tol, matcher, warn) -> tuple[dict[int, 
                 sides[lv] = nr
             else:
                 missed.append(lv)
+        on = f" on level{'s' if len(levels) > 1 else ''} {_and(levels)}" if levels else ""
         if not sides:
-            warn.add("elevator node lies in no indoor outline (dropped)", what)
+            warn.defect("elevator node lies in no indoor outline (dropped)", what, line,
+                        error=f"elevator node {nid} ({_elevator_tags(tags)}) lies in no indoor outline{on}, "
+                              f"and no outline's boundary passes within the tolerance ({tol:g} m) of it: "
+                              f"an elevator opens into a place (without --strict it is dropped)")
             continue
         if missed:
-            warn.add("elevator node opens into no indoor outline on some of its levels (left off them)",
-                     f"{what}, level {', '.join(map(str, missed))}")
+            warn.defect("elevator node opens into no indoor outline on some of its levels (left off them)",
+                        f"{what}, level {', '.join(map(str, missed))}", line,
+                        error=f"elevator node {nid} ({_elevator_tags(tags)}) lies in no indoor outline on "
+                              f"level{'s' if len(missed) > 1 else ''} {_and(missed)} of its levels "
+                              f"{_and(levels)} (without --strict it is left off "
+                              f"{'those levels' if len(missed) > 1 else 'that level'})")
         out[nid] = _Elevator(_place_name("n", nid), nid, line, pt, lab, sides)
     return out, absorbed
+
+
+def _elevator_tags(tags) -> str:
+    """The tags that make a node an elevator and give its levels, as ``k=v``."""
+    keys = ("highway", "door", "indoor", "level", "repeat_on")
+    return ", ".join(f"{k}={tags[k]}" for k in keys if k in tags)
 
 
 def _box_area(b) -> float:
