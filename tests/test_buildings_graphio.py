@@ -1,5 +1,7 @@
 """Graph-file import: networkx node-link JSON and GraphML (relnav.buildings.graphio)."""
 import json
+import warnings
+from pathlib import Path
 
 import networkx as nx
 import pytest
@@ -97,3 +99,60 @@ def test_graphml_key_defaults_apply_to_nodes_without_data(tmp_path):
     assert w.labels == {"r1": "ro", "r2": "ro", "c": "hPass", "h": "main"}
     assert w.floors == {"r1": (0,), "r2": (0,), "c": (0,), "h": (1,)}
     assert w.name == "graph"                      # node_default/edge_default are not graph attributes
+
+
+# yEd (tests/data/graphml/yed_*.graphml are written as yEd 3.x saves a file): the visible node
+# text and box are data of yEd's own key (yfiles.type="nodegraphics"), the properties a user
+# declares in yEd's properties manager are GraphML attributes (attr.name, <default>).
+YED = Path(__file__).parent / "data" / "graphml"
+
+
+def _yed(path_or_text, tmp_path=None):
+    path = path_or_text
+    if tmp_path is not None:
+        path = tmp_path / "y.graphml"
+        path.write_text(path_or_text)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", BuildingImportWarning)      # yEd's edges are directed
+        return import_graphml(path)
+
+
+def test_a_yed_node_label_does_not_override_the_label_attribute():
+    """GraphML primer: a node's value is its own <data> for the key, else the key's <default>.
+    A yEd y:NodeLabel is <data> of the nodegraphics key, not of the label key."""
+    w = _yed(YED / "yed_properties.graphml")
+    # "Office 0.01" / "Office 0.02" drawn, no data for label: the default ro
+    # "Corridor", "Entrance hall", "Stairs" drawn, data for label: hPass, main, vPass
+    assert w.labels == {"n0": "ro", "n1": "ro", "n2": "hPass", "n3": "main", "n4": "vPass"}
+    assert w.floors == {"n0": (0,), "n1": (0,), "n2": (0,), "n3": (0,), "n4": (1,)}
+    # no x/y attributes: the centres of yEd's boxes, y up (yEd's y axis points down)
+    assert w.coords == {"n0": (30.0, -20.0), "n1": (100.0, -20.0), "n2": (65.0, -65.0),
+                        "n3": (65.0, -110.0), "n4": (155.0, -65.0)}
+    assert sorted(w.edges) == [("n0", "n2"), ("n1", "n2"), ("n2", "n3"), ("n2", "n4")]
+
+
+def test_yed_drawings_without_a_label_attribute_use_the_visible_text():
+    w = _yed(YED / "yed_drawing.graphml")
+    assert w.labels == {"n0": "ro", "n1": "hPass", "n2": "main"} and w.goals() == ["n2"]
+
+
+def test_x_and_y_attributes_override_yed_geometry(tmp_path):
+    text = (YED / "yed_properties.graphml").read_text()
+    text = text.replace('  <key for="port" id="d2"',
+                        '  <key attr.name="x" attr.type="double" for="node" id="dx"/>\n'
+                        '  <key attr.name="y" attr.type="double" for="node" id="dy"/>\n  <key for="port" id="d2"', 1)
+    text = text.replace('    <node id="n0">\n', '    <node id="n0">\n      <data key="dx">1.5</data>\n'
+                                                 '      <data key="dy">2.5</data>\n', 1)
+    w = _yed(text, tmp_path)
+    assert w.coords["n0"] == (1.5, 2.5) and w.coords["n1"] == (100.0, -20.0)
+
+
+def test_graphml_dtds_and_entities_are_refused(tmp_path):
+    f = tmp_path / "e.graphml"
+    f.write_text('<?xml version="1.0"?>\n<!DOCTYPE graphml [<!ENTITY r "ro">]>\n'
+                 '<graphml xmlns="http://graphml.graphdrawing.org/xmlns"><graph edgedefault="undirected">'
+                 '<key attr.name="label" attr.type="string" for="node" id="d0"/>'
+                 '<node id="a"><data key="d0">&r;</data></node></graph></graphml>\n')
+    with pytest.raises(InputError, match="DTDs and entity declarations are not accepted in GraphML") as ei:
+        import_graphml(f)
+    assert ei.value.path == str(f) and ei.value.line == 2

@@ -11,7 +11,9 @@ Graph attributes ``name``, ``start`` and ``goal_label`` are used when present.
 In GraphML a key's ``<default>`` is the value of every node without ``<data>`` for
 that key, as the GraphML specification defines it (``<key attr.name="label"
 for="node"><default>ro</default></key>``: every node is a room unless it says
-otherwise).
+otherwise).  A yEd file's visible node text (``y:NodeLabel``) and box (``y:Geometry``)
+are data of yEd's own ``nodegraphics`` key: they give ``label``, ``x`` and ``y`` only where
+the GraphML attributes leave them undefined (:mod:`relnav.buildings.graphml`).
 Node ids become place names (``str``).  Directed graphs are read as
 undirected (a warning lists edges with no reverse); self-loops and
 multi-edges are dropped with a warning.  Both ``"links"`` and ``"edges"``
@@ -286,22 +288,13 @@ def import_node_link(path: str | Path, *, name: str | None = None,
 
 def import_graphml(path: str | Path, *, name: str | None = None,
                    goal: str | Iterable[str] | None = None) -> World:
-    """Read a GraphML file (node attribute ``label``) as a World."""
+    """Read a GraphML file (node attribute ``label``) as a World; yEd's files too
+    (:func:`relnav.buildings.graphml.read_graphml`: a node's ``<data>``, else the key's
+    ``<default>``, else the text yEd draws on it)."""
+    from .graphml import read_graphml
+
     p = Path(path)
-    try:
-        g = nx.read_graphml(p)
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read graph file: {exc}", path=str(p)) from None
-    except Exception as exc:  # networkx / expat raise several types for malformed files
-        raise InputError(f"not a readable GraphML file: {exc}", path=str(p)) from None
-    if isinstance(g, (nx.MultiGraph, nx.MultiDiGraph)):
-        g = nx.DiGraph(g) if g.is_directed() else nx.Graph(g)
-    defaults = g.graph.pop("node_default", None) or {}
-    g.graph.pop("edge_default", None)
-    for _n, attrs in g.nodes(data=True):
-        for k, v in defaults.items():
-            attrs.setdefault(k, v)
-    return world_from_nx(g, name=name, source=str(p), goal=goal)
+    return world_from_nx(read_graphml(p), name=name, source=str(p), goal=goal)
 
 
 def world_to_nx(world: World) -> nx.Graph:
