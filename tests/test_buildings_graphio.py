@@ -5,6 +5,8 @@ from pathlib import Path
 
 import networkx as nx
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from relnav.buildings import BuildingImportWarning
 from relnav.buildings.generator import generate_building
@@ -156,3 +158,38 @@ def test_graphml_dtds_and_entities_are_refused(tmp_path):
     with pytest.raises(InputError, match="DTDs and entity declarations are not accepted in GraphML") as ei:
         import_graphml(f)
     assert ei.value.path == str(f) and ei.value.line == 2
+
+
+_LAB = st.sampled_from(["ro", "hPass", "vPass", "eExit", "main"])
+
+
+@settings(max_examples=40, deadline=None)
+@given(default=st.none() | _LAB,
+       nodes=st.lists(st.tuples(st.none() | _LAB, st.none() | _LAB), min_size=1, max_size=6))
+def test_label_precedence_data_then_default_then_the_drawn_text(default, nodes):
+    """Each node: its <data> for the label key, else the key's <default>, else yEd's drawn text
+    (else the import refuses the node, naming it)."""
+    import tempfile
+
+    dflt = "" if default is None else f"<default>{default}</default>"
+    out = ['<?xml version="1.0" encoding="UTF-8"?>',
+           '<graphml xmlns="http://graphml.graphdrawing.org/xmlns" xmlns:y="http://www.yworks.com/xml/graphml">',
+           f'<key attr.name="label" attr.type="string" for="node" id="d0">{dflt}</key>',
+           '<key for="node" id="d6" yfiles.type="nodegraphics"/>', '<graph edgedefault="undirected" id="G">']
+    for i, (own, drawn) in enumerate(nodes):
+        data = "" if own is None else f'<data key="d0">{own}</data>'
+        if drawn is not None:
+            data += (f'<data key="d6"><y:ShapeNode><y:Geometry height="30.0" width="30.0" x="{40 * i}.0" y="0.0"/>'
+                     f'<y:NodeLabel>{drawn}<y:LabelModel><y:SmartNodeLabelModel distance="4.0"/></y:LabelModel>'
+                     f'</y:NodeLabel></y:ShapeNode></data>')
+        out.append(f'<node id="n{i}">{data}</node>')
+    out += ["</graph>", "</graphml>"]
+    expected = {f"n{i}": own or default or drawn for i, (own, drawn) in enumerate(nodes)}
+    with tempfile.TemporaryDirectory() as d:
+        f = Path(d) / "p.graphml"
+        f.write_text("\n".join(out))
+        if None in expected.values():
+            with pytest.raises(InputError, match=r"node 'n\d' has no label \(give every node"):
+                _yed(f)
+        else:
+            assert _yed(f).labels == expected

@@ -191,6 +191,10 @@ def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = 
             raise InputError(f"two nodes are both named {p!r} as text", path=source)
         ids[node] = p
         lab = attrs.get("label")
+        if lab is None:
+            raise InputError(f"node {p!r} has no label (give every node a 'label' attribute, one of "
+                             f"{', '.join(LABELS)}; in GraphML a label key's <default> holds for nodes "
+                             f"without their own <data>)", path=source)
         if not isinstance(lab, str) or lab not in LABELS:
             raise InputError(f"node {p!r} has label {_short(lab)}, not one of {', '.join(LABELS)} "
                              f"(graph files carry relnav's labels; texts are not mapped)", path=source)

@@ -523,7 +523,8 @@ def _parse(data, labels, *, source, tolerance, on_mismatch, goal_label, level_ga
     raw = data.encode("utf-8") if isinstance(data, str) else data
     lines, order = _line_index(raw, source)
     root = ET.fromstring(raw)
-    at = dict(zip(root.iter(), order))          # element -> the line of its start tag
+    elements = list(root.iter())                # document order, as expat saw the start tags
+    at = dict(zip(elements, order)) if len(elements) == len(order) else {}   # element -> its line
     warn = WarningCollector(source, strict=strict)
     if strict:
         on_mismatch = "error"
@@ -649,7 +650,7 @@ def _collect(root, graph_roots, lines, at, source, warn):
         t = _kind(el)
         if t in ("State", "Transition") and id(el) not in in_graph:
             continue
-        line = at.get(el)
+        line = at.get(el) or lines.get(_attr(el, "id") or "")
         if t == "InterLayerConnection":
             lid = _attr(el, "id")
             refs = [h for ch in el if _local(ch.tag) in ("interConnects", "connectedNodes")
