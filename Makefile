@@ -10,7 +10,10 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: demo test deps swipl bench clean reproduce fuzz
 
+# The editable install leaves relnav's own modules uncompiled; with
+# PYTHONDONTWRITEBYTECODE set, every relnav process would compile them again.
 deps: swipl $(STAMP)
+	@$(PY) -m compileall -q relnav bridge experiments prolog >/dev/null
 
 swipl:
 	@command -v swipl >/dev/null 2>&1 || { \

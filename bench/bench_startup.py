@@ -25,6 +25,21 @@ library(readutil) (relnav_world's, about 0.015 s), and compiling relnav's clause
 others when a call first names them, and loads them compiled (``.qlf``, cached
 per source and SWI-Prolog version).  The tilde modules import numpy (about
 0.08 s); reading the knowledge base and writing the answer are the rest.
+
+At 0.49 s (profiled again with ``profile/1`` on ``tilde_load_kb/5`` and
+``python -X importtime``): reading the 11,338-fact knowledge base took 0.15 s
+CPU.  A fifth of it formatted every fact's text, used only when an error names
+a fact (now formatted for that fact only); another tenth turned every fact's
+'$VAR' names back into variables, when almost every fact has none (a fact of
+atomic arguments is now kept as read); the grouping of facts by example key
+went through an AVL tree per fact (now one stable keysort).  That read is now
+0.07-0.10 s.  The core modules loaded library(sandbox) (0.020 s) and
+library(readutil) (0.018 s) at every start: the reader now reads files with
+built-ins and loads sandbox on the first rule body it checks.  And where
+``PYTHONDONTWRITEBYTECODE`` is set, the editable install compiled relnav's
+modules from source in every process (0.01-0.05 s); ``make`` byte-compiles
+them.  A thread importing numpy while Prolog reads was tried and gave nothing
+(the import holds the interpreter lock).
 """
 from __future__ import annotations
 

@@ -32,7 +32,7 @@ Errors about input files are thrown as relnav_error/5 (see relnav_read).
 :- use_module(library(pairs)).
 :- use_module(library(assoc)).
 :- use_module(library(varnumbers)).
-:- use_module(relnav_read, [read_data_file/3, data_error/4, spec_pi/2]).
+:- use_module(relnav_read, [read_data_file/3, data_error/4, spec_pi/2, clause_text/3]).
 :- use_module(relnav_tilde_data).
 
 :- op(200, fy, +-).                 % ACE mode symbols, local to this module
@@ -99,7 +99,7 @@ settings_context(Settings, About, relnav_error(Kind, File, Line, Msg0, Term)) :-
     throw(relnav_error(Kind, File, Line, Msg, Term)).
 
 load_kb(File, Data, Target, info(Layout, N, NF)) :-
-    read_data_file(File, [facts_only(true)], Terms0),
+    read_data_file(File, [facts_only(true), text(false)], Terms0),
     maplist(unbind, Terms0, Terms),
     (   Terms == []
     ->  end_line(File, EL),
@@ -110,13 +110,13 @@ load_kb(File, Data, Target, info(Layout, N, NF)) :-
     ->  Layout = models,
         tilde_classes(Data, Cs),
         (   Cs == [], Target == none
-        ->  Terms = [t(_, L1, X1)|_],
+        ->  first_clause(Terms0, L1, X1),
             settings_throw(settings, relnav_error(input, File, L1, "models layout: the settings declare neither classes/1 (the class is a bare atom of it in each model) nor a predict/1 target", X1))
         ;   true
         ),
         models(Terms, File, Data, Target, none, Exs, Outside)
     ;   Layout = keys,
-        keys_examples(Terms, File, Data, Target, Exs),
+        keys_examples(Terms0, Terms, File, Data, Target, Exs),
         Outside = []
     ),
     (   Exs == []
@@ -140,9 +140,34 @@ end_line(File, Line) :-
     (   sub_string(Text, _, 1, 0, "\n") -> N1 is N0 - 1 ; N1 = N0 ),
     Line is max(1, N1).
 
+%   first_clause(+Terms, -Line, -Text): the line and text of the first clause
+%   read (with text(false)), which errors about the whole file show.
+first_clause([t(T, Line, _)|_], Line, Text) :-
+    clause_text(T, [], Text).
+
+%   unbind(+T0, -T): the clause read with its '$VAR'(Name) variables made
+%   variables again.  A fact of atomic arguments, the bulk of a knowledge
+%   base, is its own answer.
 unbind(t(T0, L, X), t(T, L, X)) :-
-    varnumbers_names(T0, T1, _),
-    varnumbers(T1, 0, T).
+    (   atomic_fact(T0)
+    ->  T = T0
+    ;   varnumbers_names(T0, T1, _),
+        varnumbers(T1, 0, T)
+    ).
+
+atomic_fact(T) :- atom(T), !.
+atomic_fact(T) :-
+    compound(T),
+    compound_name_arity(T, N, A),
+    N \== '$VAR',
+    atomic_args(A, T).
+
+atomic_args(0, _) :- !.
+atomic_args(I, T) :-
+    arg(I, T, X),
+    atomic(X),
+    I1 is I - 1,
+    atomic_args(I1, T).
 
 %   models(+Terms, +File, +Data, +Target, +Open, -Examples, -Outside)
 %   Open is none or open(Key, Line, Facts, Class).
@@ -209,10 +234,10 @@ check_class(Data, File, Line, C, T) :-
         settings_error(classes, File, Line, "class ~q is not in classes/1 ~q"-[C, Cs], T)
     ).
 
-keys_examples(Terms, File, Data, Target, Exs) :-
+keys_examples(Terms0, Terms, File, Data, Target, Exs) :-
     (   Target = target(N, A, KP, CP)
     ->  true
-    ;   Terms = [t(_, L1, X1)|_],
+    ;   first_clause(Terms0, L1, X1),
         settings_throw(settings, relnav_error(input, File, L1, "the knowledge base contains no examples: no begin(model(_)) in it, and the settings declare no predict/1 target for the key layout", X1))
     ),
     findall(K-(C-Line), ( member(t(T, Line, _), Terms), functor(T, N, A),
@@ -253,25 +278,77 @@ check_unique_keys(Targets, File) :-
     ;   true
     ).
 
+%   group_facts(+Terms, +File, +N/A, +Keys, +Targets, -Exs): the facts of each
+%   key in Targets (Key-(Class-Line), in order), in file order; target facts
+%   are left out.  Every other fact's first argument must be a key; the first
+%   fact in the file that breaks this is the error.  (keysort/2 is stable:
+%   grouping the sorted pairs keeps each key's facts in file order.)
 group_facts(Terms, File, NA, Keys, Targets, Exs) :-
-    findall(K-[], member(K, Keys), Pairs0),
-    sort(Pairs0, Pairs),
-    list_to_assoc(Pairs, Assoc0),
-    foldl(key_fact(File, NA), Terms, Assoc0, Assoc),
+    keyed_pairs(Terms, NA, Pairs, Atoms),
+    keysort(Pairs, Sorted),
+    group_pairs_by_key(Sorted, Groups),
+    sort(Keys, SKeys),
+    known_groups(SKeys, Groups, Known, Unknown),
+    (   Atoms == [], Unknown == []
+    ->  true
+    ;   first_stray(Atoms, Unknown, File, NA)
+    ),
+    list_to_assoc(Known, Assoc),
     findall(e(K, Facts, C),
-            ( member(K-(C-_), Targets), get_assoc(K, Assoc, Rev), reverse(Rev, Facts) ),
+            ( member(K-(C-_), Targets), get_assoc(K, Assoc, Fs), strip_lines(Fs, Facts) ),
             Exs).
 
-key_fact(File, N/A, t(T, Line, _), A0, A1) :-
+%   keyed_pairs(+Terms, +N/A, -Pairs, -Atoms): Key-f(Fact, Line) for every
+%   compound fact but the target's; Atoms is Line-Fact for every atom fact.
+keyed_pairs([], _, [], []).
+keyed_pairs([t(T, Line, _)|Ts], N/A, Pairs, Atoms) :-
     (   functor(T, N, A)
-    ->  A1 = A0
-    ;   compound(T), arg(1, T, K), get_assoc(K, A0, Fs)
-    ->  put_assoc(K, A0, [T|Fs], A1)
+    ->  keyed_pairs(Ts, N/A, Pairs, Atoms)
     ;   compound(T)
+    ->  arg(1, T, K),
+        Pairs = [K-f(T, Line)|Pairs1],
+        keyed_pairs(Ts, N/A, Pairs1, Atoms)
+    ;   Atoms = [Line-T|Atoms1],
+        keyed_pairs(Ts, N/A, Pairs, Atoms1)
+    ).
+
+%   known_groups(+Keys, +Groups, -Known, -Unknown): Known is Key-Facts for
+%   every key of the ordered set Keys (Facts [] when it has none), Unknown
+%   the facts of the groups whose key is not in Keys.  Both lists are in
+%   standard order of keys, as Groups is.
+known_groups([], Gs, [], U) :- !,
+    foldl(stray_facts, Gs, U, []).
+known_groups([K|Ks], [], [K-[]|Known], []) :- !,
+    known_groups(Ks, [], Known, []).
+known_groups([K|Ks], [G-Fs|Gs], Known, Unknown) :-
+    compare(O, K, G),
+    (   O == (=)
+    ->  Known = [K-Fs|Known1],
+        known_groups(Ks, Gs, Known1, Unknown)
+    ;   O == (<)
+    ->  Known = [K-[]|Known1],
+        known_groups(Ks, [G-Fs|Gs], Known1, Unknown)
+    ;   foldl(stray_fact, Fs, Unknown, Unknown1),
+        known_groups([K|Ks], Gs, Known, Unknown1)
+    ).
+
+stray_facts(_-Fs, U0, U) :- foldl(stray_fact, Fs, U0, U).
+stray_fact(f(T, Line), [Line-T|U], U).
+
+%   first_stray(+Atoms, +Unknown, +File, +N/A): throw the error of the fact
+%   that comes first in the file among the atom facts and the facts whose
+%   first argument is no key.
+first_stray(Atoms, Unknown, File, N/A) :-
+    append(Atoms, Unknown, All),
+    keysort(All, [Line-T|_]),
+    (   compound(T)
     ->  arg(1, T, K),
         data_error(File, Line, "fact is missing its example key: first argument ~q is not the key of any ~w/~w example"-[K, N, A], T)
     ;   data_error(File, Line, "fact is missing its example key (an atom, but the key layout needs the key as first argument)"-[], T)
     ).
+
+strip_lines([], []).
+strip_lines([f(T, _)|Fs], [T|Ts]) :- strip_lines(Fs, Ts).
 
 %!  tilde_load_bg(+File, +Data) is det.
 %!  tilde_load_bg(+File, +Data, -Terms) is det.

@@ -8,7 +8,8 @@
             spec_pi/2,                  % +Spec, -Name/Arity
             apply_closure/3,            % +Goal, -Closure, -Call
             data_error/4,               % +File, +Line, +Format-Args, +Term
-            read_limit/2                % ?Name, ?Default
+            read_limit/2,               % ?Name, ?Default
+            clause_text/3               % +Term, +Options, -Text
           ]).
 /** <module> Reading user files as data, never as code
 
@@ -99,9 +100,8 @@ to add it.
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(option)).
-:- use_module(library(sandbox)).
+:- autoload(library(sandbox), [safe_goal/1]).   % loaded by the first rule body checked
 :- use_module(library(varnumbers)).
-:- use_module(library(readutil)).
 :- use_module(relnav_data_lib, []).      % data_library/2 reads its imports
 
 :- meta_predicate read_data_fold(+, +, 3, +, -).
@@ -157,7 +157,9 @@ file_text(File, Text) :-
     ->  throw(relnav_error(input, File, 0, "is a directory, not a file", ""))
     ;   throw(relnav_error(input, File, 0, "file does not exist", ""))
     ),
-    catch(read_file_to_string(File, Text, [encoding(utf8)]),
+    catch(setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
+                             read_string(In, _, Text),
+                             close(In)),
           error(E, _),
           ( format(string(Msg), "cannot read the file: ~q", [E]),
             throw(relnav_error(input, File, 0, Msg, "")) )).
@@ -470,9 +472,19 @@ clause_term(T0, VNs, Line, File, Lim, Options, t(T, Line, Text)) :-
     check_clause(T, File, Line, Options),
     (   memberchk(text(false), Options)
     ->  Text = ""
-    ;   read_module(Options, M),
-        format(string(Text), '~W', [T, [quoted(true), numbervars(true), spacing(next_argument), module(M)]])
+    ;   clause_text(T, Options, Text)
     ).
+
+%!  clause_text(+Term, +Options, -Text) is det.
+%
+%   Text is Term (variables bound to '$VAR'(Name)) as read_data_file/3 gives a
+%   clause's text: written by writeq/1 with the operators of the reading module
+%   (option module(M)).  Readers that use text(false) call it for the clauses
+%   they report.
+
+clause_text(T, Options, Text) :-
+    read_module(Options, M),
+    format(string(Text), '~W', [T, [quoted(true), numbervars(true), spacing(next_argument), module(M)]]).
 
 %   check_limits(+Term, +File, +Line, +Lim) is det.
 %

@@ -83,6 +83,21 @@ def test_key_fact_missing_key(tmp_path):
     assert e.path.endswith("d.kb") and e.line == 3 and "key" in str(e)
 
 
+@pytest.mark.parametrize("lines, line, what", [
+    (["worn(m9, gear).", "worn."], 3, "not the key of any machine/2 example"),
+    (["worn.", "worn(m9, gear)."], 3, "an atom"),
+    (["worn(m1, X).", "worn(m9, gear).", "worn."], 4, "first argument m9"),
+])
+def test_key_layout_first_stray_fact_is_the_error(tmp_path, lines, line, what):
+    """Among facts with no key and facts whose key is no example's, the first in the file is
+    named, whatever its kind; a fact with a variable is a fact like any other."""
+    s = (S + "predict(machine(+M, -C)).\n").replace("type(worn(comp))", "type(worn(m, comp))") \
+        .replace("rmode(worn(+-X))", "rmode(worn(+M, +-X))")
+    kb = "machine(m1, fix).\nworn(m1, gear).\n" + "\n".join(lines) + "\nmachine(m2, ok).\n"
+    e = err(tmp_path, s=s, kb=kb)
+    assert e.path.endswith("d.kb") and e.line == line and what in str(e), str(e)
+
+
 def test_empty_example_set(tmp_path):
     e = err(tmp_path, kb="% nothing here\n\n% still nothing\n")
     assert e.path.endswith("d.kb") and e.line == 3 and "no examples" in str(e)
