@@ -46,9 +46,12 @@ FUZZ_JOBS  ?= 2
 fuzz: deps
 	nice $(PY) -m tests.fuzz --cases $(FUZZ_CASES) --seed $(FUZZ_SEED) --jobs $(FUZZ_JOBS)
 
+# Every benchmark runs, whatever an earlier one printed; the exit status says
+# whether every target was met.
 bench: deps
 	$(PY) -m pip install -q -e '.[bench]'
-	@for b in bench/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+	@failed=""; for b in bench/bench_*.py; do echo "== $$b"; $(PY) $$b || failed="$$failed $$b"; done; \
+	if [ -n "$$failed" ]; then echo "== a target is not met in:$$failed"; exit 1; fi
 
 reproduce: deps
 	$(VENV)/bin/relnav reproduce all --out results
