@@ -52,18 +52,22 @@ def write_atomic(path: str | Path, text: str) -> Path:
 
 @contextmanager
 def _report_warnings():
+    """Run the block recording warnings, then print them: relnav's as ``relnav: warning: ...``,
+    others as Python shows them.  They are printed after the recording ends, since a warning
+    shown while recording would be recorded again (and the list printed would grow forever)."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RelnavWarning)
         try:
             yield
         finally:
-            for w in caught:
-                if issubclass(w.category, RelnavWarning):
-                    if NO_GOAL_HINT in str(w.message):
-                        continue            # _write_world says it once, in the CLI's words
-                    print(f"relnav: warning: {w.message}", file=sys.stderr)
-                else:
-                    warnings.showwarning(w.message, w.category, w.filename, w.lineno)
+            recorded = list(caught)
+    for w in recorded:
+        if issubclass(w.category, RelnavWarning):
+            if NO_GOAL_HINT in str(w.message):
+                continue            # _write_world says it once, in the CLI's words
+            print(f"relnav: warning: {w.message}", file=sys.stderr)
+        else:
+            warnings.showwarning(w.message, w.category, w.filename, w.lineno)
 
 
 def _write_world(world, out: str) -> int:
