@@ -306,3 +306,22 @@ def test_values_naming_different_labels_are_reported_and_the_first_decides():
     assert ("class/function/usage values naming different labels (the first by priority is used: usage, "
             "function, class; texts before codes): 1: S_R3: ro (usage=Office, class=1000), "
             "not hPass (usage=Corridor) (line ") in msgs
+
+
+@pytest.mark.parametrize("name, later", [("priority_usage_function.gml", "function=Corridor"),
+                                         ("priority_two_usages.gml", "usage=Corridor")])
+def test_value_order_decides_before_exact_over_contained(name, later):
+    """Value order first: a first usage that contains a label word ("Office space") decides
+    before a later value that is an exact match ("Corridor"), as the docs say."""
+    with pytest.warns(BuildingImportWarning) as rec:
+        w = import_indoorgml(DATA / name)
+    assert w.labels == {"S_a": "ro", "S_b": "main"}
+    msgs = "\n".join(str(r.message) for r in rec)
+    assert f"S_a: ro (usage=Office space), not hPass ({later})" in msgs
+
+
+def test_within_one_value_an_exact_match_beats_a_contained_word():
+    m = LabelMatcher(label_mapping({"office corridor": "hPass"}))
+    assert m.match(["Office corridor"]) == "hPass"          # exact, though it contains "office"
+    assert m.match(["big office corridor"]) == "hPass"      # the longest key contained
+    assert m.match(["Nothing", "Office space", "Corridor"]) == "ro"

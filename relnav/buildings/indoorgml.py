@@ -42,9 +42,11 @@ all): the first value, in this order, that names a label decides, and a state
 whose values name different labels is reported.  Texts are normalised (:func:`norm_text`: camelCase split, lower
 case, ``_``/``-`` as blanks, so ``VerticalPassage``, ``vertical_passage`` and
 ``verticalpassage`` all match ``vertical passage``) and looked up in the label
-mapping by :class:`LabelMatcher`: an exact match (also without blanks, also
-without a plural ``s``), then the longest mapping key contained as whole
-words; then code numbers (``<class>1000</class>``) as the keys ``"<cell kind>
+mapping by :class:`LabelMatcher`, value by value in that order: a value names
+the label of its exact match (also without blanks, also without a plural
+``s``), else of the longest mapping key it contains as whole words (so a first
+``usage`` "Office space" names ``ro`` before a later ``function`` "Corridor");
+then code numbers (``<class>1000</class>``) as the keys ``"<cell kind>
 <attribute> <code>"`` and ``"<attribute> <code>"`` (a state without a cell
 counts as a ``GeneralSpace``; unknown codes are reported with their
 ``codeSpace``; ``labels=`` keys come first, the defaults' CityGML room ``class``
@@ -417,11 +419,12 @@ def label_mapping(labels: Mapping[str, str] | None) -> LabelMapping:
 class LabelMatcher:
     """Looks texts up in a label mapping (built once per import; see the module docstring).
 
-    :meth:`match` tries, in this order: each text exactly (after :func:`norm_text`,
-    then without blanks); each text for the longest mapping key it contains as whole
-    words (``vertical passage`` also as ``verticalpassage``); the ``(attribute, code)``
-    pairs as ``"<kind> <attribute> <code>"`` then ``"<attribute> <code>"`` keys; the
-    cell kind.
+    :meth:`match` takes the texts in their order (their priority), the first that names a
+    label deciding; a text names the label of its exact match (after :func:`norm_text`,
+    also without blanks, also without a plural ``s``), else of the longest mapping key it
+    contains as whole words (``vertical passage`` also as ``verticalpassage``).  Without
+    such a text: the ``(attribute, code)`` pairs as ``"<kind> <attribute> <code>"`` then
+    ``"<attribute> <code>"`` keys; then the cell kind.
     """
 
     def __init__(self, mapping: Mapping[str, str]):
@@ -435,20 +438,12 @@ class LabelMatcher:
         self.patterns = [(k, re.compile(rf"(?<![a-z0-9]){re.escape(k)}(?![a-z0-9])")) for k in words]
 
     def match(self, texts, kind: str | None = None, codes=(), use_kind: bool = True) -> str | None:
-        normed = [norm_text(t) for t in texts if t and t.strip() and not _is_code(t)]
-        for t in normed:
-            c = t.replace(" ", "")
-            for form, table in ((t, self.mapping), (c, self.compact)):
-                if form in table:
-                    return table[form]
-                if form.endswith("s") and form[:-1] in table:   # plurals: toilets, offices, lifts
-                    return table[form[:-1]]
-        for t in normed:
-            w = t.split()
-            runs = {"".join(w[i:j]) for i in range(len(w)) for j in range(i + 1, len(w) + 1)}
-            for k, pat in self.patterns:
-                if pat.search(t) or (" " in k and k.replace(" ", "") in runs):
-                    return self.mapping[k]
+        for t in (norm_text(t) for t in texts if t and t.strip() and not _is_code(t)):
+            hit = self._exact(t)
+            if hit is None:
+                hit = self._contained(t)
+            if hit is not None:
+                return hit
         hit = self.code_label(codes, kind)
         if hit is not None:
             return hit[0]
@@ -456,6 +451,21 @@ class LabelMatcher:
             return self.compact[kind.lower()]
         return None
 
+    def _exact(self, t: str) -> str | None:
+        for form, table in ((t, self.mapping), (t.replace(" ", ""), self.compact)):
+            if form in table:
+                return table[form]
+            if form.endswith("s") and form[:-1] in table:   # plurals: toilets, offices, lifts
+                return table[form[:-1]]
+        return None
+
+    def _contained(self, t: str) -> str | None:
+        w = t.split()
+        runs = {"".join(w[i:j]) for i in range(len(w)) for j in range(i + 1, len(w) + 1)}
+        for k, pat in self.patterns:
+            if pat.search(t) or (" " in k and k.replace(" ", "") in runs):
+                return self.mapping[k]
+        return None
 
     def code_label(self, codes, kind: str | None = None) -> tuple[str, str] | None:
         """The label of the first ``(attribute, code)`` or ``(attribute, code, codeSpace)``
