@@ -7,8 +7,9 @@ decimal levels such as ``0.5``) against spellings it does not document (``0,1``,
 The files are written the way the tools write them: OSM XML as JOSM saves a downloaded map (one
 element per line, API 0.6 attributes, ``<tag>`` and ``<nd>`` on lines of their own), OSM JSON as
 Overpass answers ``[out:json]`` (``version``, ``generator``, ``osm3s``, an ``elements`` list).  A
-file merged from two downloads by concatenation repeats the elements both share, the usual way a
-duplicated id gets into a file.
+file merged from two downloads by concatenation repeats the elements both share, and Overpass
+writes an element once per ``out`` statement selecting it: identical repeats, no defect; copies
+that differ (an older version, a copy without its tags) are.
 """
 import json
 import math
@@ -98,30 +99,80 @@ def test_the_building_imports_cleanly_under_strict():
 
 # -- duplicated ids ------------------------------------------------------------------------------
 
-def test_duplicated_ids_are_errors_under_strict_naming_line_and_element():
-    merged = _building() + _rect(1, 10, 0, 0, 12, 3, indoor="corridor", level="0")[-1:]  # the way again
-    text = josm_xml(merged)
-    first, again = _line(text, "<way id='10'", 1), _line(text, "<way id='10'", 2)
-    w, msgs = _warnings(text, "m.osm")
-    assert f"m.osm: duplicated id (first kept): 1: way 10 (line {again})" in msgs
-    assert set(w.labels) == {"w10", "w20"}
-    err = _strict(text, "m.osm")
-    assert str(err) == (f"m.osm:{again}: way 10 appears twice (the first at line {first}): an OSM id names "
-                        f"one way (without --strict the first is kept)")
-    # a node and a way may share a number: ids are per element type
+def _no_warnings_under_strict(text, source):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        parse_osm(josm_xml(_building() + [_node(10, 20, 20)]), source="t.osm", strict=True)
+        return parse_osm(text, source=source, strict=True)
 
 
-def test_duplicated_ids_in_osm_json_name_the_element():
-    text = overpass_json(_building() + [_node(30, 3, 3, door="hinged", level="0")])
-    _w, msgs = _warnings(text, "m.json")
-    assert "m.json: duplicated id (first kept): 1: node 30" in msgs and "(line" not in msgs
+def test_an_identical_repeat_of_an_element_is_accepted_under_strict():
+    """Overpass writes an element once per ``out`` statement that selects it; a merge of two
+    downloads repeats what they share.  The same id, version, tags and geometry twice is one
+    element: no defect, no warning."""
+    b = _building()
+    again = b + [b[0], b[4]]                    # node 1 and way 10 a second time
+    for text, src in ((josm_xml(again), "d.osm"), (overpass_json(again), "d.json")):
+        w = _no_warnings_under_strict(text, src)
+        assert w.labels == {"w10": "main", "w20": "ro"} and w.edges == (("w10", "w20"),)
+
+
+def _versioned_xml(elements, versions):
+    text = josm_xml(elements)
+    for n, v in versions:                        # the n-th element line gets version v
+        lines = text.splitlines()
+        idx = [i for i, ln in enumerate(lines) if ln.startswith(("  <node ", "  <way "))][n]
+        lines[idx] = lines[idx].replace("version='1'", f"version='{v}'")
+        text = "\n".join(lines) + "\n"
+    return text
+
+
+def test_differing_copies_are_errors_under_strict_naming_line_and_element():
+    b = _building()
+    older = dict(b[4], tags={"indoor": "corridor"})      # way 10 without its level tag
+    text = josm_xml(b + [older])
+    first, again = _line(text, "<way id='10'", 1), _line(text, "<way id='10'", 2)
+    err = _strict(text, "m.osm")
+    assert err.line == again
+    assert str(err) == (f"m.osm:{again}: way 10 appears twice (the first at line {first}) with a different "
+                        f"version, tags or geometry: an OSM id names one way (without --strict the copy of "
+                        f"the highest version, then of the most tags, is kept)")
+    # a node and a way may share a number: ids are per element type
+    _no_warnings_under_strict(josm_xml(b + [_node(10, 20, 20)]), "t.osm")
+
+
+def test_without_strict_the_highest_version_then_the_most_tags_is_kept():
+    b = _building()
+    room = b[9]
+    assert room["id"] == 20
+    renamed = dict(room, tags=dict(room["tags"], indoor="corridor"))    # the room drawn as a corridor
+    # versions equal: the copy with more tags is kept, wherever it comes
+    fewer = dict(room, tags={"indoor": "room", "level": "0"})
+    for order in ([fewer, room], [room, fewer]):
+        elements = b[:9] + [order[0]] + b[10:] + [order[1]]
+        text = josm_xml(elements)
+        w, msgs = _warnings(text, "m.osm")
+        kept = _line(text, "<way id='20'", 1 if order[0] is room else 2)
+        again = _line(text, "<way id='20'", 2)
+        assert (f"m.osm: duplicated id, the copies differ (the highest version, then the most tags, kept): "
+                f"1: way 20 (line {again}): kept line {kept} (version 1, 3 tags)") in msgs
+        assert w.labels["w20"] == "ro"
+    # a higher version wins over more tags, in either order
+    elements = b + [renamed]
+    for versions, label, kept_nth in (([(9, 3)], "ro", 1), ([(12, 3)], "hPass", 2)):
+        text = _versioned_xml(elements, versions)
+        w, msgs = _warnings(text, "v.osm")
+        assert w.labels["w20"] == label
+        assert f"kept line {_line(text, '<way id=' + chr(39) + '20', kept_nth)} (version 3, 3 tags)" in msgs
+    # OSM JSON: no lines, the copies are numbered
+    older = dict(room, version=1, tags={"indoor": "corridor", "level": "0"})
+    newer = dict(room, version=2)
+    text = overpass_json(b[:9] + [older] + b[10:] + [newer])
+    w, msgs = _warnings(text, "m.json")
+    assert w.labels["w20"] == "ro"
+    assert "1: way 20: kept copy 2 (version 2, 3 tags)" in msgs and "(line" not in msgs
     err = _strict(text, "m.json")
     assert err.line is None
-    assert str(err) == ("m.json: node 30 appears twice in the elements list: an OSM id names one node "
-                        "(without --strict the first is kept)")
+    assert str(err).startswith("m.json: way 20 appears twice in the elements list with a different version")
 
 
 # -- elevator nodes outside every outline ----------------------------------------------------------

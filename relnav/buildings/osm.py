@@ -73,7 +73,9 @@ joined when the third is farther, else the door is dropped.
 ``strict=True`` turns every repair and drop into an
 :class:`~relnav.errors.InputError` (``file:line: message``, the line of the element; OSM
 JSON has none, and the message names the element): these door reports, an element id
-that appears twice (else the first is kept), an elevator node outside every outline or
+that appears twice with a different version, tags or geometry (else the copy of the
+highest version, then of the most tags, is kept; an identical repeat, as Overpass writes
+for a query with several ``out`` statements, is no defect), an elevator node outside every outline or
 outside the outlines of one of its levels, an unreadable level value.
 
 **Open spaces.**  Corridors, areas and halls that share at least
@@ -175,9 +177,12 @@ class OsmData:
     relations: dict[int, tuple[list[tuple[str, int, str]], dict[str, str], int | None]] = \
         field(default_factory=dict)
     source: str | None = None
-    #: ``(kind, id, line, line of the first)`` of each element whose type and id an earlier
-    #: element has (the first is kept); the lines are None in OSM JSON
-    duplicates: list[tuple[str, int, int | None, int | None]] = field(default_factory=list)
+    #: ``(kind, id, line, line of the first, the copy kept)`` of each element whose type and
+    #: id an earlier element has and whose version, tags or geometry differ from it (an
+    #: identical repeat, as Overpass writes for a query with several ``out`` statements, is
+    #: no defect and dropped); the copy kept is the one of the highest version, then of the
+    #: most tags, the first on a tie.  The lines are None in OSM JSON
+    duplicates: list[tuple[str, int, int | None, int | None, str]] = field(default_factory=list)
     remarks: list[str] = field(default_factory=list)
 
 
@@ -202,6 +207,41 @@ def _int(v, what, source, line) -> int:
         raise InputError(f"bad {what}: {v!r}", path=source, line=line) from None
 
 
+def _version(v) -> int | None:
+    try:
+        return int(str(v).strip()) if v is not None and not isinstance(v, bool) else None
+    except ValueError:
+        return None
+
+
+def _add_element(out: OsmData, versions: dict, kind: str, oid: int, entry: tuple, version,
+                 copy: int) -> None:
+    """Put ``entry`` (``(..., tags, line)``) in its table of ``out``.  A repeat of the id that is
+    identical (version, tags, geometry) is dropped; one that differs is recorded in
+    ``out.duplicates`` and the copy of the highest version, then of the most tags, is kept
+    (the earlier on a tie).  ``copy`` numbers the element's copies (1 for the first)."""
+    table = {"node": out.nodes, "way": out.ways, "relation": out.relations}[kind]
+    old = table.get(oid)
+    if old is None:
+        table[oid] = entry
+        versions[(kind, oid)] = (version, copy)
+        return
+    old_version, old_copy = versions[(kind, oid)]
+    if old[:-1] == entry[:-1] and old_version == version:
+        return
+
+    def rank(v, e):
+        return (-1 if v is None else v, len(e[-2]))
+    new = rank(version, entry) > rank(old_version, old)
+    v, line, n = (version, entry[-1], copy) if new else (old_version, old[-1], old_copy)
+    kept = (f"line {line}" if line is not None else f"copy {n}") + \
+        (f" (version {v}, " if v is not None else " (no version, ") + f"{len((entry if new else old)[-2])} tags)"
+    out.duplicates.append((kind, oid, entry[-1], old[-1], kept))
+    if new:
+        table[oid] = entry
+        versions[(kind, oid)] = (version, copy)
+
+
 def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
     """Parse OSM XML (API 0.6 / JOSM / Overpass) with expat; DTDs and entities are refused."""
     raw = data.encode("utf-8") if isinstance(data, str) else data
@@ -210,6 +250,8 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
     state: dict = {"cur": None, "root": None, "remark": None}
     inline: dict[int, tuple[str, str, int]] = {}
     member_geoms: dict[int, tuple[list, str]] = {}
+    versions: dict = {}
+    copies: dict[tuple[str, int], int] = {}
 
     def start(name, a):
         line = p.CurrentLineNumber
@@ -225,7 +267,8 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
         if name in ("node", "way", "relation"):
             oid = _int(a.get("id"), f"{name} id", source, line)
             skip = a.get("action") == "delete" or a.get("visible") == "false"
-            obj = {"kind": name, "id": oid, "tags": {}, "refs": [], "members": [], "line": line, "skip": skip}
+            obj = {"kind": name, "id": oid, "tags": {}, "refs": [], "members": [], "line": line, "skip": skip,
+                   "version": _version(a.get("version"))}
             if name == "node" and not skip:
                 pt = _latlon(a.get("lat"), a.get("lon"))
                 if pt is None:
@@ -278,16 +321,14 @@ def read_osm_xml(data: bytes | str, source: str | None = None) -> OsmData:
         if cur["skip"]:
             return
         oid, line = cur["id"], cur["line"]
-        table = {"node": out.nodes, "way": out.ways, "relation": out.relations}[name]
-        if oid in table:
-            out.duplicates.append((name, oid, line, table[oid][-1]))
-            return
         if name == "node":
-            table[oid] = (cur["lat"], cur["lon"], cur["tags"], line)
+            entry = (cur["lat"], cur["lon"], cur["tags"], line)
         elif name == "way":
-            table[oid] = (cur["refs"], cur["tags"], line)
+            entry = (cur["refs"], cur["tags"], line)
         else:
-            table[oid] = (cur["members"], cur["tags"], line)
+            entry = (cur["members"], cur["tags"], line)
+        n = copies[(name, oid)] = copies.get((name, oid), 0) + 1
+        _add_element(out, versions, name, oid, entry, cur["version"], n)
 
     p.StartElementHandler = start
     p.EndElementHandler = end
@@ -381,6 +422,8 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
 
     inline: dict[int, tuple[object, object, str]] = {}
     member_geoms: dict[int, tuple[list, str]] = {}
+    versions: dict = {}
+    copies: dict[tuple[str, int], int] = {}
     for e in doc["elements"]:
         if not isinstance(e, dict):
             raise InputError(f"bad element: {json.dumps(e)[:60]}", path=source)
@@ -391,17 +434,15 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
         what = f"{kind} {oid}"
         if e.get("visible") is False or e.get("action") == "delete":
             continue
-        table = {"node": out.nodes, "way": out.ways, "relation": out.relations}[kind]
-        if oid in table:
-            out.duplicates.append((kind, oid, None, None))
-            continue
         tags = tags_of(e, what)
+        version = e.get("version") if isinstance(e.get("version"), int) else None
+        n = copies[(kind, oid)] = copies.get((kind, oid), 0) + 1
         if kind == "node":
             pt = _latlon(e.get("lat"), e.get("lon"), text=False)
             if pt is None:
                 raise InputError(f"bad coordinates: node {oid} ({e.get('lat')!r}, {e.get('lon')!r})",
                                  path=source)
-            table[oid] = (*pt, tags, None)
+            _add_element(out, versions, kind, oid, (*pt, tags, None), version, n)
         elif kind == "way":
             nodes = e.get("nodes", [])
             if not isinstance(nodes, list):
@@ -412,7 +453,7 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
                 for r, g in zip(refs, geom):
                     if isinstance(g, dict):              # Overpass writes null for a node outside the bbox
                         inline.setdefault(r, (g.get("lat"), g.get("lon"), what))
-            table[oid] = (refs, tags, None)
+            _add_element(out, versions, kind, oid, (refs, tags, None), version, n)
         else:
             members = []
             for m in e.get("members", []) if isinstance(e.get("members"), list) else []:
@@ -426,7 +467,7 @@ def read_osm_json(data: bytes | str, source: str | None = None) -> OsmData:
                     pts = [(g.get("lat"), g.get("lon"), None) for g in geom if isinstance(g, dict)]
                     if pts:
                         member_geoms.setdefault(mref, (pts, what))
-            table[oid] = (members, tags, None)
+            _add_element(out, versions, kind, oid, (members, tags, None), version, n)
     for ref, (la, lo, what) in inline.items():
         if ref not in out.nodes:
             pt = _latlon(la, lo, text=False)
@@ -815,11 +856,13 @@ def world_from_osm(osm: OsmData, labels: Mapping[str, str] | None = None, *, goa
         raise InputError(f"open_wall must be a finite number > 0, got {open_wall!r}")
     src = osm.source
     warn = WarningCollector(src, strict=strict)
-    for kind, oid, line, first in osm.duplicates:
+    for kind, oid, line, first, kept in osm.duplicates:
         where = "in the elements list" if line is None else f"(the first at line {first})"
-        warn.defect("duplicated id (first kept)", _where(f"{kind} {oid}", line), line,
-                    error=f"{kind} {oid} appears twice {where}: an OSM id names one {kind} (without "
-                          f"--strict the first is kept)")
+        warn.defect("duplicated id, the copies differ (the highest version, then the most tags, kept)",
+                    f"{_where(f'{kind} {oid}', line)}: kept {kept}", line,
+                    error=f"{kind} {oid} appears twice {where} with a different version, tags or "
+                          f"geometry: an OSM id names one {kind} (without --strict the copy of the "
+                          f"highest version, then of the most tags, is kept)")
     for r in osm.remarks:
         warn.add("Overpass remark", r)
     matcher = LabelMatcher(label_mapping({**OSM_LABELS, **(labels or {})}))
