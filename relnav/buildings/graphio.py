@@ -11,9 +11,12 @@ Graph attributes ``name``, ``start`` and ``goal_label`` are used when present.
 In GraphML a key's ``<default>`` is the value of every node without ``<data>`` for
 that key, as the GraphML specification defines it (``<key attr.name="label"
 for="node"><default>ro</default></key>``: every node is a room unless it says
-otherwise).  A yEd file's visible node text (``y:NodeLabel``) and box (``y:Geometry``)
-are data of yEd's own ``nodegraphics`` key: they give ``label``, ``x`` and ``y`` only where
-the GraphML attributes leave them undefined (:mod:`relnav.buildings.graphml`).
+otherwise; also for a key ``for="all"``, or without ``for``).  A yEd file's visible node
+text (``y:NodeLabel``) and box (``y:Geometry``) are data of yEd's own ``nodegraphics``
+key: the text is the label only where ``label`` is undefined, the box the position only
+of a node without ``x``, ``y`` and ``pos``; group nodes are containers, not places
+(:mod:`relnav.buildings.graphml`).  A node with one of ``x``/``y`` and neither the other
+nor ``pos`` is an error.
 Node ids become place names (``str``).  Directed graphs are read as
 undirected (a warning lists edges with no reverse); self-loops and
 multi-edges are dropped with a warning.  Both ``"links"`` and ``"edges"``
@@ -172,11 +175,41 @@ def merge_places(g: nx.Graph, groups: Iterable[list[str]]) -> dict[str, str]:
     return alias
 
 
+def _node_attributes(p: str, attrs: Mapping[str, Any], source, labels, floors, coords, rects) -> None:
+    """Check the attributes of node ``p`` and put its label, floors, coordinates and box in
+    the tables."""
+    lab = attrs.get("label")
+    if lab is None:
+        raise InputError(f"node {p!r} has no label (give every node a 'label' attribute, one of "
+                         f"{', '.join(LABELS)}; in GraphML a label key's <default> holds for nodes "
+                         f"without their own <data>)", path=source)
+    if not isinstance(lab, str) or lab not in LABELS:
+        raise InputError(f"node {p!r} has label {_short(lab)}, not one of {', '.join(LABELS)} "
+                         f"(graph files carry relnav's labels; texts are not mapped)", path=source)
+    labels[p] = lab
+    if attrs.get("floor") is not None:
+        fl = _nums(attrs["floor"], None, "floor", p, source)
+        if not fl or any(f != int(f) for f in fl):
+            raise InputError(f"node {p!r}: floors must be integers, got {attrs['floor']!r}", path=source)
+        floors[p] = tuple(sorted({int(f) for f in fl}))
+    has = [a for a in ("x", "y") if attrs.get(a) is not None]
+    if len(has) == 1 and attrs.get("pos") is None:
+        raise InputError(f"node {p!r} has {has[0]} but no {'y' if has[0] == 'x' else 'x'} "
+                         f"(give both x and y, or pos)", path=source)
+    if len(has) == 2:
+        coords[p] = (_finite(attrs["x"], "x", p, source), _finite(attrs["y"], "y", p, source))
+    elif attrs.get("pos") is not None:
+        coords[p] = _nums(attrs["pos"], 2, "pos", p, source)  # type: ignore[assignment]
+    if attrs.get("rect") is not None:
+        rects[p] = _nums(attrs["rect"], 4, "rect", p, source)  # type: ignore[assignment]
+
+
 def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = None,
-                  goal: str | Iterable[str] | None = None) -> World:
+                  goal: str | Iterable[str] | None = None, lines: Mapping[Any, int] | None = None) -> World:
     """A World from a networkx graph with node attribute ``label`` (see the module docstring).
 
-    ``goal`` names places (node ids as text) that are relabelled with the goal label.
+    ``goal`` names places (node ids as text) that are relabelled with the goal label;
+    ``lines`` gives the line of a node in ``source``, for the errors about it.
     """
     goal_places = goal
     warn = WarningCollector(source)
@@ -190,26 +223,12 @@ def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = 
         if p in labels:
             raise InputError(f"two nodes are both named {p!r} as text", path=source)
         ids[node] = p
-        lab = attrs.get("label")
-        if lab is None:
-            raise InputError(f"node {p!r} has no label (give every node a 'label' attribute, one of "
-                             f"{', '.join(LABELS)}; in GraphML a label key's <default> holds for nodes "
-                             f"without their own <data>)", path=source)
-        if not isinstance(lab, str) or lab not in LABELS:
-            raise InputError(f"node {p!r} has label {_short(lab)}, not one of {', '.join(LABELS)} "
-                             f"(graph files carry relnav's labels; texts are not mapped)", path=source)
-        labels[p] = lab
-        if attrs.get("floor") is not None:
-            fl = _nums(attrs["floor"], None, "floor", p, source)
-            if not fl or any(f != int(f) for f in fl):
-                raise InputError(f"node {p!r}: floors must be integers, got {attrs['floor']!r}", path=source)
-            floors[p] = tuple(sorted({int(f) for f in fl}))
-        if "x" in attrs and "y" in attrs:
-            coords[p] = (_finite(attrs["x"], "x", p, source), _finite(attrs["y"], "y", p, source))
-        elif attrs.get("pos") is not None:
-            coords[p] = _nums(attrs["pos"], 2, "pos", p, source)  # type: ignore[assignment]
-        if attrs.get("rect") is not None:
-            rects[p] = _nums(attrs["rect"], 4, "rect", p, source)  # type: ignore[assignment]
+        try:
+            _node_attributes(p, attrs, source, labels, floors, coords, rects)
+        except InputError as exc:
+            if exc.line is None and lines and node in lines:
+                raise InputError(exc.message, path=exc.path, line=lines[node]) from None
+            raise
     edges = set()
     seen_dir = set()
     for a, b in g.edges():
@@ -294,11 +313,12 @@ def import_graphml(path: str | Path, *, name: str | None = None,
                    goal: str | Iterable[str] | None = None) -> World:
     """Read a GraphML file (node attribute ``label``) as a World; yEd's files too
     (:func:`relnav.buildings.graphml.read_graphml`: a node's ``<data>``, else the key's
-    ``<default>``, else the text yEd draws on it)."""
-    from .graphml import read_graphml
+    ``<default>``, else the text yEd draws on it); errors about a node name its line."""
+    from .graphml import read_graphml_lines
 
     p = Path(path)
-    return world_from_nx(read_graphml(p), name=name, source=str(p), goal=goal)
+    g, lines = read_graphml_lines(p)
+    return world_from_nx(g, name=name, source=str(p), goal=goal, lines=lines)
 
 
 def world_to_nx(world: World) -> nx.Graph:

@@ -1,61 +1,110 @@
-"""Reading GraphML as the GraphML primer defines its attributes, with yEd's extension.
+"""Reading GraphML as the GraphML primer and schema define it, with yEd's extension.
 
-A GraphML attribute is declared by a ``<key>`` (``attr.name``, ``attr.type``, ``for``, an
-optional ``<default>``); an element's value for it is the content of its own ``<data
-key=...>``, else the key's ``<default>``, else undefined (the GraphML primer, section 2.4).
+Attributes.  A ``<key>`` declares one (``id``, ``attr.name``, ``attr.type`` -- ``boolean``,
+``int``, ``long``, ``float``, ``double`` or ``string``, the schema's default --, ``for`` --
+``node``, ``edge``, ``graph``, ..., or ``all``, the schema's default -- and an optional
+``<default>``).  An element's value is the content of its own ``<data key=...>``, else the
+``<default>`` of a key declared for its kind of element or for ``all``, else undefined (the
+GraphML primer, section 2.4).  Node attributes become the node's, the top ``<graph>``'s
+become the graph's (``name``, ``start``, ``goal_label``).
 
 yEd writes what it draws into keys of its own, declared with ``yfiles.type`` and no
 ``attr.name`` (``nodegraphics``: a ``y:ShapeNode``, ``y:GenericNode``, ... with the
 ``y:Geometry`` and the ``y:NodeLabel`` texts), beside the GraphML attributes a user declares
-in its properties manager.  So a node's visible ``y:NodeLabel`` is data of the
-``nodegraphics`` key, not of a key named ``label``: it never overrides that key's ``<data>``
-or ``<default>``.  Only where the ``label`` attribute is undefined (no such key, or no data and
-no default) is the visible text used as the label, and likewise the centre of the
-``y:Geometry`` (its y negated: yEd's y axis points down) for undefined ``x``/``y``.
+in its properties manager.  So a node's visible text is data of the ``nodegraphics`` key, not
+of a key named ``label``: it never overrides that key's ``<data>`` or ``<default>``.  Only
+where ``label`` is undefined is the first non-empty ``y:NodeLabel`` text the label; and only
+where the node has no position of its own (none of ``x``, ``y``, ``pos``) is the centre of
+the ``y:Geometry`` (its y negated: yEd's y axis points down) its ``x``/``y``.  A node with
+one of ``x``/``y`` and neither the other nor ``pos`` is an error.
 
-networkx reads the file (types, defaults, nested graphs); a first pass with expat refuses DTDs
-and entity declarations, as the other XML importers do, and records per node which keys it
-has ``<data>`` for and what yEd drew.
+Nesting.  A node holding a nested ``<graph>`` (a yEd group or folder node,
+``yfiles.foldertype="group"``/``"folder"``, written with its members inside it) is a container,
+not a place: the nodes inside it are the places, and it is skipped with a warning, as are
+edges to it.
+
+Structure errors name the file and the element's line: a file with no ``<graph>`` or
+several, a ``<key>``, ``<node>`` or ``<edge>`` without the attributes the schema requires, a
+``<data>`` naming no declared key, a node declared twice, an edge naming an undeclared node,
+a hyperedge, a value that is not of its key's type.
+
+The file is read in one pass with expat, which refuses DTDs and entity declarations, as the
+other XML importers do.
 """
 from __future__ import annotations
 
 import xml.parsers.expat
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import networkx as nx
 
 from ..errors import InputError
 from . import xmlsafe
+from .diagnostics import WarningCollector
 
 NS_GRAPHML = "http://graphml.graphdrawing.org/xmlns"
 NS_Y = "http://www.yworks.com/xml/graphml"
 
+_BOOL = {"true": True, "1": True, "false": False, "0": False}
+
+#: attr.type -> (conversion of the text, what a value must be, for messages)
+TYPES: dict[str, tuple[Callable[[str], Any], str]] = {
+    "string": (str, "a text"),
+    "int": (lambda t: int(t.strip()), "an integer"),
+    "long": (lambda t: int(t.strip()), "an integer"),
+    "float": (float, "a number"),
+    "double": (float, "a number"),
+    "boolean": (lambda t: _BOOL[t.strip().lower()], "true or false"),
+}
+
 
 @dataclass
-class _Key:
+class Key:
     id: str
     domain: str             # the key's ``for``: node, edge, graph, all, ...
     name: str | None        # ``attr.name`` (None for yEd's own keys)
+    type: str               # ``attr.type``
     yfiles: str | None      # ``yfiles.type``
+    line: int
+    default: str | None = None
 
 
 @dataclass
-class _NodeScan:
-    data: dict[str, str] = field(default_factory=dict)     # key id -> the text of the node's <data>
-    label: str | None = None                                # the first y:NodeLabel text
-    geometry: dict[str, str] | None = None                  # the first y:Geometry's attributes
+class Element:
+    """A ``<node>``, ``<edge>`` or the top ``<graph>``: its ``<data>`` and what yEd drew."""
+    what: str                                                    # "node 'a'", "edge a-b", "the graph"
+    line: int | None
+    data: dict[str, tuple[str, int]] = field(default_factory=dict)   # key id -> (text, line)
+    label: str | None = None                 # the first non-empty y:NodeLabel text
+    geometry: dict[str, str] | None = None   # the first y:Geometry's attributes
+    group: bool = False                      # holds a nested graph or is a yEd group/folder
 
 
-def scan(raw: bytes, source: str) -> tuple[dict[str, _Key], dict[str, _NodeScan]]:
-    """The keys and, per node id, its ``<data>`` texts and yEd drawing (expat; DTDs refused)."""
-    keys: dict[str, _Key] = {}
-    nodes: dict[str, _NodeScan] = {}
-    stack: list[tuple[str, str]] = []           # (namespace, local name) of the open elements
-    node_ids: list[str | None] = []             # the open <node> elements' ids
-    cur: dict[str, Any] = {"data": None, "text": [], "label": None}
+@dataclass
+class Document:
+    keys: dict[str, Key]
+    nodes: dict[str, Element]
+    edges: list[tuple[str, str, str | None, Element]]     # (source, target, directed, element)
+    graph: Element
+    directed: bool
+
+
+def scan(raw: bytes, source: str) -> Document:
+    """The keys, nodes, edges and top graph of a GraphML file (expat; DTDs refused)."""
+    keys: dict[str, Key] = {}
+    nodes: dict[str, Element] = {}
+    edges: list[tuple[str, str, str | None, Element]] = []
+    refs: list[tuple[Element, str, int]] = []          # every <data>: (owner, key, line)
+    stack: list[tuple[str, str]] = []                   # (namespace, local name) of the open elements
+    owners: list[Element | None] = []                   # the open node/edge/graph elements
+    top: dict[str, Any] = {"graph": None, "directed": False}
+    cur: dict[str, Any] = {"data": None, "text": [], "label": None, "default": None}
     p = xml.parsers.expat.ParserCreate(namespace_separator=" ")
+
+    def fail(msg, line=None):
+        raise InputError(msg, path=source, line=line or p.CurrentLineNumber)
 
     def split(name):
         ns, _, local = name.rpartition(" ")
@@ -63,26 +112,70 @@ def scan(raw: bytes, source: str) -> tuple[dict[str, _Key], dict[str, _NodeScan]
 
     def start(name, attrs):
         ns, local = split(name)
-        parent = stack[-1] if stack else None
+        parent = stack[-1][1] if stack and stack[-1][0] in (NS_GRAPHML, "") else None   # GraphML's
         stack.append((ns, local))
-        if ns == NS_GRAPHML and local == "key":
-            kid = attrs.get("id")
-            if kid is not None:
-                keys[kid] = _Key(kid, attrs.get("for", "all"), attrs.get("attr.name"), attrs.get("yfiles.type"))
-        elif ns == NS_GRAPHML and local == "node":
-            nid = attrs.get("id")
-            node_ids.append(nid)
-            if nid is not None:
-                nodes.setdefault(nid, _NodeScan())
-        elif ns == NS_GRAPHML and local == "data" and parent == (NS_GRAPHML, "node") and node_ids[-1] is not None:
-            cur["data"] = (node_ids[-1], attrs.get("key"), len(stack))
-            cur["text"] = []
+        line = p.CurrentLineNumber
+        if ns in (NS_GRAPHML, ""):             # files written without the namespace are read too
+            if local == "key":
+                kid = attrs.get("id")
+                if kid is None:
+                    fail("a <key> without an id (GraphML requires one: <data key=...> names it)")
+                if kid in keys:
+                    fail(f"key {kid!r} is declared twice (first at line {keys[kid].line})")
+                typ = attrs.get("attr.type", "string")
+                if typ not in TYPES:
+                    fail(f"key {kid!r}: attr.type={typ!r} is not a GraphML type ({', '.join(TYPES)})")
+                keys[kid] = Key(kid, attrs.get("for", "all"), attrs.get("attr.name"), typ,
+                                attrs.get("yfiles.type"), line)
+            elif local == "default" and parent == "key":
+                cur["default"] = (list(keys.values())[-1], len(stack), [])
+            elif local == "graph":
+                if parent == "graphml":
+                    if top["graph"] is not None:
+                        fail(f"a second top-level <graph> (the first at line {top['graph'].line}): "
+                             f"relnav imports one building, one graph, per file")
+                    top["graph"] = Element("the graph", line)
+                    top["directed"] = attrs.get("edgedefault") == "directed"
+                    owners.append(top["graph"])
+                else:
+                    if parent == "node" and owners and owners[-1] is not None:
+                        owners[-1].group = True
+                    owners.append(None)
+            elif local == "node":
+                nid = attrs.get("id")
+                if nid is None:
+                    fail("a <node> without an id (GraphML requires one: edges name nodes by it)")
+                if nid in nodes:
+                    fail(f"node {nid!r} is declared twice (first at line {nodes[nid].line})")
+                n = nodes[nid] = Element(f"node {nid!r}", line)
+                n.group = attrs.get("yfiles.foldertype") in ("group", "folder")
+                owners.append(n)
+            elif local == "edge":
+                src, dst = attrs.get("source"), attrs.get("target")
+                if src is None or dst is None:
+                    fail(f"an <edge> without a {'source' if src is None else 'target'} "
+                         f"(GraphML requires both)")
+                e = Element(f"edge {src}-{dst}", line)
+                edges.append((src, dst, attrs.get("directed"), e))
+                owners.append(e)
+            elif local == "hyperedge":
+                fail("a <hyperedge>: relnav reads edges of two ends (<edge source=... target=...>)")
+            elif local == "data":
+                owner = owners[-1] if parent in ("node", "edge", "graph") and owners else None
+                kid = attrs.get("key")
+                if kid is None:
+                    where = f"{owner.what}: " if owner is not None else ""
+                    fail(f"{where}a <data> without a key attribute (GraphML requires one)")
+                if owner is not None:
+                    refs.append((owner, kid, line))
+                    cur["data"] = (owner, kid, len(stack), line)
+                    cur["text"] = []
         elif ns == NS_Y and cur["data"] is not None:
-            n = nodes[cur["data"][0]]
-            if local == "NodeLabel" and n.label is None and cur["label"] is None:
+            owner = cur["data"][0]
+            if local == "NodeLabel" and owner.label is None and cur["label"] is None:
                 cur["label"] = (len(stack), [])
-            elif local == "Geometry" and n.geometry is None:
-                n.geometry = dict(attrs)
+            elif local == "Geometry" and owner.geometry is None:
+                owner.geometry = dict(attrs)
 
     def text(data):
         d = cur["data"]
@@ -91,6 +184,9 @@ def scan(raw: bytes, source: str) -> tuple[dict[str, _Key], dict[str, _NodeScan]
         lab = cur["label"]
         if lab is not None and len(stack) == lab[0]:
             lab[1].append(data)
+        dflt = cur["default"]
+        if dflt is not None and len(stack) == dflt[1]:
+            dflt[2].append(data)
 
     def end(name):
         ns, local = split(name)
@@ -98,74 +194,140 @@ def scan(raw: bytes, source: str) -> tuple[dict[str, _Key], dict[str, _NodeScan]
         stack.pop()
         lab = cur["label"]
         if lab is not None and depth == lab[0]:
-            nodes[cur["data"][0]].label = "".join(lab[1])
+            t = "".join(lab[1]).strip()
+            if t:
+                cur["data"][0].label = t
             cur["label"] = None
         d = cur["data"]
         if d is not None and depth == d[2]:
-            nid, key, _ = d
-            if key is not None:
-                nodes[nid].data.setdefault(key, "".join(cur["text"]))
+            owner, key, _, line = d
+            owner.data.setdefault(key, ("".join(cur["text"]), line))
             cur["data"] = None
-        if ns == NS_GRAPHML and local == "node":
-            node_ids.pop()
+        dflt = cur["default"]
+        if dflt is not None and depth == dflt[1]:
+            dflt[0].default = "".join(dflt[2])
+            cur["default"] = None
+        if ns in (NS_GRAPHML, "") and local in ("node", "edge", "graph"):
+            owners.pop()
 
     p.StartElementHandler = start
     p.EndElementHandler = end
     p.CharacterDataHandler = text
     xmlsafe.parse(p, raw, source=source, what="GraphML")
-    return keys, nodes
+    if top["graph"] is None:
+        raise InputError("no <graph> in the file (a GraphML file holds its graph in <graphml><graph>)",
+                         path=source)
+    for owner, kid, line in refs:
+        if kid not in keys:
+            known = ", ".join(sorted(keys)) or "none"
+            raise InputError(f"{owner.what}: <data key={kid!r}> names no declared <key> (declared: {known})",
+                             path=source, line=line)
+    for k in keys.values():
+        if k.default is not None:
+            _value(k, k.default, None, None, source, True)
+    return Document(keys, nodes, edges, top["graph"], top["directed"])
+
+
+def _value(key: Key, text: str, owner: Element | None, line: int | None, source: str, default: bool) -> Any:
+    conv, must = TYPES[key.type]
+    try:
+        v = conv(text)
+    except (ValueError, KeyError, OverflowError):
+        what = f"the <default> of key {key.id!r}" if default or owner is None else f"{owner.what}: {key.name!r}"
+        raise InputError(f"{what} is {text[:40]!r}, not {must} (key {key.id!r} has attr.type {key.type})",
+                         path=source, line=key.line if default else line) from None
+    return v.strip() if key.name == "label" and isinstance(v, str) else v
+
+
+def _attributes(doc: Document, owner: Element, domains: tuple[str, ...], source: str) -> dict[str, Any]:
+    """The GraphML attributes of ``owner``: its own ``<data>``, else a key's ``<default>``,
+    for the keys declared for one of ``domains``."""
+    by_name: dict[str, list[Key]] = {}
+    for k in doc.keys.values():
+        if k.name is not None and k.domain in domains:
+            by_name.setdefault(k.name, []).append(k)
+    out: dict[str, Any] = {}
+    for name, ks in by_name.items():
+        own = [(k, *owner.data[k.id]) for k in ks if k.id in owner.data]
+        if own:
+            values = [(k, _value(k, text, owner, line, source, False)) for k, text, line in own]
+            if len({repr(v) for _k, v in values}) > 1:
+                which = ", ".join(f"{v!r} (key {k.id!r})" for k, v in values)
+                raise InputError(f"{owner.what} has several values for {name!r}: {which}", path=source,
+                                 line=owner.line)
+            out[name] = values[0][1]
+        else:
+            k = next((k for k in ks if k.default is not None), None)
+            if k is not None:
+                out[name] = _value(k, k.default, owner, None, source, True)
+    return out
+
+
+def _drawn_centre(node: Element) -> tuple[float, float] | None:
+    """The centre of the box yEd drew for a node (y up), if it drew one."""
+    geo = node.geometry
+    if geo is None:
+        return None
+    try:
+        x, y = float(geo["x"]), float(geo["y"])
+        w, h = float(geo.get("width", 0)), float(geo.get("height", 0))
+    except (KeyError, ValueError):
+        return None
+    return x + w / 2, -(y + h / 2)
+
+
+def read_graphml_lines(path: str | Path) -> tuple[nx.Graph, dict[str, int]]:
+    """:func:`read_graphml` and the line of each node's ``<node>`` element."""
+    p = Path(path)
+    src = str(p)
+    try:
+        raw = p.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read graph file: {exc.strerror or exc}", path=src) from None
+    doc = scan(raw, src)
+    warn = WarningCollector(src)
+    g: nx.Graph = nx.DiGraph() if doc.directed else nx.Graph()
+    g.graph.update(_attributes(doc, doc.graph, ("graph", "all"), src))
+    lines: dict[str, int] = {}
+    for nid, node in doc.nodes.items():
+        if node.group:
+            warn.add("group nodes skipped (containers: the nodes inside them are the places)",
+                     f"{nid} (line {node.line})")
+            continue
+        attrs = _attributes(doc, node, ("node", "all"), src)
+        if "label" not in attrs and node.label is not None:
+            attrs["label"] = node.label
+        own = [a for a in ("x", "y", "pos") if attrs.get(a) is not None]
+        if own in (["x"], ["y"]):
+            other = "y" if own == ["x"] else "x"
+            raise InputError(f"{node.what} has {'an' if own[0] == 'x' else 'a'} {own[0]} attribute but no "
+                             f"{other} (give both, or pos; "
+                             f"the box yEd draws is the position only of a node with none of x, y, pos)",
+                             path=src, line=node.line)
+        if not own:
+            centre = _drawn_centre(node)
+            if centre is not None:
+                attrs["x"], attrs["y"] = centre
+        g.add_node(nid, **attrs)
+        lines[nid] = node.line
+    for a, b, directed, e in doc.edges:
+        for end in (a, b):
+            if end not in doc.nodes:
+                raise InputError(f"{e.what} names node {end!r}, which the file does not declare "
+                                 f"(no <node id={end!r}>)", path=src, line=e.line)
+        if doc.nodes[a].group or doc.nodes[b].group:
+            warn.add("edges to group nodes dropped (a group is not a place)", f"{a}-{b} (line {e.line})")
+            continue
+        g.add_edge(a, b)
+        if doc.directed and directed == "false":
+            g.add_edge(b, a)
+    warn.emit(stacklevel=4)
+    return g, lines
 
 
 def read_graphml(path: str | Path) -> nx.Graph:
     """The graph of a GraphML file, every node's attributes as the GraphML primer defines them
-    (its ``<data>``, else the key's ``<default>``), yEd's drawing used only for an undefined
-    ``label``, ``x`` or ``y`` (see the module docstring).  :class:`InputError` naming the file
-    (and line) for what cannot be read."""
-    p = Path(path)
-    try:
-        raw = p.read_bytes()
-    except OSError as exc:
-        raise InputError(f"cannot read graph file: {exc.strerror or exc}", path=str(p)) from None
-    keys, scanned = scan(raw, str(p))
-    try:
-        g = nx.parse_graphml(raw)
-    except Exception as exc:  # networkx / expat raise several types for malformed files
-        raise InputError(f"not a readable GraphML file: {exc}", path=str(p)) from None
-    if isinstance(g, (nx.MultiGraph, nx.MultiDiGraph)):
-        g = nx.DiGraph(g) if g.is_directed() else nx.Graph(g)
-    defaults = g.graph.pop("node_default", None) or {}
-    g.graph.pop("edge_default", None)
-    by_name: dict[str, list[str]] = {}
-    for k in keys.values():
-        if k.name is not None and k.domain in ("node", "all"):
-            by_name.setdefault(k.name, []).append(k.id)
-    for n, attrs in g.nodes(data=True):
-        node = scanned.get(str(n), _NodeScan())
-        for name in ("label", "x", "y"):       # networkx puts yEd's drawing under these names
-            attrs.pop(name, None)
-        for name in {"label", "x", "y"} | set(defaults):
-            own = [node.data[k] for k in by_name.get(name, ()) if k in node.data]
-            if own:
-                attrs[name] = own[0].strip() if name in ("label", "x", "y") else attrs.get(name, own[0])
-            elif name in defaults:
-                attrs.setdefault(name, defaults[name])
-        drawn = _drawn(node)
-        for name, value in drawn.items():
-            attrs.setdefault(name, value)
-    return g
-
-
-def _drawn(node: _NodeScan) -> dict[str, Any]:
-    """What yEd drew for a node: its first label's text and its geometry's centre (y up)."""
-    out: dict[str, Any] = {}
-    if node.label is not None and node.label.strip():
-        out["label"] = node.label.strip()
-    geo = node.geometry
-    if geo is not None:
-        try:
-            x, y = float(geo["x"]), float(geo["y"])
-            w, h = float(geo.get("width", 0)), float(geo.get("height", 0))
-        except (KeyError, ValueError):
-            return out
-        out["x"], out["y"] = x + w / 2, -(y + h / 2)
-    return out
+    (its ``<data>``, else the ``<default>`` of its key), yEd's drawing used only for an
+    undefined ``label`` and for a node without a position (see the module docstring); group
+    nodes left out.  :class:`InputError` naming the file and line for what cannot be read."""
+    return read_graphml_lines(path)[0]
