@@ -35,7 +35,9 @@ example 3 is stored as `Data:worn(3, gear)`.  Predicates stored that way are
 Background clauses are stored with the example number threaded through
 every call of a keyed predicate (so `p(X) :- worn(X)` becomes
 `p(K, X) :- worn(K, X)`; a clause calling no keyed predicate is stored
-unchanged).
+unchanged), calls made by the closures of library(apply)'s
+meta-predicates included, however deeply closures nest
+(`maplist(maplist(worn), Ls)` becomes `maplist(maplist(worn(K)), Ls)`).
 
 Queries arrive in *user form*: the literals as written in the tree.
 tilde_stored/4 translates a literal to stored form (example number added
@@ -319,7 +321,7 @@ body_goal(\+ A, G) :- !, body_goal(A, G).
 body_goal(findall(_, A, _), G) :- !, body_goal(A, G).
 body_goal(forall(A, B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
 body_goal(aggregate_all(_, A, _), G) :- !, body_goal(A, G).
-body_goal(M, G) :- apply_closure(M, C, G1), callable(C), G1 \== none, !, G = G1.
+body_goal(M, G) :- apply_closure(M, C, G1), callable(C), G1 \== none, !, body_goal(G1, G).
 body_goal(G, G).
 
 thread_clause(Data, (H :- B), (H1 :- B1)) :- !,
@@ -345,12 +347,32 @@ thread_body(D, K, forall(A, B), forall(A1, B1)) :- !, thread_body(D, K, A, A1), 
 thread_body(D, K, aggregate_all(S, A, R), aggregate_all(S, A1, R)) :- !, thread_body(D, K, A, A1).
 thread_body(D, K, M, M1) :-
     apply_closure(M, C, G), callable(C), G \== none,
-    functor(G, N, A), keyed(D, N/A), !,
-    C =.. [CN|CArgs],
-    C1 =.. [CN, K|CArgs],
+    thread_closure(D, K, C, G, C1), !,
     M =.. [MN, _|MArgs],
     M1 =.. [MN, C1|MArgs].
 thread_body(D, K, G, G1) :- thread_goal(D, K, G, G1).
+
+% thread_closure(+Data, +K, +Closure, +Call, -Closure1): Call is Closure with
+% its extra arguments (fresh variables) added; Closure1 is Closure with K
+% threaded into the keyed calls Call makes, found as thread_body/4 threads
+% Call itself, so a closure inside a closure (`maplist(maplist(job(C)), Ls)`)
+% reaches the example's facts as a flat one does.  Fails if Call calls no
+% keyed predicate (the closure stays as written).
+thread_closure(D, K, C, G, C1) :-
+    thread_body(D, K, G, G1),
+    G1 \== G,
+    G =.. [_|GArgs],
+    G1 =.. [N1|G1Args],
+    C =.. [_|CArgs],
+    length(GArgs, GA),
+    length(CArgs, CA),
+    Extra is GA - CA,
+    length(Xs, Extra),
+    append(_, Xs, GArgs),
+    length(Xs1, Extra),
+    append(C1Args, Xs1, G1Args),
+    Xs1 == Xs,
+    C1 =.. [N1|C1Args].
 
 %!  tilde_bg_clauses(+Data, -Clauses:list) is det.
 %

@@ -395,3 +395,35 @@ def test_bg_apply_closure_unsafe_rejected(tmp_path, call):
     with pytest.raises(UnsafeInputError) as e:
         Dataset.from_ace(write(tmp_path, bg=BG + f"p(X) :- worn(X), {call}.\n"))
     assert e.value.path.endswith("d.bg") and e.value.line == 2
+
+
+@pytest.mark.parametrize("body", [
+    "maplist(triangle(P), [_])",
+    "maplist(maplist(triangle(P)), [[_]])",
+    "maplist(maplist(maplist(triangle(P))), [[[_]]])",
+    "include(maplist(triangle(P)), [[_]], [_])",
+    "exclude(maplist(triangle(P)), [[_]], [])",
+])
+def test_key_layout_nested_apply_closures_reach_the_examples(tmp_path, body):
+    """A closure inside a closure that calls an example predicate reaches the example's facts
+    as the predicate called directly does (the key is threaded through every level)."""
+    import shutil
+    from pathlib import Path
+
+    src = Path(__file__).parent / "data" / "ace" / "conformance" / "keys_no_classes"
+    for f in src.glob("bongard.*"):
+        shutil.copy(f, tmp_path / f.name)
+    s = tmp_path / "bongard.s"
+    s.write_text(s.read_text() + "type(has_tri(pic)).\nrmode(has_tri(+P)).\n")
+    bg = tmp_path / "bongard.bg"
+
+    def holds(text):
+        bg.write_text(":- use_module(library(apply)).\n" + f"has_tri(P) :- {text}.\n")
+        ds = Dataset.from_ace(s)
+        return ds.engine.value(
+            "findall(N, (relnav_tilde_data:tilde_example(D, K, _, N), "
+            "relnav_tilde_data:tilde_stored(D, K, has_tri(N), G), once(D:G)), Ns)", "Ns", D=ds.module)
+
+    direct = holds("triangle(P, _)")
+    assert direct[:5] == [2, 3, 4, 5, 6] and 1 not in direct
+    assert holds(body) == direct

@@ -183,6 +183,18 @@ test(background_threads_the_example) :-
     assertion(S == h(1, V)),
     assertion(D:h(1, g)), assertion(\+ D:h(2, _)), assertion(D:c(1)).
 
+test(background_threads_nested_closures) :-
+    D = plt_nested,
+    tilde_new_data(D, [y, n]),
+    tilde_add_examples(D, [e([w(p, a), w(p, b)], y), e([w(p, a)], n)], _),
+    tilde_add_background(D, [(h('$VAR'('C'), '$VAR'('Ls')) :- maplist(maplist(w('$VAR'('C'))), '$VAR'('Ls'))),
+                             (g('$VAR'('C'), '$VAR'('Ls')) :- include(maplist(w('$VAR'('C'))), '$VAR'('Ls'), '$VAR'('Ls')))]),
+    tilde_keyed(D, K), msort(K, KS),
+    assertion(KS == [g/2, h/2, w/2]),
+    assertion(D:h(1, p, [[a], [b]])), assertion(\+ D:h(2, p, [[a], [b]])),
+    assertion(D:h(2, p, [[a]])),
+    assertion(D:g(1, p, [[a, b]])), assertion(\+ D:g(2, p, [[a, b]])).
+
 :- end_tests(relnav_tilde_data).
 
 :- begin_tests(relnav_ace_read).
