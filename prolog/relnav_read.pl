@@ -33,6 +33,10 @@ thrown as
     relnav_error(Kind, File, Line, Message, TermText)
 
 which the bridge turns into a Python InputError naming file and line.
+Terms in Message and TermText are written with their variables' names and
+a bound (term_text/4: in full up to 400 characters, else to a depth of 12
+and at most 400 characters), so a clause nested a thousand levels deep
+gives a message of a few lines.
 
 Options (lists):
 
@@ -658,19 +662,34 @@ check_clause((H :- B), File, Line, Options) :- !,
         ;   safe_body(B, Allowed, Offender)
         ->  (   Offender == none
             ->  true
-            ;   callable(Offender), functor(Offender, ON, OA), blocking(ON, OA),
-                system_or_library(Offender)
-            ->  data_error(unsafe, File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[Offender], (H :- B))
-            ;   data_error(unsafe, File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[Offender], (H :- B))
+            ;   offender_error(Offender, File, Line, (H :- B))
             )
         ;   data_error(unsafe, File, Line, "clause body cannot be checked"-[], (H :- B))
         )
     ).
+
 check_clause(T, File, Line, _) :-
     (   callable(T) -> true
     ;   data_error(File, Line, "not a fact"-[], T)
     ).
 
+% offender_error(+Offender, +File, +Line, +Clause): throw the error for the
+% goal safe_body/3 refused in Clause's body.  A variable (as read:
+% '$VAR'(Name)) is named as the user wrote it; the extra arguments a
+% closure is called with are fresh variables, written `_`.
+offender_error(O, File, Line, C) :-
+    O = '$VAR'(_), !,
+    data_error(unsafe, File, Line, "clause body calls the variable ~q, which could stand for any goal; a body calls declared predicates and safe built-ins by name"-[O], C).
+offender_error(O, File, Line, C) :-
+    apply_closure(O, V, none),
+    nonvar(V), V = '$VAR'(_), !,
+    data_error(unsafe, File, Line, "clause body calls ~q with the closure ~q, a variable, which could stand for any goal; a closure names a declared predicate or a safe built-in or library predicate"-[O, V], C).
+offender_error(O, File, Line, C) :-
+    callable(O), functor(O, ON, OA), blocking(ON, OA),
+    system_or_library(O), !,
+    data_error(unsafe, File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[O], C).
+offender_error(O, File, Line, C) :-
+    data_error(unsafe, File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[O], C).
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
 
 %!  spec_pi(+Spec, -PI) is nondet.
@@ -827,10 +846,8 @@ safe_body(G, Al, none) :-
     memberchk(N/A, Al),
     \+ declared_foreign(world_predicate, N, A), !.
 safe_body(G, Al, O) :-
-    apply_closure(G, C, G1), !,
-    (   var(C)
-    ->  O = G
-    ;   G1 = none
+    apply_closure(G, _, G1), !,
+    (   G1 == none
     ->  O = G
     ;   safe_body(G1, Al, O)
     ).
@@ -852,14 +869,15 @@ safe_body(G, _, O) :-
 %   include/3, exclude/3, partition/4, convlist/3 or foldl/4..6 with
 %   Closure as its closure; Call is the goal Closure stands for, with fresh
 %   variables as its extra arguments, or `none` if Closure is not callable
-%   (Closure may be unbound).
+%   or is a variable (unbound, or `'$VAR'(Name)` as read_data_file/3 gives
+%   a clause's variables).
 
 apply_closure(G, C, Call) :-
     callable(G),
     functor(G, N, A),
     apply_meta(N, A, Extra),
     arg(1, G, C),
-    (   var(C)
+    (   ( var(C) ; C = '$VAR'(_) )
     ->  Call = none
     ;   callable(C)
     ->  length(Xs, Extra),
@@ -980,11 +998,87 @@ data_error(File, Line, Fmt-Args, Term) :-
     data_error(input, File, Line, Fmt-Args, Term).
 
 data_error(Kind, File, Line, Fmt-Args, Term) :-
-    format(string(Msg), Fmt, Args),
+    bounded_format(Fmt, Args, Msg),
     (   var(Term) -> TermText = "_"
-    ;   format(string(TermText), '~W', [Term, [quoted(true), numbervars(true), max_depth(12)]])
+    ;   term_text(Term, true, 12, TermText)
     ),
     throw(relnav_error(Kind, File, Line, Msg, TermText)).
+
+%   bounded_format(+Format, +Args, -Text): format/3, with every compound
+%   argument of a ~q, ~w or ~p directive written as term_text/4 writes it,
+%   so that a message quoting a term stays readable however deep or wide
+%   the term (a clause may be nested 1,000 levels deep).
+bounded_format(Fmt, Args, Text) :-
+    (   is_list(Args)
+    ->  string_codes(Fmt, Cs),
+        bounded_directives(Cs, Args, Cs1, Args1),
+        string_codes(Fmt1, Cs1),
+        format(string(Text), Fmt1, Args1)
+    ;   format(string(Text), Fmt, Args)
+    ).
+
+% bounded_directives(+Codes, +Args, -Codes1, -Args1): the format Codes and
+% its Args with each compound argument of ~q, ~w and ~p replaced by its
+% bounded text under ~w.  Other directives keep their arguments (~W and ~*c
+% consume two, ~n, ~t, ~|, ~+ and ~~ none, the rest one).
+bounded_directives([], As, [], As).
+bounded_directives([0'~|Cs0], As0, Out, As) :- !,
+    (   Cs0 = [0'*|Cs1], As0 = [N|As1]
+    ->  Pre = [0'*], As = [N|As2]
+    ;   Cs0 = [0'`, Fill|Cs1]
+    ->  Pre = [0'`, Fill], As1 = As0, As = As2
+    ;   digits(Cs0, Pre, Cs1), As1 = As0, As = As2
+    ),
+    (   Cs1 = [D|Cs2]
+    ->  (   memberchk(D, `qwp`), As1 = [X|As3], compound(X)
+        ->  ( D == 0'q -> Q = true ; Q = false ),
+            term_text(X, Q, 12, Text),
+            Out = [0'~, 0'w|Out1], As2 = [Text|As4]
+        ;   directive_arity(D, K),
+            length(Taken, K), append(Taken, As3, As1)
+        ->  append([0'~|Pre], [D|Out1], Out), append(Taken, As4, As2)
+        ;   append([0'~|Pre], [D|Out1], Out), As3 = As1, As2 = As4      % arguments missing: format/3 says so
+        ),
+        bounded_directives(Cs2, As3, Out1, As4)
+    ;   Out = [0'~|Pre], As2 = As1
+    ).
+bounded_directives([C|Cs], As0, [C|Out], As) :-
+    bounded_directives(Cs, As0, Out, As).
+
+digits([C|Cs], [C|Ds], Rest) :- code_type(C, digit), !, digits(Cs, Ds, Rest).
+digits(Cs, [], Cs).
+
+directive_arity(D, 0) :- memberchk(D, `nt|+~`), !.
+directive_arity(0'W, 2) :- !.
+directive_arity(_, 1).
+
+%!  term_text(+Term, +Quoted, +Depth, -Text) is det.
+%
+%   Text is Term written for an error message (Quoted: writeq/1 style or
+%   write/1 style, variables as read by their names, other variables as
+%   `_`): in full if that is short (at most 400 characters), else with
+%   SWI-Prolog's max_depth(Depth) write option (`...` for what is deeper or
+%   further down a list) and, if still longer, cut at 400 characters.
+
+term_text(T0, Q, D, Text) :-
+    copy_term(T0, T),
+    term_variables(T, Vs),
+    maplist(=('$VAR'('_')), Vs),
+    term_text_(T, Q, D, Text).
+
+term_text_(T, Q, D, Text) :-
+    Opts = [quoted(Q), numbervars(true), portray(false)],
+    Max = 400,
+    (   term_size(T, S), S =< Max,
+        format(string(Full), '~W', [T, Opts]),
+        string_length(Full, L), L =< Max
+    ->  Text = Full
+    ;   format(string(Short), '~W', [T, [max_depth(D)|Opts]]),
+        (   string_length(Short, L), L > Max
+        ->  sub_string(Short, 0, Max, _, S0), string_concat(S0, "...", Text)
+        ;   Text = Short
+        )
+    ).
 
 %!  load_data_file(+File, +Module, +Options) is det.
 %

@@ -144,3 +144,33 @@ def test_a_limit_hit_while_reading_names_the_file(tmp_path):
     with pytest.raises(ResourceLimitError) as e:
         eng.query("between(1, inf, X), X < 0", limit=20_000)
     assert e.value.path is None
+
+
+@pytest.mark.parametrize("body, shown", [
+    ("maplist(G, [X])", "closure G, a variable"),
+    ("maplist(maplist(Closure), [X])", "closure Closure, a variable"),
+    ("foldl(F, [X], 0, _)", "closure F, a variable"),
+    ("Goal", "the variable Goal"),
+])
+def test_variable_closure_is_named_as_written(engine, tmp_path, body, shown):
+    """A closure (or a goal) that is a variable is named by the user's variable name, never
+    as relnav's internal '$VAR'(...) term."""
+    f = write(tmp_path, f"ok.\np(X) :- {body}.\n", "bg.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.load_clauses(engine.new_module("bg"), f)
+    assert e.value.path == str(f) and e.value.line == 2
+    assert shown in str(e.value) and "$VAR" not in str(e.value), str(e.value)
+
+
+@pytest.mark.parametrize("wrap", [("f(", ")"), ("\\+ ", ""), ("[", "]")])
+def test_deeply_nested_offender_gives_a_short_message(engine, tmp_path, wrap):
+    """A body goal nested 990 levels deep is refused with a message of readable length that
+    still names file and line (term texts are written with a depth bound)."""
+    n = 990
+    goal = wrap[0] * n + "shell(X)" + wrap[1] * n
+    f = write(tmp_path, f"ok.\n\np(X) :- {goal}.\n", "bg.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.load_clauses(engine.new_module("bg"), f)
+    assert e.value.path == str(f) and e.value.line == 3
+    assert len(str(e.value)) < 1500, len(str(e.value))
+    assert "clause body calls" in str(e.value) and "..." in str(e.value)

@@ -141,6 +141,28 @@ test(apply_closure_checked) :-
     assertion(O1 == none),
     safe_body(maplist(shell, _), [], O2), assertion(O2 = shell(_)),
     safe_body(maplist(G, _), [], O3), assertion(O3 = maplist(G, _)),
-    safe_body(maplist(p, _), [], O4), assertion(O4 = p(_)).
+    safe_body(maplist(p, _), [], O4), assertion(O4 = p(_)),
+    safe_body(maplist('$VAR'('G'), _), [], O5), assertion(O5 = maplist('$VAR'('G'), _)),
+    safe_body(maplist(maplist('$VAR'('G')), _), [], O6), assertion(O6 = maplist('$VAR'('G'), _)).
 
 :- end_tests(relnav_read_declarations).
+
+:- begin_tests(relnav_read_messages).
+
+test(bounded_format_keeps_directives) :-
+    relnav_read:bounded_format("~q|~w|~D|~a|~*c|~W|~~|~q", [f('A b'), g('A b'), 12345, x, 2, 0'z, h(1), [], 'Q q'], T),
+    assertion(T == "f('A b')|g(A b)|12,345|x|zz|h(1)|~|'Q q'").
+
+test(bounded_format_bounds_deep_terms) :-
+    length(L, 990), foldl([_, T0, f(T0)]>>true, L, x, Deep),
+    relnav_read:bounded_format("calls ~q, which", [Deep], T),
+    string_length(T, N),
+    assertion(N < 100),
+    assertion(sub_string(T, _, _, _, "...")),
+    assertion(sub_string(T, _, _, 0, ", which")).
+
+test(term_text_names_variables) :-
+    relnav_read:term_text(p('$VAR'('Xs'), _, "s"), true, 12, T),
+    assertion(T == "p(Xs,_,\"s\")").
+
+:- end_tests(relnav_read_messages).
