@@ -224,6 +224,7 @@ limited(Goal, Inf, What, Status) :-
 
 enter_call(Id, Secs, What, Saved) :-
     reset_inference_limit,
+    reset_random,
     nb_setval(relnav_halted, none),
     nb_setval(relnav_reading, none),
     nb_setval(relnav_user_raise, none),
@@ -256,6 +257,22 @@ timed(Secs) :- number(Secs), Secs > 0, Secs =\= inf.
 %   outside the inner call_with_inference_limit/3 that reports it.
 reset_inference_limit :-
     \+ system:'$inference_limit_false'(9223372036854775807).
+
+%   reset_random: Prolog's random number generator starts every call from
+%   one fixed state.  relnav's seed does not reach that generator, so the
+%   safe reader refuses the draws it can see (relnav_read's random_goal/1);
+%   an expression built at run time (a fact's random(10) evaluated by
+%   is/2) it cannot see, and this makes such a call give the same answer
+%   every time.  (Restoring a state is cheap; seeding is not, hence the
+%   state is kept.)
+:- dynamic random_start/1.
+reset_random :-
+    (   random_start(S)
+    ->  (   S == none -> true ; set_random(state(S)) )
+    ;   catch(( set_random(seed(0)), random_property(state(S)) ), _, fail)
+    ->  assertz(random_start(S))
+    ;   assertz(random_start(none))
+    ).
 
 %   std_streams(-Out, -Err, -Null): the streams of user_output and
 %   user_error outside calls (looked up once) and a null stream.

@@ -27,7 +27,11 @@ change how Prolog reads or runs code (term_expansion/2, goal_expansion/2,
 DCG rules, ...) and clause bodies
 that call anything but declared predicates and safe built-ins; built-ins that
 block or wait (sleep/1, thread_*, wait_for_input/3, reading user_input, ...)
-are rejected even where library(sandbox) would accept them.  Errors are
+are rejected even where library(sandbox) would accept them, and so is
+every use of Prolog's random number generator (library(random),
+set_random/1, the arithmetic functions random/1 and random_float/0):
+relnav makes every random choice from the seed the user sets, and that
+seed does not reach Prolog's generator, so data must be deterministic.  Errors are
 thrown as
 
     relnav_error(Kind, File, Line, Message, TermText)
@@ -685,6 +689,11 @@ offender_error(O, File, Line, C) :-
     nonvar(V), V = '$VAR'(_), !,
     data_error(unsafe, File, Line, "clause body calls ~q with the closure ~q, a variable, which could stand for any goal; a closure names a declared predicate or a safe built-in or library predicate"-[O, V], C).
 offender_error(O, File, Line, C) :-
+    (   O = aggregate_all(T, _, _), random_template(T)
+    ;   callable(O), random_goal(O)
+    ), !,
+    data_error(unsafe, File, Line, "clause body calls ~q, which uses Prolog's random number generator; relnav's seed does not set it, so the user's seed would not decide what it draws (data must be deterministic: relnav makes every random choice, from the seed the user sets)"-[O], C).
+offender_error(O, File, Line, C) :-
     callable(O), functor(O, ON, OA), blocking(ON, OA),
     system_or_library(O), !,
     data_error(unsafe, File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[O], C).
@@ -839,7 +848,11 @@ safe_body((A *-> B), Al, O) :- !, safe_pair(A, B, Al, O).
 safe_body(\+ A, Al, O) :- !, safe_body(A, Al, O).
 safe_body(findall(_, G, _), Al, O) :- !, safe_body(G, Al, O).
 safe_body(forall(A, B), Al, O) :- !, safe_pair(A, B, Al, O).
-safe_body(aggregate_all(_, G, _), Al, O) :- !, safe_body(G, Al, O).
+safe_body(aggregate_all(T, G, R), Al, O) :- !,
+    (   random_template(T)
+    ->  O = aggregate_all(T, G, R)
+    ;   safe_body(G, Al, O)
+    ).
 safe_body(G, Al, none) :-
     callable(G),
     functor(G, N, A),
@@ -857,11 +870,53 @@ safe_body(G, _, O) :-
     callable(G),
     functor(G, N, A),
     functor(Fresh, N, A),
-    (   \+ blocking(N, A),
+    (   \+ random_goal(G),
+        \+ blocking(N, A),
         visible_safe(Fresh)
     ->  O = none
     ;   O = G
     ).
+
+%   random_goal(+Goal) is semidet.
+%
+%   Goal uses SWI-Prolog's random number generator: a predicate of
+%   library(random) (random/1, random_between/3, random_member/2,
+%   random_permutation/2, maybe/0, ...), set_random/1 or random_property/1,
+%   or a goal that evaluates arithmetic (is/2, the comparisons,
+%   sum_list/2, max_list/2, min_list/2) with the function random/1 or
+%   random_float/0 in its arguments.  relnav does not seed that generator
+%   from the user's seed, so data may not draw from it (see
+%   relnav_bridge's bounded_call/3 for expressions built at run time).
+
+random_goal(G) :-
+    functor(G, N, A),
+    (   random_predicate(N, A)
+    ->  true
+    ;   evaluates(N, A)
+    ->  sub_term(E, G), random_function(E), !
+    ).
+
+random_template(T) :-
+    compound(T),
+    functor(T, N, A),
+    memberchk(N/A, [sum/1, max/1, min/1, max/2, min/2]),
+    arg(1, T, E),
+    sub_term(F, E), random_function(F), !.
+
+random_function(F) :- nonvar(F), ( F = random(_) -> true ; F == random_float ).
+
+% The exports of library(random) (kept here: loading the library to ask
+% would cost every start-up; a plunit test checks the list against it) and
+% the generator's built-ins.
+random_predicate(N, A) :-
+    memberchk(N/A, [random/1, random/3, random_between/3, random_member/2, random_select/3,
+                    random_subseq/3, random_permutation/2, random_perm2/4, random_numlist/4,
+                    randset/3, randseq/3, maybe/0, maybe/1, maybe/2, getrand/1, setrand/1,
+                    set_random/1, random_property/1]).
+
+evaluates(N, A) :-
+    memberchk(N/A, [(is)/2, (<)/2, (>)/2, (=<)/2, (>=)/2, (=:=)/2, (=\=)/2,
+                    sum_list/2, sumlist/2, max_list/2, min_list/2]).
 
 %!  apply_closure(+Goal, -Closure, -Call) is semidet.
 %

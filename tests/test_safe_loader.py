@@ -174,3 +174,70 @@ def test_deeply_nested_offender_gives_a_short_message(engine, tmp_path, wrap):
     assert e.value.path == str(f) and e.value.line == 3
     assert len(str(e.value)) < 1500, len(str(e.value))
     assert "clause body calls" in str(e.value) and "..." in str(e.value)
+
+
+RANDOM_GOALS = ["random(X)", "random_between(1, 6, X)", "random_member(X, [a, b])",
+                "random_permutation([a, b], X)", "random(1, 6, X)", "set_random(seed(1)), X = 1",
+                "maybe, X = 1", "X is random(6)", "X is 1 + random_float", "2 < random(6), X = 1",
+                "sum_list([1, random(6)], X)", "aggregate_all(sum(random(6)), member(_, [a]), X)",
+                "maplist(random_member(X), [[a, b]])", "findall(Y, random_member(Y, [a]), X)"]
+
+
+@pytest.mark.parametrize("goal", RANDOM_GOALS)
+def test_clause_bodies_may_not_draw_random_numbers(engine, tmp_path, goal):
+    """Prolog's random number generator is not seeded from the user's seed, so a rule body
+    that draws from it (a random predicate, or random/1 or random_float in arithmetic) is
+    refused at its line, with the reason."""
+    f = write(tmp_path, f"ok.\np(X) :- {goal}.\n", "bg.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.load_clauses(engine.new_module("bg"), f)
+    assert e.value.path == str(f) and e.value.line == 2
+    assert "random number generator" in str(e.value) and "seed" in str(e.value), str(e.value)
+
+
+def test_random_refused_by_every_reader_of_rules(engine, tmp_path):
+    """Domains, ACE backgrounds, policies and T-R programs all refuse random draws."""
+    from relnav.navigation.treepolicy import _load_policy_program
+    from relnav.tilde.data import Dataset
+    from relnav.tr.program import load_programs_text
+
+    src = Path(__file__).resolve().parent.parent / "relnav" / "domains" / "navigation.pl"
+    dom = write(tmp_path, src.read_text() + "\nlowest_floor(P, F) :- random_between(0, 3, F), P = P.\n",
+                "dom.pl")
+    with pytest.raises(UnsafeInputError, match="random number generator"):
+        load_domain(dom)
+
+    (tmp_path / "d.s").write_text("classes([fix, ok]).\ntype(worn(comp)).\nrmode(worn(+-X)).\n")
+    (tmp_path / "d.kb").write_text("begin(model(1)).\nfix.\nworn(gear).\nend(model(1)).\n")
+    (tmp_path / "d.bg").write_text("r(X) :- worn(X), Y is random_float, Y > 0.5.\n")
+    with pytest.raises(UnsafeInputError, match="random number generator") as e:
+        Dataset.from_ace(tmp_path / "d.s")
+    assert e.value.path.endswith("d.bg") and e.value.line == 1
+
+    pol = write(tmp_path, ":- module(p, [policy_action/2]).\n"
+                "policy_action(_, A) :- random_member(A, [a, b]).\n", "pol.pl")
+    with pytest.raises(UnsafeInputError, match="random number generator") as e:
+        _load_policy_program(pol, engine)
+    assert e.value.line == 2
+
+    for cond in ["(X is random(10), X > 5)", "aggregate_all(max(random(3)), member(_, [a]), M)",
+                 "random_float < 0.5"]:
+        with pytest.raises(InputError, match="random number generator") as e:
+            load_programs_text(f"tr_program(p).\ntr_rule(p, 1, {cond}, nil).\n", name="t.pl",
+                               engine=engine)
+        assert e.value.line == 2
+    ok = load_programs_text("tr_program(p).\ntr_rule(p, 1, (random = X, X == random), nil).\n",
+                            engine=engine)
+    assert ok.programs                                   # a belief atom named random is no draw
+
+
+def test_run_time_random_expressions_are_reproducible(engine, tmp_path):
+    """An expression the reader cannot see (a fact's random(N) evaluated by is/2) draws from a
+    generator that every bridge call starts from the same state: the same call, the same
+    answer."""
+    f = write(tmp_path, f"n(random({2 ** 62})).\ndraw(X) :- n(E), X is E.\n", "bg.pl")
+    m = engine.new_module("bg")
+    engine.load_clauses(m, f, allowed=[("n", 1)])
+    first = engine.value("draw(X)", "X", module=m)
+    assert all(engine.value("draw(X)", "X", module=m) == first for _ in range(3))
+    assert engine.value("(draw(X), draw(Y))", "Y", module=m) != first    # one stream per call

@@ -165,4 +165,16 @@ test(term_text_names_variables) :-
     relnav_read:term_text(p('$VAR'('Xs'), _, "s"), true, 12, T),
     assertion(T == "p(Xs,_,\"s\")").
 
+test(random_family_is_library_random) :-
+    use_module(library(random), []),
+    module_property(random, exports(Es)),
+    forall(member(N/A, Es), assertion(relnav_read:random_predicate(N, A))),
+    assertion(relnav_read:random_goal(set_random(seed(1)))),
+    assertion(relnav_read:random_goal(_ is 1 + random(3))),
+    assertion(\+ relnav_read:random_goal(_ is 1 + 2)),
+    assertion(\+ relnav_read:random_goal(_ = random(3))).
+
+test(random_goal_refused_with_reason, throws(relnav_error(unsafe, t, 1, _, _))) :-
+    read_data_text("p(X) :- X is random(3).\n", t, [facts_only(false)], _).
+
 :- end_tests(relnav_read_messages).

@@ -34,8 +34,9 @@ into the action and into called programs.
 
 *Conditions* are conjunctions ``(A, B)``, disjunctions ``(A ; B)``,
 if-then-else, negation ``\\+ A``, ``true``/``fail``, comparisons and arithmetic
-(``<, >, =<, >=, =:=, =\\=, is``), ``=``, ``\\=``, ``==``, ``\\==``,
-``member/2``, ``between/3``, ``nn(Name, Rank)``, ``aggregate_all(Spec, Goal, R)``
+(``<, >, =<, >=, =:=, =\\=, is``; without the random functions ``random/1`` and
+``random_float``, as relnav's seed does not set Prolog's generator), ``=``, ``\\=``,
+``==``, ``\\==``, ``member/2``, ``between/3``, ``nn(Name, Rank)``, ``aggregate_all(Spec, Goal, R)``
 (``Spec`` one of ``count``, ``sum(E)``, ``max(E)``, ``min(E)``, ``bag(E)``,
 ``set(E)``), *defined atoms* (their predicate has ``tr_define(Head, Body)``
 facts: true when a body, itself a condition, holds) and *belief atoms* (any
@@ -364,12 +365,39 @@ def condition_refs(cond: Any) -> set[tuple[str, Any]]:
             if (sname, len(sargs)) not in AGGREGATES:
                 raise ValueError(f"aggregate_all/3: unknown aggregate {_safe_text(spec)[:200]} "
                                  "(expected count, sum(E), max(E), min(E), bag(E) or set(E))")
+            if sname in ("sum", "max", "min") and _draws_random(sargs):
+                raise ValueError(_RANDOM_MESSAGE.format(_safe_text(c)[:200]))
             stack.append(args[1])
+        elif (name, len(args)) in ARITHMETIC and _draws_random(args):
+            raise ValueError(_RANDOM_MESSAGE.format(_safe_text(c)[:200]))
         elif (name, len(args)) == ("nn", 2):
             if not isinstance(args[0], str) or not isinstance(args[1], int) or isinstance(args[1], bool):
                 raise ValueError("nn/2 needs a program name and an integer rank: nn(Name, Rank)")
             refs.add((args[0], args[1]))
     return refs
+
+
+ARITHMETIC = {("<", 2), (">", 2), ("=<", 2), (">=", 2), ("=:=", 2), ("=\\=", 2), ("is", 2)}
+_RANDOM_MESSAGE = ("the condition {} uses Prolog's random number generator (random/1 or "
+                   "random_float); relnav's seed does not set it, so the user's seed would not "
+                   "decide what it draws (conditions must be deterministic)")
+
+
+def _draws_random(terms: Iterable[Any]) -> bool:
+    """Whether the arithmetic function random/1 or random_float/0 occurs in ``terms``
+    (iterative, for terms of any depth)."""
+    stack = list(terms)
+    while stack:
+        t = stack.pop()
+        if t == "random_float":
+            return True
+        if isinstance(t, Compound):
+            if t.name == "random" and len(t.args) == 1:
+                return True
+            stack.extend(t.args)
+        elif isinstance(t, list):
+            stack.extend(t)
+    return False
 
 
 INFIX = {",": 1000, ";": 1100, "->": 1050, "<": 700, ">": 700, "=<": 700, ">=": 700,
