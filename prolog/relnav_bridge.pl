@@ -30,7 +30,12 @@ Every call is *bounded* and *contained* (bounded_call/3):
   - it runs under `call_with_inference_limit/3` and under a wall-clock
     limit (sleeping costs no inferences: see time_up/1), both given by the
     caller as `limits(Inferences, Seconds)`; exceeding either is an error of
-    kind `resource` naming the limit, never a silent failure;
+    kind `resource` naming the limit, never a silent failure (user code that
+    throws `inference_limit_exceeded` itself, which call_with_inference_limit/3
+    answers as it answers the limit, is told apart by the inferences it used:
+    see inference_limit_reached/0);
+  - Prolog's random number generator starts each call from one fixed state
+    (reset_random/0);
   - nothing it prints reaches the process's output: current output is
     captured and dropped, `user_output` and `user_error` point to a null
     stream, and print_message/2 is silenced (user:message_hook/3) for the
@@ -214,12 +219,33 @@ bounded_call(Goal, Limits, What) :-
     Status \== fail.
 
 limited(Goal, Inf, What, Status) :-
+    statistics(inferences, I0),
+    nb_setval(relnav_inferences, budget(I0, Inf)),
     (   call_with_inference_limit(Goal, Inf, Status0)
-    ->  (   Status0 == inference_limit_exceeded
+    ->  (   Status0 \== inference_limit_exceeded
+        ->  Status = Status0
+        ;   inference_limit_reached
         ->  throw(relnav_limit(Inf, What))
-        ;   Status = Status0
+        ;   throw(inference_limit_exceeded)     % thrown by code, not the limit: error_result/3 tells whose
         )
     ;   Status = fail
+    ).
+
+%   inference_limit_reached: the current call has used up its inference
+%   limit.  call_with_inference_limit/3 answers inference_limit_exceeded
+%   both when the engine stops the goal at the limit and when the goal
+%   throws that atom itself; the engine does so only once the count of
+%   inferences since the call began passes the limit, so a throw before that
+%   is the user code's own exception (a throw within a few inferences of the
+%   limit counts as the limit: the engine would have stopped the goal there).
+%   Outside a bridge call (a caller's own call_with_inference_limit/3) the
+%   exception is taken for that limit.
+inference_limit_reached :-
+    (   nb_current(relnav_call, Id), Id \== none,
+        nb_current(relnav_inferences, budget(I0, Inf))
+    ->  statistics(inferences, I),
+        I - I0 >= Inf
+    ;   true
     ).
 
 enter_call(Id, Secs, What, Saved) :-
@@ -351,7 +377,7 @@ note_raise(E, Frame) :-
 %   look-alike is the user's exception.
 own_exception(E, _) :- var(E), !.
 own_exception(relnav_time_limit(_, _, Id0), Id) :- Id0 == Id.
-own_exception(inference_limit_exceeded, _).
+own_exception(inference_limit_exceeded, _) :- inference_limit_reached.
 own_exception('$aborted', _).
 own_exception(unwind(abort), _).
 
@@ -430,6 +456,7 @@ relnav_raised(relnav_user_exception(M, PI, E)) :- !,
 relnav_raised(relnav_time_limit(_, _, Id0)) :- !,
     nb_current(relnav_call, Id), Id \== none, Id0 == Id.
 relnav_raised(relnav_limit(_, _)) :- !, fail.
+relnav_raised(inference_limit_exceeded) :- !, inference_limit_reached.
 relnav_raised(unwind(U)) :- !, U == abort.
 relnav_raised(_).
 

@@ -166,3 +166,32 @@ def test_print_message_is_not_allowed_in_a_data_file(capsys, tmp_path):
     p = _policy(tmp_path, "policy_leaf(_, 1) :- print_message(error, format(\"x\", [])).")
     code, msg = run(capsys, "policy", "hotel_h", "--policy", p, "--at", "r5")
     assert code == 2 and "print_message(" in msg and "not allowed in data" in msg, msg
+
+
+def test_user_code_throwing_inference_limit_exceeded_is_not_taken_for_the_limit(capsys, tmp_path):
+    """call_with_inference_limit/3 answers inference_limit_exceeded for the engine's limit and
+    for code that throws that atom; the bridge tells them apart by the inferences used, so a
+    policy or background that throws it is reported as its code, and a real limit still blames
+    the limit."""
+    p = _policy(tmp_path, "policy_leaf(_, 1) :- throw(inference_limit_exceeded).")
+    code, msg = run(capsys, "policy", "hotel_h", "--policy", p, "--at", "r5")
+    assert code == 2
+    assert msg.startswith(f"relnav: error: {p}: the code of policy_leaf/2 raised inference_limit_exceeded"), msg
+    assert "inference limit of" not in msg
+    s, kb, bg = _ace(tmp_path, "replaceable(X) :- throw(inference_limit_exceeded).")
+    code, msg = run(capsys, "tilde", s, "--kb", kb, "--bg", bg)
+    assert code == 2
+    assert msg.startswith(f"relnav: error: {bg}: the code of replaceable/1 raised inference_limit_exceeded"), msg
+
+    eng = get_engine()
+    f = tmp_path / "code.pl"
+    f.write_text("spin(X) :- spin(X).\nthrows(_) :- throw(inference_limit_exceeded).\n")
+    m = eng.new_module("code")
+    eng.load_clauses(m, f, allowed=[("spin", 1), ("throws", 1)])
+    from relnav.errors import ResourceLimitError
+    with pytest.raises(ResourceLimitError, match="inference limit of 10,000 exceeded"):
+        eng.query("spin(1)", module=m, limit=10_000)
+    with pytest.raises(UserCodeError, match="the code of throws/1 raised inference_limit_exceeded"):
+        eng.query("throws(1)", module=m, limit=10_000)
+    with pytest.raises(UserCodeError, match="the code of throws/1 raised inference_limit_exceeded"):
+        eng.apply(m, "throws", [], limit=10_000)
