@@ -32,8 +32,8 @@ are rejected even where library(sandbox) would accept them, and so is
 every use of Prolog's random number generator (library(random),
 set_random/1, the arithmetic functions random/1 and random_float/0):
 relnav makes every random choice from the seed the user sets, and that
-seed does not reach Prolog's generator, so data must be deterministic.  Errors are
-thrown as
+seed does not reach Prolog's generator, so data must be deterministic.
+Errors are thrown as
 
     relnav_error(Kind, File, Line, Message, TermText)
 
@@ -683,7 +683,6 @@ check_clause((H :- B), File, Line, Options) :- !,
         ;   data_error(unsafe, File, Line, "clause body cannot be checked"-[], (H :- B))
         )
     ).
-
 check_clause(T, File, Line, _) :-
     (   callable(T) -> true
     ;   data_error(File, Line, "not a fact"-[], T)
@@ -711,6 +710,7 @@ offender_error(O, File, Line, C) :-
     data_error(unsafe, File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[O], C).
 offender_error(O, File, Line, C) :-
     data_error(unsafe, File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[O], C).
+
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
 
 %!  spec_pi(+Spec, -PI) is nondet.
