@@ -696,8 +696,7 @@ offender_error(O, File, Line, C) :-
     O = '$VAR'(_), !,
     data_error(unsafe, File, Line, "clause body calls the variable ~q, which could stand for any goal; a body calls declared predicates and safe built-ins by name"-[O], C).
 offender_error(O, File, Line, C) :-
-    apply_closure(O, V, none),
-    nonvar(V), V = '$VAR'(_), !,
+    var_closure(O, V), !,
     data_error(unsafe, File, Line, "clause body calls ~q with the closure ~q, a variable, which could stand for any goal; a closure names a declared predicate or a safe built-in or library predicate"-[O, V], C).
 offender_error(O, File, Line, C) :-
     (   O = aggregate_all(T, _, _), random_template(T)
@@ -710,6 +709,16 @@ offender_error(O, File, Line, C) :-
     data_error(unsafe, File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[O], C).
 offender_error(O, File, Line, C) :-
     data_error(unsafe, File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[O], C).
+
+% var_closure(+Goal, -V): Goal is a call of a library(apply) meta-predicate
+% whose closure, or a closure inside it, is the variable V ('$VAR'(Name)).
+var_closure(G, V) :-
+    apply_closure(G, C, Call),
+    (   nonvar(C), C = '$VAR'(_)
+    ->  V = C
+    ;   Call \== none,
+        var_closure(Call, V)
+    ).
 
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
 
@@ -850,7 +859,8 @@ system_head(N, A) :-
 %   library(sandbox) accepts as safe, or a call of one of library(apply)'s
 %   meta-predicates (apply_closure/3) whose closure, with its extra
 %   arguments, is such a call; otherwise the first offending goal (the
-%   meta-call itself if its closure is a variable or not callable).
+%   meta-call itself if its closure is a variable or not callable, the
+%   outermost meta-call as written when a closure inside a closure is).
 
 safe_body(B, _, Offender) :- var(B), !, Offender = B.
 safe_body((A, B), Al, O) :- !, safe_pair(A, B, Al, O).
@@ -874,7 +884,11 @@ safe_body(G, Al, O) :-
     apply_closure(G, _, G1), !,
     (   G1 == none
     ->  O = G
-    ;   safe_body(G1, Al, O)
+    ;   safe_body(G1, Al, O1),
+        (   O1 == G1, apply_closure(G1, _, _)
+        ->  O = G                   % a closure's closure is a variable: the goal as written
+        ;   O = O1
+        )
     ).
 safe_body(!, _, none) :- !.
 safe_body(true, _, none) :- !.

@@ -148,7 +148,8 @@ def test_a_limit_hit_while_reading_names_the_file(tmp_path):
 
 @pytest.mark.parametrize("body, shown", [
     ("maplist(G, [X])", "closure G, a variable"),
-    ("maplist(maplist(Closure), [X])", "closure Closure, a variable"),
+    ("maplist(maplist(Closure), [X])", "calls maplist(maplist(Closure),[X]) with the closure Closure, a variable"),
+    ("include(maplist(maplist(C)), [[X]], _)", "with the closure C, a variable"),
     ("foldl(F, [X], 0, _)", "closure F, a variable"),
     ("Goal", "the variable Goal"),
 ])

@@ -143,7 +143,10 @@ test(apply_closure_checked) :-
     safe_body(maplist(G, _), [], O3), assertion(O3 = maplist(G, _)),
     safe_body(maplist(p, _), [], O4), assertion(O4 = p(_)),
     safe_body(maplist('$VAR'('G'), _), [], O5), assertion(O5 = maplist('$VAR'('G'), _)),
-    safe_body(maplist(maplist('$VAR'('G')), _), [], O6), assertion(O6 = maplist('$VAR'('G'), _)).
+    safe_body(maplist(maplist('$VAR'('G')), [a]), [], O6), assertion(O6 == maplist(maplist('$VAR'('G')), [a])),
+    safe_body(maplist(maplist(shell), [a]), [], O7), assertion(O7 = shell(_)),
+    safe_body(foldl(maplist(maplist('$VAR'('G'))), [a], 0, _), [], O8),
+    assertion(O8 = foldl(maplist(maplist('$VAR'('G'))), [a], 0, _)).
 
 :- end_tests(relnav_read_declarations).
 
