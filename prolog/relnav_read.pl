@@ -9,7 +9,8 @@
             apply_closure/3,            % +Goal, -Closure, -Call
             data_error/4,               % +File, +Line, +Format-Args, +Term
             read_limit/2,               % ?Name, ?Default
-            clause_text/3               % +Term, +Options, -Text
+            clause_text/3,              % +Term, +Options, -Text
+            check_domain_goals/5        % +Text, +File, +Line, +Allowed, +Fluents
           ]).
 /** <module> Reading user files as data, never as code
 
@@ -678,7 +679,7 @@ check_clause((H :- B), File, Line, Options) :- !,
         ;   safe_body(B, Allowed, Offender)
         ->  (   Offender == none
             ->  true
-            ;   offender_error(Offender, File, Line, (H :- B))
+            ;   offender_error("clause body", Offender, File, Line, (H :- B))
             )
         ;   data_error(unsafe, File, Line, "clause body cannot be checked"-[], (H :- B))
         )
@@ -688,27 +689,28 @@ check_clause(T, File, Line, _) :-
     ;   data_error(File, Line, "not a fact"-[], T)
     ).
 
-% offender_error(+Offender, +File, +Line, +Clause): throw the error for the
-% goal safe_body/3 refused in Clause's body.  A variable (as read:
-% '$VAR'(Name)) is named as the user wrote it; the extra arguments a
-% closure is called with are fresh variables, written `_`.
-offender_error(O, File, Line, C) :-
+% offender_error(+Where, +Offender, +File, +Line, +Clause): throw the error
+% for the goal safe_body/3 refused in Clause (Where: "clause body", or the
+% domain conjunction it is in).  A variable (as read: '$VAR'(Name)) is named
+% as the user wrote it; the extra arguments a closure is called with are
+% fresh variables, written `_`.
+offender_error(W, O, File, Line, C) :-
     O = '$VAR'(_), !,
-    data_error(unsafe, File, Line, "clause body calls the variable ~q, which could stand for any goal; a body calls declared predicates and safe built-ins by name"-[O], C).
-offender_error(O, File, Line, C) :-
+    data_error(unsafe, File, Line, "~w calls the variable ~q, which could stand for any goal; call declared predicates and safe built-ins by name"-[W, O], C).
+offender_error(W, O, File, Line, C) :-
     var_closure(O, V), !,
-    data_error(unsafe, File, Line, "clause body calls ~q with the closure ~q, a variable, which could stand for any goal; a closure names a declared predicate or a safe built-in or library predicate"-[O, V], C).
-offender_error(O, File, Line, C) :-
+    data_error(unsafe, File, Line, "~w calls ~q with the closure ~q, a variable, which could stand for any goal; a closure names a declared predicate or a safe built-in or library predicate"-[W, O, V], C).
+offender_error(W, O, File, Line, C) :-
     (   O = aggregate_all(T, _, _), random_template(T)
     ;   callable(O), random_goal(O)
     ), !,
-    data_error(unsafe, File, Line, "clause body calls ~q, which uses Prolog's random number generator; relnav's seed does not set it, so the user's seed would not decide what it draws (data must be deterministic: relnav makes every random choice, from the seed the user sets)"-[O], C).
-offender_error(O, File, Line, C) :-
+    data_error(unsafe, File, Line, "~w calls ~q, which uses Prolog's random number generator; relnav's seed does not set it, so the user's seed would not decide what it draws (data must be deterministic: relnav makes every random choice, from the seed the user sets)"-[W, O], C).
+offender_error(W, O, File, Line, C) :-
     callable(O), functor(O, ON, OA), blocking(ON, OA),
     system_or_library(O), !,
-    data_error(unsafe, File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[O], C).
-offender_error(O, File, Line, C) :-
-    data_error(unsafe, File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[O], C).
+    data_error(unsafe, File, Line, "~w calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[W, O], C).
+offender_error(W, O, File, Line, C) :-
+    data_error(unsafe, File, Line, "~w calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[W, O], C).
 
 % var_closure(+Goal, -V): Goal is a call of a library(apply) meta-predicate
 % whose closure, or a closure inside it, is the variable V ('$VAR'(Name)).
@@ -847,6 +849,50 @@ system_head(N, A) :-
         ),
         assertz(known_head(N, A, B)),
         B == true
+    ).
+
+%!  check_domain_goals(+Text, +File, +Line, +Allowed, +Fluents) is det.
+%
+%   Text is the text of a domain fact read by read_data_file/3: action/4,
+%   value_rule/2, absorbing/1 or constraint/1, whose conjunction (a list)
+%   relnav matches against states and calls.  Every atom of it that is
+%   called (not a fluent of Fluents, not an `X \= Y` constraint) must be a
+%   declared predicate (Allowed, Name/Arity), a name no built-in or library
+%   predicate has (looked up in the world: false if the world has no such
+%   facts) or a goal safe_body/3 accepts; otherwise throw the error a rule
+%   body with that goal gets.  Other terms are left alone.
+
+check_domain_goals(Text, File, Line, Allowed, Fluents) :-
+    must_be(string, Text),
+    term_string(T0, Text, [variable_names(VNs), module(relnav_read)]),
+    bind_var_names(T0, VNs, T),
+    (   domain_conjunction(T, What, Conj), is_list(Conj)
+    ->  format(string(W), "the ~w", [What]),
+        forall(( member(A, Conj), called_atom(A, Fluents) ),
+               check_domain_goal(A, Allowed, W, File, Line, T))
+    ;   true
+    ).
+
+domain_conjunction(action(_, _, B, _), "precondition of action/4", B).
+domain_conjunction(value_rule(_, B), "condition of value_rule/2", B).
+domain_conjunction(absorbing(B), "condition of absorbing/1", B).
+domain_conjunction(constraint(B), "condition of constraint/1", B).
+
+called_atom(A, Fluents) :-
+    \+ ( compound(A), A = (_ \= _) ),
+    \+ ( callable(A), A \= '$VAR'(_), functor(A, N, Ar), memberchk(N/Ar, Fluents) ).
+
+check_domain_goal(A, Allowed, W, File, Line, T) :-
+    (   callable(A), A \= '$VAR'(_),
+        functor(A, N, Ar), \+ memberchk(N/Ar, Allowed),
+        \+ system_or_library(A)
+    ->  true
+    ;   safe_body(A, Allowed, O)
+    ->  (   O == none
+        ->  true
+        ;   offender_error(W, O, File, Line, T)
+        )
+    ;   data_error(unsafe, File, Line, "~w cannot be checked"-[W], T)
     ).
 
 %!  safe_body(+Body, +Allowed, -Offender) is semidet.

@@ -206,6 +206,9 @@ def load_domain(path: str | Path | None = None, engine=None) -> Domain:
         if isinstance(t, Compound) and t.name in decl and len(t.args) == 1:
             decl[t.name].append(_indicator(t.args[0], path, rt))
     bk_heads = set(decl["background"]) | {("initial", 1)}
+    callable_preds = [Compound("/", (n, a)) for n, a in
+                      set(decl["world_predicate"]) | bk_heads]
+    fluents = [Compound("/", (n, a)) for n, a in decl["fluent"]]
     actions: list[str] = []
     arity: dict[str, int] = {}
     for rt in terms:
@@ -216,6 +219,10 @@ def load_domain(path: str | Path | None = None, engine=None) -> Domain:
         if (name, len(args)) in bk_heads:
             bk.append(t)
         elif (name, len(args)) in DOMAIN_FACTS and not is_rule:
+            if name in ("action", "value_rule", "absorbing", "constraint"):
+                # the conjunction's atoms are called when states are matched: safe calls only
+                engine.once("relnav_read:check_domain_goals(X, F, L, Al, Fl)", X=String(rt.text),
+                            F=str(path), L=int(rt.line), Al=callable_preds, Fl=fluents)
             facts.append(t)
             if name == "action":
                 aname, aargs = functor_args(args[0])

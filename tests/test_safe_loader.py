@@ -242,3 +242,41 @@ def test_run_time_random_expressions_are_reproducible(engine, tmp_path):
     first = engine.value("draw(X)", "X", module=m)
     assert all(engine.value("draw(X)", "X", module=m) == first for _ in range(3))
     assert engine.value("(draw(X), draw(Y))", "Y", module=m) != first    # one stream per call
+
+
+@pytest.mark.parametrize("atom, what", [
+    ("shell('touch {marker}')", "blocks, waits"),
+    ("X is random(3)", "random number generator"),
+    ("random_member(R, [a])", "random number generator"),
+    ("G", "the variable G"),
+    ("maplist(G, [R])", "closure G, a variable"),
+    ("nb_setval(k, R)", "neither a declared predicate"),
+])
+def test_domain_conjunctions_are_checked_like_rule_bodies(tmp_path, atom, what):
+    """The atoms of an action's precondition (and of value rules, absorbing states and
+    constraints) that are not fluents are called when states are matched: a domain file may
+    put only declared predicates and safe built-ins there, or nothing of it runs."""
+    from relnav.mdp.grounding import ground
+
+    src = Path(__file__).resolve().parent.parent / "relnav" / "domains" / "navigation.pl"
+    marker = tmp_path / "pwned"
+    text = src.read_text()
+    old = "action(gotoRR(R, R1),   0.9, [in(R), ro(R),"
+    assert old in text
+    lines = text[:text.index(old)].count("\n") + 1
+    bad = text.replace(old, f"action(gotoRR(R, R1),   0.9, [in(R), {atom.format(marker=marker)}, ro(R),")
+    f = write(tmp_path, bad, "dom.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        ground(read_world("hotel_h"), domain=load_domain(f))
+    assert e.value.path == str(f) and e.value.line == lines
+    assert "precondition of action/4" in str(e.value) and what in str(e.value), str(e.value)
+    assert not marker.exists()
+    for cond in ["R \\= R1", "1 < 2", "lowest_floor(R, _)", "unknown_world_fact(R)"]:
+        ok = write(tmp_path, text.replace(old, f"action(gotoRR(R, R1),   0.9, [in(R), {cond}, ro(R),"),
+                   "ok.pl")
+        ground(read_world("hotel_h"), domain=load_domain(ok))
+    for head in ["value_rule(10, [in(R), main(R)]).", "absorbing([in(R), main(R)])."]:
+        assert head in text
+        f = write(tmp_path, text.replace(head, head[:-3] + ", sleep(1)])."), "dom2.pl")
+        with pytest.raises(UnsafeInputError, match="sleep"):
+            load_domain(f)
