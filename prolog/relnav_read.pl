@@ -9,7 +9,8 @@
             apply_closure/3,            % +Goal, -Closure, -Call
             data_error/4,               % +File, +Line, +Format-Args, +Term
             read_limit/2,               % ?Name, ?Default
-            clause_text/3               % +Term, +Options, -Text
+            clause_text/3,              % +Term, +Options, -Text
+            check_domain_goals/5        % +Text, +File, +Line, +Allowed, +Fluents
           ]).
 /** <module> Reading user files as data, never as code
 
@@ -28,12 +29,20 @@ change how Prolog reads or runs code (term_expansion/2, goal_expansion/2,
 DCG rules, ...) and clause bodies
 that call anything but declared predicates and safe built-ins; built-ins that
 block or wait (sleep/1, thread_*, wait_for_input/3, reading user_input, ...)
-are rejected even where library(sandbox) would accept them.  Errors are
-thrown as
+are rejected even where library(sandbox) would accept them, and so is
+every use of Prolog's random number generator (library(random),
+set_random/1, the arithmetic functions random/1 and random_float/0):
+relnav makes every random choice from the seed the user sets, and that
+seed does not reach Prolog's generator, so data must be deterministic.
+Errors are thrown as
 
     relnav_error(Kind, File, Line, Message, TermText)
 
 which the bridge turns into a Python InputError naming file and line.
+Terms in Message and TermText are written with their variables' names and
+a bound (term_text/4: in full up to 400 characters, else to a depth of 12
+and at most 400 characters), so a clause nested a thousand levels deep
+gives a message of a few lines.
 
 Options (lists):
 
@@ -670,10 +679,7 @@ check_clause((H :- B), File, Line, Options) :- !,
         ;   safe_body(B, Allowed, Offender)
         ->  (   Offender == none
             ->  true
-            ;   callable(Offender), functor(Offender, ON, OA), blocking(ON, OA),
-                system_or_library(Offender)
-            ->  data_error(unsafe, File, Line, "clause body calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[Offender], (H :- B))
-            ;   data_error(unsafe, File, Line, "clause body calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[Offender], (H :- B))
+            ;   offender_error("clause body", Offender, File, Line, (H :- B))
             )
         ;   data_error(unsafe, File, Line, "clause body cannot be checked"-[], (H :- B))
         )
@@ -681,6 +687,39 @@ check_clause((H :- B), File, Line, Options) :- !,
 check_clause(T, File, Line, _) :-
     (   callable(T) -> true
     ;   data_error(File, Line, "not a fact"-[], T)
+    ).
+
+% offender_error(+Where, +Offender, +File, +Line, +Clause): throw the error
+% for the goal safe_body/3 refused in Clause (Where: "clause body", or the
+% domain conjunction it is in).  A variable (as read: '$VAR'(Name)) is named
+% as the user wrote it; the extra arguments a closure is called with are
+% fresh variables, written `_`.
+offender_error(W, O, File, Line, C) :-
+    O = '$VAR'(_), !,
+    data_error(unsafe, File, Line, "~w calls the variable ~q, which could stand for any goal; call declared predicates and safe built-ins by name"-[W, O], C).
+offender_error(W, O, File, Line, C) :-
+    var_closure(O, V), !,
+    data_error(unsafe, File, Line, "~w calls ~q with the closure ~q, a variable, which could stand for any goal; a closure names a declared predicate or a safe built-in or library predicate"-[W, O, V], C).
+offender_error(W, O, File, Line, C) :-
+    (   O = aggregate_all(T, _, _), random_template(T)
+    ;   callable(O), random_goal(O)
+    ), !,
+    data_error(unsafe, File, Line, "~w calls ~q, which uses Prolog's random number generator; relnav's seed does not set it, so the user's seed would not decide what it draws (data must be deterministic: relnav makes every random choice, from the seed the user sets)"-[W, O], C).
+offender_error(W, O, File, Line, C) :-
+    callable(O), functor(O, ON, OA), blocking(ON, OA),
+    system_or_library(O), !,
+    data_error(unsafe, File, Line, "~w calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[W, O], C).
+offender_error(W, O, File, Line, C) :-
+    data_error(unsafe, File, Line, "~w calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[W, O], C).
+
+% var_closure(+Goal, -V): Goal is a call of a library(apply) meta-predicate
+% whose closure, or a closure inside it, is the variable V ('$VAR'(Name)).
+var_closure(G, V) :-
+    apply_closure(G, C, Call),
+    (   nonvar(C), C = '$VAR'(_)
+    ->  V = C
+    ;   Call \== none,
+        var_closure(Call, V)
     ).
 
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
@@ -812,6 +851,50 @@ system_head(N, A) :-
         B == true
     ).
 
+%!  check_domain_goals(+Text, +File, +Line, +Allowed, +Fluents) is det.
+%
+%   Text is the text of a domain fact read by read_data_file/3: action/4,
+%   value_rule/2, absorbing/1 or constraint/1, whose conjunction (a list)
+%   relnav matches against states and calls.  Every atom of it that is
+%   called (not a fluent of Fluents, not an `X \= Y` constraint) must be a
+%   declared predicate (Allowed, Name/Arity), a name no built-in or library
+%   predicate has (looked up in the world: false if the world has no such
+%   facts) or a goal safe_body/3 accepts; otherwise throw the error a rule
+%   body with that goal gets.  Other terms are left alone.
+
+check_domain_goals(Text, File, Line, Allowed, Fluents) :-
+    must_be(string, Text),
+    term_string(T0, Text, [variable_names(VNs), module(relnav_read)]),
+    bind_var_names(T0, VNs, T),
+    (   domain_conjunction(T, What, Conj), is_list(Conj)
+    ->  format(string(W), "the ~w", [What]),
+        forall(( member(A, Conj), called_atom(A, Fluents) ),
+               check_domain_goal(A, Allowed, W, File, Line, T))
+    ;   true
+    ).
+
+domain_conjunction(action(_, _, B, _), "precondition of action/4", B).
+domain_conjunction(value_rule(_, B), "condition of value_rule/2", B).
+domain_conjunction(absorbing(B), "condition of absorbing/1", B).
+domain_conjunction(constraint(B), "condition of constraint/1", B).
+
+called_atom(A, Fluents) :-
+    \+ ( compound(A), A = (_ \= _) ),
+    \+ ( callable(A), A \= '$VAR'(_), functor(A, N, Ar), memberchk(N/Ar, Fluents) ).
+
+check_domain_goal(A, Allowed, W, File, Line, T) :-
+    (   callable(A), A \= '$VAR'(_),
+        functor(A, N, Ar), \+ memberchk(N/Ar, Allowed),
+        \+ system_or_library(A)
+    ->  true
+    ;   safe_body(A, Allowed, O)
+    ->  (   O == none
+        ->  true
+        ;   offender_error(W, O, File, Line, T)
+        )
+    ;   data_error(unsafe, File, Line, "~w cannot be checked"-[W], T)
+    ).
+
 %!  safe_body(+Body, +Allowed, -Offender) is semidet.
 %
 %   Offender is `none` if every goal of Body is a control construct, a call
@@ -822,7 +905,8 @@ system_head(N, A) :-
 %   library(sandbox) accepts as safe, or a call of one of library(apply)'s
 %   meta-predicates (apply_closure/3) whose closure, with its extra
 %   arguments, is such a call; otherwise the first offending goal (the
-%   meta-call itself if its closure is a variable or not callable).
+%   meta-call itself if its closure is a variable or not callable, the
+%   outermost meta-call as written when a closure inside a closure is).
 
 safe_body(B, _, Offender) :- var(B), !, Offender = B.
 safe_body((A, B), Al, O) :- !, safe_pair(A, B, Al, O).
@@ -832,19 +916,25 @@ safe_body((A *-> B), Al, O) :- !, safe_pair(A, B, Al, O).
 safe_body(\+ A, Al, O) :- !, safe_body(A, Al, O).
 safe_body(findall(_, G, _), Al, O) :- !, safe_body(G, Al, O).
 safe_body(forall(A, B), Al, O) :- !, safe_pair(A, B, Al, O).
-safe_body(aggregate_all(_, G, _), Al, O) :- !, safe_body(G, Al, O).
+safe_body(aggregate_all(T, G, R), Al, O) :- !,
+    (   random_template(T)
+    ->  O = aggregate_all(T, G, R)
+    ;   safe_body(G, Al, O)
+    ).
 safe_body(G, Al, none) :-
     callable(G),
     functor(G, N, A),
     memberchk(N/A, Al),
     \+ declared_foreign(world_predicate, N, A), !.
 safe_body(G, Al, O) :-
-    apply_closure(G, C, G1), !,
-    (   var(C)
+    apply_closure(G, _, G1), !,
+    (   G1 == none
     ->  O = G
-    ;   G1 = none
-    ->  O = G
-    ;   safe_body(G1, Al, O)
+    ;   safe_body(G1, Al, O1),
+        (   O1 == G1, apply_closure(G1, _, _)
+        ->  O = G                   % a closure's closure is a variable: the goal as written
+        ;   O = O1
+        )
     ).
 safe_body(!, _, none) :- !.
 safe_body(true, _, none) :- !.
@@ -852,11 +942,53 @@ safe_body(G, _, O) :-
     callable(G),
     functor(G, N, A),
     functor(Fresh, N, A),
-    (   \+ blocking(N, A),
+    (   \+ random_goal(G),
+        \+ blocking(N, A),
         visible_safe(Fresh)
     ->  O = none
     ;   O = G
     ).
+
+%   random_goal(+Goal) is semidet.
+%
+%   Goal uses SWI-Prolog's random number generator: a predicate of
+%   library(random) (random/1, random_between/3, random_member/2,
+%   random_permutation/2, maybe/0, ...), set_random/1 or random_property/1,
+%   or a goal that evaluates arithmetic (is/2, the comparisons,
+%   sum_list/2, max_list/2, min_list/2) with the function random/1 or
+%   random_float/0 in its arguments.  relnav does not seed that generator
+%   from the user's seed, so data may not draw from it (see
+%   relnav_bridge's bounded_call/3 for expressions built at run time).
+
+random_goal(G) :-
+    functor(G, N, A),
+    (   random_predicate(N, A)
+    ->  true
+    ;   evaluates(N, A)
+    ->  sub_term(E, G), random_function(E), !
+    ).
+
+random_template(T) :-
+    compound(T),
+    functor(T, N, A),
+    memberchk(N/A, [sum/1, max/1, min/1, max/2, min/2]),
+    arg(1, T, E),
+    sub_term(F, E), random_function(F), !.
+
+random_function(F) :- nonvar(F), ( F = random(_) -> true ; F == random_float ).
+
+% The exports of library(random) (kept here: loading the library to ask
+% would cost every start-up; a plunit test checks the list against it) and
+% the generator's built-ins.
+random_predicate(N, A) :-
+    memberchk(N/A, [random/1, random/3, random_between/3, random_member/2, random_select/3,
+                    random_subseq/3, random_permutation/2, random_perm2/4, random_numlist/4,
+                    randset/3, randseq/3, maybe/0, maybe/1, maybe/2, getrand/1, setrand/1,
+                    set_random/1, random_property/1]).
+
+evaluates(N, A) :-
+    memberchk(N/A, [(is)/2, (<)/2, (>)/2, (=<)/2, (>=)/2, (=:=)/2, (=\=)/2,
+                    sum_list/2, sumlist/2, max_list/2, min_list/2]).
 
 %!  apply_closure(+Goal, -Closure, -Call) is semidet.
 %
@@ -864,14 +996,15 @@ safe_body(G, _, O) :-
 %   include/3, exclude/3, partition/4, convlist/3 or foldl/4..6 with
 %   Closure as its closure; Call is the goal Closure stands for, with fresh
 %   variables as its extra arguments, or `none` if Closure is not callable
-%   (Closure may be unbound).
+%   or is a variable (unbound, or `'$VAR'(Name)` as read_data_file/3 gives
+%   a clause's variables).
 
 apply_closure(G, C, Call) :-
     callable(G),
     functor(G, N, A),
     apply_meta(N, A, Extra),
     arg(1, G, C),
-    (   var(C)
+    (   ( var(C) ; C = '$VAR'(_) )
     ->  Call = none
     ;   callable(C)
     ->  length(Xs, Extra),
@@ -992,11 +1125,87 @@ data_error(File, Line, Fmt-Args, Term) :-
     data_error(input, File, Line, Fmt-Args, Term).
 
 data_error(Kind, File, Line, Fmt-Args, Term) :-
-    format(string(Msg), Fmt, Args),
+    bounded_format(Fmt, Args, Msg),
     (   var(Term) -> TermText = "_"
-    ;   format(string(TermText), '~W', [Term, [quoted(true), numbervars(true), max_depth(12)]])
+    ;   term_text(Term, true, 12, TermText)
     ),
     throw(relnav_error(Kind, File, Line, Msg, TermText)).
+
+%   bounded_format(+Format, +Args, -Text): format/3, with every compound
+%   argument of a ~q, ~w or ~p directive written as term_text/4 writes it,
+%   so that a message quoting a term stays readable however deep or wide
+%   the term (a clause may be nested 1,000 levels deep).
+bounded_format(Fmt, Args, Text) :-
+    (   is_list(Args)
+    ->  string_codes(Fmt, Cs),
+        bounded_directives(Cs, Args, Cs1, Args1),
+        string_codes(Fmt1, Cs1),
+        format(string(Text), Fmt1, Args1)
+    ;   format(string(Text), Fmt, Args)
+    ).
+
+% bounded_directives(+Codes, +Args, -Codes1, -Args1): the format Codes and
+% its Args with each compound argument of ~q, ~w and ~p replaced by its
+% bounded text under ~w.  Other directives keep their arguments (~W and ~*c
+% consume two, ~n, ~t, ~|, ~+ and ~~ none, the rest one).
+bounded_directives([], As, [], As).
+bounded_directives([0'~|Cs0], As0, Out, As) :- !,
+    (   Cs0 = [0'*|Cs1], As0 = [N|As1]
+    ->  Pre = [0'*], As = [N|As2]
+    ;   Cs0 = [0'`, Fill|Cs1]
+    ->  Pre = [0'`, Fill], As1 = As0, As = As2
+    ;   digits(Cs0, Pre, Cs1), As1 = As0, As = As2
+    ),
+    (   Cs1 = [D|Cs2]
+    ->  (   memberchk(D, `qwp`), As1 = [X|As3], compound(X)
+        ->  ( D == 0'q -> Q = true ; Q = false ),
+            term_text(X, Q, 12, Text),
+            Out = [0'~, 0'w|Out1], As2 = [Text|As4]
+        ;   directive_arity(D, K),
+            length(Taken, K), append(Taken, As3, As1)
+        ->  append([0'~|Pre], [D|Out1], Out), append(Taken, As4, As2)
+        ;   append([0'~|Pre], [D|Out1], Out), As3 = As1, As2 = As4      % arguments missing: format/3 says so
+        ),
+        bounded_directives(Cs2, As3, Out1, As4)
+    ;   Out = [0'~|Pre], As2 = As1
+    ).
+bounded_directives([C|Cs], As0, [C|Out], As) :-
+    bounded_directives(Cs, As0, Out, As).
+
+digits([C|Cs], [C|Ds], Rest) :- code_type(C, digit), !, digits(Cs, Ds, Rest).
+digits(Cs, [], Cs).
+
+directive_arity(D, 0) :- memberchk(D, `nt|+~`), !.
+directive_arity(0'W, 2) :- !.
+directive_arity(_, 1).
+
+%!  term_text(+Term, +Quoted, +Depth, -Text) is det.
+%
+%   Text is Term written for an error message (Quoted: writeq/1 style or
+%   write/1 style, variables as read by their names, other variables as
+%   `_`): in full if that is short (at most 400 characters), else with
+%   SWI-Prolog's max_depth(Depth) write option (`...` for what is deeper or
+%   further down a list) and, if still longer, cut at 400 characters.
+
+term_text(T0, Q, D, Text) :-
+    copy_term(T0, T),
+    term_variables(T, Vs),
+    maplist(=('$VAR'('_')), Vs),
+    term_text_(T, Q, D, Text).
+
+term_text_(T, Q, D, Text) :-
+    Opts = [quoted(Q), numbervars(true), portray(false)],
+    Max = 400,
+    (   term_size(T, S), S =< Max,
+        format(string(Full), '~W', [T, Opts]),
+        string_length(Full, L), L =< Max
+    ->  Text = Full
+    ;   format(string(Short), '~W', [T, [max_depth(D)|Opts]]),
+        (   string_length(Short, L), L > Max
+        ->  sub_string(Short, 0, Max, _, S0), string_concat(S0, "...", Text)
+        ;   Text = Short
+        )
+    ).
 
 %!  load_data_file(+File, +Module, +Options) is det.
 %
