@@ -100,7 +100,7 @@ def scan(raw: bytes, source: str) -> Document:
     stack: list[tuple[str, str]] = []                   # (namespace, local name) of the open elements
     owners: list[Element | None] = []                   # the open node/edge/graph elements
     top: dict[str, Any] = {"graph": None, "directed": False}
-    cur: dict[str, Any] = {"data": None, "text": [], "label": None, "default": None}
+    cur: dict[str, Any] = {"data": None, "text": [], "label": None, "default": None, "key": None}
     p = xml.parsers.expat.ParserCreate(namespace_separator=" ")
 
     def fail(msg, line=None):
@@ -125,10 +125,10 @@ def scan(raw: bytes, source: str) -> Document:
                 typ = attrs.get("attr.type", "string")
                 if typ not in TYPES:
                     fail(f"key {kid!r}: attr.type={typ!r} is not a GraphML type ({', '.join(TYPES)})")
-                keys[kid] = Key(kid, attrs.get("for", "all"), attrs.get("attr.name"), typ,
-                                attrs.get("yfiles.type"), line)
+                keys[kid] = cur["key"] = Key(kid, attrs.get("for", "all"), attrs.get("attr.name"), typ,
+                                             attrs.get("yfiles.type"), line)
             elif local == "default" and parent == "key":
-                cur["default"] = (list(keys.values())[-1], len(stack), [])
+                cur["default"] = (cur["key"], len(stack), [])
             elif local == "graph":
                 if parent == "graphml":
                     if top["graph"] is not None:
