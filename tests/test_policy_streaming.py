@@ -206,3 +206,150 @@ def test_the_api_learns_from_worlds_without_keeping_traces_and_gives_the_same_po
     worlds = ["hotel_h", "e2_train_1"]
     assert relnav.learn_policy(worlds, seed=2).text == keep_traces(worlds, seed=2).text
     assert relnav.learn_policy(worlds, dedupe=False).text == keep_traces(worlds, dedupe=False).text
+
+
+# -- trace files: read a piece at a time, the examples of read_traces ---------------------------
+
+class _Distinct(_Recorder):
+    """A recorder that skips what a distinct :class:`ExampleStore` skips (same text, same group)."""
+
+    def __init__(self):
+        super().__init__()
+        self._seen = set()
+
+    def add(self, facts, label, name=None, group=None):
+        from relnav.prolog_text import term
+
+        key = (group, term(list(facts)), label, term(name))
+        if key in self._seen:
+            return False
+        self._seen.add(key)
+        return super().add(facts, label, name, group)
+
+
+def _shuffled(path, seed):
+    """The trace file's facts in a random order (trace/3 facts after steps of theirs, too)."""
+    import random
+
+    lines = path.read_text().splitlines()
+    head, facts = lines[0], lines[1:]
+    random.Random(seed).shuffle(facts)
+    out = path.with_name(f"shuffled_{seed}_{path.name}")
+    out.write_text("\n".join([head] + facts) + "\n")
+    return out
+
+
+@pytest.fixture(scope="module")
+def trace_files(tmp_path_factory):
+    d = tmp_path_factory.mktemp("traces")
+    out = []
+    for w in _worlds()[1:4]:
+        p = d / f"{w.name}.pl"
+        write_traces(p, optimal_traces(w, solve_world(w), seed=3))
+        out.append((w, p))
+    return out
+
+
+@pytest.mark.parametrize("chunk", [None, 700])
+def test_a_trace_file_gives_the_examples_of_its_read_traces(trace_files, chunk):
+    from relnav.mdp.traces import read_traces
+    from relnav.policies.learning import add_trace_examples, add_trace_file_examples
+
+    for w, path in trace_files:
+        for p in (path, _shuffled(path, 1), _shuffled(path, 2)):
+            want, got = _Distinct(), _Distinct()
+            n = add_trace_examples(want, read_traces(p))
+            assert add_trace_file_examples(got, p, chunk_chars=chunk) == n
+            assert got.rows == want.rows, p.name
+
+
+def test_learning_from_a_trace_file_equals_learning_from_its_world(trace_files, tmp_path, monkeypatch):
+    """Byte-identical policy files from the world and from the trace file written from it
+    (``relnav traces``), the file read in many pieces."""
+    import relnav.mdp.traces as tr
+    from relnav.cli import main
+
+    monkeypatch.setattr(tr, "CHUNK_CHARS", 5000)
+    for w, path in trace_files:
+        assert path.stat().st_size > 4 * 5000
+        from_world = learn_from_sources([w], seed=3)
+        from_file = learn_from_sources([str(path)], seed=3)
+        assert from_file.text == from_world.text
+        assert from_file.learner.dataset_.n == from_world.learner.dataset_.n
+    wfile, a, b = tmp_path / "w.pl", tmp_path / "a" / "p.pl", tmp_path / "b" / "p.pl"
+    a.parent.mkdir(), b.parent.mkdir()
+    assert main(["generate", "--places", "300", "--seed", "4", "--out", str(wfile)]) == 0
+    tfile = tmp_path / "t.pl"
+    assert main(["traces", str(wfile), "--seed", "3", "--out", str(tfile)]) == 0
+    assert main(["learn", str(wfile), "--seed", "3", "--out", str(a), "--quiet"]) == 0
+    assert main(["learn", str(tfile), "--seed", "3", "--out", str(b), "--quiet"]) == 0
+    assert a.read_bytes() == b.read_bytes()
+
+
+def _error(fn):
+    with pytest.raises(InputError) as ei:
+        fn()
+    e = ei.value
+    return type(e), e.path, e.line, e.message, e.term
+
+
+@pytest.mark.parametrize("bad", [
+    "step(1, 0, [in(r5)], shell(ls)).",
+    "step(1, 0, [in(X)], gotoRHP(r5, r4)).",
+    "ro(r1).",
+    "step(1, 0, [in(r5)], gotoRHP(r5, r4).",
+    "step(1, 0, [in(r5)], gotoRHP(r5, r4)) :- true.",
+    "trace(1, w, r1).",
+    "step(9999, 0, [in(r5)], gotoRHP(r5, r4)).",
+])
+def test_a_bad_fact_far_into_a_trace_file_is_the_error_of_read_traces(trace_files, tmp_path,
+                                                                       monkeypatch, capsys, bad):
+    import relnav.mdp.traces as tr
+    from relnav.cli import main
+    from relnav.loading import load_domain
+    from relnav.policies.learning import add_trace_file_examples
+
+    _, path = trace_files[2]
+    lines = path.read_text().splitlines(keepends=True)
+    at = len(lines) * 9 // 10
+    p = tmp_path / "bad.pl"
+    p.write_text("".join(lines[:at] + [bad + "\n"] + lines[at:]))
+    monkeypatch.setattr(tr, "CHUNK_CHARS", 3000)
+    acts = load_domain().action_arity
+    want = _error(lambda: tr.read_traces(p, actions=acts))
+    assert want[2] == at + 1
+    assert _error(lambda: add_trace_file_examples(_Distinct(), p, actions=acts)) == want
+    out = tmp_path / "p.pl"
+    assert main(["learn", str(p), "--out", str(out), "--quiet"]) == 2
+    assert f"{p}:{at + 1}: " in capsys.readouterr().err
+    assert not out.exists() and not list(tmp_path.glob("*.tmp"))
+
+
+@pytest.mark.parametrize("text", [
+    "trace(1, w, a).\nstep(1, 0, [in(a)], gotoRHP(a, b)).\nstep(3, 1, [in(b)], gotoRHP(b, a)).\n"
+    "step(2, 0, [in(b)], gotoRHP(b, a)).\nstep(3, 0, [in(a)], gotoRHP(a, b)).\n",
+    "step(2, 0, [in(b)], gotoRHP(b, a)).\ntrace(2, w, b).\nstep(1, 0, [in(a)], gotoRHP(a, b)).\n",
+    "% nothing\n",
+    "step(1, 0, [in(a)], gotoRHP(a, b)).\n",
+])
+def test_the_whole_file_checks_are_those_of_read_traces(tmp_path, text):
+    from relnav.mdp.traces import read_traces
+    from relnav.policies.learning import add_trace_file_examples
+
+    p = tmp_path / "t.pl"
+    p.write_text(text)
+    assert _error(lambda: add_trace_file_examples(_Distinct(), p)) == _error(lambda: read_traces(p))
+
+
+def test_steps_before_their_trace_fact_join_its_world(tmp_path):
+    from relnav.mdp.traces import read_traces
+    from relnav.policies.learning import add_trace_examples, add_trace_file_examples
+
+    p = tmp_path / "t.pl"
+    p.write_text("step(2, 1, [in(b), ro(b)], gotoRHP(b, a)).\nstep(1, 0, [in(b), ro(b)], gotoRHP(b, a)).\n"
+                 "step(2, 0, [in(a), ro(a)], gotoRHP(a, b)).\ntrace(2, w, a).\ntrace(1, w, b).\n"
+                 "trace(3, v, b).\nstep(3, 0, [in(b), ro(b)], gotoRHP(b, a)).\n")
+    want, got = _Distinct(), _Distinct()
+    assert add_trace_file_examples(got, p) == add_trace_examples(want, read_traces(p)) == 3
+    assert got.rows == want.rows
+    assert [r[3] for r in got.rows] == ["w", "w", "v"]

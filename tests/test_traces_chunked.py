@@ -67,3 +67,92 @@ def test_errors_in_a_chunk_are_those_of_the_whole_file(tmp_path, bad, line):
         assert (chunked.value.path, chunked.value.line, chunked.value.message) == \
             (whole.value.path, whole.value.line, whole.value.message)
     assert whole.value.line == line
+
+
+class _Reads:
+    """Wraps the engine's ``read_text`` and records the length of every text it is given."""
+
+    def __init__(self, monkeypatch):
+        self.sizes = []
+        eng = get_engine()
+        real = eng.read_text
+        monkeypatch.setattr(eng, "read_text",
+                            lambda text, **kw: self.sizes.append(len(text)) or real(text, **kw))
+
+
+def _big_trace_file(tmp_path):
+    w = read_world("hotel_tall")
+    path = tmp_path / "t.pl"
+    write_traces(path, optimal_traces(w, solve_world(w)))
+    return path
+
+
+def test_a_file_is_read_from_the_disk_a_piece_at_a_time(tmp_path, monkeypatch):
+    path = _big_trace_file(tmp_path)
+    whole = rows(get_engine().read_file(path))
+    reads = _Reads(monkeypatch)
+    monkeypatch.setattr(type(path), "read_text", lambda *a, **k: pytest.fail("the whole file was read"))
+    assert rows(iter_trace_terms(path, chunk_chars=2000)) == whole
+    longest = max(len(rt[2]) for rt in whole)
+    assert len(reads.sizes) > 10 and max(reads.sizes) < 2000 + 2 * longest
+
+
+def test_a_quoted_atom_longer_than_the_look_ahead_is_read_whole(tmp_path):
+    long = "x. y. " * 400                                       # full stops the scan must not take
+    text = TRICKY + f"step(2, 2, [in(r4), note('{long}')], gotoX(r4, r5)).\n" + TRICKY.replace("trace(", "t(")
+    path = tmp_path / "t.pl"
+    path.write_text(text, encoding="utf-8")
+    whole = rows(get_engine().read_file(path))
+    for size in (1, 30, 200):
+        assert rows(iter_trace_terms(path, chunk_chars=size)) == whole
+
+
+@pytest.mark.parametrize("bad,what", [("step(2, 1, [in(r4)], gotoX(r4, r5).\n", "operator expected"),
+                                      (":- initialization(halt).\n", "directive"),
+                                      ("step(1, 0, [in(r4)], x(Y)) :- true.\n", ""),
+                                      ("step(2, 1, [in(r4)] gotoX(r4, r5)).\n", "")])
+def test_a_bad_line_far_into_a_file_is_reported_from_a_bounded_read(tmp_path, monkeypatch, bad, what):
+    path = _big_trace_file(tmp_path)
+    lines = path.read_text().splitlines(keepends=True)
+    at = len(lines) * 3 // 4
+    path.write_text("".join(lines[:at] + [bad] + lines[at:]), encoding="utf-8")
+    with pytest.raises(InputError) as whole:
+        list(get_engine().read_file(path))
+    assert whole.value.line == at + 1 and what in whole.value.message
+    reads = _Reads(monkeypatch)
+    with pytest.raises(InputError) as chunked:
+        list(iter_trace_terms(path, chunk_chars=3000))
+    assert type(chunked.value) is type(whole.value)
+    assert (chunked.value.path, chunked.value.line, chunked.value.message, chunked.value.term) == \
+        (whole.value.path, whole.value.line, whole.value.message, whole.value.term)
+    assert max(reads.sizes) < 4 * 3000 + 4000 < path.stat().st_size / 4
+
+
+def test_an_unclosed_quote_far_into_a_file_is_reported_as_by_the_whole_read(tmp_path):
+    path = _big_trace_file(tmp_path)
+    lines = path.read_text().splitlines(keepends=True)
+    at = len(lines) // 2
+    path.write_text("".join(lines[:at] + ["step(2, 1, [in('r4)], gotoX(r4, r5)).\n"] + lines[at:]),
+                    encoding="utf-8")
+    with pytest.raises(InputError) as whole:
+        list(get_engine().read_file(path))
+    with pytest.raises(InputError) as chunked:
+        list(iter_trace_terms(path, chunk_chars=500))
+    assert (chunked.value.line, chunked.value.message) == (whole.value.line, whole.value.message)
+
+
+def test_a_byte_that_is_not_utf8_far_into_a_file_is_reported_as_by_the_whole_read(tmp_path):
+    path = _big_trace_file(tmp_path)
+    data = path.read_bytes()
+    cut = data.index(b"\n", len(data) * 3 // 4) + 1
+    path.write_bytes(data[:cut] + b"% caf\xe9\n" + data[cut:])
+    e = get_engine()
+    try:
+        whole = ("ok", rows(e.read_file(path)))
+    except InputError as exc:
+        whole = ("error", exc.line, exc.message)
+    try:
+        chunked = ("ok", rows(iter_trace_terms(path, chunk_chars=1000)))
+    except InputError as exc:
+        chunked = ("error", exc.line, exc.message)
+    assert chunked == whole

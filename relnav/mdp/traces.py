@@ -23,6 +23,7 @@ Trace files are Prolog data (read back by the safe reader)::
 """
 from __future__ import annotations
 
+import bisect
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -179,61 +180,120 @@ _CLAUSE_SCAN = re.compile(
 CHUNK_CHARS = 1 << 21
 
 
-def _clause_chunks(text: str, size: int):
-    """(first line, start, end) of pieces of about ``size`` characters, each ending after a clause end."""
-    start, line = 0, 1
-    while start < len(text):
-        cut = len(text)
-        if len(text) - start > size:
-            # scan from the start of the piece: a quoted atom may straddle start + size
-            for m in _CLAUSE_SCAN.finditer(text, start):
-                if m.group() == "." and m.end() - start >= size:
-                    cut = m.end()
-                    break
-        yield line, start, cut
-        line += text.count("\n", start, cut)
-        start = cut
+def _clause_end(text: str, size: int, final: bool) -> int | None:
+    """The end of the first clause of ``text`` that ends at or after ``size`` characters (by
+    a scan from the start of ``text``, which is the start of a clause), or ``None`` when no
+    clause ends there: ``len(text)`` if ``final`` (the text is the rest of the file).
+    A full stop at the very end of a text that is not ``final`` is not taken (the next
+    character decides whether it ends a clause)."""
+    for m in _CLAUSE_SCAN.finditer(text):
+        if m.group() == "." and m.end() >= size and (final or m.end() < len(text)):
+            return m.end()
+    return len(text) if final else None
+
+
+def _needs_more(exc: RelnavError) -> bool:
+    """True for an error a piece cut too early can cause (the text ends inside something)."""
+    msg = exc.message or ""
+    return "ends inside" in msg or "end of file" in msg
 
 
 def iter_trace_terms(path: str | Path, engine=None, *, chunk_chars: int = CHUNK_CHARS):
-    """The clauses of a trace file, read safely a chunk at a time (bounded bridge memory).
+    """The clauses of a trace file, read safely a piece at a time from the disk (bounded memory).
 
-    Yields :class:`ReadTerm` with line numbers of the whole file.  A chunk
-    ends at a clause end found by a scan that knows Prolog's quotes and
-    comments (the traces relnav writes have one clause per line).  If a chunk
-    fails to read, everything from its start to the end of the file is read
-    in one call instead: a real error is then reported exactly as reading the
-    whole file reports it (the reader stops at the first bad clause), and a
-    chunk cut in the wrong place (which makes it fail to read) costs memory,
-    never a wrong term.
+    Yields :class:`ReadTerm` with line numbers of the whole file.  A piece is
+    about ``chunk_chars`` characters and ends at a clause end found by a scan
+    that knows Prolog's quotes and comments (the traces relnav writes have one
+    clause per line); at most a few pieces of the file are in memory at once.
+    If a piece fails to read, the piece is read again doubled (and doubled
+    again) until the same error comes twice, at the same line, from an error
+    that a text cut too early cannot cause, or the piece reaches the end of
+    the file: a real error is then reported exactly as reading the whole file
+    reports it (the reader stops at the first bad clause), and a piece cut in
+    the wrong place costs a larger read, never a wrong term.  A file that
+    cannot be decoded as UTF-8 is left to the reader, which names it.
     """
     from relnav.bridge import ReadTerm, get_engine
 
     engine = engine or get_engine()
     path = Path(path)
+    size = max(1, int(chunk_chars))
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError):
-        text = None                      # let the reader report it, naming the file
-    if text is None or len(text) <= chunk_chars:
-        yield from engine.read_file(path)
+        fh = open(path, encoding="utf-8")
+    except OSError:
+        yield from engine.read_file(path)      # the reader names the file
         return
-    for first, start, end in _clause_chunks(text, chunk_chars):
+    done = 0                                   # terms yielded
+    with fh:
         try:
-            rows = engine.read_text(text[start:end], name=str(path))
-        except RelnavError:
-            try:
-                rows = engine.read_text(text[start:], name=str(path))
-            except RelnavError as exc:
-                if exc.line is None:
-                    raise
-                raise type(exc)(exc.message, path=exc.path, line=exc.line + first - 1,
-                                term=exc.term) from None
-            end = len(text)
-        for rt in rows:
-            yield ReadTerm(rt.term, rt.line + first - 1, rt.text)
-        if end == len(text):
+            buf = fh.read(size + 1)
+            eof = len(buf) <= size
+        except UnicodeDecodeError:
+            buf, eof = None, True
+        if buf is None or eof:
+            yield from engine.read_file(path)
             return
+        line = 1                               # the file's line of buf[0]
+
+        def fill(n):
+            """Read until ``buf`` has ``n`` characters or the file ends."""
+            nonlocal buf, eof
+            parts = [buf]
+            have = len(buf)
+            while have < n and not eof:
+                more = fh.read(max(size, n - have))
+                if not more:
+                    eof = True
+                else:
+                    parts.append(more)
+                    have += len(more)
+            buf = "".join(parts)
+
+        def piece(n):
+            """The end of the piece of ``buf`` of about ``n`` characters (reading as needed)."""
+            while True:
+                fill(2 * n + size)            # look ahead past the cut: a quote must close in buf
+                cut = _clause_end(buf, n, eof)
+                if cut is not None:
+                    return cut
+                fill(len(buf) + size)
+
+        def shifted(exc):
+            if exc.line is None:
+                return exc
+            return type(exc)(exc.message, path=exc.path, line=exc.line + line - 1, term=exc.term)
+
+        try:
+            while buf:
+                cut = piece(size)
+                try:
+                    rows = engine.read_text(buf[:cut], name=str(path))
+                except RelnavError as exc:
+                    prev = exc
+                    while True:
+                        if eof and cut == len(buf):
+                            raise shifted(prev) from None
+                        cut = piece(2 * cut)
+                        try:
+                            rows = engine.read_text(buf[:cut], name=str(path))
+                            break
+                        except RelnavError as again:
+                            if ((again.message, again.line, again.term) ==
+                                    (prev.message, prev.line, prev.term) and not _needs_more(again)):
+                                raise shifted(again) from None
+                            prev = again
+                for rt in rows:
+                    yield ReadTerm(rt.term, rt.line + line - 1, rt.text)
+                done += len(rows)
+                line += buf.count("\n", 0, cut)
+                buf = buf[cut:]
+            return
+        except UnicodeDecodeError:
+            pass
+    # a byte that is not UTF-8 after the first piece: the reader reports it as for the whole file
+    for i, rt in enumerate(engine.read_file(path)):
+        if i >= done:
+            yield rt
 
 
 def looks_like_traces(path: str | Path) -> bool:
@@ -248,28 +308,78 @@ def looks_like_traces(path: str | Path) -> bool:
     return re.search(r"^\s*(trace|step)\s*\(", head, flags=re.M) is not None
 
 
-def read_traces(path: str | Path, engine=None, *, actions: dict[str, int] | None = None) -> list[Trace]:
-    """Read a trace file written by :func:`write_traces` (safely; errors name file:line).
+@dataclass(frozen=True)
+class TraceFact:
+    """A checked ``trace(Id, World, Start)`` fact of a trace file, at ``line``."""
 
-    Every fact must be ``trace(Id, World, Start)`` (``Id`` a positive integer, ``World`` and
-    ``Start`` atoms) or ``step(TraceId, Index, Facts, Action)`` (``Index`` an integer >= 0,
-    ``Facts`` a list of ground atomic facts with ``in/1`` among them, ``Action`` a ground
-    compound); ids and (trace, index) pairs are unique.  With ``actions`` (name -> arity,
-    e.g. a domain's abstract actions) every step's action must be one of them.
-    A file without any trace is an error too.  Steps may come in any order; they are
-    sorted by (trace id, index).  The file is read a chunk at a time
-    (:func:`iter_trace_terms`): memory grows with the traces themselves, not with one
-    bridge answer for the whole file.
+    id: int
+    world: str
+    start: str
+    line: int
+    text: str
+
+
+@dataclass(frozen=True)
+class StepFact:
+    """A checked ``step(TraceId, Index, Facts, Action)`` fact of a trace file, at ``line``."""
+
+    trace: int
+    index: int
+    place: str
+    facts: tuple
+    action: Compound
+    line: int
+    text: str
+
+
+class _StepLines:
+    """The line of every (trace id, index) seen, kept as runs: a trace whose steps come in
+    order on consecutive lines (as :func:`write_traces` writes them) is one run
+    ``[first index, last index, line of the first]``, whatever its length."""
+
+    def __init__(self):
+        self._runs: dict[int, list[list[int]]] = {}
+
+    def line_of(self, tid: int, idx: int) -> int | None:
+        runs = self._runs.get(tid)
+        if not runs:
+            return None
+        i = bisect.bisect_right(runs, idx, key=lambda r: r[0]) - 1
+        if i >= 0 and runs[i][1] >= idx:
+            return runs[i][2] + idx - runs[i][0]
+        return None
+
+    def add(self, tid: int, idx: int, line: int) -> None:
+        runs = self._runs.setdefault(tid, [])
+        i = bisect.bisect_right(runs, idx, key=lambda r: r[0]) - 1
+        if i >= 0:
+            r = runs[i]
+            if r[1] + 1 == idx and r[2] + idx - r[0] == line:
+                r[1] = idx
+                return
+        runs.insert(i + 1, [idx, idx, line])
+
+
+def iter_trace_facts(path: str | Path, engine=None, *, actions: dict[str, int] | None = None,
+                     chunk_chars: int = CHUNK_CHARS):
+    """The facts of a trace file, each checked, in the file's order: :class:`TraceFact` and
+    :class:`StepFact` records (the checks of :func:`read_traces`, which see one fact and
+    the ids and (trace, index) pairs before it; a bad fact is an :class:`InputError`
+    naming file, line and fact when it is reached).
+
+    Memory is bounded by the pieces being read (:func:`iter_trace_terms`) and the
+    trace ids seen (with the runs of their step indices), not by the steps: the
+    file's steps are never kept.  Checks that need the whole file (every step's
+    trace declared, at least one trace) are the caller's.
     """
     path = Path(path)
-    traces: dict[int, Trace] = {}
-    steps: list[tuple[int, int, tuple, Compound, int, str]] = []
-    seen: dict[tuple[int, int], int] = {}
+    declared: set[int] = set()
+    seen = _StepLines()
 
     def err(msg, rt):
         return InputError(msg, path=str(path), line=rt.line, term=_cut(rt.text))
 
-    for rt in iter_trace_terms(path, engine):
+    for rt in iter_trace_terms(path, engine, chunk_chars=chunk_chars):
         name, args = functor_args(rt.term) if isinstance(rt.term, (str, Compound)) else (None, ())
         if (name, len(args)) == ("trace", 3):
             tid, world, start = args
@@ -277,19 +387,21 @@ def read_traces(path: str | Path, engine=None, *, actions: dict[str, int] | None
                 raise err("the trace id must be a positive integer", rt)
             if not (isinstance(world, str) and isinstance(start, str)):
                 raise err("trace(Id, World, Start): World and Start must be atoms", rt)
-            if tid in traces:
+            if tid in declared:
                 raise err(f"trace {tid} is declared twice", rt)
-            traces[tid] = Trace(tid, world, start)
+            declared.add(tid)
+            yield TraceFact(tid, world, start, rt.line, rt.text)
         elif (name, len(args)) == ("step", 4):
             tid, idx, facts, action = args
             if not _is_id(tid):
                 raise err("the trace id of a step must be a positive integer", rt)
             if not (isinstance(idx, int) and not isinstance(idx, bool) and idx >= 0):
                 raise err("the step index must be an integer >= 0", rt)
-            if (tid, idx) in seen:
+            other = seen.line_of(tid, idx)
+            if other is not None:
                 raise err(f"trace {tid} has two steps with index {idx} (the other on line "
-                          f"{seen[(tid, idx)]})", rt)
-            seen[(tid, idx)] = rt.line
+                          f"{other})", rt)
+            seen.add(tid, idx, rt.line)
             if not isinstance(facts, list):
                 raise err("the facts of a step must be a list", rt)
             bad = next((f for f in facts if not _ground_fact(f)), _NONE)
@@ -306,19 +418,53 @@ def read_traces(path: str | Path, engine=None, *, actions: dict[str, int] | None
                           and len(f.args) == 1), None)
             if not isinstance(place, str):
                 raise err("step facts lack in(Place) with an atom Place", rt)
-            steps.append((tid, idx, tuple(facts), action, rt.line, rt.text))
+            yield StepFact(tid, idx, place, tuple(facts), action, rt.line, rt.text)
         else:
             raise err("expected trace(Id, World, Start) or step(TraceId, Index, Facts, Action)", rt)
-    for tid, idx, facts, action, line, text in sorted(steps, key=lambda s: (s[0], s[1])):
-        if tid not in traces:
-            raise InputError(f"step of undeclared trace {tid} (no trace({tid}, World, Start) fact)",
-                             path=str(path), line=line, term=_cut(text))
-        place = next(str(f.args[0]) for f in facts if isinstance(f, Compound) and f.name == "in")
-        traces[tid].steps.append(TraceStep(place, facts, action))
-    if not traces:
-        raise InputError("no trace(Id, World, Start) fact: not a trace file", path=str(path))
-    return [traces[k] for k in sorted(traces)]
 
+
+def undeclared_step_error(path: str | Path, step) -> InputError:
+    """The error of a step (a :class:`StepFact`) whose trace no ``trace/3`` fact declares."""
+    return InputError(f"step of undeclared trace {step.trace} (no trace({step.trace}, World, Start) "
+                      f"fact)", path=str(path), line=step.line, term=_cut(step.text))
+
+
+def no_traces_error(path: str | Path) -> InputError:
+    """The error of a trace file without a ``trace/3`` fact."""
+    return InputError("no trace(Id, World, Start) fact: not a trace file", path=str(path))
+
+
+def read_traces(path: str | Path, engine=None, *, actions: dict[str, int] | None = None) -> list[Trace]:
+    """Read a trace file written by :func:`write_traces` (safely; errors name file:line).
+
+    Every fact must be ``trace(Id, World, Start)`` (``Id`` a positive integer, ``World`` and
+    ``Start`` atoms) or ``step(TraceId, Index, Facts, Action)`` (``Index`` an integer >= 0,
+    ``Facts`` a list of ground atomic facts with ``in/1`` among them, ``Action`` a ground
+    compound); ids and (trace, index) pairs are unique.  With ``actions`` (name -> arity,
+    e.g. a domain's abstract actions) every step's action must be one of them.
+    The facts are checked in the file's order, the first bad one raising; then every step's
+    trace must be declared (the first undeclared step by (trace id, index) raising), and a
+    file without any trace is an error too.  Steps may come in any order; they are
+    sorted by (trace id, index).  The file is read a piece at a time
+    (:func:`iter_trace_facts`), but the traces returned are all in memory: to learn from
+    a large file, :func:`relnav.policies.learning.add_trace_file_examples` keeps only its
+    distinct examples.
+    """
+    traces: dict[int, Trace] = {}
+    steps: list[StepFact] = []
+    for rec in iter_trace_facts(path, engine, actions=actions):
+        if isinstance(rec, TraceFact):
+            traces[rec.id] = Trace(rec.id, rec.world, rec.start)
+        else:
+            steps.append(rec)
+    steps.sort(key=lambda s: (s.trace, s.index))
+    for st in steps:
+        if st.trace not in traces:
+            raise undeclared_step_error(path, st)
+        traces[st.trace].steps.append(TraceStep(st.place, st.facts, st.action))
+    if not traces:
+        raise no_traces_error(path)
+    return [traces[k] for k in sorted(traces)]
 
 _NONE = object()
 

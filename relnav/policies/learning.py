@@ -14,8 +14,11 @@ start, each as long as the way out).  So the traces are never kept:
   (:class:`~relnav.tilde.data.ExampleStore`), which sends it to Prolog a
   batch at a time; the world and its solution are freed before the next
   source is read;
-* a trace file is read (:func:`relnav.mdp.traces.read_traces`: the file's
-  checks and errors) and its steps go into the store the same way.
+* a trace file is read a piece at a time (:func:`add_trace_file_examples`:
+  the checks and errors of :func:`relnav.mdp.traces.read_traces`) and its
+  steps are never kept either: each distinct example is kept once, with the
+  first place the sorted traces show it, and the examples go into the store
+  in that order when the file is read.
 
 The examples, their order and so the learned policy are those of
 ``learn_policy(traces=...)`` on the same traces: byte-identical policy files
@@ -166,6 +169,72 @@ def add_trace_examples(store, traces: Iterable) -> int:
     return n
 
 
+class _Undeclared(tuple):
+    """The example group of steps whose trace is not declared yet (by trace id)."""
+
+
+def add_trace_file_examples(store, path, *, actions: dict[str, int] | None = None,
+                            engine=None, chunk_chars: int | None = None) -> int:
+    """Add the distinct examples of a trace file's traces to ``store``; the number of traces.
+
+    The examples and their order are those of ``add_trace_examples(store,
+    read_traces(path, ...))``, and so are the errors (the same file, line and
+    fact, checked in the same order), but the file is read a piece at a time
+    (:func:`relnav.mdp.traces.iter_trace_facts`) and its steps are never kept:
+    only each distinct example (group, facts, action) is, with the least
+    (trace id, index) of the steps that show it, which is where the sorted
+    traces of :func:`~relnav.mdp.traces.read_traces` meet it first.  When the
+    file is read, the examples go into the store in that order (the store sends
+    them to Prolog a batch at a time).  Memory is bounded by the distinct examples
+    and the trace ids, not by the file: a building's trace file has one example per
+    (state, optimal action) however many traces it has.
+    """
+    from relnav.mdp.traces import (CHUNK_CHARS, TraceFact, iter_trace_facts,
+                                   no_traces_error, undeclared_step_error)
+    from relnav.prolog_text import term
+
+    worlds: dict[int, str] = {}
+    # (group, facts text, action text) -> [(trace id, index), facts, action]
+    first: dict[tuple, list] = {}
+    undeclared: dict[int, Any] = {}            # trace id -> its least step before a trace/3 fact
+    for rec in iter_trace_facts(path, engine, actions=actions,
+                                chunk_chars=chunk_chars or CHUNK_CHARS):
+        if isinstance(rec, TraceFact):
+            worlds[rec.id] = rec.world
+            undeclared.pop(rec.id, None)
+            continue
+        tid, at = rec.trace, (rec.trace, rec.index)
+        group = worlds.get(tid)
+        if group is None:
+            group = _Undeclared((tid,))
+            u = undeclared.get(tid)
+            if u is None or rec.index < u.index:
+                undeclared[tid] = rec
+        key = (group, term(list(rec.facts)), term(rec.action))
+        e = first.get(key)
+        if e is None:
+            first[key] = [at, rec.facts, rec.action]
+        elif at < e[0]:
+            e[:] = [at, rec.facts, rec.action]
+    # every step of a trace that has a trace/3 fact after it would be reported by
+    # read_traces' sort; the least of them first
+    if undeclared:
+        tid = min(undeclared)
+        raise undeclared_step_error(path, undeclared[tid])
+    if not worlds:
+        raise no_traces_error(path)
+    rows = []
+    for (group, ftext, atext), (at, facts, action) in first.items():
+        if isinstance(group, _Undeclared):
+            group = worlds[group[0]]
+        rows.append((at, group, facts, action))
+    first.clear()
+    rows.sort(key=lambda r: r[0])
+    for _, group, facts, action in rows:
+        store.add(facts, action.name, action, group=group)
+    return len(worlds)
+
+
 def _looks_like_sketches(path: Path) -> bool:
     """True when the file starts like a sketch file: a ``world:`` header line before any fact,
     or a first line that is a path (no bracket, no closing full stop: no Prolog clause)."""
@@ -220,7 +289,7 @@ def add_source_examples(store, source: Any, *, seed: int = 0, max_per_start: int
     reaches the goal is an error."""
     from relnav.loading import load_domain, read_world
     from relnav.mdp.solve import solve_world
-    from relnav.mdp.traces import looks_like_traces, read_traces
+    from relnav.mdp.traces import looks_like_traces
 
     if hasattr(source, "labels"):
         world = source
@@ -228,8 +297,7 @@ def add_source_examples(store, source: Any, *, seed: int = 0, max_per_start: int
         p = Path(source)
         if p.is_file() and looks_like_traces(p):
             domain = domain or load_domain(engine=engine)
-            traces = read_traces(p, engine, actions=domain.action_arity)
-            add_trace_examples(store, traces)
+            add_trace_file_examples(store, p, actions=domain.action_arity, engine=engine)
             return
         if not p.exists() and (p.suffix or len(p.parts) > 1):
             raise InputError("file does not exist", path=str(source))
