@@ -1,6 +1,6 @@
 """Benchmark: ``relnav show`` and ``relnav learn`` on generated buildings of 10^4 and 10^5 places (issue 12).
 
-    python bench/bench_learn.py [--quick] [--sizes 10000 100000]
+    python bench/bench_learn.py [--quick] [--sizes 10000 100000] [--trace-sizes 10000]
 
 The machine is shared with other work, so absolute times are rough; each row is printed
 with its ratio against a baseline measured in the same run:
@@ -13,6 +13,12 @@ with its ratio against a baseline measured in the same run:
 2. the split of ``learn`` in this process (read the world, ground and solve it, the
    optimal traces from every start, the examples, the tree), so that the ratio
    above can be traced to its part.
+3. learning from a trace file against learning from the world it came from (the
+   baseline), in subprocesses of the same run: ``relnav traces W --out T``, then
+   ``relnav learn W`` and ``relnav learn T`` (whose policy files must be
+   byte-identical; the line says so), and the file's clauses only read through the
+   bridge (:func:`relnav.mdp.traces.iter_trace_terms`, nothing kept) in a forked
+   child: wall, CPU and peak RSS, each with its ratio to ``learn W``'s.
 
 ``learn`` keeps *all* optimal actions per state and up to 16 traces per start
 (``--max-per-start``), from every one of the N starts, and learns from the distinct
@@ -45,6 +51,17 @@ byte-identical policy file (``tests/test_policy_streaming.py`` pins the examples
 the file to the trace-keeping path).  What is left is the building: reading and
 solving it (about 465 MB at 10^5 places, what ``relnav solve`` needs too), the
 examples in Prolog, and the tree.
+
+A trace file is read a piece at a time from the disk and its steps are never kept
+(:func:`relnav.policies.learning.add_trace_file_examples` keeps each distinct example
+once).  At 10^4 places (seed 1: a 211 MB file of 637,640 steps) the whole-file reader
+this replaced peaked at 5.4 GB and took 463 s; the streamed one peaked at 2.0 GB in
+195 s, against 0.19 GB and 2.2 s from the world.  Nearly all of what is left is the
+bridge reading the clauses (section 3's ``read terms`` row is within a few percent of
+``learn traces``): the safe reader parses about 1 MB of text per second, and the
+process's memory grows by about twice the size of every bridge answer, in C memory
+(neither Prolog's stacks nor Python objects grow; a bridge call returning a 1.3 MB
+answer 30 times grows it by 50 MB), so it grows with the file, not with the examples.
 """
 from __future__ import annotations
 
@@ -92,6 +109,57 @@ def bench_commands(n: int, tmp: Path) -> Path:
     return path
 
 
+def _in_child(fn) -> tuple[float, float, float]:
+    """Wall seconds, CPU seconds and peak RSS (MB) of ``fn()`` run in a forked child."""
+    t = time.perf_counter()
+    pid = os.fork()
+    if pid == 0:
+        code = 0
+        try:
+            fn()
+        except BaseException:                         # noqa: BLE001 - reported by the exit code
+            import traceback
+
+            traceback.print_exc()
+            code = 1
+        os._exit(code)
+    _, status, usage = os.wait4(pid, 0)
+    wall = time.perf_counter() - t
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise SystemExit("the child process failed")
+    return wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024
+
+
+def _read_terms(path: Path) -> None:
+    from relnav.mdp.traces import iter_trace_terms
+
+    for _ in iter_trace_terms(path):
+        pass
+
+
+def bench_trace_file(n: int, tmp: Path) -> None:
+    """``relnav learn`` from a trace file against ``relnav learn`` from the world it came from."""
+    world, traces = tmp / f"tbuilding_{n}.pl", tmp / f"traces_{n}.pl"
+    (tmp / "w").mkdir(exist_ok=True), (tmp / "t").mkdir(exist_ok=True)
+    pw, pt = tmp / "w" / f"policy_{n}.pl", tmp / "t" / f"policy_{n}.pl"
+    print(f"\n== learning from a trace file against learning from its world ({n:,} places, subprocesses)")
+    _command(["generate", "--places", str(n), "--seed", "1", "--out", str(world)])
+    rows = [("traces", _command(["traces", str(world), "--out", str(traces), "--quiet"])),
+            ("learn world", _command(["learn", str(world), "--out", str(pw), "--quiet"])),
+            ("learn traces", _command(["learn", str(traces), "--out", str(pt), "--quiet"])),
+            ("read terms", _in_child(lambda: _read_terms(traces)))]
+    size = traces.stat().st_size
+    steps = sum(1 for line in open(traces, encoding="utf-8") if line.startswith("step("))
+    print(f"  trace file: {size / 2**20:,.0f} MB, {steps:,} steps; the two policy files are "
+          f"{'byte-identical' if pw.read_bytes() == pt.read_bytes() else 'DIFFERENT'}")
+    (ww, wc, wm) = rows[1][1]
+    print(f"{'run':>13} {'wall s':>8} {'/world':>7} {'cpu s':>8} {'/world':>7} {'peak MB':>8} {'/world':>7}")
+    for name, (w, c, mb) in rows:
+        print(f"{name:>13} {w:>8.2f} {w / ww:>7.2f} {c:>8.2f} {c / wc:>7.2f} {mb:>8.0f} {mb / wm:>7.2f}")
+    print("  (traces: relnav traces writing the file, which keeps the traces; read terms: the file's\n"
+          "   clauses read through the bridge a piece at a time and dropped, in a forked child)")
+
+
 def bench_learn_split(path: Path) -> None:
     import resource
 
@@ -134,13 +202,19 @@ def bench_learn_split(path: Path) -> None:
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="10^4 places only")
-    ap.add_argument("--sizes", type=int, nargs="+", help="numbers of places (default 10^4 and 10^5)")
+    ap.add_argument("--sizes", type=int, nargs="*", help="numbers of places (default 10^4 and 10^5; none: skip)")
+    ap.add_argument("--trace-sizes", type=int, nargs="*",
+                    help="places of the buildings whose trace files are learned from (default 10^4; "
+                         "2,000 with --quick; none: skip)")
     a = ap.parse_args(argv)
-    sizes = a.sizes or ([10_000] if a.quick else [10_000, 100_000])
+    sizes = a.sizes if a.sizes is not None else ([10_000] if a.quick else [10_000, 100_000])
+    tsizes = a.trace_sizes if a.trace_sizes is not None else ([2_000] if a.quick else [10_000])
     with tempfile.TemporaryDirectory() as d:
         for n in sizes:
             path = bench_commands(n, Path(d))
             bench_learn_split(path)
+        for n in tsizes:
+            bench_trace_file(n, Path(d))
 
 
 if __name__ == "__main__":
