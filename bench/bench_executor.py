@@ -158,19 +158,13 @@ def guarantee(seed: int, quick: bool) -> list[bool]:
 
 def noise(seed: int, quick: bool) -> list[bool]:
     """Section 2: the same ratios at every E4 noise level, in E4's hotels from E4's starts."""
-    from relnav.experiments import e3, e4
-    from relnav.experiments.common import derive_seed, rng
+    from relnav.experiments import e4
     from relnav.navigation import lrta_star, navigate, navigate_bounded
 
-    cfg = e4.QUICK if quick else e4.DEFAULT
-    e3cfg = e3.QUICK if quick else e3.DEFAULT
-    hotels = e3.make_hotels(seed, cfg["pool"], e3cfg["sizes"], e3cfg["floors"])[:cfg["n_hotels"]]
-    starts = []
-    for i, h in enumerate(hotels):
-        cand = e3.non_goal_starts(h)
-        r = rng(seed, e4._START, i)
-        starts.append([cand[int(r.integers(len(cand)))] for _ in range(cfg["runs"])])
-    tasks = [(h, r, s, derive_seed(seed, e4._RUN, h, r, 99)) for h in range(len(hotels))
+    cfg, e3cfg = e4.configs(quick)
+    hotels, _, starts = e4.setup(seed, cfg, e3cfg)
+    hotels = hotels[:len(starts)]
+    tasks = [(h, r, s, e4.run_seed(seed, h, r, 99)) for h in range(len(hotels))
              for r, s in enumerate(starts[h])]
     lr = np.mean([lrta_star(hotels[h], s, seed=sd).steps for h, r, s, sd in tasks])
     print(f"\n== 2. every E4 noise level: {len(hotels)} hotels x {cfg['runs']} starts (E4's), "
@@ -208,7 +202,7 @@ def _row(name, opt, pb, pp) -> bool:
 def learned(seed: int, quick: bool) -> list[bool]:
     """Section 3: bounded / paper with the learned policies of E2, E3 and E4 (noise 0)."""
     from relnav.experiments import e2, e3, e4
-    from relnav.experiments.common import derive_seed, learn_policy, rng
+    from relnav.experiments.common import learn_policy
     from relnav.loading import read_world
     from relnav.navigation import navigate, navigate_bounded, optimal_steps
     from relnav.navigation.runs import run_seed
@@ -231,35 +225,25 @@ def learned(seed: int, quick: bool) -> list[bool]:
 
     cfg = e3.QUICK if quick else e3.DEFAULT
     hotels = e3.make_hotels(seed, cfg["n_hotels"], cfg["sizes"], cfg["floors"])
-    traces = [e3._demo_task((h, "optimal", seed, i, cfg))[0] for i, h in enumerate(hotels)]
+    traces = [e3.demonstrations(h, "optimal", seed, i, cfg)[0] for i, h in enumerate(hotels)]
     opt = [optimal_steps(h) for h in hotels]
-    e3_starts = []
-    for i, h in enumerate(hotels):
-        cand = e3.non_goal_starts(h)
-        r = rng(seed, e3._START, i)
-        e3_starts.append([cand[int(r.integers(len(cand)))] for _ in range(cfg["restarts"])])
-    e4cfg = e4.QUICK if quick else e4.DEFAULT
-    e4_starts = []
-    for i in range(min(e4cfg["n_hotels"], len(hotels))):
-        cand = e3.non_goal_starts(hotels[i])
-        r = rng(seed, e4._START, i)
-        e4_starts.append([cand[int(r.integers(len(cand)))] for _ in range(e4cfg["runs"])])
+    e3_starts = e3.restart_starts(seed, hotels, cfg["restarts"])
+    e4cfg, e4_e3cfg = e4.configs(quick)
+    e4_starts = e4.setup(seed, e4cfg, e4_e3cfg)[2][:len(hotels)]
     res = {"e3": ([], [], []), "e4": ([], [], [])}
     e4_pols = []
     with tempfile.TemporaryDirectory() as tmp:
         for f, test in enumerate(hotels):
-            train = [h for i, h in enumerate(hotels) if i != f]
-            tr = [t for i, ts in enumerate(traces) if i != f for t in ts]
-            fp, _ = e3._learn_cached(train, tr, Path(tmp), f"optimal_{test.name}", {"dedupe": cfg["dedupe"]})
+            fp, _ = e4.policy(f, hotels, traces, cfg, Path(tmp))     # E3's leave-one-out policy
             for r, s in enumerate(e3_starts[f]):
-                sd = derive_seed(seed, e3._RUN, f, r, e3.KINDS.index("optimal"))
+                sd = e3.run_seed(seed, f, r, "optimal")
                 res["e3"][0].append(opt[f][s])
                 res["e3"][1].append(navigate_bounded(test, fp, s, seed=sd))
                 res["e3"][2].append(navigate(test, fp, s, seed=sd))
             if f < len(e4_starts):
                 e4_pols.append(fp)
                 for r, s in enumerate(e4_starts[f]):
-                    sd = derive_seed(seed, e4._RUN, f, r, 0)
+                    sd = e4.run_seed(seed, f, r, 0)
                     res["e4"][0].append(opt[f][s])
                     res["e4"][1].append(navigate_bounded(test, fp, s, seed=sd))
                     res["e4"][2].append(navigate(test, fp, s, seed=sd))
@@ -274,7 +258,6 @@ def _noise_one(hotels, pols, starts, opt, seed, e4cfg, reps) -> bool:
     LRTA*'s normalised success -- on E4's own runs, and paired (the same seed for both) over
     ``reps`` more seed sets, whose difference has a standard error."""
     from relnav.experiments import e4
-    from relnav.experiments.common import derive_seed
     from relnav.navigation import lrta_star, navigate, navigate_bounded
 
     eps, li = e4cfg["levels"][-1], len(e4cfg["levels"]) - 1
@@ -283,17 +266,17 @@ def _noise_one(hotels, pols, starts, opt, seed, e4cfg, reps) -> bool:
         return (opt[h][s] / r.steps if r.steps else 1.0) if r.reached else 0.0
 
     tasks = [(h, r, s) for h in range(len(starts)) for r, s in enumerate(starts[h])]
-    own_b = np.mean([sc(h, s, navigate_bounded(hotels[h], pols[h], s, seed=derive_seed(seed, e4._RUN, h, r, li),
+    own_b = np.mean([sc(h, s, navigate_bounded(hotels[h], pols[h], s, seed=e4.run_seed(seed, h, r, li),
                                                noise=eps)) for h, r, s in tasks])
-    own_p = np.mean([sc(h, s, navigate(hotels[h], pols[h], s, seed=derive_seed(seed, e4._RUN, h, r, li),
+    own_p = np.mean([sc(h, s, navigate(hotels[h], pols[h], s, seed=e4.run_seed(seed, h, r, li),
                                        noise=eps)) for h, r, s in tasks])
-    own_l = np.mean([sc(h, s, lrta_star(hotels[h], s, seed=derive_seed(seed, e4._RUN, h, r, 99))) for h, r, s in tasks])
-    own_lp = np.mean([sc(h, s, lrta_star(hotels[h], s, seed=derive_seed(seed, e4._RUN, h, r, li)))
+    own_l = np.mean([sc(h, s, lrta_star(hotels[h], s, seed=e4.run_seed(seed, h, r, 99))) for h, r, s in tasks])
+    own_lp = np.mean([sc(h, s, lrta_star(hotels[h], s, seed=e4.run_seed(seed, h, r, li)))
                       for h, r, s in tasks])
     d, lr, b = [], [], []
     for rep in range(reps):
         for h, r, s in tasks:
-            sd = derive_seed(seed, e4._RUN, h, r, 1000 + rep)
+            sd = e4.run_seed(seed, h, r, 1000 + rep)
             lr.append(sc(h, s, lrta_star(hotels[h], s, seed=sd)))
             b.append(sc(h, s, navigate_bounded(hotels[h], pols[h], s, seed=sd, noise=eps)))
             d.append(b[-1] - lr[-1])

@@ -98,6 +98,22 @@ def non_goal_starts(world) -> list[str]:
     return [p for p in world.places if d.get(p, 0) > 0]
 
 
+def restart_starts(seed: int, hotels: list, restarts: int) -> list[list[str]]:
+    """``starts[f]``: the ``restarts`` random starts on hotel ``f`` (non-goal places, seeded)."""
+    starts = []
+    for i, h in enumerate(hotels):
+        cand = non_goal_starts(h)
+        r = rng(seed, _START, i)
+        starts.append([cand[int(r.integers(len(cand)))] for _ in range(restarts)])
+    return starts
+
+
+def run_seed(seed: int, fold: int, r: int, kind: str) -> int:
+    """The seed of restart ``r`` on hotel ``fold`` for the policy learned from ``kind`` traces
+    (the paper's and the bounded executor's runs share it)."""
+    return derive_seed(seed, _RUN, fold, r, KINDS.index(kind))
+
+
 def demonstrations(world, kind: str, seed: int, index: int, cfg: dict):
     """(traces, path-length ratios to optimal) of one hotel and one kind."""
     from relnav.buildings import epsilon_greedy_path, human_sketch
@@ -199,7 +215,7 @@ def _fold_task(task):
     rows = []
     limit = default_max_steps(test)
     for r, s in enumerate(starts):
-        sd = derive_seed(seed, _RUN, fold, r, KINDS.index(kind))
+        sd = run_seed(seed, fold, r, kind)
         res = navigate(test, pol, s, seed=sd, max_steps=limit)
         rows.append((f"policy_{kind}", fold, r, s, int(res.steps), bool(res.reached)))
         res = navigate_bounded(test, pol, s, seed=sd, max_steps=limit)
@@ -234,11 +250,7 @@ def run(out_dir: Path, seed: int = 0, jobs: int = 1, *, quick: bool = False,
     cache = out_dir / "e3_policies"
     cache.mkdir(exist_ok=True)
     hotels = make_hotels(seed, cfg["n_hotels"], cfg["sizes"], cfg["floors"])
-    starts = []
-    for i, h in enumerate(hotels):
-        cand = non_goal_starts(h)
-        r = rng(seed, _START, i)
-        starts.append([cand[int(r.integers(len(cand)))] for _ in range(cfg["restarts"])])
+    starts = restart_starts(seed, hotels, cfg["restarts"])
     timing = {}
     with Timer() as t:
         demo = pool_map(_demo_task, [(h, k, seed, i, cfg) for k in KINDS for i, h in enumerate(hotels)],

@@ -304,3 +304,27 @@ def test_strategy0_goes_back_only_while_the_advice_is_trusted(learned):
                 backs += 1
                 assert res.trace[i - 1].choice == d.place
     assert backs > 0
+
+
+def test_the_benchmark_builds_the_experiments_through_their_public_api():
+    """bench/bench_executor.py reproduces E3's and E4's setup with their public functions,
+    so that a change in either experiment reaches the benchmark (no private names)."""
+    import ast
+
+    src = Path(__file__).parents[1] / "bench" / "bench_executor.py"
+    private = [f"{n.value.id}.{n.attr} (line {n.lineno})" for n in ast.walk(ast.parse(src.read_text()))
+               if isinstance(n, ast.Attribute) and isinstance(n.value, ast.Name)
+               and n.value.id in ("e2", "e3", "e4", "e5") and n.attr.startswith("_")]
+    assert private == []
+
+
+def test_e3_starts_and_seeds_are_those_of_its_protocol():
+    from relnav.experiments import e3
+    from relnav.experiments.common import derive_seed, rng
+
+    hotels = e3.make_hotels(5, 3, (15, 20), (1, 3))
+    starts = e3.restart_starts(5, hotels, 4)
+    for i, h in enumerate(hotels):
+        cand, r = e3.non_goal_starts(h), rng(5, e3._START, i)
+        assert starts[i] == [cand[int(r.integers(len(cand)))] for _ in range(4)]
+    assert e3.run_seed(5, 2, 1, "handdrawn") == derive_seed(5, e3._RUN, 2, 1, 2)
