@@ -713,6 +713,13 @@ class _CCall:
                             f"Compound, not {value!r}")
 
     def _run(self, pred, args, answer) -> str | None:
+        # the text PL_get_nchars converts stays in SWI-Prolog's string buffers until they are
+        # released, and outside a foreign predicate nothing releases them (the process grew
+        # by twice the size of every answer): PL_STRINGS_MARK()/PL_STRINGS_RELEASE()
+        with self._core.PL_STRINGS_MARK():
+            return self._run_query(pred, args, answer)
+
+    def _run_query(self, pred, args, answer) -> str | None:
         core, ct = self._core, self._ct
         qid = core.PL_open_query(None, self._flags, pred, args)
         try:

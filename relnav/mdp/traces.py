@@ -176,8 +176,9 @@ _CLAUSE_SCAN = re.compile(
     r"|(?<![" + _SYMBOL_CHARS + r"])\.(?=\s|%|\Z)",  # end of a clause
     re.S)
 
-#: Text read per bridge call by :func:`iter_trace_terms` (about 10^4 steps).
-CHUNK_CHARS = 1 << 21
+#: Text read per bridge call by :func:`iter_trace_terms` (about 10^3 steps: larger pieces make
+#: the reader's stacks and answer larger, and are not faster).
+CHUNK_CHARS = 1 << 18
 
 
 def _clause_end(text: str, size: int, final: bool) -> int | None:
