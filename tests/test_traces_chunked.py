@@ -156,3 +156,14 @@ def test_a_byte_that_is_not_utf8_far_into_a_file_is_reported_as_by_the_whole_rea
     except InputError as exc:
         chunked = ("error", exc.line, exc.message)
     assert chunked == whole
+
+
+def test_nothing_after_an_end_of_file_clause_is_read(tmp_path):
+    path = _big_trace_file(tmp_path)
+    lines = path.read_text().splitlines(keepends=True)
+    at = len(lines) // 2
+    path.write_text("".join(lines[:at] + ["end_of_file.\n", "this is not read\n"] + lines[at:]),
+                    encoding="utf-8")
+    whole = rows(get_engine().read_file(path))
+    assert len(whole) == at - 1                     # the first line is a comment
+    assert rows(iter_trace_terms(path, chunk_chars=3000)) == whole

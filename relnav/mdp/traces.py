@@ -286,6 +286,8 @@ def iter_trace_terms(path: str | Path, engine=None, *, chunk_chars: int = CHUNK_
                 for rt in rows:
                     yield ReadTerm(rt.term, rt.line + line - 1, rt.text)
                 done += len(rows)
+                if "end_of_file" in buf[:cut] and _stopped(engine, buf[:cut], str(path)):
+                    return
                 line += buf.count("\n", 0, cut)
                 buf = buf[cut:]
             return
@@ -295,6 +297,16 @@ def iter_trace_terms(path: str | Path, engine=None, *, chunk_chars: int = CHUNK_
     for i, rt in enumerate(engine.read_file(path)):
         if i >= done:
             yield rt
+
+
+def _stopped(engine, text: str, name: str) -> bool:
+    """True when reading ``text`` stopped at the clause ``end_of_file.`` (as consult/1 does,
+    the reader reads nothing after it): a clause put after the text is not read."""
+    try:
+        rows = engine.read_text(text + "\n'$relnav_after'.\n", name=name)
+    except RelnavError:
+        return False
+    return not rows or rows[-1].term != "$relnav_after"
 
 
 def looks_like_traces(path: str | Path) -> bool:
