@@ -1,5 +1,6 @@
 """Trace files are read a chunk at a time, with the results and errors of one whole read."""
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from relnav.bridge import get_engine
 from relnav.errors import InputError
@@ -167,3 +168,22 @@ def test_nothing_after_an_end_of_file_clause_is_read(tmp_path):
     whole = rows(get_engine().read_file(path))
     assert len(whole) == at - 1                     # the first line is a comment
     assert rows(iter_trace_terms(path, chunk_chars=3000)) == whole
+
+
+@given(st.lists(st.tuples(st.integers(1, 3), st.integers(0, 12)), max_size=60),
+       st.lists(st.integers(1, 3), min_size=60, max_size=60))
+@settings(max_examples=300, deadline=None)
+def test_step_lines_remember_the_line_of_every_step(keys, gaps):
+    """The runs of (trace, index) -> line answer as a dict of every step would."""
+    from relnav.mdp.traces import _StepLines
+
+    seen, ref, line = _StepLines(), {}, 1
+    for (tid, idx), gap in zip(keys, gaps):
+        assert seen.line_of(tid, idx) == ref.get((tid, idx))
+        if (tid, idx) not in ref:
+            seen.add(tid, idx, line)
+            ref[(tid, idx)] = line
+        line += gap
+    for tid in range(1, 4):
+        for idx in range(14):
+            assert seen.line_of(tid, idx) == ref.get((tid, idx))
