@@ -54,14 +54,15 @@ examples in Prolog, and the tree.
 
 A trace file is read a piece at a time from the disk and its steps are never kept
 (:func:`relnav.policies.learning.add_trace_file_examples` keeps each distinct example
-once).  At 10^4 places (seed 1: a 211 MB file of 637,640 steps) the whole-file reader
-this replaced peaked at 5.4 GB and took 463 s; the streamed one peaked at 2.0 GB in
-195 s, against 0.19 GB and 2.2 s from the world.  Nearly all of what is left is the
-bridge reading the clauses (section 3's ``read terms`` row is within a few percent of
-``learn traces``): the safe reader parses about 1 MB of text per second, and the
-process's memory grows by about twice the size of every bridge answer, in C memory
-(neither Prolog's stacks nor Python objects grow; a bridge call returning a 1.3 MB
-answer 30 times grows it by 50 MB), so it grows with the file, not with the examples.
+once).  At 10^4 places (seed 1: a 211 MB file of 637,640 steps, 24,110 traces) the
+whole-file reader this replaced peaked at 5.4 GB (463 s wall).  Streaming alone brought
+that to 2.0 GB: the rest was the bridge, whose every call left about twice its
+answer's size in SWI-Prolog's string buffers (``PL_get_nchars`` outside a foreign
+predicate; fixed with ``PL_STRINGS_MARK``).  Now (load 4.3 on 2 cores): learning from
+the file peaks at 198 MB against 184 MB from the world (1.07x), with byte-identical
+policy files; its CPU time is 158 s against 2.2 s (73x), of which reading the clauses
+through the safe reader is 117 s (about 1 microsecond per character of the file, in
+Prolog) and the checks, the examples' texts and the store the rest.
 """
 from __future__ import annotations
 
