@@ -286,7 +286,7 @@ def iter_trace_terms(path: str | Path, engine=None, *, chunk_chars: int = CHUNK_
                 for rt in rows:
                     yield ReadTerm(rt.term, rt.line + line - 1, rt.text)
                 done += len(rows)
-                if "end_of_file" in buf[:cut] and _stopped(engine, buf[:cut], str(path)):
+                if buf.find("end_of_file", 0, cut) >= 0 and _stopped(engine, buf[:cut], str(path)):
                     return
                 line += buf.count("\n", 0, cut)
                 buf = buf[cut:]

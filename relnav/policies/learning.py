@@ -216,15 +216,15 @@ def add_trace_file_examples(store, path, *, actions: dict[str, int] | None = Non
             first[key] = [at, rec.facts, rec.action]
         elif at < e[0]:
             e[:] = [at, rec.facts, rec.action]
-    # every step of a trace that has a trace/3 fact after it would be reported by
-    # read_traces' sort; the least of them first
+    # read_traces reports the first step, by (trace id, index), whose trace no trace/3 fact
+    # declares; a trace's least step seen before its trace/3 fact is kept until that fact
     if undeclared:
         tid = min(undeclared)
         raise undeclared_step_error(path, undeclared[tid])
     if not worlds:
         raise no_traces_error(path)
     rows = []
-    for (group, ftext, atext), (at, facts, action) in first.items():
+    for (group, _, _), (at, facts, action) in first.items():
         if isinstance(group, _Undeclared):
             group = worlds[group[0]]
         rows.append((at, group, facts, action))
