@@ -623,6 +623,9 @@ class _CCall:
         self._string = core.PL_STRING | core.REP_UTF8
         self._flags = core.PL_Q_CATCH_EXCEPTION
         self._cvt = 0x2 | 0x00100000  # CVT_STRING | REP_UTF8 (BUF_DISCARDABLE = 0)
+        # own prototypes (buf_mark_t is uintptr_t): pyswip declares these two differently
+        self._mark = ctypes.CFUNCTYPE(None, ctypes.POINTER(ctypes.c_size_t))(("PL_mark_string_buffers", lib))
+        self._release = ctypes.CFUNCTYPE(None, ctypes.c_size_t)(("PL_release_string_buffers_from_mark", lib))
 
     def prolog_thread(self) -> int:
         """The Prolog thread id of the calling thread."""
@@ -713,11 +716,15 @@ class _CCall:
                             f"Compound, not {value!r}")
 
     def _run(self, pred, args, answer) -> str | None:
-        # the text PL_get_nchars converts stays in SWI-Prolog's string buffers until they are
-        # released, and outside a foreign predicate nothing releases them (the process grew
-        # by twice the size of every answer): PL_STRINGS_MARK()/PL_STRINGS_RELEASE()
-        with self._core.PL_STRINGS_MARK():
+        # PL_STRINGS_MARK()/PL_STRINGS_RELEASE(): the text PL_get_nchars converts stays in
+        # SWI-Prolog's string buffers until they are released, and outside a foreign predicate
+        # nothing releases them (the process grew by twice the size of every answer)
+        mark = self._ct.c_size_t()
+        self._mark(self._ct.byref(mark))
+        try:
             return self._run_query(pred, args, answer)
+        finally:
+            self._release(mark.value)
 
     def _run_query(self, pred, args, answer) -> str | None:
         core, ct = self._core, self._ct
