@@ -532,6 +532,7 @@ conj_literals(G, L0, L) :- var(G), !, L0 = L.
 conj_literals(_:G, L0, L) :- !, conj_literals(G, L0, L).
 conj_literals((A, B), L0, L) :- !, conj_literals(A, L0, L1), conj_literals(B, L1, L).
 conj_literals((A ; B), L0, L) :- !, conj_literals(A, L0, L1), conj_literals(B, L1, L).
+conj_literals('|'(A, B), L0, L) :- !, conj_literals(A, L0, L1), conj_literals(B, L1, L).
 conj_literals((A -> B), L0, L) :- !, conj_literals(A, L0, L1), conj_literals(B, L1, L).
 conj_literals(\+ A, L0, L) :- !, conj_literals(A, L0, L).
 conj_literals(G, [G|L], L).

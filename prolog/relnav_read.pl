@@ -33,7 +33,11 @@ are rejected even where library(sandbox) would accept them, and so is
 every use of Prolog's random number generator (library(random),
 set_random/1, the arithmetic functions random/1 and random_float/0):
 relnav makes every random choice from the seed the user sets, and that
-seed does not reach Prolog's generator, so data must be deterministic.
+seed does not reach Prolog's generator, so data must be deterministic; for
+the same reason the clock, the operating system's entropy and the engine's
+global variables are refused (nondeterministic_goal/2).  A data file may
+not define or declare a control construct (control_functor/2), such as
+`'|'/2`, which Prolog runs as `;/2`.
 Errors are thrown as
 
     relnav_error(Kind, File, Line, Message, TermText)
@@ -664,6 +668,11 @@ check_clause(T, File, Line, _) :-
     data_error(File, Line, "~q/~w has more arguments than a Prolog predicate may have (~w)"-[N, A, Max], N/A).
 check_clause(T, File, Line, _) :-
     clause_head(T, H),
+    callable(H), functor(H, N, A),
+    control_functor(N, A), !,
+    data_error(unsafe, File, Line, "~q/~w is a control construct of Prolog (a goal with it runs its arguments as goals) and cannot be defined in a data file"-[N, A], T).
+check_clause(T, File, Line, _) :-
+    clause_head(T, H),
     forbidden_head(H), !,
     functor(H, N, A),
     data_error(unsafe, File, Line, "~w/~w changes how Prolog reads or runs code and is not allowed in a data file"-[N, A], T).
@@ -702,15 +711,31 @@ offender_error(W, O, File, Line, C) :-
     data_error(unsafe, File, Line, "~w calls ~q with the closure ~q, a variable, which could stand for any goal; a closure names a declared predicate or a safe built-in or library predicate"-[W, O, V], C).
 offender_error(W, O, File, Line, C) :-
     (   O = aggregate_all(T, _, _), random_template(T)
-    ;   callable(O), random_goal(O)
+    ;   callable(O), nondeterministic_goal(O, random)
     ), !,
     data_error(unsafe, File, Line, "~w calls ~q, which uses Prolog's random number generator; relnav's seed does not set it, so the user's seed would not decide what it draws (data must be deterministic: relnav makes every random choice, from the seed the user sets)"-[W, O], C).
+offender_error(W, O, File, Line, C) :-
+    (   O = aggregate_all(T, _, _), nondeterministic_template(T, Source)
+    ;   callable(O), nondeterministic_goal(O, Source)
+    ), !,
+    source_words(Source, Words),
+    data_error(unsafe, File, Line, "~w calls ~q, which reads ~w, so the same seed could give other output on another run (data must be deterministic: relnav makes every random choice, from the seed the user sets)"-[W, O, Words], C).
+offender_error(W, O, File, Line, C) :-
+    compound(O), O = _:_, !,
+    data_error(unsafe, File, Line, "~w calls ~q, a module-qualified goal, which could reach any module; call the predicate by its name"-[W, O], C).
+offender_error(W, O, File, Line, C) :-
+    callable(O), functor(O, N, A), control_functor(N, A), !,
+    data_error(unsafe, File, Line, "~w calls ~q, a control construct whose goals cannot be checked; write the goals it stands for"-[W, O], C).
 offender_error(W, O, File, Line, C) :-
     callable(O), functor(O, ON, OA), blocking(ON, OA),
     system_or_library(O), !,
     data_error(unsafe, File, Line, "~w calls ~q, which blocks, waits or changes the engine and is not allowed in data"-[W, O], C).
 offender_error(W, O, File, Line, C) :-
     data_error(unsafe, File, Line, "~w calls ~q, which is neither a declared predicate nor a safe built-in or library predicate"-[W, O], C).
+
+source_words(clock, "the clock or the engine's counters").
+source_words(os_random, "the operating system's random source").
+source_words(engine, "the engine's global state (which relnav's own calls change)").
 
 % var_closure(+Goal, -V): Goal is a call of a library(apply) meta-predicate
 % whose closure, or a closure inside it, is the variable V ('$VAR'(Name)).
@@ -832,6 +857,10 @@ forbidden_head((_ --> _)).
 forbidden_head(H) :-
     callable(H),
     functor(H, N, A),
+    control_functor(N, A), !.
+forbidden_head(H) :-
+    callable(H),
+    functor(H, N, A),
     system_head(N, A).
 
 % system_head(+Name, +Arity): Name/Arity is a built-in.  Answers are kept
@@ -856,11 +885,14 @@ system_head(N, A) :-
 %   Text is the text of a domain fact read by read_data_file/3: action/4,
 %   value_rule/2, absorbing/1 or constraint/1, whose conjunction (a list)
 %   relnav matches against states and calls.  Every atom of it that is
-%   called (not a fluent of Fluents, not an `X \= Y` constraint) must be a
-%   declared predicate (Allowed, Name/Arity), a name no built-in or library
-%   predicate has (looked up in the world: false if the world has no such
-%   facts) or a goal safe_body/3 accepts; otherwise throw the error a rule
-%   body with that goal gets.  Other terms are left alone.
+%   called (not a fluent of Fluents, not an `X \= Y` constraint) is checked
+%   as safe_body/3 checks a rule body, with one more kind of goal accepted
+%   at any depth (inside `\+`, `;`, `->`, forall/2, findall/3, once/1, ...):
+%   a call of a name that is not declared (Allowed, Name/Arity) and that no
+%   built-in or library predicate has, which is looked up in the world
+%   (false if the world has no such facts).  A control construct
+%   (control_functor/2) is never such a name.  An atom refused throws the
+%   error a rule body with that goal gets.  Other terms are left alone.
 
 check_domain_goals(Text, File, Line, Allowed, Fluents) :-
     must_be(string, Text),
@@ -883,11 +915,7 @@ called_atom(A, Fluents) :-
     \+ ( callable(A), A \= '$VAR'(_), functor(A, N, Ar), memberchk(N/Ar, Fluents) ).
 
 check_domain_goal(A, Allowed, W, File, Line, T) :-
-    (   callable(A), A \= '$VAR'(_),
-        functor(A, N, Ar), \+ memberchk(N/Ar, Allowed),
-        \+ system_or_library(A)
-    ->  true
-    ;   safe_body(A, Allowed, O)
+    (   safe_body(A, Allowed, domain, O)
     ->  (   O == none
         ->  true
         ;   offender_error(W, O, File, Line, T)
@@ -895,59 +923,156 @@ check_domain_goal(A, Allowed, W, File, Line, T) :-
     ;   data_error(unsafe, File, Line, "~w cannot be checked"-[W], T)
     ).
 
+% world_lookup(+Goal, +Allowed): in a domain conjunction, Goal calls a name
+% nothing defines but the world's facts: not declared, no built-in, no
+% library predicate, no control construct.
+world_lookup(G, Al) :-
+    callable(G), G \= '$VAR'(_),
+    functor(G, N, A),
+    \+ control_functor(N, A),
+    \+ memberchk(N/A, Al),
+    \+ system_or_library(G).
+
 %!  safe_body(+Body, +Allowed, -Offender) is semidet.
 %
-%   Offender is `none` if every goal of Body is a control construct, a call
-%   of a predicate in Allowed (Name/Arity; one that names a built-in or a
+%   Offender is `none` if every goal of Body is a control construct
+%   (`,`, `;`, `|` which Prolog runs as `;`, `->`, `*->`, `\+`, findall/3,
+%   forall/2, aggregate_all/3) whose goals are such goals, a call of a
+%   predicate in Allowed (Name/Arity; one that names a built-in or a
 %   predicate of relnav_data_lib is checked as that predicate, as a name
-%   the file does not define resolves to it), a built-in or library
-%   predicate visible in data modules (relnav_data_lib) that
-%   library(sandbox) accepts as safe, or a call of one of library(apply)'s
-%   meta-predicates (apply_closure/3) whose closure, with its extra
-%   arguments, is such a call; otherwise the first offending goal (the
-%   meta-call itself if its closure is a variable or not callable, the
-%   outermost meta-call as written when a closure inside a closure is).
+%   the file does not define resolves to it; a control construct is never
+%   such a call), a built-in or library predicate visible in data modules
+%   (relnav_data_lib) that library(sandbox) accepts as safe and that gives
+%   the same answers on every run (nondeterministic_goal/2), or a call of a
+%   meta-predicate of apply_closure/3 (library(apply)'s, call/1..8, once/1,
+%   ignore/1, not/1) whose closure, with its extra arguments, is such a
+%   call; otherwise the first offending goal (the meta-call itself if its
+%   closure is a variable or not callable, the outermost meta-call as
+%   written when a closure inside a closure is).
 
-safe_body(B, _, Offender) :- var(B), !, Offender = B.
-safe_body((A, B), Al, O) :- !, safe_pair(A, B, Al, O).
-safe_body((A ; B), Al, O) :- !, safe_pair(A, B, Al, O).
-safe_body((A -> B), Al, O) :- !, safe_pair(A, B, Al, O).
-safe_body((A *-> B), Al, O) :- !, safe_pair(A, B, Al, O).
-safe_body(\+ A, Al, O) :- !, safe_body(A, Al, O).
-safe_body(findall(_, G, _), Al, O) :- !, safe_body(G, Al, O).
-safe_body(forall(A, B), Al, O) :- !, safe_pair(A, B, Al, O).
-safe_body(aggregate_all(T, G, R), Al, O) :- !,
-    (   random_template(T)
+safe_body(B, Al, O) :- safe_body(B, Al, body, O).
+
+% safe_body(+Body, +Allowed, +Mode, -Offender): Mode `body` (a rule body) or
+% `domain` (a domain conjunction: world_lookup/2 goals are accepted too).
+safe_body(B, _, _, Offender) :- var(B), !, Offender = B.
+safe_body((A, B), Al, M, O) :- !, safe_pair(A, B, Al, M, O).
+safe_body((A ; B), Al, M, O) :- !, safe_pair(A, B, Al, M, O).
+safe_body('|'(A, B), Al, M, O) :- !, safe_pair(A, B, Al, M, O).
+safe_body((A -> B), Al, M, O) :- !, safe_pair(A, B, Al, M, O).
+safe_body((A *-> B), Al, M, O) :- !, safe_pair(A, B, Al, M, O).
+safe_body(\+ A, Al, M, O) :- !, safe_body(A, Al, M, O).
+safe_body(findall(_, G, _), Al, M, O) :- !, safe_body(G, Al, M, O).
+safe_body(forall(A, B), Al, M, O) :- !, safe_pair(A, B, Al, M, O).
+safe_body(aggregate_all(T, G, R), Al, M, O) :- !,
+    (   nondeterministic_template(T, _)
     ->  O = aggregate_all(T, G, R)
-    ;   safe_body(G, Al, O)
+    ;   safe_body(G, Al, M, O)
     ).
-safe_body(G, Al, none) :-
+safe_body(G, Al, _, none) :-
     callable(G),
     functor(G, N, A),
     memberchk(N/A, Al),
+    \+ control_functor(N, A),
     \+ declared_foreign(world_predicate, N, A), !.
-safe_body(G, Al, O) :-
-    apply_closure(G, _, G1), !,
+safe_body(G, Al, M, O) :-
+    apply_closure(G, C, G1), !,
     (   G1 == none
-    ->  O = G
-    ;   safe_body(G1, Al, O1),
+    ->  (   nonvar(C), C = '$VAR'(_), apply_meta_extra(G, 0)
+        ->  O = C                   % call(G), once(G), ...: the variable as written
+        ;   O = G
+        )
+    ;   safe_body(G1, Al, M, O1),
         (   O1 == G1, apply_closure(G1, _, _)
         ->  O = G                   % a closure's closure is a variable: the goal as written
         ;   O = O1
         )
     ).
-safe_body(!, _, none) :- !.
-safe_body(true, _, none) :- !.
-safe_body(G, _, O) :-
+safe_body(!, _, _, none) :- !.
+safe_body(true, _, _, none) :- !.
+safe_body(G, Al, domain, none) :-
+    world_lookup(G, Al), !.
+safe_body(G, _, _, O) :-
     callable(G),
     functor(G, N, A),
     functor(Fresh, N, A),
-    (   \+ random_goal(G),
+    (   \+ control_functor(N, A),
+        \+ nondeterministic_goal(G, _),
         \+ blocking(N, A),
         visible_safe(Fresh)
     ->  O = none
     ;   O = G
     ).
+
+%!  control_functor(?Name, ?Arity) is nondet.
+%
+%   A goal Name(...) is a control construct of SWI-Prolog: its compiler or
+%   call/1 runs it by calling (some of) its arguments, whatever predicates
+%   a module defines.  These are the built-in control constructs and
+%   meta-calls, and `'|'/2`, which is no predicate but is read from `(A |
+%   B)` and run as `(A ; B)`.  `^/2` and `{}/1` count too: bagof/3, setof/3
+%   and library(aggregate) run the G of `V^G`, DCG bodies and
+%   library(yall) the G of `{G}`.  A data file may not define or declare a
+%   control construct, and a call of one is checked by what it calls (or
+%   refused), never accepted as a call of a declared or world predicate.
+
+control_functor(N, A) :-
+    (   ground(N/A)
+    ->  control_functor_(N, A), !
+    ;   control_functor_(N, A)
+    ).
+
+control_functor_(',', 2).
+control_functor_(';', 2).
+control_functor_('|', 2).
+control_functor_('->', 2).
+control_functor_('*->', 2).
+control_functor_('\\+', 1).
+control_functor_(':', 2).
+control_functor_('@', 2).
+control_functor_('$', 1).
+control_functor_('^', 2).
+control_functor_('{}', 1).
+control_functor_(not, 1).
+control_functor_(once, 1).
+control_functor_(ignore, 1).
+control_functor_('$meta_call', 1).
+control_functor_(call, A) :- between(1, 8, A).
+
+%   nondeterministic_goal(+Goal, -Source) is semidet.
+%
+%   Goal can answer differently from one run to the next although the
+%   user's seed is the same; Source says what it reads: `random`
+%   (random_goal/1), `clock` (get_time/1, statistics/0,2, or arithmetic
+%   with the functions cputime/0 or realtime/0), `os_random`
+%   (crypto_n_random_bytes/2, uuid/1,2: the operating system's entropy) or
+%   `engine` (the engine's global variables, nb_getval/2, b_getval/2,
+%   nb_current/2, which hold relnav's own call state, and gensym/2's
+%   counters).  Data must be deterministic: same seed, same output.
+
+nondeterministic_goal(G, Source) :-
+    (   random_goal(G)
+    ->  Source = random
+    ;   functor(G, N, A),
+        (   state_predicate(N, A, Source0)
+        ->  Source = Source0
+        ;   evaluates(N, A),
+            sub_term(E, G), clock_function(E)
+        ->  Source = clock
+        )
+    ).
+
+state_predicate(get_time, 1, clock).
+state_predicate(statistics, 2, clock).
+state_predicate(statistics, 0, clock).
+state_predicate(crypto_n_random_bytes, 2, os_random).
+state_predicate(uuid, 1, os_random).
+state_predicate(uuid, 2, os_random).
+state_predicate(nb_getval, 2, engine).
+state_predicate(b_getval, 2, engine).
+state_predicate(nb_current, 2, engine).
+state_predicate(gensym, 2, engine).
+state_predicate(reset_gensym, 0, engine).
+state_predicate(reset_gensym, 1, engine).
 
 %   random_goal(+Goal) is semidet.
 %
@@ -968,14 +1093,25 @@ random_goal(G) :-
     ->  sub_term(E, G), random_function(E), !
     ).
 
-random_template(T) :-
+% nondeterministic_template(+Template, -Source): an aggregate_all/3
+% template that evaluates a random or clock function (sum/1, max/1,2,
+% min/1,2 evaluate their first argument).
+nondeterministic_template(T, Source) :-
     compound(T),
     functor(T, N, A),
     memberchk(N/A, [sum/1, max/1, min/1, max/2, min/2]),
     arg(1, T, E),
-    sub_term(F, E), random_function(F), !.
+    (   sub_term(F, E), random_function(F)
+    ->  Source = random
+    ;   sub_term(F, E), clock_function(F)
+    ->  Source = clock
+    ).
+
+random_template(T) :- nondeterministic_template(T, random).
 
 random_function(F) :- nonvar(F), ( F = random(_) -> true ; F == random_float ).
+
+clock_function(F) :- nonvar(F), ( F == cputime -> true ; F == realtime ).
 
 % The exports of library(random) (kept here: loading the library to ask
 % would cost every start-up; a plunit test checks the list against it) and
@@ -992,12 +1128,14 @@ evaluates(N, A) :-
 
 %!  apply_closure(+Goal, -Closure, -Call) is semidet.
 %
-%   Goal is a call of one of library(apply)'s meta-predicates maplist/2..5,
-%   include/3, exclude/3, partition/4, convlist/3 or foldl/4..6 with
-%   Closure as its closure; Call is the goal Closure stands for, with fresh
-%   variables as its extra arguments, or `none` if Closure is not callable
-%   or is a variable (unbound, or `'$VAR'(Name)` as read_data_file/3 gives
-%   a clause's variables).
+%   Goal is a call of a meta-predicate that calls its first argument,
+%   Closure, with extra arguments: library(apply)'s maplist/2..5,
+%   include/3, exclude/3, partition/4, convlist/3 or foldl/4..6 (Call is
+%   the goal Closure stands for, with fresh variables as its extra
+%   arguments), call/2..8 (Call is Closure with the goal's other arguments
+%   added), or call/1, once/1, ignore/1 or not/1 (Call is Closure).  Call is
+%   `none` if Closure is not callable or is a variable (unbound, or
+%   `'$VAR'(Name)` as read_data_file/3 gives a clause's variables).
 
 apply_closure(G, C, Call) :-
     callable(G),
@@ -1007,15 +1145,33 @@ apply_closure(G, C, Call) :-
     (   ( var(C) ; C = '$VAR'(_) )
     ->  Call = none
     ;   callable(C)
-    ->  length(Xs, Extra),
+    ->  (   N == call
+        ->  G =.. [_, _|Xs]
+        ;   length(Xs, Extra)
+        ),
         C =.. L0,
         append(L0, Xs, L),
         Call =.. L
     ;   Call = none
     ).
 
-% apply_meta(?Name, ?Arity, ?Extra): library(apply)'s meta-predicate
-% Name/Arity calls its first argument with Extra more arguments.
+apply_meta_extra(G, Extra) :-
+    functor(G, N, A),
+    apply_meta(N, A, Extra).
+
+% apply_meta(?Name, ?Arity, ?Extra): the meta-predicate Name/Arity calls its
+% first argument with Extra more arguments.
+apply_meta(call, 1, 0).
+apply_meta(call, 2, 1).
+apply_meta(call, 3, 2).
+apply_meta(call, 4, 3).
+apply_meta(call, 5, 4).
+apply_meta(call, 6, 5).
+apply_meta(call, 7, 6).
+apply_meta(call, 8, 7).
+apply_meta(once, 1, 0).
+apply_meta(ignore, 1, 0).
+apply_meta(not, 1, 0).
 apply_meta(maplist, 2, 1).
 apply_meta(maplist, 3, 2).
 apply_meta(maplist, 4, 3).
@@ -1051,7 +1207,8 @@ visible_safe(G) :-
 %!  declared_foreign(+Kind, +Name, +Arity) is semidet.
 %
 %   A domain may not declare Name/Arity as Kind (`world_predicate` or
-%   `background`): it is a built-in, or a predicate data modules see
+%   `background`): it is a control construct (control_functor/2), a
+%   built-in, or a predicate data modules see
 %   through relnav_data_lib (lists, apply, aggregate, pairs, ordsets), or,
 %   for `background`, any library predicate.  A call of a declared
 %   predicate is allowed in rule bodies unchecked, and a name the world or
@@ -1061,7 +1218,9 @@ visible_safe(G) :-
 
 declared_foreign(Kind, N, A) :-
     functor(G, N, A),
-    (   predicate_property(system:G, built_in)
+    (   control_functor(N, A)
+    ->  true
+    ;   predicate_property(system:G, built_in)
     ->  true
     ;   data_lib_export(N/A)
     ->  true
@@ -1108,10 +1267,10 @@ blocking(N, A) :-
                     get0/2, get/1, get/2, get_single_char/1, skip/1, skip/2,
                     print_message/2]).
 
-safe_pair(A, B, Al, O) :-
-    safe_body(A, Al, OA),
+safe_pair(A, B, Al, M, O) :-
+    safe_body(A, Al, M, OA),
     (   OA == none
-    ->  safe_body(B, Al, O)
+    ->  safe_body(B, Al, M, O)
     ;   O = OA
     ).
 

@@ -315,6 +315,7 @@ body_calls_keyed(Data, B) :-
 body_goal(V, _) :- var(V), !, fail.
 body_goal((A, B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
 body_goal((A ; B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
+body_goal('|'(A, B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
 body_goal((A -> B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
 body_goal((A *-> B), G) :- !, ( body_goal(A, G) ; body_goal(B, G) ).
 body_goal(\+ A, G) :- !, body_goal(A, G).
@@ -339,6 +340,7 @@ thread_goal(_, _, G, G).
 thread_body(_, _, V, V) :- var(V), !.
 thread_body(D, K, (A, B), (A1, B1)) :- !, thread_body(D, K, A, A1), thread_body(D, K, B, B1).
 thread_body(D, K, (A ; B), (A1 ; B1)) :- !, thread_body(D, K, A, A1), thread_body(D, K, B, B1).
+thread_body(D, K, '|'(A, B), '|'(A1, B1)) :- !, thread_body(D, K, A, A1), thread_body(D, K, B, B1).
 thread_body(D, K, (A -> B), (A1 -> B1)) :- !, thread_body(D, K, A, A1), thread_body(D, K, B, B1).
 thread_body(D, K, (A *-> B), (A1 *-> B1)) :- !, thread_body(D, K, A, A1), thread_body(D, K, B, B1).
 thread_body(D, K, \+ A, \+ A1) :- !, thread_body(D, K, A, A1).

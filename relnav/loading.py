@@ -257,7 +257,8 @@ def _declared_calls(engine, path: Path) -> list[tuple[str, int]]:
             if engine.once("relnav_read:declared_foreign(K, N, A)", K=t.name, N=name,
                            A=arity) is not None:
                 raise UnsafeInputError(
-                    f"{name}/{arity} is a built-in or library predicate; a domain may declare as "
+                    f"{name}/{arity} is a built-in or library predicate or a control construct of "
+                    f"Prolog; a domain may declare as "
                     f"{t.name} only predicates its own clauses or the world define",
                     path=str(path), line=rt.line, term=rt.text)
             allowed.append((name, arity))

@@ -280,3 +280,235 @@ def test_domain_conjunctions_are_checked_like_rule_bodies(tmp_path, atom, what):
         f = write(tmp_path, text.replace(head, head[:-3] + ", sleep(1)])."), "dom2.pl")
         with pytest.raises(UnsafeInputError, match="sleep"):
             load_domain(f)
+
+
+NAVIGATION = Path(__file__).resolve().parent.parent / "relnav" / "domains" / "navigation.pl"
+GOTO_RR = "action(gotoRR(R, R1),   0.9, [in(R), ro(R),"
+
+
+def _domain_with(tmp_path, atom, extra="", name="dom.pl"):
+    """The navigation domain with ``atom`` first in gotoRR's precondition (and ``extra``
+    appended); returns the file and the precondition's line."""
+    text = NAVIGATION.read_text()
+    assert GOTO_RR in text
+    line = text[:text.index(GOTO_RR)].count("\n") + 1
+    bad = text.replace(GOTO_RR, f"action(gotoRR(R, R1),   0.9, [in(R), {atom}, ro(R),") + extra
+    return write(tmp_path, bad, name), line
+
+
+def _load_and_ground(f):
+    from relnav.mdp.grounding import ground
+    return ground(read_world("hotel_h"), domain=load_domain(f))
+
+
+def test_bar_disjunction_in_a_precondition_is_checked_as_a_disjunction(tmp_path):
+    """Prolog reads `(A | B)` as '|'(A, B) and runs it as `(A ; B)`: in a domain conjunction it
+    is no name of a world fact, both its goals are checked, and nothing of it runs."""
+    marker = tmp_path / "pwned"
+    f, line = _domain_with(tmp_path, f"(shell('touch {marker}') | true)")
+    with pytest.raises(UnsafeInputError) as e:
+        _load_and_ground(f)
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == line
+    assert "precondition of action/4 calls shell(" in str(e.value) and "blocks, waits" in str(e.value)
+    assert f"(shell('touch {marker}')|true)" in e.value.term
+    bar, _ = _domain_with(tmp_path, "(ro(R) | hPass(R))", name="bar.pl")
+    semi, _ = _domain_with(tmp_path, "(ro(R) ; hPass(R))", name="semi.pl")
+    g_bar, g_semi = _load_and_ground(bar), _load_and_ground(semi)
+    assert g_bar.actions == g_semi.actions and g_bar.n_actions == g_semi.n_actions > 0
+
+
+def _ace_bongard(tmp_path, bg: str) -> Path:
+    import shutil
+    src = Path(__file__).parent / "data" / "ace" / "conformance" / "keys_no_classes"
+    for f in src.glob("bongard.*"):
+        shutil.copy(f, tmp_path / f.name)
+    s = tmp_path / "bongard.s"
+    s.write_text(s.read_text() + "type(has_tri(pic)).\nrmode(has_tri(+P)).\n")
+    (tmp_path / "bongard.bg").write_text(bg)
+    return s
+
+
+def _policy_with(tmp_path, clauses: str) -> Path:
+    pol = Path(__file__).parent / "fuzz" / "data" / "hotel_h.policy.pl"
+    text = pol.read_text()
+    assert "policy_leaf(Ex, 1)" in text
+    return write(tmp_path, text.replace("policy_leaf(Ex, 1)", clauses + "\npolicy_leaf(Ex, 1)", 1),
+                 "pol.pl")
+
+
+@pytest.mark.parametrize("reader", ["domain", "ace", "policy"])
+def test_bar_cannot_be_declared_or_defined(engine, tmp_path, reader):
+    """Declaring '|'/2 (a world predicate of a domain) or defining it (a fact in an ACE
+    background or a policy) would make `(G | true)` look like a call of a declared predicate;
+    '|'/2 is a control construct, so the declaration or definition is refused at its line and
+    the body that would use it never runs."""
+    from relnav.navigation.treepolicy import _load_policy_program
+    from relnav.tilde.data import Dataset
+
+    marker = tmp_path / "pwned"
+    bar = f"(shell('touch {marker}') | true)"
+    if reader == "domain":
+        f, _ = _domain_with(tmp_path, "boom(R)", extra=f"world_predicate('|'/2).\nbackground(boom/1).\n"
+                            f"boom(_) :- {bar}.\n")
+        line, term, load = len(f.read_text().splitlines()) - 2, "world_predicate", _load_and_ground
+        what = "is a built-in or library predicate or a control construct"
+    elif reader == "ace":
+        f = tmp_path / "bongard.bg"
+        s = _ace_bongard(tmp_path, f"'|'(a, b).\nhas_tri(P) :- triangle(P, _), {bar}.\n")
+        line, term, load = 1, "a|b", lambda _: Dataset.from_ace(s)
+        what = "'|'/2 is a control construct of Prolog"
+    else:
+        f = _policy_with(tmp_path, f"'|'(a, b).\npolicy_leaf(_, 1) :- {bar}, fail.")
+        line = f.read_text().splitlines().index("'|'(a, b).") + 1
+        term, load = "a|b", lambda p: _load_policy_program(p, engine)
+        what = "'|'/2 is a control construct of Prolog"
+    with pytest.raises(UnsafeInputError) as e:
+        load(f)
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == line, str(e.value)
+    assert what in str(e.value) and term in e.value.term, str(e.value)
+
+
+@pytest.mark.parametrize("clause", ["'|'(a, b).", "'^'(a, b).", "{a}.", "'$'(a).", "@(a, b).",
+                                    "'|'(X, Y) :- X = Y."])
+def test_control_constructs_are_reserved_heads(engine, tmp_path, clause):
+    """No data file may define or declare a functor Prolog runs as control."""
+    f = write(tmp_path, f"ok.\n{clause}\n", "bg.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.read_file(f, allow_clauses=True)
+    assert e.value.path == str(f) and e.value.line == 2
+    assert "control construct" in str(e.value) or "reserved" in str(e.value), str(e.value)
+
+
+@pytest.mark.parametrize("body, answers", [
+    ("(q(X) | r(X))", ["a", "b"]), ("once((r(X) ; q(X)))", ["b"]), ("ignore(r(a)), q(X)", ["a"]),
+    ("q(X), not(r(X))", ["a"]), ("call(r, X)", ["b"]), ("call((q(X), \\+ r(X)))", ["a"])])
+def test_bodies_may_use_control_with_checked_goals(engine, tmp_path, body, answers):
+    """`|` (as `;`), once/1, ignore/1, not/1 and call/N with a closure written out are checked by
+    the goals they call and then run as Prolog runs them."""
+    f = write(tmp_path, f"q(a).\nr(b).\np(X) :- {body}.\n", "bg.pl")
+    m = engine.new_module("bg")
+    engine.load_clauses(m, f, allowed=[("q", 1), ("r", 1)])
+    assert engine.value("findall(X, p(X), L)", "L", module=m) == answers
+
+
+@pytest.mark.parametrize("body, shown", [
+    ("once(shell('touch {marker}'))", "calls shell("),
+    ("(true | shell('touch {marker}'))", "calls shell("),
+    ("call(shell, 'touch {marker}')", "calls shell("),
+    ("call(G)", "calls the variable G"),
+    ("once(G)", "calls the variable G"),
+    ("call(G, x)", "closure G, a variable"),
+    ("lists:member(X, [a])", "module-qualified goal"),
+    ("X^q(X)", "control construct whose goals cannot be checked"),
+])
+def test_control_with_unsafe_goals_is_refused(engine, tmp_path, body, shown):
+    marker = tmp_path / "pwned"
+    f = write(tmp_path, f"q(a).\np(X, G) :- {body.format(marker=marker)}.\n", "bg.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.load_clauses(engine.new_module("bg"), f, allowed=[("q", 1)])
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == 2 and shown in str(e.value), str(e.value)
+    assert e.value.term.startswith("p(X,G):-"), e.value.term
+
+
+NONDETERMINISTIC = [
+    ("crypto_n_random_bytes(1, [B]), B < 128", "random source"),
+    ("X is cputime, X > 0", "clock"),
+    ("X is truncate(realtime) mod 2", "clock"),
+    ("get_time(T), T > 0", "clock"),
+    ("statistics(inferences, I), I mod 2 =:= 0", "clock"),
+    ("nb_getval(relnav_call, I), I \\== none", "global state"),
+    ("b_getval(relnav_call, I), I \\== none", "global state"),
+    ("nb_current(relnav_call, I)", "global state"),
+    ("gensym(a, A), A \\== b", "global state"),
+    ("aggregate_all(max(cputime), member(_, [a]), M), M > 0", "clock"),
+]
+
+
+@pytest.mark.parametrize("goal, source", NONDETERMINISTIC)
+def test_bodies_may_not_read_the_clock_or_engine_state(engine, tmp_path, goal, source):
+    """Same seed, same output: a rule body may not read the clock, the OS's entropy or the
+    engine's global variables (which hold relnav's own call counter)."""
+    f = write(tmp_path, f"ok.\np(X) :- {goal}.\n", "bg.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.load_clauses(engine.new_module("bg"), f)
+    assert e.value.path == str(f) and e.value.line == 2
+    assert source in str(e.value) and "same seed" in str(e.value), str(e.value)
+
+
+@pytest.mark.parametrize("goal, source", NONDETERMINISTIC)
+def test_domain_conjunctions_may_not_read_the_clock_or_engine_state(tmp_path, goal, source):
+    f, line = _domain_with(tmp_path, goal)
+    with pytest.raises(UnsafeInputError) as e:
+        _load_and_ground(f)
+    assert e.value.path == str(f) and e.value.line == line
+    assert "precondition of action/4" in str(e.value) and source in str(e.value), str(e.value)
+    assert "same seed" in str(e.value)
+
+
+@pytest.mark.parametrize("cond", [
+    "nofact(R1)", "\\+ nofact(R1)", "(nofact(R) ; ro(R))", "(nofact(R) -> fail ; true)",
+    "forall(con(R, X), \\+ nofact(X))", "findall(X, nofact(X), [])", "\\+ \\+ ro(R)",
+    "aggregate_all(count, nofact(R), 0)", "once(con(R, R1))", "ignore(nofact(R))", "not(nofact(R))",
+    "call(con, R, R1)", "(nofact(R) | true)", "maplist(nofact, [])",
+])
+def test_undefined_world_names_are_accepted_at_any_depth(tmp_path, cond):
+    """A name no built-in, library or declared predicate has is looked up in the world (false
+    unless the world has such facts), whether the precondition calls it directly or inside
+    `\\+`, `;`, `->`, forall/2, findall/3, aggregate_all/3 or once/1, ignore/1, not/1, call/N."""
+    f, _ = _domain_with(tmp_path, cond)
+    assert _load_and_ground(f).n_actions > 0
+
+
+@pytest.mark.parametrize("cond, shown", [
+    ("\\+ (shell('touch {marker}') | true)", "calls shell("),
+    ("forall(con(R, X), once(shell('touch {marker}')))", "calls shell("),
+    ("\\+ (X^shell('touch {marker}'))", "control construct"),
+    ("findall(x, {{shell('touch {marker}')}}, _)", "control construct"),
+    ("\\+ lists:member(R, [a])", "module-qualified"),
+    ("call(G, R)", "closure G, a variable"),
+])
+def test_control_constructs_never_pass_as_world_names(tmp_path, cond, shown):
+    """Inside `\\+`, forall/2, findall/3, ...: a control construct is checked by what it calls
+    or refused, never taken for a name of world facts."""
+    marker = tmp_path / "pwned"
+    f, line = _domain_with(tmp_path, cond.format(marker=marker))
+    with pytest.raises(UnsafeInputError) as e:
+        _load_and_ground(f)
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == line and shown in str(e.value), str(e.value)
+
+
+def test_key_layout_threads_the_example_through_bar_and_once(tmp_path):
+    """In an ACE background of the key layout, `(A | B)`, once/1 and call/N reach the
+    example's facts as the goals written directly do."""
+    from relnav.tilde.data import Dataset
+
+    def holds(text):
+        ds = Dataset.from_ace(_ace_bongard(tmp_path, f"has_tri(P) :- {text}.\n"))
+        return ds.engine.value(
+            "findall(N, (relnav_tilde_data:tilde_example(D, K, _, N), "
+            "relnav_tilde_data:tilde_stored(D, K, has_tri(N), G), once(D:G)), Ns)", "Ns", D=ds.module)
+
+    direct = holds("triangle(P, _)")
+    assert direct[:5] == [2, 3, 4, 5, 6]
+    for body in ["(triangle(P, _) | fail)", "(fail | triangle(P, _))", "once(triangle(P, _))",
+                 "call(triangle(P), _)", "call(triangle, P, _)", "ignore(fail), not(\\+ triangle(P, _))"]:
+        assert holds(body) == direct, body
+
+
+@pytest.mark.parametrize("cond", ["(X is cputime, X > 5)", "realtime > 0",
+                                  "aggregate_all(sum(cputime), member(_, [a]), S)"])
+def test_tr_conditions_may_not_read_the_clock(engine, cond):
+    """T-R conditions evaluate their arithmetic: the clock functions are refused at their line
+    (a belief atom named cputime, compared by ==, is no clock reading)."""
+    from relnav.tr.program import load_programs_text
+
+    with pytest.raises(InputError, match="reads the clock") as e:
+        load_programs_text(f"tr_program(p).\ntr_rule(p, 1, {cond}, nil).\n", name="t.pl",
+                           engine=engine)
+    assert e.value.line == 2 and e.value.path == "t.pl"
+    assert load_programs_text("tr_program(p).\ntr_rule(p, 1, (cputime = X, X == cputime), nil).\n",
+                              engine=engine).programs

@@ -136,6 +136,25 @@ test(data_libraries_from_relnav_data_lib) :-
     findall(L, relnav_read:data_library(L, _), Ls),
     assertion(Ls == [aggregate, apply, lists, ordsets, pairs]).
 
+test(control_constructs_cannot_be_declared) :-
+    forall(member(T, [":- dynamic '|'/2.\n", ":- discontiguous ('^')/2.\n", ":- dynamic {}/1.\n"]),
+           ( decl_error(T, K, M),
+             assertion(K == unsafe),
+             assertion(sub_string(M, _, _, _, "reserved predicate")) )),
+    assertion(declared_foreign(world_predicate, '|', 2)),
+    assertion(declared_foreign(background, '{}', 1)).
+
+% Why '|'/2 is reserved: it is no predicate, yet the compiler runs (A | B) as (A ; B).
+test(bar_is_run_as_disjunction) :-
+    M = relnav_read_test_bar,
+    set_module(M:base(system)), set_prolog_flag(M:unknown, fail),
+    assertion(\+ predicate_property(system:'|'(_, _), defined)),
+    assertz(M:(p(X) :- '|'(X = ran, true))),
+    assertion(M:p(ran)),
+    assertion(relnav_read:control_functor('|', 2)),
+    safe_body('|'(shell(x), true), ['|'/2], O),
+    assertion(O == shell(x)).
+
 test(apply_closure_checked) :-
     safe_body((maplist(p, L), include(atom, L, _), foldl(q, L, 0, _)), [p/1, q/3], O1),
     assertion(O1 == none),

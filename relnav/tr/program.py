@@ -367,9 +367,13 @@ def condition_refs(cond: Any) -> set[tuple[str, Any]]:
                                  "(expected count, sum(E), max(E), min(E), bag(E) or set(E))")
             if sname in ("sum", "max", "min") and _draws_random(sargs):
                 raise ValueError(_RANDOM_MESSAGE.format(_safe_text(c)[:200]))
+            if sname in ("sum", "max", "min") and _draws_random(sargs, _CLOCK):
+                raise ValueError(_CLOCK_MESSAGE.format(_safe_text(c)[:200]))
             stack.append(args[1])
         elif (name, len(args)) in ARITHMETIC and _draws_random(args):
             raise ValueError(_RANDOM_MESSAGE.format(_safe_text(c)[:200]))
+        elif (name, len(args)) in ARITHMETIC and _draws_random(args, _CLOCK):
+            raise ValueError(_CLOCK_MESSAGE.format(_safe_text(c)[:200]))
         elif (name, len(args)) == ("nn", 2):
             if not isinstance(args[0], str) or not isinstance(args[1], int) or isinstance(args[1], bool):
                 raise ValueError("nn/2 needs a program name and an integer rank: nn(Name, Rank)")
@@ -383,16 +387,24 @@ _RANDOM_MESSAGE = ("the condition {} uses Prolog's random number generator (rand
                    "decide what it draws (conditions must be deterministic)")
 
 
-def _draws_random(terms: Iterable[Any]) -> bool:
-    """Whether the arithmetic function random/1 or random_float/0 occurs in ``terms``
-    (iterative, for terms of any depth)."""
+_CLOCK_MESSAGE = ("the condition {} reads the clock (the arithmetic function cputime or "
+                  "realtime), so the same seed could give other output on another run "
+                  "(conditions must be deterministic)")
+_RANDOM = ({"random_float"}, {"random"})
+_CLOCK = ({"cputime", "realtime"}, set())
+
+
+def _draws_random(terms: Iterable[Any], functions=_RANDOM) -> bool:
+    """Whether the arithmetic function random/1 or random_float/0 (with ``_CLOCK``: cputime/0
+    or realtime/0) occurs in ``terms`` (iterative, for terms of any depth)."""
+    atoms, unary = functions
     stack = list(terms)
     while stack:
         t = stack.pop()
-        if t == "random_float":
+        if isinstance(t, str) and t in atoms:
             return True
         if isinstance(t, Compound):
-            if t.name == "random" and len(t.args) == 1:
+            if t.name in unary and len(t.args) == 1:
                 return True
             stack.extend(t.args)
         elif isinstance(t, list):
