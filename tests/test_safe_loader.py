@@ -436,6 +436,7 @@ def test_bodies_may_not_read_the_clock_or_engine_state(engine, tmp_path, goal, s
         engine.load_clauses(engine.new_module("bg"), f)
     assert e.value.path == str(f) and e.value.line == 2
     assert source in str(e.value) and "same seed" in str(e.value), str(e.value)
+    assert e.value.term.startswith("p(X):-"), e.value.term
 
 
 @pytest.mark.parametrize("goal, source", NONDETERMINISTIC)
@@ -446,6 +447,7 @@ def test_domain_conjunctions_may_not_read_the_clock_or_engine_state(tmp_path, go
     assert e.value.path == str(f) and e.value.line == line
     assert "precondition of action/4" in str(e.value) and source in str(e.value), str(e.value)
     assert "same seed" in str(e.value)
+    assert e.value.term.startswith("action(gotoRR(R,R1),0.9,[in(R),"), e.value.term
 
 
 @pytest.mark.parametrize("cond", [
