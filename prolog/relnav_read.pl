@@ -668,14 +668,12 @@ check_clause(T, File, Line, _) :-
     data_error(File, Line, "~q/~w has more arguments than a Prolog predicate may have (~w)"-[N, A, Max], N/A).
 check_clause(T, File, Line, _) :-
     clause_head(T, H),
-    callable(H), functor(H, N, A),
-    control_functor(N, A), !,
-    data_error(unsafe, File, Line, "~q/~w is a control construct of Prolog (a goal with it runs its arguments as goals) and cannot be defined in a data file"-[N, A], T).
-check_clause(T, File, Line, _) :-
-    clause_head(T, H),
     forbidden_head(H), !,
     functor(H, N, A),
-    data_error(unsafe, File, Line, "~w/~w changes how Prolog reads or runs code and is not allowed in a data file"-[N, A], T).
+    (   control_functor(N, A)
+    ->  data_error(unsafe, File, Line, "~q/~w is a control construct of Prolog (a goal with it runs its arguments as goals) and cannot be defined in a data file"-[N, A], T)
+    ;   data_error(unsafe, File, Line, "~w/~w changes how Prolog reads or runs code and is not allowed in a data file"-[N, A], T)
+    ).
 check_clause((H :- B), File, Line, Options) :- !,
     (   option(facts_only(true), Options, true)
     ->  data_error(unsafe, File, Line, "rules are not allowed here, only facts"-[], (H :- B))
@@ -857,11 +855,10 @@ forbidden_head((_ --> _)).
 forbidden_head(H) :-
     callable(H),
     functor(H, N, A),
-    control_functor(N, A), !.
-forbidden_head(H) :-
-    callable(H),
-    functor(H, N, A),
-    system_head(N, A).
+    (   control_functor(N, A)
+    ->  true
+    ;   system_head(N, A)
+    ).
 
 % system_head(+Name, +Arity): Name/Arity is a built-in.  Answers are kept
 % (built-ins do not change), as a world file asks about the same few heads
@@ -1015,28 +1012,29 @@ safe_body(G, _, _, O) :-
 %   control construct, and a call of one is checked by what it calls (or
 %   refused), never accepted as a call of a declared or world predicate.
 
-control_functor(N, A) :-
-    (   ground(N/A)
-    ->  control_functor_(N, A), !
-    ;   control_functor_(N, A)
-    ).
-
-control_functor_(',', 2).
-control_functor_(';', 2).
-control_functor_('|', 2).
-control_functor_('->', 2).
-control_functor_('*->', 2).
-control_functor_('\\+', 1).
-control_functor_(':', 2).
-control_functor_('@', 2).
-control_functor_('$', 1).
-control_functor_('^', 2).
-control_functor_('{}', 1).
-control_functor_(not, 1).
-control_functor_(once, 1).
-control_functor_(ignore, 1).
-control_functor_('$meta_call', 1).
-control_functor_(call, A) :- between(1, 8, A).
+control_functor(',', 2).
+control_functor(';', 2).
+control_functor('|', 2).
+control_functor('->', 2).
+control_functor('*->', 2).
+control_functor('\\+', 1).
+control_functor(':', 2).
+control_functor('@', 2).
+control_functor('$', 1).
+control_functor('^', 2).
+control_functor('{}', 1).
+control_functor(not, 1).
+control_functor(once, 1).
+control_functor(ignore, 1).
+control_functor('$meta_call', 1).
+control_functor(call, 1).
+control_functor(call, 2).
+control_functor(call, 3).
+control_functor(call, 4).
+control_functor(call, 5).
+control_functor(call, 6).
+control_functor(call, 7).
+control_functor(call, 8).
 
 %   nondeterministic_goal(+Goal, -Source) is semidet.
 %
