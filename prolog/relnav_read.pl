@@ -672,6 +672,8 @@ check_clause(T, File, Line, _) :-
     functor(H, N, A),
     (   control_functor(N, A)
     ->  data_error(unsafe, File, Line, "~q/~w is a control construct of Prolog (a goal with it runs its arguments as goals) and cannot be defined in a data file"-[N, A], T)
+    ;   reserved_functor(N, A)
+    ->  data_error(unsafe, File, Line, "~q/~w is reserved (module qualification :/N and @/N and the meta-call call/N run their arguments as goals) and cannot be defined in a data file"-[N, A], T)
     ;   data_error(unsafe, File, Line, "~w/~w changes how Prolog reads or runs code and is not allowed in a data file"-[N, A], T)
     ).
 check_clause((H :- B), File, Line, Options) :- !,
@@ -705,6 +707,9 @@ offender_error(W, O, File, Line, C) :-
     O = '$VAR'(_), !,
     data_error(unsafe, File, Line, "~w calls the variable ~q, which could stand for any goal; call declared predicates and safe built-ins by name"-[W, O], C).
 offender_error(W, O, File, Line, C) :-
+    inner_closure(O, V), qualified_closure(V), !,
+    data_error(unsafe, File, Line, "~w calls ~q with the module-qualified closure ~q, which could reach any module; name the predicate without a module"-[W, O, V], C).
+offender_error(W, O, File, Line, C) :-
     var_closure(O, V), !,
     data_error(unsafe, File, Line, "~w calls ~q with the closure ~q, a variable, which could stand for any goal; a closure names a declared predicate or a safe built-in or library predicate"-[W, O, V], C).
 offender_error(W, O, File, Line, C) :-
@@ -719,10 +724,10 @@ offender_error(W, O, File, Line, C) :-
     source_words(Source, Words),
     data_error(unsafe, File, Line, "~w calls ~q, which reads ~w, so the same seed could give other output on another run (data must be deterministic: relnav makes every random choice, from the seed the user sets)"-[W, O, Words], C).
 offender_error(W, O, File, Line, C) :-
-    compound(O), O = _:_, !,
+    qualified_closure(O), !,
     data_error(unsafe, File, Line, "~w calls ~q, a module-qualified goal, which could reach any module; call the predicate by its name"-[W, O], C).
 offender_error(W, O, File, Line, C) :-
-    callable(O), functor(O, N, A), control_functor(N, A), !,
+    callable(O), functor(O, N, A), reserved_functor(N, A), !,
     data_error(unsafe, File, Line, "~w calls ~q, a control construct whose goals cannot be checked; write the goals it stands for"-[W, O], C).
 offender_error(W, O, File, Line, C) :-
     callable(O), functor(O, ON, OA), blocking(ON, OA),
@@ -738,11 +743,17 @@ source_words(engine, "the engine's global state (which relnav's own calls change
 % var_closure(+Goal, -V): Goal is a call of a library(apply) meta-predicate
 % whose closure, or a closure inside it, is the variable V ('$VAR'(Name)).
 var_closure(G, V) :-
+    inner_closure(G, V),
+    nonvar(V), V = '$VAR'(_).
+
+% inner_closure(+Goal, -Closure): Goal is a call of a meta-predicate of
+% apply_closure/3 and Closure the innermost closure it reaches (its own, or
+% that of the meta-call its closure stands for, ...).
+inner_closure(G, V) :-
     apply_closure(G, C, Call),
-    (   nonvar(C), C = '$VAR'(_)
+    (   Call == none
     ->  V = C
-    ;   Call \== none,
-        var_closure(Call, V)
+    ;   inner_closure(Call, V)
     ).
 
 forbidden_head_pi(N, A) :- functor(H, N, A), forbidden_head(H).
@@ -855,7 +866,7 @@ forbidden_head((_ --> _)).
 forbidden_head(H) :-
     callable(H),
     functor(H, N, A),
-    (   control_functor(N, A)
+    (   reserved_functor(N, A)
     ->  true
     ;   system_head(N, A)
     ).
@@ -922,11 +933,12 @@ check_domain_goal(A, Allowed, W, File, Line, T) :-
 
 % world_lookup(+Goal, +Allowed): in a domain conjunction, Goal calls a name
 % nothing defines but the world's facts: not declared, no built-in, no
-% library predicate, no control construct.
+% library predicate, no reserved name (reserved_functor/2: no control
+% construct, no `:`/N or `@`/N, no call/N).
 world_lookup(G, Al) :-
     callable(G), G \= '$VAR'(_),
     functor(G, N, A),
-    \+ control_functor(N, A),
+    \+ reserved_functor(N, A),
     \+ memberchk(N/A, Al),
     \+ system_or_library(G).
 
@@ -969,7 +981,7 @@ safe_body(G, Al, _, none) :-
     callable(G),
     functor(G, N, A),
     memberchk(N/A, Al),
-    \+ control_functor(N, A),
+    \+ reserved_functor(N, A),
     \+ declared_foreign(world_predicate, N, A), !.
 safe_body(G, Al, M, O) :-
     apply_closure(G, C, G1), !,
@@ -992,7 +1004,7 @@ safe_body(G, _, _, O) :-
     callable(G),
     functor(G, N, A),
     functor(Fresh, N, A),
-    (   \+ control_functor(N, A),
+    (   \+ reserved_functor(N, A),
         \+ nondeterministic_goal(G, _),
         \+ blocking(N, A),
         visible_safe(Fresh)
@@ -1035,6 +1047,21 @@ control_functor(call, 5).
 control_functor(call, 6).
 control_functor(call, 7).
 control_functor(call, 8).
+
+%!  reserved_functor(+Name, +Arity) is semidet.
+%
+%   Name/Arity is a control construct (control_functor/2), or `:`/N or
+%   `@`/N or call/N (N >= 1) of any arity.  A closure M:F or @(F, M) called
+%   with extra arguments becomes a goal `:`(M, F, X, ...) or `@`(F, M, X,
+%   ...), and call/9 and higher are meta-calls too, so none of these names
+%   may be defined, declared, taken for a world fact or accepted as an
+%   allowed call: a data file could otherwise make `:`/3 an allowed name and
+%   run system:shell/1 through call(system:shell, X).
+
+reserved_functor(N, A) :- control_functor(N, A), !.
+reserved_functor(:, _).
+reserved_functor(@, _).
+reserved_functor(call, A) :- A >= 1.
 
 %   nondeterministic_goal(+Goal, -Source) is semidet.
 %
@@ -1132,8 +1159,11 @@ evaluates(N, A) :-
 %   the goal Closure stands for, with fresh variables as its extra
 %   arguments), call/2..8 (Call is Closure with the goal's other arguments
 %   added), or call/1, once/1, ignore/1 or not/1 (Call is Closure).  Call is
-%   `none` if Closure is not callable or is a variable (unbound, or
-%   `'$VAR'(Name)` as read_data_file/3 gives a clause's variables).
+%   `none` if Closure is not callable, is a variable (unbound, or
+%   `'$VAR'(Name)` as read_data_file/3 gives a clause's variables) or is
+%   module-qualified (qualified_closure/1: M:F, @(F, M), or any `:` or `@`
+%   term, whose expansion `:`(M, F, X) would pass for an ordinary goal but
+%   runs M:F(X)).
 
 apply_closure(G, C, Call) :-
     callable(G),
@@ -1141,6 +1171,8 @@ apply_closure(G, C, Call) :-
     apply_meta(N, A, Extra),
     arg(1, G, C),
     (   ( var(C) ; C = '$VAR'(_) )
+    ->  Call = none
+    ;   qualified_closure(C)
     ->  Call = none
     ;   callable(C)
     ->  (   N == call
@@ -1152,6 +1184,14 @@ apply_closure(G, C, Call) :-
         Call =.. L
     ;   Call = none
     ).
+
+% qualified_closure(+Closure): Closure is a `:`/N or `@`/N term (a module
+% qualification, or the partial closure `:`(M) or `@`(F) that the extra
+% arguments complete into one).
+qualified_closure(C) :-
+    compound(C),
+    compound_name_arity(C, N, _),
+    ( N == (:) -> true ; N == (@) ).
 
 apply_meta_extra(G, Extra) :-
     functor(G, N, A),
@@ -1205,8 +1245,8 @@ visible_safe(G) :-
 %!  declared_foreign(+Kind, +Name, +Arity) is semidet.
 %
 %   A domain may not declare Name/Arity as Kind (`world_predicate` or
-%   `background`): it is a control construct (control_functor/2), a
-%   built-in, or a predicate data modules see
+%   `background`): it is reserved (reserved_functor/2: a control
+%   construct, `:`/N, `@`/N or call/N), a built-in, or a predicate data modules see
 %   through relnav_data_lib (lists, apply, aggregate, pairs, ordsets), or,
 %   for `background`, any library predicate.  A call of a declared
 %   predicate is allowed in rule bodies unchecked, and a name the world or
@@ -1216,7 +1256,7 @@ visible_safe(G) :-
 
 declared_foreign(Kind, N, A) :-
     functor(G, N, A),
-    (   control_functor(N, A)
+    (   reserved_functor(N, A)
     ->  true
     ;   predicate_property(system:G, built_in)
     ->  true

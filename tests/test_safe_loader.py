@@ -514,3 +514,147 @@ def test_tr_conditions_may_not_read_the_clock(engine, cond):
     assert e.value.line == 2 and e.value.path == "t.pl"
     assert load_programs_text("tr_program(p).\ntr_rule(p, 1, (cputime = X, X == cputime), nil).\n",
                               engine=engine).programs
+
+
+# -- module-qualified closures and the reserved names :/N, @/N, call/N ------------------------
+# A closure M:F called with extra arguments X... becomes the goal ':'(M, F, X...), which is no
+# call of a declared or world predicate but runs M:F(X...); a data file that defined or
+# declared ':'/3 would make it pass as one.
+
+QUALIFIED_CLOSURES = [
+    "call(system:shell, '{cmd}')",
+    "maplist(system:shell, ['{cmd}'])",
+    "include(system:shell, ['{cmd}'], _)",
+    "exclude(system:shell, ['{cmd}'], _)",
+    "foldl(system:shell, ['{cmd}'], 0, _)",
+    "call(call(system:shell), '{cmd}')",
+    "call(call, system:shell, '{cmd}')",
+    "call(@(shell, system), '{cmd}')",
+    "call(:(system), shell('{cmd}'))",
+    "call(M:shell, '{cmd}')",
+    "once(system:shell('{cmd}'))",
+    "\\+ call(system:shell, '{cmd}')",
+    "forall(con(R, X), maplist(system:shell, ['{cmd}']))",
+]
+
+
+@pytest.mark.parametrize("cond", QUALIFIED_CLOSURES)
+def test_qualified_closures_in_a_precondition_never_run(tmp_path, cond):
+    """call/N, maplist/N, foldl/N, include/3, ... with a closure M:F, @(F, M) or `:`(M), at any
+    depth: refused at the precondition's line, naming the closure; nothing runs."""
+    marker = tmp_path / "pwned"
+    f, line = _domain_with(tmp_path, cond.format(cmd=f"touch {marker}"))
+    with pytest.raises(UnsafeInputError) as e:
+        _load_and_ground(f)
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == line, str(e.value)
+    assert "precondition of action/4" in str(e.value) and "module-qualified" in str(e.value), str(e.value)
+    assert e.value.term.startswith("action(gotoRR(R,R1),0.9,[in(R),"), e.value.term
+
+
+def test_qualified_closure_in_a_value_rule_never_runs(tmp_path):
+    marker = tmp_path / "pwned"
+    text = NAVIGATION.read_text()
+    assert "value_rule(0, []).\n" in text
+    line = text[:text.index("value_rule(0, []).")].count("\n") + 1
+    f = write(tmp_path, text.replace("value_rule(0, []).",
+                                     f"value_rule(0, [call(system:shell, 'touch {marker}')]).", 1), "dom.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        _load_and_ground(f)
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == line
+    assert "condition of value_rule/2 calls call(system:shell," in str(e.value), str(e.value)
+    assert "module-qualified closure system:shell" in str(e.value)
+    assert e.value.term.startswith("value_rule(0,[call(system:shell,"), e.value.term
+
+
+@pytest.mark.parametrize("body", [c for c in QUALIFIED_CLOSURES if "con(" not in c])
+@pytest.mark.parametrize("allowed", [[], [(":", 3), (":", 2), ("@", 3), (":", 4), (":", 5)]])
+def test_qualified_closures_in_a_rule_body_are_refused(engine, tmp_path, body, allowed):
+    """Even when the caller's allowed list names `:`/3 (as a file defining it once made it),
+    `:`/N and `@`/N are never accepted as allowed calls."""
+    marker = tmp_path / "pwned"
+    f = write(tmp_path, f"q(a).\np(M) :- {body.format(cmd=f'touch {marker}')}.\n", "bg.pl")
+    m = engine.new_module("bg")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.load_clauses(m, f, allowed=[("q", 1)] + allowed)
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == 2 and "module-qualified" in str(e.value), str(e.value)
+    assert e.value.term.startswith("p(M):-"), e.value.term
+
+
+@pytest.mark.parametrize("clause", [
+    "':'(a, b, c).", "':'(system, shell, X) :- true.", "':'(a, b, c, d).", "'@'(a, b, c).",
+    "'@'(a).", "':'(a).", "call(a, b, c, d, e, f, g, h, i).", "call(a, b, c, d, e, f, g, h, i, j).",
+    "call(a).",
+])
+def test_qualification_and_meta_call_names_are_reserved_heads(engine, tmp_path, clause):
+    """`:`/N and `@`/N of every arity and call/N for every N >= 1 cannot be defined."""
+    f = write(tmp_path, f"ok.\n{clause}\n", "bg.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.read_file(f, allow_clauses=True)
+    assert e.value.path == str(f) and e.value.line == 2, str(e.value)
+    assert "reserved" in str(e.value) or "control construct" in str(e.value), str(e.value)
+
+
+@pytest.mark.parametrize("spec", ["(:)/3", "(:)/2", "(@)/3", "call/9", "call/12"])
+@pytest.mark.parametrize("kind", ["dynamic", "discontiguous"])
+def test_qualification_and_meta_call_names_cannot_be_declared(tmp_path, spec, kind):
+    """An ACE background may carry `:- dynamic PIs` and `:- discontiguous PIs`; none may name
+    `:`/N, `@`/N or call/N."""
+    from relnav.tilde.data import Dataset
+
+    s = _ace_bongard(tmp_path, f"ok.\n:- {kind} {spec}.\n")
+    with pytest.raises(UnsafeInputError) as e:
+        Dataset.from_ace(s)
+    assert e.value.path == str(tmp_path / "bongard.bg") and e.value.line == 2, str(e.value)
+    assert f"reserved predicate and cannot be declared {kind}" in str(e.value), str(e.value)
+
+
+@pytest.mark.parametrize("reader", ["domain-background", "domain-world", "domain-call9", "ace",
+                                    "policy"])
+def test_colon3_cannot_be_declared_or_defined(engine, tmp_path, reader):
+    """The reviewer's reproducers: a domain declaring `background((:)/3)` (or a world predicate
+    `:`/3, or call/9), an ACE background or a policy defining `':'(a, b, c)`, followed by a
+    body whose closure system:shell would expand to `':'(system, shell, X)`.  Refused at the
+    declaration or definition; the command never runs."""
+    from relnav.navigation.treepolicy import _load_policy_program
+    from relnav.tilde.data import Dataset
+
+    marker = tmp_path / "pwned"
+    shell = f"call(system:shell, 'touch {marker}')"
+    if reader.startswith("domain"):
+        decl = {"domain-background": "background((:)/3)", "domain-world": "world_predicate((:)/3)",
+                "domain-call9": "background(call/9)"}[reader]
+        f, _ = _domain_with(tmp_path, "boom(R)", extra=f"{decl}.\nbackground(boom/1).\n"
+                            f"boom(_) :- {shell}.\n")
+        line, term, load = len(f.read_text().splitlines()) - 2, decl.split("(")[0], _load_and_ground
+        what = "a domain may declare as"
+    elif reader == "ace":
+        f = tmp_path / "bongard.bg"
+        s = _ace_bongard(tmp_path, f"':'(a, b, c).\nhas_tri(P) :- triangle(P, _), "
+                                   f"maplist(system:shell, ['touch {marker}']).\n")
+        line, term, load = 1, ":(a,b,c)", lambda _: Dataset.from_ace(s)
+        what = ":/3 is reserved"
+    else:
+        f = _policy_with(tmp_path, f"':'(a, b, c).\npolicy_leaf(_, 1) :- {shell}, fail.")
+        line = f.read_text().splitlines().index("':'(a, b, c).") + 1
+        term, load = ":(a,b,c)", lambda p: _load_policy_program(p, engine)
+        what = ":/3 is reserved"
+    with pytest.raises(UnsafeInputError) as e:
+        load(f)
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == line, str(e.value)
+    assert what in str(e.value) and term in e.value.term, str(e.value)
+
+
+def test_call9_is_no_allowed_call(engine, tmp_path):
+    """call/9 and higher are no built-ins, yet Prolog runs them as meta-calls: a body with one
+    is refused even when the allowed list names it."""
+    marker = tmp_path / "pwned"
+    body = f"call(format, \"~@\", [shell('touch {marker}')], a, b, c, d, e, f)"
+    f = write(tmp_path, f"q(a).\np :- {body}.\n", "bg.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.load_clauses(engine.new_module("bg"), f, allowed=[("call", 9), ("q", 1)])
+    assert not marker.exists()
+    assert e.value.line == 2 and "call(format," in str(e.value), str(e.value)
