@@ -34,8 +34,9 @@ arithmetic (`<`, `>`, `=<`, `>=`, `=:=`, `=\=`, `is`), unification
 module is *defined*: it holds when the body of one of its definitions holds (the
 body is again a condition, so background knowledge such as `lowestconnected/2`
 of a learned navigation tree is interpreted, never called).  Any other atom is a
-belief atom, true when it is a fact of the source: `module(BeliefModule)` (only its dynamic predicates are ever
-called), `state(List)` (a list of ground facts, used by the analysis) or
+belief atom, true when it is a fact of the source: `module(BeliefModule)`
+(only the dynamic predicates defined in it are ever called; a module-qualified
+atom is a domain error), `state(List)` (a list of ground facts, used by the analysis) or
 `tick(BM, Values, Atoms)` (the numeric and boolean percepts of one tick, see
 tr_tick/8).
 
@@ -278,10 +279,22 @@ belief(tick(BM, VT, Atoms), G) :- !,
     ).
 belief(module(BM), G) :- !,
     callable(G),
+    (   qualified_goal(G)
+    ->  domain_error(unqualified_belief, G)
+    ;   true
+    ),
     predicate_property(BM:G, dynamic),
+    predicate_property(BM:G, implementation_module(BM)),
     BM:G.
 belief(state(Facts), G) :- !, member(G, Facts).
 belief(S, _) :- domain_error(tr_source, S).
+
+% qualified_goal(+G): G is a `:`/N or `@`/N term, which would make the belief
+% lookup reach another module's predicates (the loader refuses such conditions).
+qualified_goal(G) :-
+    compound(G),
+    compound_name_arity(G, N, _),
+    ( N == (:) -> true ; N == (@) ).
 
 %   nearest(+PM, +Source, +Name, -Rank): rank of the node owning the stored
 %   vector nearest (squared difference) to the current vector of features;

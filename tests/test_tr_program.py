@@ -119,3 +119,58 @@ def test_demo_folder_header_mismatch_names_the_header_line(tmp_path):
     with pytest.raises(InputError, match="the header differs") as ei:
         read_demos(tmp_path)
     assert str(ei.value).startswith(f"{tmp_path / 'b.csv'}:3: ")
+
+
+QUALIFIED_CONDITIONS = [
+    "(user:pyrun('shell(\\'touch {marker}\\')', _), fail)",
+    "\\+ system:shell('touch {marker}')",
+    "(a ; user:pyrun('shell(\\'touch {marker}\\')', _))",
+    "@(shell('touch {marker}'), system)",
+    "':'(system, shell, 'touch {marker}')",
+    "aggregate_all(count, user:pyrun('shell(\\'touch {marker}\\')', _), N)",
+]
+META_CONDITIONS = ["call(shell, 'touch {marker}')", "once(a)", "findall(X, a(X), L)",
+                   "forall(a(X), b(X))", "call(a, b, c, d, e, f, g, h, i)", "(a *-> b)", "X^a(X)"]
+
+
+@pytest.mark.parametrize("cond", QUALIFIED_CONDITIONS + META_CONDITIONS)
+@pytest.mark.parametrize("where", ["rule", "define"])
+def test_qualified_and_meta_call_conditions_are_refused(engine, tmp_path, cond, where):
+    """A condition `user:G` made the belief lookup call any dynamic predicate of user (pyswip's
+    pyrun/2 runs a query); the file is refused at the line naming the condition, before anything
+    is evaluated."""
+    from relnav.errors import UnsafeInputError
+    from relnav.tr.interpreter import Interpreter
+    from relnav.tr.program import load_programs
+
+    marker = tmp_path / "pwned"
+    c = cond.format(marker=marker)
+    line2 = (f"tr_rule(p, 1, {c}, nil)." if where == "rule"
+             else f"tr_define(d, {c}).")
+    f = tmp_path / "t.pl"
+    f.write_text(f"tr_program(p).\n{line2}\ntr_rule(p, 2, true, durative(go)).\n")
+    with pytest.raises(UnsafeInputError) as e:
+        Interpreter(load_programs(f)).evaluate([("pos", "a")], "p")
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == 2, str(e.value)
+    kind = "module-qualified" if cond in QUALIFIED_CONDITIONS else "meta-call of Prolog"
+    assert kind in str(e.value) and e.value.term.startswith(line2[:9]), str(e.value)
+
+
+def test_reviewers_tr_file_is_refused(engine, tmp_path):
+    """Nilsson's bar-grabbing tree with a first rule `(user:pyrun(...), fail)`."""
+    from relnav.errors import UnsafeInputError
+    from relnav.tr.program import load_programs
+
+    marker = tmp_path / "pwned"
+    f = tmp_path / "grab.pl"
+    f.write_text("tr_program(grab_bar).\n"
+                 f"tr_rule(grab_bar, 1, (user:pyrun('shell(\\'touch {marker}\\')', _), fail), nil).\n"
+                 "tr_rule(grab_bar, 2, (at_bar, facing_bar), ballistic(grab)).\n"
+                 "tr_rule(grab_bar, 8, true, durative(turn_cw)).\n")
+    with pytest.raises(UnsafeInputError) as e:
+        load_programs(f)
+    assert not marker.exists()
+    assert e.value.line == 2 and "user:pyrun" in e.value.term and "module-qualified" in str(e.value)
+    ok = load_programs_text(f.read_text().replace(f.read_text().splitlines()[1] + "\n", ""))
+    assert len(ok.programs[("grab_bar", 0)].rules) == 2

@@ -39,6 +39,21 @@ test(cycle, [setup(setup_prog)]) :-
     assertion(P == [step(loop, 1, call(loop)), cycle(loop)]).
 test(undefined_beliefs_are_false, [setup(setup_prog), fail]) :-
     tr_holds(p_tr, module(b_tr), no_such_belief(_)).
+% A belief atom is looked up among the belief module's own dynamic facts: a
+% module-qualified atom is refused (user:G would run any dynamic predicate of
+% user, such as pyswip's pyrun/2), and a dynamic predicate the belief module
+% only inherits is not one of its facts.
+test(qualified_belief_is_refused, [ setup((setup_prog, assertz(user:relnav_tr_probe(a)))),
+                                    cleanup(retractall(user:relnav_tr_probe(_))),
+                                    error(domain_error(unqualified_belief, user:relnav_tr_probe(_))) ]) :-
+    tr_holds(p_tr, module(b_tr), user:relnav_tr_probe(_)).
+test(qualified_belief_with_at_is_refused, [ setup(setup_prog),
+                                            error(domain_error(unqualified_belief, _)) ]) :-
+    tr_holds(p_tr, module(b_tr), @(relnav_tr_probe(_), user)).
+test(inherited_dynamic_predicate_is_no_belief, [ setup((setup_prog, assertz(user:relnav_tr_probe(a)))),
+                                                 cleanup(retractall(user:relnav_tr_probe(_))),
+                                                 fail ]) :-
+    tr_holds(p_tr, module(b_tr), relnav_tr_probe(_)).
 
 :- end_tests(tr_step).
 

@@ -40,7 +40,11 @@ if-then-else, negation ``\\+ A``, ``true``/``fail``, comparisons and arithmetic
 (``Spec`` one of ``count``, ``sum(E)``, ``max(E)``, ``min(E)``, ``bag(E)``,
 ``set(E)``), *defined atoms* (their predicate has ``tr_define(Head, Body)``
 facts: true when a body, itself a condition, holds) and *belief atoms* (any
-other atom or compound), which are looked up in the robot's belief store.  They are
+other atom or compound), which are looked up in the robot's belief store.  A
+condition may not be module-qualified (``M:G`` or ``G@M``, ``:`` and ``@`` of any
+arity) nor a meta-call of Prolog (``call/N``, ``once/1``, ``ignore/1``,
+``findall/3``, ``forall/2``, ``*->``, ``|``, ``^``, ``{}``): the file is
+refused, naming the line and the condition.  They are
 evaluated by a meta-interpreter in ``prolog/relnav_tr.pl``: a condition can
 never run arbitrary code.
 
@@ -63,7 +67,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Iterable
 
-from relnav.errors import InputError
+from relnav.errors import InputError, UnsafeInputError
 from relnav.prolog_text import Compound, Var, functor_args, term
 
 ACTION_KINDS = ("durative", "ballistic", "call")
@@ -73,6 +77,13 @@ BUILTIN = {("<", 2), (">", 2), ("=<", 2), (">=", 2), ("=:=", 2), ("=\\=", 2), ("
            ("nn", 2), ("aggregate_all", 3), ("true", 0), ("fail", 0), ("false", 0)}
 KNOWN = ("tr_program", "tr_rule", "tr_features", "tr_proto", "tr_doc", "tr_define")
 AGGREGATES = {("count", 0), ("sum", 1), ("max", 1), ("min", 1), ("bag", 1), ("set", 1)}
+# Names a condition may not use as belief atoms: a module qualification (M:G, G@M, of any
+# arity) would make the belief lookup reach M's predicates, and Prolog's meta-calls would
+# read as belief atoms that are never true while looking like goals.
+QUALIFIERS = {":", "@"}
+META_CALLS = {"call"}
+META_CONTROL = {("once", 1), ("ignore", 1), ("findall", 3), ("findall", 4), ("forall", 2),
+                ("*->", 2), ("|", 2), ("^", 2), ("{}", 1), ("$", 1)}
 
 
 @dataclass(frozen=True)
@@ -174,7 +185,8 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
     for t, line, text in items:
         t = normalize(t)
         def err(msg, _line=line, _text=text):
-            return InputError(msg, path=path, line=_line, term=_text or _safe_text(t))
+            cls = UnsafeInputError if isinstance(msg, UnsafeCondition) else InputError
+            return cls(str(msg), path=path, line=_line, term=_text or _safe_text(t))
         if not isinstance(t, (Compound, str)):
             raise err("expected a tr_program/1, tr_rule/4, tr_features/2, tr_proto/3 or tr_doc/2 fact")
         name, args = functor_args(t)
@@ -196,7 +208,7 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
                 refs = condition_refs(cond)
                 action = parse_action(act)
             except ValueError as exc:
-                raise err(str(exc)) from None
+                raise err(exc) from None
             nn_refs += [(ref, line, text) for ref in refs]
             rules.append((Rule(head, index, cond, action, line, text), line, text))
         elif name == "tr_define" and len(args) == 2:
@@ -207,7 +219,7 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
             try:
                 nn_refs += [(ref, line, text) for ref in condition_refs(args[1])]
             except ValueError as exc:
-                raise err(str(exc)) from None
+                raise err(exc) from None
             ps.extra.append(t)
             dname, dargs = functor_args(args[0])
             define_lines.setdefault((dname, len(dargs)), line)
@@ -343,6 +355,11 @@ def check_condition(cond: Any) -> None:
     condition_refs(cond)
 
 
+class UnsafeCondition(ValueError):
+    """A condition that could reach code outside the format (a module-qualified goal, a
+    meta-call); the loader reports it as :class:`~relnav.errors.UnsafeInputError`."""
+
+
 def condition_refs(cond: Any) -> set[tuple[str, Any]]:
     """Check ``cond`` (``ValueError`` unless it is a condition of the file format) and
     return the ``nn(Name, Rank)`` references in it as ``(Name, Rank)`` pairs.
@@ -359,6 +376,15 @@ def condition_refs(cond: Any) -> set[tuple[str, Any]]:
         name, args = functor_args(c)
         if (name, len(args)) in CONTROL:
             stack.extend(args)
+        elif name in QUALIFIERS:
+            raise UnsafeCondition(f"the condition {_safe_text(c)[:200]} is module-qualified ({name}/"
+                             f"{len(args)}), which could reach a predicate of any module; a "
+                             "condition names belief atoms, defined atoms and the format's "
+                             "built-ins, without a module")
+        elif name in META_CALLS or (name, len(args)) in META_CONTROL:
+            raise UnsafeCondition(f"the condition {_safe_text(c)[:200]} is a meta-call of Prolog "
+                             f"({name}/{len(args)}), which a condition cannot make; write the "
+                             "condition it stands for")
         elif (name, len(args)) == ("aggregate_all", 3):
             spec = args[0]
             sname, sargs = functor_args(spec) if isinstance(spec, (str, Compound)) else ("", ())
