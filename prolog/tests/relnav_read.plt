@@ -167,6 +167,45 @@ test(apply_closure_checked) :-
     safe_body(foldl(maplist(maplist('$VAR'('G'))), [a], 0, _), [], O8),
     assertion(O8 = foldl(maplist(maplist('$VAR'('G'))), [a], 0, _)).
 
+% A closure M:F with extra arguments X... is the goal ':'(M, F, X...), which
+% call/N runs as M:F(X...): apply_closure/3 gives no call for it, so the
+% meta-call itself is the offender, whatever the allowed list names.
+test(qualified_closures_give_no_call) :-
+    forall(member(G, [call(system:shell, x), maplist(system:shell, [x]), call(@(shell, system), x),
+                      call(:(system), shell(x)), once(system:shell(x)), call('$VAR'('M'):shell, x),
+                      foldl(system:shell, [x], 0, _), include(lists:member(a), [x], _)]),
+           ( apply_closure(G, _, Call), assertion(Call == none) )),
+    forall(member(G-Al, [call(system:shell, x)-[(:)/3], maplist(system:shell, [x])-[(:)/3],
+                         foldl(system:shell, [x], 0, _)-[(:)/5], call(call(system:shell), x)-[(:)/3],
+                         call(call, system:shell, x)-[(:)/3, call/2]]),
+           ( safe_body(G, Al, O), assertion(O == G) )).
+
+test(qualification_and_meta_calls_are_reserved) :-
+    forall(member(N/A, [(:)/1, (:)/2, (:)/3, (:)/7, (@)/1, (@)/3, call/1, call/8, call/9, call/12]),
+           ( assertion(relnav_read:reserved_functor(N, A)),
+             functor(H, N, A),
+             assertion(relnav_read:forbidden_head(H)),
+             assertion(declared_foreign(world_predicate, N, A)),
+             assertion(declared_foreign(background, N, A)),
+             assertion(\+ relnav_read:world_lookup(H, [])) )),
+    assertion(\+ relnav_read:reserved_functor(calls, 2)),
+    assertion(relnav_read:world_lookup(calls(a, b), [])),
+    forall(member(T, [":- dynamic (:)/3.\n", ":- discontiguous (@)/3.\n", ":- dynamic call/9.\n"]),
+           ( decl_error(T, K, M),
+             assertion(K == unsafe),
+             assertion(sub_string(M, _, _, _, "reserved predicate")) )),
+    catch(read_data_text("':'(system, shell, x).\n", f, [], _), relnav_error(K2, _, 1, M2, _), true),
+    assertion(K2 == unsafe),
+    assertion(sub_string(M2, _, _, _, "is reserved")).
+
+% Why call/9 is reserved: it is no built-in, yet a clause defining it would
+% take calls of it, and call/9 is what call(G, A1, ..., A8) is read as.
+test(call9_is_no_built_in_yet_reserved) :-
+    functor(G, call, 9),
+    assertion(\+ predicate_property(system:G, built_in)),
+    safe_body(call(format, "~@", [shell(x)], a, b, c, d, e, f), [call/9], O),
+    assertion(O \== none).
+
 :- end_tests(relnav_read_declarations).
 
 :- begin_tests(relnav_read_messages).
