@@ -37,7 +37,9 @@ seed does not reach Prolog's generator, so data must be deterministic; for
 the same reason the clock, the operating system's entropy and the engine's
 global variables are refused (nondeterministic_goal/2).  A data file may
 not define or declare a control construct (control_functor/2), such as
-`'|'/2`, which Prolog runs as `;/2`.
+`'|'/2`, which Prolog runs as `;/2`, nor `:`/N, `@`/N or call/N of any
+arity (reserved_functor/2); a closure in call/N, maplist/N, foldl/N, ...
+may not be module-qualified (`M:F`, `@(F, M)`).
 Errors are thrown as
 
     relnav_error(Kind, File, Line, Message, TermText)
