@@ -193,3 +193,182 @@ def test_label_precedence_data_then_default_then_the_drawn_text(default, nodes):
                 _yed(f)
         else:
             assert _yed(f).labels == expected
+
+
+# Files as real writers produce them (networkx written here; rustworkx and igraph files in
+# tests/data/graphml/, saved by those libraries).
+from relnav.buildings.graphml import read_graphml  # noqa: E402
+
+DATA = Path(__file__).parent / "data" / "graphml"
+
+
+def _hotel() -> nx.Graph:
+    g = nx.Graph(name="hotel", start="r1", goal_label="main")
+    g.add_node("r1", label="ro", floor=0, x=0, y=1.5, name="Room 1")
+    g.add_node("c", label="hPass", floor=0.0, x=2.0, y=1, name="Corridor")     # int and float values
+    g.add_node("m", label="main", floor=1, x=5.25, y=-1.0, name="Hall")
+    g.add_edges_from([("r1", "c"), ("c", "m")])
+    return g
+
+
+def _written(tmp_path, g, **kw) -> Path:
+    f = tmp_path / "nx.graphml"
+    nx.write_graphml(g, f, **kw)
+    return f
+
+
+def test_networkx_named_key_ids_repeat_an_id_per_kind_and_per_type(tmp_path):
+    """networkx, named_key_ids=True: <key id="name"> for the graph and for nodes; a node
+    attribute of int and float values declared twice, id "floor" (long, then double)."""
+    f = _written(tmp_path, _hotel(), named_key_ids=True, infer_numeric_types=False)
+    text = f.read_text()
+    assert text.count('<key id="name"') == 2 and text.count('<key id="floor"') == 2
+    assert 'attr.type="long"' in text and 'attr.type="double"' in text
+    w = import_graphml(f)
+    assert w.name == "hotel" and w.start == "r1"
+    assert w.labels == {"r1": "ro", "c": "hPass", "m": "main"}
+    assert w.floors == {"r1": (0,), "c": (0,), "m": (1,)}
+    assert w.coords == {"r1": (0.0, 1.5), "c": (2.0, 1.0), "m": (5.25, -1.0)}
+    g = read_graphml(f)
+    assert g.nodes["c"]["name"] == "Corridor" and g.graph["name"] == "hotel"
+    assert g.nodes["r1"]["floor"] == 0.0 and isinstance(g.nodes["r1"]["floor"], float)   # the wider type
+
+
+def test_numpy_and_python_numbers_repeat_a_named_key_per_type(tmp_path):
+    """networkx declares one key per type of an attribute's values (numpy floats: float,
+    numpy int64: int, Python int: long), all with the attribute's name as id."""
+    np = pytest.importorskip("numpy")
+    g = nx.Graph()
+    g.add_node("a", label="ro", x=np.float64(1.5), y=np.float32(2.25), floor=np.int64(1))
+    g.add_node("b", label="main", x=3, y=-1, floor=0)
+    g.add_edge("a", "b")
+    f = _written(tmp_path, g, named_key_ids=True, infer_numeric_types=False)
+    text = f.read_text()
+    for a, types in (("x", ("long", "float")), ("y", ("long", "float")), ("floor", ("long", "int"))):
+        assert text.count(f'<key id="{a}"') == 2
+        assert all(f'attr.name="{a}" attr.type="{t}"' in text for t in types)
+    w = import_graphml(f)
+    assert w.coords == {"a": (1.5, 2.25), "b": (3.0, -1.0)} and w.floors == {"a": (1,), "b": (0,)}
+
+
+def test_rustworkx_reuses_an_id_for_a_node_key_and_an_edge_key():
+    """rustworkx.write_graphml: d1 is the node key label and the edge key w."""
+    f = DATA / "rustworkx_reused_id.graphml"
+    w = import_graphml(f)
+    assert w.labels == {"r1": "ro", "n0": "hPass", "n1": "main"}
+    assert w.edges == (("n0", "n1"), ("n0", "r1"))
+    g = read_graphml(f)
+    assert g.edges["r1", "n0"] == {"w": "1"} and g.nodes["r1"]["label"] == "ro"
+
+
+_KEYS = """<?xml version="1.0" encoding="UTF-8"?>
+<graphml xmlns="http://graphml.graphdrawing.org/xmlns">
+{keys}
+<graph edgedefault="undirected">
+<node id="a"><data key="l">ro</data>{data}</node>
+<node id="b"><data key="l">main</data></node>
+<edge source="a" target="b"/>
+</graph>
+</graphml>
+"""
+
+
+def _keys_file(tmp_path, keys, data=""):
+    f = tmp_path / "k.graphml"
+    f.write_text(_KEYS.format(keys='<key id="l" for="node" attr.name="label" attr.type="string"/>\n' + keys,
+                              data=data))
+    return f
+
+
+def test_one_id_for_one_kind_with_two_names_is_an_error_naming_both_lines(tmp_path):
+    f = _keys_file(tmp_path, '<key id="k" for="node" attr.name="floor" attr.type="int"/>\n'
+                             '<key id="k" for="node" attr.name="level" attr.type="int"/>')
+    with pytest.raises(InputError, match="key 'k' for 'node' is declared twice with different attr.name: "
+                                         "'floor' at line 4, 'level' at line 5") as ei:
+        import_graphml(f)
+    assert ei.value.line == 5
+
+
+def test_attr_type_integer_is_int_and_unknown_types_are_strings_on_unused_keys(tmp_path):
+    f = _keys_file(tmp_path, '<key id="f" for="node" attr.name="floor" attr.type="integer"/>\n'
+                             '<key id="g" for="node" attr.name="nodegraphics2" attr.type="yfiles"/>',
+                   '<data key="f">2</data><data key="g">drawn</data>')
+    with pytest.warns(BuildingImportWarning, match=r"attr.type outside GraphML read as strings: 1: "
+                                                   r"'g' attr.type='yfiles' \(line 5\)"):
+        w = import_graphml(f)
+    assert w.floors == {"a": (2,)}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", BuildingImportWarning)
+        g = read_graphml(f)
+    assert g.nodes["a"]["floor"] == 2 and g.nodes["a"]["nodegraphics2"] == "drawn"
+    f = _keys_file(tmp_path, '<key id="f" for="node" attr.name="floor" attr.type="yfiles"/>')
+    with pytest.raises(InputError, match="key 'f': attr.type='yfiles' is not a GraphML type .* and relnav "
+                                         "reads its attribute 'floor'") as ei:
+        import_graphml(f)
+    assert ei.value.line == 4
+
+
+_NAMES = (st.sampled_from(["node_for_adding", "u_of_edge", "v_of_edge", "key", "attr", "self", "n", "u", "v"])
+          | st.text(st.characters(categories=["L", "N"], max_codepoint=0x24F) | st.sampled_from("_-."),
+                    min_size=1, max_size=10))
+
+
+@settings(max_examples=40, deadline=None)
+@given(node_attrs=st.dictionaries(_NAMES.filter(lambda n: n not in ("x", "y")), st.text(st.characters(
+           categories=["L", "N"]), min_size=1, max_size=5), max_size=4),
+       edge_attrs=st.dictionaries(_NAMES, st.integers(-10, 10), max_size=4))
+def test_attribute_names_are_data(node_attrs, edge_attrs):
+    """Any attribute name networkx writes is read back as an attribute, including the names
+    of networkx's own parameters (add_node(node_for_adding, **attr), add_edge(u_of_edge, ...))."""
+    import tempfile
+
+    g = nx.Graph()
+    g.add_node("a")
+    g.nodes["a"].update(node_attrs)
+    g.add_node("b")
+    g.add_edge("a", "b")
+    g.edges["a", "b"].update(edge_attrs)
+    with tempfile.TemporaryDirectory() as d:
+        f = Path(d) / "n.graphml"
+        nx.write_graphml(g, f)
+        back = read_graphml(f)
+    assert back.nodes["a"] == node_attrs and back.edges["a", "b"] == edge_attrs
+
+
+def test_node_data_for_an_edge_key_is_kept_with_a_warning_as_networkx_reads_it(tmp_path):
+    """Not valid GraphML (the key is for edges), but networkx reads it as the node's."""
+    f = _keys_file(tmp_path, '<key id="w" for="edge" attr.name="floor" attr.type="int"/>',
+                   '<data key="w">3</data>')
+    assert nx.read_graphml(f).nodes["a"]["floor"] == 3
+    with pytest.warns(BuildingImportWarning, match=r"<data> for a key declared for another kind of element "
+                                                   r"kept: 1: node 'a' key 'w' \(for='edge', line 6\)"):
+        w = import_graphml(f)
+    assert w.floors == {"a": (3,)}
+
+
+def test_half_a_position_from_igraph_is_worded_for_any_writer():
+    """igraph leaves a NaN coordinate out: node n1 (c) has y and no x."""
+    with pytest.raises(InputError, match=r"node 'n1' has a y attribute but no x \(give both, or pos") as ei:
+        import_graphml(DATA / "igraph_nan.graphml")
+    assert ei.value.line == 29 and "yEd" not in str(ei.value)
+
+
+@pytest.mark.parametrize("attrs, message", [({"start": "nowhere"}, "start='nowhere' is not a node"),
+                                            ({"goal_label": "kitchen"}, "goal_label='kitchen' is not one of")])
+def test_graph_attribute_errors_name_the_graph_line(tmp_path, attrs, message):
+    g = _hotel()
+    g.graph.update(attrs)
+    f = _written(tmp_path, g)
+    line = next(i for i, t in enumerate(f.read_text().splitlines(), 1) if t.lstrip().startswith("<graph "))
+    with pytest.raises(InputError, match=f"graph attribute {message}") as ei:
+        import_graphml(f)
+    assert ei.value.line == line
+
+
+def test_directed_edges_in_an_undirected_graph_are_used_both_ways_with_a_warning(tmp_path):
+    f = _keys_file(tmp_path, "")
+    f.write_text(f.read_text().replace('<edge source="a" target="b"/>',
+                                       '<edge source="a" target="b" directed="true"/>'))
+    with pytest.warns(BuildingImportWarning, match=r"one-way edges used both ways: 1: a->b \(line 8\)"):
+        w = import_graphml(f)
+    assert w.edges == (("a", "b"),)

@@ -205,11 +205,13 @@ def _node_attributes(p: str, attrs: Mapping[str, Any], source, labels, floors, c
 
 
 def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = None,
-                  goal: str | Iterable[str] | None = None, lines: Mapping[Any, int] | None = None) -> World:
+                  goal: str | Iterable[str] | None = None, lines: Mapping[Any, int] | None = None,
+                  graph_line: int | None = None) -> World:
     """A World from a networkx graph with node attribute ``label`` (see the module docstring).
 
     ``goal`` names places (node ids as text) that are relabelled with the goal label;
-    ``lines`` gives the line of a node in ``source``, for the errors about it.
+    ``lines`` gives the line of a node in ``source``, ``graph_line`` that of the graph, for
+    the errors about them.
     """
     goal_places = goal
     warn = WarningCollector(source)
@@ -250,13 +252,13 @@ def world_from_nx(g: nx.Graph, *, name: str | None = None, source: str | None = 
     goal = ga.get("goal_label", "main")
     if not isinstance(goal, str) or goal not in LABELS:
         raise InputError(f"graph attribute goal_label={_short(goal)} is not one of {', '.join(LABELS)}",
-                         path=source)
+                         path=source, line=graph_line)
     if start is not None and (not isinstance(start, (str, int)) or isinstance(start, bool)
                               or str(start) not in labels):
-        raise InputError(f"graph attribute start={_short(start)} is not a node of the graph", path=source)
+        raise InputError(f"graph attribute start={_short(start)} is not a node of the graph", path=source, line=graph_line)
     gname = name or ga.get("name")
     if gname is not None and not isinstance(gname, (str, int)):
-        raise InputError(f"graph attribute name={_short(gname)} must be a text", path=source)
+        raise InputError(f"graph attribute name={_short(gname)} must be a text", path=source, line=graph_line)
     labels = mark_goals(labels, goal_places, goal, source=source)
     w = World(name=str(gname or "graph"), labels=labels, edges=tuple(sorted(edges)),
               floors=floors, coords=coords, rects=rects, start=None if start is None else str(start),
@@ -317,8 +319,8 @@ def import_graphml(path: str | Path, *, name: str | None = None,
     from .graphml import read_graphml_lines
 
     p = Path(path)
-    g, lines = read_graphml_lines(p)
-    return world_from_nx(g, name=name, source=str(p), goal=goal, lines=lines)
+    g, lines, graph_line = read_graphml_lines(p)
+    return world_from_nx(g, name=name, source=str(p), goal=goal, lines=lines, graph_line=graph_line)
 
 
 def world_to_nx(world: World) -> nx.Graph:
