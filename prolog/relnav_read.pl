@@ -1188,11 +1188,11 @@ apply_closure(G, C, Call) :-
     ).
 
 % qualified_closure(+Closure): Closure is a `:`/N or `@`/N term (a module
-% qualification, or the partial closure `:`(M) or `@`(F) that the extra
-% arguments complete into one).
+% qualification, or the partial closure `:`, `:`(M), `@` or `@`(F) that the
+% extra arguments complete into one).
 qualified_closure(C) :-
-    compound(C),
-    compound_name_arity(C, N, _),
+    callable(C),
+    functor(C, N, _),
     ( N == (:) -> true ; N == (@) ).
 
 apply_meta_extra(G, Extra) :-

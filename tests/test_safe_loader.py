@@ -531,6 +531,8 @@ QUALIFIED_CLOSURES = [
     "call(call, system:shell, '{cmd}')",
     "call(@(shell, system), '{cmd}')",
     "call(:(system), shell('{cmd}'))",
+    "call(:, system, shell('{cmd}'))",
+    "maplist(@(shell), ['{cmd}'], [system])",
     "call(M:shell, '{cmd}')",
     "once(system:shell('{cmd}'))",
     "\\+ call(system:shell, '{cmd}')",

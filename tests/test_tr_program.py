@@ -174,3 +174,11 @@ def test_reviewers_tr_file_is_refused(engine, tmp_path):
     assert e.value.line == 2 and "user:pyrun" in e.value.term and "module-qualified" in str(e.value)
     ok = load_programs_text(f.read_text().replace(f.read_text().splitlines()[1] + "\n", ""))
     assert len(ok.programs[("grab_bar", 0)].rules) == 2
+
+
+@pytest.mark.parametrize("head", ["user:pyrun(A, B)", "@(p, user)", "call(a, b)", "once(a)"])
+def test_tr_define_cannot_define_qualified_or_meta_call_heads(engine, head):
+    with pytest.raises(InputError, match="tr_define/2 cannot redefine") as e:
+        load_programs_text(f"tr_program(p).\ntr_define({head}, true).\ntr_rule(p, 1, true, nil).\n",
+                           name="t.pl", engine=engine)
+    assert e.value.line == 2 and e.value.path == "t.pl"

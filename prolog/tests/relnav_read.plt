@@ -173,7 +173,8 @@ test(apply_closure_checked) :-
 test(qualified_closures_give_no_call) :-
     forall(member(G, [call(system:shell, x), maplist(system:shell, [x]), call(@(shell, system), x),
                       call(:(system), shell(x)), once(system:shell(x)), call('$VAR'('M'):shell, x),
-                      foldl(system:shell, [x], 0, _), include(lists:member(a), [x], _)]),
+                      foldl(system:shell, [x], 0, _), include(lists:member(a), [x], _),
+                      call(:, system, shell(x)), maplist(@(shell), [x], [system])]),
            ( apply_closure(G, _, Call), assertion(Call == none) )),
     forall(member(G-Al, [call(system:shell, x)-[(:)/3], maplist(system:shell, [x])-[(:)/3],
                          foldl(system:shell, [x], 0, _)-[(:)/5], call(call(system:shell), x)-[(:)/3],

@@ -214,7 +214,8 @@ def parse_terms(items: Iterable[tuple[Any, int | None, str | None]], *,
         elif name == "tr_define" and len(args) == 2:
             if not isinstance(args[0], (str, Compound)):
                 raise err("tr_define/2 needs a predicate head (an atom or compound)")
-            if (functor_args(args[0])[0], len(functor_args(args[0])[1])) in BUILTIN | CONTROL:
+            dkey = (functor_args(args[0])[0], len(functor_args(args[0])[1]))
+            if dkey in BUILTIN | CONTROL | META_CONTROL or dkey[0] in QUALIFIERS | META_CALLS:
                 raise err(f"tr_define/2 cannot redefine {functor_args(args[0])[0]}")
             try:
                 nn_refs += [(ref, line, text) for ref in condition_refs(args[1])]
