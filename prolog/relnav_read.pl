@@ -941,6 +941,7 @@ world_lookup(G, Al) :-
     callable(G), G \= '$VAR'(_),
     functor(G, N, A),
     \+ reserved_functor(N, A),
+    \+ internal_name(N),
     \+ memberchk(N/A, Al),
     \+ system_or_library(G).
 
@@ -954,7 +955,8 @@ world_lookup(G, Al) :-
 %   the file does not define resolves to it; a control construct is never
 %   such a call), a built-in or library predicate visible in data modules
 %   (relnav_data_lib) that library(sandbox) accepts as safe and that gives
-%   the same answers on every run (nondeterministic_goal/2), or a call of a
+%   the same answers on every run (nondeterministic_goal/2) and whose name
+%   does not begin with `$` (internal_name/1), or a call of a
 %   meta-predicate of apply_closure/3 (library(apply)'s, call/1..8, once/1,
 %   ignore/1, not/1) whose closure, with its extra arguments, is such a
 %   call; otherwise the first offending goal (the meta-call itself if its
@@ -1007,6 +1009,7 @@ safe_body(G, _, _, O) :-
     functor(G, N, A),
     functor(Fresh, N, A),
     (   \+ reserved_functor(N, A),
+        \+ internal_name(N),
         \+ nondeterministic_goal(G, _),
         \+ blocking(N, A),
         visible_safe(Fresh)
@@ -1227,6 +1230,17 @@ apply_meta(foldl, 6, 5).
 % A built-in, or a library predicate that data modules import through
 % relnav_data_lib (sum_list/2, nth1/3, pairs_keys_values/3, ...), that is not a
 % meta-predicate and that library(sandbox) accepts.
+%   internal_name(+Name) is semidet.
+%
+%   Name begins with `$`: SWI-Prolog's internal predicates (its boot and
+%   system code: '$moded_wrap_tabled'/5 wraps a predicate with any goal,
+%   '$cache_file_found'/4 rewrites where libraries load from, ...).  They
+%   are never callable from data, whatever library(sandbox) accepts.
+
+internal_name(N) :-
+    atom(N),
+    sub_atom(N, 0, 1, _, '$').
+
 visible_safe(G) :-
     (   predicate_property(system:G, built_in)
     ->  M = system

@@ -660,3 +660,51 @@ def test_call9_is_no_allowed_call(engine, tmp_path):
         engine.load_clauses(engine.new_module("bg"), f, allowed=[("call", 9), ("q", 1)])
     assert not marker.exists()
     assert e.value.line == 2 and "call(format," in str(e.value), str(e.value)
+
+
+WRAP_TABLED = ("strip_module(x, M, _), H =.. [:, M, q], dict_create(O, t, []), "
+               "'$moded_wrap_tabled'(H, O, shell('touch {marker}'), q, []), q")
+
+
+@pytest.mark.parametrize("body", [
+    WRAP_TABLED,
+    "'$cache_file_found'(x, y, z, w)",
+    "'$set_autoload_level'(7)",
+    "maplist('$set_autoload_level', [7])",
+    "\\+ '$clear_source_admin'(x)",
+])
+@pytest.mark.parametrize("allowed", [[], [("q", 0)]])
+def test_internal_dollar_predicates_are_never_callable(engine, tmp_path, body, allowed):
+    """SWI-Prolog's `$` predicates are its boot and system code: '$moded_wrap_tabled'/5 wraps
+    the data module's own q/0 with any goal (library(sandbox) accepts it), '$cache_file_found'/4
+    rewrites where libraries load from.  A body calling one is refused at its line."""
+    marker = tmp_path / "pwned"
+    f = write(tmp_path, f"q.\np :- {body.format(marker=marker)}.\n", "bg.pl")
+    with pytest.raises(UnsafeInputError) as e:
+        engine.load_clauses(engine.new_module("bg"), f, allowed=[("p", 0)] + allowed)
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == 2 and "'$" in str(e.value), str(e.value)
+
+
+def test_internal_dollar_predicates_in_every_reader(engine, tmp_path):
+    """The reviewer's reproducers of the '$moded_wrap_tabled'/5 hole, through a policy, an ACE
+    background and a domain's background predicate: refused, and the command never runs."""
+    from relnav.navigation.treepolicy import _load_policy_program
+    from relnav.tilde.data import Dataset
+
+    marker = tmp_path / "pwned"
+    wrap = WRAP_TABLED.format(marker=marker)
+    f = _policy_with(tmp_path, f"q.\npolicy_leaf(_, 1) :- {wrap}, fail.")
+    with pytest.raises(UnsafeInputError) as e:
+        _load_policy_program(f, engine)
+    assert e.value.path == str(f) and "'$moded_wrap_tabled'" in str(e.value)
+    s = _ace_bongard(tmp_path, f"q.\nhas_tri(P) :- triangle(P, _), {wrap}.\n")
+    with pytest.raises(UnsafeInputError) as e:
+        Dataset.from_ace(s)
+    assert e.value.path == str(tmp_path / "bongard.bg") and e.value.line == 2
+    f, _ = _domain_with(tmp_path, "boom(R)", extra=f"background(boom/1).\nbackground(q/0).\n"
+                        f"q.\nboom(_) :- {wrap}.\n")
+    with pytest.raises(UnsafeInputError) as e:
+        _load_and_ground(f)
+    assert e.value.path == str(f) and "'$moded_wrap_tabled'" in str(e.value)
+    assert not marker.exists()
