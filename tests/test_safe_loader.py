@@ -329,6 +329,16 @@ def _ace_bongard(tmp_path, bg: str) -> Path:
     return s
 
 
+def _assert_refused(load, f, marker, line, what, term):
+    """``load(f)`` raises UnsafeInputError at ``f``'s ``line``, its message holding ``what`` and
+    its term ``term``, and the probe ``marker`` never appears."""
+    with pytest.raises(UnsafeInputError) as e:
+        load(f)
+    assert not marker.exists()
+    assert e.value.path == str(f) and e.value.line == line, str(e.value)
+    assert what in str(e.value) and term in e.value.term, str(e.value)
+
+
 def _policy_with(tmp_path, clauses: str) -> Path:
     pol = Path(__file__).parent / "fuzz" / "data" / "hotel_h.policy.pl"
     text = pol.read_text()
@@ -363,11 +373,7 @@ def test_bar_cannot_be_declared_or_defined(engine, tmp_path, reader):
         line = f.read_text().splitlines().index("'|'(a, b).") + 1
         term, load = "a|b", lambda p: _load_policy_program(p, engine)
         what = "'|'/2 is a control construct of Prolog"
-    with pytest.raises(UnsafeInputError) as e:
-        load(f)
-    assert not marker.exists()
-    assert e.value.path == str(f) and e.value.line == line, str(e.value)
-    assert what in str(e.value) and term in e.value.term, str(e.value)
+    _assert_refused(load, f, marker, line, what, term)
 
 
 @pytest.mark.parametrize("clause", ["'|'(a, b).", "'^'(a, b).", "{a}.", "'$'(a).", "@(a, b).",
@@ -643,11 +649,7 @@ def test_colon3_cannot_be_declared_or_defined(engine, tmp_path, reader):
         line = f.read_text().splitlines().index("':'(a, b, c).") + 1
         term, load = ":(a,b,c)", lambda p: _load_policy_program(p, engine)
         what = ":/3 is reserved"
-    with pytest.raises(UnsafeInputError) as e:
-        load(f)
-    assert not marker.exists()
-    assert e.value.path == str(f) and e.value.line == line, str(e.value)
-    assert what in str(e.value) and term in e.value.term, str(e.value)
+    _assert_refused(load, f, marker, line, what, term)
 
 
 def test_call9_is_no_allowed_call(engine, tmp_path):

@@ -1,4 +1,6 @@
 """Bad ACE input: every error names the file and the line."""
+from pathlib import Path
+
 import pytest
 from hypothesis import given, settings as hsettings, strategies as st
 
@@ -145,17 +147,8 @@ def test_bg_declarations_of_plain_prolog_accepted_not_run(tmp_path):
     """ACE consults the .bg as a Prolog program, so background files carry the declarations of
     one: dynamic, discontiguous, use_module/ensure_loaded of a library.  They are read, not run;
     a predicate declared dynamic without clauses fails when called."""
-    import shutil
-    from pathlib import Path
-
-    mach = Path(__file__).parent / "data" / "ace" / "mach"
-    for f in mach.glob("mach.*"):
-        shutil.copy(f, tmp_path / f.name)
-    bg = (tmp_path / "mach.bg").read_text()
-    (tmp_path / "mach.s").write_text((tmp_path / "mach.s").read_text().replace(
-        "rmode(not_replaceable(+X)).", "rmode(unfixable(+X)).").replace(
-        "type(worn(comp)).", "type(worn(comp)).\ntype(unfixable(comp))."))
-    (tmp_path / "mach.bg").write_text(bg + "unfixable(X) :- not_replaceable(X).\n")
+    _mach_with_bg(tmp_path, "", tail="unfixable(X) :- not_replaceable(X).\n")
+    bg = (MACH / "mach.bg").read_text()
     plain = Dataset.from_ace(tmp_path / "mach.s")
     a = TreeLearner().fit(plain)
     (tmp_path / "mach.bg").write_text(
@@ -291,20 +284,21 @@ def test_key_layout_loader_groups_facts(tmp_path_factory, pics, rnd):
         assert cls == c and sorted(f.args[2] for f in facts) == sorted(kinds)
 
 
-def _mach_with_bg(tmp_path, bg_extra):
-    """The mach example with ``unfixable/1`` in the language and ``bg_extra`` put before its
-    background; returns the settings path."""
-    import shutil
-    from pathlib import Path
+MACH = Path(__file__).parent / "data" / "ace" / "mach"
 
-    mach = Path(__file__).parent / "data" / "ace" / "mach"
-    for f in mach.glob("mach.*"):
+
+def _mach_with_bg(tmp_path, bg_extra, tail=""):
+    """The mach example with ``unfixable/1`` in the language, ``bg_extra`` put before its
+    background and ``tail`` after it; returns the settings path."""
+    import shutil
+
+    for f in MACH.glob("mach.*"):
         shutil.copy(f, tmp_path / f.name)
     bg = (tmp_path / "mach.bg").read_text()
     (tmp_path / "mach.s").write_text((tmp_path / "mach.s").read_text().replace(
         "rmode(not_replaceable(+X)).", "rmode(unfixable(+X)).").replace(
         "type(worn(comp)).", "type(worn(comp)).\ntype(unfixable(comp))."))
-    (tmp_path / "mach.bg").write_text(bg_extra + bg)
+    (tmp_path / "mach.bg").write_text(bg_extra + bg + tail)
     return tmp_path / "mach.s"
 
 
